@@ -1,0 +1,14 @@
+# The MGF language as a library: entity table, rule catalog, syntax (and later the model and the
+# numerics). Depends only on the standard library and fmt.
+add_library(mgf_grammar STATIC
+  entities.cpp
+  quoted.cpp
+  rules.cpp
+  syntax/argument_checks.cpp
+  syntax/lexical.cpp
+  syntax/line_check.cpp
+  syntax/scanner.cpp
+  syntax/transform_words.cpp
+)
+target_include_directories(mgf_grammar PUBLIC ${MGF_SOURCE_ROOT})
+target_link_libraries(mgf_grammar PUBLIC fmt::fmt PRIVATE mgf_warnings)

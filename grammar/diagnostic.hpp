@@ -1,0 +1,73 @@
+// The one diagnostic type every layer produces: syntax, model, numerics and lint rules. A
+// diagnostic names its rule (grammar/rules.hpp); message text is complete and self-contained, so
+// front ends (mgflint, the server) only format, never rephrase.
+#pragma once
+
+#include <fmt/format.h>
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "grammar/rules.hpp"
+#include "grammar/source_range.hpp"
+
+namespace mgf {
+
+// A replacement of `range` by `text`; a fix is a list of non-overlapping edits.
+struct TextEdit {
+  Range range;
+  std::string text;
+};
+
+// A secondary location that explains the diagnostic (an earlier definition, the include line...).
+// `file` is empty for "the same file as the diagnostic".
+struct RelatedLocation {
+  std::string file;
+  Range range;
+  std::string message;
+};
+
+struct Diagnostic {
+  RuleId rule{};
+  Severity severity = Severity::Error;
+  Range range;
+  std::string message;
+  std::vector<RelatedLocation> related;
+  std::vector<TextEdit> fix;  // empty: no automatic fix
+};
+
+// Builds a diagnostic with the rule's default severity.
+inline Diagnostic make_diagnostic(RuleId rule, Range range, std::string message) {
+  Diagnostic d;
+  d.rule = rule;
+  d.severity = rule_info(rule).default_severity;
+  d.range = range;
+  d.message = std::move(message);
+  return d;
+}
+
+// Collects diagnostics from one pass and counts errors. With a null target it only counts, and
+// skips building messages: the syntax checker uses that for dry runs.
+class DiagnosticSink {
+ public:
+  explicit DiagnosticSink(std::vector<Diagnostic>* out) : out_(out) {}
+
+  template <typename... Args>
+  Diagnostic* report(RuleId rule, Range range, fmt::format_string<Args...> format, Args&&... args) {
+    if (rule_info(rule).default_severity == Severity::Error) ++errors_;
+    if (!out_) return nullptr;
+    out_->push_back(make_diagnostic(rule, range, fmt::format(format, std::forward<Args>(args)...)));
+    return &out_->back();
+  }
+
+  std::size_t errors() const { return errors_; }
+  bool collecting() const { return out_ != nullptr; }
+
+ private:
+  std::vector<Diagnostic>* out_;
+  std::size_t errors_ = 0;
+};
+
+}  // namespace mgf

@@ -1,0 +1,479 @@
+#include "grammar/syntax/line_check.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+
+#include "grammar/quoted.hpp"
+#include "grammar/syntax/argument_checks.hpp"
+#include "grammar/syntax/transform_words.hpp"
+
+namespace mgf::syntax {
+namespace {
+
+// Restricted Damerau-Levenshtein distance, capped: returns cap+1 as soon as it is exceeded.
+std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t cap) {
+  const std::size_t n = a.size(), m = b.size();
+  if ((n > m ? n - m : m - n) > cap) return cap + 1;
+  std::vector<std::size_t> prev2(m + 1), prev(m + 1), cur(m + 1);
+  for (std::size_t j = 0; j <= m; ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= n; ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        cur[j] = std::min(cur[j], prev2[j - 2] + 1);
+    }
+    std::swap(prev2, prev);
+    std::swap(prev, cur);
+  }
+  return prev[m];
+}
+
+std::string_view kind_noun(ArgType t) {
+  switch (t) {
+    case ArgType::VertexRef:
+      return "vertex";
+    case ArgType::ColorRef:
+      return "colour";
+    default:
+      return "context";
+  }
+}
+
+class Checker {
+ public:
+  Checker(const LogicalLine& line, std::string_view text, DiagnosticSink& sink)
+      : line_(line), text_(text), sink_(sink), tokens_(line.tokens) {}
+
+  SyntaxLine run() {
+    SyntaxLine result;
+    if (!tokens_.empty()) {
+      const std::string_view kw = word(tokens_[0]);
+      result.entity = find_entity(kw);
+      if (result.entity)
+        check_entity(entity_spec(*result.entity));
+      else
+        unknown_entity();
+    }
+    line_level(result.entity);
+    result.errors = static_cast<std::uint32_t>(sink_.errors());
+    return result;
+  }
+
+ private:
+  std::string_view word(const Token& t) const { return t.text(text_); }
+  std::string_view word(std::size_t i) const { return word(tokens_[i]); }
+  Range span(std::size_t first, std::size_t last) const {
+    return {tokens_[first].start(), tokens_[last].end()};
+  }
+  Range whole() const { return span(0, tokens_.size() - 1); }
+  std::size_t argc() const { return tokens_.size() - 1; }
+  std::span<const Token> args() const { return tokens_.subspan(1); }
+
+  // ---- line level -------------------------------------------------------------------------------
+
+  void line_level(std::optional<Entity> entity) {
+    const std::uint32_t bytes = line_.byte_length();
+    if (line_.flags == 0 && line_.continuations.empty() && bytes <= kReferenceMaxLineBytes &&
+        tokens_.size() <= kMaxWords)
+      return;  // the common case: nothing to report
+    const Range line_range{line_.start(), line_.stop()};
+    if (bytes > kSpecMaxLineBytes)
+      sink_.report(RuleId::LineTooLong, line_range,
+                   "logical line is {} bytes long; MGF allows at most {} (line ends and "
+                   "continuation backslashes included)",
+                   bytes, kSpecMaxLineBytes);
+    else if (bytes > kReferenceMaxLineBytes)
+      sink_.report(RuleId::ReferenceLineLimit, line_range,
+                   "logical line is {} bytes long; Radiance's parser rejects lines over {} bytes "
+                   "(the specification allows {})",
+                   bytes, kReferenceMaxLineBytes, kSpecMaxLineBytes);
+    if (tokens_.size() > kMaxWords)
+      sink_.report(RuleId::TooManyWords, span(kMaxWords, tokens_.size() - 1),
+                   "line has {} words; Radiance's parser reads at most {} per logical line "
+                   "(keyword included)",
+                   tokens_.size(), kMaxWords);
+    if (line_.flags & kLineHasNul)
+      sink_.report(RuleId::NulByte, byte_range(line_.first_nul),
+                   "NUL byte in the line; Radiance's parser silently ends the line here");
+    if (line_.flags & kLineInvalidUtf8)
+      sink_.report(RuleId::InvalidUtf8, byte_range(line_.first_bad_utf8),
+                   "byte 0x{:02X} is not valid UTF-8",
+                   static_cast<unsigned char>(text_[line_.first_bad_utf8.offset]));
+    else if ((line_.flags & kLineNonAscii) && (!entity || entity == Entity::Comment ||
+                                               entity == Entity::Include || entity == Entity::Ies))
+      sink_.report(RuleId::NonAscii, byte_range(line_.first_non_ascii),
+                   "non-ASCII character; MGF is an ASCII format");
+    // One finding per logical line, at its first CR LF continuation: the fix (LF line ends) is
+    // the same for all of them.
+    const auto crlf =
+        std::count_if(line_.continuations.begin(), line_.continuations.end(),
+                      [](const Continuation& c) { return c.line_end == LineEnd::CrLf; });
+    if (crlf > 0) {
+      const auto first =
+          std::find_if(line_.continuations.begin(), line_.continuations.end(),
+                       [](const Continuation& c) { return c.line_end == LineEnd::CrLf; });
+      sink_.report(RuleId::CrlfContinuation, byte_range(first->backslash),
+                   "backslash continuation before CR LF{}: Radiance's parser does not join these "
+                   "lines, because it only recognises LF line ends",
+                   crlf > 1 ? fmt::format(" ({} in this entity)", crlf) : std::string());
+    }
+    if ((line_.flags & kLineStrayBackslash) && entity != Entity::Comment)
+      sink_.report(RuleId::StrayBackslash, byte_range(line_.stray_backslash),
+                   "this backslash does not continue the line: {}",
+                   line_.stray_backslash.offset + 1 == text_.size()
+                       ? "it is the last byte of the file"
+                       : "blanks follow it before the line end");
+  }
+
+  static Range byte_range(Position p) { return {p, {p.line, p.column + 1, p.offset + 1}}; }
+
+  // ---- unknown keywords -----------------------------------------------------------------------
+
+  void unknown_entity() {
+    const Token& kw = tokens_[0];
+    const std::string_view w = word(kw);
+    if (w.size() > 1 && w[0] == '#') {
+      if (Diagnostic* d =
+              sink_.report(RuleId::CommentNeedsSpace, kw.range(),
+                           "{} is not a comment: `#` must be followed by a blank", quoted(w))) {
+        const Position at{kw.line, kw.column + 1, kw.offset + 1};
+        d->fix.push_back({{at, at}, " "});
+      }
+      return;
+    }
+    if (kw.cls == TokenClass::Integer || kw.cls == TokenClass::Float) {
+      const bool three_numbers =
+          tokens_.size() == 3 && std::all_of(tokens_.begin(), tokens_.end(), [](const Token& t) {
+            return t.cls == TokenClass::Integer || t.cls == TokenClass::Float;
+          });
+      if (three_numbers)
+        sink_.report(RuleId::UnknownEntity, whole(),
+                     "unknown entity {}: a line of three numbers is probably a point with its "
+                     "keyword missing (`p {} {} {}`)",
+                     quoted(w), word(0), word(1), word(2));
+      else
+        sink_.report(RuleId::UnknownEntity, kw.range(),
+                     "unknown entity {}: a line must start with an entity keyword, not a number",
+                     quoted(w));
+      return;
+    }
+    if (auto e = suggest_entity(w)) {
+      sink_.report(RuleId::UnknownEntity, kw.range(), "unknown entity {}; did you mean `{}`?",
+                   quoted(w), entity_spec(*e).keyword);
+      return;
+    }
+    if (w.find('/') != std::string_view::npos)
+      sink_.report(RuleId::UnknownEntity, kw.range(),
+                   "unknown entity {}: this looks like a file path (comments start with `# `, "
+                   "includes with `i `)",
+                   quoted(w));
+    else
+      sink_.report(RuleId::UnknownEntity, kw.range(), "unknown entity {}", quoted(w));
+  }
+
+  // ---- entities ---------------------------------------------------------------------------------
+
+  void check_entity(const EntitySpec& spec) {
+    switch (spec.shape) {
+      case ShapeKind::Comment:
+        check_comment();
+        return;
+      case ShapeKind::Fixed:
+        check_positional(spec);
+        return;
+      case ShapeKind::Variadic:
+        check_positional(spec);
+        return;
+      case ShapeKind::ContextControl:
+        check_context(spec);
+        return;
+      case ShapeKind::Object:
+        check_object(spec);
+        return;
+      case ShapeKind::Transform:
+        if (argc() > 0) parse_transform_words(args(), text_, false, nullptr, sink_);
+        return;
+      case ShapeKind::Include:
+        check_include(spec, false);
+        return;
+      case ShapeKind::Ies:
+        check_include(spec, true);
+        return;
+      case ShapeKind::FaceHoles:
+        check_face_holes(spec);
+        return;
+    }
+  }
+
+  // A continued comment swallows the next physical line; warn when that line reads as a valid
+  // entity, which is what the author most likely meant.
+  void check_comment() {
+    for (const Continuation& c : line_.continuations) {
+      const auto first = std::find_if(tokens_.begin(), tokens_.end(),
+                                      [&](const Token& t) { return t.line > c.backslash.line; });
+      if (first == tokens_.end() || first->line != c.backslash.line + 1) continue;
+      const auto e = find_entity(word(*first));
+      if (!e || *e == Entity::Comment) continue;
+      const auto last =
+          std::find_if(first, tokens_.end(), [&](const Token& t) { return t.line != first->line; });
+      LogicalLine sub;
+      sub.begin = first->offset;
+      sub.next = sub.end = (last - 1)->offset + (last - 1)->length;
+      sub.tokens = std::span<const Token>(&*first, static_cast<std::size_t>(last - first));
+      DiagnosticSink dry(nullptr);
+      Checker probe(sub, text_, dry);
+      if (probe.run().errors == 0)
+        sink_.report(RuleId::CommentSwallowsEntity, {first->start(), (last - 1)->end()},
+                     "this line is part of the comment above, which ends with a backslash; the "
+                     "`{}` entity here is ignored",
+                     entity_spec(*e).keyword);
+    }
+  }
+
+  bool check_slot(const EntitySpec& spec, const ArgSlot& slot, const Token& t) {
+    const std::string_view w = word(t);
+    switch (slot.type) {
+      case ArgType::Float:
+      case ArgType::Integer: {
+        const bool sole = spec.shape == ShapeKind::Fixed && spec.prefix.size() == 1;
+        const ArgumentName what{spec.keyword, sole ? std::string_view() : slot.name};
+        return check_number_word(t, text_, slot.type == ArgType::Integer, what, sink_);
+      }
+      case ArgType::NewName:
+        if (t.cls == TokenClass::Name) return true;
+        sink_.report(RuleId::IllegalName, t.range(), "{} is not a legal name: {}", quoted(w),
+                     name_problem(w));
+        return false;
+      case ArgType::VertexRef:
+      case ArgType::ColorRef:
+      case ArgType::ContextRef: {
+        if (t.cls == TokenClass::Name) return true;
+        const std::string_view noun =
+            slot.type == ArgType::ContextRef ? context_noun(spec) : kind_noun(slot.type);
+        if (t.cls == TokenClass::Integer || t.cls == TokenClass::Float)
+          sink_.report(RuleId::WrongArgumentType, t.range(),
+                       "`{}` argument {} must be a {} name; {} is a number (are the arguments in "
+                       "the right order?)",
+                       spec.keyword, slot.name, noun, quoted(w));
+        else
+          sink_.report(RuleId::WrongArgumentType, t.range(),
+                       "`{}` argument {} must be a {} name; {} can never be one ({})", spec.keyword,
+                       slot.name, noun, quoted(w), name_problem(w));
+        return false;
+      }
+      case ArgType::Equals:
+        if (w == "=") return true;
+        if (w.size() > 1 && w[0] == '=')
+          sink_.report(RuleId::WrongArgumentType, t.range(),
+                       "second argument of `{}` must be `=`; found {} (put a blank after `=`)",
+                       spec.keyword, quoted(w));
+        else
+          sink_.report(RuleId::WrongArgumentType, t.range(),
+                       "second argument of `{}` must be `=`; found {}", spec.keyword, quoted(w));
+        return false;
+      case ArgType::Path:
+      case ArgType::TransformWords:
+      case ArgType::Separator:
+      case ArgType::Text:
+        return true;
+    }
+    return true;
+  }
+
+  static std::string_view context_noun(const EntitySpec& spec) {
+    switch (spec.entity) {
+      case Entity::Color:
+        return "colour";
+      case Entity::Material:
+        return "material";
+      default:
+        return "vertex";
+    }
+  }
+
+  void count_error(const EntitySpec& spec, std::string_view requirement) {
+    const std::size_t n = argc();
+    sink_.report(RuleId::WrongArgumentCount, whole(), "`{}` {} (usage: {}); found {}", spec.keyword,
+                 requirement, spec.signature, n);
+  }
+
+  void too_many(const EntitySpec& spec, std::size_t allowed, std::string_view requirement) {
+    const std::size_t first = allowed + 1;  // token index of the first surplus argument
+    const bool comment = word(first).starts_with('#');
+    sink_.report(
+        RuleId::WrongArgumentCount, span(first, tokens_.size() - 1),
+        "`{}` {} (usage: {}); found {}{}", spec.keyword, requirement, spec.signature, argc(),
+        comment ? "; MGF has no trailing comments, put the comment on a line of its own" : "");
+  }
+
+  // Fixed and Variadic shapes: prefix slots, repeated group, suffix slots.
+  void check_positional(const EntitySpec& spec) {
+    const std::size_t n = argc();
+    const std::size_t pre = spec.prefix.size(), suf = spec.suffix.size(), rep = spec.repeat.size();
+    if (spec.shape == ShapeKind::Fixed) {
+      if (n > pre)
+        too_many(spec, pre, fmt::format("takes {} argument{}", pre, pre == 1 ? "" : "s"));
+      else if (n < pre)
+        count_error(spec, fmt::format("takes {} argument{}", pre, pre == 1 ? "" : "s"));
+      for (std::size_t i = 0; i < std::min(n, pre); ++i)
+        check(spec, spec.prefix[i], tokens_[i + 1]);
+      return;
+    }
+    const std::size_t min = pre + suf + rep * spec.min_repeat;
+    if (n < min)
+      count_error(spec, fmt::format("needs at least {} arguments", min));
+    else if ((n - pre - suf) % rep != 0)
+      count_error(spec,
+                  fmt::format("takes its arguments in groups of {} after the first {}", rep, pre));
+    // Type-check by position: the prefix, the suffix at the end, the repeated group in between.
+    for (std::size_t i = 0; i < n; ++i) {
+      const Token& t = tokens_[i + 1];
+      if (i < pre)
+        check(spec, spec.prefix[i], t);
+      else if (n >= pre + suf && i >= n - suf)
+        check(spec, spec.suffix[i - (n - suf)], t);
+      else
+        check(spec, spec.repeat[(i - pre) % rep], t);
+    }
+  }
+
+  // check_slot() with the overwhelmingly common cases decided inline: an ordinary number in a
+  // float slot, a name in a name or reference slot.
+  void check(const EntitySpec& spec, const ArgSlot& slot, const Token& t) {
+    if (t.flags == 0) {
+      if (slot.type == ArgType::Float &&
+          (t.cls == TokenClass::Float || t.cls == TokenClass::Integer))
+        return;
+      if (t.cls == TokenClass::Name &&
+          (slot.type == ArgType::VertexRef || slot.type == ArgType::ColorRef ||
+           slot.type == ArgType::NewName || slot.type == ArgType::ContextRef))
+        return;
+    }
+    check_slot(spec, slot, t);
+  }
+
+  void check_context(const EntitySpec& spec) {
+    const std::size_t n = argc();
+    if (n > 3) too_many(spec, 3, "takes at most 3 arguments");
+    for (std::size_t i = 0; i < std::min<std::size_t>(n, 3); ++i)
+      check_slot(spec, spec.prefix[i], tokens_[i + 1]);
+  }
+
+  void check_object(const EntitySpec& spec) {
+    if (argc() > 1) too_many(spec, 1, "takes at most 1 argument");
+    if (argc() >= 1) check_slot(spec, spec.prefix[0], tokens_[1]);
+  }
+
+  void check_include(const EntitySpec& spec, bool ies) {
+    if (argc() == 0) {
+      count_error(spec, "needs a file path");
+      return;
+    }
+    if (argc() > 1) parse_transform_words(args().subspan(1), text_, ies, nullptr, sink_);
+  }
+
+  void check_face_holes(const EntitySpec& spec) {
+    const bool has_holes = std::any_of(tokens_.begin() + 1, tokens_.end(),
+                                       [&](const Token& t) { return word(t).starts_with('-'); });
+    if (!has_holes && argc() < 3) count_error(spec, "needs at least 3 vertices");
+    // Contours are runs of vertices between separators; the reference treats every argument
+    // that starts with `-` as a separator.
+    std::size_t contour_start = 1;               // token index
+    std::size_t contour = 0;                     // 0: the outer contour
+    auto close_contour = [&](std::size_t end) {  // [contour_start, end) are vertices
+      const std::size_t count = end - contour_start;
+      if (contour == 0) {
+        if (count < 3)
+          sink_.report(RuleId::MalformedHole, span(1, end),
+                       "the outer contour of `fh` needs at least 3 vertices before the first `-`; "
+                       "found {}",
+                       count);
+      } else if (count == 0) {
+        const Token& sep = tokens_[contour_start - 1];
+        sink_.report(RuleId::EmptyHole, sep.range(), "{}",
+                     end == tokens_.size() ? "trailing `-` with no hole after it"
+                                           : "`-` followed by another `-`: an empty hole");
+      } else if (count < 3) {
+        sink_.report(RuleId::MalformedHole, span(contour_start - 1, end - 1),
+                     "hole {} of `fh` needs at least 3 vertices; found {}", contour, count);
+      }
+    };
+    for (std::size_t i = 1; i < tokens_.size(); ++i) {
+      const Token& t = tokens_[i];
+      const std::string_view w = word(t);
+      if (!w.empty() && w[0] == '-') {
+        if (w != "-")
+          sink_.report(RuleId::WrongArgumentType, t.range(),
+                       "{} is read as a hole separator because it starts with `-`; write `-` "
+                       "alone (vertex names cannot start with `-`)",
+                       quoted(w));
+        close_contour(i);
+        contour_start = i + 1;
+        ++contour;
+        continue;
+      }
+      check_slot(spec, spec.prefix[contour == 0 ? 0 : 2], t);
+    }
+    if (contour > 0) close_contour(tokens_.size());
+  }
+
+  const LogicalLine& line_;
+  std::string_view text_;
+  DiagnosticSink& sink_;
+  std::span<const Token> tokens_;
+};
+
+}  // namespace
+
+std::optional<Entity> suggest_entity(std::string_view w) {
+  if (w.empty() || w.size() > 64) return std::nullopt;
+  std::string lower(w);
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (auto e = find_entity(lower)) return e;
+  // A keyword that starts the word: `sphere` -> `sph`, `xform` -> `xf`. Longest wins.
+  const EntitySpec* best = nullptr;
+  for (const EntitySpec& s : entity_table())
+    if (s.keyword.size() >= 2 && lower.starts_with(s.keyword) &&
+        (!best || s.keyword.size() > best->keyword.size()))
+      best = &s;
+  if (best) return best->entity;
+  if (w.size() < 2) return std::nullopt;
+  for (const EntitySpec& s : entity_table()) {
+    if (s.keyword == "#") continue;
+    if (s.keyword.size() == 1 && w.size() < 3 && lower.size() != 2) continue;
+    if (edit_distance(lower, s.keyword, 1) <= 1) return s.entity;
+  }
+  return std::nullopt;
+}
+
+SyntaxLine check_line(const LogicalLine& line, std::string_view text,
+                      std::vector<Diagnostic>* out) {
+  DiagnosticSink sink(out);
+  return Checker(line, text, sink).run();
+}
+
+void check_syntax(std::string_view text, std::vector<Diagnostic>& out) {
+  const std::size_t first = out.size();
+  Scanner scanner(text);
+  LogicalLine line;
+  while (scanner.next(line)) check_line(line, text, &out);
+  const LineEndCounts& ends = scanner.line_ends();
+  if (ends.cr > 0) {
+    const Position at = ends.first_cr;
+    Diagnostic d = make_diagnostic(
+        RuleId::CrLineEnd, {at, {at.line, at.column + 1, at.offset + 1}},
+        fmt::format("the file ends {} line{} with CR alone; Radiance's parser only recognises LF "
+                    "and reads such a file as one line",
+                    ends.cr, ends.cr == 1 ? "" : "s"));
+    out.push_back(std::move(d));
+  }
+  std::stable_sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
+                   [](const Diagnostic& a, const Diagnostic& b) {
+                     return a.range.start.offset < b.range.start.offset;
+                   });
+}
+
+}  // namespace mgf::syntax

@@ -1,0 +1,44 @@
+// Syntax checks of one logical line against the entity table: keyword, argument count and types,
+// names, transform words, face contours, and the line-level limits (length, word count, NUL,
+// encoding, stray backslashes). A pure function of the line: no state carries from one line to
+// the next, which is what lets editors cache results per line.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "grammar/diagnostic.hpp"
+#include "grammar/entities.hpp"
+#include "grammar/syntax/scanner.hpp"
+
+namespace mgf::syntax {
+
+// The syntax layer's verdict on a line.
+struct SyntaxLine {
+  std::optional<Entity> entity;  // nullopt for blank lines and unknown keywords
+  std::uint32_t errors = 0;      // error-severity diagnostics found on the line
+
+  // The model interprets only lines that are free of syntax errors; the reference parser would
+  // have stopped at the others.
+  bool usable() const { return entity && errors == 0; }
+};
+
+// Logical-line byte limits (REFERENCE.md §1.3).
+inline constexpr std::uint32_t kSpecMaxLineBytes = 4096;       // the specification
+inline constexpr std::uint32_t kReferenceMaxLineBytes = 4094;  // what Radiance's parser accepts
+inline constexpr std::size_t kMaxWords = 1023;                 // keyword included
+
+// Checks `line` (scanned from `text`). Diagnostics go to `out`; with a null `out` the check only
+// counts errors (a dry run, used to ask "would this be a valid entity?").
+SyntaxLine check_line(const LogicalLine& line, std::string_view text, std::vector<Diagnostic>* out);
+
+// The keyword closest to an unknown one, for "did you mean" (case change, prefix, one edit).
+std::optional<Entity> suggest_entity(std::string_view unknown_keyword);
+
+// Runs the scanner and check_line() over a whole buffer and adds the file-level findings (line
+// end portability). Diagnostics are appended in source order.
+void check_syntax(std::string_view text, std::vector<Diagnostic>& out);
+
+}  // namespace mgf::syntax

@@ -1,0 +1,38 @@
+# Test tree. Labels: unit (fast, in-process), golden (mgflint output against reviewed files),
+# corpus (the real-world scenes in ../shared/corpus), fuzz-smoke, bench (never run by default).
+set(MGF_CORPUS_DIR "${MGF_SOURCE_ROOT}/../shared/corpus" CACHE PATH "Real-world MGF corpus")
+set(MGF_SHARED_DIR "${MGF_SOURCE_ROOT}/../shared" CACHE PATH "Shared reference material")
+
+if(MGF_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+
+  add_library(mgf_test_support STATIC support/diagnostics_matchers.cpp)
+  target_include_directories(mgf_test_support PUBLIC ${MGF_SOURCE_ROOT})
+  target_link_libraries(mgf_test_support PUBLIC mgf_grammar GTest::gtest PRIVATE mgf_warnings)
+  target_compile_definitions(mgf_test_support PUBLIC
+    MGF_SOURCE_DIR="${MGF_SOURCE_ROOT}"
+    MGF_CORPUS_DIR="${MGF_CORPUS_DIR}"
+    MGF_SHARED_DIR="${MGF_SHARED_DIR}")
+
+  # mgf_unit_test(NAME SOURCES... [LIBS libs...] [LABEL label])
+  function(mgf_unit_test name)
+    cmake_parse_arguments(T "" "LABEL" "LIBS" ${ARGN})
+    if(NOT T_LABEL)
+      set(T_LABEL unit)
+    endif()
+    add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+    target_link_libraries(${name} PRIVATE mgf_test_support GTest::gtest_main mgf_warnings ${T_LIBS})
+    gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} TIMEOUT 120
+                         DISCOVERY_TIMEOUT 60)
+  endfunction()
+
+  add_subdirectory(grammar)
+  add_subdirectory(lint)
+  add_subdirectory(corpus)
+  if(MGF_BUILD_BENCH)
+    add_subdirectory(bench)
+  endif()
+endif()
+
+add_subdirectory(fuzz)

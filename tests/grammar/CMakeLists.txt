@@ -1,0 +1,7 @@
+mgf_unit_test(lexical_test lexical_test.cpp)
+mgf_unit_test(scanner_test scanner_test.cpp)
+mgf_unit_test(entities_test entities_test.cpp)
+mgf_unit_test(line_check_test line_check_test.cpp)
+mgf_unit_test(transform_words_test transform_words_test.cpp)
+mgf_unit_test(reference_examples_test reference_examples_test.cpp)
+mgf_unit_test(rules_test rules_test.cpp)

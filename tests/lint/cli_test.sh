@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# mgflint as a process: exit statuses, standard input, directories, usage and I/O errors.
+#   usage: cli_test.sh MGFLINT EXAMPLES_DIR
+set -u
+mgflint=$1 examples=$2
+failures=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# expect STATUS DESCRIPTION COMMAND...: runs the command, checks its exit status.
+expect() {
+  local want=$1 what=$2
+  shift 2
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  if [ "$got" != "$want" ]; then
+    echo "FAIL: $what: exit $got, expected $want"
+    sed 's/^/  stdout: /' "$tmp/out" | head -5
+    sed 's/^/  stderr: /' "$tmp/err" | head -5
+    failures=$((failures + 1))
+  fi
+}
+# contains FILE TEXT DESCRIPTION
+contains() {
+  if ! grep -qF -- "$2" "$1"; then
+    echo "FAIL: $3: '$2' not in $(basename "$1")"
+    sed 's/^/  | /' "$1" | head -5
+    failures=$((failures + 1))
+  fi
+}
+
+expect 0 "clean file" "$mgflint" "$examples/cube_room.mgf"
+[ -s "$tmp/out" ] && { echo "FAIL: clean file printed something"; failures=$((failures + 1)); }
+expect 0 "warnings only" "$mgflint" "$examples/windows_crlf.mgf"
+expect 1 "errors" "$mgflint" "$examples/arguments.mgf"
+expect 1 "directory with errors" "$mgflint" "$examples"
+contains "$tmp/out" "typos.mgf" "directories are searched"
+
+printf 'p 0 0\n' | "$mgflint" --format=gcc - >"$tmp/out"
+[ $? = 1 ] || { echo "FAIL: stdin exit status"; failures=$((failures + 1)); }
+contains "$tmp/out" "<stdin>:1:1: error:" "stdin findings are named <stdin>"
+
+expect 2 "missing file" "$mgflint" "$tmp/does-not-exist.mgf"
+contains "$tmp/err" "does-not-exist.mgf: cannot open: No such file or directory" "missing file message"
+expect 2 "missing file among good ones" "$mgflint" "$examples/cube_room.mgf" "$tmp/nope.mgf"
+expect 2 "unknown option" "$mgflint" --frobnicate x.mgf
+contains "$tmp/err" "unknown option '--frobnicate'" "usage error message"
+expect 2 "no inputs" "$mgflint"
+expect 2 "unknown rule" "$mgflint" --explain MGF999
+expect 0 "explain" "$mgflint" --explain unknown-entity
+contains "$tmp/out" "MGF101 unknown-entity" "explain output"
+expect 0 "help" "$mgflint" --help
+contains "$tmp/out" "Usage:" "help output"
+expect 0 "version" "$mgflint" --version
+contains "$tmp/out" "mgflint " "version output"
+expect 0 "list rules" "$mgflint" --list-rules
+contains "$tmp/out" "MGF502" "rule table"
+
+# Hidden directories are skipped, *.mgf only, sorted.
+mkdir -p "$tmp/tree/.git" "$tmp/tree/sub"
+printf 'p 0 0\n' >"$tmp/tree/.git/bad.mgf"
+printf 'p 0 0\n' >"$tmp/tree/notes.txt"
+printf 'p 0 0\n' >"$tmp/tree/sub/b.mgf"
+printf 'p 0 0\n' >"$tmp/tree/a.mgf"
+"$mgflint" --format=gcc "$tmp/tree" >"$tmp/out"
+if [ "$(cut -d: -f1 "$tmp/out" | xargs -n1 basename | tr '\n' ' ')" != "a.mgf b.mgf " ]; then
+  echo "FAIL: directory walk order or filtering:"; cat "$tmp/out"; failures=$((failures + 1))
+fi
+
+# Colour: never on a pipe by default, always when asked, never with NO_COLOR... unless forced.
+"$mgflint" "$examples/arguments.mgf" >"$tmp/out"
+grep -q $'\033' "$tmp/out" && { echo "FAIL: colour on a pipe"; failures=$((failures + 1)); }
+"$mgflint" --color=always "$examples/arguments.mgf" >"$tmp/out"
+grep -q $'\033' "$tmp/out" || { echo "FAIL: --color=always has no colour"; failures=$((failures + 1)); }
+
+[ $failures = 0 ] && echo "all mgflint process checks passed"
+exit $((failures > 0))
