@@ -2,6 +2,10 @@
 # numerics). Depends only on the standard library and fmt.
 add_library(mgf_grammar STATIC
   entities.cpp
+  model/file_source.cpp
+  model/ies.cpp
+  model/interpreter.cpp
+  model/model.cpp
   quoted.cpp
   rules.cpp
   syntax/argument_checks.cpp

@@ -142,6 +142,213 @@ constexpr std::array kCatalog = {
         "8-bit encoding (Latin-1 names in comments); editors and the language server cannot "
         "show them reliably. Re-encode the file as UTF-8 or ASCII.",
         "# caf\\xE9", "# cafe", ""},
+    RuleInfo{
+        RuleId::UndefinedVertex, "MGF201", "undefined-vertex", Reference, Error, false,
+        "Vertex name is used but not defined before this line",
+        "Geometry refers to vertices by name, and a name is usable only after its `v name =` line, "
+        "in reading order (includes count where they are read). Colours, materials and vertices "
+        "are separate name spaces. Each undefined name is reported once, at its first use, with "
+        "its other uses as related locations. A file meant to be read after a vertex library is "
+        "analysed with `--preload LIBRARY` (or the same setting in the configuration).",
+        "f a b c\nv a =\n\tp 0 0 0", "v a =\n\tp 0 0 0\nf a b c",
+        "MG_EUNDEF \"Undefined reference\" (fatal)"},
+    RuleInfo{
+        RuleId::UndefinedColor, "MGF202", "undefined-color", Reference, Error, false,
+        "Colour name is selected, copied or mixed but not defined before this line",
+        "`c name`, `c x = name` and the operands of `cmix` need a colour defined earlier with "
+        "`c name =`. Material libraries usually define the colours a scene uses: analyse the scene "
+        "with `--preload` of the library if it is loaded first by the renderer.",
+        "c Asphalt\n\trd .2", "c Asphalt =\n\tcxy .35 .35\nm road =\n\tc Asphalt\n\trd .2",
+        "MG_EUNDEF \"Undefined reference\" (fatal)"},
+    RuleInfo{
+        RuleId::UndefinedMaterial, "MGF203", "undefined-material", Reference, Error, false,
+        "Material name is selected or copied but not defined before this line",
+        "`m name` and `m x = name` need a material defined earlier with `m name =`. A colour of "
+        "the same name does not help: colours and materials are separate name spaces, and the "
+        "message says so when that is the likely mistake.",
+        "c gold =\n\tcxy .45 .4\nm gold", "c gold =\n\tcxy .45 .4\nm gold =\n\tc gold\n\trs .8 .1",
+        "MG_EUNDEF \"Undefined reference\" (fatal)"},
+    RuleInfo{
+        RuleId::SelfTemplate, "MGF204", "self-template", Reference, Error, false,
+        "New name is defined as a copy of itself",
+        "`K x = x` copies `x` into itself. When `x` does not exist yet, Radiance's parser copies "
+        "freshly allocated, uninitialised memory, so the values are garbage and the result "
+        "depends on the platform. Use `K x =` for defaults or name an existing template.",
+        "m steel = steel", "m steel =", "accepted, with uninitialised values"},
+    RuleInfo{
+        RuleId::UnusedDefinition, "MGF205", "unused-definition", Reference, Warning, false,
+        "Named context is defined but never used",
+        "A vertex that no surface uses, or a colour or material that nothing reads, is usually a "
+        "leftover or a typo in a later use. Colours and materials are reported only in files "
+        "that contain geometry, so material libraries are not flagged for what they offer.",
+        "v spare =\n\tp 1 1 1\nf a b c", "f a b c", ""},
+    RuleInfo{
+        RuleId::RedefinedBeforeUse, "MGF206", "redefined-before-use", Reference, Warning, false,
+        "Name is redefined before its previous definition was ever used",
+        "`K name =` starts a new version of `name`. When the previous version was never used, "
+        "its values were set for nothing, which usually means one of the two definitions has "
+        "the wrong name.",
+        "v a =\n\tp 0 0 0\nv a =\n\tp 1 0 0", "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0", ""},
+    RuleInfo{
+        RuleId::ReservedName, "MGF207", "reserved-name", Reference, Warning, false,
+        "Name starts with an underscore, which the specification reserves",
+        "Names beginning with `_` are reserved for the parser's own use: Radiance's converters "
+        "create vertices such as `_cv1` and `_sv2` while expanding curved surfaces.",
+        "v _corner =", "v corner =", "accepted"},
+    RuleInfo{
+        RuleId::IllegalValue, "MGF301", "illegal-value", Semantics, Error, false,
+        "Value outside the legal range of the entity",
+        "The reference parser rejects values outside each entity's range: chromaticities with "
+        "x < 0, y < 0 or x + y > 1; spectra that are reversed, outside the visible range or all "
+        "zero; mixtures whose weights do not sum to more than 0; `sides` other than 1 or 2; "
+        "reflectances and transmittances outside 0..1; negative emittance or roughness; an index "
+        "of refraction at or below 0; and geometry that cannot exist: zero radii, radii of "
+        "opposite sign, coincident cone ends, rings and tori around a vertex without a normal, "
+        "zero-length prisms.",
+        "rd 1.2\nring c 0.5 0.2", "rd 0.9\nring c 0.2 0.5", "MG_EILL \"Illegal argument value\" (fatal)"},
+    RuleInfo{
+        RuleId::UnmatchedClose, "MGF302", "unmatched-close", Semantics, Error, false,
+        "`o` or `xf` closes a context that is not open in this file",
+        "A bare `o` or `xf` closes the innermost open object or transform. With none open, or "
+        "with only the including file's open, the close is unmatched. In an included file, "
+        "closing the includer's transform makes Radiance's parser loop forever.",
+        "xf -t 1 0 0\nxf\nxf", "xf -t 1 0 0\nxf", "MG_ECNTXT \"Unmatched context close\""},
+    RuleInfo{
+        RuleId::UnclosedContext, "MGF303", "unclosed-context", Semantics, Error, false,
+        "Object or transform is still open at the end of the file",
+        "Every `o name` and `xf ...` must be closed in the file that opens it. Radiance's parser "
+        "never checks this at the end of a top-level file (the context leaks into the next file "
+        "it reads), silently closes it at the end of an include with a transform, and loops "
+        "forever at the end of an include without one.",
+        "o table\n\tf a b c", "o table\n\tf a b c\no", "not reported; may hang"},
+    RuleInfo{
+        RuleId::OverlappingContexts, "MGF304", "overlapping-contexts", Semantics, Warning, false,
+        "Object and transform scopes overlap instead of nesting",
+        "`o` and `xf` scopes may nest in any way but must not overlap: an object opened inside a "
+        "transform must be closed before it. With arrays the overlap corrupts the object stack, "
+        "because each array instance pops whatever object is on top.",
+        "xf -a 2 -t 1 0 0\no panel\nxf\no", "xf -a 2 -t 1 0 0\no panel\no\nxf",
+        "not checked; with arrays the object names go wrong"},
+    RuleInfo{
+        RuleId::IncludeNotFound, "MGF305", "include-not-found", Semantics, Error, false,
+        "Included file cannot be read",
+        "The path of `i` is relative to the directory of the including file (not to the "
+        "current directory), with `/` as the separator.",
+        "i materials/walls.mgf", "i ../materials/walls.mgf", "MG_ENOFILE \"Cannot open input file\""},
+    RuleInfo{
+        RuleId::IncludeCycle, "MGF306", "include-cycle", Semantics, Error, false,
+        "File includes itself, directly or through other files",
+        "An include cycle never ends. Radiance's parser has no cycle check and crashes with a "
+        "stack overflow; here the cycle is reported with the chain of includes and not followed.",
+        "# a.mgf\ni a.mgf", "# a.mgf\ni b.mgf", "crashes"},
+    RuleInfo{
+        RuleId::IncludeTooDeep, "MGF307", "include-too-deep", Semantics, Error, false,
+        "Includes are nested too deeply",
+        "Includes may nest 64 files deep here, far beyond any real scene (the corpus goes 4 "
+        "deep). Deeper nesting is almost certainly runaway generation, and Radiance's parser "
+        "runs out of stack a few hundred levels down.",
+        "(66 files each including the next)", "(a flatter include tree)", "crashes when deep enough"},
+    RuleInfo{
+        RuleId::IncludeHasErrors, "MGF308", "include-has-errors", Semantics, Error, false,
+        "Included file contains errors",
+        "Errors inside an included file are reported in that file, with the include chain as "
+        "related locations; this summary at the `i` line says that the include fails and where "
+        "the first error is.",
+        "i broken.mgf", "i fixed.mgf", "MG_EINCL \"Error in included file\" (fatal)"},
+    RuleInfo{
+        RuleId::InvalidIes, "MGF309", "invalid-ies", Semantics, Error, false,
+        "IES photometry file is missing or malformed",
+        "`ies` names an IES LM-63 photometry file: an optional `IESNA` header and keyword lines, "
+        "a `TILT=` line, then the lamp data, the vertical and horizontal angles and the candela "
+        "values, with counts that agree. The file is checked here; it is never converted.",
+        "ies lamp.ies   (lamp.ies missing)", "ies lamp.ies   (a valid LM-63 file)",
+        "not checked by the parser; mgf2rad fails with MG_ENOFILE or MG_EINCL"},
+    RuleInfo{
+        RuleId::ManyInstances, "MGF310", "many-instances", Semantics, Warning, false,
+        "Transform makes an enormous number of instances or repetitions",
+        "Array counts multiply through nesting, and `-i N` repeats options N times. The count is "
+        "computed here in closed form, but Radiance's parser really does the work: it re-reads "
+        "an array body once per instance and multiplies N matrices for `-i N`, which for counts "
+        "in the millions takes hours or days.",
+        "xf -a 30000 -t 1 0 0 -a 30000 -t 0 1 0", "xf -a 300 -t 1 0 0 -a 300 -t 0 1 0",
+        "runs, slowly (quadratic in the array length)"},
+    RuleInfo{
+        RuleId::CountNotPositive, "MGF311", "count-not-positive", Semantics, Warning, false,
+        "Repetition or array count is zero or negative",
+        "`-i 0` and negative `-i` counts apply the following options zero times (a negative "
+        "count does not invert them); `-a 0` and negative `-a` counts still make one instance "
+        "in Radiance's parser. Neither is what was meant.",
+        "xf -i -1 -t 1 0 0", "xf -t -1 0 0", "accepted silently"},
+    RuleInfo{
+        RuleId::PointAfterGeometry, "MGF312", "point-after-geometry", Semantics, Warning, false,
+        "`p` or `n` after a surface without selecting a vertex first",
+        "`p` and `n` modify the current vertex. Right after a curved surface, what that is "
+        "depends on the application: Radiance's converters leave one of their internal vertices "
+        "current, so the change goes there instead of to the vertex you meant. Select the "
+        "vertex with `v name` first.",
+        "sph ctr 0.5\np 0 0 9", "sph ctr 0.5\nv ctr\np 0 0 9",
+        "modifies an internal vertex when the surface was converted"},
+    RuleInfo{
+        RuleId::RepeatedVertex, "MGF313", "repeated-vertex", Semantics, Warning, false,
+        "Face lists the same vertex twice in a row",
+        "A vertex repeated consecutively (or the last vertex equal to the first) makes an edge "
+        "of zero length. Repeats that are not adjacent are seams for holes and are fine.",
+        "f a b b c", "f a b c", "accepted; many programs drop the face"},
+    RuleInfo{
+        RuleId::ReflectanceExceedsOne, "MGF401", "reflectance-exceeds-one", Physics, Error, false,
+        "Material reflects and transmits more light than it receives",
+        "The diffuse and specular reflectances and transmittances of a material, rd + td + rs + "
+        "ts, must add up to less than 1 (energy conservation). The finding is at the entity "
+        "that makes the sum exceed 1. mgf2rad rejects such materials at their first use (unless "
+        "they emit light).",
+        "m x =\n\trd .6\n\trs .5 0", "m x =\n\trd .5\n\trs .4 0",
+        "mgf2rad: MG_EBADMAT \"Illegal material specification\""},
+    RuleInfo{
+        RuleId::ReflectanceReachesOne, "MGF402", "reflectance-reaches-one", Physics, Warning, false,
+        "Material reflects and transmits exactly all the light it receives",
+        "The specification asks for rd + td + rs + ts strictly below 1; a sum of exactly 1 is a "
+        "perfect, lossless surface that real materials never are, and it makes lighting "
+        "simulations converge slowly.",
+        "m x =\n\trd .5\n\trs .5 0", "m x =\n\trd .5\n\trs .45 0", "accepted"},
+    RuleInfo{
+        RuleId::MixWeight, "MGF403", "mix-weight", Physics, Warning, false,
+        "Mixture weight is zero or negative",
+        "`cmix` weights are relative luminances of the components. A zero weight contributes "
+        "nothing; a negative one subtracts light, which can give chromaticities outside the "
+        "spectral locus. Only the total must be positive, so this is accepted, but rarely meant.",
+        "cmix 1 red -0.5 green", "cmix 1 red 0.5 green", "accepted"},
+    RuleInfo{
+        RuleId::DegenerateChromaticity, "MGF404", "degenerate-chromaticity", Physics, Warning, false,
+        "Chromaticity lies on the degenerate boundary (y = 0 or x + y = 1)",
+        "With y = 0 the colour has no luminance and every conversion to XYZ divides by zero; with "
+        "x + y = 1 its z is zero. The specification requires 0 < x, 0 < y and x + y < 1; "
+        "Radiance's parser accepts the boundary.",
+        "cxy 0.4 0", "cxy 0.4 0.35", "accepted; conversions divide by zero"},
+    RuleInfo{
+        RuleId::SpectrumOutsideVisible, "MGF405", "spectrum-outside-visible", Physics, Warning, false,
+        "Spectrum extends beyond the 380-780 nm range",
+        "MGF colours are defined over 380-780 nm. Samples outside are ignored; Radiance's parser "
+        "also clips in whole sample steps, so with coarse spacing it can drop visible samples "
+        "near the ends too.",
+        "cspec 300 900 1 1 1 1 1 1 1", "cspec 400 700 1 1 1 1", "clipped in whole steps"},
+    RuleInfo{
+        RuleId::NegativeSpectrum, "MGF406", "negative-spectrum", Physics, Warning, false,
+        "Spectrum has negative samples",
+        "Negative spectral values are allowed only for basis functions meant to be combined with "
+        "`cmix`; a colour used directly with negative samples is not physical.",
+        "cspec 400 700 1 -0.5 1 1", "cspec 400 700 1 0 1 1", "accepted; may fail luminance checks"},
+    RuleInfo{
+        RuleId::UnusualRoughness, "MGF407", "unusual-roughness", Physics, Info, false,
+        "Roughness above 0.2",
+        "Roughness is the RMS slope of the surface facets; the specification calls values above "
+        "0.2 unusual. Check that a Phong exponent or a percentage was not entered by mistake.",
+        "rs 0.05 0.5", "rs 0.05 0.05", "accepted"},
+    RuleInfo{
+        RuleId::TemperatureRange, "MGF408", "temperature-range", Physics, Warning, false,
+        "Black-body temperature below 1000 K",
+        "`cct` is meant for light sources; below 1000 K a black body emits almost nothing "
+        "visible. Radiance's parser rejects such temperatures outright.",
+        "cct 800", "cct 1800", "MG_EILL \"Illegal argument value\" (fatal)"},
     RuleInfo{RuleId::CrLineEnd, "MGF501", "cr-line-end", Portability, Warning, false,
              "File uses carriage returns alone as line ends",
              "The MGF specification allows LF, CR LF or CR alone to end a line, and these tools "
@@ -171,6 +378,73 @@ constexpr std::array kCatalog = {
              "non-ASCII text in comments consistently. Inside names or numbers these bytes are "
              "errors of their own; this note covers the rest (comments, paths).",
              "# Größe in Metern", "# size in metres", ""},
+    RuleInfo{
+        RuleId::AbsoluteIncludePath, "MGF505", "absolute-include-path", Portability, Warning, false,
+        "Include path is absolute",
+        "The specification forbids absolute include paths: a scene must be movable. Radiance's "
+        "parser accepts them, but the scene then works only on the machine it was made on.",
+        "i /home/me/scene/tile.mgf", "i tile.mgf", "accepted"},
+    RuleInfo{
+        RuleId::LongIncludePath, "MGF506", "long-include-path", Portability, Warning, false,
+        "Resolved include path is 96 bytes or longer",
+        "Radiance's parser copies the resolved file name into a 96-byte buffer without checking "
+        "its length; longer names corrupt its memory and break relative includes from that file.",
+        "i a/very/deep/directory/tree/.../file.mgf", "i tree/file.mgf", "buffer overflow"},
+    RuleInfo{
+        RuleId::TooManyArrayDimensions, "MGF507", "too-many-array-dimensions", Portability, Warning,
+        false, "Transform has more than 8 array dimensions",
+        "Radiance's parser supports at most 8 `-a` options in one transform and reports more as "
+        "\"Out of memory\". Split the array over nested transforms.",
+        "xf -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2", "xf -a 2 -a 2 -a 2 -a 2\nxf -a 2 -a 2 ...",
+        "MG_EMEM \"Out of memory\""},
+    RuleInfo{
+        RuleId::ArrayCountWraps, "MGF508", "array-count-wraps", Portability, Warning, false,
+        "Array count above 32767",
+        "Radiance's parser stores array counts in a 16-bit integer: larger counts wrap around "
+        "(65538 becomes 2, 40000 becomes a negative number and so one instance).",
+        "xf -a 40000 -t 1 0 0", "xf -a 200 -t 1 0 0 -a 200 -t 0 1 0", "the count wraps"},
+    RuleInfo{
+        RuleId::TinyDimension, "MGF509", "tiny-dimension", Portability, Warning, false,
+        "Radius or length of 1e-6 or less",
+        "Radiance's parser treats radii and prism lengths of magnitude at or below 1e-6 as zero, "
+        "whatever the units of the scene: tiny cylinders and cones become illegal, and small "
+        "spheres are rejected by its converter. Scale the geometry with `xf -s` instead.",
+        "sph c 5e-7", "xf -s 1e-3\n\tsph c 5e-4\nxf", "rounded to 0"},
+    RuleInfo{
+        RuleId::ParserTemporaryName, "MGF510", "parser-temporary-name", Portability, Warning, false,
+        "Vertex name collides with Radiance's expansion temporaries",
+        "While converting curved surfaces, Radiance's parser creates and overwrites the vertices "
+        "`_cv1`..`_cv4`, `_sv1`, `_sv2`, `_tv1`, `_tv2`, `_rv1`..`_rv4` and `_pv1`, `_pv2`, ... "
+        "A user vertex with one of these names is silently clobbered.",
+        "v _sv2 =", "v top =", "the vertex is overwritten"},
+    RuleInfo{
+        RuleId::SpectrumRejectedByReference, "MGF511", "spectrum-rejected-by-reference",
+        Portability, Warning, false, "Spectrum that Radiance's parser rejects or misreads",
+        "Radiance's parser checks a spectrum's luminance with an absolute threshold on the raw "
+        "values (so `cspec 380 780 0.1 0.1` fails while `0.2 0.2` passes), pairs the samples "
+        "with the wrong wavelengths unless they start at 380 nm every 10 nm, and shifts or loses "
+        "samples finer than 10 nm that do not start at 380 nm. The spectrum is fine here.",
+        "cspec 500 540 1 2 3 4 5 6 7 8 9", "cspec 500 540 1 3 5 7 9", "MG_EILL, or a wrong colour"},
+    RuleInfo{
+        RuleId::MixAliasing, "MGF512", "mix-aliasing", Portability, Warning, false,
+        "`cmix` mixes the current colour into itself",
+        "Radiance's parser builds the mixture in the current colour's own storage. When the "
+        "current colour is also one of the operands after the first, it has already been "
+        "overwritten when it is read: the result is wrong and the colour is destroyed.",
+        "c green\n\tcmix 1 red 1 green", "c mix =\n\tcmix 1 red 1 green", "wrong result"},
+    RuleInfo{
+        RuleId::ArrayFromStdin, "MGF513", "array-from-stdin", Portability, Warning, false,
+        "Array read from standard input",
+        "Radiance's parser makes array instances by seeking back in the file, which standard "
+        "input cannot do: it produces the first instance and then fails.",
+        "cat scene.mgf | mgf2rad -", "mgf2rad scene.mgf", "MG_ESEEK \"Seek failure\""},
+    RuleInfo{
+        RuleId::IncludePathSeparator, "MGF514", "include-path-separator", Portability, Warning, false,
+        "Include path uses backslashes or a drive letter",
+        "MGF include paths use `/` as the separator on every system and never name a drive. "
+        "Radiance's parser passes the path to the operating system unchanged, so a scene written "
+        "with backslashes or `C:` works only on the system it was written on.",
+        "i ..\\lib\\tile.mgf", "i ../lib/tile.mgf", "passed to the operating system as is"},
 };
 
 static_assert(

@@ -455,21 +455,22 @@ SyntaxLine check_line(const LogicalLine& line, std::string_view text,
   return Checker(line, text, sink).run();
 }
 
+void check_line_ends(const LineEndCounts& ends, std::vector<Diagnostic>& out) {
+  if (ends.cr == 0) return;
+  const Position at = ends.first_cr;
+  out.push_back(make_diagnostic(
+      RuleId::CrLineEnd, {at, {at.line, at.column + 1, at.offset + 1}},
+      fmt::format("the file ends {} line{} with CR alone; Radiance's parser only recognises LF "
+                  "and reads such a file as one line",
+                  ends.cr, ends.cr == 1 ? "" : "s")));
+}
+
 void check_syntax(std::string_view text, std::vector<Diagnostic>& out) {
   const std::size_t first = out.size();
   Scanner scanner(text);
   LogicalLine line;
   while (scanner.next(line)) check_line(line, text, &out);
-  const LineEndCounts& ends = scanner.line_ends();
-  if (ends.cr > 0) {
-    const Position at = ends.first_cr;
-    Diagnostic d = make_diagnostic(
-        RuleId::CrLineEnd, {at, {at.line, at.column + 1, at.offset + 1}},
-        fmt::format("the file ends {} line{} with CR alone; Radiance's parser only recognises LF "
-                    "and reads such a file as one line",
-                    ends.cr, ends.cr == 1 ? "" : "s"));
-    out.push_back(std::move(d));
-  }
+  check_line_ends(scanner.line_ends(), out);
   std::stable_sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
                    [](const Diagnostic& a, const Diagnostic& b) {
                      return a.range.start.offset < b.range.start.offset;

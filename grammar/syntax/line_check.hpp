@@ -37,6 +37,10 @@ SyntaxLine check_line(const LogicalLine& line, std::string_view text, std::vecto
 // The keyword closest to an unknown one, for "did you mean" (case change, prefix, one edit).
 std::optional<Entity> suggest_entity(std::string_view unknown_keyword);
 
+// The file-level findings about line ends (CR-only line ends), once the whole buffer has been
+// scanned. Appended to `out`.
+void check_line_ends(const LineEndCounts& ends, std::vector<Diagnostic>& out);
+
 // Runs the scanner and check_line() over a whole buffer and adds the file-level findings (line
 // end portability). Diagnostics are appended in source order.
 void check_syntax(std::string_view text, std::vector<Diagnostic>& out);

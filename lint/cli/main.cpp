@@ -10,11 +10,14 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <unordered_set>
 #include <vector>
 
-#include "grammar/syntax/line_check.hpp"
+#include "grammar/model/model.hpp"
 #include "lint/catalog_doc.hpp"
 #include "lint/cli/options.hpp"
+#include "lint/disk_file_source.hpp"
+#include "lint/model_dump.hpp"
 #include "lint/report.hpp"
 #include "lint/source_file.hpp"
 
@@ -85,30 +88,65 @@ int run_lint(const Options& o) {
   std::vector<std::string> files;
   bool io_ok = expand_inputs(o.inputs, files);
   const ReportStyle style{o.format, o.format == OutputFormat::Text && use_color(o.color)};
+  DiskFileSource disk;  // shared: includes used by several inputs are read once
+  std::unordered_set<std::string> reported;
 
-  std::size_t errors = 0, warnings = 0, notes = 0, files_with_findings = 0;
+  std::size_t errors = 0, warnings = 0, notes = 0, files_with_findings = 0, files_seen = 0;
   for (const std::string& path : files) {
     SourceFile file;
     std::string problem;
-    const std::string shown = path == "-" ? "<stdin>" : path;
+    const bool is_stdin = path == "-";
+    const std::string shown =
+        is_stdin ? (o.stdin_filename.empty() ? std::string("<stdin>") : o.stdin_filename) : path;
     if (!file.open(path, problem)) {
       error_message(fmt::format("{}: {}", shown, problem));
       io_ok = false;
       continue;
     }
-    std::vector<Diagnostic> diagnostics;
-    syntax::check_syntax(file.text(), diagnostics);
-    if (!diagnostics.empty()) ++files_with_findings;
-    for (const Diagnostic& d : diagnostics) {
-      if (d.severity == Severity::Error)
-        ++errors;
-      else if (d.severity == Severity::Warning)
-        ++warnings;
-      else
-        ++notes;
+    model::Options options;
+    options.preload = o.preload;
+    options.record_references = false;
+    options.from_stdin = is_stdin;
+    options.main_key = is_stdin ? shown : DiskFileSource::key_for(path);
+    // Standard input's includes resolve against --stdin-filename's directory, or the current one.
+    const model::Model m = model::analyze(
+        is_stdin && o.stdin_filename.empty() ? std::string() : shown, file.text(), disk, options);
+    for (const std::string& p : m.problems) {
+      error_message(p);
+      io_ok = false;
     }
+    if (o.dump_model) {
+      write_stdout(dump_model(m));
+      continue;
+    }
+    // The input's findings first, then those of the files it includes, in reading order. A
+    // finding in a file that several inputs include is reported once per run.
     std::string out;
-    append_report(out, shown, file.text(), diagnostics, style);
+    auto emit = [&](model::FileId f) {
+      const std::string& name = f == m.main_file ? shown : m.files[f].path;
+      std::vector<Diagnostic> fresh;
+      for (const Diagnostic& d : m.diagnostics[f])
+        if (reported
+                .insert(fmt::format("{}\x1f{}\x1f{}\x1f{}", m.files[f].key, d.range.start.offset,
+                                    rule_info(d.rule).code, d.message))
+                .second)
+          fresh.push_back(d);
+      if (fresh.empty()) return;
+      ++files_with_findings;
+      for (const Diagnostic& d : fresh) {
+        if (d.severity == Severity::Error)
+          ++errors;
+        else if (d.severity == Severity::Warning)
+          ++warnings;
+        else
+          ++notes;
+      }
+      append_report(out, name, m.files[f].text, fresh, style);
+    };
+    emit(m.main_file);
+    for (model::FileId f = 0; f < m.files.size(); ++f)
+      if (f != m.main_file && !m.files[f].preloaded) emit(f);
+    ++files_seen;
     write_stdout(out);
   }
   if (o.format == OutputFormat::Text && errors + warnings + notes > 0) {
@@ -122,8 +160,8 @@ int run_lint(const Options& o) {
     std::string counts = parts[0];
     for (std::size_t i = 1; i < parts.size(); ++i)
       counts += (i + 1 == parts.size() ? " and " : ", ") + parts[i];
-    write_stdout(
-        fmt::format("{} in {} of {}\n", counts, files_with_findings, plural(files.size(), "file")));
+    write_stdout(fmt::format("{} in {} of {} checked\n", counts,
+                             plural(files_with_findings, "file"), files_seen));
   }
   std::fflush(stdout);
   if (!io_ok) return 2;

@@ -85,6 +85,16 @@ ParsedOptions parse_options(std::span<const std::string_view> args) {
           return r;
         }
       }
+    } else if (arg.name == "--preload") {
+      const auto v = value();
+      if (!v) return r;
+      o.preload.emplace_back(*v);
+    } else if (arg.name == "--stdin-filename") {
+      const auto v = value();
+      if (!v) return r;
+      o.stdin_filename = *v;
+    } else if (arg.name == "--dump-model") {
+      o.dump_model = true;
     } else if (arg.name == "--explain") {
       const auto v = value();
       if (!v) return r;
@@ -120,6 +130,14 @@ Options:
                               file:line:column: error|warning|note: message [CODE]
   --color=WHEN        colour the text format: auto (default: when standard output
                       is a terminal and NO_COLOR is unset), always, never
+  --preload FILE      analyse FILE first, so that the names it defines count as
+                      defined (a scene fragment meant to be read after a material
+                      or vertex library); repeatable, in order
+  --stdin-filename P  name standard input P in messages, and resolve its
+                      includes relative to P's directory
+  --dump-model        print the resolved model of the single input as JSON
+                      (names with every version and value, objects, includes,
+                      transforms, statistics) instead of findings
   --list-rules[=FMT]  print the rule catalog (text table, or markdown with the
                       full documentation of every rule) and exit
   --explain CODE      print the documentation of one rule (by code such as MGF101

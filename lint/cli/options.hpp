@@ -22,6 +22,9 @@ struct Options {
   ColorChoice color = ColorChoice::Auto;
   CatalogFormat catalog_format = CatalogFormat::Text;
   std::string explain;  // rule code or name for --explain
+  std::vector<std::string> preload;  // --preload, in order
+  std::string stdin_filename;        // --stdin-filename
+  bool dump_model = false;           // --dump-model
 };
 
 struct ParsedOptions {

@@ -1,0 +1,63 @@
+#include "grammar/model/model.hpp"
+
+#include "grammar/syntax/lexical.hpp"
+#include "grammar/syntax/scanner.hpp"
+
+namespace mgf::model {
+
+std::string_view kind_noun(NameKind k) {
+  switch (k) {
+    case NameKind::Color:
+      return "colour";
+    case NameKind::Material:
+      return "material";
+    case NameKind::Vertex:
+      return "vertex";
+  }
+  return "name";
+}
+
+const Color& default_color() {
+  static const Color grey = std::make_shared<const ColorDef>();
+  return grey;
+}
+
+std::uint32_t Model::find_symbol(NameKind kind, std::string_view name) const {
+  for (std::size_t i = 0; i < symbols.size(); ++i)
+    if (symbols[i].kind == kind && symbols[i].name == name) return static_cast<std::uint32_t>(i);
+  return kNone;
+}
+
+namespace {
+
+// Reads the three numbers of the `p` or `n` line that starts at `ref`.
+std::optional<std::array<double, 3>> three_numbers(const Model& m, TextRef ref) {
+  if (!ref.valid() || ref.file >= m.files.size()) return std::nullopt;
+  syntax::Scanner scanner(m.files[ref.file].text);
+  scanner.seek(ref.offset, 0);
+  syntax::LogicalLine line;
+  if (!scanner.next(line) || line.tokens.size() != 4) return std::nullopt;
+  std::array<double, 3> v{};
+  for (int i = 0; i < 3; ++i)
+    v[i] = syntax::parse_float(line.tokens[i + 1].text(m.files[ref.file].text));
+  return v;
+}
+
+}  // namespace
+
+std::optional<std::array<double, 3>> Model::vertex_point(const VertexValue& v) const {
+  return three_numbers(*this, v.point);
+}
+
+std::optional<std::array<double, 3>> Model::vertex_normal(const VertexValue& v) const {
+  return three_numbers(*this, v.normal);
+}
+
+std::size_t Model::error_count(FileId f) const {
+  std::size_t n = 0;
+  if (f < diagnostics.size())
+    for (const Diagnostic& d : diagnostics[f]) n += d.severity == Severity::Error;
+  return n;
+}
+
+}  // namespace mgf::model

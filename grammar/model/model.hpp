@@ -1,0 +1,235 @@
+// The context model: what an MGF file means, line by line. analyze() folds over the logical lines
+// in reading order, splicing includes, and keeps exactly the state the language defines
+// (REFERENCE.md §3–4): the three named-context tables (colours, materials, vertices) with a new
+// *version* for every `K name =`, the current context of each kind, the object and transform
+// stacks, and the include stack. It never stops at an error: an entity that fails leaves the
+// state as it was, and names whose definition failed are "unknown", so their uses are silent.
+//
+// The result is a snapshot: symbols (every definition, and with `record_references` every use
+// with the version it binds to), the final values of every version, objects, transforms, the
+// include graph, and the diagnostics of every file involved. Values are kept raw (what the file
+// wrote); conversions such as colour to xy or transforms to matrices are computed on demand by
+// the numerics layer. Vertex coordinates are not even parsed unless a check needs them.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "grammar/diagnostic.hpp"
+#include "grammar/entities.hpp"
+#include "grammar/model/file_source.hpp"
+
+namespace mgf::model {
+
+using FileId = std::uint32_t;
+inline constexpr std::uint32_t kNone = 0xffffffffu;
+
+// The three name spaces: a vertex and a material may share a name.
+enum class NameKind : std::uint8_t { Color, Material, Vertex };
+inline constexpr int kNameKinds = 3;
+std::string_view kind_noun(NameKind k);  // "colour", "material", "vertex"
+
+// Where a word is. Compact because the model keeps one per definition (and per use when
+// references are recorded).
+struct Site {
+  FileId file = kNone;
+  std::uint32_t offset = 0;
+  std::uint32_t line = 0;
+  std::uint32_t column = 0;
+  std::uint32_t length = 0;
+
+  bool valid() const { return file != kNone; }
+  Range range() const { return {{line, column, offset}, {line, column + length, offset + length}}; }
+};
+
+// ---- values -------------------------------------------------------------------------------------
+
+// A colour as written: one immutable definition, shared by everything that copied it ("later
+// changes do not affect earlier uses" is pointer semantics here).
+struct ColorDef;
+using Color = std::shared_ptr<const ColorDef>;
+
+struct ColorDef {
+  enum class Form : std::uint8_t { Default, Chromaticity, Spectrum, Temperature, Mixture };
+  struct Part {
+    double weight;
+    Color color;  // the operand's value when the mixture was made
+  };
+
+  Form form = Form::Default;
+  double x = 1.0 / 3, y = 1.0 / 3;        // Chromaticity
+  double lambda_min = 0, lambda_max = 0;  // Spectrum: evenly spaced samples from min to max (nm)
+  std::vector<double> samples;            // Spectrum
+  double temperature = 0;                 // Temperature (K)
+  std::vector<Part> parts;                // Mixture
+  Site site;                              // the cxy/cspec/cct/cmix word that made it
+};
+
+// The neutral grey of the unnamed colour and of every new colour.
+const Color& default_color();
+
+struct MaterialValue {
+  int sides = 2;
+  double rd = 0, td = 0, ed = 0, rs = 0, alpha_r = 0, ts = 0, alpha_t = 0, nr = 1, ni = 0;
+  Color rd_color = default_color(), td_color = default_color(), ed_color = default_color(),
+        rs_color = default_color(), ts_color = default_color();
+
+  double reflectance_sum() const { return rd + td + rs + ts; }
+};
+
+// Where a logical line starts: enough to read its words again on demand.
+struct TextRef {
+  FileId file = kNone;
+  std::uint32_t offset = 0;
+
+  bool valid() const { return file != kNone; }
+};
+
+// A vertex refers to the `p` and `n` lines that set it; their numbers are read on demand
+// (Model::vertex_point() and vertex_normal()), so a file whose checks need no coordinates parses
+// none. An invalid reference means "not set": the origin, or no normal.
+struct VertexValue {
+  TextRef point;
+  TextRef normal;
+};
+
+// ---- symbols ------------------------------------------------------------------------------------
+
+// One version of a named context: created by `K name =` or `K name = template`, and modified in
+// place by the field entities while it is current.
+struct Version {
+  Site defined;  // the name word of the defining line
+  std::uint32_t symbol = kNone;
+  std::uint32_t previous = kNone;  // the symbol's version before this one
+  std::uint32_t value = kNone;     // index into Model::colors / materials / vertices
+  std::uint32_t uses = 0;
+  NameKind kind = NameKind::Vertex;
+  bool unknown = false;    // never defined, or its definition failed: uses are not reported
+  bool preloaded = false;  // defined by a preloaded file
+};
+
+struct Symbol {
+  std::string_view name;         // points into the defining file's text
+  std::uint32_t first = kNone;   // first version (Model::versions index)
+  std::uint32_t latest = kNone;  // latest version; follow Version::previous for the others
+  NameKind kind = NameKind::Vertex;
+};
+
+enum class Role : std::uint8_t {
+  Define,    // the name of `K name =` / `K name = template`
+  Select,    // `K name`
+  Template,  // the template of `K name = template`
+  Operand,   // a cmix colour
+  Geometry,  // a vertex of f, fh, sph, cyl, cone, prism, ring, torus
+};
+
+struct Reference {
+  Site at;
+  NameKind kind;
+  Role role;
+  std::uint32_t version;  // what it binds to; kNone if undefined
+};
+
+struct ObjectNode {
+  std::string_view name;
+  Site opened;  // the name word
+  Site closed;  // the closing `o`, invalid if never closed
+  std::uint32_t parent = kNone;
+  std::vector<std::uint32_t> children;
+};
+
+struct TransformRecord {
+  Site at;                  // the `xf`, `i` or `ies` keyword
+  std::string_view words;   // the transform words as written
+  std::uint64_t instances;  // array instances made by this transform alone (1 if no -a)
+  std::uint32_t array_dims;
+  bool saturated;  // `instances` overflowed and is a lower bound (UINT64_MAX)
+};
+
+struct IncludeRecord {
+  Site at;  // the path word
+  FileId from;
+  FileId to = kNone;  // kNone: could not be read
+  std::string resolved;
+  bool has_transform = false;
+};
+
+struct FileInfo {
+  std::string path;  // as resolved (what messages show)
+  std::string key;   // identity from the FileSource
+  std::string_view text;
+  bool preloaded = false;
+};
+
+// Counts of what the analysis saw, for dumps and the "simulate only what is called for" tests.
+struct Statistics {
+  std::uint64_t logical_lines = 0;
+  std::uint64_t entities[syntax::kEntityCount] = {};
+  std::uint64_t surfaces = 0;           // geometric entities read
+  std::uint64_t surface_instances = 0;  // ... times the array instances they are made in
+  std::uint64_t numbers_parsed = 0;     // numeric words converted to double
+  std::uint64_t includes_replayed = 0;  // includes whose effect was replayed from a summary
+};
+
+struct Model {
+  std::vector<FileInfo> files;                       // FileId -> file; preloads first
+  std::vector<std::vector<Diagnostic>> diagnostics;  // per FileId, in source order
+  std::vector<Symbol> symbols;
+  std::vector<Version> versions;
+  // Values by index; index 0 of each is the unnamed context.
+  std::vector<Color> colors;
+  std::vector<MaterialValue> materials;
+  std::vector<VertexValue> vertices;
+  std::vector<Reference> references;  // in reading order; empty unless recorded
+  std::vector<ObjectNode> objects;
+  std::vector<TransformRecord> transforms;
+  std::vector<IncludeRecord> includes;
+  Statistics stats;
+  FileId main_file = 0;
+  std::vector<std::string> problems;  // preload files that could not be read
+
+  // Current contexts at the end (or at the stop position): a version index, or kNone for the
+  // unnamed context.
+  std::uint32_t current[kNameKinds] = {kNone, kNone, kNone};
+  bool stopped = false;  // analysis ended at Options::stop_at
+
+  // Looks a name up in one name space; kNone if absent. (Linear in the number of symbols: for
+  // queries and tests, not for hot paths.)
+  std::uint32_t find_symbol(NameKind kind, std::string_view name) const;
+  // Parses the coordinates a vertex value refers to. nullopt if the value is not set.
+  std::optional<std::array<double, 3>> vertex_point(const VertexValue& v) const;
+  std::optional<std::array<double, 3>> vertex_normal(const VertexValue& v) const;
+  // Total error-severity diagnostics in a file.
+  std::size_t error_count(FileId f) const;
+};
+
+struct Options {
+  // Files analysed before the main file, in order: names they define count as defined there
+  // (a face file that relies on a vertex library loaded first). Their own findings are kept in
+  // the model but belong to them.
+  std::vector<std::string> preload;
+  bool record_references = true;  // keep every use (for editors); mgflint turns it off
+  std::uint32_t max_include_depth = 64;
+  bool from_stdin = false;  // the main text is standard input (arrays cannot seek)
+  std::string main_key;     // the main file's FileSource key (for include cycles)
+  // Stop before interpreting the first logical line of `stop_file` that ends after
+  // `stop_offset`: the model then shows the state a use at that point sees.
+  std::optional<std::string> stop_file;
+  std::uint32_t stop_offset = 0;
+  // Replay an include from a summary of an earlier read when everything it depends on is
+  // unchanged (same results, without reading it again). Off only to test exactly that.
+  bool memoize_includes = true;
+};
+
+// Analyses `text`, the content of the file named `path`, reading includes, `ies` files and
+// preloads through `files`. Never fails and never throws; every problem is a diagnostic.
+// The returned model refers into `text` and into the files' texts: keep them alive.
+Model analyze(const std::string& path, std::string_view text, FileSource& files,
+              const Options& options = {});
+
+}  // namespace mgf::model

@@ -1,0 +1,36 @@
+#include "lint/disk_file_source.hpp"
+
+#include <filesystem>
+#include <system_error>
+
+namespace mgf::lint {
+
+std::string DiskFileSource::key_for(const std::string& path) {
+  std::error_code ec;
+  const auto canonical = std::filesystem::canonical(path, ec);
+  return ec ? path : canonical.string();
+}
+
+const model::LoadedFile* DiskFileSource::load(const std::string& path, std::string& error) {
+  std::lock_guard lock(mutex_);
+  if (const auto it = by_path_.find(path); it != by_path_.end()) return &it->second->file;
+  const std::string key = key_for(path);
+  if (const auto it = by_key_.find(key); it != by_key_.end()) {
+    by_path_[path] = it->second.get();
+    return &it->second->file;
+  }
+  auto entry = std::make_unique<Entry>();
+  if (!entry->source.open(path, error)) {
+    // Keep the message short: the model adds the path.
+    if (error.starts_with("cannot open: ")) error.erase(0, 13);
+    return nullptr;
+  }
+  entry->file.key = key;
+  entry->file.text = entry->source.text();
+  Entry* raw = entry.get();
+  by_key_[key] = std::move(entry);
+  by_path_[path] = raw;
+  return &raw->file;
+}
+
+}  // namespace mgf::lint

@@ -1,0 +1,34 @@
+// The model's FileSource for mgflint: files are memory-mapped once each and kept for the whole
+// run, so an include shared by many scenes (a material library) is read once. The key of a file
+// is its canonical path, which makes include cycles visible through `./`, `..` and symlinks.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "grammar/model/file_source.hpp"
+#include "lint/source_file.hpp"
+
+namespace mgf::lint {
+
+class DiskFileSource : public model::FileSource {
+ public:
+  // Thread-safe: several analyses may load through one source at once.
+  const model::LoadedFile* load(const std::string& path, std::string& error) override;
+
+  // The identity of `path`: its canonical form if it exists, else the path as given.
+  static std::string key_for(const std::string& path);
+
+ private:
+  struct Entry {
+    SourceFile source;
+    model::LoadedFile file;
+  };
+  std::mutex mutex_;
+  std::map<std::string, std::unique_ptr<Entry>> by_key_;
+  std::map<std::string, Entry*> by_path_;
+};
+
+}  // namespace mgf::lint

@@ -1,0 +1,183 @@
+#include "lint/model_dump.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+namespace mgf::lint {
+namespace {
+
+using nlohmann::ordered_json;
+
+// JSON has no infinities or NaN; the syntax layer reports those, and the dump shows them as
+// strings rather than as invalid JSON.
+ordered_json number(double v) {
+  if (std::isfinite(v)) return v;
+  return std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
+}
+
+ordered_json where(const model::Site& s) {
+  if (!s.valid()) return nullptr;
+  return {{"file", s.file}, {"line", s.line + 1}, {"column", s.column + 1}};
+}
+
+ordered_json color_json(const model::Color& c) {
+  using Form = model::ColorDef::Form;
+  ordered_json j;
+  switch (c->form) {
+    case Form::Default:
+      j["form"] = "default";
+      break;
+    case Form::Chromaticity:
+      j["form"] = "chromaticity";
+      j["x"] = number(c->x);
+      j["y"] = number(c->y);
+      break;
+    case Form::Spectrum: {
+      j["form"] = "spectrum";
+      j["lambda_min"] = number(c->lambda_min);
+      j["lambda_max"] = number(c->lambda_max);
+      ordered_json samples = ordered_json::array();
+      for (double s : c->samples) samples.push_back(number(s));
+      j["samples"] = std::move(samples);
+      break;
+    }
+    case Form::Temperature:
+      j["form"] = "temperature";
+      j["kelvin"] = number(c->temperature);
+      break;
+    case Form::Mixture: {
+      j["form"] = "mixture";
+      ordered_json parts = ordered_json::array();
+      for (const auto& p : c->parts)
+        parts.push_back({{"weight", number(p.weight)}, {"color", color_json(p.color)}});
+      j["parts"] = std::move(parts);
+      break;
+    }
+  }
+  if (c->site.valid()) j["defined"] = where(c->site);
+  return j;
+}
+
+ordered_json material_json(const model::MaterialValue& m) {
+  return {{"sides", m.sides},
+          {"rd", number(m.rd)},
+          {"td", number(m.td)},
+          {"ed", number(m.ed)},
+          {"rs", number(m.rs)},
+          {"alpha_r", number(m.alpha_r)},
+          {"ts", number(m.ts)},
+          {"alpha_t", number(m.alpha_t)},
+          {"nr", number(m.nr)},
+          {"ni", number(m.ni)},
+          {"reflectance_sum", number(m.reflectance_sum())},
+          {"colors",
+           {{"rd", color_json(m.rd_color)},
+            {"td", color_json(m.td_color)},
+            {"ed", color_json(m.ed_color)},
+            {"rs", color_json(m.rs_color)},
+            {"ts", color_json(m.ts_color)}}}};
+}
+
+ordered_json triple(const std::optional<std::array<double, 3>>& v) {
+  if (!v) return nullptr;
+  return {number((*v)[0]), number((*v)[1]), number((*v)[2])};
+}
+
+ordered_json value_json(const model::Model& m, const model::Version& v) {
+  switch (v.kind) {
+    case model::NameKind::Color:
+      return color_json(m.colors[v.value]);
+    case model::NameKind::Material:
+      return material_json(m.materials[v.value]);
+    case model::NameKind::Vertex: {
+      const model::VertexValue& x = m.vertices[v.value];
+      return {{"point", triple(m.vertex_point(x))}, {"normal", triple(m.vertex_normal(x))}};
+    }
+  }
+  return nullptr;
+}
+
+ordered_json object_json(const model::Model& m, std::uint32_t i) {
+  const model::ObjectNode& o = m.objects[i];
+  ordered_json children = ordered_json::array();
+  for (std::uint32_t c : o.children) children.push_back(object_json(m, c));
+  return {{"name", o.name},
+          {"opened", where(o.opened)},
+          {"closed", where(o.closed)},
+          {"children", std::move(children)}};
+}
+
+}  // namespace
+
+std::string dump_model(const model::Model& m) {
+  ordered_json j;
+  j["schema"] = "mgflint-model";
+  j["version"] = kModelDumpVersion;
+  ordered_json files = ordered_json::array();
+  for (std::size_t f = 0; f < m.files.size(); ++f)
+    files.push_back({{"id", f},
+                     {"path", m.files[f].path},
+                     {"preloaded", m.files[f].preloaded},
+                     {"main", f == m.main_file}});
+  j["files"] = std::move(files);
+
+  ordered_json names[model::kNameKinds] = {ordered_json::array(), ordered_json::array(),
+                                           ordered_json::array()};
+  for (const model::Symbol& s : m.symbols) {
+    std::vector<std::uint32_t> chain;
+    for (std::uint32_t v = s.latest; v != model::kNone; v = m.versions[v].previous)
+      chain.push_back(v);
+    ordered_json versions = ordered_json::array();
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      const model::Version& v = m.versions[*it];
+      ordered_json e{{"defined", where(v.defined)}, {"uses", v.uses}};
+      if (v.unknown) e["undefined"] = true;
+      if (v.preloaded) e["preloaded"] = true;
+      e["value"] = value_json(m, v);
+      versions.push_back(std::move(e));
+    }
+    names[static_cast<int>(s.kind)].push_back(
+        {{"name", s.name}, {"versions", std::move(versions)}});
+  }
+  j["colors"] = std::move(names[0]);
+  j["materials"] = std::move(names[1]);
+  j["vertices"] = std::move(names[2]);
+
+  ordered_json objects = ordered_json::array();
+  for (std::uint32_t i = 0; i < m.objects.size(); ++i)
+    if (m.objects[i].parent == model::kNone) objects.push_back(object_json(m, i));
+  j["objects"] = std::move(objects);
+
+  ordered_json includes = ordered_json::array();
+  for (const model::IncludeRecord& inc : m.includes)
+    includes.push_back(
+        {{"at", where(inc.at)},
+         {"resolved", inc.resolved},
+         {"file", inc.to == model::kNone ? ordered_json(nullptr) : ordered_json(inc.to)},
+         {"transform", inc.has_transform}});
+  j["includes"] = std::move(includes);
+
+  ordered_json transforms = ordered_json::array();
+  for (const model::TransformRecord& t : m.transforms) {
+    ordered_json e{{"at", where(t.at)},
+                   {"words", t.words},
+                   {"array_dimensions", t.array_dims},
+                   {"instances", t.instances}};
+    if (t.saturated) e["instances_saturated"] = true;
+    transforms.push_back(std::move(e));
+  }
+  j["transforms"] = std::move(transforms);
+
+  ordered_json entities = ordered_json::object();
+  for (const auto& spec : syntax::entity_table())
+    if (const auto n = m.stats.entities[static_cast<std::size_t>(spec.entity)])
+      entities[std::string(spec.keyword)] = n;
+  j["statistics"] = {{"logical_lines", m.stats.logical_lines},
+                     {"entities", std::move(entities)},
+                     {"surfaces", m.stats.surfaces},
+                     {"surface_instances", m.stats.surface_instances},
+                     {"includes_replayed", m.stats.includes_replayed}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace mgf::lint
