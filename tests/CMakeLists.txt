@@ -7,7 +7,7 @@ if(MGF_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
 
-  add_library(mgf_test_support STATIC support/diagnostics_matchers.cpp)
+  add_library(mgf_test_support STATIC support/diagnostics_matchers.cpp support/scene.cpp)
   target_include_directories(mgf_test_support PUBLIC ${MGF_SOURCE_ROOT})
   target_link_libraries(mgf_test_support PUBLIC mgf_grammar GTest::gtest PRIVATE mgf_warnings)
   target_compile_definitions(mgf_test_support PUBLIC
@@ -28,6 +28,7 @@ if(MGF_BUILD_TESTS)
   endfunction()
 
   add_subdirectory(grammar)
+  add_subdirectory(model)
   add_subdirectory(lint)
   add_subdirectory(corpus)
   if(MGF_BUILD_BENCH)

@@ -151,6 +151,7 @@ class Interpreter {
     m_.files.push_back({path, key, text, preloaded});
     m_.diagnostics.emplace_back();
     visits_.push_back(0);
+    error_events_.push_back(0);
     seen_.emplace_back();
     has_geometry_.push_back(false);
     if (!key.empty()) file_by_key_.emplace(key, id);
@@ -172,6 +173,7 @@ class Interpreter {
   template <typename... Args>
   Diagnostic* report(FileId f, RuleId rule, Range range, fmt::format_string<Args...> format,
                      Args&&... args) {
+    if (rule_info(rule).default_severity == Severity::Error) ++error_events_[f];
     std::string message = fmt::format(format, std::forward<Args>(args)...);
     const std::uint64_t key = (std::uint64_t{range.start.offset} << 20) ^
                               (static_cast<std::uint64_t>(rule) << 4) ^
@@ -202,6 +204,7 @@ class Interpreter {
       std::vector<Diagnostic>* out = first_visit ? &m_.diagnostics[f] : nullptr;
       const std::size_t before = out ? out->size() : 0;
       const syntax::SyntaxLine verdict = syntax::check_line(line, text, out);
+      error_events_[f] += verdict.errors;
       if (out && inside_include())
         for (std::size_t i = before; i < out->size(); ++i) add_chain((*out)[i]);
       if (!verdict.entity) continue;
@@ -329,8 +332,9 @@ class Interpreter {
     for (Recorder& r : recorders_) r.replayable = false;
   }
 
-  void begin_recording() {
+  void begin_recording(FileId f) {
     Recorder r;
+    r.error_events = error_events_[f];
     r.start = ++epoch_;
     r.instances = instances_;
     r.stats = m_.stats;
@@ -372,6 +376,7 @@ class Interpreter {
       s.delta.entities[e] -= r.stats.entities[e];
     s.delta.surfaces -= r.stats.surfaces;
     s.delta.surface_instances -= r.stats.surface_instances;
+    s.error_events = error_events_[f] - r.error_events;
     summaries_[f] = std::move(s);
   }
 
@@ -416,6 +421,7 @@ class Interpreter {
     m_.stats.surface_instances += s.delta.surface_instances;
     ++m_.stats.includes_replayed;
     ++visits_[f];
+    error_events_[f] += s.error_events;
     return true;
   }
 
@@ -501,6 +507,7 @@ class Interpreter {
       auto it = undefined_reports_.find(existing);
       if (it != undefined_reports_.end() && it->second.file != kNone &&
           m_.diagnostics[it->second.file].size() > it->second.index) {
+        ++error_events_[f];  // still an error here, reported once with this use as related
         Diagnostic& d = m_.diagnostics[it->second.file][it->second.index];
         if (++it->second.more <= kMaxRelatedUses)
           d.related.push_back({m_.files[f].path, t.range(), "also used here"});
@@ -1361,16 +1368,11 @@ class Interpreter {
     }
     for (const Frame& fr : frames_)
       if (m_.files[fr.file].key == loaded->key) {
-        Diagnostic* d = report(f, RuleId::IncludeCycle, path_token.range(),
-                               "{} includes itself{}; not following it", mgf::quoted(resolved, 200),
-                               fr.file == f ? "" : " through the files that include this one");
-        if (d)
-          for (std::size_t i = frames_.size(); i-- > 1;) {
-            const IncludeRecord& inc = m_.includes[frames_[i].include];
-            d->related.push_back({m_.files[inc.from].path, inc.at.range(), "included from here"});
-            if (frames_[i].file == fr.file) break;
-          }
-        failed_include(f, d);
+        // The include chain (the cycle's path) is added as related locations by report().
+        failed_include(f,
+                       report(f, RuleId::IncludeCycle, path_token.range(),
+                              "{} includes itself{}; not following it", mgf::quoted(resolved, 200),
+                              fr.file == f ? "" : " through the files that include this one"));
         return;
       }
     FileId target;
@@ -1385,10 +1387,10 @@ class Interpreter {
     }
     m_.includes[record_index].to = target;
     if (t.size() > 2) open_transform(f, t, 2, true);
-    const std::size_t errors_before = m_.error_count(target);
+    const std::uint64_t events_before = error_events_[target];
     if (!(options_.memoize_includes && !options_.stop_file && replay(target))) {
       const bool summarise = options_.memoize_includes && !options_.stop_file;
-      if (summarise) begin_recording();
+      if (summarise) begin_recording(target);
       read_file(target, record_index);
       if (summarise) end_recording(target);
     }
@@ -1396,8 +1398,8 @@ class Interpreter {
       scopes_.pop_back();
       recompute_instances();
     }
-    const std::size_t errors = m_.error_count(target);
-    if (errors > 0 && (errors > errors_before || visits_[target] > 1)) {
+    if (error_events_[target] > events_before) {
+      const std::size_t errors = m_.error_count(target);
       const Diagnostic* first = nullptr;
       for (const Diagnostic& d : m_.diagnostics[target])
         if (d.severity == Severity::Error) {
@@ -1458,7 +1460,10 @@ class Interpreter {
   bool stopped_ = false;
   bool stdin_array_warned_ = false;
 
-  std::vector<std::uint32_t> visits_;                    // per file: how often it was read
+  std::vector<std::uint32_t> visits_;  // per file: how often it was read
+  // Per file: errors found, counting repeats on every read (the findings themselves are kept
+  // once), so that each include can tell whether reading the file failed this time.
+  std::vector<std::uint64_t> error_events_;
   std::vector<std::unordered_set<std::uint64_t>> seen_;  // per file: findings already reported
   std::vector<bool> has_geometry_;                       // per file
   std::unordered_map<FileId, std::unordered_map<std::uint64_t, std::uint32_t>> records_;
@@ -1468,7 +1473,8 @@ class Interpreter {
   struct Recorder {
     std::uint64_t start;  // epoch when the visit began
     std::uint64_t instances;
-    Statistics stats;  // at the start
+    Statistics stats;            // at the start
+    std::uint64_t error_events;  // of the file, at the start
     bool replayable = true;
     std::unordered_map<std::uint32_t, std::uint32_t> bindings_in;  // symbol -> latest at entry
     std::unordered_map<std::uint64_t, std::uint64_t> values_in;    // kind/slot -> epoch at entry
@@ -1501,6 +1507,7 @@ class Interpreter {
     bool flag_written;
     bool flag_out;
     Statistics delta;
+    std::uint64_t error_events;  // of the file itself, during the read
   };
   std::uint64_t epoch_ = 0;
   std::vector<std::uint64_t> bind_epoch_;               // per symbol

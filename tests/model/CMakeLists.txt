@@ -1,0 +1,2 @@
+mgf_unit_test(model_test model_test.cpp)
+mgf_unit_test(include_test include_test.cpp)

@@ -1,0 +1,245 @@
+// Includes (REFERENCE.md §4.7, EXAMPLES.md §9), preloads and `ies`, through an in-memory
+// FileSource.
+#include <gtest/gtest.h>
+
+#include "grammar/model/model.hpp"
+#include "tests/support/scene.hpp"
+
+namespace mgf::model {
+namespace {
+
+using test::Findings;
+using test::Scene;
+
+const std::string kTile =
+    "v t0 =\n\tp 0 0 0\nv t1 =\n\tp 1 0 0\nv t2 =\n\tp 1 1 0\nv t3 =\n\tp 0 1 0\nf t0 t1 t2 t3\n";
+
+TEST(Include, PathsAreRelativeToTheIncludingFile) {
+  Scene s("i lib/tile.mgf -t 5 0 0\ni lib/tile.mgf -a 4 -t 1 0 0\nf t0 t1 t2\n",
+          "scenes/scene.mgf");
+  s.add("scenes/lib/tile.mgf", kTile);
+  const Model m = s.analyze();
+  EXPECT_EQ(test::findings_of(m), Findings{});  // EXAMPLES.md §9: OK, and t0..t3 stay defined
+  ASSERT_EQ(m.files.size(), 2u);
+  EXPECT_EQ(m.files[1].path, "scenes/lib/tile.mgf");
+  ASSERT_EQ(m.includes.size(), 2u);
+  EXPECT_EQ(m.includes[0].to, 1u);
+  EXPECT_TRUE(m.includes[1].has_transform);
+  EXPECT_EQ(m.stats.surface_instances, 1u + 4u + 1u);  // one tile, four in the array, the face
+}
+
+TEST(Include, NestedIncludesResolveFromEachFile) {
+  Scene s("i a/one.mgf\nf x y z\n");
+  s.add("a/one.mgf", "i ../b/two.mgf\n");
+  s.add("a/../b/two.mgf", "v x =\n\tp 0 0 0\nv y =\n\tp 1 0 0\nv z =\n\tp 0 1 0\n");
+  const Model m = s.analyze();
+  EXPECT_EQ(test::findings_of(m), Findings{});
+  EXPECT_EQ(m.files[2].path, "b/two.mgf") << "shown normalised";
+  EXPECT_EQ(m.includes[1].resolved, "a/../b/two.mgf")
+      << "resolved textually, as the reference does";
+}
+
+TEST(Include, MissingFileSuppressesTheUndefinedNamesItWouldDefine) {
+  Scene s("i lib/missing.mgf\nf t0 t1 t2\nm wood\n");
+  const Model m = s.analyze();
+  EXPECT_EQ(test::findings_of(m), (Findings{"MGF305@1:3"}));
+  const std::string& msg = m.diagnostics[m.main_file][0].message;
+  EXPECT_NE(msg.find("No such file or directory"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("4 names used afterwards are undefined"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("`t0`, `t1`, `t2`, `wood`"), std::string::npos) << msg;
+}
+
+TEST(Include, PathPortability) {
+  Scene abs("i /abs/path/tile.mgf\n");
+  abs.add("/abs/path/tile.mgf", "# nothing\n");
+  EXPECT_EQ(abs.findings(), (Findings{"MGF505@1:3"}));  // works, but the spec forbids it
+  Scene back("i lib\\\\tile.mgf\n");
+  back.add("lib\\\\tile.mgf", "# nothing\n");
+  EXPECT_EQ(back.findings(), (Findings{"MGF514@1:3"}));
+  const std::string deep = std::string(90, 'd') + "/t.mgf";
+  Scene long_path("i " + deep + "\n");
+  long_path.add(deep, "# nothing\n");
+  EXPECT_EQ(long_path.findings(), (Findings{"MGF506@1:3"}));
+}
+
+TEST(Include, Cycles) {
+  Scene self("i main.mgf\n");
+  EXPECT_EQ(self.findings(), (Findings{"MGF306@1:3"}));
+  Scene mutual("i a.mgf\n");
+  mutual.add("a.mgf", "i b.mgf\n").add("b.mgf", "i a.mgf\n");
+  const Model m = mutual.analyze();
+  EXPECT_EQ(test::findings_of(m), (Findings{"MGF308@1:3", "a.mgf|MGF308@1:3", "b.mgf|MGF306@1:3"}));
+  const Diagnostic& cycle = m.diagnostics[2][0];
+  ASSERT_EQ(cycle.related.size(), 2u);  // the chain: b.mgf included from a.mgf, from main.mgf
+  EXPECT_EQ(cycle.related[0].file, "a.mgf");
+  EXPECT_EQ(cycle.related[1].file, "main.mgf");
+}
+
+TEST(Include, DepthIsBounded) {
+  Scene s("i f1.mgf\n");
+  for (int i = 1; i <= 80; ++i)
+    s.add("f" + std::to_string(i) + ".mgf", "i f" + std::to_string(i + 1) + ".mgf\n");
+  const Model m = s.analyze();
+  bool too_deep = false;
+  for (const auto& list : m.diagnostics)
+    for (const Diagnostic& d : list) too_deep |= d.rule == RuleId::IncludeTooDeep;
+  EXPECT_TRUE(too_deep);
+  EXPECT_LE(m.files.size(), 66u);
+}
+
+TEST(Include, ErrorsInsideAreReportedThereWithTheChainAndSummarisedAtTheIncludeLine) {
+  // EXAMPLES.md §9: `p 1 2` on line 1 of the included file.
+  Scene s("i lib/x.mgf\n");
+  s.add("lib/x.mgf", "p 1 2\n");
+  const Model m = s.analyze();
+  EXPECT_EQ(test::findings_of(m), (Findings{"MGF308@1:3", "lib/x.mgf|MGF102@1:1"}));
+  const Diagnostic& inner = m.diagnostics[1][0];
+  ASSERT_EQ(inner.related.size(), 1u);
+  EXPECT_EQ(inner.related[0].file, "main.mgf");
+  EXPECT_EQ(inner.related[0].message, "included from here");
+  const Diagnostic& summary = m.diagnostics[0][0];
+  EXPECT_EQ(summary.message, "included file `lib/x.mgf` has 1 error");
+  ASSERT_EQ(summary.related.size(), 1u);
+  EXPECT_EQ(summary.related[0].file, "lib/x.mgf");
+}
+
+TEST(Include, AFileReadTwiceReportsItsFindingsOnce) {
+  Scene s("i x.mgf\ni x.mgf -t 1 0 0\n");
+  s.add("x.mgf", "p 1 2\nF a b c\n");
+  EXPECT_EQ(s.findings(),
+            (Findings{"MGF308@1:3", "MGF308@2:3", "x.mgf|MGF102@1:1", "x.mgf|MGF101@2:1"}));
+}
+
+TEST(Include, UnbalancedTransformsInIncludes) {
+  // EXAMPLES.md §9: the reference never terminates here (without transform) or pops silently.
+  Scene open("i lib/unbalanced.mgf\n");
+  open.add("lib/unbalanced.mgf", "xf -t 0 0 1\n");
+  EXPECT_EQ(open.findings(), (Findings{"MGF308@1:3", "lib/unbalanced.mgf|MGF303@1:1"}));
+  EXPECT_NE(open.message("MGF303").find("loops forever"), std::string::npos);
+  Scene with_xf("i lib/unbalanced.mgf -t 1 0 0\n");
+  with_xf.add("lib/unbalanced.mgf", "xf -t 0 0 1\n");
+  EXPECT_NE(with_xf.message("MGF303").find("closes it silently"), std::string::npos);
+  // Closing the includer's transform from inside is unmatched there.
+  Scene over("xf -t 1 0 0\ni lib/close.mgf\nxf\n");
+  over.add("lib/close.mgf", "xf\n");
+  EXPECT_EQ(over.findings(), (Findings{"MGF308@2:3", "lib/close.mgf|MGF302@1:1"}));
+  EXPECT_NE(over.message("MGF302").find("cannot close the including file's transform"),
+            std::string::npos);
+}
+
+TEST(Include, MalformedTransformStillReadsTheFile) {
+  Scene s("i lib/tile.mgf -q\nf t0 t1 t2\n");
+  s.add("lib/tile.mgf", kTile);
+  EXPECT_EQ(s.findings(), (Findings{"MGF105@1:16"}));  // EXAMPLES.md §9; no undefined cascade
+}
+
+TEST(Preload, NamesFromPreloadedFilesCountAsDefined) {
+  Scene s("m wood\nf t0 t1 t2\n");
+  s.add("materials.mgf", "m wood =\n\trd .3\nm spare =\n\trd 2\n").add("verts.mgf", kTile);
+  Options o;
+  o.preload = {"materials.mgf", "verts.mgf"};
+  const Model m = s.analyze(o);
+  EXPECT_EQ(test::findings_of(m), Findings{}) << "the preloads' own findings are theirs";
+  EXPECT_TRUE(m.files[0].preloaded);
+  EXPECT_EQ(m.diagnostics[0].size(), 1u);  // rd 2 in materials.mgf
+  Options missing;
+  missing.preload = {"nope.mgf"};
+  EXPECT_EQ(s.analyze(missing).problems.size(), 1u);
+}
+
+TEST(Ies, MissingOrMalformedPhotometry) {
+  const std::string good =
+      "IESNA:LM-63-1995\n[TEST] x\nTILT=NONE\n1 1000 1 3 1 1 2 .3 .3 0\n1 1 60\n0 45 90\n0\n100 50 "
+      "0\n";
+  Scene ok("ies lamp.ies -m 2 -rz 90\n");
+  ok.add("lamp.ies", good);
+  EXPECT_EQ(ok.findings(), Findings{});
+  EXPECT_EQ(Scene("ies gone.ies\n").findings(), (Findings{"MGF309@1:5"}));
+  struct Case {
+    std::string text;
+    const char* problem;
+  };
+  const Case cases[] = {
+      {"no photometry here\n", "no TILT= line"},
+      {"TILT=NONE\n1 1000 1 3 1 1 2 .3 .3 0\n1 1 60\n0 45 90\n0\n100 50\n",
+       "expected 3 candela values"},
+      {"TILT=NONE\n1 1000 1 3 1 7 2 .3 .3 0\n1 1 60\n0 45 90\n0\n100 50 0\n", "photometric type 7"},
+      {"TILT=NONE\n1 1000 1 3 1 1 2 .3 .3 0\n1 1 60\n0 90 45\n0\n100 50 0\n",
+       "not in increasing order"},
+      {"TILT=NONE\n1 1000 1 x 1 1 2 .3 .3 0\n", "`x` where the number of vertical angles"},
+  };
+  for (const Case& c : cases) {
+    Scene s("ies bad.ies\n");
+    s.add("bad.ies", c.text);
+    EXPECT_NE(s.message("MGF309").find(c.problem), std::string::npos) << c.problem;
+  }
+  // LM-63-1986 files have no IESNA line (itl40752.pho style) and may use TILT=INCLUDE.
+  Scene tilt("ies old.pho\n");
+  tilt.add("old.pho",
+           "REPORT\nTILT=INCLUDE\n1\n2\n0 90\n1 1\n1 1000 1 1 1 1 1 1 1 1\n1 1 10\n0\n0\n5\n");
+  EXPECT_EQ(tilt.findings(), Findings{});
+}
+
+// ---- summary replay ---------------------------------------------------------------------------
+
+// Replaying an include's summary must give exactly what reading it again gives.
+void expect_same_with_and_without_replay(Scene& s) {
+  Options memo, full;
+  full.memoize_includes = false;
+  const Model a = s.analyze(memo), b = s.analyze(full);
+  EXPECT_EQ(test::findings_of(a), test::findings_of(b));
+  EXPECT_EQ(a.stats.surface_instances, b.stats.surface_instances);
+  EXPECT_EQ(a.stats.logical_lines, b.stats.logical_lines);
+  ASSERT_EQ(a.symbols.size(), b.symbols.size());
+  for (std::size_t i = 0; i < a.symbols.size(); ++i) {
+    EXPECT_EQ(a.symbols[i].name, b.symbols[i].name);
+    const Version& va = a.versions[a.symbols[i].latest];
+    const Version& vb = b.versions[b.symbols[i].latest];
+    EXPECT_EQ(va.defined.offset, vb.defined.offset) << a.symbols[i].name;
+    EXPECT_EQ(va.uses > 0, vb.uses > 0) << a.symbols[i].name;
+  }
+  for (int k = 0; k < kNameKinds; ++k) EXPECT_EQ(a.current[k] == kNone, b.current[k] == kNone);
+}
+
+TEST(Replay, RepeatedIncludeIsReplayed) {
+  Scene s("i leaf.mgf\ni leaf.mgf -t 1 0 0\ni leaf.mgf -t 2 0 0\n");
+  s.add("leaf.mgf", "m leaf =\n\trd .2\n" + kTile);
+  EXPECT_EQ(s.analyze().stats.includes_replayed, 2u);
+  expect_same_with_and_without_replay(s);
+}
+
+TEST(Replay, ChangedInputsForceARead) {
+  // The included file uses the includer's current material and its vertex `t0`: when either
+  // changes between includes, the file is read again and binds to the new ones.
+  Scene s(
+      "m a =\n\trd .1\nm b =\n\trd .2\nv t0 =\n\tp 0 0 0\nm a\ni use.mgf\ni use.mgf\nm b\ni "
+      "use.mgf\n"
+      "v t0 =\n\tp 5 5 5\ni use.mgf\nm b\n\trd .3\ni use.mgf\nv t0\n\tp 1 0 0\ni use.mgf\n");
+  s.add("use.mgf", "v u1 =\n\tp 1 0 0\nv u2 =\n\tp 0 1 0\nf t0 u1 u2\ncyl t0 1 u1\n");
+  const Model m = s.analyze();
+  // Replayed: the 2nd, and the 5th (only b's values changed, which the file does not read).
+  // Read again: the 3rd (material b), the 4th (a new t0), the 6th (t0's position, which the
+  // cylinder check reads, moved onto u1: an error that a replay would have hidden).
+  EXPECT_EQ(m.stats.includes_replayed, 2u);
+  EXPECT_EQ(test::findings_of(m), (Findings{"MGF308@20:3", "use.mgf|MGF301@6:5"}));
+  expect_same_with_and_without_replay(s);
+}
+
+TEST(Replay, FilesThatChangeOutsideValuesAreNotReplayed) {
+  // `ring` in the second file needs the normal that the first include sets on `c`.
+  Scene s("v c =\n\tp 0 0 0\ni set.mgf\nring c 0 1\nv c\n\tn 0 0 0\ni set.mgf\nring c 0 1\n");
+  s.add("set.mgf", "v c\n\tn 0 0 1\n");
+  EXPECT_EQ(s.findings(), Findings{});
+  EXPECT_EQ(s.analyze().stats.includes_replayed, 0u);
+  expect_same_with_and_without_replay(s);
+}
+
+TEST(Replay, UndefinedNamesInIncludes) {
+  Scene s("i u.mgf\ni u.mgf\nv q =\n\tp 0 0 0\ni u.mgf\n");
+  s.add("u.mgf", "sph q 1\n");
+  EXPECT_EQ(s.findings(), (Findings{"MGF308@1:3", "MGF308@2:3", "u.mgf|MGF201@1:5"}));
+  expect_same_with_and_without_replay(s);
+}
+
+}  // namespace
+}  // namespace mgf::model

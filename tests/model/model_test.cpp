@@ -1,0 +1,417 @@
+// The context model, rule by rule: each case is a small scene with the exact expected findings
+// (CODE@LINE:COLUMN). Semantics follow REFERENCE.md §3–9; deliberate differences from Radiance's
+// parser say why.
+#include "grammar/model/model.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/support/scene.hpp"
+
+namespace mgf::model {
+namespace {
+
+using test::Findings;
+using test::Scene;
+
+Findings findings(const std::string& text) {
+  return Scene(text).findings();
+}
+std::string message(const std::string& text, const std::string& code) {
+  return Scene(text).message(code);
+}
+
+// A few vertices most cases need: a b c form a triangle, n0 has a normal.
+const std::string kVertices =
+    "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\nv n0 =\n\tp 0 0 1\n\tn 0 0 1\n";
+// kVertices has 9 lines; scene lines start at 10.
+
+// ---- named contexts -----------------------------------------------------------------------------
+
+TEST(Names, DefinitionBeforeUseIsClean) {
+  EXPECT_EQ(findings(kVertices + "f a b c\nring n0 0 1\n"), Findings{});
+}
+
+TEST(Names, UndefinedVertexReportedOnceWithOtherUsesRelated) {
+  Scene s("f a b c\nf a b c\nv a =\n\tp 0 0 0\n");
+  const Model m = s.analyze();
+  // a, b, c each once, at their first use; `a` is defined later, which the message says (and
+  // that later definition is itself never used).
+  EXPECT_EQ(test::findings_of(m),
+            (Findings{"MGF201@1:3", "MGF201@1:5", "MGF201@1:7", "MGF205@3:3"}));
+  const Diagnostic& a = m.diagnostics[m.main_file][0];
+  EXPECT_NE(a.message.find("defined only later"), std::string::npos) << a.message;
+  ASSERT_EQ(a.related.size(), 2u);
+  EXPECT_EQ(a.related[0].message, "defined here, later");
+  EXPECT_EQ(a.related[0].range.start.line, 2u);
+  EXPECT_EQ(a.related[1].message, "also used here");
+  EXPECT_EQ(a.related[1].range.start.line, 1u);
+}
+
+TEST(Names, NameSpacesAreSeparate) {
+  // caustic.mgf's bug: a colour `gold`, then `m gold`.
+  EXPECT_EQ(findings("c gold =\n\tcxy .45 .4\nm gold\n"), (Findings{"MGF203@3:3"}));
+  EXPECT_NE(
+      message("c gold =\n\tcxy .45 .4\nm gold\n", "MGF203").find("a colour of that name exists"),
+      std::string::npos);
+  // A vertex and a material may share a name.
+  EXPECT_EQ(
+      findings("m a =\n\trd .5\nv a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\nf a b c\n"),
+      Findings{});
+}
+
+TEST(Names, SelectingAnUndefinedNameMakesItUnknownWithoutCascades) {
+  // The reference stops; here `m blue` is one error, and the fields after it are silent.
+  EXPECT_EQ(findings(kVertices + "m blue\n\trd .5\nf a b c\nm blue\nring n0 0 1\n"),
+            (Findings{"MGF203@10:3"}));
+}
+
+TEST(Names, BlankBeforeEqualsHint) {
+  EXPECT_NE(message("c red=\n", "MGF202").find("blank before `=`"), std::string::npos);
+}
+
+TEST(Names, CaseSuggestion) {
+  EXPECT_NE(message("c Red =\n\tcxy .6 .3\nm x =\n\tc red\n\trd .5\n", "MGF202")
+                .find("did you mean `Red`"),
+            std::string::npos);
+}
+
+TEST(Names, TemplateCopiesValuesByValue) {
+  Scene s("m paint =\n\trd .35\nm paint2 = paint\n\trs .02 .1\nm paint\n\trd .5\n");
+  const Model m = s.analyze();
+  const auto p2 = m.versions[m.symbols[m.find_symbol(NameKind::Material, "paint2")].latest];
+  EXPECT_EQ(m.materials[p2.value].rd, .35)
+      << "later changes to the template do not affect the copy";
+  EXPECT_EQ(m.materials[p2.value].rs, .02);
+  const auto p = m.versions[m.symbols[m.find_symbol(NameKind::Material, "paint")].latest];
+  EXPECT_EQ(m.materials[p.value].rd, .5);
+}
+
+TEST(Names, UndefinedTemplateFailsTheDefinitionQuietly) {
+  // `m x = nosuch`: one error; x is unknown, so using it is silent.
+  EXPECT_EQ(findings(kVertices + "m x = nosuch\nf a b c\nm x\nring n0 0 1\n"),
+            (Findings{"MGF203@10:7"}));
+}
+
+TEST(Names, SelfTemplate) {
+  EXPECT_EQ(findings("m steel = steel\n"), (Findings{"MGF204@1:11"}));
+  // Copying an existing name into a new version of itself is harmless.
+  EXPECT_EQ(
+      findings(kVertices + "m steel =\n\trd .2\nf a b c\nm steel = steel\nf a b c\nring n0 0 1\n"),
+      Findings{});
+}
+
+TEST(Names, UnusedDefinitions) {
+  EXPECT_EQ(findings(kVertices + "v spare =\n\tp 1 1 1\nf a b c\nring n0 0 1\n"),
+            (Findings{"MGF205@10:3"}));
+  // Materials and colours only in files with geometry: a library is not flagged.
+  EXPECT_EQ(findings("c red =\n\tcxy .6 .3\nm paint =\n\tc red\n\trd .5\n"), Findings{});
+  EXPECT_EQ(findings(kVertices + "m unused =\n\trd .5\nm\nf a b c\nring n0 0 1\n"),
+            (Findings{"MGF205@10:3"}));
+}
+
+TEST(Names, RedefinedBeforeUse) {
+  const std::string text =
+      "v a =\n\tp 0 0 0\nv a =\n\tp 1 0 0\nv b =\n\tp 1 1 0\nv c =\n\tp 0 1 0\nf a b c\n";
+  EXPECT_EQ(findings(text), (Findings{"MGF206@3:3"}));
+  // rad2mgf-style recycled names, each version used before the next: clean.
+  EXPECT_EQ(findings("v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\nf a b c\nv a =\n\tp 0 "
+                     "0 1\nf a b c\n"),
+            Findings{});
+}
+
+TEST(Names, ReservedAndTemporaryNames) {
+  EXPECT_EQ(findings("v _corner =\n\tp 0 0 0\n"), (Findings{"MGF207@1:3", "MGF205@1:3"}));
+  EXPECT_EQ(findings("m _x =\n"), (Findings{"MGF207@1:3"}));
+  EXPECT_EQ(findings(kVertices + "v _sv2 =\n\tp 0 0 0\nsph _sv2 1\nf a b c\nring n0 0 1\n"),
+            (Findings{"MGF510@10:3"}));
+  EXPECT_EQ(findings(kVertices + "v _pv12 =\n\tp 0 0 0\nsph _pv12 1\nf a b c\nring n0 0 1\n"),
+            (Findings{"MGF510@10:3"}));
+  EXPECT_EQ(findings(kVertices + "v _pv0 =\n\tp 0 0 0\nsph _pv0 1\nf a b c\nring n0 0 1\n"),
+            (Findings{"MGF207@10:3"}));  // _pv0 is not one of them
+}
+
+// ---- current contexts and values ----------------------------------------------------------------
+
+TEST(Values, LaterChangesDoNotAffectEarlierUses) {
+  // EXAMPLES.md §3: red re-selected and changed does not change paint's stored colour.
+  Scene s("c red =\n\tcxy 0.64 0.33\nm paint =\n\tc red\n\trd 0.35\nc red\n\tcxy 0.3 0.6\n");
+  const Model m = s.analyze();
+  const auto paint = m.versions[m.symbols[m.find_symbol(NameKind::Material, "paint")].latest];
+  EXPECT_EQ(m.materials[paint.value].rd_color->x, 0.64);
+  const auto red = m.versions[m.symbols[m.find_symbol(NameKind::Color, "red")].latest];
+  EXPECT_EQ(m.colors[red.value]->x, 0.3);
+}
+
+TEST(Values, UnnamedContextsResetToDefaults) {
+  Scene s("m\n\trd 0.2\nm\nm x =\n");
+  const Model m = s.analyze();
+  EXPECT_EQ(m.materials[0].rd, 0) << "bare `m` resets the unnamed material";
+}
+
+TEST(Values, VertexValuesAreReadOnDemand) {
+  Scene s("v a =\n\tp 1.5 \\\n\t  -2 \\\n\t  +.25e1\n\tn 0 0 2\n");
+  const Model m = s.analyze();
+  EXPECT_EQ(m.stats.numbers_parsed, 0u) << "no check needed the coordinates";
+  const auto a = m.versions[m.symbols[m.find_symbol(NameKind::Vertex, "a")].latest];
+  EXPECT_EQ(m.vertex_point(m.vertices[a.value]), (std::array<double, 3>{1.5, -2, 2.5}));
+  EXPECT_EQ(m.vertex_normal(m.vertices[a.value]), (std::array<double, 3>{0, 0, 2}));
+}
+
+TEST(Values, PointAfterGeometry) {
+  // EXAMPLES.md §13: `p` after `sph` without `v` edits whatever vertex is current.
+  EXPECT_EQ(findings(kVertices + "sph n0 0.5\np 0 0 9\nf a b c\nv a\np 0 0 1\n"),
+            (Findings{"MGF312@11:1"}));
+}
+
+// ---- colour -------------------------------------------------------------------------------------
+
+TEST(Color, ChromaticityRange) {
+  EXPECT_EQ(findings("c\ncxy 0.7 0.5\n"), (Findings{"MGF301@2:5"}));
+  EXPECT_EQ(findings("c\ncxy -0.1 0.5\n"), (Findings{"MGF301@2:5"}));
+  EXPECT_EQ(findings("c\ncxy 0 0\n"), (Findings{"MGF404@2:5"}));  // accepted by the reference
+  EXPECT_EQ(findings("c\ncxy 0.4 0\n"), (Findings{"MGF404@2:5"}));
+  EXPECT_EQ(findings("c\ncxy 0.6 0.4\n"), (Findings{"MGF404@2:5"}));
+  EXPECT_EQ(findings("c\ncxy 0.3 0.3\n"), Findings{});
+}
+
+TEST(Color, Spectra) {
+  EXPECT_EQ(findings("c\ncspec 780 380 1 1\n"), (Findings{"MGF301@2:7"}));
+  EXPECT_EQ(findings("c\ncspec 800 900 1 1\n"), (Findings{"MGF301@2:7"}));
+  EXPECT_EQ(findings("c\ncspec 380 780 0 0 0\n"), (Findings{"MGF301@2:15"}));
+  EXPECT_EQ(findings("c\ncspec 300 900 1 1 1 1 1 1 1\n"), (Findings{"MGF405@2:7"}));
+  EXPECT_EQ(findings("c\ncspec 400 700 1 -0.5 1 1\n"), (Findings{"MGF406@2:17"}));
+  EXPECT_EQ(findings("c\ncspec 400 700 1 2 3 4\n"), Findings{});
+}
+
+TEST(Color, SpectraTheReferenceRejects) {
+  // EXAMPLES.md §5: accepted here, but the reference's quirks reject or distort them.
+  EXPECT_EQ(findings("c\ncspec 380 780 0.1 0.1\n"), (Findings{"MGF511@2:1"}));
+  EXPECT_EQ(findings("c\ncspec 380 780 0.2 0.2\n"), Findings{});
+  EXPECT_EQ(findings("c\ncspec 500 540 1 2 3 4 5 6 7 8 9\n"), (Findings{"MGF511@2:1"}));
+  EXPECT_EQ(findings("c\ncspec 500 540 1 3 5 7 9\n"), Findings{});
+  EXPECT_EQ(findings("c\ncspec 380 420 1 2 3 4 5 6 7 8 9\n"), Findings{});
+  EXPECT_EQ(findings("c\ncspec 380 390 1 0\n"), (Findings{"MGF511@2:1"}));  // y-bar(380) = 0
+  EXPECT_EQ(findings("c\ncspec 380 390 0 1\n"), Findings{});
+}
+
+TEST(Color, Temperature) {
+  EXPECT_EQ(findings("c\ncct 800\n"), (Findings{"MGF408@2:5"}));
+  EXPECT_EQ(findings("c\ncct 0\n"), (Findings{"MGF301@2:5"}));
+  EXPECT_EQ(findings("c\ncct -3000\n"), (Findings{"MGF301@2:5"}));
+  EXPECT_EQ(findings("c\ncct 2856\n"), Findings{});
+}
+
+TEST(Color, Mixtures) {
+  const std::string defs = "c r =\n\tcxy .64 .33\nc g =\n\tcxy .29 .6\n";
+  EXPECT_EQ(findings(defs + "c w =\n\tcmix 1 r 1 g\n"), Findings{});
+  EXPECT_EQ(findings(defs + "c w =\n\tcmix 1 r 1 nosuch\n"), (Findings{"MGF202@6:13"}));
+  EXPECT_EQ(findings(defs + "c w =\n\tcmix 1 r -1 g\n"), (Findings{"MGF301@6:7", "MGF403@6:11"}));
+  EXPECT_EQ(findings(defs + "c w =\n\tcmix 1 r 0 g\n"), (Findings{"MGF403@6:11"}));
+  // EXAMPLES.md §14: the current colour as a later operand of its own mixture.
+  EXPECT_EQ(findings(defs + "c g\n\tcmix 1 r 1 g\n"), (Findings{"MGF512@6:13"}));
+  EXPECT_EQ(findings(defs + "c r\n\tcmix 1 r 1 g\n"),
+            Findings{});  // as the first operand: harmless
+}
+
+TEST(Color, MixtureRecordsOperandsAsTheyWere) {
+  Scene s("c r =\n\tcxy .64 .33\nc g =\n\tcxy .29 .6\nc w =\n\tcmix 2 r 1 g\nc r\n\tcxy .1 .1\n");
+  const Model m = s.analyze();
+  const auto w = m.versions[m.symbols[m.find_symbol(NameKind::Color, "w")].latest];
+  const Color& mix = m.colors[w.value];
+  ASSERT_EQ(mix->form, ColorDef::Form::Mixture);
+  ASSERT_EQ(mix->parts.size(), 2u);
+  EXPECT_EQ(mix->parts[0].weight, 2);
+  EXPECT_EQ(mix->parts[0].color->x, .64);
+}
+
+// ---- material -----------------------------------------------------------------------------------
+
+TEST(Material, Ranges) {
+  EXPECT_EQ(findings("m x =\nrd 1.2\n"), (Findings{"MGF301@2:4"}));
+  EXPECT_EQ(findings("m x =\ntd -0.1\n"), (Findings{"MGF301@2:4"}));
+  EXPECT_EQ(findings("m x =\ned -1\n"), (Findings{"MGF301@2:4"}));
+  EXPECT_EQ(findings("m x =\nrs .5 -1\n"), (Findings{"MGF301@2:7"}));
+  EXPECT_EQ(findings("m x =\nts 1.5 0\n"), (Findings{"MGF301@2:4"}));
+  EXPECT_EQ(findings("m x =\nsides 3\n"), (Findings{"MGF301@2:7"}));
+  EXPECT_EQ(findings("m x =\nir 0 0\n"), (Findings{"MGF301@2:4"}));
+  EXPECT_EQ(findings("m x =\nrs .04 .3\n"), (Findings{"MGF407@2:8"}));
+  EXPECT_EQ(findings("m x =\nsides 1\nrd .9\ned 5000\nir 1.5 0\n"), Findings{});
+}
+
+TEST(Material, EnergySumReportedWhereItCrossesOne) {
+  // EXAMPLES.md §6: rd .6 + rs .5 = 1.1, reported at the rs line (mgf2rad: at the face).
+  EXPECT_EQ(findings("m x =\n\trd .6\n\trs .5 0\n"), (Findings{"MGF401@3:5"}));
+  EXPECT_EQ(findings("m x =\n\trd .5\n\trs .5 0\n"), (Findings{"MGF402@3:5"}));
+  EXPECT_EQ(findings("m x =\n\trd .5\n\trs .45 0\n"), Findings{});
+  // Once over, further changes that stay over are not reported again.
+  EXPECT_EQ(findings("m x =\n\trd .6\n\trs .5 0\n\ttd .1\n"), (Findings{"MGF401@3:5"}));
+  EXPECT_NE(message("m x =\n\ted 100\n\trd .6\n\trs .5 0\n", "MGF401").find("emitters"),
+            std::string::npos);
+}
+
+TEST(Material, FieldsCopyTheCurrentColourAtThatMoment) {
+  Scene s("c blue =\n\tcxy .15 .06\nm x =\n\tc blue\n\trd .2\n\tc\n\trs .04 0\n");
+  const Model m = s.analyze();
+  const auto x = m.versions[m.symbols[m.find_symbol(NameKind::Material, "x")].latest];
+  EXPECT_EQ(m.materials[x.value].rd_color->x, .15);
+  EXPECT_EQ(m.materials[x.value].rs_color->form, ColorDef::Form::Default);
+}
+
+// ---- geometry -----------------------------------------------------------------------------------
+
+TEST(Geometry, RadiiAndAxes) {
+  EXPECT_EQ(findings(kVertices + "sph a 0\nf a b c\nring n0 0 1\n"), (Findings{"MGF301@10:7"}));
+  EXPECT_EQ(findings(kVertices + "sph a 5e-7\nf a b c\nring n0 0 1\n"), (Findings{"MGF509@10:7"}));
+  EXPECT_EQ(findings(kVertices + "cyl a 0 b\nf a b c\nring n0 0 1\n"), (Findings{"MGF301@10:7"}));
+  EXPECT_EQ(findings(kVertices + "cyl a 1 a\nf a b c\nring n0 0 1\n"), (Findings{"MGF301@10:5"}));
+  EXPECT_EQ(findings(kVertices + "cone a 0.5 b -0.5\nf a b c\nring n0 0 1\n"),
+            (Findings{"MGF301@10:8"}));
+  EXPECT_EQ(findings(kVertices + "cone a 0 b 0\nf a b c\nring n0 0 1\n"),
+            (Findings{"MGF301@10:8"}));
+  EXPECT_EQ(findings(kVertices + "cone a 0 b 0.5\nf a b c\nring n0 0 1\n"), Findings{});
+}
+
+TEST(Geometry, RingsAndToriNeedANormal) {
+  EXPECT_EQ(findings(kVertices + "ring a 0 1\nf a b c\nring n0 0 1\n"), (Findings{"MGF301@10:6"}));
+  EXPECT_EQ(findings(kVertices + "ring n0 0.5 0.2\nf a b c\n"), (Findings{"MGF301@10:9"}));
+  EXPECT_EQ(findings(kVertices + "ring n0 -1 1\nf a b c\n"), (Findings{"MGF301@10:9"}));
+  // REFERENCE.md §7.8: torus sign rules.
+  for (const char* ok : {"1 2", "-1 -2", "0 2", "0 -2"})
+    EXPECT_EQ(findings(kVertices + "torus n0 " + ok + "\nf a b c\n"), Findings{}) << ok;
+  for (const char* bad : {"0 0", "2 1", "1 -2", "-1 2"})
+    EXPECT_EQ(findings(kVertices + "torus n0 " + bad + "\nf a b c\n"), (Findings{"MGF301@10:10"}))
+        << bad;
+}
+
+TEST(Geometry, Prisms) {
+  EXPECT_EQ(findings(kVertices + "prism a b c 0\nring n0 0 1\n"), (Findings{"MGF301@10:13"}));
+  EXPECT_EQ(findings(kVertices + "prism a b c 1e-7\nring n0 0 1\n"), (Findings{"MGF509@10:13"}));
+  EXPECT_EQ(findings(kVertices + "prism a b c 1\nring n0 0 1\n"), Findings{});
+}
+
+TEST(Geometry, RepeatedVertices) {
+  EXPECT_EQ(findings(kVertices + "f a b b c\nring n0 0 1\n"), (Findings{"MGF313@10:7"}));
+  EXPECT_EQ(findings(kVertices + "f a b c a\nring n0 0 1\n"), (Findings{"MGF313@10:9"}));
+  // Seams for holes repeat vertices, but never consecutively: fine.
+  EXPECT_EQ(findings(kVertices + "f a b c n0 a c\nring n0 0 1\n"), Findings{});
+  EXPECT_EQ(findings(kVertices + "fh a b c - n0 a a\nring n0 0 1\n"), (Findings{"MGF313@10:17"}));
+}
+
+TEST(Geometry, GeometryUsesTheCurrentMaterial) {
+  EXPECT_EQ(findings(kVertices + "m paint =\n\trd .5\nf a b c\nring n0 0 1\n"), Findings{});
+}
+
+// ---- objects and transforms ---------------------------------------------------------------------
+
+TEST(Scopes, UnmatchedAndUnclosed) {
+  EXPECT_EQ(findings("xf -t 1 0 0\nxf\nxf\n"), (Findings{"MGF302@3:1"}));  // EXAMPLES.md §7
+  EXPECT_EQ(findings("o\n"), (Findings{"MGF302@1:1"}));
+  EXPECT_EQ(findings("o table\nxf -t 1 0 0\n"), (Findings{"MGF303@1:3", "MGF303@2:1"}));
+}
+
+TEST(Scopes, Overlap) {
+  // EXAMPLES.md §15's object/array overlap.
+  EXPECT_EQ(findings(kVertices + "xf -a 2 -t 0 0 1\no panel\n\tf a b c\nxf\no\nring n0 0 1\n"),
+            (Findings{"MGF304@13:1"}));
+  EXPECT_EQ(findings(kVertices + "o p\nxf -t 1 0 0\no\nxf\nf a b c\nring n0 0 1\n"),
+            (Findings{"MGF304@12:1"}));
+}
+
+TEST(Scopes, MalformedOpenersStillOpen) {
+  // One bad word in `xf` or `o` does not make the matching close unmatched.
+  EXPECT_EQ(findings("xf -t 1 0\nxf\no 1x\no\n"), (Findings{"MGF105@1:4", "MGF104@3:3"}));
+}
+
+TEST(Scopes, ObjectTree) {
+  Scene s("o room\n\to table\n\t\to leg\n\t\to\n\to\n\to chair\n\to\no\n");
+  const Model m = s.analyze();
+  ASSERT_EQ(m.objects.size(), 4u);
+  EXPECT_EQ(m.objects[0].name, "room");
+  EXPECT_EQ(m.objects[0].children, (std::vector<std::uint32_t>{1, 3}));
+  EXPECT_EQ(m.objects[2].parent, 1u);
+  EXPECT_EQ(m.objects[2].closed.line, 3u);
+}
+
+TEST(Transforms, InstanceCountsInClosedForm) {
+  // `-i 2000000000` and nested 30000 x 30000 arrays cost nothing here but get a warning.
+  Scene big(kVertices +
+            "xf -i 2000000000 -rz 1\nxf\nxf -a 30000 -t 1 0 0 -a 30000 -t 0 1 0\n\tf a b "
+            "c\nxf\nring n0 0 1\n");
+  const Model m = big.analyze();
+  EXPECT_EQ(test::findings_of(m), (Findings{"MGF310@10:4", "MGF310@12:1"}));
+  EXPECT_NE(m.diagnostics[m.main_file][1].message.find("900,000,000 instances (30,000 x 30,000)"),
+            std::string::npos)
+      << m.diagnostics[m.main_file][1].message;
+  EXPECT_EQ(m.stats.surface_instances, 900'000'001u);  // the face inside, plus the ring
+  ASSERT_EQ(m.transforms.size(), 2u);
+  EXPECT_EQ(m.transforms[1].instances, 900'000'000u);
+  EXPECT_EQ(m.transforms[1].array_dims, 2u);
+}
+
+TEST(Transforms, NestedArraysMultiply) {
+  Scene s(kVertices +
+          "xf -a 1000 -t 1 0 0\n\txf -a 2000 -t 0 1 0\n\t\tf a b c\n\txf\nxf\nring n0 0 1\n");
+  const Model m = s.analyze();
+  EXPECT_EQ(test::findings_of(m), (Findings{"MGF310@11:2"}));
+  EXPECT_NE(m.diagnostics[m.main_file][0].message.find("inside 1,000 enclosing instances"),
+            std::string::npos);
+}
+
+TEST(Transforms, SaturatingCounts) {
+  Scene s(kVertices +
+          "xf -a 30000 -a 30000 -a 30000 -a 30000 -a 30000\n\tf a b c\nxf\nring n0 0 1\n");
+  const Model m = s.analyze();
+  ASSERT_EQ(m.transforms.size(), 1u);
+  EXPECT_TRUE(m.transforms[0].saturated);  // 30000^5 = 2.43e22 does not fit in 64 bits
+  EXPECT_EQ(m.transforms[0].instances, UINT64_MAX);
+  EXPECT_NE(m.diagnostics[m.main_file][0].message.find("more than"), std::string::npos);
+}
+
+TEST(Transforms, CountsThatAreNotPositive) {
+  EXPECT_EQ(findings("xf -i -1 -t 1 0 0\nxf\n"), (Findings{"MGF311@1:4"}));  // EXAMPLES.md §7
+  EXPECT_EQ(findings("xf -a 0 -t 1 0 0\nxf\nxf -a -3 -t 1 0 0\nxf\n"),
+            (Findings{"MGF311@1:4", "MGF311@3:4"}));
+}
+
+TEST(Transforms, ReferenceArrayLimits) {
+  EXPECT_EQ(findings("xf -a 40000 -t 1 0 0\nxf\n"), (Findings{"MGF508@1:7"}));
+  EXPECT_NE(message("xf -a 65538 -t 1 0 0\nxf\n", "MGF508").find("gets 2"), std::string::npos);
+  EXPECT_EQ(findings("xf -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2\nxf\n"),
+            (Findings{"MGF507@1:4"}));
+  EXPECT_EQ(findings("xf -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2\nxf\n"), Findings{});
+}
+
+TEST(Transforms, ArraysFromStandardInput) {
+  Options o;
+  o.from_stdin = true;
+  EXPECT_EQ(Scene("xf -a 2 -t 1 0 0\nxf\nxf -a 3 -t 1 0 0\nxf\n").findings(o),
+            (Findings{"MGF513@1:1"}));
+}
+
+// ---- robustness ---------------------------------------------------------------------------------
+
+TEST(Robustness, LinesWithSyntaxErrorsAreNotInterpreted) {
+  // `p 0 0` is wrong; the fold goes on, and the vertex keeps its previous value.
+  Scene s("v a =\n\tp 1 2 3\n\tp 0 0\n");
+  const Model m = s.analyze();
+  const auto a = m.versions[m.symbols[m.find_symbol(NameKind::Vertex, "a")].latest];
+  EXPECT_EQ(m.vertex_point(m.vertices[a.value]), (std::array<double, 3>{1, 2, 3}));
+}
+
+TEST(Robustness, EveryEntityAcrossOneFile) {
+  // All 29 entities in one scene, clean.
+  const std::string scene =
+      "# every entity\nc red =\n\tcxy .64 .33\nc hot =\n\tcct 3000\nc sp =\n\tcspec 400 700 1 2 3 "
+      "4\n"
+      "c mix =\n\tcmix 1 red 1 hot 1 sp\nm m1 =\n\tc mix\n\tsides 1\n\trd .3\n\ttd .1\n\ted "
+      "10\n\trs .1 .05\n"
+      "\tts .1 .05\n\tir 1.5 0\n" +
+      kVertices +
+      "v d =\n\tp 1 1 0\no all\nxf -t 0 0 1\nf a b c\nfh a b d c - n0 a b\nsph a 1\ncyl a 1 "
+      "b\ncone a 1 b 0\n"
+      "prism a b c 1\nring n0 0 1\ntorus n0 1 2\nxf\no\n";
+  EXPECT_EQ(findings(scene), Findings{});
+}
+
+}  // namespace
+}  // namespace mgf::model
