@@ -6,6 +6,7 @@ add_library(mgf_grammar STATIC
   model/ies.cpp
   model/interpreter.cpp
   model/model.cpp
+  model/queries.cpp
   quoted.cpp
   rules.cpp
   syntax/argument_checks.cpp

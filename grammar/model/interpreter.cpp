@@ -658,7 +658,11 @@ class Interpreter {
     const std::uint32_t previous = resolve(k, name, true);
     std::uint32_t* prior = reused(f, Record::Version, name_token.offset);
     const std::uint32_t again = prior && *prior ? *prior - 1 : kNone;
-    if (previous != kNone && previous != again) {
+    // On a second read of a file, its own versions from the first read are replaced as a matter
+    // of course; the first read already reported what was wrong with them.
+    const bool own_earlier =
+        previous != kNone && visits_[f] > 1 && m_.versions[previous].defined.file == f;
+    if (previous != kNone && previous != again && !own_earlier) {
       const Version& p = m_.versions[previous];
       if (!p.unknown && p.uses == 0 && !p.preloaded)
         if (Diagnostic* d = report(f, RuleId::RedefinedBeforeUse, name_token.range(),

@@ -1,0 +1,53 @@
+// Questions editors ask of a model: what is at this position, where is it defined, where is it
+// used, what names can be used here, and what values does this use see. All positions are
+// (file, byte offset); the answers are sites in the model's files.
+//
+// The model must have been built with Options::record_references (the default). Questions about
+// the state *at* a position (visible names, values) need a model that stopped there: see
+// analyze_until().
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "grammar/model/model.hpp"
+
+namespace mgf::model {
+
+// The FileId of the file with this path, or kNone.
+FileId file_of(const Model& m, std::string_view path);
+
+// The recorded use or definition whose word contains `offset` in `file`, or nullptr.
+const Reference* reference_at(const Model& m, FileId file, std::uint32_t offset);
+
+// Where the version a reference binds to was defined: the `K name =` in effect at the use.
+// nullopt for undefined names.
+std::optional<Site> definition_of(const Model& m, const Reference& r);
+
+// The first definition of the reference's name (its declaration), or nullopt.
+std::optional<Site> declaration_of(const Model& m, const Reference& r);
+
+// Every recorded reference to the same name (same kind and spelling), in reading order, across
+// all files; definitions are included when asked.
+std::vector<const Reference*> references_to(const Model& m, const Reference& r,
+                                            bool with_definitions);
+
+// The model of `path` as it stands just before the logical line of `stop_path` that contains
+// `stop_offset` (or follows it): the state a use on that line sees.
+Model analyze_until(const std::string& path, std::string_view text, FileSource& files,
+                    Options options, const std::string& stop_path, std::uint32_t stop_offset);
+
+struct VisibleName {
+  std::string_view name;
+  std::uint32_t version;  // the version a use here binds to
+};
+
+// Names of `kind` that a use at the stop position can refer to (defined, not unknown), sorted by
+// name. `stopped` comes from analyze_until().
+std::vector<VisibleName> visible_names(const Model& stopped, NameKind kind);
+
+// The version `name` binds to in a stopped model, or kNone.
+std::uint32_t binding_of(const Model& stopped, NameKind kind, std::string_view name);
+
+}  // namespace mgf::model

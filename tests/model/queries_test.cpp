@@ -1,0 +1,154 @@
+// The questions the language server asks of the model: definition, declaration, references,
+// visible names and the values a use sees, including across includes.
+#include "grammar/model/queries.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/support/scene.hpp"
+
+namespace mgf::model {
+namespace {
+
+using test::Scene;
+
+// Offset of the `n`-th occurrence (0-based) of `needle` in `text`.
+std::uint32_t offset_of(const std::string& text, const std::string& needle, int n = 0) {
+  std::size_t at = text.find(needle);
+  while (n-- > 0) at = text.find(needle, at + 1);
+  EXPECT_NE(at, std::string::npos) << needle;
+  return static_cast<std::uint32_t>(at);
+}
+
+const std::string kText =
+    "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\n"  // lines 1-6
+    "f a b c\n"                                               // 7
+    "v a =\n\tp 0 0 5\n"                                      // 8-9: a second version of a
+    "f a b c\n"                                               // 10
+    "m paint =\n\trd .3\nm gloss = paint\n\trs .1 .02\nm gloss\n";
+
+TEST(Queries, DefinitionIsTheVersionInEffectAtTheUse) {
+  Scene s(kText);
+  const Model m = s.analyze();
+  const Reference* first_use = reference_at(m, 0, offset_of(kText, "f a") + 2);
+  ASSERT_NE(first_use, nullptr);
+  EXPECT_EQ(first_use->role, Role::Geometry);
+  ASSERT_TRUE(definition_of(m, *first_use));
+  EXPECT_EQ(definition_of(m, *first_use)->line, 0u);
+  const Reference* second_use = reference_at(m, 0, offset_of(kText, "f a", 1) + 2);
+  ASSERT_NE(second_use, nullptr);
+  EXPECT_EQ(definition_of(m, *second_use)->line, 7u) << "the redefinition at line 8";
+  EXPECT_EQ(declaration_of(m, *second_use)->line, 0u) << "declaration: the first definition";
+}
+
+TEST(Queries, CursorAtTheEndOfAWord) {
+  Scene s(kText);
+  const Model m = s.analyze();
+  const Reference* r = reference_at(m, 0, offset_of(kText, "f a b c") + 3);  // just after `a`
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(m.files[0].text.substr(r->at.offset, r->at.length), "a");
+  EXPECT_EQ(reference_at(m, 0, offset_of(kText, "\tp 0 0 0")), nullptr);
+}
+
+TEST(Queries, TemplatesAndSelectsAreReferences) {
+  Scene s(kText);
+  const Model m = s.analyze();
+  const Reference* tmpl = reference_at(m, 0, offset_of(kText, "= paint") + 2);
+  ASSERT_NE(tmpl, nullptr);
+  EXPECT_EQ(tmpl->role, Role::Template);
+  EXPECT_EQ(tmpl->kind, NameKind::Material);
+  EXPECT_EQ(definition_of(m, *tmpl)->line, 10u);
+  const Reference* select = reference_at(m, 0, offset_of(kText, "m gloss\n") + 2);
+  ASSERT_NE(select, nullptr);
+  EXPECT_EQ(select->role, Role::Select);
+  EXPECT_EQ(definition_of(m, *select)->line, 12u);
+}
+
+TEST(Queries, ReferencesWithAndWithoutDefinitions) {
+  Scene s(kText);
+  const Model m = s.analyze();
+  const Reference* r = reference_at(m, 0, offset_of(kText, "f a") + 2);
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(references_to(m, *r, false).size(), 2u);  // the two faces
+  EXPECT_EQ(references_to(m, *r, true).size(), 4u);   // and the two definitions
+}
+
+TEST(Queries, AcrossIncludes) {
+  Scene s("i lib/v.mgf\nf x y z\n");
+  s.add("lib/v.mgf", "v x =\n\tp 0 0 0\nv y =\n\tp 1 0 0\nv z =\n\tp 0 1 0\n");
+  const Model m = s.analyze();
+  const Reference* use = reference_at(m, m.main_file, 14);  // `x` in `f x y z`
+  ASSERT_NE(use, nullptr);
+  const auto def = definition_of(m, *use);
+  ASSERT_TRUE(def);
+  EXPECT_EQ(m.files[def->file].path, "lib/v.mgf");
+  EXPECT_EQ(def->line, 0u);
+  EXPECT_EQ(def->column, 2u);
+  const FileId lib = file_of(m, "lib/v.mgf");
+  ASSERT_NE(lib, kNone);
+  const Reference* defn = reference_at(m, lib, 2);
+  ASSERT_NE(defn, nullptr);
+  EXPECT_EQ(references_to(m, *defn, false).size(), 1u) << "the use in the including file";
+}
+
+TEST(Queries, UndefinedNamesHaveNoDefinition) {
+  Scene s("f a b c\n");
+  const Model m = s.analyze();
+  const Reference* r = reference_at(m, 0, 2);
+  ASSERT_NE(r, nullptr);
+  EXPECT_FALSE(definition_of(m, *r));
+}
+
+TEST(Queries, VisibleNamesAreThoseDefinedBeforeTheLine) {
+  Scene s(kText);
+  const std::string path = s.main_path();
+  const Model whole = s.analyze();
+  MemoryFileSource files;
+  const Model at_first_face = analyze_until(path, kText, files, {}, path, offset_of(kText, "f a"));
+  EXPECT_TRUE(at_first_face.stopped);
+  std::vector<std::string> names;
+  for (const VisibleName& v : visible_names(at_first_face, NameKind::Vertex))
+    names.emplace_back(v.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_TRUE(visible_names(at_first_face, NameKind::Material).empty()) << "paint comes later";
+  const Model at_end = analyze_until(path, kText, files, {}, path, offset_of(kText, "m gloss\n"));
+  EXPECT_EQ(visible_names(at_end, NameKind::Material).size(), 2u);
+}
+
+TEST(Queries, ValuesAUseSees) {
+  // The same name, two uses, two positions: hover shows the values at each.
+  MemoryFileSource files;
+  const Model before =
+      analyze_until("main.mgf", kText, files, {}, "main.mgf", offset_of(kText, "f a"));
+  const std::uint32_t v1 = binding_of(before, NameKind::Vertex, "a");
+  ASSERT_NE(v1, kNone);
+  EXPECT_EQ(before.vertex_point(before.vertices[before.versions[v1].value]),
+            (std::array<double, 3>{0, 0, 0}));
+  const Model later =
+      analyze_until("main.mgf", kText, files, {}, "main.mgf", offset_of(kText, "f a", 1));
+  const std::uint32_t v2 = binding_of(later, NameKind::Vertex, "a");
+  EXPECT_EQ(later.vertex_point(later.vertices[later.versions[v2].value]),
+            (std::array<double, 3>{0, 0, 5}));
+  // The material being defined, as it stands at `m gloss` (its rs is set already).
+  const Model at_select =
+      analyze_until("main.mgf", kText, files, {}, "main.mgf", offset_of(kText, "m gloss\n"));
+  const std::uint32_t g = binding_of(at_select, NameKind::Material, "gloss");
+  EXPECT_EQ(at_select.materials[at_select.versions[g].value].rs, .1);
+  EXPECT_EQ(at_select.materials[at_select.versions[g].value].rd, .3) << "copied from paint";
+}
+
+TEST(Queries, StopInsideAnInclude) {
+  Scene s("v p =\n\tp 9 9 9\ni lib/x.mgf\n");
+  const std::string lib = "v q =\n\tp 1 1 1\nf p q p\n";
+  s.add("lib/x.mgf", lib);
+  MemoryFileSource files;
+  files.add("lib/x.mgf", lib);
+  const Model m = analyze_until("main.mgf", "v p =\n\tp 9 9 9\ni lib/x.mgf\n", files, {},
+                                "lib/x.mgf", offset_of(lib, "f p"));
+  EXPECT_TRUE(m.stopped);
+  std::vector<std::string> names;
+  for (const VisibleName& v : visible_names(m, NameKind::Vertex)) names.emplace_back(v.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"p", "q"}));
+}
+
+}  // namespace
+}  // namespace mgf::model
