@@ -240,11 +240,12 @@ class Interpreter {
                inside_include() ? " (Radiance's parser carries it into the including file)" : "");
         restore_innermost_object();
       } else {
+        // The same finding whichever include reads the file, so it says what happens in both
+        // cases rather than depending on the include at hand.
         report(f, RuleId::UnclosedContext, s.at.range(), "transform is never closed in this file{}",
-               !inside_include() ? ""
-               : m_.includes[frame.include].has_transform
-                   ? " (Radiance's parser closes it silently at the end of the include)"
-                   : " (Radiance's parser loops forever at the end of this include)");
+               inside_include() ? " (at the end of an include, Radiance's parser loops forever, or "
+                                  "closes it silently if the include has a transform)"
+                                : "");
         recompute_instances();
       }
     }
@@ -328,6 +329,21 @@ class Interpreter {
     flag_epoch_ = ++epoch_;
     for (Recorder& r : recorders_) r.flag_written = true;
   }
+  // Every recorded visit learns which files were read inside it and how deep the nesting went.
+  void note_included(FileId f, std::size_t depth_below) {
+    for (std::size_t i = 0; i < recorders_.size(); ++i) {
+      Recorder& r = recorders_[i];
+      r.included.insert(f);
+      r.depth = std::max(r.depth, recorders_.size() - i + depth_below);
+    }
+  }
+
+  // A definition asked whether `name` exists and it did not: a replay needs it still absent, or
+  // bound to the replayed file's own version (which a re-read would replace silently).
+  void absent_read(NameKind k, std::string_view name) {
+    for (Recorder& r : recorders_) r.absent_in.emplace_back(k, name);
+  }
+
   void not_replayable() {
     for (Recorder& r : recorders_) r.replayable = false;
   }
@@ -377,6 +393,9 @@ class Interpreter {
     s.delta.surfaces -= r.stats.surfaces;
     s.delta.surface_instances -= r.stats.surface_instances;
     s.error_events = error_events_[f] - r.error_events;
+    s.included.assign(r.included.begin(), r.included.end());
+    s.absent_in = std::move(r.absent_in);
+    s.depth = r.depth;
     summaries_[f] = std::move(s);
   }
 
@@ -387,6 +406,14 @@ class Interpreter {
     if (it == summaries_.end()) return false;
     const Summary& s = it->second;
     if (s.instances != instances_) return false;
+    if (frames_.size() + s.depth + 2 > options_.max_include_depth) return false;
+    for (FileId g : s.included)
+      for (const Frame& fr : frames_)
+        if (fr.file == g) return false;
+    for (const auto& [k, name] : s.absent_in) {
+      const std::uint32_t sym = find_symbol(k, name, hash_name(name));
+      if (sym != kNone && m_.versions[m_.symbols[sym].latest].defined.file != f) return false;
+    }
     for (const auto& [sym, v] : s.bindings_in)
       if (m_.symbols[sym].latest != v) return false;
     for (const auto& [key, e] : s.values_in)
@@ -401,6 +428,7 @@ class Interpreter {
     // Equivalent: apply the effects, through the tracked accessors so that enclosing visits
     // being recorded see the reads and writes as if the file had been read.
     for (const auto& [sym, v] : s.bindings_in) binding_read(sym);
+    for (const auto& [k, name] : s.absent_in) absent_read(k, name);
     for (const auto& [key, e] : s.values_in)
       value_read(static_cast<NameKind>(key & 3), static_cast<std::uint32_t>(key >> 2));
     for (int k = 0; k < kNameKinds; ++k)
@@ -419,6 +447,8 @@ class Interpreter {
       m_.stats.entities[e] += s.delta.entities[e];
     m_.stats.surfaces += s.delta.surfaces;
     m_.stats.surface_instances += s.delta.surface_instances;
+    note_included(f, s.depth + 1);
+    for (FileId g : s.included) note_included(g, 0);
     ++m_.stats.includes_replayed;
     ++visits_[f];
     error_events_[f] += s.error_events;
@@ -444,6 +474,8 @@ class Interpreter {
         binding_read(s);
       else if (!for_definition)
         not_replayable();
+      else
+        absent_read(k, name);
     }
     return s == kNone ? kNone : m_.symbols[s].latest;
   }
@@ -1190,13 +1222,13 @@ class Interpreter {
     std::size_t match = scopes_.size();
     while (match > base && scopes_[match - 1].is_object != object) --match;
     if (match == base) {
-      const bool outer =
-          std::any_of(scopes_.begin(), scopes_.begin() + static_cast<std::ptrdiff_t>(base),
-                      [&](const Scope& s) { return s.is_object == object; });
+      // The same finding whichever include reads the file (see close_file_scopes()).
       report(f, RuleId::UnmatchedClose, keyword.range(), "no {} is open in this file{}", what,
-             outer ? fmt::format("; an included file cannot close the including file's {}{}", what,
-                                 object ? "" : " (Radiance's parser loops forever here)")
-                   : std::string());
+             inside_include()
+                 ? fmt::format("; an included file cannot close the including file's "
+                               "{0}s{1}",
+                               what, object ? "" : " (Radiance's parser loops forever then)")
+                 : std::string());
       return;
     }
     const Scope s = scopes_[match - 1];
@@ -1393,6 +1425,7 @@ class Interpreter {
     if (t.size() > 2) open_transform(f, t, 2, true);
     const std::uint64_t events_before = error_events_[target];
     if (!(options_.memoize_includes && !options_.stop_file && replay(target))) {
+      note_included(target, 0);
       const bool summarise = options_.memoize_includes && !options_.stop_file;
       if (summarise) begin_recording(target);
       read_file(target, record_index);
@@ -1421,6 +1454,7 @@ class Interpreter {
   // From now on, undefined names are probably the failed include's: they are not reported one by
   // one; the include's diagnostic `d` lists them at the end.
   void failed_include(FileId f, const Diagnostic* d) {
+    not_replayable();  // whether an include fails depends on where it is read from
     if (failed_include_ != kNone) return;
     failed_include_ = 1;
     failed_include_file_ = f;
@@ -1489,6 +1523,10 @@ class Interpreter {
     int flag_in = -1;  // -1: not read before written
     bool flag_written = false;
     std::unordered_set<std::uint32_t> bound;  // symbols (re)bound during the visit
+    std::unordered_set<FileId> included;      // files read (or replayed) during the visit
+    std::vector<std::pair<NameKind, std::string_view>>
+        absent_in;          // names a definition found absent
+    std::size_t depth = 0;  // deepest include nesting below the file
   };
   struct Summary {
     std::uint64_t instances;
@@ -1511,7 +1549,10 @@ class Interpreter {
     bool flag_written;
     bool flag_out;
     Statistics delta;
-    std::uint64_t error_events;  // of the file itself, during the read
+    std::uint64_t error_events;    // of the file itself, during the read
+    std::vector<FileId> included;  // a replay is invalid if one of these is being read (a cycle)
+    std::vector<std::pair<NameKind, std::string_view>> absent_in;
+    std::size_t depth;  // ... or if their nesting would exceed the depth limit
   };
   std::uint64_t epoch_ = 0;
   std::vector<std::uint64_t> bind_epoch_;               // per symbol

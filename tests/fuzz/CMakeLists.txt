@@ -27,8 +27,9 @@ endfunction()
 
 if(MGF_ENABLE_FUZZ)
   add_test(NAME fuzz.prepare COMMAND ${CMAKE_COMMAND} -E make_directory
-           ${CMAKE_CURRENT_BINARY_DIR}/work/syntax_fuzz)
+           ${CMAKE_CURRENT_BINARY_DIR}/work/syntax_fuzz ${CMAKE_CURRENT_BINARY_DIR}/work/model_fuzz)
   set_tests_properties(fuzz.prepare PROPERTIES FIXTURES_SETUP fuzz-work LABELS fuzz-smoke)
 endif()
 
 mgf_fuzz_target(syntax_fuzz syntax_fuzz.cpp ${seeds}/syntax)
+mgf_fuzz_target(model_fuzz model_fuzz.cpp ${seeds}/model)

@@ -115,10 +115,12 @@ TEST(Include, UnbalancedTransformsInIncludes) {
   Scene open("i lib/unbalanced.mgf\n");
   open.add("lib/unbalanced.mgf", "xf -t 0 0 1\n");
   EXPECT_EQ(open.findings(), (Findings{"MGF308@1:3", "lib/unbalanced.mgf|MGF303@1:1"}));
-  EXPECT_NE(open.message("MGF303").find("loops forever"), std::string::npos);
+  EXPECT_NE(open.message("MGF303").find("loops forever, or closes it silently if the include has a "
+                                        "transform"),
+            std::string::npos);
   Scene with_xf("i lib/unbalanced.mgf -t 1 0 0\n");
   with_xf.add("lib/unbalanced.mgf", "xf -t 0 0 1\n");
-  EXPECT_NE(with_xf.message("MGF303").find("closes it silently"), std::string::npos);
+  EXPECT_EQ(with_xf.findings(), (Findings{"MGF308@1:3", "lib/unbalanced.mgf|MGF303@1:1"}));
   // Closing the includer's transform from inside is unmatched there.
   Scene over("xf -t 1 0 0\ni lib/close.mgf\nxf\n");
   over.add("lib/close.mgf", "xf\n");
@@ -239,6 +241,32 @@ TEST(Replay, UndefinedNamesInIncludes) {
   s.add("u.mgf", "sph q 1\n");
   EXPECT_EQ(s.findings(), (Findings{"MGF308@1:3", "MGF308@2:3", "u.mgf|MGF201@1:5"}));
   expect_same_with_and_without_replay(s);
+}
+
+}  // namespace
+}  // namespace mgf::model
+
+namespace mgf::model {
+namespace {
+
+// Regressions found by the model fuzzer: findings inside an included file that depended on the
+// include at hand, so a replay from another include would have differed.
+TEST(Replay, FindingsInsideDoNotDependOnTheIncludeSite) {
+  Scene unclosed("i u.mgf\ni u.mgf -t 1 0 0\n");
+  unclosed.add("u.mgf", "xf -t 0 0 1\n");
+  expect_same_with_and_without_replay(unclosed);
+  Scene overpop("i o.mgf\nxf -t 1 0 0\ni o.mgf\nxf\n");
+  overpop.add("o.mgf", "xf\n");
+  expect_same_with_and_without_replay(overpop);
+  EXPECT_EQ(overpop.findings(), (Findings{"MGF308@1:3", "MGF308@3:3", "o.mgf|MGF302@1:1"}));
+}
+
+TEST(Replay, ADefinitionAfterTheIncluderRedefinedTheName) {
+  // The second read of d.mgf finds the includer's unused `c`, and says so.
+  Scene s("v a =\n\tp 0 0 0\ni d.mgf\nv c =\n\tp 1 1 1\ni d.mgf\nf a c a\n");
+  s.add("d.mgf", "v c =\n\tp 0 1 0\n");
+  expect_same_with_and_without_replay(s);
+  EXPECT_EQ(s.findings(), (Findings{"MGF206@4:3", "MGF313@7:7", "d.mgf|MGF206@1:3"}));
 }
 
 }  // namespace

@@ -1,0 +1,85 @@
+// libFuzzer target for the context model. The input is split at lines `%%file NAME` into files
+// of an in-memory FileSource (the first part is main.mgf), so includes, cycles, preloads and
+// `ies` are all reachable. The model must never crash, hang or grow without bound, every
+// diagnostic must lie inside its file, and replaying include summaries must give exactly the
+// findings that reading every include again gives.
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "grammar/model/model.hpp"
+#include "grammar/model/queries.hpp"
+
+namespace {
+
+void require(bool ok) {
+  if (!ok) std::abort();
+}
+
+std::vector<std::string> findings(const mgf::model::Model& m) {
+  std::vector<std::string> out;
+  for (mgf::model::FileId f = 0; f < m.files.size(); ++f)
+    for (const mgf::Diagnostic& d : m.diagnostics[f])
+      out.push_back(m.files[f].path + ":" + std::to_string(d.range.start.offset) + ":" +
+                    std::string(mgf::rule_info(d.rule).code) + ":" + d.message);
+  return out;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace mgf;
+  const std::string_view input(reinterpret_cast<const char*>(data), size);
+  model::MemoryFileSource files;
+  std::string main_text;
+  std::string name = "main.mgf", text;
+  auto flush = [&] {
+    if (name == "main.mgf") main_text = text;
+    files.add(name, text);
+    text.clear();
+  };
+  std::size_t pos = 0;
+  while (pos <= input.size()) {
+    const std::size_t nl = input.find('\n', pos);
+    const std::string_view line =
+        input.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos + 1);
+    if (line.starts_with("%%file ") && line.size() > 8) {
+      flush();
+      name = std::string(line.substr(7, line.size() - 7 - (line.back() == '\n')));
+    } else {
+      text.append(line);
+    }
+    if (nl == std::string_view::npos) break;
+    pos = nl + 1;
+  }
+  flush();
+
+  model::Options with_replay;
+  with_replay.preload = {"pre.mgf"};
+  model::Options without = with_replay;
+  without.memoize_includes = false;
+  const model::Model a = model::analyze("main.mgf", main_text, files, with_replay);
+  const model::Model b = model::analyze("main.mgf", main_text, files, without);
+  require(findings(a) == findings(b));
+  require(a.stats.surface_instances == b.stats.surface_instances);
+  for (model::FileId f = 0; f < a.files.size(); ++f)
+    for (const Diagnostic& d : a.diagnostics[f]) {
+      require(d.range.start.offset <= d.range.end.offset);
+      require(d.range.end.offset <= a.files[f].text.size() + 1);
+      require(!d.message.empty());
+    }
+  // Queries at a few positions, including a stopped analysis.
+  for (const model::Reference& r : a.references) {
+    (void)model::definition_of(a, r);
+    (void)model::declaration_of(a, r);
+    if (&r - a.references.data() > 16) break;
+  }
+  const model::Model stopped =
+      model::analyze_until("main.mgf", main_text, files, with_replay, "main.mgf",
+                           static_cast<std::uint32_t>(main_text.size() / 2));
+  (void)model::visible_names(stopped, model::NameKind::Vertex);
+  return 0;
+}
