@@ -136,7 +136,7 @@ std::string dump_model(const model::Model& m) {
       e["value"] = value_json(m, v);
       versions.push_back(std::move(e));
     }
-    names[static_cast<int>(s.kind)].push_back(
+    names[static_cast<int>(m.kind_of(s))].push_back(
         {{"name", s.name}, {"versions", std::move(versions)}});
   }
   j["colors"] = std::move(names[0]);

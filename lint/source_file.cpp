@@ -78,7 +78,10 @@ bool SourceFile::open(const std::string& path, std::string& error) {
       if (!is_stdin) ::close(fd);
       return false;
     }
-    void* p = mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+    // MAP_POPULATE maps the whole file at once: one call instead of a page fault every 4 KiB,
+    // since the scanner reads every byte anyway.
+    void* p = mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE,
+                   fd, 0);
     if (p != MAP_FAILED) {
       madvise(p, static_cast<std::size_t>(st.st_size), MADV_SEQUENTIAL);
       map_ = p;

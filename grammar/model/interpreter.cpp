@@ -98,6 +98,8 @@ constexpr int kReferenceYbar[41] = {
     7100, 8620, 9540, 9950, 9950, 9520, 8700, 7570, 6310, 5030, 3810, 2650, 1750, 1070,
     610,  320,  170,  82,   41,   21,   10,   5,    2,    1,    1,    0,    0};
 
+using Epoch = std::uint32_t;  // orders changes for include summaries
+
 struct Scope {
   bool is_object = false;
   Site at;                         // the opening keyword (or name, for objects)
@@ -134,6 +136,18 @@ class Interpreter {
   void finish();
 
   bool knows_file(const std::string& key) const { return file_by_key_.count(key) > 0; }
+
+  // Reserves room for the names a text of `bytes` may define (one per 64 bytes is generous for
+  // real files: converter output defines one vertex per ~120 bytes). Reserved but untouched
+  // memory costs nothing, and the tables then never copy themselves while growing.
+  void reserve(std::size_t bytes) {
+    const std::size_t n = bytes / 64 + 64;
+    m_.versions.reserve(n);
+    m_.symbols.reserve(n);
+    m_.vertices.reserve(n);
+    bind_epoch_.reserve(n);
+    value_epoch_[index_of(NameKind::Vertex)].reserve(n);
+  }
 
  private:
   // ---- small helpers ----------------------------------------------------------------------------
@@ -278,6 +292,18 @@ class Interpreter {
 
   bool recording() const { return !recorders_.empty(); }
 
+  // The next epoch. Epochs are 32 bits to keep per-name memory small; in the (adversarial) case
+  // that they run out, summaries are dropped and includes are simply read again from then on.
+  Epoch tick() {
+    if (epoch_ == std::numeric_limits<Epoch>::max() - 1) {
+      summaries_.clear();
+      epochs_exhausted_ = true;
+      for (Recorder& r : recorders_) r.replayable = false;
+      return epoch_;
+    }
+    return ++epoch_;
+  }
+
   void binding_read(std::uint32_t symbol) {
     for (auto r = recorders_.rbegin(); r != recorders_.rend() && bind_epoch_[symbol] < r->start;
          ++r)
@@ -285,7 +311,7 @@ class Interpreter {
   }
   void bind(std::uint32_t symbol, std::uint32_t version) {
     m_.symbols[symbol].latest = version;
-    bind_epoch_[symbol] = ++epoch_;
+    bind_epoch_[symbol] = tick();
     for (Recorder& r : recorders_) r.bound.insert(symbol);
   }
   static std::uint64_t value_key(NameKind k, std::uint32_t slot) {
@@ -303,7 +329,7 @@ class Interpreter {
       r->unnamed_written[index_of(k)] |= slot == 0;
     }
     for (Recorder& r : recorders_) r.unnamed_written[index_of(k)] |= slot == 0;
-    value_epoch_[index_of(k)][slot] = ++epoch_;
+    value_epoch_[index_of(k)][slot] = tick();
   }
   std::uint32_t current(NameKind k) {
     const int K = index_of(k);
@@ -316,7 +342,7 @@ class Interpreter {
   }
   void set_current(NameKind k, std::uint32_t v) {
     current_[index_of(k)] = v;
-    current_epoch_[index_of(k)] = ++epoch_;
+    current_epoch_[index_of(k)] = tick();
     for (Recorder& r : recorders_) r.current_written[index_of(k)] = true;
   }
   bool geometry_flag() {
@@ -326,7 +352,7 @@ class Interpreter {
   }
   void set_geometry_flag(bool v) {
     geometry_since_vertex_ = v;
-    flag_epoch_ = ++epoch_;
+    flag_epoch_ = tick();
     for (Recorder& r : recorders_) r.flag_written = true;
   }
   // Every recorded visit learns which files were read inside it and how deep the nesting went.
@@ -351,7 +377,7 @@ class Interpreter {
   void begin_recording(FileId f) {
     Recorder r;
     r.error_events = error_events_[f];
-    r.start = ++epoch_;
+    r.start = tick();
     r.instances = instances_;
     r.stats = m_.stats;
     recorders_.push_back(std::move(r));
@@ -360,7 +386,7 @@ class Interpreter {
   void end_recording(FileId f) {
     Recorder r = std::move(recorders_.back());
     recorders_.pop_back();
-    if (!r.replayable || stopped_) {
+    if (!r.replayable || stopped_ || epochs_exhausted_) {
       summaries_.erase(f);
       return;
     }
@@ -460,15 +486,26 @@ class Interpreter {
 
   NameTable& table(NameKind k) { return tables_[index_of(k)]; }
 
+  // The symbol of `name`, or kNone. The last lookup is remembered, because a definition first
+  // asks whether the name exists and then creates its version: one hash and probe, not two.
   std::uint32_t find_symbol(NameKind k, std::string_view name, std::uint64_t hash) {
-    return table(k).find(name, hash, [&](std::uint32_t i) { return m_.symbols[i].name; });
+    if (name.data() == last_.name.data() && name.size() == last_.name.size() && k == last_.kind)
+      return last_.symbol;
+    const std::uint32_t s =
+        table(k).find(name, hash, [&](std::uint32_t i) { return m_.symbols[i].name; });
+    last_ = {name, hash, k, s};
+    return s;
+  }
+  std::uint64_t hash_of(std::string_view name) const {
+    if (name.data() == last_.name.data() && name.size() == last_.name.size()) return last_.hash;
+    return hash_name(name);
   }
 
   // The version a use of `name` binds to now, or kNone when the name has never been seen. A use
   // of an absent name cannot be summarised (its outcome depends on everything read before);
   // asking before a definition whether the name exists can (`for_definition`).
   std::uint32_t resolve(NameKind k, std::string_view name, bool for_definition = false) {
-    const std::uint32_t s = find_symbol(k, name, hash_name(name));
+    const std::uint32_t s = find_symbol(k, name, hash_of(name));
     if (recording()) {
       if (s != kNone)
         binding_read(s);
@@ -482,13 +519,14 @@ class Interpreter {
 
   std::uint32_t new_version(NameKind k, std::string_view name, Site at, std::uint32_t value,
                             bool unknown) {
-    const std::uint64_t h = hash_name(name);
+    const std::uint64_t h = hash_of(name);
     std::uint32_t s = find_symbol(k, name, h);
     if (s == kNone) {
       s = static_cast<std::uint32_t>(m_.symbols.size());
-      m_.symbols.push_back({name, kNone, kNone, k});
+      m_.symbols.push_back({name, kNone, kNone});
       bind_epoch_.push_back(0);
-      table(k).insert(h, s);
+      table(k).insert(h, s, [&](std::uint32_t i) { return m_.symbols[i].name; });
+      last_ = {name, h, k, s};
     }
     const auto v = static_cast<std::uint32_t>(m_.versions.size());
     Version ver;
@@ -506,7 +544,7 @@ class Interpreter {
   }
 
   std::uint32_t new_value(NameKind k, std::uint32_t copy_from) {
-    value_epoch_[index_of(k)].push_back(++epoch_);
+    value_epoch_[index_of(k)].push_back(tick());
     if (copy_from != kNone) value_read(k, copy_from);
     switch (k) {
       case NameKind::Color:
@@ -576,7 +614,7 @@ class Interpreter {
       return " (is the blank before `=` missing? `K name =` defines a name)";
     if (m_.symbols.size() <= kSuggestionScanLimit)
       for (const Symbol& s : m_.symbols)
-        if (s.kind == k && s.latest != kNone && !m_.versions[s.latest].unknown &&
+        if (s.latest != kNone && m_.kind_of(s) == k && !m_.versions[s.latest].unknown &&
             iequal(s.name, name))
           return fmt::format("; did you mean {}? (names are case-sensitive)", mgf::quoted(s.name));
     return {};
@@ -745,7 +783,7 @@ class Interpreter {
           break;
       }
       // The file's own definition running again: not a change to anything from outside.
-      value_epoch_[index_of(k)][ver.value] = ++epoch_;
+      value_epoch_[index_of(k)][ver.value] = tick();
       bind(ver.symbol, v);
     } else {
       v = new_version(k, name, site(f, name_token), new_value(k, copy_from), failed);
@@ -1172,27 +1210,29 @@ class Interpreter {
   }
 
   void face(FileId f, std::span<const Token> t, bool holes) {
-    std::size_t contour_start = 1;
-    auto check_contour = [&](std::size_t end) {  // tokens [contour_start, end)
-      for (std::size_t i = contour_start; i < end; ++i) {
-        const std::size_t next = i + 1 < end ? i + 1 : contour_start;
-        if (next != i && end - contour_start > 1 && word(f, t[i]) == word(f, t[next])) {
-          report(f, RuleId::RepeatedVertex, t[next == contour_start ? i : next].range(),
-                 "vertex {} follows itself{}: a zero-length edge", mgf::quoted(word(f, t[i])),
-                 next == contour_start ? " (last and first)" : "");
-          break;
-        }
+    // Consecutive repeats are found by comparing the versions the names resolved to (the same
+    // name resolves to the same version), which is cheaper than comparing the words.
+    contour_.clear();
+    auto check_contour = [&]() {
+      const std::size_t n = contour_.size();
+      for (std::size_t i = 0; n > 1 && i < n; ++i) {
+        const std::size_t next = i + 1 < n ? i + 1 : 0;
+        if (contour_[i].second != contour_[next].second) continue;
+        const Token& at = t[contour_[next == 0 ? i : next].first];
+        report(f, RuleId::RepeatedVertex, at.range(), "vertex {} follows itself{}: a zero-length edge",
+               mgf::quoted(word(f, at)), next == 0 ? " (last and first)" : "");
+        break;
       }
+      contour_.clear();
     };
     for (std::size_t i = 1; i < t.size(); ++i) {
       if (holes && word(f, t[i]).starts_with('-')) {
-        check_contour(i);
-        contour_start = i + 1;
+        check_contour();
         continue;
       }
-      vertex_use(f, t[i]);
+      contour_.emplace_back(i, vertex_use(f, t[i]));
     }
-    check_contour(t.size());
+    check_contour();
   }
 
   // ---- objects and transforms ----
@@ -1509,13 +1549,13 @@ class Interpreter {
   // Include summaries (see "include summaries" above). Epochs order every change of a binding,
   // a value, a current context or the point-after-geometry flag.
   struct Recorder {
-    std::uint64_t start;  // epoch when the visit began
+    Epoch start;  // epoch when the visit began
     std::uint64_t instances;
     Statistics stats;            // at the start
     std::uint64_t error_events;  // of the file, at the start
     bool replayable = true;
     std::unordered_map<std::uint32_t, std::uint32_t> bindings_in;  // symbol -> latest at entry
-    std::unordered_map<std::uint64_t, std::uint64_t> values_in;    // kind/slot -> epoch at entry
+    std::unordered_map<std::uint64_t, Epoch> values_in;  // kind/slot -> epoch at entry
     std::uint32_t current_in[kNameKinds] = {kNone, kNone, kNone};
     bool current_read[kNameKinds] = {};
     bool current_written[kNameKinds] = {};
@@ -1531,13 +1571,13 @@ class Interpreter {
   struct Summary {
     std::uint64_t instances;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> bindings_in;
-    std::vector<std::pair<std::uint64_t, std::uint64_t>> values_in;
+    std::vector<std::pair<std::uint64_t, Epoch>> values_in;
     std::uint32_t current_in[kNameKinds];
     bool current_read[kNameKinds];
     int flag_in;
     struct Out {
       std::uint32_t symbol, version;
-      std::uint64_t value_epoch;  // the version's value must be untouched since
+      Epoch value_epoch;  // the version's value must be untouched since
     };
     std::vector<Out> bindings_out;
     bool current_written[kNameKinds];
@@ -1554,11 +1594,19 @@ class Interpreter {
     std::vector<std::pair<NameKind, std::string_view>> absent_in;
     std::size_t depth;  // ... or if their nesting would exceed the depth limit
   };
-  std::uint64_t epoch_ = 0;
-  std::vector<std::uint64_t> bind_epoch_;               // per symbol
-  std::vector<std::uint64_t> value_epoch_[kNameKinds];  // per value slot
-  std::uint64_t current_epoch_[kNameKinds] = {};
-  std::uint64_t flag_epoch_ = 0;
+  Epoch epoch_ = 0;
+  std::vector<Epoch> bind_epoch_;               // per symbol
+  std::vector<Epoch> value_epoch_[kNameKinds];  // per value slot
+  Epoch current_epoch_[kNameKinds] = {};
+  Epoch flag_epoch_ = 0;
+  bool epochs_exhausted_ = false;
+  struct Lookup {
+    std::string_view name;
+    std::uint64_t hash = 0;
+    NameKind kind = NameKind::Vertex;
+    std::uint32_t symbol = kNone;
+  } last_;
+  std::vector<std::pair<std::size_t, std::uint32_t>> contour_;  // face(): token index, version
   std::vector<Recorder> recorders_;  // one per include being read
   std::unordered_map<FileId, Summary> summaries_;
   std::unordered_map<std::string, FileId> file_by_key_;
@@ -1635,6 +1683,7 @@ Model analyze(const std::string& path, std::string_view text, FileSource& files,
               const Options& options) {
   Model m;
   Interpreter in(m, files, options);
+  in.reserve(text.size());
   for (const std::string& p : options.preload) {
     std::string error;
     const LoadedFile* loaded = files.load(p, error);

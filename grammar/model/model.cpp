@@ -24,7 +24,7 @@ const Color& default_color() {
 
 std::uint32_t Model::find_symbol(NameKind kind, std::string_view name) const {
   for (std::size_t i = 0; i < symbols.size(); ++i)
-    if (symbols[i].kind == kind && symbols[i].name == name) return static_cast<std::uint32_t>(i);
+    if (symbols[i].name == name && kind_of(symbols[i]) == kind) return static_cast<std::uint32_t>(i);
   return kNone;
 }
 

@@ -198,6 +198,7 @@ struct Model {
   std::uint32_t current[kNameKinds] = {kNone, kNone, kNone};
   bool stopped = false;  // analysis ended at Options::stop_at
 
+  NameKind kind_of(const Symbol& s) const { return versions[s.first].kind; }
   // Looks a name up in one name space; kNone if absent. (Linear in the number of symbols: for
   // queries and tests, not for hot paths.)
   std::uint32_t find_symbol(NameKind kind, std::string_view name) const;

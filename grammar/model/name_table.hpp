@@ -1,8 +1,8 @@
 // An open-addressing hash map from names to dense indices, for the model's three name spaces.
 // Converter-style files define hundreds of thousands of unique vertex names and use each a few
-// times, so lookups and inserts are the fold's hottest path: the table stores only a 32-bit
-// hash and an index per slot (8 bytes), keys live with the caller, and nothing is allocated per
-// lookup.
+// times, so lookups and inserts are the fold's hottest path: the table stores only a 32-bit tag
+// and an index per slot (8 bytes), keys live with the caller (and are rehashed from there when
+// the table grows), and nothing is allocated per lookup.
 #pragma once
 
 #include <cstdint>
@@ -43,17 +43,17 @@ class NameTable {
     }
   }
 
-  // Adds `index` under `name`; the caller has checked that the name is absent.
-  void insert(std::uint64_t hash, std::uint32_t index) {
-    if ((count_ + 1) * 2 > slots_.size()) grow();
+  // Adds `index` under the name whose hash is `hash`; the caller has checked that the name is
+  // absent. `key_of` is as for find().
+  template <typename KeyOf>
+  void insert(std::uint64_t hash, std::uint32_t index, const KeyOf& key_of) {
+    if ((count_ + 1) * 2 > slots_.size()) grow(key_of);
     place(hash, index);
     ++count_;
   }
 
   std::size_t size() const { return count_; }
-  std::size_t memory_bytes() const {
-    return slots_.capacity() * sizeof(Slot) + hashes_.capacity() * 8;
-  }
+  std::size_t memory_bytes() const { return slots_.capacity() * sizeof(Slot); }
 
  private:
   struct Slot {
@@ -62,8 +62,6 @@ class NameTable {
   };
 
   void place(std::uint64_t hash, std::uint32_t index) {
-    if (index >= hashes_.size()) hashes_.resize(index + 1);
-    hashes_[index] = hash;
     for (std::size_t i = hash & mask_;; i = (i + 1) & mask_)
       if (slots_[i].index == kAbsent) {
         slots_[i] = {static_cast<std::uint32_t>(hash >> 32), index};
@@ -71,16 +69,16 @@ class NameTable {
       }
   }
 
-  void grow() {
+  template <typename KeyOf>
+  void grow(const KeyOf& key_of) {
     std::vector<Slot> old = std::move(slots_);
     slots_.assign(old.empty() ? 64 : old.size() * 2, Slot{});
     mask_ = slots_.size() - 1;
     for (const Slot& s : old)
-      if (s.index != kAbsent) place(hashes_[s.index], s.index);
+      if (s.index != kAbsent) place(hash_name(key_of(s.index)), s.index);
   }
 
   std::vector<Slot> slots_;
-  std::vector<std::uint64_t> hashes_;  // by index, for rehashing without the keys
   std::size_t mask_ = 0;
   std::size_t count_ = 0;
 };

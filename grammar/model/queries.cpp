@@ -54,7 +54,7 @@ Model analyze_until(const std::string& path, std::string_view text, FileSource& 
 std::vector<VisibleName> visible_names(const Model& stopped, NameKind kind) {
   std::vector<VisibleName> out;
   for (const Symbol& s : stopped.symbols)
-    if (s.kind == kind && s.latest != kNone && !stopped.versions[s.latest].unknown)
+    if (s.latest != kNone && stopped.kind_of(s) == kind && !stopped.versions[s.latest].unknown)
       out.push_back({s.name, s.latest});
   std::sort(out.begin(), out.end(),
             [](const VisibleName& a, const VisibleName& b) { return a.name < b.name; });

@@ -6,3 +6,6 @@ target_link_libraries(syntax_bench PRIVATE mgf_lint mgf_warnings)
 
 add_test(NAME bench.syntax COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_benchmarks.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(bench.syntax PROPERTIES LABELS bench TIMEOUT 1800)
+
+add_executable(model_bench model_bench.cpp)
+target_link_libraries(model_bench PRIVATE mgf_lint mgf_warnings)

@@ -12,4 +12,13 @@ if [ ! -s "$data/mesh_100mb.mgf" ]; then
   echo "generating $data/mesh_100mb.mgf ..."
   python3 "$gen" mesh --mb 100 -o "$data/mesh_100mb.mgf"
 fi
-"$build/tests/bench/syntax_bench" "$data/mesh_100mb.mgf" 7
+if [ ! -s "$data/mesh_r_100mb.mgf" ]; then
+  echo "generating $data/mesh_r_100mb.mgf ..."
+  python3 "$gen" mesh --mb 100 --names recycle -o "$data/mesh_r_100mb.mgf"
+fi
+status=0
+echo "== syntax layer (issue: foundation) =="
+"$build/tests/bench/syntax_bench" "$data/mesh_100mb.mgf" 7 || status=1
+echo "== full analysis (syntax + context model) =="
+"$build/tests/bench/model_bench" "$data/mesh_100mb.mgf" "$data/mesh_r_100mb.mgf" --runs 5 || status=1
+exit $status

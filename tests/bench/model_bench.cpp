@@ -1,0 +1,131 @@
+// Full analysis (syntax and the context model, as mgflint runs it) of large files, next to
+// `wc -l` on the same file in the same run: MB/s and peak memory. Each analysis runs in a forked
+// child so that its peak resident memory is its own; the child reports what the memory is:
+// anonymous (the model) or file-backed (the mapped input, which the page cache owns).
+//   usage: model_bench FILE... [--runs N]
+// Exits non-zero when a target is missed: at least 450 MB/s, and model memory below the input.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <spawn.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "grammar/model/model.hpp"
+#include "lint/disk_file_source.hpp"
+
+extern char** environ;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double time_wc(const std::string& file) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", 1, 0);
+  std::string prog = "wc", flag = "-l", path = file;
+  char* argv[] = {prog.data(), flag.data(), path.data(), nullptr};
+  const auto t0 = Clock::now();
+  pid_t pid;
+  if (posix_spawnp(&pid, "wc", &actions, nullptr, argv, environ) != 0) std::exit(2);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  posix_spawn_file_actions_destroy(&actions);
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+long status_kb(const char* field) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(field, 0) == 0) return std::atol(line.c_str() + std::string(field).size());
+  return -1;
+}
+
+struct Run {
+  double seconds;
+  long peak_kb, anon_kb, file_kb;
+  std::uint64_t lines;
+};
+
+// Analyses `path` in a child process; the child writes its figures into a pipe.
+Run analyse_in_child(const std::string& path) {
+  int fds[2];
+  if (pipe(fds) != 0) std::exit(2);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    mgf::lint::DiskFileSource disk;
+    std::string error;
+    const auto t0 = Clock::now();
+    const mgf::model::LoadedFile* f = disk.load(path, error);
+    if (!f) _exit(3);
+    mgf::model::Options o;
+    o.record_references = false;  // as mgflint runs it
+    o.main_key = f->key;
+    const mgf::model::Model m = mgf::model::analyze(path, f->text, disk, o);
+    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+    const std::string out = fmt::format("{} {} {} {} {}", s, status_kb("VmHWM:"), status_kb("RssAnon:"),
+                                        status_kb("RssFile:"), m.stats.logical_lines);
+    if (write(fds[1], out.data(), out.size()) < 0) _exit(4);
+    _exit(0);
+  }
+  close(fds[1]);
+  char buf[256] = {};
+  const ssize_t n = read(fds[0], buf, sizeof buf - 1);
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  Run r{};
+  if (n <= 0 || std::sscanf(buf, "%lf %ld %ld %ld %lu", &r.seconds, &r.peak_kb, &r.anon_kb, &r.file_kb,
+                            reinterpret_cast<unsigned long*>(&r.lines)) != 5) {
+    std::fprintf(stderr, "analysis of %s failed\n", path.c_str());
+    std::exit(2);
+  }
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> files;
+  int runs = 5;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--runs" && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
+    else files.emplace_back(argv[i]);
+  }
+  if (files.empty()) {
+    std::fprintf(stderr, "usage: model_bench FILE... [--runs N]\n");
+    return 2;
+  }
+  bool ok = true;
+  fmt::print("| input | MB | wc -l MB/s | analysis MB/s | ratio to wc | peak RSS MiB | model (anon) MiB | "
+             "mapped input MiB |\n|---|---|---|---|---|---|---|---|\n");
+  for (const std::string& path : files) {
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    const double mb = static_cast<double>(in.tellg()) / 1e6;
+    double best_wc = 1e300;
+    Run best{1e300, 0, 0, 0, 0};
+    for (int r = 0; r < runs; ++r) {  // alternating, so both see the same machine conditions
+      best_wc = std::min(best_wc, time_wc(path));
+      const Run x = analyse_in_child(path);
+      if (x.seconds < best.seconds) best = x;
+    }
+    const double rate = mb / best.seconds;
+    const double anon_mib = best.anon_kb / 1024.0;
+    fmt::print("| {} | {:.1f} | {:.0f} | {:.0f} | {:.3f} | {:.1f} | {:.1f} | {:.1f} |\n", path, mb, mb / best_wc,
+               rate, best_wc / best.seconds, best.peak_kb / 1024.0, anon_mib, best.file_kb / 1024.0);
+    ok &= rate >= 450 && anon_mib * 1.048576 < mb;
+  }
+  fmt::print("targets: analysis >= 450 MB/s; model memory below the input size: {}\n", ok ? "met" : "MISSED");
+  return ok ? 0 : 1;
+}
