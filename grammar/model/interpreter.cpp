@@ -11,6 +11,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+
+#include "grammar/model/huge_pages.hpp"
 #include "grammar/model/ies.hpp"
 #include "grammar/model/model.hpp"
 #include "grammar/model/name_table.hpp"
@@ -21,6 +23,7 @@
 
 namespace mgf::model {
 namespace {
+
 
 using syntax::Entity;
 using syntax::LogicalLine;
@@ -147,6 +150,11 @@ class Interpreter {
     m_.vertices.reserve(n);
     bind_epoch_.reserve(n);
     value_epoch_[index_of(NameKind::Vertex)].reserve(n);
+    advise_huge_pages(m_.versions);
+    advise_huge_pages(m_.symbols);
+    advise_huge_pages(m_.vertices);
+    advise_huge_pages(bind_epoch_);
+    advise_huge_pages(value_epoch_[index_of(NameKind::Vertex)]);
   }
 
  private:
@@ -525,7 +533,7 @@ class Interpreter {
       s = static_cast<std::uint32_t>(m_.symbols.size());
       m_.symbols.push_back({name, kNone, kNone});
       bind_epoch_.push_back(0);
-      table(k).insert(h, s, [&](std::uint32_t i) { return m_.symbols[i].name; });
+      table(k).insert(h, s);
       last_ = {name, h, k, s};
     }
     const auto v = static_cast<std::uint32_t>(m_.versions.size());

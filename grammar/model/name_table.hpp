@@ -1,28 +1,45 @@
 // An open-addressing hash map from names to dense indices, for the model's three name spaces.
 // Converter-style files define hundreds of thousands of unique vertex names and use each a few
 // times, so lookups and inserts are the fold's hottest path: the table stores only a 32-bit tag
-// and an index per slot (8 bytes), keys live with the caller (and are rehashed from there when
-// the table grows), and nothing is allocated per lookup.
+// and an index per slot (8 bytes), keys live with the caller, and nothing is allocated per
+// lookup. A slot's position is the top bits of its tag, so growing the table never goes back to
+// the keys (which would be a cache miss per name).
 #pragma once
 
+#include <bit>
 #include <cstdint>
+#include <cstring>
 #include <string_view>
 #include <vector>
 
+#include "grammar/model/huge_pages.hpp"
+
 namespace mgf::model {
 
-// 64-bit multiply-mix hash over the bytes of a short key. Not cryptographic.
+// 64-bit multiply-mix hash over the bytes of a short key. Not cryptographic. Keys are read in
+// whole words (the tail as two overlapping loads), since most names are shorter than 16 bytes.
 inline std::uint64_t hash_name(std::string_view s) {
-  std::uint64_t h = 0x9e3779b97f4a7c15ull ^ s.size();
-  std::size_t i = 0;
-  for (; i + 8 <= s.size(); i += 8) {
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const std::size_t n = s.size();
+  auto load = [](const unsigned char* q, std::size_t bytes) {
     std::uint64_t w = 0;
-    for (int k = 7; k >= 0; --k) w = (w << 8) | static_cast<unsigned char>(s[i + k]);
-    h = (h ^ w) * 0xff51afd7ed558ccdull;
+    std::memcpy(&w, q, bytes);
+    return w;
+  };
+  std::uint64_t h = 0x9e3779b97f4a7c15ull ^ n;
+  std::size_t i = 0;
+  for (; i + 8 < n; i += 8) {
+    h = (h ^ load(p + i, 8)) * 0xff51afd7ed558ccdull;
     h ^= h >> 32;
   }
-  std::uint64_t tail = 0;
-  for (std::size_t k = s.size(); k-- > i;) tail = (tail << 8) | static_cast<unsigned char>(s[k]);
+  const std::size_t rest = n - i;  // 0..8 bytes
+  std::uint64_t tail;
+  if (rest >= 4)
+    tail = load(p + i, 4) | (load(p + n - 4, 4) << 32);
+  else if (rest > 0)
+    tail = p[i] | (std::uint64_t{p[i + rest / 2]} << 8) | (std::uint64_t{p[n - 1]} << 16);
+  else
+    tail = 0;
   h = (h ^ tail) * 0xc4ceb9fe1a85ec53ull;
   return h ^ (h >> 29);
 }
@@ -36,7 +53,7 @@ class NameTable {
   std::uint32_t find(std::string_view name, std::uint64_t hash, const KeyOf& key_of) const {
     if (slots_.empty()) return kAbsent;
     const auto tag = static_cast<std::uint32_t>(hash >> 32);
-    for (std::size_t i = hash & mask_;; i = (i + 1) & mask_) {
+    for (std::size_t i = tag >> shift_;; i = (i + 1) & mask_) {
       const Slot& s = slots_[i];
       if (s.index == kAbsent) return kAbsent;
       if (s.tag == tag && key_of(s.index) == name) return s.index;
@@ -45,10 +62,9 @@ class NameTable {
 
   // Adds `index` under the name whose hash is `hash`; the caller has checked that the name is
   // absent. `key_of` is as for find().
-  template <typename KeyOf>
-  void insert(std::uint64_t hash, std::uint32_t index, const KeyOf& key_of) {
-    if ((count_ + 1) * 2 > slots_.size()) grow(key_of);
-    place(hash, index);
+  void insert(std::uint64_t hash, std::uint32_t index) {
+    if ((count_ + 1) * 2 > slots_.size()) grow();
+    place(static_cast<std::uint32_t>(hash >> 32), index);
     ++count_;
   }
 
@@ -61,25 +77,29 @@ class NameTable {
     std::uint32_t index = kAbsent;
   };
 
-  void place(std::uint64_t hash, std::uint32_t index) {
-    for (std::size_t i = hash & mask_;; i = (i + 1) & mask_)
+  void place(std::uint32_t tag, std::uint32_t index) {
+    for (std::size_t i = tag >> shift_;; i = (i + 1) & mask_)
       if (slots_[i].index == kAbsent) {
-        slots_[i] = {static_cast<std::uint32_t>(hash >> 32), index};
+        slots_[i] = {tag, index};
         return;
       }
   }
 
-  template <typename KeyOf>
-  void grow(const KeyOf& key_of) {
+  void grow() {
     std::vector<Slot> old = std::move(slots_);
-    slots_.assign(old.empty() ? 64 : old.size() * 2, Slot{});
-    mask_ = slots_.size() - 1;
+    const std::size_t size = old.empty() ? 64 : old.size() * 2;
+    slots_.reserve(size);
+    advise_huge_pages(slots_);
+    slots_.assign(size, Slot{});
+    mask_ = size - 1;
+    shift_ = 32 - std::countr_zero(size);
     for (const Slot& s : old)
-      if (s.index != kAbsent) place(hash_name(key_of(s.index)), s.index);
+      if (s.index != kAbsent) place(s.tag, s.index);
   }
 
   std::vector<Slot> slots_;
   std::size_t mask_ = 0;
+  int shift_ = 32;
   std::size_t count_ = 0;
 };
 

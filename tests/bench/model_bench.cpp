@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: model_bench FILE... [--runs N]\n");
     return 2;
   }
-  bool ok = true;
+  bool speed_ok = true, memory_ok = true;
   fmt::print("| input | MB | wc -l MB/s | analysis MB/s | ratio to wc | peak RSS MiB | model (anon) MiB | "
              "mapped input MiB |\n|---|---|---|---|---|---|---|---|\n");
   for (const std::string& path : files) {
@@ -124,8 +124,11 @@ int main(int argc, char** argv) {
     const double anon_mib = best.anon_kb / 1024.0;
     fmt::print("| {} | {:.1f} | {:.0f} | {:.0f} | {:.3f} | {:.1f} | {:.1f} | {:.1f} |\n", path, mb, mb / best_wc,
                rate, best_wc / best.seconds, best.peak_kb / 1024.0, anon_mib, best.file_kb / 1024.0);
-    ok &= rate >= 450 && anon_mib * 1.048576 < mb;
+    speed_ok &= rate >= 450;
+    memory_ok &= anon_mib * 1.048576 < mb;
   }
-  fmt::print("targets: analysis >= 450 MB/s; model memory below the input size: {}\n", ok ? "met" : "MISSED");
+  fmt::print("target analysis >= 450 MB/s: {}; target model memory below the input size: {}\n",
+             speed_ok ? "met" : "MISSED", memory_ok ? "met" : "MISSED");
+  const bool ok = speed_ok && memory_ok;
   return ok ? 0 : 1;
 }
