@@ -121,9 +121,9 @@ int main(int argc, char** argv) {
       if (x.seconds < best.seconds) best = x;
     }
     const double rate = mb / best.seconds;
-    const double anon_mib = best.anon_kb / 1024.0;
+    const double anon_mib = static_cast<double>(best.anon_kb) / 1024.0;
     fmt::print("| {} | {:.1f} | {:.0f} | {:.0f} | {:.3f} | {:.1f} | {:.1f} | {:.1f} |\n", path, mb, mb / best_wc,
-               rate, best_wc / best.seconds, best.peak_kb / 1024.0, anon_mib, best.file_kb / 1024.0);
+               rate, best_wc / best.seconds, static_cast<double>(best.peak_kb) / 1024.0, anon_mib, static_cast<double>(best.file_kb) / 1024.0);
     speed_ok &= rate >= 450;
     memory_ok &= anon_mib * 1.048576 < mb;
   }
