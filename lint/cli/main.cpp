@@ -115,8 +115,10 @@ int run_lint(const Options& o) {
       error_message(p);
       io_ok = false;
     }
-    if (o.dump_model) {
+    if (o.dump_model) {  // the exit status still says whether the scene has errors
       write_stdout(dump_model(m));
+      for (const std::vector<Diagnostic>& in_file : m.diagnostics)
+        for (const Diagnostic& d : in_file) errors += d.severity == Severity::Error;
       continue;
     }
     // The input's findings first, then those of the files it includes, in reading order. A
@@ -149,7 +151,7 @@ int run_lint(const Options& o) {
     ++files_seen;
     write_stdout(out);
   }
-  if (o.format == OutputFormat::Text && errors + warnings + notes > 0) {
+  if (o.format == OutputFormat::Text && !o.dump_model && errors + warnings + notes > 0) {
     auto plural = [](std::size_t n, std::string_view word) {
       return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s");
     };

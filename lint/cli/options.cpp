@@ -137,7 +137,8 @@ Options:
                       includes relative to P's directory
   --dump-model        print the resolved model of the single input as JSON
                       (names with every version and value, objects, includes,
-                      transforms, statistics) instead of findings
+                      transforms, statistics) instead of findings; the exit
+                      status is as for a normal run (schema: lint/MODEL_DUMP.md)
   --list-rules[=FMT]  print the rule catalog (text table, or markdown with the
                       full documentation of every rule) and exit
   --explain CODE      print the documentation of one rule (by code such as MGF101

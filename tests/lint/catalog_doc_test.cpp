@@ -15,6 +15,17 @@ TEST(CatalogDoc, RulesMarkdownIsUpToDate) {
       << "lint/RULES.md is stale: run `mgflint --list-rules=markdown > lint/RULES.md`";
 }
 
+// The README's rule tables are written by hand (they say more than the one-line summaries); this
+// keeps them complete: every rule appears as `| CODE | name | severity |`.
+TEST(CatalogDoc, ReadmeListsEveryRule) {
+  const std::string readme = test::read_file(std::string(MGF_SOURCE_DIR) + "/README.md");
+  for (const RuleInfo& r : rule_catalog()) {
+    const std::string row = std::string("| ") + std::string(r.code) + " | " + std::string(r.name) + " | " +
+                            std::string(severity_name(r.default_severity)) + " |";
+    EXPECT_NE(readme.find(row), std::string::npos) << "README.md has no row " << row;
+  }
+}
+
 TEST(CatalogDoc, TableHasOneLinePerRule) {
   const std::string t = catalog_table();
   EXPECT_EQ(static_cast<std::size_t>(std::count(t.begin(), t.end(), '\n')),

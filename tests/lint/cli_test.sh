@@ -36,6 +36,11 @@ expect 1 "errors" "$mgflint" "$examples/arguments.mgf"
 expect 1 "directory with errors" "$mgflint" "$examples"
 contains "$tmp/out" "typos.mgf" "directories are searched"
 
+expect 0 "dump of a clean scene" "$mgflint" --dump-model "$examples/cube_room.mgf"
+contains "$tmp/out" '"schema": "mgflint-model"' "the dump is JSON with its schema"
+expect 1 "dump of a scene with errors still says so" "$mgflint" --dump-model "$examples/arguments.mgf"
+contains "$tmp/out" '"schema": "mgflint-model"' "a scene with errors is still dumped"
+
 printf 'p 0 0\n' | "$mgflint" --format=gcc - >"$tmp/out"
 [ $? = 1 ] || { echo "FAIL: stdin exit status"; failures=$((failures + 1)); }
 contains "$tmp/out" "<stdin>:1:1: error:" "stdin findings are named <stdin>"
