@@ -20,8 +20,8 @@ TEST(CatalogDoc, RulesMarkdownIsUpToDate) {
 TEST(CatalogDoc, ReadmeListsEveryRule) {
   const std::string readme = test::read_file(std::string(MGF_SOURCE_DIR) + "/README.md");
   for (const RuleInfo& r : rule_catalog()) {
-    const std::string row = std::string("| ") + std::string(r.code) + " | " + std::string(r.name) + " | " +
-                            std::string(severity_name(r.default_severity)) + " |";
+    const std::string row = std::string("| ") + std::string(r.code) + " | " + std::string(r.name) +
+                            " | " + std::string(severity_name(r.default_severity)) + " |";
     EXPECT_NE(readme.find(row), std::string::npos) << "README.md has no row " << row;
   }
 }
