@@ -12,3 +12,10 @@ add_library(mgf_grammar STATIC
 )
 target_include_directories(mgf_grammar PUBLIC ${MGF_SOURCE_ROOT})
 target_link_libraries(mgf_grammar PUBLIC fmt::fmt PRIVATE mgf_warnings)
+
+# Numerics on demand (issue 4): colour, transforms, geometry. The model links them through
+# mgf_grammar.
+add_subdirectory(numerics)
+add_subdirectory(geometry)
+add_subdirectory(color)
+target_link_libraries(mgf_grammar PUBLIC mgf_color mgf_geometry)

@@ -1,0 +1,124 @@
+#include "grammar/geometry/face.hpp"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "grammar/geometry/predicates.hpp"
+#include "grammar/numerics/work_counters.hpp"
+
+namespace mgf::geometry {
+namespace {
+
+constexpr double kU = 0x1p-53;
+
+Vec3 centroid(std::span<const Vec3> v) {
+  // Mean relative to the first vertex: keeps precision when all vertices are far from the origin.
+  Vec3 sum;
+  for (const Vec3& p : v) sum = sum + (p - v[0]);
+  const double n = static_cast<double>(v.size());
+  return v[0] + Vec3{sum.x / n, sum.y / n, sum.z / n};
+}
+
+}  // namespace
+
+Vec3 newell_vector(std::span<const Vec3> v) {
+  if (v.size() < 3) return {};
+  const Vec3 c = centroid(v);
+  Vec3 n;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec3 a = v[i] - c, b = v[(i + 1) % v.size()] - c;
+    n = n + Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
+  }
+  return n;
+}
+
+double resolvable_length(double magnitude) {
+  const double m = std::fabs(magnitude);
+  if (!std::isfinite(m)) return m;
+  // ulp(m) = 2^(ilogb(m) - 52) for normal m; the subnormal spacing below that.
+  const double ulp = m < 0x1p-1022 ? 0x1p-1074 : std::scalbn(1.0, std::ilogb(m) - 52);
+  return 64 * ulp;
+}
+
+FaceAnalysis analyze_face(std::span<const Vec3> v, FaceTolerances tol) {
+  ++numerics::work_counters().face_analyses;
+  FaceAnalysis r;
+  if (v.size() < 3) {
+    r.issues |= kFaceTooFewVertices | kFaceDegenerate;
+    return r;
+  }
+  for (const Vec3& p : v)
+    if (!is_finite(p)) {
+      r.issues |= kFaceNonFinite;
+      return r;
+    }
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (v[i] == v[(i + 1) % v.size()]) r.issues |= kFaceRepeatedVertex;
+
+  // Work relative to the centroid and scaled by a power of two so that the largest offset is
+  // about 1: exact, and it keeps squares and products in range for any face size.
+  const Vec3 c = centroid(v);
+  double extent = 0;
+  for (const Vec3& p : v) extent = std::fmax(extent, max_abs(p - c));
+  if (!std::isfinite(extent)) {
+    r.issues |= kFaceNonFinite;  // offsets beyond the double range
+    return r;
+  }
+  const int e = extent > 0 ? std::ilogb(extent) : 0;
+  std::vector<Vec3> s(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec3 d = v[i] - c;
+    s[i] = {std::scalbn(d.x, -e), std::scalbn(d.y, -e), std::scalbn(d.z, -e)};
+  }
+  Vec3 lo = s[0], hi = s[0];
+  for (const Vec3& p : s)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::fmin(lo[k], p[k]);
+      hi[k] = std::fmax(hi[k], p[k]);
+    }
+  const double diameter = length(hi - lo);
+  Vec3 n;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const Vec3 a = s[i], b = s[(i + 1) % s.size()];
+    n = n + Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
+  }
+  const double area = length(n) / 2;
+  // Results in the caller's units; saturated rather than infinite for faces beyond 1e154.
+  auto unscale = [](double x, int k) {
+    const double y = std::scalbn(x, k);
+    return std::isfinite(y) ? y : std::numeric_limits<double>::max();
+  };
+  r.area = unscale(area, 2 * e);
+  r.diameter = unscale(diameter, e);
+
+  const double m = static_cast<double>(v.size());
+  const double d2 = diameter * diameter;
+  if (2 * area <= 8 * m * kU * d2)
+    r.issues |= kFaceDegenerate;
+  else if (area < tol.sliver * d2)
+    r.issues |= kFaceSliver;
+
+  // Exact collinearity, on the caller's coordinates (the predicates rescale by themselves).
+  std::size_t j = 1;
+  while (j < v.size() && v[j] == v[0]) ++j;
+  bool all_collinear = true;
+  for (std::size_t i = j + 1; i < v.size() && all_collinear; ++i)
+    if (!collinear(v[0], v[j], v[i])) all_collinear = false;
+  if (all_collinear) r.issues |= kFaceCollinear | kFaceDegenerate;
+  if (collinear(v[0], v[1], v[2])) r.issues |= kFaceFirstThreeCollinear;
+
+  if (!(r.issues & kFaceDegenerate)) {
+    if (const auto unit = normalize(n)) {
+      r.normal = *unit;
+      double dmax = 0;
+      for (const Vec3& p : s) dmax = std::fmax(dmax, std::fabs(dot(p, r.normal)));
+      r.max_plane_distance = unscale(dmax, e);
+      if (dmax > tol.plane * diameter) r.issues |= kFaceNonPlanar;
+    }
+  }
+  if (r.issues & kFaceDegenerate) r.issues &= ~kFaceSliver;
+  return r;
+}
+
+}  // namespace mgf::geometry

@@ -1,0 +1,280 @@
+#include "grammar/geometry/holes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "grammar/geometry/face.hpp"
+#include "grammar/geometry/predicates.hpp"
+#include "grammar/numerics/work_counters.hpp"
+
+namespace mgf::geometry {
+namespace {
+
+constexpr double kU = 0x1p-53;
+
+// The coordinate pair that keeps the orientation of a polygon with normal n.
+bool projection_axes(Vec3 n, int& p, int& q) {
+  int k = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::fabs(n[i]) > std::fabs(n[k])) k = i;
+  if (n[k] == 0) return false;
+  p = n[k] > 0 ? (k + 1) % 3 : (k + 2) % 3;
+  q = n[k] > 0 ? (k + 2) % 3 : (k + 1) % 3;
+  return true;
+}
+
+// p lies within the bounding box of segment ab (for points known to be collinear with it).
+bool within(Vec2 a, Vec2 b, Vec2 p) {
+  return std::fmin(a.x, b.x) <= p.x && p.x <= std::fmax(a.x, b.x) && std::fmin(a.y, b.y) <= p.y &&
+         p.y <= std::fmax(a.y, b.y);
+}
+
+bool on_segment(Vec2 a, Vec2 b, Vec2 p) {
+  return orient2d(a, b, p) == 0 && within(a, b, p);
+}
+
+// Closed segments ab and cd share at least one point.
+bool segments_meet(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const int o1 = orient2d(a, b, c), o2 = orient2d(a, b, d);
+  const int o3 = orient2d(c, d, a), o4 = orient2d(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  return (o1 == 0 && within(a, b, c)) || (o2 == 0 && within(a, b, d)) ||
+         (o3 == 0 && within(c, d, a)) || (o4 == 0 && within(c, d, b));
+}
+
+double signed_area(std::span<const Vec2> pts, std::span<const std::uint32_t> ids) {
+  double a = 0;
+  const Vec2 o = pts[ids[0]];
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const Vec2 p = pts[ids[i]], q = pts[ids[(i + 1) % ids.size()]];
+    a += (p.x - o.x) * (q.y - o.y) - (q.x - o.x) * (p.y - o.y);
+  }
+  return a / 2;
+}
+
+double diameter2(std::span<const Vec2> pts, std::span<const std::uint32_t> ids) {
+  Vec2 lo = pts[ids[0]], hi = lo;
+  for (std::uint32_t i : ids) {
+    lo = {std::fmin(lo.x, pts[i].x), std::fmin(lo.y, pts[i].y)};
+    hi = {std::fmax(hi.x, pts[i].x), std::fmax(hi.y, pts[i].y)};
+  }
+  return (hi.x - lo.x) * (hi.x - lo.x) + (hi.y - lo.y) * (hi.y - lo.y);
+}
+
+// Winding number of p with respect to the closed polygon ids (p not on its boundary).
+int winding(std::span<const Vec2> pts, std::span<const std::uint32_t> ids, Vec2 p) {
+  int w = 0;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const Vec2 a = pts[ids[i]], b = pts[ids[(i + 1) % ids.size()]];
+    if (a.y <= p.y) {
+      if (b.y > p.y && orient2d(a, b, p) > 0) ++w;
+    } else if (b.y <= p.y && orient2d(a, b, p) < 0) {
+      --w;
+    }
+  }
+  return w;
+}
+
+struct Splicer {
+  std::span<const Vec2> pt;
+  std::vector<std::uint32_t> cur;                 // the polygon built so far
+  std::vector<std::vector<std::uint32_t>> holes;  // remaining holes, clockwise
+
+  // Direction from vertex position i toward m leaves into the polygon's interior.
+  bool in_wedge(std::size_t i, Vec2 m) const {
+    const std::size_t n = cur.size();
+    const Vec2 p = pt[cur[(i + n - 1) % n]], v = pt[cur[i]], q = pt[cur[(i + 1) % n]];
+    const int o = orient2d(p, v, q), a = orient2d(p, v, m), b = orient2d(v, q, m);
+    if (o > 0) return a > 0 && b > 0;
+    if (o < 0) return a > 0 || b > 0;
+    if (p == v || q == v) return false;
+    const bool straight = within(p, q, v);  // collinear: v between p and q, else a spike
+    return straight && a > 0;
+  }
+
+  // Segment m-v meets the edge a-b anywhere other than at the shared endpoint `shared`.
+  static bool blocks(Vec2 m, Vec2 v, Vec2 a, Vec2 b, Vec2 shared) {
+    if (a == shared || b == shared) {
+      const Vec2 other = a == shared ? b : a;
+      if (other == shared) return false;
+      const Vec2 far = shared == v ? m : v;  // the segment's other end
+      return on_segment(m, v, other) || on_segment(a, b, far);
+    }
+    return segments_meet(m, v, a, b);
+  }
+
+  bool visible(std::uint32_t mid, std::size_t i, std::size_t hole) const {
+    const Vec2 m = pt[mid], v = pt[cur[i]];
+    if (m == v || !in_wedge(i, m)) return false;
+    for (std::size_t j = 0; j < cur.size(); ++j)
+      if (blocks(m, v, pt[cur[j]], pt[cur[(j + 1) % cur.size()]], v)) return false;
+    for (std::size_t h = 0; h < holes.size(); ++h) {
+      const auto& c = holes[h];
+      for (std::size_t j = 0; j < c.size(); ++j) {
+        const Vec2 a = pt[c[j]], b = pt[c[(j + 1) % c.size()]];
+        if (h == hole ? blocks(m, v, a, b, m) : segments_meet(m, v, a, b)) return false;
+      }
+    }
+    return true;
+  }
+
+  // Bridges hole `h` into `cur`; false if no visible vertex exists (then joined at the nearest).
+  bool bridge(std::size_t h) {
+    const std::vector<std::uint32_t> hole = holes[h];
+    std::size_t mi = 0;
+    for (std::size_t j = 1; j < hole.size(); ++j) {
+      const Vec2 a = pt[hole[j]], b = pt[hole[mi]];
+      if (a.x > b.x || (a.x == b.x && a.y > b.y)) mi = j;
+    }
+    const Vec2 m = pt[hole[mi]];
+    std::vector<std::size_t> order(cur.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    auto d2 = [&](std::size_t i) {
+      const Vec2 v = pt[cur[i]];
+      return (v.x - m.x) * (v.x - m.x) + (v.y - m.y) * (v.y - m.y);
+    };
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return d2(a) < d2(b); });
+    std::size_t at = order.front();
+    bool found = false;
+    for (std::size_t i : order)
+      if (visible(hole[mi], i, h)) {
+        at = i;
+        found = true;
+        break;
+      }
+    std::vector<std::uint32_t> out;
+    out.reserve(cur.size() + hole.size() + 2);
+    out.insert(out.end(), cur.begin(), cur.begin() + static_cast<std::ptrdiff_t>(at) + 1);
+    for (std::size_t j = 0; j <= hole.size(); ++j) out.push_back(hole[(mi + j) % hole.size()]);
+    out.insert(out.end(), cur.begin() + static_cast<std::ptrdiff_t>(at), cur.end());
+    cur = std::move(out);
+    holes.erase(holes.begin() + static_cast<std::ptrdiff_t>(h));
+    return found;
+  }
+};
+
+}  // namespace
+
+SplicedFace splice_holes(std::span<const Vec3> vertices,
+                         std::span<const std::uint32_t> contour_sizes) {
+  ++numerics::work_counters().hole_splices;
+  SplicedFace r;
+  std::size_t total = 0;
+  for (std::uint32_t n : contour_sizes) {
+    if (n < 3) r.issues |= kHoleTooFewVertices;
+    total += n;
+  }
+  if (contour_sizes.empty() || total > vertices.size()) r.issues |= kHoleTooFewVertices;
+  for (const Vec3& v : vertices)
+    if (!is_finite(v)) r.issues |= kHoleNonFinite;
+  if (r.issues) return r;
+
+  std::vector<std::vector<std::uint32_t>> contours;
+  std::uint32_t next = 0;
+  for (std::uint32_t n : contour_sizes) {
+    std::vector<std::uint32_t> c(n);
+    std::iota(c.begin(), c.end(), next);
+    next += n;
+    contours.push_back(std::move(c));
+  }
+  int p = 0, q = 1;
+  if (!projection_axes(newell_vector(vertices.first(contour_sizes[0])), p, q)) {
+    r.issues |= kHoleDegenerate;
+    return r;
+  }
+  std::vector<Vec2> pt(total);
+  for (std::size_t i = 0; i < total; ++i) pt[i] = {vertices[i][p], vertices[i][q]};
+
+  // Outline counter-clockwise by construction of the projection; holes must be clockwise.
+  for (std::size_t c = 0; c < contours.size(); ++c) {
+    const double a = signed_area(pt, contours[c]);
+    const double m = static_cast<double>(contours[c].size());
+    if (!(std::fabs(2 * a) > 8 * m * kU * diameter2(pt, contours[c]))) {
+      r.issues |= kHoleDegenerate;
+      if (c == 0) return r;
+      continue;
+    }
+    if (c > 0 && a > 0) {
+      r.issues |= kHoleReversed;
+      std::reverse(contours[c].begin(), contours[c].end());
+    }
+  }
+  // Contours must be disjoint, and every hole inside the outline and outside the other holes.
+  for (std::size_t c1 = 0; c1 < contours.size(); ++c1)
+    for (std::size_t c2 = c1 + 1; c2 < contours.size(); ++c2)
+      for (std::size_t i = 0; i < contours[c1].size(); ++i)
+        for (std::size_t j = 0; j < contours[c2].size(); ++j) {
+          const auto& a = contours[c1];
+          const auto& b = contours[c2];
+          if (segments_meet(pt[a[i]], pt[a[(i + 1) % a.size()]], pt[b[j]],
+                            pt[b[(j + 1) % b.size()]]))
+            r.issues |= kHoleContoursCross;
+        }
+  if (!(r.issues & kHoleContoursCross)) {
+    for (std::size_t c = 1; c < contours.size(); ++c) {
+      const Vec2 probe = pt[contours[c][0]];
+      if (winding(pt, contours[0], probe) == 0) r.issues |= kHoleOutside;
+      for (std::size_t o = 1; o < contours.size(); ++o)
+        if (o != c && winding(pt, contours[o], probe) != 0) r.issues |= kHoleOutside;
+    }
+  }
+
+  Splicer s{pt, contours[0], {contours.begin() + 1, contours.end()}};
+  while (!s.holes.empty()) {
+    // The hole whose extreme vertex lies furthest in +x (then +y) goes first.
+    std::size_t best = 0;
+    auto extreme = [&](const std::vector<std::uint32_t>& h) {
+      Vec2 e = pt[h[0]];
+      for (std::uint32_t i : h)
+        if (pt[i].x > e.x || (pt[i].x == e.x && pt[i].y > e.y)) e = pt[i];
+      return e;
+    };
+    for (std::size_t h = 1; h < s.holes.size(); ++h) {
+      const Vec2 a = extreme(s.holes[h]), b = extreme(s.holes[best]);
+      if (a.x > b.x || (a.x == b.x && a.y > b.y)) best = h;
+    }
+    if (!s.bridge(best)) r.issues |= kHoleBridgeFailed;
+  }
+  r.order = std::move(s.cur);
+  return r;
+}
+
+std::vector<std::uint32_t> reference_hole_splice(std::span<const std::uint32_t> contour_sizes) {
+  std::vector<std::uint32_t> out;
+  if (contour_sizes.empty()) return out;
+  for (std::uint32_t i = 0; i < contour_sizes[0]; ++i) out.push_back(i);
+  std::uint32_t start = contour_sizes[0];
+  for (std::size_t c = 1; c < contour_sizes.size(); ++c) {
+    const std::uint32_t n = contour_sizes[c];
+    if (n == 0) continue;
+    out.push_back(start + n - 1);
+    for (std::uint32_t i = 0; i < n; ++i) out.push_back(start + i);
+    start += n;
+  }
+  if (contour_sizes.size() > 1 && contour_sizes[0] > 0) out.push_back(contour_sizes[0] - 1);
+  return out;
+}
+
+bool has_proper_crossing(std::span<const Vec3> vertices, std::span<const std::uint32_t> order) {
+  const std::size_t n = order.size();
+  if (n < 4) return false;
+  std::vector<Vec3> poly;
+  for (std::uint32_t i : order) poly.push_back(vertices[i]);
+  int p = 0, q = 1;
+  if (!projection_axes(newell_vector(poly), p, q)) return false;
+  std::vector<Vec2> pt(n);
+  for (std::size_t i = 0; i < n; ++i) pt[i] = {poly[i][p], poly[i][q]};
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
+      const Vec2 a = pt[i], b = pt[(i + 1) % n], c = pt[j], d = pt[(j + 1) % n];
+      const int o1 = orient2d(a, b, c), o2 = orient2d(a, b, d);
+      const int o3 = orient2d(c, d, a), o4 = orient2d(c, d, b);
+      if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+    }
+  return false;
+}
+
+}  // namespace mgf::geometry

@@ -1,0 +1,4 @@
+# Shared base of the numerics libraries: work counters and the memo used for lazy evaluation.
+add_library(mgf_numerics STATIC work_counters.cpp)
+target_include_directories(mgf_numerics PUBLIC ${MGF_SOURCE_ROOT})
+target_link_libraries(mgf_numerics PRIVATE mgf_warnings)
