@@ -25,12 +25,22 @@ Vec3 centroid(std::span<const Vec3> v) {
 Vec3 newell_vector(std::span<const Vec3> v) {
   if (v.size() < 3) return {};
   const Vec3 c = centroid(v);
+  // Relative to the centroid and scaled by a power of two (exact), so that the products cannot
+  // overflow or underflow when the area itself is representable.
+  double extent = 0;
+  for (const Vec3& p : v) extent = std::fmax(extent, max_abs(p - c));
+  if (!(extent > 0) || !std::isfinite(extent)) return {};
+  const int e = std::ilogb(extent);
+  auto scaled = [&](const Vec3& p) {
+    const Vec3 d = p - c;
+    return Vec3{std::scalbn(d.x, -e), std::scalbn(d.y, -e), std::scalbn(d.z, -e)};
+  };
   Vec3 n;
   for (std::size_t i = 0; i < v.size(); ++i) {
-    const Vec3 a = v[i] - c, b = v[(i + 1) % v.size()] - c;
+    const Vec3 a = scaled(v[i]), b = scaled(v[(i + 1) % v.size()]);
     n = n + Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
   }
-  return n;
+  return {std::scalbn(n.x, 2 * e), std::scalbn(n.y, 2 * e), std::scalbn(n.z, 2 * e)};
 }
 
 double resolvable_length(double magnitude) {

@@ -60,7 +60,8 @@ struct FaceAnalysis {
 FaceAnalysis analyze_face(std::span<const Vec3> vertices, FaceTolerances tolerances = {});
 
 // The Newell vector (twice the vector area) of a closed polygon, computed relative to the
-// centroid. Not normalised; zero for fewer than 3 vertices.
+// centroid and rescaled by a power of two, so it is finite whenever the area is. Not normalised;
+// zero for fewer than 3 vertices or non-finite input.
 Vec3 newell_vector(std::span<const Vec3> vertices);
 
 // Smallest length that is still resolvable at coordinate magnitude `magnitude`: 2^6 ulp. A feature

@@ -29,6 +29,12 @@ double magnitude(std::initializer_list<Vec3> points) {
   return m;
 }
 
+// The primitive's coordinates plus its size, or its area, leave the double range: nothing about it
+// can be computed (its extent or area would be infinite).
+bool beyond_range(double magnitude, double size, double area) {
+  return !std::isfinite(magnitude + size) || !std::isfinite(area);
+}
+
 void check_reference_rounding(std::uint32_t& issues, std::initializer_list<double> lengths) {
   for (double l : lengths)
     if (l != 0 && std::fabs(l) <= kReferenceTiny) issues |= kPrimReferenceRounds;
@@ -38,6 +44,8 @@ std::uint32_t check(const Sphere& s) {
   std::uint32_t i = 0;
   if (!is_finite(s.center) || !finite(s.radius)) return kPrimNonFinite;
   if (s.radius == 0) return kPrimZeroRadius;
+  if (beyond_range(max_abs(s.center), std::fabs(s.radius), 4 * kPi * s.radius * s.radius))
+    return kPrimNonFinite;
   if (s.radius < 0) i |= kPrimInward;
   if (collapses_at(std::fabs(s.radius), max_abs(s.center))) i |= kPrimCollapses;
   check_reference_rounding(i, {s.radius});
@@ -55,6 +63,9 @@ std::uint32_t check(const Cone& c) {
   if (!finite(axis)) return kPrimNonFinite;  // the axis itself exceeds the double range
   const double a1 = std::fabs(c.r1), a2 = std::fabs(c.r2);
   const double big = std::fmax(a1, a2), small = std::fmin(a1, a2);
+  if (beyond_range(magnitude({c.p1, c.p2}), std::fmax(axis, big),
+                   kPi * (a1 + a2) * std::hypot(axis, a1 - a2)))
+    return kPrimNonFinite;
   if (c.r1 < 0 || c.r2 < 0) i |= kPrimInward;
   if (small > 0 && small < kRelativeTiny * big) i |= kPrimNearApex;
   if (axis < kRelativeTiny * big) i |= kPrimShortAxis;
@@ -78,6 +89,7 @@ std::uint32_t check(const Ring& r) {
   if (!normalize(r.normal)) i |= kPrimMissingNormal;
   if (r.rmin < 0 || r.rmin >= r.rmax) i |= kPrimBadRadii;
   if (i) return i;
+  if (beyond_range(max_abs(r.center), r.rmax, kPi * r.rmax * r.rmax)) return kPrimNonFinite;
   const double at = max_abs(r.center);
   if (collapses_at(r.rmax - r.rmin, at) || (r.rmin > 0 && collapses_at(r.rmin, at)))
     i |= kPrimCollapses;
@@ -99,7 +111,8 @@ std::uint32_t check(const Torus& t) {
     if (s < 0) i |= kPrimInward;
   }
   if (i & kPrimitiveErrors) return i;
-  const double a = std::fabs(t.rmax - t.rmin) / 2, big_r = std::fabs(t.rmin + t.rmax) / 2;
+  const double a = std::fabs(t.rmax / 2 - t.rmin / 2), big_r = std::fabs(t.rmin / 2 + t.rmax / 2);
+  if (beyond_range(max_abs(t.center), big_r + a, 4 * kPi * kPi * big_r * a)) return kPrimNonFinite;
   if (a < kRelativeTiny * big_r) i |= kPrimThinTorus;
   if (collapses_at(a, max_abs(t.center))) i |= kPrimCollapses;
   check_reference_rounding(i, {t.rmin});
@@ -114,6 +127,12 @@ std::uint32_t check(const Prism& p) {
   if (p.length == 0) i |= kPrimZeroLength;
   if (p.base.size() < 3) return i | kPrimDegenerateBase;
   const FaceAnalysis f = analyze_face(p.base);
+  double base_at = 0;
+  for (const Vec3& v : p.base) base_at = std::fmax(base_at, max_abs(v));
+  if (f.issues & kFaceNonFinite ||
+      beyond_range(base_at, f.diameter + std::fabs(p.length),
+                   4 * f.diameter * (f.diameter + std::fabs(p.length))))
+    return kPrimNonFinite;
   if (f.issues & (kFaceDegenerate | kFaceNonFinite)) i |= kPrimDegenerateBase;
   if (f.issues & kFaceNonPlanar) i |= kPrimNonPlanarBase;
   if (p.length < 0) i |= kPrimInward;
@@ -357,18 +376,18 @@ Box surface_extent(const Primitive& prim) {
     }
   };
   if (check_primitive(prim) & kPrimitiveErrors) {
-    if (const auto* pr = std::get_if<Prism>(&prim))
-      return point_box(pr->base.empty() ? Vec3{} : pr->base[0]);
-    return std::visit(
-        [](const auto& x) -> Box {
+    // A point of the primitive, or the origin when even that is not finite.
+    const Vec3 at = std::visit(
+        [](const auto& x) -> Vec3 {
           if constexpr (requires { x.center; })
-            return point_box(x.center);
+            return x.center;
           else if constexpr (requires { x.p1; })
-            return point_box(x.p1);
+            return x.p1;
           else
-            return point_box({});
+            return x.base.empty() ? Vec3{} : x.base[0];
         },
         prim);
+    return point_box(is_finite(at) ? at : Vec3{});
   }
   return std::visit(V{}, prim);
 }

@@ -99,8 +99,8 @@ struct Box {
 // errors.
 double surface_area(const Primitive& p);
 
-// Axis-aligned bounding box of the true surface. Degenerate (lo = hi = first point) for primitives
-// with errors.
+// Axis-aligned bounding box of the true surface. Degenerate (lo = hi = a point of the primitive, or
+// the origin if that is not finite) for primitives with errors.
 Box surface_extent(const Primitive& p);
 
 // Divisions per quarter circle for which the inscribed mesh deviates from the surface by at most

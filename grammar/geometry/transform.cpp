@@ -177,6 +177,21 @@ Complex divide(Complex a, Complex b) {  // Smith's algorithm: no needless overfl
 //   z^n - 1 = ((s^n - 1)cos nθ - 2 sin²(nθ/2)) + i s^n sin nθ
 Complex geometric_complex(double s, double theta, double n) {
   if (n == 0) return {0, 0};
+  const double r = std::fmod(theta, 360.0);
+  if (s == 1 && std::fmod(r, 90.0) == 0) {
+    // z is 1, i, -1 or -i: the powers repeat every 4 terms and a full period sums to 0 (or to 4
+    // for z = 1), so the sum is a small Gaussian integer, computed exactly.
+    const int q = ((static_cast<int>(r / 90) % 4) + 4) % 4;
+    if (q == 0) return {n, 0};
+    const Complex unit[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+    Complex sum{0, 0};
+    const int rest = static_cast<int>(std::fmod(n, 4.0));
+    for (int j = 0; j < rest; ++j) {
+      sum.re += unit[(q * j) % 4].re;
+      sum.im += unit[(q * j) % 4].im;
+    }
+    return sum;
+  }
   double st, ct, sh, ch;
   sincos_degrees2(theta, 0, st, ct);
   sincos_degrees2(theta / 2, 0, sh, ch);

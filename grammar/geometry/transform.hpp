@@ -78,6 +78,8 @@ struct Transform {
   // No error issue: the entries are finite and the transform is invertible.
   bool valid() const { return (issues & kTransformErrors) == 0; }
 
+  // Applying a valid transform to a finite point can still overflow (1e308 scaled by 2): callers
+  // check is_finite() on results that come from user coordinates.
   Vec3 point(Vec3 p) const;   // p·m + t
   Vec3 vector(Vec3 v) const;  // v·m (directions between points, not normalised)
   Vec3 normal(Vec3 n) const;  // n·Q: rotated and mirrored, length preserved

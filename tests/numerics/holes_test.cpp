@@ -1,0 +1,178 @@
+// fh hole splicing (numerics.md §3.3, T-geom-3; §2 row 31): for 1e4 random simple outlines with
+// 1-5 disjoint holes in any vertex order, the spliced polygon has no proper crossing under exact
+// orient2d and the right area; the reference's splice of the two-hole example crosses itself.
+#include "grammar/geometry/holes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <vector>
+
+#include "grammar/geometry/face.hpp"
+#include "grammar/geometry/transform.hpp"
+#include "grammar/numerics/work_counters.hpp"
+
+namespace mgf::geometry {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double polygon_area(const std::vector<Vec3>& v, const std::vector<std::uint32_t>& order) {
+  std::vector<Vec3> p;
+  for (std::uint32_t i : order) p.push_back(v[i]);
+  return length(newell_vector(p)) / 2;
+}
+
+struct Scene {
+  std::vector<Vec3> vertices;
+  std::vector<std::uint32_t> sizes;
+  double expected_area = 0;
+};
+
+// A star-shaped outline (counter-clockwise) around the origin with vertices at radius >= 1.05 no
+// more than 54° apart (so every edge stays outside radius 0.93),
+// with holes: small polygons in disjoint cells inside the unit disc, in random orientation and
+// starting vertex, then the whole face moved into a random plane.
+Scene random_scene(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  Scene s;
+  const int n = 12 + static_cast<int>(u(rng) * 16);
+  std::vector<Vec3> outline;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * kPi * (i + 0.8 * u(rng)) / n;
+    const double r = 1.05 + u(rng);
+    outline.push_back({r * std::cos(a), r * std::sin(a), 0});
+  }
+  s.vertices = outline;
+  s.sizes.push_back(static_cast<std::uint32_t>(n));
+  s.expected_area = polygon_area(outline, [&] {
+    std::vector<std::uint32_t> o(outline.size());
+    std::iota(o.begin(), o.end(), 0u);
+    return o;
+  }());
+  // Holes of radius <= 0.2 centred on a 3x3 grid of step 0.45: disjoint, and within radius 0.84.
+  const int holes = 1 + static_cast<int>(u(rng) * 5);
+  std::vector<int> cells(9);
+  std::iota(cells.begin(), cells.end(), 0);
+  std::shuffle(cells.begin(), cells.end(), rng);
+  for (int h = 0; h < holes; ++h) {
+    const double cx = -0.45 + 0.45 * (cells[h] % 3), cy = -0.45 + 0.45 * (cells[h] / 3);
+    const int m = 3 + static_cast<int>(u(rng) * 6);
+    std::vector<Vec3> hole;
+    for (int i = 0; i < m; ++i) {
+      const double a = 2 * kPi * (i + 0.7 * u(rng)) / m;
+      const double r = 0.05 + 0.15 * u(rng);
+      hole.push_back({cx + r * std::cos(a), cy + r * std::sin(a), 0});
+    }
+    std::vector<std::uint32_t> o(hole.size());
+    std::iota(o.begin(), o.end(), 0u);
+    s.expected_area -= polygon_area(hole, o);
+    if (u(rng) < 0.5) std::reverse(hole.begin(), hole.end());  // clockwise, as the spec wants
+    std::rotate(hole.begin(), hole.begin() + static_cast<std::ptrdiff_t>(u(rng) * m), hole.end());
+    s.vertices.insert(s.vertices.end(), hole.begin(), hole.end());
+    s.sizes.push_back(static_cast<std::uint32_t>(m));
+  }
+  if (u(rng) < 0.5) {
+    const XfProgram p(std::vector<XfStep>{
+        {syntax::TransformOption::RotateX, {360 * u(rng), 0, 0}, 0},
+        {syntax::TransformOption::RotateY, {360 * u(rng), 0, 0}, 0},
+        {syntax::TransformOption::Translate, {100 * u(rng), -50 * u(rng), 7}, 0}});
+    const Transform t = p.instance();
+    for (Vec3& v : s.vertices) v = t.point(v);
+  }
+  return s;
+}
+
+TEST(HoleSplice, RandomFacesNeverCross) {
+  std::mt19937_64 rng(42);
+  int reversed = 0;
+  for (int i = 0; i < 10000; ++i) {
+    const Scene s = random_scene(rng);
+    const SplicedFace f = splice_holes(s.vertices, s.sizes);
+    ASSERT_EQ(f.issues & kHoleErrors, 0u) << i;
+    reversed += (f.issues & kHoleReversed) != 0;
+    ASSERT_FALSE(has_proper_crossing(s.vertices, f.order)) << i;
+    // Every vertex is used; each hole adds two seam vertices.
+    ASSERT_EQ(f.order.size(), s.vertices.size() + 2 * (s.sizes.size() - 1)) << i;
+    std::vector<int> seen(s.vertices.size(), 0);
+    for (std::uint32_t v : f.order) seen[v]++;
+    for (int c : seen) ASSERT_GE(c, 1);
+    // The seams are traversed both ways, so the Newell area is outline minus holes.
+    EXPECT_NEAR(polygon_area(s.vertices, f.order), s.expected_area, 1e-9 * s.expected_area) << i;
+  }
+  EXPECT_GT(reversed, 1000);  // half the holes were given counter-clockwise
+}
+
+// The two-hole case of numerics.md §2 row 31: holes listed like the outline (counter-clockwise
+// after reversal by the writer, i.e. clockwise as required), side by side.
+Scene two_holes() {
+  Scene s;
+  s.vertices = {{0, 0, 0}, {10, 0, 0}, {10, 4, 0}, {0, 4, 0},   // outline o1..o4
+                {1, 1, 0}, {1, 3, 0},  {3, 3, 0},  {3, 1, 0},   // hole a (clockwise)
+                {6, 1, 0}, {6, 3, 0},  {8, 3, 0},  {8, 1, 0}};  // hole b (clockwise)
+  s.sizes = {4, 4, 4};
+  s.expected_area = 40 - 4 - 4;
+  return s;
+}
+
+TEST(HoleSplice, ReferenceSpliceOfTwoHolesCrosses) {
+  const Scene s = two_holes();
+  const std::vector<std::uint32_t> ref = reference_hole_splice(s.sizes);
+  EXPECT_EQ(ref, (std::vector<std::uint32_t>{0, 1, 2, 3, 7, 4, 5, 6, 7, 11, 8, 9, 10, 11, 3}));
+  EXPECT_TRUE(has_proper_crossing(s.vertices, ref));
+  const SplicedFace ours = splice_holes(s.vertices, s.sizes);
+  EXPECT_EQ(ours.issues, 0u);
+  EXPECT_FALSE(has_proper_crossing(s.vertices, ours.order));
+  EXPECT_DOUBLE_EQ(polygon_area(s.vertices, ours.order), s.expected_area);
+  // One hole: the reference's splice is a correct single seam.
+  const std::vector<std::uint32_t> one{4, 4};
+  EXPECT_FALSE(has_proper_crossing(s.vertices, reference_hole_splice(one)));
+}
+
+TEST(HoleSplice, InvalidInput) {
+  Scene s = two_holes();
+  // A hole outside the outline.
+  std::vector<Vec3> v = s.vertices;
+  for (int i = 8; i < 12; ++i) v[static_cast<std::size_t>(i)].x += 20;
+  EXPECT_TRUE(splice_holes(v, s.sizes).issues & kHoleOutside);
+  // A hole crossing the outline.
+  v = s.vertices;
+  v[10] = {12, 3, 0};
+  EXPECT_TRUE(splice_holes(v, s.sizes).issues & kHoleContoursCross);
+  // Holes crossing each other.
+  v = s.vertices;
+  v[6] = {7, 3, 0};
+  EXPECT_TRUE(splice_holes(v, s.sizes).issues & kHoleContoursCross);
+  // A hole inside another hole.
+  v = s.vertices;
+  for (std::size_t i = 8; i < 12; ++i) v[i] = 0.25 * (v[i] - Vec3{7, 2, 0}) + Vec3{2, 2, 0};
+  EXPECT_TRUE(splice_holes(v, s.sizes).issues & kHoleOutside);
+  const std::vector<std::uint32_t> bad_sizes{4, 2, 4};
+  EXPECT_TRUE(splice_holes(s.vertices, bad_sizes).issues & kHoleTooFewVertices);
+  v = s.vertices;
+  v[0].x = NAN;
+  EXPECT_TRUE(splice_holes(v, s.sizes).issues & kHoleNonFinite);
+  v = s.vertices;
+  v[2] = {20, 0, 0};
+  v[3] = {30, 0, 0};
+  EXPECT_TRUE(splice_holes(v, std::vector<std::uint32_t>{4}).issues & kHoleDegenerate);
+  // Counter-clockwise holes are accepted, reported and spliced reversed.
+  v = s.vertices;
+  std::reverse(v.begin() + 4, v.begin() + 8);
+  const SplicedFace r = splice_holes(v, s.sizes);
+  EXPECT_TRUE(r.issues & kHoleReversed);
+  EXPECT_FALSE(has_proper_crossing(v, r.order));
+}
+
+TEST(HoleSplice, Counted) {
+  const Scene s = two_holes();
+  numerics::WorkScope scope;
+  splice_holes(s.vertices, s.sizes);
+  EXPECT_EQ(scope.delta().hole_splices, 1u);
+  EXPECT_GT(scope.delta().predicate_calls, 0u);
+}
+
+}  // namespace
+}  // namespace mgf::geometry

@@ -1,0 +1,292 @@
+// Transforms (numerics.md §3.4, T-xf-1..5; REFERENCE.md §4): exact quarter turns and degree
+// reduction, the reference's verified examples, mirror parity, arrays in closed form, overflow and
+// singularity, and the work each instance costs.
+#include "grammar/geometry/transform.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "grammar/numerics/work_counters.hpp"
+
+namespace mgf::geometry {
+namespace {
+
+using syntax::TransformOption;
+using enum syntax::TransformOption;
+constexpr double kU = 0x1p-53;
+
+XfStep op(TransformOption o, double a = 0, double b = 0, double c = 0) {
+  return {o, {a, b, c}, 0};
+}
+XfStep count(TransformOption o, std::int64_t n) {
+  return {o, {0, 0, 0}, n};
+}
+
+Transform xf(std::vector<XfStep> steps, std::vector<std::int64_t> index = {}) {
+  return XfProgram(steps).instance(index);
+}
+
+double max_error(const Transform& t, const double m[3][3]) {
+  double e = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) e = std::fmax(e, std::fabs(t.m[i][j] - m[i][j]));
+  return e;
+}
+
+double distance_to_identity(const Transform& t) {
+  const double id[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  return std::fmax(max_error(t, id), max_abs(t.t));
+}
+
+TEST(Transform, QuarterTurnsAreExact) {
+  for (TransformOption axis : {RotateX, RotateY, RotateZ})
+    for (int j = -8; j <= 8; ++j) {
+      const Transform t = xf({op(axis, 90.0 * j)});
+      ASSERT_TRUE(t.valid());
+      for (const auto& row : t.m)
+        for (double v : row) EXPECT_TRUE(v == 0 || v == 1 || v == -1) << j << " " << v;
+    }
+  // The reference gives 6.123233995736766e-17 here.
+  EXPECT_EQ(xf({op(RotateZ, 90)}).point({1, 0, 0}), (Vec3{0, 1, 0}));
+}
+
+TEST(Transform, AnglesReducedInDegrees) {
+  EXPECT_EQ(xf({op(RotateZ, 1e20)}), xf({op(RotateZ, 280)}));  // the reference rotates ~162°
+  EXPECT_EQ(xf({op(RotateX, -1e300)}), xf({op(RotateX, std::fmod(-1e300, 360.0))}));
+  EXPECT_EQ(xf({op(RotateZ, 30), op(RotateZ, 60)}), xf({op(RotateZ, 90)}));
+  double s, c;
+  sincos_degrees(30, s, c);
+  EXPECT_EQ(s, 0.5);
+  sincos_degrees(45, s, c);
+  EXPECT_EQ(s, c);
+  sincos_degrees(-135, s, c);
+  EXPECT_EQ(s, c);
+  EXPECT_LT(s, 0);
+}
+
+TEST(Transform, ReferenceExamples) {
+  // REFERENCE.md §4.2 [verified]: options apply in the order written.
+  EXPECT_EQ(xf({op(Translate, 1, 0, 0), op(RotateZ, 90)}).point({1, 0, 0}), (Vec3{0, 2, 0}));
+  EXPECT_EQ(xf({op(RotateZ, 90), op(Translate, 1, 0, 0)}).point({1, 0, 0}), (Vec3{1, 1, 0}));
+  // `-i 2 -t 1 0 0` translates by 2; groups repeat as a unit: (T·R)^2, not T^2·R^2.
+  EXPECT_EQ(xf({count(Iterate, 2), op(Translate, 1, 0, 0)}).t, (Vec3{2, 0, 0}));
+  const Transform tr = xf({count(Iterate, 2), op(Translate, 1, 0, 0), op(RotateZ, 90)});
+  EXPECT_EQ(tr.point({0, 0, 0}), (Vec3{-1, 1, 0}));
+  // Row-vector conventions of the elementary matrices.
+  EXPECT_EQ(xf({op(RotateX, 90)}).point({0, 1, 0}), (Vec3{0, 0, 1}));
+  EXPECT_EQ(xf({op(RotateY, 90)}).point({0, 0, 1}), (Vec3{1, 0, 0}));
+  EXPECT_EQ(xf({op(Scale, 2.5)}).length(2), 5);
+}
+
+TEST(Transform, ComposeAppliesInnerFirst) {
+  const Transform inner = xf({op(RotateZ, 90)}), outer = xf({op(Translate, 5, 0, 0)});
+  EXPECT_EQ(compose(inner, outer).point({1, 0, 0}), (Vec3{5, 1, 0}));
+  EXPECT_EQ(compose(outer, inner).point({1, 0, 0}), (Vec3{0, 6, 0}));
+}
+
+TEST(Transform, MirrorParity) {
+  // REFERENCE.md §4.3 [verified]: -s -2 reverses, -s 2 -mx -my does not.
+  EXPECT_TRUE(xf({op(Scale, -2)}).reversed);
+  EXPECT_FALSE(xf({op(Scale, 2), op(MirrorX), op(MirrorY)}).reversed);
+  EXPECT_TRUE(xf({op(MirrorX)}).reversed);
+  EXPECT_TRUE(xf({op(MirrorX), op(MirrorY), op(MirrorZ)}).reversed);
+  EXPECT_FALSE(xf({count(Iterate, 2), op(MirrorZ)}).reversed);
+  EXPECT_TRUE(xf({count(Iterate, 3), op(MirrorZ)}).reversed);
+  EXPECT_EQ(xf({op(Scale, -2)}).scale, 2);
+  // The sign of the determinant agrees with the flag.
+  for (const auto& steps :
+       std::vector<std::vector<XfStep>>{{op(MirrorX), op(RotateZ, 33)},
+                                        {op(RotateX, 10), op(MirrorY), op(Scale, -3)},
+                                        {op(RotateY, 71), op(MirrorZ), op(MirrorX)}}) {
+    const Transform t = xf(steps);
+    const double det = t.m[0][0] * (t.m[1][1] * t.m[2][2] - t.m[1][2] * t.m[2][1]) -
+                       t.m[0][1] * (t.m[1][0] * t.m[2][2] - t.m[1][2] * t.m[2][0]) +
+                       t.m[0][2] * (t.m[1][0] * t.m[2][1] - t.m[1][1] * t.m[2][0]);
+    EXPECT_EQ(det < 0, t.reversed);
+  }
+  // Normals are rotated and mirrored, keeping unit length under scaling.
+  const Vec3 n = xf({op(Scale, 4), op(MirrorZ)}).normal({0, 0, 1});
+  EXPECT_EQ(n, (Vec3{0, 0, -1}));
+}
+
+// T-xf-1: k incremental steps of 360°/k return to identity within 2·k·u; the direct instance
+// (closed form) within 4u for every k.
+TEST(Transform, IdentityReturn) {
+  for (int k : {4, 360, 3600}) {
+    const Transform step = xf({op(RotateZ, 360.0 / k)});
+    Transform m;
+    for (int i = 0; i < k; ++i) m = compose(m, step);
+    EXPECT_LE(distance_to_identity(m), 2 * k * kU) << k;
+    const Transform direct = xf({count(Iterate, k), op(RotateZ, 360.0 / k)});
+    EXPECT_LE(distance_to_identity(direct), 4 * kU) << k;
+  }
+}
+
+TEST(Transform, ArrayInstanceIsDirect) {
+  // Instance 359 of `-a 360 -rz 1` is an exact 359° rotation (the reference is 1.07e-14 off).
+  const XfProgram p(std::vector<XfStep>{count(Array, 360), op(RotateZ, 1)});
+  double s, c;
+  sincos_degrees(359, s, c);
+  const double want[3][3] = {{c, s, 0}, {-s, c, 0}, {0, 0, 1}};
+  EXPECT_LE(max_error(p.instance({{359}}), want), 4 * kU);
+  // Instance k of `-a n -rz θ -t 1 0 0`: rotation kθ; translation Σ_{j<k} R(jθ)·(1,0,0) against a
+  // long-double sum.
+  const XfProgram q(
+      std::vector<XfStep>{count(Array, 100000), op(RotateZ, 7.3), op(Translate, 1, 0, 0)});
+  for (std::int64_t k : {1, 2, 17, 999, 54321, 99999}) {
+    long double sx = 0, sy = 0;
+    // The translation accumulated by k applications of (R, t): b_k = Σ_{j<k} t·R^j with R^j a
+    // rotation by j·7.3°; as complex numbers (1, 0)·e^{i·j·θ}.
+    for (std::int64_t j = 0; j < k; ++j) {
+      const long double a = std::fmod(static_cast<long double>(j) * 7.3L, 360.0L) *
+                            3.14159265358979323846264338327950288L / 180;
+      sx += std::cos(a);
+      sy += std::sin(a);
+    }
+    const Transform t = q.instance({{k}});
+    EXPECT_NEAR(t.t.x, static_cast<double>(sx), 1e-12 * static_cast<double>(k)) << k;
+    EXPECT_NEAR(t.t.y, static_cast<double>(sy), 1e-12 * static_cast<double>(k)) << k;
+  }
+}
+
+TEST(Transform, ClosedFormsAgreeWithRepeatedComposition) {
+  // For every kind of group: spirals (scale and rotation), mirrors that commute with the rotation
+  // and mirrors that do not (reflections), rotations about several axes (binary powering).
+  const std::vector<std::vector<XfStep>> groups = {
+      {op(Scale, 0.9), op(RotateZ, 30), op(Translate, 1, 0, 0)},
+      {op(Translate, 1, 2, 3), op(RotateY, 17), op(Scale, 1.01)},
+      {op(MirrorZ), op(RotateZ, 30), op(Translate, 1, 2, 3)},
+      {op(MirrorX), op(RotateZ, 30), op(Translate, 1, 2, 3)},
+      {op(MirrorX), op(Translate, 0.5, 2, 3), op(Scale, -1.1)},
+      {op(RotateX, 10), op(RotateZ, 20), op(Translate, 0, 1, 0)},
+      {op(Translate, 1, 0, 0), op(Scale, 2)},
+      {op(Scale, -1), op(Translate, 3, 0, 0)},
+  };
+  for (std::size_t g = 0; g < groups.size(); ++g)
+    for (int n : {0, 1, 2, 3, 7, 50}) {
+      std::vector<XfStep> steps{count(Iterate, n)};
+      steps.insert(steps.end(), groups[g].begin(), groups[g].end());
+      const Transform direct = xf(steps);
+      const Transform one = xf(groups[g]);
+      Transform inc;
+      for (int i = 0; i < n; ++i) inc = compose(inc, one);
+      const double scale = std::fmax(1.0, max_abs(inc.t));
+      EXPECT_LE(max_error(direct, inc.m), 1e-13 * std::fmax(1.0, inc.scale)) << g << " " << n;
+      EXPECT_LE(max_abs(direct.t - inc.t), 1e-13 * scale) << g << " " << n;
+      EXPECT_EQ(direct.reversed, inc.reversed) << g << " " << n;
+      EXPECT_NEAR(direct.scale, inc.scale, 1e-13 * inc.scale) << g << " " << n;
+    }
+}
+
+TEST(Transform, HugeRepeatCountsInClosedForm) {
+  // 360·10^9 + 90 quarter... degrees: exactly a quarter turn, without 3.6e11 products.
+  numerics::WorkScope scope;
+  const Transform t = xf({count(Iterate, 360'000'000'090), op(RotateZ, 1)});
+  EXPECT_EQ(t.point({1, 0, 0}), (Vec3{0, 1, 0}));
+  EXPECT_LE(scope.delta().matrix_products, 2u);
+}
+
+// T-xf-4: instance counts are products computed without loops; invalid counts are diagnosed.
+TEST(Transform, InstanceCounts) {
+  // REFERENCE.md §4.6 example: 3 x 4 x 5 = 60 instances, the last -a varies fastest.
+  const XfProgram p(std::vector<XfStep>{
+      count(Array, 3), op(Translate, 1, 0, 0), count(Array, 4), op(Translate, 0, 1, 0),
+      count(Array, 5), op(Translate, 0, 0, 1), count(Iterate, 1), op(Translate, 15, 30, 45)});
+  EXPECT_EQ(p.instance_count().value, 60u);
+  EXPECT_EQ(p.instance_index(0), (std::vector<std::int64_t>{0, 0, 0}));
+  EXPECT_EQ(p.instance_index(1), (std::vector<std::int64_t>{0, 0, 1}));
+  EXPECT_EQ(p.instance_index(59), (std::vector<std::int64_t>{2, 3, 4}));
+  bool ok = true;
+  p.instance_index(60, &ok);
+  EXPECT_FALSE(ok);
+  EXPECT_EQ(p.instance(p.instance_index(59)).t, (Vec3{17, 33, 49}));
+  EXPECT_EQ(p.instance().t, (Vec3{15, 30, 45}));  // instance 0
+
+  EXPECT_EQ(XfProgram(std::vector{count(Array, 1'000'000)}).instance_count().value, 1'000'000u);
+  EXPECT_TRUE(XfProgram(std::vector{count(Array, 0)}).issues() & kXfArrayCountInvalid);
+  EXPECT_TRUE(XfProgram(std::vector{count(Array, -5)}).issues() & kXfArrayCountInvalid);
+  std::vector<XfStep> eight(8, count(Array, 10));
+  EXPECT_EQ(XfProgram(eight).instance_count().value, 100'000'000u);
+  EXPECT_FALSE(XfProgram(eight).issues() & kXfTooManyDimensions);
+  eight.push_back(count(Array, 2));
+  EXPECT_TRUE(XfProgram(eight).issues() & kXfTooManyDimensions);
+  std::vector<XfStep> huge(3, count(Array, std::int64_t{1} << 31));
+  EXPECT_TRUE(XfProgram(huge).instance_count().overflow);
+  EXPECT_TRUE(XfProgram(huge).issues() & kXfInstanceCountOverflow);
+  const InstanceCount nested = multiply_instance_counts({1000, false}, {1u << 20, false});
+  EXPECT_EQ(nested.value, 1000u << 20);
+  EXPECT_TRUE(multiply_instance_counts({UINT64_MAX / 2, false}, {3, false}).overflow);
+  // Index outside a dimension.
+  EXPECT_TRUE(p.instance({{3, 0, 0}}).issues & kXfIndexOutOfRange);
+  EXPECT_TRUE(p.instance({{0, 0}}).issues & kXfIndexOutOfRange);
+}
+
+TEST(Transform, InstancesCostConstantWork) {
+  // 1e5 instance matrices cost 1e5 builds and O(1) products each, checked by counters.
+  const XfProgram p(std::vector<XfStep>{op(Scale, 2), count(Array, 100000), op(RotateZ, 1),
+                                        op(Translate, 1, 0, 0), count(Iterate, 1),
+                                        op(Translate, 5, 0, 0)});
+  numerics::WorkScope scope;
+  for (std::uint64_t k = 0; k < 100000; ++k) {
+    const Transform t = p.instance(p.instance_index(k));
+    ASSERT_TRUE(t.valid());
+  }
+  EXPECT_EQ(scope.delta().transform_builds, 100000u);
+  EXPECT_LE(scope.delta().matrix_products, 2u * 100000u);
+}
+
+TEST(Transform, BinaryPoweringIsLogarithmic) {
+  numerics::WorkScope scope;
+  const Transform t = xf({count(Iterate, 1'000'000), op(RotateX, 0.001), op(RotateZ, 0.002)});
+  EXPECT_TRUE(t.valid());
+  EXPECT_LE(scope.delta().matrix_products, 2u * 20u + 2u);
+}
+
+// T-xf-5: overflow and singularity give diagnostics, never NaN geometry.
+TEST(Transform, OverflowAndSingularity) {
+  auto finite = [](const Transform& t) {
+    for (const auto& row : t.m)
+      for (double v : row)
+        if (!std::isfinite(v)) return false;
+    return is_finite(t.t) && std::isfinite(t.scale);
+  };
+  const Transform over = xf({op(Scale, 1e200), op(Scale, 1e200)});
+  EXPECT_TRUE(over.issues & kXfScaleOverflow);
+  EXPECT_FALSE(over.valid());
+  EXPECT_TRUE(finite(over));
+  const Transform inf = xf({op(Translate, INFINITY, 0, 0)});
+  EXPECT_TRUE(inf.issues & kXfNonFiniteOperand);
+  EXPECT_TRUE(finite(inf));
+  const Transform nan = xf({op(RotateZ, NAN)});
+  EXPECT_TRUE(nan.issues & kXfNonFiniteOperand);
+  EXPECT_TRUE(finite(nan));
+  const Transform under = xf({op(Scale, 1e-200), op(Scale, 1e-200)});
+  EXPECT_TRUE(under.issues & kXfScaleUnderflow);
+  EXPECT_TRUE(finite(under));
+  const Transform tiny = xf({op(Scale, 1e-300)});
+  EXPECT_TRUE(tiny.valid());
+  EXPECT_TRUE(tiny.issues & kXfExtremeScale);
+  EXPECT_TRUE(xf({count(Iterate, 1000), op(Scale, 2)}).valid());
+  EXPECT_TRUE(xf({count(Iterate, 2000), op(Scale, 2)}).issues & kXfScaleOverflow);
+  // A translation that overflows only through repetition.
+  const Transform far = xf({count(Iterate, 1'000'000), op(Translate, 1e303, 0, 0)});
+  EXPECT_TRUE(far.issues & kXfNonFiniteResult);
+  EXPECT_TRUE(finite(far));
+  // Composition overflow.
+  const Transform big = xf({op(Scale, 1e200)});
+  EXPECT_TRUE(compose(big, big).issues & kXfScaleOverflow);
+}
+
+TEST(Transform, IterateCounts) {
+  const Transform zero = xf({count(Iterate, 0), op(Translate, 1, 0, 0)});
+  EXPECT_TRUE(zero.issues & kXfIterateNotPositive);
+  EXPECT_EQ(zero.t, (Vec3{0, 0, 0}));  // dropped, as the reference does
+  const Transform neg = xf({count(Iterate, -3), op(Translate, 1, 0, 0)});
+  EXPECT_EQ(neg.t, (Vec3{0, 0, 0}));  // not an inverse
+  EXPECT_TRUE(neg.valid());
+}
+
+}  // namespace
+}  // namespace mgf::geometry
