@@ -10,7 +10,8 @@ namespace mgf::color {
 double planck_relative(double lambda, double lambda_r, double kelvin, double c2) {
   if (!(kelvin > 0) || !(lambda > 0) || !(lambda_r > 0) || !(c2 > 0)) return 0;
   if (lambda == lambda_r) return 1;
-  const double ratio5 = std::pow(lambda_r / lambda, 5);
+  const double q = lambda_r / lambda, q2 = q * q;
+  const double ratio5 = q2 * q2 * q;
   if (std::isinf(kelvin)) return ratio5 * (lambda / lambda_r);
   const double c2_nm = c2 * 1e9;    // nm·K
   const double a = c2_nm / kelvin;  // may be +inf for subnormal temperatures: handled below

@@ -13,6 +13,15 @@ namespace {
 constexpr double kU = 0x1p-53;  // unit roundoff
 constexpr double kOrient2dBound = (3.0 + 16.0 * kU) * kU;
 constexpr double kOrient3dBound = (7.0 + 56.0 * kU) * kU;
+// Bounds of the adaptive stages (Shewchuk 1997, §4.3 and §6): B after exact arithmetic on the
+// rounded differences, C after adding the first-order effect of their rounding errors.
+constexpr double kOrient2dBoundB = (2.0 + 12.0 * kU) * kU;
+constexpr double kOrient2dBoundC = (9.0 + 64.0 * kU) * kU * kU;
+constexpr double kOrient3dBoundB = (3.0 + 28.0 * kU) * kU;
+constexpr double kOrient3dBoundC = (26.0 + 288.0 * kU) * kU * kU;
+constexpr double kResultBound = (3.0 + 8.0 * kU) * kU;
+// The adaptive stages need products of tails to stay far from underflow.
+constexpr double kAdaptivePermanent = 0x1p-600;
 // Below this permanent, products may have lost bits to underflow, which the relative bounds
 // above do not cover; such calls go to the exact stage.
 constexpr double kTinyPermanent = 0x1p-960;
@@ -43,6 +52,13 @@ inline void fast_two_sum(double a, double b, double& x, double& y) {
 inline void two_product(double a, double b, double& x, double& y) {
   x = a * b;
   y = std::fma(a, b, -x);
+}
+
+// The rounding error of x = fl(a - b) (exact).
+inline double two_diff_tail(double a, double b, double x) {
+  const double bv = a - x;
+  const double av = x + bv;
+  return (a - av) + (bv - b);
 }
 
 // A fixed-capacity expansion; the sizes needed are known statically (at most 96 components for
@@ -295,6 +311,83 @@ bool finite2(Vec2 a) {
   return std::isfinite(a.x) && std::isfinite(a.y);
 }
 
+template <int A>
+double estimate(const Expansion<A>& e) {
+  double s = 0;
+  for (int i = 0; i < e.n; ++i) s += e.c[i];
+  return s;
+}
+
+// p*q - r*t exactly (four components at most).
+Expansion<4> two_two_diff(double p, double q, double r, double t) {
+  Expansion<2> l, m;
+  double hi, lo;
+  two_product(p, q, hi, lo);
+  l.push(lo);
+  l.push(hi);
+  two_product(-r, t, hi, lo);
+  m.push(lo);
+  m.push(hi);
+  Expansion<4> out;
+  expansion_sum(l, m, out);
+  return out;
+}
+
+constexpr int kUndecided = 2;
+
+// Stages B and C of orient2d for det[a-c; b-c] (the filter's form); kUndecided if they cannot
+// certify the sign.
+int orient2d_adaptive(Vec2 a, Vec2 b, Vec2 c, double permanent) {
+  const double acx = a.x - c.x, bcx = b.x - c.x, acy = a.y - c.y, bcy = b.y - c.y;
+  const Expansion<4> b4 = two_two_diff(acx, bcy, acy, bcx);
+  double det = estimate(b4);
+  if (std::fabs(det) >= kOrient2dBoundB * permanent) return sign_of(det);
+  const double acxt = two_diff_tail(a.x, c.x, acx), bcxt = two_diff_tail(b.x, c.x, bcx);
+  const double acyt = two_diff_tail(a.y, c.y, acy), bcyt = two_diff_tail(b.y, c.y, bcy);
+  if (acxt == 0 && acyt == 0 && bcxt == 0 && bcyt == 0) return sign_of(det);  // B was exact
+  const double bound = kOrient2dBoundC * permanent + kResultBound * std::fabs(det);
+  det += (acx * bcyt + bcy * acxt) - (acy * bcxt + bcx * acyt);
+  if (std::fabs(det) >= bound) return sign_of(det);
+  return kUndecided;
+}
+
+// Stages B and C of orient3d for det[a-d; b-d; c-d] (the filter's form).
+int orient3d_adaptive(Vec3 a, Vec3 b, Vec3 c, Vec3 d, double permanent) {
+  const double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
+  const double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
+  const double adz = a.z - d.z, bdz = b.z - d.z, cdz = c.z - d.z;
+  // B: the determinant of the rounded differences, exactly.
+  Expansion<8> at, bt, ct;
+  scale_expansion(two_two_diff(bdx, cdy, cdx, bdy), adz, at);
+  scale_expansion(two_two_diff(cdx, ady, adx, cdy), bdz, bt);
+  scale_expansion(two_two_diff(adx, bdy, bdx, ady), cdz, ct);
+  Expansion<16> abt;
+  expansion_sum(at, bt, abt);
+  Expansion<24> fin;
+  expansion_sum(abt, ct, fin);
+  double det = estimate(fin);
+  if (std::fabs(det) >= kOrient3dBoundB * permanent) return sign_of(det);
+  const double adxt = two_diff_tail(a.x, d.x, adx), bdxt = two_diff_tail(b.x, d.x, bdx),
+               cdxt = two_diff_tail(c.x, d.x, cdx);
+  const double adyt = two_diff_tail(a.y, d.y, ady), bdyt = two_diff_tail(b.y, d.y, bdy),
+               cdyt = two_diff_tail(c.y, d.y, cdy);
+  const double adzt = two_diff_tail(a.z, d.z, adz), bdzt = two_diff_tail(b.z, d.z, bdz),
+               cdzt = two_diff_tail(c.z, d.z, cdz);
+  if (adxt == 0 && bdxt == 0 && cdxt == 0 && adyt == 0 && bdyt == 0 && cdyt == 0 && adzt == 0 &&
+      bdzt == 0 && cdzt == 0)
+    return sign_of(det);  // the differences were exact, so B was exact
+  // C: add the terms linear in the tails.
+  const double bound = kOrient3dBoundC * permanent + kResultBound * std::fabs(det);
+  det += (adz * ((bdx * cdyt + cdy * bdxt) - (bdy * cdxt + cdx * bdyt)) +
+          adzt * (bdx * cdy - bdy * cdx)) +
+         (bdz * ((cdx * adyt + ady * cdxt) - (cdy * adxt + adx * cdyt)) +
+          bdzt * (cdx * ady - cdy * adx)) +
+         (cdz * ((adx * bdyt + bdy * adxt) - (ady * bdxt + bdx * adyt)) +
+          cdzt * (adx * bdy - ady * bdx));
+  if (std::fabs(det) >= bound) return sign_of(det);
+  return kUndecided;
+}
+
 }  // namespace
 
 namespace detail {
@@ -413,6 +506,11 @@ int orient2d(Vec2 a, Vec2 b, Vec2 c) {
     if ((acx == 0 || bcy == 0) && (acy == 0 || bcx == 0)) return 0;
   }
   ++w.exact_fallbacks;
+  if (std::isfinite(permanent) && permanent >= kAdaptivePermanent) {
+    const int s = orient2d_adaptive(a, b, c, permanent);
+    if (s != kUndecided) return s;
+  }
+  ++w.full_exact_evaluations;
   Range rg;
   for (double v : {a.x, a.y, b.x, b.y, c.x, c.y}) widen(rg, v);
   if (rg.any && rg.emax - rg.emin > kExpansionRange) ++w.bigint_fallbacks;
@@ -438,6 +536,11 @@ int orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
       std::fabs(det) > kOrient3dBound * permanent)
     return -sign_of(det);
   ++w.exact_fallbacks;
+  if (std::isfinite(permanent) && permanent >= kAdaptivePermanent) {
+    const int s = orient3d_adaptive(a, b, c, d, permanent);
+    if (s != kUndecided) return -s;
+  }
+  ++w.full_exact_evaluations;
   Range rg;
   for (const Vec3& p : {a, b, c, d}) {
     widen(rg, p.x);

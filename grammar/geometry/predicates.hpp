@@ -6,20 +6,24 @@
 // midpoints on edges). A wrong sign turns into a false "self-intersecting" or "concave" finding, or
 // a hole bridge that crosses an edge.
 //
-// How: each predicate first evaluates the determinant in doubles with a forward error bound
-// (Shewchuk 1997: (3+16u)u for orient2d, (7+56u)u for orient3d, times the permanent). When the
-// bound cannot certify the sign, the determinant is evaluated exactly with floating-point
-// expansions (Two-Sum / Two-Product arithmetic) after scaling every coordinate by one power of two,
-// which is exact and keeps the products away from overflow and underflow; that is what lets
-// coordinates of 1e-300 and 1e300 work (the unscaled method fails below ~1e-108 and above
-// ~1e102). If the coordinates of one call span more than 2^300, where even scaled products could
-// underflow, a big-integer evaluation on the exact binary values decides. The answer is therefore
-// the exact sign of the determinant of the given doubles for every finite input.
+// How (the adaptive scheme of Shewchuk 1997, with our own range handling): each predicate first
+// evaluates the determinant in doubles with a forward error bound ((3+16u)u for orient2d,
+// (7+56u)u for orient3d, times the permanent). When that cannot certify the sign, it evaluates the
+// determinant of the rounded differences exactly with floating-point expansions (Two-Sum /
+// Two-Product arithmetic), then adds the first-order effect of the differences' rounding errors,
+// each step with its own bound. Only if those fail too is the determinant evaluated exactly from
+// the input coordinates, after scaling every coordinate by one power of two, which is exact and
+// keeps the products away from overflow and underflow; that is what lets coordinates of 1e-300
+// and 1e300 work (the unscaled method fails below ~1e-108 and above ~1e102). If the coordinates of
+// one call span more than 2^300, where even scaled products could underflow, a big-integer
+// evaluation on the exact binary values decides. The answer is therefore the exact sign of the
+// determinant of the given doubles for every finite input.
 //
 // Contract: inputs must be finite; a non-finite coordinate gives 0 (callers check finiteness
 // first and report it). The functions never fail otherwise and allocate only on the big-integer
-// path. Every call increments work_counters().predicate_calls, and the slow paths
-// exact_fallbacks / bigint_fallbacks.
+// path. Every call increments work_counters().predicate_calls; calls the filter cannot decide
+// increment exact_fallbacks, those that need the full exact evaluation full_exact_evaluations, and
+// those on the big-integer path bigint_fallbacks.
 #pragma once
 
 #include "grammar/geometry/vec.hpp"

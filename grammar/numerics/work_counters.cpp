@@ -21,6 +21,7 @@ WorkCounters operator-(const WorkCounters& a, const WorkCounters& b) {
   d.face_analyses = a.face_analyses - b.face_analyses;
   d.predicate_calls = a.predicate_calls - b.predicate_calls;
   d.exact_fallbacks = a.exact_fallbacks - b.exact_fallbacks;
+  d.full_exact_evaluations = a.full_exact_evaluations - b.full_exact_evaluations;
   d.bigint_fallbacks = a.bigint_fallbacks - b.bigint_fallbacks;
   d.tessellations = a.tessellations - b.tessellations;
   d.faces_tessellated = a.faces_tessellated - b.faces_tessellated;

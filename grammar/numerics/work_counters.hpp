@@ -24,13 +24,14 @@ struct WorkCounters {
   std::uint64_t transform_builds = 0;  // matrices built from transform words (one per instance)
   std::uint64_t matrix_products = 0;   // products of two transforms (composition, powering)
   // Geometry (grammar/geometry).
-  std::uint64_t face_analyses = 0;      // Newell normal + planarity + degeneracy of one polygon
-  std::uint64_t predicate_calls = 0;    // orient2d / orient3d evaluations
-  std::uint64_t exact_fallbacks = 0;    // of those, how many needed exact expansion arithmetic
-  std::uint64_t bigint_fallbacks = 0;   // of those, how many needed the big-integer path
-  std::uint64_t tessellations = 0;      // primitives tessellated
-  std::uint64_t faces_tessellated = 0;  // faces emitted by tessellation
-  std::uint64_t hole_splices = 0;       // fh contours spliced into one polygon
+  std::uint64_t face_analyses = 0;    // Newell normal + planarity + degeneracy of one polygon
+  std::uint64_t predicate_calls = 0;  // orient2d / orient3d evaluations
+  std::uint64_t exact_fallbacks = 0;  // of those, how many the double filter could not decide
+  std::uint64_t full_exact_evaluations = 0;  // ... nor the adaptive stages (full expansions)
+  std::uint64_t bigint_fallbacks = 0;        // ... and needed the big-integer path
+  std::uint64_t tessellations = 0;           // primitives tessellated
+  std::uint64_t faces_tessellated = 0;       // faces emitted by tessellation
+  std::uint64_t hole_splices = 0;            // fh contours spliced into one polygon
 
   friend bool operator==(const WorkCounters&, const WorkCounters&) = default;
 };

@@ -130,6 +130,40 @@ TEST(Orient3d, AgreesWithExactRationalsOnEveryFamily) {
   }
 }
 
+// The adaptive stages decide almost every case above, so the full exact stages get their own
+// differential test: expansions (with rescaling) and big integers alone, on every family.
+TEST(Orient3d, ExactStagesAloneAgreeWithRationals) {
+  Families gen(123);
+  for (auto& [name, make] : gen.all()) {
+    int wrong_expansion = 0, wrong_bigint = 0;
+    for (int i = 0; i < kCases / 10; ++i) {
+      const Quad q = make();
+      const int truth = exact_orient3d(q.a, q.b, q.c, q.d);
+      wrong_expansion += detail::orient3d_expansion(q.a, q.b, q.c, q.d, true) != truth;
+      wrong_bigint += detail::orient3d_bigint(q.a, q.b, q.c, q.d) != truth;
+    }
+    EXPECT_EQ(wrong_expansion, 0) << name;
+    EXPECT_EQ(wrong_bigint, 0) << name;
+  }
+}
+
+TEST(Orient3d, ExactlyCoplanarWithInexactDifferencesReachesTheFullStage) {
+  // Points on the plane z = 0.1·x + 0.3·y with decimal coordinates: differences are inexact and
+  // the determinant is rarely exactly 0; whichever it is, the sign must be the rational one.
+  std::mt19937_64 rng(8);
+  std::uniform_int_distribution<int> d(-1000, 1000);
+  numerics::WorkScope scope;
+  for (int i = 0; i < 20000; ++i) {
+    auto p = [&] {
+      const double x = d(rng) / 100.0, y = d(rng) / 100.0;
+      return Vec3{x, y, 0.1 * x + 0.3 * y};
+    };
+    const Vec3 a = p(), b = p(), c = p(), e = p();
+    ASSERT_EQ(orient3d(a, b, c, e), exact_orient3d(a, b, c, e));
+  }
+  EXPECT_GT(scope.delta().full_exact_evaluations, 0u);
+}
+
 TEST(Orient2d, AgreesWithExactRationalsOnEveryFamily) {
   Families gen(77);
   auto v2 = [](Vec3 p) { return Vec2{p.x, p.y}; };
@@ -176,6 +210,14 @@ TEST(Orient2d, AgreesWithExactRationalsOnEveryFamily) {
     EXPECT_EQ(wrong, 0) << name;
     ::testing::Test::RecordProperty("naive_wrong_percent_" + name,
                                     std::to_string(100.0 * naive_wrong / kCases));
+    int wrong_exact_stages = 0;
+    for (int i = 0; i < kCases / 10; ++i) {
+      const auto p = make();
+      const int truth = exact_orient2d(p[0], p[1], p[2]);
+      wrong_exact_stages += detail::orient2d_expansion(p[0], p[1], p[2], true) != truth;
+      wrong_exact_stages += detail::orient2d_bigint(p[0], p[1], p[2]) != truth;
+    }
+    EXPECT_EQ(wrong_exact_stages, 0) << name;
   }
 }
 
