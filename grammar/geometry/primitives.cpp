@@ -451,6 +451,18 @@ Mesh tessellate(const Primitive& p, int divisions) {
     void operator()(const Torus& t) const { tessellate(t, n, m); }
     void operator()(const Prism& pr) const { tessellate(pr, m); }
   };
+  // Reserve the known sizes: at most 8N vertices and 4N quads per cone, 4N² cones per torus.
+  const auto un = static_cast<std::size_t>(n);
+  std::size_t cones = 1;
+  if (std::holds_alternative<Sphere>(p)) cones = 2 * un;
+  if (std::holds_alternative<Torus>(p)) cones = 4 * un;
+  if (const auto* pr = std::get_if<Prism>(&p)) {
+    m.vertices.reserve(2 * pr->base.size());
+  } else {
+    m.vertices.reserve(cones * (8 * un + 1));
+    m.indices.reserve(cones * 16 * un);
+    m.offsets.reserve(cones * 4 * un + 1);
+  }
   std::visit(V{n, m}, p);
   numerics::WorkCounters& w = numerics::work_counters();
   ++w.tessellations;

@@ -443,6 +443,24 @@ XfProgram::XfProgram(std::span<const XfStep> steps) {
   if (instance_count_.overflow) issues_ |= kXfInstanceCountOverflow;
 }
 
+TransformContext::~TransformContext() {
+  std::shared_ptr<const TransformContext> p = std::move(parent_);
+  while (p && p.use_count() == 1) p = std::move(p->parent_);  // the old p dies with no parent
+}
+
+const Transform& TransformContext::world() const {
+  if (const Transform* w = world_.peek()) return *w;
+  std::vector<const TransformContext*> chain;  // this, then enclosing nodes not built yet
+  for (const TransformContext* c = this; c && !c->world_.ready(); c = c->parent_.get())
+    chain.push_back(c);
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    const TransformContext* c = *it;
+    c->world_.get(
+        [c] { return c->parent_ ? compose(c->local(), c->parent_->world()) : c->local(); });
+  }
+  return *world_.peek();
+}
+
 std::vector<std::int64_t> XfProgram::instance_index(std::uint64_t k, bool* ok) const {
   std::vector<std::int64_t> index(dimension_counts_.size(), 0);
   const bool in_range = instance_count_.overflow || k < instance_count_.value;

@@ -29,11 +29,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
 #include "grammar/entities.hpp"
 #include "grammar/geometry/vec.hpp"
+#include "grammar/numerics/memo.hpp"
 
 namespace mgf::geometry {
 
@@ -141,6 +143,39 @@ class XfProgram {
   std::vector<std::int64_t> dimension_counts_;
   InstanceCount instance_count_;
   std::uint32_t issues_ = 0;
+};
+
+// One transform context as the model keeps it: its own program (instance 0 for an array, or the
+// instance given at construction) and the enclosing context. world() is the composition
+// inner·outer·…, built on the first request only and memoised, for this node and, on the way,
+// for every enclosing node that was not built yet (iteratively: deep nesting cannot overflow the
+// stack). Thread-safe like numerics::Memo.
+class TransformContext {
+ public:
+  TransformContext(XfProgram program, std::shared_ptr<const TransformContext> parent,
+                   std::vector<std::int64_t> instance = {})
+      : program_(std::move(program)), parent_(std::move(parent)), index_(std::move(instance)) {}
+  // Releases long parent chains iteratively (no recursion through the destructors).
+  ~TransformContext();
+  TransformContext(const TransformContext&) = delete;
+  TransformContext& operator=(const TransformContext&) = delete;
+  const XfProgram& program() const { return program_; }
+  const std::shared_ptr<const TransformContext>& parent() const { return parent_; }
+  // This context's own transform (not composed).
+  const Transform& local() const {
+    return local_.get([this] { return program_.instance(index_); });
+  }
+  // The world transform of geometry read in this context.
+  const Transform& world() const;
+  bool built() const { return world_.ready(); }
+
+ private:
+  XfProgram program_;
+  // Mutable only so that the destructor can detach the parents it is the last owner of.
+  mutable std::shared_ptr<const TransformContext> parent_;
+  std::vector<std::int64_t> index_;
+  numerics::Memo<Transform> local_;
+  numerics::Memo<Transform> world_;
 };
 
 // Sine and cosine of an angle in degrees, reduced exactly in degrees first: multiples of 90° give

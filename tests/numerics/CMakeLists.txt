@@ -7,7 +7,7 @@ find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 mgf_unit_test(color_test color_test.cpp LIBS mgf_color)
 mgf_unit_test(predicates_test predicates_test.cpp LIBS mgf_geometry ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_include_directories(predicates_test PRIVATE ${GMPXX_INCLUDE_DIR})
-mgf_unit_test(transform_test transform_test.cpp LIBS mgf_geometry)
+mgf_unit_test(transform_test transform_test.cpp LIBS mgf_geometry)  # mgf_grammar via test support
 mgf_unit_test(face_test face_test.cpp LIBS mgf_geometry)
 mgf_unit_test(tessellation_test tessellation_test.cpp LIBS mgf_geometry)
 mgf_unit_test(holes_test holes_test.cpp LIBS mgf_geometry)

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "grammar/geometry/xf_steps.hpp"
 #include "grammar/numerics/work_counters.hpp"
 
 namespace mgf::geometry {
@@ -286,6 +287,66 @@ TEST(Transform, IterateCounts) {
   const Transform neg = xf({count(Iterate, -3), op(Translate, 1, 0, 0)});
   EXPECT_EQ(neg.t, (Vec3{0, 0, 0}));  // not an inverse
   EXPECT_TRUE(neg.valid());
+}
+
+}  // namespace
+}  // namespace mgf::geometry
+
+// The bridge from the syntax layer: real transform words through parse_transform_words() and
+// xf_steps() give the matrices the reference documents.
+
+namespace mgf::geometry {
+namespace {
+
+Transform from_text(std::string_view words, std::vector<std::int64_t> index = {}) {
+  const std::string text = "xf " + std::string(words);
+  syntax::Scanner scanner(text);
+  syntax::LogicalLine line;
+  EXPECT_TRUE(scanner.next(line));
+  std::vector<Diagnostic> diagnostics;
+  DiagnosticSink sink(&diagnostics);
+  std::vector<syntax::TransformStep> steps;
+  const auto tokens = line.tokens.subspan(1);
+  EXPECT_TRUE(syntax::parse_transform_words(tokens, text, false, &steps, sink));
+  return XfProgram(xf_steps(tokens, text, steps)).instance(index);
+}
+
+TEST(XfSteps, FromTransformWords) {
+  EXPECT_EQ(from_text("-t 1 0 0 -rz 90").point({1, 0, 0}), (Vec3{0, 2, 0}));
+  EXPECT_EQ(from_text("-rz 1e20"), from_text("-rz 280"));
+  EXPECT_EQ(from_text("-i 2 -t 1 0 0").t, (Vec3{2, 0, 0}));
+  const Transform t =
+      from_text("-a 3 -t 1 0 0 -a 4 -t 0 1 0 -a 5 -t 0 0 1 -i 1 -t 15 30 45", {2, 3, 4});
+  EXPECT_EQ(t.t, (Vec3{17, 33, 49}));
+  EXPECT_TRUE(from_text("-s -2 -mx -my").reversed);
+  EXPECT_EQ(from_text("-s .0254").scale, 0.0254);
+}
+
+}  // namespace
+}  // namespace mgf::geometry
+
+namespace mgf::geometry {
+namespace {
+
+TEST(TransformContext, WorldIsBuiltOnceAndInnerFirst) {
+  using enum syntax::TransformOption;
+  auto outer = std::make_shared<const TransformContext>(
+      XfProgram(std::vector<XfStep>{{Translate, {5, 0, 0}, 0}}), nullptr);
+  auto inner = std::make_shared<const TransformContext>(
+      XfProgram(std::vector<XfStep>{{RotateZ, {90, 0, 0}, 0}}), outer);
+  numerics::WorkScope scope;
+  EXPECT_FALSE(inner->built());
+  EXPECT_EQ(inner->world().point({1, 0, 0}), (Vec3{5, 1, 0}));
+  EXPECT_EQ(inner->world().point({1, 0, 0}), (Vec3{5, 1, 0}));
+  EXPECT_TRUE(outer->built());
+  EXPECT_EQ(scope.delta().transform_builds, 2u);  // one per context, however often asked
+  EXPECT_EQ(scope.delta().matrix_products, 1u);
+  // Deep nesting is built without recursion.
+  std::shared_ptr<const TransformContext> deep = outer;
+  for (int i = 0; i < 100000; ++i)
+    deep = std::make_shared<const TransformContext>(
+        XfProgram(std::vector<XfStep>{{Translate, {1, 0, 0}, 0}}), deep);
+  EXPECT_EQ(deep->world().t, (Vec3{100005, 0, 0}));
 }
 
 }  // namespace
