@@ -1,8 +1,23 @@
 # Benchmarks: programs that print tables and judge their own ratio targets. They are registered
 # with the `bench` label, which the default test presets exclude; run them with
-# tests/bench/run_benchmarks.sh (which also generates the large inputs).
+# tests/bench/run_benchmarks.sh (which also generates the large inputs) and
+# tests/bench/accuracy.sh (the accuracy/time tables and plots of ACCURACY.md).
 add_executable(syntax_bench syntax_bench.cpp)
 target_link_libraries(syntax_bench PRIVATE mgf_lint mgf_warnings)
 
 add_test(NAME bench.syntax COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_benchmarks.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(bench.syntax PROPERTIES LABELS bench TIMEOUT 1800)
+
+# Accuracy against time for the numerics (tests/bench/ACCURACY.md).
+find_path(GMPXX_INCLUDE_DIR gmpxx.h REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+foreach(b tessellation color predicate number transform)
+  add_executable(${b}_bench ${b}_bench.cpp)
+  target_link_libraries(${b}_bench PRIVATE mgf_grammar mgf_warnings)
+endforeach()
+target_link_libraries(predicate_bench PRIVATE ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+target_include_directories(predicate_bench PRIVATE ${GMPXX_INCLUDE_DIR})
+
+add_test(NAME bench.accuracy COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/accuracy.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(bench.accuracy PROPERTIES LABELS bench TIMEOUT 1800)
