@@ -73,7 +73,8 @@ enum ColorIssue : std::uint32_t {
   kColorXyZeroY = 1u << 2,              // error: cxy with y = 0: no luminance, XYZ undefined
   kColorTinyY = 1u << 3,                // warning: cxy with 0 < y < 1e-4: extreme X/Y and Z/Y
   kColorOutsideLocus = 1u << 4,         // warning: chromaticity outside the spectral locus (not a
-                                        // physical colour): cxy, or mixes with negative weights
+                                        // physical colour): cxy, or a mix or spectrum with
+                                        // negative parts
   kColorBadTemperature = 1u << 5,       // error: cct T <= 0
   kColorBelowReferenceRange = 1u << 6,  // warning: cct below 1000 K: computed correctly here,
                                         // but the reference rejects it

@@ -12,9 +12,9 @@
 // is why the reference returns grey there, and gives 0/0 below ~20 K; this form does neither.
 //
 // The integration grid is the observer's own: the 95 tabulated wavelengths 360-830 nm, summed with
-// equal weights. ACCURACY.md (tests/bench) shows why: it matches the 1 nm reference to 4e-7 and is
-// the cheapest method at that accuracy apart from a lookup table, which is not worth its build
-// cost when conversions are lazy and memoised.
+// equal weights. tests/bench/ACCURACY.md shows why: it lies within 7.5e-7 of the CVRL 1 nm truth
+// (the resolution of that truth) at about 2.3 µs per conversion, and only a lookup table is faster at
+// that accuracy, which is not worth its build cost when conversions are lazy and memoised.
 #pragma once
 
 #include "grammar/color/xyz.hpp"

@@ -39,10 +39,9 @@
 
 namespace mgf::geometry {
 
-// One transform option with its operands already converted to numbers. The model builds these
-// from syntax::TransformStep (the option and the index of its word): operands are the following
-// words, converted with syntax::parse_float (-t: three; -rx/-ry/-rz/-s: one), and -i/-a counts
-// with syntax::parse_integer. -m (the `ies` multiplier) is not geometric and is ignored here.
+// One transform option with its operands already converted to numbers: xf_steps()
+// (xf_steps.hpp) makes them from syntax::parse_transform_words() output. -t has three operands,
+// -rx/-ry/-rz/-s one, -i/-a a count; -m (the `ies` multiplier) is not geometric and is ignored.
 struct XfStep {
   syntax::TransformOption option = syntax::TransformOption::Translate;
   double operand[3] = {0, 0, 0};

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "grammar/color/cie_tables.hpp"
+#include "grammar/color/color.hpp"
 #include "grammar/color/planck.hpp"
 #include "grammar/color/spectrum.hpp"
 #include "tests/bench/bench_util.hpp"
@@ -297,6 +298,31 @@ int main(int argc, char** argv) {
       "of 64 conversions between 1700 and 24000 K; the lookup table costs {:.1f} ms to build. "
       "Textbook Planck returns grey (1/3, 1/3) from about 1e20 K, as the reference does.",
       build_ms));
+
+  // ---- cmix: exact XYZ mixing of memoised operands ----
+  {
+    const auto a = Color::make(ChromaticityDef{0.64, 0.33});
+    const auto b = Color::make(BlackbodyDef{3000});
+    const auto c = Color::make(SpectrumDef{400, 700, {0.1, 0.5, 1, 0.5, 0.1, 0.05, 0.02}});
+    a->result(), b->result(), c->result();
+    const MixDef two{{{1, a}, {2, b}}};
+    const MixDef three{{{1, a}, {2, b}, {0.5, c}}};
+    const std::vector<double> t = min_ns_per_call({[&] {
+                                                     for (int i = 0; i < 1000; ++i)
+                                                       keep(evaluate(two));
+                                                   },
+                                                   [&] {
+                                                     for (int i = 0; i < 1000; ++i)
+                                                       keep(evaluate(three));
+                                                   }},
+                                                  {1000, 1000}, 30);
+    Table mixes(dir, "color_cmix", {"cmix", "ns / evaluation"});
+    mixes.row({"2 operands (xy + cct)", fixed(t[0], 0)});
+    mixes.row({"3 operands (xy + cct + cspec)", fixed(t[1], 0)});
+    mixes.note(
+        "Operands already evaluated (memoised), as they are when the model asks for the mix; "
+        "the locus test runs only for mixes with negative weights.");
+  }
 
   // ---- cspec -> xy against spacing ----
   const std::vector<double> spacings = {1, 2, 5, 10, 20};
