@@ -13,8 +13,8 @@
 //
 // The integration grid is the observer's own: the 95 tabulated wavelengths 360-830 nm, summed with
 // equal weights. tests/bench/ACCURACY.md shows why: it lies within 7.5e-7 of the CVRL 1 nm truth
-// (the resolution of that truth) at about 2.3 µs per conversion, and only a lookup table is faster at
-// that accuracy, which is not worth its build cost when conversions are lazy and memoised.
+// (the resolution of that truth) at about 2.3 µs per conversion, and only a lookup table is faster
+// at that accuracy, which is not worth its build cost when conversions are lazy and memoised.
 #pragma once
 
 #include "grammar/color/xyz.hpp"
