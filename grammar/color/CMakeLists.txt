@@ -1,6 +1,6 @@
 # Colour numerics: CIE 1931 XYZ/xy for cxy, cspec, cct and cmix, and sRGB swatches. The observer
-# table is generated from the shared data at build time (no committed copy).
-set(MGF_CIE_DATA_DIR "${MGF_SOURCE_ROOT}/../shared/data" CACHE PATH
+# table is generated at build time from the committed copy of the CIE data (data/README.md).
+set(MGF_CIE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data" CACHE PATH
     "Directory holding cie1931_2deg_5nm.csv")
 set(cie_csv "${MGF_CIE_DATA_DIR}/cie1931_2deg_5nm.csv")
 set(cie_cpp "${CMAKE_CURRENT_BINARY_DIR}/cie_1931_table.cpp")

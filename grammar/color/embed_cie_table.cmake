@@ -1,6 +1,6 @@
 # Build-time generator: turns the CIE 1931 2° colour-matching-function table (CSV, 360-830 nm in
-# 5 nm steps, from ../shared/data) into a C++ source, so the library carries the data without a
-# committed copy. The numbers are copied as written; the compiler rounds them correctly.
+# 5 nm steps, committed in data/) into a C++ source, so the library carries the data and needs no
+# file at run time. The numbers are copied as written; the compiler rounds them correctly.
 #   cmake -DINPUT=cie1931_2deg_5nm.csv -DOUTPUT=cie_1931_table.cpp -P embed_cie_table.cmake
 if(NOT EXISTS "${INPUT}")
   message(FATAL_ERROR "CIE table not found: ${INPUT} (set MGF_CIE_DATA_DIR)")
