@@ -14,10 +14,14 @@ mgf_unit_test(holes_test holes_test.cpp LIBS mgf_geometry)
 mgf_unit_test(work_counters_test work_counters_test.cpp LIBS mgf_color mgf_geometry)
 mgf_unit_test(no_nan_test no_nan_test.cpp LIBS mgf_color mgf_geometry)
 
-# The committed observer table (grammar/color/data) must be the project's shared reference data.
-if(EXISTS ${MGF_SHARED_DIR}/data/cie1931_2deg_5nm.csv)
-  add_test(NAME data.cie_observer_matches_shared
-           COMMAND ${CMAKE_COMMAND} -E compare_files ${MGF_SOURCE_ROOT}/grammar/color/data/cie1931_2deg_5nm.csv
-                   ${MGF_SHARED_DIR}/data/cie1931_2deg_5nm.csv)
-  set_tests_properties(data.cie_observer_matches_shared PROPERTIES LABELS unit)
-endif()
+# The committed CIE tables (the observer in grammar/color/data, D65 for the tests in data/) must be
+# the project's shared reference data, wherever that is present.
+foreach(table grammar/color/data/cie1931_2deg_5nm tests/numerics/data/cie_d65_5nm)
+  get_filename_component(name ${table} NAME)
+  if(EXISTS ${MGF_SHARED_DIR}/data/${name}.csv)
+    add_test(NAME data.${name}_matches_shared
+             COMMAND ${CMAKE_COMMAND} -E compare_files ${MGF_SOURCE_ROOT}/${table}.csv
+                     ${MGF_SHARED_DIR}/data/${name}.csv)
+    set_tests_properties(data.${name}_matches_shared PROPERTIES LABELS unit)
+  endif()
+endforeach()

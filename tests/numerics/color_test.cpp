@@ -37,10 +37,12 @@ TEST(Blackbody, IlluminantA) {
   expect_xy(cct(2848 * 1.4388 / 1.435), 0.44757, 0.40745, 2e-5);
 }
 
-// CIE 15:2004 D65 white point (0.31271, 0.32902), from the 5 nm D65 table in ../shared/data.
+// CIE 15:2004 D65 white point (0.31271, 0.32902), from the CIE's 5 nm D65 table (committed in
+// tests/numerics/data, identical to ../shared/data/cie_d65_5nm.csv).
 TEST(Spectrum, IlluminantD65) {
-  std::ifstream in(std::string(MGF_SHARED_DIR) + "/data/cie_d65_5nm.csv");
-  ASSERT_TRUE(in) << "missing " << MGF_SHARED_DIR << "/data/cie_d65_5nm.csv";
+  const std::string path = std::string(MGF_SOURCE_DIR) + "/tests/numerics/data/cie_d65_5nm.csv";
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << "missing " << path;
   std::string line;
   std::getline(in, line);  // header
   std::vector<double> nm, spd;
