@@ -40,6 +40,7 @@ set(MGF_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(grammar)
 add_subdirectory(lint)
+add_subdirectory(server)
 
 if(MGF_BUILD_TESTS OR MGF_ENABLE_FUZZ)
   enable_testing()

@@ -1,0 +1,35 @@
+# The language server: a library with everything (so tests, the fuzz target and the benchmark
+# drive the same code in-process) and the `mgfls` executable around it.
+find_package(Threads REQUIRED)
+
+add_library(mgf_server STATIC
+  analysis/analysis.cpp
+  dispatch/dispatcher.cpp
+  dispatch/inbox.cpp
+  dispatch/method_table.cpp
+  dispatch/outbox.cpp
+  documents/document.cpp
+  documents/line_table.cpp
+  features/configuration.cpp
+  features/diagnostics.cpp
+  features/hover.cpp
+  features/lifecycle.cpp
+  features/server_status.cpp
+  features/session.cpp
+  features/text_sync.cpp
+  features/watched_files.cpp
+  protocol/json.cpp
+  protocol/position_encoding.cpp
+  protocol/types.cpp
+  server.cpp
+  tool/check.cpp
+  transport/framing.cpp
+  transport/stdio.cpp
+)
+target_include_directories(mgf_server PUBLIC ${MGF_SOURCE_ROOT})
+target_link_libraries(mgf_server PUBLIC mgf_grammar mgf_lint fmt::fmt nlohmann_json::nlohmann_json
+                                        Threads::Threads PRIVATE mgf_warnings)
+
+add_executable(mgfls tool/main.cpp)
+target_link_libraries(mgfls PRIVATE mgf_server mgf_warnings)
+install(TARGETS mgfls RUNTIME DESTINATION bin)

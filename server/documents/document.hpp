@@ -1,0 +1,63 @@
+// An open document: its text, its line table, its version, and the conversions between client
+// positions and engine positions (byte offsets, byte columns) that need both.
+//
+// The text is one contiguous buffer because the syntax layer scans contiguous buffers; edits are
+// applied in place (a ranged change moves the bytes after it once, which for the largest files we
+// serve is a single memmove of at most the file size) and the line table is patched, not rebuilt.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "grammar/source_range.hpp"
+#include "server/documents/line_table.hpp"
+#include "server/protocol/position_encoding.hpp"
+#include "server/protocol/types.hpp"
+
+namespace mgf::lsp {
+
+// Documents must stay below the engine's 4 GiB offset range; we refuse far earlier.
+inline constexpr std::size_t kMaxDocumentBytes = 1u << 30;
+
+class Document {
+ public:
+  Document(std::string uri, std::string language_id, std::int64_t version, std::string text);
+
+  const std::string& uri() const { return uri_; }
+  const std::string& language_id() const { return language_id_; }
+  std::int64_t version() const { return version_; }
+  void set_version(std::int64_t v) { version_ = v; }
+  std::string_view text() const { return text_; }
+  const LineTable& lines() const { return lines_; }
+
+  // Applies one content change. A change without a range replaces the whole text. Positions past
+  // the end of a line or of the document are clamped, as the specification says. Takes the change
+  // by value so a full-text change moves its text in instead of copying it. Returns false,
+  // leaving the document unchanged, when the result would exceed kMaxDocumentBytes.
+  bool apply_change(TextDocumentContentChangeEvent change, PositionEncoding encoding);
+
+  // Byte offset of a client position (clamped).
+  std::uint32_t offset_of(ClientPosition p, PositionEncoding encoding) const;
+  // Engine position (line, byte column, offset) of a client position (clamped).
+  Position engine_position(ClientPosition p, PositionEncoding encoding) const;
+  // Client position of an engine position; uses the line and byte column, clamped to the document.
+  ClientPosition client_position(const Position& p, PositionEncoding encoding) const;
+  ClientRange client_range(const Range& r, PositionEncoding encoding) const;
+
+  std::size_t memory_bytes() const { return text_.capacity() + lines_.memory_bytes(); }
+
+ private:
+  std::string uri_;
+  std::string language_id_;
+  std::int64_t version_;
+  std::string text_;
+  LineTable lines_;
+};
+
+// Converts positions of a text that is not an open document (an included file the analysis read
+// from disk), with a line table built on demand.
+ClientRange client_range_in(std::string_view text, const LineTable& lines, const Range& r,
+                            PositionEncoding encoding);
+
+}  // namespace mgf::lsp

@@ -1,0 +1,78 @@
+#include "server/documents/line_table.hpp"
+
+#include <algorithm>
+
+namespace mgf::lsp {
+namespace {
+
+// Appends the starts of lines that begin inside (from, to] of `text`. A CR immediately followed by
+// LF is one line end; the LF may lie beyond `to`, in which case it adds no start here (the start
+// after that LF belongs to the caller's unchanged tail).
+void scan_starts(std::string_view text, std::size_t from, std::size_t to,
+                 std::vector<std::uint32_t>& out) {
+  const char* data = text.data();
+  for (std::size_t i = from; i < to; ++i) {
+    const char c = data[i];
+    if (c == '\n') {
+      out.push_back(static_cast<std::uint32_t>(i + 1));
+    } else if (c == '\r') {
+      if (i + 1 < text.size() && data[i + 1] == '\n') continue;
+      out.push_back(static_cast<std::uint32_t>(i + 1));
+    }
+  }
+}
+
+}  // namespace
+
+void LineTable::rebuild(std::string_view text) {
+  starts_.clear();
+  starts_.push_back(0);
+  scan_starts(text, 0, text.size(), starts_);
+}
+
+void LineTable::apply_edit(std::string_view text, std::uint32_t begin, std::uint32_t old_end,
+                           std::uint32_t inserted_length) {
+  const std::int64_t delta = static_cast<std::int64_t>(inserted_length) - (old_end - begin);
+  // First line whose start may change: the one containing `begin`, or the one before it when
+  // `begin` starts a line after a CR (an inserted LF would merge with that CR).
+  std::size_t first = line_of(begin);
+  if (first > 0 && starts_[first] == begin && text[begin - 1] == '\r') --first;
+  // Starts after old_end survive the edit (see line_table.hpp), shifted by delta.
+  const auto tail = std::upper_bound(starts_.begin(), starts_.end(), old_end);
+  std::vector<std::uint32_t> fresh;
+  scan_starts(text, starts_[first], begin + inserted_length, fresh);
+  const auto head_end = starts_.begin() + static_cast<std::ptrdiff_t>(first) + 1;
+  for (auto it = tail; it != starts_.end(); ++it)
+    *it = static_cast<std::uint32_t>(static_cast<std::int64_t>(*it) + delta);
+  // Replace the starts in (starts_[first], old_end] by the fresh ones, in place.
+  const auto replaced = tail - head_end;
+  const auto fresh_size = static_cast<std::ptrdiff_t>(fresh.size());
+  if (fresh_size <= replaced) {
+    std::copy(fresh.begin(), fresh.end(), head_end);
+    starts_.erase(head_end + fresh_size, tail);
+  } else {
+    std::copy(fresh.begin(), fresh.begin() + replaced, head_end);
+    starts_.insert(tail, fresh.begin() + replaced, fresh.end());
+  }
+}
+
+std::uint32_t LineTable::line_of(std::uint32_t offset) const {
+  const auto it = std::upper_bound(starts_.begin(), starts_.end(), offset);
+  return static_cast<std::uint32_t>(it - starts_.begin() - 1);
+}
+
+std::uint32_t LineTable::content_end(std::string_view text, std::uint32_t line) const {
+  std::uint32_t end =
+      line + 1 < starts_.size() ? starts_[line + 1] : static_cast<std::uint32_t>(text.size());
+  const std::uint32_t start = starts_[line];
+  if (end > start && text[end - 1] == '\n') --end;
+  if (end > start && text[end - 1] == '\r') --end;
+  return end;
+}
+
+std::string_view LineTable::line_text(std::string_view text, std::uint32_t line) const {
+  const std::uint32_t start = starts_[line];
+  return text.substr(start, content_end(text, line) - start);
+}
+
+}  // namespace mgf::lsp

@@ -1,0 +1,239 @@
+#include "server/features/diagnostics.hpp"
+
+#include <algorithm>
+#include <exception>
+#include <memory>
+#include <utility>
+
+#include "grammar/rules.hpp"
+#include "server/analysis/analysis.hpp"
+
+namespace mgf::lsp {
+namespace {
+
+int lsp_severity(Severity s) {
+  switch (s) {
+    case Severity::Error:
+      return 1;
+    case Severity::Warning:
+      return 2;
+    case Severity::Info:
+      return 3;
+    case Severity::Hint:
+      return 4;
+  }
+  return 1;
+}
+
+std::string expand_rule_url(std::string url, std::string_view code, std::string_view name) {
+  const auto replace_all = [&](std::string_view key, std::string_view value) {
+    for (std::size_t at = url.find(key); at != std::string::npos;
+         at = url.find(key, at + value.size()))
+      url.replace(at, key.size(), value);
+  };
+  replace_all("{code}", code);
+  replace_all("{name}", name);
+  return url;
+}
+
+}  // namespace
+
+void DebouncePolicy::set_bounds(Duration min, Duration max) {
+  min_ = min;
+  max_ = std::max(min, max);
+}
+
+void DebouncePolicy::record(Duration analysis_time) {
+  recent_.push_back(analysis_time);
+  if (recent_.size() > 3) recent_.pop_front();
+}
+
+DebouncePolicy::Duration DebouncePolicy::delay() const {
+  if (recent_.empty()) return min_;
+  return std::clamp(*std::max_element(recent_.begin(), recent_.end()), min_, max_);
+}
+
+std::vector<LspDiagnostic> to_lsp_diagnostics(
+    const std::vector<Diagnostic>& diagnostics, const std::string& document_uri,
+    const std::function<ClientRange(const std::string& file, const Range&)>& convert,
+    const ClientFeatures& client, const std::string& rule_url) {
+  std::vector<LspDiagnostic> out;
+  out.reserve(diagnostics.size());
+  for (const Diagnostic& d : diagnostics) {
+    const RuleInfo& rule = rule_info(d.rule);
+    LspDiagnostic l;
+    l.range = convert(document_uri, d.range);
+    l.severity = lsp_severity(d.severity);
+    l.code = std::string(rule.code);
+    l.source = "mgf";
+    l.message = d.message;
+    if (client.code_description && !rule_url.empty())
+      l.codeDescriptionHref = expand_rule_url(rule_url, rule.code, rule.name);
+    if (!d.related.empty()) {
+      if (client.related_information) {
+        l.relatedInformation.emplace();
+        for (const RelatedLocation& r : d.related) {
+          const std::string& file = r.file.empty() ? document_uri : r.file;
+          l.relatedInformation->push_back({file, convert(file, r.range), r.message});
+        }
+      } else {
+        // Without relatedInformation the explanation would be lost; keep it in the message.
+        for (const RelatedLocation& r : d.related) l.message += "\n" + r.message;
+      }
+    }
+    out.push_back(std::move(l));
+  }
+  return out;
+}
+
+DiagnosticsScheduler::DiagnosticsScheduler(Session& session) : session_(session) {}
+
+DiagnosticsScheduler::DocState& DiagnosticsScheduler::state(const std::string& uri) {
+  auto it = docs_.find(uri);
+  if (it == docs_.end())
+    it = docs_.emplace(uri, DocState{std::nullopt, DebouncePolicy(min_, max_), {}, 0}).first;
+  return it->second;
+}
+
+void DiagnosticsScheduler::opened(const std::string& uri) {
+  state(uri).due = Clock::now();
+}
+
+void DiagnosticsScheduler::changed(const std::string& uri) {
+  DocState& st = state(uri);
+  st.due = Clock::now() + st.debounce.delay();
+}
+
+void DiagnosticsScheduler::closed(const std::string& uri) {
+  const auto it = docs_.find(uri);
+  std::set<std::string> others;
+  if (it != docs_.end()) {
+    others = std::move(it->second.other_files);
+    docs_.erase(it);
+  }
+  publish(uri, std::nullopt, {});
+  for (const std::string& other : others)
+    if (!session_.documents.count(other)) publish(other, std::nullopt, {});
+}
+
+void DiagnosticsScheduler::invalidate_all() {
+  for (const auto& [uri, doc] : session_.documents) changed(uri);
+}
+
+void DiagnosticsScheduler::configure(const Json& settings) {
+  const auto ms = [&](std::string_view key, DebouncePolicy::Duration fallback) {
+    const Json* v = member_path(settings, {"diagnostics", "debounce", key});
+    if (!v || !v->is_number() || v->get<double>() < 0 || v->get<double>() > 60000) return fallback;
+    return std::chrono::duration_cast<DebouncePolicy::Duration>(
+        std::chrono::duration<double, std::milli>(v->get<double>()));
+  };
+  min_ = ms("minMs", std::chrono::milliseconds(30));
+  max_ = ms("maxMs", std::chrono::milliseconds(300));
+  for (auto& [uri, st] : docs_) st.debounce.set_bounds(min_, max_);
+  const Json* url = member_path(settings, {"diagnostics", "ruleDocumentationUrl"});
+  rule_url_ = url && url->is_string() ? url->get<std::string>() : std::string();
+}
+
+std::optional<DiagnosticsScheduler::Clock::time_point> DiagnosticsScheduler::next_deadline() const {
+  std::optional<Clock::time_point> next;
+  for (const auto& [uri, st] : docs_)
+    if (st.due && (!next || *st.due < *next)) next = st.due;
+  return next;
+}
+
+void DiagnosticsScheduler::run_due(Clock::time_point now, bool all) {
+  // Collect first: analyse() publishes, and nothing here may invalidate the iteration.
+  std::vector<std::string> due;
+  for (const auto& [uri, st] : docs_)
+    if (st.due && (all || *st.due <= now)) due.push_back(uri);
+  for (const std::string& uri : due) {
+    auto it = docs_.find(uri);
+    if (it == docs_.end()) continue;
+    it->second.due.reset();
+    analyse(uri, it->second);
+  }
+}
+
+void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st) {
+  const auto doc_it = session_.documents.find(uri);
+  if (doc_it == session_.documents.end()) return;
+  const Document& doc = doc_it->second;
+  // A change for this document is already queued: this version's diagnostics would be stale on
+  // arrival, and the change will schedule a new analysis.
+  const auto stale = [this, &uri] { return session_.inbox.pending_changes(uri) > 0; };
+  if (stale()) {
+    ++dropped_stale_;
+    return;
+  }
+  const std::string path = uri_to_path(uri);
+  const auto started = Clock::now();
+  std::vector<analysis::FileDiagnostics> results;
+  try {
+    results = analysis::analyze({uri, path, doc.text(), doc.version()}, stale);
+  } catch (const std::exception& e) {
+    session_.out.log(LogLevel::Error, "analysis of " + uri + " failed: " + e.what());
+    return;
+  }
+  const auto took = Clock::now() - started;
+  ++analyses_;
+  st.debounce.record(took);
+  st.last_analysis_ms = std::chrono::duration<double, std::milli>(took).count();
+  if (stale()) {
+    ++dropped_stale_;
+    return;
+  }
+
+  // Line tables of files that are not open, built once per analysis.
+  std::map<std::string, std::pair<std::shared_ptr<const std::string>, LineTable>> other_texts;
+  for (const auto& r : results)
+    if (r.text && r.uri != uri && !session_.documents.count(r.uri))
+      other_texts.emplace(r.uri, std::make_pair(r.text, LineTable(*r.text)));
+  const auto convert = [&](const std::string& file, const Range& range) -> ClientRange {
+    if (const auto d = session_.documents.find(file); d != session_.documents.end())
+      return d->second.client_range(range, session_.encoding);
+    if (const auto t = other_texts.find(file); t != other_texts.end())
+      return client_range_in(*t->second.first, t->second.second, range, session_.encoding);
+    // No text to convert with: byte columns are the best remaining answer (exact for ASCII).
+    return {{range.start.line, range.start.column}, {range.end.line, range.end.column}};
+  };
+
+  std::set<std::string> others;
+  for (const auto& r : results) {
+    auto lsp = to_lsp_diagnostics(r.diagnostics, r.uri, convert, session_.client, rule_url_);
+    if (r.uri == uri) {
+      publish(uri, doc.version(), std::move(lsp));
+    } else {
+      others.insert(r.uri);
+      const auto other_doc = session_.documents.find(r.uri);
+      publish(r.uri,
+              other_doc == session_.documents.end() ? std::nullopt
+                                                    : std::optional(other_doc->second.version()),
+              std::move(lsp));
+    }
+  }
+  for (const std::string& gone : st.other_files)
+    if (!others.count(gone)) publish(gone, std::nullopt, {});
+  st.other_files = std::move(others);
+}
+
+void DiagnosticsScheduler::publish(const std::string& uri, std::optional<std::int64_t> version,
+                                   std::vector<LspDiagnostic> diagnostics) {
+  ++publications_;
+  session_.out.notify("textDocument/publishDiagnostics",
+                      to_json(PublishDiagnosticsParams{uri, version, std::move(diagnostics)}));
+}
+
+Json DiagnosticsScheduler::status() const {
+  Json docs = Json::object();
+  for (const auto& [uri, st] : docs_)
+    docs[uri] = {
+        {"pending", st.due.has_value()},
+        {"lastAnalysisMs", st.last_analysis_ms},
+        {"debounceMs", std::chrono::duration<double, std::milli>(st.debounce.delay()).count()}};
+  return {{"analyses", analyses_},
+          {"droppedStale", dropped_stale_},
+          {"publications", publications_},
+          {"documents", std::move(docs)}};
+}
+
+}  // namespace mgf::lsp

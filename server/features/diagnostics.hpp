@@ -1,0 +1,96 @@
+// Publishing diagnostics: when to analyse (on open at once, after edits with an adaptive
+// debounce), what to drop (work for a version that a queued change already supersedes), and how
+// engine diagnostics become `textDocument/publishDiagnostics` (encoding, severity, code,
+// codeDescription, relatedInformation, version, files other than the document).
+//
+// The debounce follows clangd: wait about as long as recent analyses of this document took, never
+// less than `min` nor more than `max` (30 ms and 300 ms unless configured), so typing in a small
+// file shows results almost at once while a huge file is not re-analysed on every keystroke.
+#pragma once
+
+#include <chrono>
+#include <deque>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "grammar/diagnostic.hpp"
+#include "server/features/session.hpp"
+#include "server/protocol/types.hpp"
+
+namespace mgf::lsp {
+
+// The adaptive delay, as a value type so it can be tested without clocks.
+class DebouncePolicy {
+ public:
+  using Duration = std::chrono::steady_clock::duration;
+  DebouncePolicy(Duration min, Duration max) : min_(min), max_(max) {}
+  void set_bounds(Duration min, Duration max);
+  void record(Duration analysis_time);
+  // The maximum of the last three analysis times, clamped to [min, max]; min before any record.
+  Duration delay() const;
+
+ private:
+  Duration min_, max_;
+  std::deque<Duration> recent_;
+};
+
+// Converts engine diagnostics to LSP ones in `encoding`, using `convert` for positions.
+// `rule_url` is a template with `{code}` and `{name}` placeholders, or empty for no
+// codeDescription.
+std::vector<LspDiagnostic> to_lsp_diagnostics(
+    const std::vector<Diagnostic>& diagnostics, const std::string& document_uri,
+    const std::function<ClientRange(const std::string& file, const Range&)>& convert,
+    const ClientFeatures& client, const std::string& rule_url);
+
+class DiagnosticsScheduler {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  explicit DiagnosticsScheduler(Session& session);
+
+  // A document was opened (analyse at the next opportunity) or changed (analyse after the delay).
+  void opened(const std::string& uri);
+  void changed(const std::string& uri);
+  // A document was closed: forget pending work and clear what was published for it.
+  void closed(const std::string& uri);
+  // Something outside the documents changed (configuration, watched files): re-analyse all open
+  // documents after their delay.
+  void invalidate_all();
+
+  // Applies `diagnostics.debounce.{minMs,maxMs}` from the effective settings.
+  void configure(const Json& settings);
+
+  std::optional<Clock::time_point> next_deadline() const;
+  // Runs the analyses due at `now`; with `all`, every pending one regardless of its deadline.
+  void run_due(Clock::time_point now, bool all = false);
+
+  // Counters for tests and the status request.
+  std::size_t analyses() const { return analyses_; }
+  std::size_t dropped_stale() const { return dropped_stale_; }
+  std::size_t publications() const { return publications_; }
+  Json status() const;
+
+ private:
+  struct DocState {
+    std::optional<Clock::time_point> due;
+    DebouncePolicy debounce;
+    std::set<std::string> other_files;  // files besides the document we published diagnostics to
+    double last_analysis_ms = 0;
+  };
+  DocState& state(const std::string& uri);
+  void analyse(const std::string& uri, DocState& st);
+  void publish(const std::string& uri, std::optional<std::int64_t> version,
+               std::vector<LspDiagnostic> diagnostics);
+
+  Session& session_;
+  std::map<std::string, DocState> docs_;
+  DebouncePolicy::Duration min_ = std::chrono::milliseconds(30);
+  DebouncePolicy::Duration max_ = std::chrono::milliseconds(300);
+  std::string rule_url_;
+  std::size_t analyses_ = 0, dropped_stale_ = 0, publications_ = 0;
+};
+
+}  // namespace mgf::lsp

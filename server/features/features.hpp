@@ -1,0 +1,37 @@
+// Registration of every LSP feature into the method table, one function per feature file. The
+// server calls them once, in this order, before reading the first message; the order is also the
+// order in which capabilities are assembled.
+#pragma once
+
+#include <string_view>
+
+#include "server/dispatch/method_table.hpp"
+#include "server/features/session.hpp"
+
+namespace mgf::lsp {
+
+struct ServerIdentity {
+  std::string_view name;
+  std::string_view version;
+};
+
+// initialize, initialized, shutdown (`exit` is the dispatcher's). `table` is read when
+// `initialize` arrives, so every other feature's capabilities are included.
+void register_lifecycle(MethodTable& table, Session& session, ServerIdentity identity);
+// textDocument/didOpen, didChange, didClose.
+void register_text_sync(MethodTable& table, Session& session);
+// textDocument/hover (features/hover.hpp).
+void register_hover(MethodTable& table, Session& session);
+// workspace/didChangeConfiguration and the workspace/configuration pull.
+void register_configuration(MethodTable& table, Session& session);
+// workspace/didChangeWatchedFiles and its dynamic registration.
+void register_watched_files(MethodTable& table, Session& session);
+// mgf/serverStatus: the server's view of the session, for tests and troubleshooting.
+void register_server_status(MethodTable& table, Session& session);
+
+// Sent after `initialized`: pulls the configuration (when the client supports it).
+void pull_configuration(Session& session);
+// Sent after `initialized`: registers the file watchers (when the client supports it).
+void register_file_watchers(Session& session);
+
+}  // namespace mgf::lsp

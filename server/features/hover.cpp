@@ -1,0 +1,270 @@
+#include "server/features/hover.hpp"
+
+#include <fmt/format.h>
+
+#include <vector>
+
+#include "grammar/entities.hpp"
+#include "grammar/syntax/scanner.hpp"
+#include "server/protocol/types.hpp"
+
+namespace mgf::lsp {
+namespace {
+
+using syntax::ArgSlot;
+using syntax::EntitySpec;
+using syntax::ShapeKind;
+
+// Longest signature we spell out word by word; longer argument lists are elided around the
+// hovered argument (a face of 500 vertices gets a readable hover).
+constexpr std::size_t kMaxSignatureWords = 12;
+
+struct SlotPick {
+  const ArgSlot* slot = nullptr;
+  std::string label;  // as shown in the signature: "v4", "rad1"
+};
+
+// One display word of a signature.
+struct SigWord {
+  std::string text;
+  bool active = false;
+};
+
+std::string render_signature(std::string_view keyword, const std::vector<SigWord>& words) {
+  std::string out = fmt::format("`{}`", keyword);
+  std::size_t active = words.size();
+  for (std::size_t i = 0; i < words.size(); ++i)
+    if (words[i].active) active = i;
+  const bool elide = words.size() > kMaxSignatureWords && active < words.size();
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (elide && i > 1 && i + 2 < words.size() && (i + 2 < active || i > active + 2)) {
+      if (i == 2 || i == active + 3) out += " …";
+      continue;
+    }
+    out += words[i].active ? fmt::format(" **{}**", words[i].text) : " " + words[i].text;
+  }
+  return out;
+}
+
+// The slot of argument `index` (0-based, after the keyword) of a positional entity, and the
+// signature of the line as written, with that argument active.
+SlotPick positional_slot(const EntitySpec& spec, std::size_t index, std::size_t nargs,
+                         std::vector<SigWord>& sig) {
+  SlotPick pick;
+  const std::size_t p = spec.prefix.size(), r = spec.repeat.size(), s = spec.suffix.size();
+  if (spec.shape == ShapeKind::Fixed || r == 0) {
+    for (std::size_t i = 0; i < p; ++i)
+      sig.push_back({std::string(spec.prefix[i].name), i == index});
+    if (index < p) pick = {&spec.prefix[index], std::string(spec.prefix[index].name)};
+    return pick;
+  }
+  // Variadic: prefix, the repeat group, suffix. A complete line matches the suffix from its end; a
+  // line still being typed (too short for the minimum) is read from the left.
+  const bool complete = nargs >= p + spec.min_repeat * r + s;
+  const std::size_t groups = complete ? (nargs - p - s + r - 1) / r : spec.min_repeat;
+  const std::size_t suffix_begin = complete ? nargs - s : p + groups * r;
+  for (std::size_t i = 0; i < p; ++i) {
+    sig.push_back({std::string(spec.prefix[i].name), i == index});
+    if (i == index) pick = {&spec.prefix[i], std::string(spec.prefix[i].name)};
+  }
+  for (std::size_t g = 0; g < groups; ++g)
+    for (std::size_t k = 0; k < r; ++k) {
+      const std::size_t at = p + g * r + k;
+      std::string label = fmt::format("{}{}", spec.repeat[k].name, g + 1);
+      const bool active = at == index && index < suffix_begin;
+      if (active) pick = {&spec.repeat[k], label};
+      sig.push_back({std::move(label), active});
+    }
+  for (std::size_t i = 0; i < s; ++i) {
+    const bool active = index == suffix_begin + i;
+    sig.push_back({std::string(spec.suffix[i].name), active});
+    if (active) pick = {&spec.suffix[i], std::string(spec.suffix[i].name)};
+  }
+  return pick;
+}
+
+std::string keyword_markdown(const EntitySpec& spec) {
+  return fmt::format(
+      "**`{}`** — {}\n\n```\n{}\n```\n\n{}{}", spec.keyword, spec.summary, spec.signature,
+      spec.description,
+      spec.since_version > 1 ? fmt::format("\n\n(MGF {}.0)", spec.since_version) : "");
+}
+
+std::string argument_markdown(const EntitySpec& spec, const std::string& signature,
+                              const SlotPick& pick) {
+  return fmt::format("{}\n\n**{}**: {}\n\n**`{}`** — {}", signature, pick.label, pick.slot->doc,
+                     spec.keyword, spec.summary);
+}
+
+// Operand names of a transform option, from its signature ("-t dx dy dz" -> dx, dy, dz).
+std::vector<std::string_view> operand_names(std::string_view signature) {
+  std::vector<std::string_view> out;
+  std::size_t at = signature.find(' ');
+  while (at != std::string_view::npos) {
+    const std::size_t next = signature.find(' ', at + 1);
+    out.push_back(signature.substr(at + 1, next == std::string_view::npos ? next : next - at - 1));
+    at = next;
+  }
+  return out;
+}
+
+// Hover on word `index` of the transform words `words[first..]`, or nullopt.
+std::optional<std::string> transform_markdown(std::string_view text, const EntitySpec& spec,
+                                              std::span<const syntax::Token> words,
+                                              std::size_t first, std::size_t index) {
+  std::size_t i = first;
+  while (i < words.size()) {
+    const auto option = syntax::find_transform_option(words[i].text(text));
+    if (!option) {
+      if (i == index) return std::nullopt;  // not an option: nothing reliable to say
+      ++i;
+      continue;
+    }
+    const auto& o = syntax::transform_option_spec(*option);
+    const std::size_t end = std::min(words.size(), i + 1 + o.operands);
+    if (index >= i && index < end) {
+      const auto names = operand_names(o.signature);
+      std::string sig = fmt::format("`{}`", o.word);
+      for (std::size_t k = 0; k < names.size(); ++k)
+        sig += i + 1 + k == index ? fmt::format(" **{}**", names[k]) : fmt::format(" {}", names[k]);
+      std::string md = fmt::format("{}\n\n", sig);
+      if (index > i && index - i - 1 < names.size())
+        md +=
+            fmt::format("**{}**: operand {} of `{}` ({})\n\n", names[index - i - 1], index - i,
+                        o.word, o.operand_type == syntax::ArgType::Integer ? "integer" : "number");
+      md +=
+          fmt::format("**`{}`** — {} (transform option of `{}`)", o.word, o.summary, spec.keyword);
+      return md;
+    }
+    i = end;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> argument_hover(std::string_view text, const EntitySpec& spec,
+                                          std::span<const syntax::Token> words, std::size_t index) {
+  const std::size_t arg = index - 1, nargs = words.size() - 1;
+  std::vector<SigWord> sig;
+  switch (spec.shape) {
+    case ShapeKind::Comment:
+      return std::nullopt;
+    case ShapeKind::Fixed:
+    case ShapeKind::Variadic: {
+      const SlotPick pick = positional_slot(spec, arg, nargs, sig);
+      if (!pick.slot) return std::nullopt;
+      return argument_markdown(spec, render_signature(spec.keyword, sig), pick);
+    }
+    case ShapeKind::ContextControl:
+    case ShapeKind::Object: {
+      if (arg >= spec.prefix.size()) return std::nullopt;
+      for (std::size_t i = 0; i < spec.prefix.size(); ++i)
+        sig.push_back({std::string(spec.prefix[i].name), i == arg});
+      return argument_markdown(spec, render_signature(spec.keyword, sig),
+                               {&spec.prefix[arg], std::string(spec.prefix[arg].name)});
+    }
+    case ShapeKind::Transform:
+      return transform_markdown(text, spec, words, 1, index);
+    case ShapeKind::Include:
+    case ShapeKind::Ies: {
+      if (arg == 0) {
+        sig = {{"path", true}, {"[xform]", false}};
+        return argument_markdown(spec, render_signature(spec.keyword, sig),
+                                 {&spec.prefix[0], "path"});
+      }
+      return transform_markdown(text, spec, words, 2, index);
+    }
+    case ShapeKind::FaceHoles: {
+      // Which contour the word is in, and its position in it.
+      std::size_t contour = 0, position = 0;
+      for (std::size_t i = 1; i < index; ++i) {
+        if (words[i].text(text) == "-") {
+          ++contour;
+          position = 0;
+        } else {
+          ++position;
+        }
+      }
+      const bool separator = words[index].text(text) == "-";
+      const ArgSlot& slot = separator ? spec.prefix[1] : spec.prefix[contour == 0 ? 0 : 2];
+      std::string label = separator ? "-" : fmt::format("{}{}", slot.name, position + 1);
+      std::string where = contour == 0 ? "outer contour" : fmt::format("hole {}", contour);
+      return fmt::format("{}\n\n**{}**: {}{}\n\n**`{}`** — {}",
+                         fmt::format("`fh` … **{}** …", label), label, slot.doc,
+                         separator ? "" : fmt::format(" ({})", where), spec.keyword, spec.summary);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<HoverInfo> hover_at(std::string_view text, const LineTable& lines,
+                                  std::uint32_t offset) {
+  if (text.size() >= syntax::kMaxBufferBytes || offset > text.size()) return std::nullopt;
+  // The logical line containing `offset` starts at the first physical line that is not the
+  // continuation (backslash before the line end) of the one before it.
+  std::uint32_t line = lines.line_of(offset);
+  while (line > 0) {
+    const std::uint32_t end = lines.content_end(text, line - 1);
+    if (end == lines.line_start(line - 1) || text[end - 1] != '\\') break;
+    --line;
+  }
+  syntax::Scanner scanner(text);
+  scanner.seek(lines.line_start(line), line);
+  syntax::LogicalLine logical;
+  if (!scanner.next(logical)) return std::nullopt;
+  // The word under the cursor; a cursor just after a word (as some clients send) counts too.
+  std::size_t index = logical.tokens.size();
+  for (std::size_t i = 0; i < logical.tokens.size(); ++i) {
+    const auto& t = logical.tokens[i];
+    if (offset >= t.offset && offset <= t.offset + t.length) {
+      index = i;
+      if (offset < t.offset + t.length) break;
+    }
+  }
+  if (index == logical.tokens.size()) return std::nullopt;
+  const auto entity = syntax::find_entity(logical.tokens[0].text(text));
+  if (!entity) return std::nullopt;
+  const EntitySpec& spec = syntax::entity_spec(*entity);
+  std::optional<std::string> md = index == 0 ? std::optional(keyword_markdown(spec))
+                                             : argument_hover(text, spec, logical.tokens, index);
+  if (!md) return std::nullopt;
+  return HoverInfo{std::move(*md), logical.tokens[index].range()};
+}
+
+std::string markdown_to_plaintext(std::string_view markdown) {
+  std::string out;
+  out.reserve(markdown.size());
+  for (std::size_t i = 0; i < markdown.size(); ++i) {
+    if (markdown.substr(i, 4) == "```\n") {
+      i += 3;
+      continue;
+    }
+    if (markdown[i] == '*' || markdown[i] == '`') continue;
+    out += markdown[i];
+  }
+  return out;
+}
+
+void register_hover(MethodTable& table, Session& session) {
+  table.add_request(
+      "textDocument/hover",
+      [&session](Json& params, const RequestContext&) -> Json {
+        const TextDocumentPositionParams p = parse_text_document_position(params);
+        const auto doc = session.documents.find(p.uri);
+        if (doc == session.documents.end())
+          throw ResponseError(error_code::kInvalidParams, "document not open: " + p.uri);
+        const Document& d = doc->second;
+        const auto info = hover_at(d.text(), d.lines(), d.offset_of(p.position, session.encoding));
+        if (!info) return nullptr;
+        Hover h;
+        h.contents = session.client.hover_markdown
+                         ? MarkupContent{"markdown", info->markdown}
+                         : MarkupContent{"plaintext", markdown_to_plaintext(info->markdown)};
+        h.range = d.client_range(info->range, session.encoding);
+        return to_json(h);
+      },
+      [](Json& caps) { caps["hoverProvider"] = true; });
+}
+
+}  // namespace mgf::lsp

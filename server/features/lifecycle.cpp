@@ -1,0 +1,67 @@
+// initialize / initialized / shutdown: capability negotiation in both directions.
+#include <string>
+
+#include "server/features/diagnostics.hpp"
+#include "server/features/features.hpp"
+#include "server/protocol/position_encoding.hpp"
+
+namespace mgf::lsp {
+namespace {
+
+ClientFeatures read_client_features(const Json& caps) {
+  ClientFeatures f;
+  f.related_information = flag(caps, {"textDocument", "publishDiagnostics", "relatedInformation"});
+  f.code_description = flag(caps, {"textDocument", "publishDiagnostics", "codeDescriptionSupport"});
+  if (const Json* formats = member_path(caps, {"textDocument", "hover", "contentFormat"});
+      formats && formats->is_array()) {
+    f.hover_markdown = false;
+    for (const Json& fmt : *formats) f.hover_markdown |= fmt == "markdown";
+  }
+  f.configuration_pull = flag(caps, {"workspace", "configuration"});
+  f.watched_files_registration =
+      flag(caps, {"workspace", "didChangeWatchedFiles", "dynamicRegistration"});
+  return f;
+}
+
+}  // namespace
+
+void register_lifecycle(MethodTable& table, Session& session, ServerIdentity identity) {
+  table.add_request(
+      "initialize", [&table, &session, identity](Json& params, const RequestContext&) -> Json {
+        if (!params.is_object())
+          throw InvalidParamsError("'initialize' needs an object of parameters");
+        static const Json kNoCapabilities = Json::object();
+        const Json* caps = member(params, "capabilities");
+        if (caps && !caps->is_object())
+          throw InvalidParamsError("'capabilities' must be an object");
+        if (!caps) caps = &kNoCapabilities;
+        session.client = read_client_features(*caps);
+        if (const Json* info = member(params, "clientInfo"))
+          if (const Json* name = member(*info, "name"); name && name->is_string())
+            session.client.name = name->get<std::string>();
+        session.encoding = negotiate_position_encoding(*caps);
+        if (const Json* options = member(params, "initializationOptions"))
+          session.settings.initialization_options = *options;
+        session.diagnostics->configure(session.settings.effective());
+        session.out.set_client_logging(true);
+
+        Json capabilities = table.capabilities();
+        capabilities["positionEncoding"] = encoding_name(session.encoding);
+        return {{"capabilities", std::move(capabilities)},
+                {"serverInfo", {{"name", identity.name}, {"version", identity.version}}}};
+      });
+
+  table.add_notification("initialized", [&session](Json&) {
+    session.out.log(
+        LogLevel::Info,
+        "initialized" +
+            (session.client.name.empty() ? std::string() : " by " + session.client.name) +
+            ", position encoding " + std::string(encoding_name(session.encoding)));
+    pull_configuration(session);
+    register_file_watchers(session);
+  });
+
+  table.add_request("shutdown", [](Json&, const RequestContext&) -> Json { return nullptr; });
+}
+
+}  // namespace mgf::lsp

@@ -1,0 +1,72 @@
+// The state that the LSP features share for one client session: the negotiated encoding, what the
+// client can do, the open documents, the configuration received, and the diagnostics scheduler.
+// Owned by Server; features receive it by reference at registration and use it only on the
+// dispatch thread (nothing here is locked).
+#pragma once
+
+#include <cstddef>
+#include <deque>
+#include <map>
+#include <string>
+
+#include "server/dispatch/inbox.hpp"
+#include "server/dispatch/outbox.hpp"
+#include "server/documents/document.hpp"
+#include "server/protocol/json.hpp"
+#include "server/protocol/position_encoding.hpp"
+
+namespace mgf::lsp {
+
+class DiagnosticsScheduler;
+
+// What the client advertised in `initialize` that changes what the server sends.
+struct ClientFeatures {
+  bool related_information = false;         // publishDiagnostics.relatedInformation
+  bool code_description = false;            // publishDiagnostics.codeDescriptionSupport
+  bool hover_markdown = true;               // hover.contentFormat includes markdown (or absent)
+  bool configuration_pull = false;          // workspace.configuration
+  bool watched_files_registration = false;  // didChangeWatchedFiles.dynamicRegistration
+  std::string name;                         // clientInfo.name, for logs only
+};
+
+// Configuration as received, kept raw: the config file format belongs to the linter, and the
+// server stores whatever arrives. effective() merges the sources, later ones winning per key:
+// initializationOptions, then didChangeConfiguration's settings, then the pulled section.
+struct Settings {
+  Json initialization_options = Json::object();
+  Json pushed;  // null until a didChangeConfiguration with settings
+  Json pulled;  // null until a workspace/configuration response
+  std::size_t pull_requests = 0;
+  std::size_t pull_responses = 0;
+  Json effective() const;
+};
+
+struct WatchedFileEvent {
+  std::string uri;
+  int type = 0;  // 1 created, 2 changed, 3 deleted
+};
+
+struct WatchedFiles {
+  bool registered = false;              // our registration was accepted by the client
+  std::size_t events = 0;               // events received in total
+  std::deque<WatchedFileEvent> recent;  // the last kRecent, oldest first
+  static constexpr std::size_t kRecent = 32;
+};
+
+struct Session {
+  Session(Outbox& o, Inbox& i) : out(o), inbox(i) {}
+
+  Outbox& out;
+  Inbox& inbox;
+  PositionEncoding encoding = PositionEncoding::Utf16;
+  ClientFeatures client;
+  std::map<std::string, Document, std::less<>> documents;  // by URI
+  Settings settings;
+  WatchedFiles watched;
+  DiagnosticsScheduler* diagnostics = nullptr;  // set by Server
+};
+
+// `file:` URI to a path (percent-decoded), or empty for other schemes.
+std::string uri_to_path(std::string_view uri);
+
+}  // namespace mgf::lsp

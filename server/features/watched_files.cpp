@@ -1,0 +1,45 @@
+// workspace/didChangeWatchedFiles: MGF files on disk can be included by open documents, and the
+// linter's configuration file can change, so both are watched (registered dynamically after
+// `initialized`, the only way LSP offers). Events are recorded and every open document is
+// re-analysed after its debounce; the context model will narrow that to the documents whose
+// include graph contains the changed file.
+#include "server/features/diagnostics.hpp"
+#include "server/features/features.hpp"
+
+namespace mgf::lsp {
+
+// The config file is the linter's: `.mgflint.json` / `.mgflint.jsonc` is its provisional name
+// (anchors-lsp.md §3.3); change it here when the linter settles on one.
+constexpr const char* kWatchedGlobs[] = {"**/*.mgf", "**/.mgflint.json", "**/.mgflint.jsonc"};
+
+void register_file_watchers(Session& session) {
+  if (!session.client.watched_files_registration) return;
+  Json watchers = Json::array();
+  for (const char* glob : kWatchedGlobs) watchers.push_back({{"globPattern", glob}});
+  const Json registration = {{"id", "mgfls/watched-files"},
+                             {"method", "workspace/didChangeWatchedFiles"},
+                             {"registerOptions", {{"watchers", std::move(watchers)}}}};
+  session.out.request("client/registerCapability", {{"registrations", {registration}}},
+                      [&session](bool ok, const Json& result) {
+                        session.watched.registered = ok;
+                        if (!ok)
+                          session.out.log(LogLevel::Warning,
+                                          "file watcher registration refused: " + result.dump());
+                      });
+}
+
+void register_watched_files(MethodTable& table, Session& session) {
+  table.add_notification("workspace/didChangeWatchedFiles", [&session](Json& params) {
+    const Json& changes = require_member(params, "changes");
+    if (!changes.is_array()) throw InvalidParamsError("'changes' must be an array");
+    for (const Json& c : changes) {
+      WatchedFileEvent e{require_string(c, "uri"), static_cast<int>(require_int(c, "type"))};
+      ++session.watched.events;
+      session.watched.recent.push_back(std::move(e));
+      if (session.watched.recent.size() > WatchedFiles::kRecent) session.watched.recent.pop_front();
+    }
+    if (!changes.empty()) session.diagnostics->invalidate_all();
+  });
+}
+
+}  // namespace mgf::lsp

@@ -1,0 +1,83 @@
+#include "server/server.hpp"
+
+#include <thread>
+#include <utility>
+
+#include "server/features/features.hpp"
+
+#ifndef MGF_VERSION
+#define MGF_VERSION "0"
+#endif
+
+namespace mgf::lsp {
+
+Server::Server(ServerOptions options)
+    : options_(std::move(options)),
+      outbox_(options_.write, options_.log_sink),
+      session_(outbox_, inbox_),
+      diagnostics_(session_),
+      dispatcher_(table_, inbox_, outbox_) {
+  session_.diagnostics = &diagnostics_;
+  register_lifecycle(table_, session_, {"mgfls", MGF_VERSION});
+  register_text_sync(table_, session_);
+  register_hover(table_, session_);
+  register_configuration(table_, session_);
+  register_watched_files(table_, session_);
+  register_server_status(table_, session_);
+}
+
+Server::~Server() = default;
+
+void Server::receive(Frame frame) {
+  inbox_.receive(std::move(frame));
+}
+
+void Server::dispatch(Incoming item) {
+  dispatcher_.handle(std::move(item));
+}
+
+void Server::pump() {
+  while (dispatcher_.lifecycle() != Lifecycle::Exited) {
+    auto item = inbox_.pop(DiagnosticsScheduler::Clock::now());
+    if (!item) break;
+    dispatch(std::move(*item));
+  }
+  if (dispatcher_.lifecycle() != Lifecycle::Exited)
+    diagnostics_.run_due(DiagnosticsScheduler::Clock::now());
+}
+
+void Server::flush() {
+  if (dispatcher_.lifecycle() != Lifecycle::Exited)
+    diagnostics_.run_due(DiagnosticsScheduler::Clock::now(), /*all=*/true);
+}
+
+int Server::run(ReadFunction read) {
+  MessageReader reader(std::move(read), options_.max_message_bytes);
+  std::thread reader_thread([this, &reader] {
+    for (;;) {
+      Frame frame = reader.next();
+      if (frame.status == FrameStatus::EndOfInput) break;
+      const bool last = frame.status == FrameStatus::TruncatedInput;
+      inbox_.receive(std::move(frame));
+      if (last) break;
+    }
+    inbox_.close();
+  });
+
+  while (dispatcher_.lifecycle() != Lifecycle::Exited) {
+    auto item = inbox_.pop(diagnostics_.next_deadline());
+    if (item) {
+      dispatch(std::move(*item));
+    } else if (inbox_.closed_and_empty()) {
+      dispatcher_.end_of_input();
+      break;
+    }
+    if (dispatcher_.lifecycle() != Lifecycle::Exited)
+      diagnostics_.run_due(DiagnosticsScheduler::Clock::now());
+  }
+  if (options_.on_exit) options_.on_exit(dispatcher_.exit_code());
+  reader_thread.join();
+  return dispatcher_.exit_code();
+}
+
+}  // namespace mgf::lsp

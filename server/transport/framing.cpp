@@ -1,0 +1,171 @@
+#include "server/transport/framing.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cstring>
+#include <utility>
+
+namespace mgf::lsp {
+namespace {
+
+constexpr std::size_t kChunk = 64 * 1024;
+
+bool iequals(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return (x | 0x20) == (y | 0x20);
+         });
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+// Printable excerpt of a header line for error messages.
+std::string excerpt(std::string_view s) {
+  std::string out;
+  for (char c : s.substr(0, 40)) out += (c >= 0x20 && c < 0x7f) ? c : '?';
+  if (s.size() > 40) out += "...";
+  return out;
+}
+
+}  // namespace
+
+MessageReader::MessageReader(ReadFunction read, std::size_t max_message_bytes)
+    : read_(std::move(read)), max_message_bytes_(max_message_bytes) {}
+
+bool MessageReader::fill() {
+  if (eof_) return false;
+  if (pos_ > 0 && pos_ == buffer_.size()) {
+    buffer_.clear();
+    pos_ = 0;
+  } else if (pos_ > kChunk) {
+    buffer_.erase(0, pos_);
+    pos_ = 0;
+  }
+  const std::size_t old = buffer_.size();
+  buffer_.resize(old + kChunk);
+  const std::size_t got = read_(buffer_.data() + old, kChunk);
+  buffer_.resize(old + std::min(got, kChunk));
+  if (got == 0) eof_ = true;
+  return got > 0;
+}
+
+bool MessageReader::read_header_line(std::string& line) {
+  line.clear();
+  for (;;) {
+    const auto start = buffer_.begin() + static_cast<std::ptrdiff_t>(pos_);
+    const auto nl = std::find(start, buffer_.end(), '\n');
+    if (nl != buffer_.end()) {
+      line.append(start, nl);
+      pos_ = static_cast<std::size_t>(nl - buffer_.begin()) + 1;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      return true;
+    }
+    // Keep an over-long line bounded: remember only what the error message needs.
+    if (line.size() < kMaxHeaderBytes) line.append(start, buffer_.end());
+    pos_ = buffer_.size();
+    if (!fill()) return false;
+  }
+}
+
+bool MessageReader::skip_body(std::size_t length) {
+  while (length > 0) {
+    if (pos_ == buffer_.size() && !fill()) return false;
+    const std::size_t take = std::min(length, buffer_.size() - pos_);
+    pos_ += take;
+    length -= take;
+  }
+  return true;
+}
+
+Frame MessageReader::next() {
+  Frame frame;
+  std::string line;
+  std::string problem;
+  bool have_length = false;
+  std::size_t length = 0;
+  std::size_t header_bytes = 0;
+  bool any_line = false;
+
+  for (;;) {
+    if (!read_header_line(line)) {
+      // End of input: clean between messages, truncated inside a header block.
+      const bool partial = any_line || !line.empty();
+      frame.status = partial ? FrameStatus::TruncatedInput : FrameStatus::EndOfInput;
+      if (partial) frame.error = "input ended inside a message header";
+      return frame;
+    }
+    header_bytes += line.size() + 1;
+    if (line.empty()) {
+      if (!any_line) continue;  // tolerate blank lines between messages
+      break;
+    }
+    any_line = true;
+    if (!problem.empty()) continue;  // already malformed: skip to the blank line
+    if (header_bytes > kMaxHeaderBytes) {
+      problem = "message header longer than 8192 bytes";
+      continue;
+    }
+    const std::size_t colon = line.find(':');
+    if (colon == std::string::npos) {
+      problem = "malformed header line '" + excerpt(line) + "' (no ':')";
+      continue;
+    }
+    const std::string_view name = trim(std::string_view(line).substr(0, colon));
+    const std::string_view value = trim(std::string_view(line).substr(colon + 1));
+    if (!iequals(name, "Content-Length")) continue;
+    std::size_t n = 0;
+    const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), n);
+    if (ec != std::errc() || end != value.data() + value.size() || value.empty()) {
+      problem = "invalid Content-Length '" + excerpt(value) + "'";
+      continue;
+    }
+    if (have_length && n != length) {
+      problem = "conflicting Content-Length headers";
+      continue;
+    }
+    have_length = true;
+    length = n;
+  }
+
+  if (problem.empty() && !have_length) problem = "message header without Content-Length";
+  if (!problem.empty()) {
+    frame.status = FrameStatus::BadHeader;
+    frame.error = std::move(problem);
+    return frame;
+  }
+  if (length > max_message_bytes_) {
+    frame.error = "message of " + std::to_string(length) + " bytes exceeds the limit of " +
+                  std::to_string(max_message_bytes_) + " bytes";
+    if (!skip_body(length)) {
+      frame.status = FrameStatus::TruncatedInput;
+      return frame;
+    }
+    frame.status = FrameStatus::TooLarge;
+    return frame;
+  }
+  frame.body.reserve(length);
+  while (frame.body.size() < length) {
+    if (pos_ == buffer_.size() && !fill()) {
+      frame.body.clear();
+      frame.status = FrameStatus::TruncatedInput;
+      frame.error = "input ended inside a message body";
+      return frame;
+    }
+    const std::size_t take = std::min(length - frame.body.size(), buffer_.size() - pos_);
+    frame.body.append(buffer_, pos_, take);
+    pos_ += take;
+  }
+  frame.status = FrameStatus::Message;
+  return frame;
+}
+
+std::string frame_message(std::string_view body) {
+  std::string out = "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n";
+  out.append(body);
+  return out;
+}
+
+}  // namespace mgf::lsp
