@@ -26,7 +26,9 @@ Server::Server(ServerOptions options)
   register_server_status(table_, session_);
 }
 
-Server::~Server() = default;
+Server::~Server() {
+  if (reader_thread_.joinable()) reader_thread_.join();
+}
 
 void Server::receive(Frame frame) {
   inbox_.receive(std::move(frame));
@@ -52,17 +54,17 @@ void Server::flush() {
 }
 
 int Server::run(ReadFunction read) {
-  MessageReader reader(std::move(read), options_.max_message_bytes);
-  std::thread reader_thread([this, &reader] {
-    for (;;) {
-      Frame frame = reader.next();
-      if (frame.status == FrameStatus::EndOfInput) break;
-      const bool last = frame.status == FrameStatus::TruncatedInput;
-      inbox_.receive(std::move(frame));
-      if (last) break;
-    }
-    inbox_.close();
-  });
+  reader_thread_ = std::thread(
+      [this, reader = MessageReader(std::move(read), options_.max_message_bytes)]() mutable {
+        for (;;) {
+          Frame frame = reader.next();
+          if (frame.status == FrameStatus::EndOfInput) break;
+          const bool last = frame.status == FrameStatus::TruncatedInput;
+          inbox_.receive(std::move(frame));
+          if (last) break;
+        }
+        inbox_.close();
+      });
 
   while (dispatcher_.lifecycle() != Lifecycle::Exited) {
     auto item = inbox_.pop(diagnostics_.next_deadline());
@@ -76,7 +78,6 @@ int Server::run(ReadFunction read) {
       diagnostics_.run_due(DiagnosticsScheduler::Clock::now());
   }
   if (options_.on_exit) options_.on_exit(dispatcher_.exit_code());
-  reader_thread.join();
   return dispatcher_.exit_code();
 }
 

@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 #include <string_view>
+#include <thread>
 
 #include "server/dispatch/dispatcher.hpp"
 #include "server/dispatch/inbox.hpp"
@@ -28,7 +29,8 @@ struct ServerOptions {
   std::size_t max_message_bytes = kDefaultMaxMessageBytes;
   // Called on the dispatch thread as soon as `exit` has been handled, before run() returns. The
   // executable passes a function that ends the process, since the reader may be blocked in
-  // read(2) on a pipe the client keeps open; when empty, run() joins the reader (tests).
+  // read(2) on a pipe the client keeps open. When empty, run() returns and the reader thread is
+  // joined by ~Server(), which therefore waits for the input to end (tests close their pipe).
   std::function<void(int exit_code)> on_exit;
 };
 
@@ -40,7 +42,8 @@ class Server {
   Server& operator=(const Server&) = delete;
 
   // Production loop: reads through `read` until `exit` or end of input. Returns the exit code
-  // (0 after shutdown + exit, 1 otherwise).
+  // (0 after shutdown + exit, 1 otherwise). Call at most once; `read` must stay callable until
+  // it returns 0 or the Server is destroyed.
   int run(ReadFunction read);
 
   // Test interface (single thread). receive() is the reader's half, pump() the dispatcher's.
@@ -59,6 +62,7 @@ class Server {
  private:
   void dispatch(Incoming item);
 
+  std::thread reader_thread_;
   ServerOptions options_;
   Outbox outbox_;
   Inbox inbox_;

@@ -1,0 +1,17 @@
+# Language server tests: unit tests of each layer, and transcript tests that drive the whole
+# server in-process through its real framing (tests/server/lsp_test_client.hpp).
+add_library(mgf_lsp_test_client STATIC lsp_test_client.cpp)
+target_link_libraries(mgf_lsp_test_client PUBLIC mgf_server GTest::gtest PRIVATE mgf_warnings)
+
+mgf_unit_test(framing_test framing_test.cpp LIBS mgf_server)
+mgf_unit_test(position_encoding_test position_encoding_test.cpp LIBS mgf_server)
+mgf_unit_test(document_test document_test.cpp LIBS mgf_server)
+mgf_unit_test(hover_test hover_test.cpp LIBS mgf_server)
+mgf_unit_test(diagnostics_test diagnostics_test.cpp LIBS mgf_server)
+mgf_unit_test(transcript_test transcript_test.cpp LIBS mgf_lsp_test_client)
+mgf_unit_test(server_loop_test server_loop_test.cpp LIBS mgf_server)
+
+# The executable's command line and its crash-hunting mode over every bundled example.
+add_test(NAME server.cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:mgfls>
+         ${MGF_SOURCE_ROOT}/tests/examples)
+set_tests_properties(server.cli PROPERTIES LABELS unit TIMEOUT 120)

@@ -1,0 +1,83 @@
+#include "server/features/diagnostics.hpp"
+
+#include <gtest/gtest.h>
+
+namespace mgf::lsp {
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(DebouncePolicy, ScalesWithRecentAnalysisTimeWithinBounds) {
+  DebouncePolicy p(30ms, 300ms);
+  EXPECT_EQ(p.delay(), 30ms) << "no history: the minimum";
+  p.record(5ms);
+  EXPECT_EQ(p.delay(), 30ms);
+  p.record(120ms);
+  EXPECT_EQ(p.delay(), 120ms);
+  p.record(2s);
+  EXPECT_EQ(p.delay(), 300ms) << "capped";
+  p.record(10ms);
+  p.record(10ms);
+  EXPECT_EQ(p.delay(), 300ms) << "the slow run is still among the last three";
+  p.record(40ms);
+  EXPECT_EQ(p.delay(), 40ms) << "and now it is not";
+  p.set_bounds(0ms, 0ms);
+  EXPECT_EQ(p.delay(), 0ms);
+}
+
+Diagnostic make(RuleId rule, std::uint32_t line, std::uint32_t col, std::string message) {
+  Diagnostic d = make_diagnostic(rule, {{line, col, 0}, {line, col + 2, 0}}, std::move(message));
+  return d;
+}
+
+TEST(DiagnosticsConversion, SeverityCodeSourceAndRanges) {
+  std::vector<Diagnostic> in = {make(RuleId::UnknownEntity, 1, 0, "unknown"),
+                                make(RuleId::WrongArgumentCount, 2, 4, "count"),
+                                make(RuleId::NonAscii, 3, 1, "ascii")};
+  in[2].severity = Severity::Hint;
+  const auto convert = [](const std::string&, const Range& r) {
+    return ClientRange{{r.start.line, r.start.column * 10}, {r.end.line, r.end.column * 10}};
+  };
+  const auto out = to_lsp_diagnostics(in, "file:///a.mgf", convert, ClientFeatures{}, "");
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[0].severity, 2);
+  EXPECT_EQ(out[0].code, "MGF101");
+  EXPECT_EQ(out[0].source, "mgf");
+  EXPECT_EQ(out[1].severity, 1);
+  EXPECT_EQ(out[1].range, (ClientRange{{2, 40}, {2, 60}}));
+  EXPECT_EQ(out[2].severity, 4);
+  EXPECT_FALSE(out[0].codeDescriptionHref);
+  EXPECT_FALSE(out[0].relatedInformation);
+  const Json j = to_json(out[0]);
+  EXPECT_FALSE(j.contains("codeDescription")) << "absent, not null";
+  EXPECT_FALSE(j.contains("relatedInformation"));
+}
+
+TEST(DiagnosticsConversion, RelatedInformationAndCodeDescription) {
+  Diagnostic d = make(RuleId::WrongArgumentType, 5, 0, "bad");
+  d.related.push_back({"", {{1, 0, 0}, {1, 3, 0}}, "defined here"});
+  d.related.push_back({"file:///other.mgf", {{0, 0, 0}, {0, 1, 0}}, "included from here"});
+  const auto convert = [](const std::string&, const Range& r) {
+    return ClientRange{{r.start.line, r.start.column}, {r.end.line, r.end.column}};
+  };
+  ClientFeatures rich;
+  rich.related_information = true;
+  rich.code_description = true;
+  auto out =
+      to_lsp_diagnostics({d}, "file:///a.mgf", convert, rich, "https://x.org/rules#{code}-{name}");
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].codeDescriptionHref, "https://x.org/rules#MGF103-wrong-argument-type");
+  ASSERT_TRUE(out[0].relatedInformation);
+  ASSERT_EQ(out[0].relatedInformation->size(), 2u);
+  EXPECT_EQ((*out[0].relatedInformation)[0].uri, "file:///a.mgf");
+  EXPECT_EQ((*out[0].relatedInformation)[1].uri, "file:///other.mgf");
+  EXPECT_EQ(to_json(out[0])["relatedInformation"][1]["location"]["range"]["end"]["character"], 1);
+
+  // A client without relatedInformation still gets the explanation, in the message.
+  out = to_lsp_diagnostics({d}, "file:///a.mgf", convert, ClientFeatures{}, "https://x.org/{code}");
+  EXPECT_EQ(out[0].message, "bad\ndefined here\nincluded from here");
+  EXPECT_FALSE(out[0].codeDescriptionHref) << "the client did not offer codeDescriptionSupport";
+}
+
+}  // namespace
+}  // namespace mgf::lsp

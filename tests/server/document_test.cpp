@@ -1,0 +1,95 @@
+#include "server/documents/document.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace mgf::lsp {
+namespace {
+
+TEST(LineTable, LineEnds) {
+  const LineTable t("a\nbc\r\nd\re\r\r\n");
+  EXPECT_EQ(t.starts(), (std::vector<std::uint32_t>{0, 2, 6, 8, 10, 12}));
+  EXPECT_EQ(t.line_text("a\nbc\r\nd\re\r\r\n", 1), "bc");
+  EXPECT_EQ(t.line_text("a\nbc\r\nd\re\r\r\n", 4), "");
+  EXPECT_EQ(t.line_of(0), 0u);
+  EXPECT_EQ(t.line_of(5), 1u);
+  EXPECT_EQ(t.line_of(6), 2u);
+  EXPECT_EQ(t.line_of(99), 5u);
+  EXPECT_EQ(LineTable("").line_count(), 1u);
+}
+
+// Applies `text.replace(begin, end-begin, insert)` both through the table and by rebuilding.
+void check_edit(std::string text, std::uint32_t begin, std::uint32_t end,
+                const std::string& insert) {
+  LineTable table(text);
+  text.replace(begin, end - begin, insert);
+  table.apply_edit(text, begin, end, static_cast<std::uint32_t>(insert.size()));
+  EXPECT_EQ(table.starts(), LineTable(text).starts())
+      << "after replacing [" << begin << "," << end << ") by '" << insert << "'";
+}
+
+TEST(LineTable, EditsThatJoinOrSplitCrLf) {
+  check_edit("a\rb", 2, 2, "\n");   // CR + inserted LF = one line end
+  check_edit("a\r\nb", 2, 2, "x");  // splits CR LF into CR, x, LF
+  check_edit("a\r\nb", 1, 2, "");   // deletes the CR of CR LF
+  check_edit("a\r\nb", 2, 3, "");   // deletes the LF of CR LF
+  check_edit("a\rb", 1, 1, "\r");   // CR CR
+  check_edit("a\nb", 1, 1, "\r");   // CR before LF: joins
+  check_edit("ab", 1, 1, "\r\n\r\n\n");
+  check_edit("a\n\n\nb", 1, 4, "");
+  check_edit("\r", 0, 0, "x");
+  check_edit("x\r", 2, 2, "\n");
+  check_edit("", 0, 0, "\n");
+}
+
+TEST(LineTable, RandomEditsMatchARebuild) {
+  std::mt19937 rng(42);
+  const std::string alphabet = "ab \r\n\n\\";
+  std::string text = "v a =\n\tp 0 0 0\r\nf a b c\rsph a 1\n";
+  LineTable table(text);
+  for (int i = 0; i < 20000; ++i) {
+    const auto begin = static_cast<std::uint32_t>(rng() % (text.size() + 1));
+    const auto end = static_cast<std::uint32_t>(
+        begin + rng() % (std::min<std::size_t>(4, text.size() - begin) + 1));
+    std::string insert;
+    for (std::uint32_t k = rng() % 4; k > 0; --k) insert += alphabet[rng() % alphabet.size()];
+    text.replace(begin, end - begin, insert);
+    table.apply_edit(text, begin, end, static_cast<std::uint32_t>(insert.size()));
+    ASSERT_EQ(table.starts(), LineTable(text).starts()) << "edit " << i;
+    if (text.size() > 300) text.resize(100), table.rebuild(text);
+  }
+}
+
+TEST(Document, RangedAndFullChangesInUtf16) {
+  // "é" is 2 bytes / 1 UTF-16 unit; the emoji 4 bytes / 2 units.
+  Document d("file:///t.mgf", "mgf", 1, "c \xc3\xa9t\xc3\xa9\n# \xf0\x9f\x98\x80 x\n");
+  using E = TextDocumentContentChangeEvent;
+  ASSERT_TRUE(d.apply_change(E{ClientRange{{0, 3}, {0, 4}}, "T"}, PositionEncoding::Utf16));
+  EXPECT_EQ(d.text(), "c \xc3\xa9T\xc3\xa9\n# \xf0\x9f\x98\x80 x\n");
+  ASSERT_TRUE(d.apply_change(E{ClientRange{{1, 4}, {1, 6}}, "y"}, PositionEncoding::Utf16));
+  EXPECT_EQ(d.text(), "c \xc3\xa9T\xc3\xa9\n# \xf0\x9f\x98\x80y\n");
+  // Past the end of a line clamps to the line end; past the last line to the document end.
+  ASSERT_TRUE(d.apply_change(E{ClientRange{{0, 40}, {0, 99}}, "!"}, PositionEncoding::Utf16));
+  ASSERT_TRUE(d.apply_change(E{ClientRange{{9, 0}, {9, 0}}, "tail"}, PositionEncoding::Utf16));
+  EXPECT_EQ(d.text(), "c \xc3\xa9T\xc3\xa9!\n# \xf0\x9f\x98\x80y\ntail");
+  EXPECT_EQ(d.lines().line_count(), 3u);
+  ASSERT_TRUE(d.apply_change(E{std::nullopt, "whole\n"}, PositionEncoding::Utf16));
+  EXPECT_EQ(d.text(), "whole\n");
+  EXPECT_EQ(d.lines().line_count(), 2u);
+}
+
+TEST(Document, PositionConversions) {
+  const Document d("u", "mgf", 1, "ab\n\xc3\xa9\xf0\x9f\x98\x80z\n");
+  EXPECT_EQ(d.offset_of({1, 3}, PositionEncoding::Utf16), 9u);
+  EXPECT_EQ(d.offset_of({1, 3}, PositionEncoding::Utf8), 5u);
+  const Position z{1, 6, 9};
+  EXPECT_EQ(d.client_position(z, PositionEncoding::Utf16), (ClientPosition{1, 3}));
+  EXPECT_EQ(d.client_position(z, PositionEncoding::Utf8), (ClientPosition{1, 6}));
+  EXPECT_EQ(d.engine_position({1, 3}, PositionEncoding::Utf16), z);
+  EXPECT_EQ(d.client_position({7, 0, 0}, PositionEncoding::Utf16), (ClientPosition{2, 0}))
+      << "a line past the end maps to the end";
+}
+
+}  // namespace
+}  // namespace mgf::lsp

@@ -1,0 +1,137 @@
+#include "server/transport/framing.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace mgf::lsp {
+namespace {
+
+// Reads every frame of `input`, handing the reader at most `chunk` bytes per call.
+std::vector<Frame> read_all(const std::string& input, std::size_t chunk,
+                            std::size_t limit = kDefaultMaxMessageBytes) {
+  std::size_t at = 0;
+  MessageReader reader(
+      [&](char* buffer, std::size_t size) {
+        const std::size_t n = std::min({size, chunk, input.size() - at});
+        std::copy_n(input.data() + at, n, buffer);
+        at += n;
+        return n;
+      },
+      limit);
+  std::vector<Frame> frames;
+  for (;;) {
+    Frame f = reader.next();
+    const bool end = f.status == FrameStatus::EndOfInput || f.status == FrameStatus::TruncatedInput;
+    frames.push_back(std::move(f));
+    if (end) break;
+  }
+  EXPECT_EQ(reader.next().status, FrameStatus::EndOfInput) << "the reader must stay at the end";
+  return frames;
+}
+
+TEST(Framing, EveryByteSplitYieldsTheSameMessages) {
+  const std::string input = frame_message(R"({"a":1})") + frame_message("") +
+                            frame_message(std::string(300, 'x')) +
+                            "Content-Type: application/vscode-jsonrpc; charset=utf-8\r\n"
+                            "content-length: 2\r\n\r\n{}";
+  for (std::size_t chunk = 1; chunk <= input.size(); ++chunk) {
+    const auto frames = read_all(input, chunk);
+    ASSERT_EQ(frames.size(), 5u) << "chunk " << chunk;
+    EXPECT_EQ(frames[0].body, R"({"a":1})");
+    EXPECT_EQ(frames[1].body, "");
+    EXPECT_EQ(frames[2].body, std::string(300, 'x'));
+    EXPECT_EQ(frames[3].body, "{}");
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(frames[i].status, FrameStatus::Message);
+    EXPECT_EQ(frames[4].status, FrameStatus::EndOfInput);
+  }
+}
+
+TEST(Framing, AcceptsBareLineFeedsAndBlankLinesBetweenMessages) {
+  const auto frames = read_all("\r\n\nContent-Length: 3\n\nabc\r\nContent-Length:  1 \r\n\r\nz", 7);
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_EQ(frames[0].body, "abc");
+  EXPECT_EQ(frames[1].body, "z");
+}
+
+TEST(Framing, BodyBytesAreCountedNotCharacters) {
+  const std::string body = "{\"t\":\"\xc3\xa9\xf0\x9f\x98\x80\"}";  // é and an emoji
+  const auto frames = read_all(frame_message(body) + frame_message("1"), 3);
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_EQ(frames[0].body, body);
+  EXPECT_EQ(frames[1].body, "1");
+}
+
+TEST(Framing, MalformedHeadersAreReportedAndSkipped) {
+  const std::string good = frame_message("ok");
+  struct Case {
+    std::string header;
+    std::string error;
+  } cases[] = {
+      {"Content-Length: abc\r\n\r\n", "invalid Content-Length 'abc'"},
+      {"Content-Length: -5\r\n\r\n", "invalid Content-Length '-5'"},
+      {"Content-Length: 12x\r\n\r\n", "invalid Content-Length '12x'"},
+      {"Content-Length:\r\n\r\n", "invalid Content-Length ''"},
+      {"Content-Type: text/plain\r\n\r\n", "message header without Content-Length"},
+      {"garbage\r\n\r\n", "malformed header line 'garbage' (no ':')"},
+      {"Content-Length: 1\r\nContent-Length: 2\r\n\r\n", "conflicting Content-Length headers"},
+      {"Content-Length: 99999999999999999999999\r\n\r\n",
+       "invalid Content-Length '99999999999999999999999'"},
+  };
+  for (const Case& c : cases) {
+    const auto frames = read_all(c.header + good, 5);
+    ASSERT_EQ(frames.size(), 3u) << c.header;
+    EXPECT_EQ(frames[0].status, FrameStatus::BadHeader) << c.header;
+    EXPECT_EQ(frames[0].error, c.error);
+    EXPECT_EQ(frames[1].status, FrameStatus::Message) << "resynchronised after " << c.header;
+    EXPECT_EQ(frames[1].body, "ok");
+  }
+}
+
+TEST(Framing, OverlongHeaderIsBadAndBounded) {
+  const std::string header = "X-Junk: " + std::string(20000, 'a') + "\r\n\r\n";
+  const auto frames = read_all(header + frame_message("ok"), 4096);
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_EQ(frames[0].status, FrameStatus::BadHeader);
+  EXPECT_EQ(frames[0].error, "message header longer than 8192 bytes");
+  EXPECT_EQ(frames[1].body, "ok");
+}
+
+TEST(Framing, OversizedBodyIsDiscardedAndTheStreamContinues) {
+  const std::string input = frame_message(std::string(1000, 'b')) + frame_message("next");
+  const auto frames = read_all(input, 64, /*limit=*/999);
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_EQ(frames[0].status, FrameStatus::TooLarge);
+  EXPECT_EQ(frames[0].error, "message of 1000 bytes exceeds the limit of 999 bytes");
+  EXPECT_TRUE(frames[0].body.empty());
+  EXPECT_EQ(frames[1].body, "next");
+}
+
+TEST(Framing, TruncatedInput) {
+  auto frames = read_all("Content-Length: 10\r\n\r\nabc", 2);
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0].status, FrameStatus::TruncatedInput);
+  EXPECT_EQ(frames[0].error, "input ended inside a message body");
+  frames = read_all(frame_message("a") + "Content-Len", 3);
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[1].status, FrameStatus::TruncatedInput);
+  EXPECT_EQ(frames[1].error, "input ended inside a message header");
+  frames = read_all("Content-Length: 5000\r\n\r\n", 1, 10);
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0].status, FrameStatus::TruncatedInput) << "oversized and truncated";
+}
+
+TEST(Framing, EmptyInputIsACleanEnd) {
+  const auto frames = read_all("", 1);
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0].status, FrameStatus::EndOfInput);
+}
+
+TEST(Framing, FrameMessage) {
+  EXPECT_EQ(frame_message("{}"), "Content-Length: 2\r\n\r\n{}");
+}
+
+}  // namespace
+}  // namespace mgf::lsp

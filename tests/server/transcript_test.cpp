@@ -1,0 +1,590 @@
+// Transcript tests: whole client sessions against the server, in-process, through the real
+// framing, JSON parsing, inbox, dispatcher and features.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "grammar/syntax/line_check.hpp"
+#include "server/dispatch/dispatcher.hpp"
+#include "tests/server/lsp_test_client.hpp"
+
+namespace mgf::lsp::test {
+namespace {
+
+using namespace error_code;
+
+const std::string kUri = "file:///scene/room.mgf";
+
+int error_of(const Json& response) {
+  return response.contains("error") ? response["error"]["code"].get<int>() : 0;
+}
+
+Json hover_params(const std::string& uri, std::uint32_t line, std::uint32_t character) {
+  return {{"textDocument", {{"uri", uri}}},
+          {"position", {{"line", line}, {"character", character}}}};
+}
+
+// "CODE@line:character" for each published diagnostic (0-based, client units).
+std::vector<std::string> published(const Json& params) {
+  std::vector<std::string> out;
+  for (const Json& d : params["diagnostics"])
+    out.push_back(d["code"].get<std::string>() + "@" +
+                  std::to_string(d["range"]["start"]["line"].get<int>()) + ":" +
+                  std::to_string(d["range"]["start"]["character"].get<int>()));
+  return out;
+}
+
+// The same for the syntax layer run directly over `text` (byte columns, equal to UTF-16 columns
+// for ASCII text).
+std::vector<std::string> expected_for(const std::string& text) {
+  std::vector<Diagnostic> d;
+  syntax::check_syntax(text, d);
+  std::vector<std::string> out;
+  for (const auto& x : d)
+    out.push_back(std::string(rule_info(x.rule).code) + "@" + std::to_string(x.range.start.line) +
+                  ":" + std::to_string(x.range.start.column));
+  return out;
+}
+
+TEST(Lifecycle, RequestsBeforeInitializeAreRefused) {
+  TestClient c;
+  EXPECT_EQ(error_of(c.request("textDocument/hover", hover_params(kUri, 0, 0))),
+            kServerNotInitialized);
+  EXPECT_EQ(error_of(c.request("shutdown", nullptr)), kServerNotInitialized);
+  c.open(kUri, "sph\n");  // dropped: notifications before initialize are ignored
+  EXPECT_TRUE(c.server().session().documents.empty());
+  EXPECT_TRUE(c.notifications("textDocument/publishDiagnostics").empty());
+}
+
+TEST(Lifecycle, InitializeAdvertisesWhatTheTableImplements) {
+  TestClient c;
+  const Json result = c.initialize();
+  const Json& caps = result["capabilities"];
+  EXPECT_EQ(caps["positionEncoding"], "utf-16");
+  EXPECT_EQ(caps["textDocumentSync"], Json::parse(R"({"openClose":true,"change":2})"));
+  EXPECT_EQ(caps["hoverProvider"], true);
+  EXPECT_EQ(caps["experimental"]["serverStatusRequest"], "mgf/serverStatus");
+  // Nothing the model will provide is advertised yet.
+  for (const char* absent : {"definitionProvider", "referencesProvider", "documentSymbolProvider",
+                             "completionProvider", "documentLinkProvider"})
+    EXPECT_FALSE(caps.contains(absent)) << absent;
+  EXPECT_EQ(result["serverInfo"]["name"], "mgfls");
+  // Every advertised request has a handler.
+  for (const char* method : {"textDocument/hover", "mgf/serverStatus", "textDocument/didOpen",
+                             "textDocument/didChange", "textDocument/didClose"})
+    EXPECT_TRUE(c.server().methods().find(method)) << method;
+  EXPECT_EQ(error_of(c.request("initialize", {{"capabilities", Json::object()}})), kInvalidRequest);
+}
+
+TEST(Lifecycle, Utf8IsChosenWhenOffered) {
+  TestClient c;
+  const Json result =
+      c.initialize(Json::parse(R"({"general":{"positionEncodings":["utf-16","utf-8"]}})"));
+  EXPECT_EQ(result["capabilities"]["positionEncoding"], "utf-8");
+}
+
+TEST(Lifecycle, ShutdownThenExitIsStatusZero) {
+  TestClient c;
+  c.initialize();
+  const Json r = c.request("shutdown", nullptr);
+  EXPECT_TRUE(r.contains("result"));
+  EXPECT_TRUE(r["result"].is_null());
+  EXPECT_EQ(error_of(c.request("textDocument/hover", hover_params(kUri, 0, 0))), kInvalidRequest);
+  EXPECT_EQ(error_of(c.request("shutdown", nullptr)), kInvalidRequest);
+  c.open(kUri, "x\n");
+  EXPECT_TRUE(c.server().session().documents.empty()) << "notifications after shutdown are dropped";
+  c.notify("exit", nullptr);
+  EXPECT_EQ(c.server().lifecycle(), Lifecycle::Exited);
+  EXPECT_EQ(c.server().exit_code(), 0);
+  const std::size_t before = c.received().size();
+  c.send({{"jsonrpc", "2.0"}, {"id", 99}, {"method", "shutdown"}});  // after exit: ignored
+  EXPECT_EQ(c.received().size(), before) << "no reply after exit";
+}
+
+TEST(Lifecycle, ExitWithoutShutdownIsStatusOne) {
+  TestClient c;
+  c.initialize();
+  c.notify("exit", nullptr);
+  EXPECT_EQ(c.server().exit_code(), 1);
+  TestClient before_init;
+  before_init.notify("exit", nullptr);
+  EXPECT_EQ(before_init.server().lifecycle(), Lifecycle::Exited);
+  EXPECT_EQ(before_init.server().exit_code(), 1);
+}
+
+TEST(Errors, MalformedMessagesGetJsonRpcErrorsAndTheServerKeepsRunning) {
+  TestClient c(0, /*max_message_bytes=*/4096);
+  c.initialize();
+  struct Case {
+    std::string bytes;
+    int code;
+    Json id;
+  } cases[] = {
+      {frame_message("{not json"), kParseError, nullptr},
+      {frame_message(R"([{"jsonrpc":"2.0","id":1,"method":"shutdown"}])"), kInvalidRequest,
+       nullptr},
+      {frame_message(R"("hello")"), kInvalidRequest, nullptr},
+      {frame_message(R"({"id":5,"method":"shutdown"})"), kInvalidRequest, 5},
+      {frame_message(R"({"jsonrpc":"1.0","id":"a","method":"shutdown"})"), kInvalidRequest, "a"},
+      {frame_message(R"({"jsonrpc":"2.0","id":{"x":1},"method":"shutdown"})"), kInvalidRequest,
+       nullptr},
+      {frame_message(R"({"jsonrpc":"2.0","id":1.5,"method":"shutdown"})"), kInvalidRequest,
+       nullptr},
+      {frame_message(R"({"jsonrpc":"2.0","id":6,"method":7})"), kInvalidRequest, 6},
+      {frame_message(R"({"jsonrpc":"2.0","id":7,"method":"shutdown","params":5})"), kInvalidRequest,
+       7},
+      {frame_message(R"({"jsonrpc":"2.0","id":8,"method":"no/such"})"), kMethodNotFound, 8},
+      {"Content-Length: x\r\n\r\n", kInvalidRequest, nullptr},
+      {frame_message(std::string(5000, ' ')), kInvalidRequest, nullptr},
+  };
+  for (const Case& k : cases) {
+    c.clear();
+    c.send_bytes(k.bytes);
+    std::vector<Json> replies;
+    for (const Json& m : c.received())
+      if (m.value("method", "") != "window/logMessage") replies.push_back(m);
+    ASSERT_EQ(replies.size(), 1u) << k.bytes.substr(0, 80);
+    const Json& r = replies[0];
+    EXPECT_EQ(error_of(r), k.code) << k.bytes.substr(0, 80);
+    EXPECT_EQ(r["id"], k.id) << k.bytes.substr(0, 80);
+    EXPECT_EQ(r["jsonrpc"], "2.0");
+  }
+  // Still alive and still initialized.
+  EXPECT_EQ(c.server().lifecycle(), Lifecycle::Running);
+  EXPECT_TRUE(c.request("mgf/serverStatus", nullptr).contains("result"));
+}
+
+TEST(Errors, WrongParameterTypesAreInvalidParams) {
+  TestClient c;
+  c.initialize();
+  c.open(kUri, "sph a 1\n");
+  const Json bad[] = {
+      nullptr,
+      Json::parse(R"({"textDocument":{"uri":3},"position":{"line":0,"character":0}})"),
+      Json::parse(
+          R"({"textDocument":{"uri":"file:///scene/room.mgf"},"position":{"line":"0","character":0}})"),
+      Json::parse(
+          R"({"textDocument":{"uri":"file:///scene/room.mgf"},"position":{"line":-1,"character":0}})"),
+      Json::parse(R"({"textDocument":{"uri":"file:///scene/room.mgf"}})"),
+      Json::parse(R"([1,2])"),
+  };
+  for (const Json& p : bad)
+    EXPECT_EQ(error_of(c.request("textDocument/hover", p)), kInvalidParams) << p.dump();
+  EXPECT_EQ(error_of(c.request("textDocument/hover", hover_params("file:///other.mgf", 0, 0))),
+            kInvalidParams)
+      << "a document that is not open";
+  // Notifications with bad parameters are logged, never answered, and change nothing.
+  c.clear();
+  c.notify("textDocument/didChange",
+           Json::parse(R"({"textDocument":{"uri":"file:///scene/room.mgf","version":2},
+      "contentChanges":[{"range":{"start":{"line":0,"character":3},"end":{"line":0,"character":1}},"text":"x"}]})"));
+  c.notify("textDocument/didOpen", Json::parse(R"({"textDocument":{"uri":1}})"));
+  EXPECT_TRUE(c.received().empty() || c.received()[0].value("method", "") == "window/logMessage");
+  EXPECT_EQ(c.server().session().documents.at(kUri).text(), "sph a 1\n");
+  EXPECT_EQ(c.server().session().documents.at(kUri).version(), 1);
+}
+
+TEST(Errors, UnknownNotificationsAreIgnoredAndDollarOnesSilently) {
+  TestClient c;
+  c.initialize();
+  c.clear();
+  const std::size_t logs = c.logs().size();
+  c.notify("$/setTrace", {{"value", "off"}});
+  c.notify("$/progress", {{"token", 1}, {"value", 2}});
+  EXPECT_TRUE(c.received().empty());
+  EXPECT_EQ(c.logs().size(), logs) << "$/ notifications are not even logged";
+  c.notify("custom/thing", Json::object());
+  ASSERT_EQ(c.received().size(), 1u);
+  EXPECT_EQ(c.received()[0]["method"], "window/logMessage");
+  EXPECT_EQ(c.received()[0]["params"]["message"], "unknown notification 'custom/thing' ignored");
+}
+
+TEST(Firewall, HandlerExceptionsBecomeErrorsAndAreLogged) {
+  // The dispatcher on its own, with handlers that fail in every way.
+  std::vector<Json> out;
+  std::vector<std::string> logs;
+  Outbox outbox(
+      [&](std::string_view b) { out.push_back(Json::parse(b.substr(b.find("\r\n\r\n") + 4))); },
+      [&](std::string_view l) { logs.emplace_back(l); });
+  Inbox inbox;
+  MethodTable table;
+  table.add_request("initialize",
+                    [](Json&, const RequestContext&) -> Json { return Json::object(); });
+  table.add_request(
+      "boom", [](Json&, const RequestContext&) -> Json { throw std::runtime_error("kaput"); });
+  table.add_request("raw", [](Json&, const RequestContext&) -> Json { throw 42; });
+  table.add_request("typed",
+                    [](Json& p, const RequestContext&) -> Json { return p.at("x").get<int>(); });
+  table.add_request("failed", [](Json&, const RequestContext&) -> Json {
+    throw ResponseError(kRequestFailed, "could not");
+  });
+  table.add_request("poll", [](Json&, const RequestContext& ctx) -> Json {
+    if (ctx.cancelled()) throw ResponseError(kRequestCancelled, "cancelled while running");
+    return "finished";
+  });
+  table.add_notification("note", [](Json&) { throw std::logic_error("note failed"); });
+  Dispatcher d(table, inbox, outbox);
+  const auto send = [&](Json m) {
+    inbox.receive(Frame{FrameStatus::Message, m.dump(), {}});
+    d.handle(*inbox.pop(std::nullopt));
+  };
+  outbox.set_client_logging(true);
+  send({{"jsonrpc", "2.0"}, {"id", 1}, {"method", "initialize"}, {"params", Json::object()}});
+  send({{"jsonrpc", "2.0"}, {"id", 2}, {"method", "boom"}});
+  ASSERT_EQ(out.back()["error"]["code"], kInternalError);
+  EXPECT_EQ(out.back()["error"]["message"], "internal error in 'boom': kaput");
+  EXPECT_EQ(out[out.size() - 2]["method"], "window/logMessage") << "logged to the client too";
+  send({{"jsonrpc", "2.0"}, {"id", 3}, {"method", "raw"}});
+  EXPECT_EQ(out.back()["error"]["code"], kInternalError);
+  send({{"jsonrpc", "2.0"}, {"id", 4}, {"method", "typed"}, {"params", {{"x", "no"}}}});
+  EXPECT_EQ(out.back()["error"]["code"], kInvalidParams);
+  send({{"jsonrpc", "2.0"}, {"id", 5}, {"method", "failed"}});
+  EXPECT_EQ(out.back()["error"]["code"], kRequestFailed);
+  send({{"jsonrpc", "2.0"}, {"method", "note"}});
+  EXPECT_EQ(d.handler_failures(), 3u);
+  EXPECT_NE(logs.back().find("internal error in 'note': note failed"), std::string::npos);
+  // A running handler that polls its token sees a cancellation that arrived after it was read.
+  inbox.receive(Frame{FrameStatus::Message, R"({"jsonrpc":"2.0","id":6,"method":"poll"})", {}});
+  inbox.receive(Frame{FrameStatus::Message,
+                      R"({"jsonrpc":"2.0","method":"$/cancelRequest","params":{"id":6}})",
+                      {}});
+  d.handle(*inbox.pop(std::nullopt));
+  EXPECT_EQ(out.back()["error"]["code"], kRequestCancelled);
+  EXPECT_EQ(out.back()["id"], 6);
+  d.handle(*inbox.pop(std::nullopt));  // the cancellation itself: no reply
+  send({{"jsonrpc", "2.0"}, {"id", 7}, {"method", "typed"}, {"params", {{"x", 3}}}});
+  EXPECT_EQ(out.back()["result"], 3) << "still serving";
+}
+
+TEST(Cancellation, QueuedRequestCancelledBeforeDispatch) {
+  TestClient c;
+  c.initialize();
+  c.open(kUri, "sph a 1\n");
+  c.clear();
+  Server& s = c.server();
+  s.receive_body(R"({"jsonrpc":"2.0","id":"h1","method":"textDocument/hover","params":)" +
+                 hover_params(kUri, 0, 0).dump() + "}");
+  s.receive_body(R"({"jsonrpc":"2.0","id":"h2","method":"textDocument/hover","params":)" +
+                 hover_params(kUri, 0, 0).dump() + "}");
+  s.receive_body(R"({"jsonrpc":"2.0","method":"$/cancelRequest","params":{"id":"h1"}})");
+  s.receive_body(R"({"jsonrpc":"2.0","method":"$/cancelRequest","params":{"id":"unknown"}})");
+  s.pump();
+  ASSERT_EQ(c.received().size(), 2u);
+  EXPECT_EQ(c.received()[0]["id"], "h1");
+  EXPECT_EQ(error_of(c.received()[0]), kRequestCancelled);
+  EXPECT_EQ(c.received()[1]["id"], "h2");
+  EXPECT_TRUE(c.received()[1]["result"].is_object());
+  // A cancellation for an answered request is harmless, and the id may be reused.
+  c.notify("$/cancelRequest", {{"id", "h2"}});
+  EXPECT_TRUE(c.request_with_id("h2", "textDocument/hover", hover_params(kUri, 0, 0))["result"]
+                  .is_object());
+}
+
+TEST(Diagnostics, PublishedOnOpenVersionedAndClearedOnClose) {
+  TestClient c;
+  c.initialize();
+  const std::string text = "v a =\n\tp 0 0\nsph a 1 2\nSph a 1\n";
+  c.open(kUri, text, 7);
+  c.flush();
+  const Json d = c.last_diagnostics(kUri);
+  ASSERT_FALSE(d.is_null());
+  EXPECT_EQ(d["version"], 7);
+  EXPECT_EQ(published(d), expected_for(text));
+  EXPECT_EQ(published(d), (std::vector<std::string>{"MGF102@1:1", "MGF102@2:8", "MGF101@3:0"}));
+  const Json& first = d["diagnostics"][0];
+  EXPECT_EQ(first["severity"], 1);
+  EXPECT_EQ(first["source"], "mgf");
+  EXPECT_FALSE(first.contains("codeDescription"));
+  EXPECT_EQ(d["diagnostics"][2]["severity"], 2);
+  c.notify("textDocument/didClose", {{"textDocument", {{"uri", kUri}}}});
+  const Json cleared = c.last_diagnostics(kUri);
+  EXPECT_TRUE(cleared["diagnostics"].empty());
+  EXPECT_FALSE(cleared.contains("version"));
+  EXPECT_TRUE(c.server().session().documents.empty());
+  c.flush();
+  EXPECT_TRUE(c.last_diagnostics(kUri)["diagnostics"].empty()) << "nothing published after close";
+}
+
+TEST(Diagnostics, CodeDescriptionFromConfiguration) {
+  TestClient c;
+  c.initialize(
+      Json::parse(R"({"textDocument":{"publishDiagnostics":{"codeDescriptionSupport":true}}})"),
+      Json::parse(
+          R"({"diagnostics":{"ruleDocumentationUrl":"https://example.org/RULES.md#{code}"}})"));
+  c.open(kUri, "Sph a 1\n");
+  c.flush();
+  EXPECT_EQ(c.last_diagnostics(kUri)["diagnostics"][0]["codeDescription"]["href"],
+            "https://example.org/RULES.md#MGF101");
+}
+
+// Eglot-style incremental edits (several changes per notification, delete then insert) and
+// ALE-style full-text changes, checked against a full reparse of the expected text.
+TEST(Diagnostics, IncrementalEditSequencesMatchAFullReparse) {
+  for (std::size_t chunk : {0u, 1u, 5u}) {
+    TestClient c(chunk);
+    c.initialize();
+    std::string text = "v a =\n\tp 0 0 0\nsph a 1\n";
+    c.open(kUri, text);
+    c.flush();
+    EXPECT_EQ(published(c.last_diagnostics(kUri)), expected_for(text));
+    // Replace "sph" by "Sph" (delete + insert), and append a line.
+    c.notify("textDocument/didChange",
+             {{"textDocument", {{"uri", kUri}, {"version", 2}}},
+              {"contentChanges",
+               {{{"range", range(2, 0, 2, 1)}, {"text", ""}},
+                {{"range", range(2, 0, 2, 0)}, {"text", "S"}},
+                {{"range", range(3, 0, 3, 0)}, {"text", "p 1 2\ncone a 1 a\n"}}}}});
+    text = "v a =\n\tp 0 0 0\nSph a 1\np 1 2\ncone a 1 a\n";
+    c.flush();
+    EXPECT_EQ(c.server().session().documents.at(kUri).text(), text);
+    Json d = c.last_diagnostics(kUri);
+    EXPECT_EQ(d["version"], 2);
+    EXPECT_EQ(published(d), expected_for(text));
+    EXPECT_EQ(published(d).size(), 3u);
+    // A multi-line deletion that joins lines, then an edit on the joined line.
+    c.notify("textDocument/didChange", {{"textDocument", {{"uri", kUri}, {"version", 3}}},
+                                        {"contentChanges",
+                                         {{{"range", range(2, 7, 4, 0)}, {"text", " "}},
+                                          {{"range", range(2, 0, 2, 1)}, {"text", "s"}}}}});
+    text = "v a =\n\tp 0 0 0\nsph a 1 cone a 1 a\n";
+    c.flush();
+    EXPECT_EQ(c.server().session().documents.at(kUri).text(), text);
+    EXPECT_EQ(published(c.last_diagnostics(kUri)), expected_for(text));
+    // ALE: the whole text, no range.
+    text = "# fixed\nv a =\n\tp 0 0 0\nsph a 1\n";
+    c.notify("textDocument/didChange", {{"textDocument", {{"uri", kUri}, {"version", 4}}},
+                                        {"contentChanges", {{{"text", text}}}}});
+    c.flush();
+    d = c.last_diagnostics(kUri);
+    EXPECT_EQ(d["version"], 4);
+    EXPECT_TRUE(d["diagnostics"].empty());
+    EXPECT_EQ(c.server().session().documents.at(kUri).lines().line_count(), 5u);
+  }
+}
+
+// Counts UTF-16 code units of `s` independently of the server's converter.
+std::uint32_t utf16_length(std::string_view s) {
+  std::uint32_t units = 0;
+  for (std::size_t i = 0; i < s.size();) {
+    const auto b = static_cast<unsigned char>(s[i]);
+    const std::size_t n = b < 0x80 ? 1 : b < 0xe0 ? 2 : b < 0xf0 ? 3 : 4;
+    units += n == 4 ? 2 : 1;
+    i += n;
+  }
+  return units;
+}
+
+TEST(Utf16, RangesHoverAndEditsAfterNonAsciiText) {
+  // `sph` gets a surplus argument after an accented name and an emoji-bearing comment line.
+  const std::string line2 = "sph \xc3\xa9t\xc3\xa9\xf0\x9f\x98\x80 1 2";
+  const std::string text =
+      "# caf\xc3\xa9 \xf0\x9f\x98\x80\n"
+      "v \xc3\xa9t\xc3\xa9\xf0\x9f\x98\x80 =\n" +
+      line2 + "\n";
+  for (const bool utf8 : {false, true}) {
+    TestClient c;
+    c.initialize(utf8 ? Json::parse(R"({"general":{"positionEncodings":["utf-8"]}})")
+                      : Json::object());
+    c.open(kUri, text);
+    c.flush();
+    const Json d = c.last_diagnostics(kUri);
+    const std::size_t two = line2.rfind('2');
+    bool found = false;
+    for (const Json& x : d["diagnostics"]) {
+      if (x["code"] != "MGF102") continue;
+      found = true;
+      EXPECT_EQ(x["range"]["start"]["line"], 2);
+      EXPECT_EQ(x["range"]["start"]["character"], utf8 ? two : utf16_length(line2.substr(0, two)));
+    }
+    EXPECT_TRUE(found) << d.dump();
+    // Hover on "1" (the radius), addressed in client units.
+    const std::size_t one = line2.rfind('1');
+    const auto col = static_cast<std::uint32_t>(utf8 ? one : utf16_length(line2.substr(0, one)));
+    const Json h = c.request("textDocument/hover", hover_params(kUri, 2, col))["result"];
+    ASSERT_TRUE(h.is_object());
+    EXPECT_EQ(h["contents"]["value"].get<std::string>().substr(0, 19), "`sph` vc **radius**");
+    EXPECT_EQ(h["range"]["start"]["character"], col);
+    EXPECT_EQ(h["range"]["end"]["character"], col + 1);
+    // Delete the surplus " 2" with a range in client units.
+    c.notify("textDocument/didChange",
+             {{"textDocument", {{"uri", kUri}, {"version", 2}}},
+              {"contentChanges", {{{"range", range(2, col + 1, 2, col + 3)}, {"text", ""}}}}});
+    c.flush();
+    EXPECT_EQ(c.server().session().documents.at(kUri).text(),
+              text.substr(0, text.size() - 3) + "\n");
+    for (const Json& x : c.last_diagnostics(kUri)["diagnostics"]) EXPECT_NE(x["code"], "MGF102");
+  }
+}
+
+TEST(Hover, MarkdownOrPlainTextAsTheClientPrefers) {
+  TestClient md;
+  md.initialize();
+  md.open(kUri, "sph a 1\n");
+  Json h = md.request("textDocument/hover", hover_params(kUri, 0, 1))["result"];
+  EXPECT_EQ(h["contents"]["kind"], "markdown");
+  EXPECT_EQ(h["range"], range(0, 0, 0, 3));
+  EXPECT_TRUE(md.request("textDocument/hover", hover_params(kUri, 0, 5))["result"].is_object());
+  EXPECT_TRUE(md.request("textDocument/hover", hover_params(kUri, 5, 0))["result"].is_null())
+      << "past the end: null, not an error";
+  TestClient plain;
+  plain.initialize(Json::parse(R"({"textDocument":{"hover":{"contentFormat":["plaintext"]}}})"));
+  plain.open(kUri, "sph a 1\n");
+  h = plain.request("textDocument/hover", hover_params(kUri, 0, 0))["result"];
+  EXPECT_EQ(h["contents"]["kind"], "plaintext");
+  EXPECT_EQ(h["contents"]["value"].get<std::string>().find('*'), std::string::npos);
+}
+
+TEST(Diagnostics, StaleAnalysisIsDroppedWhenANewerChangeIsQueued) {
+  TestClient c;
+  c.initialize();
+  c.open(kUri, "sph a 1\n");
+  c.flush();
+  const std::size_t published_before = c.notifications("textDocument/publishDiagnostics").size();
+  const auto change = [&](int version, const std::string& text) {
+    return Json{{"jsonrpc", "2.0"},
+                {"method", "textDocument/didChange"},
+                {"params",
+                 {{"textDocument", {{"uri", kUri}, {"version", version}}},
+                  {"contentChanges", {{{"text", text}}}}}}}
+        .dump();
+  };
+  Server& s = c.server();
+  s.receive_body(change(2, "Sph a 1\n"));
+  s.pump();                                  // version 2 applied, its analysis scheduled
+  s.receive_body(change(3, "sph a 1 2\n"));  // read but not yet dispatched
+  s.flush();                                 // version 2's analysis is due: stale, dropped
+  EXPECT_EQ(c.notifications("textDocument/publishDiagnostics").size(), published_before);
+  const Json status = c.request("mgf/serverStatus", nullptr)["result"];  // dispatches version 3
+  EXPECT_EQ(status["diagnostics"]["droppedStale"], 1);
+  c.flush();
+  const Json d = c.last_diagnostics(kUri);
+  EXPECT_EQ(d["version"], 3);
+  EXPECT_EQ(published(d), (std::vector<std::string>{"MGF102@0:8"}));
+}
+
+TEST(Configuration, InitOptionsPullAndPush) {
+  TestClient c;
+  c.initialize(
+      Json::parse(R"({"workspace":{"configuration":true}})"),
+      Json::parse(R"({"diagnostics":{"debounce":{"minMs":5,"maxMs":50}},"lint":{"a":1}})"));
+  // After `initialized` the server asks for section "mgf".
+  Json ask;
+  for (const Json& m : c.received())
+    if (m.value("method", "") == "workspace/configuration") ask = m;
+  ASSERT_TRUE(ask.is_object());
+  EXPECT_EQ(ask["params"], Json::parse(R"({"items":[{"section":"mgf"}]})"));
+  c.send({{"jsonrpc", "2.0"}, {"id", ask["id"]}, {"result", Json::parse(R"([{"lint":{"b":2}}])")}});
+  Json st = c.request("mgf/serverStatus", nullptr)["result"]["settings"];
+  EXPECT_EQ(st["pulled"], Json::parse(R"({"lint":{"b":2}})"));
+  EXPECT_EQ(st["effective"]["lint"], Json::parse(R"({"a":1,"b":2})"));
+  EXPECT_EQ(st["effective"]["diagnostics"]["debounce"]["maxMs"], 50);
+  // A push with settings is stored and triggers another pull; a null push only a pull.
+  c.clear();
+  c.notify(
+      "workspace/didChangeConfiguration",
+      Json::parse(R"({"settings":{"mgf":{"diagnostics":{"debounce":{"minMs":0,"maxMs":0}}}}})"));
+  ASSERT_EQ(c.received().size(), 1u);
+  EXPECT_EQ(c.received()[0]["method"], "workspace/configuration");
+  c.send({{"jsonrpc", "2.0"}, {"id", c.received()[0]["id"]}, {"result", Json::parse("[null]")}});
+  c.notify("workspace/didChangeConfiguration", Json::parse(R"({"settings":null})"));
+  c.send({{"jsonrpc", "2.0"},
+          {"id", c.received().back()["id"]},
+          {"error", {{"code", -32601}, {"message", "no"}}}});
+  st = c.request("mgf/serverStatus", nullptr)["result"];
+  EXPECT_EQ(st["settings"]["pushed"]["diagnostics"]["debounce"]["minMs"], 0);
+  EXPECT_TRUE(st["settings"]["pulled"].is_null());
+  EXPECT_EQ(st["settings"]["pullRequests"], 3);
+  EXPECT_EQ(st["settings"]["pullResponses"], 2);
+  // The pushed debounce bounds are in force.
+  c.open(kUri, "sph a 1\n");
+  c.flush();
+  EXPECT_EQ(c.request("mgf/serverStatus",
+                      nullptr)["result"]["diagnostics"]["documents"][kUri]["debounceMs"],
+            0.0);
+}
+
+TEST(Configuration, NoPullWithoutClientSupport) {
+  TestClient c;
+  c.initialize(Json::object(), Json::parse(R"({"x":1})"));
+  for (const Json& m : c.received())
+    EXPECT_FALSE(m.contains("method") && m.contains("id")) << m.dump();
+  EXPECT_EQ(c.request("mgf/serverStatus", nullptr)["result"]["settings"]["effective"],
+            Json::parse(R"({"x":1})"));
+}
+
+TEST(WatchedFiles, RegisteredDynamicallyAndEventsReanalyse) {
+  TestClient c;
+  c.initialize(
+      Json::parse(R"({"workspace":{"didChangeWatchedFiles":{"dynamicRegistration":true}}})"));
+  Json reg;
+  for (const Json& m : c.received())
+    if (m.value("method", "") == "client/registerCapability") reg = m;
+  ASSERT_TRUE(reg.is_object());
+  const Json& r = reg["params"]["registrations"][0];
+  EXPECT_EQ(r["method"], "workspace/didChangeWatchedFiles");
+  std::set<std::string> globs;
+  for (const Json& w : r["registerOptions"]["watchers"]) globs.insert(w["globPattern"]);
+  EXPECT_TRUE(globs.count("**/*.mgf"));
+  c.send({{"jsonrpc", "2.0"}, {"id", reg["id"]}, {"result", nullptr}});
+  c.open(kUri, "sph a 1\n");
+  c.flush();
+  c.notify(
+      "workspace/didChangeWatchedFiles",
+      Json::parse(
+          R"({"changes":[{"uri":"file:///scene/lib.mgf","type":2},{"uri":"file:///scene/x.mgf","type":3}]})"));
+  const Json st = c.request("mgf/serverStatus", nullptr)["result"];
+  EXPECT_EQ(st["watchedFiles"]["registered"], true);
+  EXPECT_EQ(st["watchedFiles"]["events"], 2);
+  EXPECT_EQ(st["watchedFiles"]["recent"][1],
+            Json::parse(R"({"uri":"file:///scene/x.mgf","type":3})"));
+  EXPECT_EQ(st["diagnostics"]["documents"][kUri]["pending"], true)
+      << "open documents are re-analysed";
+  TestClient without;
+  without.initialize();
+  for (const Json& m : without.received())
+    EXPECT_NE(m.value("method", ""), "client/registerCapability");
+}
+
+// The same session, byte-split in many ways, gives the same replies.
+TEST(Framing, WholeSessionIsIndependentOfReadSizes) {
+  std::string transcript;
+  const auto add = [&](Json m) { transcript += frame_message(dump_compact(m)); };
+  add({{"jsonrpc", "2.0"},
+       {"id", 1},
+       {"method", "initialize"},
+       {"params", {{"capabilities", Json::object()}}}});
+  add({{"jsonrpc", "2.0"}, {"method", "initialized"}, {"params", Json::object()}});
+  add({{"jsonrpc", "2.0"},
+       {"method", "textDocument/didOpen"},
+       {"params",
+        {{"textDocument",
+          {{"uri", kUri},
+           {"languageId", "mgf"},
+           {"version", 1},
+           {"text", "sph \xc3\xa9 1 2\n"}}}}}});
+  add({{"jsonrpc", "2.0"},
+       {"id", 2},
+       {"method", "textDocument/hover"},
+       {"params", hover_params(kUri, 0, 7)}});
+  transcript += "Content-Length: 3\r\n\r\n{x}";
+  add({{"jsonrpc", "2.0"}, {"id", 3}, {"method", "shutdown"}});
+  std::vector<Json> reference;
+  for (std::size_t chunk : {0u, 1u, 2u, 3u, 7u, 16u, 61u}) {
+    TestClient c(chunk);
+    c.send_bytes(transcript);
+    c.flush();
+    std::vector<Json> got;
+    for (const Json& m : c.received())
+      if (m.value("method", "") != "window/logMessage") got.push_back(m);
+    if (reference.empty()) {
+      reference = got;
+      ASSERT_EQ(reference.size(), 5u);
+      EXPECT_EQ(error_of(reference[2]), kParseError);
+    } else {
+      EXPECT_EQ(got, reference) << "chunk " << chunk;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mgf::lsp::test
