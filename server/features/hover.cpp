@@ -233,15 +233,23 @@ std::optional<HoverInfo> hover_at(std::string_view text, const LineTable& lines,
 }
 
 std::string markdown_to_plaintext(std::string_view markdown) {
+  // Only the markup hover_at() writes: code fences, `code`, **`keyword`** and **highlight**. The
+  // highlighted argument keeps a visible mark, [name], since plain text has no bold.
   std::string out;
   out.reserve(markdown.size());
+  bool open = false;
   for (std::size_t i = 0; i < markdown.size(); ++i) {
     if (markdown.substr(i, 4) == "```\n") {
       i += 3;
-      continue;
+    } else if (markdown.substr(i, 3) == "**`" || markdown.substr(i, 3) == "`**") {
+      i += 2;
+    } else if (markdown.substr(i, 2) == "**") {
+      out += open ? ']' : '[';
+      open = !open;
+      ++i;
+    } else if (markdown[i] != '`') {
+      out += markdown[i];
     }
-    if (markdown[i] == '*' || markdown[i] == '`') continue;
-    out += markdown[i];
   }
   return out;
 }

@@ -118,6 +118,8 @@ TEST(Hover, NothingOnBlanksCommentsUnknownKeywordsAndBeyondTheText) {
 TEST(Hover, PlainTextFallback) {
   EXPECT_EQ(markdown_to_plaintext("**`sph`** — sphere\n\n```\nsph vc radius\n```\n"),
             "sph — sphere\n\nsph vc radius\n");
+  EXPECT_EQ(markdown_to_plaintext("`cone` v1 **rad1** v2\n\n**rad1**: radius at v1 (m)"),
+            "cone v1 [rad1] v2\n\n[rad1]: radius at v1 (m)");
 }
 
 }  // namespace

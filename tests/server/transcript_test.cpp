@@ -432,6 +432,8 @@ TEST(Hover, MarkdownOrPlainTextAsTheClientPrefers) {
   h = plain.request("textDocument/hover", hover_params(kUri, 0, 0))["result"];
   EXPECT_EQ(h["contents"]["kind"], "plaintext");
   EXPECT_EQ(h["contents"]["value"].get<std::string>().find('*'), std::string::npos);
+  h = plain.request("textDocument/hover", hover_params(kUri, 0, 6))["result"];
+  EXPECT_EQ(h["contents"]["value"].get<std::string>().substr(0, 17), "sph vc [radius]\n\n");
 }
 
 TEST(Diagnostics, StaleAnalysisIsDroppedWhenANewerChangeIsQueued) {

@@ -1,0 +1,101 @@
+;;; e2e.el --- Emacs Eglot (batch mode) against mgfls  -*- lexical-binding: t -*-
+;; Diagnostics through Flymake, hover, incremental edits (Eglot sends several changes per
+;; notification), the workspace/configuration pull answered from `eglot-workspace-configuration',
+;; the dynamic file-watcher registration, and shutdown.  Prints one line per check, PASS at the
+;; end, and exits 1 on any failure.
+(require 'eglot)
+(require 'cl-lib)
+
+(defvar e2e-failures 0)
+(defun e2e-check (ok what)
+  (princ (format "%s %s\n" (if ok "ok  " "FAIL") what))
+  (unless ok (cl-incf e2e-failures)))
+
+(define-derived-mode mgf-mode prog-mode "MGF")
+(add-to-list 'auto-mode-alist '("\\.mgf\\'" . mgf-mode))
+(add-to-list 'eglot-server-programs `(mgf-mode . (,(getenv "MGFLS"))))
+(setq-default eglot-workspace-configuration '(:mgf (:lint (:fromEglot t))))
+(setq eglot-sync-connect t eglot-connect-timeout 10)
+
+(defun e2e-pump ()
+  (accept-process-output nil 0.05)
+  ;; Eglot sends buffered changes from an idle timer, and idle timers never fire in batch mode.
+  (when (and (bound-and-true-p eglot--managed-mode) eglot--recent-changes)
+    (eglot--signal-textDocument/didChange))
+  (when (bound-and-true-p flymake-mode) (flymake-start)))
+
+(defun e2e-wait (pred seconds)
+  (let ((deadline (+ (float-time) seconds)) ok)
+    (while (and (not (setq ok (funcall pred))) (< (float-time) deadline)) (e2e-pump))
+    ok))
+
+(defun e2e-codes ()
+  "Sorted CODE@LINE:COLUMN of the buffer's Flymake diagnostics (line 1-based, column 0-based)."
+  (let (out)
+    (dolist (d (flymake-diagnostics))
+      (let ((text (flymake-diagnostic-text d)) (beg (flymake-diagnostic-beg d)))
+        (when (string-match "\\[\\(MGF[0-9]+\\)\\]" text)
+          (push (format "%s@%d:%d" (match-string 1 text) (line-number-at-pos beg)
+                        (- beg (save-excursion (goto-char beg) (line-beginning-position))))
+                out))))
+    (mapconcat #'identity (sort out #'string<) " ")))
+
+(defun e2e-hover (line character)
+  (let ((r (jsonrpc-request (eglot-current-server) :textDocument/hover
+                            (list :textDocument (list :uri (eglot--path-to-uri buffer-file-name))
+                                  :position (list :line line :character character)))))
+    (or (plist-get (plist-get r :contents) :value) "")))
+
+(defun e2e-main ()
+  (find-file "typos.mgf")
+  (apply #'eglot (eglot--guess-contact))  ; eglot-ensure needs a command loop
+  (let ((server (eglot-current-server)) expected)
+    (setq expected "MGF101@4:1 MGF101@5:0 MGF101@6:0 MGF101@7:0 MGF101@8:0 MGF114@2:0")
+    (e2e-check (e2e-wait (lambda () (equal (e2e-codes) expected)) 15)
+               (format "diagnostics on open: %s" (e2e-codes)))
+    (e2e-check (cl-some (lambda (d) (equal (flymake-diagnostic-text d)
+                                           "mgf [MGF101]: unknown entity `Sph`; did you mean `sph`?"))
+                        (flymake-diagnostics))
+               "message of line 5 as Flymake shows it")
+    (e2e-check (eq (flymake-diagnostic-type (car (flymake-diagnostics))) 'eglot-warning)
+               "warnings are warnings")
+    ;; Eglot 1.9 without markdown-mode asks for plain text: the server's plain-text rendering
+    ;; marks the hovered argument with brackets.
+    (e2e-check (string-prefix-p "v — get or set the vertex context\n\nv [id [= [template]]]"
+                                (e2e-hover 2 0))
+               "plain-text hover on `v`")
+    (e2e-check (equal (e2e-hover 7 0) "") "no hover on the unknown entity `cylinder`")
+    ;; Replace `Sph` by `sph`: Eglot sends a deletion and an insertion in one notification.
+    (goto-char (point-min)) (forward-line 4) (delete-char 1) (insert "s")
+    ;; And `cylinder` -> `cyl` (a deletion in the middle of a word).
+    (goto-char (point-min)) (forward-line 7) (forward-char 3) (delete-char 5)
+    (setq expected "MGF101@4:1 MGF101@6:0 MGF101@7:0 MGF114@2:0")
+    (e2e-check (e2e-wait (lambda () (equal (e2e-codes) expected)) 15)
+               (format "diagnostics after edits: %s" (e2e-codes)))
+    (e2e-check (string-prefix-p "cyl v1 radius [v2]\n\n[v2]: centre of the other end" (e2e-hover 7 13))
+               "hover on an argument after the edit")
+    ;; Configuration: Eglot answers the pull from eglot-workspace-configuration, and pushes it too.
+    (let ((status nil))
+      (e2e-wait (lambda ()
+                  (setq status (jsonrpc-request server :mgf/serverStatus eglot--{}))
+                  (> (plist-get (plist-get status :settings) :pullResponses) 0))
+                10)
+      (let ((settings (plist-get status :settings)))
+        (e2e-check (eq (plist-get (plist-get (plist-get settings :pulled) :lint) :fromEglot) t)
+                   "workspace/configuration pulled section mgf")
+        (e2e-check (eq (plist-get (plist-get (plist-get settings :pushed) :lint) :fromEglot) t)
+                   "didChangeConfiguration pushed the same settings"))
+      (e2e-check (eq (plist-get (plist-get status :watchedFiles) :registered) t)
+                 "file watchers registered dynamically"))
+    ;; (Eglot would report file changes through file-notify, but batch-mode Emacs never delivers
+    ;; file-notify events, so the events themselves are covered by the Node client test.)
+    (let ((proc (jsonrpc--process server)))
+      ;; eglot-shutdown signals an error if `shutdown' fails or times out; after `exit' it kills
+      ;; the process at once, so the exit status is Eglot's, not ours.
+      (eglot-shutdown server)
+      (e2e-check (not (process-live-p proc)) "shutdown answered, server gone"))))
+
+(condition-case err (e2e-main)
+  (error (e2e-check nil (format "script error: %S" err))))
+(when (= e2e-failures 0) (princ "PASS\n"))
+(kill-emacs (if (= e2e-failures 0) 0 1))

@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# End-to-end: Emacs 28 + Eglot in batch mode against mgfls.   run.sh MGFLS EXAMPLES_DIR
+set -u
+. "$(dirname "$0")/../common.sh"
+e2e_setup emacs "$1" "$2"
+# No -Q: Debian's site start-up is what activates the elpa-eglot package.
+HOME=$WORK e2e_run emacs --batch -l "$E2E_DIR/eglot/e2e.el"

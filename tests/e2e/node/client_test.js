@@ -1,0 +1,199 @@
+// Microsoft's own LSP client libraries (vscode-jsonrpc + vscode-languageserver-protocol, the
+// protocol layer of VS Code's language client) driving mgfls over stdio. Covers what the headless
+// editors cannot: both position encodings, several changes per didChange, JSON-RPC error codes,
+// cancellation, the configuration pull, dynamic registration and watched-file events, related
+// information and codeDescription, and the exit status.
+//   usage: node client_test.js MGFLS FIXTURE_DIR
+'use strict';
+const { spawn } = require('child_process');
+const fs = require('fs');
+const path = require('path');
+const p = require('vscode-languageserver-protocol/node');
+
+const [mgfls, fixtures] = process.argv.slice(2);
+let failures = 0;
+function check(ok, what) {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures++;
+}
+
+// Resolves with the first publishDiagnostics for `uri` that satisfies `pred`.
+function diagnosticsWaiter(conn) {
+  const seen = [];
+  const waiting = [];
+  conn.onNotification(p.PublishDiagnosticsNotification.type, (params) => {
+    seen.push(params);
+    for (const w of waiting.splice(0)) if (!w(params)) waiting.push(w);
+  });
+  return (uri, pred, ms = 10000) =>
+    new Promise((resolve, reject) => {
+      for (const s of seen) if (s.uri === uri && pred(s)) return resolve(s);
+      const timer = setTimeout(() => reject(new Error(`no matching diagnostics for ${uri}`)), ms);
+      waiting.push((s) => {
+        if (s.uri !== uri || !pred(s)) return false;
+        clearTimeout(timer);
+        resolve(s);
+        return true;
+      });
+    });
+}
+
+async function errorCode(promise) {
+  try {
+    await promise;
+    return 0;
+  } catch (e) {
+    return e.code;
+  }
+}
+
+async function session(encoding) {
+  const label = `[${encoding}]`;
+  const child = spawn(mgfls, [], { stdio: ['pipe', 'pipe', 'ignore'] });
+  const exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
+  const conn = p.createProtocolConnection(new p.StreamMessageReader(child.stdout),
+                                          new p.StreamMessageWriter(child.stdin));
+  const waitDiagnostics = diagnosticsWaiter(conn);
+  const registrations = [];
+  let registered;
+  const registration = new Promise((resolve) => (registered = resolve));
+  conn.onRequest(p.RegistrationRequest.type, (params) => {
+    registrations.push(...params.registrations);
+    registered();
+    return null;
+  });
+  conn.onRequest(p.ConfigurationRequest.type, (params) =>
+    params.items.map((item) => (item.section === 'mgf' ? { lint: { fromNode: true } } : null)));
+  conn.listen();
+
+  check(await errorCode(conn.sendRequest('textDocument/hover', {
+          textDocument: { uri: 'file:///x.mgf' }, position: { line: 0, character: 0 } })) === -32002,
+        `${label} a request before initialize gets ServerNotInitialized`);
+
+  const init = await conn.sendRequest(p.InitializeRequest.type, {
+    processId: process.pid, rootUri: 'file://' + fixtures, workspaceFolders: null,
+    initializationOptions: { diagnostics: { ruleDocumentationUrl: 'https://example.invalid/RULES.md#{code}' } },
+    capabilities: {
+      general: encoding === 'utf-8' ? { positionEncodings: ['utf-8', 'utf-16'] } : {},
+      textDocument: {
+        publishDiagnostics: { relatedInformation: true, versionSupport: true, codeDescriptionSupport: true },
+        hover: { contentFormat: ['markdown', 'plaintext'] },
+        synchronization: { dynamicRegistration: false },
+      },
+      workspace: { configuration: true, didChangeWatchedFiles: { dynamicRegistration: true } },
+    },
+  });
+  check(init.capabilities.positionEncoding === encoding, `${label} negotiated ${init.capabilities.positionEncoding}`);
+  check(init.capabilities.textDocumentSync.change === p.TextDocumentSyncKind.Incremental &&
+        init.capabilities.hoverProvider === true, `${label} incremental sync and hover advertised`);
+  check(init.serverInfo.name === 'mgfls', `${label} serverInfo`);
+  await conn.sendNotification(p.InitializedNotification.type, {});
+
+  // Diagnostics after non-ASCII text: `sph é😀 1 2` has a surplus argument `2` at byte 13, which
+  // is UTF-16 column 10.
+  const file = path.join(fixtures, 'unicode.mgf');
+  const uri = 'file://' + file;
+  await conn.sendNotification(p.DidOpenTextDocumentNotification.type, {
+    textDocument: { uri, languageId: 'mgf', version: 1, text: fs.readFileSync(file, 'utf8') } });
+  const d1 = await waitDiagnostics(uri, (d) => d.version === 1);
+  const surplus = d1.diagnostics.find((d) => d.code === 'MGF102');
+  const col2 = encoding === 'utf-8' ? 13 : 10;
+  check(surplus && surplus.range.start.line === 3 && surplus.range.start.character === col2 &&
+        surplus.range.end.character === col2 + 1, `${label} MGF102 at 3:${col2}`);
+  check(surplus && surplus.severity === p.DiagnosticSeverity.Error && surplus.source === 'mgf',
+        `${label} severity and source`);
+  check(surplus && surplus.codeDescription &&
+        surplus.codeDescription.href === 'https://example.invalid/RULES.md#MGF102',
+        `${label} codeDescription from initializationOptions`);
+  const nonAscii = d1.diagnostics.find((d) => d.code === 'MGF504');
+  check(nonAscii && nonAscii.severity === p.DiagnosticSeverity.Information &&
+        nonAscii.range.start.character === 5, `${label} MGF504 is information at 0:5`);
+
+  // Hover on the radius `1` (UTF-16 column 8, byte 11).
+  const col1 = encoding === 'utf-8' ? 11 : 8;
+  const hover = await conn.sendRequest(p.HoverRequest.type, { textDocument: { uri }, position: { line: 3, character: col1 } });
+  check(hover && hover.contents.kind === 'markdown' &&
+        hover.contents.value.startsWith('`sph` vc **radius**\n\n**radius**: radius (m)'), `${label} hover on the radius`);
+  check(hover && hover.range.start.character === col1 && hover.range.end.character === col1 + 1,
+        `${label} hover range in ${encoding}`);
+
+  // Two changes in one notification, in the negotiated encoding: delete " 2", then add a line.
+  await conn.sendNotification(p.DidChangeTextDocumentNotification.type, {
+    textDocument: { uri, version: 2 },
+    contentChanges: [
+      { range: { start: { line: 3, character: col1 + 1 }, end: { line: 3, character: col1 + 3 } }, text: '' },
+      { range: { start: { line: 4, character: 0 }, end: { line: 4, character: 0 } }, text: 'Sph x 1\n' },
+    ],
+  });
+  const d2 = await waitDiagnostics(uri, (d) => d.version === 2);
+  check(!d2.diagnostics.some((d) => d.code === 'MGF102') &&
+        d2.diagnostics.some((d) => d.code === 'MGF101' && d.range.start.line === 4),
+        `${label} diagnostics after two incremental changes`);
+
+  // JSON-RPC errors; the session goes on after each.
+  check(await errorCode(conn.sendRequest('textDocument/hover', { textDocument: { uri }, position: { line: 'x', character: 0 } })) === -32602,
+        `${label} wrong parameter type gets InvalidParams`);
+  check(await errorCode(conn.sendRequest('mgf/noSuchMethod', {})) === -32601, `${label} unknown method gets MethodNotFound`);
+  check(await errorCode(conn.sendRequest(p.InitializeRequest.type, { processId: null, rootUri: null, capabilities: {} })) === -32600,
+        `${label} a second initialize gets InvalidRequest`);
+
+  // Cancellation: a hover queued behind the analysis of a large document, cancelled at once.
+  const bigUri = 'file:///tmp/mgfls-e2e-big.mgf';
+  const big = 'v a =\n\tp 0 0 0\n' + 'sph a 1\n'.repeat(1500000);
+  await conn.sendNotification(p.DidOpenTextDocumentNotification.type, {
+    textDocument: { uri: bigUri, languageId: 'mgf', version: 1, text: big } });
+  const source = new p.CancellationTokenSource();
+  const pending = conn.sendRequest(p.HoverRequest.type, { textDocument: { uri: bigUri }, position: { line: 2, character: 0 } }, source.token);
+  source.cancel();
+  let outcome;
+  try {
+    outcome = (await pending) ? 'answered' : 'null';
+  } catch (e) {
+    outcome = e.code === -32800 ? 'cancelled' : `error ${e.code}`;
+  }
+  console.log(`     ${label} hover cancelled immediately after sending: ${outcome}`);
+  check(outcome === 'cancelled' || outcome === 'answered', `${label} cancellation answered with RequestCancelled or a result`);
+  await waitDiagnostics(bigUri, (d) => d.version === 1, 30000);
+  await conn.sendNotification(p.DidCloseTextDocumentNotification.type, { textDocument: { uri: bigUri } });
+
+  // Dynamic registration, then watched-file events.
+  await Promise.race([registration, new Promise((r) => setTimeout(r, 5000))]);
+  const watch = registrations.find((r) => r.method === 'workspace/didChangeWatchedFiles');
+  check(watch && watch.registerOptions.watchers.some((w) => w.globPattern === '**/*.mgf'),
+        `${label} file watchers registered for **/*.mgf`);
+  await conn.sendNotification(p.DidChangeWatchedFilesNotification.type, {
+    changes: [{ uri: 'file://' + path.join(fixtures, 'lib.mgf'), type: p.FileChangeType.Changed }] });
+
+  const status = await conn.sendRequest('mgf/serverStatus', {});
+  check(status.settings.pulled && status.settings.pulled.lint.fromNode === true, `${label} configuration pulled`);
+  check(status.settings.initializationOptions.diagnostics.ruleDocumentationUrl.startsWith('https://'),
+        `${label} initializationOptions stored`);
+  check(status.watchedFiles.registered === true && status.watchedFiles.events === 1,
+        `${label} watched-file event received`);
+  check(status.documents.length === 1 && status.documents[0].version === 2, `${label} one open document, version 2`);
+  // The watched-file event re-analyses the open document.
+  await waitDiagnostics(uri, (d) => d.version === 2 && d !== d2);
+
+  await conn.sendNotification(p.DidCloseTextDocumentNotification.type, { textDocument: { uri } });
+  const cleared = await waitDiagnostics(uri, (d) => d.diagnostics.length === 0 && d.version === undefined);
+  check(cleared.diagnostics.length === 0, `${label} diagnostics cleared on close`);
+
+  await conn.sendRequest(p.ShutdownRequest.type);
+  await conn.sendNotification(p.ExitNotification.type);
+  const code = await Promise.race([exited, new Promise((r) => setTimeout(() => r('timeout'), 5000))]);
+  check(code === 0, `${label} exit status after shutdown + exit: ${code}`);
+  conn.dispose();
+}
+
+(async () => {
+  const timer = setTimeout(() => { console.log('FAIL timeout'); process.exit(1); }, 80000);
+  try {
+    await session('utf-16');
+    await session('utf-8');
+  } catch (e) {
+    check(false, `script error: ${e.stack || e}`);
+  }
+  clearTimeout(timer);
+  if (failures === 0) console.log('PASS');
+  process.exit(failures === 0 ? 0 : 1);
+})();

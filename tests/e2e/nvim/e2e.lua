@@ -1,0 +1,84 @@
+-- Neovim (built-in LSP client, headless) against mgfls: diagnostics on open, hover, incremental
+-- edits (Neovim sends minimal ranged changes), UTF-16 columns after non-ASCII text, shutdown.
+-- Prints one line per check and PASS at the end; any failure quits with status 1.
+local failures = 0
+local function check(ok, what)
+  io.stdout:write((ok and "ok   " or "FAIL ") .. what .. "\n")
+  if not ok then failures = failures + 1 end
+end
+
+local function start(file)
+  vim.cmd("edit " .. file)
+  local bufnr = vim.api.nvim_get_current_buf()
+  local id = vim.lsp.start_client({ name = "mgfls", cmd = { os.getenv("MGFLS") }, root_dir = vim.fn.getcwd() })
+  vim.lsp.buf_attach_client(bufnr, id)
+  return bufnr, vim.lsp.get_client_by_id(id)
+end
+
+local function codes(bufnr)
+  local out = {}
+  for _, d in ipairs(vim.diagnostic.get(bufnr)) do
+    table.insert(out, string.format("%s@%d:%d", tostring(d.code), d.lnum + 1, d.col))
+  end
+  table.sort(out)
+  return table.concat(out, " ")
+end
+
+local function hover(client, bufnr, line, character)
+  local res = client.request_sync("textDocument/hover", {
+    textDocument = { uri = vim.uri_from_bufnr(bufnr) },
+    position = { line = line, character = character },
+  }, 3000, bufnr)
+  return res and res.result and res.result.contents and res.result.contents.value or ""
+end
+
+local function main()
+-- 1. typos.mgf: six warnings on open.
+local bufnr, client = start("typos.mgf")
+local expected = "MGF101@4:1 MGF101@5:0 MGF101@6:0 MGF101@7:0 MGF101@8:0 MGF114@2:0"
+check(vim.wait(10000, function() return codes(bufnr) == expected end, 20),
+  "diagnostics on open: " .. codes(bufnr))
+local first = vim.diagnostic.get(bufnr, { lnum = 4 })[1]
+check(first and first.severity == vim.diagnostic.severity.WARN and first.source == "mgf"
+  and first.message == "unknown entity `Sph`; did you mean `sph`?", "message, severity and source of line 5")
+
+-- 2. Hover on a keyword and on an argument.
+local h = hover(client, bufnr, 2, 0)
+check(h:find("**`v`** — get or set the vertex context", 1, true) ~= nil, "hover on `v`")
+h = hover(client, bufnr, 2, 3)
+check(h:find("`v` **id** = template", 1, true) == 1, "hover on the name slot of `v`")
+
+-- 3. Fix `Sph` (one-character incremental change) and add the missing `p` on line 4.
+vim.api.nvim_buf_set_text(bufnr, 4, 0, 4, 1, { "s" })
+vim.api.nvim_buf_set_text(bufnr, 3, 1, 3, 1, { "p " })
+expected = "MGF101@6:0 MGF101@7:0 MGF101@8:0 MGF114@2:0"
+check(vim.wait(10000, function() return codes(bufnr) == expected end, 20),
+  "diagnostics after two edits: " .. codes(bufnr))
+h = hover(client, bufnr, 4, 11)
+check(h:find("`sph` vc **radius**", 1, true) == 1, "hover on the radius after the fix")
+-- An edit that breaks the line again, with a multi-line insertion.
+vim.api.nvim_buf_set_lines(bufnr, 1, 1, false, { "sph corner", "o" })
+expected = "MGF101@10:0 MGF101@8:0 MGF101@9:0 MGF102@2:0 MGF114@4:0"
+check(vim.wait(10000, function() return codes(bufnr) == expected end, 20),
+  "diagnostics after inserting lines: " .. codes(bufnr))
+
+-- 4. UTF-16: the surplus argument after `é😀` is at byte column 13 (UTF-16 column 10).
+local ubuf, uclient = start("unicode.mgf")
+check(vim.wait(10000, function() return codes(ubuf):find("MGF102@4:13", 1, true) ~= nil end, 20),
+  "UTF-16 diagnostic column after non-ASCII text: " .. codes(ubuf))
+-- Delete " 2" at the end of line 4 (byte columns 12-14 here; Neovim sends the UTF-16 range).
+vim.api.nvim_buf_set_text(ubuf, 3, 12, 3, 14, { "" })
+check(vim.wait(10000, function() return codes(ubuf):find("MGF102", 1, true) == nil end, 20),
+  "the surplus argument is gone after a ranged deletion: " .. codes(ubuf))
+h = hover(uclient, ubuf, 3, 8)
+check(h:find("`sph` vc **radius**", 1, true) == 1, "hover addressed in UTF-16 after an emoji")
+
+-- 5. Shutdown and exit.
+client.stop()
+check(vim.wait(5000, function() return client.is_stopped() end, 20), "the server stopped on shutdown/exit")
+end
+
+local ok, err = pcall(main)
+if not ok then check(false, "script error: " .. tostring(err)) end
+if failures == 0 then io.stdout:write("PASS\n") end
+vim.cmd(failures == 0 and "qall!" or "cquit! 1")
