@@ -44,10 +44,11 @@ bool MessageReader::fill() {
     buffer_.erase(0, pos_);
     pos_ = 0;
   }
-  const std::size_t old = buffer_.size();
-  buffer_.resize(old + kChunk);
-  const std::size_t got = read_(buffer_.data() + old, kChunk);
-  buffer_.resize(old + std::min(got, kChunk));
+  // Read into a fixed scratch area: growing buffer_ for each read would zero-fill 64 KiB per
+  // call, which for the small messages of an editing session costs more than the message.
+  if (scratch_.empty()) scratch_.resize(kChunk);
+  const std::size_t got = std::min(read_(scratch_.data(), kChunk), kChunk);
+  buffer_.append(scratch_.data(), got);
   if (got == 0) eof_ = true;
   return got > 0;
 }

@@ -62,7 +62,8 @@ class MessageReader {
 
   ReadFunction read_;
   std::size_t max_message_bytes_;
-  std::string buffer_;  // bytes read but not consumed: buffer_[pos_, size)
+  std::string buffer_;   // bytes read but not consumed: buffer_[pos_, size)
+  std::string scratch_;  // what read_ fills
   std::size_t pos_ = 0;
   bool eof_ = false;
 };

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Generates the benchmark inputs (once; they are large and not committed) and runs every
 # benchmark, printing the tables the README quotes.
-#   usage: tests/bench/run_benchmarks.sh [BUILD_DIR]      (default build/release)
+#   usage: tests/bench/run_benchmarks.sh [BUILD_DIR [syntax|lsp|all]]   (default build/release all)
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$root/build/release}
+which=${2:-all}
 data=$root/tests/bench/data
 gen=$root/../shared/tools/gen_big.py
 mkdir -p "$data"
@@ -12,4 +13,9 @@ if [ ! -s "$data/mesh_100mb.mgf" ]; then
   echo "generating $data/mesh_100mb.mgf ..."
   python3 "$gen" mesh --mb 100 -o "$data/mesh_100mb.mgf"
 fi
-"$build/tests/bench/syntax_bench" "$data/mesh_100mb.mgf" 7
+if [ "$which" != lsp ]; then
+  "$build/tests/bench/syntax_bench" "$data/mesh_100mb.mgf" 7
+fi
+if [ "$which" != syntax ]; then
+  "$build/tests/bench/lsp_bench" "$build/server/mgfls" "$data/mesh_100mb.mgf" "${MGF_LSP_BENCH_EDITS:-1000}" 200
+fi

@@ -32,3 +32,14 @@ if(MGF_ENABLE_FUZZ)
 endif()
 
 mgf_fuzz_target(syntax_fuzz syntax_fuzz.cpp ${seeds}/syntax)
+
+# The language server's framing and dispatch (server/): byte streams as a client would send them.
+mgf_fuzz_target(lsp_fuzz lsp_fuzz.cpp ${seeds}/lsp)
+if(MGF_ENABLE_FUZZ)
+  target_link_libraries(lsp_fuzz PRIVATE mgf_server)
+  add_test(NAME fuzz.prepare.lsp COMMAND ${CMAKE_COMMAND} -E make_directory
+           ${CMAKE_CURRENT_BINARY_DIR}/work/lsp_fuzz)
+  set_tests_properties(fuzz.prepare.lsp PROPERTIES FIXTURES_SETUP fuzz-work LABELS fuzz-smoke)
+else()
+  target_link_libraries(lsp_fuzz_replay PRIVATE mgf_server)
+endif()
