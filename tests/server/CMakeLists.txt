@@ -15,3 +15,8 @@ mgf_unit_test(server_loop_test server_loop_test.cpp LIBS mgf_server)
 add_test(NAME server.cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:mgfls>
          ${MGF_SOURCE_ROOT}/tests/examples)
 set_tests_properties(server.cli PROPERTIES LABELS unit TIMEOUT 120)
+
+# One engine: the server publishes what mgflint prints, on the examples and the whole corpus.
+mgf_unit_test(cli_parity_test cli_parity_test.cpp LIBS mgf_lsp_test_client LABEL corpus)
+target_compile_definitions(cli_parity_test PRIVATE MGFLINT_PATH="$<TARGET_FILE:mgflint>")
+add_dependencies(cli_parity_test mgflint)

@@ -412,7 +412,9 @@ TEST(Utf16, RangesHoverAndEditsAfterNonAsciiText) {
     c.flush();
     EXPECT_EQ(c.server().session().documents.at(kUri).text(),
               text.substr(0, text.size() - 3) + "\n");
-    for (const Json& x : c.last_diagnostics(kUri)["diagnostics"]) EXPECT_NE(x["code"], "MGF102");
+    const Json after = c.last_diagnostics(kUri);
+    ASSERT_TRUE(after.is_object());
+    for (const Json& x : after["diagnostics"]) EXPECT_NE(x["code"], "MGF102");
   }
 }
 
