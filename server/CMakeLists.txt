@@ -19,6 +19,7 @@ add_library(mgf_server STATIC
   features/text_sync.cpp
   features/watched_files.cpp
   protocol/json.cpp
+  protocol/message_parser.cpp
   protocol/position_encoding.cpp
   protocol/types.cpp
   server.cpp

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "server/protocol/message_parser.hpp"
+
 namespace mgf::lsp {
 namespace {
 
@@ -17,8 +19,8 @@ void Inbox::receive(Frame frame) {
   if (frame.status != FrameStatus::Message) {
     item.parse_error = std::move(frame.error);
   } else {
-    item.message = Json::parse(frame.body, nullptr, /*allow_exceptions=*/false);
-    frame.body = std::string();  // release the raw copy before queueing (large didOpen)
+    // parse_message consumes the body, so a large didOpen is not held twice while queued.
+    item.message = parse_message(std::move(frame.body));
     if (item.message.is_discarded()) {
       item.parse_error = "the message is not valid JSON";
       item.message = Json();

@@ -22,7 +22,11 @@ Document::Document(std::string uri, std::string language_id, std::int64_t versio
       language_id_(std::move(language_id)),
       version_(version),
       text_(std::move(text)),
-      lines_(text_) {}
+      lines_(text_) {
+  // Head room, so that the first edits of a large file do not reallocate (and page-fault) the
+  // whole buffer; typing grows a document by far less than 1/64 of its size.
+  text_.reserve(text_.size() + text_.size() / 64 + 256);
+}
 
 bool Document::apply_change(TextDocumentContentChangeEvent change, PositionEncoding encoding) {
   if (!change.range) {

@@ -1,6 +1,7 @@
 #include "server/documents/line_table.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace mgf::lsp {
 namespace {
@@ -11,6 +12,18 @@ namespace {
 void scan_starts(std::string_view text, std::size_t from, std::size_t to,
                  std::vector<std::uint32_t>& out) {
   const char* data = text.data();
+  // Most files have no CR at all: then memchr for LF does the scan, several times faster than
+  // looking at every byte. (One extra byte is looked at for a CR LF pair straddling `to`.)
+  const std::size_t cr_limit = std::min(text.size(), to + 1);
+  if (from < cr_limit && !std::memchr(data + from, '\r', cr_limit - from)) {
+    const char* const stop = data + to;
+    for (const char* p = data + from; (p = static_cast<const char*>(std::memchr(
+                                           p, '\n', static_cast<std::size_t>(stop - p))));) {
+      ++p;
+      out.push_back(static_cast<std::uint32_t>(p - data));
+    }
+    return;
+  }
   for (std::size_t i = from; i < to; ++i) {
     const char c = data[i];
     if (c == '\n') {

@@ -1,0 +1,109 @@
+#include "server/protocol/message_parser.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace mgf::lsp {
+namespace {
+
+// The fast path must give exactly what nlohmann gives, for valid and invalid bodies alike.
+void expect_same(const std::string& body) {
+  const Json reference = Json::parse(body, nullptr, false);
+  const Json fast = parse_message(body);
+  ASSERT_EQ(fast.is_discarded(), reference.is_discarded()) << body.substr(0, 120);
+  if (!reference.is_discarded()) {
+    EXPECT_EQ(fast, reference) << body.substr(0, 120);
+  }
+}
+
+std::string long_text(std::size_t n, const std::string& unit) {
+  std::string s;
+  while (s.size() < n) s += unit;
+  return s;
+}
+
+TEST(MessageParser, LongStringsWithEveryEscape) {
+  const std::string text = long_text(
+      9000,
+      "v a =\\n\\tp 0 0 0\\r\\n# \\\"q\\\" \\\\ \\/ \\b\\f \\u00e9 \\ud83d\\ude00 caf\xc3\xa9 ");
+  const std::string body =
+      R"({"jsonrpc":"2.0","method":"textDocument/didOpen","params":{"textDocument":)"
+      R"({"uri":"file:///a.mgf","languageId":"mgf","version":1,"text":")" +
+      text + R"("}}})";
+  expect_same(body);
+  const std::size_t before = parse_message_fast_paths();
+  const Json j = parse_message(body);
+  EXPECT_EQ(parse_message_fast_paths(), before + 1) << "the fast path was taken";
+  const std::string& decoded = j["params"]["textDocument"]["text"].get_ref<const std::string&>();
+  EXPECT_EQ(decoded.substr(0, 16), "v a =\n\tp 0 0 0\r\n");
+  EXPECT_NE(decoded.find("\xf0\x9f\x98\x80"), std::string::npos)
+      << "the surrogate pair became one emoji";
+}
+
+TEST(MessageParser, SeveralLongStringsInArraysAndObjects) {
+  const std::string a = long_text(5000, "abc "), b = long_text(7000, "x\\ny ");
+  const std::size_t before = parse_message_fast_paths();
+  expect_same(R"({"contentChanges":[{"text":")" + a + R"("},{"range":null,"text":")" + b +
+              R"("}],"short":"s"})");
+  EXPECT_EQ(parse_message_fast_paths(), before + 1);
+  expect_same(R"([")" + a + R"(",")" + a + R"(",1,2.5,-3,true,null])");
+}
+
+TEST(MessageParser, InvalidBodiesFailExactlyAsNlohmannFails) {
+  const std::string a = long_text(5000, "abc ");
+  for (const std::string& bad : {
+           R"({"text":")" + a + "\x01" + R"("})",          // raw control character
+           R"({"text":")" + a + "\xc3" + R"("})",          // truncated UTF-8
+           R"({"text":")" + a + "\xed\xa0\x80" + R"("})",  // encoded surrogate
+           R"({"text":")" + a + R"(\ud800"})",             // lone high surrogate
+           R"({"text":")" + a + R"(\udc00 "})",            // lone low surrogate
+           R"({"text":")" + a + R"(\x"})",                 // unknown escape
+           R"({"text":")" + a + R"(\u12g4"})",             // bad hex
+           R"({"text":")" + a,                             // unterminated
+           R"({"text":")" + a + R"(" "x":1})",             // structure error after a long string
+           R"({"text":")" + a + R"("}})",
+       })
+    expect_same(bad);
+}
+
+TEST(MessageParser, LongKeysAndPlaceholderLookalikesTakeTheSlowPath) {
+  const std::string a = long_text(5000, "k");
+  expect_same(R"({")" + a + R"(":")" + a + R"("})");
+  expect_same(R"({"a":")" + a + R"(","b":"\u0000mgfls-long-string-0"})");
+  expect_same(R"({"a":")" + a + R"(","b":"\u0000\u006dgfls-long-string-0"})");
+  expect_same(R"({"a":")" + a + R"(","b":"\u0000mgfls-long-string-x"})");
+}
+
+TEST(MessageParser, RandomDocumentsRoundTrip) {
+  std::mt19937 rng(7);
+  const std::string alphabet =
+      std::string("ab \t\n\r\"\\/\x01\x7f") + "\xc3\xa9" + "\xf0\x9f\x98\x80" + "\xe2\x82\xac";
+  for (int i = 0; i < 200; ++i) {
+    std::string text;
+    const std::size_t n = kLongStringBytes + 100 + rng() % 6000;
+    while (text.size() < n) {
+      const std::size_t k = rng() % 5;
+      text += k == 0   ? std::string(1, alphabet[rng() % 11])
+              : k == 1 ? "\xc3\xa9"
+              : k == 2 ? "\xf0\x9f\x98\x80"
+                       : "sph a 1";
+    }
+    const Json message = {{"jsonrpc", "2.0"}, {"id", i}, {"params", {{"text", text}, {"n", i}}}};
+    std::string body =
+        message.dump(i % 2 ? -1 : 2, ' ', i % 3 == 0);  // some with \u escapes for all non-ASCII
+    expect_same(body);
+    const std::size_t before = parse_message_fast_paths();
+    EXPECT_EQ(parse_message(body), message);
+    EXPECT_EQ(parse_message_fast_paths(), before + 1);
+  }
+}
+
+TEST(MessageParser, ShortBodiesAndGarbage) {
+  for (const char* s :
+       {"", "{", "{}", "[1,2]", "\"x\"", "nul", R"({"a":"\ud83d\ude00"})", "{\"a\":1}  x"})
+    expect_same(s);
+}
+
+}  // namespace
+}  // namespace mgf::lsp
