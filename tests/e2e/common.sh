@@ -21,7 +21,7 @@ e2e_setup() {
 # printed PASS as its last line.
 e2e_run() {
   local out status
-  out=$(timeout 90 "$@" 2>&1)
+  out=$(timeout 90 "$@" 2>&1 </dev/null)
   status=$?
   printf '%s\n' "$out"
   if [ $status -ne 0 ]; then
