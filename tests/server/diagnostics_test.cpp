@@ -81,3 +81,19 @@ TEST(DiagnosticsConversion, RelatedInformationAndCodeDescription) {
 
 }  // namespace
 }  // namespace mgf::lsp
+
+namespace mgf::lsp {
+namespace {
+
+TEST(UriToPath, FileUrisArePercentDecodedOthersAreNotPaths) {
+  EXPECT_EQ(uri_to_path("file:///home/me/scene.mgf"), "/home/me/scene.mgf");
+  EXPECT_EQ(uri_to_path("file:///home/me/my%20scene%2Bv2.mgf"), "/home/me/my scene+v2.mgf");
+  EXPECT_EQ(uri_to_path("file://localhost/tmp/a.mgf"), "/tmp/a.mgf");
+  EXPECT_EQ(uri_to_path("file:///bad%zzescape%4"), "/bad%zzescape%4") << "malformed escapes stay";
+  EXPECT_EQ(uri_to_path("file://otherhost/tmp/a.mgf"), "") << "another machine's file";
+  EXPECT_EQ(uri_to_path("untitled:Untitled-1"), "");
+  EXPECT_EQ(uri_to_path(""), "");
+}
+
+}  // namespace
+}  // namespace mgf::lsp
