@@ -17,5 +17,12 @@ if [ "$which" != lsp ]; then
   "$build/tests/bench/syntax_bench" "$data/mesh_100mb.mgf" 7
 fi
 if [ "$which" != syntax ]; then
-  "$build/tests/bench/lsp_bench" "$build/server/mgfls" "$data/mesh_100mb.mgf" "${MGF_LSP_BENCH_EDITS:-1000}" 200
+  # The 1M-line file is the size the edit-latency target names.
+  if [ ! -s "$data/mesh_31mb.mgf" ]; then
+    echo "generating $data/mesh_31mb.mgf ..."
+    python3 "$gen" mesh --mb 31 -o "$data/mesh_31mb.mgf"
+  fi
+  for f in mesh_100mb mesh_31mb; do
+    "$build/tests/bench/lsp_bench" "$build/server/mgfls" "$data/$f.mgf" "${MGF_LSP_BENCH_EDITS:-1000}" 200
+  done
 fi
