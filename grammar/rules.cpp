@@ -200,7 +200,7 @@ constexpr std::array kCatalog = {
         "Value outside the legal range of the entity",
         "The reference parser rejects values outside each entity's range: chromaticities with "
         "x < 0, y < 0 or x + y > 1; spectra that are reversed, outside the visible range or all "
-        "zero; mixtures whose weights do not sum to more than 0; `sides` other than 1 or 2; "
+        "zero; mixtures whose weights do not sum to more than 0, and spectra or mixtures whose negative parts leave them with no luminance or no chromaticity; `sides` other than 1 or 2; "
         "reflectances and transmittances outside 0..1; negative emittance or roughness; an index "
         "of refraction at or below 0; and geometry that cannot exist: zero radii, radii of "
         "opposite sign, coincident cone ends, rings and tori around a vertex without a normal, "
@@ -292,8 +292,69 @@ constexpr std::array kCatalog = {
         RuleId::RepeatedVertex, "MGF313", "repeated-vertex", Semantics, Warning, false,
         "Face lists the same vertex twice in a row",
         "A vertex repeated consecutively (or the last vertex equal to the first) makes an edge "
-        "of zero length. Repeats that are not adjacent are seams for holes and are fine.",
+        "of zero length; so do two differently named vertices at exactly the same position, "
+        "which is reported too. Repeats that are not adjacent are seams for holes and are fine.",
         "f a b b c", "f a b c", "accepted; many programs drop the face"},
+    RuleInfo{
+        RuleId::TransformOutOfRange, "MGF314", "transform-out-of-range", Semantics, Error, false,
+        "Transform or world-space geometry leaves the range of double precision",
+        "A transform whose scale, composed with the transforms around it, overflows or underflows "
+        "the double range (`xf -s 1e-200` inside `xf -s 1e-200`), or whose matrix overflows, is "
+        "singular: every point it holds collapses to one or becomes infinite. The finding is at "
+        "the `xf` (or transformed `i`) where the composition first fails, once, and is made when "
+        "geometry inside it needs its world transform (a transform around nothing transforms "
+        "nothing). Geometry whose own world-space coordinates overflow is reported at its line. "
+        "The checks inside such a transform are skipped.",
+        "xf -s 1e-200\nxf -s 1e-200\nsph c 1\nxf\nxf",
+        "xf -s 1e-3\nxf -s 1e-3\nsph c 1\nxf\nxf",
+        "accepted; the translator writes zeros, infinities or NaN"},
+    RuleInfo{
+        RuleId::DegenerateFace, "MGF315", "degenerate-face", Semantics, Warning, false,
+        "Face, hole or prism base has no area",
+        "A polygon whose vertices all lie on one line, or whose area cannot be told from zero at "
+        "double precision (twice the area at most 8·n·2^-53·D², with n vertices and D the "
+        "diagonal of its bounding box), has no normal and renders as nothing, or as noise. The "
+        "test is relative to the face's own size, so it does not depend on the units, and it is "
+        "made on the world-space positions (after every enclosing transform). A face that repeats "
+        "a vertex name in a row is reported by MGF313 instead.",
+        "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 2 0 0\nf a b c",
+        "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 2 1 0\nf a b c",
+        "accepted; the face has no normal"},
+    RuleInfo{
+        RuleId::NonPlanarFace, "MGF316", "non-planar-face", Semantics, Warning, false,
+        "Face or prism base is not planar",
+        "MGF faces must be planar. A vertex further from the face's plane (Newell's normal through "
+        "the centroid) than 1e-6 of the face's bounding-box diagonal makes the surface ambiguous: "
+        "translators split it into triangles in different ways and each renders it differently. "
+        "The tolerance is relative to the face's size, so 12-digit coordinates and rotated "
+        "geometry are not flagged. Triangles are always planar. Split the face into planar parts.",
+        "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 1 1 0.2\nv d =\n\tp 0 1 0\n"
+        "f a b c d",
+        "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 1 1 0.2\nv d =\n\tp 0 1 0\n"
+        "f a b c\nf a c d",
+        "accepted; the translator's triangulation decides the shape"},
+    RuleInfo{
+        RuleId::FeatureCollapses, "MGF317", "feature-collapses", Semantics, Warning, false,
+        "Radius, edge or length too small for the coordinates it is at",
+        "A double has about 16 significant digits, so at a world-space coordinate of 1e15 the "
+        "spacing of representable positions is 0.125. A radius, prism length or face edge below "
+        "64 times that spacing cannot keep its shape in any double-precision pipeline: a 1 mm "
+        "cylinder at 1e15 becomes a jagged stick. Move the geometry near the origin (or model it "
+        "there and place it with `xf -t`, which the renderer applies in its own frame).",
+        "v a =\n\tp 1e15 0 0\nsph a 0.001", "v a =\n\tp 0 0 0\nsph a 0.001",
+        "accepted; the shape is destroyed by rounding"},
+    RuleInfo{
+        RuleId::InvalidHole, "MGF318", "invalid-hole", Semantics, Warning, false,
+        "Hole of `fh` lies outside its outline or crosses another contour",
+        "Each hole of a face with holes must lie inside the outline, outside every other hole, and "
+        "touch no other contour. Otherwise there is no polygon that the face describes, and every "
+        "translator produces a different, wrong one. The test uses exact predicates in the "
+        "face's plane.",
+        "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 1 1 0\nv d =\n\tp 0 1 0\n"
+        "v e =\n\tp 2 2 0\nv f =\n\tp 3 2 0\nv g =\n\tp 2 3 0\nfh a b c d - e g f",
+        "v a =\n\tp 0 0 0\nv b =\n\tp 4 0 0\nv c =\n\tp 4 4 0\nv d =\n\tp 0 4 0\n"
+        "v e =\n\tp 2 2 0\nv f =\n\tp 3 2 0\nv g =\n\tp 2 3 0\nfh a b c d - e g f",
+        "accepted; the spliced face crosses itself"},
     RuleInfo{
         RuleId::ReflectanceExceedsOne, "MGF401", "reflectance-exceeds-one", Physics, Error, false,
         "Material reflects and transmits more light than it receives",
@@ -345,10 +406,25 @@ constexpr std::array kCatalog = {
         "rs 0.05 0.5", "rs 0.05 0.05", "accepted"},
     RuleInfo{
         RuleId::TemperatureRange, "MGF408", "temperature-range", Physics, Warning, false,
-        "Black-body temperature below 1000 K",
+        "Black-body temperature below 1000 K or above 1e6 K",
         "`cct` is meant for light sources; below 1000 K a black body emits almost nothing "
-        "visible. Radiance's parser rejects such temperatures outright.",
-        "cct 800", "cct 1800", "MG_EILL \"Illegal argument value\" (fatal)"},
+        "visible, and Radiance's parser rejects such temperatures outright (the colour computed "
+        "here is still correct). Above 1e6 K the chromaticity has converged to its limit "
+        "(0.23988, 0.23403): every hotter temperature is the same colour, and such a value is "
+        "usually a unit mistake.",
+        "cct 800\ncct 3e7", "cct 1800\ncct 30000",
+        "MG_EILL \"Illegal argument value\" (fatal) below 1000 K; above 1e6 K its colour "
+        "approximation degrades to grey"},
+    RuleInfo{
+        RuleId::OutsideSpectralLocus, "MGF409", "outside-spectral-locus", Physics, Warning, false,
+        "Colour lies outside the spectral locus: not a physical colour",
+        "Every colour that light can have lies inside the CIE 1931 spectral locus closed by the "
+        "purple line. A `cxy` outside it (for example the green primary of ProPhoto RGB), or a "
+        "spectrum or mixture with negative parts that ends up outside it, has no physical "
+        "spectrum: renderers clip it in different ways. The test is exact against the tabulated "
+        "locus (360-830 nm); for `cxy` it needs no conversion at all, and spectra and mixtures "
+        "are only converted when they have negative parts.",
+        "c green =\n\tcxy 0.1596 0.8404", "c green =\n\tcxy 0.30 0.60", "accepted"},
     RuleInfo{RuleId::CrLineEnd, "MGF501", "cr-line-end", Portability, Warning, false,
              "File uses carriage returns alone as line ends",
              "The MGF specification allows LF, CR LF or CR alone to end a line, and these tools "
@@ -445,6 +521,31 @@ constexpr std::array kCatalog = {
         "Radiance's parser passes the path to the operating system unchanged, so a scene written "
         "with backslashes or `C:` works only on the system it was written on.",
         "i ..\\lib\\tile.mgf", "i ../lib/tile.mgf", "passed to the operating system as is"},
+    RuleInfo{
+        RuleId::HoleSpliceCrosses, "MGF515", "hole-splice-crosses", Portability, Warning, false,
+        "Radiance's conversion of this `fh` gives a polygon that crosses itself",
+        "Radiance's parser turns a face with holes into one polygon by joining each hole, at its "
+        "last vertex, to the outline's last vertex, in file order. With several holes these seams "
+        "can cross hole edges, and the resulting `f` is not a simple polygon, so the holes render "
+        "wrongly filled or the face disappears. The face itself is fine (these tools splice "
+        "holes without crossings). Reordering the holes or their vertices, or splitting the face, "
+        "avoids it.",
+        "(an fh whose second hole lies between the outline's last vertex and the first hole)",
+        "(the same fh with the holes listed in the other order)",
+        "the converted polygon crosses itself"},
+    RuleInfo{
+        RuleId::CollinearFaceStart, "MGF516", "collinear-face-start", Portability, Warning, false,
+        "Face with vertex normals starts with three collinear vertices",
+        "Radiance's translator decides a face's smoothing from its first three vertices. When "
+        "they lie on one line (an edge midpoint inserted by a CAD export) and the vertices carry "
+        "normals, the face is silently dropped, while the same face listed from another starting "
+        "vertex is kept. Start the vertex list at a corner. The test is exact, on the coordinates "
+        "as written.",
+        "v a =\n\tp 0 0 0\n\tn 0 0 1\nv m =\n\tp 1 0 0\n\tn 0 0 1\nv b =\n\tp 2 0 0\n"
+        "\tn 0 0 1\nv c =\n\tp 2 2 0\n\tn 0 0 1\nf a m b c",
+        "v a =\n\tp 0 0 0\n\tn 0 0 1\nv m =\n\tp 1 0 0\n\tn 0 0 1\nv b =\n\tp 2 0 0\n"
+        "\tn 0 0 1\nv c =\n\tp 2 2 0\n\tn 0 0 1\nf m b c a",
+        "the face is dropped"},
 };
 
 static_assert(

@@ -57,6 +57,11 @@ enum class RuleId : std::uint16_t {
   CountNotPositive,
   PointAfterGeometry,
   RepeatedVertex,
+  TransformOutOfRange,
+  DegenerateFace,
+  NonPlanarFace,
+  FeatureCollapses,
+  InvalidHole,
   ReflectanceExceedsOne,
   ReflectanceReachesOne,
   MixWeight,
@@ -65,6 +70,7 @@ enum class RuleId : std::uint16_t {
   NegativeSpectrum,
   UnusualRoughness,
   TemperatureRange,
+  OutsideSpectralLocus,
   CrLineEnd,
   CrlfContinuation,
   ReferenceLineLimit,
@@ -79,6 +85,8 @@ enum class RuleId : std::uint16_t {
   MixAliasing,
   ArrayFromStdin,
   IncludePathSeparator,
+  HoleSpliceCrosses,
+  CollinearFaceStart,
 };
 
 struct RuleInfo {

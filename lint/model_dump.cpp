@@ -3,6 +3,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "grammar/color/srgb.hpp"
+
 namespace mgf::lint {
 namespace {
 
@@ -55,6 +57,54 @@ ordered_json color_json(const model::Color& c) {
     }
   }
   if (c->site.valid()) j["defined"] = where(c->site);
+  // What the colour means, evaluated here (the analysis evaluates only what its checks need).
+  if (c->numeric) {
+    const color::ColorResult& r = c->numeric->result();
+    j["valid"] = r.valid();
+    if (r.valid()) {
+      j["cie_xy"] = {number(r.xy.x), number(r.xy.y)};
+      const color::Srgb rgb = color::to_srgb(r.xyz);
+      j["srgb"] = {{"rgb8", {rgb.rgb8[0], rgb.rgb8[1], rgb.rgb8[2]}},
+                   {"out_of_gamut", rgb.out_of_gamut}};
+    }
+  }
+  return j;
+}
+
+ordered_json transform_issues(std::uint32_t bits) {
+  static constexpr std::pair<std::uint32_t, const char*> kNames[] = {
+      {geometry::kXfNonFiniteOperand, "non-finite-operand"},
+      {geometry::kXfIterateNotPositive, "iterate-not-positive"},
+      {geometry::kXfArrayCountInvalid, "array-count-invalid"},
+      {geometry::kXfTooManyDimensions, "too-many-dimensions"},
+      {geometry::kXfScaleOverflow, "scale-overflow"},
+      {geometry::kXfScaleUnderflow, "scale-underflow"},
+      {geometry::kXfExtremeScale, "extreme-scale"},
+      {geometry::kXfNonFiniteResult, "non-finite-result"},
+      {geometry::kXfIndexOutOfRange, "index-out-of-range"},
+      {geometry::kXfInstanceCountOverflow, "instance-count-overflow"}};
+  ordered_json out = ordered_json::array();
+  for (const auto& [bit, name] : kNames)
+    if (bits & bit) out.push_back(name);
+  return out;
+}
+
+// The world transform of a context (instance 0 of arrays): the matrix in the reference's
+// row-vector convention (p' = p·matrix + translation), the length scale and the mirror parity.
+ordered_json world_json(const model::TransformRecord& t) {
+  if (!t.context) return nullptr;
+  const geometry::Transform& w = t.context->world();
+  ordered_json j;
+  if (w.valid()) {
+    ordered_json rows = ordered_json::array();
+    for (const auto& row : w.m) rows.push_back({number(row[0]), number(row[1]), number(row[2])});
+    j["matrix"] = std::move(rows);
+    j["translation"] = {number(w.t.x), number(w.t.y), number(w.t.z)};
+    j["scale"] = number(w.scale);
+    j["reversed"] = w.reversed;
+  }
+  j["valid"] = w.valid();
+  j["issues"] = transform_issues(w.issues | t.context->local().issues);
   return j;
 }
 
@@ -164,9 +214,20 @@ std::string dump_model(const model::Model& m) {
                    {"array_dimensions", t.array_dims},
                    {"instances", t.instances}};
     if (t.saturated) e["instances_saturated"] = true;
+    e["parent"] = t.parent == model::kNone ? ordered_json(nullptr) : ordered_json(t.parent);
+    e["world"] = world_json(t);
     transforms.push_back(std::move(e));
   }
   j["transforms"] = std::move(transforms);
+
+  // One compact row per geometric entity read: [file, line, column, keyword, transform or null].
+  ordered_json surfaces = ordered_json::array();
+  for (const model::SurfaceRecord& s : m.surfaces)
+    surfaces.push_back({s.at.file, s.at.line + 1, s.at.column + 1,
+                        syntax::entity_spec(s.entity).keyword,
+                        s.transform == model::kNone ? ordered_json(nullptr)
+                                                    : ordered_json(s.transform)});
+  j["surfaces"] = std::move(surfaces);
 
   ordered_json entities = ordered_json::object();
   for (const auto& spec : syntax::entity_table())

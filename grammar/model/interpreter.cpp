@@ -11,7 +11,12 @@
 #include <unordered_map>
 #include <unordered_set>
 
-
+#include "grammar/color/color.hpp"
+#include "grammar/geometry/face.hpp"
+#include "grammar/geometry/holes.hpp"
+#include "grammar/geometry/predicates.hpp"
+#include "grammar/geometry/primitives.hpp"
+#include "grammar/geometry/xf_steps.hpp"
 #include "grammar/model/huge_pages.hpp"
 #include "grammar/model/ies.hpp"
 #include "grammar/model/model.hpp"
@@ -23,7 +28,6 @@
 
 namespace mgf::model {
 namespace {
-
 
 using syntax::Entity;
 using syntax::LogicalLine;
@@ -39,6 +43,7 @@ constexpr double kReferenceTiny = 1e-6;    // FTINY: the reference rounds smalle
 constexpr double kEnergyTolerance = 1e-9;  // "exactly 1" allowing for decimal input
 constexpr double kUnusualRoughness = 0.2;  // the specification's "unusual" bound
 constexpr double kMinTemperature = 1000;   // the reference's floor for cct
+constexpr double kMaxTemperature = 1e6;    // above, the locus has converged to its limit
 constexpr std::uint64_t kManyInstances = 1'000'000;      // beyond this the reference takes minutes
 constexpr std::size_t kReferenceMaxArrayDims = 8;        // XF_MAXDIM
 constexpr std::int64_t kReferenceMaxArrayCount = 32767;  // the count is a 16-bit short
@@ -109,12 +114,49 @@ struct Scope {
   std::uint32_t object = kNone;    // ObjectNode index
   std::uint64_t instances = 1;     // instances this transform makes (1 for objects)
   bool include_transform = false;  // pushed by `i file xform`, popped at the end of that file
+  // Transforms: the numeric context (null with geometry checks off, or when `opaque`), the
+  // TransformRecord, whether its words were malformed (so the world is unknown, here and inside),
+  // and whether its world has been checked (MGF314 is reported once, when first needed).
+  std::shared_ptr<const geometry::TransformContext> context;
+  std::uint32_t record = kNone;
+  bool opaque = false;
+  bool world_checked = false;
 };
 
 struct Frame {
   FileId file;
   std::size_t scope_base;
   std::uint32_t include = kNone;  // IncludeRecord index; kNone for a top-level file
+};
+
+// What the numeric geometry checks of one include visit took from the world transform around it,
+// in world space. A summary of the visit may be replayed under another world only if none of its
+// findings can differ there: the similarity-invariant checks (planarity, degeneracy, incidence)
+// cannot, and the magnitude checks (MGF314 range, MGF317 collapse) are proved unaffected from
+// these bounds, or the file is read again.
+struct WorldUse {
+  bool geometry = false;   // geometric entities or transforms were read with geometry checks on
+  bool sensitive = false;  // a finding depended on the world (range or collapse)
+  double magnitude = 0;    // largest world coordinate or translation seen
+  double feature = std::numeric_limits<double>::infinity();  // smallest feature tested
+  double log2_scale_lo = std::numeric_limits<double>::infinity();  // world scales built
+  double log2_scale_hi = -std::numeric_limits<double>::infinity();
+
+  void merge(const WorldUse& o) {
+    geometry |= o.geometry;
+    sensitive |= o.sensitive;
+    magnitude = std::fmax(magnitude, o.magnitude);
+    feature = std::fmin(feature, o.feature);
+    log2_scale_lo = std::fmin(log2_scale_lo, o.log2_scale_lo);
+    log2_scale_hi = std::fmax(log2_scale_hi, o.log2_scale_hi);
+  }
+};
+
+// The world a visit began in: unknown (no numeric checks inside), or a valid transform
+// (identity outside any transform).
+struct WorldAtEntry {
+  bool unknown = false;
+  geometry::Transform transform;
 };
 
 class Interpreter {
@@ -382,12 +424,81 @@ class Interpreter {
     for (Recorder& r : recorders_) r.replayable = false;
   }
 
+  // Bookkeeping of the world-dependence of visits being recorded (see WorldUse).
+  void note_geometry() {
+    for (Recorder& r : recorders_) r.world.geometry = true;
+  }
+  void note_sensitive() {
+    for (Recorder& r : recorders_) r.world.sensitive = true;
+  }
+  void note_world(double magnitude, double feature) {
+    for (Recorder& r : recorders_) {
+      r.world.magnitude = std::fmax(r.world.magnitude, magnitude);
+      if (feature > 0) r.world.feature = std::fmin(r.world.feature, feature);
+    }
+  }
+  void note_world_scale(const geometry::Transform& w) {
+    const double l = std::log2(w.scale);
+    for (Recorder& r : recorders_) {
+      r.world.log2_scale_lo = std::fmin(r.world.log2_scale_lo, l);
+      r.world.log2_scale_hi = std::fmax(r.world.log2_scale_hi, l);
+      r.world.magnitude = std::fmax(r.world.magnitude, geometry::max_abs(w.t));
+    }
+  }
+
+  // The world geometry read now lives in, for summaries (builds it if needed).
+  WorldAtEntry world_now() {
+    WorldAtEntry e;
+    const Scope* s = innermost_transform();
+    if (!s) return e;
+    if (s->opaque || !s->context || !s->context->world().valid()) {
+      e.unknown = true;
+      return e;
+    }
+    e.transform = s->context->world();
+    return e;
+  }
+
+  // `use`, recorded under the world `then`, re-expressed under the world `now`; false when a
+  // finding could differ there. Bounds: a point p recorded at |p|∞ <= M under (s0, t0) is at most
+  // 4·(s1/s0)·(M + |t0|∞) + |t1|∞ under (s1, t1); features scale by s1/s0.
+  static bool carry_world(const WorldUse& use, const WorldAtEntry& then, const WorldAtEntry& now,
+                          WorldUse& out) {
+    out = use;
+    if (!use.geometry) return true;
+    // Under an unknown world nothing inside is checked, but the transforms inside still report
+    // where the composition fails: read the file again.
+    if (then.unknown || now.unknown) return false;
+    if (then.transform == now.transform) return true;
+    if (use.sensitive) return false;
+    const double k = now.transform.scale / then.transform.scale, lk = std::log2(k);
+    const double bound = 4 * k * (use.magnitude + geometry::max_abs(then.transform.t)) +
+                         geometry::max_abs(now.transform.t);
+    // Far inside the range (areas of radius-sized squares must stay finite too), and features
+    // at least twice the resolvable length at the bound.
+    if (!(bound < 0x1p480)) return false;
+    if (std::isfinite(use.feature) && !(k * use.feature >= 2 * geometry::resolvable_length(bound)))
+      return false;
+    if (use.log2_scale_lo <= use.log2_scale_hi &&
+        !(use.log2_scale_lo + lk > -1000 && use.log2_scale_hi + lk < 1000))
+      return false;
+    out.magnitude = bound;
+    out.feature = k * use.feature;
+    out.log2_scale_lo = use.log2_scale_lo + lk;
+    out.log2_scale_hi = use.log2_scale_hi + lk;
+    return true;
+  }
+
   void begin_recording(FileId f) {
     Recorder r;
     r.error_events = error_events_[f];
     r.start = tick();
     r.instances = instances_;
     r.stats = m_.stats;
+    if (const Scope* sc = innermost_transform()) {
+      r.entry_context = sc->context;
+      r.entry_unknown = sc->opaque || !sc->context;
+    }
     recorders_.push_back(std::move(r));
   }
 
@@ -430,6 +541,11 @@ class Interpreter {
     s.included.assign(r.included.begin(), r.included.end());
     s.absent_in = std::move(r.absent_in);
     s.depth = r.depth;
+    s.world = r.world;
+    if (s.world.geometry) {
+      s.entry.unknown = r.entry_unknown || (r.entry_context && !r.entry_context->world().valid());
+      if (!s.entry.unknown && r.entry_context) s.entry.transform = r.entry_context->world();
+    }
     summaries_[f] = std::move(s);
   }
 
@@ -455,6 +571,8 @@ class Interpreter {
     for (int k = 0; k < kNameKinds; ++k)
       if (s.current_read[k] && current_[k] != s.current_in[k]) return false;
     if (s.flag_in >= 0 && geometry_since_vertex_ != (s.flag_in == 1)) return false;
+    WorldUse carried;
+    if (s.world.geometry && !carry_world(s.world, s.entry, world_now(), carried)) return false;
     for (const Summary::Out& o : s.bindings_out)
       if (value_epoch_[index_of(m_.versions[o.version].kind)][m_.versions[o.version].value] !=
           o.value_epoch)
@@ -483,6 +601,7 @@ class Interpreter {
     m_.stats.surface_instances += s.delta.surface_instances;
     note_included(f, s.depth + 1);
     for (FileId g : s.included) note_included(g, 0);
+    for (Recorder& r : recorders_) r.world.merge(carried);
     ++m_.stats.includes_replayed;
     ++visits_[f];
     error_events_[f] += s.error_events;
@@ -831,7 +950,8 @@ class Interpreter {
              word(f, t[1]), word(f, t[2]));
       return;
     }
-    if (y == 0 || x == 0 || x + y == 1)
+    const bool boundary = y == 0 || x == 0 || x + y == 1;
+    if (boundary)
       report(f, RuleId::DegenerateChromaticity, {t[1].start(), t[2].end()},
              "chromaticity ({}, {}) lies on the degenerate boundary ({}); conversions to XYZ "
              "divide by zero or lose a primary",
@@ -844,7 +964,38 @@ class Interpreter {
     c->x = x;
     c->y = y;
     c->site = site(f, t[0]);
+    c->numeric = color::Color::make(color::ChromaticityDef{x, y});
+    if (options_.eager_numerics) (void)c->numeric->result();
+    // The raw values decide, without converting anything.
+    if (options_.color_checks && !boundary && !color::inside_spectral_locus({x, y})) {
+      c->may_leave_locus = true;
+      report(f, RuleId::OutsideSpectralLocus, {t[1].start(), t[2].end()},
+             "chromaticity ({}, {}) lies outside the spectral locus: no light has this colour, and "
+             "renderers clip it each in their own way",
+             word(f, t[1]), word(f, t[2]));
+    }
     set_color(std::move(c));
+  }
+
+  // Checks that need a colour's value (only colours that may leave the locus get here), and the
+  // eager mode's evaluation. Returns false when the colour has no value: the entity then fails.
+  bool evaluated_checks(FileId f, Range at, const ColorDef& c) {
+    if (options_.eager_numerics) (void)c.numeric->result();
+    if (!options_.color_checks || !c.may_leave_locus) return true;
+    const color::ColorResult& r = c.numeric->result();
+    if (r.issues & (color::kColorNoLuminance | color::kColorUndefinedMix)) {
+      report(f, RuleId::IllegalValue, at, "{}",
+             r.issues & color::kColorNoLuminance
+                 ? "the spectrum's negative samples outweigh the rest: it has no luminance"
+                 : "the mixture's negative weights cancel it: it has no chromaticity");
+      return false;
+    }
+    if (r.valid() && (r.issues & color::kColorOutsideLocus))
+      report(f, RuleId::OutsideSpectralLocus, at,
+             "this {} has chromaticity ({:.4f}, {:.4f}), outside the spectral locus: no light has "
+             "this colour",
+             c.form == ColorDef::Form::Mixture ? "mixture" : "spectrum", r.xy.x, r.xy.y);
+    return true;
   }
 
   void cspec(FileId f, std::span<const Token> t) {
@@ -888,8 +1039,11 @@ class Interpreter {
     c->form = ColorDef::Form::Spectrum;
     c->lambda_min = lo;
     c->lambda_max = hi;
+    c->numeric = color::Color::make(color::SpectrumDef{lo, hi, samples});
     c->samples = std::move(samples);
     c->site = site(f, t[0]);
+    c->may_leave_locus = negative != kNone;
+    if (!evaluated_checks(f, {t[1].start(), t.back().end()}, *c)) return;
     set_color(std::move(c));
   }
 
@@ -944,10 +1098,17 @@ class Interpreter {
              "black body at {} K is below 1000 K: it emits almost no visible light, and Radiance's "
              "parser rejects it",
              word(f, t[1]));
+    else if (temperature > kMaxTemperature)
+      report(f, RuleId::TemperatureRange, t[1].range(),
+             "black body at {} K is above 1e6 K, where every temperature has the same colour "
+             "(x 0.23988, y 0.23403); is the unit right?",
+             word(f, t[1]));
     auto c = std::make_shared<ColorDef>();
     c->form = ColorDef::Form::Temperature;
     c->temperature = temperature;
     c->site = site(f, t[0]);
+    c->numeric = color::Color::make(color::BlackbodyDef{temperature});
+    (void)evaluated_checks(f, t[1].range(), *c);
     set_color(std::move(c));
   }
 
@@ -975,6 +1136,7 @@ class Interpreter {
         use(v);
         value_read(NameKind::Color, m_.versions[v].value);
         c->parts.push_back({w, m_.colors[m_.versions[v].value]});
+        c->may_leave_locus |= w < 0 || c->parts.back().color->may_leave_locus;
         if (i > 1 && v == current_color && current_color != kNone)
           report(f, RuleId::MixAliasing, name.range(),
                  "{} is the current colour and an operand after the first: Radiance's parser "
@@ -988,7 +1150,13 @@ class Interpreter {
              "mixture weights add up to {:g}; the total must be above 0", total);
       return;
     }
-    if (!failed) set_color(std::move(c));
+    if (failed) return;
+    color::MixDef mix;
+    mix.terms.reserve(c->parts.size());
+    for (const ColorDef::Part& part : c->parts) mix.terms.push_back({part.weight, part.color->numeric});
+    c->numeric = color::Color::make(std::move(mix));
+    if (!evaluated_checks(f, {t[1].start(), t.back().end()}, *c)) return;
+    set_color(std::move(c));
   }
 
   // ---- material ----
@@ -1120,26 +1288,37 @@ class Interpreter {
     m_.stats.surface_instances += instances_;
     has_geometry_[f] = true;
     set_geometry_flag(true);
+    if (options_.record_surfaces) {
+      const Scope* s = innermost_transform();
+      m_.surfaces.push_back({site(f, t[0]), e, s ? s->record : kNone});
+    }
+    if (options_.geometry_checks && recording()) note_geometry();
     switch (e) {
       case Entity::Face:
       case Entity::FaceHoles:
         return face(f, t, e == Entity::FaceHoles);
       case Entity::Prism: {
-        for (std::size_t i = 1; i + 1 < t.size(); ++i) vertex_use(f, t[i]);
+        shape_.clear();
+        for (std::size_t i = 1; i + 1 < t.size(); ++i) shape_.push_back(vertex_use(f, t[i]));
         const double length = number(f, t.back());
-        if (length == 0)
+        if (length == 0) {
           report(f, RuleId::IllegalValue, t.back().range(), "prism length is 0");
-        else if (std::abs(length) <= kReferenceTiny)
-          tiny(f, t.back(), "prism length");
+          return;
+        }
+        if (std::abs(length) <= kReferenceTiny) tiny(f, t.back(), "prism length");
+        check_prism(f, t, length);
         return;
       }
       case Entity::Sphere: {
-        vertex_use(f, t[1]);
+        const std::uint32_t c = vertex_use(f, t[1]);
         const double r = number(f, t[2]);
-        if (r == 0)
+        if (r == 0) {
           report(f, RuleId::IllegalValue, t[2].range(), "sphere radius is 0");
-        else if (std::abs(r) <= kReferenceTiny)
-          tiny(f, t[2], "sphere radius");
+          return;
+        }
+        if (std::abs(r) <= kReferenceTiny) tiny(f, t[2], "sphere radius");
+        const std::uint32_t vs[] = {c};
+        check_curved(f, t, e, vs, r, 0);
         return;
       }
       case Entity::Cyl:
@@ -1169,41 +1348,54 @@ class Interpreter {
           const auto pa = m_.vertex_point(*va), pb = m_.vertex_point(*vb);
           m_.stats.numbers_parsed += 6;
           const std::array<double, 3> origin{0, 0, 0};
-          if ((pa ? *pa : origin) == (pb ? *pb : origin))
+          if ((pa ? *pa : origin) == (pb ? *pb : origin)) {
             report(f, RuleId::IllegalValue, {t[1].start(), t[3].end()},
                    "the axis ends {} and {} are at the same point", mgf::quoted(word(f, t[1])),
                    mgf::quoted(word(f, t[3])));
+            return;
+          }
         }
+        const std::uint32_t vs[] = {a, b};
+        check_curved(f, t, e, vs, r1, r2);
         return;
       }
       case Entity::Ring:
       case Entity::Torus: {
         const std::uint32_t c = vertex_use(f, t[1]);
         const double rmin = number(f, t[2]), rmax = number(f, t[3]);
+        bool ok = true;
         if (const VertexValue* vc = vertex_value(c)) {
           const auto n = m_.vertex_normal(*vc);
           m_.stats.numbers_parsed += 3;
-          if (!n || (*n)[0] * (*n)[0] + (*n)[1] * (*n)[1] + (*n)[2] * (*n)[2] <= 1e-12)
+          if (!n || (*n)[0] * (*n)[0] + (*n)[1] * (*n)[1] + (*n)[2] * (*n)[2] <= 1e-12) {
             report(f, RuleId::IllegalValue, t[1].range(),
                    "{} centre {} has no normal, which gives the {}'s axis",
                    syntax::entity_spec(e).keyword, mgf::quoted(word(f, t[1])),
                    e == Entity::Ring ? "ring" : "torus");
+            ok = false;
+          }
         }
         const Range radii{t[2].start(), t[3].end()};
         if (e == Entity::Ring) {
-          if (rmin < 0 || rmax <= rmin)
+          if (rmin < 0 || rmax <= rmin) {
             report(f, RuleId::IllegalValue, radii,
                    "ring radii must satisfy 0 <= rmin < rmax; found rmin {} and rmax {}",
                    word(f, t[2]), word(f, t[3]));
+            ok = false;
+          }
         } else {
           const double sign = rmin != 0 ? (rmin > 0 ? 1 : -1) : (rmax > 0 ? 1 : rmax < 0 ? -1 : 0);
-          if (sign == 0 || sign * (rmax - rmin) <= 0)
+          if (sign == 0 || sign * (rmax - rmin) <= 0) {
             report(
                 f, RuleId::IllegalValue, radii,
                 "torus radii {} and {} are impossible: use 0 <= rmin < rmax (outward normals) or "
                 "rmax < rmin <= 0 (inward)",
                 word(f, t[2]), word(f, t[3]));
+            ok = false;
+          }
         }
+        const std::uint32_t vs[] = {c};
+        if (ok) check_curved(f, t, e, vs, rmin, rmax);
         return;
       }
       default:
@@ -1221,6 +1413,9 @@ class Interpreter {
     // Consecutive repeats are found by comparing the versions the names resolved to (the same
     // name resolves to the same version), which is cheaper than comparing the words.
     contour_.clear();
+    shape_.clear();
+    sizes_.clear();
+    bool repeated = false;
     auto check_contour = [&]() {
       const std::size_t n = contour_.size();
       for (std::size_t i = 0; n > 1 && i < n; ++i) {
@@ -1229,8 +1424,10 @@ class Interpreter {
         const Token& at = t[contour_[next == 0 ? i : next].first];
         report(f, RuleId::RepeatedVertex, at.range(), "vertex {} follows itself{}: a zero-length edge",
                mgf::quoted(word(f, at)), next == 0 ? " (last and first)" : "");
+        repeated = true;
         break;
       }
+      if (n > 0) sizes_.push_back(static_cast<std::uint32_t>(n));
       contour_.clear();
     };
     for (std::size_t i = 1; i < t.size(); ++i) {
@@ -1238,9 +1435,293 @@ class Interpreter {
         check_contour();
         continue;
       }
-      contour_.emplace_back(i, vertex_use(f, t[i]));
+      shape_.push_back(vertex_use(f, t[i]));
+      contour_.emplace_back(i, shape_.back());
     }
     check_contour();
+    if (options_.geometry_checks && !repeated) check_face(f, t, holes);
+  }
+
+  // ---- numeric geometry checks ----
+  //
+  // Positions are parsed from the vertices' `p` lines only here, and transformed to world space
+  // with the innermost transform's world (built on the first geometry that needs it, memoised).
+  // Checks that are tolerances (degenerate, non-planar, collapse) use world space, where the
+  // geometry really lives; exact incidence tests whose verdict a similarity cannot change
+  // (same position, collinear start, hole splicing) use the positions as written, so that the
+  // rounding of a rotation can neither invent nor hide an exact coincidence.
+
+  // The world transform of geometry read now: nullptr for none (identity). `skip` is set when
+  // the world is unknown (malformed transform words) or invalid (reported at its xf by MGF314,
+  // or by the rules of its words).
+  const geometry::Transform* geometry_world(bool& skip) {
+    skip = false;
+    Scope* s = innermost_transform();
+    if (!s) return nullptr;
+    if (s->opaque || !s->context) {
+      skip = true;
+      return nullptr;
+    }
+    const geometry::Transform& w = s->context->world();
+    if (!s->world_checked) check_worlds();
+    if (!w.valid()) {
+      skip = true;
+      return nullptr;
+    }
+    return &w;
+  }
+
+  // Reports MGF314 at the outermost open transform whose world (its own matrix composed with the
+  // enclosing ones) is out of range, once; the worlds are already built by the innermost's.
+  void check_worlds() {
+    bool parent_valid = true;
+    for (Scope& s : scopes_) {
+      if (s.is_object || s.opaque || !s.context) continue;
+      const geometry::Transform& w = s.context->world();
+      if (!s.world_checked) {
+        s.world_checked = true;
+        if (w.valid()) {
+          note_world_scale(w);
+        } else if (parent_valid) {
+          constexpr std::uint32_t kRange = geometry::kXfScaleOverflow |
+                                           geometry::kXfScaleUnderflow |
+                                           geometry::kXfNonFiniteResult;
+          if (w.issues & kRange) {
+            const bool own = !s.context->local().valid();
+            const std::string_view whose =
+                own ? "this transform's" : "this transform's composed (with the enclosing ones)";
+            if (w.issues & geometry::kXfScaleUnderflow)
+              report(s.at.file, RuleId::TransformOutOfRange, s.at.range(),
+                     "{} scale underflows the double range: everything inside collapses to one "
+                     "point (the geometry inside is not checked)",
+                     whose);
+            else if (w.issues & geometry::kXfScaleOverflow)
+              report(s.at.file, RuleId::TransformOutOfRange, s.at.range(),
+                     "{} scale overflows the double range: everything inside is sent to infinity "
+                     "(the geometry inside is not checked)",
+                     whose);
+            else
+              report(s.at.file, RuleId::TransformOutOfRange, s.at.range(),
+                     "{} matrix overflows the double range (the geometry inside is not checked)",
+                     whose);
+            if (!own) note_sensitive();
+          }
+        }
+      }
+      parent_valid = parent_valid && w.valid();
+    }
+  }
+
+  // World-space positions of `versions` into world_, as written into local_ (the origin for a
+  // vertex without `p`). False when a vertex is unknown, or a world position overflows (then
+  // reported at `keyword`).
+  bool gather(FileId f, const Token& keyword, std::span<const std::uint32_t> versions,
+              const geometry::Transform* w) {
+    local_.clear();
+    world_.clear();
+    for (std::uint32_t v : versions) {
+      const VertexValue* vv = vertex_value(v);
+      if (!vv) return false;
+      const auto p = m_.vertex_point(*vv);
+      m_.stats.numbers_parsed += 3;
+      local_.push_back(p ? geometry::Vec3{(*p)[0], (*p)[1], (*p)[2]} : geometry::Vec3{});
+    }
+    if (!w) {
+      world_ = local_;
+      return true;
+    }
+    for (const geometry::Vec3& p : local_) {
+      world_.push_back(w->point(p));
+      if (!geometry::is_finite(world_.back())) {
+        beyond_range(f, keyword);
+        return false;
+      }
+    }
+    return true;
+  }
+
+  void beyond_range(FileId f, const Token& keyword) {
+    report(f, RuleId::TransformOutOfRange, keyword.range(),
+           "in world space (after the enclosing transforms) this {} lies beyond the double range",
+           keyword.text(m_.files[f].text));
+    note_sensitive();
+  }
+
+  static double magnitude_of(std::span<const geometry::Vec3> points) {
+    double m = 0;
+    for (const geometry::Vec3& p : points) m = std::fmax(m, geometry::max_abs(p));
+    return m;
+  }
+
+  // A feature below the resolution of its world coordinates (MGF317). Returns true if reported.
+  bool collapses(FileId f, const Token& keyword, std::string_view what, double feature,
+                 double magnitude) {
+    note_world(magnitude, feature);
+    if (!(feature > 0) || !geometry::collapses_at(feature, magnitude)) return false;
+    report(f, RuleId::FeatureCollapses, keyword.range(),
+           "the {} ({:.3g} in world space) is below the resolution of doubles at its coordinates "
+           "(about {:.3g}, where positions are {:.3g} apart): its shape is lost to rounding",
+           what, feature, magnitude, geometry::resolvable_length(magnitude) / 64);
+    note_sensitive();
+    return true;
+  }
+
+  void check_face(FileId f, std::span<const Token> t, bool holes) {
+    bool skip = false;
+    const geometry::Transform* w = geometry_world(skip);
+    if (skip || !gather(f, t[0], shape_, w)) return;
+    const std::size_t outline = sizes_.empty() ? 0 : sizes_[0];
+    if (outline < 3) return;  // MGF106 / MGF102 said why
+    // Two names at one position in a row (the same name twice is MGF313's other half).
+    for (std::size_t c = 0, base = 0; c < sizes_.size(); base += sizes_[c++])
+      for (std::size_t i = 0; i < sizes_[c]; ++i) {
+        const std::size_t a = base + i, b = base + (i + 1) % sizes_[c];
+        if (local_[a] == local_[b]) {
+          const Token& ta = t[token_of(f, t, holes, a)];
+          const Token& tb = t[token_of(f, t, holes, b)];
+          report(f, RuleId::RepeatedVertex, tb.range(),
+                 "vertices {} and {} are at the same position: a zero-length edge",
+                 mgf::quoted(word(f, ta)), mgf::quoted(word(f, tb)));
+          return;
+        }
+      }
+    const std::span<const geometry::Vec3> outline_points(world_.data(), outline);
+    // The true edge lengths (as written, times the scale), against the world magnitude: rounding
+    // in world space is what destroys them. Edges within each contour only (seams are not edges).
+    double shortest = std::numeric_limits<double>::infinity();
+    for (std::size_t c = 0, base = 0; c < sizes_.size(); base += sizes_[c++])
+      for (std::size_t i = 0; i < sizes_[c]; ++i)
+        shortest = std::fmin(
+            shortest, geometry::length(local_[base + i] - local_[base + (i + 1) % sizes_[c]]));
+    if (w) shortest = w->length(shortest);
+    if (collapses(f, t[0], "shortest edge", shortest, magnitude_of(world_))) return;
+    const geometry::FaceAnalysis a = geometry::analyze_face(outline_points);
+    if (a.issues & geometry::kFaceDegenerate) {
+      report(f, RuleId::DegenerateFace, t[0].range(),
+             "{} has no area at double precision: its vertices lie on one line", holes ? "the outline" : "face");
+      return;
+    }
+    if (outline > 3 && (a.issues & geometry::kFaceNonPlanar))
+      report(f, RuleId::NonPlanarFace, t[0].range(),
+             "{} is not planar: a vertex is {:.2g} of its size away from its plane (tolerance 1e-6)",
+             holes ? "the outline" : "face", a.max_plane_distance / a.diameter);
+    if (!holes && outline > 3 && has_normals(shape_) &&
+        geometry::collinear(local_[0], local_[1], local_[2]))
+      report(f, RuleId::CollinearFaceStart, {t[1].start(), t[3].end()},
+             "the first three vertices lie on one line and the vertices have normals: Radiance's "
+             "translator drops this face (start the list at a corner)");
+    if (holes && sizes_.size() > 1) check_holes(f, t);
+  }
+
+  // Token index of the k-th vertex of a face (fh words include the `-` separators).
+  std::size_t token_of(FileId f, std::span<const Token> t, bool holes, std::size_t k) const {
+    if (!holes) return k + 1;
+    std::size_t seen = 0;
+    for (std::size_t i = 1; i < t.size(); ++i) {
+      if (word(f, t[i]).starts_with('-')) continue;
+      if (seen++ == k) return i;
+    }
+    return 1;
+  }
+
+  bool has_normals(std::span<const std::uint32_t> versions) {
+    for (std::uint32_t v : versions)
+      if (const VertexValue* vv = vertex_value(v); vv && vv->normal.valid()) return true;
+    return false;
+  }
+
+  void check_holes(FileId f, std::span<const Token> t) {
+    const geometry::SplicedFace spliced = geometry::splice_holes(local_, sizes_);
+    if (spliced.issues & geometry::kHoleDegenerate) {
+      report(f, RuleId::DegenerateFace, t[0].range(), "a hole has no area: its vertices lie on one line");
+      return;
+    }
+    if (spliced.issues & (geometry::kHoleOutside | geometry::kHoleContoursCross |
+                          geometry::kHoleBridgeFailed)) {
+      report(f, RuleId::InvalidHole, t[0].range(), "{}",
+             spliced.issues & geometry::kHoleOutside
+                 ? "a hole is not inside the outline (or lies inside another hole)"
+                 : "two contours of this face cross or touch");
+      return;
+    }
+    if (spliced.issues & geometry::kHoleErrors) return;
+    if (geometry::has_proper_crossing(local_, geometry::reference_hole_splice(sizes_)))
+      report(f, RuleId::HoleSpliceCrosses, t[0].range(),
+             "Radiance's parser joins the holes at their last vertices in file order, and here "
+             "its seams cross the face's edges: the converted polygon crosses itself");
+  }
+
+  void check_prism(FileId f, std::span<const Token> t, double length) {
+    if (!options_.geometry_checks) return;
+    bool skip = false;
+    const geometry::Transform* w = geometry_world(skip);
+    if (skip || shape_.size() < 3 || !gather(f, t[0], shape_, w)) return;
+    const double world_length = w ? w->length(length) : length;
+    geometry::Prism prism{world_, world_length};
+    const double at = magnitude_of(world_);
+    const std::uint32_t bits = geometry::check_primitive(prism);
+    if (bits & geometry::kPrimNonFinite) return beyond_range(f, t[0]);
+    if (collapses(f, t[0], "prism length", std::fabs(world_length), at)) return;
+    if (bits & geometry::kPrimDegenerateBase)
+      report(f, RuleId::DegenerateFace, t[0].range(),
+             "the prism's base has no area at double precision: its vertices lie on one line");
+    else if (bits & geometry::kPrimNonPlanarBase)
+      report(f, RuleId::NonPlanarFace, t[0].range(),
+             "the prism's base is not planar (a vertex is more than 1e-6 of its size away from "
+             "its plane)");
+  }
+
+  // sph, cyl, cone, ring, torus whose raw values passed MGF301: world-space range and collapse.
+  void check_curved(FileId f, std::span<const Token> t, Entity e,
+                    std::span<const std::uint32_t> versions, double r1, double r2) {
+    if (!options_.geometry_checks) return;
+    bool skip = false;
+    const geometry::Transform* w = geometry_world(skip);
+    if (skip || !gather(f, t[0], versions, w)) return;
+    auto len = [&](double r) { return w ? w->length(r) : r; };
+    geometry::Vec3 axis;
+    if (e == Entity::Ring || e == Entity::Torus) {
+      const auto n = m_.vertex_normal(*vertex_value(versions[0]));
+      if (n) axis = {(*n)[0], (*n)[1], (*n)[2]};
+      if (w) axis = w->normal(axis);
+    }
+    geometry::Primitive prim;
+    double feature = 0;
+    std::string_view what = "radius";
+    switch (e) {
+      case Entity::Sphere:
+        prim = geometry::Sphere{world_[0], len(r1)};
+        feature = std::fabs(len(r1));
+        break;
+      case Entity::Cyl:
+      case Entity::Cone: {
+        const double a1 = std::fabs(len(r1)), a2 = std::fabs(len(r2));
+        const double ax = len(geometry::length(local_[0] - local_[1]));
+        if (e == Entity::Cyl)
+          prim = geometry::Cylinder{world_[0], len(r1), world_[1]};
+        else
+          prim = geometry::Cone{world_[0], len(r1), world_[1], len(r2)};
+        feature = std::fmax(a1, a2);
+        if (std::fmin(a1, a2) > 0) feature = std::fmin(a1, a2);
+        if (ax < feature) feature = ax, what = "axis";
+        break;
+      }
+      case Entity::Ring:
+        prim = geometry::Ring{world_[0], axis, len(r1), len(r2)};
+        feature = len(r2) - len(r1);
+        if (r1 > 0) feature = std::fmin(feature, len(r1));
+        what = "ring width";
+        break;
+      default:
+        prim = geometry::Torus{world_[0], axis, len(r1), len(r2)};
+        feature = std::fabs(len(r2) / 2 - len(r1) / 2);
+        what = "tube radius";
+        break;
+    }
+    // The other error bits are MGF301's, already checked on the raw values (or a consequence of
+    // the collapse, such as cone ends that round to one point).
+    if (geometry::check_primitive(prim) & geometry::kPrimNonFinite) return beyond_range(f, t[0]);
+    (void)collapses(f, t[0], what, feature, magnitude_of(world_));
   }
 
   // ---- objects and transforms ----
@@ -1260,7 +1741,11 @@ class Interpreter {
       m_.objects.push_back(std::move(o));
       if (prior) *prior = node + 1;
     }
-    scopes_.push_back({true, site(f, name), node, 1, false});
+    Scope scope;
+    scope.is_object = true;
+    scope.at = site(f, name);
+    scope.object = node;
+    scopes_.push_back(std::move(scope));
     innermost_object_ = node;
   }
 
@@ -1322,7 +1807,8 @@ class Interpreter {
     const std::span<const Token> words = t.subspan(first);
     std::vector<syntax::TransformStep> steps;
     DiagnosticSink dry(nullptr);
-    syntax::parse_transform_words(words, m_.files[f].text, allow_multiplier, &steps, dry);
+    const bool well_formed =
+        syntax::parse_transform_words(words, m_.files[f].text, allow_multiplier, &steps, dry);
     std::uint64_t mine = 1;
     std::uint32_t dims = 0;
     bool saturated = false;
@@ -1380,18 +1866,45 @@ class Interpreter {
           saturated ? "more than " : "", format_count(instances_), factors,
           outer > 1 ? fmt::format(", inside {} enclosing instances", format_count(outer)) : "");
     const std::string_view text = m_.files[f].text;
+    Scope scope;
+    scope.at = site(f, t[0]);
+    scope.instances = mine;
+    scope.include_transform = for_include;
+    const Scope* enclosing = innermost_transform();
+    scope.opaque = !well_formed || (enclosing && enclosing->opaque);
+    if (options_.geometry_checks && !scope.opaque) {
+      // Cheap: groups the steps; no matrix is built until geometry inside asks for the world.
+      scope.context = std::make_shared<const geometry::TransformContext>(
+          geometry::XfProgram(geometry::xf_steps(words, text, steps)),
+          enclosing ? enclosing->context : nullptr);
+      if (options_.eager_numerics) (void)scope.context->world();
+    }
     std::uint32_t* prior = reused(f, Record::Transform, t[0].offset);
     if (prior && *prior) {
-      scopes_.push_back({false, site(f, t[0]), kNone, mine, for_include});
-      return;
+      scope.record = *prior - 1;
+    } else {
+      scope.record = static_cast<std::uint32_t>(m_.transforms.size());
+      if (prior) *prior = scope.record + 1;
+      TransformRecord record{site(f, t[0]),
+                             text.substr(words.front().offset, words.back().offset +
+                                                                   words.back().length -
+                                                                   words.front().offset),
+                             mine,
+                             dims,
+                             saturated,
+                             scope.context,
+                             enclosing ? enclosing->record : kNone};
+      m_.transforms.push_back(std::move(record));
     }
-    if (prior) *prior = static_cast<std::uint32_t>(m_.transforms.size()) + 1;
-    m_.transforms.push_back(
-        {site(f, t[0]),
-         text.substr(words.front().offset,
-                     words.back().offset + words.back().length - words.front().offset),
-         mine, dims, saturated});
-    scopes_.push_back({false, site(f, t[0]), kNone, mine, for_include});
+    if (recording() && options_.geometry_checks) note_geometry();
+    scopes_.push_back(std::move(scope));
+  }
+
+  // The innermost open transform, or nullptr.
+  Scope* innermost_transform() {
+    for (std::size_t i = scopes_.size(); i-- > 0;)
+      if (!scopes_[i].is_object) return &scopes_[i];
+    return nullptr;
   }
 
   // ---- includes ----
@@ -1575,6 +2088,10 @@ class Interpreter {
     std::vector<std::pair<NameKind, std::string_view>>
         absent_in;          // names a definition found absent
     std::size_t depth = 0;  // deepest include nesting below the file
+    WorldUse world;
+    // The transform scope at entry, its world taken only if the visit checks geometry.
+    std::shared_ptr<const geometry::TransformContext> entry_context;
+    bool entry_unknown = false;
   };
   struct Summary {
     std::uint64_t instances;
@@ -1601,6 +2118,8 @@ class Interpreter {
     std::vector<FileId> included;  // a replay is invalid if one of these is being read (a cycle)
     std::vector<std::pair<NameKind, std::string_view>> absent_in;
     std::size_t depth;  // ... or if their nesting would exceed the depth limit
+    WorldUse world;
+    WorldAtEntry entry;
   };
   Epoch epoch_ = 0;
   std::vector<Epoch> bind_epoch_;               // per symbol
@@ -1615,6 +2134,10 @@ class Interpreter {
     std::uint32_t symbol = kNone;
   } last_;
   std::vector<std::pair<std::size_t, std::uint32_t>> contour_;  // face(): token index, version
+  std::vector<std::uint32_t> shape_;       // f, fh, prism: vertex versions (fh without `-`)
+  std::vector<std::uint32_t> sizes_;       // f, fh: vertices per contour
+  std::vector<geometry::Vec3> local_;      // their positions as written
+  std::vector<geometry::Vec3> world_;      // ... and in world space
   std::vector<Recorder> recorders_;  // one per include being read
   std::unordered_map<FileId, Summary> summaries_;
   std::unordered_map<std::string, FileId> file_by_key_;

@@ -18,7 +18,11 @@ std::string_view kind_noun(NameKind k) {
 }
 
 const Color& default_color() {
-  static const Color grey = std::make_shared<const ColorDef>();
+  static const Color grey = [] {
+    auto c = std::make_shared<ColorDef>();
+    c->numeric = color::Color::make(color::DefaultColor{});
+    return Color(std::move(c));
+  }();
   return grey;
 }
 
@@ -30,9 +34,36 @@ std::uint32_t Model::find_symbol(NameKind kind, std::string_view name) const {
 
 namespace {
 
+bool is_blank(char c) {
+  return c == ' ' || c == '\t' || c == '\v' || c == '\f';
+}
+
+// The usual case, read straight from the text: one physical line `p x y z` (the interpreter
+// stored only lines the syntax layer accepted, so the three words are numbers). Anything else,
+// such as a continuation, returns false and the caller takes the general path.
+bool three_numbers_fast(std::string_view text, std::size_t i, std::array<double, 3>& v) {
+  while (i < text.size() && is_blank(text[i])) ++i;
+  if (i + 1 >= text.size() || (text[i] != 'p' && text[i] != 'n') || !is_blank(text[i + 1]))
+    return false;
+  ++i;
+  for (int k = 0; k < 3; ++k) {
+    while (i < text.size() && is_blank(text[i])) ++i;
+    const std::size_t start = i;
+    while (i < text.size() && !is_blank(text[i]) && text[i] != '\n' && text[i] != '\r' &&
+           text[i] != '\\')
+      ++i;
+    if (i == start || (i < text.size() && text[i] == '\\')) return false;
+    v[static_cast<std::size_t>(k)] = syntax::parse_float(text.substr(start, i - start));
+  }
+  while (i < text.size() && is_blank(text[i])) ++i;
+  return i == text.size() || text[i] == '\n' || text[i] == '\r';
+}
+
 // Reads the three numbers of the `p` or `n` line that starts at `ref`.
 std::optional<std::array<double, 3>> three_numbers(const Model& m, TextRef ref) {
   if (!ref.valid() || ref.file >= m.files.size()) return std::nullopt;
+  if (std::array<double, 3> fast{}; three_numbers_fast(m.files[ref.file].text, ref.offset, fast))
+    return fast;
   syntax::Scanner scanner(m.files[ref.file].text);
   scanner.seek(ref.offset, 0);
   syntax::LogicalLine line;

@@ -20,8 +20,10 @@
 #include <string_view>
 #include <vector>
 
+#include "grammar/color/color.hpp"
 #include "grammar/diagnostic.hpp"
 #include "grammar/entities.hpp"
+#include "grammar/geometry/transform.hpp"
 #include "grammar/model/file_source.hpp"
 
 namespace mgf::model {
@@ -68,6 +70,14 @@ struct ColorDef {
   double temperature = 0;                 // Temperature (K)
   std::vector<Part> parts;                // Mixture
   Site site;                              // the cxy/cspec/cct/cmix word that made it
+  // The same colour for the numerics layer, made with the definition (making it computes
+  // nothing); a mixture's operands are its parts' numeric colours. Evaluated only when a check,
+  // the dump or a query calls numeric->result().
+  std::shared_ptr<const color::Color> numeric;
+  // Whether the colour can lie outside the spectral locus (a cxy outside it, or negative spectral
+  // samples or mixture weights anywhere in its making): only such colours need evaluating for
+  // MGF409; a mixture of the others with positive weights stays inside (the locus is convex).
+  bool may_leave_locus = false;
 };
 
 // The neutral grey of the unnamed colour and of every new colour.
@@ -149,6 +159,19 @@ struct TransformRecord {
   std::uint64_t instances;  // array instances made by this transform alone (1 if no -a)
   std::uint32_t array_dims;
   bool saturated;  // `instances` overflowed and is a lower bound (UINT64_MAX)
+  // The context as first read (instance 0 of an array), pointing at the enclosing one; its world
+  // transform is built only when geometry inside, the dump or a query asks. Null when the words
+  // are malformed (the transform is then unknown, and nothing inside is checked numerically).
+  std::shared_ptr<const geometry::TransformContext> context;
+  std::uint32_t parent = kNone;  // the enclosing transform record at that read
+};
+
+// One geometric entity as read (Options::record_surfaces): where it is and the transform context
+// it lives in (a TransformRecord index, kNone outside any transform).
+struct SurfaceRecord {
+  Site at;  // the keyword
+  syntax::Entity entity;
+  std::uint32_t transform = kNone;
 };
 
 struct IncludeRecord {
@@ -189,6 +212,7 @@ struct Model {
   std::vector<ObjectNode> objects;
   std::vector<TransformRecord> transforms;
   std::vector<IncludeRecord> includes;
+  std::vector<SurfaceRecord> surfaces;  // empty unless Options::record_surfaces
   Statistics stats;
   FileId main_file = 0;
   std::vector<std::string> problems;  // preload files that could not be read
@@ -225,7 +249,32 @@ struct Options {
   // Replay an include from a summary of an earlier read when everything it depends on is
   // unchanged (same results, without reading it again). Off only to test exactly that.
   bool memoize_includes = true;
+
+  // Numeric checks, each skipped with all its work when off (so a linter configuration that
+  // disables the rules also saves the time; see set_checks_for_rules()):
+  //  * colour_checks: MGF409 and the luminance errors of MGF301 that need a colour evaluated
+  //    (only colours with negative parts are ever evaluated), and the raw locus test of `cxy`;
+  //  * geometry_checks: MGF314-MGF318, MGF515, MGF516 and the same-position part of MGF313:
+  //    vertex positions are parsed and world transforms built only for these.
+  bool color_checks = true;
+  bool geometry_checks = true;
+  // Evaluate every colour when it is made and every transform's world when it is opened, instead
+  // of on demand. Diagnostics are the same either way (a test proves it); only the work differs.
+  bool eager_numerics = false;
+  // Keep Model::surfaces (for --dump-model): one record per geometric entity read.
+  bool record_surfaces = false;
 };
+
+// Turns off the numeric checks whose rules are all disabled: `enabled(rule)` says whether the
+// linter's configuration reports a rule.
+template <typename Enabled>
+void set_checks_for_rules(Options& o, Enabled&& enabled) {
+  o.color_checks = enabled(RuleId::OutsideSpectralLocus) || enabled(RuleId::IllegalValue);
+  o.geometry_checks = enabled(RuleId::TransformOutOfRange) || enabled(RuleId::DegenerateFace) ||
+                      enabled(RuleId::NonPlanarFace) || enabled(RuleId::FeatureCollapses) ||
+                      enabled(RuleId::InvalidHole) || enabled(RuleId::HoleSpliceCrosses) ||
+                      enabled(RuleId::CollinearFaceStart) || enabled(RuleId::RepeatedVertex);
+}
 
 // Analyses `text`, the content of the file named `path`, reading includes, `ies` files and
 // preloads through `files`. Never fails and never throws; every problem is a diagnostic.

@@ -108,6 +108,7 @@ int run_lint(const Options& o) {
     options.record_references = false;
     options.from_stdin = is_stdin;
     options.main_key = is_stdin ? shown : DiskFileSource::key_for(path);
+    options.record_surfaces = o.dump_model;
     // Standard input's includes resolve against --stdin-filename's directory, or the current one.
     const model::Model m = model::analyze(
         is_stdin && o.stdin_filename.empty() ? std::string() : shown, file.text(), disk, options);

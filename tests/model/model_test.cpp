@@ -292,8 +292,9 @@ TEST(Geometry, Prisms) {
 TEST(Geometry, RepeatedVertices) {
   EXPECT_EQ(findings(kVertices + "f a b b c\nring n0 0 1\n"), (Findings{"MGF313@10:7"}));
   EXPECT_EQ(findings(kVertices + "f a b c a\nring n0 0 1\n"), (Findings{"MGF313@10:9"}));
-  // Seams for holes repeat vertices, but never consecutively: fine.
-  EXPECT_EQ(findings(kVertices + "f a b c n0 a c\nring n0 0 1\n"), Findings{});
+  // Seams for holes repeat vertices, but never consecutively: fine for MGF313 (n0 is off the
+  // plane of a, b, c, which MGF316 reports).
+  EXPECT_EQ(findings(kVertices + "f a b c n0 a c\nring n0 0 1\n"), (Findings{"MGF316@10:1"}));
   EXPECT_EQ(findings(kVertices + "fh a b c - n0 a a\nring n0 0 1\n"), (Findings{"MGF313@10:17"}));
 }
 
@@ -407,7 +408,8 @@ TEST(Robustness, EveryEntityAcrossOneFile) {
       "10\n\trs .1 .05\n"
       "\tts .1 .05\n\tir 1.5 0\n" +
       kVertices +
-      "v d =\n\tp 1 1 0\no all\nxf -t 0 0 1\nf a b c\nfh a b d c - n0 a b\nsph a 1\ncyl a 1 "
+      "v d =\n\tp 1 1 0\nv h1 =\n\tp .2 .2 0\nv h2 =\n\tp .4 .2 0\nv h3 =\n\tp .2 .4 0\n"
+      "o all\nxf -t 0 0 1\nf a b c\nfh a b d c - h1 h3 h2\nsph a 1\ncyl a 1 "
       "b\ncone a 1 b 0\n"
       "prism a b c 1\nring n0 0 1\ntorus n0 1 2\nxf\no\n";
   EXPECT_EQ(findings(scene), Findings{});
