@@ -305,8 +305,8 @@ constexpr std::array kCatalog = {
         "geometry inside it needs its world transform (a transform around nothing transforms "
         "nothing). Geometry whose own world-space coordinates overflow is reported at its line. "
         "The checks inside such a transform are skipped.",
-        "xf -s 1e-200\nxf -s 1e-200\nsph c 1\nxf\nxf",
-        "xf -s 1e-3\nxf -s 1e-3\nsph c 1\nxf\nxf",
+        "v c =\n\tp 0 0 0\nxf -s 1e-200\nxf -s 1e-200\nsph c 1\nxf\nxf",
+        "v c =\n\tp 0 0 0\nxf -s 1e-3\nxf -s 1e-3\nsph c 1\nxf\nxf",
         "accepted; the translator writes zeros, infinities or NaN"},
     RuleInfo{
         RuleId::DegenerateFace, "MGF315", "degenerate-face", Semantics, Warning, false,
@@ -419,12 +419,12 @@ constexpr std::array kCatalog = {
         RuleId::OutsideSpectralLocus, "MGF409", "outside-spectral-locus", Physics, Warning, false,
         "Colour lies outside the spectral locus: not a physical colour",
         "Every colour that light can have lies inside the CIE 1931 spectral locus closed by the "
-        "purple line. A `cxy` outside it (for example the green primary of ProPhoto RGB), or a "
+        "purple line. A `cxy` outside it (such as x 0.08, y 0.9, greener than any light), or a "
         "spectrum or mixture with negative parts that ends up outside it, has no physical "
         "spectrum: renderers clip it in different ways. The test is exact against the tabulated "
         "locus (360-830 nm); for `cxy` it needs no conversion at all, and spectra and mixtures "
         "are only converted when they have negative parts.",
-        "c green =\n\tcxy 0.1596 0.8404", "c green =\n\tcxy 0.30 0.60", "accepted"},
+        "c green =\n\tcxy 0.08 0.9", "c green =\n\tcxy 0.30 0.60", "accepted"},
     RuleInfo{RuleId::CrLineEnd, "MGF501", "cr-line-end", Portability, Warning, false,
              "File uses carriage returns alone as line ends",
              "The MGF specification allows LF, CR LF or CR alone to end a line, and these tools "
@@ -528,10 +528,12 @@ constexpr std::array kCatalog = {
         "last vertex, to the outline's last vertex, in file order. With several holes these seams "
         "can cross hole edges, and the resulting `f` is not a simple polygon, so the holes render "
         "wrongly filled or the face disappears. The face itself is fine (these tools splice "
-        "holes without crossings). Reordering the holes or their vertices, or splitting the face, "
-        "avoids it.",
-        "(an fh whose second hole lies between the outline's last vertex and the first hole)",
-        "(the same fh with the holes listed in the other order)",
+        "holes without crossings). Reordering the holes or their vertices, moving a hole off the "
+        "seam, or splitting the face avoids it.",
+        "v a =\n\tp 0 0 0\nv b =\n\tp 10 0 0\nv c =\n\tp 10 10 0\nv d =\n\tp 0 10 0\nv e =\n\tp 9 3 0\nv f =\n\tp 9 1 0\nv g =\n\tp 8 2 0\n"
+        "v h =\n\tp 3 5 0\nv i =\n\tp 4 7 0\nv j =\n\tp 5 5 0\nfh a b c d - e f g - h i j",
+        "v a =\n\tp 0 0 0\nv b =\n\tp 10 0 0\nv c =\n\tp 10 10 0\nv d =\n\tp 0 10 0\nv e =\n\tp 9 3 0\nv f =\n\tp 9 1 0\nv g =\n\tp 8 2 0\n"
+        "v h =\n\tp 1 4 0\nv i =\n\tp 1.5 5 0\nv j =\n\tp 2 4 0\nfh a b c d - e f g - h i j",
         "the converted polygon crosses itself"},
     RuleInfo{
         RuleId::CollinearFaceStart, "MGF516", "collinear-face-start", Portability, Warning, false,

@@ -1579,7 +1579,8 @@ class Interpreter {
         if (local_[a] == local_[b]) {
           const Token& ta = t[token_of(f, t, holes, a)];
           const Token& tb = t[token_of(f, t, holes, b)];
-          report(f, RuleId::RepeatedVertex, tb.range(),
+          // At the second of the two, or at the last for the closing edge (as for names).
+          report(f, RuleId::RepeatedVertex, i + 1 == sizes_[c] ? ta.range() : tb.range(),
                  "vertices {} and {} are at the same position: a zero-length edge",
                  mgf::quoted(word(f, ta)), mgf::quoted(word(f, tb)));
           return;

@@ -1,0 +1,560 @@
+// The numerics as the model uses them: the colour, transform and geometry rules on small scenes,
+// the work each kind of file causes (work counters), deferred against eager evaluation, scale
+// invariance over 2^±300, and no NaN or infinity in any message or dump.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "grammar/model/model.hpp"
+#include "grammar/numerics/work_counters.hpp"
+#include "grammar/rules.hpp"
+#include "grammar/syntax/lexical.hpp"
+#include "lint/disk_file_source.hpp"
+#include "lint/model_dump.hpp"
+#include "tests/support/diagnostics_matchers.hpp"
+#include "tests/support/scene.hpp"
+
+namespace mgf::model {
+namespace {
+
+namespace fs = std::filesystem;
+using numerics::WorkCounters;
+using numerics::WorkScope;
+using test::Findings;
+using test::Scene;
+
+// Findings without MGF205: the small scenes here define vertices they do not all use.
+Findings findings(const std::string& text, Options o = {}) {
+  Findings out;
+  for (std::string& f : Scene(text).findings(o))
+    if (!f.starts_with("MGF205@")) out.push_back(std::move(f));
+  return out;
+}
+
+// Whether `s` contains `nan` or `inf` as a word of its own (as printed for a non-finite double),
+// not as part of a word such as "infinity".
+bool has_non_finite_word(std::string_view s) {
+  auto letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; };
+  for (std::size_t i = 0; i + 3 <= s.size(); ++i) {
+    std::string w(s.substr(i, 3));
+    for (char& c : w) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if ((w == "nan" || w == "inf") && (i == 0 || !letter(s[i - 1])) &&
+        (i + 3 == s.size() || !letter(s[i + 3])))
+      return true;
+  }
+  return false;
+}
+
+// Every diagnostic with its message and related locations: what "bit-identical" compares.
+std::vector<std::string> full(const Model& m) {
+  std::vector<std::string> out;
+  for (FileId f = 0; f < m.files.size(); ++f)
+    for (const Diagnostic& d : m.diagnostics[f]) {
+      std::string s = fmt::format("{}|{}:{}|{}|{}", m.files[f].path, d.range.start.offset,
+                                  d.range.end.offset, rule_info(d.rule).code, d.message);
+      for (const auto& r : d.related)
+        s += fmt::format("|{}@{}:{}", r.file, r.range.start.offset, r.message);
+      out.push_back(std::move(s));
+    }
+  return out;
+}
+
+// A square's corners (z = 0) and helpers; kSquare has 8 lines.
+const std::string kSquare =
+    "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 1 1 0\nv d =\n\tp 0 1 0\n";
+
+// ---- colour -------------------------------------------------------------------------------------
+
+TEST(ColorRules, ChromaticityOutsideTheLocusNeedsNoConversion) {
+  WorkScope scope;
+  EXPECT_EQ(findings("c g =\n\tcxy 0.08 0.9\nm x =\n\tc g\n\trd .5\n"),
+            (Findings{"MGF409@2:6"}));
+  EXPECT_EQ(findings("c g =\n\tcxy 0.30 0.60\nm x =\n\tc g\n\trd .5\n"), Findings{});
+  // Below the purple line.
+  EXPECT_EQ(findings("c p =\n\tcxy 0.7 0.2\nm x =\n\tc p\n\trd .5\n"), (Findings{"MGF409@2:6"}));
+  // On the boundary x + y = 1 it is MGF404's, not also MGF409's.
+  EXPECT_EQ(findings("c\ncxy 0.6 0.4\n"), (Findings{"MGF404@2:5"}));
+  EXPECT_EQ(scope.delta().color_evaluations, 0u);
+}
+
+TEST(ColorRules, MixturesAndSpectraAreEvaluatedOnlyWithNegativeParts) {
+  const std::string colours =
+      "c red =\n\tcxy .64 .33\nc blue =\n\tcxy .15 .06\nc sp =\n\tcspec 400 700 1 2 3 4\n";
+  {
+    WorkScope scope;
+    EXPECT_EQ(findings(colours + "c mix =\n\tcmix 1 red 2 blue 1 sp\nm x =\n\tc mix\n\trd .5\n"),
+              Findings{});
+    EXPECT_EQ(scope.delta().color_evaluations, 0u);
+  }
+  {
+    // 2·red − blue: a valid weight sum, but X + Y + Z < 0 — no chromaticity (MGF301), and the
+    // colour stays what it was. Evaluated: the mixture and its two operands.
+    WorkScope scope;
+    const Model m = Scene(colours + "c mix =\n\tcmix 2 red -1 blue\nm x =\n\tc mix\n\trd .5\n")
+                        .analyze();
+    EXPECT_EQ(test::findings_of(m), (Findings{"MGF301@8:7", "MGF403@8:13"}));
+    EXPECT_EQ(scope.delta().color_evaluations, 3u);
+    EXPECT_NE(test::Scene(colours + "c mix =\n\tcmix 2 red -1 blue\n").message("MGF301").find(
+                  "no chromaticity"),
+              std::string::npos);
+    const Symbol& mix = m.symbols[m.find_symbol(NameKind::Color, "mix")];
+    EXPECT_EQ(m.colors[m.versions[mix.latest].value]->form, ColorDef::Form::Default);
+  }
+  {
+    // A small negative weight that leaves the mixture outside the locus.
+    const std::string text =
+        colours + "c mix =\n\tcmix 1 red -0.01 blue\nm x =\n\tc mix\n\trd .5\n";
+    EXPECT_EQ(findings(text), (Findings{"MGF409@8:7", "MGF403@8:13"}));
+  }
+  {
+    // A spectrum with a negative lobe outside the locus; a positive one is never converted.
+    WorkScope scope;
+    EXPECT_EQ(findings("c s =\n\tcspec 400 700 0 -0.2 1 0 0\nm x =\n\tc s\n\trd .5\n"),
+              (Findings{"MGF409@2:8", "MGF406@2:18"}));
+    EXPECT_EQ(scope.delta().color_evaluations, 1u);
+    // Negative samples that outweigh the rest: no luminance, an error.
+    EXPECT_EQ(findings("c s =\n\tcspec 400 700 1 -0.5 1\nm x =\n\tc s\n\trd .5\n"),
+              (Findings{"MGF301@2:8", "MGF406@2:20"}));
+  }
+}
+
+TEST(ColorRules, TemperatureAboveTheTypicalRange) {
+  EXPECT_EQ(findings("c\ncct 3e7\n"), (Findings{"MGF408@2:5"}));
+  EXPECT_NE(Scene("c\ncct 3e7\n").message("MGF408").find("above 1e6 K"), std::string::npos);
+  EXPECT_EQ(findings("c\ncct 1e6\n"), Findings{});
+  EXPECT_EQ(findings("c\ncct 800\n"), (Findings{"MGF408@2:5"}));
+}
+
+TEST(ColorRules, ColourChecksOffMeansNoWork) {
+  Options o;
+  o.color_checks = false;
+  WorkScope scope;
+  EXPECT_EQ(findings("c g =\n\tcxy 0.08 0.9\nc s =\n\tcspec 400 700 0 -0.3 1\nm x =\n\tc g\n"
+                     "\trd .2\n\tc s\n\trs .2 0\n",
+                     o),
+            (Findings{"MGF406@4:20"}));
+  EXPECT_EQ(scope.delta().color_evaluations, 0u);
+  EXPECT_EQ(scope.delta().predicate_calls, 0u);
+}
+
+// ---- transforms ---------------------------------------------------------------------------------
+
+TEST(TransformRules, ComposedUnderflowIsReportedOnceAtTheInnerXf) {
+  const std::string text = "v c =\n\tp 0 0 0\nxf -s 1e-200\nxf -s 1e-200\nsph c 1\nsph c 2\nxf\nxf\n";
+  EXPECT_EQ(findings(text), (Findings{"MGF314@4:1"}));
+  EXPECT_NE(Scene(text).message("MGF314").find("composed"), std::string::npos);
+  // Each on its own is fine; so is a transform around nothing, which transforms nothing.
+  EXPECT_EQ(findings("v c =\n\tp 0 0 0\nxf -s 1e-200\nsph c 1\nxf\n"), Findings{});
+  EXPECT_EQ(findings("xf -s 1e-200\nxf -s 1e-200\nxf\nxf\n"), Findings{});
+  // Its own scale, made of words that are each fine.
+  EXPECT_EQ(findings("v c =\n\tp 0 0 0\nxf -s 1e200 -s 1e200\nsph c 1\nxf\n"),
+            (Findings{"MGF314@3:1"}));
+  // An array whose iterated scale overflows.
+  EXPECT_EQ(findings("v c =\n\tp 0 0 0\nxf -i 400 -s 10\nsph c 1\nxf\n"),
+            (Findings{"MGF314@3:1"}));
+}
+
+TEST(TransformRules, WorldSpaceOverflowOfGeometry) {
+  EXPECT_EQ(findings("v c =\n\tp 1e300 0 0\nxf -s 1e10\nsph c 1\nxf\n"),
+            (Findings{"MGF314@4:1"}));
+}
+
+TEST(TransformRules, MalformedWordsLeaveTheWorldUnknown) {
+  // MGF105 for the words; nothing inside is checked numerically, and nothing cascades.
+  EXPECT_EQ(findings("v c =\n\tp 1e15 0 0\nxf -t 1 0\nsph c 1e-3\nxf\n"), (Findings{"MGF105@3:4"}));
+}
+
+TEST(TransformRules, WorldIsBuiltOnlyForGeometryAndOnce) {
+  {
+    // Transforms around no geometry, geometry outside them: no matrix at all.
+    WorkScope scope;
+    EXPECT_EQ(findings(kSquare + "xf -rz 30\nxf -t 1 2 3\nxf\nxf\nf a b c d\n"), Findings{});
+    EXPECT_EQ(scope.delta().transform_builds, 0u);
+    EXPECT_EQ(scope.delta().matrix_products, 0u);
+    EXPECT_EQ(scope.delta().face_analyses, 1u);
+  }
+  {
+    // Two levels, three faces inside: each context's own matrix once, one product, once.
+    WorkScope scope;
+    EXPECT_EQ(findings(kSquare + "xf -rz 30\nxf -t 1 2 3\nf a b c d\nf a b c\nf a c d\nxf\nxf\n"),
+              Findings{});
+    EXPECT_EQ(scope.delta().transform_builds, 2u);
+    EXPECT_EQ(scope.delta().matrix_products, 1u);
+  }
+  {
+    // Geometry checks off: no transform is even made.
+    Options o;
+    o.geometry_checks = false;
+    WorkScope scope;
+    EXPECT_EQ(findings(kSquare + "xf -rz 30\nf a b c d\nxf\n", o), Findings{});
+    EXPECT_EQ(scope.delta().transform_builds, 0u);
+    EXPECT_EQ(scope.delta().face_analyses, 0u);
+  }
+}
+
+TEST(TransformRules, ContextsAndParityInTheModel) {
+  const Model m = Scene(kSquare + "xf -mx\nxf -s 2 -t 1 0 0\nf a b c d\nxf\nxf\n").analyze();
+  ASSERT_EQ(m.transforms.size(), 2u);
+  EXPECT_EQ(m.transforms[1].parent, 0u);
+  ASSERT_TRUE(m.transforms[1].context);
+  const geometry::Transform& w = m.transforms[1].context->world();
+  EXPECT_TRUE(w.valid());
+  EXPECT_TRUE(w.reversed);  // one mirror
+  EXPECT_EQ(w.scale, 2);
+  EXPECT_EQ(w.point({1, 0, 0}), (geometry::Vec3{-3, 0, 0}));  // (2·1 + 1), mirrored
+}
+
+// ---- geometry -----------------------------------------------------------------------------------
+
+TEST(GeometryRules, DegenerateFaces) {
+  const std::string line3 = "v e =\n\tp 2 0 0\n";  // a, b, e collinear
+  EXPECT_EQ(findings(kSquare + line3 + "f a b e\n"), (Findings{"MGF315@11:1"}));
+  // Relative to the face's size: a face 1e-9 across is fine, and so is a thin one.
+  EXPECT_EQ(findings("v a =\n\tp 0 0 0\nv b =\n\tp 1e-9 0 0\nv c =\n\tp 0 1e-9 0\nf a b c\n"),
+            Findings{});
+  EXPECT_EQ(findings("v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0.5 1e-7 0\nf a b c\n"),
+            Findings{});
+  // A face whose name repeats is MGF313's only.
+  EXPECT_EQ(findings(kSquare + "f a b b\n"), (Findings{"MGF313@9:7"}));
+  // Degenerate prism base (and its length checks still run: MGF301 for 0).
+  EXPECT_EQ(findings(kSquare + line3 + "prism a b e 1\n"), (Findings{"MGF315@11:1"}));
+  EXPECT_EQ(findings(kSquare + line3 + "prism a b e 0\n"), (Findings{"MGF301@11:13"}));
+}
+
+TEST(GeometryRules, SamePositionUnderTwoNames) {
+  EXPECT_EQ(findings(kSquare + "v a2 =\n\tp 0 0 0\nf a b c a2\n"), (Findings{"MGF313@11:9"}));
+  EXPECT_NE(Scene(kSquare + "v a2 =\n\tp 0 0 0\nf a b c a2\n").message("MGF313").find("same position"),
+            std::string::npos);
+}
+
+TEST(GeometryRules, NonPlanarFacesWithARelativeTolerance) {
+  const std::string lifted = "v c2 =\n\tp 1 1 0.01\n";
+  EXPECT_EQ(findings(kSquare + lifted + "f a b c2 d\n"), (Findings{"MGF316@11:1"}));
+  // 12-digit coordinates after a rotation are planar to ~1e-12: fine.
+  EXPECT_EQ(findings("v a =\n\tp 0 0 0\nv b =\n\tp 0.866025403784 0.5 0\nv c =\n"
+                     "\tp 0.366025403784 1.36602540378 0\nv d =\n\tp -0.5 0.866025403784 0\n"
+                     "xf -rx 33.3 -ry 12\nf a b c d\nxf\n"),
+            Findings{});
+  // The same face rotated and moved far is still non-planar; the tolerance follows the face.
+  EXPECT_EQ(findings(kSquare + lifted + "xf -rx 30 -t 1e6 0 0\nf a b c2 d\nxf\n"),
+            (Findings{"MGF316@12:1"}));
+  // Prism base.
+  EXPECT_EQ(findings(kSquare + lifted + "prism a b c2 d 1\n"), (Findings{"MGF316@11:1"}));
+}
+
+TEST(GeometryRules, FeaturesThatCollapseAtTheirCoordinates) {
+  const std::string far = "v f =\n\tp 1e15 0 0\nv g =\n\tp 1e15 0 1\n\tn 0 0 1\n";
+  EXPECT_EQ(findings(far + "sph f 0.001\n"), (Findings{"MGF317@6:1"}));
+  EXPECT_EQ(findings(far + "sph f 100\n"), Findings{});
+  EXPECT_EQ(findings(far + "cyl f 0.001 g\n"), (Findings{"MGF317@6:1"}));
+  EXPECT_EQ(findings(far + "ring g 0 0.001\n"), (Findings{"MGF317@6:1"}));
+  EXPECT_EQ(findings(far + "torus g 1 1.001\n"), (Findings{"MGF317@6:1"}));
+  // The same sphere placed there by a transform: world space decides.
+  EXPECT_EQ(findings("v o =\n\tp 0 0 0\nsph o 0.001\nxf -t 1e15 0 0\nsph o 0.001\nxf\n"),
+            (Findings{"MGF317@5:1"}));
+  // And a small transform scale makes a large radius small.
+  EXPECT_EQ(findings(far + "xf -s 1e-5\nsph f 10\nxf\n"), (Findings{"MGF317@7:1"}));
+  // A face with a tiny edge far out.
+  EXPECT_EQ(findings("v a =\n\tp 1e15 0 0\nv b =\n\tp 1e15 0.01 0\nv c =\n\tp 1e15 0 1000\n"
+                     "f a b c\n"),
+            (Findings{"MGF317@7:1"}));
+  const std::string msg = Scene(far + "sph f 0.001\n").message("MGF317");
+  EXPECT_NE(msg.find("0.125 apart"), std::string::npos) << msg;
+}
+
+TEST(GeometryRules, FaceWithHoles) {
+  // Outline 0..4 square; holes by corner lists.
+  const std::string outline =
+      "v a =\n\tp 0 0 0\nv b =\n\tp 4 0 0\nv c =\n\tp 4 4 0\nv d =\n\tp 0 4 0\n";
+  const std::string hole =
+      "v e =\n\tp 1 1 0\nv f =\n\tp 2 1 0\nv g =\n\tp 1 2 0\n";  // lines 9-14
+  EXPECT_EQ(findings(outline + hole + "fh a b c d - e g f\n"), Findings{});
+  // A hole outside the outline.
+  const std::string outside = "v h =\n\tp 5 5 0\nv i =\n\tp 6 5 0\nv j =\n\tp 5 6 0\n";
+  EXPECT_EQ(findings(outline + outside + "fh a b c d - h j i\n"), (Findings{"MGF318@15:1"}));
+  // A hole crossing the outline.
+  const std::string crossing = "v h =\n\tp 3 3 0\nv i =\n\tp 5 3 0\nv j =\n\tp 3 5 0\n";
+  EXPECT_EQ(findings(outline + crossing + "fh a b c d - h j i\n"), (Findings{"MGF318@15:1"}));
+  // A hole with no area.
+  const std::string flat = "v h =\n\tp 1 1 0\nv i =\n\tp 2 1 0\nv j =\n\tp 3 1 0\n";
+  EXPECT_EQ(findings(outline + flat + "fh a b c d - h j i\n"), (Findings{"MGF315@15:1"}));
+}
+
+// Finds the catalog's own examples triggering their rule, and the corrected text not.
+TEST(GeometryRules, CatalogExamplesOfTheNewRules) {
+  for (RuleId id : {RuleId::TransformOutOfRange, RuleId::DegenerateFace, RuleId::NonPlanarFace,
+                    RuleId::FeatureCollapses, RuleId::InvalidHole, RuleId::OutsideSpectralLocus,
+                    RuleId::TemperatureRange, RuleId::CollinearFaceStart,
+                    RuleId::HoleSpliceCrosses}) {
+    const RuleInfo& r = rule_info(id);
+    auto has = [&](std::string_view text) {
+      for (const std::string& f : findings(std::string(text) + "\n"))
+        if (f.starts_with(std::string(r.code) + "@")) return true;
+      return false;
+    };
+    EXPECT_TRUE(has(r.bad)) << r.code << " not found in its example";
+    EXPECT_FALSE(has(r.good)) << r.code << " found in its corrected text";
+  }
+}
+
+TEST(GeometryRules, CollinearStartWithNormals) {
+  const std::string v =
+      "v a =\n\tp 0 0 0\nv m =\n\tp 1 0 0\nv b =\n\tp 2 0 0\nv c =\n\tp 2 2 0\n";
+  // Without normals the reference keeps the face: nothing to say.
+  EXPECT_EQ(findings(v + "f a m b c\n"), Findings{});
+  EXPECT_EQ(findings(v + "v m\n\tn 0 0 1\nf a m b c\n"), (Findings{"MGF516@11:3"}));
+}
+
+TEST(GeometryRules, GeometryChecksOffMeansNoWork) {
+  Options o;
+  o.geometry_checks = false;
+  WorkScope scope;
+  const std::string lifted = "v c2 =\n\tp 1 1 0.01\n";
+  EXPECT_EQ(findings(kSquare + lifted + "f a b c2 d\nsph a 1e-3\n", o), Findings{});
+  EXPECT_EQ(scope.delta().face_analyses, 0u);
+  EXPECT_EQ(scope.delta().predicate_calls, 0u);
+}
+
+TEST(Options, ChecksFollowTheEnabledRules) {
+  Options o;
+  set_checks_for_rules(o, [](RuleId) { return false; });
+  EXPECT_FALSE(o.color_checks);
+  EXPECT_FALSE(o.geometry_checks);
+  set_checks_for_rules(o, [](RuleId r) { return r == RuleId::NonPlanarFace; });
+  EXPECT_FALSE(o.color_checks);
+  EXPECT_TRUE(o.geometry_checks);
+  set_checks_for_rules(o, [](RuleId r) { return r == RuleId::OutsideSpectralLocus; });
+  EXPECT_TRUE(o.color_checks);
+  EXPECT_FALSE(o.geometry_checks);
+}
+
+// ---- work counters of whole files ---------------------------------------------------------------
+
+TEST(WorkCounters, FacesOnlyFile) {
+  std::string text = kSquare;
+  for (int i = 0; i < 50; ++i) text += "f a b c d\nf a b c\n";
+  WorkScope scope;
+  EXPECT_EQ(findings(text), Findings{});
+  const WorkCounters w = scope.delta();
+  EXPECT_EQ(w.color_evaluations, 0u);
+  EXPECT_EQ(w.srgb_conversions, 0u);
+  EXPECT_EQ(w.tessellations, 0u);
+  EXPECT_EQ(w.matrix_products, 0u);
+  EXPECT_EQ(w.transform_builds, 0u);
+  EXPECT_EQ(w.face_analyses, 100u);
+}
+
+TEST(WorkCounters, ColoursWithoutDumpOrQuery) {
+  // Every kind of colour, used by materials: no evaluation unless a check needs one.
+  const std::string text =
+      "c r =\n\tcxy .64 .33\nc t =\n\tcct 3000\nc s =\n\tcspec 400 700 1 2 3 4\n"
+      "c mix =\n\tcmix 1 r 1 t 1 s\nm x =\n\tc mix\n\trd .3\n\tc t\n\ted 5\n" +
+      kSquare + "f a b c d\n";
+  {
+    WorkScope scope;
+    EXPECT_EQ(findings(text), Findings{});
+    EXPECT_EQ(scope.delta().color_evaluations, 0u);
+    EXPECT_EQ(scope.delta().spectral_samples, 0u);
+    EXPECT_EQ(scope.delta().tessellations, 0u);
+  }
+  {
+    // The dump asks for every version's xy and sRGB: each colour is evaluated once, however
+    // often it is shown (the mixture's operands are shown inside it too).
+    const Model m = Scene(text).analyze();
+    (void)default_color()->numeric->result();  // shared by every model: maybe evaluated already
+    WorkScope scope;
+    const std::string dump = lint::dump_model(m);
+    EXPECT_EQ(scope.delta().color_evaluations, 4u);  // r, t, s and mix
+    (void)lint::dump_model(m);
+    EXPECT_EQ(scope.delta().color_evaluations, 4u);
+    EXPECT_NE(dump.find("\"cie_xy\""), std::string::npos);
+  }
+  {
+    // Eager: everything evaluated while reading, the same findings.
+    Options o;
+    o.eager_numerics = true;
+    WorkScope scope;
+    EXPECT_EQ(findings(text, o), Findings{});
+    EXPECT_EQ(scope.delta().color_evaluations, 4u);
+  }
+}
+
+TEST(WorkCounters, CurvedPrimitivesAreNeverTessellated) {
+  WorkScope scope;
+  EXPECT_EQ(findings("v c =\n\tp 0 0 0\n\tn 0 0 1\nv d =\n\tp 0 0 1\nsph c 1\ncyl c 1 d\n"
+                     "cone c 1 d 0.5\nring c 0.5 1\ntorus c 1 2\nxf -rz 10\nsph c 1\nxf\n"),
+            Findings{});
+  EXPECT_EQ(scope.delta().tessellations, 0u);
+  EXPECT_EQ(scope.delta().faces_tessellated, 0u);
+}
+
+// ---- deferred and eager evaluation --------------------------------------------------------------
+
+std::vector<fs::path> example_scenes() {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(fs::path(MGF_SOURCE_DIR) / "tests/examples"))
+    if (e.path().extension() == ".mgf") out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+Model analyze_disk(const fs::path& p, lint::DiskFileSource& disk, Options o) {
+  std::string error;
+  const LoadedFile* f = disk.load(p.string(), error);
+  EXPECT_NE(f, nullptr) << error;
+  o.main_key = f->key;
+  return analyze(p.string(), f->text, disk, o);
+}
+
+// A scene with something for every numeric rule, for the comparisons below.
+const std::string kHard =
+    "c g =\n\tcxy 0.08 0.9\nc r =\n\tcxy .64 .33\nc b =\n\tcxy .15 .06\n"
+    "c m =\n\tcmix 1 r -0.01 b\nc s =\n\tcspec 400 700 0 -0.2 1 0 0\nc t =\n\tcct 3e7\n"
+    "m x =\n\tc g\n\trd .2\n\tc m\n\trs .1 0\n\tc s\n\ttd .1\n\tc t\n\ted 1\n"
+    "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 1 1 0\nv d =\n\tp 0 1 0\n"
+    "v c2 =\n\tp 1 1 0.01\nv e =\n\tp 2 0 0\nv a2 =\n\tp 0 0 0\nv n =\n\tp 0 0 1\n\tn 0 0 1\n"
+    "v h1 =\n\tp .2 .2 0\nv h2 =\n\tp .4 .2 0\nv h3 =\n\tp .2 .4 0\nv h4 =\n\tp 3 3 0\n"
+    "f a b c d\nf a b e\nf a b c2 d\nf a a2 b c\nfh a b c d - h1 h3 h2\nfh a b c d - h4 h1 h2\n"
+    "prism a b c2 d 0.5\nsph n 0.25\ncyl a 0.1 n\ncone a 0.1 n 0.05\nring n 0.1 0.2\n"
+    "torus n 0.1 0.2\n"
+    "xf -rz 30 -t 1e15 0 0\nsph n 0.001\nf a b c d\nf a b c2 d\nxf\n"
+    "xf -s 1e-200\nxf -rx 45 -s 1e-200\nsph n 1\nxf\nxf\n"
+    "xf -mx -s 3 -t 1 2 3\nf a b c2 d\nring n 0.1 0.2\nprism a b e 1\nxf\n";
+
+TEST(Evaluation, DeferredAndEagerGiveIdenticalDiagnostics) {
+  Options eager;
+  eager.eager_numerics = true;
+  EXPECT_EQ(full(Scene(kHard).analyze()), full(Scene(kHard).analyze(eager)));
+  EXPECT_GE(Scene(kHard).findings().size(), 12u);
+  lint::DiskFileSource disk;
+  for (const fs::path& p : example_scenes())
+    EXPECT_EQ(full(analyze_disk(p, disk, {})), full(analyze_disk(p, disk, eager))) << p;
+}
+
+// ---- scale invariance ---------------------------------------------------------------------------
+
+// The text with every coordinate, translation, radius and length multiplied by 2^e (exact for
+// these magnitudes: only the exponent changes). Normals, angles, scale factors and counts stay.
+std::string scaled(const std::string& text, int e) {
+  std::istringstream in(text);
+  std::string line, out;
+  const std::regex number("[+-]?([0-9]+\\.?[0-9]*|\\.[0-9]+)([eE][+-]?[0-9]+)?");
+  auto big = [&](const std::string& w) {
+    if (!std::regex_match(w, number)) return w;
+    return fmt::format("{:.17g}", std::ldexp(syntax::parse_float(w), e));
+  };
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string x; words >> x;) w.push_back(x);
+    if (w.empty()) {
+      out += "\n";
+      continue;
+    }
+    const std::string& k = w[0];
+    auto scale_at = [&](std::initializer_list<std::size_t> at) {
+      for (std::size_t i : at)
+        if (i < w.size()) w[i] = big(w[i]);
+    };
+    if (k == "p") scale_at({1, 2, 3});
+    if (k == "sph") scale_at({2});
+    if (k == "cyl") scale_at({2});
+    if (k == "cone") scale_at({2, 4});
+    if (k == "ring" || k == "torus") scale_at({2, 3});
+    if (k == "prism") scale_at({w.size() - 1});
+    if (k == "xf" || k == "i")
+      for (std::size_t i = 1; i + 3 < w.size(); ++i)
+        if (w[i] == "-t") scale_at({i + 1, i + 2, i + 3});
+    std::string joined;
+    for (const std::string& x : w) joined += (joined.empty() ? "" : " ") + x;
+    out += joined + "\n";
+  }
+  return out;
+}
+
+// Rule and line of every finding. Two rules are absolute by definition and excluded: MGF509
+// (Radiance rounds |r| <= 1e-6 to zero, whatever the units).
+std::vector<std::string> codes_and_lines(const Model& m) {
+  std::vector<std::string> out;
+  for (const Diagnostic& d : m.diagnostics[m.main_file])
+    if (d.rule != RuleId::TinyDimension)
+      out.push_back(fmt::format("{}@{}", rule_info(d.rule).code, d.range.start.line + 1));
+  return out;
+}
+
+TEST(Evaluation, ScalingTheWholeFileBy2ToThePower300ChangesNothing) {
+  std::vector<std::string> scenes = {kHard};
+  for (const char* name : {"cube_room.mgf", "transforms.mgf"})
+    scenes.push_back(test::read_file((fs::path(MGF_SOURCE_DIR) / "tests/examples" / name).string()));
+  for (const std::string& text : scenes) {
+    const auto expected = codes_and_lines(Scene(text).analyze());
+    for (int e : {300, -300}) {
+      const std::string s = scaled(text, e);
+      EXPECT_EQ(codes_and_lines(Scene(s).analyze()), expected) << "2^" << e << "\n" << s;
+    }
+  }
+}
+
+// ---- no NaN or infinity -------------------------------------------------------------------------
+
+TEST(Evaluation, NoNanOrInfinityInMessagesOrDumps) {
+  const std::vector<std::string> hostile = {
+      kHard,
+      "v a =\n\tp 1.7e308 1.7e308 1.7e308\n\tn 1e308 1e308 1e308\nv b =\n\tp -1.7e308 0 0\n"
+      "v c =\n\tp 0 -1.7e308 1e-300\nf a b c\nsph a 1.7e308\ncyl a 1e308 b\ncone a 1e308 b 1e-308\n"
+      "ring a 1e-308 1e308\ntorus a 1e-308 1e308\nprism a b c 1.7e308\nfh a b c - a b c\n",
+      "v a =\n\tp 1e300 0 0\nxf -s 1e300 -t 1e308 1e308 1e308\nsph a 1e300\nf a a a\nxf\n"
+      "xf -i 1000 -s 1e10 -rz 1e300\nsph a 1\nxf\nxf -a 1000000 -s 1e-300 -a 1000000 -s 1e300\n"
+      "sph a 1\nxf\n",
+      "c a =\n\tcxy 1e-300 1e-300\nc b =\n\tcspec 360 830 1e308 -1e308 1e308\nc c =\n\tcct 1e308\n"
+      "c d =\n\tcmix 1e308 a -1e308 b 1e308 c\nc e =\n\tcmix 1e-300 a 1e-300 d\nc f =\n"
+      "\tcspec 1 1e300 1 1\nc g =\n\tcct 1e-300\nc h =\n\tcxy 0.999999999 1e-300\n"
+      "m x =\n\tc a\n\trd .1\n\tc d\n\trs .1 0\n\tc e\n\ttd .1\n\tc f\n\ted 1\n\tc g\n\tts .1 0\n\tc h\n"
+      "\trd .2\n",
+  };
+  EXPECT_TRUE(has_non_finite_word("x: inf,"));
+  EXPECT_TRUE(has_non_finite_word("\"nan\""));
+  EXPECT_FALSE(has_non_finite_word("sent to infinity"));
+  for (const std::string& text : hostile) {
+    const Model m = Scene(text).analyze();
+    for (const auto& list : m.diagnostics)
+      for (const Diagnostic& d : list) EXPECT_FALSE(has_non_finite_word(d.message)) << d.message;
+    const std::string dump = lint::dump_model(m);
+    EXPECT_FALSE(has_non_finite_word(dump)) << dump;
+    EXPECT_TRUE(nlohmann::json::accept(dump));
+  }
+}
+
+// ---- includes: replaying a summary under another world ------------------------------------------
+
+TEST(Replay, SummariesRespectTheWorldTheyWereRecordedIn) {
+  const std::string needle = "v o =\n\tp 0 0 0\nsph o 0.001\n";
+  auto both = [&](const std::string& main) {
+    Scene s(main);
+    s.add("needle.mgf", needle);
+    Options off;
+    off.memoize_includes = false;
+    const Model a = s.analyze(), b = s.analyze(off);
+    EXPECT_EQ(full(a), full(b)) << main;
+    return a;
+  };
+  // Harmless worlds: replayed.
+  EXPECT_GT(both("i needle.mgf\ni needle.mgf -t 1 0 0\ni needle.mgf -rz 30 -s 2\n")
+                .stats.includes_replayed,
+            0u);
+  // A world where the needle collapses: read again, and the finding is made.
+  const Model far = both("i needle.mgf\ni needle.mgf -t 1e15 0 0\ni needle.mgf\n");
+  EXPECT_EQ(test::findings_of(far), (Findings{"needle.mgf|MGF317@3:1"}));
+  // ... and one where the include's own transform underflows with the enclosing one.
+  const Model tiny = both("xf -s 1e-200\ni needle.mgf\ni needle.mgf -s 1e-200\nxf\n");
+  EXPECT_EQ(test::findings_of(tiny), (Findings{"MGF314@3:1"}));
+}
+
+}  // namespace
+}  // namespace mgf::model
