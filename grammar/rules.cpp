@@ -182,13 +182,12 @@ constexpr std::array kCatalog = {
         "leftover or a typo in a later use. Colours and materials are reported only in files "
         "that contain geometry, so material libraries are not flagged for what they offer.",
         "v spare =\n\tp 1 1 1\nf a b c", "f a b c", ""},
-    RuleInfo{
-        RuleId::RedefinedBeforeUse, "MGF206", "redefined-before-use", Reference, Warning, false,
-        "Name is redefined before its previous definition was ever used",
-        "`K name =` starts a new version of `name`. When the previous version was never used, "
-        "its values were set for nothing, which usually means one of the two definitions has "
-        "the wrong name.",
-        "v a =\n\tp 0 0 0\nv a =\n\tp 1 0 0", "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0", ""},
+    RuleInfo{RuleId::RedefinedBeforeUse, "MGF206", "redefined-before-use", Reference, Warning,
+             false, "Name is redefined before its previous definition was ever used",
+             "`K name =` starts a new version of `name`. When the previous version was never used, "
+             "its values were set for nothing, which usually means one of the two definitions has "
+             "the wrong name.",
+             "v a =\n\tp 0 0 0\nv a =\n\tp 1 0 0", "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0", ""},
     RuleInfo{
         RuleId::ReservedName, "MGF207", "reserved-name", Reference, Warning, false,
         "Name starts with an underscore, which the specification reserves",
@@ -200,19 +199,21 @@ constexpr std::array kCatalog = {
         "Value outside the legal range of the entity",
         "The reference parser rejects values outside each entity's range: chromaticities with "
         "x < 0, y < 0 or x + y > 1; spectra that are reversed, outside the visible range or all "
-        "zero; mixtures whose weights do not sum to more than 0, and spectra or mixtures whose negative parts leave them with no luminance or no chromaticity; `sides` other than 1 or 2; "
+        "zero; mixtures whose weights do not sum to more than 0, and spectra or mixtures whose "
+        "negative parts leave them with no luminance or no chromaticity; `sides` other than 1 or "
+        "2; "
         "reflectances and transmittances outside 0..1; negative emittance or roughness; an index "
         "of refraction at or below 0; and geometry that cannot exist: zero radii, radii of "
         "opposite sign, coincident cone ends, rings and tori around a vertex without a normal, "
         "zero-length prisms.",
-        "rd 1.2\nring c 0.5 0.2", "rd 0.9\nring c 0.2 0.5", "MG_EILL \"Illegal argument value\" (fatal)"},
-    RuleInfo{
-        RuleId::UnmatchedClose, "MGF302", "unmatched-close", Semantics, Error, false,
-        "`o` or `xf` closes a context that is not open in this file",
-        "A bare `o` or `xf` closes the innermost open object or transform. With none open, or "
-        "with only the including file's open, the close is unmatched. In an included file, "
-        "closing the includer's transform makes Radiance's parser loop forever.",
-        "xf -t 1 0 0\nxf\nxf", "xf -t 1 0 0\nxf", "MG_ECNTXT \"Unmatched context close\""},
+        "rd 1.2\nring c 0.5 0.2", "rd 0.9\nring c 0.2 0.5",
+        "MG_EILL \"Illegal argument value\" (fatal)"},
+    RuleInfo{RuleId::UnmatchedClose, "MGF302", "unmatched-close", Semantics, Error, false,
+             "`o` or `xf` closes a context that is not open in this file",
+             "A bare `o` or `xf` closes the innermost open object or transform. With none open, or "
+             "with only the including file's open, the close is unmatched. In an included file, "
+             "closing the includer's transform makes Radiance's parser loop forever.",
+             "xf -t 1 0 0\nxf\nxf", "xf -t 1 0 0\nxf", "MG_ECNTXT \"Unmatched context close\""},
     RuleInfo{
         RuleId::UnclosedContext, "MGF303", "unclosed-context", Semantics, Error, false,
         "Object or transform is still open at the end of the file",
@@ -229,25 +230,25 @@ constexpr std::array kCatalog = {
         "because each array instance pops whatever object is on top.",
         "xf -a 2 -t 1 0 0\no panel\nxf\no", "xf -a 2 -t 1 0 0\no panel\no\nxf",
         "not checked; with arrays the object names go wrong"},
-    RuleInfo{
-        RuleId::IncludeNotFound, "MGF305", "include-not-found", Semantics, Error, false,
-        "Included file cannot be read",
-        "The path of `i` is relative to the directory of the including file (not to the "
-        "current directory), with `/` as the separator.",
-        "i materials/walls.mgf", "i ../materials/walls.mgf", "MG_ENOFILE \"Cannot open input file\""},
+    RuleInfo{RuleId::IncludeNotFound, "MGF305", "include-not-found", Semantics, Error, false,
+             "Included file cannot be read",
+             "The path of `i` is relative to the directory of the including file (not to the "
+             "current directory), with `/` as the separator.",
+             "i materials/walls.mgf", "i ../materials/walls.mgf",
+             "MG_ENOFILE \"Cannot open input file\""},
     RuleInfo{
         RuleId::IncludeCycle, "MGF306", "include-cycle", Semantics, Error, false,
         "File includes itself, directly or through other files",
         "An include cycle never ends. Radiance's parser has no cycle check and crashes with a "
         "stack overflow; here the cycle is reported with the chain of includes and not followed.",
         "# a.mgf\ni a.mgf", "# a.mgf\ni b.mgf", "crashes"},
-    RuleInfo{
-        RuleId::IncludeTooDeep, "MGF307", "include-too-deep", Semantics, Error, false,
-        "Includes are nested too deeply",
-        "Includes may nest 64 files deep here, far beyond any real scene (the corpus goes 4 "
-        "deep). Deeper nesting is almost certainly runaway generation, and Radiance's parser "
-        "runs out of stack a few hundred levels down.",
-        "(66 files each including the next)", "(a flatter include tree)", "crashes when deep enough"},
+    RuleInfo{RuleId::IncludeTooDeep, "MGF307", "include-too-deep", Semantics, Error, false,
+             "Includes are nested too deeply",
+             "Includes may nest 64 files deep here, far beyond any real scene (the corpus goes 4 "
+             "deep). Deeper nesting is almost certainly runaway generation, and Radiance's parser "
+             "runs out of stack a few hundred levels down.",
+             "(66 files each including the next)", "(a flatter include tree)",
+             "crashes when deep enough"},
     RuleInfo{
         RuleId::IncludeHasErrors, "MGF308", "include-has-errors", Semantics, Error, false,
         "Included file contains errors",
@@ -272,13 +273,12 @@ constexpr std::array kCatalog = {
         "in the millions takes hours or days.",
         "xf -a 30000 -t 1 0 0 -a 30000 -t 0 1 0", "xf -a 300 -t 1 0 0 -a 300 -t 0 1 0",
         "runs, slowly (quadratic in the array length)"},
-    RuleInfo{
-        RuleId::CountNotPositive, "MGF311", "count-not-positive", Semantics, Warning, false,
-        "Repetition or array count is zero or negative",
-        "`-i 0` and negative `-i` counts apply the following options zero times (a negative "
-        "count does not invert them); `-a 0` and negative `-a` counts still make one instance "
-        "in Radiance's parser. Neither is what was meant.",
-        "xf -i -1 -t 1 0 0", "xf -t -1 0 0", "accepted silently"},
+    RuleInfo{RuleId::CountNotPositive, "MGF311", "count-not-positive", Semantics, Warning, false,
+             "Repetition or array count is zero or negative",
+             "`-i 0` and negative `-i` counts apply the following options zero times (a negative "
+             "count does not invert them); `-a 0` and negative `-a` counts still make one instance "
+             "in Radiance's parser. Neither is what was meant.",
+             "xf -i -1 -t 1 0 0", "xf -t -1 0 0", "accepted silently"},
     RuleInfo{
         RuleId::PointAfterGeometry, "MGF312", "point-after-geometry", Semantics, Warning, false,
         "`p` or `n` after a surface without selecting a vertex first",
@@ -314,8 +314,9 @@ constexpr std::array kCatalog = {
         "A polygon whose vertices all lie on one line, or whose area cannot be told from zero at "
         "double precision (twice the area at most 8·n·2^-53·D², with n vertices and D the "
         "diagonal of its bounding box), has no normal and renders as nothing, or as noise. The "
-        "test is relative to the face's own size, so it does not depend on the units, and it is "
-        "made on the world-space positions (after every enclosing transform). A face that repeats "
+        "test is relative to the face's own size, so it does not depend on the units. It is made "
+        "on the positions as written: the enclosing transforms cannot change the answer, and "
+        "what rounding at large world coordinates does to a face is MGF317's. A face that repeats "
         "a vertex name in a row is reported by MGF313 instead.",
         "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 2 0 0\nf a b c",
         "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 2 1 0\nf a b c",
@@ -326,8 +327,10 @@ constexpr std::array kCatalog = {
         "MGF faces must be planar. A vertex further from the face's plane (Newell's normal through "
         "the centroid) than 1e-6 of the face's bounding-box diagonal makes the surface ambiguous: "
         "translators split it into triangles in different ways and each renders it differently. "
-        "The tolerance is relative to the face's size, so 12-digit coordinates and rotated "
-        "geometry are not flagged. Triangles are always planar. Split the face into planar parts.",
+        "The tolerance is relative to the face's size, so units do not matter, and a deviation "
+        "must also exceed what writing the coordinates with 6 significant digits (as converters "
+        "do with %g) explains, 4e-6 of their magnitude, so rounded coordinates are not flagged. "
+        "Triangles are always planar. Split the face into planar parts.",
         "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 1 1 0.2\nv d =\n\tp 0 1 0\n"
         "f a b c d",
         "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 1 1 0.2\nv d =\n\tp 0 1 0\n"
@@ -379,15 +382,15 @@ constexpr std::array kCatalog = {
         "spectral locus. Only the total must be positive, so this is accepted, but rarely meant.",
         "cmix 1 red -0.5 green", "cmix 1 red 0.5 green", "accepted"},
     RuleInfo{
-        RuleId::DegenerateChromaticity, "MGF404", "degenerate-chromaticity", Physics, Warning, false,
-        "Chromaticity lies on the degenerate boundary (y = 0 or x + y = 1)",
+        RuleId::DegenerateChromaticity, "MGF404", "degenerate-chromaticity", Physics, Warning,
+        false, "Chromaticity lies on the degenerate boundary (y = 0 or x + y = 1)",
         "With y = 0 the colour has no luminance and every conversion to XYZ divides by zero; with "
         "x + y = 1 its z is zero. The specification requires 0 < x, 0 < y and x + y < 1; "
         "Radiance's parser accepts the boundary.",
         "cxy 0.4 0", "cxy 0.4 0.35", "accepted; conversions divide by zero"},
     RuleInfo{
-        RuleId::SpectrumOutsideVisible, "MGF405", "spectrum-outside-visible", Physics, Warning, false,
-        "Spectrum extends beyond the 380-780 nm range",
+        RuleId::SpectrumOutsideVisible, "MGF405", "spectrum-outside-visible", Physics, Warning,
+        false, "Spectrum extends beyond the 380-780 nm range",
         "MGF colours are defined over 380-780 nm. Samples outside are ignored; Radiance's parser "
         "also clips in whole sample steps, so with coarse spacing it can drop visible samples "
         "near the ends too.",
@@ -420,10 +423,11 @@ constexpr std::array kCatalog = {
         "Colour lies outside the spectral locus: not a physical colour",
         "Every colour that light can have lies inside the CIE 1931 spectral locus closed by the "
         "purple line. A `cxy` outside it (such as x 0.08, y 0.9, greener than any light), or a "
-        "spectrum or mixture with negative parts that ends up outside it, has no physical "
+        "mixture with negative weights or basis spectra that ends up outside it, has no physical "
         "spectrum: renderers clip it in different ways. The test is exact against the tabulated "
-        "locus (360-830 nm); for `cxy` it needs no conversion at all, and spectra and mixtures "
-        "are only converted when they have negative parts.",
+        "locus (360-830 nm); for `cxy` it needs no conversion at all, and mixtures are only "
+        "converted when they have negative parts. A spectrum with negative samples is a basis "
+        "function for `cmix`, which MGF406 reports.",
         "c green =\n\tcxy 0.08 0.9", "c green =\n\tcxy 0.30 0.60", "accepted"},
     RuleInfo{RuleId::CrLineEnd, "MGF501", "cr-line-end", Portability, Warning, false,
              "File uses carriage returns alone as line ends",
@@ -471,14 +475,13 @@ constexpr std::array kCatalog = {
         false, "Transform has more than 8 array dimensions",
         "Radiance's parser supports at most 8 `-a` options in one transform and reports more as "
         "\"Out of memory\". Split the array over nested transforms.",
-        "xf -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2", "xf -a 2 -a 2 -a 2 -a 2\nxf -a 2 -a 2 ...",
-        "MG_EMEM \"Out of memory\""},
-    RuleInfo{
-        RuleId::ArrayCountWraps, "MGF508", "array-count-wraps", Portability, Warning, false,
-        "Array count above 32767",
-        "Radiance's parser stores array counts in a 16-bit integer: larger counts wrap around "
-        "(65538 becomes 2, 40000 becomes a negative number and so one instance).",
-        "xf -a 40000 -t 1 0 0", "xf -a 200 -t 1 0 0 -a 200 -t 0 1 0", "the count wraps"},
+        "xf -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2",
+        "xf -a 2 -a 2 -a 2 -a 2\nxf -a 2 -a 2 ...", "MG_EMEM \"Out of memory\""},
+    RuleInfo{RuleId::ArrayCountWraps, "MGF508", "array-count-wraps", Portability, Warning, false,
+             "Array count above 32767",
+             "Radiance's parser stores array counts in a 16-bit integer: larger counts wrap around "
+             "(65538 becomes 2, 40000 becomes a negative number and so one instance).",
+             "xf -a 40000 -t 1 0 0", "xf -a 200 -t 1 0 0 -a 200 -t 0 1 0", "the count wraps"},
     RuleInfo{
         RuleId::TinyDimension, "MGF509", "tiny-dimension", Portability, Warning, false,
         "Radius or length of 1e-6 or less",
@@ -501,22 +504,20 @@ constexpr std::array kCatalog = {
         "with the wrong wavelengths unless they start at 380 nm every 10 nm, and shifts or loses "
         "samples finer than 10 nm that do not start at 380 nm. The spectrum is fine here.",
         "cspec 500 540 1 2 3 4 5 6 7 8 9", "cspec 500 540 1 3 5 7 9", "MG_EILL, or a wrong colour"},
+    RuleInfo{RuleId::MixAliasing, "MGF512", "mix-aliasing", Portability, Warning, false,
+             "`cmix` mixes the current colour into itself",
+             "Radiance's parser builds the mixture in the current colour's own storage. When the "
+             "current colour is also one of the operands after the first, it has already been "
+             "overwritten when it is read: the result is wrong and the colour is destroyed.",
+             "c green\n\tcmix 1 red 1 green", "c mix =\n\tcmix 1 red 1 green", "wrong result"},
+    RuleInfo{RuleId::ArrayFromStdin, "MGF513", "array-from-stdin", Portability, Warning, false,
+             "Array read from standard input",
+             "Radiance's parser makes array instances by seeking back in the file, which standard "
+             "input cannot do: it produces the first instance and then fails.",
+             "cat scene.mgf | mgf2rad -", "mgf2rad scene.mgf", "MG_ESEEK \"Seek failure\""},
     RuleInfo{
-        RuleId::MixAliasing, "MGF512", "mix-aliasing", Portability, Warning, false,
-        "`cmix` mixes the current colour into itself",
-        "Radiance's parser builds the mixture in the current colour's own storage. When the "
-        "current colour is also one of the operands after the first, it has already been "
-        "overwritten when it is read: the result is wrong and the colour is destroyed.",
-        "c green\n\tcmix 1 red 1 green", "c mix =\n\tcmix 1 red 1 green", "wrong result"},
-    RuleInfo{
-        RuleId::ArrayFromStdin, "MGF513", "array-from-stdin", Portability, Warning, false,
-        "Array read from standard input",
-        "Radiance's parser makes array instances by seeking back in the file, which standard "
-        "input cannot do: it produces the first instance and then fails.",
-        "cat scene.mgf | mgf2rad -", "mgf2rad scene.mgf", "MG_ESEEK \"Seek failure\""},
-    RuleInfo{
-        RuleId::IncludePathSeparator, "MGF514", "include-path-separator", Portability, Warning, false,
-        "Include path uses backslashes or a drive letter",
+        RuleId::IncludePathSeparator, "MGF514", "include-path-separator", Portability, Warning,
+        false, "Include path uses backslashes or a drive letter",
         "MGF include paths use `/` as the separator on every system and never name a drive. "
         "Radiance's parser passes the path to the operating system unchanged, so a scene written "
         "with backslashes or `C:` works only on the system it was written on.",
@@ -530,9 +531,11 @@ constexpr std::array kCatalog = {
         "wrongly filled or the face disappears. The face itself is fine (these tools splice "
         "holes without crossings). Reordering the holes or their vertices, moving a hole off the "
         "seam, or splitting the face avoids it.",
-        "v a =\n\tp 0 0 0\nv b =\n\tp 10 0 0\nv c =\n\tp 10 10 0\nv d =\n\tp 0 10 0\nv e =\n\tp 9 3 0\nv f =\n\tp 9 1 0\nv g =\n\tp 8 2 0\n"
+        "v a =\n\tp 0 0 0\nv b =\n\tp 10 0 0\nv c =\n\tp 10 10 0\nv d =\n\tp 0 10 0\nv e =\n\tp 9 "
+        "3 0\nv f =\n\tp 9 1 0\nv g =\n\tp 8 2 0\n"
         "v h =\n\tp 3 5 0\nv i =\n\tp 4 7 0\nv j =\n\tp 5 5 0\nfh a b c d - e f g - h i j",
-        "v a =\n\tp 0 0 0\nv b =\n\tp 10 0 0\nv c =\n\tp 10 10 0\nv d =\n\tp 0 10 0\nv e =\n\tp 9 3 0\nv f =\n\tp 9 1 0\nv g =\n\tp 8 2 0\n"
+        "v a =\n\tp 0 0 0\nv b =\n\tp 10 0 0\nv c =\n\tp 10 10 0\nv d =\n\tp 0 10 0\nv e =\n\tp 9 "
+        "3 0\nv f =\n\tp 9 1 0\nv g =\n\tp 8 2 0\n"
         "v h =\n\tp 1 4 0\nv i =\n\tp 1.5 5 0\nv j =\n\tp 2 4 0\nfh a b c d - e f g - h i j",
         "the converted polygon crosses itself"},
     RuleInfo{

@@ -223,10 +223,9 @@ std::string dump_model(const model::Model& m) {
   // One compact row per geometric entity read: [file, line, column, keyword, transform or null].
   ordered_json surfaces = ordered_json::array();
   for (const model::SurfaceRecord& s : m.surfaces)
-    surfaces.push_back({s.at.file, s.at.line + 1, s.at.column + 1,
-                        syntax::entity_spec(s.entity).keyword,
-                        s.transform == model::kNone ? ordered_json(nullptr)
-                                                    : ordered_json(s.transform)});
+    surfaces.push_back(
+        {s.at.file, s.at.line + 1, s.at.column + 1, syntax::entity_spec(s.entity).keyword,
+         s.transform == model::kNone ? ordered_json(nullptr) : ordered_json(s.transform)});
   j["surfaces"] = std::move(surfaces);
 
   ordered_json entities = ordered_json::object();

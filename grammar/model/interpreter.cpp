@@ -39,11 +39,12 @@ constexpr int index_of(NameKind k) {
 }
 
 // Thresholds, with the reason for each value.
-constexpr double kReferenceTiny = 1e-6;    // FTINY: the reference rounds smaller radii to 0
-constexpr double kEnergyTolerance = 1e-9;  // "exactly 1" allowing for decimal input
-constexpr double kUnusualRoughness = 0.2;  // the specification's "unusual" bound
-constexpr double kMinTemperature = 1000;   // the reference's floor for cct
-constexpr double kMaxTemperature = 1e6;    // above, the locus has converged to its limit
+constexpr double kReferenceTiny = 1e-6;     // FTINY: the reference rounds smaller radii to 0
+constexpr double kEnergyTolerance = 1e-9;   // "exactly 1" allowing for decimal input
+constexpr double kUnusualRoughness = 0.2;   // the specification's "unusual" bound
+constexpr double kMinTemperature = 1000;    // the reference's floor for cct
+constexpr double kMaxTemperature = 1e6;     // above, the locus has converged to its limit
+constexpr double kWrittenPrecision = 4e-6;  // %g's 6 digits: ±5e-7 of each coordinate, ×√3, ×2
 constexpr std::uint64_t kManyInstances = 1'000'000;      // beyond this the reference takes minutes
 constexpr std::size_t kReferenceMaxArrayDims = 8;        // XF_MAXDIM
 constexpr std::int64_t kReferenceMaxArrayCount = 32767;  // the count is a 16-bit short
@@ -138,7 +139,7 @@ struct WorldUse {
   bool geometry = false;   // geometric entities or transforms were read with geometry checks on
   bool sensitive = false;  // a finding depended on the world (range or collapse)
   double magnitude = 0;    // largest world coordinate or translation seen
-  double feature = std::numeric_limits<double>::infinity();  // smallest feature tested
+  double feature = std::numeric_limits<double>::infinity();        // smallest feature tested
   double log2_scale_lo = std::numeric_limits<double>::infinity();  // world scales built
   double log2_scale_hi = -std::numeric_limits<double>::infinity();
 
@@ -237,11 +238,22 @@ class Interpreter {
   template <typename... Args>
   Diagnostic* report(FileId f, RuleId rule, Range range, fmt::format_string<Args...> format,
                      Args&&... args) {
+    return report_message(f, rule, range, fmt::format(format, std::forward<Args>(args)...), false);
+  }
+  // Once per (place, rule) whatever the message: for the numeric geometry findings, whose numbers
+  // differ in the last digits between reads of an include under different transforms. The first
+  // read's finding stands (the same read whether later ones are replayed or not).
+  template <typename... Args>
+  Diagnostic* report_once(FileId f, RuleId rule, Range range, fmt::format_string<Args...> format,
+                          Args&&... args) {
+    return report_message(f, rule, range, fmt::format(format, std::forward<Args>(args)...), true);
+  }
+  Diagnostic* report_message(FileId f, RuleId rule, Range range, std::string message,
+                             bool per_place) {
     if (rule_info(rule).default_severity == Severity::Error) ++error_events_[f];
-    std::string message = fmt::format(format, std::forward<Args>(args)...);
     const std::uint64_t key = (std::uint64_t{range.start.offset} << 20) ^
                               (static_cast<std::uint64_t>(rule) << 4) ^
-                              (hash_name(message) & 0xfffffffffff00000ull);
+                              (per_place ? 0xfull : hash_name(message) & 0xfffffffffff00000ull);
     if (!seen_[f].insert(key).second) return nullptr;
     auto& list = m_.diagnostics[f];
     list.push_back(make_diagnostic(rule, range, std::move(message)));
@@ -990,11 +1002,16 @@ class Interpreter {
                  : "the mixture's negative weights cancel it: it has no chromaticity");
       return false;
     }
-    if (r.valid() && (r.issues & color::kColorOutsideLocus))
+    // A spectrum with negative samples is a basis function for cmix, which MGF406 says; only
+    // the mixtures made of them must end up inside the locus.
+    // (The numerics flag a mixture outside only for negative weights; an operand outside the
+    // locus can carry it there too.)
+    if (r.valid() && c.form == ColorDef::Form::Mixture &&
+        ((r.issues & color::kColorOutsideLocus) || !color::inside_spectral_locus(r.xy)))
       report(f, RuleId::OutsideSpectralLocus, at,
-             "this {} has chromaticity ({:.4f}, {:.4f}), outside the spectral locus: no light has "
-             "this colour",
-             c.form == ColorDef::Form::Mixture ? "mixture" : "spectrum", r.xy.x, r.xy.y);
+             "this mixture has chromaticity ({:.4f}, {:.4f}), outside the spectral locus: no light "
+             "has this colour",
+             r.xy.x, r.xy.y);
     return true;
   }
 
@@ -1153,7 +1170,8 @@ class Interpreter {
     if (failed) return;
     color::MixDef mix;
     mix.terms.reserve(c->parts.size());
-    for (const ColorDef::Part& part : c->parts) mix.terms.push_back({part.weight, part.color->numeric});
+    for (const ColorDef::Part& part : c->parts)
+      mix.terms.push_back({part.weight, part.color->numeric});
     c->numeric = color::Color::make(std::move(mix));
     if (!evaluated_checks(f, {t[1].start(), t.back().end()}, *c)) return;
     set_color(std::move(c));
@@ -1422,8 +1440,9 @@ class Interpreter {
         const std::size_t next = i + 1 < n ? i + 1 : 0;
         if (contour_[i].second != contour_[next].second) continue;
         const Token& at = t[contour_[next == 0 ? i : next].first];
-        report(f, RuleId::RepeatedVertex, at.range(), "vertex {} follows itself{}: a zero-length edge",
-               mgf::quoted(word(f, at)), next == 0 ? " (last and first)" : "");
+        report(f, RuleId::RepeatedVertex, at.range(),
+               "vertex {} follows itself{}: a zero-length edge", mgf::quoted(word(f, at)),
+               next == 0 ? " (last and first)" : "");
         repeated = true;
         break;
       }
@@ -1446,10 +1465,11 @@ class Interpreter {
   //
   // Positions are parsed from the vertices' `p` lines only here, and transformed to world space
   // with the innermost transform's world (built on the first geometry that needs it, memoised).
-  // Checks that are tolerances (degenerate, non-planar, collapse) use world space, where the
-  // geometry really lives; exact incidence tests whose verdict a similarity cannot change
-  // (same position, collinear start, hole splicing) use the positions as written, so that the
-  // rounding of a rotation can neither invent nor hide an exact coincidence.
+  // What depends on where the geometry lives uses world space: the range of the coordinates
+  // (MGF314) and features lost to rounding at their magnitude (MGF317). What a similarity
+  // cannot change (degeneracy, planarity, same positions, collinear starts, hole splicing) uses
+  // the positions as written, so that the rounding of a transform can neither invent nor hide
+  // it, and every read of an include gives the same verdict.
 
   // The world transform of geometry read now: nullptr for none (identity). `skip` is set when
   // the world is unknown (malformed transform words) or invalid (reported at its xf by MGF314,
@@ -1541,9 +1561,10 @@ class Interpreter {
   }
 
   void beyond_range(FileId f, const Token& keyword) {
-    report(f, RuleId::TransformOutOfRange, keyword.range(),
-           "in world space (after the enclosing transforms) this {} lies beyond the double range",
-           keyword.text(m_.files[f].text));
+    report_once(
+        f, RuleId::TransformOutOfRange, keyword.range(),
+        "in world space (after the enclosing transforms) this {} lies beyond the double range",
+        keyword.text(m_.files[f].text));
     note_sensitive();
   }
 
@@ -1558,10 +1579,11 @@ class Interpreter {
                  double magnitude) {
     note_world(magnitude, feature);
     if (!(feature > 0) || !geometry::collapses_at(feature, magnitude)) return false;
-    report(f, RuleId::FeatureCollapses, keyword.range(),
-           "the {} ({:.3g} in world space) is below the resolution of doubles at its coordinates "
-           "(about {:.3g}, where positions are {:.3g} apart): its shape is lost to rounding",
-           what, feature, magnitude, geometry::resolvable_length(magnitude) / 64);
+    report_once(
+        f, RuleId::FeatureCollapses, keyword.range(),
+        "the {} ({:.3g} in world space) is below the resolution of doubles at its coordinates "
+        "(about {:.3g}, where positions are {:.3g} apart): its shape is lost to rounding",
+        what, feature, magnitude, geometry::resolvable_length(magnitude) / 64);
     note_sensitive();
     return true;
   }
@@ -1580,13 +1602,12 @@ class Interpreter {
           const Token& ta = t[token_of(f, t, holes, a)];
           const Token& tb = t[token_of(f, t, holes, b)];
           // At the second of the two, or at the last for the closing edge (as for names).
-          report(f, RuleId::RepeatedVertex, i + 1 == sizes_[c] ? ta.range() : tb.range(),
-                 "vertices {} and {} are at the same position: a zero-length edge",
-                 mgf::quoted(word(f, ta)), mgf::quoted(word(f, tb)));
+          report_once(f, RuleId::RepeatedVertex, i + 1 == sizes_[c] ? ta.range() : tb.range(),
+                      "vertices {} and {} are at the same position: a zero-length edge",
+                      mgf::quoted(word(f, ta)), mgf::quoted(word(f, tb)));
           return;
         }
       }
-    const std::span<const geometry::Vec3> outline_points(world_.data(), outline);
     // The true edge lengths (as written, times the scale), against the world magnitude: rounding
     // in world space is what destroys them. Edges within each contour only (seams are not edges).
     double shortest = std::numeric_limits<double>::infinity();
@@ -1596,22 +1617,39 @@ class Interpreter {
             shortest, geometry::length(local_[base + i] - local_[base + (i + 1) % sizes_[c]]));
     if (w) shortest = w->length(shortest);
     if (collapses(f, t[0], "shortest edge", shortest, magnitude_of(world_))) return;
-    const geometry::FaceAnalysis a = geometry::analyze_face(outline_points);
-    if (a.issues & geometry::kFaceDegenerate) {
-      report(f, RuleId::DegenerateFace, t[0].range(),
-             "{} has no area at double precision: its vertices lie on one line", holes ? "the outline" : "face");
+    if (!polygon_checks(f, t[0], std::span<const geometry::Vec3>(local_.data(), outline),
+                        holes ? "the outline" : "face"))
       return;
-    }
-    if (outline > 3 && (a.issues & geometry::kFaceNonPlanar))
-      report(f, RuleId::NonPlanarFace, t[0].range(),
-             "{} is not planar: a vertex is {:.2g} of its size away from its plane (tolerance 1e-6)",
-             holes ? "the outline" : "face", a.max_plane_distance / a.diameter);
     if (!holes && outline > 3 && has_normals(shape_) &&
         geometry::collinear(local_[0], local_[1], local_[2]))
-      report(f, RuleId::CollinearFaceStart, {t[1].start(), t[3].end()},
-             "the first three vertices lie on one line and the vertices have normals: Radiance's "
-             "translator drops this face (start the list at a corner)");
+      report_once(
+          f, RuleId::CollinearFaceStart, {t[1].start(), t[3].end()},
+          "the first three vertices lie on one line and the vertices have normals: Radiance's "
+          "translator drops this face (start the list at a corner)");
     if (holes && sizes_.size() > 1) check_holes(f, t);
+  }
+
+  // Degenerate (MGF315) and non-planar (MGF316) on the positions as written: a similarity cannot
+  // change either, while rounding in world space adds noise in proportion to the world
+  // coordinates (what MGF317 is about), which would make the verdicts depend on where an
+  // include is placed. Non-planarity must also exceed what rounding the coordinates to the 6
+  // significant digits converters write (%g) explains: 4e-6 of their magnitude. False when
+  // degenerate.
+  bool polygon_checks(FileId f, const Token& keyword, std::span<const geometry::Vec3> points,
+                      std::string_view what) {
+    const geometry::FaceAnalysis a = geometry::analyze_face(points);
+    if (a.issues & geometry::kFaceDegenerate) {
+      report_once(f, RuleId::DegenerateFace, keyword.range(),
+                  "{} has no area at double precision: its vertices lie on one line", what);
+      return false;
+    }
+    if (points.size() > 3 && (a.issues & geometry::kFaceNonPlanar) &&
+        a.max_plane_distance > kWrittenPrecision * magnitude_of(points))
+      report_once(f, RuleId::NonPlanarFace, keyword.range(),
+                  "{} is not planar: a vertex is {:.2g} of its size away from its plane (tolerance "
+                  "1e-6, and more than 6-digit coordinates can explain)",
+                  what, a.max_plane_distance / a.diameter);
+    return true;
   }
 
   // Token index of the k-th vertex of a face (fh words include the `-` separators).
@@ -1634,22 +1672,24 @@ class Interpreter {
   void check_holes(FileId f, std::span<const Token> t) {
     const geometry::SplicedFace spliced = geometry::splice_holes(local_, sizes_);
     if (spliced.issues & geometry::kHoleDegenerate) {
-      report(f, RuleId::DegenerateFace, t[0].range(), "a hole has no area: its vertices lie on one line");
+      report_once(f, RuleId::DegenerateFace, t[0].range(),
+                  "a hole has no area: its vertices lie on one line");
       return;
     }
-    if (spliced.issues & (geometry::kHoleOutside | geometry::kHoleContoursCross |
-                          geometry::kHoleBridgeFailed)) {
-      report(f, RuleId::InvalidHole, t[0].range(), "{}",
-             spliced.issues & geometry::kHoleOutside
-                 ? "a hole is not inside the outline (or lies inside another hole)"
-                 : "two contours of this face cross or touch");
+    if (spliced.issues &
+        (geometry::kHoleOutside | geometry::kHoleContoursCross | geometry::kHoleBridgeFailed)) {
+      report_once(f, RuleId::InvalidHole, t[0].range(), "{}",
+                  spliced.issues & geometry::kHoleOutside
+                      ? "a hole is not inside the outline (or lies inside another hole)"
+                      : "two contours of this face cross or touch");
       return;
     }
     if (spliced.issues & geometry::kHoleErrors) return;
     if (geometry::has_proper_crossing(local_, geometry::reference_hole_splice(sizes_)))
-      report(f, RuleId::HoleSpliceCrosses, t[0].range(),
-             "Radiance's parser joins the holes at their last vertices in file order, and here "
-             "its seams cross the face's edges: the converted polygon crosses itself");
+      report_once(
+          f, RuleId::HoleSpliceCrosses, t[0].range(),
+          "Radiance's parser joins the holes at their last vertices in file order, and here "
+          "its seams cross the face's edges: the converted polygon crosses itself");
   }
 
   void check_prism(FileId f, std::span<const Token> t, double length) {
@@ -1660,16 +1700,9 @@ class Interpreter {
     const double world_length = w ? w->length(length) : length;
     geometry::Prism prism{world_, world_length};
     const double at = magnitude_of(world_);
-    const std::uint32_t bits = geometry::check_primitive(prism);
-    if (bits & geometry::kPrimNonFinite) return beyond_range(f, t[0]);
+    if (geometry::check_primitive(prism) & geometry::kPrimNonFinite) return beyond_range(f, t[0]);
     if (collapses(f, t[0], "prism length", std::fabs(world_length), at)) return;
-    if (bits & geometry::kPrimDegenerateBase)
-      report(f, RuleId::DegenerateFace, t[0].range(),
-             "the prism's base has no area at double precision: its vertices lie on one line");
-    else if (bits & geometry::kPrimNonPlanarBase)
-      report(f, RuleId::NonPlanarFace, t[0].range(),
-             "the prism's base is not planar (a vertex is more than 1e-6 of its size away from "
-             "its plane)");
+    (void)polygon_checks(f, t[0], local_, "the prism's base");
   }
 
   // sph, cyl, cone, ring, torus whose raw values passed MGF301: world-space range and collapse.
@@ -1886,15 +1919,15 @@ class Interpreter {
     } else {
       scope.record = static_cast<std::uint32_t>(m_.transforms.size());
       if (prior) *prior = scope.record + 1;
-      TransformRecord record{site(f, t[0]),
-                             text.substr(words.front().offset, words.back().offset +
-                                                                   words.back().length -
-                                                                   words.front().offset),
-                             mine,
-                             dims,
-                             saturated,
-                             scope.context,
-                             enclosing ? enclosing->record : kNone};
+      TransformRecord record{
+          site(f, t[0]),
+          text.substr(words.front().offset,
+                      words.back().offset + words.back().length - words.front().offset),
+          mine,
+          dims,
+          saturated,
+          scope.context,
+          enclosing ? enclosing->record : kNone};
       m_.transforms.push_back(std::move(record));
     }
     if (recording() && options_.geometry_checks) note_geometry();
@@ -2077,7 +2110,7 @@ class Interpreter {
     std::uint64_t error_events;  // of the file, at the start
     bool replayable = true;
     std::unordered_map<std::uint32_t, std::uint32_t> bindings_in;  // symbol -> latest at entry
-    std::unordered_map<std::uint64_t, Epoch> values_in;  // kind/slot -> epoch at entry
+    std::unordered_map<std::uint64_t, Epoch> values_in;            // kind/slot -> epoch at entry
     std::uint32_t current_in[kNameKinds] = {kNone, kNone, kNone};
     bool current_read[kNameKinds] = {};
     bool current_written[kNameKinds] = {};
@@ -2135,11 +2168,11 @@ class Interpreter {
     std::uint32_t symbol = kNone;
   } last_;
   std::vector<std::pair<std::size_t, std::uint32_t>> contour_;  // face(): token index, version
-  std::vector<std::uint32_t> shape_;       // f, fh, prism: vertex versions (fh without `-`)
-  std::vector<std::uint32_t> sizes_;       // f, fh: vertices per contour
-  std::vector<geometry::Vec3> local_;      // their positions as written
-  std::vector<geometry::Vec3> world_;      // ... and in world space
-  std::vector<Recorder> recorders_;  // one per include being read
+  std::vector<std::uint32_t> shape_;   // f, fh, prism: vertex versions (fh without `-`)
+  std::vector<std::uint32_t> sizes_;   // f, fh: vertices per contour
+  std::vector<geometry::Vec3> local_;  // their positions as written
+  std::vector<geometry::Vec3> world_;  // ... and in world space
+  std::vector<Recorder> recorders_;    // one per include being read
   std::unordered_map<FileId, Summary> summaries_;
   std::unordered_map<std::string, FileId> file_by_key_;
 

@@ -28,7 +28,8 @@ const Color& default_color() {
 
 std::uint32_t Model::find_symbol(NameKind kind, std::string_view name) const {
   for (std::size_t i = 0; i < symbols.size(); ++i)
-    if (symbols[i].name == name && kind_of(symbols[i]) == kind) return static_cast<std::uint32_t>(i);
+    if (symbols[i].name == name && kind_of(symbols[i]) == kind)
+      return static_cast<std::uint32_t>(i);
   return kNone;
 }
 

@@ -192,7 +192,18 @@ TEST_F(CorpusModel, ReplayingIncludesChangesNothing) {
     const std::string rel = e["corpus_path"];
     const model::Model a = analyze(rel, {}, true), b = analyze(rel, {}, false);
     replayed += a.stats.includes_replayed;
-    EXPECT_EQ(test::findings_of(a), test::findings_of(b)) << rel;
+    const test::Findings fa = test::findings_of(a), fb = test::findings_of(b);
+    if (fa != fb) {
+      // Only the differences: these lists run to thousands of entries.
+      std::multiset<std::string> only_a(fa.begin(), fa.end()), only_b(fb.begin(), fb.end());
+      for (const std::string& x : fb)
+        if (auto it = only_a.find(x); it != only_a.end()) only_a.erase(it);
+      for (const std::string& x : fa)
+        if (auto it = only_b.find(x); it != only_b.end()) only_b.erase(it);
+      ADD_FAILURE() << rel << ": with replay only " << ::testing::PrintToString(only_a)
+                    << "; reading again only " << ::testing::PrintToString(only_b)
+                    << (only_a.empty() && only_b.empty() ? " (same findings, other order)" : "");
+    }
     EXPECT_EQ(a.stats.logical_lines, b.stats.logical_lines) << rel;
     EXPECT_EQ(a.stats.surface_instances, b.stats.surface_instances) << rel;
     EXPECT_EQ(a.symbols.size(), b.symbols.size()) << rel;

@@ -221,9 +221,11 @@ TEST(Replay, ChangedInputsForceARead) {
   const Model m = s.analyze();
   // Replayed: the 2nd, and the 5th (only b's values changed, which the file does not read).
   // Read again: the 3rd (material b), the 4th (a new t0), the 6th (t0's position, which the
-  // cylinder check reads, moved onto u1: an error that a replay would have hidden).
+  // cylinder check reads, moved onto u1: an error that a replay would have hidden, and the face
+  // then has two vertices at one position).
   EXPECT_EQ(m.stats.includes_replayed, 2u);
-  EXPECT_EQ(test::findings_of(m), (Findings{"MGF308@20:3", "use.mgf|MGF301@6:5"}));
+  EXPECT_EQ(test::findings_of(m),
+            (Findings{"MGF308@20:3", "use.mgf|MGF313@5:6", "use.mgf|MGF301@6:5"}));
   expect_same_with_and_without_replay(s);
 }
 

@@ -73,8 +73,7 @@ const std::string kSquare =
 
 TEST(ColorRules, ChromaticityOutsideTheLocusNeedsNoConversion) {
   WorkScope scope;
-  EXPECT_EQ(findings("c g =\n\tcxy 0.08 0.9\nm x =\n\tc g\n\trd .5\n"),
-            (Findings{"MGF409@2:6"}));
+  EXPECT_EQ(findings("c g =\n\tcxy 0.08 0.9\nm x =\n\tc g\n\trd .5\n"), (Findings{"MGF409@2:6"}));
   EXPECT_EQ(findings("c g =\n\tcxy 0.30 0.60\nm x =\n\tc g\n\trd .5\n"), Findings{});
   // Below the purple line.
   EXPECT_EQ(findings("c p =\n\tcxy 0.7 0.2\nm x =\n\tc p\n\trd .5\n"), (Findings{"MGF409@2:6"}));
@@ -96,12 +95,13 @@ TEST(ColorRules, MixturesAndSpectraAreEvaluatedOnlyWithNegativeParts) {
     // 2·red − blue: a valid weight sum, but X + Y + Z < 0 — no chromaticity (MGF301), and the
     // colour stays what it was. Evaluated: the mixture and its two operands.
     WorkScope scope;
-    const Model m = Scene(colours + "c mix =\n\tcmix 2 red -1 blue\nm x =\n\tc mix\n\trd .5\n")
-                        .analyze();
+    Scene scene(colours + "c mix =\n\tcmix 2 red -1 blue\nm x =\n\tc mix\n\trd .5\n");
+    const Model m = scene.analyze();  // refers into the scene's text
     EXPECT_EQ(test::findings_of(m), (Findings{"MGF301@8:7", "MGF403@8:13"}));
     EXPECT_EQ(scope.delta().color_evaluations, 3u);
-    EXPECT_NE(test::Scene(colours + "c mix =\n\tcmix 2 red -1 blue\n").message("MGF301").find(
-                  "no chromaticity"),
+    EXPECT_NE(test::Scene(colours + "c mix =\n\tcmix 2 red -1 blue\n")
+                  .message("MGF301")
+                  .find("no chromaticity"),
               std::string::npos);
     const Symbol& mix = m.symbols[m.find_symbol(NameKind::Color, "mix")];
     EXPECT_EQ(m.colors[m.versions[mix.latest].value]->form, ColorDef::Form::Default);
@@ -113,14 +113,19 @@ TEST(ColorRules, MixturesAndSpectraAreEvaluatedOnlyWithNegativeParts) {
     EXPECT_EQ(findings(text), (Findings{"MGF409@8:7", "MGF403@8:13"}));
   }
   {
-    // A spectrum with a negative lobe outside the locus; a positive one is never converted.
+    // A spectrum with a negative lobe: a basis function, MGF406's (converted, to check that it
+    // has a luminance); a positive one is never converted.
     WorkScope scope;
     EXPECT_EQ(findings("c s =\n\tcspec 400 700 0 -0.2 1 0 0\nm x =\n\tc s\n\trd .5\n"),
-              (Findings{"MGF409@2:8", "MGF406@2:18"}));
+              (Findings{"MGF406@2:18"}));
     EXPECT_EQ(scope.delta().color_evaluations, 1u);
+    // A mixture of it that ends outside the locus is MGF409's.
+    EXPECT_EQ(findings("c s =\n\tcspec 400 700 0 -0.2 1 0 0\nc r =\n\tcxy .64 .33\nc x =\n"
+                       "\tcmix 1 s 0.1 r\nm x =\n\tc x\n\trd .5\n"),
+              (Findings{"MGF406@2:18", "MGF409@6:7"}));
     // Negative samples that outweigh the rest: no luminance, an error.
     EXPECT_EQ(findings("c s =\n\tcspec 400 700 1 -0.5 1\nm x =\n\tc s\n\trd .5\n"),
-              (Findings{"MGF301@2:8", "MGF406@2:20"}));
+              (Findings{"MGF301@2:8", "MGF406@2:18"}));
   }
 }
 
@@ -138,7 +143,7 @@ TEST(ColorRules, ColourChecksOffMeansNoWork) {
   EXPECT_EQ(findings("c g =\n\tcxy 0.08 0.9\nc s =\n\tcspec 400 700 0 -0.3 1\nm x =\n\tc g\n"
                      "\trd .2\n\tc s\n\trs .2 0\n",
                      o),
-            (Findings{"MGF406@4:20"}));
+            (Findings{"MGF406@4:18"}));
   EXPECT_EQ(scope.delta().color_evaluations, 0u);
   EXPECT_EQ(scope.delta().predicate_calls, 0u);
 }
@@ -146,7 +151,8 @@ TEST(ColorRules, ColourChecksOffMeansNoWork) {
 // ---- transforms ---------------------------------------------------------------------------------
 
 TEST(TransformRules, ComposedUnderflowIsReportedOnceAtTheInnerXf) {
-  const std::string text = "v c =\n\tp 0 0 0\nxf -s 1e-200\nxf -s 1e-200\nsph c 1\nsph c 2\nxf\nxf\n";
+  const std::string text =
+      "v c =\n\tp 0 0 0\nxf -s 1e-200\nxf -s 1e-200\nsph c 1\nsph c 2\nxf\nxf\n";
   EXPECT_EQ(findings(text), (Findings{"MGF314@4:1"}));
   EXPECT_NE(Scene(text).message("MGF314").find("composed"), std::string::npos);
   // Each on its own is fine; so is a transform around nothing, which transforms nothing.
@@ -156,13 +162,11 @@ TEST(TransformRules, ComposedUnderflowIsReportedOnceAtTheInnerXf) {
   EXPECT_EQ(findings("v c =\n\tp 0 0 0\nxf -s 1e200 -s 1e200\nsph c 1\nxf\n"),
             (Findings{"MGF314@3:1"}));
   // An array whose iterated scale overflows.
-  EXPECT_EQ(findings("v c =\n\tp 0 0 0\nxf -i 400 -s 10\nsph c 1\nxf\n"),
-            (Findings{"MGF314@3:1"}));
+  EXPECT_EQ(findings("v c =\n\tp 0 0 0\nxf -i 400 -s 10\nsph c 1\nxf\n"), (Findings{"MGF314@3:1"}));
 }
 
 TEST(TransformRules, WorldSpaceOverflowOfGeometry) {
-  EXPECT_EQ(findings("v c =\n\tp 1e300 0 0\nxf -s 1e10\nsph c 1\nxf\n"),
-            (Findings{"MGF314@4:1"}));
+  EXPECT_EQ(findings("v c =\n\tp 1e300 0 0\nxf -s 1e10\nsph c 1\nxf\n"), (Findings{"MGF314@4:1"}));
 }
 
 TEST(TransformRules, MalformedWordsLeaveTheWorldUnknown) {
@@ -199,7 +203,8 @@ TEST(TransformRules, WorldIsBuiltOnlyForGeometryAndOnce) {
 }
 
 TEST(TransformRules, ContextsAndParityInTheModel) {
-  const Model m = Scene(kSquare + "xf -mx\nxf -s 2 -t 1 0 0\nf a b c d\nxf\nxf\n").analyze();
+  Scene scene(kSquare + "xf -mx\nxf -s 2 -t 1 0 0\nf a b c d\nxf\nxf\n");
+  const Model m = scene.analyze();
   ASSERT_EQ(m.transforms.size(), 2u);
   EXPECT_EQ(m.transforms[1].parent, 0u);
   ASSERT_TRUE(m.transforms[1].context);
@@ -229,8 +234,9 @@ TEST(GeometryRules, DegenerateFaces) {
 
 TEST(GeometryRules, SamePositionUnderTwoNames) {
   EXPECT_EQ(findings(kSquare + "v a2 =\n\tp 0 0 0\nf a b c a2\n"), (Findings{"MGF313@11:9"}));
-  EXPECT_NE(Scene(kSquare + "v a2 =\n\tp 0 0 0\nf a b c a2\n").message("MGF313").find("same position"),
-            std::string::npos);
+  EXPECT_NE(
+      Scene(kSquare + "v a2 =\n\tp 0 0 0\nf a b c a2\n").message("MGF313").find("same position"),
+      std::string::npos);
 }
 
 TEST(GeometryRules, NonPlanarFacesWithARelativeTolerance) {
@@ -272,8 +278,7 @@ TEST(GeometryRules, FaceWithHoles) {
   // Outline 0..4 square; holes by corner lists.
   const std::string outline =
       "v a =\n\tp 0 0 0\nv b =\n\tp 4 0 0\nv c =\n\tp 4 4 0\nv d =\n\tp 0 4 0\n";
-  const std::string hole =
-      "v e =\n\tp 1 1 0\nv f =\n\tp 2 1 0\nv g =\n\tp 1 2 0\n";  // lines 9-14
+  const std::string hole = "v e =\n\tp 1 1 0\nv f =\n\tp 2 1 0\nv g =\n\tp 1 2 0\n";  // lines 9-14
   EXPECT_EQ(findings(outline + hole + "fh a b c d - e g f\n"), Findings{});
   // A hole outside the outline.
   const std::string outside = "v h =\n\tp 5 5 0\nv i =\n\tp 6 5 0\nv j =\n\tp 5 6 0\n";
@@ -288,10 +293,10 @@ TEST(GeometryRules, FaceWithHoles) {
 
 // Finds the catalog's own examples triggering their rule, and the corrected text not.
 TEST(GeometryRules, CatalogExamplesOfTheNewRules) {
-  for (RuleId id : {RuleId::TransformOutOfRange, RuleId::DegenerateFace, RuleId::NonPlanarFace,
-                    RuleId::FeatureCollapses, RuleId::InvalidHole, RuleId::OutsideSpectralLocus,
-                    RuleId::TemperatureRange, RuleId::CollinearFaceStart,
-                    RuleId::HoleSpliceCrosses}) {
+  for (RuleId id :
+       {RuleId::TransformOutOfRange, RuleId::DegenerateFace, RuleId::NonPlanarFace,
+        RuleId::FeatureCollapses, RuleId::InvalidHole, RuleId::OutsideSpectralLocus,
+        RuleId::TemperatureRange, RuleId::CollinearFaceStart, RuleId::HoleSpliceCrosses}) {
     const RuleInfo& r = rule_info(id);
     auto has = [&](std::string_view text) {
       for (const std::string& f : findings(std::string(text) + "\n"))
@@ -304,8 +309,7 @@ TEST(GeometryRules, CatalogExamplesOfTheNewRules) {
 }
 
 TEST(GeometryRules, CollinearStartWithNormals) {
-  const std::string v =
-      "v a =\n\tp 0 0 0\nv m =\n\tp 1 0 0\nv b =\n\tp 2 0 0\nv c =\n\tp 2 2 0\n";
+  const std::string v = "v a =\n\tp 0 0 0\nv m =\n\tp 1 0 0\nv b =\n\tp 2 0 0\nv c =\n\tp 2 2 0\n";
   // Without normals the reference keeps the face: nothing to say.
   EXPECT_EQ(findings(v + "f a m b c\n"), Findings{});
   EXPECT_EQ(findings(v + "v m\n\tn 0 0 1\nf a m b c\n"), (Findings{"MGF516@11:3"}));
@@ -366,7 +370,8 @@ TEST(WorkCounters, ColoursWithoutDumpOrQuery) {
   {
     // The dump asks for every version's xy and sRGB: each colour is evaluated once, however
     // often it is shown (the mixture's operands are shown inside it too).
-    const Model m = Scene(text).analyze();
+    Scene scene(text);
+    const Model m = scene.analyze();
     (void)default_color()->numeric->result();  // shared by every model: maybe evaluated already
     WorkScope scope;
     const std::string dump = lint::dump_model(m);
@@ -491,7 +496,8 @@ std::vector<std::string> codes_and_lines(const Model& m) {
 TEST(Evaluation, ScalingTheWholeFileBy2ToThePower300ChangesNothing) {
   std::vector<std::string> scenes = {kHard};
   for (const char* name : {"cube_room.mgf", "transforms.mgf"})
-    scenes.push_back(test::read_file((fs::path(MGF_SOURCE_DIR) / "tests/examples" / name).string()));
+    scenes.push_back(
+        test::read_file((fs::path(MGF_SOURCE_DIR) / "tests/examples" / name).string()));
   for (const std::string& text : scenes) {
     const auto expected = codes_and_lines(Scene(text).analyze());
     for (int e : {300, -300}) {
@@ -515,14 +521,16 @@ TEST(Evaluation, NoNanOrInfinityInMessagesOrDumps) {
       "c a =\n\tcxy 1e-300 1e-300\nc b =\n\tcspec 360 830 1e308 -1e308 1e308\nc c =\n\tcct 1e308\n"
       "c d =\n\tcmix 1e308 a -1e308 b 1e308 c\nc e =\n\tcmix 1e-300 a 1e-300 d\nc f =\n"
       "\tcspec 1 1e300 1 1\nc g =\n\tcct 1e-300\nc h =\n\tcxy 0.999999999 1e-300\n"
-      "m x =\n\tc a\n\trd .1\n\tc d\n\trs .1 0\n\tc e\n\ttd .1\n\tc f\n\ted 1\n\tc g\n\tts .1 0\n\tc h\n"
+      "m x =\n\tc a\n\trd .1\n\tc d\n\trs .1 0\n\tc e\n\ttd .1\n\tc f\n\ted 1\n\tc g\n\tts .1 "
+      "0\n\tc h\n"
       "\trd .2\n",
   };
   EXPECT_TRUE(has_non_finite_word("x: inf,"));
   EXPECT_TRUE(has_non_finite_word("\"nan\""));
   EXPECT_FALSE(has_non_finite_word("sent to infinity"));
   for (const std::string& text : hostile) {
-    const Model m = Scene(text).analyze();
+    Scene scene(text);
+    const Model m = scene.analyze();
     for (const auto& list : m.diagnostics)
       for (const Diagnostic& d : list) EXPECT_FALSE(has_non_finite_word(d.message)) << d.message;
     const std::string dump = lint::dump_model(m);
