@@ -12,6 +12,16 @@ namespace {
 
 constexpr double kU = 0x1p-53;
 
+// x·2^k, as std::scalbn but as one multiplication when 2^k is a normal double (the product of a
+// double and a power of two is rounded exactly as scalbn rounds it); scalbn is a library call.
+struct PowerOfTwo {
+  explicit PowerOfTwo(int exponent)
+      : k(exponent), factor(k >= -1022 && k <= 1023 ? std::ldexp(1.0, k) : 0) {}
+  double operator()(double x) const { return factor != 0 ? x * factor : std::scalbn(x, k); }
+  int k;
+  double factor;
+};
+
 Vec3 centroid(std::span<const Vec3> v) {
   // Mean relative to the first vertex: keeps precision when all vertices are far from the origin.
   Vec3 sum;
@@ -76,10 +86,11 @@ FaceAnalysis analyze_face(std::span<const Vec3> v, FaceTolerances tol) {
     return r;
   }
   const int e = extent > 0 ? std::ilogb(extent) : 0;
+  const PowerOfTwo down(-e);
   std::vector<Vec3> s(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) {
     const Vec3 d = v[i] - c;
-    s[i] = {std::scalbn(d.x, -e), std::scalbn(d.y, -e), std::scalbn(d.z, -e)};
+    s[i] = {down(d.x), down(d.y), down(d.z)};
   }
   Vec3 lo = s[0], hi = s[0];
   for (const Vec3& p : s)

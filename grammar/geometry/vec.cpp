@@ -2,9 +2,22 @@
 
 namespace mgf::geometry {
 
+namespace {
+
+// Between these, squares and their sums stay normal doubles, so scaling by a power of two first
+// (exact) cannot change a bit of the result: the rounding of every product, sum and square root
+// commutes with it, and a component whose square would be subnormal is too small to change the
+// rounded sum. Inside the range the scaling (library calls) is skipped.
+bool squares_in_range(double m) {
+  return m >= 0x1p-400 && m <= 0x1p400;
+}
+
+}  // namespace
+
 double length(Vec3 v) {
   const double m = max_abs(v);
   if (m == 0 || !std::isfinite(m)) return m == 0 ? 0.0 : m + v.x + v.y + v.z;  // 0, inf or NaN
+  if (squares_in_range(m)) return std::sqrt(dot(v, v));
   // Scaling by a power of two near 1/m is exact and keeps the squares in range.
   const int e = std::ilogb(m);
   const Vec3 s = {std::scalbn(v.x, -e), std::scalbn(v.y, -e), std::scalbn(v.z, -e)};
@@ -14,6 +27,10 @@ double length(Vec3 v) {
 std::optional<Vec3> normalize(Vec3 v) {
   const double m = max_abs(v);
   if (!(m > 0) || !std::isfinite(m)) return std::nullopt;
+  if (squares_in_range(m)) {
+    const double len = std::sqrt(dot(v, v));
+    return Vec3{v.x / len, v.y / len, v.z / len};
+  }
   const int e = std::ilogb(m);
   // Components below 2^-1074 relative to m vanish here; they cannot affect a unit vector anyway.
   const Vec3 s = {std::scalbn(v.x, -e), std::scalbn(v.y, -e), std::scalbn(v.z, -e)};

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -243,10 +244,28 @@ class Interpreter {
   // Once per (place, rule) whatever the message: for the numeric geometry findings, whose numbers
   // differ in the last digits between reads of an include under different transforms. The first
   // read's finding stands (the same read whether later ones are replayed or not).
+  //
+  // These rules can fire on every face of a big mesh (a terrain of warped quads), so each keeps
+  // at most Options::max_geometry_findings per file; the rest are counted on the file's first
+  // read (what every read mode has in common) and summed up in one finding at the first one left
+  // out. Nothing is formatted for them.
   template <typename... Args>
   Diagnostic* report_once(FileId f, RuleId rule, Range range, fmt::format_string<Args...> format,
                           Args&&... args) {
-    return report_message(f, rule, range, fmt::format(format, std::forward<Args>(args)...), true);
+    Overflow& o = overflow_[{f, rule}];
+    if (options_.max_geometry_findings != 0 && o.kept >= options_.max_geometry_findings) {
+      if (visits_[f] != 1) return nullptr;
+      if (rule_info(rule).default_severity == Severity::Error) ++error_events_[f];
+      if (o.more++ == 0) {
+        m_.diagnostics[f].push_back(make_diagnostic(rule, range, std::string()));
+        o.summary = m_.diagnostics[f].size() - 1;
+      }
+      return nullptr;
+    }
+    Diagnostic* d =
+        report_message(f, rule, range, fmt::format(format, std::forward<Args>(args)...), true);
+    if (d) ++o.kept;
+    return d;
   }
   Diagnostic* report_message(FileId f, RuleId rule, Range range, std::string message,
                              bool per_place) {
@@ -1542,9 +1561,7 @@ class Interpreter {
     for (std::uint32_t v : versions) {
       const VertexValue* vv = vertex_value(v);
       if (!vv) return false;
-      const auto p = m_.vertex_point(*vv);
-      m_.stats.numbers_parsed += 3;
-      local_.push_back(p ? geometry::Vec3{(*p)[0], (*p)[1], (*p)[2]} : geometry::Vec3{});
+      local_.push_back(point_of(*vv, m_.versions[v].value));
     }
     if (!w) {
       world_ = local_;
@@ -1560,6 +1577,22 @@ class Interpreter {
     return true;
   }
 
+  // The position a vertex value refers to, parsed from its `p` line. A mesh uses each vertex in
+  // several faces, defined near them, so a small direct-mapped cache by line (a pure function of
+  // the text) saves most of the parsing at a bounded cost.
+  // Slots are chosen by the value's index, which is dense and follows the text.
+  geometry::Vec3 point_of(const VertexValue& v, std::uint32_t value) {
+    if (!v.point.valid()) return {};
+    PointSlot& slot = point_cache_[value & (kPointCacheSize - 1)];
+    if (slot.file != v.point.file || slot.offset != v.point.offset) {
+      const auto p = m_.vertex_point(v);
+      m_.stats.numbers_parsed += 3;
+      slot = {v.point.file, v.point.offset,
+              p ? geometry::Vec3{(*p)[0], (*p)[1], (*p)[2]} : geometry::Vec3{}};
+    }
+    return slot.point;
+  }
+
   void beyond_range(FileId f, const Token& keyword) {
     report_once(
         f, RuleId::TransformOutOfRange, keyword.range(),
@@ -1570,7 +1603,10 @@ class Interpreter {
 
   static double magnitude_of(std::span<const geometry::Vec3> points) {
     double m = 0;
-    for (const geometry::Vec3& p : points) m = std::fmax(m, geometry::max_abs(p));
+    for (const geometry::Vec3& p : points) {
+      const double a = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+      if (a > m) m = a;
+    }
     return m;
   }
 
@@ -1610,11 +1646,22 @@ class Interpreter {
       }
     // The true edge lengths (as written, times the scale), against the world magnitude: rounding
     // in world space is what destroys them. Edges within each contour only (seams are not edges).
-    double shortest = std::numeric_limits<double>::infinity();
+    double shortest2 = std::numeric_limits<double>::infinity();
     for (std::size_t c = 0, base = 0; c < sizes_.size(); base += sizes_[c++])
-      for (std::size_t i = 0; i < sizes_[c]; ++i)
-        shortest = std::fmin(
-            shortest, geometry::length(local_[base + i] - local_[base + (i + 1) % sizes_[c]]));
+      for (std::size_t i = 0; i < sizes_[c]; ++i) {
+        const geometry::Vec3 e = local_[base + i] - local_[base + (i + 1) % sizes_[c]];
+        const double e2 = e.x * e.x + e.y * e.y + e.z * e.z;
+        if (e2 < shortest2) shortest2 = e2;
+      }
+    // Squares can under- or overflow at extreme coordinates: then measure the edges exactly.
+    double shortest = std::sqrt(shortest2);
+    if (!(shortest2 > 0x1p-900 && shortest2 < 0x1p900)) {
+      shortest = std::numeric_limits<double>::infinity();
+      for (std::size_t c = 0, base = 0; c < sizes_.size(); base += sizes_[c++])
+        for (std::size_t i = 0; i < sizes_[c]; ++i)
+          shortest = std::fmin(
+              shortest, geometry::length(local_[base + i] - local_[base + (i + 1) % sizes_[c]]));
+    }
     if (w) shortest = w->length(shortest);
     if (collapses(f, t[0], "shortest edge", shortest, magnitude_of(world_))) return;
     if (!polygon_checks(f, t[0], std::span<const geometry::Vec3>(local_.data(), outline),
@@ -2094,6 +2141,12 @@ class Interpreter {
   bool stdin_array_warned_ = false;
 
   std::vector<std::uint32_t> visits_;  // per file: how often it was read
+  struct Overflow {
+    std::uint32_t kept = 0;       // findings stored
+    std::uint64_t more = 0;       // left out, on the first read
+    std::size_t summary = kNone;  // index of the summary in m_.diagnostics[file]
+  };
+  std::map<std::pair<FileId, RuleId>, Overflow> overflow_;  // report_once()'s, per file and rule
   // Per file: errors found, counting repeats on every read (the findings themselves are kept
   // once), so that each include can tell whether reading the file failed this time.
   std::vector<std::uint64_t> error_events_;
@@ -2172,7 +2225,14 @@ class Interpreter {
   std::vector<std::uint32_t> sizes_;   // f, fh: vertices per contour
   std::vector<geometry::Vec3> local_;  // their positions as written
   std::vector<geometry::Vec3> world_;  // ... and in world space
-  std::vector<Recorder> recorders_;    // one per include being read
+  struct PointSlot {
+    FileId file = kNone;
+    std::uint32_t offset = 0;
+    geometry::Vec3 point;
+  };
+  static constexpr std::size_t kPointCacheSize = 16384;  // 512 KiB
+  std::vector<PointSlot> point_cache_ = std::vector<PointSlot>(kPointCacheSize);
+  std::vector<Recorder> recorders_;  // one per include being read
   std::unordered_map<FileId, Summary> summaries_;
   std::unordered_map<std::string, FileId> file_by_key_;
 
@@ -2222,6 +2282,12 @@ void Interpreter::finish() {
         break;
       }
   }
+  for (const auto& [at, o] : overflow_)
+    if (o.more > 0)
+      m_.diagnostics[at.first][o.summary].message = fmt::format(
+          "{} more {} finding{} in this file {} not listed, from here on (the first {} are)",
+          format_count(o.more), rule_info(at.second).code, o.more == 1 ? "" : "s",
+          o.more == 1 ? "is" : "are", o.kept);
   // Names left undefined after a failed include probably came from it.
   if (!suppressed_names_.empty() && failed_include_diagnostic_ != kNone) {
     Diagnostic& d = m_.diagnostics[failed_include_file_][failed_include_diagnostic_];

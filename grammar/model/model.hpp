@@ -263,6 +263,10 @@ struct Options {
   bool eager_numerics = false;
   // Keep Model::surfaces (for --dump-model): one record per geometric entity read.
   bool record_surfaces = false;
+  // Findings of each geometry rule kept per file (MGF313's same-position half, MGF314's
+  // world-space half, MGF315-MGF318, MGF515, MGF516); the rest are counted in one summary
+  // finding. 0 keeps all.
+  std::uint32_t max_geometry_findings = 1000;
 };
 
 // Turns off the numeric checks whose rules are all disabled: `enabled(rule)` says whether the

@@ -315,6 +315,20 @@ TEST(GeometryRules, CollinearStartWithNormals) {
   EXPECT_EQ(findings(v + "v m\n\tn 0 0 1\nf a m b c\n"), (Findings{"MGF516@11:3"}));
 }
 
+TEST(GeometryRules, AMeshOfWarpedFacesIsSummedUp) {
+  std::string text = kSquare + "v c2 =\n\tp 1 1 0.01\n";  // 10 lines
+  for (int i = 0; i < 5; ++i) text += "f a b c2 d\nf a b c d\n";
+  Options o;
+  o.max_geometry_findings = 2;
+  Scene scene(text);
+  const Model m = scene.analyze(o);
+  EXPECT_EQ(test::findings_of(m), (Findings{"MGF316@11:1", "MGF316@13:1", "MGF316@15:1"}));
+  EXPECT_EQ(m.diagnostics[m.main_file].back().message,
+            "3 more MGF316 findings in this file are not listed, from here on (the first 2 are)");
+  o.max_geometry_findings = 0;
+  EXPECT_EQ(scene.findings(o).size(), 5u);
+}
+
 TEST(GeometryRules, GeometryChecksOffMeansNoWork) {
   Options o;
   o.geometry_checks = false;
