@@ -22,6 +22,7 @@
 #include "grammar/model/ies.hpp"
 #include "grammar/model/model.hpp"
 #include "grammar/model/name_table.hpp"
+#include "grammar/numerics/work_counters.hpp"
 #include "grammar/quoted.hpp"
 #include "grammar/syntax/line_check.hpp"
 #include "grammar/syntax/scanner.hpp"
@@ -1684,6 +1685,10 @@ class Interpreter {
   // degenerate.
   bool polygon_checks(FileId f, const Token& keyword, std::span<const geometry::Vec3> points,
                       std::string_view what) {
+    if (!options_.eager_numerics && clearly_fine(points)) {
+      ++numerics::work_counters().faces_cleared;
+      return true;
+    }
     const geometry::FaceAnalysis a = geometry::analyze_face(points);
     if (a.issues & geometry::kFaceDegenerate) {
       report_once(f, RuleId::DegenerateFace, keyword.range(),
@@ -1697,6 +1702,52 @@ class Interpreter {
                   "1e-6, and more than 6-digit coordinates can explain)",
                   what, a.max_plane_distance / a.diameter);
     return true;
+  }
+
+  // A filter in plain doubles with an error bound, so that the common face (planar, with an
+  // area far from zero) costs a few dozen operations instead of the full analysis: true only
+  // when neither MGF315 nor MGF316 can apply, whatever the rounding; anything near a threshold,
+  // or at extreme magnitudes, goes to analyze_face(). Triangles need no planarity test.
+  static bool clearly_fine(std::span<const geometry::Vec3> v) {
+    const std::size_t m = v.size();
+    if (m < 3 || m > 64) return false;
+    constexpr double u = 0x1p-53;
+    double big = 0;
+    for (const geometry::Vec3& p : v)
+      big = std::max({big, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    if (!(big > 0x1p-300 && big < 0x1p300)) return false;  // also rejects NaN
+    // Relative to the first vertex; the bounding box of the offsets.
+    geometry::Vec3 d[64], lo, hi, sum;
+    for (std::size_t i = 0; i < m; ++i) {
+      d[i] = v[i] - v[0];
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], d[i][k]);
+        hi[k] = std::max(hi[k], d[i][k]);
+      }
+      sum = sum + d[i];
+    }
+    const geometry::Vec3 span = hi - lo;
+    const double diameter2 = span.x * span.x + span.y * span.y + span.z * span.z;
+    // Newell's vector of the fan from vertex 0 (twice the vector area) and a bound on its error:
+    // offsets are off by at most 2u·big per coordinate, each cross product by a few u·D·(D+big).
+    geometry::Vec3 n;
+    for (std::size_t i = 1; i + 1 < m; ++i) n = n + geometry::cross(d[i], d[i + 1]);
+    const double n2 = n.x * n.x + n.y * n.y + n.z * n.z;
+    const double diameter = std::sqrt(diameter2), area2 = std::sqrt(n2);
+    const double error = 16 * static_cast<double>(m) * u * diameter * (diameter + big);
+    // Not degenerate with room to spare (the analysis's bound is 2A <= 8·m·u·D²).
+    if (!(area2 > 4 * error + 32 * static_cast<double>(m) * u * diameter2)) return false;
+    if (m == 3) return true;
+    const geometry::Vec3 unit{n.x / area2, n.y / area2, n.z / area2};
+    const double inv_m = 1.0 / static_cast<double>(m);
+    const geometry::Vec3 centre{sum.x * inv_m, sum.y * inv_m, sum.z * inv_m};
+    double far = 0;
+    for (std::size_t i = 0; i < m; ++i)
+      far = std::max(far, std::abs(geometry::dot(d[i] - centre, unit)));
+    // The normal's direction is off by at most error/area2 radians.
+    const double slack = diameter * (error / area2) + 8 * u * (diameter + big);
+    const double tolerance = std::max(1e-6 * diameter, kWrittenPrecision * big);
+    return far + slack < 0.5 * tolerance;
   }
 
   // Token index of the k-th vertex of a face (fh words include the `-` separators).

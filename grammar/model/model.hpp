@@ -259,7 +259,8 @@ struct Options {
   bool color_checks = true;
   bool geometry_checks = true;
   // Evaluate every colour when it is made and every transform's world when it is opened, instead
-  // of on demand. Diagnostics are the same either way (a test proves it); only the work differs.
+  // of on demand, and give every face the full analysis (not only those the cheap filter cannot
+  // clear). Diagnostics are the same either way (tests prove it); only the work differs.
   bool eager_numerics = false;
   // Keep Model::surfaces (for --dump-model): one record per geometric entity read.
   bool record_surfaces = false;

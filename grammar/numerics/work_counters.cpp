@@ -19,6 +19,7 @@ WorkCounters operator-(const WorkCounters& a, const WorkCounters& b) {
   d.transform_builds = a.transform_builds - b.transform_builds;
   d.matrix_products = a.matrix_products - b.matrix_products;
   d.face_analyses = a.face_analyses - b.face_analyses;
+  d.faces_cleared = a.faces_cleared - b.faces_cleared;
   d.predicate_calls = a.predicate_calls - b.predicate_calls;
   d.exact_fallbacks = a.exact_fallbacks - b.exact_fallbacks;
   d.full_exact_evaluations = a.full_exact_evaluations - b.full_exact_evaluations;

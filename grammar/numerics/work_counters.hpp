@@ -25,6 +25,7 @@ struct WorkCounters {
   std::uint64_t matrix_products = 0;   // products of two transforms (composition, powering)
   // Geometry (grammar/geometry).
   std::uint64_t face_analyses = 0;    // Newell normal + planarity + degeneracy of one polygon
+  std::uint64_t faces_cleared = 0;    // faces a cheap bounded-error filter proved fine instead
   std::uint64_t predicate_calls = 0;  // orient2d / orient3d evaluations
   std::uint64_t exact_fallbacks = 0;  // of those, how many the double filter could not decide
   std::uint64_t full_exact_evaluations = 0;  // ... nor the adaptive stages (full expansions)

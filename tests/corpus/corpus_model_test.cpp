@@ -28,12 +28,11 @@ class CorpusModel : public ::testing::Test {
   }
 
   model::Model analyze(const std::string& relative, std::vector<std::string> preload = {},
-                       bool memoize = true) {
+                       bool memoize = true, model::Options o = {}) {
     const std::string path = (kCorpus / relative).string();
     std::string error;
     const model::LoadedFile* main = disk_.load(path, error);
     EXPECT_NE(main, nullptr) << path << ": " << error;
-    model::Options o;
     for (const std::string& p : preload) o.preload.push_back((kCorpus / p).string());
     o.memoize_includes = memoize;
     o.main_key = main->key;
@@ -183,6 +182,30 @@ TEST_F(CorpusModel, UndefinedNamesIncludeTheManifests) {
           << e["corpus_path"] << ": " << expect;
     }
   }
+}
+
+// Eager evaluation (every colour, every world transform, the full analysis of every face) and
+// the default on-demand evaluation give the same diagnostics, message for message.
+TEST_F(CorpusModel, EagerAndDeferredEvaluationAgree) {
+  auto all = [](const model::Model& m) {
+    std::vector<std::string> out;
+    for (model::FileId f = 0; f < m.files.size(); ++f)
+      for (const Diagnostic& d : m.diagnostics[f])
+        out.push_back(m.files[f].path + ":" + std::to_string(d.range.start.offset) + ":" +
+                      std::string(rule_info(d.rule).code) + ":" + d.message);
+    return out;
+  };
+  std::size_t compared = 0;
+  for (const auto& e : manifest()) {
+    if (e["kind"] != "mgf") continue;
+    const std::string rel = e["corpus_path"];
+    model::Options eager;
+    eager.eager_numerics = true;
+    const model::Model a = analyze(rel), b = analyze(rel, {}, true, eager);
+    EXPECT_EQ(all(a), all(b)) << rel;
+    compared += all(a).size();
+  }
+  EXPECT_GT(compared, 1000u);
 }
 
 TEST_F(CorpusModel, ReplayingIncludesChangesNothing) {

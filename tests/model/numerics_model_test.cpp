@@ -181,7 +181,8 @@ TEST(TransformRules, WorldIsBuiltOnlyForGeometryAndOnce) {
     EXPECT_EQ(findings(kSquare + "xf -rz 30\nxf -t 1 2 3\nxf\nxf\nf a b c d\n"), Findings{});
     EXPECT_EQ(scope.delta().transform_builds, 0u);
     EXPECT_EQ(scope.delta().matrix_products, 0u);
-    EXPECT_EQ(scope.delta().face_analyses, 1u);
+    // The square is plainly planar and far from degenerate: the filter clears it.
+    EXPECT_EQ(scope.delta().face_analyses + scope.delta().faces_cleared, 1u);
   }
   {
     // Two levels, three faces inside: each context's own matrix once, one product, once.
@@ -365,7 +366,10 @@ TEST(WorkCounters, FacesOnlyFile) {
   EXPECT_EQ(w.tessellations, 0u);
   EXPECT_EQ(w.matrix_products, 0u);
   EXPECT_EQ(w.transform_builds, 0u);
-  EXPECT_EQ(w.face_analyses, 100u);
+  // Every face is looked at once; these are all plainly fine, so the filter clears each one and
+  // the full analysis never runs.
+  EXPECT_EQ(w.faces_cleared, 100u);
+  EXPECT_EQ(w.face_analyses, 0u);
 }
 
 TEST(WorkCounters, ColoursWithoutDumpOrQuery) {
@@ -446,7 +450,46 @@ const std::string kHard =
     "xf -s 1e-200\nxf -rx 45 -s 1e-200\nsph n 1\nxf\nxf\n"
     "xf -mx -s 3 -t 1 2 3\nf a b c2 d\nring n 0.1 0.2\nprism a b e 1\nxf\n";
 
+// Quadrilaterals around every threshold of MGF315 and MGF316 (off-plane distances and areas
+// from far below to far above them, at several magnitudes and orientations): the cheap filter
+// must never clear a face the full analysis would report.
+std::string near_threshold_faces() {
+  std::string text;
+  int n = 0;
+  for (double offset : {0.0, 1.0, 1e3, 1e6})
+    for (double size : {1e-3, 1.0, 1e4})
+      for (double lift : {0.0, 1e-7, 5e-7, 1e-6, 2e-6, 4e-6, 8e-6, 1e-4, 1e-2})
+        for (double flat : {1.0, 1e-6, 1e-12, 1e-15}) {
+          const double c = 0.6, s = 0.8;  // a rotation about z by ~53°
+          auto p = [&](double x, double y, double z) {
+            return fmt::format("\tp {:.17g} {:.17g} {:.17g}\n", offset + size * (c * x - s * y),
+                               offset + size * (s * x + c * y), offset + size * z);
+          };
+          const std::string k = std::to_string(n++);
+          text += "v a" + k + " =\n" + p(0, 0, 0) + "v b" + k + " =\n" + p(1, 0, 0) + "v c" + k +
+                  " =\n" + p(1, flat, lift) + "v d" + k + " =\n" + p(0, flat, 0);
+          text +=
+              "f a" + k + " b" + k + " c" + k + " d" + k + "\nf a" + k + " b" + k + " c" + k + "\n";
+        }
+  return text;
+}
+
 TEST(Evaluation, DeferredAndEagerGiveIdenticalDiagnostics) {
+  {
+    Options eager;
+    eager.eager_numerics = true;
+    eager.max_geometry_findings = 0;
+    Options deferred;
+    deferred.max_geometry_findings = 0;
+    const std::string faces = near_threshold_faces();
+    numerics::WorkScope scope;
+    const auto d = full(Scene(faces).analyze(deferred));
+    const std::uint64_t filtered = scope.delta().face_analyses;
+    const auto e = full(Scene(faces).analyze(eager));
+    EXPECT_EQ(d, e);
+    EXPECT_GT(d.size(), 100u);                                    // the set reaches the thresholds
+    EXPECT_LT(filtered, scope.delta().face_analyses - filtered);  // and the filter clears some
+  }
   Options eager;
   eager.eager_numerics = true;
   EXPECT_EQ(full(Scene(kHard).analyze()), full(Scene(kHard).analyze(eager)));
