@@ -28,12 +28,11 @@ class CorpusModel : public ::testing::Test {
   }
 
   model::Model analyze(const std::string& relative, std::vector<std::string> preload = {},
-                       bool memoize = true) {
+                       bool memoize = true, model::Options o = {}) {
     const std::string path = (kCorpus / relative).string();
     std::string error;
     const model::LoadedFile* main = disk_.load(path, error);
     EXPECT_NE(main, nullptr) << path << ": " << error;
-    model::Options o;
     for (const std::string& p : preload) o.preload.push_back((kCorpus / p).string());
     o.memoize_includes = memoize;
     o.main_key = main->key;
@@ -185,6 +184,30 @@ TEST_F(CorpusModel, UndefinedNamesIncludeTheManifests) {
   }
 }
 
+// Eager evaluation (every colour, every world transform, the full analysis of every face) and
+// the default on-demand evaluation give the same diagnostics, message for message.
+TEST_F(CorpusModel, EagerAndDeferredEvaluationAgree) {
+  auto all = [](const model::Model& m) {
+    std::vector<std::string> out;
+    for (model::FileId f = 0; f < m.files.size(); ++f)
+      for (const Diagnostic& d : m.diagnostics[f])
+        out.push_back(m.files[f].path + ":" + std::to_string(d.range.start.offset) + ":" +
+                      std::string(rule_info(d.rule).code) + ":" + d.message);
+    return out;
+  };
+  std::size_t compared = 0;
+  for (const auto& e : manifest()) {
+    if (e["kind"] != "mgf") continue;
+    const std::string rel = e["corpus_path"];
+    model::Options eager;
+    eager.eager_numerics = true;
+    const model::Model a = analyze(rel), b = analyze(rel, {}, true, eager);
+    EXPECT_EQ(all(a), all(b)) << rel;
+    compared += all(a).size();
+  }
+  EXPECT_GT(compared, 1000u);
+}
+
 TEST_F(CorpusModel, ReplayingIncludesChangesNothing) {
   std::size_t replayed = 0;
   for (const auto& e : manifest()) {
@@ -192,7 +215,18 @@ TEST_F(CorpusModel, ReplayingIncludesChangesNothing) {
     const std::string rel = e["corpus_path"];
     const model::Model a = analyze(rel, {}, true), b = analyze(rel, {}, false);
     replayed += a.stats.includes_replayed;
-    EXPECT_EQ(test::findings_of(a), test::findings_of(b)) << rel;
+    const test::Findings fa = test::findings_of(a), fb = test::findings_of(b);
+    if (fa != fb) {
+      // Only the differences: these lists run to thousands of entries.
+      std::multiset<std::string> only_a(fa.begin(), fa.end()), only_b(fb.begin(), fb.end());
+      for (const std::string& x : fb)
+        if (auto it = only_a.find(x); it != only_a.end()) only_a.erase(it);
+      for (const std::string& x : fa)
+        if (auto it = only_b.find(x); it != only_b.end()) only_b.erase(it);
+      ADD_FAILURE() << rel << ": with replay only " << ::testing::PrintToString(only_a)
+                    << "; reading again only " << ::testing::PrintToString(only_b)
+                    << (only_a.empty() && only_b.empty() ? " (same findings, other order)" : "");
+    }
     EXPECT_EQ(a.stats.logical_lines, b.stats.logical_lines) << rel;
     EXPECT_EQ(a.stats.surface_instances, b.stats.surface_instances) << rel;
     EXPECT_EQ(a.symbols.size(), b.symbols.size()) << rel;
