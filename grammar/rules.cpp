@@ -349,20 +349,22 @@ constexpr std::array kCatalog = {
         "`cct` is meant for light sources; below 1000 K a black body emits almost nothing "
         "visible. Radiance's parser rejects such temperatures outright.",
         "cct 800", "cct 1800", "MG_EILL \"Illegal argument value\" (fatal)"},
-    RuleInfo{RuleId::CrLineEnd, "MGF501", "cr-line-end", Portability, Warning, false,
+    RuleInfo{RuleId::CrLineEnd, "MGF501", "cr-line-end", Portability, Warning, true,
              "File uses carriage returns alone as line ends",
              "The MGF specification allows LF, CR LF or CR alone to end a line, and these tools "
              "accept all three. The reference parser only recognises LF, so it reads a file with "
-             "CR-only line ends (classic Mac OS) as one enormous line and rejects it.",
+             "CR-only line ends (classic Mac OS) as one enormous line and rejects it. The fix "
+             "replaces every lone CR by LF, which keeps every line where it was.",
              "v a =\\rp 0 0 0\\r", "v a =\\np 0 0 0\\n",
              "the whole file is one line: MG_EARGC or MG_ELINE"},
-    RuleInfo{RuleId::CrlfContinuation, "MGF502", "crlf-continuation", Portability, Warning, false,
+    RuleInfo{RuleId::CrlfContinuation, "MGF502", "crlf-continuation", Portability, Warning, true,
              "Backslash continuation before a CR LF line end",
              "The specification allows CR LF line ends, and a backslash before them continues the "
              "line here. The reference parser only checks the byte before LF, which is CR, so on "
              "POSIX systems it does not join the lines: the backslash becomes an argument and the "
-             "next physical line is read as a separate, usually unknown, entity. Convert the file "
-             "to LF line ends.",
+             "next physical line is read as a separate, usually unknown, entity. The fix removes "
+             "the CR after each continuation backslash; converting the whole file to LF line ends "
+             "(line-end-style) also works.",
              "cspec 380 780 1 2 \\\\\\r\\n  3 4\\r\\n", "cspec 380 780 1 2 \\\\\\n  3 4\\n",
              "the lines are not joined: MG_ETYPE, MG_EARGC or MG_EUNK"},
     RuleInfo{RuleId::ReferenceLineLimit, "MGF503", "reference-line-limit", Portability, Warning,
@@ -445,6 +447,45 @@ constexpr std::array kCatalog = {
         "Radiance's parser passes the path to the operating system unchanged, so a scene written "
         "with backslashes or `C:` works only on the system it was written on.",
         "i ..\\lib\\tile.mgf", "i ../lib/tile.mgf", "passed to the operating system as is"},
+    RuleInfo{
+        RuleId::UnusedSuppression, "MGF601", "unused-suppression", Style, Warning, false,
+        "Suppression comment suppresses nothing",
+        "An inline suppression (`# mgflint: disable-next-line`, `disable` ... `enable`, "
+        "`disable-file`) that hides no finding is either stale, because the problem was fixed, or "
+        "misplaced, because it names the wrong rule or the wrong line. Left in place it would "
+        "silently hide a future finding. A suppression also counts as unused when the rule it "
+        "names is turned off by the configuration. Remove it, or correct the rule or the line.",
+        "# mgflint: disable-next-line MGF101\nsph centre 0.5", "sph centre 0.5", ""},
+    RuleInfo{
+        RuleId::InvalidSuppression, "MGF602", "invalid-suppression", Style, Warning, false,
+        "Suppression comment is malformed or names no rule",
+        "A comment whose first word is `mgflint:` is a directive to the linter. It must be "
+        "`disable-next-line`, `disable`, `enable` or `disable-file`, followed by rule codes or "
+        "names separated by commas (a family name such as `portability` or `all` also works), "
+        "optionally followed by ` -- ` and a reason. An unknown directive or rule, a missing rule "
+        "list, or an `enable` without a matching `disable` is reported instead of being ignored, "
+        "so that a typo cannot leave findings visible that were meant to be hidden, or hidden "
+        "that were meant to be visible.",
+        "# mgflint: disabel MGF101\n# mgflint: disable-next-line MGF1O1",
+        "# mgflint: disable MGF101\n# mgflint: disable-next-line MGF101", ""},
+    RuleInfo{
+        RuleId::TrailingWhitespace, "MGF603", "trailing-whitespace", Style, Info, true,
+        "Line ends with blanks",
+        "Spaces, tabs, vertical tabs or form feeds before a line end (or at the end of the file) "
+        "separate no words, so they mean nothing in MGF; they only make diffs noisy and hide "
+        "stray characters. The fix removes them. Blanks after a backslash are left alone: removing "
+        "them would turn the backslash into a line continuation and change the file's meaning "
+        "(that case is reported as stray-backslash).",
+        "p 0 0 0   \nf a b c\t", "p 0 0 0\nf a b c", ""},
+    RuleInfo{
+        RuleId::LineEndStyle, "MGF604", "line-end-style", Style, Warning, true,
+        "Line ends differ from the configured style",
+        "Only reported when a line-end style is configured (`\"line-ends\": \"lf\"` or "
+        "`\"crlf\"` in `.mgflint.json`, or `--line-ends`). Every line end of another kind is "
+        "counted and the first one is reported. The fix rewrites them all. With the `crlf` style a "
+        "backslash continuation keeps its LF, because Radiance's parser does not join lines "
+        "across CR LF (see crlf-continuation).",
+        "(with \"line-ends\": \"lf\")\np 0 0 0\\r\\n", "p 0 0 0\\n", ""},
 };
 
 static_assert(

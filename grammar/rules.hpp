@@ -79,6 +79,10 @@ enum class RuleId : std::uint16_t {
   MixAliasing,
   ArrayFromStdin,
   IncludePathSeparator,
+  UnusedSuppression,
+  InvalidSuppression,
+  TrailingWhitespace,
+  LineEndStyle,
 };
 
 struct RuleInfo {

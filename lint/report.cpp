@@ -114,9 +114,67 @@ std::string source_excerpt(std::string_view text, const Range& range, bool color
   return out;
 }
 
+namespace {
+
+// Workflow commands: data escapes %, CR and LF; property values also ':' and ','.
+std::string escape_data(std::string_view s, bool property) {
+  std::string r;
+  r.reserve(s.size());
+  for (char c : s) {
+    switch (c) {
+      case '%':
+        r += "%25";
+        break;
+      case '\r':
+        r += "%0D";
+        break;
+      case '\n':
+        r += "%0A";
+        break;
+      case ':':
+        r += property ? "%3A" : ":";
+        break;
+      case ',':
+        r += property ? "%2C" : ",";
+        break;
+      default:
+        r += c;
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+std::string github_annotation(std::string_view path, const Diagnostic& d) {
+  const RuleInfo& rule = rule_info(d.rule);
+  const std::string_view command = d.severity == Severity::Error     ? "error"
+                                   : d.severity == Severity::Warning ? "warning"
+                                                                     : "notice";
+  // GitHub's columns are 1-based and the end column inclusive; columns may only be given for an
+  // annotation on a single line.
+  std::string out =
+      fmt::format("::{} file={},line={}", command, escape_data(path, true), d.range.start.line + 1);
+  if (d.range.end.line > d.range.start.line) {
+    fmt::format_to(std::back_inserter(out), ",endLine={}", d.range.end.line + 1);
+  } else {
+    fmt::format_to(std::back_inserter(out), ",col={}", d.range.start.column + 1);
+    if (d.range.end.column > d.range.start.column + 1)
+      fmt::format_to(std::back_inserter(out), ",endColumn={}", d.range.end.column);
+  }
+  fmt::format_to(std::back_inserter(out), ",title={}::{} [{}]\n",
+                 escape_data(fmt::format("{} {}", rule.code, rule.name), true),
+                 escape_data(d.message, false), rule.code);
+  return out;
+}
+
 void append_report(std::string& out, std::string_view path, std::string_view text,
                    std::span<const Diagnostic> diagnostics, const ReportStyle& style) {
   for (const Diagnostic& d : diagnostics) {
+    if (style.format == OutputFormat::Github) {
+      out += github_annotation(path, d);
+      continue;
+    }
     const RuleInfo& rule = rule_info(d.rule);
     const auto line = d.range.start.line + 1, column = d.range.start.column + 1;
     if (style.format == OutputFormat::Gcc) {

@@ -1393,7 +1393,23 @@ class Interpreter {
     }
     std::string error;
     const LoadedFile* loaded = files_.load(resolved, error);
+    // Not beside the including file: try the configured search directories, in order (relative
+    // paths only; Options::include_path).
+    const std::string_view written = word(f, path_token);
+    if (!loaded && !written.empty() && written[0] != '/')
+      for (const std::string& dir : options_.include_path) {
+        std::string ignored;
+        std::string candidate = dir.empty() || dir.back() == '/' ? dir : dir + '/';
+        candidate += written;
+        if ((loaded = files_.load(candidate, ignored))) {
+          m_.includes[record_index].resolved = candidate;
+          break;
+        }
+      }
     if (!loaded) {
+      if (!options_.include_path.empty() && !written.empty() && written[0] != '/')
+        error += fmt::format(" (also searched {} include director{})", options_.include_path.size(),
+                             options_.include_path.size() == 1 ? "y" : "ies");
       failed_include(f, report(f, RuleId::IncludeNotFound, path_token.range(),
                                "cannot read {}{}: {}", mgf::quoted(word(f, path_token)),
                                resolved != word(f, path_token)
@@ -1418,7 +1434,9 @@ class Interpreter {
     } else {
       // Messages show the path normalised (`a/./../b` as `b`); the reference's own, textual
       // resolution is kept in the include record for the path-length check.
-      target = add_file(std::filesystem::path(resolved).lexically_normal().generic_string(),
+      target = add_file(std::filesystem::path(m_.includes[record_index].resolved)
+                            .lexically_normal()
+                            .generic_string(),
                         loaded->key, loaded->text, preloading_);
     }
     m_.includes[record_index].to = target;

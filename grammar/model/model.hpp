@@ -215,6 +215,9 @@ struct Options {
   std::vector<std::string> preload;
   bool record_references = true;  // keep every use (for editors); mgflint turns it off
   std::uint32_t max_include_depth = 64;
+  // Directories searched, in order, for a relative include (not `ies`) that is not found beside
+  // the including file, as the reference resolves it. Empty: the reference's behaviour only.
+  std::vector<std::string> include_path;
   bool from_stdin = false;  // the main text is standard input (arrays cannot seek)
   std::string main_key;     // the main file's FileSource key (for include cycles)
   // Stop before interpreting the first logical line of `stop_file` that ends after

@@ -115,10 +115,19 @@ class Checker {
       const auto first =
           std::find_if(line_.continuations.begin(), line_.continuations.end(),
                        [](const Continuation& c) { return c.line_end == LineEnd::CrLf; });
-      sink_.report(RuleId::CrlfContinuation, byte_range(first->backslash),
-                   "backslash continuation before CR LF{}: Radiance's parser does not join these "
-                   "lines, because it only recognises LF line ends",
-                   crlf > 1 ? fmt::format(" ({} in this entity)", crlf) : std::string());
+      if (Diagnostic* d = sink_.report(
+              RuleId::CrlfContinuation, byte_range(first->backslash),
+              "backslash continuation before CR LF{}: Radiance's parser does not join these "
+              "lines, because it only recognises LF line ends",
+              crlf > 1 ? fmt::format(" ({} in this entity)", crlf) : std::string())) {
+        // The fix deletes the CR after each such backslash: `\` LF is joined by every parser,
+        // and the file's other line ends stay as they are.
+        for (const Continuation& c : line_.continuations)
+          if (c.line_end == LineEnd::CrLf) {
+            const Position cr{c.backslash.line, c.backslash.column + 1, c.backslash.offset + 1};
+            d->fix.push_back({byte_range(cr), ""});
+          }
+      }
     }
     if ((line_.flags & kLineStrayBackslash) && entity != Entity::Comment)
       sink_.report(RuleId::StrayBackslash, byte_range(line_.stray_backslash),

@@ -1,25 +1,30 @@
-// mgflint: the command-line linter. Reads each input, runs the engine, prints findings in the
-// chosen format, and exits 0 (no errors), 1 (errors) or 2 (usage or I/O problems).
+// mgflint: the command-line linter. Parses the options, finds the inputs and their
+// configuration, runs the engine over them (lint/run.hpp), and prints the findings in the chosen
+// format. Everything that decides *what* is reported lives in the lint library, so that the
+// language server reports the same; this file only decides where output goes and the exit status:
+// 0 (no errors, warnings within --max-warnings), 1 (otherwise), 2 (usage, configuration or I/O
+// problems).
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <string_view>
 #include <system_error>
-#include <unordered_set>
 #include <vector>
 
 #include "grammar/model/model.hpp"
 #include "lint/catalog_doc.hpp"
 #include "lint/cli/options.hpp"
 #include "lint/disk_file_source.hpp"
+#include "lint/fix.hpp"
+#include "lint/inputs.hpp"
+#include "lint/machine_report.hpp"
 #include "lint/model_dump.hpp"
 #include "lint/report.hpp"
-#include "lint/source_file.hpp"
+#include "lint/run.hpp"
 
 namespace {
 
@@ -27,50 +32,15 @@ namespace fs = std::filesystem;
 using namespace mgf;
 using namespace mgf::lint;
 
-void write_stdout(std::string_view s) {
-  std::fwrite(s.data(), 1, s.size(), stdout);
+void write_to(std::FILE* f, std::string_view s) {
+  std::fwrite(s.data(), 1, s.size(), f);
 }
 
 void error_message(std::string_view message) {
   fmt::print(stderr, "mgflint: {}\n", message);
 }
 
-bool hidden(const fs::path& p) {
-  const std::string name = p.filename().string();
-  return name.size() > 1 && name[0] == '.' && name != "..";
-}
-
-// Expands directories into their *.mgf files (recursively, sorted, hidden entries skipped).
-// Returns false if some input does not exist.
-bool expand_inputs(const std::vector<std::string>& inputs, std::vector<std::string>& files) {
-  bool ok = true;
-  for (const std::string& in : inputs) {
-    std::error_code ec;
-    if (in != "-" && fs::is_directory(in, ec)) {
-      std::vector<std::string> found;
-      fs::recursive_directory_iterator it(in, fs::directory_options::skip_permission_denied, ec);
-      for (; !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-        if (hidden(it->path())) {
-          if (it->is_directory(ec)) it.disable_recursion_pending();
-          continue;
-        }
-        if (it->is_regular_file(ec) && it->path().extension() == ".mgf")
-          found.push_back(it->path().string());
-      }
-      if (ec) {
-        error_message(fmt::format("{}: cannot list directory: {}", in, ec.message()));
-        ok = false;
-      }
-      std::sort(found.begin(), found.end());
-      files.insert(files.end(), found.begin(), found.end());
-    } else {
-      files.push_back(in);
-    }
-  }
-  return ok;
-}
-
-bool use_color(ColorChoice choice) {
+bool use_color(ColorChoice choice, bool to_terminal) {
   switch (choice) {
     case ColorChoice::Always:
       return true;
@@ -78,94 +48,227 @@ bool use_color(ColorChoice choice) {
       return false;
     case ColorChoice::Auto: {
       const char* no_color = std::getenv("NO_COLOR");
-      return isatty(STDOUT_FILENO) && !(no_color && *no_color);
+      return to_terminal && !(no_color && *no_color);
     }
   }
   return false;
 }
 
-int run_lint(const Options& o) {
-  std::vector<std::string> files;
-  bool io_ok = expand_inputs(o.inputs, files);
-  const ReportStyle style{o.format, o.format == OutputFormat::Text && use_color(o.color)};
-  DiskFileSource disk;  // shared: includes used by several inputs are read once
-  std::unordered_set<std::string> reported;
+std::string plural(std::size_t n, std::string_view word) {
+  return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s");
+}
 
-  std::size_t errors = 0, warnings = 0, notes = 0, files_with_findings = 0, files_seen = 0;
-  for (const std::string& path : files) {
-    SourceFile file;
-    std::string problem;
-    const bool is_stdin = path == "-";
-    const std::string shown =
-        is_stdin ? (o.stdin_filename.empty() ? std::string("<stdin>") : o.stdin_filename) : path;
-    if (!file.open(path, problem)) {
-      error_message(fmt::format("{}: {}", shown, problem));
-      io_ok = false;
-      continue;
-    }
-    model::Options options;
-    options.preload = o.preload;
-    options.record_references = false;
-    options.from_stdin = is_stdin;
-    options.main_key = is_stdin ? shown : DiskFileSource::key_for(path);
-    // Standard input's includes resolve against --stdin-filename's directory, or the current one.
-    const model::Model m = model::analyze(
-        is_stdin && o.stdin_filename.empty() ? std::string() : shown, file.text(), disk, options);
-    for (const std::string& p : m.problems) {
-      error_message(p);
-      io_ok = false;
-    }
-    if (o.dump_model) {
-      write_stdout(dump_model(m));
-      continue;
-    }
-    // The input's findings first, then those of the files it includes, in reading order. A
-    // finding in a file that several inputs include is reported once per run.
-    std::string out;
-    auto emit = [&](model::FileId f) {
-      const std::string& name = f == m.main_file ? shown : m.files[f].path;
-      std::vector<Diagnostic> fresh;
-      for (const Diagnostic& d : m.diagnostics[f])
-        if (reported
-                .insert(fmt::format("{}\x1f{}\x1f{}\x1f{}", m.files[f].key, d.range.start.offset,
-                                    rule_info(d.rule).code, d.message))
-                .second)
-          fresh.push_back(d);
-      if (fresh.empty()) return;
-      ++files_with_findings;
-      for (const Diagnostic& d : fresh) {
-        if (d.severity == Severity::Error)
-          ++errors;
-        else if (d.severity == Severity::Warning)
-          ++warnings;
-        else
-          ++notes;
-      }
-      append_report(out, name, m.files[f].text, fresh, style);
-    };
-    emit(m.main_file);
-    for (model::FileId f = 0; f < m.files.size(); ++f)
-      if (f != m.main_file && !m.files[f].preloaded) emit(f);
-    ++files_seen;
-    write_stdout(out);
+// The report goes to standard output or to --output-file.
+bool deliver(const Options& o, std::string_view report) {
+  if (o.output_file.empty()) {
+    write_to(stdout, report);
+    std::fflush(stdout);
+    return true;
   }
-  if (o.format == OutputFormat::Text && errors + warnings + notes > 0) {
-    auto plural = [](std::size_t n, std::string_view word) {
-      return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s");
-    };
+  std::FILE* f = std::fopen(o.output_file.c_str(), "wb");
+  if (!f) {
+    error_message(fmt::format("{}: cannot write the report: {}", o.output_file,
+                              std::error_code(errno, std::generic_category()).message()));
+    return false;
+  }
+  write_to(f, report);
+  const bool ok = std::fflush(f) == 0 && !std::ferror(f);
+  if (std::fclose(f) != 0 || !ok) {
+    error_message(fmt::format("{}: cannot write the report", o.output_file));
+    return false;
+  }
+  return true;
+}
+
+struct Tally {
+  std::size_t errors = 0, warnings = 0, notes = 0;
+};
+
+Tally tally(const std::vector<ReportedFile>& files) {
+  Tally t;
+  for (const ReportedFile& f : files)
+    for (const Diagnostic& d : f.diagnostics) {
+      if (d.severity == Severity::Error)
+        ++t.errors;
+      else if (d.severity == Severity::Warning)
+        ++t.warnings;
+      else
+        ++t.notes;
+    }
+  return t;
+}
+
+std::string render(const Options& o, const RunResult& run, const std::vector<ReportedFile>& shown,
+                   bool color) {
+  std::string out;
+  std::error_code ec;
+  MachineReportInput in{&shown, &run.checked, &run.errors, o.statistics,
+                        fs::current_path(ec).string()};
+  switch (o.format) {
+    case OutputFormat::Json:
+      return render_json(in);
+    case OutputFormat::Sarif:
+      return render_sarif(in);
+    default:
+      break;
+  }
+  const ReportStyle style{o.format, color};
+  for (const ReportedFile& f : shown) append_report(out, f.path, f.text, f.diagnostics, style);
+  const Tally t = tally(shown);
+  if (o.format == OutputFormat::Text && !o.quiet && t.errors + t.warnings + t.notes > 0) {
     std::vector<std::string> parts;
-    if (errors) parts.push_back(plural(errors, "error"));
-    if (warnings) parts.push_back(plural(warnings, "warning"));
-    if (notes) parts.push_back(plural(notes, "note"));
+    if (t.errors) parts.push_back(plural(t.errors, "error"));
+    if (t.warnings) parts.push_back(plural(t.warnings, "warning"));
+    if (t.notes) parts.push_back(plural(t.notes, "note"));
     std::string counts = parts[0];
     for (std::size_t i = 1; i < parts.size(); ++i)
       counts += (i + 1 == parts.size() ? " and " : ", ") + parts[i];
-    write_stdout(fmt::format("{} in {} of {} checked\n", counts,
-                             plural(files_with_findings, "file"), files_seen));
+    fmt::format_to(std::back_inserter(out), "{} in {} of {} checked\n", counts,
+                   plural(shown.size(), "file"), run.checked.size());
   }
-  std::fflush(stdout);
+  if (o.statistics) {
+    const auto counts = rule_statistics(shown);
+    if (o.format == OutputFormat::Text && !counts.empty()) out += "\nFindings per rule:\n";
+    out += statistics_table(counts);
+  }
+  return out;
+}
+
+int dump_model_of(const Options& o, const InputFile& in, DiskFileSource& disk) {
+  SourceFile file;
+  std::string problem;
+  if (!file.open(in.path, problem)) {
+    error_message(fmt::format("{}: {}", in.shown, problem));
+    return 2;
+  }
+  const FileSettings settings = settings_for(*in.config, in.shown, o.settings);
+  model::Options mo;
+  mo.preload = settings.preload;
+  mo.include_path = settings.include_path;
+  mo.record_references = false;
+  mo.from_stdin = in.path == "-";
+  mo.main_key = in.path == "-" ? in.shown : DiskFileSource::key_for(in.path);
+  const bool unnamed = in.path == "-" && o.stdin_filename.empty();
+  const model::Model m = model::analyze(unnamed ? std::string() : in.shown, file.text(), disk, mo);
+  bool ok = true;
+  for (const std::string& p : m.problems) {
+    error_message(p);
+    ok = false;
+  }
+  if (!deliver(o, dump_model(m))) return 2;
+  return ok ? 0 : 2;
+}
+
+// --fix and --diff. Returns the exit status, or -1 to go on and report what remains (--fix).
+int fix_or_diff(const Options& o, std::vector<InputFile>& inputs, const RunOptions& ro,
+                bool& io_ok) {
+  DiskFileSource disk;
+  const std::vector<FixedInput> fixed = fix_inputs(inputs, disk, ro);
+  std::string diffs;
+  bool changed = false;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const FixedInput& f = fixed[i];
+    if (!f.read) {
+      error_message(f.error);
+      io_ok = false;
+      continue;
+    }
+    if (f.after == f.before) continue;
+    changed = true;
+    if (o.diff) {
+      diffs += unified_diff(f.before, f.after, inputs[i].shown);
+      continue;
+    }
+    if (inputs[i].path == "-") continue;  // written to standard output below
+    std::string problem;
+    if (!write_atomically(inputs[i].path, f.after, problem)) {
+      error_message(fmt::format("{}: cannot apply the fixes: {}", inputs[i].shown, problem));
+      io_ok = false;
+    }
+  }
+  if (o.diff) {
+    if (!deliver(o, diffs)) return 2;
+    return !io_ok ? 2 : changed ? 1 : 0;
+  }
+  // Report what remains, as a normal run over the files as they are now. Standard input is
+  // linted from its fixed text, which is printed instead of the report.
+  for (std::size_t i = 0; i < inputs.size(); ++i)
+    if (inputs[i].path == "-" && fixed[i].read) inputs[i].content = fixed[i].after;
+  return -1;
+}
+
+int run_lint(const Options& o) {
+  ConfigResolver configs(o.no_config             ? ConfigResolver::Mode::None
+                         : o.config_file.empty() ? ConfigResolver::Mode::Discover
+                                                 : ConfigResolver::Mode::Fixed,
+                         o.config_file);
+  InputOptions io{o.stdin_filename, o.settings.files, o.settings.exclude, o.force_exclude};
+  ExpandedInputs expanded = expand_inputs(o.inputs, io, configs);
+  if (expanded.config_error) {
+    error_message(fmt::format("invalid configuration: {}", expanded.config_error->to_string()));
+    return 2;
+  }
+  bool io_ok = expanded.errors.empty();
+  for (const std::string& e : expanded.errors) error_message(e);
+
+  RunOptions ro;
+  ro.command_line = &o.settings;
+  ro.jobs = o.jobs;
+
+  if (o.dump_model) {
+    DiskFileSource disk;
+    if (expanded.files.size() != 1) {
+      error_message("--dump-model takes exactly one file");
+      return 2;
+    }
+    return dump_model_of(o, expanded.files.front(), disk);
+  }
+
+  const bool stdin_fixed = o.fix && !expanded.files.empty() &&
+                           std::any_of(expanded.files.begin(), expanded.files.end(),
+                                       [](const InputFile& f) { return f.path == "-"; });
+  if (o.fix || o.diff) {
+    const int status = fix_or_diff(o, expanded.files, ro, io_ok);
+    if (status >= 0) return status;
+  }
+
+  DiskFileSource disk;  // shared: includes used by several inputs are read once
+  const RunResult run = lint_inputs(expanded.files, disk, ro);
+  for (const std::string& e : run.errors) {
+    error_message(e);
+    io_ok = false;
+  }
+
+  std::vector<ReportedFile> shown = run.files;
+  if (o.quiet)
+    for (ReportedFile& f : shown)
+      std::erase_if(f.diagnostics,
+                    [](const Diagnostic& d) { return d.severity != Severity::Error; });
+  std::erase_if(shown, [](const ReportedFile& f) { return f.diagnostics.empty(); });
+
+  if (stdin_fixed) {
+    // `mgflint --fix -`: the fixed text on standard output (an editor replaces its buffer with
+    // it), the remaining findings on standard error.
+    for (std::size_t i = 0; i < expanded.files.size(); ++i)
+      if (expanded.files[i].path == "-" && expanded.files[i].content)
+        write_to(stdout, *expanded.files[i].content);
+    std::fflush(stdout);
+    write_to(stderr, render(o, run, shown, use_color(o.color, isatty(STDERR_FILENO))));
+  } else {
+    const bool terminal = o.output_file.empty() && isatty(STDOUT_FILENO);
+    if (!deliver(o, render(o, run, shown, use_color(o.color, terminal)))) return 2;
+  }
+
+  const Tally t = tally(run.files);
   if (!io_ok) return 2;
-  return errors > 0 ? 1 : 0;
+  if (t.errors > 0) return 1;
+  if (o.max_warnings && t.warnings > *o.max_warnings) {
+    if (!o.quiet)
+      fmt::print(stderr, "mgflint: {} found, more than --max-warnings {}\n",
+                 plural(t.warnings, "warning"), *o.max_warnings);
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -179,28 +282,33 @@ int main(int argc, char** argv) {
     return 2;
   }
   const Options& o = parsed.options;
-  switch (o.action) {
-    case Action::Help:
-      write_stdout(help_text());
-      return 0;
-    case Action::Version:
-      write_stdout(fmt::format("mgflint {}\n", MGF_VERSION));
-      return 0;
-    case Action::ListRules:
-      write_stdout(o.catalog_format == CatalogFormat::Markdown ? catalog_markdown()
-                                                               : catalog_table());
-      return 0;
-    case Action::Explain: {
-      const auto id = find_rule(o.explain);
-      if (!id) {
-        error_message(fmt::format("unknown rule '{}' (see mgflint --list-rules)", o.explain));
-        return 2;
+  try {
+    switch (o.action) {
+      case Action::Help:
+        write_to(stdout, help_text());
+        return 0;
+      case Action::Version:
+        write_to(stdout, fmt::format("mgflint {}\n", MGF_VERSION));
+        return 0;
+      case Action::ListRules:
+        write_to(stdout, o.catalog_format == CatalogFormat::Markdown ? catalog_markdown()
+                                                                     : catalog_table());
+        return 0;
+      case Action::Explain: {
+        const auto id = find_rule(o.explain);
+        if (!id) {
+          error_message(fmt::format("unknown rule '{}' (see mgflint --list-rules)", o.explain));
+          return 2;
+        }
+        write_to(stdout, explain_rule(rule_info(*id)));
+        return 0;
       }
-      write_stdout(explain_rule(rule_info(*id)));
-      return 0;
+      case Action::Lint:
+        return run_lint(o);
     }
-    case Action::Lint:
-      return run_lint(o);
+  } catch (const std::exception& e) {
+    error_message(fmt::format("internal error: {}", e.what()));
+    return 2;
   }
   return 2;
 }

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <optional>
+
+#include "lint/rule_selector.hpp"
 
 namespace mgf::lint {
 namespace {
@@ -21,11 +24,45 @@ Arg split(std::string_view a) {
   return {a, std::nullopt};
 }
 
+// A comma-separated list of rule selectors ("MGF101,unknown-entity,style").
+bool selectors(std::string_view option, std::string_view list, std::vector<RuleSelector>& out,
+               std::string& error) {
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string_view word = list.substr(start, comma - start);
+    if (!word.empty()) {
+      auto s = parse_selector(word);
+      if (!s) {
+        error = fmt::format("{}: {}", option, unknown_selector_message(word));
+        return false;
+      }
+      out.push_back(std::move(*s));
+    }
+    start = comma + 1;
+  }
+  if (out.empty()) {
+    error = fmt::format("{} needs a list of rules", option);
+    return false;
+  }
+  return true;
+}
+
+bool number(std::string_view option, std::string_view v, std::size_t& out, std::string& error) {
+  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
+  if (ec != std::errc() || end != v.data() + v.size()) {
+    error = fmt::format("{} needs a non-negative integer, not '{}'", option, v);
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 ParsedOptions parse_options(std::span<const std::string_view> args) {
   ParsedOptions r;
   Options& o = r.options;
+  CommandLineSettings& s = o.settings;
   bool only_inputs = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view a = args[i];
@@ -44,22 +81,30 @@ ParsedOptions parse_options(std::span<const std::string_view> args) {
       r.error = fmt::format("option {} needs a value", arg.name);
       return std::nullopt;
     };
-    if (arg.name == "-h" || arg.name == "--help") {
+    const std::string_view n = arg.name;
+    if (n == "-h" || n == "--help") {
       o.action = Action::Help;
-    } else if (arg.name == "--version") {
+    } else if (n == "--version") {
       o.action = Action::Version;
-    } else if (arg.name == "--format") {
+    } else if (n == "--format") {
       const auto v = value();
       if (!v) return r;
       if (*v == "text")
         o.format = OutputFormat::Text;
       else if (*v == "gcc")
         o.format = OutputFormat::Gcc;
+      else if (*v == "json")
+        o.format = OutputFormat::Json;
+      else if (*v == "sarif")
+        o.format = OutputFormat::Sarif;
+      else if (*v == "github")
+        o.format = OutputFormat::Github;
       else {
-        r.error = fmt::format("unknown --format '{}' (expected text or gcc)", *v);
+        r.error =
+            fmt::format("unknown --format '{}' (expected text, gcc, json, sarif or github)", *v);
         return r;
       }
-    } else if (arg.name == "--color") {
+    } else if (n == "--color") {
       const auto v = value();
       if (!v) return r;
       if (*v == "auto")
@@ -72,7 +117,7 @@ ParsedOptions parse_options(std::span<const std::string_view> args) {
         r.error = fmt::format("unknown --color '{}' (expected auto, always or never)", *v);
         return r;
       }
-    } else if (arg.name == "--list-rules") {
+    } else if (n == "--list-rules") {
       o.action = Action::ListRules;
       if (arg.value) {
         if (*arg.value == "text")
@@ -85,28 +130,137 @@ ParsedOptions parse_options(std::span<const std::string_view> args) {
           return r;
         }
       }
-    } else if (arg.name == "--preload") {
+    } else if (n == "--preload") {
       const auto v = value();
       if (!v) return r;
-      o.preload.emplace_back(*v);
-    } else if (arg.name == "--stdin-filename") {
+      if (!s.paths.preload) s.paths.preload.emplace();
+      s.paths.preload->emplace_back(*v);
+    } else if (n == "-I" || n == "--include-path") {
+      const auto v = value();
+      if (!v) return r;
+      if (!s.paths.include_path) s.paths.include_path.emplace();
+      s.paths.include_path->emplace_back(*v);
+    } else if (n == "--line-ends") {
+      const auto v = value();
+      if (!v) return r;
+      if (*v == "lf")
+        s.paths.line_ends = LineEnds::Lf;
+      else if (*v == "crlf")
+        s.paths.line_ends = LineEnds::CrLf;
+      else if (*v == "any")
+        s.paths.line_ends = LineEnds::Any;
+      else {
+        r.error = fmt::format("unknown --line-ends '{}' (expected lf, crlf or any)", *v);
+        return r;
+      }
+    } else if (n == "--stdin-filename") {
       const auto v = value();
       if (!v) return r;
       o.stdin_filename = *v;
-    } else if (arg.name == "--dump-model") {
+    } else if (n == "--dump-model") {
       o.dump_model = true;
-    } else if (arg.name == "--explain") {
+    } else if (n == "--explain") {
       const auto v = value();
       if (!v) return r;
       o.action = Action::Explain;
       o.explain = *v;
+    } else if (n == "-o" || n == "--output-file") {
+      const auto v = value();
+      if (!v) return r;
+      if (v->empty()) {
+        r.error = "--output-file needs a file name";
+        return r;
+      }
+      o.output_file = *v;
+    } else if (n == "--statistics") {
+      o.statistics = true;
+    } else if (n == "-q" || n == "--quiet") {
+      o.quiet = true;
+    } else if (n == "--max-warnings") {
+      const auto v = value();
+      if (!v) return r;
+      std::size_t count = 0;
+      if (!number("--max-warnings", *v, count, r.error)) return r;
+      o.max_warnings = count;
+    } else if (n == "-j" || n == "--jobs") {
+      const auto v = value();
+      if (!v) return r;
+      std::size_t count = 0;
+      if (!number("--jobs", *v, count, r.error)) return r;
+      if (count > 1024) {
+        r.error = fmt::format("--jobs {} is more than the limit of 1024", count);
+        return r;
+      }
+      o.jobs = static_cast<unsigned>(count);
+    } else if (n == "--config") {
+      const auto v = value();
+      if (!v) return r;
+      o.config_file = *v;
+    } else if (n == "--no-config") {
+      o.no_config = true;
+    } else if (n == "--select") {
+      const auto v = value();
+      if (!v) return r;
+      if (!s.rules.select) s.rules.select.emplace();
+      if (!selectors("--select", *v, *s.rules.select, r.error)) return r;
+    } else if (n == "--extend-select") {
+      const auto v = value();
+      if (!v) return r;
+      if (!selectors("--extend-select", *v, s.rules.extend_select, r.error)) return r;
+    } else if (n == "--ignore") {
+      const auto v = value();
+      if (!v) return r;
+      if (!selectors("--ignore", *v, s.rules.ignore, r.error)) return r;
+    } else if (n == "--rule") {
+      const auto v = value();
+      if (!v) return r;
+      const auto eq = v->find('=');
+      SeveritySetting level;
+      if (eq == std::string_view::npos || !parse_severity(v->substr(eq + 1), level)) {
+        r.error = fmt::format(
+            "--rule needs RULE=SEVERITY with SEVERITY off, hint, info, warning or error, not '{}'",
+            *v);
+        return r;
+      }
+      auto sel = parse_selector(v->substr(0, eq));
+      if (!sel) {
+        r.error = fmt::format("--rule: {}", unknown_selector_message(v->substr(0, eq)));
+        return r;
+      }
+      s.rules.rules.emplace_back(std::move(*sel), level);
+    } else if (n == "--glob") {
+      const auto v = value();
+      if (!v) return r;
+      if (!s.files) s.files.emplace();
+      s.files->emplace_back(*v);
+    } else if (n == "--exclude") {
+      const auto v = value();
+      if (!v) return r;
+      if (!s.exclude) s.exclude.emplace();
+      s.exclude->emplace_back(*v);
+    } else if (n == "--force-exclude") {
+      o.force_exclude = true;
+    } else if (n == "--fix") {
+      o.fix = true;
+    } else if (n == "--diff") {
+      o.diff = true;
     } else {
       r.error = fmt::format("unknown option '{}'", a);
       return r;
     }
   }
-  if (o.action == Action::Lint && o.inputs.empty())
+  if (o.action != Action::Lint) return r;
+  if (o.inputs.empty()) {
     r.error = "no input files (use - for standard input)";
+  } else if (o.fix && o.diff) {
+    r.error = "--fix and --diff cannot be combined (--diff shows what --fix would write)";
+  } else if (!o.config_file.empty() && o.no_config) {
+    r.error = "--config and --no-config cannot be combined";
+  } else if (o.dump_model && o.inputs.size() != 1) {
+    r.error = "--dump-model takes exactly one input";
+  } else if ((o.fix || o.diff) && o.dump_model) {
+    r.error = "--dump-model cannot be combined with --fix or --diff";
+  }
   return r;
 }
 
@@ -118,38 +272,88 @@ Usage:
   mgflint --list-rules[=text|markdown]
   mgflint --explain CODE
 
-Each PATH is a file, a directory (searched recursively for *.mgf files, skipping
-hidden entries), or - for standard input. Findings are printed in source order,
-files in the order given (directories in sorted order).
+Each PATH is a file, a directory (searched recursively for the files matching
+the configured patterns, *.mgf by default, skipping hidden entries and version
+control folders), or - for standard input. Findings are printed in source
+order, files in the order given (directories in sorted order), whatever the
+number of jobs.
 
-Options:
-  --format=FORMAT     output format for findings:
-                        text  file:line:column, severity, message and code, then
-                              the source line with the range underlined (default)
-                        gcc   one line per finding:
-                              file:line:column: error|warning|note: message [CODE]
-  --color=WHEN        colour the text format: auto (default: when standard output
-                      is a terminal and NO_COLOR is unset), always, never
-  --preload FILE      analyse FILE first, so that the names it defines count as
-                      defined (a scene fragment meant to be read after a material
-                      or vertex library); repeatable, in order
-  --stdin-filename P  name standard input P in messages, and resolve its
-                      includes relative to P's directory
-  --dump-model        print the resolved model of the single input as JSON
-                      (names with every version and value, objects, includes,
-                      transforms, statistics) instead of findings
-  --list-rules[=FMT]  print the rule catalog (text table, or markdown with the
-                      full documentation of every rule) and exit
-  --explain CODE      print the documentation of one rule (by code such as MGF101
-                      or by name such as unknown-entity) and exit
-  --version           print the version and exit
-  -h, --help          print this help and exit
-  --                  treat every following argument as a path
+Output:
+  --format=FORMAT       output format for findings:
+                          text    file:line:column, severity, message and code,
+                                  then the source line with the range underlined
+                                  (default)
+                          gcc     one line per finding:
+                                  file:line:column: error|warning|note: message [CODE]
+                          json    one JSON object (schema version 1, see README)
+                          sarif   SARIF 2.1.0 (GitHub code scanning and others)
+                          github  GitHub Actions annotations (::error file=...::...)
+  -o, --output-file F   write the report to F instead of standard output
+  --color=WHEN          colour the text format: auto (default: when standard
+                        output is a terminal and NO_COLOR is unset), always, never
+  --statistics          also print the number of findings per rule
+  -q, --quiet           print only errors (no warnings, notes or summary)
+  --max-warnings N      exit 1 when there are more than N warnings
+
+Rules (the command line overrides the configuration file):
+  --select LIST         enable exactly these rules (comma-separated codes such as
+                        MGF101, names such as unknown-entity, families such as
+                        portability, code prefixes such as MGF5, or all)
+  --extend-select LIST  enable these rules in addition
+  --ignore LIST         disable these rules
+  --rule RULE=LEVEL     set a rule's severity: off, hint, info, warning, error
+                        (repeatable)
+  --config FILE         use FILE instead of the nearest .mgflint.json
+  --no-config           ignore every configuration file
+
+Files:
+  --preload FILE        analyse FILE first, so that the names it defines count as
+                        defined (a scene fragment meant to be read after a
+                        material or vertex library); repeatable, in order
+  -I, --include-path D  search directory D for includes not found beside the
+                        including file; repeatable, in order
+  --glob PATTERN        in directories, lint the files matching PATTERN instead
+                        of *.mgf (repeatable)
+  --exclude PATTERN     skip files and folders matching PATTERN (repeatable)
+  --force-exclude       apply the exclude patterns to files named on the command
+                        line too (for pre-commit, which names every file)
+  --stdin-filename P    name standard input P in messages, find its
+                        configuration from P, and resolve its includes relative
+                        to P's directory
+  -j, --jobs N          lint N files at a time (default: one per processor)
+
+Fixes:
+  --fix                 apply the safe fixes in place (atomically), then report
+                        what remains; with - the fixed text goes to standard
+                        output and the findings to standard error
+  --diff                print the fixes as a unified diff instead of applying
+                        them; exit 1 if any file would change
+  --line-ends=STYLE     require lf or crlf line ends (line-end-style, MGF604;
+                        fixable), or any (default)
+
+Information:
+  --dump-model          print the resolved model of the single input as JSON
+                        (names with every version and value, objects, includes,
+                        transforms, statistics) instead of findings
+  --list-rules[=FMT]    print the rule catalog (text table, or markdown with the
+                        full documentation of every rule) and exit
+  --explain CODE        print the documentation of one rule (by code such as
+                        MGF101 or by name such as unknown-entity) and exit
+  --version             print the version and exit
+  -h, --help            print this help and exit
+  --                    treat every following argument as a path
+
+Inline suppressions (whole-line comments):
+  # mgflint: disable-next-line CODE[,CODE...]
+  # mgflint: disable CODE ... # mgflint: enable CODE
+  # mgflint: disable-file CODE
 
 Exit status:
-  0  no errors (warnings and notes may have been printed)
-  1  at least one error
-  2  usage error, or a file could not be read (a message on standard error names it)
+  0  no errors, and no more warnings than --max-warnings (warnings and notes may
+     have been printed); with --diff, nothing to change
+  1  at least one error, or too many warnings; with --diff, some file would change
+  2  usage error, invalid configuration, or a file could not be read or written
+     (a message on standard error names the problem)
 )";
 }
 

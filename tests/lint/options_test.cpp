@@ -52,21 +52,103 @@ TEST(Options, UsageErrors) {
   };
   const Case cases[] = {
       {{}, "no input files (use - for standard input)"},
-      {{"--format=json", "x"}, "unknown --format 'json' (expected text or gcc)"},
+      {{"--format=xml", "x"}, "unknown --format 'xml' (expected text, gcc, json, sarif or github)"},
       {{"--format"}, "option --format needs a value"},
       {{"--color=sometimes", "x"}, "unknown --color 'sometimes' (expected auto, always or never)"},
       {{"--bogus", "x"}, "unknown option '--bogus'"},
-      {{"-q", "x"}, "unknown option '-q'"},
+      {{"-x", "x"}, "unknown option '-x'"},
+      {{"--max-warnings=many", "x"}, "--max-warnings needs a non-negative integer, not 'many'"},
+      {{"--jobs", "-1", "x"}, "--jobs needs a non-negative integer, not '-1'"},
+      {{"--jobs=5000", "x"}, "--jobs 5000 is more than the limit of 1024"},
+      {{"--select", "MGF999", "x"}, "--select: unknown rule 'MGF999'; did you mean 'MGF109'?"},
+      {{"--ignore=,", "x"}, "--ignore needs a list of rules"},
+      {{"--rule", "MGF101", "x"},
+       "--rule needs RULE=SEVERITY with SEVERITY off, hint, info, warning or error, not 'MGF101'"},
+      {{"--rule", "MGF101=loud", "x"},
+       "--rule needs RULE=SEVERITY with SEVERITY off, hint, info, warning or error, not "
+       "'MGF101=loud'"},
+      {{"--rule", "unknown-entitiy=off", "x"},
+       "--rule: unknown rule 'unknown-entitiy'; did you mean 'unknown-entity'?"},
+      {{"--line-ends=mac", "x"}, "unknown --line-ends 'mac' (expected lf, crlf or any)"},
+      {{"--fix", "--diff", "x"}, "--fix and --diff cannot be combined (--diff shows what --fix "
+                                 "would write)"},
+      {{"--config", "c.json", "--no-config", "x"}, "--config and --no-config cannot be combined"},
+      {{"--dump-model", "a", "b"}, "--dump-model takes exactly one input"},
+      {{"-o", "", "x"}, "--output-file needs a file name"},
       {{"--explain"}, "option --explain needs a value"},
       {{"--list-rules=html"}, "unknown --list-rules format 'html' (expected text or markdown)"},
   };
   for (const Case& c : cases) EXPECT_EQ(parse(c.args).error, c.error);
 }
 
+TEST(Options, EveryFormat) {
+  EXPECT_EQ(parse({"--format=json", "x"}).options.format, OutputFormat::Json);
+  EXPECT_EQ(parse({"--format=sarif", "x"}).options.format, OutputFormat::Sarif);
+  EXPECT_EQ(parse({"--format=github", "x"}).options.format, OutputFormat::Github);
+}
+
+TEST(Options, OutputAndExitControls) {
+  const auto p = parse({"-o", "r.txt", "--statistics", "-q", "--max-warnings", "3", "-j", "2", "x"});
+  ASSERT_TRUE(p.error.empty()) << p.error;
+  EXPECT_EQ(p.options.output_file, "r.txt");
+  EXPECT_TRUE(p.options.statistics);
+  EXPECT_TRUE(p.options.quiet);
+  EXPECT_EQ(p.options.max_warnings, 3u);
+  EXPECT_EQ(p.options.jobs, 2u);
+  EXPECT_EQ(parse({"x"}).options.jobs, 0u);  // default: one per hardware thread
+  EXPECT_FALSE(parse({"x"}).options.max_warnings);
+}
+
+TEST(Options, RuleSettingsBecomeTheCommandLineLayer) {
+  const auto p = parse({"--select", "syntax,MGF205", "--select=style", "--extend-select", "MGF5",
+                        "--ignore", "unknown-entity", "--rule", "MGF205=error", "--rule",
+                        "portability=off", "x"});
+  ASSERT_TRUE(p.error.empty()) << p.error;
+  const RuleLayer& l = p.options.settings.rules;
+  ASSERT_TRUE(l.select);
+  ASSERT_EQ(l.select->size(), 3u);  // repeated --select options add up
+  EXPECT_EQ((*l.select)[0].text, "syntax");
+  EXPECT_EQ((*l.select)[1].text, "MGF205");
+  EXPECT_EQ((*l.select)[2].text, "style");
+  ASSERT_EQ(l.extend_select.size(), 1u);
+  EXPECT_EQ(l.extend_select[0].text, "MGF5");
+  ASSERT_EQ(l.ignore.size(), 1u);
+  EXPECT_EQ(l.ignore[0].text, "MGF101");
+  ASSERT_EQ(l.rules.size(), 2u);
+  EXPECT_EQ(l.rules[0].second, Severity::Error);
+  EXPECT_FALSE(l.rules[1].second);  // off
+}
+
+TEST(Options, PathSettings) {
+  const auto p = parse({"--preload", "a.mgf", "--preload=b.mgf", "-I", "lib", "--include-path",
+                        "/usr/share/mgf", "--glob", "*.inc", "--exclude", "build/**",
+                        "--line-ends=crlf", "--force-exclude", "--config", "c.json", "x"});
+  ASSERT_TRUE(p.error.empty()) << p.error;
+  const CommandLineSettings& s = p.options.settings;
+  EXPECT_EQ(*s.paths.preload, (std::vector<std::string>{"a.mgf", "b.mgf"}));
+  EXPECT_EQ(*s.paths.include_path, (std::vector<std::string>{"lib", "/usr/share/mgf"}));
+  EXPECT_EQ(*s.files, (std::vector<std::string>{"*.inc"}));
+  EXPECT_EQ(*s.exclude, (std::vector<std::string>{"build/**"}));
+  EXPECT_EQ(s.paths.line_ends, LineEnds::CrLf);
+  EXPECT_TRUE(p.options.force_exclude);
+  EXPECT_EQ(p.options.config_file, "c.json");
+  EXPECT_TRUE(parse({"--no-config", "x"}).options.no_config);
+}
+
+TEST(Options, Fixes) {
+  EXPECT_TRUE(parse({"--fix", "x"}).options.fix);
+  EXPECT_TRUE(parse({"--diff", "x"}).options.diff);
+}
+
 TEST(Options, HelpMentionsEveryOption) {
   const std::string help = help_text();
-  for (const char* o : {"--format", "--color", "--list-rules", "--explain", "--version", "--help",
-                        "Exit status", "NO_COLOR"})
+  for (const char* o :
+       {"--format", "--color", "--list-rules", "--explain", "--version", "--help", "--output-file",
+        "--statistics", "--quiet", "--max-warnings", "--select", "--extend-select", "--ignore",
+        "--rule", "--config", "--no-config", "--preload", "--include-path", "--glob", "--exclude",
+        "--force-exclude", "--stdin-filename", "--jobs", "--fix", "--diff", "--line-ends",
+        "--dump-model", "json", "sarif", "github", "disable-next-line", "disable-file",
+        "Exit status", "NO_COLOR"})
     EXPECT_NE(help.find(o), std::string::npos) << o;
 }
 

@@ -1,0 +1,103 @@
+#include "lint/engine.hpp"
+
+#include <algorithm>
+#include <iterator>
+
+#include "grammar/model/model.hpp"
+#include "lint/text_rules.hpp"
+
+namespace mgf::lint {
+
+void sort_findings(std::vector<Diagnostic>& diagnostics) {
+  std::stable_sort(diagnostics.begin(), diagnostics.end(),
+                   [](const Diagnostic& a, const Diagnostic& b) {
+                     return a.range.start.offset < b.range.start.offset;
+                   });
+}
+
+LintResult lint_text(const std::string& path, std::string_view text, model::FileSource& files,
+                     const LintOptions& options) {
+  static const CommandLineSettings kNoCommandLine;
+  const Config& config = *options.config;
+  const CommandLineSettings& cli = options.command_line ? *options.command_line : kNoCommandLine;
+  const FileSettings main_settings = settings_for(config, path, cli);
+
+  model::Options mo;
+  mo.preload = main_settings.preload;
+  mo.include_path = main_settings.include_path;
+  mo.record_references = false;
+  mo.from_stdin = options.from_stdin;
+  mo.main_key = options.main_key;
+  model::Model m = model::analyze(path, text, files, mo);
+
+  LintResult result;
+  result.problems = m.problems;
+  auto add = [&](model::FileId f) {
+    FileFindings ff;
+    const bool input = f == m.main_file;
+    ff.path = input ? path : m.files[f].path;
+    ff.key = m.files[f].key;
+    ff.text = m.files[f].text;
+    ff.is_input = input;
+    const FileSettings settings = input ? main_settings : settings_for(config, ff.path, cli);
+    ff.rules = settings.rules;
+    std::vector<Diagnostic> all = std::move(m.diagnostics[f]);
+    add_text_fixes(ff.text, all);
+    check_text(ff.text, settings.line_ends, all);
+    ff.suppressions = parse_suppressions(ff.text);
+    all.insert(all.end(), ff.suppressions.problems.begin(), ff.suppressions.problems.end());
+    sort_findings(all);
+    for (Diagnostic& d : all) {
+      if (!ff.rules.on(d.rule)) continue;
+      if (ff.suppressions.suppress(d)) continue;
+      d.severity = ff.rules.level(d.rule);
+      ff.diagnostics.push_back(std::move(d));
+    }
+    result.files.push_back(std::move(ff));
+  };
+  add(m.main_file);
+  for (model::FileId f = 0; f < m.files.size(); ++f)
+    if (f != m.main_file && !m.files[f].preloaded) add(f);
+  return result;
+}
+
+void finish_suppressions(FileFindings& f, const std::vector<bool>* used) {
+  const auto& entries = f.suppressions.entries;
+  const std::size_t n = entries.size();
+  std::vector<bool> keep(n);
+  for (std::size_t i = 0; i < n; ++i) keep[i] = used ? (*used)[i] : entries[i].used;
+  // The candidates: one finding per entry that hid nothing.
+  std::vector<Diagnostic> candidate(n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!keep[i])
+      candidate[i] =
+          unused_suppression(entries[i], (entries[i].selector.rules & f.rules.enabled).any());
+  // A suppression may hide unused-suppression findings too (`disable-file unused-suppression`);
+  // one that does is itself used. An entry never hides its own finding.
+  auto covers = [&](std::size_t j, const Diagnostic& d) {
+    const SuppressionEntry& e = entries[j];
+    return e.selector.rules.test(rule_index(d.rule)) && d.range.start.line >= e.first_line &&
+           d.range.start.line <= e.last_line;
+  };
+  std::vector<bool> hidden(n), hider(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (keep[i]) continue;
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i && covers(j, candidate[i])) {
+        hidden[i] = true;
+        hider[j] = true;
+      }
+  }
+  std::vector<Diagnostic> unused;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (keep[i] || hidden[i] || hider[i] || !f.rules.on(RuleId::UnusedSuppression)) continue;
+    candidate[i].severity = f.rules.level(RuleId::UnusedSuppression);
+    unused.push_back(std::move(candidate[i]));
+  }
+  if (unused.empty()) return;
+  f.diagnostics.insert(f.diagnostics.end(), std::make_move_iterator(unused.begin()),
+                       std::make_move_iterator(unused.end()));
+  sort_findings(f.diagnostics);
+}
+
+}  // namespace mgf::lint

@@ -1,0 +1,61 @@
+// The linting engine: one analysis of one input (with everything it includes), turned into the
+// findings a user sees under a configuration. mgflint calls it for every input, in parallel; the
+// language server calls it for an open document. Both therefore report exactly the same
+// diagnostics for the same text and configuration (ARCHITECTURE invariant 2).
+//
+// Steps, for the input and for each file it includes: the model's diagnostics (syntax,
+// references, semantics, physics, portability), the text rules (trailing blanks, line-end style),
+// fix data the model does not carry, then the rule table of that file (enabled rules, their
+// severities), then the file's inline suppressions. Unused suppressions are decided separately
+// (finish_suppressions) because a file included by several inputs may use a suppression in only
+// one of them.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "grammar/diagnostic.hpp"
+#include "grammar/model/file_source.hpp"
+#include "lint/config.hpp"
+#include "lint/suppressions.hpp"
+
+namespace mgf::lint {
+
+struct LintOptions {
+  const Config* config = nullptr;                     // required
+  const CommandLineSettings* command_line = nullptr;  // optional
+  bool from_stdin = false;  // the text is standard input (arrays cannot seek it)
+  std::string main_key;     // the input's FileSource key (for include cycles)
+};
+
+// The findings of one file of an analysis.
+struct FileFindings {
+  std::string path;       // as messages show it (the input's path as given)
+  std::string key;        // identity from the FileSource
+  std::string_view text;  // the file's content (owned by the caller or the FileSource)
+  bool is_input = false;  // the analysed input itself, not an included file
+  RuleTable rules;        // what was in force for this file
+  std::vector<Diagnostic> diagnostics;  // enabled, not suppressed, severity applied, in order
+  Suppressions suppressions;            // with `used` set by this analysis
+};
+
+struct LintResult {
+  std::vector<FileFindings> files;    // the input first, then included files in reading order
+  std::vector<std::string> problems;  // preload files that could not be read
+};
+
+// Lints `text`, the content of the input `path` ("" for standard input without a name), reading
+// includes and preloads through `files`. Never throws for any text.
+LintResult lint_text(const std::string& path, std::string_view text, model::FileSource& files,
+                     const LintOptions& options);
+
+// Appends the MGF601 findings for the suppressions of `f` that hid nothing (respecting `f.rules`
+// and the suppressions that name MGF601 themselves), keeping source order. `used` overrides the
+// entries' own flags when given (one flag per entry, for files shared by several analyses).
+void finish_suppressions(FileFindings& f, const std::vector<bool>* used = nullptr);
+
+// Sorts findings into source order (by start, stable for findings at the same place).
+void sort_findings(std::vector<Diagnostic>& diagnostics);
+
+}  // namespace mgf::lint

@@ -1,0 +1,180 @@
+#include "lint/inputs.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <system_error>
+
+#include "lint/glob.hpp"
+
+namespace mgf::lint {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string absolute_directory(const std::string& d) {
+  std::error_code ec;
+  fs::path p = fs::absolute(d.empty() ? fs::path(".") : fs::path(d), ec).lexically_normal();
+  std::string s = p.string();
+  while (s.size() > 1 && s.back() == '/') s.pop_back();
+  return s;
+}
+
+bool matches_any(const std::vector<std::string>& patterns, const std::string& relative) {
+  return std::any_of(patterns.begin(), patterns.end(),
+                     [&](const std::string& p) { return glob_match(p, relative); });
+}
+
+const std::vector<std::string>& file_patterns(const Config& c, const InputOptions& o) {
+  static const std::vector<std::string> kDefault = {"*.mgf"};
+  if (o.files) return *o.files;
+  return c.files ? *c.files : kDefault;
+}
+
+const std::vector<std::string>& exclude_patterns(const Config& c, const InputOptions& o) {
+  return o.exclude ? *o.exclude : c.exclude;
+}
+
+// Excluded by the patterns of `c`, matched against the path relative to the configuration's
+// directory (or, for a path outside it, relative to where the walk started).
+bool excluded(const Config& c, const InputOptions& o, const std::string& path,
+              const std::string& walk_relative) {
+  const auto& patterns = exclude_patterns(c, o);
+  if (patterns.empty()) return false;
+  std::string rel = relative_to(c.directory, path);
+  if (rel.empty()) rel = walk_relative;
+  return !rel.empty() && matches_any(patterns, rel);
+}
+
+}  // namespace
+
+bool is_vcs_directory(std::string_view name) {
+  static constexpr std::array kNames = {".git", ".hg", ".svn", ".bzr", "_darcs", "CVS"};
+  return std::find(kNames.begin(), kNames.end(), name) != kNames.end();
+}
+
+ConfigResolver::ConfigResolver(Mode mode, std::string fixed_path)
+    : mode_(mode), fixed_path_(std::move(fixed_path)) {}
+
+const Config* ConfigResolver::for_directory(const std::string& directory, ConfigError& error) {
+  if (mode_ == Mode::None) {
+    if (!defaults_) defaults_ = std::make_unique<Config>(default_config("."));
+    return defaults_.get();
+  }
+  if (mode_ == Mode::Fixed) {
+    if (!defaults_) {
+      ConfigResult r = load_config(fixed_path_);
+      if (!r.config) {
+        error = r.error;
+        return nullptr;
+      }
+      defaults_ = std::make_unique<Config>(std::move(*r.config));
+    }
+    return defaults_.get();
+  }
+  const std::string dir = absolute_directory(directory);
+  if (const auto it = by_directory_.find(dir); it != by_directory_.end()) return it->second;
+  const std::optional<std::string> file = find_config(dir);
+  const Config* config;
+  if (!file) {
+    if (!defaults_) defaults_ = std::make_unique<Config>(default_config("."));
+    config = defaults_.get();
+  } else if (const auto it = by_file_.find(*file); it != by_file_.end()) {
+    config = it->second.get();
+  } else {
+    ConfigResult r = load_config(*file);
+    if (!r.config) {
+      error = r.error;
+      return nullptr;
+    }
+    config = (by_file_[*file] = std::make_unique<Config>(std::move(*r.config))).get();
+  }
+  by_directory_[dir] = config;
+  return config;
+}
+
+ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputOptions& options,
+                             ConfigResolver& configs) {
+  ExpandedInputs out;
+  auto config_for = [&](const std::string& dir) -> const Config* {
+    ConfigError e;
+    const Config* c = configs.for_directory(dir, e);
+    if (!c && !out.config_error) out.config_error = e;
+    return c;
+  };
+  for (const std::string& in : paths) {
+    if (out.config_error) break;
+    if (in == "-") {
+      const std::string shown = options.stdin_filename.empty() ? "<stdin>" : options.stdin_filename;
+      const std::string dir = options.stdin_filename.empty()
+                                  ? std::string(".")
+                                  : fs::path(options.stdin_filename).parent_path().string();
+      const Config* c = config_for(dir);
+      if (!c) break;
+      if (options.force_exclude && !options.stdin_filename.empty() &&
+          excluded(*c, options, options.stdin_filename, ""))
+        continue;
+      out.files.push_back({"-", shown, c, std::nullopt});
+      continue;
+    }
+    std::error_code ec;
+    if (!fs::is_directory(in, ec)) {
+      // A file (or something missing, which lint_inputs reports when it cannot open it).
+      const Config* c = config_for(fs::path(in).parent_path().string());
+      if (!c) break;
+      if (options.force_exclude && excluded(*c, options, in, in)) continue;
+      out.files.push_back({in, in, c, std::nullopt});
+      continue;
+    }
+    // Walk the directory. Each folder's own nearest configuration decides its patterns, so a
+    // sub-project with its own .mgflint.json is walked by its rules.
+    std::vector<std::pair<std::string, const Config*>> found;
+    std::vector<std::pair<fs::path, std::string>> pending = {{fs::path(in), ""}};
+    while (!pending.empty() && !out.config_error) {
+      auto [dir, rel_dir] = pending.back();
+      pending.pop_back();
+      const Config* c = config_for(dir.string());
+      if (!c) break;
+      fs::directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec);
+      if (ec) {
+        out.errors.push_back(
+            fmt::format("{}: cannot list directory: {}", dir.string(), ec.message()));
+        continue;
+      }
+      for (; it != fs::directory_iterator(); it.increment(ec)) {
+        if (ec) {
+          out.errors.push_back(
+              fmt::format("{}: cannot list directory: {}", dir.string(), ec.message()));
+          break;
+        }
+        const std::string name = it->path().filename().string();
+        if ((name.size() > 1 && name[0] == '.') || is_vcs_directory(name)) continue;
+        const std::string rel = rel_dir.empty() ? name : rel_dir + "/" + name;
+        const std::string path = it->path().string();
+        std::error_code e2;
+        if (it->is_directory(e2) && !it->is_symlink(e2)) {
+          if (!excluded(*c, options, path, rel)) pending.emplace_back(it->path(), rel);
+          continue;
+        }
+        if (!it->is_regular_file(e2)) continue;
+        if (excluded(*c, options, path, rel)) continue;
+        std::string for_files = relative_to(c->directory, path);
+        if (for_files.empty()) for_files = rel;
+        if (!matches_any(file_patterns(*c, options), for_files)) continue;
+        found.emplace_back(path, nullptr);
+      }
+    }
+    if (out.config_error) break;
+    std::sort(found.begin(), found.end());
+    for (auto& [path, unused] : found) {
+      const Config* c = config_for(fs::path(path).parent_path().string());
+      if (!c) break;
+      out.files.push_back({path, path, c, std::nullopt});
+    }
+  }
+  return out;
+}
+
+}  // namespace mgf::lint

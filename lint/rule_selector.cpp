@@ -1,0 +1,102 @@
+#include "lint/rule_selector.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <vector>
+
+namespace mgf::lint {
+namespace {
+
+std::string upper(std::string_view s) {
+  std::string r(s);
+  for (char& c : r) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return r;
+}
+
+std::string lower(std::string_view s) {
+  std::string r(s);
+  for (char& c : r) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return r;
+}
+
+constexpr std::array kFamilies = {RuleFamily::Syntax,      RuleFamily::Reference,
+                                  RuleFamily::Semantics,   RuleFamily::Physics,
+                                  RuleFamily::Portability, RuleFamily::Style};
+
+// Levenshtein distance, for "did you mean" on misspelt rule names.
+std::size_t distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+RuleSet all_rules() {
+  RuleSet s;
+  for (const RuleInfo& r : rule_catalog()) s.set(rule_index(r.id));
+  return s;
+}
+
+std::optional<RuleSelector> parse_selector(std::string_view word) {
+  if (word.empty() || rule_catalog().size() > kMaxRules) return std::nullopt;
+  const std::string up = upper(word), low = lower(word);
+  if (low == "all") return RuleSelector{"all", all_rules()};
+  for (RuleFamily f : kFamilies)
+    if (low == family_name(f)) {
+      RuleSelector s{std::string(family_name(f)), {}};
+      for (const RuleInfo& r : rule_catalog())
+        if (r.family == f) s.rules.set(rule_index(r.id));
+      return s;
+    }
+  for (const RuleInfo& r : rule_catalog())
+    if (up == r.code || word == r.name)
+      return RuleSelector{std::string(r.code), RuleSet().set(rule_index(r.id))};
+  // A code prefix: "MGF" and one or two digits (a family, or a block of ten).
+  if (up.size() > 3 && up.size() < 6 && up.starts_with("MGF") &&
+      std::all_of(up.begin() + 3, up.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    RuleSelector s{up, {}};
+    for (const RuleInfo& r : rule_catalog())
+      if (r.code.starts_with(up)) s.rules.set(rule_index(r.id));
+    if (s.rules.any()) return s;
+  }
+  return std::nullopt;
+}
+
+std::string unknown_selector_message(std::string_view word) {
+  std::string best;
+  std::size_t best_distance = 3;
+  const std::string low = lower(word), up = upper(word);
+  for (const RuleInfo& r : rule_catalog()) {
+    if (const std::size_t d = distance(low, r.name); d < best_distance) {
+      best_distance = d;
+      best = r.name;
+    }
+    if (const std::size_t d = distance(up, r.code); d < best_distance) {
+      best_distance = d;
+      best = r.code;
+    }
+  }
+  for (RuleFamily f : kFamilies)
+    if (const std::size_t d = distance(low, family_name(f)); d < best_distance) {
+      best_distance = d;
+      best = family_name(f);
+    }
+  return fmt::format("unknown rule '{}'{}", word,
+                     best.empty() ? std::string(" (see mgflint --list-rules)")
+                                  : fmt::format("; did you mean '{}'?", best));
+}
+
+}  // namespace mgf::lint

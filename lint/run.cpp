@@ -1,0 +1,222 @@
+#include "lint/run.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <exception>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <thread>
+#include <unordered_set>
+
+#include "grammar/model/file_source.hpp"
+#include "lint/engine.hpp"
+#include "lint/fix.hpp"
+
+namespace mgf::lint {
+
+unsigned effective_jobs(unsigned jobs) {
+  if (jobs > 0) return jobs;
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw == 0 ? 1 : hw;
+}
+
+void parallel_for(const std::vector<std::size_t>& order, unsigned jobs,
+                  const std::function<void(std::size_t)>& f) {
+  const unsigned n = std::min<unsigned>(effective_jobs(jobs), static_cast<unsigned>(order.size()));
+  if (n <= 1) {
+    for (std::size_t i : order) f(i);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto worker = [&] {
+    for (std::size_t k; (k = next.fetch_add(1)) < order.size();) {
+      try {
+        f(order[k]);
+      } catch (...) {
+        std::lock_guard lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = order.size();  // stop handing out work
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  threads.reserve(n - 1);
+  for (unsigned t = 1; t < n; ++t) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+namespace {
+
+LintOptions options_for(const InputFile& in, const RunOptions& options) {
+  LintOptions lo;
+  lo.config = in.config;
+  lo.command_line = options.command_line;
+  lo.from_stdin = in.path == "-";
+  lo.main_key = lo.from_stdin ? in.shown : DiskFileSource::key_for(in.path);
+  return lo;
+}
+
+// Standard input without --stdin-filename resolves its includes against the current
+// directory, as the reference does for a file given without a directory.
+std::string analysis_name(const InputFile& in) {
+  return in.path == "-" && in.shown == "<stdin>" ? std::string() : in.shown;
+}
+
+// A guess at how long an input takes, only to schedule the costly ones first (a costly input
+// started last leaves the other threads idle at the end of the run). The model's work grows with
+// the text it reads, and a scene that includes a library a hundred times reads it a hundred times
+// (with transforms): so the input's size plus the sizes of the files its `i` lines name, counted
+// once per line. Includes of includes are not followed; the guess needs only to rank inputs.
+std::uint64_t estimated_cost(std::string_view text, const std::string& path,
+                             std::map<std::string, std::uint64_t>& sizes) {
+  std::uint64_t cost = text.size();
+  const std::string dir(model::directory_of(path));
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
+    if (i + 2 < text.size() && text[i] == 'i' && (text[i + 1] == ' ' || text[i + 1] == '\t')) {
+      std::size_t b = i + 2;
+      while (b < text.size() && (text[b] == ' ' || text[b] == '\t')) ++b;
+      std::size_t e = b;
+      while (e < text.size() && !std::isspace(static_cast<unsigned char>(text[e]))) ++e;
+      if (e > b) {
+        const std::string word(text.substr(b, e - b));
+        const std::string target = word[0] == '/' ? word : dir + word;
+        auto [it, fresh] = sizes.try_emplace(target, 0);
+        if (fresh) {
+          std::error_code ec;
+          const auto n = std::filesystem::file_size(target, ec);
+          it->second = ec ? 0 : n;
+        }
+        cost += it->second;
+      }
+    }
+    const std::size_t nl = text.find_first_of("\n\r", i);
+    if (nl == std::string_view::npos) break;
+    i = nl + 1;
+  }
+  return cost;
+}
+
+// Opens every input (cheap: files are mapped, not read) and returns the readable ones in the
+// order to start them: the costliest first.
+std::vector<std::size_t> open_inputs(const std::vector<InputFile>& inputs,
+                                     std::vector<std::unique_ptr<SourceFile>>& sources,
+                                     std::vector<std::string>& errors) {
+  std::vector<std::size_t> order;
+  sources.resize(inputs.size());
+  errors.resize(inputs.size());
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    auto source = std::make_unique<SourceFile>();
+    std::string problem;
+    if (inputs[i].content) {
+      source->assign(*inputs[i].content);
+    } else if (!source->open(inputs[i].path, problem)) {
+      errors[i] = fmt::format("{}: {}", inputs[i].shown, problem);
+      continue;
+    }
+    sources[i] = std::move(source);
+    order.push_back(i);
+  }
+  std::vector<std::uint64_t> cost(inputs.size(), 0);
+  std::map<std::string, std::uint64_t> sizes;
+  for (std::size_t i : order)
+    cost[i] = estimated_cost(sources[i]->text(),
+                             inputs[i].path == "-" ? std::string() : inputs[i].path, sizes);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  return order;
+}
+
+}  // namespace
+
+std::vector<FixedInput> fix_inputs(const std::vector<InputFile>& inputs, DiskFileSource& disk,
+                                   const RunOptions& options) {
+  std::vector<FixedInput> out(inputs.size());
+  std::vector<std::unique_ptr<SourceFile>> sources;
+  std::vector<std::string> errors;
+  const std::vector<std::size_t> order = open_inputs(inputs, sources, errors);
+  for (std::size_t i = 0; i < inputs.size(); ++i) out[i].error = std::move(errors[i]);
+  parallel_for(order, options.jobs, [&](std::size_t i) {
+    const FixOutcome f = fix_text(analysis_name(inputs[i]), sources[i]->text(), disk,
+                                  options_for(inputs[i], options));
+    out[i].read = true;
+    out[i].before = sources[i]->text();
+    out[i].after = f.text;
+    out[i].fixes = f.fixes;
+  });
+  return out;
+}
+
+RunResult lint_inputs(const std::vector<InputFile>& inputs, DiskFileSource& disk,
+                      const RunOptions& options) {
+  RunResult run;
+  struct Slot {
+    std::string error;
+    bool read = false;
+    LintResult result;
+  };
+  std::vector<Slot> slots(inputs.size());
+  std::vector<std::string> errors;
+  const std::vector<std::size_t> order = open_inputs(inputs, run.sources, errors);
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    slots[i].error = std::move(errors[i]);
+    slots[i].read = run.sources[i] != nullptr;
+  }
+
+  parallel_for(order, options.jobs, [&](std::size_t i) {
+    const std::string name = analysis_name(inputs[i]);
+    slots[i].result =
+        lint_text(name, run.sources[i]->text(), disk, options_for(inputs[i], options));
+    if (name.empty() && !slots[i].result.files.empty())
+      slots[i].result.files.front().path = inputs[i].shown;
+  });
+
+  // Suppressions of files seen by several analyses: used if any analysis used them.
+  std::map<std::string, std::vector<bool>> used;
+  for (const Slot& s : slots)
+    for (const FileFindings& f : s.result.files) {
+      const auto& entries = f.suppressions.entries;
+      if (entries.empty()) continue;
+      auto [it, fresh] = used.try_emplace(f.key, entries.size(), false);
+      if (it->second.size() != entries.size()) continue;  // the file changed between reads
+      for (std::size_t k = 0; k < entries.size(); ++k)
+        if (entries[k].used) it->second[k] = true;
+    }
+
+  std::unordered_set<std::string> reported;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    Slot& s = slots[i];
+    if (!s.error.empty()) run.errors.push_back(std::move(s.error));
+    if (!s.read) continue;
+    run.checked.push_back(inputs[i].shown);
+    for (const std::string& p : s.result.problems) run.errors.push_back(p);
+    for (FileFindings& f : s.result.files) {
+      if (const auto it = used.find(f.key);
+          it != used.end() && it->second.size() == f.suppressions.entries.size())
+        finish_suppressions(f, &it->second);
+      else
+        finish_suppressions(f);
+      ReportedFile out{f.path, f.text, {}};
+      for (Diagnostic& d : f.diagnostics)
+        if (reported
+                .insert(fmt::format("{}\x1f{}\x1f{}\x1f{}", f.key, d.range.start.offset,
+                                    rule_info(d.rule).code, d.message))
+                .second)
+          out.diagnostics.push_back(std::move(d));
+      if (!out.diagnostics.empty()) run.files.push_back(std::move(out));
+    }
+  }
+  return run;
+}
+
+}  // namespace mgf::lint

@@ -1,0 +1,124 @@
+#include "lint/text_rules.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <string>
+
+#include "grammar/syntax/lexical.hpp"
+
+namespace mgf::lint {
+namespace {
+
+enum class End : std::uint8_t { None, Lf, CrLf, Cr };
+
+struct PhysicalLine {
+  std::uint32_t number;  // 0-based
+  std::uint32_t begin;   // offset of the first byte
+  std::uint32_t end;     // offset of the line end (or of the end of the text)
+  End kind;
+};
+
+// Calls f(line) for every physical line, as the scanner splits them (LF, CR LF, lone CR).
+template <typename F>
+void for_each_line(std::string_view text, F&& f) {
+  std::uint32_t number = 0, begin = 0;
+  const auto size = static_cast<std::uint32_t>(text.size());
+  std::uint32_t i = 0;
+  while (i < size) {
+    const char c = text[i];
+    if (c != '\n' && c != '\r') {
+      ++i;
+      continue;
+    }
+    End kind = c == '\n' ? End::Lf : (i + 1 < size && text[i + 1] == '\n' ? End::CrLf : End::Cr);
+    f(PhysicalLine{number, begin, i, kind});
+    i += kind == End::CrLf ? 2 : 1;
+    begin = i;
+    ++number;
+  }
+  if (begin < size) f(PhysicalLine{number, begin, size, End::None});
+}
+
+Position at(const PhysicalLine& l, std::uint32_t offset) {
+  return {l.number, offset - l.begin, offset};
+}
+
+std::string_view end_name(End e) {
+  switch (e) {
+    case End::Lf:
+      return "LF";
+    case End::CrLf:
+      return "CR LF";
+    case End::Cr:
+      return "CR";
+    case End::None:
+      break;
+  }
+  return "none";
+}
+
+std::uint32_t end_length(End e) {
+  return e == End::CrLf ? 2 : e == End::None ? 0 : 1;
+}
+
+}  // namespace
+
+void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& out) {
+  Diagnostic style_finding;
+  std::uint32_t wrong[4] = {0, 0, 0, 0};
+  for_each_line(text, [&](const PhysicalLine& l) {
+    std::uint32_t j = l.end;
+    while (j > l.begin && syntax::is_blank(static_cast<unsigned char>(text[j - 1]))) --j;
+    // Blanks after a backslash make it a stray backslash (MGF115); deleting them would turn it
+    // into a continuation and change what the file means.
+    if (j < l.end && !(j > l.begin && text[j - 1] == '\\')) {
+      Diagnostic d = make_diagnostic(RuleId::TrailingWhitespace, {at(l, j), at(l, l.end)},
+                                     fmt::format("{} trailing blank{} at the end of the line",
+                                                 l.end - j, l.end - j == 1 ? "" : "s"));
+      d.fix.push_back({d.range, ""});
+      out.push_back(std::move(d));
+    }
+    if (style == LineEnds::Any || l.kind == End::None) return;
+    const bool continued = l.end > l.begin && text[l.end - 1] == '\\';
+    // What this line end should be. With CR LF, a continuation keeps LF: Radiance's parser joins
+    // lines only across `\` LF (MGF502 crlf-continuation), so a `\` CR LF is left to that rule.
+    End want = style == LineEnds::Lf ? End::Lf : End::CrLf;
+    if (style == LineEnds::CrLf && continued) {
+      if (l.kind == End::CrLf) return;
+      want = End::Lf;
+    }
+    if (l.kind == want) return;
+    const Range r{at(l, l.end), at(l, l.end + end_length(l.kind))};
+    if (wrong[0] + wrong[1] + wrong[2] + wrong[3] == 0)
+      style_finding = make_diagnostic(RuleId::LineEndStyle, r, "");
+    ++wrong[static_cast<int>(l.kind)];
+    style_finding.fix.push_back({r, want == End::Lf ? "\n" : "\r\n"});
+  });
+  const std::uint32_t total = wrong[1] + wrong[2] + wrong[3];
+  if (total == 0) return;
+  std::string kinds;
+  for (End e : {End::Lf, End::CrLf, End::Cr}) {
+    const std::uint32_t n = wrong[static_cast<int>(e)];
+    if (n == 0) continue;
+    if (!kinds.empty()) kinds += ", ";
+    kinds += fmt::format("{} {}", n, end_name(e));
+  }
+  style_finding.message = fmt::format(
+      "{} line end{} do{} not match the configured style {} ({}){}", total, total == 1 ? "" : "s",
+      total == 1 ? "es" : "", style == LineEnds::Lf ? "LF" : "CR LF", kinds,
+      style == LineEnds::CrLf ? "; continuation lines keep LF" : "");
+  out.push_back(std::move(style_finding));
+}
+
+void add_text_fixes(std::string_view text, std::vector<Diagnostic>& diagnostics) {
+  Diagnostic* cr = nullptr;
+  for (Diagnostic& d : diagnostics)
+    if (d.rule == RuleId::CrLineEnd && d.fix.empty()) cr = &d;
+  if (!cr) return;
+  for_each_line(text, [&](const PhysicalLine& l) {
+    if (l.kind == End::Cr) cr->fix.push_back({{at(l, l.end), at(l, l.end + 1)}, "\n"});
+  });
+}
+
+}  // namespace mgf::lint
