@@ -142,7 +142,10 @@ class TreeBuilder {
     if (const auto colon = what.find(": ", what.find("parse error")); colon != std::string::npos)
       what.erase(0, colon + 2);
     error_ = what;
-    error_offset_ = consumed() == 0 ? 0 : consumed() - 1;
+    // The culprit is the last character read, or the end of the text when that is the problem.
+    error_offset_ = consumed() == text_.size() && what.find("end of input") != std::string::npos
+                        ? text_.size()
+                        : consumed() == 0 ? 0 : consumed() - 1;
     return false;
   }
 

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <iterator>
 
+#include <fmt/format.h>
+
 #include "grammar/model/model.hpp"
+#include "grammar/quoted.hpp"
 #include "lint/text_rules.hpp"
 
 namespace mgf::lint {
@@ -14,6 +17,40 @@ void sort_findings(std::vector<Diagnostic>& diagnostics) {
                      return a.range.start.offset < b.range.start.offset;
                    });
 }
+
+namespace {
+
+// include-has-errors (MGF308) is decided by the model from the rules' default severities. Under a
+// configuration that turns an included file's errors off (or into warnings), the finding would
+// name errors the user never sees: so it is recounted from what is reported in that file, and
+// dropped when nothing is left. Deepest files first, so that a recount propagates up a chain of
+// includes (files are in reading order: an includer comes before what it includes).
+void recount_include_errors(std::vector<FileFindings>& files) {
+  for (std::size_t k = files.size(); k-- > 0;) {
+    FileFindings& f = files[k];
+    std::erase_if(f.diagnostics, [&](Diagnostic& d) {
+      if (d.rule != RuleId::IncludeHasErrors || d.related.empty()) return false;
+      const auto target = std::find_if(files.begin(), files.end(), [&](const FileFindings& g) {
+        return !g.is_input && g.path == d.related.front().file;
+      });
+      if (target == files.end()) return false;
+      const Diagnostic* first = nullptr;
+      std::size_t errors = 0;
+      for (const Diagnostic& e : target->diagnostics)
+        if (e.severity == Severity::Error && ++errors == 1) first = &e;
+      if (errors == 0) return true;
+      const std::string_view word = f.text.substr(d.range.start.offset,
+                                                  d.range.end.offset - d.range.start.offset);
+      d.message = fmt::format("included file {} has {} error{}", mgf::quoted(word), errors,
+                              errors == 1 ? "" : "s");
+      d.related.front().range = first->range;
+      d.related.front().message = first->message;
+      return false;
+    });
+  }
+}
+
+}  // namespace
 
 LintResult lint_text(const std::string& path, std::string_view text, model::FileSource& files,
                      const LintOptions& options) {
@@ -58,6 +95,7 @@ LintResult lint_text(const std::string& path, std::string_view text, model::File
   add(m.main_file);
   for (model::FileId f = 0; f < m.files.size(); ++f)
     if (f != m.main_file && !m.files[f].preloaded) add(f);
+  recount_include_errors(result.files);
   return result;
 }
 

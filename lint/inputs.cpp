@@ -45,7 +45,12 @@ bool excluded(const Config& c, const InputOptions& o, const std::string& path,
   if (patterns.empty()) return false;
   std::string rel = relative_to(c.directory, path);
   if (rel.empty()) rel = walk_relative;
-  return !rel.empty() && matches_any(patterns, rel);
+  if (rel.empty()) return false;
+  // A file is excluded when its path or the path of a folder above it matches (`build` excludes
+  // `build/c.mgf`), as when the walk prunes the folder.
+  for (std::size_t slash = rel.find('/'); slash != std::string::npos; slash = rel.find('/', slash + 1))
+    if (matches_any(patterns, rel.substr(0, slash))) return true;
+  return matches_any(patterns, rel);
 }
 
 }  // namespace

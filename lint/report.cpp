@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
 
 namespace mgf::lint {
 namespace {
@@ -153,8 +154,10 @@ std::string github_annotation(std::string_view path, const Diagnostic& d) {
                                                                      : "notice";
   // GitHub's columns are 1-based and the end column inclusive; columns may only be given for an
   // annotation on a single line.
-  std::string out =
-      fmt::format("::{} file={},line={}", command, escape_data(path, true), d.range.start.line + 1);
+  // GitHub resolves the path against the repository root: `./a.mgf` must be given as `a.mgf`.
+  const std::string normal = std::filesystem::path(path).lexically_normal().generic_string();
+  std::string out = fmt::format("::{} file={},line={}", command, escape_data(normal, true),
+                                d.range.start.line + 1);
   if (d.range.end.line > d.range.start.line) {
     fmt::format_to(std::back_inserter(out), ",endLine={}", d.range.end.line + 1);
   } else {

@@ -198,10 +198,14 @@ Suppressions parse_suppressions(std::string_view text) {
 }
 
 Diagnostic unused_suppression(const SuppressionEntry& e, bool enabled) {
+  if (e.kind == DirectiveKind::DisableNextLine && e.first_line > e.last_line)
+    return make_diagnostic(
+        RuleId::UnusedSuppression, e.range,
+        fmt::format("this suppression of {} hides nothing: no line follows it", e.selector.text));
   std::string where;
   switch (e.kind) {
     case DirectiveKind::DisableNextLine:
-      where = e.first_line > e.last_line ? "no line follows it" : "on the next line";
+      where = "on the next line";
       break;
     case DirectiveKind::Disable:
       where = "in its range";

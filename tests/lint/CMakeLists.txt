@@ -1,9 +1,13 @@
 mgf_unit_test(report_test report_test.cpp LIBS mgf_lint)
 mgf_unit_test(options_test options_test.cpp LIBS mgf_lint)
 mgf_unit_test(catalog_doc_test catalog_doc_test.cpp LIBS mgf_lint)
+find_package(nlohmann_json 3.11 REQUIRED)
+mgf_unit_test(lint_library_test config_test.cpp fix_test.cpp glob_test.cpp
+              machine_report_test.cpp rule_selector_test.cpp run_test.cpp suppressions_test.cpp
+              text_rules_test.cpp LIBS mgf_lint nlohmann_json::nlohmann_json)
 
 set(examples ${MGF_SOURCE_ROOT}/tests/examples)
-foreach(format gcc text)
+foreach(format gcc text json sarif github diff statistics)
   add_test(NAME golden.examples.${format}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.sh $<TARGET_FILE:mgflint> ${examples} ${format})
   set_tests_properties(golden.examples.${format} PROPERTIES LABELS golden TIMEOUT 60)

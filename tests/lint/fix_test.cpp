@@ -1,0 +1,178 @@
+// Fixes: every fixable rule's fix yields a file that re-lints without that finding, and changes
+// nothing else; conflicting fixes; atomic writes; unified diffs.
+#include "lint/fix.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "tests/lint/lint_fixture.hpp"
+#include "tests/support/diagnostics_matchers.hpp"
+
+namespace mgf::lint {
+namespace {
+
+struct RoundTrip {
+  std::string fixed;
+  test::Findings before, after;
+};
+
+RoundTrip round_trip(const std::string& text, const std::string& config_json = "{}") {
+  const Config c = test::config_from(config_json);
+  model::MemoryFileSource files;
+  LintOptions o;
+  o.config = &c;
+  o.main_key = "/project/m.mgf";
+  RoundTrip r;
+  r.before = test::lint(files, "/project/m.mgf", text, c).findings;
+  r.fixed = fix_text("/project/m.mgf", text, files, o).text;
+  r.after = test::lint(files, "/project/m.mgf", r.fixed, c).findings;
+  return r;
+}
+
+bool has_rule(const test::Findings& f, std::string_view code) {
+  return std::any_of(f.begin(), f.end(), [&](const std::string& s) { return s.starts_with(code); });
+}
+
+// Each fixable rule with a text that triggers it, the exact fixed text, and the configuration
+// that enables it.
+struct FixCase {
+  const char* code;
+  std::string text;
+  std::string fixed;
+  std::string config = "{}";
+};
+
+TEST(Fix, EveryFixableRuleHasARoundTripCase) {
+  const std::vector<FixCase> cases = {
+      {"MGF114", "#reception area\nv a =\n", "# reception area\nv a =\n"},
+      {"MGF501", "v a =\rp 0 0 0\rf a a a\r", "v a =\np 0 0 0\nf a a a\n"},
+      {"MGF502", "c x =\r\ncspec 380 780 1 2 \\\r\n  3 4\r\n",
+       "c x =\r\ncspec 380 780 1 2 \\\n  3 4\r\n"},
+      {"MGF603", "v a = \t\n\tp 0 0 0  \n", "v a =\n\tp 0 0 0\n"},
+      {"MGF604", "v a =\r\n\tp 0 0 0\r\n", "v a =\n\tp 0 0 0\n", R"({"line-ends": "lf"})"},
+      {"MGF604", "v a =\n\tp 0 0 \\\n 0\n", "v a =\r\n\tp 0 0 \\\n 0\r\n",
+       R"({"line-ends": "crlf"})"},
+  };
+  std::set<std::string> covered;
+  for (const FixCase& c : cases) {
+    const RoundTrip r = round_trip(c.text, c.config);
+    EXPECT_TRUE(has_rule(r.before, c.code)) << c.code << " not triggered";
+    EXPECT_FALSE(has_rule(r.after, c.code)) << c.code << " still reported after the fix";
+    EXPECT_EQ(r.fixed, c.fixed) << c.code;
+    covered.insert(c.code);
+  }
+  for (const RuleInfo& r : rule_catalog())
+    if (r.fixable) {
+      EXPECT_TRUE(covered.count(std::string(r.code))) << r.code << " has no fix test";
+    }
+}
+
+TEST(Fix, EveryOtherByteIsPreserved) {
+  // Binary junk, non-ASCII, NUL, unknown entities: only the trailing blank goes.
+  const std::string text = std::string("# \xc3\xa9t\xc3\xa9 \nfoo \x01 bar\n") + std::string(1, '\0') +
+                           "x\nsph a 1\n";
+  const RoundTrip r = round_trip(text);
+  std::string expected = text;
+  expected.erase(expected.find(" \n"), 1);
+  EXPECT_EQ(r.fixed, expected);
+}
+
+TEST(Fix, SeveralRoundsUntilStable) {
+  // `#x ` needs the comment fix and the trailing-blank fix; CR-only line ends with a CR LF
+  // continuation style request overlap with cr-line-end: everything converges.
+  EXPECT_EQ(round_trip("#x  \n").fixed, "# x\n");
+  const RoundTrip r = round_trip("v a =\r\tp 0 0 0 \r", R"({"line-ends": "lf"})");
+  EXPECT_EQ(r.fixed, "v a =\n\tp 0 0 0\n");
+  EXPECT_EQ(r.after, (test::Findings{"MGF205@1:3"}));  // the unused vertex has no fix
+}
+
+TEST(Fix, SuppressedAndDisabledFindingsAreNotFixed) {
+  EXPECT_EQ(round_trip("# mgflint: disable-next-line MGF603\np 0 0 0 \n").fixed,
+            "# mgflint: disable-next-line MGF603\np 0 0 0 \n");
+  EXPECT_EQ(round_trip("p 0 0 0 \n", R"({"ignore": ["trailing-whitespace"]})").fixed, "p 0 0 0 \n");
+}
+
+TEST(Fix, OverlappingFixesAreAppliedOneAtATime) {
+  std::vector<Diagnostic> d(3);
+  d[0].fix = {{{{0, 1, 1}, {0, 3, 3}}, "X"}};
+  d[1].fix = {{{{0, 2, 2}, {0, 4, 4}}, "Y"}};        // overlaps the first: skipped
+  d[2].fix = {{{{0, 5, 5}, {0, 5, 5}}, "Z"}, {{{0, 0, 0}, {0, 0, 0}}, "<"}};
+  std::string out;
+  EXPECT_EQ(apply_fixes("abcdefg", d, out), 2u);
+  EXPECT_EQ(out, "<aXdeZfg");
+  // An edit beyond the text is never applied.
+  std::vector<Diagnostic> bad(1);
+  bad[0].fix = {{{{0, 5, 5}, {0, 9, 9}}, ""}};
+  EXPECT_EQ(apply_fixes("abc", bad, out), 0u);
+  EXPECT_EQ(out, "abc");
+}
+
+TEST(Fix, IncludedFilesAreNotChanged) {
+  model::MemoryFileSource files;
+  files.add("/project/lib.mgf", "#lib  \n");
+  const Config c = default_config("/project");
+  LintOptions o;
+  o.config = &c;
+  const FixOutcome f = fix_text("/project/m.mgf", "i lib.mgf \n", files, o);
+  EXPECT_EQ(f.text, "i lib.mgf\n");
+  EXPECT_EQ(f.fixes, 1u);
+}
+
+TEST(Fix, WriteAtomicallyKeepsModeAndSymlinks) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("mgflint-fix-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path target = dir / "real.mgf", link = dir / "link.mgf";
+  std::ofstream(target) << "old\n";
+  ::chmod(target.c_str(), 0640);
+  fs::create_symlink("real.mgf", link);
+  std::string error;
+  ASSERT_TRUE(write_atomically(link.string(), "new\n", error)) << error;
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(mgf::test::read_file(target.string()), "new\n");
+  struct stat st {};
+  ASSERT_EQ(::stat(target.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0640u);
+  // No temporary file is left behind.
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 2u);
+  EXPECT_FALSE(write_atomically((dir / "missing.mgf").string(), "x", error));
+  EXPECT_NE(error.find("cannot resolve"), std::string::npos) << error;
+  fs::remove_all(dir);
+}
+
+TEST(Diff, UnifiedFormatWithContext) {
+  const std::string before = "1\n2\n3\n4 \n5\n6\n7\n8\n9\n10\n11\n12\n13 \n14\n";
+  const std::string after = "1\n2\n3\n4\n5\n6\n7\n8\n9\n10\n11\n12\n13\n14\n";
+  EXPECT_EQ(unified_diff(before, after, "m.mgf"),
+            "--- m.mgf\n+++ m.mgf\n"
+            "@@ -1,7 +1,7 @@\n 1\n 2\n 3\n-4 \n+4\n 5\n 6\n 7\n"
+            "@@ -10,5 +10,5 @@\n 10\n 11\n 12\n-13 \n+13\n 14\n");
+  EXPECT_EQ(unified_diff("a", "a", "x"), "");
+}
+
+TEST(Diff, CloseChangesShareAHunkAndAMissingFinalNewlineIsMarked) {
+  EXPECT_EQ(unified_diff("a \nb\nc \n", "a\nb\nc\n", "f"),
+            "--- f\n+++ f\n@@ -1,3 +1,3 @@\n-a \n+a\n b\n-c \n+c\n");
+  EXPECT_EQ(unified_diff("x\ny ", "x\ny", "f"),
+            "--- f\n+++ f\n@@ -1,2 +1,2 @@\n x\n-y \n\\ No newline at end of file\n+y\n\\ No newline at "
+            "end of file\n");
+}
+
+TEST(Diff, LinesThatSplit) {
+  // A CR-only file is one line for diff; after the fix it has three.
+  EXPECT_EQ(unified_diff("a\rb\rc\r", "a\nb\nc\n", "f"),
+            "--- f\n+++ f\n@@ -1 +1,3 @@\n-a\rb\rc\r\n\\ No newline at end of file\n+a\n+b\n+c\n");
+  EXPECT_EQ(unified_diff("k\na\rb\nz\n", "k\na\nb\nz\n", "f"),
+            "--- f\n+++ f\n@@ -1,3 +1,4 @@\n k\n-a\rb\n+a\n+b\n z\n");
+}
+
+}  // namespace
+}  // namespace mgf::lint

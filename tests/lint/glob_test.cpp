@@ -1,0 +1,63 @@
+// Path patterns of `files`, `exclude` and `overrides`.
+#include "lint/glob.hpp"
+
+#include <gtest/gtest.h>
+
+namespace mgf::lint {
+namespace {
+
+TEST(Glob, PatternsWithoutSlashMatchTheNameAtAnyDepth) {
+  EXPECT_TRUE(glob_match("*.mgf", "a.mgf"));
+  EXPECT_TRUE(glob_match("*.mgf", "lib/deep/a.mgf"));
+  EXPECT_FALSE(glob_match("*.mgf", "a.mgf.bak"));
+  EXPECT_FALSE(glob_match("*.mgf", "a.MGF"));  // case-sensitive
+  EXPECT_TRUE(glob_match("build", "x/build"));
+  EXPECT_TRUE(glob_match("build/", "build"));  // a trailing slash is ignored
+}
+
+TEST(Glob, PatternsWithSlashAreAnchored) {
+  EXPECT_TRUE(glob_match("lib/*.mgf", "lib/a.mgf"));
+  EXPECT_FALSE(glob_match("lib/*.mgf", "x/lib/a.mgf"));
+  EXPECT_FALSE(glob_match("lib/*.mgf", "lib/sub/a.mgf"));  // * stops at '/'
+  EXPECT_TRUE(glob_match("/lib/*.mgf", "lib/a.mgf"));
+  EXPECT_TRUE(glob_match("./lib/*.mgf", "lib/a.mgf"));
+}
+
+TEST(Glob, GlobstarCrossesDirectories) {
+  EXPECT_TRUE(glob_match("**/*.mgf", "a.mgf"));  // `**/` may match no directory
+  EXPECT_TRUE(glob_match("**/*.mgf", "x/y/a.mgf"));
+  EXPECT_TRUE(glob_match("lib/**", "lib/a/b.mgf"));
+  EXPECT_FALSE(glob_match("lib/**", "lib"));
+  EXPECT_TRUE(glob_match("lib/**/tile.mgf", "lib/tile.mgf"));
+  EXPECT_TRUE(glob_match("lib/**/tile.mgf", "lib/a/b/tile.mgf"));
+  EXPECT_FALSE(glob_match("lib/**/tile.mgf", "lib/a/b/tiles.mgf"));
+}
+
+TEST(Glob, QuestionMarksClassesAndEscapes) {
+  EXPECT_TRUE(glob_match("scene?.mgf", "scene1.mgf"));
+  EXPECT_FALSE(glob_match("scene?.mgf", "scene12.mgf"));
+  EXPECT_FALSE(glob_match("a?b", "a/b"));
+  EXPECT_TRUE(glob_match("design[0-9].mgf", "design4.mgf"));
+  EXPECT_FALSE(glob_match("design[0-9].mgf", "designx.mgf"));
+  EXPECT_TRUE(glob_match("design[!0-9].mgf", "designx.mgf"));
+  EXPECT_TRUE(glob_match("[[]x", "[x"));
+  EXPECT_TRUE(glob_match("a[", "a["));  // an unclosed bracket is literal
+  EXPECT_TRUE(glob_match("\\*.mgf", "*.mgf"));
+  EXPECT_FALSE(glob_match("\\*.mgf", "a.mgf"));
+}
+
+TEST(Glob, StarsBacktrack) {
+  EXPECT_TRUE(glob_match("*a*b*c", "xxaxxbxxc"));
+  EXPECT_FALSE(glob_match("*a*b*c", "xxaxxcxxb"));
+  EXPECT_TRUE(glob_match("*.tar.gz", "x.tar.tar.gz"));
+}
+
+TEST(Glob, RelativeTo) {
+  EXPECT_EQ(relative_to("/p", "/p/lib/a.mgf"), "lib/a.mgf");
+  EXPECT_EQ(relative_to("/p/", "/p/./lib/../a.mgf"), "a.mgf");
+  EXPECT_EQ(relative_to("/p", "/q/a.mgf"), "");
+  EXPECT_EQ(relative_to("/p", "/p"), "");
+}
+
+}  // namespace
+}  // namespace mgf::lint

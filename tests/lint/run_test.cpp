@@ -1,0 +1,187 @@
+// The engine under configuration, and runs over many inputs: findings in included files,
+// per-path overrides, suppressions in shared includes, and output independent of the number of
+// threads.
+#include "lint/run.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "lint/inputs.hpp"
+#include "lint/machine_report.hpp"
+#include "tests/lint/lint_fixture.hpp"
+
+namespace mgf::lint {
+namespace {
+
+namespace fs = std::filesystem;
+using test::Findings;
+
+TEST(Engine, ConfiguredSeveritiesReplaceTheDefaults) {
+  model::MemoryFileSource files;
+  const Config c = test::config_from(R"({"rules": {"MGF101": "error", "MGF102": "hint"}})");
+  const auto l = test::lint(files, "/project/m.mgf", "Sph a 1\np 0 0\n", c);
+  ASSERT_EQ(l.findings, (Findings{"MGF101@1:1", "MGF102@2:1"}));
+  EXPECT_EQ(l.result.files[0].diagnostics[0].severity, Severity::Error);
+  EXPECT_EQ(l.result.files[0].diagnostics[1].severity, Severity::Hint);
+}
+
+TEST(Engine, IncludedFilesGetTheirOwnOverridesAndSuppressions) {
+  model::MemoryFileSource files;
+  files.add("/project/lib/a.mgf", "Sph a 1\n# mgflint: disable-next-line MGF101\nSph a 2\np 0 0\n");
+  const Config c = test::config_from(R"({"overrides": [{"files": ["lib/*"], "ignore": ["MGF102"]}]})");
+  const auto l = test::lint(files, "/project/m.mgf", "i lib/a.mgf\np 0 0\n", c);
+  // The include's MGF102 is ignored there, so the include has no errors left to report.
+  EXPECT_EQ(l.findings, (Findings{"MGF102@2:1", "/project/lib/a.mgf|MGF101@1:1"}));
+  // Without the override it does, and then the include line says so.
+  const auto plain = test::lint(files, "/project/m.mgf", "i lib/a.mgf\n", default_config("/project"));
+  EXPECT_EQ(plain.findings, (Findings{"MGF308@1:3", "/project/lib/a.mgf|MGF101@1:1",
+                                      "/project/lib/a.mgf|MGF102@4:1"}));
+}
+
+TEST(Engine, IncludeSearchPath) {
+  model::MemoryFileSource files;
+  files.add("/project/shared/tile.mgf", "v a =\n");
+  const Config c = test::config_from(R"({"include-path": ["shared"]})");
+  const auto found = test::lint(files, "/project/scenes/m.mgf", "i tile.mgf\n", c);
+  EXPECT_EQ(found.findings, (Findings{"/project/shared/tile.mgf|MGF205@1:3"}));
+  const auto missing = test::lint(files, "/project/scenes/m.mgf", "i other.mgf\n", c);
+  ASSERT_EQ(missing.findings, (Findings{"MGF305@1:3"}));
+  EXPECT_NE(missing.result.files[0].diagnostics[0].message.find("(also searched 1 include directory)"),
+            std::string::npos)
+      << missing.result.files[0].diagnostics[0].message;
+}
+
+class RunTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() / ("mgflint-run-" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  void write(const std::string& relative, const std::string& text) {
+    const fs::path p = root_ / relative;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << text;
+  }
+
+  // Expands and lints `paths` (relative to the root) with `jobs` threads; findings as
+  // "file|CODE@line:col" with files relative to the root.
+  Findings run(std::vector<std::string> paths, unsigned jobs, InputOptions io = {}) {
+    for (std::string& p : paths) p = (root_ / p).string();
+    ConfigResolver configs(ConfigResolver::Mode::Discover);
+    ExpandedInputs in = expand_inputs(paths, io, configs);
+    EXPECT_FALSE(in.config_error) << in.config_error->to_string();
+    DiskFileSource disk;
+    RunOptions ro;
+    ro.jobs = jobs;
+    const RunResult r = lint_inputs(in.files, disk, ro);
+    Findings out;
+    for (const ReportedFile& f : r.files)
+      for (const Diagnostic& d : f.diagnostics)
+        out.push_back(fs::path(f.path).lexically_normal().lexically_relative(root_).generic_string() +
+                      "|" +
+                      std::string(rule_info(d.rule).code) + "@" +
+                      std::to_string(d.range.start.line + 1) + ":" +
+                      std::to_string(d.range.start.column + 1));
+    checked_ = r.checked;
+    return out;
+  }
+
+  fs::path root_;
+  std::vector<std::string> checked_;
+};
+
+TEST_F(RunTest, SharedIncludeFindingsAreReportedOnceAtTheFirstInput) {
+  write("lib.mgf", "Sph x 1\n");
+  write("a.mgf", "i lib.mgf\n");
+  write("b.mgf", "i lib.mgf\nSph b 1\n");
+  EXPECT_EQ(run({"a.mgf", "b.mgf"}, 1), (Findings{"lib.mgf|MGF101@1:1", "b.mgf|MGF101@2:1"}));
+  EXPECT_EQ(run({"b.mgf", "a.mgf"}, 2), (Findings{"b.mgf|MGF101@2:1", "lib.mgf|MGF101@1:1"}));
+}
+
+TEST_F(RunTest, ASuppressionInASharedIncludeIsUsedIfAnyInputUsesIt) {
+  // The vertex is used by a.mgf only; in b.mgf's reading the suppression hides nothing.
+  write("lib.mgf", "# mgflint: disable-next-line MGF205\nv spare =\n\tp 0 0 0\n");
+  write("a.mgf", "i lib.mgf\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\nf spare b c\n");
+  write("b.mgf", "i lib.mgf\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\nv d =\n\tp 1 1 0\nf d b c\n");
+  EXPECT_EQ(run({"a.mgf", "b.mgf"}, 1), (Findings{}));
+  EXPECT_EQ(run({"b.mgf"}, 1), (Findings{}));  // used in b's own reading
+  EXPECT_EQ(run({"a.mgf"}, 1), (Findings{"lib.mgf|MGF601@1:30"}));
+}
+
+TEST_F(RunTest, DirectoriesUseTheNearestConfiguration) {
+  write(".mgflint.json", R"({"exclude": ["build"], "files": ["*.mgf", "*.inc"]})");
+  write("a.mgf", "Sph a 1\n");
+  write("b.inc", "Sph b 1\n");
+  write("build/c.mgf", "Sph c 1\n");
+  write(".hidden/d.mgf", "Sph d 1\n");
+  write("CVS/e.mgf", "Sph e 1\n");
+  write("sub/.mgflint.json", R"({"ignore": ["MGF101"], "files": ["*.mgf"]})");
+  write("sub/f.mgf", "Sph f 1\np 0 0\n");
+  write("sub/g.inc", "Sph g 1\np 0 0\n");
+  EXPECT_EQ(run({"."}, 2), (Findings{"a.mgf|MGF101@1:1", "b.inc|MGF101@1:1", "sub/f.mgf|MGF102@2:1"}));
+  EXPECT_EQ(checked_.size(), 3u);
+  // Named files are linted even when excluded, unless --force-exclude.
+  EXPECT_EQ(run({"build/c.mgf"}, 1), (Findings{"build/c.mgf|MGF101@1:1"}));
+  InputOptions force;
+  force.force_exclude = true;
+  EXPECT_EQ(run({"build/c.mgf"}, 1, force), (Findings{}));
+  // Command-line patterns replace the configured ones.
+  InputOptions only_inc;
+  only_inc.files = std::vector<std::string>{"*.inc"};
+  EXPECT_EQ(run({"."}, 1, only_inc), (Findings{"b.inc|MGF101@1:1", "sub/g.inc|MGF102@2:1"}));
+}
+
+TEST_F(RunTest, AnInvalidConfigurationStopsTheRun) {
+  write(".mgflint.json", "{\n  \"ignore\": [\"MGF1O1\"]\n}\n");
+  write("a.mgf", "p 0 0 0\n");
+  ConfigResolver configs(ConfigResolver::Mode::Discover);
+  const ExpandedInputs in = expand_inputs({(root_ / "a.mgf").string()}, {}, configs);
+  ASSERT_TRUE(in.config_error);
+  EXPECT_EQ(in.config_error->to_string(), (root_ / ".mgflint.json").string() +
+                                              ":2:14: unknown rule 'MGF1O1'; did you mean 'MGF101'?");
+}
+
+TEST(Run, OutputIsIdenticalWhateverTheNumberOfThreads) {
+  const std::string examples = std::string(MGF_SOURCE_DIR) + "/tests/examples";
+  ConfigResolver configs(ConfigResolver::Mode::None);
+  const ExpandedInputs in = expand_inputs({examples, examples + "/lib"}, {}, configs);
+  ASSERT_GE(in.files.size(), 8u);
+  std::string first;
+  for (unsigned jobs : {1u, 2u, 3u, 8u}) {
+    DiskFileSource disk;
+    RunOptions ro;
+    ro.jobs = jobs;
+    const RunResult r = lint_inputs(in.files, disk, ro);
+    MachineReportInput mi{&r.files, &r.checked, &r.errors, true, "/"};
+    const std::string json = render_json(mi);
+    if (first.empty())
+      first = json;
+    else
+      EXPECT_EQ(json, first) << jobs << " jobs";
+  }
+  EXPECT_NE(first.find("MGF101"), std::string::npos);
+}
+
+TEST(Run, ParallelForRunsEveryIndexOnceAndRethrows) {
+  std::vector<std::size_t> order(1000);
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::vector<std::atomic<int>> hits(order.size());
+  parallel_for(order, 4, [&](std::size_t i) { ++hits[i]; });
+  for (const auto& h : hits) EXPECT_EQ(h.load(), 1);
+  EXPECT_THROW(parallel_for(order, 3,
+                            [](std::size_t i) {
+                              if (i == 500) throw std::runtime_error("boom");
+                            }),
+               std::runtime_error);
+  EXPECT_EQ(effective_jobs(3), 3u);
+  EXPECT_GE(effective_jobs(0), 1u);
+}
+
+}  // namespace
+}  // namespace mgf::lint

@@ -1,0 +1,103 @@
+// Trailing blanks, the configured line-end style, and the fix data of cr-line-end.
+#include "lint/text_rules.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/lint/lint_fixture.hpp"
+
+namespace mgf::lint {
+namespace {
+
+using test::Findings;
+
+Findings text_findings(std::string_view text, LineEnds style = LineEnds::Any) {
+  std::vector<Diagnostic> d;
+  check_text(text, style, d);
+  sort_findings(d);
+  Findings f;
+  for (const Diagnostic& x : d)
+    f.push_back(std::string(rule_info(x.rule).code) + "@" + std::to_string(x.range.start.line + 1) +
+                ":" + std::to_string(x.range.start.column + 1));
+  return f;
+}
+
+TEST(TrailingWhitespace, EveryKindOfBlankBeforeEveryKindOfLineEnd) {
+  EXPECT_EQ(text_findings("p 0 0 0 \nf a b c\t\r\n# x\f\v\r\nsph a 1  "),
+            (Findings{"MGF603@1:8", "MGF603@2:8", "MGF603@3:4", "MGF603@4:8"}));
+  EXPECT_EQ(text_findings("p 0 0 0\n   \n\n"), (Findings{"MGF603@2:1"}));
+  EXPECT_EQ(text_findings(""), (Findings{}));
+}
+
+TEST(TrailingWhitespace, BlanksAfterABackslashAreLeftToStrayBackslash) {
+  EXPECT_EQ(text_findings("cspec 380 780 1 \\  \n 2\n"), (Findings{}));
+  EXPECT_EQ(text_findings("cspec 380 780 1 \\\n 2 \n"), (Findings{"MGF603@2:3"}));
+}
+
+TEST(TrailingWhitespace, TheFindingCoversTheBlanksAndItsFixDeletesThem) {
+  std::vector<Diagnostic> d;
+  check_text("p 0 0 0 \t\n", LineEnds::Any, d);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].message, "2 trailing blanks at the end of the line");
+  EXPECT_EQ(d[0].range.start.offset, 7u);
+  EXPECT_EQ(d[0].range.end.offset, 9u);
+  ASSERT_EQ(d[0].fix.size(), 1u);
+  EXPECT_EQ(d[0].fix[0].range, d[0].range);
+  EXPECT_EQ(d[0].fix[0].text, "");
+}
+
+TEST(LineEndStyle, OnlyWhenConfigured) {
+  EXPECT_EQ(text_findings("a\r\nb\rc\n"), (Findings{}));
+  EXPECT_EQ(text_findings("a\nb\n", LineEnds::Lf), (Findings{}));
+  EXPECT_EQ(text_findings("a\r\nb\r\n", LineEnds::CrLf), (Findings{}));
+}
+
+TEST(LineEndStyle, OneFindingAtTheFirstOtherLineEndWithEveryEditInItsFix) {
+  std::vector<Diagnostic> d;
+  check_text("a\nb\r\nc\rd\r\ne", LineEnds::Lf, d);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].rule, RuleId::LineEndStyle);
+  EXPECT_EQ(d[0].range.start.line, 1u);
+  EXPECT_EQ(d[0].range.start.column, 1u);
+  EXPECT_EQ(d[0].message,
+            "3 line ends do not match the configured style LF (2 CR LF, 1 CR)");
+  ASSERT_EQ(d[0].fix.size(), 3u);
+  EXPECT_EQ(d[0].fix[0].range.start.offset, 3u);
+  EXPECT_EQ(d[0].fix[0].range.end.offset, 5u);
+  EXPECT_EQ(d[0].fix[0].text, "\n");
+  EXPECT_EQ(d[0].fix[1].range.start.offset, 6u);
+  EXPECT_EQ(d[0].fix[1].range.end.offset, 7u);
+}
+
+TEST(LineEndStyle, CrLfKeepsLfOnContinuations) {
+  std::vector<Diagnostic> d;
+  check_text("cspec 380 780 1 \\\n 2\nsph a 1\n", LineEnds::CrLf, d);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].message,
+            "2 line ends do not match the configured style CR LF (2 LF); continuation lines "
+            "keep LF");
+  ASSERT_EQ(d[0].fix.size(), 2u);
+  EXPECT_EQ(d[0].fix[0].range.start.offset, 20u);  // after " 2", not after the backslash
+  EXPECT_EQ(d[0].fix[0].text, "\r\n");
+  // A CR LF continuation is crlf-continuation's business, not this rule's.
+  EXPECT_EQ(text_findings("a \\\r\n b\r\n", LineEnds::CrLf), (Findings{}));
+}
+
+TEST(CrLineEndFix, EveryLoneCrBecomesLf) {
+  std::vector<Diagnostic> d{make_diagnostic(RuleId::CrLineEnd, {}, "x")};
+  add_text_fixes("a\rb\r\nc\r", d);
+  ASSERT_EQ(d[0].fix.size(), 2u);
+  EXPECT_EQ(d[0].fix[0].range.start.offset, 1u);
+  EXPECT_EQ(d[0].fix[1].range.start.offset, 6u);
+  EXPECT_EQ(d[0].fix[1].text, "\n");
+}
+
+TEST(TextRules, RunThroughTheEngineUnderConfiguration) {
+  EXPECT_EQ(test::findings("p 0 0 0 \n"), (Findings{"MGF603@1:8"}));
+  EXPECT_EQ(test::findings("p 0 0 0 \n", test::config_from(R"({"ignore": ["style"]})")),
+            (Findings{}));
+  EXPECT_EQ(test::findings("p 0 0 0\r\n", test::config_from(R"({"line-ends": "lf"})")),
+            (Findings{"MGF604@1:8"}));
+}
+
+}  // namespace
+}  // namespace mgf::lint
