@@ -14,3 +14,17 @@ foreach(format gcc text json sarif github diff statistics)
 endforeach()
 add_test(NAME golden.cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:mgflint> ${examples})
 set_tests_properties(golden.cli PROPERTIES LABELS golden TIMEOUT 60)
+add_test(NAME golden.cli_features
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_features_test.sh $<TARGET_FILE:mgflint> ${examples})
+set_tests_properties(golden.cli_features PROPERTIES LABELS golden TIMEOUT 120)
+
+# SARIF against the official 2.1.0 schema, JSON against ours (needs node and tests/lint/schema's
+# locked npm packages, which .ci/setup installs).
+add_test(NAME schema.reports
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/schema_test.sh $<TARGET_FILE:mgflint> ${examples} ${MGF_CORPUS_DIR})
+set_tests_properties(schema.reports PROPERTIES LABELS golden TIMEOUT 120)
+
+# .pre-commit-hooks.yaml with the real pre-commit against temporary git repositories.
+add_test(NAME golden.pre_commit
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pre_commit_test.sh $<TARGET_FILE:mgflint> ${MGF_SOURCE_ROOT})
+set_tests_properties(golden.pre_commit PROPERTIES LABELS golden TIMEOUT 180)

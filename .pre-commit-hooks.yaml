@@ -1,0 +1,19 @@
+# pre-commit hooks for MGF files (https://pre-commit.com). mgflint is a C++ program, which
+# pre-commit cannot build, so the hooks run the mgflint found on PATH (language: system): build
+# and install it first (README, "pre-commit"). --force-exclude makes the `exclude` patterns of
+# .mgflint.json apply to the file names pre-commit passes. The end-to-end test is
+# tests/lint/pre_commit_test.sh.
+- id: mgflint
+  name: mgflint
+  description: Check MGF (Materials and Geometry Format) scene files
+  entry: mgflint --force-exclude
+  language: system
+  files: \.mgf$
+  require_serial: false
+- id: mgflint-fix
+  name: mgflint (apply safe fixes)
+  description: Apply mgflint's safe fixes to MGF files, then check them
+  entry: mgflint --force-exclude --fix
+  language: system
+  files: \.mgf$
+  require_serial: false

@@ -1,0 +1,152 @@
+#!/usr/bin/env bash
+# mgflint as a process, for the features of a linter used in CI and pre-commit: exit statuses
+# with --max-warnings and --quiet, --output-file, configuration discovery and its errors,
+# --config and --no-config, standard input with --stdin-filename, --fix (in place and on
+# standard input), --diff (applied with patch), --statistics, and --jobs.
+#   usage: cli_features_test.sh MGFLINT EXAMPLES_DIR
+set -u
+mgflint=$1 examples=$2
+failures=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cd "$tmp" || exit 1
+
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+# expect STATUS DESCRIPTION COMMAND...: runs the command (stdout to out, stderr to err).
+expect() {
+  local want=$1 what=$2
+  shift 2
+  "$@" >out 2>err
+  local got=$?
+  if [ "$got" != "$want" ]; then
+    fail "$what: exit $got, expected $want"
+    sed 's/^/  stdout: /' out | head -5
+    sed 's/^/  stderr: /' err | head -5
+  fi
+}
+contains() {  # FILE TEXT DESCRIPTION
+  grep -qF -- "$2" "$1" || { fail "$3: '$2' not in $1"; sed 's/^/  | /' "$1" | head -5; }
+}
+lacks() {  # FILE TEXT DESCRIPTION
+  ! grep -qF -- "$2" "$1" || { fail "$3: '$2' in $1"; sed 's/^/  | /' "$1" | head -5; }
+}
+
+mkdir project && cd project || exit 1
+printf 'v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\nf a b c\n' >clean.mgf
+printf 'v a =\n\tp 0 0 0\n' >two_warnings.mgf
+printf 'Sph a 1\n' >>two_warnings.mgf
+printf 'p 0 0\n' >error.mgf
+
+# ---- exit status -------------------------------------------------------------------------------
+expect 0 "clean" "$mgflint" clean.mgf
+[ -s out ] && fail "a clean file printed something"
+expect 0 "warnings only" "$mgflint" two_warnings.mgf
+expect 0 "warnings within --max-warnings" "$mgflint" --max-warnings 2 two_warnings.mgf
+expect 1 "warnings over --max-warnings" "$mgflint" --max-warnings=1 two_warnings.mgf
+contains err "2 warnings found, more than --max-warnings 1" "--max-warnings message"
+expect 1 "errors" "$mgflint" error.mgf
+expect 2 "errors and an unreadable file" "$mgflint" error.mgf missing.mgf
+contains err "missing.mgf: cannot open: No such file or directory" "unreadable input named"
+
+# ---- --quiet, --output-file, --statistics --------------------------------------------------------
+expect 1 "quiet" "$mgflint" --quiet two_warnings.mgf error.mgf
+lacks out "warning" "--quiet hides warnings"
+lacks out "checked" "--quiet has no summary"
+contains out "error.mgf:1:1: error:" "--quiet keeps errors"
+expect 0 "quiet with warnings only" "$mgflint" -q two_warnings.mgf
+[ -s out ] && fail "--quiet printed something without errors"
+expect 1 "output file" "$mgflint" --format=gcc --output-file report.txt error.mgf
+[ -s out ] && fail "--output-file still printed to standard output"
+contains report.txt "error.mgf:1:1: error:" "--output-file content"
+expect 2 "output file in a missing folder" "$mgflint" -o nowhere/report.txt error.mgf
+contains err "nowhere/report.txt: cannot write the report" "unwritable report named"
+expect 0 "statistics" "$mgflint" --statistics two_warnings.mgf
+contains out "Findings per rule:" "statistics heading"
+contains out "      1  MGF101  unknown-entity" "statistics line"
+
+# ---- configuration ---------------------------------------------------------------------------
+mkdir -p cfg/sub && printf 'Sph a 1\np 0 0\n' >cfg/sub/s.mgf
+printf '{\n  // warnings are errors here\n  "rules": {"unknown-entity": "error", "MGF102": "off"}\n}\n' \
+  >cfg/.mgflint.json
+expect 1 "configuration found by walking up" "$mgflint" --format=gcc cfg/sub/s.mgf
+contains out "s.mgf:1:1: error: unknown entity" "configured severity"
+lacks out "MGF102" "rule turned off"
+expect 1 "--no-config ignores the file" "$mgflint" --format=gcc --no-config cfg/sub/s.mgf
+contains out "[MGF102]" "--no-config restores defaults"
+printf '{"ignore": ["MGF101", "MGF102"]}' >other.json
+expect 0 "--config names the file" "$mgflint" --config other.json cfg/sub/s.mgf
+expect 1 "the command line overrides the file" "$mgflint" --config other.json --rule MGF102=error \
+  --format=gcc cfg/sub/s.mgf
+contains out "[MGF102]" "--rule overrides ignore"
+expect 0 "--ignore on the command line" "$mgflint" --ignore MGF101 cfg/sub/s.mgf
+printf '{\n  "rules": {"MGF102": "of"}\n}\n' >cfg/.mgflint.json
+expect 2 "invalid configuration" "$mgflint" cfg/sub/s.mgf
+contains err "invalid configuration: $PWD/cfg/.mgflint.json:2:23: the severity of \"MGF102\"" \
+  "configuration error located"
+printf '{"rules": {' >cfg/.mgflint.json
+expect 2 "configuration with a syntax error" "$mgflint" cfg/sub/s.mgf
+contains err ".mgflint.json:1:12: syntax error" "syntax error located"
+expect 2 "missing --config" "$mgflint" --config nope.json clean.mgf
+contains err "nope.json: cannot open: No such file or directory" "missing --config named"
+rm cfg/.mgflint.json
+
+# Preload and include search from the configuration, relative to it.
+mkdir -p lib scenes && printf 'v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\n' >lib/verts.mgf
+printf 'f a b c\n' >scenes/face.mgf
+printf 'i verts.mgf\nf a b c\n' >scenes/uses_include.mgf
+expect 1 "fragment without its library" "$mgflint" scenes/face.mgf
+printf '{"preload": ["lib/verts.mgf"], "include-path": ["lib"]}' >.mgflint.json
+expect 0 "preload and include path from the configuration" "$mgflint" scenes/face.mgf \
+  scenes/uses_include.mgf
+rm .mgflint.json
+
+# ---- standard input -------------------------------------------------------------------------
+printf '{"rules": {"MGF101": "error"}}' >cfg/.mgflint.json
+expect 1 "stdin finds the configuration of --stdin-filename" sh -c \
+  "printf 'Sph a 1\n' | '$mgflint' --format=gcc --stdin-filename cfg/sub/typed.mgf -"
+contains out "cfg/sub/typed.mgf:1:1: error:" "stdin named and configured"
+printf 'i ../../lib/verts.mgf\nf a b c\n' >stdin.txt
+expect 0 "stdin includes resolve from --stdin-filename" sh -c \
+  "'$mgflint' --stdin-filename cfg/sub/x.mgf - <stdin.txt"
+rm cfg/.mgflint.json
+
+# ---- fixes ----------------------------------------------------------------------------------
+printf '#note  \nv a =\r\n\tp 0 0 \\\r\n 0\r\nSph a 1\n' >fixme.mgf
+chmod 640 fixme.mgf
+cp fixme.mgf before.mgf
+expect 1 "--diff shows the fixes" "$mgflint" --diff fixme.mgf
+cmp -s fixme.mgf before.mgf || fail "--diff changed the file"
+contains out "+++ fixme.mgf" "diff header"
+cp out fixes.patch
+patch -s -p0 -o patched.mgf fixme.mgf <fixes.patch || fail "patch could not apply the --diff output"
+expect 0 "--fix" "$mgflint" --format=gcc --fix fixme.mgf
+cmp -s patched.mgf fixme.mgf || fail "--fix and --diff + patch disagree"
+printf '# note\nv a =\r\n\tp 0 0 \\\n 0\r\nSph a 1\n' >want.mgf
+cmp -s want.mgf fixme.mgf || { fail "--fix result"; od -c fixme.mgf | head; }
+contains out "fixme.mgf:5:1: warning: unknown entity" "--fix reports what remains"
+[ "$(stat -c %a fixme.mgf)" = 640 ] || fail "--fix changed the permissions"
+expect 0 "--diff after --fix" "$mgflint" --diff fixme.mgf
+[ -s out ] && fail "--diff after --fix still shows changes"
+expect 0 "--fix on standard input" sh -c "printf '#x \nSph a 1\n' | '$mgflint' --fix --format=gcc -"
+[ "$(cat out)" = "$(printf '# x\nSph a 1')" ] || { fail "--fix - output"; cat out; }
+contains err "<stdin>:2:1: warning: unknown entity" "--fix - reports on standard error"
+printf 'p 0 0 0  \r\n' >ends.mgf
+expect 0 "--line-ends with --fix" "$mgflint" --fix --line-ends=lf ends.mgf
+[ "$(od -An -c ends.mgf | tr -d ' ')" = 'p000\n' ] || { fail "--line-ends=lf fix"; od -c ends.mgf; }
+
+# ---- directories and jobs --------------------------------------------------------------------
+mkdir -p tree/.git tree/build tree/sub && printf 'Sph\n' >tree/.git/x.mgf && printf 'Sph\n' >tree/build/y.mgf
+printf 'Sph\n' >tree/sub/z.mgf && printf 'Sph\n' >tree/a.inc && printf 'Sph\n' >tree/a.mgf
+expect 0 "globs and excludes" "$mgflint" --format=gcc --glob '*.mgf' --glob '*.inc' --exclude build tree
+[ "$(cut -d: -f1 out | tr '\n' ' ')" = "tree/a.inc tree/a.mgf tree/sub/z.mgf " ] ||
+  { fail "walk order and filtering"; cat out; }
+expect 0 "--force-exclude" "$mgflint" --exclude build --force-exclude tree/build/y.mgf
+[ -s out ] && fail "--force-exclude linted an excluded file"
+"$mgflint" --no-config --format=json --jobs 1 "$examples" >jobs1.json 2>/dev/null
+for j in 2 3 8; do
+  "$mgflint" --no-config --format=json --jobs $j "$examples" >jobs$j.json 2>/dev/null
+  cmp -s jobs1.json jobs$j.json || fail "--jobs $j output differs from --jobs 1"
+done
+
+[ $failures = 0 ] && echo "all mgflint feature checks passed"
+exit $((failures > 0))
