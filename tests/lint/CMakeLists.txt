@@ -28,3 +28,8 @@ set_tests_properties(schema.reports PROPERTIES LABELS golden TIMEOUT 120)
 add_test(NAME golden.pre_commit
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pre_commit_test.sh $<TARGET_FILE:mgflint> ${MGF_SOURCE_ROOT})
 set_tests_properties(golden.pre_commit PROPERTIES LABELS golden TIMEOUT 180)
+
+# lint/ci: the problem matcher against real gcc output, the example workflow's command lines.
+add_test(NAME golden.ci_recipes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ci_recipes_test.sh $<TARGET_FILE:mgflint> ${MGF_SOURCE_ROOT})
+set_tests_properties(golden.ci_recipes PROPERTIES LABELS golden TIMEOUT 60)
