@@ -71,45 +71,65 @@ std::string analysis_name(const InputFile& in) {
   return in.path == "-" && in.shown == "<stdin>" ? std::string() : in.shown;
 }
 
-// A guess at how long an input takes, only to schedule the costly ones first (a costly input
-// started last leaves the other threads idle at the end of the run). The model's work grows with
-// the text it reads, and a scene that includes a library a hundred times reads it a hundred times
-// (with transforms): so the input's size plus the sizes of the files its `i` lines name, counted
-// once per line. Includes of includes are not followed; the guess needs only to rank inputs.
-std::uint64_t estimated_cost(std::string_view text, const std::string& path,
-                             std::map<std::string, std::uint64_t>& sizes) {
-  std::uint64_t cost = text.size();
-  const std::string dir(model::directory_of(path));
-  std::size_t i = 0;
-  while (i < text.size()) {
-    while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
-    if (i + 2 < text.size() && text[i] == 'i' && (text[i + 1] == ' ' || text[i + 1] == '\t')) {
-      std::size_t b = i + 2;
-      while (b < text.size() && (text[b] == ' ' || text[b] == '\t')) ++b;
-      std::size_t e = b;
-      while (e < text.size() && !std::isspace(static_cast<unsigned char>(text[e]))) ++e;
-      if (e > b) {
-        const std::string word(text.substr(b, e - b));
-        const std::string target = word[0] == '/' ? word : dir + word;
-        auto [it, fresh] = sizes.try_emplace(target, 0);
-        if (fresh) {
-          std::error_code ec;
-          const auto n = std::filesystem::file_size(target, ec);
-          it->second = ec ? 0 : n;
+// A guess at how long an input takes, only to schedule the costly ones first: a costly input
+// started last leaves the other threads idle at the end of the run. The model's work grows with
+// the text it reads, and a scene that includes a file a hundred times reads it a hundred times
+// (with transforms), including what that file includes. So: the size of the text plus the cost
+// of each file an `i` line names, counted once per line, recursively (memoised per file, with a
+// depth limit against cycles). The included files are loaded through the run's DiskFileSource,
+// which the analyses then reuse, so this reads nothing twice.
+class CostEstimator {
+ public:
+  explicit CostEstimator(DiskFileSource& disk) : disk_(disk) {}
+
+  std::uint64_t of_text(std::string_view text, const std::string& path, int depth = 0) {
+    std::uint64_t cost = text.size();
+    if (depth >= kMaxDepth) return cost;
+    const std::string dir(model::directory_of(path));
+    std::size_t i = 0;
+    while (i < text.size()) {
+      while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
+      if (i + 2 < text.size() && text[i] == 'i' && (text[i + 1] == ' ' || text[i + 1] == '\t')) {
+        std::size_t b = i + 2;
+        while (b < text.size() && (text[b] == ' ' || text[b] == '\t')) ++b;
+        std::size_t e = b;
+        while (e < text.size() && !std::isspace(static_cast<unsigned char>(text[e]))) ++e;
+        if (e > b) {
+          const std::string word(text.substr(b, e - b));
+          cost = saturating_add(cost, of_file(word[0] == '/' ? word : dir + word, depth + 1));
         }
-        cost += it->second;
       }
+      const std::size_t nl = text.find_first_of("\n\r", i);
+      if (nl == std::string_view::npos) break;
+      i = nl + 1;
     }
-    const std::size_t nl = text.find_first_of("\n\r", i);
-    if (nl == std::string_view::npos) break;
-    i = nl + 1;
+    return cost;
   }
-  return cost;
-}
+
+ private:
+  static constexpr int kMaxDepth = 8;
+
+  static std::uint64_t saturating_add(std::uint64_t a, std::uint64_t b) {
+    return a > UINT64_MAX - b ? UINT64_MAX : a + b;
+  }
+
+  std::uint64_t of_file(const std::string& path, int depth) {
+    if (const auto it = memo_.find(path); it != memo_.end()) return it->second;
+    memo_[path] = 0;  // in progress: a cycle counts nothing
+    std::string error;
+    const model::LoadedFile* f = disk_.load(path, error);
+    const std::uint64_t cost = f ? of_text(f->text, path, depth) : 0;
+    memo_[path] = cost;
+    return cost;
+  }
+
+  DiskFileSource& disk_;
+  std::map<std::string, std::uint64_t> memo_;
+};
 
 // Opens every input (cheap: files are mapped, not read) and returns the readable ones in the
 // order to start them: the costliest first.
-std::vector<std::size_t> open_inputs(const std::vector<InputFile>& inputs,
+std::vector<std::size_t> open_inputs(const std::vector<InputFile>& inputs, DiskFileSource& disk,
                                      std::vector<std::unique_ptr<SourceFile>>& sources,
                                      std::vector<std::string>& errors) {
   std::vector<std::size_t> order;
@@ -128,10 +148,10 @@ std::vector<std::size_t> open_inputs(const std::vector<InputFile>& inputs,
     order.push_back(i);
   }
   std::vector<std::uint64_t> cost(inputs.size(), 0);
-  std::map<std::string, std::uint64_t> sizes;
+  CostEstimator estimate(disk);
   for (std::size_t i : order)
-    cost[i] = estimated_cost(sources[i]->text(),
-                             inputs[i].path == "-" ? std::string() : inputs[i].path, sizes);
+    cost[i] = estimate.of_text(sources[i]->text(),
+                               inputs[i].path == "-" ? std::string() : inputs[i].path);
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
   return order;
@@ -144,7 +164,7 @@ std::vector<FixedInput> fix_inputs(const std::vector<InputFile>& inputs, DiskFil
   std::vector<FixedInput> out(inputs.size());
   std::vector<std::unique_ptr<SourceFile>> sources;
   std::vector<std::string> errors;
-  const std::vector<std::size_t> order = open_inputs(inputs, sources, errors);
+  const std::vector<std::size_t> order = open_inputs(inputs, disk, sources, errors);
   for (std::size_t i = 0; i < inputs.size(); ++i) out[i].error = std::move(errors[i]);
   parallel_for(order, options.jobs, [&](std::size_t i) {
     const FixOutcome f = fix_text(analysis_name(inputs[i]), sources[i]->text(), disk,
@@ -167,7 +187,7 @@ RunResult lint_inputs(const std::vector<InputFile>& inputs, DiskFileSource& disk
   };
   std::vector<Slot> slots(inputs.size());
   std::vector<std::string> errors;
-  const std::vector<std::size_t> order = open_inputs(inputs, run.sources, errors);
+  const std::vector<std::size_t> order = open_inputs(inputs, disk, run.sources, errors);
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     slots[i].error = std::move(errors[i]);
     slots[i].read = run.sources[i] != nullptr;
