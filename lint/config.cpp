@@ -145,7 +145,8 @@ class TreeBuilder {
     // The culprit is the last character read, or the end of the text when that is the problem.
     error_offset_ = consumed() == text_.size() && what.find("end of input") != std::string::npos
                         ? text_.size()
-                        : consumed() == 0 ? 0 : consumed() - 1;
+                    : consumed() == 0 ? 0
+                                      : consumed() - 1;
     return false;
   }
 

@@ -10,8 +10,8 @@
 // Rule settings come in layers, applied in order: the file's top level, then every override whose
 // `files` patterns match the file (in the order written), then the command line. Within a layer,
 // `select` replaces the set of enabled rules, `extend-select` adds to it, `ignore` removes from it,
-// and `rules` sets single rules' severities in the order written (`off` removes the rule). The
-// starting set is every rule of the catalog at its default severity.
+// and `rules` sets single rules' severities in the order written (a severity enables the rule,
+// `off` removes it). The starting set is every rule of the catalog at its default severity.
 #pragma once
 
 #include <array>

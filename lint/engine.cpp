@@ -1,9 +1,9 @@
 #include "lint/engine.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <iterator>
-
-#include <fmt/format.h>
 
 #include "grammar/model/model.hpp"
 #include "grammar/quoted.hpp"
@@ -39,8 +39,8 @@ void recount_include_errors(std::vector<FileFindings>& files) {
       for (const Diagnostic& e : target->diagnostics)
         if (e.severity == Severity::Error && ++errors == 1) first = &e;
       if (errors == 0) return true;
-      const std::string_view word = f.text.substr(d.range.start.offset,
-                                                  d.range.end.offset - d.range.start.offset);
+      const std::string_view word =
+          f.text.substr(d.range.start.offset, d.range.end.offset - d.range.start.offset);
       d.message = fmt::format("included file {} has {} error{}", mgf::quoted(word), errors,
                               errors == 1 ? "" : "s");
       d.related.front().range = first->range;

@@ -48,7 +48,8 @@ bool excluded(const Config& c, const InputOptions& o, const std::string& path,
   if (rel.empty()) return false;
   // A file is excluded when its path or the path of a folder above it matches (`build` excludes
   // `build/c.mgf`), as when the walk prunes the folder.
-  for (std::size_t slash = rel.find('/'); slash != std::string::npos; slash = rel.find('/', slash + 1))
+  for (std::size_t slash = rel.find('/'); slash != std::string::npos;
+       slash = rel.find('/', slash + 1))
     if (matches_any(patterns, rel.substr(0, slash))) return true;
   return matches_any(patterns, rel);
 }

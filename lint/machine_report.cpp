@@ -153,9 +153,9 @@ std::string statistics_table(const std::vector<RuleCount>& counts) {
   std::string out;
   for (const RuleCount& c : counts) {
     const RuleInfo& r = rule_info(c.rule);
-    std::string line = fmt::format("{:>7}  {}  {:<30} {:<7}{}", c.count, r.code, r.name,
-                                   severity_name(r.default_severity),
-                                   c.fixable ? fmt::format("  {} fixable", c.fixable) : std::string());
+    std::string line = fmt::format(
+        "{:>7}  {}  {:<30} {:<7}{}", c.count, r.code, r.name, severity_name(r.default_severity),
+        c.fixable ? fmt::format("  {} fixable", c.fixable) : std::string());
     while (line.back() == ' ') line.pop_back();
     out += line;
     out += '\n';

@@ -113,7 +113,8 @@ int main(int argc, char** argv) {
   fmt::print("| 2 | {:.3f} | {:.3f} | {:.3f} |\n\n", best_two, median(two), lint_two);
   fmt::print("speedup (best times): {:.2f}x; median of paired rounds: {:.2f}x; target {:.2f}x\n",
              speedup, median(paired), target);
-  fmt::print("output of --jobs 2 identical to --jobs 1 in every round: {}\n", identical ? "yes" : "NO");
+  fmt::print("output of --jobs 2 identical to --jobs 1 in every round: {}\n",
+             identical ? "yes" : "NO");
   fmt::print("inputs alone, single-threaded: {:.3f} s in all; costliest:\n", sum);
   for (std::size_t i = 0; i < std::min<std::size_t>(5, costs.size()); ++i)
     fmt::print("  {:.3f} s  {}\n", costs[i].first, costs[i].second);

@@ -65,7 +65,8 @@ TEST(Config, ErrorsNameTheExactPlace) {
       {"{ \"rules\": {\"MGF101\": true} }",
        "cfg/.mgflint.json:1:23: the severity of \"MGF101\" must be \"off\", \"hint\", \"info\", "
        "\"warning\" or \"error\", not a boolean"},
-      {"{ \"rules\": {\"MGF1x\": \"off\"} }", "cfg/.mgflint.json:1:13: unknown rule 'MGF1x'; did you mean 'MGF101'?"},
+      {"{ \"rules\": {\"MGF1x\": \"off\"} }",
+       "cfg/.mgflint.json:1:13: unknown rule 'MGF1x'; did you mean 'MGF101'?"},
       {"{ \"line-ends\": \"mac\" }",
        "cfg/.mgflint.json:1:16: \"line-ends\" must be \"lf\", \"crlf\" or \"any\""},
       {"[]", "cfg/.mgflint.json:1:1: the configuration must be a JSON object, not an array"},
@@ -75,14 +76,16 @@ TEST(Config, ErrorsNameTheExactPlace) {
        "cfg/.mgflint.json:1:39: unknown key \"exclude\" (expected one of \"files\", \"select\", "
        "\"extend-select\", \"ignore\", \"rules\", \"preload\", \"include-path\", \"line-ends\")"},
       {"{ \"files\": [\"\"] }", "cfg/.mgflint.json:1:13: empty pattern in \"files\""},
-      {"{\n  \"ignore\": [\"MGF101\"]\n", "cfg/.mgflint.json:3:1: syntax error while parsing object - "
-                                        "unexpected end of input; expected '}'"},
+      {"{\n  \"ignore\": [\"MGF101\"]\n",
+       "cfg/.mgflint.json:3:1: syntax error while parsing object - "
+       "unexpected end of input; expected '}'"},
       {"{ \"a\\\"b\": 1 }",
        "cfg/.mgflint.json:1:3: unknown key \"a\"b\" (expected one of \"$schema\", \"select\", "
        "\"extend-select\", \"ignore\", \"rules\", \"preload\", \"include-path\", \"line-ends\", "
        "\"files\", \"exclude\", \"overrides\")"},
-      {"", "cfg/.mgflint.json:1:1: syntax error while parsing value - unexpected end of input; "
-           "expected '[', '{', or a literal"},
+      {"",
+       "cfg/.mgflint.json:1:1: syntax error while parsing value - unexpected end of input; "
+       "expected '[', '{', or a literal"},
   };
   for (const Case& c : cases) EXPECT_EQ(error_of(c.json), c.error) << c.json;
 }
@@ -128,7 +131,7 @@ TEST(Config, OverridesMatchPathsRelativeToTheConfigurationAndTheCommandLineComes
   EXPECT_TRUE(lib.rules.on(RuleId::UnusedDefinition));
   EXPECT_TRUE(lib.preload.empty());
   const FileSettings inc = settings_for(c, "/project/lib/x.inc", {});  // both overrides
-  EXPECT_FALSE(inc.rules.on(RuleId::UnusedDefinition));  // the later select wins
+  EXPECT_FALSE(inc.rules.on(RuleId::UnusedDefinition));                // the later select wins
   EXPECT_TRUE(inc.rules.on(RuleId::UnknownEntity));
   EXPECT_EQ(inc.include_path, (std::vector<std::string>{"/project/inc"}));
   const FileSettings outside = settings_for(c, "/elsewhere/lib/x.mgf", {});
@@ -148,18 +151,20 @@ TEST(Config, RelativePathsAreResolvedAgainstTheConfigurationDirectory) {
                                         "include-path": ["lib/./x"]})",
                                      "/project/sub/.mgflint.json");
   const FileSettings s = settings_for(c, "/project/sub/s.mgf", {});
-  EXPECT_EQ(s.preload, (std::vector<std::string>{"/project/sub/a.mgf", "/abs/b.mgf",
-                                                 "/project/c.mgf"}));
+  EXPECT_EQ(s.preload,
+            (std::vector<std::string>{"/project/sub/a.mgf", "/abs/b.mgf", "/project/c.mgf"}));
   EXPECT_EQ(s.include_path, (std::vector<std::string>{"/project/sub/lib/x"}));
 }
 
 TEST(Config, FoundByWalkingUp) {
   namespace fs = std::filesystem;
-  const fs::path root = fs::temp_directory_path() / ("mgflint-config-" + std::to_string(::getpid()));
+  const fs::path root =
+      fs::temp_directory_path() / ("mgflint-config-" + std::to_string(::getpid()));
   fs::remove_all(root);
   fs::create_directories(root / "a" / "b" / "c");
   std::ofstream(root / "a" / ".mgflint.json") << "{}";
-  EXPECT_EQ(find_config((root / "a" / "b" / "c").string()), (root / "a" / ".mgflint.json").string());
+  EXPECT_EQ(find_config((root / "a" / "b" / "c").string()),
+            (root / "a" / ".mgflint.json").string());
   EXPECT_EQ(find_config((root / "a").string()), (root / "a" / ".mgflint.json").string());
   std::ofstream(root / "a" / "b" / ".mgflint.json") << "{}";
   EXPECT_EQ(find_config((root / "a" / "b" / "c").string()),

@@ -74,8 +74,8 @@ TEST(Fix, EveryFixableRuleHasARoundTripCase) {
 
 TEST(Fix, EveryOtherByteIsPreserved) {
   // Binary junk, non-ASCII, NUL, unknown entities: only the trailing blank goes.
-  const std::string text = std::string("# \xc3\xa9t\xc3\xa9 \nfoo \x01 bar\n") + std::string(1, '\0') +
-                           "x\nsph a 1\n";
+  const std::string text =
+      std::string("# \xc3\xa9t\xc3\xa9 \nfoo \x01 bar\n") + std::string(1, '\0') + "x\nsph a 1\n";
   const RoundTrip r = round_trip(text);
   std::string expected = text;
   expected.erase(expected.find(" \n"), 1);
@@ -100,7 +100,7 @@ TEST(Fix, SuppressedAndDisabledFindingsAreNotFixed) {
 TEST(Fix, OverlappingFixesAreAppliedOneAtATime) {
   std::vector<Diagnostic> d(3);
   d[0].fix = {{{{0, 1, 1}, {0, 3, 3}}, "X"}};
-  d[1].fix = {{{{0, 2, 2}, {0, 4, 4}}, "Y"}};        // overlaps the first: skipped
+  d[1].fix = {{{{0, 2, 2}, {0, 4, 4}}, "Y"}};  // overlaps the first: skipped
   d[2].fix = {{{{0, 5, 5}, {0, 5, 5}}, "Z"}, {{{0, 0, 0}, {0, 0, 0}}, "<"}};
   std::string out;
   EXPECT_EQ(apply_fixes("abcdefg", d, out), 2u);
@@ -161,9 +161,10 @@ TEST(Diff, UnifiedFormatWithContext) {
 TEST(Diff, CloseChangesShareAHunkAndAMissingFinalNewlineIsMarked) {
   EXPECT_EQ(unified_diff("a \nb\nc \n", "a\nb\nc\n", "f"),
             "--- f\n+++ f\n@@ -1,3 +1,3 @@\n-a \n+a\n b\n-c \n+c\n");
-  EXPECT_EQ(unified_diff("x\ny ", "x\ny", "f"),
-            "--- f\n+++ f\n@@ -1,2 +1,2 @@\n x\n-y \n\\ No newline at end of file\n+y\n\\ No newline at "
-            "end of file\n");
+  EXPECT_EQ(
+      unified_diff("x\ny ", "x\ny", "f"),
+      "--- f\n+++ f\n@@ -1,2 +1,2 @@\n x\n-y \n\\ No newline at end of file\n+y\n\\ No newline at "
+      "end of file\n");
 }
 
 TEST(Diff, LinesThatSplit) {

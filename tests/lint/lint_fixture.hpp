@@ -16,7 +16,8 @@ namespace mgf::lint::test {
 
 // A configuration parsed from `json` as if it were /project/.mgflint.json; fails the test if it
 // does not parse.
-inline Config config_from(const std::string& json, const std::string& path = "/project/.mgflint.json") {
+inline Config config_from(const std::string& json,
+                          const std::string& path = "/project/.mgflint.json") {
   ConfigResult r = parse_config(json, path);
   EXPECT_TRUE(r.config) << r.error.to_string();
   return r.config ? std::move(*r.config) : default_config("/project");
@@ -37,10 +38,9 @@ inline Linted lint(model::MemoryFileSource& files, const std::string& path, cons
   for (FileFindings& f : l.result.files) {
     finish_suppressions(f);
     for (const Diagnostic& d : f.diagnostics)
-      l.findings.push_back((f.is_input ? std::string() : f.path + "|") +
-                           std::string(rule_info(d.rule).code) + "@" +
-                           std::to_string(d.range.start.line + 1) + ":" +
-                           std::to_string(d.range.start.column + 1));
+      l.findings.push_back(
+          (f.is_input ? std::string() : f.path + "|") + std::string(rule_info(d.rule).code) + "@" +
+          std::to_string(d.range.start.line + 1) + ":" + std::to_string(d.range.start.column + 1));
   }
   return l;
 }

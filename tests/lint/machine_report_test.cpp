@@ -19,7 +19,8 @@ struct Sample {
   std::string text = "# \xc3\xa9\xf0\x9f\x98\x80 Sph\n";
 
   Sample() {
-    Diagnostic d = make_diagnostic(RuleId::UnknownEntity, {{0, 9, 9}, {0, 12, 12}}, "unknown `Sph`");
+    Diagnostic d =
+        make_diagnostic(RuleId::UnknownEntity, {{0, 9, 9}, {0, 12, 12}}, "unknown `Sph`");
     d.related.push_back({"", {{0, 0, 0}, {0, 1, 1}}, "here"});
     d.fix.push_back({{{0, 9, 9}, {0, 10, 10}}, "s"});
     files.push_back({"dir/é b.mgf", text, {d}});

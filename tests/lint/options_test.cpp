@@ -70,8 +70,9 @@ TEST(Options, UsageErrors) {
       {{"--rule", "unknown-entitiy=off", "x"},
        "--rule: unknown rule 'unknown-entitiy'; did you mean 'unknown-entity'?"},
       {{"--line-ends=mac", "x"}, "unknown --line-ends 'mac' (expected lf, crlf or any)"},
-      {{"--fix", "--diff", "x"}, "--fix and --diff cannot be combined (--diff shows what --fix "
-                                 "would write)"},
+      {{"--fix", "--diff", "x"},
+       "--fix and --diff cannot be combined (--diff shows what --fix "
+       "would write)"},
       {{"--config", "c.json", "--no-config", "x"}, "--config and --no-config cannot be combined"},
       {{"--dump-model", "a", "b"}, "--dump-model takes exactly one input"},
       {{"-o", "", "x"}, "--output-file needs a file name"},
@@ -88,7 +89,8 @@ TEST(Options, EveryFormat) {
 }
 
 TEST(Options, OutputAndExitControls) {
-  const auto p = parse({"-o", "r.txt", "--statistics", "-q", "--max-warnings", "3", "-j", "2", "x"});
+  const auto p =
+      parse({"-o", "r.txt", "--statistics", "-q", "--max-warnings", "3", "-j", "2", "x"});
   ASSERT_TRUE(p.error.empty()) << p.error;
   EXPECT_EQ(p.options.output_file, "r.txt");
   EXPECT_TRUE(p.options.statistics);
@@ -100,9 +102,9 @@ TEST(Options, OutputAndExitControls) {
 }
 
 TEST(Options, RuleSettingsBecomeTheCommandLineLayer) {
-  const auto p = parse({"--select", "syntax,MGF205", "--select=style", "--extend-select", "MGF5",
-                        "--ignore", "unknown-entity", "--rule", "MGF205=error", "--rule",
-                        "portability=off", "x"});
+  const auto p =
+      parse({"--select", "syntax,MGF205", "--select=style", "--extend-select", "MGF5", "--ignore",
+             "unknown-entity", "--rule", "MGF205=error", "--rule", "portability=off", "x"});
   ASSERT_TRUE(p.error.empty()) << p.error;
   const RuleLayer& l = p.options.settings.rules;
   ASSERT_TRUE(l.select);
@@ -142,13 +144,40 @@ TEST(Options, Fixes) {
 
 TEST(Options, HelpMentionsEveryOption) {
   const std::string help = help_text();
-  for (const char* o :
-       {"--format", "--color", "--list-rules", "--explain", "--version", "--help", "--output-file",
-        "--statistics", "--quiet", "--max-warnings", "--select", "--extend-select", "--ignore",
-        "--rule", "--config", "--no-config", "--preload", "--include-path", "--glob", "--exclude",
-        "--force-exclude", "--stdin-filename", "--jobs", "--fix", "--diff", "--line-ends",
-        "--dump-model", "json", "sarif", "github", "disable-next-line", "disable-file",
-        "Exit status", "NO_COLOR"})
+  for (const char* o : {"--format",
+                        "--color",
+                        "--list-rules",
+                        "--explain",
+                        "--version",
+                        "--help",
+                        "--output-file",
+                        "--statistics",
+                        "--quiet",
+                        "--max-warnings",
+                        "--select",
+                        "--extend-select",
+                        "--ignore",
+                        "--rule",
+                        "--config",
+                        "--no-config",
+                        "--preload",
+                        "--include-path",
+                        "--glob",
+                        "--exclude",
+                        "--force-exclude",
+                        "--stdin-filename",
+                        "--jobs",
+                        "--fix",
+                        "--diff",
+                        "--line-ends",
+                        "--dump-model",
+                        "json",
+                        "sarif",
+                        "github",
+                        "disable-next-line",
+                        "disable-file",
+                        "Exit status",
+                        "NO_COLOR"})
     EXPECT_NE(help.find(o), std::string::npos) << o;
 }
 

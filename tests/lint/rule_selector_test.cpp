@@ -6,7 +6,9 @@
 namespace mgf::lint {
 namespace {
 
-TEST(RuleSelector, TheCatalogFitsTheRuleSet) { EXPECT_LE(rule_catalog().size(), kMaxRules); }
+TEST(RuleSelector, TheCatalogFitsTheRuleSet) {
+  EXPECT_LE(rule_catalog().size(), kMaxRules);
+}
 
 TEST(RuleSelector, CodesAndNamesNameOneRule) {
   for (const char* word : {"MGF101", "mgf101", "unknown-entity"}) {

@@ -31,12 +31,14 @@ TEST(Engine, ConfiguredSeveritiesReplaceTheDefaults) {
 TEST(Engine, IncludedFilesGetTheirOwnOverridesAndSuppressions) {
   model::MemoryFileSource files;
   files.add("/project/lib/a.mgf", "Sph a 1\n# mgflint: disable-next-line MGF101\nSph a 2\np 0 0\n");
-  const Config c = test::config_from(R"({"overrides": [{"files": ["lib/*"], "ignore": ["MGF102"]}]})");
+  const Config c =
+      test::config_from(R"({"overrides": [{"files": ["lib/*"], "ignore": ["MGF102"]}]})");
   const auto l = test::lint(files, "/project/m.mgf", "i lib/a.mgf\np 0 0\n", c);
   // The include's MGF102 is ignored there, so the include has no errors left to report.
   EXPECT_EQ(l.findings, (Findings{"MGF102@2:1", "/project/lib/a.mgf|MGF101@1:1"}));
   // Without the override it does, and then the include line says so.
-  const auto plain = test::lint(files, "/project/m.mgf", "i lib/a.mgf\n", default_config("/project"));
+  const auto plain =
+      test::lint(files, "/project/m.mgf", "i lib/a.mgf\n", default_config("/project"));
   EXPECT_EQ(plain.findings, (Findings{"MGF308@1:3", "/project/lib/a.mgf|MGF101@1:1",
                                       "/project/lib/a.mgf|MGF102@4:1"}));
 }
@@ -49,8 +51,9 @@ TEST(Engine, IncludeSearchPath) {
   EXPECT_EQ(found.findings, (Findings{"/project/shared/tile.mgf|MGF205@1:3"}));
   const auto missing = test::lint(files, "/project/scenes/m.mgf", "i other.mgf\n", c);
   ASSERT_EQ(missing.findings, (Findings{"MGF305@1:3"}));
-  EXPECT_NE(missing.result.files[0].diagnostics[0].message.find("(also searched 1 include directory)"),
-            std::string::npos)
+  EXPECT_NE(
+      missing.result.files[0].diagnostics[0].message.find("(also searched 1 include directory)"),
+      std::string::npos)
       << missing.result.files[0].diagnostics[0].message;
 }
 
@@ -83,11 +86,10 @@ class RunTest : public ::testing::Test {
     Findings out;
     for (const ReportedFile& f : r.files)
       for (const Diagnostic& d : f.diagnostics)
-        out.push_back(fs::path(f.path).lexically_normal().lexically_relative(root_).generic_string() +
-                      "|" +
-                      std::string(rule_info(d.rule).code) + "@" +
-                      std::to_string(d.range.start.line + 1) + ":" +
-                      std::to_string(d.range.start.column + 1));
+        out.push_back(
+            fs::path(f.path).lexically_normal().lexically_relative(root_).generic_string() + "|" +
+            std::string(rule_info(d.rule).code) + "@" + std::to_string(d.range.start.line + 1) +
+            ":" + std::to_string(d.range.start.column + 1));
     checked_ = r.checked;
     return out;
   }
@@ -124,7 +126,8 @@ TEST_F(RunTest, DirectoriesUseTheNearestConfiguration) {
   write("sub/.mgflint.json", R"({"ignore": ["MGF101"], "files": ["*.mgf"]})");
   write("sub/f.mgf", "Sph f 1\np 0 0\n");
   write("sub/g.inc", "Sph g 1\np 0 0\n");
-  EXPECT_EQ(run({"."}, 2), (Findings{"a.mgf|MGF101@1:1", "b.inc|MGF101@1:1", "sub/f.mgf|MGF102@2:1"}));
+  EXPECT_EQ(run({"."}, 2),
+            (Findings{"a.mgf|MGF101@1:1", "b.inc|MGF101@1:1", "sub/f.mgf|MGF102@2:1"}));
   EXPECT_EQ(checked_.size(), 3u);
   // Named files are linted even when excluded, unless --force-exclude.
   EXPECT_EQ(run({"build/c.mgf"}, 1), (Findings{"build/c.mgf|MGF101@1:1"}));
@@ -143,8 +146,9 @@ TEST_F(RunTest, AnInvalidConfigurationStopsTheRun) {
   ConfigResolver configs(ConfigResolver::Mode::Discover);
   const ExpandedInputs in = expand_inputs({(root_ / "a.mgf").string()}, {}, configs);
   ASSERT_TRUE(in.config_error);
-  EXPECT_EQ(in.config_error->to_string(), (root_ / ".mgflint.json").string() +
-                                              ":2:14: unknown rule 'MGF1O1'; did you mean 'MGF101'?");
+  EXPECT_EQ(
+      in.config_error->to_string(),
+      (root_ / ".mgflint.json").string() + ":2:14: unknown rule 'MGF1O1'; did you mean 'MGF101'?");
 }
 
 TEST(Run, OutputIsIdenticalWhateverTheNumberOfThreads) {

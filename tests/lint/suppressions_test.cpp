@@ -87,7 +87,8 @@ TEST(Suppressions, UnusedMessagesSayWhy) {
   EXPECT_EQ(d[0].message,
             "this suppression of MGF205 hides nothing: the rule is turned off by the configuration "
             "here");
-  EXPECT_EQ(d[1].message, "this suppression of MGF101 hides nothing: no MGF101 finding on the next line");
+  EXPECT_EQ(d[1].message,
+            "this suppression of MGF101 hides nothing: no MGF101 finding on the next line");
   EXPECT_EQ(d[2].message, "this suppression of MGF101 hides nothing: no line follows it");
 }
 
@@ -101,7 +102,8 @@ TEST(Suppressions, UnusedSuppressionCanItselfBeSuppressed) {
 }
 
 TEST(Suppressions, MalformedDirectivesAreReported) {
-  EXPECT_EQ(findings("# mgflint: disabel MGF101\nSph a 1\n"), (Findings{"MGF602@1:12", "MGF101@2:1"}));
+  EXPECT_EQ(findings("# mgflint: disabel MGF101\nSph a 1\n"),
+            (Findings{"MGF602@1:12", "MGF101@2:1"}));
   EXPECT_EQ(findings("# mgflint: disable-next-line MGF1O1\nSph a 1\n"),
             (Findings{"MGF602@1:30", "MGF101@2:1"}));
   EXPECT_EQ(findings("# mgflint: disable-next-line\nSph a 1\n"),

@@ -58,8 +58,7 @@ TEST(LineEndStyle, OneFindingAtTheFirstOtherLineEndWithEveryEditInItsFix) {
   EXPECT_EQ(d[0].rule, RuleId::LineEndStyle);
   EXPECT_EQ(d[0].range.start.line, 1u);
   EXPECT_EQ(d[0].range.start.column, 1u);
-  EXPECT_EQ(d[0].message,
-            "3 line ends do not match the configured style LF (2 CR LF, 1 CR)");
+  EXPECT_EQ(d[0].message, "3 line ends do not match the configured style LF (2 CR LF, 1 CR)");
   ASSERT_EQ(d[0].fix.size(), 3u);
   EXPECT_EQ(d[0].fix[0].range.start.offset, 3u);
   EXPECT_EQ(d[0].fix[0].range.end.offset, 5u);
