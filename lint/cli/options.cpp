@@ -283,22 +283,23 @@ Output:
                           text    file:line:column, severity, message and code,
                                   then the source line with the range underlined
                                   (default)
-                          gcc     one line per finding:
-                                  file:line:column: error|warning|note: message [CODE]
+                          gcc     one line per finding: file:line:column:
+                                  error|warning|note: message [CODE]
                           json    one JSON object (schema version 1, see README)
                           sarif   SARIF 2.1.0 (GitHub code scanning and others)
-                          github  GitHub Actions annotations (::error file=...::...)
+                          github  GitHub Actions annotations (::error ...::...)
   -o, --output-file F   write the report to F instead of standard output
   --color=WHEN          colour the text format: auto (default: when standard
-                        output is a terminal and NO_COLOR is unset), always, never
+                        output is a terminal and NO_COLOR is unset), always,
+                        never
   --statistics          also print the number of findings per rule
   -q, --quiet           print only errors (no warnings, notes or summary)
   --max-warnings N      exit 1 when there are more than N warnings
 
 Rules (the command line overrides the configuration file):
-  --select LIST         enable exactly these rules (comma-separated codes such as
-                        MGF101, names such as unknown-entity, families such as
-                        portability, code prefixes such as MGF5, or all)
+  --select LIST         enable exactly these rules (comma-separated codes such
+                        as MGF101, names such as unknown-entity, families such
+                        as portability, code prefixes such as MGF5, or all)
   --extend-select LIST  enable these rules in addition
   --ignore LIST         disable these rules
   --rule RULE=LEVEL     set a rule's severity: off, hint, info, warning, error
@@ -307,8 +308,8 @@ Rules (the command line overrides the configuration file):
   --no-config           ignore every configuration file
 
 Files:
-  --preload FILE        analyse FILE first, so that the names it defines count as
-                        defined (a scene fragment meant to be read after a
+  --preload FILE        analyse FILE first, so that the names it defines count
+                        as defined (a scene fragment meant to be read after a
                         material or vertex library); repeatable, in order
   -I, --include-path D  search directory D for includes not found beside the
                         including file; repeatable, in order
@@ -351,7 +352,8 @@ Inline suppressions (whole-line comments):
 Exit status:
   0  no errors, and no more warnings than --max-warnings (warnings and notes may
      have been printed); with --diff, nothing to change
-  1  at least one error, or too many warnings; with --diff, some file would change
+  1  at least one error, or too many warnings; with --diff, some file would
+     change
   2  usage error, invalid configuration, or a file could not be read or written
      (a message on standard error names the problem)
 )";

@@ -137,6 +137,16 @@ TEST(Options, PathSettings) {
   EXPECT_TRUE(parse({"--no-config", "x"}).options.no_config);
 }
 
+TEST(Options, HelpFitsAnEightyColumnTerminal) {
+  const std::string help = help_text();
+  std::size_t start = 0;
+  while (start < help.size()) {
+    const std::size_t end = help.find('\n', start);
+    EXPECT_LE(end - start, 80u) << help.substr(start, end - start);
+    start = end + 1;
+  }
+}
+
 TEST(Options, Fixes) {
   EXPECT_TRUE(parse({"--fix", "x"}).options.fix);
   EXPECT_TRUE(parse({"--diff", "x"}).options.diff);
