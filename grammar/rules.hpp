@@ -87,6 +87,10 @@ enum class RuleId : std::uint16_t {
   IncludePathSeparator,
   HoleSpliceCrosses,
   CollinearFaceStart,
+  UnusedSuppression,
+  InvalidSuppression,
+  TrailingWhitespace,
+  LineEndStyle,
 };
 
 struct RuleInfo {

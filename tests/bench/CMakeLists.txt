@@ -31,3 +31,8 @@ add_executable(lsp_bench lsp_bench.cpp)
 target_link_libraries(lsp_bench PRIVATE mgf_server mgf_warnings)
 add_test(NAME bench.lsp COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_benchmarks.sh ${CMAKE_BINARY_DIR} lsp)
 set_tests_properties(bench.lsp PROPERTIES LABELS bench TIMEOUT 3600)
+# --jobs 2 against --jobs 1 over the whole corpus, in one process (see the source).
+add_executable(lint_bench lint_bench.cpp)
+target_link_libraries(lint_bench PRIVATE mgf_lint mgf_warnings)
+add_test(NAME bench.lint_jobs COMMAND lint_bench ${MGF_CORPUS_DIR})
+set_tests_properties(bench.lint_jobs PROPERTIES LABELS bench TIMEOUT 600)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Generates the benchmark inputs (once; they are large and not committed) and runs every
-# benchmark, printing the tables the README quotes.
+# benchmark, printing the tables the README quotes (syntax layer, full analysis, mgflint's
+# parallel speedup, the language server).
 #   usage: tests/bench/run_benchmarks.sh [BUILD_DIR [syntax|lsp|all]]   (default build/release all)
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -23,6 +24,8 @@ if [ "$which" != lsp ]; then
   "$build/tests/bench/syntax_bench" "$data/mesh_100mb.mgf" 7 || status=1
   echo "== full analysis (syntax + context model) =="
   "$build/tests/bench/model_bench" "$data/mesh_100mb.mgf" "$data/mesh_r_100mb.mgf" --runs 5 || status=1
+  echo "== mgflint --jobs 2 against --jobs 1 over the corpus (target 1.7x, identical output) =="
+  "$build/tests/bench/lint_bench" "$root/../shared/corpus" 15 || status=1
 fi
 if [ "$which" != syntax ]; then
   echo "== language server (as an editor drives it) =="
