@@ -62,7 +62,7 @@ LintResult lint_text(const std::string& path, std::string_view text, model::File
   model::Options mo;
   mo.preload = main_settings.preload;
   mo.include_path = main_settings.include_path;
-  mo.record_references = false;
+  mo.record_references = options.keep_model;
   mo.from_stdin = options.from_stdin;
   mo.main_key = options.main_key;
   model::Model m = model::analyze(path, text, files, mo);
@@ -96,6 +96,7 @@ LintResult lint_text(const std::string& path, std::string_view text, model::File
   for (model::FileId f = 0; f < m.files.size(); ++f)
     if (f != m.main_file && !m.files[f].preloaded) add(f);
   recount_include_errors(result.files);
+  if (options.keep_model) result.model = std::make_shared<const model::Model>(std::move(m));
   return result;
 }
 

@@ -11,12 +11,14 @@
 // one of them.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "grammar/diagnostic.hpp"
 #include "grammar/model/file_source.hpp"
+#include "grammar/model/model.hpp"
 #include "lint/config.hpp"
 #include "lint/suppressions.hpp"
 
@@ -27,6 +29,9 @@ struct LintOptions {
   const CommandLineSettings* command_line = nullptr;  // optional
   bool from_stdin = false;  // the text is standard input (arrays cannot seek it)
   std::string main_key;     // the input's FileSource key (for include cycles)
+  // Keep the model (with every use recorded) in LintResult::model, for editor features. Its
+  // string views point into `text` and into the FileSource's files, which must outlive it.
+  bool keep_model = false;
 };
 
 // The findings of one file of an analysis.
@@ -43,6 +48,8 @@ struct FileFindings {
 struct LintResult {
   std::vector<FileFindings> files;    // the input first, then included files in reading order
   std::vector<std::string> problems;  // preload files that could not be read
+  std::shared_ptr<const model::Model> model;  // with LintOptions::keep_model; its diagnostics
+                                              // are moved out (into `files`)
 };
 
 // Lints `text`, the content of the input `path` ("" for standard input without a name), reading

@@ -1,18 +1,211 @@
 #include "server/analysis/analysis.hpp"
 
-#include "grammar/syntax/line_check.hpp"
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <map>
+
 #include "grammar/syntax/scanner.hpp"
+#include "lint/disk_file_source.hpp"
+#include "lint/engine.hpp"
+#include "server/protocol/json.hpp"
 
 namespace mgf::lsp::analysis {
+namespace {
 
-std::vector<FileDiagnostics> analyze(const AnalysisInput& input, const CancelCheck& cancelled) {
-  std::vector<FileDiagnostics> out(1);
-  out[0].uri = std::string(input.uri);
-  if (cancelled && cancelled()) return out;
-  // The syntax layer's buffers are bounded by 32-bit offsets; documents are bounded well below.
-  if (input.text.size() < syntax::kMaxBufferBytes)
-    syntax::check_syntax(input.text, out[0].diagnostics);
+namespace fs = std::filesystem;
+
+// The model's files for one analysis: open editor buffers (by canonical path) before the disk.
+// One per analysis, kept alive by the snapshot, so a file changed on disk is read afresh by the
+// next analysis and the model's views stay valid for as long as features use them.
+class OverlaySource : public model::FileSource {
+ public:
+  explicit OverlaySource(OpenDocumentLookup open) : open_(std::move(open)) {}
+
+  const model::LoadedFile* load(const std::string& path, std::string& error) override {
+    if (open_) {
+      std::string key = lint::DiskFileSource::key_for(path);
+      if (const auto it = overlays_.find(key); it != overlays_.end()) return &it->second->file;
+      if (std::optional<OpenDocument> open = open_(key); open && open->text) {
+        auto entry = std::make_unique<Entry>();
+        entry->uri = std::move(open->uri);
+        entry->text = std::move(open->text);
+        entry->file = {key, *entry->text};
+        return &overlays_.emplace(std::move(key), std::move(entry)).first->second->file;
+      }
+    }
+    return disk_.load(path, error);
+  }
+
+  // The client's URI of an open document this analysis read, by FileSource key, or nullptr.
+  const std::string* uri_of(const std::string& key) const {
+    const auto it = overlays_.find(key);
+    return it == overlays_.end() ? nullptr : &it->second->uri;
+  }
+
+ private:
+  struct Entry {
+    std::string uri;
+    std::shared_ptr<const std::string> text;
+    model::LoadedFile file;
+  };
+  OpenDocumentLookup open_;
+  std::map<std::string, std::unique_ptr<Entry>> overlays_;
+  lint::DiskFileSource disk_;
+};
+
+// The configuration mgflint would use for `path`: the nearest .mgflint.json above it, or the
+// defaults (also when that file is invalid, which is then a problem to show).
+lint::Config config_for(const std::string& path, std::vector<std::string>& problems) {
+  std::error_code ec;
+  const std::string directory =
+      path.empty() ? fs::current_path(ec).string() : fs::path(path).parent_path().string();
+  if (const std::optional<std::string> found = lint::find_config(directory)) {
+    lint::ConfigResult loaded = lint::load_config(*found);
+    if (loaded.config) return std::move(*loaded.config);
+    problems.push_back("invalid configuration, using the defaults: " + loaded.error.to_string());
+  }
+  return lint::default_config(directory);
+}
+
+std::vector<std::string> string_array(const Json& settings,
+                                      std::initializer_list<std::string_view> key,
+                                      std::vector<std::string>& problems) {
+  std::vector<std::string> out;
+  const Json* v = member_path(settings, key);
+  if (!v || v->is_null()) return out;
+  std::string name;
+  for (std::string_view k : key) name += (name.empty() ? "" : ".") + std::string(k);
+  if (!v->is_array()) {
+    problems.push_back(fmt::format("setting mgf.{} must be an array of strings", name));
+    return out;
+  }
+  for (const Json& e : *v) {
+    if (e.is_string())
+      out.push_back(e.get<std::string>());
+    else
+      problems.push_back(fmt::format("setting mgf.{}: skipping {}, not a string", name, e.dump()));
+  }
   return out;
+}
+
+std::vector<lint::RuleSelector> selectors(const std::vector<std::string>& words,
+                                          std::vector<std::string>& problems) {
+  std::vector<lint::RuleSelector> out;
+  for (const std::string& w : words) {
+    if (std::optional<lint::RuleSelector> s = lint::parse_selector(w))
+      out.push_back(*s);
+    else
+      problems.push_back(lint::unknown_selector_message(w));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string path_to_uri(std::string_view path) {
+  std::string uri = "file://";
+  for (const char c : path) {
+    const auto u = static_cast<unsigned char>(c);
+    const bool plain = (u >= 'a' && u <= 'z') || (u >= 'A' && u <= 'Z') || (u >= '0' && u <= '9') ||
+                       std::string_view("/-._~!$&'()*+,;=@").find(c) != std::string_view::npos;
+    if (plain)
+      uri += c;
+    else
+      uri += fmt::format("%{:02X}", u);
+  }
+  return uri;
+}
+
+lint::CommandLineSettings client_settings_from(const Json& settings,
+                                               std::vector<std::string>& problems) {
+  lint::CommandLineSettings out;
+  if (!settings.is_object()) return out;
+  if (const Json* select = member_path(settings, {"lint", "select"}); select && !select->is_null())
+    out.rules.select = selectors(string_array(settings, {"lint", "select"}, problems), problems);
+  out.rules.extend_select =
+      selectors(string_array(settings, {"lint", "extendSelect"}, problems), problems);
+  out.rules.ignore = selectors(string_array(settings, {"lint", "ignore"}, problems), problems);
+  if (const Json* rules = member_path(settings, {"lint", "rules"}); rules && !rules->is_null()) {
+    if (!rules->is_object()) {
+      problems.push_back("setting mgf.lint.rules must be an object of rule: severity");
+    } else {
+      for (const auto& [rule, level] : rules->items()) {
+        const std::optional<lint::RuleSelector> s = lint::parse_selector(rule);
+        lint::SeveritySetting severity;
+        if (!s)
+          problems.push_back(lint::unknown_selector_message(rule));
+        else if (!level.is_string() || !lint::parse_severity(level.get<std::string>(), severity))
+          problems.push_back(fmt::format(
+              "setting mgf.lint.rules: the severity of \"{}\" must be \"off\", \"hint\", "
+              "\"info\", \"warning\" or \"error\", not {}",
+              rule, level.dump()));
+        else
+          out.rules.rules.emplace_back(*s, severity);
+      }
+    }
+  }
+  std::error_code ec;
+  const auto absolute = [&](std::vector<std::string> paths) {
+    for (std::string& p : paths) p = fs::absolute(p, ec).lexically_normal().string();
+    return paths;
+  };
+  if (const Json* v = member(settings, "preload"); v && !v->is_null())
+    out.paths.preload = absolute(string_array(settings, {"preload"}, problems));
+  if (const Json* v = member(settings, "includePath"); v && !v->is_null())
+    out.paths.include_path = absolute(string_array(settings, {"includePath"}, problems));
+  return out;
+}
+
+AnalysisResult analyze(const AnalysisInput& input, const CancelCheck& cancelled) {
+  AnalysisResult result;
+  auto snapshot = std::make_shared<Snapshot>();
+  snapshot->version = input.version;
+  snapshot->path = std::string(input.path);
+  result.files.emplace_back();
+  result.files[0].uri = std::string(input.uri);
+  // The syntax layer's buffers are bounded by 32-bit offsets; documents are bounded well below.
+  if ((cancelled && cancelled()) || input.text.size() >= syntax::kMaxBufferBytes) {
+    snapshot->text = std::make_shared<const std::string>();
+    result.snapshot = std::move(snapshot);
+    return result;
+  }
+  snapshot->text = std::make_shared<const std::string>(input.text);
+
+  const lint::Config config = config_for(snapshot->path, result.problems);
+  snapshot->config_path = config.path;
+  auto source = std::make_shared<OverlaySource>(input.open_documents);
+  lint::LintOptions options;
+  options.config = &config;
+  options.command_line = input.client_settings;
+  options.main_key = snapshot->path.empty() ? std::string(input.uri)
+                                            : lint::DiskFileSource::key_for(snapshot->path);
+  options.keep_model = true;
+  lint::LintResult lint = lint::lint_text(snapshot->path, *snapshot->text, *source, options);
+  for (std::string& p : lint.problems) result.problems.push_back(std::move(p));
+
+  for (lint::FileFindings& f : lint.files) {
+    lint::finish_suppressions(f);
+    if (f.is_input) {
+      result.files[0].diagnostics = std::move(f.diagnostics);
+      continue;
+    }
+    FileDiagnostics other;
+    // An open buffer is published under the URI its editor uses, whatever path led to it; the
+    // server converts its positions with the buffer's own line table.
+    if (const std::string* uri = source->uri_of(f.key))
+      other.uri = *uri;
+    else
+      other.uri = path_to_uri(fs::path(f.path).lexically_normal().string());
+    if (!f.diagnostics.empty() && !source->uri_of(f.key))
+      other.text = std::make_shared<const std::string>(f.text);
+    other.diagnostics = std::move(f.diagnostics);
+    result.files.push_back(std::move(other));
+  }
+  snapshot->model = std::move(lint.model);
+  snapshot->files = std::move(source);
+  result.snapshot = std::move(snapshot);
+  return result;
 }
 
 }  // namespace mgf::lsp::analysis

@@ -1,30 +1,60 @@
 // THE SEAM between the language server and the MGF engine: the one function through which the
-// server obtains diagnostics. Everything else in server/ is protocol, scheduling and presentation.
+// server analyses a document. Everything else in server/ is protocol, scheduling and presentation.
 //
-// Today the body runs the syntax layer (`syntax::check_syntax`) over the document. The context
-// model (issue 3) replaces the body of analyze() and nothing else: it may read included files
-// through its FileSource (open documents first, then disk), report diagnostics in those files as
-// further FileDiagnostics entries, and poll `cancelled` every few hundred lines. The server
-// publishes each entry to its file, converts positions to the client's encoding, clears files that
-// a later analysis no longer reports, and drops results whose `cancelled` became true.
+// analyze() runs the linter's engine (lint::lint_text), the same code and the same configuration
+// rules as `mgflint`, so that both report identical findings for identical text and settings
+// (ARCHITECTURE invariant 2; tests/server/cli_parity_test.cpp checks it on the whole corpus).
+// Included files are read through an overlay: the open editor buffers first, the disk for the
+// rest. Diagnostics inside included files come back as further FileDiagnostics entries. The
+// analysis also returns a Snapshot: the model with every use recorded, plus the texts it points
+// into, which the editor features (hover on names, definition, references, symbols, links) query
+// without analysing again.
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "grammar/diagnostic.hpp"
+#include "grammar/model/model.hpp"
+#include "lint/config.hpp"
+#include "server/protocol/json.hpp"
 
 namespace mgf::lsp::analysis {
+
+// The model of one analysis and everything its string views point into. Immutable once made;
+// shared by the features until the next analysis of the document replaces it.
+struct Snapshot {
+  std::int64_t version = 0;                   // the document version analysed
+  std::shared_ptr<const std::string> text;    // the document's text at that version
+  std::shared_ptr<const void> files;          // keeps included files' texts alive
+  std::shared_ptr<const model::Model> model;  // null when the document was too large
+  std::string path;                           // the document's path as the model names it
+  std::string config_path;                    // the .mgflint.json used, or ""
+};
+
+// An open document other than the analysed one, looked up by canonical file-system path: its URI
+// as the client spells it and its current text (or nullopt when no open document has that path).
+// Called during analyze() only, for the files the analysis includes.
+struct OpenDocument {
+  std::string uri;
+  std::shared_ptr<const std::string> text;
+};
+using OpenDocumentLookup = std::function<std::optional<OpenDocument>(const std::string& path)>;
 
 struct AnalysisInput {
   std::string_view uri;   // the document's URI, as the client sent it
   std::string_view path;  // its file-system path, or empty when the URI is not a `file:` URI
   std::string_view text;  // the document's current text (valid for the duration of the call)
   std::int64_t version = 0;
+  // The client's rule and path settings (mgf.lint.*, mgf.preload, mgf.includePath), layered
+  // over the configuration file as mgflint's command line is. Null: none.
+  const lint::CommandLineSettings* client_settings = nullptr;
+  OpenDocumentLookup open_documents;  // may be empty: everything else is read from disk
 };
 
 struct FileDiagnostics {
@@ -35,14 +65,33 @@ struct FileDiagnostics {
   std::shared_ptr<const std::string> text;
 };
 
+struct AnalysisResult {
+  // The document itself first (possibly with no diagnostics), then every file it includes, in
+  // reading order (also those without diagnostics, so that stale ones can be cleared).
+  std::vector<FileDiagnostics> files;
+  std::shared_ptr<const Snapshot> snapshot;  // never null
+  // Problems that belong to no position: an invalid configuration file (the analysis then uses
+  // the defaults), a preload file that cannot be read. The server logs them and shows them once.
+  std::vector<std::string> problems;
+};
+
 // Returns true when the result is no longer wanted (a newer version of the document has arrived);
 // the analysis may then stop early and return anything.
 using CancelCheck = std::function<bool()>;
 
-// Analyses one document. The first entry is always the document itself (possibly with no
-// diagnostics). Runs on the server's dispatch thread; must not throw for any input text (the
-// server's firewall would catch it, but the document would get no diagnostics), must not write to
-// stdout, and must not keep references to `input` after returning.
-std::vector<FileDiagnostics> analyze(const AnalysisInput& input, const CancelCheck& cancelled);
+// Analyses one document. Runs on the server's dispatch thread; must not throw for any input text
+// (the server's firewall would catch it, but the document would get no diagnostics), must not
+// write to stdout, and keeps no reference to `input` after returning (the snapshot owns copies).
+AnalysisResult analyze(const AnalysisInput& input, const CancelCheck& cancelled);
+
+// A `file:` URI for an absolute path (percent-encoding what RFC 3986 does not allow in a path).
+std::string path_to_uri(std::string_view path);
+
+// Reads the client's lint settings: `lint.select`, `lint.ignore` (string arrays of rule
+// selectors, as mgflint's --select/--ignore), `lint.rules` (object: selector -> off, hint, info,
+// warning, error), `preload` and `includePath` (string arrays). Unknown selectors and values of
+// the wrong type are skipped, each with a message in `problems`.
+lint::CommandLineSettings client_settings_from(const Json& settings,
+                                               std::vector<std::string>& problems);
 
 }  // namespace mgf::lsp::analysis

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "grammar/rules.hpp"
+#include "lint/disk_file_source.hpp"
 #include "server/analysis/analysis.hpp"
 
 namespace mgf::lsp {
@@ -91,7 +92,7 @@ DiagnosticsScheduler::DiagnosticsScheduler(Session& session) : session_(session)
 DiagnosticsScheduler::DocState& DiagnosticsScheduler::state(const std::string& uri) {
   auto it = docs_.find(uri);
   if (it == docs_.end())
-    it = docs_.emplace(uri, DocState{std::nullopt, DebouncePolicy(min_, max_), {}, 0}).first;
+    it = docs_.emplace(uri, DocState{std::nullopt, DebouncePolicy(min_, max_), {}, {}, 0, nullptr}).first;
   return it->second;
 }
 
@@ -102,6 +103,26 @@ void DiagnosticsScheduler::opened(const std::string& uri) {
 void DiagnosticsScheduler::changed(const std::string& uri) {
   DocState& st = state(uri);
   st.due = Clock::now() + st.debounce.delay();
+  // Open documents that include this one see the edit through their overlay: analyse them again.
+  const std::string key = lint::DiskFileSource::key_for(uri_to_path(uri));
+  for (auto& [other, ost] : docs_)
+    if (other != uri && ost.included_keys.count(key) && !ost.due)
+      ost.due = Clock::now() + ost.debounce.delay();
+}
+
+std::shared_ptr<const analysis::Snapshot> DiagnosticsScheduler::snapshot(
+    const std::string& uri) const {
+  const auto it = docs_.find(uri);
+  return it == docs_.end() ? nullptr : it->second.snapshot;
+}
+
+void DiagnosticsScheduler::ensure_current(const std::string& uri) {
+  const auto doc = session_.documents.find(uri);
+  if (doc == session_.documents.end()) return;
+  DocState& st = state(uri);
+  if (st.snapshot && st.snapshot->version == doc->second.version() && !st.due) return;
+  st.due.reset();
+  analyse(uri, st);
 }
 
 void DiagnosticsScheduler::closed(const std::string& uri) {
@@ -132,6 +153,16 @@ void DiagnosticsScheduler::configure(const Json& settings) {
   for (auto& [uri, st] : docs_) st.debounce.set_bounds(min_, max_);
   const Json* url = member_path(settings, {"diagnostics", "ruleDocumentationUrl"});
   rule_url_ = url && url->is_string() ? url->get<std::string>() : std::string();
+  std::vector<std::string> problems;
+  client_settings_ = analysis::client_settings_from(settings, problems);
+  for (const std::string& p : problems) show_problem(p);
+}
+
+void DiagnosticsScheduler::show_problem(const std::string& message) {
+  session_.out.log(LogLevel::Warning, message);
+  // Shown once per distinct message, so a broken config file does not pop up on every keystroke.
+  if (shown_problems_.insert(message).second)
+    session_.out.notify("window/showMessage", {{"type", 2}, {"message", "mgf: " + message}});
 }
 
 std::optional<DiagnosticsScheduler::Clock::time_point> DiagnosticsScheduler::next_deadline() const {
@@ -167,13 +198,36 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st) {
   }
   const std::string path = uri_to_path(uri);
   const auto started = Clock::now();
-  std::vector<analysis::FileDiagnostics> results;
+  analysis::AnalysisResult result;
+  // Other open documents by canonical path, found once per analysis that includes something.
+  std::optional<std::map<std::string, const Document*>> by_key;
+  const auto open_documents = [&](const std::string& key) -> std::optional<analysis::OpenDocument> {
+    if (!by_key) {
+      by_key.emplace();
+      for (const auto& [other_uri, other] : session_.documents)
+        if (other_uri != uri)
+          if (const std::string p = uri_to_path(other_uri); !p.empty())
+            by_key->emplace(lint::DiskFileSource::key_for(p), &other);
+    }
+    const auto it = by_key->find(key);
+    if (it == by_key->end()) return std::nullopt;
+    return analysis::OpenDocument{it->second->uri(),
+                                  std::make_shared<const std::string>(it->second->text())};
+  };
   try {
-    results = analysis::analyze({uri, path, doc.text(), doc.version()}, stale);
+    analysis::AnalysisInput input{uri,           path, doc.text(), doc.version(), &client_settings_,
+                                  open_documents};
+    result = analysis::analyze(input, stale);
   } catch (const std::exception& e) {
     session_.out.log(LogLevel::Error, "analysis of " + uri + " failed: " + e.what());
     return;
   }
+  for (const std::string& p : result.problems) show_problem(p);
+  st.snapshot = result.snapshot;
+  st.included_keys.clear();
+  if (result.snapshot->model)
+    for (const auto& f : result.snapshot->model->files) st.included_keys.insert(f.key);
+  const std::vector<analysis::FileDiagnostics>& results = result.files;
   const auto took = Clock::now() - started;
   ++analyses_;
   st.debounce.record(took);
@@ -199,6 +253,11 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st) {
 
   std::set<std::string> others;
   for (const auto& r : results) {
+    if (r.uri != uri) {
+      // An open document publishes its own analysis; an included file without findings needs a
+      // publication only to clear what an earlier analysis published there (below).
+      if (session_.documents.count(r.uri) || r.diagnostics.empty()) continue;
+    }
     auto lsp = to_lsp_diagnostics(r.diagnostics, r.uri, convert, session_.client, rule_url_);
     if (r.uri == uri) {
       publish(uri, doc.version(), std::move(lsp));

@@ -17,6 +17,8 @@
 #include <vector>
 
 #include "grammar/diagnostic.hpp"
+#include "lint/config.hpp"
+#include "server/analysis/analysis.hpp"
 #include "server/features/session.hpp"
 #include "server/protocol/types.hpp"
 
@@ -60,8 +62,18 @@ class DiagnosticsScheduler {
   // documents after their delay.
   void invalidate_all();
 
-  // Applies `diagnostics.debounce.{minMs,maxMs}` from the effective settings.
+  // Applies the effective settings: `diagnostics.debounce.{minMs,maxMs}`,
+  // `diagnostics.ruleDocumentationUrl`, and the lint settings passed to every analysis
+  // (`lint.select`, `lint.extendSelect`, `lint.ignore`, `lint.rules`, `preload`, `includePath`).
   void configure(const Json& settings);
+
+  // The model of the last analysis of an open document, or null before its first analysis (or
+  // after it was closed). Features query it; it may be a version behind the text while an
+  // analysis is pending.
+  std::shared_ptr<const analysis::Snapshot> snapshot(const std::string& uri) const;
+
+  // Analyses `uri` now if it has no snapshot for its current version (a request needs one).
+  void ensure_current(const std::string& uri);
 
   std::optional<Clock::time_point> next_deadline() const;
   // Runs the analyses due at `now`; with `all`, every pending one regardless of its deadline.
@@ -77,19 +89,24 @@ class DiagnosticsScheduler {
   struct DocState {
     std::optional<Clock::time_point> due;
     DebouncePolicy debounce;
-    std::set<std::string> other_files;  // files besides the document we published diagnostics to
+    std::set<std::string> other_files;    // files besides the document we published diagnostics to
+    std::set<std::string> included_keys;  // FileSource keys of every file the last analysis read
     double last_analysis_ms = 0;
+    std::shared_ptr<const analysis::Snapshot> snapshot;
   };
   DocState& state(const std::string& uri);
   void analyse(const std::string& uri, DocState& st);
   void publish(const std::string& uri, std::optional<std::int64_t> version,
                std::vector<LspDiagnostic> diagnostics);
+  void show_problem(const std::string& message);
 
   Session& session_;
   std::map<std::string, DocState> docs_;
   DebouncePolicy::Duration min_ = std::chrono::milliseconds(30);
   DebouncePolicy::Duration max_ = std::chrono::milliseconds(300);
   std::string rule_url_;
+  lint::CommandLineSettings client_settings_;
+  std::set<std::string> shown_problems_;  // configuration problems already shown to the user
   std::size_t analyses_ = 0, dropped_stale_ = 0, publications_ = 0;
 };
 

@@ -1,5 +1,6 @@
 // Includes (REFERENCE.md §4.7, EXAMPLES.md §9), preloads and `ies`, through an in-memory
 // FileSource.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "grammar/model/model.hpp"
@@ -78,7 +79,7 @@ TEST(Include, Cycles) {
 TEST(Include, DepthIsBounded) {
   Scene s("i f1.mgf\n");
   for (int i = 1; i <= 80; ++i)
-    s.add("f" + std::to_string(i) + ".mgf", "i f" + std::to_string(i + 1) + ".mgf\n");
+    s.add(fmt::format("f{}.mgf", i), fmt::format("i f{}.mgf\n", i + 1));
   const Model m = s.analyze();
   bool too_deep = false;
   for (const auto& list : m.diagnostics)

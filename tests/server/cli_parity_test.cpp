@@ -39,7 +39,9 @@ std::vector<std::string> cli_findings(const std::string& path) {
 
 std::vector<std::string> server_findings(const std::string& path) {
   TestClient c;
-  c.initialize(Json::parse(R"({"general":{"positionEncodings":["utf-8"]}})"));
+  // As editors do: related locations travel separately, so messages are the CLI's exactly.
+  c.initialize(Json::parse(R"({"general":{"positionEncodings":["utf-8"]},
+      "textDocument":{"publishDiagnostics":{"relatedInformation":true}}})"));
   const std::string uri = "file://" + path;
   c.open(uri, mgf::test::read_file(path));
   c.flush();

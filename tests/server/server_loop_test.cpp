@@ -92,15 +92,16 @@ Json notification(std::string_view method, Json params) {
 }
 const Json kInit = request(1, "initialize", {{"capabilities", Json::object()}});
 const std::string kUri = "file:///loop.mgf";
+const std::string kClean = "v a =\n\tp 0 0 0\nsph a 1\n";  // no findings at all
 
 TEST(ServerLoop, ShutdownExitIsZeroAndDiagnosticsFollowEdits) {
   PipeSession s;
   s.send(kInit);
   s.send(notification("initialized", Json::object()));
-  s.send(notification(
-      "textDocument/didOpen",
-      {{"textDocument",
-        {{"uri", kUri}, {"languageId", "mgf"}, {"version", 1}, {"text", "sph a 1\n"}}}}));
+  s.send(
+      notification("textDocument/didOpen",
+                   {{"textDocument",
+                     {{"uri", kUri}, {"languageId", "mgf"}, {"version", 1}, {"text", kClean}}}}));
   const auto diagnostics_for = [](int version) {
     return [version](const Json& m) {
       return m.value("method", "") == "textDocument/publishDiagnostics" &&
@@ -111,8 +112,9 @@ TEST(ServerLoop, ShutdownExitIsZeroAndDiagnosticsFollowEdits) {
   ASSERT_FALSE(first.is_null()) << "diagnostics on open";
   EXPECT_TRUE(first["params"]["diagnostics"].empty());
   const auto t0 = std::chrono::steady_clock::now();
-  s.send(notification("textDocument/didChange", {{"textDocument", {{"uri", kUri}, {"version", 2}}},
-                                                 {"contentChanges", {{{"text", "Sph a 1\n"}}}}}));
+  s.send(notification("textDocument/didChange",
+                      {{"textDocument", {{"uri", kUri}, {"version", 2}}},
+                       {"contentChanges", {{{"text", kClean + "Sph a 1\n"}}}}}));
   const Json second = s.wait_for(diagnostics_for(2));
   const auto waited = std::chrono::steady_clock::now() - t0;
   ASSERT_FALSE(second.is_null()) << "diagnostics after an edit, without any further message";

@@ -1,10 +1,15 @@
 // Transcript tests: whole client sessions against the server, in-process, through the real
 // framing, JSON parsing, inbox, dispatcher and features.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <set>
 
-#include "grammar/syntax/line_check.hpp"
+#include "grammar/model/file_source.hpp"
+#include "lint/engine.hpp"
+#include "server/analysis/analysis.hpp"
 #include "server/dispatch/dispatcher.hpp"
 #include "tests/server/lsp_test_client.hpp"
 
@@ -36,11 +41,18 @@ std::vector<std::string> published(const Json& params) {
 
 // The same for the syntax layer run directly over `text` (byte columns, equal to UTF-16 columns
 // for ASCII text).
+// What a full analysis of `text` by the linter's engine finds (as `mgflint` would, with no
+// configuration file): the reference the server's incremental state must match after every edit.
 std::vector<std::string> expected_for(const std::string& text) {
-  std::vector<Diagnostic> d;
-  syntax::check_syntax(text, d);
+  model::MemoryFileSource files;
+  const lint::Config config = lint::default_config("/scene");
+  lint::LintOptions options;
+  options.config = &config;
+  options.main_key = "/scene/room.mgf";
+  lint::LintResult r = lint::lint_text("/scene/room.mgf", text, files, options);
+  lint::finish_suppressions(r.files.front());
   std::vector<std::string> out;
-  for (const auto& x : d)
+  for (const auto& x : r.files.front().diagnostics)
     out.push_back(std::string(rule_info(x.rule).code) + "@" + std::to_string(x.range.start.line) +
                   ":" + std::to_string(x.range.start.column));
   return out;
@@ -290,12 +302,15 @@ TEST(Diagnostics, PublishedOnOpenVersionedAndClearedOnClose) {
   ASSERT_FALSE(d.is_null());
   EXPECT_EQ(d["version"], 7);
   EXPECT_EQ(published(d), expected_for(text));
-  EXPECT_EQ(published(d), (std::vector<std::string>{"MGF102@1:1", "MGF102@2:8", "MGF101@3:0"}));
-  const Json& first = d["diagnostics"][0];
-  EXPECT_EQ(first["severity"], 1);
-  EXPECT_EQ(first["source"], "mgf");
-  EXPECT_FALSE(first.contains("codeDescription"));
-  EXPECT_EQ(d["diagnostics"][2]["severity"], 2);
+  // The vertex is unused: the only line that names it is malformed, so it is no use (MGF205).
+  EXPECT_EQ(published(d),
+            (std::vector<std::string>{"MGF205@0:2", "MGF102@1:1", "MGF102@2:8", "MGF101@3:0"}));
+  const Json& error = d["diagnostics"][1];
+  EXPECT_EQ(error["severity"], 1);
+  EXPECT_EQ(error["source"], "mgf");
+  EXPECT_FALSE(error.contains("codeDescription"));
+  EXPECT_EQ(d["diagnostics"][0]["severity"], 2);
+  EXPECT_EQ(d["diagnostics"][3]["severity"], 2);
   c.notify("textDocument/didClose", {{"textDocument", {{"uri", kUri}}}});
   const Json cleared = c.last_diagnostics(kUri);
   EXPECT_TRUE(cleared["diagnostics"].empty());
@@ -340,7 +355,8 @@ TEST(Diagnostics, IncrementalEditSequencesMatchAFullReparse) {
     Json d = c.last_diagnostics(kUri);
     EXPECT_EQ(d["version"], 2);
     EXPECT_EQ(published(d), expected_for(text));
-    EXPECT_EQ(published(d).size(), 3u);
+    EXPECT_EQ(published(d),
+              (std::vector<std::string>{"MGF205@0:2", "MGF101@2:0", "MGF102@3:0", "MGF102@4:0"}));
     // A multi-line deletion that joins lines, then an edit on the joined line.
     c.notify("textDocument/didChange", {{"textDocument", {{"uri", kUri}, {"version", 3}}},
                                         {"contentChanges",
@@ -588,6 +604,90 @@ TEST(Framing, WholeSessionIsIndependentOfReadSizes) {
       EXPECT_EQ(got, reference) << "chunk " << chunk;
     }
   }
+}
+
+}  // namespace
+}  // namespace mgf::lsp::test
+
+namespace mgf::lsp::test {
+namespace {
+
+std::vector<std::string> codes_and_severities(const Json& published) {
+  std::vector<std::string> out;
+  for (const Json& d : published["diagnostics"])
+    out.push_back(d["code"].get<std::string>() + "/" + std::to_string(d["severity"].get<int>()));
+  return out;
+}
+
+// The client's lint settings are mgflint's command line: they select, ignore and re-level rules
+// over the configuration file; bad entries are reported to the user once, not silently dropped.
+TEST(Analysis, ClientLintSettingsApplyLikeTheCommandLine) {
+  const std::string text = "Sph a 1\n#note\n";  // MGF101 (warning), MGF114 (warning)
+  {
+    TestClient c;
+    c.initialize(Json::object(),
+                 Json::parse(R"({"lint": {"ignore": ["MGF114"], "rules": {"MGF101": "error"}}})"));
+    c.open(kUri, text);
+    c.flush();
+    EXPECT_EQ(codes_and_severities(c.last_diagnostics(kUri)),
+              (std::vector<std::string>{"MGF101/1"}));
+  }
+  {
+    TestClient c;
+    c.initialize(Json::object(),
+                 Json::parse(R"({"lint": {"select": ["syntax"], "ignore": ["MGF1O1"]}})"));
+    c.open(kUri, text);
+    c.flush();
+    EXPECT_EQ(codes_and_severities(c.last_diagnostics(kUri)),
+              (std::vector<std::string>{"MGF101/2", "MGF114/2"}));
+    const auto shown = c.notifications("window/showMessage");
+    ASSERT_EQ(shown.size(), 1u);
+    EXPECT_NE(shown[0]["message"].get<std::string>().find("MGF1O1"), std::string::npos);
+    // Another analysis does not show the same problem again.
+    c.notify("textDocument/didChange", {{"textDocument", {{"uri", kUri}, {"version", 2}}},
+                                        {"contentChanges", {{{"text", text + "\n"}}}}});
+    c.flush();
+    EXPECT_EQ(c.notifications("window/showMessage").size(), 1u);
+  }
+}
+
+// A scene on disk: the nearest .mgflint.json applies (as for mgflint), and an include that is
+// open in the editor is read from its buffer, not from the disk.
+TEST(Analysis, ConfigFileAndOpenIncludesAreUsed) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("mgfls_analysis_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name, std::ios::binary) << text;
+  };
+  write(".mgflint.json", R"({"ignore": ["unused-definition"]})");
+  write("lib.mgf", "v a =\n\tp 0 0 0\n");
+  write("main.mgf", "i lib.mgf\nsph a 1\nsph b 1\n");
+  const std::string main_uri = analysis::path_to_uri((dir / "main.mgf").string());
+  const std::string lib_uri = analysis::path_to_uri((dir / "lib.mgf").string());
+  TestClient c;
+  c.initialize();
+  c.open(main_uri, "i lib.mgf\nsph a 1\nsph b 1\n");
+  c.flush();
+  EXPECT_EQ(published(c.last_diagnostics(main_uri)), (std::vector<std::string>{"MGF201@2:4"}));
+  // The buffer of lib.mgf defines b too (unsaved): main.mgf is analysed again and sees it.
+  c.open(lib_uri, "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\n");
+  c.notify("textDocument/didChange",
+           {{"textDocument", {{"uri", lib_uri}, {"version", 2}}},
+            {"contentChanges", {{{"text", "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\n\n"}}}}});
+  c.flush();
+  EXPECT_EQ(published(c.last_diagnostics(main_uri)), std::vector<std::string>{});
+  EXPECT_EQ(published(c.last_diagnostics(lib_uri)), std::vector<std::string>{}) << "configured off";
+  // Without the configuration file, the unused-definition rule is back for the library.
+  std::filesystem::remove(dir / ".mgflint.json");
+  c.notify("textDocument/didChange",
+           {{"textDocument", {{"uri", lib_uri}, {"version", 3}}},
+            {"contentChanges", {{{"text", "v a =\n\tp 0 0 0\nv c =\n\tp 1 0 0\n"}}}}});
+  c.flush();
+  EXPECT_EQ(published(c.last_diagnostics(main_uri)), (std::vector<std::string>{"MGF201@2:4"}));
+  EXPECT_EQ(published(c.last_diagnostics(lib_uri)),
+            (std::vector<std::string>{"MGF205@0:2", "MGF205@2:2"}));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -53,7 +53,8 @@ endfunction
 function! s:Main() abort
   edit typos.mgf
   ALELint
-  let l:expected = 'MGF101@4:2 MGF101@5:1 MGF101@6:1 MGF101@7:1 MGF101@8:1 MGF114@2:1'
+  " `corner` is unused while its only use is misspelt (MGF205).
+  let l:expected = 'MGF101@4:2 MGF101@5:1 MGF101@6:1 MGF101@7:1 MGF101@8:1 MGF114@2:1 MGF205@3:3'
   call s:Check(s:WaitFor(l:expected), 'diagnostics on open: ' . s:Codes())
   let l:first = filter(copy(ale#engine#GetLoclist(bufnr(''))), {_, v -> v.lnum == 5})
   call s:Check(len(l:first) == 1 && l:first[0].type ==# 'W'

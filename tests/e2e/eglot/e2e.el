@@ -50,7 +50,8 @@
   (find-file "typos.mgf")
   (apply #'eglot (eglot--guess-contact))  ; eglot-ensure needs a command loop
   (let ((server (eglot-current-server)) expected)
-    (setq expected "MGF101@4:1 MGF101@5:0 MGF101@6:0 MGF101@7:0 MGF101@8:0 MGF114@2:0")
+    ;; `corner` is unused while its only use is misspelt (MGF205).
+    (setq expected "MGF101@4:1 MGF101@5:0 MGF101@6:0 MGF101@7:0 MGF101@8:0 MGF114@2:0 MGF205@3:2")
     (e2e-check (e2e-wait (lambda () (equal (e2e-codes) expected)) 15)
                (format "diagnostics on open: %s" (e2e-codes)))
     (e2e-check (cl-some (lambda (d) (equal (flymake-diagnostic-text d)
@@ -69,7 +70,8 @@
     (goto-char (point-min)) (forward-line 4) (delete-char 1) (insert "s")
     ;; And `cylinder` -> `cyl` (a deletion in the middle of a word).
     (goto-char (point-min)) (forward-line 7) (forward-char 3) (delete-char 5)
-    (setq expected "MGF101@4:1 MGF101@6:0 MGF101@7:0 MGF114@2:0")
+    ;; `cyl corner 1 corner` has both ends at the same vertex (MGF301).
+    (setq expected "MGF101@4:1 MGF101@6:0 MGF101@7:0 MGF114@2:0 MGF301@8:4")
     (e2e-check (e2e-wait (lambda () (equal (e2e-codes) expected)) 15)
                (format "diagnostics after edits: %s" (e2e-codes)))
     (e2e-check (string-prefix-p "cyl v1 radius [v2]\n\n[v2]: centre of the other end" (e2e-hover 7 13))

@@ -35,7 +35,8 @@ end
 local function main()
 -- 1. typos.mgf: six warnings on open.
 local bufnr, client = start("typos.mgf")
-local expected = "MGF101@4:1 MGF101@5:0 MGF101@6:0 MGF101@7:0 MGF101@8:0 MGF114@2:0"
+-- The vertex `corner` is unused while its only use is misspelt (MGF205).
+local expected = "MGF101@4:1 MGF101@5:0 MGF101@6:0 MGF101@7:0 MGF101@8:0 MGF114@2:0 MGF205@3:2"
 check(vim.wait(10000, function() return codes(bufnr) == expected end, 20),
   "diagnostics on open: " .. codes(bufnr))
 local first = vim.diagnostic.get(bufnr, { lnum = 4 })[1]
@@ -58,7 +59,8 @@ h = hover(client, bufnr, 4, 11)
 check(h:find("`sph` vc **radius**", 1, true) == 1, "hover on the radius after the fix")
 -- An edit that breaks the line again, with a multi-line insertion.
 vim.api.nvim_buf_set_lines(bufnr, 1, 1, false, { "sph corner", "o" })
-expected = "MGF101@10:0 MGF101@8:0 MGF101@9:0 MGF102@2:0 MGF114@4:0"
+-- `o` with nothing open is an unmatched close (MGF302).
+expected = "MGF101@10:0 MGF101@8:0 MGF101@9:0 MGF102@2:0 MGF114@4:0 MGF302@3:0"
 check(vim.wait(10000, function() return codes(bufnr) == expected end, 20),
   "diagnostics after inserting lines: " .. codes(bufnr))
 
