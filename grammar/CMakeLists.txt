@@ -24,3 +24,6 @@ add_subdirectory(numerics)
 add_subdirectory(geometry)
 add_subdirectory(color)
 target_link_libraries(mgf_grammar PUBLIC mgf_color mgf_geometry)
+
+# The editor grammars are generated from the entity table (grammar/tools).
+add_subdirectory(tools)

@@ -5,3 +5,8 @@ mgf_unit_test(line_check_test line_check_test.cpp)
 mgf_unit_test(transform_words_test transform_words_test.cpp)
 mgf_unit_test(reference_examples_test reference_examples_test.cpp)
 mgf_unit_test(rules_test rules_test.cpp)
+
+# The committed editor grammars must be exactly what the entity table generates.
+add_test(NAME grammar.generated_files_current
+         COMMAND gen_grammars --check ${MGF_SOURCE_ROOT})
+set_tests_properties(grammar.generated_files_current PROPERTIES LABELS unit TIMEOUT 60)
