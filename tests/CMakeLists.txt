@@ -1,4 +1,5 @@
 # Test tree. Labels: unit (fast, in-process), golden (mgflint output against reviewed files),
+# e2e (real editor clients), vscode (the VS Code extension and the TextMate grammar, with Node),
 # corpus (the real-world scenes in ../shared/corpus), fuzz-smoke, bench (never run by default).
 set(MGF_CORPUS_DIR "${MGF_SOURCE_ROOT}/../shared/corpus" CACHE PATH "Real-world MGF corpus")
 set(MGF_SHARED_DIR "${MGF_SOURCE_ROOT}/../shared" CACHE PATH "Shared reference material")
