@@ -10,3 +10,8 @@ mgf_unit_test(rules_test rules_test.cpp)
 add_test(NAME grammar.generated_files_current
          COMMAND gen_grammars --check ${MGF_SOURCE_ROOT})
 set_tests_properties(grammar.generated_files_current PROPERTIES LABELS unit TIMEOUT 60)
+
+# The generated Vim syntax file in a real Vim (installed by .ci/setup --e2e).
+add_test(NAME grammar.vim_syntax
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vim_syntax_test.sh ${MGF_SOURCE_ROOT})
+set_tests_properties(grammar.vim_syntax PROPERTIES LABELS e2e SKIP_RETURN_CODE 77 TIMEOUT 60)
