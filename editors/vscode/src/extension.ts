@@ -116,10 +116,13 @@ async function startClient(context: vscode.ExtensionContext): Promise<void> {
     middleware: {
       workspace: {
         // The server pulls section `mgf`; it gets the same normalised object as at initialize.
-        configuration: (params: ConfigurationParams, token, next) => {
+        configuration: async (params: ConfigurationParams, token, next) => {
           const settings = currentSettings();
-          return params.items.map((item) =>
-            item.section === SECTION ? settings : (next(params, token) as unknown[]),
+          const others = params.items.some((item) => item.section !== SECTION)
+            ? await next(params, token)
+            : [];
+          return params.items.map((item, i) =>
+            item.section === SECTION ? settings : Array.isArray(others) ? others[i] : null,
           );
         },
       },
