@@ -4,6 +4,7 @@ find_package(Threads REQUIRED)
 
 add_library(mgf_server STATIC
   analysis/analysis.cpp
+  analysis/position_index.cpp
   dispatch/dispatcher.cpp
   dispatch/inbox.cpp
   dispatch/method_table.cpp
@@ -11,9 +12,15 @@ add_library(mgf_server STATIC
   documents/document.cpp
   documents/line_table.cpp
   features/configuration.cpp
+  features/definition.cpp
   features/diagnostics.cpp
+  features/document_highlight.cpp
+  features/document_link.cpp
+  features/document_symbol.cpp
   features/hover.cpp
   features/lifecycle.cpp
+  features/model_query.cpp
+  features/references.cpp
   features/server_status.cpp
   features/session.cpp
   features/text_sync.cpp

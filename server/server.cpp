@@ -21,6 +21,11 @@ Server::Server(ServerOptions options)
   register_lifecycle(table_, session_, {"mgfls", MGF_VERSION});
   register_text_sync(table_, session_);
   register_hover(table_, session_);
+  register_definition(table_, session_);
+  register_references(table_, session_);
+  register_document_highlight(table_, session_);
+  register_document_symbol(table_, session_);
+  register_document_link(table_, session_);
   register_configuration(table_, session_);
   register_watched_files(table_, session_);
   register_server_status(table_, session_);

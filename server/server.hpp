@@ -57,6 +57,7 @@ class Server {
   int exit_code() const { return dispatcher_.exit_code(); }
   const Session& session() const { return session_; }
   const Dispatcher& dispatcher() const { return dispatcher_; }
+  const DiagnosticsScheduler& diagnostics() const { return diagnostics_; }
   const MethodTable& methods() const { return table_; }
 
  private:

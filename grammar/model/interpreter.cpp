@@ -1911,6 +1911,9 @@ class Interpreter {
       m_.objects[s.object].closed = site(f, keyword);
       restore_innermost_object();
     } else {
+      // Include transforms are closed by the end of their file, not by a word.
+      if (!s.include_transform && s.record != kNone && !m_.transforms[s.record].closed.valid())
+        m_.transforms[s.record].closed = site(f, keyword);
       recompute_instances();
     }
   }
@@ -2025,7 +2028,8 @@ class Interpreter {
           dims,
           saturated,
           scope.context,
-          enclosing ? enclosing->record : kNone};
+          enclosing ? enclosing->record : kNone,
+          Site{}};
       m_.transforms.push_back(std::move(record));
     }
     if (recording() && options_.geometry_checks) note_geometry();
@@ -2185,6 +2189,12 @@ class Interpreter {
     }
     std::string error;
     const LoadedFile* loaded = files_.load(resolved, error);
+    // One record per line, however often its file is read (include and ies paths never share
+    // an offset, so the include slot serves both).
+    if (std::uint32_t* prior = reused(f, Record::Include, path_token.offset); !prior || !*prior) {
+      m_.ies_files.push_back({site(f, path_token), f, resolved, loaded != nullptr});
+      if (prior) *prior = static_cast<std::uint32_t>(m_.ies_files.size());
+    }
     if (!loaded) {
       report(f, RuleId::InvalidIes, path_token.range(), "cannot read photometry file {}: {}",
              mgf::quoted(word(f, path_token)), error);

@@ -164,6 +164,7 @@ struct TransformRecord {
   // are malformed (the transform is then unknown, and nothing inside is checked numerically).
   std::shared_ptr<const geometry::TransformContext> context;
   std::uint32_t parent = kNone;  // the enclosing transform record at that read
+  Site closed;                   // the closing `xf` (first read), invalid if never closed
 };
 
 // One geometric entity as read (Options::record_surfaces): where it is and the transform context
@@ -180,6 +181,14 @@ struct IncludeRecord {
   FileId to = kNone;  // kNone: could not be read
   std::string resolved;
   bool has_transform = false;
+};
+
+// An `ies` photometry file named by a luminaire line (first read of each line only).
+struct IesRecord {
+  Site at;  // the path word
+  FileId from;
+  std::string resolved;
+  bool readable = false;  // the file could be read
 };
 
 struct FileInfo {
@@ -212,6 +221,7 @@ struct Model {
   std::vector<ObjectNode> objects;
   std::vector<TransformRecord> transforms;
   std::vector<IncludeRecord> includes;
+  std::vector<IesRecord> ies_files;
   std::vector<SurfaceRecord> surfaces;  // empty unless Options::record_surfaces
   Statistics stats;
   FileId main_file = 0;

@@ -43,6 +43,13 @@ class OverlaySource : public model::FileSource {
     return it == overlays_.end() ? nullptr : &it->second->uri;
   }
 
+  // Every open document this analysis read: FileSource key -> URI.
+  std::map<std::string, std::string> uris() const {
+    std::map<std::string, std::string> out;
+    for (const auto& [key, entry] : overlays_) out.emplace(key, entry->uri);
+    return out;
+  }
+
  private:
   struct Entry {
     std::string uri;
@@ -102,6 +109,11 @@ std::vector<lint::RuleSelector> selectors(const std::vector<std::string>& words,
 }
 
 }  // namespace
+
+const PositionIndex& Snapshot::positions() const {
+  if (!positions_) positions_ = std::make_unique<PositionIndex>(*model);
+  return *positions_;
+}
 
 std::string path_to_uri(std::string_view path) {
   std::string uri = "file://";
@@ -203,6 +215,9 @@ AnalysisResult analyze(const AnalysisInput& input, const CancelCheck& cancelled)
     result.files.push_back(std::move(other));
   }
   snapshot->model = std::move(lint.model);
+  snapshot->open_uris = source->uris();
+  snapshot->open_uris.emplace(options.main_key, std::string(input.uri));
+  if (snapshot->model) snapshot->document_file = snapshot->model->main_file;
   snapshot->files = std::move(source);
   result.snapshot = std::move(snapshot);
   return result;

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -22,12 +23,14 @@
 #include "grammar/diagnostic.hpp"
 #include "grammar/model/model.hpp"
 #include "lint/config.hpp"
+#include "server/analysis/position_index.hpp"
 #include "server/protocol/json.hpp"
 
 namespace mgf::lsp::analysis {
 
-// The model of one analysis and everything its string views point into. Immutable once made;
-// shared by the features until the next analysis of the document replaces it.
+// The model of one analysis and everything its string views point into. Immutable once made
+// (apart from the position index, derived on first use); shared by the features until the next
+// analysis of the document replaces it.
 struct Snapshot {
   std::int64_t version = 0;                   // the document version analysed
   std::shared_ptr<const std::string> text;    // the document's text at that version
@@ -35,6 +38,21 @@ struct Snapshot {
   std::shared_ptr<const model::Model> model;  // null when the document was too large
   std::string path;                           // the document's path as the model names it
   std::string config_path;                    // the .mgflint.json used, or ""
+  // The document's file in the model: its main file, or the file an includer's analysis read
+  // it as (see `includer`).
+  model::FileId document_file = 0;
+  // When the document was analysed as included by another file: that file's path (else empty).
+  std::string includer;
+  // Client URIs of the model's files that were read from open buffers, by FileSource key (the
+  // document's own entry included), so that locations name the buffer the editor has open.
+  std::map<std::string, std::string> open_uris;
+
+  // Every position a request can point at, sorted; built on first use (handlers run on one
+  // thread, so no lock). Requires `model`.
+  const PositionIndex& positions() const;
+
+ private:
+  mutable std::unique_ptr<PositionIndex> positions_;
 };
 
 // An open document other than the analysed one, looked up by canonical file-system path: its URI

@@ -92,7 +92,8 @@ DiagnosticsScheduler::DiagnosticsScheduler(Session& session) : session_(session)
 DiagnosticsScheduler::DocState& DiagnosticsScheduler::state(const std::string& uri) {
   auto it = docs_.find(uri);
   if (it == docs_.end())
-    it = docs_.emplace(uri, DocState{std::nullopt, DebouncePolicy(min_, max_), {}, {}, 0, nullptr}).first;
+    it = docs_.emplace(uri, DocState{std::nullopt, DebouncePolicy(min_, max_), {}, {}, 0, nullptr})
+             .first;
   return it->second;
 }
 

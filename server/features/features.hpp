@@ -22,6 +22,16 @@ void register_lifecycle(MethodTable& table, Session& session, ServerIdentity ide
 void register_text_sync(MethodTable& table, Session& session);
 // textDocument/hover (features/hover.hpp).
 void register_hover(MethodTable& table, Session& session);
+// textDocument/definition and textDocument/declaration (features/definition.cpp).
+void register_definition(MethodTable& table, Session& session);
+// textDocument/references.
+void register_references(MethodTable& table, Session& session);
+// textDocument/documentHighlight.
+void register_document_highlight(MethodTable& table, Session& session);
+// textDocument/documentSymbol.
+void register_document_symbol(MethodTable& table, Session& session);
+// textDocument/documentLink.
+void register_document_link(MethodTable& table, Session& session);
 // workspace/didChangeConfiguration and the workspace/configuration pull.
 void register_configuration(MethodTable& table, Session& session);
 // workspace/didChangeWatchedFiles and its dynamic registration.

@@ -17,6 +17,8 @@ ClientFeatures read_client_features(const Json& caps) {
     f.hover_markdown = false;
     for (const Json& fmt : *formats) f.hover_markdown |= fmt == "markdown";
   }
+  f.hierarchical_symbols =
+      flag(caps, {"textDocument", "documentSymbol", "hierarchicalDocumentSymbolSupport"});
   f.configuration_pull = flag(caps, {"workspace", "configuration"});
   f.watched_files_registration =
       flag(caps, {"workspace", "didChangeWatchedFiles", "dynamicRegistration"});

@@ -24,6 +24,7 @@ struct ClientFeatures {
   bool related_information = false;         // publishDiagnostics.relatedInformation
   bool code_description = false;            // publishDiagnostics.codeDescriptionSupport
   bool hover_markdown = true;               // hover.contentFormat includes markdown (or absent)
+  bool hierarchical_symbols = false;        // documentSymbol.hierarchicalDocumentSymbolSupport
   bool configuration_pull = false;          // workspace.configuration
   bool watched_files_registration = false;  // didChangeWatchedFiles.dynamicRegistration
   std::string name;                         // clientInfo.name, for logs only

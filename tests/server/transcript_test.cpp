@@ -76,14 +76,16 @@ TEST(Lifecycle, InitializeAdvertisesWhatTheTableImplements) {
   EXPECT_EQ(caps["textDocumentSync"], Json::parse(R"({"openClose":true,"change":2})"));
   EXPECT_EQ(caps["hoverProvider"], true);
   EXPECT_EQ(caps["experimental"]["serverStatusRequest"], "mgf/serverStatus");
-  // Nothing the model will provide is advertised yet.
-  for (const char* absent : {"definitionProvider", "referencesProvider", "documentSymbolProvider",
-                             "completionProvider", "documentLinkProvider"})
+  // What is not implemented is not advertised.
+  for (const char* absent : {"completionProvider", "renameProvider", "semanticTokensProvider"})
     EXPECT_FALSE(caps.contains(absent)) << absent;
   EXPECT_EQ(result["serverInfo"]["name"], "mgfls");
   // Every advertised request has a handler.
-  for (const char* method : {"textDocument/hover", "mgf/serverStatus", "textDocument/didOpen",
-                             "textDocument/didChange", "textDocument/didClose"})
+  for (const char* method :
+       {"textDocument/hover", "mgf/serverStatus", "textDocument/didOpen", "textDocument/didChange",
+        "textDocument/didClose", "textDocument/definition", "textDocument/declaration",
+        "textDocument/references", "textDocument/documentHighlight", "textDocument/documentSymbol",
+        "textDocument/documentLink"})
     EXPECT_TRUE(c.server().methods().find(method)) << method;
   EXPECT_EQ(error_of(c.request("initialize", {{"capabilities", Json::object()}})), kInvalidRequest);
 }

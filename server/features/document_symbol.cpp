@@ -1,0 +1,186 @@
+// textDocument/documentSymbol: the outline of the document. Objects (`o name` … `o`) and
+// transform blocks (`xf …` … `xf`) are containers spanning their block; colour, material and
+// vertex definitions and `i` includes are leaves on their line. Containment comes from the
+// positions, so a definition inside an object is its child. Hierarchical DocumentSymbol[] when
+// the client supports it, else SymbolInformation[] with the enclosing symbol as containerName.
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "server/features/features.hpp"
+#include "server/features/model_query.hpp"
+
+namespace mgf::lsp {
+namespace {
+
+// SymbolKind values (LSP 3.17). LSP has no colour symbol kind; a colour is a named constant.
+constexpr int kFile = 1, kNamespace = 3, kVariable = 13, kConstant = 14, kObject = 19, kStruct = 23;
+// An outline of a million vertices helps nobody and costs the client dearly.
+constexpr std::size_t kMaxSymbols = 20000;
+
+struct Item {
+  std::string name;
+  std::string detail;
+  int kind;
+  Position start, end;
+  model::Site selection;
+  std::vector<std::size_t> children;
+};
+
+Position line_start(const model::Site& s) {
+  return {s.line, 0, s.offset - s.column};
+}
+
+Position line_end(std::string_view text, const model::Site& s) {
+  std::size_t end = text.find_first_of("\r\n", s.offset);
+  if (end == std::string_view::npos) end = text.size();
+  const auto e = static_cast<std::uint32_t>(end);
+  return {s.line, e - (s.offset - s.column), e};
+}
+
+Position word_end(const model::Site& s) {
+  return {s.line, s.column + s.length, s.offset + s.length};
+}
+
+int kind_of(model::NameKind k) {
+  switch (k) {
+    case model::NameKind::Color:
+      return kConstant;
+    case model::NameKind::Material:
+      return kStruct;
+    case model::NameKind::Vertex:
+      return kVariable;
+  }
+  return kVariable;
+}
+
+std::vector<Item> collect(const DocumentModel& dm) {
+  const model::Model& m = dm.model();
+  const model::FileId file = dm.file();
+  const std::string_view text = m.files[file].text;
+  const LineTable& lines = dm.document->lines();
+  const std::uint32_t last = lines.line_count() - 1;
+  const auto size = static_cast<std::uint32_t>(text.size());
+  const Position end_of_text{last, size - std::min(size, lines.line_start(last)), size};
+  const auto block_end = [&](const model::Site& closed) {
+    return closed.valid() && closed.file == file ? word_end(closed) : end_of_text;
+  };
+
+  std::vector<Item> items;
+  for (const model::ObjectNode& o : m.objects)
+    if (o.opened.file == file)
+      items.push_back({std::string(o.name),
+                       "object",
+                       kObject,
+                       line_start(o.opened),
+                       block_end(o.closed),
+                       o.opened,
+                       {}});
+  for (const model::TransformRecord& x : m.transforms)
+    if (x.at.file == file && text.substr(x.at.offset, x.at.length) == "xf")
+      items.push_back({"xf " + std::string(x.words),
+                       "transform",
+                       kNamespace,
+                       {x.at.line, x.at.column, x.at.offset},
+                       block_end(x.closed),
+                       x.at,
+                       {}});
+  for (const model::Version& v : m.versions)
+    if (v.defined.file == file && !v.preloaded)
+      items.push_back({std::string(text.substr(v.defined.offset, v.defined.length)),
+                       std::string(model::kind_noun(v.kind)),
+                       kind_of(v.kind),
+                       line_start(v.defined),
+                       line_end(text, v.defined),
+                       v.defined,
+                       {}});
+  for (const model::IncludeRecord& inc : m.includes)
+    if (inc.at.file == file)
+      items.push_back({std::string(text.substr(inc.at.offset, inc.at.length)),
+                       inc.to == model::kNone ? "include (not found)" : "include",
+                       kFile,
+                       line_start(inc.at),
+                       line_end(text, inc.at),
+                       inc.at,
+                       {}});
+  // Outer blocks before what they contain; a file read twice records each place once.
+  std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+    if (a.start.offset != b.start.offset) return a.start.offset < b.start.offset;
+    if (a.end.offset != b.end.offset) return a.end.offset > b.end.offset;
+    return a.selection.offset < b.selection.offset;
+  });
+  items.erase(std::unique(items.begin(), items.end(),
+                          [](const Item& a, const Item& b) {
+                            return a.selection.offset == b.selection.offset && a.kind == b.kind;
+                          }),
+              items.end());
+  if (items.size() > kMaxSymbols) items.resize(kMaxSymbols);
+  return items;
+}
+
+}  // namespace
+
+void register_document_symbol(MethodTable& table, Session& session) {
+  table.add_request(
+      "textDocument/documentSymbol",
+      [&session](Json& params, const RequestContext&) -> Json {
+        const DocumentModel dm = document_model(session, parse_text_document_uri(params));
+        Json out = Json::array();
+        if (!dm.has_model()) return out;
+        std::vector<Item> items = collect(dm);
+        // Nest by containment: a stack of the open containers, innermost last.
+        std::vector<std::size_t> roots, open;
+        std::vector<std::size_t> parent(items.size(), SIZE_MAX);
+        for (std::size_t i = 0; i < items.size(); ++i) {
+          while (!open.empty() && items[open.back()].end.offset <= items[i].start.offset)
+            open.pop_back();
+          if (open.empty()) {
+            roots.push_back(i);
+          } else {
+            parent[i] = open.back();
+            items[open.back()].children.push_back(i);
+          }
+          if (items[i].kind == kObject || items[i].kind == kNamespace) open.push_back(i);
+        }
+        const analysis::Snapshot& snap = *dm.snapshot;
+        const auto range = [&](const Position& a, const Position& b) {
+          return to_json(client_range_of(snap, dm.file(), {a, b}, session.encoding));
+        };
+        if (!session.client.hierarchical_symbols) {
+          for (std::size_t i = 0; i < items.size(); ++i) {
+            Json s = {
+                {"name", items[i].name},
+                {"kind", items[i].kind},
+                {"location",
+                 {{"uri", dm.document->uri()}, {"range", range(items[i].start, items[i].end)}}}};
+            if (parent[i] != SIZE_MAX) s["containerName"] = items[parent[i]].name;
+            out.push_back(std::move(s));
+          }
+          return out;
+        }
+        // Children are emitted before their parents (they come later in `items`), so each
+        // symbol's JSON is complete when its parent takes it.
+        std::vector<Json> built(items.size());
+        for (std::size_t i = items.size(); i-- > 0;) {
+          const Item& it = items[i];
+          Json s = {{"name", it.name},
+                    {"detail", it.detail},
+                    {"kind", it.kind},
+                    {"range", range(it.start, it.end)},
+                    {"selectionRange",
+                     range({it.selection.line, it.selection.column, it.selection.offset},
+                           word_end(it.selection))}};
+          if (!it.children.empty()) {
+            Json children = Json::array();
+            for (const std::size_t c : it.children) children.push_back(std::move(built[c]));
+            s["children"] = std::move(children);
+          }
+          built[i] = std::move(s);
+        }
+        for (const std::size_t r : roots) out.push_back(std::move(built[r]));
+        return out;
+      },
+      [](Json& caps) { caps["documentSymbolProvider"] = true; });
+}
+
+}  // namespace mgf::lsp

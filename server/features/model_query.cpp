@@ -1,0 +1,63 @@
+#include "server/features/model_query.hpp"
+
+#include <filesystem>
+
+#include "server/dispatch/method_table.hpp"
+#include "server/features/diagnostics.hpp"
+#include "server/protocol/position_encoding.hpp"
+
+namespace mgf::lsp {
+
+DocumentModel document_model(Session& session, const std::string& uri) {
+  const auto doc = session.documents.find(uri);
+  if (doc == session.documents.end())
+    throw ResponseError(error_code::kInvalidParams, "document not open: " + uri);
+  session.diagnostics->ensure_current(uri);
+  return {&doc->second, session.diagnostics->snapshot(uri)};
+}
+
+const analysis::Target* target_at(const Session& session, const DocumentModel& dm,
+                                  ClientPosition position) {
+  if (!dm.has_model()) return nullptr;
+  return dm.snapshot->positions().at(dm.file(), dm.document->offset_of(position, session.encoding));
+}
+
+std::string uri_of(const analysis::Snapshot& snapshot, model::FileId file) {
+  const model::FileInfo& info = snapshot.model->files[file];
+  if (const auto it = snapshot.open_uris.find(info.key); it != snapshot.open_uris.end())
+    return it->second;
+  return analysis::path_to_uri(std::filesystem::path(info.path).lexically_normal().string());
+}
+
+ClientPosition client_position_in(std::string_view text, const Position& p,
+                                  PositionEncoding encoding) {
+  const std::size_t start =
+      std::min<std::size_t>(p.offset - std::min(p.offset, p.column), text.size());
+  std::size_t end = text.find_first_of("\r\n", start);
+  if (end == std::string_view::npos) end = text.size();
+  return {p.line, to_client_column(text.substr(start, end - start), p.column, encoding)};
+}
+
+ClientRange client_range_of(const analysis::Snapshot& snapshot, model::FileId file,
+                            const Range& range, PositionEncoding encoding) {
+  const std::string_view text = snapshot.model->files[file].text;
+  return {client_position_in(text, range.start, encoding),
+          client_position_in(text, range.end, encoding)};
+}
+
+Json location_json(const Session& session, const analysis::Snapshot& snapshot,
+                   const model::Site& site) {
+  return {{"uri", uri_of(snapshot, site.file)},
+          {"range", to_json(client_range_of(snapshot, site.file, site.range(), session.encoding))}};
+}
+
+Json file_start_location(const std::string& uri) {
+  return {{"uri", uri}, {"range", to_json(ClientRange{})}};
+}
+
+std::string_view file_name(std::string_view path) {
+  const std::size_t slash = path.rfind('/');
+  return slash == std::string_view::npos ? path : path.substr(slash + 1);
+}
+
+}  // namespace mgf::lsp

@@ -1,0 +1,52 @@
+// What the model-backed features (definition, references, highlight, symbols, links, hover on
+// names) share: the snapshot of a document's current text, the target under a client position,
+// and the conversion of model sites (file, line, byte column) to client locations (URI, range in
+// the negotiated encoding), for the document and for every file its analysis read.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "server/analysis/analysis.hpp"
+#include "server/features/session.hpp"
+#include "server/protocol/types.hpp"
+
+namespace mgf::lsp {
+
+// An open document with the snapshot of its current version.
+struct DocumentModel {
+  const Document* document = nullptr;
+  std::shared_ptr<const analysis::Snapshot> snapshot;  // its model may be null (too large)
+
+  bool has_model() const { return snapshot && snapshot->model; }
+  const model::Model& model() const { return *snapshot->model; }
+  model::FileId file() const { return snapshot->document_file; }
+};
+
+// The document `uri` names (InvalidParams when it is not open) and its snapshot, analysed now
+// when the last analysis is older than the text; a current snapshot is used as it is.
+DocumentModel document_model(Session& session, const std::string& uri);
+
+// The target under `position` of the document, or nullptr (also without a model).
+const analysis::Target* target_at(const Session& session, const DocumentModel& dm,
+                                  ClientPosition position);
+
+// The URI of a model file: the open buffer's when it was read from one, else a `file:` URI.
+std::string uri_of(const analysis::Snapshot& snapshot, model::FileId file);
+
+// Converts an engine position of `text` (a model file's text) to the client's units; the line
+// is found from the position's offset and byte column, so no line table is needed.
+ClientPosition client_position_in(std::string_view text, const Position& p,
+                                  PositionEncoding encoding);
+ClientRange client_range_of(const analysis::Snapshot& snapshot, model::FileId file,
+                            const Range& range, PositionEncoding encoding);
+
+// An LSP Location for a model site, and for the start of a model file.
+Json location_json(const Session& session, const analysis::Snapshot& snapshot,
+                   const model::Site& site);
+Json file_start_location(const std::string& uri);
+
+// The file name of a path, for short messages.
+std::string_view file_name(std::string_view path);
+
+}  // namespace mgf::lsp

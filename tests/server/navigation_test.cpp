@@ -1,0 +1,274 @@
+// Transcript tests of the model-backed features: definition, declaration, references, document
+// highlight, document symbols and document links, on a scene on disk with an include, in UTF-16
+// and UTF-8.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "server/analysis/analysis.hpp"
+#include "server/features/diagnostics.hpp"
+#include "tests/server/lsp_test_client.hpp"
+
+namespace mgf::lsp::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// lïb/verts.mgf defines the vertices main.mgf uses. Names are ASCII (MGF104), so the non-ASCII
+// text that tells UTF-8 from UTF-16 columns is the include path: `ï` is two bytes, one unit.
+const std::string kLib =
+    "v a =\n"       // 0
+    "\tp 0 0 0\n"   // 1
+    "\tn 0 0 1\n"   // 2
+    "v b =\n"       // 3
+    "\tp 1 0 0\n"   // 4
+    "v c =\n"       // 5
+    "\tp 0 1 0\n";  // 6
+
+const std::string kMain =
+    "c red =\n"                 // 0
+    "\tcxy 0.6 0.3\n"           // 1
+    "m paint =\n"               // 2
+    "\tc red\n"                 // 3
+    "\trd 0.5\n"                // 4
+    "i lïb/verts.mgf\n"         // 5
+    "o box\n"                   // 6
+    "\tm paint\n"               // 7
+    "\tf a c b\n"               // 8
+    "\txf -t 1 0 0\n"           // 9
+    "\t\tsph a 0.5\n"           // 10
+    "\txf\n"                    // 11
+    "o\n"                       // 12
+    "c red =\n"                 // 13
+    "\tcmix 0.5 red 0.5 red\n"  // 14
+    "m shiny = paint\n";        // 15
+
+class Navigation : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("mgfls_navigation_" + std::to_string(::getpid()));
+    fs::create_directories(dir_ / "lïb");
+    std::ofstream(dir_ / "lïb" / "verts.mgf", std::ios::binary) << kLib;
+    std::ofstream(dir_ / "main.mgf", std::ios::binary) << kMain;
+    main_uri_ = analysis::path_to_uri((dir_ / "main.mgf").string());
+    lib_uri_ = analysis::path_to_uri((dir_ / "lïb" / "verts.mgf").string());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // A client with `capabilities`, the scene open and analysed.
+  void start(TestClient& c, Json capabilities = Json::object()) {
+    c.initialize(std::move(capabilities));
+    c.open(main_uri_, kMain);
+    c.flush();
+  }
+
+  Json at(std::uint32_t line, std::uint32_t character) const {
+    return {{"textDocument", {{"uri", main_uri_}}},
+            {"position", {{"line", line}, {"character", character}}}};
+  }
+
+  static Json location(const std::string& uri, Json r) {
+    return {{"uri", uri}, {"range", std::move(r)}};
+  }
+
+  fs::path dir_;
+  std::string main_uri_, lib_uri_;
+};
+
+TEST_F(Navigation, CapabilitiesAreAdvertised) {
+  TestClient c;
+  const Json caps = c.initialize()["capabilities"];
+  for (const char* p : {"definitionProvider", "declarationProvider", "referencesProvider",
+                        "documentHighlightProvider", "documentSymbolProvider"})
+    EXPECT_EQ(caps[p], true) << p;
+  EXPECT_EQ(caps["documentLinkProvider"], Json::parse(R"({"resolveProvider":false})"));
+}
+
+TEST_F(Navigation, DefinitionOfNamesAcrossIncludes) {
+  TestClient c;
+  start(c);
+  // A vertex of a face, in the included file; the cursor just after the word counts too.
+  EXPECT_EQ(c.request("textDocument/definition", at(8, 3))["result"],
+            location(lib_uri_, range(0, 2, 0, 3)));
+  EXPECT_EQ(c.request("textDocument/definition", at(8, 4))["result"],
+            location(lib_uri_, range(0, 2, 0, 3)));
+  EXPECT_EQ(c.request("textDocument/definition", at(8, 5))["result"],
+            location(lib_uri_, range(5, 2, 5, 3)));
+  EXPECT_EQ(c.request("textDocument/definition", at(8, 7))["result"],
+            location(lib_uri_, range(3, 2, 3, 3)));
+  // A colour selection inside a material, a material selection, a template.
+  EXPECT_EQ(c.request("textDocument/definition", at(3, 3))["result"],
+            location(main_uri_, range(0, 2, 0, 5)));
+  EXPECT_EQ(c.request("textDocument/definition", at(7, 4))["result"],
+            location(main_uri_, range(2, 2, 2, 7)));
+  EXPECT_EQ(c.request("textDocument/definition", at(15, 12))["result"],
+            location(main_uri_, range(2, 2, 2, 7)));
+  // cmix operands after the redefinition bind to the second version; declaration is the first.
+  EXPECT_EQ(c.request("textDocument/definition", at(14, 11))["result"],
+            location(main_uri_, range(13, 2, 13, 5)));
+  EXPECT_EQ(c.request("textDocument/declaration", at(14, 19))["result"],
+            location(main_uri_, range(0, 2, 0, 5)));
+  // Nothing at a keyword, a number or blank space.
+  EXPECT_TRUE(c.request("textDocument/definition", at(8, 1))["result"].is_null());
+  EXPECT_TRUE(c.request("textDocument/definition", at(1, 6))["result"].is_null());
+}
+
+TEST_F(Navigation, DefinitionOfIncludesAndBlockEnds) {
+  TestClient c;
+  start(c);
+  EXPECT_EQ(c.request("textDocument/definition", at(5, 4))["result"],
+            location(lib_uri_, range(0, 0, 0, 0)));
+  EXPECT_EQ(c.request("textDocument/definition", at(12, 0))["result"],
+            location(main_uri_, range(6, 2, 6, 5)))
+      << "closing o -> the object's name";
+  EXPECT_EQ(c.request("textDocument/definition", at(11, 2))["result"],
+            location(main_uri_, range(9, 1, 9, 3)))
+      << "closing xf -> the opening xf";
+}
+
+TEST_F(Navigation, Utf8PositionsWhenNegotiated) {
+  TestClient c;
+  start(c, Json::parse(R"({"general":{"positionEncodings":["utf-8"]}})"));
+  // In bytes `ï` is two wide: the include path ends at 16, and the cursor at byte 15 is inside it.
+  const Json links =
+      c.request("textDocument/documentLink", {{"textDocument", {{"uri", main_uri_}}}})["result"];
+  ASSERT_EQ(links.size(), 1u);
+  EXPECT_EQ(links[0]["range"], range(5, 2, 5, 16));
+  EXPECT_EQ(c.request("textDocument/definition", at(5, 15))["result"],
+            location(lib_uri_, range(0, 0, 0, 0)));
+  EXPECT_EQ(c.request("textDocument/definition", at(8, 5))["result"],
+            location(lib_uri_, range(5, 2, 5, 3)));
+}
+
+TEST_F(Navigation, ReferencesWithAndWithoutDeclarations) {
+  TestClient c;
+  start(c);
+  Json p = at(3, 3);
+  p["context"] = {{"includeDeclaration", true}};
+  const Json with = c.request("textDocument/references", p)["result"];
+  EXPECT_EQ(
+      with,
+      (Json{location(main_uri_, range(0, 2, 0, 5)), location(main_uri_, range(3, 3, 3, 6)),
+            location(main_uri_, range(13, 2, 13, 5)), location(main_uri_, range(14, 10, 14, 13)),
+            location(main_uri_, range(14, 18, 14, 21))}));
+  p["context"]["includeDeclaration"] = false;
+  EXPECT_EQ(c.request("textDocument/references", p)["result"].size(), 3u);
+  // From the definition in the included file to its uses in the document.
+  TestClient lib;
+  lib.initialize();
+  lib.open(main_uri_, kMain);
+  lib.open(lib_uri_, kLib);
+  lib.flush();
+  const Json r = lib.request("textDocument/references",
+                             {{"textDocument", {{"uri", main_uri_}}},
+                              {"position", {{"line", 10}, {"character", 6}}},
+                              {"context", {{"includeDeclaration", true}}}})["result"];
+  EXPECT_EQ(r, (Json{location(lib_uri_, range(0, 2, 0, 3)), location(main_uri_, range(8, 3, 8, 4)),
+                     location(main_uri_, range(10, 6, 10, 7))}));
+}
+
+TEST_F(Navigation, HighlightMarksDefinitionsAsWrites) {
+  TestClient c;
+  start(c);
+  const Json h = c.request("textDocument/documentHighlight", at(14, 11))["result"];
+  EXPECT_EQ(h, (Json{{{"range", range(0, 2, 0, 5)}, {"kind", 3}},
+                     {{"range", range(3, 3, 3, 6)}, {"kind", 2}},
+                     {{"range", range(13, 2, 13, 5)}, {"kind", 3}},
+                     {{"range", range(14, 10, 14, 13)}, {"kind", 2}},
+                     {{"range", range(14, 18, 14, 21)}, {"kind", 2}}}));
+  // A vertex defined in the included file: only its uses in this document.
+  EXPECT_EQ(c.request("textDocument/documentHighlight", at(10, 6))["result"].size(), 2u);
+  // A block's two ends.
+  EXPECT_EQ(c.request("textDocument/documentHighlight", at(11, 1))["result"],
+            (Json{{{"range", range(9, 1, 9, 3)}, {"kind", 1}},
+                  {{"range", range(11, 1, 11, 3)}, {"kind", 1}}}));
+}
+
+// name/kind/range/selectionRange of each symbol, children nested.
+Json outline(const Json& symbols) {
+  Json out = Json::array();
+  for (const Json& s : symbols) {
+    Json o = {s["name"], s["kind"], s["range"]["start"]["line"], s["range"]["end"]["line"],
+              s["selectionRange"]["start"]["character"]};
+    if (s.contains("children")) o.push_back(outline(s["children"]));
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+TEST_F(Navigation, DocumentSymbolsAreATreeOfBlocks) {
+  TestClient c;
+  start(c,
+        Json::parse(
+            R"({"textDocument":{"documentSymbol":{"hierarchicalDocumentSymbolSupport":true}}})"));
+  const Json s =
+      c.request("textDocument/documentSymbol", {{"textDocument", {{"uri", main_uri_}}}})["result"];
+  EXPECT_EQ(outline(s), Json::parse(R"([
+    ["red", 14, 0, 0, 2],
+    ["paint", 23, 2, 2, 2],
+    ["lïb/verts.mgf", 1, 5, 5, 2],
+    ["box", 19, 6, 12, 2, [["xf -t 1 0 0", 3, 9, 11, 1]]],
+    ["red", 14, 13, 13, 2],
+    ["shiny", 23, 15, 15, 2]])"));
+  EXPECT_EQ(s[3]["range"], range(6, 0, 12, 1));
+  EXPECT_EQ(s[3]["selectionRange"], range(6, 2, 6, 5));
+  EXPECT_EQ(s[0]["detail"], "colour");
+  // Without hierarchical support: a flat list with container names.
+  TestClient flat;
+  start(flat);
+  const Json f = flat.request("textDocument/documentSymbol",
+                              {{"textDocument", {{"uri", main_uri_}}}})["result"];
+  ASSERT_EQ(f.size(), 7u);
+  EXPECT_EQ(f[4]["name"], "xf -t 1 0 0");
+  EXPECT_EQ(f[4]["containerName"], "box");
+  EXPECT_EQ(f[4]["location"], location(main_uri_, range(9, 1, 11, 3)));
+  EXPECT_FALSE(f[0].contains("containerName"));
+}
+
+TEST_F(Navigation, DocumentLinksForReadableIncludes) {
+  std::ofstream(dir_ / "lamp.ies") << "IESNA:LM-63-2002\n";
+  const std::string text = kMain + "i missing.mgf\nies lamp.ies\nies gone.ies\n";
+  TestClient c;
+  c.initialize();
+  c.open(main_uri_, text);
+  c.flush();
+  const Json links =
+      c.request("textDocument/documentLink", {{"textDocument", {{"uri", main_uri_}}}})["result"];
+  ASSERT_EQ(links.size(), 2u) << links.dump();
+  EXPECT_EQ(links[0]["range"], range(5, 2, 5, 15));
+  EXPECT_EQ(links[0]["target"], lib_uri_);
+  EXPECT_EQ(links[0]["tooltip"], "Open " + (dir_ / "lïb" / "verts.mgf").string());
+  EXPECT_EQ(links[1]["range"], range(17, 4, 17, 12));
+  EXPECT_EQ(links[1]["target"], analysis::path_to_uri((dir_ / "lamp.ies").string()));
+  // Definition on an ies path goes to the file too.
+  EXPECT_EQ(c.request("textDocument/definition", at(17, 5))["result"],
+            location(analysis::path_to_uri((dir_ / "lamp.ies").string()), range(0, 0, 0, 0)));
+}
+
+TEST_F(Navigation, RequestsReuseACurrentSnapshotAndAnalyseAStaleOne) {
+  TestClient c;
+  start(c);
+  const std::size_t analyses = c.server().diagnostics().analyses();
+  for (int i = 0; i < 3; ++i) c.request("textDocument/definition", at(8, 3));
+  c.request("textDocument/documentSymbol", {{"textDocument", {{"uri", main_uri_}}}});
+  EXPECT_EQ(c.server().diagnostics().analyses(), analyses);
+  // An edit not yet analysed (its debounce is pending): the request analyses first and sees it.
+  c.notify("textDocument/didChange",
+           {{"textDocument", {{"uri", main_uri_}, {"version", 2}}},
+            {"contentChanges", {{{"range", range(0, 0, 0, 0)}, {"text", "\n"}}}}});
+  EXPECT_EQ(c.request("textDocument/definition", at(9, 3))["result"],
+            location(lib_uri_, range(0, 2, 0, 3)));
+  EXPECT_EQ(c.server().diagnostics().analyses(), analyses + 1);
+}
+
+TEST_F(Navigation, UnknownDocumentIsInvalidParams) {
+  TestClient c;
+  c.initialize();
+  EXPECT_EQ(c.request("textDocument/definition", at(0, 0))["error"]["code"],
+            error_code::kInvalidParams);
+}
+
+}  // namespace
+}  // namespace mgf::lsp::test
