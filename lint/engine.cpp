@@ -69,6 +69,7 @@ LintResult lint_text(const std::string& path, std::string_view text, model::File
 
   LintResult result;
   result.problems = m.problems;
+  if (options.keep_model) result.model_options = mo;
   auto add = [&](model::FileId f) {
     FileFindings ff;
     const bool input = f == m.main_file;

@@ -50,6 +50,7 @@ struct LintResult {
   std::vector<std::string> problems;  // preload files that could not be read
   std::shared_ptr<const model::Model> model;  // with LintOptions::keep_model; its diagnostics
                                               // are moved out (into `files`)
+  model::Options model_options;  // what the model was built with (to rebuild part of it)
 };
 
 // Lints `text`, the content of the input `path` ("" for standard input without a name), reading

@@ -18,6 +18,7 @@ add_library(mgf_server STATIC
   features/document_link.cpp
   features/document_symbol.cpp
   features/hover.cpp
+  features/hover_model.cpp
   features/lifecycle.cpp
   features/model_query.cpp
   features/references.cpp

@@ -2330,6 +2330,7 @@ class Interpreter {
 void Interpreter::finish() {
   for (int k = 0; k < kNameKinds; ++k) m_.current[k] = current_[k];
   m_.stopped = stopped_;
+  if (const Scope* s = innermost_transform()) m_.current_transform = s->record;
   if (stopped_) return;
   // Unused definitions: superseded versions were already reported as redefined-before-use.
   for (const Version& v : m_.versions) {

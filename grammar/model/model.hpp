@@ -231,6 +231,9 @@ struct Model {
   // unnamed context.
   std::uint32_t current[kNameKinds] = {kNone, kNone, kNone};
   bool stopped = false;  // analysis ended at Options::stop_at
+  // The innermost transform in force at the end (or the stop position): a Model::transforms
+  // index, or kNone. Only a stopped model can have one (files end with their transforms closed).
+  std::uint32_t current_transform = kNone;
 
   NameKind kind_of(const Symbol& s) const { return versions[s.first].kind; }
   // Looks a name up in one name space; kNone if absent. (Linear in the number of symbols: for

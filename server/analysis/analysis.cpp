@@ -43,6 +43,10 @@ class OverlaySource : public model::FileSource {
     return it == overlays_.end() ? nullptr : &it->second->uri;
   }
 
+  // Ends the use of the open-document lookup, which is valid only during analyze(): later reads
+  // (features rebuilding part of the model) see the buffers this analysis read, then the disk.
+  void seal() { open_ = nullptr; }
+
   // Every open document this analysis read: FileSource key -> URI.
   std::map<std::string, std::string> uris() const {
     std::map<std::string, std::string> out;
@@ -82,7 +86,10 @@ std::vector<std::string> string_array(const Json& settings,
   const Json* v = member_path(settings, key);
   if (!v || v->is_null()) return out;
   std::string name;
-  for (std::string_view k : key) name += (name.empty() ? "" : ".") + std::string(k);
+  for (std::string_view k : key) {
+    if (!name.empty()) name += '.';
+    name.append(k);
+  }
   if (!v->is_array()) {
     problems.push_back(fmt::format("setting mgf.{} must be an array of strings", name));
     return out;
@@ -215,6 +222,8 @@ AnalysisResult analyze(const AnalysisInput& input, const CancelCheck& cancelled)
     result.files.push_back(std::move(other));
   }
   snapshot->model = std::move(lint.model);
+  snapshot->model_options = std::move(lint.model_options);
+  source->seal();
   snapshot->open_uris = source->uris();
   snapshot->open_uris.emplace(options.main_key, std::string(input.uri));
   if (snapshot->model) snapshot->document_file = snapshot->model->main_file;

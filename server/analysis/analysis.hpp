@@ -32,12 +32,16 @@ namespace mgf::lsp::analysis {
 // (apart from the position index, derived on first use); shared by the features until the next
 // analysis of the document replaces it.
 struct Snapshot {
-  std::int64_t version = 0;                   // the document version analysed
-  std::shared_ptr<const std::string> text;    // the document's text at that version
-  std::shared_ptr<const void> files;          // keeps included files' texts alive
+  std::int64_t version = 0;                 // the document version analysed
+  std::shared_ptr<const std::string> text;  // the document's text at that version
+  // The files the analysis read (open buffers, then the disk), which also keeps their texts
+  // alive; a feature may read through it again (queries that rebuild part of the model), from
+  // the request thread only.
+  std::shared_ptr<model::FileSource> files;
   std::shared_ptr<const model::Model> model;  // null when the document was too large
   std::string path;                           // the document's path as the model names it
   std::string config_path;                    // the .mgflint.json used, or ""
+  model::Options model_options;               // what `model` was built with
   // The document's file in the model: its main file, or the file an includer's analysis read
   // it as (see `includer`).
   model::FileId document_file = 0;

@@ -259,11 +259,16 @@ void register_hover(MethodTable& table, Session& session) {
       "textDocument/hover",
       [&session](Json& params, const RequestContext&) -> Json {
         const TextDocumentPositionParams p = parse_text_document_position(params);
-        const auto doc = session.documents.find(p.uri);
-        if (doc == session.documents.end())
-          throw ResponseError(error_code::kInvalidParams, "document not open: " + p.uri);
-        const Document& d = doc->second;
-        const auto info = hover_at(d.text(), d.lines(), d.offset_of(p.position, session.encoding));
+        const DocumentModel dm = document_model(session, p.uri);
+        const Document& d = *dm.document;
+        const std::uint32_t offset = d.offset_of(p.position, session.encoding);
+        std::optional<HoverInfo> info = model_hover(dm, offset);
+        const std::optional<HoverInfo> syntax = hover_at(d.text(), d.lines(), offset);
+        // An opening `xf` gets both: what this block does, then what the keyword means.
+        if (info && syntax && syntax->range.start.offset == info->range.start.offset &&
+            syntax->markdown.starts_with("**`xf`**"))
+          info->markdown += "\n\n---\n\n" + syntax->markdown;
+        if (!info) info = syntax;
         if (!info) return nullptr;
         Hover h;
         h.contents = session.client.hover_markdown

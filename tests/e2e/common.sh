@@ -13,7 +13,7 @@ e2e_setup() {
   E2E_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
   WORK=$(mktemp -d)
   trap 'rm -rf "$WORK"' EXIT
-  cp "$3/typos.mgf" "$E2E_DIR/fixtures/unicode.mgf" "$WORK/"
+  cp "$3/typos.mgf" "$E2E_DIR"/fixtures/*.mgf "$WORK/"
   cd "$WORK"
 }
 

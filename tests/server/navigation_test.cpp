@@ -247,6 +247,91 @@ TEST_F(Navigation, DocumentLinksForReadableIncludes) {
             location(analysis::path_to_uri((dir_ / "lamp.ies").string()), range(0, 0, 0, 0)));
 }
 
+// The markdown of a hover at (line, character) of the open main document.
+std::string hover_text(TestClient& c, const Json& at) {
+  const Json r = c.request("textDocument/hover", at)["result"];
+  return r.is_null() ? "" : r["contents"]["value"].get<std::string>();
+}
+
+::testing::AssertionResult has(const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "`" << part << "` not in:\n" << text;
+}
+
+// Values "at that moment": `paint` gets rd 0.7 after its first use, and geometry under a
+// transform sees its vertices in world space.
+const std::string kMoments =
+    "i lïb/verts.mgf\n"     // 0
+    "c red =\n"             // 1
+    "\tcxy 0.6 0.3\n"       // 2
+    "m paint =\n"           // 3
+    "\tc red\n"             // 4
+    "\trd 0.5\n"            // 5
+    "xf -rz 90 -t 1 0 0\n"  // 6
+    "\tm paint\n"           // 7
+    "\tsph b 0.5\n"         // 8
+    "\tsph a 0.5\n"         // 9
+    "\tsph c 0.5\n"         // 10
+    "xf\n"                  // 11
+    "m paint\n"             // 12
+    "\trd 0.7\n"            // 13
+    "m nothing\n";          // 14
+
+TEST_F(Navigation, HoverOnNamesShowsTheirValuesAtThatLine) {
+  TestClient c;
+  c.initialize();
+  c.open(main_uri_, kMoments);
+  c.flush();
+  const std::string use = hover_text(c, at(7, 4));
+  EXPECT_TRUE(has(use, "**`paint`** — material, defined at line 4"));
+  EXPECT_TRUE(has(use, "2-sided · rd 0.5 · td 0 · ed 0 · rs 0 (α 0) · ts 0 (α 0)"));
+  EXPECT_TRUE(has(use, "rd + td + rs + ts = 0.5"));
+  EXPECT_TRUE(has(use,
+                  "rd colour: `cxy 0.6 0.3` → CIE xy (0.6000, 0.3000) · sRGB #ff0049 "
+                  "(outside the sRGB gamut: clipped)"));
+  // The definition shows the version as finally set; the later selection sees it too.
+  EXPECT_TRUE(has(hover_text(c, at(3, 3)), "rd 0.7"));
+  EXPECT_TRUE(has(hover_text(c, at(12, 3)), "rd 0.5 ·"))
+      << "the selection line itself sets nothing";
+  // A colour: its definition and what it means.
+  EXPECT_TRUE(has(hover_text(c, at(4, 3)),
+                  "**`red`** — colour, defined at line 2\n\n`cxy 0.6 0.3` → CIE xy"));
+  // A vertex used by geometry under `xf -rz 90 -t 1 0 0`: (1, 0, 0) turns to (0, 1, 0), then moves.
+  EXPECT_EQ(hover_text(c, at(8, 6)),
+            "**`b`** — vertex, defined at verts.mgf:4\n\np (1, 0, 0)\n\nin world space (under "
+            "`-rz 90 -t 1 0 0`): p (1, 1, 0)");
+  EXPECT_TRUE(has(hover_text(c, at(9, 6)), "p (0, 0, 0) · n (0, 0, 1)"));
+  EXPECT_TRUE(has(hover_text(c, at(9, 6)), "p (1, 0, 0) · n (0, 0, 1)"));
+  EXPECT_EQ(hover_text(c, at(14, 3)), "**`nothing`** — material, not defined at this line");
+}
+
+TEST_F(Navigation, HoverOnIncludesAndTransformBlocks) {
+  TestClient c;
+  c.initialize();
+  c.open(main_uri_, kMoments);
+  c.flush();
+  EXPECT_EQ(hover_text(c, at(0, 4)), "**include** → `" + (dir_ / "lïb" / "verts.mgf").string() +
+                                         "`\n\ndefines 3 vertices (`a`, `b`, `c`)");
+  const std::string open = hover_text(c, at(6, 1));
+  EXPECT_TRUE(has(open, "**`xf -rz 90 -t 1 0 0`** — closed at line 12\n\ninstances: 1"));
+  EXPECT_TRUE(has(open, "world transform: p' = p·M + t, t = (1, 0, 0), scale 1"));
+  EXPECT_TRUE(has(open, "M = [         0          1          0]"));
+  EXPECT_TRUE(has(open, "\n\n---\n\n**`xf`** — ")) << "then the keyword's documentation";
+  EXPECT_TRUE(
+      has(hover_text(c, at(11, 1)), "**`xf -rz 90 -t 1 0 0`** — closed here, opened at line 7"));
+  // An argument that is not a name still gets the entity table's hover.
+  EXPECT_TRUE(has(hover_text(c, at(8, 9)), "**radius**: radius"));
+}
+
+TEST_F(Navigation, HoverOnArraysCountsInstances) {
+  TestClient c;
+  c.initialize();
+  c.open(main_uri_, "xf -a 4 -t 1 0 0\nxf -a 3 -rz 30\nsph a 1\nxf\nxf\n" + kMain);
+  c.flush();
+  EXPECT_TRUE(has(hover_text(c, at(1, 0)), "instances: 3 here, 12 with the enclosing arrays"));
+  EXPECT_TRUE(has(hover_text(c, at(1, 0)), "world transform (first instance)"));
+}
+
 TEST_F(Navigation, RequestsReuseACurrentSnapshotAndAnalyseAStaleOne) {
   TestClient c;
   start(c);

@@ -601,7 +601,11 @@ TEST(Framing, WholeSessionIsIndependentOfReadSizes) {
     if (reference.empty()) {
       reference = got;
       ASSERT_EQ(reference.size(), 5u);
-      EXPECT_EQ(error_of(reference[2]), kParseError);
+      // The hover needs the document's model: it is analysed first, so its diagnostics are
+      // published before the answer (and not again when the debounce would have run).
+      EXPECT_EQ(reference[1]["method"], "textDocument/publishDiagnostics");
+      EXPECT_TRUE(reference[2].contains("result"));
+      EXPECT_EQ(error_of(reference[3]), kParseError);
     } else {
       EXPECT_EQ(got, reference) << "chunk " << chunk;
     }

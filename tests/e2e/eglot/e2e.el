@@ -74,8 +74,10 @@
     (setq expected "MGF101@4:1 MGF101@6:0 MGF101@7:0 MGF114@2:0 MGF301@8:4")
     (e2e-check (e2e-wait (lambda () (equal (e2e-codes) expected)) 15)
                (format "diagnostics after edits: %s" (e2e-codes)))
-    (e2e-check (string-prefix-p "cyl v1 radius [v2]\n\n[v2]: centre of the other end" (e2e-hover 7 13))
+    (e2e-check (string-prefix-p "cyl v1 [radius] v2" (e2e-hover 7 11))
                "hover on an argument after the edit")
+    (e2e-check (string-prefix-p "corner — vertex, defined at line 3\n\np (0, 0, 0)" (e2e-hover 7 13))
+               "plain-text hover on a vertex name: its definition and values")
     ;; Configuration: Eglot answers the pull from eglot-workspace-configuration, and pushes it too.
     (let ((status nil))
       (e2e-wait (lambda ()
@@ -89,6 +91,28 @@
                    "didChangeConfiguration pushed the same settings"))
       (e2e-check (eq (plist-get (plist-get status :watchedFiles) :registered) t)
                  "file watchers registered dynamically"))
+    ;; Navigation across an include, in a second buffer of the same project (same server).
+    (with-current-buffer (find-file-noselect "nav_scene.mgf")
+      (e2e-check (e2e-wait (lambda () (bound-and-true-p eglot--managed-mode)) 10)
+                 "nav_scene.mgf is managed by the same server")
+      ;; Eglot's own xref backend: the definition of `p0` on `f p0 p1 p2` (line 8, column 3).
+      (goto-char (point-min)) (forward-line 7) (forward-char 4)
+      (let* ((items (xref-backend-definitions 'eglot (xref-backend-identifier-at-point 'eglot)))
+             (loc (and items (xref-item-location (car items)))))
+        (e2e-check (and loc (equal (file-name-nondirectory (xref-location-group loc)) "nav_lib.mgf")
+                        (= (xref-location-line loc) 4))
+                   (format "xref definition of p0: %s line %s"
+                           (and loc (xref-location-group loc)) (and loc (xref-location-line loc)))))
+      (let* ((r (jsonrpc-request server :textDocument/definition
+                                 (list :textDocument (list :uri (eglot--path-to-uri buffer-file-name))
+                                       :position (list :line 8 :character 0))))
+             (start (plist-get (plist-get r :range) :start)))
+        (e2e-check (and (string-suffix-p "/nav_scene.mgf" (plist-get r :uri))
+                        (equal (plist-get start :line) 5) (equal (plist-get start :character) 0))
+                   "definition of the closing xf is its opening xf"))
+      (e2e-check (equal (e2e-hover 7 7)
+                        "p1 — vertex, defined at nav_lib.mgf:6\n\np (1, 0, 0)\n\nin world space (under -t 0 0 2): p (1, 0, 2)")
+                 (format "plain-text hover on a face vertex: %S" (e2e-hover 7 7))))
     ;; (Eglot would report file changes through file-notify, but batch-mode Emacs never delivers
     ;; file-notify events, so the events themselves are covered by the Node client test.)
     (let ((proc (jsonrpc--process server)))

@@ -78,6 +78,8 @@ async function session(encoding) {
       textDocument: {
         publishDiagnostics: { relatedInformation: true, versionSupport: true, codeDescriptionSupport: true },
         hover: { contentFormat: ['markdown', 'plaintext'] },
+        // One session gets the outline as a tree, the other as a flat list.
+        documentSymbol: { hierarchicalDocumentSymbolSupport: encoding === 'utf-8' },
         synchronization: { dynamicRegistration: false },
       },
       workspace: { configuration: true, didChangeWatchedFiles: { dynamicRegistration: true } },
@@ -177,6 +179,44 @@ async function session(encoding) {
   await conn.sendNotification(p.DidCloseTextDocumentNotification.type, { textDocument: { uri } });
   const cleared = await waitDiagnostics(uri, (d) => d.diagnostics.length === 0 && d.version === undefined);
   check(cleared.diagnostics.length === 0, `${label} diagnostics cleared on close`);
+
+  // Navigation across an include (nav_scene.mgf includes nav_lib.mgf).
+  const scene = path.join(fixtures, 'nav_scene.mgf');
+  const sceneUri = 'file://' + scene, libUri = 'file://' + path.join(fixtures, 'nav_lib.mgf');
+  await conn.sendNotification(p.DidOpenTextDocumentNotification.type, {
+    textDocument: { uri: sceneUri, languageId: 'mgf', version: 1, text: fs.readFileSync(scene, 'utf8') } });
+  const clean = await waitDiagnostics(sceneUri, (d) => d.version === 1);
+  check(clean.diagnostics.length === 0, `${label} nav_scene.mgf is clean`);
+  const at = (line, character) => ({ textDocument: { uri: sceneUri }, position: { line, character } });
+  const where = (l) => l ? `${path.basename(l.uri)}@${l.range.start.line}:${l.range.start.character}-` +
+                           `${l.range.end.line}:${l.range.end.character}` : 'none';
+  let loc = await conn.sendRequest(p.DefinitionRequest.type, at(7, 4));
+  check(where(loc) === 'nav_lib.mgf@3:2-3:4', `${label} definition of p0 in the included file: ${where(loc)}`);
+  loc = await conn.sendRequest(p.DeclarationRequest.type, at(3, 3));
+  check(where(loc) === 'nav_lib.mgf@1:2-1:6', `${label} declaration of the colour warm: ${where(loc)}`);
+  loc = await conn.sendRequest(p.DefinitionRequest.type, at(1, 4));
+  check(loc && loc.uri === libUri && where(loc) === 'nav_lib.mgf@0:0-0:0', `${label} definition of an include path is the file`);
+  loc = await conn.sendRequest(p.DefinitionRequest.type, at(8, 1));
+  check(where(loc) === 'nav_scene.mgf@5:0-5:2', `${label} definition of a closing xf: ${where(loc)}`);
+  const refs = await conn.sendRequest(p.ReferencesRequest.type, { ...at(6, 3), context: { includeDeclaration: true } });
+  check(refs.map(where).join(' ') === 'nav_scene.mgf@2:2-2:6 nav_scene.mgf@6:3-6:7',
+        `${label} references of wall with its declaration: ${refs.map(where).join(' ')}`);
+  const uses = await conn.sendRequest(p.ReferencesRequest.type, { ...at(7, 7), context: { includeDeclaration: false } });
+  check(uses.map(where).join(' ') === 'nav_scene.mgf@7:6-7:8', `${label} references of p1 without its declaration`);
+  const marks = await conn.sendRequest(p.DocumentHighlightRequest.type, at(2, 3));
+  check(marks.map((h) => `${h.range.start.line}:${h.kind}`).join(' ') === '2:3 6:2', `${label} highlight: write, then read`);
+  const links = await conn.sendRequest(p.DocumentLinkRequest.type, { textDocument: { uri: sceneUri } });
+  check(links.length === 1 && links[0].target === libUri && links[0].range.start.character === 2,
+        `${label} a document link on the include path`);
+  const symbols = await conn.sendRequest(p.DocumentSymbolRequest.type, { textDocument: { uri: sceneUri } });
+  const names = encoding === 'utf-8'
+    ? symbols.map((s) => s.name + (s.children ? `[${s.children.map((c) => c.name).join(',')}]` : '')).join(' ')
+    : symbols.map((s) => s.name + (s.containerName ? `<${s.containerName}` : '')).join(' ');
+  check(names === 'nav_lib.mgf wall xf -t 0 0 2', `${label} document symbols: ${names}`);
+  const named = await conn.sendRequest(p.HoverRequest.type, at(7, 7));
+  check(named && named.contents.value === '**`p1`** — vertex, defined at nav_lib.mgf:6\n\np (1, 0, 0)\n\n' +
+        'in world space (under `-t 0 0 2`): p (1, 0, 2)', `${label} hover on a face vertex`);
+  await conn.sendNotification(p.DidCloseTextDocumentNotification.type, { textDocument: { uri: sceneUri } });
 
   await conn.sendRequest(p.ShutdownRequest.type);
   await conn.sendNotification(p.ExitNotification.type);

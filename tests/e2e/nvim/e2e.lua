@@ -47,7 +47,8 @@ check(first and first.severity == vim.diagnostic.severity.WARN and first.source 
 local h = hover(client, bufnr, 2, 0)
 check(h:find("**`v`** — get or set the vertex context", 1, true) ~= nil, "hover on `v`")
 h = hover(client, bufnr, 2, 3)
-check(h:find("`v` **id** = template", 1, true) == 1, "hover on the name slot of `v`")
+check(h:find("**`corner`** — vertex\n\np (0, 0, 0) (no `p` line: the origin)", 1, true) == 1,
+  "hover on the vertex name being defined: its values")
 
 -- 3. Fix `Sph` (one-character incremental change) and add the missing `p` on line 4.
 vim.api.nvim_buf_set_text(bufnr, 4, 0, 4, 1, { "s" })
@@ -75,7 +76,43 @@ check(vim.wait(10000, function() return codes(ubuf):find("MGF102", 1, true) == n
 h = hover(uclient, ubuf, 3, 8)
 check(h:find("`sph` vc **radius**", 1, true) == 1, "hover addressed in UTF-16 after an emoji")
 
--- 5. Shutdown and exit.
+-- 5. Navigation across an include: definitions requested directly, then through Neovim's own
+-- go-to-definition (which opens the included file and moves the cursor), and hover on a name.
+local function definition(c, buf, line, character)
+  local res = c.request_sync("textDocument/definition", {
+    textDocument = { uri = vim.uri_from_bufnr(buf) },
+    position = { line = line, character = character },
+  }, 3000, buf)
+  local r = res and res.result
+  if r and r[1] then r = r[1] end
+  if not r or not r.uri then return "none" end
+  return string.format("%s@%d:%d-%d:%d", vim.fn.fnamemodify(vim.uri_to_fname(r.uri), ":t"),
+    r.range.start.line, r.range.start.character, r.range["end"].line, r.range["end"].character)
+end
+local nbuf, nclient = start("nav_scene.mgf")
+-- The client sends didOpen on its own schedule: until then the document is unknown.
+local d = "none"
+vim.wait(10000, function() d = definition(nclient, nbuf, 7, 4); return d ~= "none" end, 20)
+check(d == "nav_lib.mgf@3:2-3:4", "definition of vertex p0 in the included file: " .. d)
+d = definition(nclient, nbuf, 3, 4)
+check(d == "nav_lib.mgf@1:2-1:6", "definition of the colour warm: " .. d)
+d = definition(nclient, nbuf, 8, 0)
+check(d == "nav_scene.mgf@5:0-5:2", "definition of a closing xf is its opening xf: " .. d)
+h = hover(nclient, nbuf, 7, 7)
+check(h == "**`p1`** — vertex, defined at nav_lib.mgf:6\n\np (1, 0, 0)\n\n" ..
+  "in world space (under `-t 0 0 2`): p (1, 0, 2)", "hover on a vertex of a face: values and world position")
+h = hover(nclient, nbuf, 6, 3)
+check(h:find("**`wall`** — material, defined at line 3", 1, true) == 1 and h:find("rd 0.5", 1, true) ~= nil,
+  "hover on a material selection")
+vim.api.nvim_win_set_cursor(0, { 8, 9 })
+vim.lsp.buf.definition()
+check(vim.wait(5000, function()
+  local pos = vim.api.nvim_win_get_cursor(0)
+  return vim.fn.expand("%:t") == "nav_lib.mgf" and pos[1] == 8 and pos[2] == 2
+end, 20), "vim.lsp.buf.definition() jumps to `v p2 =` in nav_lib.mgf: " .. vim.fn.expand("%:t") ..
+  " " .. table.concat(vim.api.nvim_win_get_cursor(0), ":"))
+
+-- 6. Shutdown and exit.
 client.stop()
 check(vim.wait(5000, function() return client.is_stopped() end, 20), "the server stopped on shutdown/exit")
 end

@@ -1,0 +1,305 @@
+// Hover answers that need the context model (hover.hpp has the contract):
+//  * a colour, material or vertex name: the version it binds to there, where that version was
+//    defined, and its values *at that line* (a version can change after a use: later field lines
+//    modify it in place). Uses are answered from a model rebuilt up to the line (queries.hpp,
+//    analyze_until), so the values are exactly what the language says the use sees; a vertex
+//    used by geometry also gets its world-space position and normal under the transform in
+//    force there. A definition shows the version's values as finally set.
+//  * an `i` / `ies` path: the resolved file and what it defines;
+//  * an `xf` that opens a block, and the `xf` / `o` words that close one: the composed world
+//    transform and the instance count (the keyword's documentation follows, from hover.cpp).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <vector>
+
+#include "grammar/color/srgb.hpp"
+#include "grammar/model/queries.hpp"
+#include "server/features/hover.hpp"
+
+namespace mgf::lsp {
+namespace {
+
+using analysis::TargetKind;
+
+// Numbers as a person reads them: up to 6 significant digits, no trailing zeros.
+std::string num(double v) {
+  return fmt::format("{:.6g}", v);
+}
+
+std::string_view plural(model::NameKind k) {
+  switch (k) {
+    case model::NameKind::Color:
+      return "colours";
+    case model::NameKind::Material:
+      return "materials";
+    case model::NameKind::Vertex:
+      return "vertices";
+  }
+  return "";
+}
+
+std::string triple(const geometry::Vec3& v) {
+  return fmt::format("({}, {}, {})", num(v.x), num(v.y), num(v.z));
+}
+
+std::string where(const model::Model& m, const model::Site& s, model::FileId here) {
+  if (!s.valid()) return "preloaded";
+  if (s.file == here) return fmt::format("line {}", s.line + 1);
+  return fmt::format("{}:{}", file_name(m.files[s.file].path), s.line + 1);
+}
+
+// "xy (0.6, 0.3) · sRGB #ff0049", with the caveats of the conversion.
+std::string color_meaning(const model::ColorDef& c) {
+  if (!c.numeric) return "";
+  const color::ColorResult& r = c.numeric->result();
+  if (!r.valid()) return "not a valid colour (its diagnostic says why)";
+  const color::Srgb rgb = color::to_srgb(r.xyz);
+  return fmt::format("CIE xy ({:.4f}, {:.4f}) · sRGB #{:02x}{:02x}{:02x}{}", r.xy.x, r.xy.y,
+                     rgb.rgb8[0], rgb.rgb8[1], rgb.rgb8[2],
+                     rgb.out_of_gamut ? " (outside the sRGB gamut: clipped)" : "");
+}
+
+std::string color_form(const model::ColorDef& c) {
+  using Form = model::ColorDef::Form;
+  switch (c.form) {
+    case Form::Default:
+      return "the default (equal-energy grey)";
+    case Form::Chromaticity:
+      return fmt::format("`cxy {} {}`", num(c.x), num(c.y));
+    case Form::Spectrum:
+      return fmt::format("`cspec` {}–{} nm, {} samples", num(c.lambda_min), num(c.lambda_max),
+                         c.samples.size());
+    case Form::Temperature:
+      return fmt::format("`cct {}` K", num(c.temperature));
+    case Form::Mixture:
+      return fmt::format("`cmix` of {} colours", c.parts.size());
+  }
+  return "";
+}
+
+std::string color_text(const model::ColorDef& c) {
+  const std::string meaning = color_meaning(c);
+  return meaning.empty() ? color_form(c) : color_form(c) + " → " + meaning;
+}
+
+std::string material_text(const model::MaterialValue& v) {
+  std::string out = fmt::format("{}-sided · rd {} · td {} · ed {} · rs {} (α {}) · ts {} (α {})",
+                                v.sides, num(v.rd), num(v.td), num(v.ed), num(v.rs), num(v.alpha_r),
+                                num(v.ts), num(v.alpha_t));
+  if (v.nr != 1 || v.ni != 0) out += fmt::format(" · ir {} {}", num(v.nr), num(v.ni));
+  const double sum = v.reflectance_sum();
+  out += fmt::format("\n\nrd + td + rs + ts = {}{}", num(sum),
+                     sum >= 1 ? " (the specification asks for less than 1)" : "");
+  // The colour of each component that contributes.
+  const std::pair<const char*, std::pair<double, const model::Color*>> parts[] = {
+      {"rd", {v.rd, &v.rd_color}},
+      {"td", {v.td, &v.td_color}},
+      {"ed", {v.ed, &v.ed_color}},
+      {"rs", {v.rs, &v.rs_color}},
+      {"ts", {v.ts, &v.ts_color}}};
+  for (const auto& [label, part] : parts)
+    if (part.first != 0 && *part.second)
+      out += fmt::format("\n\n{} colour: {}", label, color_text(**part.second));
+  return out;
+}
+
+// The model as it stands just before the logical line of the document containing `offset`:
+// rebuilt with the snapshot's options and files (its texts are the snapshot's), geometry on so
+// that transforms have their numeric contexts.
+model::Model model_before(const DocumentModel& dm, std::uint32_t offset) {
+  const analysis::Snapshot& s = *dm.snapshot;
+  model::Options o = s.model_options;
+  o.record_references = false;
+  o.geometry_checks = true;
+  return model::analyze_until(s.path, *s.text, *s.files, o, dm.model().files[dm.file()].path,
+                              offset);
+}
+
+std::string transform_text(const model::Model& m, std::uint32_t record) {
+  const model::TransformRecord& x = m.transforms[record];
+  // Instances: this block's own, times those of every enclosing transform.
+  std::uint64_t total = 1;
+  bool saturated = false;
+  for (std::uint32_t r = record; r != model::kNone; r = m.transforms[r].parent) {
+    const std::uint64_t n = m.transforms[r].instances;
+    saturated |= m.transforms[r].saturated;
+    if (n != 0 && total > UINT64_MAX / n) {
+      total = UINT64_MAX;
+      saturated = true;
+    } else {
+      total *= n;
+    }
+  }
+  std::string out;
+  if (x.array_dims > 0 || total > 1)
+    out += fmt::format(
+        "instances: {}{} here{}", x.saturated ? "more than " : "", x.instances,
+        total != x.instances || saturated
+            ? fmt::format(", {}{} with the enclosing arrays", saturated ? "more than " : "", total)
+            : "");
+  else
+    out += "instances: 1";
+  if (!x.context) return out + "\n\nworld transform: unknown (the transform words are malformed)";
+  const geometry::Transform& w = x.context->world();
+  if (!w.valid()) return out + "\n\nworld transform: not representable (its diagnostic says why)";
+  out += fmt::format("\n\nworld transform{}: p' = p·M + t, t = {}, scale {}{}",
+                     x.array_dims > 0 ? " (first instance)" : "", triple(w.t), num(w.scale),
+                     w.reversed ? ", mirrored" : "");
+  bool identity_rotation = true;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      identity_rotation &= w.m[r][c] == (r == c ? w.scale : 0.0) || w.m[r][c] == (r == c);
+  if (!identity_rotation) {
+    out += "\n\n```\nM =";
+    for (const auto& row : w.m)
+      out += fmt::format(" [{:>10} {:>10} {:>10}]\n   ", num(row[0]), num(row[1]), num(row[2]));
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    out += "```";
+  }
+  return out;
+}
+
+std::optional<std::string> name_hover(const DocumentModel& dm, const model::Reference& r) {
+  const model::Model& m = dm.model();
+  const std::string_view name = m.files[r.at.file].text.substr(r.at.offset, r.at.length);
+  const std::string head = fmt::format("**`{}`** — {}", name, model::kind_noun(r.kind));
+  if (r.version == model::kNone || m.versions[r.version].unknown)
+    return head + ", not defined at this line";
+  const model::Version& v = m.versions[r.version];
+  const model::Symbol& sym = m.symbols[v.symbol];
+  std::size_t count = 0, index = 0;
+  for (std::uint32_t i = sym.latest; i != model::kNone; i = m.versions[i].previous) {
+    ++count;
+    if (i == r.version) index = count;
+  }
+  std::string out = head;
+  if (r.role != model::Role::Define) out += ", defined at " + where(m, v.defined, dm.file());
+  if (count > 1) out += fmt::format(" (version {} of {})", count - index + 1, count);
+
+  // Values: a definition's as finally set; a use's at its line.
+  const model::Model* values = &m;
+  std::uint32_t value = v.value;
+  std::optional<model::Model> stopped;
+  if (r.role != model::Role::Define) {
+    stopped = model_before(dm, r.at.offset);
+    const std::uint32_t bound = model::binding_of(*stopped, r.kind, name);
+    if (bound == model::kNone || stopped->versions[bound].unknown) return out;
+    values = &*stopped;
+    value = stopped->versions[bound].value;
+  }
+  switch (r.kind) {
+    case model::NameKind::Color:
+      out += "\n\n" + color_text(*values->colors[value]);
+      break;
+    case model::NameKind::Material:
+      out += "\n\n" + material_text(values->materials[value]);
+      break;
+    case model::NameKind::Vertex: {
+      const model::VertexValue& vv = values->vertices[value];
+      const auto p = values->vertex_point(vv);
+      const auto n = values->vertex_normal(vv);
+      const geometry::Vec3 pv = p ? geometry::Vec3{(*p)[0], (*p)[1], (*p)[2]} : geometry::Vec3{};
+      out += fmt::format("\n\np {}{}", triple(pv), p ? "" : " (no `p` line: the origin)");
+      geometry::Vec3 nv;
+      if (n) {
+        nv = {(*n)[0], (*n)[1], (*n)[2]};
+        out += fmt::format(" · n {}", triple(nv));
+      }
+      if (r.role == model::Role::Geometry && stopped &&
+          stopped->current_transform != model::kNone) {
+        const model::TransformRecord& x = stopped->transforms[stopped->current_transform];
+        if (x.context && x.context->world().valid()) {
+          const geometry::Transform& w = x.context->world();
+          out += fmt::format("\n\nin world space (under `{}`{}): p {}", x.words,
+                             x.array_dims > 0 ? ", first instance" : "", triple(w.point(pv)));
+          if (n) out += fmt::format(" · n {}", triple(w.normal(nv)));
+        }
+      }
+      break;
+    }
+  }
+  return out;
+}
+
+std::string include_hover(const model::Model& m, const model::IncludeRecord& inc) {
+  if (inc.to == model::kNone)
+    return fmt::format("**include** `{}` — could not be read", inc.resolved);
+  std::string out = fmt::format("**include** → `{}`", m.files[inc.to].path);
+  // What the file defines, by kind, first names in reading order.
+  constexpr std::size_t kShown = 8;
+  std::map<model::NameKind, std::vector<std::string_view>> names;
+  for (const model::Version& v : m.versions)
+    if (v.defined.valid() && v.defined.file == inc.to && !v.unknown) {
+      auto& list = names[v.kind];
+      const std::string_view name = m.symbols[v.symbol].name;
+      if (std::find(list.begin(), list.end(), name) == list.end()) list.push_back(name);
+    }
+  if (names.empty()) return out + "\n\ndefines no colours, materials or vertices";
+  out += "\n\ndefines";
+  bool first = true;
+  for (const auto& [kind, list] : names) {
+    std::string shown;
+    for (std::size_t i = 0; i < std::min(list.size(), kShown); ++i)
+      shown += (i ? ", `" : "`") + std::string(list[i]) + "`";
+    if (list.size() > kShown) shown += ", …";
+    out += fmt::format("{} {} {} ({})", first ? "" : ";", list.size(),
+                       list.size() == 1 ? model::kind_noun(kind) : plural(kind), shown);
+    first = false;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<HoverInfo> model_hover(const DocumentModel& dm, std::uint32_t offset) {
+  if (!dm.has_model()) return std::nullopt;
+  const analysis::Target* t = dm.snapshot->positions().at(dm.file(), offset);
+  if (!t) return std::nullopt;
+  const model::Model& m = dm.model();
+  std::optional<std::string> md;
+  Range word;
+  switch (t->kind) {
+    case TargetKind::Name: {
+      const model::Reference& r = m.references[t->index];
+      md = name_hover(dm, r);
+      word = r.at.range();
+      break;
+    }
+    case TargetKind::IncludePath:
+      md = include_hover(m, m.includes[t->index]);
+      word = m.includes[t->index].at.range();
+      break;
+    case TargetKind::IesPath: {
+      const model::IesRecord& ies = m.ies_files[t->index];
+      md = ies.readable ? fmt::format("**photometry** → `{}`", ies.resolved)
+                        : fmt::format("**photometry** `{}` — could not be read", ies.resolved);
+      word = ies.at.range();
+      break;
+    }
+    case TargetKind::TransformOpen:
+    case TargetKind::TransformClose: {
+      const model::TransformRecord& x = m.transforms[t->index];
+      md = fmt::format("**`xf {}`**{}\n\n{}", x.words,
+                       t->kind == TargetKind::TransformClose
+                           ? " — closed here, opened at " + where(m, x.at, dm.file())
+                       : x.closed.valid() ? " — closed at " + where(m, x.closed, dm.file())
+                                          : " — never closed",
+                       transform_text(m, t->index));
+      word = t->kind == TargetKind::TransformOpen ? x.at.range() : x.closed.range();
+      break;
+    }
+    case TargetKind::ObjectClose: {
+      const model::ObjectNode& o = m.objects[t->index];
+      md = fmt::format("closes object **`{}`**, opened at {}", o.name,
+                       where(m, o.opened, dm.file()));
+      word = o.closed.range();
+      break;
+    }
+  }
+  if (!md) return std::nullopt;
+  return HoverInfo{std::move(*md), word};
+}
+
+}  // namespace mgf::lsp
