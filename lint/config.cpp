@@ -23,6 +23,8 @@ namespace fs = std::filesystem;
 // far the lexer has read; each event then knows where its token ends, and the token's start is
 // found by scanning back over the token in the text.
 
+struct Member;
+
 struct Node {
   enum class Kind : std::uint8_t { Null, Boolean, Number, String, Array, Object };
   Kind kind = Kind::Null;
@@ -30,8 +32,14 @@ struct Node {
   bool boolean = false;
   double number = 0;
   std::string string;
-  std::vector<Node> items;                     // Array
-  std::vector<std::pair<Node, Node>> members;  // Object: (key as a String node, value)
+  std::vector<Node> items;  // Array
+  // Object. Not std::pair<Node, Node>: pair needs a complete Node, which clang's libstdc++ checks.
+  std::vector<Member> members;
+};
+
+struct Member {
+  Node key;  // a String node
+  Node value;
 };
 
 std::string_view kind_name(Node::Kind k) {
@@ -132,7 +140,7 @@ class TreeBuilder {
     key.kind = Node::Kind::String;
     key.offset = string_start();
     key.string = std::move(k);
-    stack_.back()->members.emplace_back(std::move(key), Node{});
+    stack_.back()->members.push_back(Member{std::move(key), Node{}});
     return true;
   }
   bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) {
@@ -197,7 +205,7 @@ class TreeBuilder {
     } else if (stack_.back()->kind == Node::Kind::Array) {
       n = &stack_.back()->items.emplace_back();
     } else {
-      n = &stack_.back()->members.back().second;
+      n = &stack_.back()->members.back().value;
     }
     n->kind = k;
     n->offset = offset;

@@ -4,6 +4,7 @@ find_package(Threads REQUIRED)
 
 add_library(mgf_server STATIC
   analysis/analysis.cpp
+  analysis/includers.cpp
   analysis/position_index.cpp
   dispatch/dispatcher.cpp
   dispatch/inbox.cpp

@@ -22,6 +22,16 @@ class OverlaySource : public model::FileSource {
  public:
   explicit OverlaySource(OpenDocumentLookup open) : open_(std::move(open)) {}
 
+  // Serves `text` for `key` before any lookup: the analysed document, when an includer's
+  // analysis reads it.
+  void add(std::string key, std::string uri, std::shared_ptr<const std::string> text) {
+    auto entry = std::make_unique<Entry>();
+    entry->uri = std::move(uri);
+    entry->text = std::move(text);
+    entry->file = {key, *entry->text};
+    overlays_.insert_or_assign(std::move(key), std::move(entry));
+  }
+
   const model::LoadedFile* load(const std::string& path, std::string& error) override {
     if (open_) {
       std::string key = lint::DiskFileSource::key_for(path);
@@ -176,7 +186,68 @@ lint::CommandLineSettings client_settings_from(const Json& settings,
   return out;
 }
 
+namespace {
+
+// The document analysed as included by `input.context_path`, or nullopt when that cannot be done
+// (the includer cannot be read, or its analysis never reaches the document).
+std::optional<AnalysisResult> analyze_in_context(const AnalysisInput& input,
+                                                 const std::shared_ptr<const std::string>& text) {
+  AnalysisResult result;
+  auto snapshot = std::make_shared<Snapshot>();
+  snapshot->version = input.version;
+  snapshot->path = std::string(input.path);
+  snapshot->text = text;
+  const std::string document_key = lint::DiskFileSource::key_for(snapshot->path);
+  auto source = std::make_shared<OverlaySource>(input.open_documents);
+  source->add(document_key, std::string(input.uri), text);
+  const std::string includer(input.context_path);
+  std::string error;
+  const model::LoadedFile* main = source->load(includer, error);
+  if (!main || main->text.size() >= syntax::kMaxBufferBytes) return std::nullopt;
+  // The includer's text stays alive with the source; the snapshot keeps a copy for queries that
+  // rebuild part of the model (they need a string they own).
+  snapshot->main_path = includer;
+  snapshot->main_text = std::make_shared<const std::string>(main->text);
+  const lint::Config config = config_for(includer, result.problems);
+  snapshot->config_path = config.path;
+  lint::LintOptions options;
+  options.config = &config;
+  options.command_line = input.client_settings;
+  options.main_key = lint::DiskFileSource::key_for(includer);
+  options.keep_model = true;
+  lint::LintResult lint = lint::lint_text(includer, *snapshot->main_text, *source, options);
+  if (!lint.model) return std::nullopt;
+  std::optional<model::FileId> file;
+  for (model::FileId f = 0; f < lint.model->files.size(); ++f)
+    if (lint.model->files[f].key == document_key && !lint.model->files[f].preloaded) file = f;
+  if (!file) return std::nullopt;
+  for (std::string& p : lint.problems) result.problems.push_back(std::move(p));
+  result.files.emplace_back();
+  result.files[0].uri = std::string(input.uri);
+  for (lint::FileFindings& f : lint.files)
+    if (!f.is_input && f.key == document_key) {
+      lint::finish_suppressions(f);
+      result.files[0].diagnostics = std::move(f.diagnostics);
+    }
+  snapshot->model = std::move(lint.model);
+  snapshot->model_options = std::move(lint.model_options);
+  snapshot->document_file = *file;
+  snapshot->includer = includer;
+  source->seal();
+  snapshot->open_uris = source->uris();
+  snapshot->files = std::move(source);
+  result.snapshot = std::move(snapshot);
+  return result;
+}
+
+}  // namespace
+
 AnalysisResult analyze(const AnalysisInput& input, const CancelCheck& cancelled) {
+  if (!input.context_path.empty() && !input.path.empty() &&
+      input.text.size() < syntax::kMaxBufferBytes && !(cancelled && cancelled()))
+    if (std::optional<AnalysisResult> in_context =
+            analyze_in_context(input, std::make_shared<const std::string>(input.text)))
+      return std::move(*in_context);
   AnalysisResult result;
   auto snapshot = std::make_shared<Snapshot>();
   snapshot->version = input.version;
@@ -190,6 +261,8 @@ AnalysisResult analyze(const AnalysisInput& input, const CancelCheck& cancelled)
     return result;
   }
   snapshot->text = std::make_shared<const std::string>(input.text);
+  snapshot->main_path = snapshot->path;
+  snapshot->main_text = snapshot->text;
 
   const lint::Config config = config_for(snapshot->path, result.problems);
   snapshot->config_path = config.path;

@@ -47,6 +47,9 @@ struct Snapshot {
   model::FileId document_file = 0;
   // When the document was analysed as included by another file: that file's path (else empty).
   std::string includer;
+  // What the model's main file is: the document (path, text), or the includer and its text.
+  std::string main_path;
+  std::shared_ptr<const std::string> main_text;
   // Client URIs of the model's files that were read from open buffers, by FileSource key (the
   // document's own entry included), so that locations name the buffer the editor has open.
   std::map<std::string, std::string> open_uris;
@@ -77,6 +80,10 @@ struct AnalysisInput {
   // over the configuration file as mgflint's command line is. Null: none.
   const lint::CommandLineSettings* client_settings = nullptr;
   OpenDocumentLookup open_documents;  // may be empty: everything else is read from disk
+  // Analyse the document as included by this file (a path; see includers.hpp): the model is the
+  // includer's, and the diagnostics are those of the document's file in it. Empty, or when the
+  // includer cannot be read or does not reach the document: the document alone.
+  std::string_view context_path;
 };
 
 struct FileDiagnostics {
@@ -89,7 +96,8 @@ struct FileDiagnostics {
 
 struct AnalysisResult {
   // The document itself first (possibly with no diagnostics), then every file it includes, in
-  // reading order (also those without diagnostics, so that stale ones can be cleared).
+  // reading order (also those without diagnostics, so that stale ones can be cleared). In an
+  // includer's context only the document: the other files belong to the includer's analysis.
   std::vector<FileDiagnostics> files;
   std::shared_ptr<const Snapshot> snapshot;  // never null
   // Problems that belong to no position: an invalid configuration file (the analysis then uses

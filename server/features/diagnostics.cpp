@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <filesystem>
 #include <memory>
 #include <utility>
 
@@ -139,6 +140,7 @@ void DiagnosticsScheduler::closed(const std::string& uri) {
 }
 
 void DiagnosticsScheduler::invalidate_all() {
+  includers_.invalidate();
   for (const auto& [uri, doc] : session_.documents) changed(uri);
 }
 
@@ -156,7 +158,48 @@ void DiagnosticsScheduler::configure(const Json& settings) {
   rule_url_ = url && url->is_string() ? url->get<std::string>() : std::string();
   std::vector<std::string> problems;
   client_settings_ = analysis::client_settings_from(settings, problems);
+  const Json* on = member(settings, "includerContext");
+  includer_context_ = !on || !on->is_boolean() || on->get<bool>();
+  contexts_.clear();
+  if (const Json* contexts = member(settings, "contexts"); contexts && !contexts->is_null()) {
+    if (!contexts->is_object()) {
+      problems.push_back("setting mgf.contexts must be an object of document path: includer path");
+    } else {
+      const std::filesystem::path base =
+          roots_.empty() ? std::filesystem::current_path() : std::filesystem::path(roots_.front());
+      const auto absolute = [&](const std::string& p) {
+        return (base / p).lexically_normal().string();  // `base / "/x"` is "/x"
+      };
+      for (const auto& [document, includer] : contexts->items()) {
+        if (!includer.is_string()) {
+          problems.push_back("setting mgf.contexts: the includer of \"" + document +
+                             "\" must be a path string");
+          continue;
+        }
+        contexts_[lint::DiskFileSource::key_for(absolute(document))] =
+            absolute(includer.get<std::string>());
+      }
+    }
+  }
   for (const std::string& p : problems) show_problem(p);
+}
+
+void DiagnosticsScheduler::set_workspace_roots(std::vector<std::string> roots) {
+  roots_ = roots;
+  includers_.set_roots(std::move(roots));
+}
+
+std::string DiagnosticsScheduler::context_for(const std::string& path) {
+  if (path.empty()) return "";
+  const std::string key = lint::DiskFileSource::key_for(path);
+  if (const auto it = contexts_.find(key); it != contexts_.end())
+    return it->second == path ? "" : it->second;
+  if (!includer_context_) return "";
+  std::set<std::string> open;
+  for (const auto& [uri, doc] : session_.documents)
+    if (const std::string p = uri_to_path(uri); !p.empty())
+      open.insert(lint::DiskFileSource::key_for(p));
+  return includers_.context_for(key, open).value_or("");
 }
 
 void DiagnosticsScheduler::show_problem(const std::string& message) {
@@ -215,9 +258,10 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st) {
     return analysis::OpenDocument{it->second->uri(),
                                   std::make_shared<const std::string>(it->second->text())};
   };
+  const std::string context = context_for(path);
   try {
-    analysis::AnalysisInput input{uri,           path, doc.text(), doc.version(), &client_settings_,
-                                  open_documents};
+    analysis::AnalysisInput input{
+        uri, path, doc.text(), doc.version(), &client_settings_, open_documents, context};
     result = analysis::analyze(input, stale);
   } catch (const std::exception& e) {
     session_.out.log(LogLevel::Error, "analysis of " + uri + " failed: " + e.what());
@@ -289,10 +333,12 @@ Json DiagnosticsScheduler::status() const {
     docs[uri] = {
         {"pending", st.due.has_value()},
         {"lastAnalysisMs", st.last_analysis_ms},
-        {"debounceMs", std::chrono::duration<double, std::milli>(st.debounce.delay()).count()}};
+        {"debounceMs", std::chrono::duration<double, std::milli>(st.debounce.delay()).count()},
+        {"context", st.snapshot ? Json(st.snapshot->includer) : Json(nullptr)}};
   return {{"analyses", analyses_},
           {"droppedStale", dropped_stale_},
           {"publications", publications_},
+          {"includers", includers_.status()},
           {"documents", std::move(docs)}};
 }
 

@@ -19,6 +19,7 @@
 #include "grammar/diagnostic.hpp"
 #include "lint/config.hpp"
 #include "server/analysis/analysis.hpp"
+#include "server/analysis/includers.hpp"
 #include "server/features/session.hpp"
 #include "server/protocol/types.hpp"
 
@@ -63,9 +64,16 @@ class DiagnosticsScheduler {
   void invalidate_all();
 
   // Applies the effective settings: `diagnostics.debounce.{minMs,maxMs}`,
-  // `diagnostics.ruleDocumentationUrl`, and the lint settings passed to every analysis
-  // (`lint.select`, `lint.extendSelect`, `lint.ignore`, `lint.rules`, `preload`, `includePath`).
+  // `diagnostics.ruleDocumentationUrl`, the lint settings passed to every analysis
+  // (`lint.select`, `lint.extendSelect`, `lint.ignore`, `lint.rules`, `preload`, `includePath`),
+  // and the choice of context: `includerContext` (default true: a document that a workspace file
+  // includes is analysed through that file) and `contexts` (object: document path -> the file to
+  // analyse it through; relative paths are taken from the first workspace folder).
   void configure(const Json& settings);
+
+  // The workspace folders (paths) where includers are looked for; none: documents are analysed
+  // alone unless `contexts` names a file for them.
+  void set_workspace_roots(std::vector<std::string> roots);
 
   // The model of the last analysis of an open document, or null before its first analysis (or
   // after it was closed). Features query it; it may be a version behind the text while an
@@ -94,6 +102,8 @@ class DiagnosticsScheduler {
     double last_analysis_ms = 0;
     std::shared_ptr<const analysis::Snapshot> snapshot;
   };
+  // The file to analyse the document at `path` through, or "" for the document alone.
+  std::string context_for(const std::string& path);
   DocState& state(const std::string& uri);
   void analyse(const std::string& uri, DocState& st);
   void publish(const std::string& uri, std::optional<std::int64_t> version,
@@ -107,6 +117,10 @@ class DiagnosticsScheduler {
   std::string rule_url_;
   lint::CommandLineSettings client_settings_;
   std::set<std::string> shown_problems_;  // configuration problems already shown to the user
+  std::vector<std::string> roots_;
+  analysis::IncluderIndex includers_;
+  bool includer_context_ = true;
+  std::map<std::string, std::string> contexts_;  // document key -> includer path (configured)
   std::size_t analyses_ = 0, dropped_stale_ = 0, publications_ = 0;
 };
 

@@ -269,6 +269,15 @@ void register_hover(MethodTable& table, Session& session) {
             syntax->markdown.starts_with("**`xf`**"))
           info->markdown += "\n\n---\n\n" + syntax->markdown;
         if (!info) info = syntax;
+        // The context a document is analysed in shows on its first line (anywhere on it).
+        if (p.position.line == 0)
+          if (const std::string note = context_note(dm); !note.empty()) {
+            if (!info) {
+              const std::uint32_t end = d.lines().content_end(d.text(), 0);
+              info = HoverInfo{note, Range{{0, 0, 0}, {0, end, end}}};
+            } else
+              info->markdown += "\n\n---\n\n" + note;
+          }
         if (!info) return nullptr;
         Hover h;
         h.contents = session.client.hover_markdown

@@ -113,8 +113,8 @@ model::Model model_before(const DocumentModel& dm, std::uint32_t offset) {
   model::Options o = s.model_options;
   o.record_references = false;
   o.geometry_checks = true;
-  return model::analyze_until(s.path, *s.text, *s.files, o, dm.model().files[dm.file()].path,
-                              offset);
+  return model::analyze_until(s.main_path, *s.main_text, *s.files, o,
+                              dm.model().files[dm.file()].path, offset);
 }
 
 std::string transform_text(const model::Model& m, std::uint32_t record) {

@@ -42,6 +42,24 @@ void register_lifecycle(MethodTable& table, Session& session, ServerIdentity ide
           if (const Json* name = member(*info, "name"); name && name->is_string())
             session.client.name = name->get<std::string>();
         session.encoding = negotiate_position_encoding(*caps);
+        // Workspace folders (where includers of a document are looked for): the folders, else
+        // the deprecated rootUri, else rootPath.
+        std::vector<std::string> roots;
+        if (const Json* folders = member(params, "workspaceFolders");
+            folders && folders->is_array())
+          for (const Json& f : *folders)
+            if (const Json* uri = member(f, "uri"); uri && uri->is_string())
+              if (std::string p = uri_to_path(uri->get<std::string>()); !p.empty())
+                roots.push_back(std::move(p));
+        if (roots.empty())
+          if (const Json* uri = member(params, "rootUri"); uri && uri->is_string())
+            if (std::string p = uri_to_path(uri->get<std::string>()); !p.empty())
+              roots.push_back(std::move(p));
+        if (roots.empty())
+          if (const Json* path = member(params, "rootPath");
+              path && path->is_string() && !path->get<std::string>().empty())
+            roots.push_back(path->get<std::string>());
+        session.diagnostics->set_workspace_roots(std::move(roots));
         if (const Json* options = member(params, "initializationOptions"))
           session.settings.initialization_options = *options;
         session.diagnostics->configure(session.settings.effective());

@@ -55,6 +55,20 @@ Json file_start_location(const std::string& uri) {
   return {{"uri", uri}, {"range", to_json(ClientRange{})}};
 }
 
+std::string context_note(const DocumentModel& dm) {
+  if (!dm.has_model() || dm.snapshot->includer.empty()) return "";
+  const model::Model& m = dm.model();
+  std::string note = "*context*: analysed as included by `" + dm.snapshot->includer + "`";
+  for (const model::IncludeRecord& inc : m.includes)
+    if (inc.to == dm.file()) {
+      if (inc.from != m.main_file)
+        note += ", through `" + std::string(file_name(m.files[inc.from].path)) + "`";
+      note += " (its line " + std::to_string(inc.at.line + 1) + ")";
+      break;
+    }
+  return note + ": names it defines before that line are defined here";
+}
+
 std::string_view file_name(std::string_view path) {
   const std::size_t slash = path.rfind('/');
   return slash == std::string_view::npos ? path : path.substr(slash + 1);

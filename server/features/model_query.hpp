@@ -46,6 +46,10 @@ Json location_json(const Session& session, const analysis::Snapshot& snapshot,
                    const model::Site& site);
 Json file_start_location(const std::string& uri);
 
+// When the document was analysed as included by another file: a markdown sentence naming that
+// file and the `i` line that reads the document; "" for a document analysed alone.
+std::string context_note(const DocumentModel& dm);
+
 // The file name of a path, for short messages.
 std::string_view file_name(std::string_view path);
 

@@ -69,9 +69,10 @@ void TestClient::notify(std::string_view method, Json params) {
   send({{"jsonrpc", "2.0"}, {"method", method}, {"params", std::move(params)}});
 }
 
-Json TestClient::initialize(Json capabilities, Json init_options) {
-  Json params = {
-      {"processId", nullptr}, {"rootUri", nullptr}, {"capabilities", std::move(capabilities)}};
+Json TestClient::initialize(Json capabilities, Json init_options, const std::string& root_uri) {
+  Json params = {{"processId", nullptr},
+                 {"rootUri", root_uri.empty() ? Json(nullptr) : Json(root_uri)},
+                 {"capabilities", std::move(capabilities)}};
   if (!init_options.is_null()) params["initializationOptions"] = std::move(init_options);
   Json response = request("initialize", std::move(params));
   notify("initialized", Json::object());

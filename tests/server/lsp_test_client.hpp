@@ -29,7 +29,9 @@ class TestClient {
   void notify(std::string_view method, Json params);
 
   // initialize + initialized with `capabilities`; returns the initialize result.
-  Json initialize(Json capabilities = Json::object(), Json init_options = nullptr);
+  // `root_uri` is the workspace folder (none when empty).
+  Json initialize(Json capabilities = Json::object(), Json init_options = nullptr,
+                  const std::string& root_uri = "");
   void open(const std::string& uri, const std::string& text, std::int64_t version = 1);
   // Runs every pending analysis now.
   void flush() { server_.flush(); }

@@ -332,6 +332,121 @@ TEST_F(Navigation, HoverOnArraysCountsInstances) {
   EXPECT_TRUE(has(hover_text(c, at(1, 0)), "world transform (first instance)"));
 }
 
+// A library opened alone is analysed through the scene that includes it: the names the scene
+// defines before the `i` line are defined, navigation reaches the scene, and the context shows.
+class IncluderContext : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("mgfls_context_" + std::to_string(::getpid()));
+    fs::create_directories(dir_ / "parts");
+    fs::create_directories(dir_ / ".hidden");
+    std::ofstream(dir_ / "scene.mgf") << "c warm =\n\tcct 3000\nm wall =\n\tc warm\n\trd 0.5\n"
+                                         "i parts/room.mgf\n";
+    std::ofstream(dir_ / "parts" / "room.mgf") << kRoom;
+    // Hidden directories are not scanned: this includer must not be chosen.
+    std::ofstream(dir_ / ".hidden" / "a.mgf") << "i ../parts/room.mgf\n";
+    room_uri_ = analysis::path_to_uri((dir_ / "parts" / "room.mgf").string());
+    root_uri_ = analysis::path_to_uri(dir_.string());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static constexpr const char* kRoom =
+      "# The walls of the room.\n"  // 0
+      "m wall\n"                    // 1
+      "v a =\n"                     // 2
+      "\tp 0 0 0\n"                 // 3
+      "sph a 1\n";                  // 4
+
+  // The codes of the diagnostics last published for `uri`.
+  static std::vector<std::string> codes(TestClient& c, const std::string& uri) {
+    std::vector<std::string> out;
+    for (const Json& m : c.received())
+      if (m.value("method", "") == "textDocument/publishDiagnostics" && m["params"]["uri"] == uri) {
+        out.clear();
+        for (const Json& d : m["params"]["diagnostics"]) out.push_back(d["code"]);
+      }
+    return out;
+  }
+
+  Json at(std::uint32_t line, std::uint32_t character) const {
+    return {{"textDocument", {{"uri", room_uri_}}},
+            {"position", {{"line", line}, {"character", character}}}};
+  }
+
+  fs::path dir_;
+  std::string room_uri_, root_uri_;
+};
+
+TEST_F(IncluderContext, ALibraryOpenedAloneIsAnalysedThroughItsIncluder) {
+  TestClient c;
+  c.initialize(Json::object(), nullptr, root_uri_);
+  c.open(room_uri_, kRoom);
+  c.flush();
+  EXPECT_EQ(codes(c, room_uri_), std::vector<std::string>{});
+  const std::string scene_uri = analysis::path_to_uri((dir_ / "scene.mgf").string());
+  EXPECT_EQ(c.request("textDocument/definition", at(1, 3))["result"],
+            (Json{{"uri", scene_uri}, {"range", range(2, 2, 2, 6)}}));
+  const std::string note = c.request("textDocument/hover", at(0, 5))["result"]["contents"]["value"];
+  EXPECT_EQ(note, "*context*: analysed as included by `" + (dir_ / "scene.mgf").string() +
+                      "` (its line 6): names it defines before that line are defined here");
+  // The hover on a name in the library shows the includer's values.
+  EXPECT_NE(c.request("textDocument/hover", at(1, 3))["result"]["contents"]["value"]
+                .get<std::string>()
+                .find("rd 0.5"),
+            std::string::npos);
+  const Json status = c.request("mgf/serverStatus", Json::object())["result"];
+  EXPECT_EQ(status["diagnostics"]["documents"][room_uri_]["context"],
+            (dir_ / "scene.mgf").string());
+  EXPECT_EQ(status["diagnostics"]["includers"]["filesRead"], 2) << "the hidden one is skipped";
+}
+
+TEST_F(IncluderContext, AloneWithoutAWorkspaceOrWhenTurnedOff) {
+  {
+    TestClient c;
+    c.initialize();
+    c.open(room_uri_, kRoom);
+    c.flush();
+    EXPECT_EQ(codes(c, room_uri_), std::vector<std::string>{"MGF203"}) << "material wall undefined";
+    EXPECT_TRUE(c.request("textDocument/hover", at(0, 5))["result"].is_null());
+  }
+  TestClient off;
+  off.initialize(Json::object(), {{"includerContext", false}}, root_uri_);
+  off.open(room_uri_, kRoom);
+  off.flush();
+  EXPECT_EQ(codes(off, room_uri_), std::vector<std::string>{"MGF203"});
+}
+
+TEST_F(IncluderContext, AConfiguredContextWins) {
+  std::ofstream(dir_ / "other.mgf") << "m wall =\n\trd 0.25\ni parts/room.mgf\n";
+  TestClient c;
+  c.initialize(Json::object(), {{"contexts", {{"parts/room.mgf", "other.mgf"}}}}, root_uri_);
+  c.open(room_uri_, kRoom);
+  c.flush();
+  EXPECT_EQ(codes(c, room_uri_), std::vector<std::string>{});
+  EXPECT_NE(c.request("textDocument/hover", at(1, 3))["result"]["contents"]["value"]
+                .get<std::string>()
+                .find("rd 0.25"),
+            std::string::npos);
+}
+
+TEST_F(IncluderContext, EditsToAnOpenIncluderReanalyseTheLibrary) {
+  TestClient c;
+  c.initialize(Json::object(), nullptr, root_uri_);
+  const std::string scene_uri = analysis::path_to_uri((dir_ / "scene.mgf").string());
+  const std::string scene =
+      "c warm =\n\tcct 3000\nm wall =\n\tc warm\n\trd 0.5\ni parts/room.mgf\n";
+  c.open(scene_uri, scene);
+  c.open(room_uri_, kRoom);
+  c.flush();
+  EXPECT_EQ(codes(c, room_uri_), std::vector<std::string>{});
+  // Rename the material in the open scene: the library's use becomes undefined.
+  c.notify("textDocument/didChange",
+           {{"textDocument", {{"uri", scene_uri}, {"version", 2}}},
+            {"contentChanges", {{{"range", range(2, 2, 2, 6)}, {"text", "plaster"}}}}});
+  c.flush();
+  EXPECT_EQ(codes(c, room_uri_), std::vector<std::string>{"MGF203"});
+}
+
 TEST_F(Navigation, RequestsReuseACurrentSnapshotAndAnalyseAStaleOne) {
   TestClient c;
   start(c);

@@ -109,6 +109,8 @@ for (const key of ["mgf.server.path", "mgf.trace.server", "mgf.lint.select", "mg
 assert.equal(props["mgf.server.path"].scope, "machine", "a workspace must not choose the server binary");
 assert.equal(props["mgf.preload"].scope, "machine-overridable");
 assert.equal(props["mgf.includePath"].scope, "machine-overridable");
+assert.equal(props["mgf.contexts"].scope, "machine-overridable");
+assert.equal(props["mgf.includerContext"].default, true);
 assert.deepEqual(props["mgf.lint.rules"].additionalProperties.enum, ["error", "warning", "info", "hint", "off"]);
 assert.deepEqual(props["mgf.trace.server"].enum, ["off", "messages", "verbose"]);
 

@@ -16,6 +16,8 @@ export interface ServerSettings {
   lint: { select?: string[]; ignore?: string[]; rules?: Record<string, Severity> };
   preload?: string[];
   includePath?: string[];
+  includerContext?: boolean; // sent only when turned off (the server's default is on)
+  contexts?: Record<string, string>; // absolute document path -> absolute includer path
 }
 
 // The subset of vscode.WorkspaceConfiguration used here (dotted keys below `mgf`).
@@ -116,6 +118,25 @@ export function serverSettings(read: SettingsReader, ctx: PathContext): Settings
     resolveSettingPath(p, ctx),
   );
   if (includePath.length) settings.includePath = includePath;
+
+  const includerContext = read.get("includerContext");
+  if (includerContext === false) settings.includerContext = false;
+  else if (includerContext !== undefined && includerContext !== null && includerContext !== true)
+    problems.push("mgf.includerContext must be true or false; using true");
+  const contexts = read.get("contexts");
+  if (contexts !== undefined && contexts !== null) {
+    if (typeof contexts !== "object" || Array.isArray(contexts)) {
+      problems.push("mgf.contexts must map document paths to includer paths; ignored");
+    } else {
+      const out: Record<string, string> = {};
+      for (const [doc, includer] of Object.entries(contexts as Record<string, unknown>)) {
+        if (typeof includer === "string" && includer.trim() !== "")
+          out[resolveSettingPath(doc, ctx)] = resolveSettingPath(includer.trim(), ctx);
+        else problems.push(`mgf.contexts.${doc}: ${JSON.stringify(includer)} is not a path; ignored`);
+      }
+      if (Object.keys(out).length) settings.contexts = out;
+    }
+  }
   return { settings, problems };
 }
 

@@ -29,6 +29,8 @@ test("every setting lands under the key the server reads", () => {
       "lint.rules": { MGF407: "off", "unused-definition": "hint" },
       preload: ["lib/materials.mgf", "~/mgf/colours.mgf", "/abs/v.mgf"],
       includePath: ["${workspaceFolder}/shared", "../common"],
+      includerContext: false,
+      contexts: { "parts/room.mgf": "scene.mgf", "/abs/lib.mgf": "~/scenes/a.mgf" },
     }),
     ctx,
   );
@@ -45,6 +47,8 @@ test("every setting lands under the key the server reads", () => {
     },
     preload: ["/ws/lib/materials.mgf", "/home/u/mgf/colours.mgf", "/abs/v.mgf"],
     includePath: ["/ws/shared", "/common"],
+    includerContext: false,
+    contexts: { "/ws/parts/room.mgf": "/ws/scene.mgf", "/abs/lib.mgf": "/home/u/scenes/a.mgf" },
   });
 });
 

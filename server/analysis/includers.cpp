@@ -1,0 +1,114 @@
+#include "server/analysis/includers.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "grammar/model/file_source.hpp"
+#include "grammar/syntax/scanner.hpp"
+#include "lint/disk_file_source.hpp"
+
+namespace mgf::lsp::analysis {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool skipped_directory(const fs::path& p) {
+  const std::string name = p.filename().string();
+  return (name.size() > 1 && name[0] == '.') || name == "node_modules";
+}
+
+}  // namespace
+
+void IncluderIndex::set_roots(std::vector<std::string> roots) {
+  roots_ = std::move(roots);
+  built_ = false;
+}
+
+void IncluderIndex::scan_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return;
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = std::move(buffer).str();
+  ++files_read_;
+  const std::string includer = lint::DiskFileSource::key_for(path);
+  syntax::Scanner scanner(text);
+  syntax::LogicalLine line;
+  while (scanner.next(line)) {
+    if (line.tokens.size() < 2 || line.tokens[0].text(text) != "i") continue;
+    const std::string written(line.tokens[1].text(text));
+    // Resolved as the model resolves it: absolute, or relative to the including file.
+    const std::string resolved = !written.empty() && written[0] == '/'
+                                     ? written
+                                     : std::string(model::directory_of(path)) + written;
+    auto& list = includers_[lint::DiskFileSource::key_for(resolved)];
+    if (std::find(list.begin(), list.end(), includer) == list.end()) list.push_back(includer);
+  }
+}
+
+void IncluderIndex::build() {
+  built_ = true;
+  ++builds_;
+  includers_.clear();
+  files_read_ = 0;
+  truncated_ = false;
+  for (const std::string& root : roots_) {
+    std::error_code ec;
+    fs::recursive_directory_iterator it(root, fs::directory_options::skip_permission_denied, ec);
+    for (; !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+      if (it->is_directory(ec)) {
+        if (skipped_directory(it->path())) it.disable_recursion_pending();
+        continue;
+      }
+      if (it->path().extension() != ".mgf" || !it->is_regular_file(ec)) continue;
+      if (it->file_size(ec) > kMaxFileBytes || ec) continue;
+      if (files_read_ >= kMaxFiles) {
+        truncated_ = true;
+        break;
+      }
+      scan_file(it->path().string());
+    }
+  }
+  for (auto& [key, list] : includers_) std::sort(list.begin(), list.end());
+}
+
+const std::vector<std::string>& IncluderIndex::includers_of(const std::string& key) {
+  static const std::vector<std::string> kNone;
+  if (!built_) build();
+  const auto it = includers_.find(key);
+  return it == includers_.end() ? kNone : it->second;
+}
+
+std::optional<std::string> IncluderIndex::context_for(const std::string& key,
+                                                      const std::set<std::string>& open) {
+  if (roots_.empty()) return std::nullopt;
+  std::set<std::string> seen{key};
+  std::string current = key;
+  for (int step = 0; step < 16; ++step) {
+    const std::vector<std::string>& up = includers_of(current);
+    // An includer already on the chain would be a cycle: skip it.
+    std::vector<std::string> candidates;
+    for (const std::string& k : up)
+      if (!seen.count(k)) candidates.push_back(k);
+    if (candidates.empty()) break;
+    const auto chosen = std::find_if(candidates.begin(), candidates.end(),
+                                     [&](const std::string& k) { return open.count(k) > 0; });
+    current = chosen != candidates.end() ? *chosen : candidates.front();
+    seen.insert(current);
+  }
+  if (current == key) return std::nullopt;
+  return current;
+}
+
+Json IncluderIndex::status() const {
+  return {{"roots", roots_},
+          {"built", built_},
+          {"builds", builds_},
+          {"filesRead", files_read_},
+          {"includedFiles", includers_.size()},
+          {"truncated", truncated_}};
+}
+
+}  // namespace mgf::lsp::analysis

@@ -1,0 +1,57 @@
+// Which workspace files include which: so that a file opened alone (a vertex or material library,
+// a part of a scene) is analysed in the context of the scene that includes it, as clangd analyses
+// a header through a file that includes it. Without that context every name the library uses but
+// the scene defines would be a false "undefined" error.
+//
+// The index is built on first use by scanning the workspace folders for `.mgf` files and reading
+// only their `i` lines (through the syntax layer's scanner, so continuations and comments count
+// as they do for the model), and rebuilt after any change to `.mgf` files (invalidate()). Bounded:
+// hidden directories and node_modules are skipped, and so are files above kMaxFileBytes; at most
+// kMaxFiles files are read.
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "server/protocol/json.hpp"
+
+namespace mgf::lsp::analysis {
+
+class IncluderIndex {
+ public:
+  static constexpr std::size_t kMaxFiles = 20000;
+  static constexpr std::size_t kMaxFileBytes = 64u << 20;
+
+  // Roots are directories (workspace folders); none means no index (every answer is nullopt).
+  void set_roots(std::vector<std::string> roots);
+  // Forget what was read; the next question rescans.
+  void invalidate() { built_ = false; }
+
+  // The file to analyse `key` (a FileSource key: a canonical path) through: follows includers
+  // upwards, preferring at each step an includer in `open` (keys of open documents), then the
+  // first by path, and stops at a file nobody includes (or at a cycle, or after 16 steps).
+  // nullopt when no workspace file includes `key`.
+  std::optional<std::string> context_for(const std::string& key, const std::set<std::string>& open);
+
+  // The direct includers of `key`, sorted.
+  const std::vector<std::string>& includers_of(const std::string& key);
+
+  Json status() const;
+
+ private:
+  void build();
+  void scan_file(const std::string& path);
+
+  std::vector<std::string> roots_;
+  bool built_ = false;
+  std::map<std::string, std::vector<std::string>> includers_;  // included key -> includer keys
+  std::size_t files_read_ = 0;
+  std::size_t builds_ = 0;
+  bool truncated_ = false;  // more than kMaxFiles files
+};
+
+}  // namespace mgf::lsp::analysis
