@@ -405,6 +405,9 @@ class Interpreter {
       r->values_in.emplace(value_key(k, slot), e);
   }
   void value_written(NameKind k, std::uint32_t slot) {
+    if (const std::uint32_t v = current_[index_of(k)];
+        v != kNone && m_.versions[v].value == slot && m_.versions[v].uses > 0)
+      m_.versions[v].changed_after_use = true;
     const std::uint64_t e = value_epoch_[index_of(k)][slot];
     for (auto r = recorders_.rbegin(); r != recorders_.rend() && e < r->start; ++r) {
       if (slot != 0) r->replayable = false;  // a value from outside changed: cannot be replayed

@@ -121,6 +121,9 @@ struct Version {
   NameKind kind = NameKind::Vertex;
   bool unknown = false;    // never defined, or its definition failed: uses are not reported
   bool preloaded = false;  // defined by a preloaded file
+  // A field line changed the value after the version had been used: uses may then have seen
+  // other values than the final ones (editors replay the file up to a use only then).
+  bool changed_after_use = false;
 };
 
 struct Symbol {

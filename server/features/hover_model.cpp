@@ -1,10 +1,12 @@
 // Hover answers that need the context model (hover.hpp has the contract):
 //  * a colour, material or vertex name: the version it binds to there, where that version was
-//    defined, and its values *at that line* (a version can change after a use: later field lines
-//    modify it in place). Uses are answered from a model rebuilt up to the line (queries.hpp,
-//    analyze_until), so the values are exactly what the language says the use sees; a vertex
-//    used by geometry also gets its world-space position and normal under the transform in
-//    force there. A definition shows the version's values as finally set.
+//    defined, and its values *at that line*. A version can change after a use (later field lines
+//    modify it in place); the model marks such versions (Version::changed_after_use), and only
+//    for them is the model rebuilt up to the line (queries.hpp, analyze_until), so the values are
+//    exactly what the use sees. Every other use sees the final values, read from the snapshot at
+//    no cost: a hover on every word of a large file stays cheap. A vertex used by geometry also
+//    gets its world-space position and normal under the transform in force there. A definition
+//    shows the version's values as finally set.
 //  * an `i` / `ies` path: the resolved file and what it defines;
 //  * an `xf` that opens a block, and the `xf` / `o` words that close one: the composed world
 //    transform and the instance count (the keyword's documentation follows, from hover.cpp).
@@ -117,6 +119,34 @@ model::Model model_before(const DocumentModel& dm, std::uint32_t offset) {
                               dm.model().files[dm.file()].path, offset);
 }
 
+// Replaying more than this to show a use's values is not worth a hover's latency: the final
+// values are shown instead, with a note.
+constexpr std::size_t kMaxReplayBytes = 32u << 20;
+
+// The innermost transform in force at `s` (a position in a file of the full model): the innermost
+// `xf` block of that file around it, else the transform the file was included with. Records are
+// those of the first reading of each line. kNone for none.
+std::uint32_t transform_at(const model::Model& m, const model::Site& s) {
+  std::uint32_t best = model::kNone;
+  const std::string_view text = m.files[s.file].text;
+  for (std::uint32_t i = 0; i < m.transforms.size(); ++i) {
+    const model::TransformRecord& x = m.transforms[i];
+    if (x.at.file != s.file || x.at.offset >= s.offset ||
+        text.substr(x.at.offset, x.at.length) != "xf")
+      continue;
+    if (x.closed.valid() && x.closed.file == s.file && x.closed.offset < s.offset) continue;
+    if (best == model::kNone || x.at.offset > m.transforms[best].at.offset) best = i;
+  }
+  if (best != model::kNone) return best;
+  for (const model::IncludeRecord& inc : m.includes) {
+    if (inc.to != s.file || !inc.has_transform) continue;
+    for (std::uint32_t i = 0; i < m.transforms.size(); ++i)
+      if (m.transforms[i].at.file == inc.from && m.transforms[i].at.line == inc.at.line) return i;
+    break;
+  }
+  return model::kNone;
+}
+
 std::string transform_text(const model::Model& m, std::uint32_t record) {
   const model::TransformRecord& x = m.transforms[record];
   // Instances: this block's own, times those of every enclosing transform.
@@ -178,16 +208,24 @@ std::optional<std::string> name_hover(const DocumentModel& dm, const model::Refe
   if (r.role != model::Role::Define) out += ", defined at " + where(m, v.defined, dm.file());
   if (count > 1) out += fmt::format(" (version {} of {})", count - index + 1, count);
 
-  // Values: a definition's as finally set; a use's at its line.
+  // Values: a definition's as finally set; a use's at its line, which are the final ones unless
+  // the version changed after some use.
   const model::Model* values = &m;
   std::uint32_t value = v.value;
   std::optional<model::Model> stopped;
-  if (r.role != model::Role::Define) {
-    stopped = model_before(dm, r.at.offset);
-    const std::uint32_t bound = model::binding_of(*stopped, r.kind, name);
-    if (bound == model::kNone || stopped->versions[bound].unknown) return out;
-    values = &*stopped;
-    value = stopped->versions[bound].value;
+  std::string caveat;
+  if (r.role != model::Role::Define && v.changed_after_use) {
+    if (dm.snapshot->main_text->size() > kMaxReplayBytes) {
+      caveat =
+          "\n\n(values as finally set: the version changes after some uses, and the file is "
+          "too large to replay up to this line for a hover)";
+    } else {
+      stopped = model_before(dm, r.at.offset);
+      const std::uint32_t bound = model::binding_of(*stopped, r.kind, name);
+      if (bound == model::kNone || stopped->versions[bound].unknown) return out;
+      values = &*stopped;
+      value = stopped->versions[bound].value;
+    }
   }
   switch (r.kind) {
     case model::NameKind::Color:
@@ -207,9 +245,11 @@ std::optional<std::string> name_hover(const DocumentModel& dm, const model::Refe
         nv = {(*n)[0], (*n)[1], (*n)[2]};
         out += fmt::format(" · n {}", triple(nv));
       }
-      if (r.role == model::Role::Geometry && stopped &&
-          stopped->current_transform != model::kNone) {
-        const model::TransformRecord& x = stopped->transforms[stopped->current_transform];
+      const std::uint32_t in_force = !(r.role == model::Role::Geometry) ? model::kNone
+                                     : stopped                          ? stopped->current_transform
+                                                                        : transform_at(m, r.at);
+      if (in_force != model::kNone) {
+        const model::TransformRecord& x = values->transforms[in_force];
         if (x.context && x.context->world().valid()) {
           const geometry::Transform& w = x.context->world();
           out += fmt::format("\n\nin world space (under `{}`{}): p {}", x.words,
@@ -220,7 +260,7 @@ std::optional<std::string> name_hover(const DocumentModel& dm, const model::Refe
       break;
     }
   }
-  return out;
+  return out + caveat;
 }
 
 std::string include_hover(const model::Model& m, const model::IncludeRecord& inc) {

@@ -417,7 +417,7 @@ TEST_F(IncluderContext, AloneWithoutAWorkspaceOrWhenTurnedOff) {
 }
 
 TEST_F(IncluderContext, AConfiguredContextWins) {
-  std::ofstream(dir_ / "other.mgf") << "m wall =\n\trd 0.25\ni parts/room.mgf\n";
+  std::ofstream(dir_ / "other.mgf") << "m wall =\n\trd 0.25\ni parts/room.mgf -t 0 0 5\n";
   TestClient c;
   c.initialize(Json::object(), {{"contexts", {{"parts/room.mgf", "other.mgf"}}}}, root_uri_);
   c.open(room_uri_, kRoom);
@@ -427,6 +427,10 @@ TEST_F(IncluderContext, AConfiguredContextWins) {
                 .get<std::string>()
                 .find("rd 0.25"),
             std::string::npos);
+  // The transform the includer reads the file with applies to its geometry.
+  EXPECT_EQ(c.request("textDocument/hover", at(4, 4))["result"]["contents"]["value"],
+            "**`a`** — vertex, defined at line 3\n\np (0, 0, 0)\n\nin world space (under `-t 0 0 "
+            "5`): p (0, 0, 5)");
 }
 
 TEST_F(IncluderContext, EditsToAnOpenIncluderReanalyseTheLibrary) {
