@@ -259,6 +259,10 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st) {
                                   std::make_shared<const std::string>(it->second->text())};
   };
   const std::string context = context_for(path);
+  // The previous snapshot goes first: keeping it through the analysis would hold two models of a
+  // large file at once. Nothing can query it meanwhile (handlers run on this thread), and a
+  // request after a failed or dropped analysis analyses again (ensure_current).
+  st.snapshot.reset();
   try {
     analysis::AnalysisInput input{
         uri, path, doc.text(), doc.version(), &client_settings_, open_documents, context};
