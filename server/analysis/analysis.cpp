@@ -188,40 +188,62 @@ lint::CommandLineSettings client_settings_from(const Json& settings,
 
 namespace {
 
+// What both kinds of analysis share: lint `main_path` (whose text is `main_text`) exactly as
+// mgflint does, with the nearest configuration file and the client's settings, reading
+// everything else through `source`. Fills the snapshot's config path, main file, model and the
+// options it was built with.
+lint::LintResult lint_main(const AnalysisInput& input, const std::string& main_path,
+                           std::string_view main_text, const std::string& main_key,
+                           OverlaySource& source, Snapshot& snapshot,
+                           std::vector<std::string>& problems) {
+  const lint::Config config = config_for(main_path, problems);
+  snapshot.config_path = config.path;
+  snapshot.main_path = main_path;
+  snapshot.main_text = main_text;
+  lint::LintOptions options;
+  options.config = &config;
+  options.command_line = input.client_settings;
+  options.main_key = main_key;
+  options.keep_model = true;
+  lint::LintResult lint = lint::lint_text(main_path, main_text, source, options);
+  for (std::string& p : lint.problems) problems.push_back(std::move(p));
+  snapshot.model = std::move(lint.model);
+  snapshot.model_options = std::move(lint.model_options);
+  return lint;
+}
+
+// Ends an analysis: the source stops consulting open documents and moves into the snapshot.
+void keep_source(std::shared_ptr<OverlaySource> source, Snapshot& snapshot) {
+  source->seal();
+  for (auto& [key, uri] : source->uris()) snapshot.open_uris.emplace(key, std::move(uri));
+  snapshot.files = std::move(source);
+}
+
 // The document analysed as included by `input.context_path`, or nullopt when that cannot be done
 // (the includer cannot be read, or its analysis never reaches the document).
-std::optional<AnalysisResult> analyze_in_context(const AnalysisInput& input,
-                                                 const std::shared_ptr<const std::string>& text) {
+std::optional<AnalysisResult> analyze_in_context(const AnalysisInput& input) {
   AnalysisResult result;
   auto snapshot = std::make_shared<Snapshot>();
   snapshot->version = input.version;
   snapshot->path = std::string(input.path);
-  snapshot->text = text;
+  snapshot->text = std::make_shared<const std::string>(input.text);
   const std::string document_key = lint::DiskFileSource::key_for(snapshot->path);
   auto source = std::make_shared<OverlaySource>(input.open_documents);
-  source->add(document_key, std::string(input.uri), text);
+  source->add(document_key, std::string(input.uri), snapshot->text);
   const std::string includer(input.context_path);
   std::string error;
+  // The includer's text lives in the source, which the snapshot keeps.
   const model::LoadedFile* main = source->load(includer, error);
   if (!main || main->text.size() >= syntax::kMaxBufferBytes) return std::nullopt;
-  // The includer's text stays alive with the source; the snapshot keeps a copy for queries that
-  // rebuild part of the model (they need a string they own).
-  snapshot->main_path = includer;
-  snapshot->main_text = std::make_shared<const std::string>(main->text);
-  const lint::Config config = config_for(includer, result.problems);
-  snapshot->config_path = config.path;
-  lint::LintOptions options;
-  options.config = &config;
-  options.command_line = input.client_settings;
-  options.main_key = lint::DiskFileSource::key_for(includer);
-  options.keep_model = true;
-  lint::LintResult lint = lint::lint_text(includer, *snapshot->main_text, *source, options);
-  if (!lint.model) return std::nullopt;
+  lint::LintResult lint =
+      lint_main(input, includer, main->text, lint::DiskFileSource::key_for(includer), *source,
+                *snapshot, result.problems);
+  if (!snapshot->model) return std::nullopt;
   std::optional<model::FileId> file;
-  for (model::FileId f = 0; f < lint.model->files.size(); ++f)
-    if (lint.model->files[f].key == document_key && !lint.model->files[f].preloaded) file = f;
+  for (model::FileId f = 0; f < snapshot->model->files.size(); ++f)
+    if (snapshot->model->files[f].key == document_key && !snapshot->model->files[f].preloaded)
+      file = f;
   if (!file) return std::nullopt;
-  for (std::string& p : lint.problems) result.problems.push_back(std::move(p));
   result.files.emplace_back();
   result.files[0].uri = std::string(input.uri);
   for (lint::FileFindings& f : lint.files)
@@ -229,13 +251,9 @@ std::optional<AnalysisResult> analyze_in_context(const AnalysisInput& input,
       lint::finish_suppressions(f);
       result.files[0].diagnostics = std::move(f.diagnostics);
     }
-  snapshot->model = std::move(lint.model);
-  snapshot->model_options = std::move(lint.model_options);
   snapshot->document_file = *file;
   snapshot->includer = includer;
-  source->seal();
-  snapshot->open_uris = source->uris();
-  snapshot->files = std::move(source);
+  keep_source(std::move(source), *snapshot);
   result.snapshot = std::move(snapshot);
   return result;
 }
@@ -245,8 +263,7 @@ std::optional<AnalysisResult> analyze_in_context(const AnalysisInput& input,
 AnalysisResult analyze(const AnalysisInput& input, const CancelCheck& cancelled) {
   if (!input.context_path.empty() && !input.path.empty() &&
       input.text.size() < syntax::kMaxBufferBytes && !(cancelled && cancelled()))
-    if (std::optional<AnalysisResult> in_context =
-            analyze_in_context(input, std::make_shared<const std::string>(input.text)))
+    if (std::optional<AnalysisResult> in_context = analyze_in_context(input))
       return std::move(*in_context);
   AnalysisResult result;
   auto snapshot = std::make_shared<Snapshot>();
@@ -261,20 +278,12 @@ AnalysisResult analyze(const AnalysisInput& input, const CancelCheck& cancelled)
     return result;
   }
   snapshot->text = std::make_shared<const std::string>(input.text);
-  snapshot->main_path = snapshot->path;
-  snapshot->main_text = snapshot->text;
-
-  const lint::Config config = config_for(snapshot->path, result.problems);
-  snapshot->config_path = config.path;
   auto source = std::make_shared<OverlaySource>(input.open_documents);
-  lint::LintOptions options;
-  options.config = &config;
-  options.command_line = input.client_settings;
-  options.main_key = snapshot->path.empty() ? std::string(input.uri)
-                                            : lint::DiskFileSource::key_for(snapshot->path);
-  options.keep_model = true;
-  lint::LintResult lint = lint::lint_text(snapshot->path, *snapshot->text, *source, options);
-  for (std::string& p : lint.problems) result.problems.push_back(std::move(p));
+  const std::string main_key = snapshot->path.empty()
+                                   ? std::string(input.uri)
+                                   : lint::DiskFileSource::key_for(snapshot->path);
+  lint::LintResult lint = lint_main(input, snapshot->path, *snapshot->text, main_key, *source,
+                                    *snapshot, result.problems);
 
   for (lint::FileFindings& f : lint.files) {
     lint::finish_suppressions(f);
@@ -294,13 +303,9 @@ AnalysisResult analyze(const AnalysisInput& input, const CancelCheck& cancelled)
     other.diagnostics = std::move(f.diagnostics);
     result.files.push_back(std::move(other));
   }
-  snapshot->model = std::move(lint.model);
-  snapshot->model_options = std::move(lint.model_options);
-  source->seal();
-  snapshot->open_uris = source->uris();
-  snapshot->open_uris.emplace(options.main_key, std::string(input.uri));
+  snapshot->open_uris.emplace(main_key, std::string(input.uri));
   if (snapshot->model) snapshot->document_file = snapshot->model->main_file;
-  snapshot->files = std::move(source);
+  keep_source(std::move(source), *snapshot);
   result.snapshot = std::move(snapshot);
   return result;
 }

@@ -47,9 +47,10 @@ struct Snapshot {
   model::FileId document_file = 0;
   // When the document was analysed as included by another file: that file's path (else empty).
   std::string includer;
-  // What the model's main file is: the document (path, text), or the includer and its text.
+  // What the model's main file is: the document (path, `text`), or the includer and its text
+  // (which `files` owns).
   std::string main_path;
-  std::shared_ptr<const std::string> main_text;
+  std::string_view main_text;
   // Client URIs of the model's files that were read from open buffers, by FileSource key (the
   // document's own entry included), so that locations name the buffer the editor has open.
   std::map<std::string, std::string> open_uris;

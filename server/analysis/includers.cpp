@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "grammar/model/file_source.hpp"
 #include "grammar/syntax/scanner.hpp"
 #include "lint/disk_file_source.hpp"
+#include "lint/source_file.hpp"
 
 namespace mgf::lsp::analysis {
 namespace {
@@ -27,11 +26,11 @@ void IncluderIndex::set_roots(std::vector<std::string> roots) {
 }
 
 void IncluderIndex::scan_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return;
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = std::move(buffer).str();
+  lint::SourceFile file;  // mapped, not copied
+  std::string error;
+  if (!file.open(path, error)) return;
+  const std::string_view text = file.text();
+  if (text.size() >= syntax::kMaxBufferBytes) return;
   ++files_read_;
   const std::string includer = lint::DiskFileSource::key_for(path);
   syntax::Scanner scanner(text);
@@ -39,7 +38,8 @@ void IncluderIndex::scan_file(const std::string& path) {
   while (scanner.next(line)) {
     if (line.tokens.size() < 2 || line.tokens[0].text(text) != "i") continue;
     const std::string written(line.tokens[1].text(text));
-    // Resolved as the model resolves it: absolute, or relative to the including file.
+    // Resolved as the model first resolves it: absolute, or relative to the including file
+    // (the `includePath` fallback is not consulted here).
     const std::string resolved = !written.empty() && written[0] == '/'
                                      ? written
                                      : std::string(model::directory_of(path)) + written;

@@ -139,8 +139,12 @@ void DiagnosticsScheduler::closed(const std::string& uri) {
     if (!session_.documents.count(other)) publish(other, std::nullopt, {});
 }
 
-void DiagnosticsScheduler::invalidate_all() {
+void DiagnosticsScheduler::workspace_files_changed() {
   includers_.invalidate();
+  invalidate_all();
+}
+
+void DiagnosticsScheduler::invalidate_all() {
   for (const auto& [uri, doc] : session_.documents) changed(uri);
 }
 

@@ -62,6 +62,9 @@ class DiagnosticsScheduler {
   // Something outside the documents changed (configuration, watched files): re-analyse all open
   // documents after their delay.
   void invalidate_all();
+  // Files on disk changed (watched-file events): the includer index is rebuilt on its next use,
+  // and every open document is re-analysed.
+  void workspace_files_changed();
 
   // Applies the effective settings: `diagnostics.debounce.{minMs,maxMs}`,
   // `diagnostics.ruleDocumentationUrl`, the lint settings passed to every analysis

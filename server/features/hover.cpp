@@ -264,9 +264,7 @@ void register_hover(MethodTable& table, Session& session) {
         const std::uint32_t offset = d.offset_of(p.position, session.encoding);
         std::optional<HoverInfo> info = model_hover(dm, offset);
         const std::optional<HoverInfo> syntax = hover_at(d.text(), d.lines(), offset);
-        // An opening `xf` gets both: what this block does, then what the keyword means.
-        if (info && syntax && syntax->range.start.offset == info->range.start.offset &&
-            syntax->markdown.starts_with("**`xf`**"))
+        if (info && info->then_keyword && syntax)
           info->markdown += "\n\n---\n\n" + syntax->markdown;
         if (!info) info = syntax;
         // The context a document is analysed in shows on its first line (anywhere on it).

@@ -21,6 +21,9 @@ namespace mgf::lsp {
 struct HoverInfo {
   std::string markdown;
   Range range;  // the word hovered, in engine positions
+  // The entity table's hover of the same word belongs after this one (an opening `xf`: what
+  // this block does, then what the keyword means).
+  bool then_keyword = false;
 };
 
 // Hover at byte `offset` of `text` (whose line table is `lines`); nullopt where there is nothing

@@ -115,7 +115,7 @@ model::Model model_before(const DocumentModel& dm, std::uint32_t offset) {
   model::Options o = s.model_options;
   o.record_references = false;
   o.geometry_checks = true;
-  return model::analyze_until(s.main_path, *s.main_text, *s.files, o,
+  return model::analyze_until(s.main_path, s.main_text, *s.files, o,
                               dm.model().files[dm.file()].path, offset);
 }
 
@@ -179,8 +179,7 @@ std::string transform_text(const model::Model& m, std::uint32_t record) {
                      w.reversed ? ", mirrored" : "");
   bool identity_rotation = true;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
-      identity_rotation &= w.m[r][c] == (r == c ? w.scale : 0.0) || w.m[r][c] == (r == c);
+    for (int c = 0; c < 3; ++c) identity_rotation &= w.m[r][c] == (r == c ? w.scale : 0.0);
   if (!identity_rotation) {
     out += "\n\n```\nM =";
     for (const auto& row : w.m)
@@ -215,7 +214,7 @@ std::optional<std::string> name_hover(const DocumentModel& dm, const model::Refe
   std::optional<model::Model> stopped;
   std::string caveat;
   if (r.role != model::Role::Define && v.changed_after_use) {
-    if (dm.snapshot->main_text->size() > kMaxReplayBytes) {
+    if (dm.snapshot->main_text.size() > kMaxReplayBytes) {
       caveat =
           "\n\n(values as finally set: the version changes after some uses, and the file is "
           "too large to replay up to this line for a hover)";
@@ -339,7 +338,7 @@ std::optional<HoverInfo> model_hover(const DocumentModel& dm, std::uint32_t offs
     }
   }
   if (!md) return std::nullopt;
-  return HoverInfo{std::move(*md), word};
+  return HoverInfo{std::move(*md), word, t->kind == TargetKind::TransformOpen};
 }
 
 }  // namespace mgf::lsp

@@ -38,7 +38,7 @@ void register_watched_files(MethodTable& table, Session& session) {
       session.watched.recent.push_back(std::move(e));
       if (session.watched.recent.size() > WatchedFiles::kRecent) session.watched.recent.pop_front();
     }
-    if (!changes.empty()) session.diagnostics->invalidate_all();
+    if (!changes.empty()) session.diagnostics->workspace_files_changed();
   });
 }
 
