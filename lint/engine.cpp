@@ -79,6 +79,7 @@ LintResult lint_text(const std::string& path, std::string_view text, model::File
     ff.is_input = input;
     const FileSettings settings = input ? main_settings : settings_for(config, ff.path, cli);
     ff.rules = settings.rules;
+    ff.line_ends = settings.line_ends;
     std::vector<Diagnostic> all = std::move(m.diagnostics[f]);
     add_text_fixes(ff.text, all);
     check_text(ff.text, settings.line_ends, all);

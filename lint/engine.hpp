@@ -36,11 +36,12 @@ struct LintOptions {
 
 // The findings of one file of an analysis.
 struct FileFindings {
-  std::string path;       // as messages show it (the input's path as given)
-  std::string key;        // identity from the FileSource
-  std::string_view text;  // the file's content (owned by the caller or the FileSource)
-  bool is_input = false;  // the analysed input itself, not an included file
-  RuleTable rules;        // what was in force for this file
+  std::string path;                    // as messages show it (the input's path as given)
+  std::string key;                     // identity from the FileSource
+  std::string_view text;               // the file's content (owned by the caller or the FileSource)
+  bool is_input = false;               // the analysed input itself, not an included file
+  RuleTable rules;                     // what was in force for this file
+  LineEnds line_ends = LineEnds::Any;  // the configured line-end style for this file
   std::vector<Diagnostic> diagnostics;  // enabled, not suppressed, severity applied, in order
   Suppressions suppressions;            // with `used` set by this analysis
 };

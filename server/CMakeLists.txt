@@ -5,6 +5,7 @@ find_package(Threads REQUIRED)
 add_library(mgf_server STATIC
   analysis/analysis.cpp
   analysis/includers.cpp
+  analysis/layout_edit.cpp
   analysis/position_index.cpp
   dispatch/dispatcher.cpp
   dispatch/inbox.cpp

@@ -128,8 +128,34 @@ std::vector<lint::RuleSelector> selectors(const std::vector<std::string>& words,
 }  // namespace
 
 const PositionIndex& Snapshot::positions() const {
+  if (base) return base->positions();
   if (!positions_) positions_ = std::make_unique<PositionIndex>(*model);
   return *positions_;
+}
+
+Position Snapshot::to_current(model::FileId file, const Position& p) const {
+  if (file != document_file) return p;
+  Position q = p;
+  for (const auto& map : layouts) q = map->to_current(q);
+  return q;
+}
+
+Range Snapshot::to_current(model::FileId file, const Range& r) const {
+  return {to_current(file, r.start), to_current(file, r.end)};
+}
+
+std::uint32_t Snapshot::to_model_offset(std::uint32_t document_offset) const {
+  std::uint32_t offset = document_offset;
+  for (auto map = layouts.rbegin(); map != layouts.rend(); ++map)
+    offset = (*map)->to_base_offset(offset);
+  return offset;
+}
+
+std::shared_ptr<const std::string> keep_text(const AnalysisInput& input) {
+  if (input.shared_text && input.shared_text->data() == input.text.data() &&
+      input.shared_text->size() == input.text.size())
+    return input.shared_text;
+  return std::make_shared<const std::string>(input.text);
 }
 
 std::string path_to_uri(std::string_view path) {
@@ -212,6 +238,13 @@ lint::LintResult lint_main(const AnalysisInput& input, const std::string& main_p
   return lint;
 }
 
+// What a later layout reuse of the snapshot needs to know of the document's own findings.
+void note_document_settings(const lint::FileFindings& f, Snapshot& snapshot) {
+  snapshot.document_rules = f.rules;
+  snapshot.document_suppressions = !f.suppressions.empty();
+  snapshot.document_line_ends = f.line_ends;
+}
+
 // Ends an analysis: the source stops consulting open documents and moves into the snapshot.
 void keep_source(std::shared_ptr<OverlaySource> source, Snapshot& snapshot) {
   source->seal();
@@ -226,7 +259,7 @@ std::optional<AnalysisResult> analyze_in_context(const AnalysisInput& input) {
   auto snapshot = std::make_shared<Snapshot>();
   snapshot->version = input.version;
   snapshot->path = std::string(input.path);
-  snapshot->text = std::make_shared<const std::string>(input.text);
+  snapshot->text = keep_text(input);
   const std::string document_key = lint::DiskFileSource::key_for(snapshot->path);
   auto source = std::make_shared<OverlaySource>(input.open_documents);
   source->add(document_key, std::string(input.uri), snapshot->text);
@@ -249,10 +282,12 @@ std::optional<AnalysisResult> analyze_in_context(const AnalysisInput& input) {
   for (lint::FileFindings& f : lint.files)
     if (!f.is_input && f.key == document_key) {
       lint::finish_suppressions(f);
+      note_document_settings(f, *snapshot);
       result.files[0].diagnostics = std::move(f.diagnostics);
     }
   snapshot->document_file = *file;
   snapshot->includer = includer;
+  snapshot->findings = result.files;
   keep_source(std::move(source), *snapshot);
   result.snapshot = std::move(snapshot);
   return result;
@@ -277,7 +312,7 @@ AnalysisResult analyze(const AnalysisInput& input, const CancelCheck& cancelled)
     result.snapshot = std::move(snapshot);
     return result;
   }
-  snapshot->text = std::make_shared<const std::string>(input.text);
+  snapshot->text = keep_text(input);
   auto source = std::make_shared<OverlaySource>(input.open_documents);
   const std::string main_key = snapshot->path.empty()
                                    ? std::string(input.uri)
@@ -288,6 +323,7 @@ AnalysisResult analyze(const AnalysisInput& input, const CancelCheck& cancelled)
   for (lint::FileFindings& f : lint.files) {
     lint::finish_suppressions(f);
     if (f.is_input) {
+      note_document_settings(f, *snapshot);
       result.files[0].diagnostics = std::move(f.diagnostics);
       continue;
     }
@@ -305,6 +341,7 @@ AnalysisResult analyze(const AnalysisInput& input, const CancelCheck& cancelled)
   }
   snapshot->open_uris.emplace(main_key, std::string(input.uri));
   if (snapshot->model) snapshot->document_file = snapshot->model->main_file;
+  snapshot->findings = result.files;
   keep_source(std::move(source), *snapshot);
   result.snapshot = std::move(snapshot);
   return result;

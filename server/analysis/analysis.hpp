@@ -23,10 +23,20 @@
 #include "grammar/diagnostic.hpp"
 #include "grammar/model/model.hpp"
 #include "lint/config.hpp"
+#include "server/analysis/layout_edit.hpp"
 #include "server/analysis/position_index.hpp"
+#include "server/analysis/text_change.hpp"
 #include "server/protocol/json.hpp"
 
 namespace mgf::lsp::analysis {
+
+struct FileDiagnostics {
+  std::string uri;  // the file the diagnostics are in (the document itself, or an included file)
+  std::vector<Diagnostic> diagnostics;  // engine positions in that file, in source order
+  // The bytes the positions refer to, for a file that is not the analysed document (null for the
+  // document itself). The server needs them to convert byte columns to the client's encoding.
+  std::shared_ptr<const std::string> text;
+};
 
 // The model of one analysis and everything its string views point into. Immutable once made
 // (apart from the position index, derived on first use); shared by the features until the next
@@ -55,8 +65,28 @@ struct Snapshot {
   // document's own entry included), so that locations name the buffer the editor has open.
   std::map<std::string, std::string> open_uris;
 
+  // A snapshot made without analysing (layout_edit.hpp): `base` is the full analysis whose model
+  // it shares (and keeps alive), and `layouts` map that model's positions in `document_file`,
+  // one layout-only edit after another, to those of `text`. Null and empty for a full analysis.
+  std::shared_ptr<const Snapshot> base;
+  std::vector<std::shared_ptr<const LayoutMap>> layouts;
+  // What the next layout reuse starts from: the published diagnostics in positions of `text`
+  // (the document's first, as AnalysisResult::files), and the document's rule table, whether it
+  // has suppression comments, and its configured line-end style.
+  std::vector<FileDiagnostics> findings;
+  lint::RuleTable document_rules = lint::RuleTable::defaults();
+  bool document_suppressions = false;
+  lint::LineEnds document_line_ends = lint::LineEnds::Any;
+
+  bool reused() const { return !layouts.empty(); }
+  // Model positions in `file` as positions of `text`, and back (the identity unless the model
+  // was reused and `file` is the document's).
+  Position to_current(model::FileId file, const Position& p) const;
+  Range to_current(model::FileId file, const Range& r) const;
+  std::uint32_t to_model_offset(std::uint32_t document_offset) const;
+
   // Every position a request can point at, sorted; built on first use (handlers run on one
-  // thread, so no lock). Requires `model`.
+  // thread, so no lock), shared with `base`. Requires `model`.
   const PositionIndex& positions() const;
 
  private:
@@ -85,14 +115,12 @@ struct AnalysisInput {
   // includer's, and the diagnostics are those of the document's file in it. Empty, or when the
   // includer cannot be read or does not reach the document: the document alone.
   std::string_view context_path;
-};
-
-struct FileDiagnostics {
-  std::string uri;  // the file the diagnostics are in (the document itself, or an included file)
-  std::vector<Diagnostic> diagnostics;  // engine positions in that file, in source order
-  // The bytes the positions refer to, for a file that is not the analysed document (null for the
-  // document itself). The server needs them to convert byte columns to the client's encoding.
-  std::shared_ptr<const std::string> text;
+  // The same text as an immutable shared buffer, when the caller has one (`text` must view it):
+  // the snapshot then keeps it instead of a copy.
+  std::shared_ptr<const std::string> shared_text;
+  // What changed in `text` since the text of the document's previous analysis, when the caller
+  // tracked it (a layout reuse then compares nothing else).
+  std::optional<TextChange> changed;
 };
 
 struct AnalysisResult {
@@ -114,6 +142,10 @@ using CancelCheck = std::function<bool()>;
 // (the server's firewall would catch it, but the document would get no diagnostics), must not
 // write to stdout, and keeps no reference to `input` after returning (the snapshot owns copies).
 AnalysisResult analyze(const AnalysisInput& input, const CancelCheck& cancelled);
+
+// The input's text as a buffer a snapshot can keep: `shared_text` when it is the same text, else
+// a copy.
+std::shared_ptr<const std::string> keep_text(const AnalysisInput& input);
 
 // A `file:` URI for an absolute path (percent-encoding what RFC 3986 does not allow in a path).
 std::string path_to_uri(std::string_view path);

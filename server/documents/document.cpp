@@ -21,32 +21,75 @@ Document::Document(std::string uri, std::string language_id, std::int64_t versio
     : uri_(std::move(uri)),
       language_id_(std::move(language_id)),
       version_(version),
-      text_(std::move(text)),
-      lines_(text_) {
+      text_(std::make_shared<std::string>(std::move(text))),
+      lines_(*text_) {
+  text_->reserve(capacity_for(text_->size()));
+}
+
+std::size_t Document::capacity_for(std::size_t size) {
   // Head room, so that the first edits of a large file do not reallocate (and page-fault) the
   // whole buffer; typing grows a document by far less than 1/64 of its size.
-  text_.reserve(text_.size() + text_.size() / 64 + 256);
+  return size + size / 64 + 256;
 }
 
 bool Document::apply_change(TextDocumentContentChangeEvent change, PositionEncoding encoding) {
   if (!change.range) {
     if (change.text.size() > kMaxDocumentBytes) return false;
-    text_ = std::move(change.text);
-    lines_.rebuild(text_);
+    const std::size_t old_size = text_->size();
+    text_ = std::make_shared<std::string>(std::move(change.text));
+    lines_.rebuild(*text_);
+    if (tracking_)
+      changed_ = analysis::TextChange{
+          0, static_cast<std::uint32_t>(text_->size()),
+          static_cast<std::int64_t>(text_->size()) - static_cast<std::int64_t>(old_size)};
     return true;
   }
   const std::uint32_t begin = offset_of(change.range->start, encoding);
   const std::uint32_t end = std::max(begin, offset_of(change.range->end, encoding));
-  if (text_.size() - (end - begin) + change.text.size() > kMaxDocumentBytes) return false;
-  text_.replace(begin, end - begin, change.text);
-  lines_.apply_edit(text_, begin, end, static_cast<std::uint32_t>(change.text.size()));
+  if (text_->size() - (end - begin) + change.text.size() > kMaxDocumentBytes) return false;
+  if (text_.use_count() > 1) {
+    // A snapshot holds this version: edit a copy.
+    auto copy = std::make_shared<std::string>();
+    copy->reserve(capacity_for(text_->size()));
+    copy->append(*text_);
+    text_ = std::move(copy);
+  }
+  text_->replace(begin, end - begin, change.text);
+  lines_.apply_edit(*text_, begin, end, static_cast<std::uint32_t>(change.text.size()));
+  record_change(begin, end, change.text.size());
   return true;
 }
 
+void Document::record_change(std::uint32_t begin, std::uint32_t end, std::size_t inserted) {
+  if (!tracking_) return;
+  const std::int64_t growth = static_cast<std::int64_t>(inserted) - (end - begin);
+  if (!changed_) {
+    changed_ = analysis::TextChange{begin, static_cast<std::uint32_t>(begin + inserted), growth};
+  } else {
+    // The union with what earlier edits changed ([b, e) before this edit).
+    const std::uint32_t b = std::min(changed_->begin, begin);
+    const std::uint32_t e = std::max(changed_->end, end);
+    changed_->begin = b;
+    changed_->end = static_cast<std::uint32_t>(e + growth);
+    changed_->growth += growth;
+  }
+  changed_->line = lines_.line_of(changed_->begin);
+}
+
+std::shared_ptr<const std::string> Document::shared_text() const {
+  tracking_ = true;
+  changed_.reset();
+  return text_;
+}
+
+std::optional<analysis::TextChange> Document::changed_since_shared() const {
+  return changed_;
+}
+
 std::uint32_t Document::offset_of(ClientPosition p, PositionEncoding encoding) const {
-  if (p.line >= lines_.line_count()) return static_cast<std::uint32_t>(text_.size());
+  if (p.line >= lines_.line_count()) return static_cast<std::uint32_t>(text_->size());
   return lines_.line_start(p.line) +
-         to_byte_column(lines_.line_text(text_, p.line), p.character, encoding);
+         to_byte_column(lines_.line_text(*text_, p.line), p.character, encoding);
 }
 
 Position Document::engine_position(ClientPosition p, PositionEncoding encoding) const {
@@ -56,7 +99,7 @@ Position Document::engine_position(ClientPosition p, PositionEncoding encoding) 
 }
 
 ClientPosition Document::client_position(const Position& p, PositionEncoding encoding) const {
-  return to_client(text_, lines_, p, encoding);
+  return to_client(*text_, lines_, p, encoding);
 }
 
 ClientRange Document::client_range(const Range& r, PositionEncoding encoding) const {

@@ -4,13 +4,19 @@
 // The text is one contiguous buffer because the syntax layer scans contiguous buffers; edits are
 // applied in place (a ranged change moves the bytes after it once, which for the largest files we
 // serve is a single memmove of at most the file size) and the line table is patched, not rebuilt.
+// The buffer is shared with the snapshot of the analysis that read it (shared_text()), so an
+// analysis copies nothing; the first edit after that copies the buffer once (copy on write), and
+// the snapshot keeps the version it describes.
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include "grammar/source_range.hpp"
+#include "server/analysis/text_change.hpp"
 #include "server/documents/line_table.hpp"
 #include "server/protocol/position_encoding.hpp"
 #include "server/protocol/types.hpp"
@@ -28,7 +34,13 @@ class Document {
   const std::string& language_id() const { return language_id_; }
   std::int64_t version() const { return version_; }
   void set_version(std::int64_t v) { version_ = v; }
-  std::string_view text() const { return text_; }
+  std::string_view text() const { return *text_; }
+  // The current text as an immutable buffer: valid for as long as it is held, whatever edits
+  // follow (they go to a copy). Starts a new changed_since_shared() record.
+  std::shared_ptr<const std::string> shared_text() const;
+  // What the edits since the last shared_text() changed: nullopt when nothing did (or the text
+  // was never shared).
+  std::optional<analysis::TextChange> changed_since_shared() const;
   const LineTable& lines() const { return lines_; }
 
   // Applies one content change. A change without a range replaces the whole text. Positions past
@@ -45,14 +57,19 @@ class Document {
   ClientPosition client_position(const Position& p, PositionEncoding encoding) const;
   ClientRange client_range(const Range& r, PositionEncoding encoding) const;
 
-  std::size_t memory_bytes() const { return text_.capacity() + lines_.memory_bytes(); }
+  std::size_t memory_bytes() const { return text_->capacity() + lines_.memory_bytes(); }
 
  private:
   std::string uri_;
   std::string language_id_;
   std::int64_t version_;
-  std::string text_;
+  static std::size_t capacity_for(std::size_t size);
+  void record_change(std::uint32_t begin, std::uint32_t end, std::size_t inserted);
+  // Our own buffer, written only while nobody else holds it.
+  std::shared_ptr<std::string> text_;
   LineTable lines_;
+  mutable bool tracking_ = false;
+  mutable std::optional<analysis::TextChange> changed_;
 };
 
 // Converts positions of a text that is not an open document (an included file the analysis read

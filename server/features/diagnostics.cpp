@@ -108,8 +108,10 @@ void DiagnosticsScheduler::changed(const std::string& uri) {
   // Open documents that include this one see the edit through their overlay: analyse them again.
   const std::string key = lint::DiskFileSource::key_for(uri_to_path(uri));
   for (auto& [other, ost] : docs_)
-    if (other != uri && ost.included_keys.count(key) && !ost.due)
-      ost.due = Clock::now() + ost.debounce.delay();
+    if (other != uri && ost.included_keys.count(key)) {
+      ost.full_needed = true;  // their own text is unchanged, but not what they read
+      if (!ost.due) ost.due = Clock::now() + ost.debounce.delay();
+    }
 }
 
 std::shared_ptr<const analysis::Snapshot> DiagnosticsScheduler::snapshot(
@@ -145,7 +147,10 @@ void DiagnosticsScheduler::workspace_files_changed() {
 }
 
 void DiagnosticsScheduler::invalidate_all() {
-  for (const auto& [uri, doc] : session_.documents) changed(uri);
+  for (const auto& [uri, doc] : session_.documents) {
+    state(uri).full_needed = true;
+    changed(uri);
+  }
 }
 
 void DiagnosticsScheduler::configure(const Json& settings) {
@@ -157,7 +162,10 @@ void DiagnosticsScheduler::configure(const Json& settings) {
   };
   min_ = ms("minMs", std::chrono::milliseconds(30));
   max_ = ms("maxMs", std::chrono::milliseconds(300));
-  for (auto& [uri, st] : docs_) st.debounce.set_bounds(min_, max_);
+  for (auto& [uri, st] : docs_) {
+    st.debounce.set_bounds(min_, max_);
+    st.full_needed = true;
+  }
   const Json* url = member_path(settings, {"diagnostics", "ruleDocumentationUrl"});
   rule_url_ = url && url->is_string() ? url->get<std::string>() : std::string();
   std::vector<std::string> problems;
@@ -263,17 +271,41 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st) {
                                   std::make_shared<const std::string>(it->second->text())};
   };
   const std::string context = context_for(path);
-  // The previous snapshot goes first: keeping it through the analysis would hold two models of a
-  // large file at once. Nothing can query it meanwhile (handlers run on this thread), and a
-  // request after a failed or dropped analysis analyses again (ensure_current).
-  st.snapshot.reset();
-  try {
-    analysis::AnalysisInput input{
-        uri, path, doc.text(), doc.version(), &client_settings_, open_documents, context};
-    result = analysis::analyze(input, stale);
-  } catch (const std::exception& e) {
-    session_.out.log(LogLevel::Error, "analysis of " + uri + " failed: " + e.what());
-    return;
+  // Read before shared_text(), which starts the next record.
+  const std::optional<analysis::TextChange> changed = doc.changed_since_shared();
+  const analysis::AnalysisInput input{uri,
+                                      path,
+                                      doc.text(),
+                                      doc.version(),
+                                      &client_settings_,
+                                      open_documents,
+                                      context,
+                                      doc.shared_text(),
+                                      changed};
+  // An edit that changed only the layout of the document reuses the last analysis (nothing else
+  // it read has changed since, or full_needed would be set).
+  bool reused = false;
+  if (!st.full_needed && st.snapshot && st.snapshot->includer == context) try {
+      if (std::optional<analysis::AnalysisResult> r =
+              analysis::reanalyze_layout(st.snapshot, input)) {
+        result = std::move(*r);
+        reused = true;
+      }
+    } catch (const std::exception& e) {
+      session_.out.log(LogLevel::Error, "layout reuse for " + uri + " failed: " + e.what());
+    }
+  if (!reused) {
+    // The previous snapshot goes first: keeping it through the analysis would hold two models of
+    // a large file at once. Nothing can query it meanwhile (handlers run on this thread), and a
+    // request after a failed or dropped analysis analyses again (ensure_current).
+    st.snapshot.reset();
+    try {
+      result = analysis::analyze(input, stale);
+    } catch (const std::exception& e) {
+      session_.out.log(LogLevel::Error, "analysis of " + uri + " failed: " + e.what());
+      return;
+    }
+    st.full_needed = false;
   }
   for (const std::string& p : result.problems) show_problem(p);
   st.snapshot = result.snapshot;
@@ -283,6 +315,8 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st) {
   const std::vector<analysis::FileDiagnostics>& results = result.files;
   const auto took = Clock::now() - started;
   ++analyses_;
+  if (reused) ++layout_reuses_;
+  st.last_reused = reused;
   st.debounce.record(took);
   st.last_analysis_ms = std::chrono::duration<double, std::milli>(took).count();
   if (stale()) {
@@ -342,8 +376,10 @@ Json DiagnosticsScheduler::status() const {
         {"pending", st.due.has_value()},
         {"lastAnalysisMs", st.last_analysis_ms},
         {"debounceMs", std::chrono::duration<double, std::milli>(st.debounce.delay()).count()},
-        {"context", st.snapshot ? Json(st.snapshot->includer) : Json(nullptr)}};
+        {"context", st.snapshot ? Json(st.snapshot->includer) : Json(nullptr)},
+        {"lastAnalysis", st.snapshot ? Json(st.last_reused ? "layout" : "full") : Json(nullptr)}};
   return {{"analyses", analyses_},
+          {"layoutReuses", layout_reuses_},
           {"droppedStale", dropped_stale_},
           {"publications", publications_},
           {"includers", includers_.status()},

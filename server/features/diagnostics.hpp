@@ -92,6 +92,7 @@ class DiagnosticsScheduler {
 
   // Counters for tests and the status request.
   std::size_t analyses() const { return analyses_; }
+  std::size_t layout_reuses() const { return layout_reuses_; }  // analyses that reused a model
   std::size_t dropped_stale() const { return dropped_stale_; }
   std::size_t publications() const { return publications_; }
   Json status() const;
@@ -104,6 +105,11 @@ class DiagnosticsScheduler {
     std::set<std::string> included_keys;  // FileSource keys of every file the last analysis read
     double last_analysis_ms = 0;
     std::shared_ptr<const analysis::Snapshot> snapshot;
+    // Something besides the document's own text changed since its last full analysis (it was
+    // opened, settings or watched files changed, a file it reads was edited): the next analysis
+    // must be full. Otherwise a layout-only edit reuses the last one (layout_edit.hpp).
+    bool full_needed = true;
+    bool last_reused = false;  // the last analysis was such a reuse
   };
   // The file to analyse the document at `path` through, or "" for the document alone.
   std::string context_for(const std::string& path);
@@ -124,7 +130,7 @@ class DiagnosticsScheduler {
   analysis::IncluderIndex includers_;
   bool includer_context_ = true;
   std::map<std::string, std::string> contexts_;  // document key -> includer path (configured)
-  std::size_t analyses_ = 0, dropped_stale_ = 0, publications_ = 0;
+  std::size_t analyses_ = 0, dropped_stale_ = 0, publications_ = 0, layout_reuses_ = 0;
 };
 
 }  // namespace mgf::lsp

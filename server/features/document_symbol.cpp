@@ -54,55 +54,66 @@ int kind_of(model::NameKind k) {
   return kVariable;
 }
 
+// The outline in the document's current positions (a snapshot reused after a layout edit has
+// the model's positions mapped; line starts and ends are those of the current text).
 std::vector<Item> collect(const DocumentModel& dm) {
   const model::Model& m = dm.model();
+  const analysis::Snapshot& snap = *dm.snapshot;
   const model::FileId file = dm.file();
-  const std::string_view text = m.files[file].text;
+  const std::string_view model_text = m.files[file].text;
+  const std::string_view text = dm.document->text();
   const LineTable& lines = dm.document->lines();
   const std::uint32_t last = lines.line_count() - 1;
   const auto size = static_cast<std::uint32_t>(text.size());
   const Position end_of_text{last, size - std::min(size, lines.line_start(last)), size};
+  const auto now = [&](const model::Site& s) {
+    const Position p = snap.to_current(file, Position{s.line, s.column, s.offset});
+    return model::Site{s.file, p.offset, p.line, p.column, s.length};
+  };
   const auto block_end = [&](const model::Site& closed) {
-    return closed.valid() && closed.file == file ? word_end(closed) : end_of_text;
+    return closed.valid() && closed.file == file ? word_end(now(closed)) : end_of_text;
   };
 
   std::vector<Item> items;
   for (const model::ObjectNode& o : m.objects)
-    if (o.opened.file == file)
-      items.push_back({std::string(o.name),
-                       "object",
-                       kObject,
-                       line_start(o.opened),
-                       block_end(o.closed),
-                       o.opened,
-                       {}});
+    if (o.opened.file == file) {
+      const model::Site at = now(o.opened);
+      items.push_back(
+          {std::string(o.name), "object", kObject, line_start(at), block_end(o.closed), at, {}});
+    }
   for (const model::TransformRecord& x : m.transforms)
-    if (x.at.file == file && text.substr(x.at.offset, x.at.length) == "xf")
-      items.push_back({"xf " + std::string(x.words),
+    if (x.at.file == file && model_text.substr(x.at.offset, x.at.length) == "xf") {
+      const model::Site at = now(x.at);
+      items.push_back({"xf " + transform_words_now(dm, m, x),
                        "transform",
                        kNamespace,
-                       {x.at.line, x.at.column, x.at.offset},
+                       {at.line, at.column, at.offset},
                        block_end(x.closed),
-                       x.at,
+                       at,
                        {}});
+    }
   for (const model::Version& v : m.versions)
-    if (v.defined.file == file && !v.preloaded)
-      items.push_back({std::string(text.substr(v.defined.offset, v.defined.length)),
+    if (v.defined.file == file && !v.preloaded) {
+      const model::Site at = now(v.defined);
+      items.push_back({std::string(model_text.substr(v.defined.offset, v.defined.length)),
                        std::string(model::kind_noun(v.kind)),
                        kind_of(v.kind),
-                       line_start(v.defined),
-                       line_end(text, v.defined),
-                       v.defined,
+                       line_start(at),
+                       line_end(text, at),
+                       at,
                        {}});
+    }
   for (const model::IncludeRecord& inc : m.includes)
-    if (inc.at.file == file)
-      items.push_back({std::string(text.substr(inc.at.offset, inc.at.length)),
+    if (inc.at.file == file) {
+      const model::Site at = now(inc.at);
+      items.push_back({std::string(model_text.substr(inc.at.offset, inc.at.length)),
                        inc.to == model::kNone ? "include (not found)" : "include",
                        kFile,
-                       line_start(inc.at),
-                       line_end(text, inc.at),
-                       inc.at,
+                       line_start(at),
+                       line_end(text, at),
+                       at,
                        {}});
+    }
   // Outer blocks before what they contain; a file read twice records each place once.
   std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
     if (a.start.offset != b.start.offset) return a.start.offset < b.start.offset;
@@ -142,9 +153,8 @@ void register_document_symbol(MethodTable& table, Session& session) {
           }
           if (items[i].kind == kObject || items[i].kind == kNamespace) open.push_back(i);
         }
-        const analysis::Snapshot& snap = *dm.snapshot;
         const auto range = [&](const Position& a, const Position& b) {
-          return to_json(client_range_of(snap, dm.file(), {a, b}, session.encoding));
+          return to_json(dm.document->client_range({a, b}, session.encoding));
         };
         if (!session.client.hierarchical_symbols) {
           for (std::size_t i = 0; i < items.size(); ++i) {

@@ -46,10 +46,11 @@ std::string triple(const geometry::Vec3& v) {
   return fmt::format("({}, {}, {})", num(v.x), num(v.y), num(v.z));
 }
 
-std::string where(const model::Model& m, const model::Site& s, model::FileId here) {
+std::string where(const DocumentModel& dm, const model::Site& s) {
   if (!s.valid()) return "preloaded";
-  if (s.file == here) return fmt::format("line {}", s.line + 1);
-  return fmt::format("{}:{}", file_name(m.files[s.file].path), s.line + 1);
+  if (s.file == dm.file())
+    return fmt::format("line {}", dm.snapshot->to_current(s.file, s.range().start).line + 1);
+  return fmt::format("{}:{}", file_name(dm.model().files[s.file].path), s.line + 1);
 }
 
 // "xy (0.6, 0.3) · sRGB #ff0049", with the caveats of the conversion.
@@ -204,7 +205,7 @@ std::optional<std::string> name_hover(const DocumentModel& dm, const model::Refe
     if (i == r.version) index = count;
   }
   std::string out = head;
-  if (r.role != model::Role::Define) out += ", defined at " + where(m, v.defined, dm.file());
+  if (r.role != model::Role::Define) out += ", defined at " + where(dm, v.defined);
   if (count > 1) out += fmt::format(" (version {} of {})", count - index + 1, count);
 
   // Values: a definition's as finally set; a use's at its line, which are the final ones unless
@@ -251,7 +252,8 @@ std::optional<std::string> name_hover(const DocumentModel& dm, const model::Refe
         const model::TransformRecord& x = values->transforms[in_force];
         if (x.context && x.context->world().valid()) {
           const geometry::Transform& w = x.context->world();
-          out += fmt::format("\n\nin world space (under `{}`{}): p {}", x.words,
+          out += fmt::format("\n\nin world space (under `{}`{}): p {}",
+                             transform_words_now(dm, *values, x),
                              x.array_dims > 0 ? ", first instance" : "", triple(w.point(pv)));
           if (n) out += fmt::format(" · n {}", triple(w.normal(nv)));
         }
@@ -294,7 +296,8 @@ std::string include_hover(const model::Model& m, const model::IncludeRecord& inc
 
 std::optional<HoverInfo> model_hover(const DocumentModel& dm, std::uint32_t offset) {
   if (!dm.has_model()) return std::nullopt;
-  const analysis::Target* t = dm.snapshot->positions().at(dm.file(), offset);
+  const analysis::Target* t =
+      dm.snapshot->positions().at(dm.file(), dm.snapshot->to_model_offset(offset));
   if (!t) return std::nullopt;
   const model::Model& m = dm.model();
   std::optional<std::string> md;
@@ -320,10 +323,10 @@ std::optional<HoverInfo> model_hover(const DocumentModel& dm, std::uint32_t offs
     case TargetKind::TransformOpen:
     case TargetKind::TransformClose: {
       const model::TransformRecord& x = m.transforms[t->index];
-      md = fmt::format("**`xf {}`**{}\n\n{}", x.words,
+      md = fmt::format("**`xf {}`**{}\n\n{}", transform_words_now(dm, m, x),
                        t->kind == TargetKind::TransformClose
-                           ? " — closed here, opened at " + where(m, x.at, dm.file())
-                       : x.closed.valid() ? " — closed at " + where(m, x.closed, dm.file())
+                           ? " — closed here, opened at " + where(dm, x.at)
+                       : x.closed.valid() ? " — closed at " + where(dm, x.closed)
                                           : " — never closed",
                        transform_text(m, t->index));
       word = t->kind == TargetKind::TransformOpen ? x.at.range() : x.closed.range();
@@ -331,14 +334,14 @@ std::optional<HoverInfo> model_hover(const DocumentModel& dm, std::uint32_t offs
     }
     case TargetKind::ObjectClose: {
       const model::ObjectNode& o = m.objects[t->index];
-      md = fmt::format("closes object **`{}`**, opened at {}", o.name,
-                       where(m, o.opened, dm.file()));
+      md = fmt::format("closes object **`{}`**, opened at {}", o.name, where(dm, o.opened));
       word = o.closed.range();
       break;
     }
   }
   if (!md) return std::nullopt;
-  return HoverInfo{std::move(*md), word, t->kind == TargetKind::TransformOpen};
+  return HoverInfo{std::move(*md), dm.snapshot->to_current(dm.file(), word),
+                   t->kind == TargetKind::TransformOpen};
 }
 
 }  // namespace mgf::lsp

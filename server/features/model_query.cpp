@@ -19,7 +19,8 @@ DocumentModel document_model(Session& session, const std::string& uri) {
 const analysis::Target* target_at(const Session& session, const DocumentModel& dm,
                                   ClientPosition position) {
   if (!dm.has_model()) return nullptr;
-  return dm.snapshot->positions().at(dm.file(), dm.document->offset_of(position, session.encoding));
+  return dm.snapshot->positions().at(
+      dm.file(), dm.snapshot->to_model_offset(dm.document->offset_of(position, session.encoding)));
 }
 
 std::string uri_of(const analysis::Snapshot& snapshot, model::FileId file) {
@@ -41,6 +42,12 @@ ClientPosition client_position_in(std::string_view text, const Position& p,
 ClientRange client_range_of(const analysis::Snapshot& snapshot, model::FileId file,
                             const Range& range, PositionEncoding encoding) {
   const std::string_view text = snapshot.model->files[file].text;
+  if (snapshot.reused() && file == snapshot.document_file) {
+    // Measured in the text the snapshot describes: the model's lines as they are now.
+    const Range now = snapshot.to_current(file, range);
+    return {client_position_in(*snapshot.text, now.start, encoding),
+            client_position_in(*snapshot.text, now.end, encoding)};
+  }
   return {client_position_in(text, range.start, encoding),
           client_position_in(text, range.end, encoding)};
 }
@@ -53,6 +60,18 @@ Json location_json(const Session& session, const analysis::Snapshot& snapshot,
 
 Json file_start_location(const std::string& uri) {
   return {{"uri", uri}, {"range", to_json(ClientRange{})}};
+}
+
+std::string transform_words_now(const DocumentModel& dm, const model::Model& m,
+                                const model::TransformRecord& x) {
+  if (!dm.snapshot->reused() || x.at.file != dm.file()) return std::string(x.words);
+  const std::string_view base = m.files[x.at.file].text;
+  const auto now = [&](const char* p) {
+    const auto offset = static_cast<std::uint32_t>(p - base.data());
+    return dm.snapshot->to_current(x.at.file, Position{0, 0, offset}).offset;
+  };
+  const std::uint32_t from = now(x.words.data()), to = now(x.words.data() + x.words.size());
+  return dm.snapshot->text->substr(from, to - from);
 }
 
 std::string context_note(const DocumentModel& dm) {

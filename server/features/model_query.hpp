@@ -46,6 +46,11 @@ Json location_json(const Session& session, const analysis::Snapshot& snapshot,
                    const model::Site& site);
 Json file_start_location(const std::string& uri);
 
+// The words of transform `x` (a record of `m`: the snapshot's model or one rebuilt from it) as
+// the document reads now: a layout edit may have changed the blanks between them.
+std::string transform_words_now(const DocumentModel& dm, const model::Model& m,
+                                const model::TransformRecord& x);
+
 // When the document was analysed as included by another file: a markdown sentence naming that
 // file and the `i` line that reads the document; "" for a document analysed alone.
 std::string context_note(const DocumentModel& dm);

@@ -1,11 +1,12 @@
 // Language-server benchmark: the mgfls executable as a child process over pipes, driven like an
 // editor would drive it. Opens FILE, waits for its first diagnostics, then applies single-character
-// edits at random lines (a blank inserted at the start of the line, so the scene stays valid),
-// each time waiting for the diagnostics of that version. Reports time to first diagnostics, the
-// median / 99th percentile / maximum edit-to-diagnostics latency, and the server's memory
-// (VmRSS / VmHWM from /proc) against the document size. Two sessions: the default adaptive
-// debounce (what a user sees), and debounce 0 (the processing cost alone).
-//   usage: lsp_bench MGFLS FILE [EDITS] [EDITS_WITHOUT_DEBOUNCE]
+// edits at random lines, each time waiting for the diagnostics of that version. Reports time to
+// first diagnostics, the median / 99th percentile / maximum edit-to-diagnostics latency, and the
+// server's memory (VmRSS / VmHWM from /proc) against the document size. Three sessions: layout
+// edits (a blank inserted at the start of a line, which the server answers by reusing its model)
+// with the default adaptive debounce (what a user sees) and with debounce 0 (the processing cost
+// alone), and word edits (a digit appended to a line's last word: a full analysis each time).
+//   usage: lsp_bench MGFLS FILE [EDITS] [EDITS_WITHOUT_DEBOUNCE] [WORD_EDITS]
 #include <fmt/format.h>
 #include <signal.h>
 #include <spawn.h>
@@ -149,8 +150,15 @@ struct Result {
   std::size_t diagnostics = 0;
 };
 
-Result run_session(const std::string& exe, const std::string& text, std::uint32_t lines, int edits,
-                   const Json& init_options) {
+// What each edit does: a blank inserted at the start of a random line (a layout edit: the words
+// stay, so the server reuses its model), or a digit appended to the last word of a random line
+// (the words change: a full analysis).
+enum class EditKind { Blank, Digit };
+
+Result run_session(const std::string& exe, const std::string& text,
+                   const std::vector<std::uint32_t>& line_lengths, int edits,
+                   const Json& init_options, EditKind kind = EditKind::Blank) {
+  const auto lines = static_cast<std::uint32_t>(line_lengths.size());
   Result r;
   Child child(exe);
   const std::string uri = "file:///bench/mesh.mgf";
@@ -180,13 +188,15 @@ Result run_session(const std::string& exe, const std::string& text, std::uint32_
   std::mt19937 rng(12345);
   for (int i = 0; i < edits; ++i) {
     const std::uint32_t line = static_cast<std::uint32_t>(rng() % lines);
-    const Json at = {{"line", line}, {"character", 0}};
-    const Json change = {
-        {"jsonrpc", "2.0"},
-        {"method", "textDocument/didChange"},
-        {"params",
-         {{"textDocument", {{"uri", uri}, {"version", i + 2}}},
-          {"contentChanges", {{{"range", {{"start", at}, {"end", at}}}, {"text", " "}}}}}}};
+    const Json at = {{"line", line},
+                     {"character", kind == EditKind::Blank ? 0 : line_lengths[line]}};
+    const Json change = {{"jsonrpc", "2.0"},
+                         {"method", "textDocument/didChange"},
+                         {"params",
+                          {{"textDocument", {{"uri", uri}, {"version", i + 2}}},
+                           {"contentChanges",
+                            {{{"range", {{"start", at}, {"end", at}}},
+                              {"text", kind == EditKind::Blank ? " " : "7"}}}}}}};
     const auto sent = Clock::now();
     child.send(change);
     r.latencies.push_back(ms(child.wait_diagnostics(i + 2) - sent));
@@ -197,13 +207,14 @@ Result run_session(const std::string& exe, const std::string& text, std::uint32_
   return r;
 }
 
-void report(const char* title, const Result& r, double mb) {
+void report(const char* title, const Result& r, double mb, const char* edit = "blank") {
   fmt::print("\n### {}\n\n", title);
   fmt::print("| measure | value |\n|---|---|\n");
   fmt::print("| didOpen → first publishDiagnostics | {:.0f} ms ({} diagnostics) |\n", r.first_ms,
              r.diagnostics);
   if (!r.latencies.empty()) {
-    fmt::print("| edits | {} single-character insertions at random lines |\n", r.latencies.size());
+    fmt::print("| edits | {} single-character insertions ({}) at random lines |\n",
+               r.latencies.size(), edit);
     fmt::print("| edit → diagnostics, median | {:.1f} ms |\n", percentile(r.latencies, 0.5));
     fmt::print("| edit → diagnostics, p99 | {:.1f} ms |\n", percentile(r.latencies, 0.99));
     fmt::print("| edit → diagnostics, max | {:.1f} ms |\n",
@@ -222,13 +233,15 @@ void report(const char* title, const Result& r, double mb) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: lsp_bench MGFLS FILE [EDITS] [EDITS_WITHOUT_DEBOUNCE]\n");
+    std::fprintf(stderr,
+                 "usage: lsp_bench MGFLS FILE [EDITS] [EDITS_WITHOUT_DEBOUNCE] [WORD_EDITS]\n");
     return 2;
   }
   signal(SIGPIPE, SIG_IGN);
   const std::string exe = argv[1], path = argv[2];
   const int edits = argc > 3 ? std::atoi(argv[3]) : 1000;
   const int raw_edits = argc > 4 ? std::atoi(argv[4]) : 200;
+  const int word_edits = argc > 5 ? std::atoi(argv[5]) : 50;
   mgf::lint::SourceFile file;
   std::string error;
   if (!file.open(path, error)) {
@@ -236,15 +249,24 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string text(file.text());
-  std::uint32_t lines = 1;
-  for (char c : text) lines += c == '\n';
+  std::vector<std::uint32_t> line_lengths{0};
+  for (char c : text)
+    if (c == '\n')
+      line_lengths.push_back(0);
+    else
+      ++line_lengths.back();
+  const auto lines = static_cast<std::uint32_t>(line_lengths.size());
   const double mb = static_cast<double>(text.size()) / 1e6;
   fmt::print("mgfls benchmark: {} ({:.1f} MB, {} lines)\n", path, mb, lines);
-  const Result adaptive = run_session(exe, text, lines, edits, Json::object());
-  report("default adaptive debounce (30–300 ms)", adaptive, mb);
-  const Result raw =
-      run_session(exe, text, lines, raw_edits,
-                  Json::parse(R"({"diagnostics":{"debounce":{"minMs":0,"maxMs":0}}})"));
-  report("debounce 0 (processing only)", raw, mb);
+  const Json no_debounce = Json::parse(R"({"diagnostics":{"debounce":{"minMs":0,"maxMs":0}}})");
+  const Result adaptive = run_session(exe, text, line_lengths, edits, Json::object());
+  report("layout edits, default adaptive debounce (30–300 ms)", adaptive, mb);
+  const Result raw = run_session(exe, text, line_lengths, raw_edits, no_debounce);
+  report("layout edits, debounce 0 (processing only)", raw, mb);
+  if (word_edits > 0) {
+    const Result words =
+        run_session(exe, text, line_lengths, word_edits, no_debounce, EditKind::Digit);
+    report("word edits, debounce 0 (processing only)", words, mb, "a digit appended to a word");
+  }
   return 0;
 }

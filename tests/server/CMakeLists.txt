@@ -11,6 +11,7 @@ mgf_unit_test(message_parser_test message_parser_test.cpp LIBS mgf_server)
 mgf_unit_test(diagnostics_test diagnostics_test.cpp LIBS mgf_server)
 mgf_unit_test(transcript_test transcript_test.cpp LIBS mgf_lsp_test_client)
 mgf_unit_test(navigation_test navigation_test.cpp LIBS mgf_lsp_test_client)
+mgf_unit_test(layout_edit_test layout_edit_test.cpp LIBS mgf_lsp_test_client)
 mgf_unit_test(server_loop_test server_loop_test.cpp LIBS mgf_server)
 
 # The executable's command line and its crash-hunting mode over every bundled example.

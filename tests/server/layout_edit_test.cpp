@@ -1,0 +1,303 @@
+// The first tier of incremental analysis (server/analysis/layout_edit.hpp): an edit that moves
+// words without changing them reuses the last model with its positions mapped. The mapping is
+// tested on its own, then the whole server is checked against a full analysis: random edit
+// sequences (layout edits mixed with edits that change words) on the bundled examples, corpus
+// scenes and a document analysed in its includer's context, where after every edit the published
+// diagnostics and the answers to hover, definition, references, highlight, symbols and links
+// must equal those of a server that opens the edited text fresh.
+#include "server/analysis/layout_edit.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "tests/server/lsp_test_client.hpp"
+#include "tests/support/diagnostics_matchers.hpp"
+
+namespace mgf::lsp::test {
+namespace {
+
+namespace fs = std::filesystem;
+using analysis::LayoutMap;
+
+// ---- the map ------------------------------------------------------------------------------------
+
+struct BetweenCase {
+  const char* name;
+  const char* base;
+  const char* current;
+  bool layout;
+};
+
+TEST(LayoutMap, AcceptsOnlyEditsThatKeepEveryWord) {
+  const BetweenCase cases[] = {
+      {"identical", "v a =\np 1 2 3\n", "v a =\np 1 2 3\n", true},
+      {"blank at line start", "v a =\np 1 2 3\n", "v a =\n p 1 2 3\n", true},
+      {"tab between words", "v a =\np 1 2 3\n", "v a =\np 1\t 2 3\n", true},
+      {"blank removed between blanks", "p 1  2 3\n", "p 1 2 3\n", true},
+      {"trailing blanks", "p 1 2 3\n", "p 1 2 3   \n", true},
+      {"empty line inserted", "v a =\np 1 2 3\n", "v a =\n\np 1 2 3\n", true},
+      {"empty lines removed", "v a =\n\n\np 1 2 3\n", "v a =\np 1 2 3\n", true},
+      {"last line without end", "p 1 2 3", "  p 1 2 3", true},
+      {"empty text", "", "  \n", true},
+      {"word changed", "p 1 2 3\n", "p 1 2 4\n", false},
+      {"word split", "p 12 3\n", "p 1 2 3\n", false},
+      {"words joined", "p 1 2 3\n", "p 12 3\n", false},
+      {"word moved to another line", "v a =\np 1 2 3\n", "v a = p\n 1 2 3\n", false},
+      {"line split", "p 1 2 3\n", "p 1\n2 3\n", false},
+      {"comment typed", "# a\n", "# ab\n", false},
+      {"continuation in the edit", "p 1 2 \\\n3\n", "p  1 2 \\\n3\n", false},
+      {"continuation into the edit", "p 1 \\\n2 3\n", "p 1 \\\n 2 3\n", false},
+      {"CR in the edit", "p 1 2 3\r\n", "p 1  2 3\r\n", false},
+  };
+  for (const BetweenCase& c : cases)
+    EXPECT_EQ(LayoutMap::between(c.base, c.current).has_value(), c.layout) << c.name;
+}
+
+TEST(LayoutMap, MapsWordsLinesAndLineEnds) {
+  //                      0123456789
+  const std::string base = "v a =\np 1 2 3\nf a b c\n";
+  const std::string current = "v a =\n\n  p 1  2 3\nf a b c\n";
+  const std::optional<LayoutMap> map = LayoutMap::between(base, current);
+  ASSERT_TRUE(map);
+  EXPECT_EQ(map->line_delta(), 1);
+  EXPECT_EQ(map->first_line(), 1u);
+  // Before the touched lines: unchanged.
+  EXPECT_EQ(map->to_current(Position{0, 2, 2}), (Position{0, 2, 2}));
+  // The `2` of line 1 (column 4) is at column 7 of line 2 now.
+  EXPECT_EQ(map->to_current(Position{1, 4, 10}), (Position{2, 7, 14}));
+  // Word ends stay word ends; the line end stays the line end.
+  EXPECT_EQ(map->to_current(Position{1, 5, 11}), (Position{2, 8, 15}));
+  EXPECT_EQ(map->to_current(Position{1, 7, 13}), (Position{2, 10, 17}));
+  // After: shifted by the lines and bytes added.
+  EXPECT_EQ(map->to_current(Position{3, 2, 16}), (Position{4, 2, 20}));
+  // And back.
+  EXPECT_EQ(map->to_base_offset(14), 10u);
+  EXPECT_EQ(map->to_base_offset(20), 16u);
+  EXPECT_EQ(map->to_base(Position{2, 7, 14}), (Position{1, 4, 10}));
+}
+
+// ---- against a full analysis --------------------------------------------------------------------
+
+struct Edit {
+  std::size_t offset, length;
+  std::string text;
+};
+
+// Lines as LSP counts them: ended by LF, CR LF or a lone CR.
+struct TextLine {
+  std::size_t start, end;  // content [start, end), before the line end
+};
+
+std::vector<TextLine> text_lines(const std::string& text) {
+  std::vector<TextLine> out;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '\n' && text[i] != '\r') continue;
+    out.push_back({start, i});
+    if (text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+    start = i + 1;
+  }
+  out.push_back({start, text.size()});
+  return out;
+}
+
+std::pair<std::uint32_t, std::uint32_t> line_column(const std::string& text, std::size_t offset) {
+  const std::vector<TextLine> lines = text_lines(text);
+  std::size_t k = 0;
+  while (k + 1 < lines.size() && lines[k + 1].start <= offset) ++k;
+  return {static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(offset - lines[k].start)};
+}
+
+// A random edit: mostly layout (blanks, empty lines, re-indentation), sometimes a word change.
+Edit random_edit(const std::string& text, std::mt19937& rng) {
+  const std::vector<TextLine> lines = text_lines(text);
+  const auto [line, end] = lines[rng() % lines.size()];
+  const bool last = end == text.size();
+  switch (rng() % 8) {
+    case 0:
+    case 1:
+      return {line, 0, rng() % 2 ? " " : "\t"};
+    case 2:
+      return {end, 0, "  "};  // trailing blanks
+    case 3:
+      return {end, 0, "\n"};  // an empty line after this one
+    case 4: {  // remove a blank somewhere on the line (joins words when it was the only one)
+      for (std::size_t i = line; i < end; ++i)
+        if (text[i] == ' ' || text[i] == '\t') return {i, 1, ""};
+      return {line, 0, " "};
+    }
+    case 5: {  // a blank doubled inside the line
+      for (std::size_t i = end; i-- > line;)
+        if (text[i] == ' ') return {i, 0, " "};
+      return {end, 0, " "};
+    }
+    case 6:
+      if (line == end && !last && text[end] == '\n') return {line, 1, ""};  // an empty line removed
+      return {line, 0, "  "};
+    default:  // a word changes
+      return {line + (end > line ? rng() % (end - line) : 0), 0, "x"};
+  }
+}
+
+// Word starts spread over the text (where requests are made).
+std::vector<std::pair<std::uint32_t, std::uint32_t>> probe_positions(const std::string& text,
+                                                                     std::size_t count) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> all;
+  std::uint32_t line = 0, column = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    const bool blank = c == ' ' || c == '\t' || c == '\n' || c == '\r';
+    if (!blank && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n'))
+      all.emplace_back(line, column);
+    if (c == '\n') {
+      ++line;
+      column = 0;
+    } else {
+      ++column;
+    }
+  }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
+  const std::size_t step = std::max<std::size_t>(1, all.size() / count);
+  for (std::size_t i = 0; i < all.size(); i += step) out.push_back(all[i]);
+  return out;
+}
+
+const char* kCapabilities = R"({"general":{"positionEncodings":["utf-8"]},
+    "textDocument":{"publishDiagnostics":{"relatedInformation":true},
+                    "documentSymbol":{"hierarchicalDocumentSymbolSupport":true},
+                    "hover":{"contentFormat":["markdown"]}}})";
+
+// Everything a client would see of `uri` in `c`: its diagnostics and the feature answers.
+Json observe(TestClient& c, const std::string& uri, const std::string& text) {
+  Json seen;
+  seen["diagnostics"] = c.last_diagnostics(uri)["diagnostics"];
+  const Json doc = {{"uri", uri}};
+  seen["symbols"] = c.request("textDocument/documentSymbol", {{"textDocument", doc}})["result"];
+  seen["links"] = c.request("textDocument/documentLink", {{"textDocument", doc}})["result"];
+  Json answers = Json::array();
+  for (const auto& [line, column] : probe_positions(text, 12)) {
+    const Json at = {{"textDocument", doc}, {"position", {{"line", line}, {"character", column}}}};
+    Json refs = at;
+    refs["context"] = {{"includeDeclaration", true}};
+    answers.push_back({c.request("textDocument/hover", at)["result"],
+                       c.request("textDocument/definition", at)["result"],
+                       c.request("textDocument/references", refs)["result"],
+                       c.request("textDocument/documentHighlight", at)["result"]});
+  }
+  seen["answers"] = std::move(answers);
+  return seen;
+}
+
+// Applies `edits` random edits to `path` opened in one server, and compares after each what a
+// client sees with a fresh server that opens the edited text. Returns the layout reuses made.
+std::size_t check_against_fresh(const std::string& path, int edits, unsigned seed,
+                                const std::string& root_uri = "") {
+  const std::string uri = "file://" + fs::absolute(path).lexically_normal().string();
+  std::string text = mgf::test::read_file(path);
+  TestClient c;
+  c.initialize(Json::parse(kCapabilities), nullptr, root_uri);
+  c.open(uri, text);
+  c.flush();
+  std::mt19937 rng(seed);
+  int version = 1;
+  for (int i = 0; i < edits; ++i) {
+    // Sometimes two edits arrive before the analysis (typing faster than the debounce).
+    const int burst = rng() % 4 == 0 ? 2 : 1;
+    Edit e;
+    for (int k = 0; k < burst; ++k) {
+      e = random_edit(text, rng);
+      const auto [l0, c0] = line_column(text, e.offset);
+      const auto [l1, c1] = line_column(text, e.offset + e.length);
+      c.notify("textDocument/didChange",
+               {{"textDocument", {{"uri", uri}, {"version", ++version}}},
+                {"contentChanges", Json::array({{{"range",
+                                                  {{"start", {{"line", l0}, {"character", c0}}},
+                                                   {"end", {{"line", l1}, {"character", c1}}}}},
+                                                 {"text", e.text}}})}});
+      text.replace(e.offset, e.length, e.text);
+    }
+    const auto [l0, c0] = line_column(text, e.offset);
+    c.flush();
+    TestClient fresh;
+    fresh.initialize(Json::parse(kCapabilities), nullptr, root_uri);
+    fresh.open(uri, text, version);
+    fresh.flush();
+    const Json got = observe(c, uri, text), want = observe(fresh, uri, text);
+    if (got != want) {
+      ADD_FAILURE() << path << ", edit " << i << " (\"" << e.text << "\" at " << l0 << ":" << c0
+                    << ", replacing " << e.length << " bytes)\n"
+                    << "what differs from a fresh analysis (JSON patch): "
+                    << Json::diff(want, got).dump().substr(0, 3000);
+      break;
+    }
+  }
+  return c.request("mgf/serverStatus", Json::object())["result"]["diagnostics"]["layoutReuses"]
+      .get<std::size_t>();
+}
+
+TEST(LayoutReuse, ABlankAtALineStartReusesTheModel) {
+  const std::string path = std::string(MGF_SOURCE_DIR) + "/tests/examples/typos.mgf";
+  const std::string uri = "file://" + path;
+  TestClient c;
+  c.initialize(Json::parse(kCapabilities));
+  c.open(uri, mgf::test::read_file(path));
+  c.flush();
+  c.notify("textDocument/didChange",
+           {{"textDocument", {{"uri", uri}, {"version", 2}}},
+            {"contentChanges", Json::array({{{"range",
+                                              {{"start", {{"line", 3}, {"character", 0}}},
+                                               {"end", {{"line", 3}, {"character", 0}}}}},
+                                             {"text", "  "}}})}});
+  c.flush();
+  const Json status = c.request("mgf/serverStatus", Json::object())["result"]["diagnostics"];
+  EXPECT_EQ(status["layoutReuses"], 1);
+  EXPECT_EQ(status["documents"][uri]["lastAnalysis"], "layout");
+  // A word typed is analysed in full.
+  c.notify("textDocument/didChange",
+           {{"textDocument", {{"uri", uri}, {"version", 3}}},
+            {"contentChanges", Json::array({{{"range",
+                                              {{"start", {{"line", 3}, {"character", 2}}},
+                                               {"end", {{"line", 3}, {"character", 2}}}}},
+                                             {"text", "x"}}})}});
+  c.flush();
+  const Json after = c.request("mgf/serverStatus", Json::object())["result"]["diagnostics"];
+  EXPECT_EQ(after["layoutReuses"], 1);
+  EXPECT_EQ(after["documents"][uri]["lastAnalysis"], "full");
+}
+
+TEST(LayoutReuse, EqualsAFullAnalysisOnTheExamples) {
+  std::size_t reuses = 0;
+  unsigned seed = 1;
+  for (const auto& entry : fs::directory_iterator(std::string(MGF_SOURCE_DIR) + "/tests/examples"))
+    if (entry.path().extension() == ".mgf")
+      reuses += check_against_fresh(entry.path().string(), 24, seed++);
+  EXPECT_GT(reuses, 40u);  // most edits are layout edits: the reuse path was really exercised
+}
+
+TEST(LayoutReuse, EqualsAFullAnalysisOnCorpusScenes) {
+  const fs::path corpus = fs::path(MGF_CORPUS_DIR);
+  if (!fs::exists(corpus)) GTEST_SKIP() << "no corpus at " << corpus;
+  std::vector<std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(corpus))
+    if (entry.path().extension() == ".mgf" && entry.file_size() < 40000)
+      files.push_back(entry.path().string());
+  std::sort(files.begin(), files.end());
+  ASSERT_GT(files.size(), 20u);
+  std::size_t reuses = 0;
+  // Every seventh scene (a spread over the corpus, in a bounded time).
+  for (std::size_t i = 0; i < files.size(); i += 7)
+    reuses += check_against_fresh(files[i], 12, static_cast<unsigned>(100 + i));
+  EXPECT_GT(reuses, 20u);
+}
+
+TEST(LayoutReuse, EqualsAFullAnalysisInAnIncludersContext) {
+  const std::string dir = std::string(MGF_SOURCE_DIR) + "/tests/e2e/fixtures";
+  const std::size_t reuses = check_against_fresh(dir + "/nav_lib.mgf", 30, 7, "file://" + dir) +
+                             check_against_fresh(dir + "/nav_scene.mgf", 30, 8, "file://" + dir);
+  EXPECT_GT(reuses, 10u);
+}
+
+}  // namespace
+}  // namespace mgf::lsp::test
