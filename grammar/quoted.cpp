@@ -2,23 +2,10 @@
 
 #include <fmt/format.h>
 
+#include "grammar/utf8.hpp"
+
 namespace mgf {
-namespace {
-
-// Length of the valid UTF-8 sequence starting at s[i] (above ASCII), or 0.
-std::size_t utf8_sequence(std::string_view s, std::size_t i) {
-  const auto c = static_cast<unsigned char>(s[i]);
-  std::size_t len = c >= 0xc2 && c <= 0xdf   ? 2
-                    : c >= 0xe0 && c <= 0xef ? 3
-                    : c >= 0xf0 && c <= 0xf4 ? 4
-                                             : 0;
-  if (len == 0 || i + len > s.size()) return 0;
-  for (std::size_t k = 1; k < len; ++k)
-    if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return 0;
-  return len;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::string quoted(std::string_view word, std::size_t max_bytes) {
   std::string out = "`";
@@ -28,7 +15,7 @@ std::string quoted(std::string_view word, std::size_t max_bytes) {
     if (c >= 0x20 && c < 0x7f) {
       out += static_cast<char>(c);
       ++i;
-    } else if (std::size_t len = c >= 0x80 ? utf8_sequence(word, i) : 0; len > 0) {
+    } else if (std::size_t len = c >= 0x80 ? utf8::sequence_length(word, i) : 0; len > 0) {
       out.append(word.substr(i, len));
       i += len;
     } else {

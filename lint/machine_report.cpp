@@ -7,6 +7,8 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "grammar/utf8.hpp"
+
 namespace mgf::lint {
 namespace {
 
@@ -27,19 +29,6 @@ void put_range(ordered_json& j, const Range& r) {
   j["end"] = position(r.end);
 }
 
-std::size_t utf8_sequence(std::string_view s, std::size_t i) {
-  const auto c = static_cast<unsigned char>(s[i]);
-  const std::size_t len = c < 0x80                 ? 1
-                          : c >= 0xc2 && c <= 0xdf ? 2
-                          : c >= 0xe0 && c <= 0xef ? 3
-                          : c >= 0xf0 && c <= 0xf4 ? 4
-                                                   : 0;
-  if (len == 0 || i + len > s.size()) return 0;
-  for (std::size_t k = 1; k < len; ++k)
-    if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return 0;
-  return len;
-}
-
 // SARIF's default column unit is the UTF-16 code unit. Converts a byte column on the line that
 // starts at `line_start` (invalid UTF-8 bytes count one unit each, as a decoder's replacement
 // character would).
@@ -49,7 +38,7 @@ std::uint32_t utf16_column(std::string_view text, std::uint32_t line_start, std:
   std::size_t i = line_start;
   const std::size_t stop = std::min<std::size_t>(text.size(), std::size_t{line_start} + bytes);
   while (i < stop) {
-    const std::size_t n = utf8_sequence(text, i);
+    const std::size_t n = utf8::sequence_length(text, i);
     if (n == 0) {
       ++units;
       ++i;

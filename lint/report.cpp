@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "grammar/utf8.hpp"
+
 namespace mgf::lint {
 namespace {
 
@@ -32,18 +34,6 @@ std::string_view gcc_severity(Severity s) {
     default:
       return "note";
   }
-}
-
-std::size_t utf8_length(std::string_view s, std::size_t i) {
-  const auto c = static_cast<unsigned char>(s[i]);
-  const std::size_t len = c >= 0xc2 && c <= 0xdf   ? 2
-                          : c >= 0xe0 && c <= 0xef ? 3
-                          : c >= 0xf0 && c <= 0xf4 ? 4
-                                                   : 0;
-  if (len == 0 || i + len > s.size()) return 0;
-  for (std::size_t k = 1; k < len; ++k)
-    if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return 0;
-  return len;
 }
 
 constexpr std::size_t kTabWidth = 4;
@@ -86,7 +76,7 @@ std::string source_excerpt(std::string_view text, const Range& range, bool color
       glyph.assign(width, ' ');
     } else if (c >= 0x20 && c < 0x7f) {
       glyph = static_cast<char>(c);
-    } else if (std::size_t u = c >= 0x80 ? utf8_length(raw, i) : 0; u > 0) {
+    } else if (std::size_t u = c >= 0x80 ? utf8::sequence_length(raw, i) : 0; u > 0) {
       glyph = raw.substr(i, u);
       len = u;
     } else {

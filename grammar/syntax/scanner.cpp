@@ -3,6 +3,7 @@
 #include <array>
 
 #include "grammar/syntax/word_class.hpp"
+#include "grammar/utf8.hpp"
 
 namespace mgf::syntax {
 namespace {
@@ -10,36 +11,10 @@ namespace {
 // Returns the offset of the first byte that does not start a valid UTF-8 sequence, or npos.
 constexpr std::size_t kNpos = static_cast<std::size_t>(-1);
 std::size_t first_invalid_utf8(const unsigned char* p, std::size_t n) {
-  std::size_t i = 0;
-  while (i < n) {
-    const unsigned char c = p[i];
-    if (c < 0x80) {
-      ++i;
-      continue;
-    }
-    std::size_t len;
-    std::uint32_t cp;
-    if (c >= 0xc2 && c <= 0xdf) {
-      len = 2;
-      cp = c & 0x1f;
-    } else if (c >= 0xe0 && c <= 0xef) {
-      len = 3;
-      cp = c & 0x0f;
-    } else if (c >= 0xf0 && c <= 0xf4) {
-      len = 4;
-      cp = c & 0x07;
-    } else {
-      return i;
-    }
-    if (i + len > n) return i;
-    for (std::size_t k = 1; k < len; ++k) {
-      if ((p[i + k] & 0xc0) != 0x80) return i;
-      cp = (cp << 6) | (p[i + k] & 0x3f);
-    }
-    // Overlong forms, surrogates and values above U+10FFFF are invalid.
-    if ((len == 3 && cp < 0x800) || (len == 4 && (cp < 0x10000 || cp > 0x10ffff)) ||
-        (cp >= 0xd800 && cp <= 0xdfff))
-      return i;
+  const std::string_view s(reinterpret_cast<const char*>(p), n);
+  for (std::size_t i = 0; i < n;) {
+    const std::size_t len = utf8::sequence_length(s, i);
+    if (len == 0) return i;
     i += len;
   }
   return kNpos;

@@ -48,11 +48,26 @@ bool Document::apply_change(TextDocumentContentChangeEvent change, PositionEncod
   const std::uint32_t end = std::max(begin, offset_of(change.range->end, encoding));
   if (text_->size() - (end - begin) + change.text.size() > kMaxDocumentBytes) return false;
   if (text_.use_count() > 1) {
-    // A snapshot holds this version: edit a copy.
-    auto copy = std::make_shared<std::string>();
-    copy->reserve(capacity_for(text_->size()));
-    copy->append(*text_);
-    text_ = std::move(copy);
+    // A snapshot holds this version: edit a copy, in a buffer this document used before and
+    // nobody holds any more when there is one (its pages are mapped already: a fresh buffer of a
+    // 100 MB document costs more in page faults than the copy itself).
+    std::shared_ptr<std::string> next;
+    for (std::shared_ptr<std::string>& spare : spares_)
+      if (spare.use_count() == 1 && spare->capacity() >= text_->size() + change.text.size()) {
+        next = std::move(spare);
+        break;
+      }
+    std::erase(spares_, nullptr);
+    if (!next) {
+      next = std::make_shared<std::string>();
+      next->reserve(capacity_for(text_->size()));
+    }
+    next->assign(*text_);
+    // The version left behind is a spare once its snapshot lets it go; two suffice (one may be
+    // held by the snapshot of the last full analysis, whose model points into it).
+    spares_.push_back(std::move(text_));
+    if (spares_.size() > 2) spares_.erase(spares_.begin());
+    text_ = std::move(next);
   }
   text_->replace(begin, end - begin, change.text);
   lines_.apply_edit(*text_, begin, end, static_cast<std::uint32_t>(change.text.size()));
@@ -74,6 +89,13 @@ void Document::record_change(std::uint32_t begin, std::uint32_t end, std::size_t
     changed_->growth += growth;
   }
   changed_->line = lines_.line_of(changed_->begin);
+}
+
+std::size_t Document::memory_bytes() const {
+  std::size_t spare = 0;
+  for (const auto& s : spares_)
+    if (s.use_count() == 1) spare += s->capacity();  // the others belong to snapshots too
+  return text_->capacity() + spare + lines_.memory_bytes();
 }
 
 std::shared_ptr<const std::string> Document::shared_text() const {

@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "grammar/source_range.hpp"
 #include "server/analysis/text_change.hpp"
@@ -57,7 +58,7 @@ class Document {
   ClientPosition client_position(const Position& p, PositionEncoding encoding) const;
   ClientRange client_range(const Range& r, PositionEncoding encoding) const;
 
-  std::size_t memory_bytes() const { return text_->capacity() + lines_.memory_bytes(); }
+  std::size_t memory_bytes() const;
 
  private:
   std::string uri_;
@@ -67,6 +68,7 @@ class Document {
   void record_change(std::uint32_t begin, std::uint32_t end, std::size_t inserted);
   // Our own buffer, written only while nobody else holds it.
   std::shared_ptr<std::string> text_;
+  std::vector<std::shared_ptr<std::string>> spares_;  // earlier buffers, for reuse (at most 2)
   LineTable lines_;
   mutable bool tracking_ = false;
   mutable std::optional<analysis::TextChange> changed_;

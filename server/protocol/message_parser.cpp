@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "grammar/utf8.hpp"
+
 namespace mgf::lsp {
 namespace {
 
@@ -54,30 +56,6 @@ char* put_utf8(char* o, unsigned cp) {
   return o;
 }
 
-// Length of the valid UTF-8 sequence at p (RFC 3629, as nlohmann checks it), or 0.
-std::size_t utf8_sequence(const unsigned char* p, const unsigned char* end) {
-  const unsigned char b0 = p[0];
-  std::size_t n;
-  unsigned char lo = 0x80, hi = 0xbf;
-  if (b0 >= 0xc2 && b0 <= 0xdf) {
-    n = 2;
-  } else if (b0 >= 0xe0 && b0 <= 0xef) {
-    n = 3;
-    if (b0 == 0xe0) lo = 0xa0;
-    if (b0 == 0xed) hi = 0x9f;
-  } else if (b0 >= 0xf0 && b0 <= 0xf4) {
-    n = 4;
-    if (b0 == 0xf0) lo = 0x90;
-    if (b0 == 0xf4) hi = 0x8f;
-  } else {
-    return 0;
-  }
-  if (static_cast<std::size_t>(end - p) < n || p[1] < lo || p[1] > hi) return 0;
-  for (std::size_t k = 2; k < n; ++k)
-    if (p[k] < 0x80 || p[k] > 0xbf) return 0;
-  return n;
-}
-
 // The closing quote of the string literal whose content starts at `p`, or null.
 const char* find_close(const char* p, const char* end) {
   while (p < end) {
@@ -105,7 +83,9 @@ bool decode_string(const char* p, const char* end, std::string& out) {
     const unsigned char c = *u;
     if (c < 0x20 || c == '"') return false;
     if (c >= 0x80) {
-      const std::size_t n = utf8_sequence(u, uend);
+      const std::size_t n = utf8::sequence_length(
+          std::string_view(reinterpret_cast<const char*>(u), static_cast<std::size_t>(uend - u)),
+          0);
       if (n == 0) return false;
       std::memcpy(o, u, n);
       o += n;

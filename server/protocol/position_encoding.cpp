@@ -1,36 +1,16 @@
 #include "server/protocol/position_encoding.hpp"
 
+#include <algorithm>
+
+#include "grammar/utf8.hpp"
+
 namespace mgf::lsp {
 namespace {
 
 // Length of the valid UTF-8 sequence starting at line[i], or 1 when the byte does not start one
-// (stray continuation byte, overlong form, surrogate, beyond U+10FFFF, truncated).
+// (each such byte counts as one character, as a replacement character would).
 std::size_t sequence_length(std::string_view line, std::size_t i) {
-  const auto b0 = static_cast<unsigned char>(line[i]);
-  if (b0 < 0x80) return 1;
-  std::size_t n;
-  unsigned char lo = 0x80, hi = 0xbf;  // allowed range of the second byte
-  if (b0 >= 0xc2 && b0 <= 0xdf) {
-    n = 2;
-  } else if (b0 >= 0xe0 && b0 <= 0xef) {
-    n = 3;
-    if (b0 == 0xe0) lo = 0xa0;
-    if (b0 == 0xed) hi = 0x9f;
-  } else if (b0 >= 0xf0 && b0 <= 0xf4) {
-    n = 4;
-    if (b0 == 0xf0) lo = 0x90;
-    if (b0 == 0xf4) hi = 0x8f;
-  } else {
-    return 1;
-  }
-  if (i + n > line.size()) return 1;
-  const auto b1 = static_cast<unsigned char>(line[i + 1]);
-  if (b1 < lo || b1 > hi) return 1;
-  for (std::size_t k = 2; k < n; ++k) {
-    const auto b = static_cast<unsigned char>(line[i + k]);
-    if (b < 0x80 || b > 0xbf) return 1;
-  }
-  return n;
+  return std::max<std::size_t>(1, utf8::sequence_length(line, i));
 }
 
 // UTF-16 code units of a sequence of `length` bytes: 2 for four-byte (astral) characters.

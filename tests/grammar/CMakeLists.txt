@@ -1,4 +1,5 @@
 mgf_unit_test(lexical_test lexical_test.cpp)
+mgf_unit_test(utf8_test utf8_test.cpp)
 mgf_unit_test(scanner_test scanner_test.cpp)
 mgf_unit_test(entities_test entities_test.cpp)
 mgf_unit_test(line_check_test line_check_test.cpp)
