@@ -22,6 +22,7 @@
 #include "grammar/model/ies.hpp"
 #include "grammar/model/model.hpp"
 #include "grammar/model/name_table.hpp"
+#include "grammar/model/queries.hpp"
 #include "grammar/numerics/work_counters.hpp"
 #include "grammar/quoted.hpp"
 #include "grammar/syntax/line_check.hpp"
@@ -53,14 +54,6 @@ constexpr std::int64_t kReferenceMaxArrayCount = 32767;  // the count is a 16-bi
 constexpr std::size_t kReferencePathBuffer = 96;         // MG_FCTXT.fname
 constexpr std::size_t kMaxRelatedUses = 16;              // other uses listed for an undefined name
 constexpr std::size_t kSuggestionScanLimit = 50'000;     // names scanned for "did you mean"
-
-std::uint64_t saturating_multiply(std::uint64_t a, std::uint64_t b, bool& saturated) {
-  if (a != 0 && b > std::numeric_limits<std::uint64_t>::max() / a) {
-    saturated = true;
-    return std::numeric_limits<std::uint64_t>::max();
-  }
-  return a * b;
-}
 
 std::string format_count(std::uint64_t n) {
   std::string digits = std::to_string(n), out;

@@ -1,6 +1,7 @@
 #include "grammar/model/queries.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace mgf::model {
 
@@ -64,6 +65,23 @@ std::vector<VisibleName> visible_names(const Model& stopped, NameKind kind) {
 std::uint32_t binding_of(const Model& stopped, NameKind kind, std::string_view name) {
   const std::uint32_t s = stopped.find_symbol(kind, name);
   return s == kNone ? kNone : stopped.symbols[s].latest;
+}
+
+std::uint64_t saturating_multiply(std::uint64_t a, std::uint64_t b, bool& saturated) {
+  if (a != 0 && b > std::numeric_limits<std::uint64_t>::max() / a) {
+    saturated = true;
+    return std::numeric_limits<std::uint64_t>::max();
+  }
+  return a * b;
+}
+
+std::uint64_t instances_in_force(const Model& m, std::uint32_t transform, bool& saturated) {
+  std::uint64_t total = 1;
+  for (std::uint32_t r = transform; r != kNone; r = m.transforms[r].parent) {
+    saturated |= m.transforms[r].saturated;
+    total = saturating_multiply(total, m.transforms[r].instances, saturated);
+  }
+  return total;
 }
 
 }  // namespace mgf::model

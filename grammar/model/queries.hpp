@@ -50,4 +50,12 @@ std::vector<VisibleName> visible_names(const Model& stopped, NameKind kind);
 // The version `name` binds to in a stopped model, or kNone.
 std::uint32_t binding_of(const Model& stopped, NameKind kind, std::string_view name);
 
+// a * b, or UINT64_MAX with `saturated` set when the product overflows (instance counts).
+std::uint64_t saturating_multiply(std::uint64_t a, std::uint64_t b, bool& saturated);
+
+// The array instances geometry inside transform record `transform` is made in: its own count
+// times those of every enclosing record. `saturated`: the count overflowed, or one of the
+// records' did, and the result is a lower bound.
+std::uint64_t instances_in_force(const Model& m, std::uint32_t transform, bool& saturated);
+
 }  // namespace mgf::model

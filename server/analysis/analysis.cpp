@@ -172,6 +172,10 @@ std::string path_to_uri(std::string_view path) {
   return uri;
 }
 
+std::string normalized_path_to_uri(const std::string& path) {
+  return path_to_uri(fs::path(path).lexically_normal().string());
+}
+
 lint::CommandLineSettings client_settings_from(const Json& settings,
                                                std::vector<std::string>& problems) {
   lint::CommandLineSettings out;
@@ -333,7 +337,7 @@ AnalysisResult analyze(const AnalysisInput& input, const CancelCheck& cancelled)
     if (const std::string* uri = source->uri_of(f.key))
       other.uri = *uri;
     else
-      other.uri = path_to_uri(fs::path(f.path).lexically_normal().string());
+      other.uri = normalized_path_to_uri(f.path);
     if (!f.diagnostics.empty() && !source->uri_of(f.key))
       other.text = std::make_shared<const std::string>(f.text);
     other.diagnostics = std::move(f.diagnostics);

@@ -149,6 +149,8 @@ std::shared_ptr<const std::string> keep_text(const AnalysisInput& input);
 
 // A `file:` URI for an absolute path (percent-encoding what RFC 3986 does not allow in a path).
 std::string path_to_uri(std::string_view path);
+// The same for a path as the model names files, normalised first (`a/./b/../c` -> `a/c`).
+std::string normalized_path_to_uri(const std::string& path);
 
 // Reads the client's lint settings: `lint.select`, `lint.ignore` (string arrays of rule
 // selectors, as mgflint's --select/--ignore), `lint.rules` (object: selector -> off, hint, info,

@@ -6,7 +6,6 @@
 // closing `o` or `xf` to the word that opened the block. Declaration: for names, the first
 // definition of the name (a name redefined later still has one declaration); elsewhere the same
 // answer as definition. Both answer from the document's snapshot through its position index.
-#include <filesystem>
 
 #include "grammar/model/queries.hpp"
 #include "server/features/features.hpp"
@@ -38,8 +37,7 @@ Json answer(Session& session, const Json& params, bool declaration) {
     case analysis::TargetKind::IesPath: {
       const model::IesRecord& ies = m.ies_files[t->index];
       if (!ies.readable) return nullptr;
-      return file_start_location(
-          analysis::path_to_uri(std::filesystem::path(ies.resolved).lexically_normal().string()));
+      return file_start_location(analysis::normalized_path_to_uri(ies.resolved));
     }
     case analysis::TargetKind::TransformClose:
       return location_json(session, snap, m.transforms[t->index].at);

@@ -151,18 +151,8 @@ std::uint32_t transform_at(const model::Model& m, const model::Site& s) {
 std::string transform_text(const model::Model& m, std::uint32_t record) {
   const model::TransformRecord& x = m.transforms[record];
   // Instances: this block's own, times those of every enclosing transform.
-  std::uint64_t total = 1;
   bool saturated = false;
-  for (std::uint32_t r = record; r != model::kNone; r = m.transforms[r].parent) {
-    const std::uint64_t n = m.transforms[r].instances;
-    saturated |= m.transforms[r].saturated;
-    if (n != 0 && total > UINT64_MAX / n) {
-      total = UINT64_MAX;
-      saturated = true;
-    } else {
-      total *= n;
-    }
-  }
+  const std::uint64_t total = model::instances_in_force(m, record, saturated);
   std::string out;
   if (x.array_dims > 0 || total > 1)
     out += fmt::format(

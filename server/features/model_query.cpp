@@ -1,7 +1,5 @@
 #include "server/features/model_query.hpp"
 
-#include <filesystem>
-
 #include "server/dispatch/method_table.hpp"
 #include "server/features/diagnostics.hpp"
 #include "server/protocol/position_encoding.hpp"
@@ -27,7 +25,7 @@ std::string uri_of(const analysis::Snapshot& snapshot, model::FileId file) {
   const model::FileInfo& info = snapshot.model->files[file];
   if (const auto it = snapshot.open_uris.find(info.key); it != snapshot.open_uris.end())
     return it->second;
-  return analysis::path_to_uri(std::filesystem::path(info.path).lexically_normal().string());
+  return analysis::normalized_path_to_uri(info.path);
 }
 
 ClientPosition client_position_in(std::string_view text, const Position& p,
