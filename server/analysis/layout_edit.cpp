@@ -177,7 +177,9 @@ std::optional<LayoutMap> LayoutMap::between(std::string_view base, std::string_v
   map.lines_.reserve(lb.size());
   for (std::size_t i = 0; i < lb.size(); ++i) {
     const ScannedLine &a = lb[i], &b = lc[i];
-    if (a.tokens.size() != b.tokens.size()) return std::nullopt;
+    // A comment line (`#` and a blank) means nothing to the fold: its other words may change.
+    const bool comment = a.tokens[0].text(rb) == "#" && b.tokens[0].text(rc) == "#";
+    if (!comment && a.tokens.size() != b.tokens.size()) return std::nullopt;
     Line line{map.first_line_ + a.line,
               map.first_line_ + b.line,
               map.begin_ + a.start,
@@ -186,7 +188,7 @@ std::optional<LayoutMap> LayoutMap::between(std::string_view base, std::string_v
               b.length,
               {}};
     line.words.reserve(a.tokens.size());
-    for (std::size_t k = 0; k < a.tokens.size(); ++k) {
+    for (std::size_t k = 0; k < (comment ? 1 : a.tokens.size()); ++k) {
       if (a.tokens[k].text(rb) != b.tokens[k].text(rc)) return std::nullopt;
       line.words.push_back({a.tokens[k].column, b.tokens[k].column, a.tokens[k].length});
     }
@@ -278,6 +280,11 @@ std::optional<AnalysisResult> reanalyze_layout(const std::shared_ptr<const Snaps
   std::optional<LayoutMap> map = LayoutMap::between(before_text, input.text, input.changed);
   if (!map) return std::nullopt;
   const std::vector<FileDiagnostics>& before = previous->findings;
+  // A suppression comment typed (or edited) changes what is reported.
+  if (before_text.substr(map->begin(), map->base_end() - map->begin()).find("mgflint") !=
+          std::string_view::npos ||
+      map->current_region().find("mgflint") != std::string_view::npos)
+    return std::nullopt;
   // The one message that quotes line numbers (an overlap names where both blocks opened).
   if (map->line_delta() != 0)
     for (const FileDiagnostics& f : before)

@@ -1,9 +1,10 @@
 // Incremental analysis, first tier: edits that change only the layout of a document.
 //
 // The engine's meaning of a line is a function of its words, its syntax verdict and its line
-// end (ARCHITECTURE "Incremental analysis"). An edit that leaves every word of the lines it
-// touches in place (blanks inserted or removed, lines re-indented, empty lines added or deleted)
-// therefore leaves the model's state unchanged after those lines: the fold would retrace every
+// end (ARCHITECTURE "Incremental analysis"), and a comment line means nothing to it. An edit that
+// leaves every word of the lines it touches in place (blanks inserted or removed, lines
+// re-indented, empty lines added or deleted), or changes only the text of comments, therefore
+// leaves the model's state unchanged after those lines: the fold would retrace every
 // step it took before, only at other columns and lines. So instead of analysing again, the server
 // keeps the earlier model and maps positions through a LayoutMap per edit, re-running only what
 // reads layout: the syntax checks and the trailing-blank rule on the touched lines. Each map
@@ -11,7 +12,8 @@
 // current one), so edits scattered over a large file stay as cheap as the first.
 //
 // The check is conservative. Anything it cannot prove equal sends the edit to a full analysis:
-// a word changed, added or removed; a backslash continuation or a CR in or next to the touched
+// a word changed, added or removed outside a comment (or a comment turned into an entity, or a
+// suppression comment typed); a backslash continuation or a CR in or next to the touched
 // lines; syntax findings that differ (a line now over the reference's length limit); a line count
 // change in a file whose messages quote line numbers; suppression comments anywhere in the file;
 // a configured CR LF line-end style. tests/server/layout_edit_test.cpp proves that what it

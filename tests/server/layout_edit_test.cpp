@@ -46,7 +46,11 @@ TEST(LayoutMap, AcceptsOnlyEditsThatKeepEveryWord) {
       {"words joined", "p 1 2 3\n", "p 12 3\n", false},
       {"word moved to another line", "v a =\np 1 2 3\n", "v a = p\n 1 2 3\n", false},
       {"line split", "p 1 2 3\n", "p 1\n2 3\n", false},
-      {"comment typed", "# a\n", "# ab\n", false},
+      {"comment typed", "# a\n", "# ab c\n", true},
+      {"comment emptied", "# a b\n", "#\n", true},
+      {"comment made an entity", "# p 1 2 3\n", "p 1 2 3\n", false},
+      {"entity commented out", "p 1 2 3\n", "# p 1 2 3\n", false},
+      {"not a comment (#word)", "# a\n", "#a\n", false},
       {"continuation in the edit", "p 1 2 \\\n3\n", "p  1 2 \\\n3\n", false},
       {"continuation into the edit", "p 1 \\\n2 3\n", "p 1 \\\n 2 3\n", false},
       {"CR in the edit", "p 1 2 3\r\n", "p 1  2 3\r\n", false},
@@ -136,8 +140,9 @@ Edit random_edit(const std::string& text, std::mt19937& rng) {
     case 6:
       if (line == end && !last && text[end] == '\n') return {line, 1, ""};  // an empty line removed
       return {line, 0, "  "};
-    default:  // a word changes
-      return {line + (end > line ? rng() % (end - line) : 0), 0, "x"};
+    default:
+      if (text.compare(line, 2, "# ") == 0) return {end, 0, " note"};   // typing in a comment
+      return {line + (end > line ? rng() % (end - line) : 0), 0, "x"};  // a word changes
   }
 }
 
