@@ -132,6 +132,20 @@ async function session(encoding) {
         d2.diagnostics.some((d) => d.code === 'MGF101' && d.range.start.line === 4),
         `${label} diagnostics after two incremental changes`);
 
+  // A layout edit (two blanks before the new line's keyword): the server reuses its model, and
+  // the finding moves with the word.
+  await conn.sendNotification(p.DidChangeTextDocumentNotification.type, {
+    textDocument: { uri, version: 3 },
+    contentChanges: [{ range: { start: { line: 4, character: 0 }, end: { line: 4, character: 0 } }, text: '  ' }],
+  });
+  const d3 = await waitDiagnostics(uri, (d) => d.version === 3);
+  check(d3.diagnostics.some((d) => d.code === 'MGF101' && d.range.start.line === 4 &&
+                                   d.range.start.character === 2) &&
+        d3.diagnostics.length === d2.diagnostics.length, `${label} diagnostics follow a layout edit`);
+  const reuse = await conn.sendRequest('mgf/serverStatus', {});
+  check(reuse.diagnostics.layoutReuses >= 1 && reuse.diagnostics.documents[uri].lastAnalysis === 'layout',
+        `${label} the layout edit reused the model (serverStatus)`);
+
   // JSON-RPC errors; the session goes on after each.
   check(await errorCode(conn.sendRequest('textDocument/hover', { textDocument: { uri }, position: { line: 'x', character: 0 } })) === -32602,
         `${label} wrong parameter type gets InvalidParams`);
@@ -172,9 +186,9 @@ async function session(encoding) {
         `${label} initializationOptions stored`);
   check(status.watchedFiles.registered === true && status.watchedFiles.events === 1,
         `${label} watched-file event received`);
-  check(status.documents.length === 1 && status.documents[0].version === 2, `${label} one open document, version 2`);
+  check(status.documents.length === 1 && status.documents[0].version === 3, `${label} one open document, version 3`);
   // The watched-file event re-analyses the open document.
-  await waitDiagnostics(uri, (d) => d.version === 2 && d !== d2);
+  await waitDiagnostics(uri, (d) => d.version === 3 && d !== d3);
 
   await conn.sendNotification(p.DidCloseTextDocumentNotification.type, { textDocument: { uri } });
   const cleared = await waitDiagnostics(uri, (d) => d.diagnostics.length === 0 && d.version === undefined);
