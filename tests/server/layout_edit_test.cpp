@@ -48,6 +48,8 @@ TEST(LayoutMap, AcceptsOnlyEditsThatKeepEveryWord) {
       {"line split", "p 1 2 3\n", "p 1\n2 3\n", false},
       {"comment typed", "# a\n", "# ab c\n", true},
       {"comment emptied", "# a b\n", "#\n", true},
+      {"comment words appended", "# layout edits\nc red =\n", "# layout edits and more\nc red =\n",
+       true},
       {"comment made an entity", "# p 1 2 3\n", "p 1 2 3\n", false},
       {"entity commented out", "p 1 2 3\n", "# p 1 2 3\n", false},
       {"not a comment (#word)", "# a\n", "#a\n", false},
@@ -270,6 +272,23 @@ TEST(LayoutReuse, ABlankAtALineStartReusesTheModel) {
   const Json after = c.request("mgf/serverStatus", Json::object())["result"]["diagnostics"];
   EXPECT_EQ(after["layoutReuses"], 1);
   EXPECT_EQ(after["documents"][uri]["lastAnalysis"], "full");
+}
+
+TEST(LayoutReuse, TypingInACommentReusesTheModel) {
+  const std::string uri = "file:///nonexistent/comment.mgf";
+  TestClient c;
+  c.initialize(Json::parse(kCapabilities));
+  c.open(uri, "# layout edits\nc red =\n\tcxy 0.6 0.3\n");
+  c.flush();
+  c.notify("textDocument/didChange",
+           {{"textDocument", {{"uri", uri}, {"version", 2}}},
+            {"contentChanges", Json::array({{{"range",
+                                              {{"start", {{"line", 0}, {"character", 14}}},
+                                               {"end", {{"line", 0}, {"character", 14}}}}},
+                                             {"text", " and more"}}})}});
+  c.flush();
+  const Json status = c.request("mgf/serverStatus", Json::object())["result"]["diagnostics"];
+  EXPECT_EQ(status["documents"][uri]["lastAnalysis"], "layout");
 }
 
 TEST(LayoutReuse, EqualsAFullAnalysisOnTheExamples) {
