@@ -25,6 +25,12 @@ void IncluderIndex::set_roots(std::vector<std::string> roots) {
   built_ = false;
 }
 
+void IncluderIndex::set_include_path(std::vector<std::string> directories) {
+  if (directories == include_path_) return;
+  include_path_ = std::move(directories);
+  built_ = false;
+}
+
 void IncluderIndex::scan_file(const std::string& path) {
   lint::SourceFile file;  // mapped, not copied
   std::string error;
@@ -38,11 +44,20 @@ void IncluderIndex::scan_file(const std::string& path) {
   while (scanner.next(line)) {
     if (line.tokens.size() < 2 || line.tokens[0].text(text) != "i") continue;
     const std::string written(line.tokens[1].text(text));
-    // Resolved as the model first resolves it: absolute, or relative to the including file
-    // (the `includePath` fallback is not consulted here).
-    const std::string resolved = !written.empty() && written[0] == '/'
-                                     ? written
-                                     : std::string(model::directory_of(path)) + written;
+    // Resolved as the model resolves it: absolute, or relative to the including file, or else
+    // in the first include-path directory that has it.
+    std::string resolved = !written.empty() && written[0] == '/'
+                               ? written
+                               : std::string(model::directory_of(path)) + written;
+    if (written[0] != '/' && !include_path_.empty()) {
+      std::error_code ec;
+      if (!fs::exists(resolved, ec))
+        for (const std::string& dir : include_path_)
+          if (const std::string there = (fs::path(dir) / written).string(); fs::exists(there, ec)) {
+            resolved = there;
+            break;
+          }
+    }
     auto& list = includers_[lint::DiskFileSource::key_for(resolved)];
     if (std::find(list.begin(), list.end(), includer) == list.end()) list.push_back(includer);
   }

@@ -28,6 +28,9 @@ class IncluderIndex {
 
   // Roots are directories (workspace folders); none means no index (every answer is nullopt).
   void set_roots(std::vector<std::string> roots);
+  // Directories searched, in order, for a relative `i` path not found beside the including file
+  // (the client's `includePath`, as the model resolves includes). A change rescans.
+  void set_include_path(std::vector<std::string> directories);
   // Forget what was read; the next question rescans.
   void invalidate() { built_ = false; }
 
@@ -47,6 +50,7 @@ class IncluderIndex {
   void scan_file(const std::string& path);
 
   std::vector<std::string> roots_;
+  std::vector<std::string> include_path_;
   bool built_ = false;
   std::map<std::string, std::vector<std::string>> includers_;  // included key -> includer keys
   std::size_t files_read_ = 0;

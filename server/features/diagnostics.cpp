@@ -170,6 +170,8 @@ void DiagnosticsScheduler::configure(const Json& settings) {
   rule_url_ = url && url->is_string() ? url->get<std::string>() : std::string();
   std::vector<std::string> problems;
   client_settings_ = analysis::client_settings_from(settings, problems);
+  includers_.set_include_path(
+      client_settings_.paths.include_path.value_or(std::vector<std::string>{}));
   const Json* on = member(settings, "includerContext");
   includer_context_ = !on || !on->is_boolean() || on->get<bool>();
   contexts_.clear();

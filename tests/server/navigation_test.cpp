@@ -416,6 +416,22 @@ TEST_F(IncluderContext, AloneWithoutAWorkspaceOrWhenTurnedOff) {
   EXPECT_EQ(codes(off, room_uri_), std::vector<std::string>{"MGF203"});
 }
 
+TEST_F(IncluderContext, IncludesFoundThroughTheIncludePathCount) {
+  // scene2 includes `room.mgf`, which is not beside it but in an include-path directory.
+  fs::create_directories(dir_ / "scenes");
+  std::ofstream(dir_ / "scenes" / "scene2.mgf") << "m wall =\n\trd 0.5\ni room.mgf\n";
+  fs::remove(dir_ / "scene.mgf");
+  TestClient c;
+  c.initialize(Json::object(), {{"includePath", Json::array({(dir_ / "parts").string()})}},
+               root_uri_);
+  c.open(room_uri_, kRoom);
+  c.flush();
+  EXPECT_EQ(codes(c, room_uri_), std::vector<std::string>{});
+  const Json status = c.request("mgf/serverStatus", Json::object())["result"];
+  EXPECT_EQ(status["diagnostics"]["documents"][room_uri_]["context"],
+            (dir_ / "scenes" / "scene2.mgf").string());
+}
+
 TEST_F(IncluderContext, AConfiguredContextWins) {
   std::ofstream(dir_ / "other.mgf") << "m wall =\n\trd 0.25\ni parts/room.mgf -t 0 0 5\n";
   TestClient c;
