@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <filesystem>
 #include <map>
 
@@ -144,6 +145,19 @@ Range Snapshot::to_current(model::FileId file, const Range& r) const {
   return {to_current(file, r.start), to_current(file, r.end)};
 }
 
+Snapshot::DiskStamp Snapshot::stamp(const std::string& path) {
+  DiskStamp out{path, -1, 0};
+  std::error_code ec;
+  const auto time = fs::last_write_time(path, ec);
+  if (ec) return out;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return out;
+  out.modified =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(time.time_since_epoch()).count();
+  out.size = size;
+  return out;
+}
+
 std::uint32_t Snapshot::to_model_offset(std::uint32_t document_offset) const {
   std::uint32_t offset = document_offset;
   for (auto map = layouts.rbegin(); map != layouts.rend(); ++map)
@@ -249,11 +263,23 @@ void note_document_settings(const lint::FileFindings& f, Snapshot& snapshot) {
   snapshot.document_line_ends = f.line_ends;
 }
 
-// Ends an analysis: the source stops consulting open documents and moves into the snapshot.
+// Ends an analysis: the source stops consulting open documents and moves into the snapshot,
+// and what the analysis read from disk is stamped.
 void keep_source(std::shared_ptr<OverlaySource> source, Snapshot& snapshot) {
   source->seal();
   for (auto& [key, uri] : source->uris()) snapshot.open_uris.emplace(key, std::move(uri));
   snapshot.files = std::move(source);
+  if (!snapshot.config_path.empty())
+    snapshot.disk_inputs.push_back(Snapshot::stamp(snapshot.config_path));
+  if (!snapshot.model) return;
+  for (const model::FileInfo& f : snapshot.model->files)
+    if (!snapshot.open_uris.count(f.key)) snapshot.disk_inputs.push_back(Snapshot::stamp(f.key));
+  for (const model::IesRecord& ies : snapshot.model->ies_files)
+    snapshot.disk_inputs.push_back(Snapshot::stamp(ies.resolved));
+  // An include that was missing counts too: it may appear.
+  for (const model::IncludeRecord& inc : snapshot.model->includes)
+    if (inc.to == model::kNone && !inc.resolved.empty())
+      snapshot.disk_inputs.push_back(Snapshot::stamp(inc.resolved));
 }
 
 // The document analysed as included by `input.context_path`, or nullopt when that cannot be done

@@ -77,6 +77,17 @@ struct Snapshot {
   lint::RuleTable document_rules = lint::RuleTable::defaults();
   bool document_suppressions = false;
   lint::LineEnds document_line_ends = lint::LineEnds::Any;
+  // The files the analysis read from disk (includes, preloads, photometry, the configuration
+  // file) as they were then: a reuse requires every one unchanged, so it stays right in clients
+  // that do not report watched files.
+  struct DiskStamp {
+    std::string path;
+    std::int64_t modified = -1;  // nanoseconds since the file clock's epoch; -1: unreadable
+    std::uintmax_t size = 0;
+    friend bool operator==(const DiskStamp&, const DiskStamp&) = default;
+  };
+  std::vector<DiskStamp> disk_inputs;
+  static DiskStamp stamp(const std::string& path);
 
   bool reused() const { return !layouts.empty(); }
   // Model positions in `file` as positions of `text`, and back (the identity unless the model

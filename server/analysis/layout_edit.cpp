@@ -275,6 +275,9 @@ std::optional<AnalysisResult> reanalyze_layout(const std::shared_ptr<const Snaps
     return std::nullopt;
   const model::Model& m = *previous->model;
   if (previous->document_file >= m.files.size()) return std::nullopt;
+  // Nothing the analysis read from disk may have changed (a client may not report it).
+  for (const Snapshot::DiskStamp& was : previous->disk_inputs)
+    if (Snapshot::stamp(was.path) != was) return std::nullopt;
   const model::FileInfo& file = m.files[previous->document_file];
   const std::string_view before_text = *previous->text;
   std::optional<LayoutMap> map = LayoutMap::between(before_text, input.text, input.changed);
@@ -372,6 +375,7 @@ std::optional<AnalysisResult> reanalyze_layout(const std::shared_ptr<const Snaps
   snapshot->document_rules = previous->document_rules;
   snapshot->document_suppressions = previous->document_suppressions;
   snapshot->document_line_ends = previous->document_line_ends;
+  snapshot->disk_inputs = previous->disk_inputs;
   result.snapshot = std::move(snapshot);
   return result;
 }

@@ -8,8 +8,10 @@
 #include "server/analysis/layout_edit.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <random>
 
 #include "tests/server/lsp_test_client.hpp"
@@ -289,6 +291,42 @@ TEST(LayoutReuse, TypingInACommentReusesTheModel) {
   c.flush();
   const Json status = c.request("mgf/serverStatus", Json::object())["result"]["diagnostics"];
   EXPECT_EQ(status["documents"][uri]["lastAnalysis"], "layout");
+}
+
+TEST(LayoutReuse, AFileReadFromDiskThatChangedMeansAFullAnalysis) {
+  // No watched-file events here (as from a client that does not send them): the reuse itself
+  // notices that the included file changed.
+  const fs::path dir = fs::temp_directory_path() / ("mgfls_layout_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "lib.mgf") << "v a =\n\tp 0 0 0\n";
+  const std::string uri = analysis::path_to_uri((dir / "scene.mgf").string());
+  TestClient c;
+  c.initialize(Json::parse(kCapabilities));
+  c.open(uri, "i lib.mgf\nsph a 1\nsph b 1\n");
+  c.flush();
+  const auto edit = [&](int version) {
+    c.notify("textDocument/didChange",
+             {{"textDocument", {{"uri", uri}, {"version", version}}},
+              {"contentChanges", Json::array({{{"range",
+                                                {{"start", {{"line", 1}, {"character", 0}}},
+                                                 {"end", {{"line", 1}, {"character", 0}}}}},
+                                               {"text", " "}}})}});
+    c.flush();
+    return c.request("mgf/serverStatus",
+                     Json::object())["result"]["diagnostics"]["documents"][uri]["lastAnalysis"];
+  };
+  const auto undefined_b = [&] {
+    const Json published = c.last_diagnostics(uri);  // named: the loop refers into it
+    for (const Json& d : published["diagnostics"])
+      if (d["code"] == "MGF201" && d["range"]["start"]["line"] == 2) return true;
+    return false;
+  };
+  EXPECT_TRUE(undefined_b());
+  EXPECT_EQ(edit(2), "layout");
+  std::ofstream(dir / "lib.mgf") << "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\n";
+  EXPECT_EQ(edit(3), "full");
+  EXPECT_FALSE(undefined_b()) << "the new definition in the included file counts";
+  fs::remove_all(dir);
 }
 
 TEST(LayoutReuse, EqualsAFullAnalysisOnTheExamples) {
