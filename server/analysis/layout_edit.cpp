@@ -259,10 +259,6 @@ Range LayoutMap::to_current(const Range& r) const {
   return {map(r.start, true), map(r.end, true)};
 }
 
-Position LayoutMap::to_base(const Position& p) const {
-  return map(p, false);
-}
-
 std::uint32_t LayoutMap::to_base_offset(std::uint32_t current_offset) const {
   return map({0, 0, current_offset}, false).offset;
 }

@@ -52,7 +52,6 @@ class LayoutMap {
   // the end of a line stays the end of the line.
   Position to_current(const Position& p) const;
   Range to_current(const Range& r) const;
-  Position to_base(const Position& p) const;
   std::uint32_t to_base_offset(std::uint32_t current_offset) const;
 
   // The touched lines: [begin, base_end) of the base and [begin, current_end) of the current
