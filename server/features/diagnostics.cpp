@@ -318,7 +318,6 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st) {
   const auto took = Clock::now() - started;
   ++analyses_;
   if (reused) ++layout_reuses_;
-  st.last_reused = reused;
   st.debounce.record(took);
   st.last_analysis_ms = std::chrono::duration<double, std::milli>(took).count();
   if (stale()) {
@@ -379,7 +378,7 @@ Json DiagnosticsScheduler::status() const {
         {"lastAnalysisMs", st.last_analysis_ms},
         {"debounceMs", std::chrono::duration<double, std::milli>(st.debounce.delay()).count()},
         {"context", st.snapshot ? Json(st.snapshot->includer) : Json(nullptr)},
-        {"lastAnalysis", st.snapshot ? Json(st.last_reused ? "layout" : "full") : Json(nullptr)}};
+        {"lastAnalysis", st.snapshot ? Json(st.snapshot->reused() ? "layout" : "full") : Json(nullptr)}};
   return {{"analyses", analyses_},
           {"layoutReuses", layout_reuses_},
           {"droppedStale", dropped_stale_},

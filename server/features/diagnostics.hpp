@@ -109,7 +109,6 @@ class DiagnosticsScheduler {
     // opened, settings or watched files changed, a file it reads was edited): the next analysis
     // must be full. Otherwise a layout-only edit reuses the last one (layout_edit.hpp).
     bool full_needed = true;
-    bool last_reused = false;  // the last analysis was such a reuse
   };
   // The file to analyse the document at `path` through, or "" for the document alone.
   std::string context_for(const std::string& path);
