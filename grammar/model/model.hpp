@@ -24,6 +24,7 @@
 #include "grammar/diagnostic.hpp"
 #include "grammar/entities.hpp"
 #include "grammar/geometry/transform.hpp"
+#include "grammar/model/chunked_vector.hpp"
 #include "grammar/model/file_source.hpp"
 
 namespace mgf::model {
@@ -220,7 +221,7 @@ struct Model {
   std::vector<Color> colors;
   std::vector<MaterialValue> materials;
   std::vector<VertexValue> vertices;
-  std::vector<Reference> references;  // in reading order; empty unless recorded
+  ChunkedVector<Reference> references;  // in reading order; empty unless recorded
   std::vector<ObjectNode> objects;
   std::vector<TransformRecord> transforms;
   std::vector<IncludeRecord> includes;

@@ -72,10 +72,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       require(!d.message.empty());
     }
   // Queries at a few positions, including a stopped analysis.
-  for (const model::Reference& r : a.references) {
-    (void)model::definition_of(a, r);
-    (void)model::declaration_of(a, r);
-    if (&r - a.references.data() > 16) break;
+  for (std::size_t i = 0; i < a.references.size() && i <= 16; ++i) {
+    (void)model::definition_of(a, a.references[i]);
+    (void)model::declaration_of(a, a.references[i]);
   }
   const model::Model stopped =
       model::analyze_until("main.mgf", main_text, files, with_replay, "main.mgf",
