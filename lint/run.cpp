@@ -99,9 +99,10 @@ class CostEstimator {
           cost = saturating_add(cost, of_file(word[0] == '/' ? word : dir + word, depth + 1));
         }
       }
-      const std::size_t nl = text.find_first_of("\n\r", i);
-      if (nl == std::string_view::npos) break;
-      i = nl + 1;
+      // A plain loop: find_first_of("\n\r") calls memchr once per byte of the text, which
+      // made this estimate a third of the time of a single large input.
+      while (i < text.size() && text[i] != '\n' && text[i] != '\r') ++i;
+      ++i;
     }
     return cost;
   }
@@ -147,6 +148,7 @@ std::vector<std::size_t> open_inputs(const std::vector<InputFile>& inputs, DiskF
     sources[i] = std::move(source);
     order.push_back(i);
   }
+  if (order.size() < 2) return order;  // nothing to schedule
   std::vector<std::uint64_t> cost(inputs.size(), 0);
   CostEstimator estimate(disk);
   for (std::size_t i : order)
