@@ -1465,6 +1465,8 @@ class Interpreter {
       if (n > 0) sizes_.push_back(static_cast<std::uint32_t>(n));
       contour_.clear();
     };
+    for (std::size_t i = 1; i < t.size(); ++i)
+      table(NameKind::Vertex).prefetch(hash_name(word(f, t[i])));
     for (std::size_t i = 1; i < t.size(); ++i) {
       if (holes && word(f, t[i]).starts_with('-')) {
         check_contour();

@@ -60,6 +60,13 @@ class NameTable {
     }
   }
 
+  // Starts loading the slot where a lookup of `hash` begins, so that several lookups issued
+  // together (the vertices of a face) wait for memory once rather than one after another.
+  void prefetch(std::uint64_t hash) const {
+    if (!slots_.empty())
+      __builtin_prefetch(&slots_[static_cast<std::uint32_t>(hash >> 32) >> shift_]);
+  }
+
   // Adds `index` under the name whose hash is `hash`; the caller has checked that the name is
   // absent. `key_of` is as for find().
   void insert(std::uint64_t hash, std::uint32_t index) {
