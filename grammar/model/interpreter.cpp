@@ -716,7 +716,20 @@ class Interpreter {
   }
 
   void note_reference(FileId f, const Token& t, NameKind k, Role role, std::uint32_t version) {
-    if (options_.record_references) m_.references.push_back({site(f, t), k, role, version});
+    // Lines longer than the packed fields allow are never interpreted (see Reference).
+    if (!options_.record_references || t.column > Reference::kMaxColumn ||
+        t.length > Reference::kMaxLength)
+      return;
+    Reference r;
+    r.file = f;
+    r.offset = t.offset;
+    r.line = t.line;
+    r.version = version;
+    r.column = t.column;
+    r.length = t.length;
+    r.role = role;
+    r.kind = k;
+    m_.references.push_back(r);
   }
 
   void use(std::uint32_t version) {

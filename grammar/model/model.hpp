@@ -142,12 +142,26 @@ enum class Role : std::uint8_t {
   Geometry,  // a vertex of f, fh, sph, cyl, cone, prism, ring, torus
 };
 
+// A use or definition of a name. The model keeps one per name word read (millions in a
+// converter-style mesh), so it is packed into 20 bytes: the column and the length fit in a few
+// bits because the model only interprets logical lines of at most 4096 bytes (longer ones are
+// MGF107 errors), and the word lies inside its line.
 struct Reference {
-  Site at;
-  NameKind kind;
-  Role role;
-  std::uint32_t version;  // what it binds to; kNone if undefined
+  static constexpr std::uint32_t kMaxColumn = (1u << 14) - 1;
+  static constexpr std::uint32_t kMaxLength = (1u << 13) - 1;
+
+  FileId file = kNone;
+  std::uint32_t offset = 0;
+  std::uint32_t line = 0;
+  std::uint32_t version = kNone;  // what it binds to (an unknown version when undefined)
+  std::uint32_t column : 14 = 0;
+  std::uint32_t length : 13 = 0;
+  Role role : 3 = Role::Define;
+  NameKind kind : 2 = NameKind::Vertex;
+
+  Site at() const { return {file, offset, line, column, length}; }
 };
+static_assert(sizeof(Reference) == 20);
 
 struct ObjectNode {
   std::string_view name;

@@ -13,10 +13,10 @@ FileId file_of(const Model& m, std::string_view path) {
 
 const Reference* reference_at(const Model& m, FileId file, std::uint32_t offset) {
   for (const Reference& r : m.references)
-    if (r.at.file == file && r.at.offset <= offset && offset < r.at.offset + r.at.length) return &r;
+    if (r.file == file && r.offset <= offset && offset < r.offset + r.length) return &r;
   // A cursor just after the word (as editors place it at the end of a name) counts too.
   for (const Reference& r : m.references)
-    if (r.at.file == file && offset == r.at.offset + r.at.length) return &r;
+    if (r.file == file && offset == r.offset + r.length) return &r;
   return nullptr;
 }
 
@@ -37,10 +37,10 @@ std::optional<Site> declaration_of(const Model& m, const Reference& r) {
 std::vector<const Reference*> references_to(const Model& m, const Reference& r,
                                             bool with_definitions) {
   std::vector<const Reference*> out;
-  const std::string_view name = m.files[r.at.file].text.substr(r.at.offset, r.at.length);
+  const std::string_view name = m.files[r.file].text.substr(r.offset, r.length);
   for (const Reference& x : m.references) {
     if (x.kind != r.kind || (!with_definitions && x.role == Role::Define)) continue;
-    if (m.files[x.at.file].text.substr(x.at.offset, x.at.length) == name) out.push_back(&x);
+    if (m.files[x.file].text.substr(x.offset, x.length) == name) out.push_back(&x);
   }
   return out;
 }

@@ -20,7 +20,7 @@ PositionIndex::PositionIndex(const model::Model& m) {
       targets_.push_back({s.file, s.offset, s.length, kind, static_cast<std::uint32_t>(index)});
   };
   for (std::size_t i = 0; i < m.references.size(); ++i)
-    add(m.references[i].at, TargetKind::Name, i);
+    add(m.references[i].at(), TargetKind::Name, i);
   for (std::size_t i = 0; i < m.includes.size(); ++i)
     add(m.includes[i].at, TargetKind::IncludePath, i);
   for (std::size_t i = 0; i < m.ies_files.size(); ++i)

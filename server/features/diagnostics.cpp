@@ -378,7 +378,8 @@ Json DiagnosticsScheduler::status() const {
         {"lastAnalysisMs", st.last_analysis_ms},
         {"debounceMs", std::chrono::duration<double, std::milli>(st.debounce.delay()).count()},
         {"context", st.snapshot ? Json(st.snapshot->includer) : Json(nullptr)},
-        {"lastAnalysis", st.snapshot ? Json(st.snapshot->reused() ? "layout" : "full") : Json(nullptr)}};
+        {"lastAnalysis",
+         st.snapshot ? Json(st.snapshot->reused() ? "layout" : "full") : Json(nullptr)}};
   return {{"analyses", analyses_},
           {"layoutReuses", layout_reuses_},
           {"droppedStale", dropped_stale_},

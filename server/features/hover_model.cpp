@@ -183,7 +183,7 @@ std::string transform_text(const model::Model& m, std::uint32_t record) {
 
 std::optional<std::string> name_hover(const DocumentModel& dm, const model::Reference& r) {
   const model::Model& m = dm.model();
-  const std::string_view name = m.files[r.at.file].text.substr(r.at.offset, r.at.length);
+  const std::string_view name = m.files[r.file].text.substr(r.offset, r.length);
   const std::string head = fmt::format("**`{}`** — {}", name, model::kind_noun(r.kind));
   if (r.version == model::kNone || m.versions[r.version].unknown)
     return head + ", not defined at this line";
@@ -210,7 +210,7 @@ std::optional<std::string> name_hover(const DocumentModel& dm, const model::Refe
           "\n\n(values as finally set: the version changes after some uses, and the file is "
           "too large to replay up to this line for a hover)";
     } else {
-      stopped = model_before(dm, r.at.offset);
+      stopped = model_before(dm, r.offset);
       const std::uint32_t bound = model::binding_of(*stopped, r.kind, name);
       if (bound == model::kNone || stopped->versions[bound].unknown) return out;
       values = &*stopped;
@@ -237,7 +237,7 @@ std::optional<std::string> name_hover(const DocumentModel& dm, const model::Refe
       }
       const std::uint32_t in_force = !(r.role == model::Role::Geometry) ? model::kNone
                                      : stopped                          ? stopped->current_transform
-                                                                        : transform_at(m, r.at);
+                                                                        : transform_at(m, r.at());
       if (in_force != model::kNone) {
         const model::TransformRecord& x = values->transforms[in_force];
         if (x.context && x.context->world().valid()) {
@@ -296,7 +296,7 @@ std::optional<HoverInfo> model_hover(const DocumentModel& dm, std::uint32_t offs
     case TargetKind::Name: {
       const model::Reference& r = m.references[t->index];
       md = name_hover(dm, r);
-      word = r.at.range();
+      word = r.at().range();
       break;
     }
     case TargetKind::IncludePath:

@@ -29,8 +29,8 @@ void register_references(MethodTable& table, Session& session) {
         std::set<std::tuple<model::FileId, std::uint32_t>> seen;
         for (const model::Reference* r :
              model::references_to(m, m.references[t->index], with_definitions))
-          if (seen.emplace(r->at.file, r->at.offset).second)
-            out.push_back(location_json(session, *dm.snapshot, r->at));
+          if (seen.emplace(r->file, r->offset).second)
+            out.push_back(location_json(session, *dm.snapshot, r->at()));
         return out;
       },
       [](Json& caps) { caps["referencesProvider"] = true; });

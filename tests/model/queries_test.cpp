@@ -45,8 +45,32 @@ TEST(Queries, CursorAtTheEndOfAWord) {
   const Model m = s.analyze();
   const Reference* r = reference_at(m, 0, offset_of(kText, "f a b c") + 3);  // just after `a`
   ASSERT_NE(r, nullptr);
-  EXPECT_EQ(m.files[0].text.substr(r->at.offset, r->at.length), "a");
+  EXPECT_EQ(m.files[0].text.substr(r->offset, r->length), "a");
   EXPECT_EQ(reference_at(m, 0, offset_of(kText, "\tp 0 0 0")), nullptr);
+}
+
+// References are packed (the column and length in a few bits): the longest lines the model
+// interprets keep their exact positions, and longer lines are errors it does not interpret.
+TEST(Queries, ReferencesOnTheLongestInterpretedLinesKeepTheirPositions) {
+  const std::string pad(4080, ' ');
+  const std::string name(3, 'w');
+  const std::string text = "v " + name + " =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\n" +
+                           pad + "f " + name + " b c\n" + std::string(5000, ' ') + "f b " + name +
+                           " c\n";
+  Scene s(text);
+  const Model m = s.analyze();
+  const std::uint32_t at = offset_of(text, "f " + name) + 2;
+  const Reference* r = reference_at(m, 0, at);
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(r->at().line, 6u);
+  EXPECT_EQ(r->at().column, 4082u);
+  EXPECT_EQ(r->at().offset, at);
+  EXPECT_EQ(r->at().length, 3u);
+  EXPECT_EQ(r->role, Role::Geometry);
+  EXPECT_EQ(r->kind, NameKind::Vertex);
+  EXPECT_EQ(definition_of(m, *r)->line, 0u);
+  // The 5,000-byte line is MGF107 and not interpreted: no reference on it.
+  EXPECT_EQ(reference_at(m, 0, offset_of(text, "f b " + name) + 4), nullptr);
 }
 
 TEST(Queries, TemplatesAndSelectsAreReferences) {
