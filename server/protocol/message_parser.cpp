@@ -66,85 +66,128 @@ const char* find_close(const char* p, const char* end) {
   return nullptr;
 }
 
-// Decodes the content [p, end) of a string literal into `out`. Returns false when anything in it
-// is not plainly valid (the caller then falls back to nlohmann, which reports the error).
-bool decode_string(const char* p, const char* end, std::string& out) {
-  out.resize(static_cast<std::size_t>(end - p));  // decoded text is never longer
-  char* o = out.data();
+// Decodes the content [p, end) of a string literal to `o`, which may be `p` itself (decoding in
+// place: the decoded text is never longer, so writing never overtakes reading). Returns the end
+// of the output, or null when anything in it is not plainly valid (the caller then falls back to
+// nlohmann, which reports the error). With Write false it only validates and writes nothing.
+template <bool Write>
+char* decode_into(const char* p, const char* end, char* o) {
   const auto* u = reinterpret_cast<const unsigned char*>(p);
   const auto* uend = reinterpret_cast<const unsigned char*>(end);
+  const auto put = [&o](char c) {
+    if constexpr (Write) *o = c;
+    ++o;
+  };
   while (u < uend) {
     // Plain ASCII runs: the bulk of any document.
     const unsigned char* run = u;
     while (u < uend && *u >= 0x20 && *u < 0x80 && *u != '"' && *u != '\\') ++u;
-    std::memcpy(o, run, static_cast<std::size_t>(u - run));
+    if constexpr (Write) std::memmove(o, run, static_cast<std::size_t>(u - run));
     o += u - run;
     if (u == uend) break;
     const unsigned char c = *u;
-    if (c < 0x20 || c == '"') return false;
+    if (c < 0x20 || c == '"') return nullptr;
     if (c >= 0x80) {
       const std::size_t n = utf8::sequence_length(
           std::string_view(reinterpret_cast<const char*>(u), static_cast<std::size_t>(uend - u)),
           0);
-      if (n == 0) return false;
-      std::memcpy(o, u, n);
+      if (n == 0) return nullptr;
+      if constexpr (Write) std::memmove(o, u, n);
       o += n;
       u += n;
       continue;
     }
     // An escape.
-    if (uend - u < 2) return false;
+    if (uend - u < 2) return nullptr;
     const char e = static_cast<char>(u[1]);
     u += 2;
     switch (e) {
       case '"':
-        *o++ = '"';
+        put('"');
         break;
       case '\\':
-        *o++ = '\\';
+        put('\\');
         break;
       case '/':
-        *o++ = '/';
+        put('/');
         break;
       case 'b':
-        *o++ = '\b';
+        put('\b');
         break;
       case 'f':
-        *o++ = '\f';
+        put('\f');
         break;
       case 'n':
-        *o++ = '\n';
+        put('\n');
         break;
       case 'r':
-        *o++ = '\r';
+        put('\r');
         break;
       case 't':
-        *o++ = '\t';
+        put('\t');
         break;
       case 'u': {
         unsigned cp;
-        if (!read_hex4(reinterpret_cast<const char*>(u), end, cp)) return false;
+        if (!read_hex4(reinterpret_cast<const char*>(u), end, cp)) return nullptr;
         u += 4;
         if (cp >= 0xd800 && cp <= 0xdbff) {
           unsigned low;
           if (uend - u < 6 || u[0] != '\\' || u[1] != 'u' ||
               !read_hex4(reinterpret_cast<const char*>(u + 2), end, low) || low < 0xdc00 ||
               low > 0xdfff)
-            return false;
+            return nullptr;
           u += 6;
           cp = 0x10000 + ((cp - 0xd800) << 10) + (low - 0xdc00);
         } else if (cp >= 0xdc00 && cp <= 0xdfff) {
-          return false;
+          return nullptr;
         }
-        o = put_utf8(o, cp);
+        char bytes[4];
+        const char* last = put_utf8(bytes, cp);
+        for (const char* b = bytes; b < last; ++b) put(*b);
         break;
       }
       default:
-        return false;
+        return nullptr;
     }
   }
+  return o;
+}
+
+// Decodes into a new string; false when the content is not plainly valid.
+bool decode_string(const char* p, const char* end, std::string& out) {
+  out.resize(static_cast<std::size_t>(end - p));  // decoded text is never longer
+  char* o = decode_into<true>(p, end, out.data());
+  if (!o) return false;
   out.resize(static_cast<std::size_t>(o - out.data()));
   return true;
+}
+
+bool is_placeholder(const std::string& s) {
+  return s.size() > kPlaceholderDecoded.size() &&
+         s.compare(0, kPlaceholderDecoded.size(), kPlaceholderDecoded) == 0;
+}
+
+// How many values in `j` look like placeholders, or SIZE_MAX when a key does. Every long literal
+// became a placeholder; when none of them is a key and the values hold exactly as many as were
+// made, each is one of ours (an escaped lookalike in the body would add one).
+std::size_t count_placeholders(const Json& j) {
+  if (j.is_string()) return is_placeholder(j.get_ref<const std::string&>());
+  std::size_t n = 0;
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (is_placeholder(it.key())) return SIZE_MAX;
+      const std::size_t inner = count_placeholders(it.value());
+      if (inner == SIZE_MAX) return SIZE_MAX;
+      n += inner;
+    }
+  } else if (j.is_array()) {
+    for (const auto& element : j) {
+      const std::size_t inner = count_placeholders(element);
+      if (inner == SIZE_MAX) return SIZE_MAX;
+      n += inner;
+    }
+  }
+  return n;
 }
 
 // Replaces placeholder strings by the decoded long strings; returns how many it replaced.
@@ -152,8 +195,7 @@ std::size_t substitute(Json& j, std::vector<std::string>& strings) {
   std::size_t n = 0;
   if (j.is_string()) {
     std::string& s = j.get_ref<std::string&>();
-    if (s.size() > kPlaceholderDecoded.size() &&
-        s.compare(0, kPlaceholderDecoded.size(), kPlaceholderDecoded) == 0) {
+    if (is_placeholder(s)) {
       std::size_t index = strings.size();
       const char* digits = s.data() + kPlaceholderDecoded.size();
       const auto [last, ec] = std::from_chars(digits, s.data() + s.size(), index);
@@ -173,9 +215,14 @@ std::size_t substitute(Json& j, std::vector<std::string>& strings) {
 Json parse_message(std::string body) {
   if (body.size() < kLongStringBytes || body.find(kPlaceholder) != std::string::npos)
     return Json::parse(body, nullptr, false);
+  // The first long string (a document's text, as a rule the only one) is decoded in place, and
+  // the body's buffer becomes that string: a 100 MB didOpen then needs no second 100 MB buffer.
+  // In place destroys the body, which the fallbacks need, so it happens last, after the string
+  // has been validated, the rest parsed and the placeholders counted.
   std::string rest;
-  std::vector<std::string> strings;
-  std::string decoded;
+  std::vector<std::string> strings(1);
+  const char* in_place = nullptr;  // content of the first long string
+  const char* in_place_end = nullptr;
   const char* const begin = body.data();
   const char* const end = begin + body.size();
   const char* copied = begin;
@@ -185,26 +232,38 @@ Json parse_message(std::string body) {
     const char* close = find_close(p + 1, end);
     if (!close) return Json::parse(body, nullptr, false);
     if (static_cast<std::size_t>(close - p - 1) >= kLongStringBytes) {
-      if (!decode_string(p + 1, close, decoded)) return Json::parse(body, nullptr, false);
+      if (!in_place) {
+        if (!decode_into<false>(p + 1, close, nullptr)) return Json::parse(body, nullptr, false);
+        in_place = p + 1;
+        in_place_end = close;
+      } else {
+        std::string decoded;
+        if (!decode_string(p + 1, close, decoded)) return Json::parse(body, nullptr, false);
+        strings.push_back(std::move(decoded));
+      }
       rest.append(copied, p);
       rest += '"';
       rest += kPlaceholder;
-      rest += std::to_string(strings.size());
+      rest += std::to_string(strings.size() - 1);  // the in-place one is 0
       rest += '"';
       copied = close + 1;
-      strings.push_back(std::move(decoded));
-      decoded = std::string();
     }
     p = close + 1;
   }
-  if (strings.empty()) return Json::parse(body, nullptr, false);
+  if (!in_place) return Json::parse(body, nullptr, false);
   rest.append(copied, end);
   Json j = Json::parse(rest, nullptr, false);
   if (j.is_discarded()) return j;
-  const std::size_t expected = strings.size();
   // A long object key is not substituted (keys are not values): then the count differs, and the
   // answer must not depend on the fast path.
-  if (substitute(j, strings) != expected) return Json::parse(body, nullptr, false);
+  if (count_placeholders(j) != strings.size()) return Json::parse(body, nullptr, false);
+  const std::size_t offset = static_cast<std::size_t>(in_place - begin);
+  char* const o = decode_into<true>(in_place, in_place_end, body.data() + offset);
+  const std::size_t length = static_cast<std::size_t>(o - (body.data() + offset));
+  body.erase(0, offset);
+  body.resize(length);
+  strings[0] = std::move(body);
+  substitute(j, strings);
   ++fast_paths;
   return j;
 }

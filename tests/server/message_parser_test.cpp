@@ -73,6 +73,23 @@ TEST(MessageParser, LongKeysAndPlaceholderLookalikesTakeTheSlowPath) {
   expect_same(R"({"a":")" + a + R"(","b":"\u0000mgfls-long-string-0"})");
   expect_same(R"({"a":")" + a + R"(","b":"\u0000\u006dgfls-long-string-0"})");
   expect_same(R"({"a":")" + a + R"(","b":"\u0000mgfls-long-string-x"})");
+  // A long key and a lookalike value together: as many lookalikes as long values.
+  expect_same(R"({")" + a + R"(":1,"b":"\u0000\u006dgfls-long-string-0","c":")" + a + R"("})");
+  expect_same(R"({"c":")" + a + R"(",")" + a + R"(":"\u0000\u006dgfls-long-string-1"})");
+}
+
+TEST(MessageParser, TheFirstLongStringIsDecodedInPlace) {
+  // Long strings with escapes first, last and in the middle of the body, several per body.
+  const std::string a = long_text(6000, "p 1 2 3\\n\\t"), b = long_text(4500, "\\u00e9\\\\ ");
+  for (const std::string& body : {
+           R"({"text":")" + a + R"("})",
+           R"([")" + a + R"(",")" + b + R"(",")" + a + R"("])",
+           R"({"x":{"y":[1,")" + b + R"("]},"z":")" + a + R"(","w":"short"})",
+       }) {
+    const std::size_t before = parse_message_fast_paths();
+    expect_same(body);
+    EXPECT_EQ(parse_message_fast_paths(), before + 1) << body.substr(0, 40);
+  }
 }
 
 TEST(MessageParser, RandomDocumentsRoundTrip) {
