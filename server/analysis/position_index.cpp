@@ -10,17 +10,50 @@ bool before(const Target& a, const Target& b) {
   return std::tie(a.file, a.offset) < std::tie(b.file, b.offset);
 }
 
+// The last element starting at or before `offset` in `file` whose word contains `offset` or ends
+// exactly there; `key(e)` gives (file, offset, length) of element e. Targets do not overlap, so
+// only that element can contain the offset or end at it.
+template <typename Range, typename Key>
+auto last_covering(const Range& r, model::FileId file, std::uint32_t offset, const Key& key)
+    -> decltype(r.begin()) {
+  using Probe = std::pair<model::FileId, std::uint32_t>;
+  auto it = std::upper_bound(r.begin(), r.end(), Probe{file, offset},
+                             [&](const Probe& probe, const auto& e) {
+                               const auto [f, o, n] = key(e);
+                               return std::tie(probe.first, probe.second) < std::tie(f, o);
+                             });
+  if (it == r.begin()) return r.end();
+  --it;
+  const auto [f, o, n] = key(*it);
+  if (f != file || offset > o + n) return r.end();
+  return it;
+}
+
 }  // namespace
 
-PositionIndex::PositionIndex(const model::Model& m) {
-  targets_.reserve(m.references.size() + m.includes.size() + m.ies_files.size() +
-                   2 * m.transforms.size() + m.objects.size());
+PositionIndex::PositionIndex(const model::Model& m) : model_(m) {
+  const auto& refs = m.references;
+  const auto ref_before = [&](std::uint32_t a, std::uint32_t b) {
+    return std::tie(refs[a].file, refs[a].offset) < std::tie(refs[b].file, refs[b].offset);
+  };
+  names_.resize(refs.size());
+  for (std::uint32_t i = 0; i < names_.size(); ++i) names_[i] = i;
+  // Reading order is offset order within a file read once; includes interleave other files.
+  // Stable: of several readings of one position, the first is kept.
+  if (!std::is_sorted(names_.begin(), names_.end(), ref_before))
+    std::stable_sort(names_.begin(), names_.end(), ref_before);
+  names_.erase(std::unique(names_.begin(), names_.end(),
+                           [&](std::uint32_t a, std::uint32_t b) {
+                             return refs[a].file == refs[b].file &&
+                                    refs[a].offset == refs[b].offset;
+                           }),
+               names_.end());
+  names_.shrink_to_fit();
+
   const auto add = [&](const model::Site& s, TargetKind kind, std::size_t index) {
     if (s.valid())
-      targets_.push_back({s.file, s.offset, s.length, kind, static_cast<std::uint32_t>(index)});
+      others_.push_back({s.file, s.offset, s.length, kind, static_cast<std::uint32_t>(index)});
   };
-  for (std::size_t i = 0; i < m.references.size(); ++i)
-    add(m.references[i].at(), TargetKind::Name, i);
   for (std::size_t i = 0; i < m.includes.size(); ++i)
     add(m.includes[i].at, TargetKind::IncludePath, i);
   for (std::size_t i = 0; i < m.ies_files.size(); ++i)
@@ -34,32 +67,42 @@ PositionIndex::PositionIndex(const model::Model& m) {
   }
   for (std::size_t i = 0; i < m.objects.size(); ++i)
     add(m.objects[i].closed, TargetKind::ObjectClose, i);
-  // Stable: of several records at one position (a file read more than once records its uses on
-  // every reading), the first in reading order is kept.
-  std::stable_sort(targets_.begin(), targets_.end(), before);
-  targets_.erase(std::unique(targets_.begin(), targets_.end(),
-                             [](const Target& a, const Target& b) {
-                               return a.file == b.file && a.offset == b.offset;
-                             }),
-                 targets_.end());
+  std::stable_sort(others_.begin(), others_.end(), before);
+  others_.erase(std::unique(others_.begin(), others_.end(),
+                            [](const Target& a, const Target& b) {
+                              return a.file == b.file && a.offset == b.offset;
+                            }),
+                others_.end());
 }
 
-const Target* PositionIndex::at(model::FileId file, std::uint32_t offset) const {
-  // The last target starting at or before `offset`: targets do not overlap, so only it can
-  // contain the offset, and only it can end exactly there.
-  const Target probe{file, offset, 0, TargetKind::Name, 0};
-  auto it = std::upper_bound(targets_.begin(), targets_.end(), probe, before);
-  if (it == targets_.begin()) return nullptr;
-  --it;
-  if (it->file != file || offset > it->offset + it->length) return nullptr;
-  return &*it;
+std::optional<Target> PositionIndex::name_at(model::FileId file, std::uint32_t offset) const {
+  const auto& refs = model_.references;
+  const auto it = last_covering(names_, file, offset, [&](std::uint32_t i) {
+    return std::tuple{refs[i].file, refs[i].offset, std::uint32_t{refs[i].length}};
+  });
+  if (it == names_.end()) return std::nullopt;
+  const model::Reference& r = refs[*it];
+  return Target{r.file, r.offset, r.length, TargetKind::Name, *it};
 }
 
-std::span<const Target> PositionIndex::in_file(model::FileId file) const {
-  const auto lo =
-      std::lower_bound(targets_.begin(), targets_.end(), Target{file, 0, 0, {}, 0}, before);
-  const auto hi = std::lower_bound(lo, targets_.end(), Target{file + 1, 0, 0, {}, 0}, before);
-  return {lo, hi};
+std::optional<Target> PositionIndex::other_at(model::FileId file, std::uint32_t offset) const {
+  const auto it = last_covering(others_, file, offset, [](const Target& t) {
+    return std::tuple{t.file, t.offset, t.length};
+  });
+  if (it == others_.end()) return std::nullopt;
+  return *it;
+}
+
+std::optional<Target> PositionIndex::at(model::FileId file, std::uint32_t offset) const {
+  // Of the two lists' answers the later start wins, as in one merged list: targets do not
+  // overlap, so when both qualify one ends exactly at `offset` and the other starts there.
+  const std::optional<Target> a = name_at(file, offset), b = other_at(file, offset);
+  if (!a || !b) return a ? a : b;
+  return a->offset >= b->offset ? a : b;
+}
+
+std::size_t PositionIndex::memory_bytes() const {
+  return names_.capacity() * sizeof(std::uint32_t) + others_.capacity() * sizeof(Target);
 }
 
 }  // namespace mgf::lsp::analysis

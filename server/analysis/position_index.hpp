@@ -5,7 +5,7 @@
 #pragma once
 
 #include <cstdint>
-#include <span>
+#include <optional>
 #include <vector>
 
 #include "grammar/model/model.hpp"
@@ -34,14 +34,22 @@ class PositionIndex {
   explicit PositionIndex(const model::Model& m);
 
   // The target whose word contains `offset` in `file`; failing that, one that ends exactly at
-  // `offset` (editors put the cursor just after a word). nullptr when there is none.
-  const Target* at(model::FileId file, std::uint32_t offset) const;
-  // Every target of `file`, in offset order.
-  std::span<const Target> in_file(model::FileId file) const;
+  // `offset` (editors put the cursor just after a word). nullopt when there is none.
+  std::optional<Target> at(model::FileId file, std::uint32_t offset) const;
+
+  // Bytes held (tests check the index stays small next to the references it covers).
+  std::size_t memory_bytes() const;
 
  private:
-  std::vector<Target> targets_;  // by (file, offset); one per position (a file read twice keeps
-                                 // its first reading)
+  std::optional<Target> name_at(model::FileId file, std::uint32_t offset) const;
+  std::optional<Target> other_at(model::FileId file, std::uint32_t offset) const;
+
+  const model::Model& model_;
+  // Names are most of the targets (millions in a converter-style mesh), so they are kept as
+  // indices into Model::references (4 bytes, not a 20-byte Target each), by (file, offset); one
+  // per position (a file read twice keeps its first reading).
+  std::vector<std::uint32_t> names_;
+  std::vector<Target> others_;  // the rest, by (file, offset)
 };
 
 }  // namespace mgf::lsp::analysis

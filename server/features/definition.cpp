@@ -17,7 +17,7 @@ namespace {
 Json answer(Session& session, const Json& params, bool declaration) {
   const TextDocumentPositionParams p = parse_text_document_position(params);
   const DocumentModel dm = document_model(session, p.uri);
-  const analysis::Target* t = target_at(session, dm, p.position);
+  const std::optional<analysis::Target> t = target_at(session, dm, p.position);
   if (!t) return nullptr;
   const model::Model& m = dm.model();
   const analysis::Snapshot& snap = *dm.snapshot;

@@ -20,7 +20,7 @@ void register_document_highlight(MethodTable& table, Session& session) {
       [&session](Json& params, const RequestContext&) -> Json {
         const TextDocumentPositionParams p = parse_text_document_position(params);
         const DocumentModel dm = document_model(session, p.uri);
-        const analysis::Target* t = target_at(session, dm, p.position);
+        const std::optional<analysis::Target> t = target_at(session, dm, p.position);
         Json out = Json::array();
         if (!t) return out;
         const model::Model& m = dm.model();

@@ -14,9 +14,9 @@ DocumentModel document_model(Session& session, const std::string& uri) {
   return {&doc->second, session.diagnostics->snapshot(uri)};
 }
 
-const analysis::Target* target_at(const Session& session, const DocumentModel& dm,
-                                  ClientPosition position) {
-  if (!dm.has_model()) return nullptr;
+std::optional<analysis::Target> target_at(const Session& session, const DocumentModel& dm,
+                                          ClientPosition position) {
+  if (!dm.has_model()) return std::nullopt;
   return dm.snapshot->positions().at(
       dm.file(), dm.snapshot->to_model_offset(dm.document->offset_of(position, session.encoding)));
 }

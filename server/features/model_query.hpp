@@ -27,9 +27,9 @@ struct DocumentModel {
 // when the last analysis is older than the text; a current snapshot is used as it is.
 DocumentModel document_model(Session& session, const std::string& uri);
 
-// The target under `position` of the document, or nullptr (also without a model).
-const analysis::Target* target_at(const Session& session, const DocumentModel& dm,
-                                  ClientPosition position);
+// The target under `position` of the document, or nullopt (also without a model).
+std::optional<analysis::Target> target_at(const Session& session, const DocumentModel& dm,
+                                          ClientPosition position);
 
 // The URI of a model file: the open buffer's when it was read from one, else a `file:` URI.
 std::string uri_of(const analysis::Snapshot& snapshot, model::FileId file);

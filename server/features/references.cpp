@@ -21,7 +21,7 @@ void register_references(MethodTable& table, Session& session) {
           if (const Json* v = member(*context, "includeDeclaration"); v && v->is_boolean())
             with_definitions = v->get<bool>();
         const DocumentModel dm = document_model(session, p.uri);
-        const analysis::Target* t = target_at(session, dm, p.position);
+        const std::optional<analysis::Target> t = target_at(session, dm, p.position);
         Json out = Json::array();
         if (!t || t->kind != analysis::TargetKind::Name) return out;
         const model::Model& m = dm.model();

@@ -1,0 +1,95 @@
+// The position index answers "what is under the cursor" for every offset exactly as a scan of
+// all the model's records would, while keeping names as 4-byte indices into the references.
+#include "server/analysis/position_index.hpp"
+
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tests/support/scene.hpp"
+
+namespace mgf::lsp::analysis {
+namespace {
+
+struct Expected {
+  model::FileId file;
+  std::uint32_t offset, length;
+  TargetKind kind;
+};
+
+// The oracle: every target the model has, first reading first; the one whose word contains
+// `offset`, else one that ends exactly there.
+std::optional<Expected> scan(const model::Model& m, model::FileId file, std::uint32_t offset) {
+  std::vector<Expected> all;
+  const auto add = [&](const model::Site& s, TargetKind k) {
+    if (s.valid()) all.push_back({s.file, s.offset, s.length, k});
+  };
+  for (const model::Reference& r : m.references) add(r.at(), TargetKind::Name);
+  for (const auto& inc : m.includes) add(inc.at, TargetKind::IncludePath);
+  for (const auto& ies : m.ies_files) add(ies.at, TargetKind::IesPath);
+  for (const auto& x : m.transforms) {
+    if (x.at.valid() && m.files[x.at.file].text.substr(x.at.offset, x.at.length) == "xf")
+      add(x.at, TargetKind::TransformOpen);
+    add(x.closed, TargetKind::TransformClose);
+  }
+  for (const auto& o : m.objects) add(o.closed, TargetKind::ObjectClose);
+  for (const Expected& e : all)
+    if (e.file == file && e.offset <= offset && offset < e.offset + e.length) return e;
+  for (const Expected& e : all)
+    if (e.file == file && offset == e.offset + e.length) return e;
+  return std::nullopt;
+}
+
+TEST(PositionIndex, EveryOffsetAnswersAsAScanOfAllRecords) {
+  // An include read twice (its uses recorded on both readings), names in the main file before
+  // and after it, transforms, objects and their closes, words that touch line ends.
+  test::Scene s(
+      "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\n"
+      "o box\nxf -t 1 0 0\ni lib/part.mgf\nf a b c\nxf\ni lib/part.mgf -s 2\no\n"
+      "m red =\n\tc\n\t\tcxy .6 .3\nm red\nc x =\n\tcxy .3 .3\nc y = x\ncmix 1 x 2 y\nf c b a\n");
+  s.add("lib/part.mgf", "v d =\n\tp 0 0 1\nf a b d\nsph d .5\n");
+  const model::Model m = s.analyze();
+  ASSERT_GT(m.references.size(), 20u);
+  const PositionIndex index(m);
+  for (model::FileId f = 0; f < m.files.size(); ++f)
+    for (std::uint32_t o = 0; o <= m.files[f].text.size(); ++o) {
+      const std::optional<Expected> want = scan(m, f, o);
+      const std::optional<Target> got = index.at(f, o);
+      ASSERT_EQ(got.has_value(), want.has_value()) << "file " << f << " offset " << o;
+      if (!want) continue;
+      EXPECT_EQ(got->offset, want->offset) << "file " << f << " offset " << o;
+      EXPECT_EQ(got->length, want->length) << "file " << f << " offset " << o;
+      EXPECT_EQ(got->kind, want->kind) << "file " << f << " offset " << o;
+      if (got->kind == TargetKind::Name) {
+        // The first reading's record of that position.
+        const model::Reference& r = m.references[got->index];
+        EXPECT_EQ(r.file, f);
+        EXPECT_EQ(r.offset, got->offset);
+        for (std::uint32_t i = 0; i < got->index; ++i)
+          EXPECT_FALSE(m.references[i].file == f && m.references[i].offset == r.offset);
+      }
+    }
+  EXPECT_EQ(index.at(static_cast<model::FileId>(m.files.size()), 0), std::nullopt);
+}
+
+TEST(PositionIndex, NamesCostFourBytesEach) {
+  std::string text;
+  for (int i = 0; i < 2000; ++i)
+    text += "v v" + std::to_string(i) + " =\n\tp 0 0 " + std::to_string(i) + "\n";
+  for (int i = 0; i + 2 < 2000; ++i)
+    text += "f v" + std::to_string(i) + " v" + std::to_string(i + 1) + " v" +
+            std::to_string(i + 2) + "\n";
+  test::Scene s(text);
+  const model::Model m = s.analyze();
+  const PositionIndex index(m);
+  EXPECT_LE(index.memory_bytes(), m.references.size() * sizeof(std::uint32_t) + 256);
+  const auto t = index.at(0, static_cast<std::uint32_t>(text.find("f v7 ") + 3));
+  ASSERT_TRUE(t);
+  EXPECT_EQ(t->kind, TargetKind::Name);
+  EXPECT_EQ(m.references[t->index].role, model::Role::Geometry);
+}
+
+}  // namespace
+}  // namespace mgf::lsp::analysis
