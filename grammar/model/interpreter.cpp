@@ -170,8 +170,10 @@ class Interpreter {
     const FileId f = add_file(path, key, text, preloaded);
     if (!preloaded) m_.main_file = f;
     preloading_ = preloaded;
+    reading_main_ = !preloaded;
     read_file(f, kNone);
     preloading_ = false;
+    if (!preloaded && !stopped_) m_.main_interpreted_end = static_cast<std::uint32_t>(text.size());
   }
 
   void finish();
@@ -284,9 +286,17 @@ class Interpreter {
     const bool stop_here = options_.stop_file && *options_.stop_file == m_.files[f].path;
     syntax::Scanner scanner(text);
     LogicalLine line;
+    const bool main_top = reading_main_ && frames_.size() == 1;
+    std::uint32_t main_lines = 0;
     while (!stopped_ && scanner.next(line)) {
+      if (main_top) {
+        main_position_ = line.begin;
+        if (main_lines++ % Model::kMainLineStride == 0)
+          m_.main_lines.push_back({line.begin, line.first_line});
+      }
       if (stop_here && line.end >= options_.stop_offset) {
         stopped_ = true;
+        if (reading_main_) m_.main_interpreted_end = main_position_;
         break;
       }
       ++m_.stats.logical_lines;
@@ -389,6 +399,28 @@ class Interpreter {
     bind_epoch_[symbol] = tick();
     for (Recorder& r : recorders_) r.bound.insert(symbol);
   }
+  // A version bound again after it was made (a re-read or replayed include): kept for resolving
+  // the main file's unrecorded uses (Model::rebindings).
+  void rebind(std::uint32_t symbol, std::uint32_t version) {
+    bind(symbol, version);
+    if (!options_.record_references) return;
+    const Model::Rebinding r{symbol, version, binding_position(),
+                             static_cast<std::uint32_t>(m_.versions.size())};
+    // The same rebinding again (an include replicated many times from one line) changes no
+    // answer: kept once, so these stay proportional to the distinct ones.
+    const auto [it, fresh] =
+        last_rebinding_.try_emplace(symbol, static_cast<std::uint32_t>(m_.rebindings.size()));
+    if (!fresh) {
+      const Model::Rebinding& last = m_.rebindings[it->second];
+      if (last.version == r.version && last.at == r.at && last.versions_before == r.versions_before)
+        return;
+      it->second = static_cast<std::uint32_t>(m_.rebindings.size());
+    }
+    m_.rebindings.push_back(r);
+  }
+  // Where in the main file a binding made now takes effect: the main-file line being read
+  // (an include's bindings take effect at its `i` line); preloads bind before the main file.
+  std::uint32_t binding_position() const { return reading_main_ ? main_position_ : 0; }
   static std::uint64_t value_key(NameKind k, std::uint32_t slot) {
     return (std::uint64_t{slot} << 2) | static_cast<std::uint64_t>(index_of(k));
   }
@@ -614,7 +646,7 @@ class Interpreter {
     for (int k = 0; k < kNameKinds; ++k)
       if (s.current_read[k]) current(static_cast<NameKind>(k));
     if (s.flag_in >= 0) geometry_flag();
-    for (const Summary::Out& o : s.bindings_out) bind(o.symbol, o.version);
+    for (const Summary::Out& o : s.bindings_out) rebind(o.symbol, o.version);
     for (int k = 0; k < kNameKinds; ++k)
       if (s.current_written[k]) set_current(static_cast<NameKind>(k), s.current_out[k]);
     if (s.unnamed_written[0]) m_.colors[0] = s.unnamed_color, value_written(NameKind::Color, 0);
@@ -692,6 +724,7 @@ class Interpreter {
     ver.kind = k;
     ver.unknown = unknown;
     ver.preloaded = preloading_;
+    ver.bound_at = binding_position();
     m_.versions.push_back(ver);
     if (m_.symbols[s].first == kNone) m_.symbols[s].first = v;
     bind(s, v);
@@ -725,10 +758,14 @@ class Interpreter {
     r.offset = t.offset;
     r.line = t.line;
     r.version = version;
-    r.column = t.column;
-    r.length = t.length;
+    r.column = t.column & Reference::kMaxColumn;  // fits: checked above
+    r.length = t.length & Reference::kMaxLength;
     r.role = role;
     r.kind = k;
+    if (reading_main_ && f != m_.main_file &&
+        (m_.reference_anchors.empty() || m_.reference_anchors.back().at != main_position_))
+      m_.reference_anchors.push_back(
+          {static_cast<std::uint32_t>(m_.references.size()), main_position_});
     m_.references.push_back(r);
   }
 
@@ -952,7 +989,7 @@ class Interpreter {
       }
       // The file's own definition running again: not a change to anything from outside.
       value_epoch_[index_of(k)][ver.value] = tick();
-      bind(ver.symbol, v);
+      rebind(ver.symbol, v);
     } else {
       v = new_version(k, name, site(f, name_token), new_value(k, copy_from), failed);
       if (prior) *prior = v + 1;
@@ -1319,7 +1356,11 @@ class Interpreter {
       v = undefined(f, t, NameKind::Vertex, Role::Geometry);
     else
       use(v);
-    note_reference(f, t, NameKind::Vertex, Role::Geometry, v);
+    // The main file's geometry uses are most of a large file's references; queries find them
+    // from the text when asked (main_vertex_use_at), so they are not kept unless a test wants
+    // them for comparison.
+    if (options_.record_main_geometry || !reading_main_ || frames_.size() != 1)
+      note_reference(f, t, NameKind::Vertex, Role::Geometry, v);
     return v;
   }
 
@@ -2227,6 +2268,9 @@ class Interpreter {
   std::uint64_t instances_ = 1;  // product of the open arrays
   bool geometry_since_vertex_ = false;
   bool preloading_ = false;
+  bool reading_main_ = false;  // the main file is being read (not a preload)
+  std::unordered_map<std::uint32_t, std::uint32_t> last_rebinding_;  // symbol -> m_.rebindings
+  std::uint32_t main_position_ = 0;  // begin of the main-file logical line being read
   bool stopped_ = false;
   bool stdin_array_warned_ = false;
 
@@ -2404,6 +2448,7 @@ void Interpreter::finish() {
 Model analyze(const std::string& path, std::string_view text, FileSource& files,
               const Options& options) {
   Model m;
+  m.main_geometry_recorded = options.record_main_geometry;
   Interpreter in(m, files, options);
   in.reserve(text.size());
   for (const std::string& p : options.preload) {

@@ -6,7 +6,8 @@
 // state as it was, and names whose definition failed are "unknown", so their uses are silent.
 //
 // The result is a snapshot: symbols (every definition, and with `record_references` every use
-// with the version it binds to), the final values of every version, objects, transforms, the
+// with the version it binds to, except the main file's geometry vertex uses, which queries find
+// from the text), the final values of every version, objects, transforms, the
 // include graph, and the diagnostics of every file involved. Values are kept raw (what the file
 // wrote); conversions such as colour to xy or transforms to matrices are computed on demand by
 // the numerics layer. Vertex coordinates are not even parsed unless a check needs them.
@@ -125,6 +126,9 @@ struct Version {
   // A field line changed the value after the version had been used: uses may then have seen
   // other values than the final ones (editors replay the file up to a use only then).
   bool changed_after_use = false;
+  // Begin of the main-file logical line at which the version was made (the `i` line for a
+  // version made in an include; 0 for preloads): resolves the main file's unrecorded uses.
+  std::uint32_t bound_at = 0;
 };
 
 struct Symbol {
@@ -235,7 +239,34 @@ struct Model {
   std::vector<Color> colors;
   std::vector<MaterialValue> materials;
   std::vector<VertexValue> vertices;
-  ChunkedVector<Reference> references;  // in reading order; empty unless recorded
+  // In reading order; empty unless recorded. Vertex uses by the main file's own geometry lines
+  // are left out (unless Options::record_main_geometry): they are most of a large file's
+  // references, and main_vertex_use_at() / main_vertex_uses() find them from the text.
+  ChunkedVector<Reference> references;
+  // What those queries need: a version bound again after it was made (re-read or replayed
+  // includes), where in the main file, and how many versions existed then.
+  struct Rebinding {
+    std::uint32_t symbol, version, at, versions_before;
+  };
+  std::vector<Rebinding> rebindings;
+  // Where in the main file the references recorded in included files were read: from
+  // references[first] on (until the next anchor), under the main-file line that begins at `at`.
+  // Puts the main file's unrecorded uses into reading order among them (references_to).
+  struct Anchor {
+    std::uint32_t first, at;
+  };
+  std::vector<Anchor> reference_anchors;
+  // Where the main file's logical lines start, every kMainLineStride-th line: (offset, physical
+  // line), so a query re-scans at most that many lines to reach a position.
+  static constexpr std::uint32_t kMainLineStride = 256;
+  struct LineStart {
+    std::uint32_t offset, line;
+  };
+  std::vector<LineStart> main_lines;
+  // The main file's lines before this offset were interpreted (all of it unless stopped).
+  std::uint32_t main_interpreted_end = 0;
+  // Options::record_main_geometry was set: those uses are in `references` like the others.
+  bool main_geometry_recorded = false;
   std::vector<ObjectNode> objects;
   std::vector<TransformRecord> transforms;
   std::vector<IncludeRecord> includes;
@@ -270,6 +301,9 @@ struct Options {
   // the model but belong to them.
   std::vector<std::string> preload;
   bool record_references = true;  // keep every use (for editors); mgflint turns it off
+  // Also keep the main file's geometry vertex uses in Model::references (tests compare them with
+  // what the queries find from the text).
+  bool record_main_geometry = false;
   std::uint32_t max_include_depth = 64;
   // Directories searched, in order, for a relative include (not `ies`) that is not found beside
   // the including file, as the reference resolves it. Empty: the reference's behaviour only.

@@ -2,6 +2,12 @@
 
 #include <algorithm>
 #include <limits>
+#include <span>
+#include <tuple>
+
+#include "grammar/syntax/line_check.hpp"
+#include "grammar/syntax/scanner.hpp"
+#include "grammar/syntax/word_class.hpp"
 
 namespace mgf::model {
 
@@ -11,13 +17,210 @@ FileId file_of(const Model& m, std::string_view path) {
   return kNone;
 }
 
-const Reference* reference_at(const Model& m, FileId file, std::uint32_t offset) {
+namespace {
+
+// The vertex-use arguments of an interpreted geometry line, as Interpreter::geometry() reads
+// them (tests compare the two on every example and corpus file).
+void vertex_arguments(syntax::Entity e, std::span<const syntax::Token> t, std::string_view text,
+                      std::vector<std::size_t>& out) {
+  using syntax::Entity;
+  out.clear();
+  switch (e) {
+    case Entity::Face:
+      for (std::size_t i = 1; i < t.size(); ++i) out.push_back(i);
+      return;
+    case Entity::FaceHoles:
+      for (std::size_t i = 1; i < t.size(); ++i)
+        if (text.substr(t[i].offset, t[i].length)[0] != '-') out.push_back(i);
+      return;
+    case Entity::Prism:
+      for (std::size_t i = 1; i + 1 < t.size(); ++i) out.push_back(i);
+      return;
+    case Entity::Sphere:
+    case Entity::Ring:
+    case Entity::Torus:
+      out.push_back(1);
+      return;
+    case Entity::Cyl:
+    case Entity::Cone:
+      out.push_back(1);
+      out.push_back(3);
+      return;
+    default:
+      return;
+  }
+}
+
+// What resolving the main file's uses of one symbol needs: its versions in the order they were
+// made (which is reading order, so their `bound_at` does not decrease) and its rebindings.
+struct Bindings {
+  std::vector<std::uint32_t> versions;
+  std::vector<const Model::Rebinding*> rebindings;
+};
+
+Bindings bindings_of(const Model& m, std::uint32_t symbol) {
+  Bindings b;
+  for (std::uint32_t v = 0; v < m.versions.size(); ++v)
+    if (m.versions[v].symbol == symbol) b.versions.push_back(v);
+  for (const Model::Rebinding& r : m.rebindings)
+    if (r.symbol == symbol) b.rebindings.push_back(&r);
+  return b;
+}
+
+// The version a main-file use on the logical line starting at `line_begin` binds to: of the
+// bindings made at or before that line, the last one made (a rebinding comes after every version
+// that existed when it was made).
+std::uint32_t main_binding(const Model& m, const Bindings& b, std::uint32_t line_begin) {
+  const auto it = std::upper_bound(
+      b.versions.begin(), b.versions.end(), line_begin,
+      [&](std::uint32_t at, std::uint32_t v) { return at < m.versions[v].bound_at; });
+  std::uint32_t best = it == b.versions.begin() ? kNone : *std::prev(it);
+  for (const Model::Rebinding* r : b.rebindings)
+    if (r->at <= line_begin && (best == kNone || r->versions_before > best)) best = r->version;
+  return best;
+}
+
+// A forward-only walk over the main file's interpreted logical lines.
+class MainLines {
+ public:
+  MainLines(const Model& m, std::uint32_t from)
+      : m_(m), text_(m.files[m.main_file].text), scanner_(text_) {
+    const auto& starts = m.main_lines;
+    auto it =
+        std::upper_bound(starts.begin(), starts.end(), from,
+                         [](std::uint32_t o, const Model::LineStart& s) { return o < s.offset; });
+    if (it != starts.begin()) {
+      --it;
+      scanner_.seek(it->offset, it->line);
+    }
+  }
+
+  // The logical line that holds `offset`, if it was interpreted. Offsets must not decrease
+  // from one call to the next.
+  const syntax::LogicalLine* line_at(std::uint32_t offset) {
+    // A line holds the offsets from its begin to its end, the end included (a cursor after the
+    // last word, also at the end of a file without a final line end).
+    while (!have_ || (offset > line_.end && line_.next <= offset)) {
+      if (!scanner_.next(line_)) return nullptr;
+      have_ = true;
+      checked_ = false;
+    }
+    if (line_.begin > offset || line_.begin >= m_.main_interpreted_end) return nullptr;
+    if (!checked_) {
+      checked_ = true;
+      const syntax::SyntaxLine verdict = syntax::check_line(line_, text_, nullptr);
+      usable_ = verdict.usable();
+      entity_ = verdict.entity.value_or(syntax::Entity::Comment);
+    }
+    return usable_ ? &line_ : nullptr;
+  }
+  syntax::Entity entity() const { return entity_; }
+  std::string_view text() const { return text_; }
+
+ private:
+  const Model& m_;
+  std::string_view text_;
+  syntax::Scanner scanner_;
+  syntax::LogicalLine line_;
+  bool have_ = false, checked_ = false, usable_ = false;
+  syntax::Entity entity_ = syntax::Entity::Comment;
+};
+
+// The use at token `i` of the current line, as the fold would have recorded it; `bindings` are
+// those of the token's name (looked up when null).
+std::optional<Reference> make_use(const Model& m, const MainLines& lines,
+                                  const syntax::LogicalLine& line, std::size_t i,
+                                  const Bindings* bindings) {
+  const syntax::Token& t = line.tokens[i];
+  if (t.column > Reference::kMaxColumn || t.length > Reference::kMaxLength) return std::nullopt;
+  Bindings own;
+  if (!bindings) {
+    const std::uint32_t symbol =
+        m.find_symbol(NameKind::Vertex, lines.text().substr(t.offset, t.length));
+    if (symbol == kNone) return std::nullopt;  // every interpreted use made a version
+    own = bindings_of(m, symbol);
+    bindings = &own;
+  }
+  Reference r;
+  r.file = m.main_file;
+  r.offset = t.offset;
+  r.line = t.line;
+  r.version = main_binding(m, *bindings, line.begin);
+  r.column = t.column & Reference::kMaxColumn;  // fits: checked above
+  r.length = t.length & Reference::kMaxLength;
+  r.role = Role::Geometry;
+  r.kind = NameKind::Vertex;
+  return r;
+}
+
+bool is_word_byte(char c) {
+  return syntax::detail::kSeparator[static_cast<unsigned char>(c)] == syntax::detail::kWordByte;
+}
+
+}  // namespace
+
+std::optional<Reference> main_vertex_use_at(const Model& m, std::uint32_t offset) {
+  if (m.main_geometry_recorded || m.files.empty() || m.main_file >= m.files.size())
+    return std::nullopt;
+  MainLines lines(m, offset);
+  const syntax::LogicalLine* line = lines.line_at(offset);
+  // A cursor just after the last word of a line is still on it (the line end is at `end`).
+  if (!line) return std::nullopt;
+  std::vector<std::size_t> args;
+  vertex_arguments(lines.entity(), line->tokens, lines.text(), args);
+  for (std::size_t i : args) {
+    const syntax::Token& t = line->tokens[i];
+    if (t.offset <= offset && offset < t.offset + t.length)
+      return make_use(m, lines, *line, i, nullptr);
+  }
+  for (std::size_t i : args) {
+    const syntax::Token& t = line->tokens[i];
+    if (offset == t.offset + t.length) return make_use(m, lines, *line, i, nullptr);
+  }
+  return std::nullopt;
+}
+
+std::vector<Reference> main_vertex_uses(const Model& m, std::string_view name) {
+  std::vector<Reference> out;
+  if (m.main_geometry_recorded || name.empty() || m.files.empty() || m.main_file >= m.files.size())
+    return out;
+  const std::uint32_t symbol = m.find_symbol(NameKind::Vertex, name);
+  if (symbol == kNone) return out;
+  const Bindings bindings = bindings_of(m, symbol);
+  const std::string_view text = m.files[m.main_file].text;
+  std::optional<MainLines> lines;
+  std::vector<std::size_t> args;
+  for (std::size_t at = text.find(name); at != std::string_view::npos;
+       at = text.find(name, at + 1)) {
+    if ((at > 0 && is_word_byte(text[at - 1])) ||
+        (at + name.size() < text.size() && is_word_byte(text[at + name.size()])))
+      continue;
+    const auto offset = static_cast<std::uint32_t>(at);
+    if (!lines) lines.emplace(m, offset);
+    const syntax::LogicalLine* line = lines->line_at(offset);
+    if (!line) continue;
+    vertex_arguments(lines->entity(), line->tokens, text, args);
+    for (std::size_t i : args)
+      if (line->tokens[i].offset == offset) {
+        if (std::optional<Reference> r = make_use(m, *lines, *line, i, &bindings))
+          out.push_back(*r);
+        break;
+      }
+  }
+  return out;
+}
+
+std::optional<Reference> reference_at(const Model& m, FileId file, std::uint32_t offset) {
   for (const Reference& r : m.references)
-    if (r.file == file && r.offset <= offset && offset < r.offset + r.length) return &r;
+    if (r.file == file && r.offset <= offset && offset < r.offset + r.length) return r;
+  if (file == m.main_file)
+    if (std::optional<Reference> r = main_vertex_use_at(m, offset))
+      if (r->offset <= offset && offset < r->offset + r->length) return r;
   // A cursor just after the word (as editors place it at the end of a name) counts too.
   for (const Reference& r : m.references)
-    if (r.file == file && offset == r.offset + r.length) return &r;
-  return nullptr;
+    if (r.file == file && offset == r.offset + r.length) return r;
+  if (file == m.main_file) return main_vertex_use_at(m, offset);
+  return std::nullopt;
 }
 
 std::optional<Site> definition_of(const Model& m, const Reference& r) {
@@ -34,14 +237,36 @@ std::optional<Site> declaration_of(const Model& m, const Reference& r) {
   return first;
 }
 
-std::vector<const Reference*> references_to(const Model& m, const Reference& r,
-                                            bool with_definitions) {
-  std::vector<const Reference*> out;
+std::vector<Reference> references_to(const Model& m, const Reference& r, bool with_definitions) {
+  // Each match with its place in reading order, counted in main-file offsets: a main-file
+  // reference at its own offset, one read in an include at the main-file line that included it,
+  // one read in a preload before everything.
+  std::vector<std::pair<std::uint64_t, Reference>> found;
   const std::string_view name = m.files[r.file].text.substr(r.offset, r.length);
-  for (const Reference& x : m.references) {
+  const auto& anchors = m.reference_anchors;
+  for (std::uint32_t i = 0; i < m.references.size(); ++i) {
+    const Reference& x = m.references[i];
     if (x.kind != r.kind || (!with_definitions && x.role == Role::Define)) continue;
-    if (m.files[x.file].text.substr(x.offset, x.length) == name) out.push_back(&x);
+    if (m.files[x.file].text.substr(x.offset, x.length) != name) continue;
+    std::uint64_t key = 0;
+    if (x.file == m.main_file) {
+      key = std::uint64_t{x.offset} + 1;
+    } else {
+      auto a =
+          std::upper_bound(anchors.begin(), anchors.end(), i,
+                           [](std::uint32_t n, const Model::Anchor& e) { return n < e.first; });
+      if (a != anchors.begin()) key = std::uint64_t{std::prev(a)->at} + 1;
+    }
+    found.emplace_back(key, x);
   }
+  if (r.kind == NameKind::Vertex && !m.main_geometry_recorded)
+    for (const Reference& x : main_vertex_uses(m, name))
+      found.emplace_back(std::uint64_t{x.offset} + 1, x);
+  std::stable_sort(found.begin(), found.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Reference> out;
+  out.reserve(found.size());
+  for (const auto& [key, x] : found) out.push_back(x);
   return out;
 }
 

@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "grammar/model/model.hpp"
@@ -18,8 +19,20 @@ namespace mgf::model {
 // The FileId of the file with this path, or kNone.
 FileId file_of(const Model& m, std::string_view path);
 
-// The recorded use or definition whose word contains `offset` in `file`, or nullptr.
-const Reference* reference_at(const Model& m, FileId file, std::uint32_t offset);
+// The use or definition whose word contains `offset` in `file` (or ends there), or nullopt: a
+// recorded one, or a vertex use by one of the main file's geometry lines (main_vertex_use_at).
+std::optional<Reference> reference_at(const Model& m, FileId file, std::uint32_t offset);
+
+// The main file's geometry lines' vertex uses are not recorded (Model::references); these find
+// them from the main file's text, exactly as the fold would have recorded them.
+//  * main_vertex_use_at: the use whose word contains `offset` or ends exactly there, if any.
+//    Costs a re-scan of at most Model::kMainLineStride lines.
+//  * main_vertex_uses: every use of vertex `name`, in offset order. Costs a search of the text
+//    for the name and one forward scan of the lines where it occurs.
+// Both answer nothing for a model made with Options::record_main_geometry (its references hold
+// those uses already).
+std::optional<Reference> main_vertex_use_at(const Model& m, std::uint32_t offset);
+std::vector<Reference> main_vertex_uses(const Model& m, std::string_view name);
 
 // Where the version a reference binds to was defined: the `K name =` in effect at the use.
 // nullopt for undefined names.
@@ -28,10 +41,9 @@ std::optional<Site> definition_of(const Model& m, const Reference& r);
 // The first definition of the reference's name (its declaration), or nullopt.
 std::optional<Site> declaration_of(const Model& m, const Reference& r);
 
-// Every recorded reference to the same name (same kind and spelling), in reading order, across
-// all files; definitions are included when asked.
-std::vector<const Reference*> references_to(const Model& m, const Reference& r,
-                                            bool with_definitions);
+// Every reference to the same name (same kind and spelling) across all files, recorded or
+// found in the main file's text, in reading order; definitions are included when asked.
+std::vector<Reference> references_to(const Model& m, const Reference& r, bool with_definitions);
 
 // The model of `path` as it stands just before the logical line of `stop_path` that contains
 // `stop_offset` (or follows it): the state a use on that line sees.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <tuple>
 
+#include "grammar/model/queries.hpp"
+
 namespace mgf::lsp::analysis {
 namespace {
 
@@ -82,7 +84,7 @@ std::optional<Target> PositionIndex::name_at(model::FileId file, std::uint32_t o
   });
   if (it == names_.end()) return std::nullopt;
   const model::Reference& r = refs[*it];
-  return Target{r.file, r.offset, r.length, TargetKind::Name, *it};
+  return Target{r.file, r.offset, r.length, TargetKind::Name, *it, r};
 }
 
 std::optional<Target> PositionIndex::other_at(model::FileId file, std::uint32_t offset) const {
@@ -94,11 +96,18 @@ std::optional<Target> PositionIndex::other_at(model::FileId file, std::uint32_t 
 }
 
 std::optional<Target> PositionIndex::at(model::FileId file, std::uint32_t offset) const {
-  // Of the two lists' answers the later start wins, as in one merged list: targets do not
-  // overlap, so when both qualify one ends exactly at `offset` and the other starts there.
-  const std::optional<Target> a = name_at(file, offset), b = other_at(file, offset);
-  if (!a || !b) return a ? a : b;
-  return a->offset >= b->offset ? a : b;
+  // Of the answers the later start wins, as in one merged list: targets do not overlap, so when
+  // two qualify one ends exactly at `offset` and the other starts there.
+  std::optional<Target> best;
+  const auto consider = [&](std::optional<Target> t) {
+    if (t && (!best || t->offset > best->offset)) best = t;
+  };
+  consider(name_at(file, offset));
+  consider(other_at(file, offset));
+  if (file == model_.main_file)
+    if (const std::optional<model::Reference> r = model::main_vertex_use_at(model_, offset))
+      consider(Target{r->file, r->offset, r->length, TargetKind::Name, model::kNone, *r});
+  return best;
 }
 
 std::size_t PositionIndex::memory_bytes() const {

@@ -13,7 +13,7 @@
 namespace mgf::lsp::analysis {
 
 enum class TargetKind : std::uint8_t {
-  Name,            // index: Model::references
+  Name,            // Target::name
   IncludePath,     // index: Model::includes
   IesPath,         // index: Model::ies_files
   TransformOpen,   // index: Model::transforms (the `xf` keyword that opens it)
@@ -26,7 +26,8 @@ struct Target {
   std::uint32_t offset;
   std::uint32_t length;
   TargetKind kind;
-  std::uint32_t index;
+  std::uint32_t index;      // into the model's list for `kind` (unused for names)
+  model::Reference name{};  // kind Name: the use or definition (recorded or found in the text)
 };
 
 class PositionIndex {
@@ -34,7 +35,8 @@ class PositionIndex {
   explicit PositionIndex(const model::Model& m);
 
   // The target whose word contains `offset` in `file`; failing that, one that ends exactly at
-  // `offset` (editors put the cursor just after a word). nullopt when there is none.
+  // `offset` (editors put the cursor just after a word). nullopt when there is none. The main
+  // file's geometry vertex uses, which the model does not record, are found from its text.
   std::optional<Target> at(model::FileId file, std::uint32_t offset) const;
 
   // Bytes held (tests check the index stays small next to the references it covers).

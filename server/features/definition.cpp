@@ -23,7 +23,7 @@ Json answer(Session& session, const Json& params, bool declaration) {
   const analysis::Snapshot& snap = *dm.snapshot;
   switch (t->kind) {
     case analysis::TargetKind::Name: {
-      const model::Reference& r = m.references[t->index];
+      const model::Reference& r = t->name;
       const std::optional<model::Site> site =
           declaration ? model::declaration_of(m, r) : model::definition_of(m, r);
       if (!site) return nullptr;

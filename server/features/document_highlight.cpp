@@ -33,9 +33,9 @@ void register_document_highlight(MethodTable& table, Session& session) {
         switch (t->kind) {
           case analysis::TargetKind::Name: {
             std::set<std::uint32_t> seen;
-            for (const model::Reference* r : model::references_to(m, m.references[t->index], true))
-              if (r->file == dm.file() && seen.insert(r->offset).second)
-                add(r->at(), r->role == model::Role::Define ? kWrite : kRead);
+            for (const model::Reference& r : model::references_to(m, t->name, true))
+              if (r.file == dm.file() && seen.insert(r.offset).second)
+                add(r.at(), r.role == model::Role::Define ? kWrite : kRead);
             break;
           }
           case analysis::TargetKind::TransformOpen:

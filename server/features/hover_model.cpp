@@ -294,7 +294,7 @@ std::optional<HoverInfo> model_hover(const DocumentModel& dm, std::uint32_t offs
   Range word;
   switch (t->kind) {
     case TargetKind::Name: {
-      const model::Reference& r = m.references[t->index];
+      const model::Reference& r = t->name;
       md = name_hover(dm, r);
       word = r.at().range();
       break;

@@ -27,10 +27,9 @@ void register_references(MethodTable& table, Session& session) {
         const model::Model& m = dm.model();
         // A file read more than once records its uses on every reading: list each place once.
         std::set<std::tuple<model::FileId, std::uint32_t>> seen;
-        for (const model::Reference* r :
-             model::references_to(m, m.references[t->index], with_definitions))
-          if (seen.emplace(r->file, r->offset).second)
-            out.push_back(location_json(session, *dm.snapshot, r->at()));
+        for (const model::Reference& r : model::references_to(m, t->name, with_definitions))
+          if (seen.emplace(r.file, r.offset).second)
+            out.push_back(location_json(session, *dm.snapshot, r.at()));
         return out;
       },
       [](Json& caps) { caps["referencesProvider"] = true; });

@@ -13,6 +13,7 @@
 #include "grammar/model/model.hpp"
 #include "lint/disk_file_source.hpp"
 #include "tests/support/diagnostics_matchers.hpp"
+#include "tests/support/reference_oracle.hpp"
 #include "tests/support/scene.hpp"
 
 namespace mgf {
@@ -232,6 +233,21 @@ TEST_F(CorpusModel, ReplayingIncludesChangesNothing) {
     EXPECT_EQ(a.symbols.size(), b.symbols.size()) << rel;
   }
   EXPECT_GT(replayed, 100u) << "landscape.mgf alone replays its needles";
+}
+
+// The main file's geometry vertex uses, which the model does not record, are found from the text
+// exactly as the fold records them when asked to (sampled in the large files).
+TEST_F(CorpusModel, UnrecordedUsesAreFoundAsTheFoldRecordsThem) {
+  std::size_t compared = 0;
+  for (const auto& e : manifest()) {
+    if (e["kind"] != "mgf") continue;
+    const std::string rel = e["corpus_path"];
+    model::Options recorded;
+    recorded.record_main_geometry = true;
+    const model::Model a = analyze(rel), b = analyze(rel, {}, true, recorded);
+    compared += test::expect_unrecorded_uses_found(a, b, rel, 600, 12);
+  }
+  EXPECT_GT(compared, 10000u);
 }
 
 }  // namespace

@@ -29,13 +29,13 @@ const std::string kText =
 TEST(Queries, DefinitionIsTheVersionInEffectAtTheUse) {
   Scene s(kText);
   const Model m = s.analyze();
-  const Reference* first_use = reference_at(m, 0, offset_of(kText, "f a") + 2);
-  ASSERT_NE(first_use, nullptr);
+  const std::optional<Reference> first_use = reference_at(m, 0, offset_of(kText, "f a") + 2);
+  ASSERT_TRUE(first_use);
   EXPECT_EQ(first_use->role, Role::Geometry);
   ASSERT_TRUE(definition_of(m, *first_use));
   EXPECT_EQ(definition_of(m, *first_use)->line, 0u);
-  const Reference* second_use = reference_at(m, 0, offset_of(kText, "f a", 1) + 2);
-  ASSERT_NE(second_use, nullptr);
+  const std::optional<Reference> second_use = reference_at(m, 0, offset_of(kText, "f a", 1) + 2);
+  ASSERT_TRUE(second_use);
   EXPECT_EQ(definition_of(m, *second_use)->line, 7u) << "the redefinition at line 8";
   EXPECT_EQ(declaration_of(m, *second_use)->line, 0u) << "declaration: the first definition";
 }
@@ -43,10 +43,11 @@ TEST(Queries, DefinitionIsTheVersionInEffectAtTheUse) {
 TEST(Queries, CursorAtTheEndOfAWord) {
   Scene s(kText);
   const Model m = s.analyze();
-  const Reference* r = reference_at(m, 0, offset_of(kText, "f a b c") + 3);  // just after `a`
-  ASSERT_NE(r, nullptr);
+  const std::optional<Reference> r =
+      reference_at(m, 0, offset_of(kText, "f a b c") + 3);  // just after `a`
+  ASSERT_TRUE(r);
   EXPECT_EQ(m.files[0].text.substr(r->offset, r->length), "a");
-  EXPECT_EQ(reference_at(m, 0, offset_of(kText, "\tp 0 0 0")), nullptr);
+  EXPECT_FALSE(reference_at(m, 0, offset_of(kText, "\tp 0 0 0")));
 }
 
 // References are packed (the column and length in a few bits): the longest lines the model
@@ -60,8 +61,8 @@ TEST(Queries, ReferencesOnTheLongestInterpretedLinesKeepTheirPositions) {
   Scene s(text);
   const Model m = s.analyze();
   const std::uint32_t at = offset_of(text, "f " + name) + 2;
-  const Reference* r = reference_at(m, 0, at);
-  ASSERT_NE(r, nullptr);
+  const std::optional<Reference> r = reference_at(m, 0, at);
+  ASSERT_TRUE(r);
   EXPECT_EQ(r->at().line, 6u);
   EXPECT_EQ(r->at().column, 4082u);
   EXPECT_EQ(r->at().offset, at);
@@ -70,19 +71,19 @@ TEST(Queries, ReferencesOnTheLongestInterpretedLinesKeepTheirPositions) {
   EXPECT_EQ(r->kind, NameKind::Vertex);
   EXPECT_EQ(definition_of(m, *r)->line, 0u);
   // The 5,000-byte line is MGF107 and not interpreted: no reference on it.
-  EXPECT_EQ(reference_at(m, 0, offset_of(text, "f b " + name) + 4), nullptr);
+  EXPECT_FALSE(reference_at(m, 0, offset_of(text, "f b " + name) + 4));
 }
 
 TEST(Queries, TemplatesAndSelectsAreReferences) {
   Scene s(kText);
   const Model m = s.analyze();
-  const Reference* tmpl = reference_at(m, 0, offset_of(kText, "= paint") + 2);
-  ASSERT_NE(tmpl, nullptr);
+  const std::optional<Reference> tmpl = reference_at(m, 0, offset_of(kText, "= paint") + 2);
+  ASSERT_TRUE(tmpl);
   EXPECT_EQ(tmpl->role, Role::Template);
   EXPECT_EQ(tmpl->kind, NameKind::Material);
   EXPECT_EQ(definition_of(m, *tmpl)->line, 10u);
-  const Reference* select = reference_at(m, 0, offset_of(kText, "m gloss\n") + 2);
-  ASSERT_NE(select, nullptr);
+  const std::optional<Reference> select = reference_at(m, 0, offset_of(kText, "m gloss\n") + 2);
+  ASSERT_TRUE(select);
   EXPECT_EQ(select->role, Role::Select);
   EXPECT_EQ(definition_of(m, *select)->line, 12u);
 }
@@ -90,8 +91,8 @@ TEST(Queries, TemplatesAndSelectsAreReferences) {
 TEST(Queries, ReferencesWithAndWithoutDefinitions) {
   Scene s(kText);
   const Model m = s.analyze();
-  const Reference* r = reference_at(m, 0, offset_of(kText, "f a") + 2);
-  ASSERT_NE(r, nullptr);
+  const std::optional<Reference> r = reference_at(m, 0, offset_of(kText, "f a") + 2);
+  ASSERT_TRUE(r);
   EXPECT_EQ(references_to(m, *r, false).size(), 2u);  // the two faces
   EXPECT_EQ(references_to(m, *r, true).size(), 4u);   // and the two definitions
 }
@@ -100,8 +101,8 @@ TEST(Queries, AcrossIncludes) {
   Scene s("i lib/v.mgf\nf x y z\n");
   s.add("lib/v.mgf", "v x =\n\tp 0 0 0\nv y =\n\tp 1 0 0\nv z =\n\tp 0 1 0\n");
   const Model m = s.analyze();
-  const Reference* use = reference_at(m, m.main_file, 14);  // `x` in `f x y z`
-  ASSERT_NE(use, nullptr);
+  const std::optional<Reference> use = reference_at(m, m.main_file, 14);  // `x` in `f x y z`
+  ASSERT_TRUE(use);
   const auto def = definition_of(m, *use);
   ASSERT_TRUE(def);
   EXPECT_EQ(m.files[def->file].path, "lib/v.mgf");
@@ -109,16 +110,16 @@ TEST(Queries, AcrossIncludes) {
   EXPECT_EQ(def->column, 2u);
   const FileId lib = file_of(m, "lib/v.mgf");
   ASSERT_NE(lib, kNone);
-  const Reference* defn = reference_at(m, lib, 2);
-  ASSERT_NE(defn, nullptr);
+  const std::optional<Reference> defn = reference_at(m, lib, 2);
+  ASSERT_TRUE(defn);
   EXPECT_EQ(references_to(m, *defn, false).size(), 1u) << "the use in the including file";
 }
 
 TEST(Queries, UndefinedNamesHaveNoDefinition) {
   Scene s("f a b c\n");
   const Model m = s.analyze();
-  const Reference* r = reference_at(m, 0, 2);
-  ASSERT_NE(r, nullptr);
+  const std::optional<Reference> r = reference_at(m, 0, 2);
+  ASSERT_TRUE(r);
   EXPECT_FALSE(definition_of(m, *r));
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/reference_oracle.hpp"
 #include "tests/support/scene.hpp"
 
 namespace mgf::lsp::analysis {
@@ -50,9 +51,14 @@ TEST(PositionIndex, EveryOffsetAnswersAsAScanOfAllRecords) {
       "o box\nxf -t 1 0 0\ni lib/part.mgf\nf a b c\nxf\ni lib/part.mgf -s 2\no\n"
       "m red =\n\tc\n\t\tcxy .6 .3\nm red\nc x =\n\tcxy .3 .3\nc y = x\ncmix 1 x 2 y\nf c b a\n");
   s.add("lib/part.mgf", "v d =\n\tp 0 0 1\nf a b d\nsph d .5\n");
-  const model::Model m = s.analyze();
+  // The oracle reads a model that records every use; the index serves one that does not
+  // record the main file's geometry uses (they are found from the text).
+  model::Options all;
+  all.record_main_geometry = true;
+  const model::Model m = s.analyze(all), lazy = s.analyze();
   ASSERT_GT(m.references.size(), 20u);
-  const PositionIndex index(m);
+  ASSERT_LT(lazy.references.size(), m.references.size());
+  const PositionIndex index(lazy);
   for (model::FileId f = 0; f < m.files.size(); ++f)
     for (std::uint32_t o = 0; o <= m.files[f].text.size(); ++o) {
       const std::optional<Expected> want = scan(m, f, o);
@@ -63,18 +69,21 @@ TEST(PositionIndex, EveryOffsetAnswersAsAScanOfAllRecords) {
       EXPECT_EQ(got->length, want->length) << "file " << f << " offset " << o;
       EXPECT_EQ(got->kind, want->kind) << "file " << f << " offset " << o;
       if (got->kind == TargetKind::Name) {
-        // The first reading's record of that position.
-        const model::Reference& r = m.references[got->index];
-        EXPECT_EQ(r.file, f);
-        EXPECT_EQ(r.offset, got->offset);
-        for (std::uint32_t i = 0; i < got->index; ++i)
-          EXPECT_FALSE(m.references[i].file == f && m.references[i].offset == r.offset);
+        // The first reading's record of that position, with the version it bound to.
+        const model::Reference* first = nullptr;
+        for (const model::Reference& r : m.references)
+          if (r.file == f && r.offset == got->offset) {
+            first = &r;
+            break;
+          }
+        ASSERT_NE(first, nullptr);
+        EXPECT_TRUE(test::same_reference(got->name, *first)) << "file " << f << " offset " << o;
       }
     }
   EXPECT_EQ(index.at(static_cast<model::FileId>(m.files.size()), 0), std::nullopt);
 }
 
-TEST(PositionIndex, NamesCostFourBytesEach) {
+TEST(PositionIndex, RecordedNamesCostFourBytesEach) {
   std::string text;
   for (int i = 0; i < 2000; ++i)
     text += "v v" + std::to_string(i) + " =\n\tp 0 0 " + std::to_string(i) + "\n";
@@ -82,13 +91,19 @@ TEST(PositionIndex, NamesCostFourBytesEach) {
     text += "f v" + std::to_string(i) + " v" + std::to_string(i + 1) + " v" +
             std::to_string(i + 2) + "\n";
   test::Scene s(text);
-  const model::Model m = s.analyze();
-  const PositionIndex index(m);
+  model::Options all;
+  all.record_main_geometry = true;
+  const model::Model m = s.analyze(all), lazy = s.analyze();
+  const PositionIndex index(m), lazy_index(lazy);
   EXPECT_LE(index.memory_bytes(), m.references.size() * sizeof(std::uint32_t) + 256);
-  const auto t = index.at(0, static_cast<std::uint32_t>(text.find("f v7 ") + 3));
+  // Without the faces' uses: only the definitions are recorded and indexed.
+  EXPECT_EQ(lazy.references.size(), 2000u);
+  EXPECT_LE(lazy_index.memory_bytes(), 2000 * sizeof(std::uint32_t) + 256);
+  const auto t = lazy_index.at(0, static_cast<std::uint32_t>(text.find("f v7 ") + 3));
   ASSERT_TRUE(t);
   EXPECT_EQ(t->kind, TargetKind::Name);
-  EXPECT_EQ(m.references[t->index].role, model::Role::Geometry);
+  EXPECT_EQ(t->name.role, model::Role::Geometry);
+  EXPECT_EQ(t->name.version, 7u);  // the eighth definition: v7
 }
 
 }  // namespace
