@@ -1,11 +1,13 @@
 // libFuzzer target for the context model. The input is split at lines `%%file NAME` into files
 // of an in-memory FileSource (the first part is main.mgf), so includes, cycles, preloads and
 // `ies` are all reachable. The model must never crash, hang or grow without bound, every
-// diagnostic must lie inside its file, and replaying include summaries must give exactly the
-// findings that reading every include again gives.
+// diagnostic must lie inside its file, replaying include summaries must give exactly the
+// findings that reading every include again gives, and the main file's unrecorded geometry uses
+// must be found from the text as the fold records them.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -75,6 +77,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::size_t i = 0; i < a.references.size() && i <= 16; ++i) {
     (void)model::definition_of(a, a.references[i]);
     (void)model::declaration_of(a, a.references[i]);
+  }
+  // The main file's geometry uses, found from the text, are what the fold records when asked.
+  model::Options recorded = with_replay;
+  recorded.record_main_geometry = true;
+  const model::Model r = model::analyze("main.mgf", main_text, files, recorded);
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < r.references.size() && checked < 32; ++i) {
+    const model::Reference& x = r.references[i];
+    if (x.file != r.main_file || x.role != model::Role::Geometry) continue;
+    ++checked;
+    const std::optional<model::Reference> y = model::main_vertex_use_at(a, x.offset);
+    require(y && y->offset == x.offset && y->length == x.length && y->line == x.line &&
+            y->column == x.column && y->version == x.version);
+    require(model::main_vertex_uses(a, main_text.substr(x.offset, x.length)).size() >= 1);
   }
   const model::Model stopped =
       model::analyze_until("main.mgf", main_text, files, with_replay, "main.mgf",
