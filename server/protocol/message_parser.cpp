@@ -69,7 +69,8 @@ const char* find_close(const char* p, const char* end) {
 // Decodes the content [p, end) of a string literal to `o`, which may be `p` itself (decoding in
 // place: the decoded text is never longer, so writing never overtakes reading). Returns the end
 // of the output, or null when anything in it is not plainly valid (the caller then falls back to
-// nlohmann, which reports the error). With Write false it only validates and writes nothing.
+// nlohmann, which reports the error). With Write false it only validates and writes nothing;
+// `o` must still point where the output would go, since it is advanced as if writing.
 template <bool Write>
 char* decode_into(const char* p, const char* end, char* o) {
   const auto* u = reinterpret_cast<const unsigned char*>(p);
@@ -233,7 +234,8 @@ Json parse_message(std::string body) {
     if (!close) return Json::parse(body, nullptr, false);
     if (static_cast<std::size_t>(close - p - 1) >= kLongStringBytes) {
       if (!in_place) {
-        if (!decode_into<false>(p + 1, close, nullptr)) return Json::parse(body, nullptr, false);
+        if (!decode_into<false>(p + 1, close, body.data() + (p + 1 - begin)))
+          return Json::parse(body, nullptr, false);
         in_place = p + 1;
         in_place_end = close;
       } else {
