@@ -291,7 +291,7 @@ class Interpreter {
     while (!stopped_ && scanner.next(line)) {
       if (main_top) {
         main_position_ = line.begin;
-        if (main_lines++ % Model::kMainLineStride == 0)
+        if (options_.record_references && main_lines++ % Model::kMainLineStride == 0)
           m_.main_lines.push_back({line.begin, line.first_line});
       }
       if (stop_here && line.end >= options_.stop_offset) {
@@ -749,24 +749,14 @@ class Interpreter {
   }
 
   void note_reference(FileId f, const Token& t, NameKind k, Role role, std::uint32_t version) {
-    // Lines longer than the packed fields allow are never interpreted (see Reference).
-    if (!options_.record_references || t.column > Reference::kMaxColumn ||
-        t.length > Reference::kMaxLength)
-      return;
-    Reference r;
-    r.file = f;
-    r.offset = t.offset;
-    r.line = t.line;
-    r.version = version;
-    r.column = t.column & Reference::kMaxColumn;  // fits: checked above
-    r.length = t.length & Reference::kMaxLength;
-    r.role = role;
-    r.kind = k;
+    if (!options_.record_references) return;
+    const std::optional<Reference> r = Reference::of(f, t, k, role, version);
+    if (!r) return;
     if (reading_main_ && f != m_.main_file &&
         (m_.reference_anchors.empty() || m_.reference_anchors.back().at != main_position_))
       m_.reference_anchors.push_back(
           {static_cast<std::uint32_t>(m_.references.size()), main_position_});
-    m_.references.push_back(r);
+    m_.references.push_back(*r);
   }
 
   void use(std::uint32_t version) {

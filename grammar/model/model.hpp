@@ -27,6 +27,7 @@
 #include "grammar/geometry/transform.hpp"
 #include "grammar/model/chunked_vector.hpp"
 #include "grammar/model/file_source.hpp"
+#include "grammar/syntax/scanner.hpp"
 
 namespace mgf::model {
 
@@ -164,6 +165,23 @@ struct Reference {
   NameKind kind : 2 = NameKind::Vertex;
 
   Site at() const { return {file, offset, line, column, length}; }
+
+  // The reference to word `t` of `file`; nullopt for a word the packed fields cannot hold (only
+  // on lines the model does not interpret).
+  static std::optional<Reference> of(FileId file, const syntax::Token& t, NameKind kind, Role role,
+                                     std::uint32_t version) {
+    if (t.column > kMaxColumn || t.length > kMaxLength) return std::nullopt;
+    Reference r;
+    r.file = file;
+    r.offset = t.offset;
+    r.line = t.line;
+    r.version = version;
+    r.column = t.column & kMaxColumn;
+    r.length = t.length & kMaxLength;
+    r.role = role;
+    r.kind = kind;
+    return r;
+  }
 };
 static_assert(sizeof(Reference) == 20);
 

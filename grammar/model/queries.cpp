@@ -132,7 +132,6 @@ std::optional<Reference> make_use(const Model& m, const MainLines& lines,
                                   const syntax::LogicalLine& line, std::size_t i,
                                   const Bindings* bindings) {
   const syntax::Token& t = line.tokens[i];
-  if (t.column > Reference::kMaxColumn || t.length > Reference::kMaxLength) return std::nullopt;
   Bindings own;
   if (!bindings) {
     const std::uint32_t symbol =
@@ -141,16 +140,8 @@ std::optional<Reference> make_use(const Model& m, const MainLines& lines,
     own = bindings_of(m, symbol);
     bindings = &own;
   }
-  Reference r;
-  r.file = m.main_file;
-  r.offset = t.offset;
-  r.line = t.line;
-  r.version = main_binding(m, *bindings, line.begin);
-  r.column = t.column & Reference::kMaxColumn;  // fits: checked above
-  r.length = t.length & Reference::kMaxLength;
-  r.role = Role::Geometry;
-  r.kind = NameKind::Vertex;
-  return r;
+  return Reference::of(m.main_file, t, NameKind::Vertex, Role::Geometry,
+                       main_binding(m, *bindings, line.begin));
 }
 
 bool is_word_byte(char c) {

@@ -26,9 +26,10 @@ std::optional<Reference> reference_at(const Model& m, FileId file, std::uint32_t
 // The main file's geometry lines' vertex uses are not recorded (Model::references); these find
 // them from the main file's text, exactly as the fold would have recorded them.
 //  * main_vertex_use_at: the use whose word contains `offset` or ends exactly there, if any.
-//    Costs a re-scan of at most Model::kMainLineStride lines.
+//    Costs a re-scan of at most Model::kMainLineStride lines, and to resolve the name one pass
+//    over the symbols and the versions (milliseconds on a million-line file).
 //  * main_vertex_uses: every use of vertex `name`, in offset order. Costs a search of the text
-//    for the name and one forward scan of the lines where it occurs.
+//    for the name, one forward scan of the lines where it occurs, and the same one pass.
 // Both answer nothing for a model made with Options::record_main_geometry (its references hold
 // those uses already).
 std::optional<Reference> main_vertex_use_at(const Model& m, std::uint32_t offset);
