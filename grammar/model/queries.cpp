@@ -278,6 +278,29 @@ std::vector<VisibleName> visible_names(const Model& stopped, NameKind kind) {
   return out;
 }
 
+std::vector<VisibleName> visible_in_main(const Model& m, NameKind kind, std::uint32_t line_begin) {
+  // As main_binding(), for every symbol at once; strictly before the line, since a use there
+  // sees nothing the line itself makes (the stopped model ends before it).
+  std::vector<std::uint32_t> best(m.symbols.size(), kNone);
+  for (std::uint32_t v = 0; v < m.versions.size(); ++v) {
+    const Version& x = m.versions[v];
+    if (x.kind == kind && x.symbol < best.size() && (x.preloaded || x.bound_at < line_begin))
+      best[x.symbol] = v;
+  }
+  for (const Model::Rebinding& r : m.rebindings)
+    if (r.symbol < best.size() && (r.at < line_begin || m.versions[r.version].preloaded) &&
+        m.kind_of(m.symbols[r.symbol]) == kind &&
+        (best[r.symbol] == kNone || r.versions_before > best[r.symbol]))
+      best[r.symbol] = r.version;
+  std::vector<VisibleName> out;
+  for (std::uint32_t s = 0; s < best.size(); ++s)
+    if (best[s] != kNone && !m.versions[best[s]].unknown)
+      out.push_back({m.symbols[s].name, best[s]});
+  std::sort(out.begin(), out.end(),
+            [](const VisibleName& a, const VisibleName& b) { return a.name < b.name; });
+  return out;
+}
+
 std::uint32_t binding_of(const Model& stopped, NameKind kind, std::string_view name) {
   const std::uint32_t s = stopped.find_symbol(kind, name);
   return s == kNone ? kNone : stopped.symbols[s].latest;

@@ -60,6 +60,14 @@ struct VisibleName {
 // name. `stopped` comes from analyze_until().
 std::vector<VisibleName> visible_names(const Model& stopped, NameKind kind);
 
+// The same names without a stopped model: those a use on the main file's logical line that
+// begins at `line_begin` binds to, found from when each version was bound in the main file
+// (Version::bound_at) and the rebindings of re-read includes, exactly as visible_names() of the
+// model stopped at that line answers (tests compare the two on every example and corpus file).
+// Versions made by that line itself are not visible yet. Costs one pass over the versions and
+// the rebindings (a few milliseconds on a million-line file), and replays nothing.
+std::vector<VisibleName> visible_in_main(const Model& m, NameKind kind, std::uint32_t line_begin);
+
 // The version `name` binds to in a stopped model, or kNone.
 std::uint32_t binding_of(const Model& stopped, NameKind kind, std::string_view name);
 

@@ -238,7 +238,7 @@ TEST_F(CorpusModel, ReplayingIncludesChangesNothing) {
 // The main file's geometry vertex uses, which the model does not record, are found from the text
 // exactly as the fold records them when asked to (sampled in the large files).
 TEST_F(CorpusModel, UnrecordedUsesAreFoundAsTheFoldRecordsThem) {
-  std::size_t compared = 0;
+  std::size_t compared = 0, visible = 0;
   for (const auto& e : manifest()) {
     if (e["kind"] != "mgf") continue;
     const std::string rel = e["corpus_path"];
@@ -246,8 +246,21 @@ TEST_F(CorpusModel, UnrecordedUsesAreFoundAsTheFoldRecordsThem) {
     recorded.record_main_geometry = true;
     const model::Model a = analyze(rel), b = analyze(rel, {}, true, recorded);
     compared += test::expect_unrecorded_uses_found(a, b, rel, 600, 12);
+    // Names visible at sampled lines, against models stopped there; not where the stopped models
+    // replay includes hundreds of thousands of times (land/landscape.mgf: 20 s each).
+    if (a.rebindings.size() > 10000) continue;
+    model::Options stop;
+    stop.stop_file = (kCorpus / rel).string();
+    visible += test::expect_visible_names_as_stopped(
+        a,
+        [&](std::uint32_t at) {
+          stop.stop_offset = at;
+          return analyze(rel, {}, true, stop);
+        },
+        rel, a.files[a.main_file].text.size() < (64u << 10) ? 6 : 1);
   }
   EXPECT_GT(compared, 10000u);
+  EXPECT_GT(visible, 1000u);
 }
 
 }  // namespace

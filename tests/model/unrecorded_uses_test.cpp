@@ -20,6 +20,10 @@ std::size_t compare(test::Scene& s, const std::string& label, Options o = {}) {
   Options recorded = o;
   recorded.record_main_geometry = true;
   const Model a = s.analyze(o), b = s.analyze(recorded);
+  // The names visible at a line come from the same bindings (completion uses them).
+  EXPECT_GT(test::expect_visible_names_as_stopped(
+                a, [&](std::uint32_t at) { return s.analyze_until(at, o); }, label, 1000),
+            0u);
   return test::expect_unrecorded_uses_found(a, b, label);
 }
 
@@ -67,6 +71,32 @@ TEST(UnrecordedUses, PreloadsAndStoppedModels) {
   EXPECT_EQ(main_vertex_uses(stopped, "c").size(), 2u);
 }
 
+TEST(UnrecordedUses, VisibleNamesAtALine) {
+  // Colours, materials and vertices; a failed definition (unknown: not offered), a redefinition,
+  // and names an include makes, visible only after its line.
+  test::Scene s(
+      "c red =\n\tcxy .6 .3\nm paint =\n\tc red\nv a =\n\tp 0 0 0\nv 1.5.5 =\nf a\n"
+      "i lib/v.mgf\nv a =\n\tp 0 0 2\nf a b\n");
+  s.add("lib/v.mgf", "v b =\n\tp 5 5 5\n");
+  const Model m = s.analyze();
+  const auto names = [&](NameKind k, std::string_view before) {
+    std::string out;
+    const std::string_view text = m.files[m.main_file].text;
+    for (const VisibleName& n :
+         visible_in_main(m, k, static_cast<std::uint32_t>(text.find(before))))
+      out += std::string(n.name) + "@" + std::to_string(m.versions[n.version].defined.line) + " ";
+    return out;
+  };
+  EXPECT_EQ(names(NameKind::Color, "c red ="), "");
+  EXPECT_EQ(names(NameKind::Color, "m paint"), "red@0 ");
+  EXPECT_EQ(names(NameKind::Material, "v a ="), "paint@2 ");
+  EXPECT_EQ(names(NameKind::Vertex, "f a\n"), "a@4 ");
+  EXPECT_EQ(names(NameKind::Vertex, "i lib"), "a@4 ");
+  EXPECT_EQ(names(NameKind::Vertex, "v a =\n\tp 0 0 2"), "a@4 b@0 ");
+  EXPECT_EQ(names(NameKind::Vertex, "f a b"), "a@9 b@0 ");
+  compare(s, "visible");
+}
+
 TEST(UnrecordedUses, WordsThatAreNotVertexUsesFindNothing) {
   const std::string text =
       "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\n# f a b c\nf a b c\nsph a 1\n";
@@ -94,6 +124,12 @@ TEST(UnrecordedUses, EveryExample) {
     const Model a = analyze(e.path().string(), f->text, disk, o);
     const Model b = analyze(e.path().string(), f->text, disk, recorded);
     compared += test::expect_unrecorded_uses_found(a, b, e.path().filename().string());
+    test::expect_visible_names_as_stopped(
+        a,
+        [&](std::uint32_t at) {
+          return analyze_until(e.path().string(), f->text, disk, o, e.path().string(), at);
+        },
+        e.path().filename().string());
   }
   EXPECT_GT(compared, 30u);
 }

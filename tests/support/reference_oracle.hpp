@@ -7,11 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "grammar/model/queries.hpp"
+#include "grammar/syntax/scanner.hpp"
 #include "tests/support/scene.hpp"
 
 namespace mgf::test {
@@ -94,6 +96,42 @@ inline std::size_t expect_unrecorded_uses_found(const model::Model& lazy,
         EXPECT_TRUE(same_reference(a[k], b[k]))
             << label << ": reference " << k << " to " << name << ": " << describe(a[k]) << " vs "
             << describe(b[k]);
+    }
+  }
+  return compared;
+}
+
+// Checks model::visible_in_main() against visible_names() of models stopped at up to
+// `max_lines` of the main file's logical lines (evenly spaced, the first and last included):
+// same names, binding the same versions, for every kind. `stopped_at(offset)` builds the model
+// stopped at a line beginning. Returns how many (line, kind) pairs were compared.
+inline std::size_t expect_visible_names_as_stopped(
+    const model::Model& full, const std::function<model::Model(std::uint32_t)>& stopped_at,
+    const std::string& label, std::size_t max_lines = 40) {
+  const std::string_view text = full.files[full.main_file].text;
+  std::vector<std::uint32_t> begins;
+  syntax::Scanner scanner(text);
+  syntax::LogicalLine line;
+  while (scanner.next(line)) begins.push_back(line.begin);
+  begins.push_back(static_cast<std::uint32_t>(text.size()));
+  const std::size_t step = std::max<std::size_t>(1, begins.size() / max_lines);
+  std::vector<std::uint32_t> sample;
+  for (std::size_t i = 0; i < begins.size(); i += step) sample.push_back(begins[i]);
+  if (sample.back() != begins.back()) sample.push_back(begins.back());
+  std::size_t compared = 0;
+  for (const std::uint32_t at : sample) {
+    const model::Model stopped = stopped_at(at);
+    for (const model::NameKind kind :
+         {model::NameKind::Color, model::NameKind::Material, model::NameKind::Vertex}) {
+      const auto want = model::visible_names(stopped, kind);
+      const auto got = model::visible_in_main(full, kind, at);
+      EXPECT_EQ(got.size(), want.size())
+          << label << ": names of kind " << int(kind) << " before offset " << at;
+      for (std::size_t k = 0; k < std::min(got.size(), want.size()); ++k)
+        EXPECT_TRUE(got[k].name == want[k].name && got[k].version == want[k].version)
+            << label << " before offset " << at << ": " << got[k].name << " v" << got[k].version
+            << " vs " << want[k].name << " v" << want[k].version;
+      ++compared;
     }
   }
   return compared;

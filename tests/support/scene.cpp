@@ -22,6 +22,12 @@ model::Model Scene::analyze(model::Options options) {
   return model::analyze(main_path_, main->text, files_, options);
 }
 
+model::Model Scene::analyze_until(std::uint32_t offset, model::Options options) {
+  options.stop_file = main_path_;
+  options.stop_offset = offset;
+  return analyze(std::move(options));
+}
+
 Findings findings_of(const model::Model& m) {
   Findings out;
   auto add = [&](model::FileId f) {

@@ -20,6 +20,8 @@ class Scene {
   Scene& add(std::string path, std::string text);
 
   model::Model analyze(model::Options options = {});
+  // The model stopped before the main file's logical line containing `offset` (analyze_until).
+  model::Model analyze_until(std::uint32_t offset, model::Options options = {});
   // Findings of every non-preloaded file: the main file's first, then the others by FileId.
   Findings findings(model::Options options = {});
   // The message of the only finding with `code` (fails the test otherwise).
