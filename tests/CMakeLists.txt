@@ -16,6 +16,12 @@ if(MGF_BUILD_TESTS)
     MGF_CORPUS_DIR="${MGF_CORPUS_DIR}"
     MGF_SHARED_DIR="${MGF_SHARED_DIR}")
 
+  # Test code is compiled at -O1 in the optimised configurations: it spends its time in the
+  # libraries it links (built as configured), while -O3 on some seventy test files costs about a
+  # third more compile time, which CI pays twice.
+  set(MGF_TEST_OPT $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+  target_compile_options(mgf_test_support PRIVATE ${MGF_TEST_OPT})
+
   # mgf_unit_test(NAME SOURCES... [LIBS libs...] [LABEL label])
   function(mgf_unit_test name)
     cmake_parse_arguments(T "" "LABEL" "LIBS" ${ARGN})
@@ -24,6 +30,7 @@ if(MGF_BUILD_TESTS)
     endif()
     add_executable(${name} ${T_UNPARSED_ARGUMENTS})
     target_link_libraries(${name} PRIVATE mgf_test_support GTest::gtest_main mgf_warnings ${T_LIBS})
+    target_compile_options(${name} PRIVATE ${MGF_TEST_OPT})
     gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} TIMEOUT 120
                          DISCOVERY_TIMEOUT 60)
   endfunction()

@@ -2,6 +2,7 @@
 # server in-process through its real framing (tests/server/lsp_test_client.hpp).
 add_library(mgf_lsp_test_client STATIC lsp_test_client.cpp)
 target_link_libraries(mgf_lsp_test_client PUBLIC mgf_server GTest::gtest PRIVATE mgf_warnings)
+target_compile_options(mgf_lsp_test_client PRIVATE ${MGF_TEST_OPT})
 
 mgf_unit_test(framing_test framing_test.cpp LIBS mgf_server)
 mgf_unit_test(position_encoding_test position_encoding_test.cpp LIBS mgf_server)
@@ -12,6 +13,8 @@ mgf_unit_test(message_parser_test message_parser_test.cpp LIBS mgf_server)
 mgf_unit_test(diagnostics_test diagnostics_test.cpp LIBS mgf_server)
 mgf_unit_test(transcript_test transcript_test.cpp LIBS mgf_lsp_test_client)
 mgf_unit_test(navigation_test navigation_test.cpp LIBS mgf_lsp_test_client)
+mgf_unit_test(completion_test completion_test.cpp LIBS mgf_lsp_test_client)
+mgf_unit_test(code_action_test code_action_test.cpp LIBS mgf_lsp_test_client)
 mgf_unit_test(layout_edit_test layout_edit_test.cpp LIBS mgf_lsp_test_client)
 mgf_unit_test(server_loop_test server_loop_test.cpp LIBS mgf_server)
 
