@@ -13,6 +13,8 @@ add_library(mgf_server STATIC
   dispatch/outbox.cpp
   documents/document.cpp
   documents/line_table.cpp
+  features/code_action.cpp
+  features/completion.cpp
   features/configuration.cpp
   features/definition.cpp
   features/diagnostics.cpp
@@ -24,8 +26,11 @@ add_library(mgf_server STATIC
   features/lifecycle.cpp
   features/model_query.cpp
   features/references.cpp
+  features/rename.cpp
   features/server_status.cpp
   features/session.cpp
+  features/signature_help.cpp
+  features/signatures.cpp
   features/text_sync.cpp
   features/watched_files.cpp
   protocol/json.cpp

@@ -26,6 +26,10 @@ Server::Server(ServerOptions options)
   register_document_highlight(table_, session_);
   register_document_symbol(table_, session_);
   register_document_link(table_, session_);
+  register_completion(table_, session_);
+  register_signature_help(table_, session_);
+  register_code_action(table_, session_);
+  register_rename(table_, session_);
   register_configuration(table_, session_);
   register_watched_files(table_, session_);
   register_server_status(table_, session_);

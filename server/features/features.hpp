@@ -32,6 +32,14 @@ void register_document_highlight(MethodTable& table, Session& session);
 void register_document_symbol(MethodTable& table, Session& session);
 // textDocument/documentLink.
 void register_document_link(MethodTable& table, Session& session);
+// textDocument/completion (features/completion.cpp).
+void register_completion(MethodTable& table, Session& session);
+// textDocument/signatureHelp.
+void register_signature_help(MethodTable& table, Session& session);
+// textDocument/codeAction: quick fixes, suppressions, fix all (features/code_action.cpp).
+void register_code_action(MethodTable& table, Session& session);
+// textDocument/prepareRename and textDocument/rename (features/rename.cpp).
+void register_rename(MethodTable& table, Session& session);
 // workspace/didChangeConfiguration and the workspace/configuration pull.
 void register_configuration(MethodTable& table, Session& session);
 // workspace/didChangeWatchedFiles and its dynamic registration.

@@ -6,6 +6,7 @@
 
 #include "grammar/entities.hpp"
 #include "grammar/syntax/scanner.hpp"
+#include "server/features/signatures.hpp"
 #include "server/protocol/types.hpp"
 
 namespace mgf::lsp {
@@ -14,81 +15,6 @@ namespace {
 using syntax::ArgSlot;
 using syntax::EntitySpec;
 using syntax::ShapeKind;
-
-// Longest signature we spell out word by word; longer argument lists are elided around the
-// hovered argument (a face of 500 vertices gets a readable hover).
-constexpr std::size_t kMaxSignatureWords = 12;
-
-struct SlotPick {
-  const ArgSlot* slot = nullptr;
-  std::string label;  // as shown in the signature: "v4", "rad1"
-};
-
-// One display word of a signature.
-struct SigWord {
-  std::string text;
-  bool active = false;
-};
-
-std::string render_signature(std::string_view keyword, const std::vector<SigWord>& words) {
-  std::string out = fmt::format("`{}`", keyword);
-  std::size_t active = words.size();
-  for (std::size_t i = 0; i < words.size(); ++i)
-    if (words[i].active) active = i;
-  const bool elide = words.size() > kMaxSignatureWords && active < words.size();
-  for (std::size_t i = 0; i < words.size(); ++i) {
-    if (elide && i > 1 && i + 2 < words.size() && (i + 2 < active || i > active + 2)) {
-      if (i == 2 || i == active + 3) out += " …";
-      continue;
-    }
-    out += words[i].active ? fmt::format(" **{}**", words[i].text) : " " + words[i].text;
-  }
-  return out;
-}
-
-// The slot of argument `index` (0-based, after the keyword) of a positional entity, and the
-// signature of the line as written, with that argument active.
-SlotPick positional_slot(const EntitySpec& spec, std::size_t index, std::size_t nargs,
-                         std::vector<SigWord>& sig) {
-  SlotPick pick;
-  const std::size_t p = spec.prefix.size(), r = spec.repeat.size(), s = spec.suffix.size();
-  if (spec.shape == ShapeKind::Fixed || r == 0) {
-    for (std::size_t i = 0; i < p; ++i)
-      sig.push_back({std::string(spec.prefix[i].name), i == index});
-    if (index < p) pick = {&spec.prefix[index], std::string(spec.prefix[index].name)};
-    return pick;
-  }
-  // Variadic: prefix, the repeat group, suffix. A complete line matches the suffix from its end; a
-  // line still being typed (too short for the minimum) is read from the left.
-  const bool complete = nargs >= p + spec.min_repeat * r + s;
-  const std::size_t groups = complete ? (nargs - p - s + r - 1) / r : spec.min_repeat;
-  const std::size_t suffix_begin = complete ? nargs - s : p + groups * r;
-  for (std::size_t i = 0; i < p; ++i) {
-    sig.push_back({std::string(spec.prefix[i].name), i == index});
-    if (i == index) pick = {&spec.prefix[i], std::string(spec.prefix[i].name)};
-  }
-  for (std::size_t g = 0; g < groups; ++g)
-    for (std::size_t k = 0; k < r; ++k) {
-      const std::size_t at = p + g * r + k;
-      std::string label = fmt::format("{}{}", spec.repeat[k].name, g + 1);
-      const bool active = at == index && index < suffix_begin;
-      if (active) pick = {&spec.repeat[k], label};
-      sig.push_back({std::move(label), active});
-    }
-  for (std::size_t i = 0; i < s; ++i) {
-    const bool active = index == suffix_begin + i;
-    sig.push_back({std::string(spec.suffix[i].name), active});
-    if (active) pick = {&spec.suffix[i], std::string(spec.suffix[i].name)};
-  }
-  return pick;
-}
-
-std::string keyword_markdown(const EntitySpec& spec) {
-  return fmt::format(
-      "**`{}`** — {}\n\n```\n{}\n```\n\n{}{}", spec.keyword, spec.summary, spec.signature,
-      spec.description,
-      spec.since_version > 1 ? fmt::format("\n\n(MGF {}.0)", spec.since_version) : "");
-}
 
 std::string argument_markdown(const EntitySpec& spec, const std::string& signature,
                               const SlotPick& pick) {
@@ -200,36 +126,16 @@ std::optional<std::string> argument_hover(std::string_view text, const EntitySpe
 
 std::optional<HoverInfo> hover_at(std::string_view text, const LineTable& lines,
                                   std::uint32_t offset) {
-  if (text.size() >= syntax::kMaxBufferBytes || offset > text.size()) return std::nullopt;
-  // The logical line containing `offset` starts at the first physical line that is not the
-  // continuation (backslash before the line end) of the one before it.
-  std::uint32_t line = lines.line_of(offset);
-  while (line > 0) {
-    const std::uint32_t end = lines.content_end(text, line - 1);
-    if (end == lines.line_start(line - 1) || text[end - 1] != '\\') break;
-    --line;
-  }
-  syntax::Scanner scanner(text);
-  scanner.seek(lines.line_start(line), line);
-  syntax::LogicalLine logical;
-  if (!scanner.next(logical)) return std::nullopt;
-  // The word under the cursor; a cursor just after a word (as some clients send) counts too.
-  std::size_t index = logical.tokens.size();
-  for (std::size_t i = 0; i < logical.tokens.size(); ++i) {
-    const auto& t = logical.tokens[i];
-    if (offset >= t.offset && offset <= t.offset + t.length) {
-      index = i;
-      if (offset < t.offset + t.length) break;
-    }
-  }
-  if (index == logical.tokens.size()) return std::nullopt;
-  const auto entity = syntax::find_entity(logical.tokens[0].text(text));
+  const std::optional<CursorLine> c = cursor_line(text, lines, offset);
+  if (!c || !c->in_word) return std::nullopt;
+  const auto& words = c->words;
+  const auto entity = syntax::find_entity(words[0].text(text));
   if (!entity) return std::nullopt;
   const EntitySpec& spec = syntax::entity_spec(*entity);
-  std::optional<std::string> md = index == 0 ? std::optional(keyword_markdown(spec))
-                                             : argument_hover(text, spec, logical.tokens, index);
+  std::optional<std::string> md = c->index == 0 ? std::optional(keyword_markdown(spec))
+                                                : argument_hover(text, spec, words, c->index);
   if (!md) return std::nullopt;
-  return HoverInfo{std::move(*md), logical.tokens[index].range()};
+  return HoverInfo{std::move(*md), words[c->index].range()};
 }
 
 std::string markdown_to_plaintext(std::string_view markdown) {

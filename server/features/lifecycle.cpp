@@ -19,6 +19,22 @@ ClientFeatures read_client_features(const Json& caps) {
   }
   f.hierarchical_symbols =
       flag(caps, {"textDocument", "documentSymbol", "hierarchicalDocumentSymbolSupport"});
+  f.completion_snippets =
+      flag(caps, {"textDocument", "completion", "completionItem", "snippetSupport"});
+  const auto has_markdown = [&](std::initializer_list<std::string_view> path) {
+    const Json* formats = member_path(caps, path);
+    if (!formats || !formats->is_array()) return false;
+    for (const Json& fmt : *formats)
+      if (fmt == "markdown") return true;
+    return false;
+  };
+  f.completion_markdown =
+      has_markdown({"textDocument", "completion", "completionItem", "documentationFormat"});
+  f.signature_markdown = has_markdown(
+      {"textDocument", "signatureHelp", "signatureInformation", "documentationFormat"});
+  f.code_action_literals =
+      member_path(caps, {"textDocument", "codeAction", "codeActionLiteralSupport"}) != nullptr;
+  f.prepare_rename = flag(caps, {"textDocument", "rename", "prepareSupport"});
   f.configuration_pull = flag(caps, {"workspace", "configuration"});
   f.watched_files_registration =
       flag(caps, {"workspace", "didChangeWatchedFiles", "dynamicRegistration"});

@@ -25,6 +25,11 @@ struct ClientFeatures {
   bool code_description = false;            // publishDiagnostics.codeDescriptionSupport
   bool hover_markdown = true;               // hover.contentFormat includes markdown (or absent)
   bool hierarchical_symbols = false;        // documentSymbol.hierarchicalDocumentSymbolSupport
+  bool completion_snippets = false;         // completion.completionItem.snippetSupport
+  bool completion_markdown = false;         // completionItem.documentationFormat has markdown
+  bool signature_markdown = false;          // signatureInformation.documentationFormat: markdown
+  bool code_action_literals = false;        // codeAction.codeActionLiteralSupport
+  bool prepare_rename = false;              // rename.prepareSupport
   bool configuration_pull = false;          // workspace.configuration
   bool watched_files_registration = false;  // didChangeWatchedFiles.dynamicRegistration
   std::string name;                         // clientInfo.name, for logs only

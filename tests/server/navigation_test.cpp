@@ -490,5 +490,75 @@ TEST_F(Navigation, UnknownDocumentIsInvalidParams) {
             error_code::kInvalidParams);
 }
 
+// Rename: every definition and use of the name in every file the analysis read, and the reasons
+// a rename is refused.
+TEST_F(Navigation, RenameAcrossIncludes) {
+  TestClient c;
+  start(c, Json::parse(R"({"textDocument":{"rename":{"prepareSupport":true}}})"));
+  const auto rename = [&](std::uint32_t line, std::uint32_t character, const std::string& name) {
+    Json params = at(line, character);
+    params["newName"] = name;
+    return c.request("textDocument/rename", params);
+  };
+  const auto edits = [](const Json& result, const std::string& uri) {
+    std::vector<Json> out;
+    for (const Json& e : result["changes"][uri]) {
+      EXPECT_TRUE(e["newText"].is_string());
+      out.push_back(e["range"]);
+    }
+    return out;
+  };
+  // A vertex from the included library, from a use in the main file.
+  const Json corner = rename(8, 3, "corner")["result"];
+  EXPECT_EQ(edits(corner, lib_uri_), std::vector<Json>{range(0, 2, 0, 3)});
+  EXPECT_EQ(edits(corner, main_uri_), (std::vector<Json>{range(8, 3, 8, 4), range(10, 6, 10, 7)}));
+  EXPECT_EQ(corner["changes"][main_uri_][0]["newText"], "corner");
+  // A colour with two versions: both definitions, the selection and the cmix operands.
+  const Json crimson = rename(3, 4, "crimson")["result"];
+  EXPECT_EQ(edits(crimson, main_uri_),
+            (std::vector<Json>{range(0, 2, 0, 5), range(3, 3, 3, 6), range(13, 2, 13, 5),
+                               range(14, 10, 14, 13), range(14, 18, 14, 21)}));
+  EXPECT_EQ(crimson["changes"].size(), 1u);
+  // prepareRename gives the word and its spelling.
+  const Json prepared = c.request("textDocument/prepareRename", at(15, 12))["result"];
+  EXPECT_EQ(prepared["range"], range(15, 10, 15, 15));
+  EXPECT_EQ(prepared["placeholder"], "paint");
+  // Refusals: a taken name (the two would merge), a word that is no name, a keyword.
+  const Json taken = rename(8, 3, "b");
+  EXPECT_EQ(taken["error"]["code"], error_code::kRequestFailed);
+  EXPECT_NE(taken["error"]["message"].get<std::string>().find("already exists (verts.mgf:4)"),
+            std::string::npos)
+      << taken.dump();
+  const Json bad = rename(8, 3, "1st");
+  EXPECT_EQ(bad["error"]["code"], error_code::kRequestFailed);
+  EXPECT_NE(bad["error"]["message"].get<std::string>().find("not an MGF name"), std::string::npos);
+  EXPECT_EQ(c.request("textDocument/prepareRename", at(8, 1))["error"]["code"],
+            error_code::kRequestFailed);
+  EXPECT_EQ(rename(8, 3, "a")["result"]["changes"], Json::object()) << "same name: no edits";
+}
+
+TEST_F(Navigation, RenameOfAnUndefinedNameIsRefused) {
+  TestClient c;
+  c.initialize();
+  const std::string uri = analysis::path_to_uri((dir_ / "alone.mgf").string());
+  c.open(uri, "f p q r\n");
+  c.flush();
+  Json params = {{"textDocument", {{"uri", uri}}},
+                 {"position", {{"line", 0}, {"character", 2}}},
+                 {"newName", "s"}};
+  const Json r = c.request("textDocument/rename", params);
+  EXPECT_EQ(r["error"]["code"], error_code::kRequestFailed);
+  EXPECT_NE(r["error"]["message"].get<std::string>().find("not defined"), std::string::npos);
+}
+
+TEST_F(Navigation, RenameCapabilityFollowsPrepareSupport) {
+  TestClient with, without;
+  EXPECT_EQ(with.initialize(Json::parse(
+                R"({"textDocument":{"rename":{"prepareSupport":true}}})"))["capabilities"]
+                                                                          ["renameProvider"],
+            Json::parse(R"({"prepareProvider":true})"));
+  EXPECT_EQ(without.initialize()["capabilities"]["renameProvider"], true);
+}
+
 }  // namespace
 }  // namespace mgf::lsp::test

@@ -75,9 +75,13 @@ TEST(Lifecycle, InitializeAdvertisesWhatTheTableImplements) {
   EXPECT_EQ(caps["positionEncoding"], "utf-16");
   EXPECT_EQ(caps["textDocumentSync"], Json::parse(R"({"openClose":true,"change":2})"));
   EXPECT_EQ(caps["hoverProvider"], true);
+  for (const char* present :
+       {"completionProvider", "signatureHelpProvider", "codeActionProvider", "renameProvider"})
+    EXPECT_TRUE(caps.contains(present)) << present;
   EXPECT_EQ(caps["experimental"]["serverStatusRequest"], "mgf/serverStatus");
   // What is not implemented is not advertised.
-  for (const char* absent : {"completionProvider", "renameProvider", "semanticTokensProvider"})
+  for (const char* absent :
+       {"semanticTokensProvider", "documentFormattingProvider", "inlayHintProvider"})
     EXPECT_FALSE(caps.contains(absent)) << absent;
   EXPECT_EQ(result["serverInfo"]["name"], "mgfls");
   // Every advertised request has a handler.
@@ -85,7 +89,8 @@ TEST(Lifecycle, InitializeAdvertisesWhatTheTableImplements) {
        {"textDocument/hover", "mgf/serverStatus", "textDocument/didOpen", "textDocument/didChange",
         "textDocument/didClose", "textDocument/definition", "textDocument/declaration",
         "textDocument/references", "textDocument/documentHighlight", "textDocument/documentSymbol",
-        "textDocument/documentLink"})
+        "textDocument/documentLink", "textDocument/completion", "textDocument/signatureHelp",
+        "textDocument/codeAction", "textDocument/prepareRename", "textDocument/rename"})
     EXPECT_TRUE(c.server().methods().find(method)) << method;
   EXPECT_EQ(error_of(c.request("initialize", {{"capabilities", Json::object()}})), kInvalidRequest);
 }

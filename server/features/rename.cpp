@@ -1,0 +1,126 @@
+// textDocument/prepareRename and textDocument/rename for colour, material and vertex names.
+// A name is global in MGF (a later `K name =` redefines the same name), so a rename changes every
+// definition and use of the name in every file the document's analysis read: its includes, the
+// includer it is analysed through, and preloaded libraries. Refused, with the reason, for a
+// position on no name, a name nothing defines, a new name that is not an MGF name, and a new name
+// already in use by the same kind (the two would merge and change the scene's meaning).
+#include <fmt/format.h>
+
+#include <map>
+#include <set>
+#include <tuple>
+
+#include "grammar/model/queries.hpp"
+#include "grammar/quoted.hpp"
+#include "grammar/syntax/argument_checks.hpp"
+#include "grammar/syntax/lexical.hpp"
+#include "server/features/features.hpp"
+#include "server/features/model_query.hpp"
+
+namespace mgf::lsp {
+namespace {
+
+std::string_view kind_word(model::NameKind k) {
+  switch (k) {
+    case model::NameKind::Color:
+      return "colour";
+    case model::NameKind::Material:
+      return "material";
+    case model::NameKind::Vertex:
+      return "vertex";
+  }
+  return "name";
+}
+
+struct Renamable {
+  DocumentModel dm;
+  model::Reference name;
+  std::string_view spelling;
+};
+
+// The defined name at the request's position, or a RequestFailed error saying why there is none.
+Renamable renamable_at(Session& session, const Json& params) {
+  const TextDocumentPositionParams p = parse_text_document_position(params);
+  Renamable out{document_model(session, p.uri), {}, {}};
+  const std::optional<analysis::Target> t = target_at(session, out.dm, p.position);
+  if (!t || t->kind != analysis::TargetKind::Name)
+    throw ResponseError(error_code::kRequestFailed,
+                        "only colour, material and vertex names can be renamed");
+  const model::Model& m = out.dm.model();
+  out.name = t->name;
+  out.spelling = m.files[t->name.file].text.substr(t->name.offset, t->name.length);
+  if (!model::definition_of(m, t->name) && !model::declaration_of(m, t->name))
+    throw ResponseError(error_code::kRequestFailed,
+                        fmt::format("{} {} is not defined: there is nothing to rename",
+                                    kind_word(t->name.kind), mgf::quoted(out.spelling)));
+  return out;
+}
+
+Json prepare(Session& session, const Json& params) {
+  const Renamable r = renamable_at(session, params);
+  const analysis::Snapshot& snap = *r.dm.snapshot;
+  return {
+      {"range", to_json(client_range_of(snap, r.name.file, r.name.at().range(), session.encoding))},
+      {"placeholder", r.spelling}};
+}
+
+Json rename(Session& session, const Json& params) {
+  const std::string new_name = require_string(params, "newName");
+  const Renamable r = renamable_at(session, params);
+  const model::Model& m = r.dm.model();
+  if (!syntax::is_name(new_name)) {
+    const std::string_view why = syntax::name_problem(new_name);
+    throw ResponseError(
+        error_code::kRequestFailed,
+        fmt::format("{} is not an MGF name{}{}", mgf::quoted(new_name), why.empty() ? "" : ": ", why));
+  }
+  if (new_name == r.spelling) return {{"changes", Json::object()}};
+  if (const std::uint32_t other = m.find_symbol(r.name.kind, new_name); other != model::kNone) {
+    const model::Symbol& s = m.symbols[other];
+    std::string where;
+    for (std::uint32_t v = s.latest; v != model::kNone; v = m.versions[v].previous)
+      if (!m.versions[v].unknown && m.versions[v].defined.valid()) {
+        const model::Site& d = m.versions[v].defined;
+        where = fmt::format(" ({}:{})", file_name(m.files[d.file].path), d.line + 1);
+      }
+    throw ResponseError(
+        error_code::kRequestFailed,
+        fmt::format("a {} named {} already exists{}: renaming {} would merge the "
+                    "two",
+                    kind_word(r.name.kind), mgf::quoted(new_name), where, mgf::quoted(r.spelling)));
+  }
+  const analysis::Snapshot& snap = *r.dm.snapshot;
+  std::map<std::string, Json> by_uri;
+  // A file read more than once records its words on every reading: edit each word once.
+  std::set<std::tuple<model::FileId, std::uint32_t>> seen;
+  for (const model::Reference& x : model::references_to(m, r.name, true)) {
+    if (!seen.emplace(x.file, x.offset).second) continue;
+    Json& edits = by_uri[uri_of(snap, x.file)];
+    if (edits.is_null()) edits = Json::array();
+    edits.push_back(
+        {{"range", to_json(client_range_of(snap, x.file, x.at().range(), session.encoding))},
+         {"newText", new_name}});
+  }
+  Json changes = Json::object();
+  for (auto& [uri, edits] : by_uri) changes[uri] = std::move(edits);
+  return {{"changes", std::move(changes)}};
+}
+
+}  // namespace
+
+void register_rename(MethodTable& table, Session& session) {
+  table.add_request(
+      "textDocument/prepareRename",
+      [&session](Json& params, const RequestContext&) -> Json { return prepare(session, params); },
+      nullptr);
+  table.add_request(
+      "textDocument/rename",
+      [&session](Json& params, const RequestContext&) -> Json { return rename(session, params); },
+      [&session](Json& caps) {
+        // RenameOptions only for clients that said they send prepareRename.
+        caps["renameProvider"] =
+            session.client.prepare_rename ? Json{{"prepareProvider", true}} : Json(true);
+      });
+}
+
+}  // namespace mgf::lsp

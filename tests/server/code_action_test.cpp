@@ -1,0 +1,143 @@
+// Transcript tests of code actions: the linter's fixes as quick fixes, suppression comments
+// (checked by applying them and reading the diagnostics published afterwards), and fix-all.
+#include <gtest/gtest.h>
+
+#include "tests/server/lsp_test_client.hpp"
+
+namespace mgf::lsp::test {
+namespace {
+
+const std::string kUri = "file:///tmp/mgfls_code_action/scene.mgf";
+
+// Applies LSP text edits (ASCII text: characters are bytes) to `text`, last first.
+std::string apply(std::string text, Json edits) {
+  const auto offset = [&](const Json& p) {
+    std::size_t at = 0;
+    for (std::uint32_t l = 0; l < p["line"].get<std::uint32_t>(); ++l) at = text.find('\n', at) + 1;
+    return at + p["character"].get<std::size_t>();
+  };
+  std::vector<std::pair<std::size_t, Json>> sorted;
+  for (const Json& e : edits) sorted.emplace_back(offset(e["range"]["start"]), e);
+  std::sort(sorted.begin(), sorted.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [at, e] : sorted)
+    text.replace(at, offset(e["range"]["end"]) - at, e["newText"].get<std::string>());
+  return text;
+}
+
+class CodeActions : public ::testing::Test {
+ protected:
+  void open(const std::string& text) {
+    text_ = text;
+    c_.initialize();
+    c_.open(kUri, text);
+    c_.flush();
+  }
+  Json actions(std::uint32_t line, std::uint32_t from, std::uint32_t to, Json only = nullptr) {
+    Json context = {{"diagnostics", Json::array()}};
+    if (!only.is_null()) context["only"] = std::move(only);
+    const Json r = c_.request("textDocument/codeAction", {{"textDocument", {{"uri", kUri}}},
+                                                          {"range", range(line, from, line, to)},
+                                                          {"context", context}});
+    EXPECT_FALSE(r.contains("error")) << r.dump();
+    return r["result"];
+  }
+  static const Json* titled(const Json& actions, const std::string& title) {
+    for (const Json& a : actions)
+      if (a["title"] == title) return &a;
+    return nullptr;
+  }
+  // Applies the action's edit as the client would, and returns the codes published after it.
+  std::vector<std::string> apply_and_reanalyse(const Json& action) {
+    text_ = apply(text_, action["edit"]["changes"][kUri]);
+    c_.notify("textDocument/didChange", {{"textDocument", {{"uri", kUri}, {"version", ++version_}}},
+                                         {"contentChanges", Json::array({{{"text", text_}}})}});
+    c_.flush();
+    std::vector<std::string> codes;
+    for (const Json& d : c_.last_diagnostics(kUri)["diagnostics"]) codes.push_back(d["code"]);
+    return codes;
+  }
+
+  TestClient c_;
+  std::string text_;
+  int version_ = 1;
+};
+
+TEST_F(CodeActions, CapabilityIsAdvertised) {
+  EXPECT_EQ(c_.initialize()["capabilities"]["codeActionProvider"]["codeActionKinds"],
+            Json::parse(R"(["quickfix","source.fixAll.mgf"])"));
+}
+
+TEST_F(CodeActions, AFixIsAPreferredQuickFix) {
+  open("#note\nv a =\n");
+  const Json a = actions(0, 0, 0);
+  const Json* fix = titled(a, "Insert a blank after `#`");
+  ASSERT_NE(fix, nullptr) << a.dump();
+  EXPECT_EQ((*fix)["kind"], "quickfix");
+  EXPECT_EQ((*fix)["isPreferred"], true);
+  EXPECT_EQ((*fix)["diagnostics"][0]["code"], "MGF114");
+  EXPECT_EQ((*fix)["edit"]["changes"][kUri],
+            Json::parse(R"([{"range":{"start":{"line":0,"character":1},
+                            "end":{"line":0,"character":1}},"newText":" "}])"));
+  const std::vector<std::string> after = apply_and_reanalyse(*fix);
+  EXPECT_EQ(std::count(after.begin(), after.end(), "MGF114"), 0);
+}
+
+TEST_F(CodeActions, SuppressingForALineKeepsItsIndentation) {
+  open("v a =\n\tp 0 0 0\no box\n\tf a b q\no\n");
+  const Json a = actions(3, 7, 7);
+  const Json* line = titled(a, "Disable undefined-vertex (MGF201) for this line");
+  ASSERT_NE(line, nullptr) << a.dump();
+  EXPECT_FALSE(line->contains("isPreferred"));
+  EXPECT_EQ((*line)["edit"]["changes"][kUri][0]["newText"],
+            "\t# mgflint: disable-next-line undefined-vertex\n");
+  const std::vector<std::string> after = apply_and_reanalyse(*line);
+  EXPECT_EQ(after, std::vector<std::string>{}) << text_;
+}
+
+TEST_F(CodeActions, ASecondRuleExtendsTheCommentAbove) {
+  open("# mgflint: disable-next-line undefined-vertex\nf a b q \n");
+  const Json a = actions(1, 0, 9);
+  const Json* line = titled(a, "Disable trailing-whitespace (MGF603) for this line");
+  ASSERT_NE(line, nullptr) << a.dump();
+  EXPECT_EQ((*line)["edit"]["changes"][kUri][0]["newText"], ",trailing-whitespace");
+  EXPECT_EQ(apply_and_reanalyse(*line), std::vector<std::string>{}) << text_;
+  EXPECT_EQ(text_, "# mgflint: disable-next-line undefined-vertex,trailing-whitespace\nf a b q \n");
+}
+
+TEST_F(CodeActions, SuppressingForTheFile) {
+  open("f a b q\nf q r s\n");
+  const Json* file = nullptr;
+  const Json a = actions(0, 2, 2);
+  file = titled(a, "Disable undefined-vertex (MGF201) for this file");
+  ASSERT_NE(file, nullptr) << a.dump();
+  EXPECT_EQ(apply_and_reanalyse(*file), std::vector<std::string>{}) << text_;
+  EXPECT_TRUE(text_.starts_with("# mgflint: disable-file undefined-vertex\n"));
+}
+
+TEST_F(CodeActions, FixAllAppliesEveryFix) {
+  open("#one\nv a = \n\tp 0 0 0\t\n#two\n");
+  const Json a = actions(0, 0, 0, Json::array({"source.fixAll"}));
+  ASSERT_EQ(a.size(), 1u) << a.dump();
+  EXPECT_EQ(a[0]["kind"], "source.fixAll.mgf");
+  EXPECT_EQ(a[0]["edit"]["changes"][kUri].size(), 4u);
+  const std::vector<std::string> after = apply_and_reanalyse(a[0]);
+  EXPECT_EQ(text_, "# one\nv a =\n\tp 0 0 0\n# two\n");
+  EXPECT_EQ(after, std::vector<std::string>{});
+  // Nothing left to fix: no fix-all action; quick fixes only when asked for them.
+  EXPECT_TRUE(actions(0, 0, 0, Json::array({"source.fixAll"})).empty());
+}
+
+TEST_F(CodeActions, OnlyTheKindsAskedFor) {
+  open("#one\n\n");
+  for (const Json& a : actions(0, 0, 0, Json::array({"quickfix"})))
+    EXPECT_EQ(a["kind"], "quickfix");
+  EXPECT_TRUE(actions(0, 0, 0, Json::array({"refactor"})).empty());
+  // Away from any finding: no quick fixes, but fix-all for the document.
+  const Json elsewhere = actions(1, 0, 0);
+  ASSERT_EQ(elsewhere.size(), 1u) << elsewhere.dump();
+  EXPECT_EQ(elsewhere[0]["kind"], "source.fixAll.mgf");
+}
+
+}  // namespace
+}  // namespace mgf::lsp::test
