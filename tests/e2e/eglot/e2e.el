@@ -1,7 +1,7 @@
 ;;; e2e.el --- Emacs Eglot (batch mode) against mgfls  -*- lexical-binding: t -*-
 ;; Diagnostics through Flymake, hover, incremental edits (Eglot sends several changes per
 ;; notification), the workspace/configuration pull answered from `eglot-workspace-configuration',
-;; the dynamic file-watcher registration, and shutdown.  Prints one line per check, PASS at the
+;; the dynamic file-watcher registration, navigation, completion at point, rename, and shutdown.  Prints one line per check, PASS at the
 ;; end, and exits 1 on any failure.
 (require 'eglot)
 (require 'cl-lib)
@@ -112,7 +112,22 @@
                    "definition of the closing xf is its opening xf"))
       (e2e-check (equal (e2e-hover 7 7)
                         "p1 — vertex, defined at nav_lib.mgf:6\n\np (1, 0, 0)\n\nin world space (under -t 0 0 2): p (1, 0, 2)")
-                 (format "plain-text hover on a face vertex: %S" (e2e-hover 7 7))))
+                 (format "plain-text hover on a face vertex: %S" (e2e-hover 7 7)))
+      ;; Completion through Eglot's completion-at-point function, after `p2' on line 8.
+      (goto-char (point-min)) (forward-line 7) (end-of-line)
+      (let* ((capf (eglot-completion-at-point))
+             (names (and capf (all-completions "" (nth 2 capf)))))
+        (e2e-check (equal (sort (copy-sequence names) #'string<) '("p0" "p1" "p2"))
+                   (format "completion at point: %s" (mapconcat #'substring-no-properties names " "))))
+      ;; eglot-rename applies the workspace edit to this buffer and to the included file, after
+      ;; asking to proceed (answered yes).
+      (goto-char (point-min)) (forward-line 7) (forward-char 7)
+      (cl-letf (((symbol-function 'y-or-n-p) (lambda (&rest _) t)))
+        (eglot-rename "q1"))
+      (let ((lib (find-buffer-visiting (expand-file-name "nav_lib.mgf"))))
+        (e2e-check (and (string-match-p "^\tf p0 q1 p2$" (buffer-string)) lib
+                        (with-current-buffer lib (string-match-p "^v q1 =$" (buffer-string))))
+                   "eglot-rename renamed p1 in both files")))
     ;; (Eglot would report file changes through file-notify, but batch-mode Emacs never delivers
     ;; file-notify events, so the events themselves are covered by the Node client test.)
     (let ((proc (jsonrpc--process server)))

@@ -2,7 +2,8 @@
 // protocol layer of VS Code's language client) driving mgfls over stdio. Covers what the headless
 // editors cannot: both position encodings, several changes per didChange, JSON-RPC error codes,
 // cancellation, the configuration pull, dynamic registration and watched-file events, related
-// information and codeDescription, and the exit status.
+// information and codeDescription, completion, signature help, code actions, rename, and the
+// exit status.
 //   usage: node client_test.js MGFLS FIXTURE_DIR
 'use strict';
 const { spawn } = require('child_process');
@@ -230,7 +231,51 @@ async function session(encoding) {
   const named = await conn.sendRequest(p.HoverRequest.type, at(7, 7));
   check(named && named.contents.value === '**`p1`** — vertex, defined at nav_lib.mgf:6\n\np (1, 0, 0)\n\n' +
         'in world space (under `-t 0 0 2`): p (1, 0, 2)', `${label} hover on a face vertex`);
+  // Completion, signature help and rename on the same scene.
+  const completion = await conn.sendRequest(p.CompletionRequest.type, at(7, 11));
+  const vertices = completion.items.map((i) => i.label).join(' ');
+  check(completion.isIncomplete === false && vertices === 'p0 p1 p2' &&
+        completion.items.every((i) => i.kind === p.CompletionItemKind.Variable &&
+                                      i.detail.startsWith('vertex p ')),
+        `${label} completion of a face vertex: ${vertices}`);
+  const materials = await conn.sendRequest(p.CompletionRequest.type, at(6, 3));
+  check(materials.items.map((i) => i.label).join(' ') === 'wall', `${label} completion of a material`);
+  const keywords = await conn.sendRequest(p.CompletionRequest.type, at(8, 0));
+  check(keywords.items.length === 28 && keywords.items.some((i) => i.label === 'torus'),
+        `${label} keywords at the start of a line`);
+  const signature = await conn.sendRequest(p.SignatureHelpRequest.type, at(7, 7));
+  check(signature && signature.signatures[0].label === 'f v1 v2 v3' && signature.activeParameter === 1,
+        `${label} signature help in a face`);
+  const prepared = await conn.sendRequest(p.PrepareRenameRequest.type, at(7, 7));
+  check(prepared && prepared.placeholder === 'p1', `${label} prepareRename on p1`);
+  const edit = await conn.sendRequest(p.RenameRequest.type, { ...at(7, 7), newName: 'q1' });
+  const renamed = Object.entries(edit.changes)
+    .map(([u, es]) => `${path.basename(u)}:` + es.map((e) => `${e.range.start.line}:${e.range.start.character}=${e.newText}`).join(','))
+    .sort().join(' ');
+  check(renamed === 'nav_lib.mgf:5:2=q1 nav_scene.mgf:7:6=q1', `${label} rename across the include: ${renamed}`);
+  check(await errorCode(conn.sendRequest(p.RenameRequest.type, { ...at(7, 7), newName: 'p2' })) === -32803,
+        `${label} renaming onto a taken name is refused`);
   await conn.sendNotification(p.DidCloseTextDocumentNotification.type, { textDocument: { uri: sceneUri } });
+
+  // Code actions: the linter's fix as a quick fix, a suppression, and fix-all.
+  const fixUri = 'file:///tmp/mgfls-e2e-fix.mgf';
+  await conn.sendNotification(p.DidOpenTextDocumentNotification.type, {
+    textDocument: { uri: fixUri, languageId: 'mgf', version: 1, text: '#note\nv a = \n\tp 0 0 0\nsph a 1\n' } });
+  await waitDiagnostics(fixUri, (d) => d.version === 1);
+  const zero = { start: { line: 0, character: 0 }, end: { line: 0, character: 0 } };
+  const actions = await conn.sendRequest(p.CodeActionRequest.type,
+    { textDocument: { uri: fixUri }, range: zero, context: { diagnostics: [] } });
+  const fix = actions.find((a) => a.title === 'Insert a blank after `#`');
+  check(fix && fix.kind === p.CodeActionKind.QuickFix && fix.isPreferred === true &&
+        fix.diagnostics[0].code === 'MGF114' && fix.edit.changes[fixUri][0].newText === ' ',
+        `${label} quick fix for \`#note\``);
+  check(actions.some((a) => a.title === 'Disable comment-needs-space (MGF114) for this line'),
+        `${label} suppression offered`);
+  const fixAll = await conn.sendRequest(p.CodeActionRequest.type,
+    { textDocument: { uri: fixUri }, range: zero, context: { diagnostics: [], only: [p.CodeActionKind.SourceFixAll] } });
+  check(fixAll.length === 1 && fixAll[0].kind === 'source.fixAll.mgf' && fixAll[0].edit.changes[fixUri].length === 2,
+        `${label} source.fixAll with both fixes`);
+  await conn.sendNotification(p.DidCloseTextDocumentNotification.type, { textDocument: { uri: fixUri } });
 
   await conn.sendRequest(p.ShutdownRequest.type);
   await conn.sendNotification(p.ExitNotification.type);

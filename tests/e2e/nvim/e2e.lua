@@ -1,5 +1,6 @@
 -- Neovim (built-in LSP client, headless) against mgfls: diagnostics on open, hover, incremental
--- edits (Neovim sends minimal ranged changes), UTF-16 columns after non-ASCII text, shutdown.
+-- edits (Neovim sends minimal ranged changes), UTF-16 columns after non-ASCII text, navigation,
+-- completion, rename, shutdown.
 -- Prints one line per check and PASS at the end; any failure quits with status 1.
 local failures = 0
 local function check(ok, what)
@@ -112,7 +113,26 @@ check(vim.wait(5000, function()
 end, 20), "vim.lsp.buf.definition() jumps to `v p2 =` in nav_lib.mgf: " .. vim.fn.expand("%:t") ..
   " " .. table.concat(vim.api.nvim_win_get_cursor(0), ":"))
 
--- 6. Shutdown and exit.
+-- 6. Completion through Neovim's client, then rename with vim.lsp.buf.rename(), which applies
+-- the workspace edit to both files' buffers (nav_lib.mgf is loaded by the jump above).
+local lbuf = vim.api.nvim_get_current_buf()
+vim.cmd("buffer " .. nbuf)
+local res = nclient.request_sync("textDocument/completion", {
+  textDocument = { uri = vim.uri_from_bufnr(nbuf) }, position = { line = 7, character = 11 },
+}, 3000, nbuf)
+local labels = {}
+for _, item in ipairs(res and res.result and res.result.items or {}) do table.insert(labels, item.label) end
+check(table.concat(labels, " ") == "p0 p1 p2", "completion of a face vertex: " .. table.concat(labels, " "))
+vim.api.nvim_win_set_cursor(0, { 8, 6 })
+vim.lsp.buf.rename("q1")
+check(vim.wait(5000, function()
+  return vim.api.nvim_buf_get_lines(nbuf, 7, 8, false)[1] == "\tf p0 q1 p2"
+    and vim.api.nvim_buf_get_lines(lbuf, 5, 6, false)[1] == "v q1 ="
+end, 20), "vim.lsp.buf.rename() renamed p1 in both files: " ..
+  tostring(vim.api.nvim_buf_get_lines(nbuf, 7, 8, false)[1]) .. " / " ..
+  tostring(vim.api.nvim_buf_get_lines(lbuf, 5, 6, false)[1]))
+
+-- 7. Shutdown and exit.
 client.stop()
 check(vim.wait(5000, function() return client.is_stopped() end, 20), "the server stopped on shutdown/exit")
 end
