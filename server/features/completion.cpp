@@ -127,15 +127,10 @@ void transform_options(Items& out, const Session& session, bool multiplier) {
     std::string text(o.word);
     bool snippet = false;
     if (session.client.completion_snippets && o.operands > 0) {
-      std::size_t k = 0;
-      for (std::size_t at = o.signature.find(' '); at != std::string_view::npos;) {
-        const std::size_t next = o.signature.find(' ', at + 1);
-        const std::string_view name = o.signature.substr(
-            at + 1, next == std::string_view::npos ? std::string_view::npos : next - at - 1);
-        text += fmt::format(" ${{{}:{}}}", ++k, snippet_escape(name));
-        at = next;
-      }
-      snippet = k > 0;
+      const std::vector<std::string_view> names = operand_names(o.signature);
+      for (std::size_t k = 0; k < names.size(); ++k)
+        text += fmt::format(" ${{{}:{}}}", k + 1, snippet_escape(names[k]));
+      snippet = !names.empty();
     }
     Json& item = out.add(std::string(o.word), kKeyword, std::move(text), snippet);
     item["detail"] = o.signature;

@@ -22,18 +22,6 @@ std::string argument_markdown(const EntitySpec& spec, const std::string& signatu
                      spec.keyword, spec.summary);
 }
 
-// Operand names of a transform option, from its signature ("-t dx dy dz" -> dx, dy, dz).
-std::vector<std::string_view> operand_names(std::string_view signature) {
-  std::vector<std::string_view> out;
-  std::size_t at = signature.find(' ');
-  while (at != std::string_view::npos) {
-    const std::size_t next = signature.find(' ', at + 1);
-    out.push_back(signature.substr(at + 1, next == std::string_view::npos ? next : next - at - 1));
-    at = next;
-  }
-  return out;
-}
-
 // Hover on word `index` of the transform words `words[first..]`, or nullopt.
 std::optional<std::string> transform_markdown(std::string_view text, const EntitySpec& spec,
                                               std::span<const syntax::Token> words,

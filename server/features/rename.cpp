@@ -70,9 +70,9 @@ Json rename(Session& session, const Json& params) {
   const model::Model& m = r.dm.model();
   if (!syntax::is_name(new_name)) {
     const std::string_view why = syntax::name_problem(new_name);
-    throw ResponseError(
-        error_code::kRequestFailed,
-        fmt::format("{} is not an MGF name{}{}", mgf::quoted(new_name), why.empty() ? "" : ": ", why));
+    throw ResponseError(error_code::kRequestFailed,
+                        fmt::format("{} is not an MGF name{}{}", mgf::quoted(new_name),
+                                    why.empty() ? "" : ": ", why));
   }
   if (new_name == r.spelling) return {{"changes", Json::object()}};
   if (const std::uint32_t other = m.find_symbol(r.name.kind, new_name); other != model::kNone) {

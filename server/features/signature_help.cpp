@@ -55,16 +55,12 @@ std::optional<Signature> option_signature(std::string_view text, const CursorLin
     if (c.index > i && c.index <= i + o.operands) {
       std::vector<SigWord> words;
       std::vector<std::string> docs;
-      std::size_t k = 0;
-      for (std::size_t at = o.signature.find(' '); at != std::string_view::npos; ++k) {
-        const std::size_t next = o.signature.find(' ', at + 1);
-        words.push_back({std::string(o.signature.substr(
-                             at + 1, next == std::string_view::npos ? next : next - at - 1)),
-                         i + 1 + k == c.index});
+      const std::vector<std::string_view> names = operand_names(o.signature);
+      for (std::size_t k = 0; k < names.size(); ++k) {
+        words.push_back({std::string(names[k]), i + 1 + k == c.index});
         docs.push_back(
             fmt::format("operand {} of `{}` ({})", k + 1, o.word,
                         o.operand_type == syntax::ArgType::Integer ? "integer" : "number"));
-        at = next;
       }
       Signature s = from_words(o.word, words, docs);
       s.documentation = std::string(o.summary);

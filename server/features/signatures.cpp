@@ -90,6 +90,17 @@ SlotPick positional_slot(const EntitySpec& spec, std::size_t index, std::size_t 
   return pick;
 }
 
+std::vector<std::string_view> operand_names(std::string_view signature) {
+  std::vector<std::string_view> out;
+  std::size_t at = signature.find(' ');
+  while (at != std::string_view::npos) {
+    const std::size_t next = signature.find(' ', at + 1);
+    out.push_back(signature.substr(at + 1, next == std::string_view::npos ? next : next - at - 1));
+    at = next;
+  }
+  return out;
+}
+
 std::string keyword_markdown(const EntitySpec& spec) {
   return fmt::format(
       "**`{}`** — {}\n\n```\n{}\n```\n\n{}{}", spec.keyword, spec.summary, spec.signature,

@@ -38,6 +38,9 @@ std::string render_signature(std::string_view keyword, const std::vector<SigWord
 SlotPick positional_slot(const syntax::EntitySpec& spec, std::size_t index, std::size_t nargs,
                          std::vector<SigWord>& sig);
 
+// Operand names of a transform option, from its signature ("-t dx dy dz" -> dx, dy, dz).
+std::vector<std::string_view> operand_names(std::string_view signature);
+
 // The keyword's documentation: summary, signature, description (markdown).
 std::string keyword_markdown(const syntax::EntitySpec& spec);
 
