@@ -7,6 +7,8 @@
 #include <cctype>
 #include <vector>
 
+#include "grammar/edit_distance.hpp"
+
 namespace mgf::lint {
 namespace {
 
@@ -25,22 +27,6 @@ std::string lower(std::string_view s) {
 constexpr std::array kFamilies = {RuleFamily::Syntax,      RuleFamily::Reference,
                                   RuleFamily::Semantics,   RuleFamily::Physics,
                                   RuleFamily::Portability, RuleFamily::Style};
-
-// Levenshtein distance, for "did you mean" on misspelt rule names.
-std::size_t distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
 
 }  // namespace
 
@@ -80,17 +66,17 @@ std::string unknown_selector_message(std::string_view word) {
   std::size_t best_distance = 3;
   const std::string low = lower(word), up = upper(word);
   for (const RuleInfo& r : rule_catalog()) {
-    if (const std::size_t d = distance(low, r.name); d < best_distance) {
+    if (const std::size_t d = edit_distance(low, r.name); d < best_distance) {
       best_distance = d;
       best = r.name;
     }
-    if (const std::size_t d = distance(up, r.code); d < best_distance) {
+    if (const std::size_t d = edit_distance(up, r.code); d < best_distance) {
       best_distance = d;
       best = r.code;
     }
   }
   for (RuleFamily f : kFamilies)
-    if (const std::size_t d = distance(low, family_name(f)); d < best_distance) {
+    if (const std::size_t d = edit_distance(low, family_name(f)); d < best_distance) {
       best_distance = d;
       best = family_name(f);
     }

@@ -2,6 +2,8 @@
 // "fix all" source action.
 //  * A finding with an automatic fix (rule_info(rule).fixable) under the requested range offers
 //    that fix, preferred, with the finding attached: the same edits `mgflint --fix` applies.
+//  * "Did you mean": an unknown keyword offers the entity it is closest to, and an undefined
+//    colour, material or vertex the names visible at its line that are a few edits away.
 //  * Every finding under the range offers `# mgflint: disable-next-line <rule>` above its
 //    logical line (extending such a comment already there), and `# mgflint: disable-file
 //    <rule>` at the top of the file.
@@ -13,8 +15,11 @@
 
 #include <algorithm>
 #include <set>
+#include <tuple>
 
+#include "grammar/edit_distance.hpp"
 #include "grammar/rules.hpp"
+#include "grammar/syntax/line_check.hpp"
 #include "server/features/diagnostics.hpp"
 #include "server/features/features.hpp"
 #include "server/features/model_query.hpp"
@@ -136,6 +141,64 @@ std::vector<TextEdit> suppress_file(const Document& doc, std::string_view rule) 
            fmt::format("# mgflint: disable-file {}{}", rule, ending)}};
 }
 
+// The names an undefined one may have been meant as: visible at its line, within a third of its
+// length in edits (at least one), closest first, then defined nearest before it; at most three.
+std::vector<std::string> nearest_names(const DocumentModel& dm, model::NameKind kind,
+                                       std::string_view word, std::uint32_t line_begin) {
+  std::optional<model::Model> replayed;
+  const std::vector<model::VisibleName> visible = visible_names_at(dm, kind, line_begin, replayed);
+  const model::Model& m = replayed ? *replayed : dm.model();
+  const std::size_t limit = std::max<std::size_t>(1, word.size() / 3);
+  const std::uint32_t at = dm.snapshot->to_model_offset(line_begin);
+  std::vector<std::tuple<std::size_t, std::uint32_t, std::string_view>> found;
+  for (const model::VisibleName& n : visible) {
+    const std::size_t longer = std::max(n.name.size(), word.size());
+    if (longer - std::min(n.name.size(), word.size()) > limit) continue;
+    const std::size_t d = edit_distance(word, n.name);
+    if (d == 0 || d > limit) continue;
+    const model::Site& def = m.versions[n.version].defined;
+    const std::uint32_t away =
+        def.valid() && def.file == m.main_file && def.offset < at ? at - def.offset : UINT32_MAX;
+    found.emplace_back(d, away, n.name);
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < found.size() && i < 3; ++i) out.emplace_back(std::get<2>(found[i]));
+  return out;
+}
+
+// "Did you mean" fixes: the entity an unknown keyword is closest to, the visible names closest
+// to an undefined one.
+void suggestions(Actions& out, const DocumentModel& dm, const Diagnostic& d) {
+  const std::string_view text = dm.document->text();
+  if (d.range.end.offset > text.size() || d.range.start.offset > d.range.end.offset) return;
+  const std::string_view word =
+      text.substr(d.range.start.offset, d.range.end.offset - d.range.start.offset);
+  std::vector<std::string> options;
+  switch (d.rule) {
+    case RuleId::UnknownEntity:
+      if (const auto e = syntax::suggest_entity(word))
+        options.emplace_back(syntax::entity_spec(*e).keyword);
+      break;
+    case RuleId::UndefinedVertex:
+    case RuleId::UndefinedColor:
+    case RuleId::UndefinedMaterial: {
+      if (!dm.has_model()) return;
+      const model::NameKind kind = d.rule == RuleId::UndefinedVertex  ? model::NameKind::Vertex
+                                   : d.rule == RuleId::UndefinedColor ? model::NameKind::Color
+                                                                      : model::NameKind::Material;
+      const std::optional<CursorLine> c =
+          cursor_line(text, dm.document->lines(), d.range.start.offset);
+      options = nearest_names(dm, kind, word, c ? c->begin : d.range.start.offset);
+      break;
+    }
+    default:
+      return;
+  }
+  for (const std::string& o : options)
+    out.add(fmt::format("Change to `{}`", o), "quickfix", {{d.range, o}}, &d, options.size() == 1);
+}
+
 // Every fix of `findings` that overlaps no fix taken before it, in source order.
 std::vector<TextEdit> all_fixes(const std::vector<Diagnostic>& findings) {
   std::vector<TextEdit> taken;
@@ -177,8 +240,10 @@ Json code_actions(Session& session, const Json& params) {
   for (const Diagnostic& d : findings)
     if (d.range.start.offset <= to && from <= d.range.end.offset) under.push_back(&d);
   if (wanted(only, "quickfix")) {
-    for (const Diagnostic* d : under)
+    for (const Diagnostic* d : under) {
       if (!d->fix.empty()) out.add(fix_title(*d), "quickfix", d->fix, d, true);
+      suggestions(out, dm, *d);
+    }
     std::set<RuleId> offered;
     for (const Diagnostic* d : under) {
       if (!offered.insert(d->rule).second) continue;

@@ -176,21 +176,11 @@ std::string color_words(const model::ColorDef& c) {
 void names(Items& out, const DocumentModel& dm, const CursorLine& c, model::NameKind kind,
            std::string_view prefix) {
   if (!dm.has_model()) return;
-  const model::Model& m = dm.model();
   const analysis::Snapshot& s = *dm.snapshot;
   const std::uint32_t line_begin = s.to_model_offset(c.begin);
-  std::vector<model::VisibleName> visible;
-  std::optional<model::Model> stopped;  // keeps the names of a replayed model alive
-  if (dm.file() == m.main_file) {
-    visible = model::visible_in_main(m, kind, line_begin);
-  } else {
-    model::Options o = s.model_options;
-    o.record_references = false;
-    stopped = model::analyze_until(s.main_path, s.main_text, *s.files, o, m.files[dm.file()].path,
-                                   line_begin);
-    visible = model::visible_names(*stopped, kind);
-  }
-  const model::Model& vm = stopped ? *stopped : m;
+  std::optional<model::Model> stopped;  // a replayed model the names point into
+  const std::vector<model::VisibleName> visible = visible_names_at(dm, kind, c.begin, stopped);
+  const model::Model& vm = stopped ? *stopped : dm.model();
   // Nearest definition above the cursor first (vertices), else by name.
   std::vector<std::pair<std::uint64_t, const model::VisibleName*>> ranked;
   ranked.reserve(visible.size());

@@ -91,4 +91,19 @@ std::string_view file_name(std::string_view path) {
   return slash == std::string_view::npos ? path : path.substr(slash + 1);
 }
 
+std::vector<model::VisibleName> visible_names_at(const DocumentModel& dm, model::NameKind kind,
+                                                 std::uint32_t line_begin,
+                                                 std::optional<model::Model>& replayed) {
+  if (!dm.has_model()) return {};
+  const model::Model& m = dm.model();
+  const analysis::Snapshot& s = *dm.snapshot;
+  const std::uint32_t at = s.to_model_offset(line_begin);
+  if (dm.file() == m.main_file) return model::visible_in_main(m, kind, at);
+  model::Options o = s.model_options;
+  o.record_references = false;
+  replayed =
+      model::analyze_until(s.main_path, s.main_text, *s.files, o, m.files[dm.file()].path, at);
+  return model::visible_names(*replayed, kind);
+}
+
 }  // namespace mgf::lsp

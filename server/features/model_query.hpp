@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "grammar/model/queries.hpp"
 #include "server/analysis/analysis.hpp"
 #include "server/features/session.hpp"
 #include "server/protocol/types.hpp"
@@ -30,6 +31,15 @@ DocumentModel document_model(Session& session, const std::string& uri);
 // The target under `position` of the document, or nullopt (also without a model).
 std::optional<analysis::Target> target_at(const Session& session, const DocumentModel& dm,
                                           ClientPosition position);
+
+// The names of `kind` that a use on the document's logical line beginning at `line_begin` (an
+// offset in the document's current text) can refer to, sorted by name: read from the model
+// without replaying it when the document is the model's main file (model::visible_in_main),
+// else from the main file's model replayed up to that line, which is kept in `replayed` (the
+// names and version numbers then refer to it). Empty without a model.
+std::vector<model::VisibleName> visible_names_at(const DocumentModel& dm, model::NameKind kind,
+                                                 std::uint32_t line_begin,
+                                                 std::optional<model::Model>& replayed);
 
 // The URI of a model file: the open buffer's when it was read from one, else a `file:` URI.
 std::string uri_of(const analysis::Snapshot& snapshot, model::FileId file);

@@ -53,8 +53,10 @@ class CodeActions : public ::testing::Test {
     c_.notify("textDocument/didChange", {{"textDocument", {{"uri", kUri}, {"version", ++version_}}},
                                          {"contentChanges", Json::array({{{"text", text_}}})}});
     c_.flush();
+    const Json published = c_.last_diagnostics(kUri);
+    EXPECT_EQ(published["version"], version_);
     std::vector<std::string> codes;
-    for (const Json& d : c_.last_diagnostics(kUri)["diagnostics"]) codes.push_back(d["code"]);
+    for (const Json& d : published["diagnostics"]) codes.push_back(d["code"]);
     return codes;
   }
 
@@ -123,7 +125,7 @@ TEST_F(CodeActions, FixAllAppliesEveryFix) {
   EXPECT_EQ(a[0]["edit"]["changes"][kUri].size(), 4u);
   const std::vector<std::string> after = apply_and_reanalyse(a[0]);
   EXPECT_EQ(text_, "# one\nv a =\n\tp 0 0 0\n# two\n");
-  EXPECT_EQ(after, std::vector<std::string>{});
+  EXPECT_EQ(after, std::vector<std::string>{"MGF205"}) << "the unused vertex has no automatic fix";
   // Nothing left to fix: no fix-all action; quick fixes only when asked for them.
   EXPECT_TRUE(actions(0, 0, 0, Json::array({"source.fixAll"})).empty());
 }
@@ -137,6 +139,42 @@ TEST_F(CodeActions, OnlyTheKindsAskedFor) {
   const Json elsewhere = actions(1, 0, 0);
   ASSERT_EQ(elsewhere.size(), 1u) << elsewhere.dump();
   EXPECT_EQ(elsewhere[0]["kind"], "source.fixAll.mgf");
+}
+
+TEST_F(CodeActions, DidYouMeanAKeyword) {
+  open("v a =\n\tp 0 0 0\nSph a 1\n");
+  const Json a = actions(2, 1, 1);
+  const Json* change = titled(a, "Change to `sph`");
+  ASSERT_NE(change, nullptr) << a.dump();
+  EXPECT_EQ((*change)["isPreferred"], true);
+  EXPECT_EQ(apply_and_reanalyse(*change), std::vector<std::string>{}) << text_;
+}
+
+TEST_F(CodeActions, DidYouMeanAVisibleName) {
+  open(
+      "v corner =\n\tp 0 0 0\nv center =\n\tp 1 0 0\nv c2 =\n\tp 0 1 0\n"
+      "f cornr center c2\nv cornet =\n\tp 0 0 1\nf corne center c2\n");
+  // Only `corner` is visible at line 7 (`cornet` comes later); at line 10 both are, and the one
+  // nearest above comes first.
+  const Json first = actions(6, 3, 3);
+  EXPECT_NE(titled(first, "Change to `corner`"), nullptr) << first.dump();
+  EXPECT_EQ(titled(first, "Change to `cornet`"), nullptr);
+  EXPECT_EQ((*titled(first, "Change to `corner`"))["isPreferred"], true);
+  const Json second = actions(9, 3, 3);
+  std::vector<std::string> changes;
+  for (const Json& x : second)
+    if (x["title"].get<std::string>().starts_with("Change to")) changes.push_back(x["title"]);
+  EXPECT_EQ(changes, (std::vector<std::string>{"Change to `cornet`", "Change to `corner`"}));
+  EXPECT_FALSE(titled(second, "Change to `cornet`")->contains("isPreferred"));
+  // Applying the fix on line 7 resolves that use.
+  const std::vector<std::string> after = apply_and_reanalyse(*titled(first, "Change to `corner`"));
+  EXPECT_EQ(std::count(after.begin(), after.end(), "MGF201"), 1) << text_;
+}
+
+TEST_F(CodeActions, NoSuggestionFarFromEveryName) {
+  open("v corner =\n\tp 0 0 0\nsph zzz 1\n");
+  for (const Json& a : actions(2, 5, 5))
+    EXPECT_FALSE(a["title"].get<std::string>().starts_with("Change to")) << a.dump();
 }
 
 }  // namespace
