@@ -33,6 +33,7 @@ add_library(mgf_server STATIC
   features/signatures.cpp
   features/text_sync.cpp
   features/watched_files.cpp
+  features/workspace_symbol.cpp
   protocol/json.cpp
   protocol/message_parser.cpp
   protocol/position_encoding.cpp

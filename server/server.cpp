@@ -30,6 +30,7 @@ Server::Server(ServerOptions options)
   register_signature_help(table_, session_);
   register_code_action(table_, session_);
   register_rename(table_, session_);
+  register_workspace_symbol(table_, session_);
   register_configuration(table_, session_);
   register_watched_files(table_, session_);
   register_server_status(table_, session_);

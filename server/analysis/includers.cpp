@@ -7,6 +7,7 @@
 #include "grammar/syntax/scanner.hpp"
 #include "lint/disk_file_source.hpp"
 #include "lint/source_file.hpp"
+#include "server/protocol/position_encoding.hpp"
 
 namespace mgf::lsp::analysis {
 namespace {
@@ -16,6 +17,24 @@ namespace fs = std::filesystem;
 bool skipped_directory(const fs::path& p) {
   const std::string name = p.filename().string();
   return (name.size() > 1 && name[0] == '.') || name == "node_modules";
+}
+
+// Records the definition `line` makes, if any (see IncluderIndex::Definition).
+void record_definition(const syntax::LogicalLine& line, std::string_view text,
+                       std::vector<IncluderIndex::Definition>& out, std::size_t& vertices) {
+  const auto& t = line.tokens;
+  if (t.size() < 2 || t[0].length != 1) return;
+  const char k = text[t[0].offset];
+  const bool context =
+      (k == 'c' || k == 'm' || k == 'v') && t.size() >= 3 && t[2].text(text) == "=";
+  if (!context && !(k == 'o' && t.size() == 2)) return;
+  if (k == 'v' && ++vertices > IncluderIndex::kMaxVerticesPerFile) return;
+  const syntax::Token& name = t[1];
+  const std::string_view before = text.substr(name.offset - name.column, name.column);
+  const std::string_view word = name.text(text);
+  out.push_back({std::string(word), k, name.line, name.column,
+                 to_client_column(before, name.column, PositionEncoding::Utf16), name.length,
+                 to_client_column(word, name.length, PositionEncoding::Utf16)});
 }
 
 }  // namespace
@@ -39,9 +58,12 @@ void IncluderIndex::scan_file(const std::string& path) {
   if (text.size() >= syntax::kMaxBufferBytes) return;
   ++files_read_;
   const std::string includer = lint::DiskFileSource::key_for(path);
+  std::vector<Definition>& defined = definitions_[path];
+  std::size_t vertices = 0;
   syntax::Scanner scanner(text);
   syntax::LogicalLine line;
   while (scanner.next(line)) {
+    record_definition(line, text, defined, vertices);
     if (line.tokens.size() < 2 || line.tokens[0].text(text) != "i") continue;
     const std::string written(line.tokens[1].text(text));
     // Resolved as the model resolves it: absolute, or relative to the including file, or else
@@ -67,6 +89,7 @@ void IncluderIndex::build() {
   built_ = true;
   ++builds_;
   includers_.clear();
+  definitions_.clear();
   files_read_ = 0;
   truncated_ = false;
   for (const std::string& root : roots_) {
@@ -87,6 +110,21 @@ void IncluderIndex::build() {
     }
   }
   for (auto& [key, list] : includers_) std::sort(list.begin(), list.end());
+}
+
+std::vector<IncluderIndex::Definition> IncluderIndex::definitions_in(std::string_view text) {
+  std::vector<Definition> out;
+  if (text.size() >= syntax::kMaxBufferBytes) return out;
+  std::size_t vertices = 0;
+  syntax::Scanner scanner(text);
+  syntax::LogicalLine line;
+  while (scanner.next(line)) record_definition(line, text, out, vertices);
+  return out;
+}
+
+const std::map<std::string, std::vector<IncluderIndex::Definition>>& IncluderIndex::definitions() {
+  if (!built_) build();
+  return definitions_;
 }
 
 const std::vector<std::string>& IncluderIndex::includers_of(const std::string& key) {
@@ -123,6 +161,7 @@ Json IncluderIndex::status() const {
           {"builds", builds_},
           {"filesRead", files_read_},
           {"includedFiles", includers_.size()},
+          {"filesWithDefinitions", definitions_.size()},
           {"truncated", truncated_}};
 }
 

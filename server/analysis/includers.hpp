@@ -3,14 +3,18 @@
 // a header through a file that includes it. Without that context every name the library uses but
 // the scene defines would be a false "undefined" error.
 //
+// The same scan records what each file defines (`c`/`m`/`v` name `=`, and `o name`), which
+// workspace/symbol searches.
+//
 // The index is built on first use by scanning the workspace folders for `.mgf` files and reading
-// only their `i` lines (through the syntax layer's scanner, so continuations and comments count
-// as they do for the model), and rebuilt after any change to `.mgf` files (invalidate()). Bounded:
-// hidden directories and node_modules are skipped, and so are files above kMaxFileBytes; at most
-// kMaxFiles files are read.
+// only their `i` lines and definitions (through the syntax layer's scanner, so continuations and
+// comments count as they do for the model), and rebuilt after any change to `.mgf` files
+// (invalidate()). Bounded: hidden directories and node_modules are skipped, and so are files above
+// kMaxFileBytes; at most kMaxFiles files are read.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
@@ -43,6 +47,22 @@ class IncluderIndex {
   // The direct includers of `key`, sorted.
   const std::vector<std::string>& includers_of(const std::string& key);
 
+  // A definition a workspace file makes: `c`, `m` or `v` name `=`, or `o name`. The column
+  // and length are given in UTF-8 bytes and in UTF-16 units (the client's choice).
+  struct Definition {
+    std::string name;
+    char keyword;  // 'c', 'm', 'v' or 'o'
+    std::uint32_t line, column8, column16, length8, length16;
+  };
+  // A converter-style mesh defines hundreds of thousands of vertices; a search over them helps
+  // nobody, so a file's vertices are recorded up to this many (its colours, materials and
+  // objects all).
+  static constexpr std::size_t kMaxVerticesPerFile = 2000;
+  // Every scanned file's definitions, by file-system path as found under the roots.
+  const std::map<std::string, std::vector<Definition>>& definitions();
+  // The definitions of one text, as the scan records them (an open document's current text).
+  static std::vector<Definition> definitions_in(std::string_view text);
+
   Json status() const;
 
  private:
@@ -52,7 +72,8 @@ class IncluderIndex {
   std::vector<std::string> roots_;
   std::vector<std::string> include_path_;
   bool built_ = false;
-  std::map<std::string, std::vector<std::string>> includers_;  // included key -> includer keys
+  std::map<std::string, std::vector<std::string>> includers_;   // included key -> includer keys
+  std::map<std::string, std::vector<Definition>> definitions_;  // path -> what it defines
   std::size_t files_read_ = 0;
   std::size_t builds_ = 0;
   bool truncated_ = false;  // more than kMaxFiles files

@@ -90,6 +90,9 @@ class DiagnosticsScheduler {
   // Runs the analyses due at `now`; with `all`, every pending one regardless of its deadline.
   void run_due(Clock::time_point now, bool all = false);
 
+  // The workspace's files: who includes whom, and what each defines (workspace/symbol).
+  analysis::IncluderIndex& workspace_index() { return includers_; }
+
   // Counters for tests and the status request.
   std::size_t analyses() const { return analyses_; }
   std::size_t layout_reuses() const { return layout_reuses_; }  // analyses that reused a model

@@ -13,8 +13,8 @@
 namespace mgf::lsp {
 namespace {
 
-// SymbolKind values (LSP 3.17). LSP has no colour symbol kind; a colour is a named constant.
-constexpr int kFile = 1, kNamespace = 3, kVariable = 13, kConstant = 14, kObject = 19, kStruct = 23;
+// SymbolKind values (LSP 3.17); those of names and objects are model_query.hpp's.
+constexpr int kFile = 1, kNamespace = 3, kObject = kObjectSymbolKind;
 // An outline of a million vertices helps nobody and costs the client dearly.
 constexpr std::size_t kMaxSymbols = 20000;
 
@@ -40,18 +40,6 @@ Position line_end(std::string_view text, const model::Site& s) {
 
 Position word_end(const model::Site& s) {
   return {s.line, s.column + s.length, s.offset + s.length};
-}
-
-int kind_of(model::NameKind k) {
-  switch (k) {
-    case model::NameKind::Color:
-      return kConstant;
-    case model::NameKind::Material:
-      return kStruct;
-    case model::NameKind::Vertex:
-      return kVariable;
-  }
-  return kVariable;
 }
 
 // The outline in the document's current positions (a snapshot reused after a layout edit has
@@ -97,7 +85,7 @@ std::vector<Item> collect(const DocumentModel& dm) {
       const model::Site at = now(v.defined);
       items.push_back({std::string(model_text.substr(v.defined.offset, v.defined.length)),
                        std::string(model::kind_noun(v.kind)),
-                       kind_of(v.kind),
+                       symbol_kind(v.kind),
                        line_start(at),
                        line_end(text, at),
                        at,

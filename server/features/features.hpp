@@ -40,6 +40,8 @@ void register_signature_help(MethodTable& table, Session& session);
 void register_code_action(MethodTable& table, Session& session);
 // textDocument/prepareRename and textDocument/rename (features/rename.cpp).
 void register_rename(MethodTable& table, Session& session);
+// workspace/symbol (features/workspace_symbol.cpp).
+void register_workspace_symbol(MethodTable& table, Session& session);
 // workspace/didChangeConfiguration and the workspace/configuration pull.
 void register_configuration(MethodTable& table, Session& session);
 // workspace/didChangeWatchedFiles and its dynamic registration.

@@ -106,4 +106,16 @@ std::vector<model::VisibleName> visible_names_at(const DocumentModel& dm, model:
   return model::visible_names(*replayed, kind);
 }
 
+int symbol_kind(model::NameKind k) {
+  switch (k) {
+    case model::NameKind::Color:
+      return 14;  // Constant
+    case model::NameKind::Material:
+      return 23;  // Struct
+    case model::NameKind::Vertex:
+      return 13;  // Variable
+  }
+  return 13;
+}
+
 }  // namespace mgf::lsp

@@ -41,6 +41,11 @@ std::vector<model::VisibleName> visible_names_at(const DocumentModel& dm, model:
                                                  std::uint32_t line_begin,
                                                  std::optional<model::Model>& replayed);
 
+// LSP SymbolKind values: of a named context (LSP has no colour kind, so a colour is a named
+// constant, a material a struct, a vertex a variable) and of an object.
+int symbol_kind(model::NameKind k);
+inline constexpr int kObjectSymbolKind = 19;
+
 // The URI of a model file: the open buffer's when it was read from one, else a `file:` URI.
 std::string uri_of(const analysis::Snapshot& snapshot, model::FileId file);
 

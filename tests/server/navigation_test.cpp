@@ -560,5 +560,34 @@ TEST_F(Navigation, RenameCapabilityFollowsPrepareSupport) {
   EXPECT_EQ(without.initialize()["capabilities"]["renameProvider"], true);
 }
 
+// workspace/symbol over the same workspace: every file's definitions, open buffers over the disk.
+TEST_F(IncluderContext, WorkspaceSymbols) {
+  TestClient c;
+  c.initialize(Json::object(), nullptr, root_uri_);
+  const auto search = [&](const std::string& query) {
+    std::vector<std::string> out;
+    const Json r = c.request("workspace/symbol", {{"query", query}})["result"];
+    for (const Json& s : r)
+      out.push_back(s["name"].get<std::string>() + "@" + s["containerName"].get<std::string>() +
+                    ":" + std::to_string(s["location"]["range"]["start"]["line"].get<int>()) + "/" +
+                    std::to_string(s["kind"].get<int>()));
+    return out;
+  };
+  // Colours are constants (14), materials structs (23), vertices variables (13); the hidden
+  // directory is not searched.
+  EXPECT_EQ(search("w"), (std::vector<std::string>{"wall@scene.mgf:2/23", "warm@scene.mgf:0/14"}));
+  EXPECT_EQ(search(""), (std::vector<std::string>{"a@room.mgf:2/13", "wall@scene.mgf:2/23",
+                                                  "warm@scene.mgf:0/14"}));
+  EXPECT_EQ(search("WRM"), std::vector<std::string>{"warm@scene.mgf:0/14"}) << "in order, any case";
+  EXPECT_TRUE(search("zz").empty());
+  // An open buffer's unsaved definitions replace what the disk says.
+  c.open(room_uri_, "o lamp\nv bulb =\no\n");
+  EXPECT_EQ(search("b"), std::vector<std::string>{"bulb@room.mgf:1/13"});
+  EXPECT_EQ(search("lamp"), std::vector<std::string>{"lamp@room.mgf:0/19"});
+  EXPECT_EQ(search("a"), (std::vector<std::string>{"lamp@room.mgf:0/19", "wall@scene.mgf:2/23",
+                                                   "warm@scene.mgf:0/14"}))
+      << "the vertex `a` is gone from the buffer";
+}
+
 }  // namespace
 }  // namespace mgf::lsp::test

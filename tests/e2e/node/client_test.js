@@ -231,6 +231,11 @@ async function session(encoding) {
   const named = await conn.sendRequest(p.HoverRequest.type, at(7, 7));
   check(named && named.contents.value === '**`p1`** — vertex, defined at nav_lib.mgf:6\n\np (1, 0, 0)\n\n' +
         'in world space (under `-t 0 0 2`): p (1, 0, 2)', `${label} hover on a face vertex`);
+  // Workspace symbols: what the fixtures define, found across the workspace folder.
+  const found = await conn.sendRequest(p.WorkspaceSymbolRequest.type, { query: 'p1' });
+  check(found.length >= 1 && found[0].name === 'p1' && found[0].kind === p.SymbolKind.Variable &&
+        path.basename(found[0].location.uri) === 'nav_lib.mgf' && found[0].location.range.start.line === 5,
+        `${label} workspace symbol p1: ${found.map((s) => s.name).join(' ')}`);
   // Completion, signature help and rename on the same scene.
   const completion = await conn.sendRequest(p.CompletionRequest.type, at(7, 11));
   const vertices = completion.items.map((i) => i.label).join(' ');
