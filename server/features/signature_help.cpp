@@ -164,7 +164,9 @@ void register_signature_help(MethodTable& table, Session& session) {
         const std::optional<CursorLine> c = cursor_line(doc.text(), doc.lines(), offset);
         if (!c) return nullptr;
         const std::optional<Signature> s = signature_at(doc.text(), *c);
-        if (!s) return nullptr;
+        // A word past the last argument (a surplus one) has no parameter to show: LSP 3.17 would
+        // read a missing or out-of-range activeParameter as the first one.
+        if (!s || !s->active) return nullptr;
         const auto markup = [&](const std::string& md) -> Json {
           if (session.client.signature_markdown) return {{"kind", "markdown"}, {"value", md}};
           return {{"kind", "plaintext"}, {"value", markdown_to_plaintext(md)}};
@@ -178,10 +180,9 @@ void register_signature_help(MethodTable& table, Session& session) {
         Json info = {{"label", s->label},
                      {"documentation", markup(s->documentation)},
                      {"parameters", std::move(parameters)}};
-        Json out = {{"signatures", Json::array({std::move(info)})}, {"activeSignature", 0}};
-        // Past the last parameter (extra words): no parameter is active.
-        out["activeParameter"] = s->active ? Json(*s->active) : Json(s->parameters.size());
-        return out;
+        return {{"signatures", Json::array({std::move(info)})},
+                {"activeSignature", 0},
+                {"activeParameter", *s->active}};
       },
       [](Json& caps) {
         caps["signatureHelpProvider"] = {{"triggerCharacters", Json::array({" "})},

@@ -268,7 +268,9 @@ class SignatureHelp : public Completion {
 
 TEST_F(SignatureHelp, TheLineAsTyped) {
   TestClient c;
-  open(c, "cone a 1 \nf a b c d\nc red = \nxf -t 1 \nies lamp.ies -m \nfh a b c - d \n# f a\n");
+  open(c,
+       "cone a 1 \nf a b c d\nc red = \nxf -t 1 \nies lamp.ies -m \nfh a b c - d \n# f a\n"
+       "sph a 1 2\n");
   Json h = help(c, 0, 9);
   EXPECT_EQ(h["signatures"][0]["label"], "cone v1 rad1 v2 rad2");
   EXPECT_EQ(active_label(h), "v2");
@@ -289,6 +291,7 @@ TEST_F(SignatureHelp, TheLineAsTyped) {
   EXPECT_EQ(active_label(h), "h2");
   EXPECT_TRUE(help(c, 6, 5).is_null());
   EXPECT_TRUE(help(c, 0, 0).is_null()) << "the keyword itself";
+  EXPECT_TRUE(help(c, 7, 9).is_null()) << "a surplus argument has no parameter";
 }
 
 }  // namespace
