@@ -280,7 +280,9 @@ std::vector<VisibleName> visible_names(const Model& stopped, NameKind kind) {
 
 std::vector<VisibleName> visible_in_main(const Model& m, NameKind kind, std::uint32_t line_begin) {
   // As main_binding(), for every symbol at once; strictly before the line, since a use there
-  // sees nothing the line itself makes (the stopped model ends before it).
+  // sees nothing the line itself makes (the stopped model ends before it). Preloads come before
+  // the main file: their versions, and what they rebound while read (at 0), are always visible;
+  // a preloaded version rebound later by a main-file line only from that line on.
   std::vector<std::uint32_t> best(m.symbols.size(), kNone);
   for (std::uint32_t v = 0; v < m.versions.size(); ++v) {
     const Version& x = m.versions[v];
@@ -288,7 +290,8 @@ std::vector<VisibleName> visible_in_main(const Model& m, NameKind kind, std::uin
       best[x.symbol] = v;
   }
   for (const Model::Rebinding& r : m.rebindings)
-    if (r.symbol < best.size() && (r.at < line_begin || m.versions[r.version].preloaded) &&
+    if (r.symbol < best.size() &&
+        (r.at < line_begin || (r.at == 0 && m.versions[r.version].preloaded)) &&
         m.kind_of(m.symbols[r.symbol]) == kind &&
         (best[r.symbol] == kNone || r.versions_before > best[r.symbol]))
       best[r.symbol] = r.version;

@@ -51,7 +51,8 @@ void IncluderIndex::set_include_path(std::vector<std::string> directories) {
 }
 
 void IncluderIndex::scan_file(const std::string& path) {
-  lint::SourceFile file;  // mapped, not copied
+  if (definitions_.count(path)) return;  // nested workspace folders reach it twice
+  lint::SourceFile file;                 // mapped, not copied
   std::string error;
   if (!file.open(path, error)) return;
   const std::string_view text = file.text();

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <tuple>
 
@@ -97,6 +98,51 @@ Position position_at(const Document& doc, std::uint32_t offset) {
   return {line, offset - doc.lines().line_start(line), offset};
 }
 
+// The line end a line inserted before `line` gets: the one that line has (the first line's when
+// it has none), so that a file keeps one style.
+std::string_view line_end_for(std::string_view text, const LineTable& lines, std::uint32_t line) {
+  const std::uint32_t end = lines.content_end(text, line);
+  if (end < text.size() && text[end] == '\r')
+    return end + 1 < text.size() && text[end + 1] == '\n' ? "\r\n" : "\r";
+  if (end < text.size()) return "\n";
+  return line > 0 ? line_end_for(text, lines, 0) : "\n";
+}
+
+// Where `,rule` extends the rule list of a `# mgflint: <verb> <rules> [-- reason]` comment on
+// physical line `line`: after its last rule word; nullopt when the line is no such comment.
+std::optional<std::uint32_t> rule_list_end(std::string_view text, const LineTable& lines,
+                                           std::uint32_t line, std::string_view verb) {
+  const std::string_view t = lines.line_text(text, line);
+  std::vector<std::pair<std::size_t, std::size_t>> words;  // [begin, end) in t
+  for (std::size_t i = 0; i < t.size();) {
+    if (t[i] == ' ' || t[i] == '\t') {
+      ++i;
+      continue;
+    }
+    const std::size_t b = i;
+    while (i < t.size() && t[i] != ' ' && t[i] != '\t') ++i;
+    words.emplace_back(b, i);
+  }
+  const auto word = [&](std::size_t k) {
+    return t.substr(words[k].first, words[k].second - words[k].first);
+  };
+  if (words.size() < 4 || word(0) != "#" || word(1) != "mgflint:" || word(2) != verb ||
+      word(3) == "--")
+    return std::nullopt;
+  std::size_t last = 3;
+  while (last + 1 < words.size() && word(last + 1) != "--") ++last;
+  return lines.line_start(line) + static_cast<std::uint32_t>(words[last].second);
+}
+
+// Whether "for this line" can be offered for `d`: disable-next-line applies to the next logical
+// line that is neither blank nor a directive, so a finding on such a line cannot be reached.
+bool next_line_reaches(const Document& doc, const Diagnostic& d) {
+  const std::optional<CursorLine> c = cursor_line(doc.text(), doc.lines(), d.range.start.offset);
+  if (!c || c->words.empty()) return false;
+  return !(c->words.size() >= 2 && c->words[0].text(doc.text()) == "#" &&
+           c->words[1].text(doc.text()).starts_with("mgflint"));
+}
+
 // `# mgflint: disable-next-line <rule>` above the logical line of `d`, with its indentation; a
 // directive already on the line above gets the rule added to its list instead.
 std::vector<TextEdit> suppress_next_line(const Document& doc, const Diagnostic& d,
@@ -107,38 +153,23 @@ std::vector<TextEdit> suppress_next_line(const Document& doc, const Diagnostic& 
   const std::uint32_t begin = c ? c->begin : d.range.start.offset;
   const std::uint32_t line = lines.line_of(begin);
   const std::uint32_t start = lines.line_start(line);
-  if (line > 0) {
-    const std::string_view above = lines.line_text(text, line - 1);
-    const std::size_t at = above.find("# mgflint: disable-next-line ");
-    if (at != std::string_view::npos &&
-        above.substr(0, at).find_first_not_of(" \t") == std::string_view::npos) {
-      const std::size_t end = above.find_last_not_of(" \t");
-      const std::uint32_t after = lines.line_start(line - 1) + static_cast<std::uint32_t>(end + 1);
-      return {{{position_at(doc, after), position_at(doc, after)}, fmt::format(",{}", rule)}};
-    }
-  }
+  if (line > 0)
+    if (const auto after = rule_list_end(text, lines, line - 1, "disable-next-line"))
+      return {{{position_at(doc, *after), position_at(doc, *after)}, fmt::format(",{}", rule)}};
   const std::string_view line_text = lines.line_text(text, line);
   const std::string indent(line_text.substr(0, line_text.find_first_not_of(" \t")));
-  const std::string_view ending =
-      text.size() > start + line_text.size() && text[start + line_text.size()] == '\r' ? "\r\n"
-                                                                                       : "\n";
   return {{{position_at(doc, start), position_at(doc, start)},
-           fmt::format("{}# mgflint: disable-next-line {}{}", indent, rule, ending)}};
+           fmt::format("{}# mgflint: disable-next-line {}{}", indent, rule,
+                       line_end_for(text, lines, line))}};
 }
 
 // `# mgflint: disable-file <rule>` as the first line, or the rule added to such a first line.
 std::vector<TextEdit> suppress_file(const Document& doc, std::string_view rule) {
   const std::string_view text = doc.text();
-  const std::string_view first = doc.lines().line_text(text, 0);
-  if (first.starts_with("# mgflint: disable-file ")) {
-    const auto after = static_cast<std::uint32_t>(first.find_last_not_of(" \t") + 1);
-    return {{{position_at(doc, after), position_at(doc, after)}, fmt::format(",{}", rule)}};
-  }
-  const std::size_t nl = text.find('\n');
-  const std::string_view ending =
-      nl != std::string_view::npos && nl > 0 && text[nl - 1] == '\r' ? "\r\n" : "\n";
+  if (const auto after = rule_list_end(text, doc.lines(), 0, "disable-file"))
+    return {{{position_at(doc, *after), position_at(doc, *after)}, fmt::format(",{}", rule)}};
   return {{{position_at(doc, 0), position_at(doc, 0)},
-           fmt::format("# mgflint: disable-file {}{}", rule, ending)}};
+           fmt::format("# mgflint: disable-file {}{}", rule, line_end_for(text, doc.lines(), 0))}};
 }
 
 // The names an undefined one may have been meant as: visible at its line, within a third of its
@@ -158,7 +189,7 @@ std::vector<std::string> nearest_names(const DocumentModel& dm, model::NameKind 
     if (d == 0 || d > limit) continue;
     const model::Site& def = m.versions[n.version].defined;
     const std::uint32_t away =
-        def.valid() && def.file == m.main_file && def.offset < at ? at - def.offset : UINT32_MAX;
+        def.valid() && def.file == dm.file() && def.offset < at ? at - def.offset : UINT32_MAX;
     found.emplace_back(d, away, n.name);
   }
   std::sort(found.begin(), found.end());
@@ -169,9 +200,10 @@ std::vector<std::string> nearest_names(const DocumentModel& dm, model::NameKind 
 
 // "Did you mean" fixes: the entity an unknown keyword is closest to, the visible names closest
 // to an undefined one.
-void suggestions(Actions& out, const DocumentModel& dm, const Diagnostic& d) {
+// Returns whether the finding was one that suggestions are searched for.
+bool suggestions(Actions& out, const DocumentModel& dm, const Diagnostic& d) {
   const std::string_view text = dm.document->text();
-  if (d.range.end.offset > text.size() || d.range.start.offset > d.range.end.offset) return;
+  if (d.range.end.offset > text.size() || d.range.start.offset > d.range.end.offset) return false;
   const std::string_view word =
       text.substr(d.range.start.offset, d.range.end.offset - d.range.start.offset);
   std::vector<std::string> options;
@@ -183,7 +215,7 @@ void suggestions(Actions& out, const DocumentModel& dm, const Diagnostic& d) {
     case RuleId::UndefinedVertex:
     case RuleId::UndefinedColor:
     case RuleId::UndefinedMaterial: {
-      if (!dm.has_model()) return;
+      if (!dm.has_model()) return false;
       const model::NameKind kind = d.rule == RuleId::UndefinedVertex  ? model::NameKind::Vertex
                                    : d.rule == RuleId::UndefinedColor ? model::NameKind::Color
                                                                       : model::NameKind::Material;
@@ -193,27 +225,28 @@ void suggestions(Actions& out, const DocumentModel& dm, const Diagnostic& d) {
       break;
     }
     default:
-      return;
+      return false;
   }
   for (const std::string& o : options)
     out.add(fmt::format("Change to `{}`", o), "quickfix", {{d.range, o}}, &d, options.size() == 1);
+  return true;
 }
 
-// Every fix of `findings` that overlaps no fix taken before it, in source order.
+// Every fix of `findings` that overlaps no fix taken before it (nor starts where one does), in
+// source order: the rule lint::apply_fixes() follows. O(n log n) in the number of edits.
 std::vector<TextEdit> all_fixes(const std::vector<Diagnostic>& findings) {
   std::vector<TextEdit> taken;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> spans;
+  std::map<std::uint32_t, std::uint32_t> spans;  // begin -> end of the edits taken
+  const auto clashes = [&](const TextEdit& e) {
+    const std::uint32_t b = e.range.start.offset, en = e.range.end.offset;
+    auto it = spans.lower_bound(b);
+    if (it != spans.end() && (it->first == b || it->first < en)) return true;
+    return it != spans.begin() && std::prev(it)->second > b;
+  };
   for (const Diagnostic& d : findings) {
-    if (d.fix.empty()) continue;
-    const bool clash = std::any_of(d.fix.begin(), d.fix.end(), [&](const TextEdit& e) {
-      return std::any_of(spans.begin(), spans.end(), [&](const auto& s) {
-        const std::uint32_t b = e.range.start.offset, en = e.range.end.offset;
-        return (b < s.second && s.first < en) || b == s.first;
-      });
-    });
-    if (clash) continue;
+    if (d.fix.empty() || std::any_of(d.fix.begin(), d.fix.end(), clashes)) continue;
     for (const TextEdit& e : d.fix) {
-      spans.emplace_back(e.range.start.offset, e.range.end.offset);
+      spans.emplace(e.range.start.offset, e.range.end.offset);
       taken.push_back(e);
     }
   }
@@ -222,6 +255,13 @@ std::vector<TextEdit> all_fixes(const std::vector<Diagnostic>& findings) {
   });
   return taken;
 }
+
+// Without `only`, a code-action menu lists fix-all too, but not for a document with more fixes
+// than this: a lightbulb request on every cursor move would carry all of them.
+constexpr std::size_t kMaxUnrequestedFixes = 1000;
+// "Did you mean" suggestions are worked out for at most this many findings per request (each
+// costs a pass over the visible names).
+constexpr std::size_t kMaxSuggestedFindings = 8;
 
 Json code_actions(Session& session, const Json& params) {
   const std::string uri = parse_text_document_uri(params);
@@ -240,23 +280,29 @@ Json code_actions(Session& session, const Json& params) {
   for (const Diagnostic& d : findings)
     if (d.range.start.offset <= to && from <= d.range.end.offset) under.push_back(&d);
   if (wanted(only, "quickfix")) {
+    std::size_t suggested = 0;
     for (const Diagnostic* d : under) {
       if (!d->fix.empty()) out.add(fix_title(*d), "quickfix", d->fix, d, true);
-      suggestions(out, dm, *d);
+      if (suggested < kMaxSuggestedFindings && suggestions(out, dm, *d)) ++suggested;
     }
     std::set<RuleId> offered;
     for (const Diagnostic* d : under) {
       if (!offered.insert(d->rule).second) continue;
       const RuleInfo& r = rule_info(d->rule);
-      out.add(fmt::format("Disable {} ({}) for this line", r.name, r.code), "quickfix",
-              suppress_next_line(doc, *d, r.name), d);
+      if (next_line_reaches(doc, *d))
+        out.add(fmt::format("Disable {} ({}) for this line", r.name, r.code), "quickfix",
+                suppress_next_line(doc, *d, r.name), d);
       out.add(fmt::format("Disable {} ({}) for this file", r.name, r.code), "quickfix",
               suppress_file(doc, r.name), d);
     }
   }
-  if (wanted(only, "source.fixAll.mgf"))
-    if (const std::vector<TextEdit> fixes = all_fixes(findings); !fixes.empty())
-      out.add("Fix all automatically fixable problems", "source.fixAll.mgf", fixes, nullptr);
+  if (wanted(only, "source.fixAll.mgf")) {
+    std::size_t fixes = 0;
+    for (const Diagnostic& d : findings) fixes += d.fix.empty() ? 0 : 1;
+    if (fixes > 0 && (only || fixes <= kMaxUnrequestedFixes))
+      out.add("Fix all automatically fixable problems", "source.fixAll.mgf", all_fixes(findings),
+              nullptr);
+  }
   return out.result();
 }
 
@@ -266,12 +312,18 @@ void register_code_action(MethodTable& table, Session& session) {
   table.add_request(
       "textDocument/codeAction",
       [&session](Json& params, const RequestContext&) -> Json {
+        // A client without codeActionLiteralSupport takes only Command objects, and the actions
+        // here are edits, not commands.
+        if (!session.client.code_action_literals) return Json::array();
         return code_actions(session, params);
       },
-      [](Json& caps) {
-        caps["codeActionProvider"] = {
-            {"codeActionKinds", Json::array({"quickfix", "source.fixAll.mgf"})},
-            {"resolveProvider", false}};
+      [&session](Json& caps) {
+        // CodeActionOptions (the kinds) only for clients that take code action literals.
+        caps["codeActionProvider"] =
+            session.client.code_action_literals
+                ? Json{{"codeActionKinds", Json::array({"quickfix", "source.fixAll.mgf"})},
+                       {"resolveProvider", false}}
+                : Json(true);
       });
 }
 

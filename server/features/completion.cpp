@@ -188,7 +188,7 @@ void names(Items& out, const DocumentModel& dm, const CursorLine& c, model::Name
     const model::Site& d = vm.versions[n.version].defined;
     std::uint64_t rank = ranked.size();
     if (kind == model::NameKind::Vertex)
-      rank = d.valid() && d.file == vm.main_file && d.offset < line_begin
+      rank = d.valid() && d.file == dm.file() && d.offset < line_begin
                  ? line_begin - d.offset
                  : (std::uint64_t{1} << 33) + ranked.size();
     ranked.emplace_back(rank, &n);
@@ -268,6 +268,10 @@ void paths(Items& out, const Document& doc, std::string_view typed, bool photome
     const std::string name = it->path().filename().string();
     if (name.find_first_of(" \t") != std::string::npos) continue;  // not one MGF word
     if (name.starts_with('.') && !segment.starts_with('.')) continue;
+    if (found.size() >= kMaxItems) {
+      out.incomplete();
+      break;
+    }
     std::error_code type_ec;
     if (it->is_directory(type_ec)) {
       found.emplace_back(name, true);
@@ -277,10 +281,6 @@ void paths(Items& out, const Document& doc, std::string_view typed, bool photome
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
     if (ext == (photometry ? ".ies" : ".mgf")) found.emplace_back(name, false);
-    if (found.size() >= kMaxItems) {
-      out.incomplete();
-      break;
-    }
   }
   std::sort(found.begin(), found.end());
   for (const auto& [name, folder] : found) {
@@ -293,7 +293,7 @@ void paths(Items& out, const Document& doc, std::string_view typed, bool photome
 // `# mgflint: <directive> <rule>,<rule>`: the prefix, the directives, then rules.
 void suppression(Items& out, std::string_view text, const CursorLine& c) {
   const auto& w = c.words;
-  if (w.empty() || w[0].text(text) != "#") return;
+  if (w.empty() || w[0].text(text) != "#" || c.index == 0) return;
   if (c.index == 1) {
     Json& item = out.add("mgflint:", kKeyword, "mgflint: ");
     item["detail"] = "suppression comment";

@@ -87,12 +87,7 @@ std::optional<Signature> signature_at(std::string_view text, const CursorLine& c
     case ShapeKind::Fixed:
     case ShapeKind::Variadic: {
       positional_slot(spec, arg, nargs, words);
-      // Each word's slot, for its documentation.
-      for (std::size_t i = 0; i < words.size(); ++i) {
-        std::vector<SigWord> ignored;
-        const SlotPick pick = positional_slot(spec, i, nargs, ignored);
-        docs.push_back(pick.slot ? std::string(pick.slot->doc) : "");
-      }
+      for (const SigWord& w : words) docs.emplace_back(w.slot ? w.slot->doc : "");
       break;
     }
     case ShapeKind::ContextControl:

@@ -61,7 +61,7 @@ SlotPick positional_slot(const EntitySpec& spec, std::size_t index, std::size_t 
   const std::size_t p = spec.prefix.size(), r = spec.repeat.size(), s = spec.suffix.size();
   if (spec.shape == ShapeKind::Fixed || r == 0) {
     for (std::size_t i = 0; i < p; ++i)
-      sig.push_back({std::string(spec.prefix[i].name), i == index});
+      sig.push_back({std::string(spec.prefix[i].name), i == index, &spec.prefix[i]});
     if (index < p) pick = {&spec.prefix[index], std::string(spec.prefix[index].name)};
     return pick;
   }
@@ -71,7 +71,7 @@ SlotPick positional_slot(const EntitySpec& spec, std::size_t index, std::size_t 
   const std::size_t groups = complete ? (nargs - p - s + r - 1) / r : spec.min_repeat;
   const std::size_t suffix_begin = complete ? nargs - s : p + groups * r;
   for (std::size_t i = 0; i < p; ++i) {
-    sig.push_back({std::string(spec.prefix[i].name), i == index});
+    sig.push_back({std::string(spec.prefix[i].name), i == index, &spec.prefix[i]});
     if (i == index) pick = {&spec.prefix[i], std::string(spec.prefix[i].name)};
   }
   for (std::size_t g = 0; g < groups; ++g)
@@ -80,11 +80,11 @@ SlotPick positional_slot(const EntitySpec& spec, std::size_t index, std::size_t 
       std::string label = fmt::format("{}{}", spec.repeat[k].name, g + 1);
       const bool active = at == index && index < suffix_begin;
       if (active) pick = {&spec.repeat[k], label};
-      sig.push_back({std::move(label), active});
+      sig.push_back({std::move(label), active, &spec.repeat[k]});
     }
   for (std::size_t i = 0; i < s; ++i) {
     const bool active = index == suffix_begin + i;
-    sig.push_back({std::string(spec.suffix[i].name), active});
+    sig.push_back({std::string(spec.suffix[i].name), active, &spec.suffix[i]});
     if (active) pick = {&spec.suffix[i], std::string(spec.suffix[i].name)};
   }
   return pick;

@@ -21,6 +21,7 @@ namespace mgf::lsp {
 struct SigWord {
   std::string text;
   bool active = false;
+  const syntax::ArgSlot* slot = nullptr;  // the slot the word stands for, when known
 };
 
 // The slot an argument fills, and its label in the signature ("v4", "rad1").

@@ -48,6 +48,11 @@ TEST(UnrecordedUses, PreloadsAndStoppedModels) {
   Options o;
   o.preload = {"verts.mgf"};
   EXPECT_EQ(compare(s, "preload", o), 9u);
+  // The main file includes the preloaded file again after redefining `a`: its versions are bound
+  // again from that line on, not before it.
+  test::Scene again("f a b c\nv a =\n\tp 0 0 9\nf a b c\ni verts.mgf\nf a b c\n");
+  again.add("verts.mgf", "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\n");
+  EXPECT_EQ(compare(again, "preload included again", o), 9u);
   // A preload that binds its own version again after a redefinition (it reads its include
   // twice): the main file starts with the include's version, not the newest one.
   test::Scene twice("f a b c\n");

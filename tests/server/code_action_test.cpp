@@ -8,6 +8,9 @@ namespace mgf::lsp::test {
 namespace {
 
 const std::string kUri = "file:///tmp/mgfls_code_action/scene.mgf";
+const char* kLiterals =
+    R"({"textDocument":{"codeAction":{"codeActionLiteralSupport":{"codeActionKind":{
+        "valueSet":["quickfix","source.fixAll"]}}}}})";
 
 // Applies LSP text edits (ASCII text: characters are bytes) to `text`, last first.
 std::string apply(std::string text, Json edits) {
@@ -29,7 +32,7 @@ class CodeActions : public ::testing::Test {
  protected:
   void open(const std::string& text) {
     text_ = text;
-    c_.initialize();
+    c_.initialize(Json::parse(kLiterals));
     c_.open(kUri, text);
     c_.flush();
   }
@@ -66,8 +69,50 @@ class CodeActions : public ::testing::Test {
 };
 
 TEST_F(CodeActions, CapabilityIsAdvertised) {
-  EXPECT_EQ(c_.initialize()["capabilities"]["codeActionProvider"]["codeActionKinds"],
+  EXPECT_EQ(c_.initialize(
+                Json::parse(kLiterals))["capabilities"]["codeActionProvider"]["codeActionKinds"],
             Json::parse(R"(["quickfix","source.fixAll.mgf"])"));
+}
+
+TEST(CodeActionsWithoutLiterals, AreNeitherDescribedNorSent) {
+  // Such a client takes Command objects only, and every action here is an edit.
+  TestClient c;
+  EXPECT_EQ(c.initialize()["capabilities"]["codeActionProvider"], true);
+  c.open(kUri, "#note\n");
+  c.flush();
+  const Json r =
+      c.request("textDocument/codeAction", {{"textDocument", {{"uri", kUri}}},
+                                            {"range", range(0, 0, 0, 0)},
+                                            {"context", {{"diagnostics", Json::array()}}}});
+  EXPECT_EQ(r["result"], Json::array());
+}
+
+TEST_F(CodeActions, ARuleIsAddedBeforeTheReason) {
+  open("# mgflint: disable-next-line undefined-vertex -- legacy scene\nf a b q \n");
+  const Json a = actions(1, 0, 9);
+  const Json* line = titled(a, "Disable trailing-whitespace (MGF603) for this line");
+  ASSERT_NE(line, nullptr) << a.dump();
+  EXPECT_EQ(apply_and_reanalyse(*line), std::vector<std::string>{}) << text_;
+  EXPECT_EQ(text_,
+            "# mgflint: disable-next-line undefined-vertex,trailing-whitespace -- legacy scene\n"
+            "f a b q \n");
+}
+
+TEST_F(CodeActions, NoLineSuppressionWhereItCannotReach) {
+  // Trailing blanks on a blank line: disable-next-line would apply to the line after it.
+  open("v a =\n\tp 0 0 0\n   \nsph a 1\n");
+  const Json a = actions(2, 1, 1);
+  EXPECT_EQ(titled(a, "Disable trailing-whitespace (MGF603) for this line"), nullptr) << a.dump();
+  EXPECT_NE(titled(a, "Disable trailing-whitespace (MGF603) for this file"), nullptr);
+}
+
+TEST_F(CodeActions, InsertedLinesKeepTheFilesLineEnds) {
+  open("v a =\r\n\tp 0 0 0\r\nf a b q\r\n");
+  const Json a = actions(2, 6, 6);
+  const Json* line = titled(a, "Disable undefined-vertex (MGF201) for this line");
+  ASSERT_NE(line, nullptr) << a.dump();
+  EXPECT_EQ((*line)["edit"]["changes"][kUri][0]["newText"],
+            "# mgflint: disable-next-line undefined-vertex\r\n");
 }
 
 TEST_F(CodeActions, AFixIsAPreferredQuickFix) {

@@ -82,6 +82,7 @@ async function session(encoding) {
         // One session gets the outline as a tree, the other as a flat list.
         documentSymbol: { hierarchicalDocumentSymbolSupport: encoding === 'utf-8' },
         synchronization: { dynamicRegistration: false },
+        codeAction: { codeActionLiteralSupport: { codeActionKind: { valueSet: ['quickfix', 'source.fixAll'] } } },
       },
       workspace: { configuration: true, didChangeWatchedFiles: { dynamicRegistration: true } },
     },
