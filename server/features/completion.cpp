@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <system_error>
 
 #include "grammar/color/srgb.hpp"
@@ -206,12 +207,11 @@ void names(Items& out, const DocumentModel& dm, const CursorLine& c, model::Name
     const model::VisibleName& n = *ranked[i].second;
     const model::Version& v = vm.versions[n.version];
     std::string detail;
-    const char* what = "";
+    const std::string_view what = model::kind_noun(kind);
     int item_kind = kVariable;
     std::string swatch;
     switch (kind) {
       case model::NameKind::Vertex: {
-        what = "vertex";
         const model::VertexValue& value = vm.vertices[v.value];
         detail = line_words(vm, value.point);
         if (const std::string normal = line_words(vm, value.normal); !normal.empty())
@@ -219,7 +219,6 @@ void names(Items& out, const DocumentModel& dm, const CursorLine& c, model::Name
         break;
       }
       case model::NameKind::Color: {
-        what = "colour";
         item_kind = kColor;
         const model::ColorDef& col = *vm.colors[v.value];
         detail = color_words(col);
@@ -230,7 +229,6 @@ void names(Items& out, const DocumentModel& dm, const CursorLine& c, model::Name
         break;
       }
       case model::NameKind::Material: {
-        what = "material";
         item_kind = kValue;
         const model::MaterialValue& mat = vm.materials[v.value];
         detail = fmt::format("rd {} td {} rs {} ts {}", num(mat.rd), num(mat.td), num(mat.rs),

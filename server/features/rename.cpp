@@ -20,18 +20,6 @@
 namespace mgf::lsp {
 namespace {
 
-std::string_view kind_word(model::NameKind k) {
-  switch (k) {
-    case model::NameKind::Color:
-      return "colour";
-    case model::NameKind::Material:
-      return "material";
-    case model::NameKind::Vertex:
-      return "vertex";
-  }
-  return "name";
-}
-
 struct Renamable {
   DocumentModel dm;
   model::Reference name;
@@ -52,7 +40,7 @@ Renamable renamable_at(Session& session, const Json& params) {
   if (!model::definition_of(m, t->name) && !model::declaration_of(m, t->name))
     throw ResponseError(error_code::kRequestFailed,
                         fmt::format("{} {} is not defined: there is nothing to rename",
-                                    kind_word(t->name.kind), mgf::quoted(out.spelling)));
+                                    model::kind_noun(t->name.kind), mgf::quoted(out.spelling)));
   return out;
 }
 
@@ -83,11 +71,11 @@ Json rename(Session& session, const Json& params) {
         const model::Site& d = m.versions[v].defined;
         where = fmt::format(" ({}:{})", file_name(m.files[d.file].path), d.line + 1);
       }
-    throw ResponseError(
-        error_code::kRequestFailed,
-        fmt::format("a {} named {} already exists{}: renaming {} would merge the "
-                    "two",
-                    kind_word(r.name.kind), mgf::quoted(new_name), where, mgf::quoted(r.spelling)));
+    throw ResponseError(error_code::kRequestFailed,
+                        fmt::format("a {} named {} already exists{}: renaming {} would merge the "
+                                    "two",
+                                    model::kind_noun(r.name.kind), mgf::quoted(new_name), where,
+                                    mgf::quoted(r.spelling)));
   }
   const analysis::Snapshot& snap = *r.dm.snapshot;
   std::map<std::string, Json> by_uri;
