@@ -19,6 +19,7 @@ namespace mgf {
 struct TextEdit {
   Range range;
   std::string text;
+  friend bool operator==(const TextEdit&, const TextEdit&) = default;
 };
 
 // A secondary location that explains the diagnostic (an earlier definition, the include line...).
@@ -27,6 +28,7 @@ struct RelatedLocation {
   std::string file;
   Range range;
   std::string message;
+  friend bool operator==(const RelatedLocation&, const RelatedLocation&) = default;
 };
 
 struct Diagnostic {
@@ -36,6 +38,7 @@ struct Diagnostic {
   std::string message;
   std::vector<RelatedLocation> related;
   std::vector<TextEdit> fix;  // empty: no automatic fix
+  friend bool operator==(const Diagnostic&, const Diagnostic&) = default;
 };
 
 // Builds a diagnostic with the rule's default severity.

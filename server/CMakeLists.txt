@@ -6,6 +6,7 @@ add_library(mgf_server STATIC
   analysis/analysis.cpp
   analysis/includers.cpp
   analysis/layout_edit.cpp
+  analysis/word_edit.cpp
   analysis/position_index.cpp
   dispatch/dispatcher.cpp
   dispatch/inbox.cpp

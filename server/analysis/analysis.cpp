@@ -240,12 +240,13 @@ lint::LintResult lint_main(const AnalysisInput& input, const std::string& main_p
                            std::string_view main_text, const std::string& main_key,
                            OverlaySource& source, Snapshot& snapshot,
                            std::vector<std::string>& problems) {
-  const lint::Config config = config_for(main_path, problems);
-  snapshot.config_path = config.path;
+  auto config = std::make_shared<const lint::Config>(config_for(main_path, problems));
+  snapshot.config = config;
+  snapshot.config_path = config->path;
   snapshot.main_path = main_path;
   snapshot.main_text = main_text;
   lint::LintOptions options;
-  options.config = &config;
+  options.config = config.get();
   options.command_line = input.client_settings;
   options.main_key = main_key;
   options.keep_model = true;

@@ -30,6 +30,8 @@
 
 namespace mgf::lsp::analysis {
 
+struct WordIndex;
+
 struct FileDiagnostics {
   std::string uri;  // the file the diagnostics are in (the document itself, or an included file)
   std::vector<Diagnostic> diagnostics;  // engine positions in that file, in source order
@@ -48,10 +50,11 @@ struct Snapshot {
   // alive; a feature may read through it again (queries that rebuild part of the model), from
   // the request thread only.
   std::shared_ptr<model::FileSource> files;
-  std::shared_ptr<const model::Model> model;  // null when the document was too large
-  std::string path;                           // the document's path as the model names it
-  std::string config_path;                    // the .mgflint.json used, or ""
-  model::Options model_options;               // what `model` was built with
+  std::shared_ptr<const model::Model> model;   // null when the document was too large
+  std::string path;                            // the document's path as the model names it
+  std::string config_path;                     // the .mgflint.json used, or ""
+  std::shared_ptr<const lint::Config> config;  // the configuration the analysis used
+  model::Options model_options;                // what `model` was built with
   // The document's file in the model: its main file, or the file an includer's analysis read
   // it as (see `includer`).
   model::FileId document_file = 0;
@@ -88,6 +91,16 @@ struct Snapshot {
   };
   std::vector<DiskStamp> disk_inputs;
   static DiskStamp stamp(const std::string& path);
+
+  // A snapshot made by the word-edit tier (word_edit.hpp): its findings are those of `text`, but
+  // `model` is still `word_base`'s, the full analysis of an earlier text that differs from `text`
+  // in the line [word_line_begin, word_line_next) of `text`. Features must not read such a model
+  // (the server analyses in full first).
+  std::shared_ptr<const Snapshot> word_base;
+  bool model_behind = false;
+  std::uint32_t word_line_begin = 0, word_line_next = 0;
+  // What the word-edit tier keeps of a full analysis, made on its first use (request thread).
+  mutable std::shared_ptr<const WordIndex> word_index;
 
   bool reused() const { return !layouts.empty(); }
   // Model positions in `file` as positions of `text`, and back (the identity unless the model

@@ -265,8 +265,9 @@ std::uint32_t LayoutMap::to_base_offset(std::uint32_t current_offset) const {
 
 std::optional<AnalysisResult> reanalyze_layout(const std::shared_ptr<const Snapshot>& previous,
                                                const AnalysisInput& input) {
-  if (!previous || !previous->model || !previous->text || previous->findings.empty() ||
-      previous->document_suppressions || previous->document_line_ends == lint::LineEnds::CrLf ||
+  if (!previous || !previous->model || !previous->text || previous->model_behind ||
+      previous->findings.empty() || previous->document_suppressions ||
+      previous->document_line_ends == lint::LineEnds::CrLf ||
       previous->layouts.size() >= kMaxLayoutChain)
     return std::nullopt;
   const model::Model& m = *previous->model;
@@ -358,6 +359,7 @@ std::optional<AnalysisResult> reanalyze_layout(const std::shared_ptr<const Snaps
   snapshot->model = previous->model;
   snapshot->path = previous->path;
   snapshot->config_path = previous->config_path;
+  snapshot->config = previous->config;
   snapshot->model_options = previous->model_options;
   snapshot->document_file = previous->document_file;
   snapshot->includer = previous->includer;

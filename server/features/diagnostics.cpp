@@ -9,6 +9,7 @@
 #include "grammar/rules.hpp"
 #include "lint/disk_file_source.hpp"
 #include "server/analysis/analysis.hpp"
+#include "server/analysis/word_edit.hpp"
 
 namespace mgf::lsp {
 namespace {
@@ -124,7 +125,9 @@ void DiagnosticsScheduler::ensure_current(const std::string& uri) {
   const auto doc = session_.documents.find(uri);
   if (doc == session_.documents.end()) return;
   DocState& st = state(uri);
-  if (st.snapshot && st.snapshot->version == doc->second.version() && !st.due) return;
+  if (st.snapshot && st.snapshot->version == doc->second.version() && !st.due &&
+      !st.snapshot->model_behind)
+    return;
   st.due.reset();
   analyse(uri, st);
 }
@@ -285,16 +288,26 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st) {
                                       doc.shared_text(),
                                       changed};
   // An edit that changed only the layout of the document reuses the last analysis (nothing else
-  // it read has changed since, or full_needed would be set).
-  bool reused = false;
-  if (!st.full_needed && st.snapshot && st.snapshot->includer == context) try {
+  // it read has changed since, or full_needed would be set); one that changed the words of one
+  // line recomputes only what those words reach. The same version again means the word-edit
+  // tier's model is to be brought up to date: a full analysis, whose findings must be the same.
+  bool reused = false, words = false;
+  const bool refresh =
+      st.snapshot && st.snapshot->model_behind && st.snapshot->version == doc.version();
+  std::vector<Diagnostic> published_by_tier;
+  if (refresh) published_by_tier = st.snapshot->findings[0].diagnostics;
+  if (!st.full_needed && !refresh && st.snapshot && st.snapshot->includer == context) try {
       if (std::optional<analysis::AnalysisResult> r =
               analysis::reanalyze_layout(st.snapshot, input)) {
         result = std::move(*r);
         reused = true;
+      } else if (std::optional<analysis::AnalysisResult> w =
+                     analysis::reanalyze_words(st.snapshot, input)) {
+        result = std::move(*w);
+        reused = words = true;
       }
     } catch (const std::exception& e) {
-      session_.out.log(LogLevel::Error, "layout reuse for " + uri + " failed: " + e.what());
+      session_.out.log(LogLevel::Error, "incremental analysis of " + uri + " failed: " + e.what());
     }
   if (!reused) {
     // The previous snapshot goes first: keeping it through the analysis would hold two models of
@@ -317,7 +330,24 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st) {
   const std::vector<analysis::FileDiagnostics>& results = result.files;
   const auto took = Clock::now() - started;
   ++analyses_;
-  if (reused) ++layout_reuses_;
+  if (reused && !words) ++layout_reuses_;
+  if (words) {
+    ++word_reuses_;
+    // Bring the model up to date once the document has been idle for a moment (an edit before
+    // then moves the deadline, and requests that need the model analyse at once).
+    st.due = Clock::now() + kModelRefreshDelay;
+  }
+  if (refresh) {
+    // What the word-edit tier published must be what the full analysis finds.
+    if (!result.files.empty() && result.files[0].diagnostics == published_by_tier) {
+      ++word_reuses_confirmed_;
+      st.debounce.record(took);
+      st.last_analysis_ms = std::chrono::duration<double, std::milli>(took).count();
+      return;
+    }
+    session_.out.log(LogLevel::Error,
+                     "the word-edit tier's findings for " + uri + " differ from a full analysis");
+  }
   st.debounce.record(took);
   st.last_analysis_ms = std::chrono::duration<double, std::milli>(took).count();
   if (stale()) {
@@ -378,10 +408,14 @@ Json DiagnosticsScheduler::status() const {
         {"lastAnalysisMs", st.last_analysis_ms},
         {"debounceMs", std::chrono::duration<double, std::milli>(st.debounce.delay()).count()},
         {"context", st.snapshot ? Json(st.snapshot->includer) : Json(nullptr)},
-        {"lastAnalysis",
-         st.snapshot ? Json(st.snapshot->reused() ? "layout" : "full") : Json(nullptr)}};
+        {"lastAnalysis", st.snapshot ? Json(st.snapshot->reused()       ? "layout"
+                                            : st.snapshot->model_behind ? "words"
+                                                                        : "full")
+                                     : Json(nullptr)}};
   return {{"analyses", analyses_},
           {"layoutReuses", layout_reuses_},
+          {"wordReuses", word_reuses_},
+          {"wordReusesConfirmed", word_reuses_confirmed_},
           {"droppedStale", dropped_stale_},
           {"publications", publications_},
           {"includers", includers_.status()},

@@ -96,6 +96,8 @@ class DiagnosticsScheduler {
   // Counters for tests and the status request.
   std::size_t analyses() const { return analyses_; }
   std::size_t layout_reuses() const { return layout_reuses_; }  // analyses that reused a model
+  std::size_t word_reuses() const { return word_reuses_; }      // ... answered by word_edit.hpp
+  std::size_t word_reuses_confirmed() const { return word_reuses_confirmed_; }
   std::size_t dropped_stale() const { return dropped_stale_; }
   std::size_t publications() const { return publications_; }
   Json status() const;
@@ -133,6 +135,9 @@ class DiagnosticsScheduler {
   bool includer_context_ = true;
   std::map<std::string, std::string> contexts_;  // document key -> includer path (configured)
   std::size_t analyses_ = 0, dropped_stale_ = 0, publications_ = 0, layout_reuses_ = 0;
+  // Word edits answered by the word-edit tier, and those a later full analysis agreed with.
+  std::size_t word_reuses_ = 0, word_reuses_confirmed_ = 0;
+  static constexpr std::chrono::milliseconds kModelRefreshDelay{500};
 };
 
 }  // namespace mgf::lsp

@@ -16,6 +16,7 @@ mgf_unit_test(navigation_test navigation_test.cpp LIBS mgf_lsp_test_client)
 mgf_unit_test(completion_test completion_test.cpp LIBS mgf_lsp_test_client)
 mgf_unit_test(code_action_test code_action_test.cpp LIBS mgf_lsp_test_client)
 mgf_unit_test(layout_edit_test layout_edit_test.cpp LIBS mgf_lsp_test_client)
+mgf_unit_test(word_edit_test word_edit_test.cpp LIBS mgf_lsp_test_client)
 mgf_unit_test(server_loop_test server_loop_test.cpp LIBS mgf_server)
 
 # The executable's command line and its crash-hunting mode over every bundled example.

@@ -1,0 +1,348 @@
+// The second tier of incremental analysis (server/analysis/word_edit.hpp): an edit of the words
+// of one line recomputes only what those words reach. The oracle is a full analysis of the
+// edited text: over random word edits (digits appended, removed or changed; vertex names swapped
+// for others of the file; definitions renamed) of a generated mesh with transforms, curved
+// surfaces, repeated, undefined, unused and redefined vertices, and of corpus scenes, whatever the
+// tier accepts must give exactly the findings of the full analysis (rule, severity, range,
+// message, related locations, fixes, order). Keystrokes typed one after another on one line chain
+// on the same full analysis. The tier must also accept most edits of the mesh, or it would be
+// tested on nothing.
+#include "server/analysis/word_edit.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "grammar/rules.hpp"
+#include "server/analysis/analysis.hpp"
+
+namespace mgf::lsp::test {
+namespace {
+
+namespace fs = std::filesystem;
+using analysis::AnalysisInput;
+using analysis::AnalysisResult;
+using analysis::Snapshot;
+using analysis::TextChange;
+
+std::string describe(const std::vector<Diagnostic>& ds) {
+  std::string out;
+  for (const Diagnostic& d : ds) {
+    out += fmt::format("  {} {}:{}-{}:{} {}", rule_info(d.rule).code, d.range.start.line,
+                       d.range.start.column, d.range.end.line, d.range.end.column, d.message);
+    for (const RelatedLocation& r : d.related)
+      out += fmt::format(" [{}:{} {}]", r.range.start.line, r.range.start.column, r.message);
+    out += "\n";
+  }
+  return out;
+}
+
+// A converter-style mesh with everything the tier has to get right around it.
+std::string generated_mesh(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::ostringstream s;
+  s << "# generated for word_edit_test\nm grey =\n\tc\n\trd .5\n";
+  int v = 0;
+  for (int block = 0; block < 12; ++block) {
+    if (block % 4 == 1) s << "xf -t " << block << " 0 0 -s 2\n";
+    if (block % 4 == 2) s << "xf -s 1e-3\n";
+    s << "o part" << block << "\n";
+    const int first = v;
+    for (int i = 0; i < 24; ++i, ++v) {
+      s << "v v" << v << " =\n\tp " << (i % 6) * 0.5 + u(rng) * 1e-3 << " " << (i / 6) * 0.5 << " "
+        << u(rng) * 0.1 << "\n";
+      if (i % 3 == 0) s << "\tn 0 0 1\n";
+    }
+    for (int i = 0; i + 7 < 24; ++i) {
+      const int a = first + i, b = a + 1, c = a + 7, d = a + 6;
+      if (i % 5 == 4) continue;
+      if (i % 2 == 0)
+        s << "f v" << a << " v" << b << " v" << c << " v" << d << "\n";
+      else
+        s << "f v" << a << " v" << b << " v" << c << "\n";
+    }
+    s << "f v" << first << " v" << first << " v" << first + 1 << "\n";      // repeated
+    s << "f v" << first << " v" << first + 1 << " v" << first + 2 << "\n";  // collinear start
+    s << "sph v" << first + 3 << " 0.25\n";
+    s << "cyl v" << first + 4 << " 0.1 v" << first + 5 << "\n";
+    s << "ring v" << first + 3 << " 0 0.2\n";
+    s << "f v" << first << " w" << block << " v" << first + 2 << "\n";  // undefined until later
+    s << "v w" << block << " =\n\tp 0 0 " << block << "\n";
+    s << "v unused" << block << " =\n\tp 1 1 1\n";
+    if (block % 3 == 0) s << "v v" << first + 1 << " =\n\tp 9 9 9\n";  // redefined after use
+    s << "o\n";
+    if (block % 4 == 1 || block % 4 == 2) s << "xf\n";
+  }
+  return s.str();
+}
+
+AnalysisInput input_for(const std::string& path, const std::string& text, std::int64_t version,
+                        std::optional<TextChange> changed = {}) {
+  AnalysisInput in;
+  in.uri = "file://" + path;
+  static std::string uri_storage;
+  uri_storage = "file://" + path;
+  in.uri = uri_storage;
+  in.path = path;
+  in.text = text;
+  in.version = version;
+  in.changed = changed;
+  return in;
+}
+
+std::uint32_t line_of(const std::string& text, std::size_t offset) {
+  return static_cast<std::uint32_t>(std::count(text.begin(), text.begin() + offset, '\n'));
+}
+
+std::string line_text(const std::string& text, std::size_t line) {
+  std::istringstream in(text);
+  std::string l;
+  for (std::size_t i = 0; i <= line && std::getline(in, l); ++i) {
+  }
+  return l;
+}
+
+struct Tally {
+  int tried = 0, accepted = 0;
+};
+
+// One random word edit of `text`: the new text and its change record, or nullopt when the line
+// picked has no word to edit.
+std::optional<std::pair<std::string, TextChange>> word_edit(const std::string& text,
+                                                            std::mt19937& rng,
+                                                            std::optional<std::size_t> on_line,
+                                                            const std::vector<std::string>& names) {
+  std::vector<std::size_t> starts{0};
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n' && i + 1 < text.size()) starts.push_back(i + 1);
+  const std::size_t line = on_line ? *on_line : rng() % starts.size();
+  const std::size_t b = starts[line];
+  const std::size_t e = text.find('\n', b) == std::string::npos ? text.size() : text.find('\n', b);
+  const std::string l = text.substr(b, e - b);
+  std::vector<std::pair<std::size_t, std::size_t>> words;  // [begin, end) in l
+  for (std::size_t i = 0; i < l.size();) {
+    while (i < l.size() && (l[i] == ' ' || l[i] == '\t')) ++i;
+    const std::size_t w = i;
+    while (i < l.size() && l[i] != ' ' && l[i] != '\t') ++i;
+    if (i > w) words.emplace_back(w, i);
+  }
+  if (words.size() < 2 || l[words[0].first] == '#') return std::nullopt;
+  const auto [wb, we] = words[1 + rng() % (words.size() - 1)];
+  std::string word = l.substr(wb, we - wb);
+  switch (rng() % 4) {
+    case 0:
+      word += static_cast<char>('0' + rng() % 10);
+      break;
+    case 1:
+      if (word.size() > 1) word.pop_back();
+      break;
+    case 2: {
+      const std::size_t digit = word.find_last_of("0123456789");
+      if (digit != std::string::npos) word[digit] = static_cast<char>('0' + rng() % 10);
+      break;
+    }
+    default:
+      if (!names.empty() && word != "=") word = names[rng() % names.size()];
+  }
+  std::string out = text;
+  out.replace(b + wb, we - wb, word);
+  if (out == text) return std::nullopt;
+  // The record a document keeps: the replaced bytes, as the smallest span that differs.
+  std::size_t p = 0;
+  while (p < text.size() && p < out.size() && text[p] == out[p]) ++p;
+  std::size_t s = 0;
+  while (s < text.size() - p && s < out.size() - p &&
+         text[text.size() - 1 - s] == out[out.size() - 1 - s])
+    ++s;
+  TextChange c;
+  c.begin = static_cast<std::uint32_t>(p);
+  c.end = static_cast<std::uint32_t>(out.size() - s);
+  c.growth = static_cast<std::int64_t>(out.size()) - static_cast<std::int64_t>(text.size());
+  c.line = line_of(out, p);
+  return std::make_pair(std::move(out), c);
+}
+
+std::vector<std::string> vertex_names(const std::string& text) {
+  std::vector<std::string> names;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string k, n, eq;
+    if (words >> k >> n >> eq && k == "v" && eq == "=") names.push_back(n);
+  }
+  names.push_back("nowhere");
+  return names;
+}
+
+// Random edits of `text` (each from the full analysis of the text before it, or, `typing`
+// keystrokes in a row, chained on one line), each accepted one compared with a full analysis.
+void check_edits(const std::string& path, std::string text, int edits, unsigned seed, Tally& tally,
+                 int typing = 1) {
+  std::mt19937 rng(seed);
+  const std::vector<std::string> names = vertex_names(text);
+  std::int64_t version = 1;
+  auto full = std::make_shared<std::string>(text);
+  AnalysisInput in = input_for(path, *full, version);
+  in.shared_text = full;
+  std::shared_ptr<const Snapshot> previous = analysis::analyze(in, {}).snapshot;
+  for (int k = 0; k < edits; ++k) {
+    std::optional<std::size_t> line;
+    for (int t = 0; t < typing; ++t) {
+      auto edit = word_edit(text, rng, line, names);
+      if (!edit) break;
+      if (!line) line = edit->second.line;
+      ++version;
+      auto current = std::make_shared<std::string>(std::move(edit->first));
+      AnalysisInput next = input_for(path, *current, version, edit->second);
+      next.shared_text = current;
+      ++tally.tried;
+      std::optional<AnalysisResult> fast = analysis::reanalyze_words(previous, next);
+      AnalysisResult slow = analysis::analyze(next, {});
+      if (fast) {
+        ++tally.accepted;
+        ASSERT_TRUE(fast->snapshot->model_behind);
+        ASSERT_EQ(fast->files.size(), 1u);
+        const std::vector<Diagnostic>& got = fast->files[0].diagnostics;
+        const std::vector<Diagnostic>& want = slow.files[0].diagnostics;
+        ASSERT_TRUE(got == want) << path << " edit " << k << "." << t << " of line " << *line
+                                 << ":\n"
+                                 << "`" << line_text(text, *line) << "` -> `"
+                                 << line_text(*current, *line) << "`\ntier:\n"
+                                 << describe(got) << "full analysis:\n"
+                                 << describe(want);
+        previous = fast->snapshot;
+      } else {
+        previous = slow.snapshot;
+      }
+      text = *current;
+    }
+    // The next line starts from a full analysis, as the server's idle refresh gives it.
+    if (previous->model_behind) {
+      auto again = std::make_shared<std::string>(text);
+      AnalysisInput in2 = input_for(path, *again, ++version);
+      in2.shared_text = again;
+      previous = analysis::analyze(in2, {}).snapshot;
+    }
+  }
+}
+
+std::string scratch_path(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("mgf_word_edit_{}", ::getpid());
+  fs::create_directories(dir);
+  return (dir / name).string();
+}
+
+TEST(WordEdit, EqualsAFullAnalysisOnAGeneratedMesh) {
+  Tally tally;
+  for (unsigned seed = 1; seed <= 3; ++seed)
+    check_edits(scratch_path("mesh.mgf"), generated_mesh(seed), 120, seed, tally);
+  // Most edits of a mesh are coordinates, vertex names and definitions: the tier takes them.
+  EXPECT_GT(tally.accepted, tally.tried * 6 / 10) << tally.accepted << " of " << tally.tried;
+}
+
+TEST(WordEdit, KeystrokesOnOneLineChainOnOneFullAnalysis) {
+  Tally tally;
+  check_edits(scratch_path("typing.mgf"), generated_mesh(7), 40, 7, tally, 5);
+  EXPECT_GT(tally.accepted, tally.tried / 2) << tally.accepted << " of " << tally.tried;
+}
+
+TEST(WordEdit, EqualsAFullAnalysisOnCorpusScenes) {
+  const fs::path corpus = fs::path(MGF_CORPUS_DIR);
+  if (!fs::exists(corpus)) GTEST_SKIP() << "no corpus at " << corpus;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(corpus))
+    if (e.is_regular_file() && e.path().extension() == ".mgf" && e.file_size() < 400'000)
+      files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  Tally tally;
+  for (std::size_t i = 0; i < files.size(); i += 3) {
+    std::ifstream f(files[i], std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(f)), {});
+    // Analysed under a scratch path: the scene alone, without its includes' folder.
+    check_edits(scratch_path(files[i].filename().string()), text, 12, static_cast<unsigned>(i),
+                tally);
+  }
+  EXPECT_GT(tally.accepted, 0);
+}
+
+TEST(WordEdit, RefusesWhatItCannotFollow) {
+  const std::string path = scratch_path("refuse.mgf");
+  struct Case {
+    const char* name;
+    const char* before;
+    const char* after;
+  };
+  const Case cases[] = {
+      {"a select", "v a =\np 0 0 0\nv b =\np 1 0 0\nv a\n",
+       "v a =\np 0 0 0\nv b =\np 1 0 0\nv b\n"},
+      {"a template", "v a =\np 0 0 0\nv b = a\n", "v a =\np 0 0 0\nv b = b\n"},
+      {"a colour", "c red =\ncxy .3 .3\n", "c red =\ncxy .3 .4\n"},
+      {"a syntax error", "v a =\np 0 0 0\n", "v a =\np 0 0 0x\n"},
+      {"an include", "i other.mgf\nv a =\np 0 0 0\n", "i other.mgf\nv a =\np 0 0 1\n"},
+      {"a case variant", "v a =\np 0 0 0\nv B =\np 1 0 0\n", "v a =\np 0 0 0\nv b =\np 1 0 0\n"},
+  };
+  for (const Case& c : cases) {
+    auto before = std::make_shared<std::string>(c.before);
+    AnalysisInput in = input_for(path, *before, 1);
+    in.shared_text = before;
+    std::shared_ptr<const Snapshot> base = analysis::analyze(in, {}).snapshot;
+    auto after = std::make_shared<std::string>(c.after);
+    std::size_t p = 0;
+    while ((*before)[p] == (*after)[p]) ++p;
+    std::size_t s = 0;
+    while ((*before)[before->size() - 1 - s] == (*after)[after->size() - 1 - s]) ++s;
+    TextChange change{
+        static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(after->size() - s),
+        static_cast<std::int64_t>(after->size()) - static_cast<std::int64_t>(before->size()),
+        line_of(*after, p)};
+    AnalysisInput next = input_for(path, *after, 2, change);
+    next.shared_text = after;
+    EXPECT_FALSE(analysis::reanalyze_words(base, next)) << c.name;
+  }
+}
+
+}  // namespace
+}  // namespace mgf::lsp::test
+
+namespace mgf::lsp::test {
+namespace {
+
+// Not a timed test: with MGF_WORD_EDIT_FILE set, prints how the tier fares on that file.
+TEST(WordEdit, ReportOnAFile) {
+  const char* file = std::getenv("MGF_WORD_EDIT_FILE");
+  if (!file) GTEST_SKIP() << "set MGF_WORD_EDIT_FILE to report on a file";
+  std::ifstream f(file, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(f)), {});
+  auto full = std::make_shared<std::string>(text);
+  AnalysisInput in = input_for(scratch_path("big.mgf"), *full, 1);
+  in.shared_text = full;
+  std::shared_ptr<const Snapshot> base = analysis::analyze(in, {}).snapshot;
+  std::mt19937 rng(5);
+  const std::vector<std::string> none;
+  for (int k = 0; k < 30; ++k) {
+    auto edit = word_edit(text, rng, std::nullopt, none);
+    if (!edit) continue;
+    auto current = std::make_shared<std::string>(std::move(edit->first));
+    AnalysisInput next = input_for(scratch_path("big.mgf"), *current, 2 + k, edit->second);
+    next.shared_text = current;
+    const auto t0 = std::chrono::steady_clock::now();
+    std::optional<AnalysisResult> fast = analysis::reanalyze_words(base, next);
+    const auto t1 = std::chrono::steady_clock::now();
+    std::printf("%-40.40s %s %.2f ms\n", line_text(*current, edit->second.line).c_str(),
+                fast ? "words" : "FULL ",
+                std::chrono::duration<double, std::milli>(t1 - t0).count());
+  }
+}
+
+}  // namespace
+}  // namespace mgf::lsp::test
