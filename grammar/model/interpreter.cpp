@@ -2374,6 +2374,8 @@ class Interpreter {
 
 void Interpreter::finish() {
   for (int k = 0; k < kNameKinds; ++k) m_.current[k] = current_[k];
+  if (options_.record_references)
+    for (int k = 0; k < kNameKinds; ++k) m_.name_tables[k] = std::move(tables_[k]);
   m_.stopped = stopped_;
   if (const Scope* s = innermost_transform()) m_.current_transform = s->record;
   if (stopped_) return;

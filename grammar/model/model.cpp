@@ -27,6 +27,12 @@ const Color& default_color() {
 }
 
 std::uint32_t Model::find_symbol(NameKind kind, std::string_view name) const {
+  const NameTable& table = name_tables[static_cast<int>(kind)];
+  if (table.size() > 0) {
+    const std::uint32_t s =
+        table.find(name, hash_name(name), [this](std::uint32_t i) { return symbols[i].name; });
+    return s == NameTable::kAbsent ? kNone : s;
+  }
   for (std::size_t i = 0; i < symbols.size(); ++i)
     if (symbols[i].name == name && kind_of(symbols[i]) == kind)
       return static_cast<std::uint32_t>(i);

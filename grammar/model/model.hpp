@@ -27,6 +27,7 @@
 #include "grammar/geometry/transform.hpp"
 #include "grammar/model/chunked_vector.hpp"
 #include "grammar/model/file_source.hpp"
+#include "grammar/model/name_table.hpp"
 #include "grammar/syntax/scanner.hpp"
 
 namespace mgf::model {
@@ -252,6 +253,9 @@ struct Model {
   std::vector<FileInfo> files;                       // FileId -> file; preloads first
   std::vector<std::vector<Diagnostic>> diagnostics;  // per FileId, in source order
   std::vector<Symbol> symbols;
+  // Name -> symbol per name space, as the fold built them (kept with Options::record_references,
+  // for queries and the server's word-edit tier; empty otherwise).
+  NameTable name_tables[kNameKinds];
   std::vector<Version> versions;
   // Values by index; index 0 of each is the unnamed context.
   std::vector<Color> colors;
@@ -303,8 +307,8 @@ struct Model {
   std::uint32_t current_transform = kNone;
 
   NameKind kind_of(const Symbol& s) const { return versions[s.first].kind; }
-  // Looks a name up in one name space; kNone if absent. (Linear in the number of symbols: for
-  // queries and tests, not for hot paths.)
+  // Looks a name up in one name space; kNone if absent. (A hash lookup when the model kept its
+  // name tables, else linear in the number of symbols.)
   std::uint32_t find_symbol(NameKind kind, std::string_view name) const;
   // Parses the coordinates a vertex value refers to. nullopt if the value is not set.
   std::optional<std::array<double, 3>> vertex_point(const VertexValue& v) const;

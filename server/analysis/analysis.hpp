@@ -31,6 +31,7 @@
 namespace mgf::lsp::analysis {
 
 struct WordIndex;
+struct WordChain;
 
 struct FileDiagnostics {
   std::string uri;  // the file the diagnostics are in (the document itself, or an included file)
@@ -94,11 +95,11 @@ struct Snapshot {
 
   // A snapshot made by the word-edit tier (word_edit.hpp): its findings are those of `text`, but
   // `model` is still `word_base`'s, the full analysis of an earlier text that differs from `text`
-  // in the line [word_line_begin, word_line_next) of `text`. Features must not read such a model
-  // (the server analyses in full first).
+  // in the words of the lines `word_chain` lists. Features must not read such a model (the server
+  // analyses in full first).
   std::shared_ptr<const Snapshot> word_base;
   bool model_behind = false;
-  std::uint32_t word_line_begin = 0, word_line_next = 0;
+  std::shared_ptr<const WordChain> word_chain;
   // What the word-edit tier keeps of a full analysis, made on its first use (request thread).
   mutable std::shared_ptr<const WordIndex> word_index;
 

@@ -1,5 +1,6 @@
 #include "server/analysis/word_edit.hpp"
 
+#include <fmt/format.h>
 #include <string.h>  // memmem, memrchr (GNU)
 
 #include <algorithm>
@@ -21,13 +22,28 @@ namespace mgf::lsp::analysis {
 
 // What the tier needs of a full analysis besides its model, computed on its first word edit.
 struct WordIndex {
-  bool usable = false;  // the analysis qualifies at all (see below)
+  bool usable = false;  // the analysis qualifies at all (see index_of)
   // The main file's `xf` blocks: the offset of the line that opens each and of its closing `xf`
   // (UINT32_MAX while open), in reading order.
   struct Block {
     std::uint32_t line_begin, closed;
   };
   std::vector<Block> transforms;
+  // Whether vertices are only ever defined `v name =` and used by surfaces (no select, no
+  // template): then a vertex's versions and use counts in the model say where it is defined and
+  // how often it occurs, and the text is searched only as far as needed.
+  bool simple_vertices = false;
+};
+
+// The lines a chain of word edits changed since the full analysis, in the current text's
+// offsets and the full analysis's, sorted; and the vertex names those edits wrote or removed.
+// Edits never add or remove line ends, so a line keeps its number.
+struct WordChain {
+  struct Line {
+    std::uint32_t current_begin, current_next, base_begin, base_next;
+  };
+  std::vector<Line> lines;
+  std::vector<std::string> names;
 };
 
 namespace {
@@ -39,6 +55,7 @@ constexpr std::size_t kMaxRechecks = 1024;            // surfaces whose checks r
 constexpr std::size_t kMaxBlockLines = 256;           // lines read for one vertex's field lines
 constexpr std::size_t kMaxBackwardBytes = 64u << 20;  // searched backwards for definitions
 constexpr std::size_t kMaxTransforms = 4096;
+constexpr std::size_t kMaxChain = 4096;  // lines changed before a full analysis starts afresh
 
 bool is_surface(Entity e) {
   switch (e) {
@@ -129,6 +146,7 @@ struct Line {
   std::optional<Entity> entity;       // nullopt: blank, comment or unknown keyword
   bool comment = false;
   bool usable = false;  // the model interprets it: a known entity without syntax errors
+  bool clean = false;   // ... and the syntax layer reports nothing on it
   std::vector<std::string_view> words;
 };
 
@@ -168,7 +186,8 @@ class Reader {
     const syntax::SyntaxLine v = syntax::check_line(l, text_, &findings_);
     if (v.entity != out.entity) return std::nullopt;
     out.usable = v.usable();
-    if (clean && (!findings_.empty() || !out.usable)) return std::nullopt;
+    out.clean = out.usable && findings_.empty();
+    if (clean && !out.clean) return std::nullopt;
     return out;
   }
 
@@ -202,8 +221,11 @@ bool word_at(std::string_view text, std::size_t at, std::string_view name) {
 // What a line does with `name`: nullopt when it does something the tier does not follow (a
 // select, a template, a colour or material of that name, a number that spells it).
 std::optional<std::optional<Role>> role_of(const Line& l, std::string_view name) {
-  // A line the model does not interpret (a syntax error) means nothing to any name.
-  if (l.comment || l.words.empty() || (l.entity && !l.usable)) return std::optional<Role>();
+  // A line the model does not interpret (a syntax error) means nothing to any name, nor does
+  // one where the name is only part of a word.
+  if (l.comment || l.words.empty() || (l.entity && !l.usable) ||
+      std::find(l.words.begin() + 1, l.words.end(), name) == l.words.end())
+    return std::optional<Role>();
   if (!l.entity) return std::nullopt;
   if (*l.entity == Entity::Vertex) {
     if (l.words.size() == 3 && l.words[1] == name && l.words[2] == "=") return Role::Define;
@@ -216,33 +238,110 @@ std::optional<std::optional<Role>> role_of(const Line& l, std::string_view name)
       if (!vertex_slot(*l.entity, i, l.words.size(), l.words[i])) return std::nullopt;
       used = true;
     }
-  if (!used) return std::nullopt;  // the name is inside a word the scanner splits otherwise
+  if (!used) return std::nullopt;
   return Role::Use;
 }
 
-// The state of one word edit against its full analysis.
+// Equal but for the case of ASCII letters (names are compared as the reference does: bytes).
+bool same_folded(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  const auto fold = [](char c) {
+    return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+  };
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (fold(a[i]) != fold(b[i])) return false;
+  return true;
+}
+
+// The summary the model puts at the first finding of a rule it no longer lists: "N more MGFxxx
+// findings in this file are not listed, from here on (the first K are)".
+std::string summary_message(std::uint64_t more, RuleId rule, std::uint32_t kept) {
+  std::string digits = std::to_string(more), count;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) count += ',';
+    count += digits[i];
+  }
+  return fmt::format(
+      "{} more {} finding{} in this file {} not listed, from here on (the first {} "
+      "are)",
+      count, rule_info(rule).code, more == 1 ? "" : "s", more == 1 ? "is" : "are", kept);
+}
+
+std::optional<std::uint64_t> summary_count(const Diagnostic& d) {
+  if (d.message.find(fmt::format(" more {} finding", rule_info(d.rule).code)) == std::string::npos)
+    return std::nullopt;
+  std::uint64_t n = 0;
+  std::size_t i = 0;
+  for (; i < d.message.size() &&
+         (std::isdigit(static_cast<unsigned char>(d.message[i])) || d.message[i] == ',');
+       ++i)
+    if (d.message[i] != ',') n = n * 10 + static_cast<std::uint64_t>(d.message[i] - '0');
+  if (i == 0) return std::nullopt;
+  return n;
+}
+
+// The capped rules whose findings past the cap the tier can count: those only report_once makes.
+bool countable_cap(RuleId r) {
+  return r == RuleId::DegenerateFace || r == RuleId::NonPlanarFace ||
+         r == RuleId::FeatureCollapses || r == RuleId::CollinearFaceStart;
+}
+
+// One text of the chain, with what maps its offsets to the full analysis's.
+struct View {
+  std::string_view text;
+  const WordChain* chain;  // null: the full analysis's own text
+  Reader reader;
+  View(std::string_view t, const WordChain* c) : text(t), chain(c), reader(t) {}
+
+  // The full analysis's offset of an offset of this text (the line start, inside a changed
+  // line: enough for line numbers).
+  std::uint32_t to_base(std::uint32_t o) const {
+    if (!chain || chain->lines.empty()) return o;
+    const auto& ls = chain->lines;
+    auto it = std::upper_bound(
+        ls.begin(), ls.end(), o,
+        [](std::uint32_t x, const WordChain::Line& l) { return x < l.current_begin; });
+    if (it == ls.begin()) return o;
+    const WordChain::Line& l = *(it - 1);
+    if (o < l.current_next) return l.base_begin;
+    return static_cast<std::uint32_t>(o -
+                                      (static_cast<std::int64_t>(l.current_next) - l.base_next));
+  }
+  // This text's offset of a line start of the full analysis's text outside the changed lines.
+  std::uint32_t from_base(std::uint32_t b) const {
+    if (!chain || chain->lines.empty()) return b;
+    const auto& ls = chain->lines;
+    auto it = std::upper_bound(
+        ls.begin(), ls.end(), b,
+        [](std::uint32_t x, const WordChain::Line& l) { return x < l.base_begin; });
+    if (it == ls.begin()) return b;
+    const WordChain::Line& l = *(it - 1);
+    return static_cast<std::uint32_t>(b +
+                                      (static_cast<std::int64_t>(l.current_next) - l.base_next));
+  }
+};
+
+// The state of one word edit: from the previous snapshot (the full analysis or the last word
+// edit) to the current text.
 class WordEdit {
  public:
-  WordEdit(const Snapshot& base, const AnalysisInput& input)
+  WordEdit(const Snapshot& base, const Snapshot& previous, const AnalysisInput& input)
       : base_(base),
+        previous_(previous),
         input_(input),
         m_(*base.model),
         base_text_(*base.text),
-        text_(input.text),
-        reader_(input.text) {}
+        prev_(*previous.text, previous.word_chain.get()),
+        cur_(input.text, &chain_) {
+    if (previous.word_chain) chain_ = *previous.word_chain;
+  }
 
-  // Finds the edited line from the record of the change since `previous`; false if it is not a
-  // change inside one line.
-  bool find_edit(const Snapshot& previous);
+  // Finds the edited line from the record of the change since the previous snapshot; false if
+  // it is not a change inside one line.
+  bool find_edit();
   std::optional<AnalysisResult> run(const std::shared_ptr<const Snapshot>& base_ptr);
 
  private:
-  // Physical line of an offset of the current text.
-  std::uint32_t line_of(std::uint32_t offset) const {
-    if (offset >= edit_begin_ && offset < current_next_) return edit_line_;
-    return base_line_of(offset < edit_begin_ ? offset
-                                             : static_cast<std::uint32_t>(offset - delta_));
-  }
   // Physical line of an offset of the full analysis's text, from the model's line index.
   std::uint32_t base_line_of(std::uint32_t b) const {
     const auto& starts = m_.main_lines;
@@ -257,34 +356,56 @@ class WordEdit {
     return line + static_cast<std::uint32_t>(
                       std::count(base_text_.begin() + from, base_text_.begin() + b, '\n'));
   }
-  std::uint32_t to_base(std::uint32_t offset) const {
-    return offset < current_next_ ? offset : static_cast<std::uint32_t>(offset - delta_);
+  std::uint32_t line_of(const View& v, std::uint32_t offset) const {
+    return base_line_of(v.to_base(offset));
   }
-  std::uint32_t to_current(std::uint32_t base_offset) const {
-    return base_offset <= edit_begin_ + first_diff_
-               ? base_offset
-               : static_cast<std::uint32_t>(base_offset + delta_);
+  // Previous-text positions as current ones.
+  std::uint32_t to_current(std::uint32_t o) const {
+    return o <= edit_begin_ + first_diff_ ? o : static_cast<std::uint32_t>(o + delta_);
   }
   Position to_current(const Position& p) const {
     if (p.offset <= edit_begin_ + first_diff_) return p;
-    const bool on_line = p.offset < base_next_;
+    const bool on_line = p.offset < prev_next_;
     return {p.line, static_cast<std::uint32_t>(on_line ? p.column + delta_ : p.column),
             static_cast<std::uint32_t>(p.offset + delta_)};
   }
   Range to_current(const Range& r) const { return {to_current(r.start), to_current(r.end)}; }
+  std::uint32_t to_previous(std::uint32_t line_begin) const {
+    return line_begin < cur_next_ ? line_begin : static_cast<std::uint32_t>(line_begin - delta_);
+  }
 
-  bool mentions(std::string_view name, std::vector<Mention>& out);
-  bool no_case_variant(std::string_view name) const;
-  // The definition block of vertex `name` as a use on the line at `before` sees it: its `v name =`
-  // line and the field lines after it, appended to `lines`. False: give up. Nothing appended:
-  // the name is undefined there.
-  bool definition_block(std::string_view name, std::uint32_t before, std::vector<Mention>& lines);
-  bool current_vertex(std::string& name);
+  bool known(std::string_view name) const;
+  // The model's vertex symbol of `name`, or kNone.
+  std::uint32_t vertex_symbol(std::string_view name) const;
+  bool in_chain(std::string_view name) const {
+    return std::find(chain_.names.begin(), chain_.names.end(), name) != chain_.names.end();
+  }
+  // How many times `name` occurs in the current text as a definition or a surface's vertex, when
+  // the model can say (simple vertices, a name no edit of the chain touched, no undefined use).
+  // Also where the first of them is (an offset of the full analysis's text: no use precedes the
+  // first definition, or it would have been undefined).
+  std::optional<std::pair<std::size_t, std::uint32_t>> expected_occurrences(
+      std::string_view name) const;
+  bool variant(std::string_view name) const;
+  // The lines of `v` from `from` on that mention `name`; with `expected`, the search stops once
+  // that many occurrences are found.
+  bool mentions(View& v, std::string_view name, std::uint32_t from, std::vector<Mention>& out,
+                std::optional<std::size_t> expected = {});
+  bool definition_block(View& v, std::string_view name, std::uint32_t before,
+                        std::vector<Mention>& lines);
+  bool field_lines(View& v, const Line& definition, std::uint32_t before,
+                   std::vector<Mention>& lines);
+  bool current_vertex(View& v, std::uint32_t line_begin, std::string& name,
+                      std::uint32_t& defined_at);
+  // The surfaces after `from` that use the vertex version current just before `line_begin`
+  // (none for the unnamed vertex), appended to `rechecks`. False: give up.
+  bool value_users(std::uint32_t line_begin, std::uint32_t from,
+                   std::vector<std::uint32_t>& rechecks);
 
-  // An extract of the document: lines copied whole, each remembered with its place.
+  // An extract of a text: lines copied whole, each remembered with its place.
   struct Extract {
     std::string text;
-    std::vector<Mention> lines;  // in extract order; `begin`/`next` are current-text offsets
+    std::vector<Mention> lines;  // in extract order; `begin`/`next` are offsets of the text
     std::vector<std::uint32_t> starts;
     void add(std::string_view doc, const Mention& m) {
       starts.push_back(static_cast<std::uint32_t>(text.size()));
@@ -296,159 +417,251 @@ class WordEdit {
   std::vector<Diagnostic> lint_extract(const Extract& x) const;
   Position from_extract(const Extract& x, const Position& p) const;
   void map_from_extract(const Extract& x, Diagnostic& d) const;
-  bool recheck(std::uint32_t line_begin, std::vector<Diagnostic>& out);
+  bool recheck(View& v, std::uint32_t line_begin, std::vector<Diagnostic>& out);
 
   const Snapshot& base_;
+  const Snapshot& previous_;
   const AnalysisInput& input_;
   const model::Model& m_;
-  std::string_view base_text_, text_;
-  Reader reader_;
+  std::string_view base_text_;
+  WordChain chain_;  // the current text's (previous chain plus this edit)
+  View prev_, cur_;
   const WordIndex* index_ = nullptr;
-  std::uint32_t edit_begin_ = 0, base_next_ = 0, current_next_ = 0, edit_line_ = 0;
+  std::uint32_t edit_begin_ = 0, prev_next_ = 0, cur_next_ = 0, edit_line_ = 0;
   std::uint32_t first_diff_ = 0;  // bytes the two versions of the line have in common first
   std::int64_t delta_ = 0;
   std::size_t backward_bytes_ = 0;
 };
 
-bool WordEdit::find_edit(const Snapshot& previous) {
-  // Where the texts differ, from the record of the edits since the previous analysis: inside one
-  // line of the full analysis's text when the previous analysis is that one, or inside the line
-  // the previous word edit changed (a later keystroke on the same line). Either way nothing is
-  // compared outside that line.
+bool WordEdit::find_edit() {
   const std::optional<TextChange>& changed = input_.changed;
-  const std::string_view before = *previous.text;
+  const std::string_view before = prev_.text, text = cur_.text;
   const auto growth =
-      static_cast<std::int64_t>(text_.size()) - static_cast<std::int64_t>(before.size());
+      static_cast<std::int64_t>(text.size()) - static_cast<std::int64_t>(before.size());
   if (!changed || changed->growth != growth || changed->begin > changed->end ||
-      changed->end > text_.size() ||
+      changed->end > text.size() ||
       static_cast<std::int64_t>(changed->end) - growth < changed->begin)
     return false;
-  const std::uint32_t removed_end = static_cast<std::uint32_t>(changed->end - growth);
-  const std::string_view inserted = text_.substr(changed->begin, changed->end - changed->begin);
+  const auto removed_end = static_cast<std::uint32_t>(changed->end - growth);
+  if (removed_end > before.size()) return false;
+  const std::string_view inserted = text.substr(changed->begin, changed->end - changed->begin);
   const std::string_view removed = before.substr(changed->begin, removed_end - changed->begin);
   if (inserted.find_first_of("\r\n") != std::string_view::npos ||
       removed.find_first_of("\r\n") != std::string_view::npos)
     return false;
-  const std::optional<std::uint32_t> begin = line_start(text_, changed->begin);
+  const std::optional<std::uint32_t> begin = line_start(text, changed->begin);
   if (!begin) return false;
   edit_begin_ = *begin;
-  if (&previous != &base_ && edit_begin_ != previous.word_line_begin) return false;
-  const void* bn = memchr(base_text_.data() + edit_begin_, '\n', base_text_.size() - edit_begin_);
-  const void* cn = memchr(text_.data() + edit_begin_, '\n', text_.size() - edit_begin_);
+  const void* bn = memchr(before.data() + edit_begin_, '\n', before.size() - edit_begin_);
+  const void* cn = memchr(text.data() + edit_begin_, '\n', text.size() - edit_begin_);
   if (!bn || !cn) return false;  // the last line without a line end
-  base_next_ = static_cast<std::uint32_t>(static_cast<const char*>(bn) - base_text_.data()) + 1;
-  current_next_ = static_cast<std::uint32_t>(static_cast<const char*>(cn) - text_.data()) + 1;
-  delta_ = static_cast<std::int64_t>(current_next_) - static_cast<std::int64_t>(base_next_);
-  if (static_cast<std::int64_t>(text_.size()) - static_cast<std::int64_t>(base_text_.size()) !=
-      delta_)
-    return false;
-  const std::string_view a = base_text_.substr(edit_begin_, base_next_ - edit_begin_);
-  const std::string_view b = text_.substr(edit_begin_, current_next_ - edit_begin_);
+  prev_next_ = static_cast<std::uint32_t>(static_cast<const char*>(bn) - before.data()) + 1;
+  cur_next_ = static_cast<std::uint32_t>(static_cast<const char*>(cn) - text.data()) + 1;
+  delta_ = static_cast<std::int64_t>(cur_next_) - static_cast<std::int64_t>(prev_next_);
+  if (delta_ != growth) return false;
+  const std::string_view a = before.substr(edit_begin_, prev_next_ - edit_begin_);
+  const std::string_view b = text.substr(edit_begin_, cur_next_ - edit_begin_);
   if (a.find('\r') != std::string_view::npos || b.find('\r') != std::string_view::npos)
     return false;
   if (a.ends_with("\\\n") || b.ends_with("\\\n")) return false;
   std::size_t common = 0;
   while (common < a.size() && common < b.size() && a[common] == b[common]) ++common;
   first_diff_ = static_cast<std::uint32_t>(common);
-  edit_line_ = base_line_of(edit_begin_);
+  edit_line_ = line_of(prev_, edit_begin_);
+  // The chain of the current text: this line changed too, and the lines after it moved.
+  auto& ls = chain_.lines;
+  auto it = std::lower_bound(
+      ls.begin(), ls.end(), edit_begin_,
+      [](const WordChain::Line& l, std::uint32_t x) { return l.current_begin < x; });
+  if (it != ls.end() && it->current_begin == edit_begin_) {
+    it->current_next = cur_next_;
+  } else {
+    if (ls.size() >= kMaxChain) return false;
+    const std::uint32_t base_begin = prev_.to_base(edit_begin_);
+    const std::uint32_t base_next = prev_.to_base(prev_next_);
+    it = ls.insert(it, {edit_begin_, cur_next_, base_begin, base_next});
+  }
+  for (++it; it != ls.end(); ++it) {
+    it->current_begin = static_cast<std::uint32_t>(it->current_begin + delta_);
+    it->current_next = static_cast<std::uint32_t>(it->current_next + delta_);
+  }
   return true;
 }
 
-bool WordEdit::mentions(std::string_view name, std::vector<Mention>& out) {
+bool WordEdit::known(std::string_view name) const {
+  for (int k = 0; k < model::kNameKinds; ++k)
+    if (m_.find_symbol(static_cast<model::NameKind>(k), name) != model::kNone) return true;
+  return in_chain(name);
+}
+
+// Whether a name that differs only in case exists (an undefined-name finding would suggest it):
+// a pass over the symbols, made only for names the edit reports undefined.
+bool WordEdit::variant(std::string_view name) const {
+  for (const model::Symbol& sym : m_.symbols)
+    if (sym.name.size() == name.size() && sym.name != name && same_folded(sym.name, name))
+      return true;
+  for (const std::string& c : chain_.names)
+    if (c != name && same_folded(c, name)) return true;
+  return false;
+}
+
+bool WordEdit::mentions(View& v, std::string_view name, std::uint32_t from,
+                        std::vector<Mention>& out, std::optional<std::size_t> expected) {
+  const std::string_view text = v.text;
   std::uint32_t last_line = UINT32_MAX;
-  for (const char* at = text_.data(); at < text_.data() + text_.size();) {
-    const void* hit = memmem(at, text_.data() + text_.size() - at, name.data(), name.size());
+  std::size_t found = 0;
+  for (const char* at = text.data() + from; at < text.data() + text.size();) {
+    if (expected && found >= *expected) break;
+    const void* hit = memmem(at, text.data() + text.size() - at, name.data(), name.size());
     if (!hit) break;
-    const auto offset = static_cast<std::uint32_t>(static_cast<const char*>(hit) - text_.data());
+    const auto offset = static_cast<std::uint32_t>(static_cast<const char*>(hit) - text.data());
     at = static_cast<const char*>(hit) + 1;
-    if (!word_at(text_, offset, name)) continue;
-    const std::optional<std::uint32_t> begin = line_start(text_, offset);
+    if (!word_at(text, offset, name)) continue;
+    const std::optional<std::uint32_t> begin = line_start(text, offset);
     if (!begin) return false;
     if (*begin == last_line) continue;
     last_line = *begin;
-    const std::optional<Line> l = reader_.at(*begin, line_of(*begin));
+    const std::optional<Line> l = v.reader.at(*begin, line_of(v, *begin));
     if (!l) return false;
     const auto role = role_of(*l, name);
     if (!role) return false;
     if (!*role) continue;
     if (out.size() >= kMaxMentions) return false;
     out.push_back({l->begin, l->next, l->number, **role});
+    found += static_cast<std::size_t>(std::count(l->words.begin() + 1, l->words.end(), name));
   }
   return true;
 }
 
-bool WordEdit::no_case_variant(std::string_view name) const {
-  const auto same = [](std::string_view a, std::string_view b) {
-    for (std::size_t i = 0; i < a.size(); ++i)
-      if (std::tolower(static_cast<unsigned char>(a[i])) !=
-          std::tolower(static_cast<unsigned char>(b[i])))
-        return false;
-    return true;
-  };
-  for (const model::Symbol& s : m_.symbols)
-    if (s.name.size() == name.size() && s.name != name && same(s.name, name)) return false;
-  return true;
+std::uint32_t WordEdit::vertex_symbol(std::string_view name) const {
+  return m_.find_symbol(model::NameKind::Vertex, name);
 }
 
-bool WordEdit::definition_block(std::string_view name, std::uint32_t before,
+std::optional<std::pair<std::size_t, std::uint32_t>> WordEdit::expected_occurrences(
+    std::string_view name) const {
+  if (!index_->simple_vertices || in_chain(name)) return std::nullopt;
+  const std::uint32_t s = vertex_symbol(name);
+  if (s == model::kNone) return std::nullopt;
+  std::size_t n = 0;
+  std::uint32_t first = UINT32_MAX;
+  for (std::uint32_t v = m_.symbols[s].latest; v != model::kNone; v = m_.versions[v].previous) {
+    const model::Version& ver = m_.versions[v];
+    if (ver.unknown || !ver.defined.valid() || ver.defined.file != 0) return std::nullopt;
+    n += 1 + ver.uses;
+    first = std::min(first, ver.defined.offset);
+  }
+  const std::optional<std::uint32_t> line = line_start(base_text_, first);
+  if (!line) return std::nullopt;
+  return std::make_pair(n, *line);
+}
+
+bool WordEdit::definition_block(View& v, std::string_view name, std::uint32_t before,
                                 std::vector<Mention>& lines) {
+  const std::string_view text = v.text;
+  if (index_->simple_vertices) {
+    // The last definition before the use: one of the model's versions on a line no edit
+    // changed, or a changed line that defines the name now.
+    std::optional<std::uint32_t> best;
+    const auto changed = [&](std::uint32_t base_begin) {
+      if (!v.chain) return false;
+      const auto& ls = v.chain->lines;
+      auto it = std::lower_bound(
+          ls.begin(), ls.end(), base_begin,
+          [](const WordChain::Line& l, std::uint32_t x) { return l.base_begin < x; });
+      return it != ls.end() && it->base_begin == base_begin;
+    };
+    if (const std::uint32_t s = vertex_symbol(name); s != model::kNone)
+      for (std::uint32_t k = m_.symbols[s].latest; k != model::kNone; k = m_.versions[k].previous) {
+        const model::Version& ver = m_.versions[k];
+        if (ver.unknown || !ver.defined.valid() || ver.defined.file != 0) continue;
+        const std::optional<std::uint32_t> b = line_start(base_text_, ver.defined.offset);
+        if (!b) return false;
+        if (changed(*b)) continue;
+        const std::uint32_t at = v.from_base(*b);
+        if (at < before && (!best || at > *best)) best = at;
+      }
+    if (v.chain)
+      for (const WordChain::Line& cl : v.chain->lines) {
+        if (cl.current_begin >= before) break;
+        const std::string_view lt =
+            text.substr(cl.current_begin, cl.current_next - cl.current_begin);
+        if (lt.find(name) == std::string_view::npos) continue;
+        const std::optional<Line> l = v.reader.at(cl.current_begin, line_of(v, cl.current_begin));
+        if (!l) return false;
+        const auto role = role_of(*l, name);
+        if (!role) return false;
+        if (*role && **role == Role::Define && (!best || cl.current_begin > *best))
+          best = cl.current_begin;
+      }
+    if (!best) return true;  // undefined here
+    const std::optional<Line> l = v.reader.at(*best, line_of(v, *best));
+    if (!l) return false;
+    const auto role = role_of(*l, name);
+    if (!role || !*role || **role != Role::Define) return false;
+    return field_lines(v, *l, before, lines);
+  }
   std::uint32_t end = before;
   while (end > 0) {
     // The last occurrence of `name` as a word before `end`.
     std::uint32_t found = UINT32_MAX;
     std::uint32_t scan = end;
     while (scan >= name.size()) {
-      const char* base = text_.data();
-      const void* hit = memrchr(base, name.back(), scan);
+      const void* hit = memrchr(text.data(), name.back(), scan);
       if (!hit) break;
-      const auto last = static_cast<std::uint32_t>(static_cast<const char*>(hit) - base);
+      const auto last = static_cast<std::uint32_t>(static_cast<const char*>(hit) - text.data());
       backward_bytes_ += scan - last;
       if (backward_bytes_ > kMaxBackwardBytes) return false;
       scan = last;
       if (last + 1 < name.size()) break;
       const std::uint32_t at = last + 1 - static_cast<std::uint32_t>(name.size());
-      if (text_.compare(at, name.size(), name) == 0 && word_at(text_, at, name)) {
+      if (text.compare(at, name.size(), name) == 0 && word_at(text, at, name)) {
         found = at;
         break;
       }
     }
     if (found == UINT32_MAX) return true;  // undefined here
-    const std::optional<std::uint32_t> begin = line_start(text_, found);
+    const std::optional<std::uint32_t> begin = line_start(text, found);
     if (!begin) return false;
-    const std::optional<Line> l = reader_.at(*begin, line_of(*begin));
+    const std::optional<Line> l = v.reader.at(*begin, line_of(v, *begin));
     if (!l) return false;
     const auto role = role_of(*l, name);
     if (!role) return false;
     end = *begin;
     if (!*role || **role == Role::Use) continue;
-    // The definition: it and the field lines that set the vertex before the use.
-    lines.push_back({l->begin, l->next, l->number, Role::Define});
-    std::optional<Line> f = reader_.at(l->next, l->number + 1);
-    for (std::size_t n = 0; f && f->begin < before; ++n, f = reader_.next()) {
-      if (n >= kMaxBlockLines) return false;
-      if (!f->entity || !f->usable) continue;
-      if (*f->entity == Entity::Vertex) return true;
-      if (*f->entity == Entity::Include || *f->entity == Entity::Ies) return false;
-      if (*f->entity == Entity::Point || *f->entity == Entity::Normal)
-        lines.push_back({f->begin, f->next, f->number, Role::Define});
-    }
-    // Stopped by a line the reader cannot follow (continued, CR) before the use: give up.
-    return f.has_value();
+    return field_lines(v, *l, before, lines);
   }
   return true;
 }
 
-// The vertex that a `p`/`n` line at the edit sets: "" for the unnamed one. False: give up.
-bool WordEdit::current_vertex(std::string& name) {
-  std::uint32_t at = edit_begin_;
+// A vertex definition and the field lines that set the vertex before `before`.
+bool WordEdit::field_lines(View& v, const Line& definition, std::uint32_t before,
+                           std::vector<Mention>& lines) {
+  lines.push_back({definition.begin, definition.next, definition.number, Role::Define});
+  std::optional<Line> f = v.reader.at(definition.next, definition.number + 1);
+  for (std::size_t n = 0; f && f->begin < before; ++n, f = v.reader.next()) {
+    if (n >= kMaxBlockLines) return false;
+    if (!f->entity || !f->usable) continue;
+    if (*f->entity == Entity::Vertex) return true;
+    if (*f->entity == Entity::Include || *f->entity == Entity::Ies) return false;
+    if (*f->entity == Entity::Point || *f->entity == Entity::Normal)
+      lines.push_back({f->begin, f->next, f->number, Role::Define});
+  }
+  // Stopped by a line the reader cannot follow (continued, CR) before the use: give up.
+  return f.has_value();
+}
+
+// The vertex that a `p`/`n` line at `line_begin` sets: "" for the unnamed one. False: give up.
+bool WordEdit::current_vertex(View& v, std::uint32_t line_begin, std::string& name,
+                              std::uint32_t& defined_at) {
+  std::uint32_t at = line_begin;
   for (std::size_t n = 0; n < kMaxBlockLines; ++n) {
     if (at == 0) {
       name.clear();
       return true;
     }
-    const std::optional<std::uint32_t> begin = line_start(text_, at - 1);
+    const std::optional<std::uint32_t> begin = line_start(v.text, at - 1);
     if (!begin) return false;
-    const std::optional<Line> l = reader_.at(*begin, line_of(*begin));
+    const std::optional<Line> l = v.reader.at(*begin, line_of(v, *begin));
     if (!l) return false;
     at = *begin;
     if (!l->entity || !l->usable) continue;
@@ -460,6 +673,7 @@ bool WordEdit::current_vertex(std::string& name) {
     }
     if (l->words.size() != 3 || l->words[2] != "=") return false;
     name = std::string(l->words[1]);
+    defined_at = l->begin;
     return true;
   }
   return false;
@@ -493,10 +707,10 @@ void WordEdit::map_from_extract(const Extract& x, Diagnostic& d) const {
       r.range = {from_extract(x, r.range.start), from_extract(x, r.range.end)};
 }
 
-// The findings of the surface on the line at `line_begin` (current text) other than those about
-// names, as the engine reports them with the vertices and transforms in force there.
-bool WordEdit::recheck(std::uint32_t line_begin, std::vector<Diagnostic>& out) {
-  const std::optional<Line> l = reader_.at(line_begin, line_of(line_begin));
+// The findings of the surface on the line at `line_begin` of `v` other than those about names, as
+// the engine reports them with the vertices and transforms in force there.
+bool WordEdit::recheck(View& v, std::uint32_t line_begin, std::vector<Diagnostic>& out) {
+  const std::optional<Line> l = v.reader.at(line_begin, line_of(v, line_begin));
   if (!l || !l->entity || !is_surface(*l->entity)) return false;
   Extract x;
   std::vector<std::string_view> seen;
@@ -506,20 +720,20 @@ bool WordEdit::recheck(std::uint32_t line_begin, std::vector<Diagnostic>& out) {
     if (std::find(seen.begin(), seen.end(), w) != seen.end()) continue;
     seen.push_back(w);
     std::vector<Mention> lines;
-    if (!definition_block(w, l->begin, lines)) return false;
-    for (const Mention& m : lines) x.add(text_, m);
+    if (!definition_block(v, w, l->begin, lines)) return false;
+    for (const Mention& m : lines) x.add(v.text, m);
   }
-  const std::uint32_t base_begin = to_base(l->begin);
+  const std::uint32_t base_begin = v.to_base(l->begin);
   for (const WordIndex::Block& b : index_->transforms) {
     if (b.line_begin >= base_begin) break;
     if (b.closed != UINT32_MAX && b.closed < base_begin) continue;
-    const std::uint32_t at = to_current(b.line_begin);
-    const void* nl = memchr(text_.data() + at, '\n', text_.size() - at);
+    const std::uint32_t at = v.from_base(b.line_begin);
+    const void* nl = memchr(v.text.data() + at, '\n', v.text.size() - at);
     if (!nl) return false;
-    const auto next = static_cast<std::uint32_t>(static_cast<const char*>(nl) - text_.data()) + 1;
-    x.add(text_, {at, next, line_of(at), Role::Use});
+    const auto next = static_cast<std::uint32_t>(static_cast<const char*>(nl) - v.text.data()) + 1;
+    x.add(v.text, {at, next, line_of(v, at), Role::Use});
   }
-  x.add(text_, {l->begin, l->next, l->number, Role::Use});
+  x.add(v.text, {l->begin, l->next, l->number, Role::Use});
   const std::uint32_t last = x.starts.back();
   for (Diagnostic& d : lint_extract(x)) {
     if (d.rule == RuleId::TransformOutOfRange) return false;
@@ -530,12 +744,41 @@ bool WordEdit::recheck(std::uint32_t line_begin, std::vector<Diagnostic>& out) {
   return true;
 }
 
+bool WordEdit::value_users(std::uint32_t line_begin, std::uint32_t from,
+                           std::vector<std::uint32_t>& rechecks) {
+  std::string vertex;
+  std::uint32_t defined_at = 0;
+  if (!current_vertex(cur_, line_begin, vertex, defined_at)) return false;
+  if (vertex.empty() || !known(vertex)) return true;
+  // When the model says how often the version is used, the search ends at its last use.
+  std::optional<std::size_t> expected;
+  if (index_->simple_vertices && !in_chain(vertex))
+    if (const std::uint32_t s = vertex_symbol(vertex); s != model::kNone)
+      for (std::uint32_t k = m_.symbols[s].latest; k != model::kNone; k = m_.versions[k].previous) {
+        const model::Version& ver = m_.versions[k];
+        if (ver.defined.valid() && ver.defined.file == 0 &&
+            line_start(base_text_, ver.defined.offset) == cur_.to_base(defined_at))
+          expected = 1 + ver.uses;
+      }
+  std::vector<Mention> uses;
+  if (!mentions(cur_, vertex, defined_at, uses, expected)) return false;
+  for (const Mention& u : uses) {
+    if (u.begin < from) {
+      if (u.role == Role::Define && u.begin != defined_at) return false;
+      continue;
+    }
+    if (u.role == Role::Define) break;
+    rechecks.push_back(u.begin);
+  }
+  return true;
+}
+
 std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot>& base_ptr) {
   index_ = base_.word_index.get();
   // The edited line, before and after: the same entity, the same number of words, and nothing
   // the syntax layer objects to.
-  const std::optional<Line> before = Reader(base_text_).at(edit_begin_, edit_line_, true);
-  const std::optional<Line> after = reader_.at(edit_begin_, edit_line_, true);
+  const std::optional<Line> before = prev_.reader.at(edit_begin_, edit_line_);
+  const std::optional<Line> after = cur_.reader.at(edit_begin_, edit_line_);
   if (!before || !after || !before->entity || !after->entity || *before->entity != *after->entity ||
       before->words.size() != after->words.size())
     return std::nullopt;
@@ -545,19 +788,78 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
   const auto add_name = [&](std::string_view n) {
     if (std::find(names.begin(), names.end(), n) == names.end()) names.emplace_back(n);
   };
-  if (entity == Entity::Point || entity == Entity::Normal) {
-    std::string vertex;
-    if (!current_vertex(vertex)) return std::nullopt;
-    if (!vertex.empty()) {
-      // The surfaces that use this version of the vertex from here on see the new numbers.
-      std::vector<Mention> uses;
-      if (!mentions(vertex, uses)) return std::nullopt;
-      for (const Mention& u : uses) {
-        if (u.begin < current_next_) continue;
-        if (u.role == Role::Define) break;
-        rechecks.push_back(u.begin);
+  // A `v` line that the syntax layer objects to before or after: the model does not interpret
+  // it, so the field lines after it set the vertex current before it instead of its own.
+  std::vector<Diagnostic> own;  // the edited line's findings, when computed whole
+  bool own_computed = false;
+  std::vector<Mention> moved;  // field lines that change vertex
+  bool moved_flag = false;     // whether those field lines follow a surface now
+  if (entity == Entity::Vertex && !(before->clean && after->clean)) {
+    for (const Line* l : {&*before, &*after}) {
+      if (!l->usable) continue;
+      if (!l->clean || l->words.size() != 3 || l->words[2] != "=") return std::nullopt;
+      add_name(l->words[1]);
+    }
+    if (before->usable != after->usable) {
+      if (!value_users(edit_begin_, edit_begin_, rechecks)) return std::nullopt;
+      // The field lines up to the next vertex or surface, and the surface flag they see.
+      std::optional<Line> f = cur_.reader.at(after->next, after->number + 1);
+      for (std::size_t n = 0; f; ++n, f = cur_.reader.next()) {
+        if (n >= kMaxBlockLines) return std::nullopt;
+        if (!f->entity || !f->usable) continue;
+        if (*f->entity == Entity::Include || *f->entity == Entity::Ies) return std::nullopt;
+        if (*f->entity == Entity::Vertex || is_surface(*f->entity)) break;
+        if (*f->entity == Entity::Point || *f->entity == Entity::Normal)
+          moved.push_back({f->begin, f->next, f->number, Role::Define});
+      }
+      if (!f && !moved.empty() && moved.back().next < cur_.text.size()) return std::nullopt;
+      std::uint32_t at = edit_begin_;
+      for (std::size_t n = 0;; ++n) {
+        if (n >= kMaxBlockLines) return std::nullopt;
+        if (at == 0) break;
+        const std::optional<std::uint32_t> b = line_start(cur_.text, at - 1);
+        if (!b) return std::nullopt;
+        const std::optional<Line> l = cur_.reader.at(*b, line_of(cur_, *b));
+        if (!l) return std::nullopt;
+        at = *b;
+        if (!l->entity || !l->usable) continue;
+        if (*l->entity == Entity::Include || *l->entity == Entity::Ies) return std::nullopt;
+        if (*l->entity == Entity::Vertex) break;
+        if (is_surface(*l->entity)) {
+          moved_flag = true;
+          break;
+        }
       }
     }
+    // The line's own findings (syntax, trailing blanks) from the line alone.
+    Extract x;
+    x.add(cur_.text, {after->begin, after->next, after->number, Role::Use});
+    for (Diagnostic& d : lint_extract(x))
+      if (!naming_rule(d.rule)) {
+        map_from_extract(x, d);
+        own.push_back(std::move(d));
+      }
+    own_computed = true;
+  } else if (entity == Entity::Object) {
+    // An object renamed: names of objects appear only in findings about open or overlapping
+    // blocks; without any, the edit changes only the line's own findings.
+    if (!before->clean || !after->clean || before->words.size() != 2) return std::nullopt;
+    for (const Diagnostic& d : previous_.findings[0].diagnostics)
+      if (d.rule == RuleId::UnclosedContext || d.rule == RuleId::OverlappingContexts ||
+          d.rule == RuleId::UnmatchedClose)
+        return std::nullopt;
+    Extract x;
+    x.add(cur_.text, {after->begin, after->next, after->number, Role::Use});
+    for (Diagnostic& d : lint_extract(x))
+      if (!naming_rule(d.rule) && d.rule != RuleId::UnclosedContext) {
+        map_from_extract(x, d);
+        own.push_back(std::move(d));
+      }
+    own_computed = true;
+  } else if (!before->clean || !after->clean) {
+    return std::nullopt;
+  } else if (entity == Entity::Point || entity == Entity::Normal) {
+    if (!value_users(edit_begin_, cur_next_, rechecks)) return std::nullopt;
   } else if (entity == Entity::Vertex) {
     if (after->words.size() != 3 || after->words[2] != "=" || before->words[2] != "=")
       return std::nullopt;
@@ -582,21 +884,45 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
   // The story of every name involved, told by the engine from the lines that mention it.
   std::vector<Diagnostic> added;
   for (const std::string& n : names) {
-    if (!no_case_variant(n)) return std::nullopt;
     std::vector<Mention> lines;
-    if (!mentions(n, lines)) return std::nullopt;
+    if (known(n)) {
+      std::optional<std::size_t> expected;
+      std::uint32_t from = 0;
+      if (const auto known_count = expected_occurrences(n)) {
+        // This edit moved occurrences of the name onto or off its line.
+        const auto on = [&](const Line& l) {
+          return l.usable
+                     ? static_cast<std::int64_t>(std::count(l.words.begin() + 1, l.words.end(), n))
+                     : 0;
+        };
+        const std::int64_t e =
+            static_cast<std::int64_t>(known_count->first) - on(*before) + on(*after);
+        if (e < 0) return std::nullopt;
+        expected = static_cast<std::size_t>(e);
+        from = cur_.from_base(known_count->second);
+        if (on(*after) > 0) from = std::min(from, edit_begin_);
+      }
+      if (!mentions(cur_, n, from, lines, expected)) return std::nullopt;
+    } else if (const auto role = role_of(*after, n)) {
+      // A name no other line has: its story is this line.
+      if (*role) lines.push_back({after->begin, after->next, after->number, **role});
+    } else {
+      return std::nullopt;
+    }
     if (lines.empty()) continue;
     Extract x;
     for (const Mention& l : lines) {
-      x.add(text_, l);
+      x.add(cur_.text, l);
       // A binding that changes changes what the surfaces after the edit see.
-      if (entity == Entity::Vertex && l.role == Role::Use && l.begin >= current_next_)
+      if (entity == Entity::Vertex && l.role == Role::Use && l.begin >= cur_next_)
         rechecks.push_back(l.begin);
     }
     for (Diagnostic& d : lint_extract(x)) {
       if (!naming_rule(d.rule)) continue;
       const std::uint32_t s = d.range.start.offset, e = d.range.end.offset;
       if (e < s || e > x.text.size() || std::string_view(x.text).substr(s, e - s) != n) continue;
+      // The whole file's names could add "did you mean" to an undefined-name finding.
+      if (d.rule == RuleId::UndefinedVertex && variant(n)) return std::nullopt;
       map_from_extract(x, d);
       added.push_back(std::move(d));
     }
@@ -604,17 +930,125 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
   std::sort(rechecks.begin(), rechecks.end());
   rechecks.erase(std::unique(rechecks.begin(), rechecks.end()), rechecks.end());
   if (rechecks.size() > kMaxRechecks) return std::nullopt;
-  for (std::uint32_t r : rechecks)
-    if (!recheck(r, added)) return std::nullopt;
-  // Base offsets of the lines whose other findings were replaced.
+
+  // Rules past their per-file cap: the model lists the first `cap` findings in reading order and
+  // puts one summary at the first it leaves out, counting the rest.
+  const std::vector<Diagnostic>& was = previous_.findings[0].diagnostics;
+  const std::uint32_t cap = base_.model_options.max_geometry_findings;
+  struct Cap {
+    RuleId rule;
+    std::size_t summary;        // index in `was`
+    std::uint64_t more;         // what the summary counts, before this edit
+    std::int64_t before = 0;    // change in the findings before the summary's line
+    std::int64_t total = 0;     // change in all of them
+    bool summary_line = false;  // the summary's own line was checked again
+  };
+  std::vector<Cap> caps;
+  for (std::size_t i = 0; i < was.size(); ++i)
+    if (capped_rule(was[i].rule))
+      if (const std::optional<std::uint64_t> n = summary_count(was[i])) {
+        if (!countable_cap(was[i].rule) || cap == 0) return std::nullopt;
+        caps.push_back({was[i].rule, i, *n});
+      }
+  const auto cap_of = [&](RuleId r) -> Cap* {
+    for (Cap& c : caps)
+      if (c.rule == r) return &c;
+    return nullptr;
+  };
+  const auto count_rule = [](const std::vector<Diagnostic>& ds, RuleId r) {
+    return static_cast<std::int64_t>(
+        std::count_if(ds.begin(), ds.end(), [&](const Diagnostic& d) { return d.rule == r; }));
+  };
+
+  // Previous-text line extents of the lines whose other findings are replaced, and each such
+  // line's findings now (current line begin -> findings, before the capped ones are set aside).
   std::vector<std::pair<std::uint32_t, std::uint32_t>> replaced;
+  std::vector<std::pair<std::uint32_t, std::vector<Diagnostic>>> checked;
   for (std::uint32_t r : rechecks) {
-    const std::uint32_t b = to_base(r);
-    const void* nl = memchr(base_text_.data() + b, '\n', base_text_.size() - b);
+    std::vector<Diagnostic> found;
+    if (!recheck(cur_, r, found)) return std::nullopt;
+    if (!caps.empty()) checked.emplace_back(r, found);
+    const std::uint32_t p = to_previous(r);
+    const void* nl = memchr(prev_.text.data() + p, '\n', prev_.text.size() - p);
     const std::uint32_t next =
-        nl ? static_cast<std::uint32_t>(static_cast<const char*>(nl) - base_text_.data()) + 1
-           : static_cast<std::uint32_t>(base_text_.size());
-    replaced.emplace_back(b, next);
+        nl ? static_cast<std::uint32_t>(static_cast<const char*>(nl) - prev_.text.data()) + 1
+           : static_cast<std::uint32_t>(prev_.text.size());
+    replaced.emplace_back(p, next);
+    std::optional<std::vector<Diagnostic>> old;  // the line's findings before, when needed
+    for (Cap& c : caps) {
+      const std::uint32_t s = was[c.summary].range.start.offset;
+      if (next > s) {
+        // At or after the first left out: only counted.
+        if (!old) {
+          old.emplace();
+          if (!recheck(prev_, p, *old)) return std::nullopt;
+        }
+        c.total += count_rule(found, c.rule) - count_rule(*old, c.rule);
+        if (p <= s) c.summary_line = true;
+        std::erase_if(found, [&](const Diagnostic& d) { return d.rule == c.rule; });
+      } else {
+        const auto listed = std::count_if(was.begin(), was.end(), [&](const Diagnostic& d) {
+          return d.rule == c.rule && d.range.start.offset >= p && d.range.start.offset < next;
+        });
+        c.before += count_rule(found, c.rule) - listed;
+        c.total += count_rule(found, c.rule) - listed;
+      }
+    }
+    for (Diagnostic& d : found) added.push_back(std::move(d));
+  }
+  // Where each summary goes now. Fewer findings before it: the first ones it left out are listed
+  // now, and it moves on to the next (found by checking the surfaces after it); more: the last
+  // listed ones are left out, and it moves back to the first of them (below, once sorted).
+  struct Summary {
+    std::optional<Range> at;  // current positions; nullopt: decided after sorting
+    std::uint64_t more;
+  };
+  std::vector<Summary> summaries;
+  for (Cap& c : caps) {
+    const std::int64_t total =
+        static_cast<std::int64_t>(cap) + static_cast<std::int64_t>(c.more) + c.total;
+    if (total <= static_cast<std::int64_t>(cap)) return std::nullopt;
+    Summary sum{std::nullopt, static_cast<std::uint64_t>(total - cap)};
+    const std::int64_t listed_before = static_cast<std::int64_t>(cap) + c.before;
+    if (listed_before == static_cast<std::int64_t>(cap) && !c.summary_line) {
+      sum.at = to_current(was[c.summary].range);
+    } else if (listed_before <= static_cast<std::int64_t>(cap)) {
+      // The surfaces from the summary's line on, in the current text, until enough findings.
+      std::size_t need = static_cast<std::size_t>(cap - listed_before) + 1;
+      const std::optional<std::uint32_t> sl =
+          line_start(prev_.text, was[c.summary].range.start.offset);
+      if (!sl) return std::nullopt;
+      const std::uint32_t from = *sl == edit_begin_ ? *sl : to_current(*sl);
+      std::optional<Line> l = cur_.reader.at(from, line_of(cur_, from));
+      std::vector<std::uint32_t> surfaces;
+      for (std::size_t n = 0; l && surfaces.size() < kMaxRechecks; ++n, l = cur_.reader.next()) {
+        if (n >= 64 * kMaxBlockLines) return std::nullopt;
+        if (l->entity && l->usable && is_surface(*l->entity)) surfaces.push_back(l->begin);
+        if (surfaces.size() >= 4 * need + 64) break;
+      }
+      bool placed = false;
+      for (std::uint32_t sb : surfaces) {
+        std::vector<Diagnostic> found;
+        const auto hit = std::find_if(checked.begin(), checked.end(),
+                                      [&](const auto& e) { return e.first == sb; });
+        if (hit != checked.end())
+          found = hit->second;
+        else if (!recheck(cur_, sb, found))
+          return std::nullopt;
+        for (Diagnostic& d : found) {
+          if (d.rule != c.rule) continue;
+          if (--need == 0) {
+            sum.at = d.range;
+            placed = true;
+            break;
+          }
+          added.push_back(std::move(d));  // listed now
+        }
+        if (placed) break;
+      }
+      if (!placed) return std::nullopt;
+    }
+    summaries.push_back(sum);
   }
   const auto on_replaced = [&](std::uint32_t offset) {
     auto it =
@@ -624,11 +1058,14 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
                          });
     return it != replaced.begin() && offset < (it - 1)->second;
   };
-  // The edited line's trailing blanks when it is not a surface (a surface's came with it).
+  // The edited line's trailing blanks when it is not a surface (a surface's came with it), or
+  // all its findings when they were computed whole.
   const bool surface = is_surface(entity);
-  if (!surface && base_.document_rules.on(RuleId::TrailingWhitespace)) {
+  if (own_computed) {
+    for (Diagnostic& d : own) added.push_back(std::move(d));
+  } else if (!surface && base_.document_rules.on(RuleId::TrailingWhitespace)) {
     std::vector<Diagnostic> found;
-    lint::check_text(text_.substr(edit_begin_, current_next_ - edit_begin_), lint::LineEnds::Any,
+    lint::check_text(cur_.text.substr(edit_begin_, cur_next_ - edit_begin_), lint::LineEnds::Any,
                      found);
     for (Diagnostic& d : found) {
       if (d.rule != RuleId::TrailingWhitespace) continue;
@@ -645,6 +1082,30 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
     }
   }
 
+  // Field lines that follow a surface now, or no longer: "p after a surface" appears or goes.
+  const bool warned_before = !before->usable && moved_flag,
+             warned_now = !after->usable && moved_flag;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> unwarned;  // previous-text line extents
+  if (warned_before != warned_now)
+    for (const Mention& f : moved) {
+      const std::uint32_t p = to_previous(f.begin);
+      unwarned.emplace_back(p, p + (f.next - f.begin));
+      if (!warned_now) continue;
+      Extract x;
+      x.add("f a b c\n", {0, 8, 0, Role::Use});
+      x.add(cur_.text, f);
+      for (Diagnostic& d : lint_extract(x))
+        if (d.rule == RuleId::PointAfterGeometry && d.range.start.offset >= x.starts.back()) {
+          map_from_extract(x, d);
+          added.push_back(std::move(d));
+        }
+    }
+  const auto on_unwarned = [&](std::uint32_t offset) {
+    for (const auto& [b, e] : unwarned)
+      if (offset >= b && offset < e) return true;
+    return false;
+  };
+
   struct Entry {
     std::uint32_t offset;
     int category;
@@ -652,19 +1113,22 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
     Diagnostic d;
   };
   std::vector<Entry> out;
-  const std::vector<Diagnostic>& was = base_.findings[0].diagnostics;
   out.reserve(was.size() + added.size());
   for (std::size_t i = 0; i < was.size(); ++i) {
     const Diagnostic& d = was[i];
     const std::uint32_t s = d.range.start.offset;
+    if (std::any_of(caps.begin(), caps.end(), [&](const Cap& c) { return c.summary == i; }))
+      continue;  // placed again below
     if (naming_rule(d.rule)) {
       const std::uint32_t e = d.range.end.offset;
-      if (e >= s && e <= base_text_.size()) {
-        const std::string_view word = base_text_.substr(s, e - s);
+      if (e >= s && e <= prev_.text.size()) {
+        const std::string_view word = prev_.text.substr(s, e - s);
         if (std::find(names.begin(), names.end(), word) != names.end()) continue;
       }
-    } else if (on_replaced(s) || (!surface && d.rule == RuleId::TrailingWhitespace &&
-                                  s >= edit_begin_ && s < base_next_)) {
+    } else if (on_replaced(s) ||
+               (!surface && (own_computed || d.rule == RuleId::TrailingWhitespace) &&
+                s >= edit_begin_ && s < prev_next_) ||
+               (d.rule == RuleId::PointAfterGeometry && on_unwarned(s))) {
       continue;
     }
     Diagnostic k = d;
@@ -682,12 +1146,42 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
     if (a.category != b.category) return a.category < b.category;
     return a.order < b.order;
   });
-  // No geometry rule may come near its cap (the model then lists only the first ones).
-  const std::uint32_t cap = base_.model_options.max_geometry_findings;
+  for (std::size_t k = 0; k < caps.size(); ++k) {
+    const Cap& c = caps[k];
+    Summary& sum = summaries[k];
+    if (!sum.at) {
+      // More findings before the summary than the cap: the last listed ones are left out.
+      std::size_t seen = 0;
+      for (auto it = out.begin(); it != out.end();) {
+        if (it->d.rule != c.rule || ++seen <= cap) {
+          ++it;
+          continue;
+        }
+        if (!sum.at) sum.at = it->d.range;
+        it = out.erase(it);
+      }
+      if (!sum.at) return std::nullopt;
+    }
+    Diagnostic d = was[c.summary];
+    d.range = *sum.at;
+    d.related.clear();
+    d.fix.clear();
+    d.message = summary_message(sum.more, c.rule, cap);
+    Entry e{d.range.start.offset, category(d.rule), was.size() + added.size() + k, std::move(d)};
+    out.insert(std::upper_bound(out.begin(), out.end(), e,
+                                [](const Entry& a, const Entry& b) {
+                                  if (a.offset != b.offset) return a.offset < b.offset;
+                                  if (a.category != b.category) return a.category < b.category;
+                                  return a.order < b.order;
+                                }),
+               std::move(e));
+  }
+  // No other geometry rule may come near its cap (the model would list only the first ones).
   if (cap != 0) {
     std::size_t counts[512] = {};
     for (const Entry& e : out)
-      if (capped_rule(e.d.rule) && ++counts[static_cast<std::size_t>(e.d.rule) % 512] + 1 >= cap)
+      if (capped_rule(e.d.rule) && !cap_of(e.d.rule) &&
+          ++counts[static_cast<std::size_t>(e.d.rule) % 512] + 1 >= cap)
         return std::nullopt;
   }
 
@@ -697,6 +1191,9 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
   result.files[0].diagnostics.reserve(out.size());
   for (Entry& e : out) result.files[0].diagnostics.push_back(std::move(e.d));
 
+  for (const std::string& n : names)
+    if (std::find(chain_.names.begin(), chain_.names.end(), n) == chain_.names.end())
+      chain_.names.push_back(n);
   auto snapshot = std::make_shared<Snapshot>();
   snapshot->version = input_.version;
   snapshot->text = keep_text(input_);
@@ -713,8 +1210,7 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
   snapshot->open_uris = base_.open_uris;
   snapshot->word_base = base_ptr;
   snapshot->model_behind = true;
-  snapshot->word_line_begin = edit_begin_;
-  snapshot->word_line_next = current_next_;
+  snapshot->word_chain = std::make_shared<const WordChain>(std::move(chain_));
   snapshot->findings = result.files;
   snapshot->document_rules = base_.document_rules;
   snapshot->document_suppressions = base_.document_suppressions;
@@ -734,7 +1230,7 @@ std::shared_ptr<const WordIndex> index_of(const Snapshot& s) {
                   m.ies_files.empty() && m.problems.empty() && !s.document_suppressions &&
                   s.document_line_ends == lint::LineEnds::Any && s.findings.size() == 1 &&
                   m.files[0].text.data() == text.data() && m.transforms.size() <= kMaxTransforms &&
-                  (text.empty() || text.back() == '\n') &&
+                  s.model_options.record_references && (text.empty() || text.back() == '\n') &&
                   text.find('\r') == std::string_view::npos;
   if (index->usable)
     for (const Diagnostic& d : s.findings[0].diagnostics)
@@ -745,10 +1241,17 @@ std::shared_ptr<const WordIndex> index_of(const Snapshot& s) {
     const std::optional<std::uint32_t> begin = line_start(text, t.at.offset);
     if (!begin) {
       index->usable = false;
-      break;
+      return index;
     }
     index->transforms.push_back({*begin, t.closed.valid() ? t.closed.offset : UINT32_MAX});
   }
+  index->simple_vertices = true;
+  for (const model::Reference& r : m.references)
+    if (r.kind == model::NameKind::Vertex &&
+        (r.role == model::Role::Select || r.role == model::Role::Template)) {
+      index->simple_vertices = false;
+      break;
+    }
   return index;
 }
 
@@ -756,7 +1259,8 @@ std::shared_ptr<const WordIndex> index_of(const Snapshot& s) {
 
 std::optional<AnalysisResult> reanalyze_words(const std::shared_ptr<const Snapshot>& previous,
                                               const AnalysisInput& input) {
-  if (!previous || !previous->model || !previous->text) return std::nullopt;
+  if (!previous || !previous->model || !previous->text || previous->findings.empty())
+    return std::nullopt;
   const std::shared_ptr<const Snapshot> base = previous->word_base ? previous->word_base : previous;
   if (base->reused() || base->model_behind || !base->config || !base->model || !base->text ||
       base->findings.empty() || input.text.size() >= (1u << 31))
@@ -765,8 +1269,8 @@ std::optional<AnalysisResult> reanalyze_words(const std::shared_ptr<const Snapsh
     if (Snapshot::stamp(was.path) != was) return std::nullopt;
   if (!base->word_index) base->word_index = index_of(*base);
   if (!base->word_index->usable) return std::nullopt;
-  WordEdit edit(*base, input);
-  if (!edit.find_edit(*previous)) return std::nullopt;
+  WordEdit edit(*base, *previous, input);
+  if (!edit.find_edit()) return std::nullopt;
   return edit.run(base);
 }
 

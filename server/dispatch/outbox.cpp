@@ -14,6 +14,13 @@ void Outbox::send(const Json& message) {
   ++written_;
 }
 
+void Outbox::send_serialized(const std::string& message) {
+  const std::string framed = frame_message(message);
+  std::lock_guard lock(write_mutex_);
+  write_(framed);
+  ++written_;
+}
+
 void Outbox::reply(const Json& id, Json result) {
   send({{"jsonrpc", "2.0"}, {"id", id}, {"result", std::move(result)}});
 }

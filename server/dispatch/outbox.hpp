@@ -33,6 +33,8 @@ class Outbox {
   void reply(const Json& id, Json result);
   void reply_error(const Json& id, int code, std::string_view message);
   void notify(std::string_view method, Json params);
+  // Sends a message already serialised as JSON (one the caller built without a Json value).
+  void send_serialized(const std::string& message);
   // Sends a request to the client. Not thread-safe with respect to route_response(): call both
   // from the dispatch thread.
   void request(std::string_view method, Json params, ResponseCallback on_response);

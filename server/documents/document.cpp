@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "grammar/model/huge_pages.hpp"
+
 namespace mgf::lsp {
 namespace {
 
@@ -61,6 +63,8 @@ bool Document::apply_change(TextDocumentContentChangeEvent change, PositionEncod
     if (!next) {
       next = std::make_shared<std::string>();
       next->reserve(capacity_for(text_->size()));
+      // First touched by the copy below: in huge pages, that is a few faults, not one per 4 KiB.
+      model::advise_huge_pages(next->data(), next->capacity());
     }
     next->assign(*text_);
     // The version left behind is a spare once its snapshot lets it go; two suffice (one may be

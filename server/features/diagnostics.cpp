@@ -396,8 +396,8 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st) {
 void DiagnosticsScheduler::publish(const std::string& uri, std::optional<std::int64_t> version,
                                    std::vector<LspDiagnostic> diagnostics) {
   ++publications_;
-  session_.out.notify("textDocument/publishDiagnostics",
-                      to_json(PublishDiagnosticsParams{uri, version, std::move(diagnostics)}));
+  session_.out.send_serialized(
+      publish_diagnostics_message(PublishDiagnosticsParams{uri, version, std::move(diagnostics)}));
 }
 
 Json DiagnosticsScheduler::status() const {

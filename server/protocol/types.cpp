@@ -1,5 +1,7 @@
 #include "server/protocol/types.hpp"
 
+#include <fmt/format.h>
+
 #include <utility>
 
 namespace mgf::lsp {
@@ -98,6 +100,106 @@ Json to_json(const PublishDiagnosticsParams& p) {
   Json j = {{"uri", p.uri}, {"diagnostics", std::move(diagnostics)}};
   set_optional(j, "version", p.version);
   return j;
+}
+
+namespace {
+
+// A JSON string as dump_compact() writes it: ASCII text escaped by hand, anything else (which may
+// be invalid UTF-8, replaced there) by the library itself.
+void append_string(std::string& out, std::string_view s) {
+  for (char c : s)
+    if (static_cast<unsigned char>(c) >= 0x80) {
+      out += dump_compact(Json(std::string(s)));
+      return;
+    }
+  out += '"';
+  for (char c : s) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          static constexpr char kHex[] = "0123456789abcdef";
+          out += "\\u00";
+          out += kHex[(c >> 4) & 0xf];
+          out += kHex[c & 0xf];
+        } else {
+          out += c;
+        }
+    }
+  }
+  out += '"';
+}
+
+void append_range(std::string& out, const ClientRange& r) {
+  out +=
+      fmt::format(R"({{"end":{{"character":{},"line":{}}},"start":{{"character":{},"line":{}}}}})",
+                  r.end.character, r.end.line, r.start.character, r.start.line);
+}
+
+}  // namespace
+
+std::string publish_diagnostics_message(const PublishDiagnosticsParams& p) {
+  std::string out;
+  out.reserve(96 + p.diagnostics.size() * 256);
+  out += R"({"jsonrpc":"2.0","method":"textDocument/publishDiagnostics","params":{"diagnostics":[)";
+  for (std::size_t i = 0; i < p.diagnostics.size(); ++i) {
+    const LspDiagnostic& d = p.diagnostics[i];
+    if (i) out += ',';
+    out += R"({"code":)";
+    append_string(out, d.code);
+    if (d.codeDescriptionHref) {
+      out += R"(,"codeDescription":{"href":)";
+      append_string(out, *d.codeDescriptionHref);
+      out += '}';
+    }
+    out += R"(,"message":)";
+    append_string(out, d.message);
+    out += R"(,"range":)";
+    append_range(out, d.range);
+    if (d.relatedInformation) {
+      out += R"(,"relatedInformation":[)";
+      for (std::size_t k = 0; k < d.relatedInformation->size(); ++k) {
+        const DiagnosticRelatedInformation& r = (*d.relatedInformation)[k];
+        if (k) out += ',';
+        out += R"({"location":{"range":)";
+        append_range(out, r.range);
+        out += R"(,"uri":)";
+        append_string(out, r.uri);
+        out += R"(},"message":)";
+        append_string(out, r.message);
+        out += '}';
+      }
+      out += ']';
+    }
+    out += fmt::format(R"(,"severity":{},"source":)", d.severity);
+    append_string(out, d.source);
+    out += '}';
+  }
+  out += R"(],"uri":)";
+  append_string(out, p.uri);
+  if (p.version) out += fmt::format(R"(,"version":{})", *p.version);
+  out += "}}";
+  return out;
 }
 
 }  // namespace mgf::lsp

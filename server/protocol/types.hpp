@@ -109,5 +109,9 @@ Json to_json(const ClientRange& r);
 Json to_json(const Hover& h);
 Json to_json(const LspDiagnostic& d);
 Json to_json(const PublishDiagnosticsParams& p);
+// The textDocument/publishDiagnostics notification carrying `p`, serialised directly: the same
+// bytes as dump_compact() of the message built from to_json(p), without building it (a large
+// file's hundreds of diagnostics are published after every edit).
+std::string publish_diagnostics_message(const PublishDiagnosticsParams& p);
 
 }  // namespace mgf::lsp

@@ -146,6 +146,7 @@ double percentile(std::vector<double> v, double p) {
 struct Result {
   double first_ms = 0;
   std::vector<double> latencies;
+  std::vector<std::uint32_t> lines;  // the line each edit was made on
   long rss_idle_kb = 0, rss_open_kb = 0, hwm_kb = 0;
   std::size_t diagnostics = 0;
 };
@@ -200,11 +201,27 @@ Result run_session(const std::string& exe, const std::string& text,
     const auto sent = Clock::now();
     child.send(change);
     r.latencies.push_back(ms(child.wait_diagnostics(i + 2) - sent));
+    r.lines.push_back(line);
   }
   r.hwm_kb = proc_status_kb(child.pid(), "VmHWM");
   child.send({{"jsonrpc", "2.0"}, {"id", 2}, {"method", "shutdown"}});
   child.send({{"jsonrpc", "2.0"}, {"method", "exit"}});
   return r;
+}
+
+// With MGF_BENCH_SLOWEST=N, the N slowest edits of a session on standard error: line, latency.
+void print_slowest(const Result& r, const std::vector<std::string>& text_lines) {
+  const char* n = std::getenv("MGF_BENCH_SLOWEST");
+  if (!n) return;
+  std::vector<std::size_t> order(r.latencies.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return r.latencies[a] > r.latencies[b]; });
+  for (std::size_t k = 0; k < order.size() && k < static_cast<std::size_t>(std::atoi(n)); ++k)
+    fmt::print(stderr, "{:8.1f} ms  edit {:4}  line {:7}  {:40}  (edit before: {:.1f} ms)\n",
+               r.latencies[order[k]], order[k], r.lines[order[k]],
+               text_lines[r.lines[order[k]]].substr(0, 40),
+               order[k] > 0 ? r.latencies[order[k] - 1] : 0.0);
 }
 
 void report(const char* title, const Result& r, double mb, const char* edit = "blank") {
@@ -216,6 +233,7 @@ void report(const char* title, const Result& r, double mb, const char* edit = "b
     fmt::print("| edits | {} single-character insertions ({}) at random lines |\n",
                r.latencies.size(), edit);
     fmt::print("| edit → diagnostics, median | {:.1f} ms |\n", percentile(r.latencies, 0.5));
+    fmt::print("| edit → diagnostics, p90 | {:.1f} ms |\n", percentile(r.latencies, 0.90));
     fmt::print("| edit → diagnostics, p99 | {:.1f} ms |\n", percentile(r.latencies, 0.99));
     fmt::print("| edit → diagnostics, max | {:.1f} ms |\n",
                *std::max_element(r.latencies.begin(), r.latencies.end()));
@@ -256,6 +274,12 @@ int main(int argc, char** argv) {
     else
       ++line_lengths.back();
   const auto lines = static_cast<std::uint32_t>(line_lengths.size());
+  std::vector<std::string> text_lines;
+  for (std::size_t b = 0; b <= text.size();) {
+    const std::size_t e = std::min(text.find('\n', b), text.size());
+    text_lines.push_back(text.substr(b, e - b));
+    b = e + 1;
+  }
   const double mb = static_cast<double>(text.size()) / 1e6;
   fmt::print("mgfls benchmark: {} ({:.1f} MB, {} lines)\n", path, mb, lines);
   const Json no_debounce = Json::parse(R"({"diagnostics":{"debounce":{"minMs":0,"maxMs":0}}})");
@@ -267,6 +291,7 @@ int main(int argc, char** argv) {
     const Result words =
         run_session(exe, text, line_lengths, word_edits, no_debounce, EditKind::Digit);
     report("word edits, debounce 0 (processing only)", words, mb, "a digit appended to a word");
+    print_slowest(words, text_lines);
   }
   return 0;
 }

@@ -30,6 +30,38 @@ Diagnostic make(RuleId rule, std::uint32_t line, std::uint32_t col, std::string 
   return d;
 }
 
+// The publication is serialised without building a Json value: it must be byte for byte what the
+// library writes for the same message, for every field and every kind of character.
+TEST(DiagnosticsConversion, DirectSerialisationEqualsTheLibrarys) {
+  const std::string nasty = std::string("quote \" backslash \\ tab \t nl \n cr \r bell \a ") +
+                            "\x01 \x1f del \x7f \xc3\xa9 bad \xff\xfe end";
+  std::vector<PublishDiagnosticsParams> cases;
+  cases.push_back({"file:///a.mgf", std::nullopt, {}});
+  cases.push_back({"file:///a%20b.mgf", 7, {}});
+  LspDiagnostic plain;
+  plain.range = {{3, 4}, {3, 9}};
+  plain.severity = 2;
+  plain.code = "MGF201";
+  plain.source = "mgf";
+  plain.message = "vertex `v1` is not defined";
+  LspDiagnostic full = plain;
+  full.severity = 1;
+  full.codeDescriptionHref = "https://example.org/rules/MGF201?x=\"1\"";
+  full.message = nasty;
+  full.relatedInformation = std::vector<DiagnosticRelatedInformation>{
+      {"file:///b.mgf", {{0, 0}, {0, 4}}, "also used here"},
+      {"file:///c.mgf", {{9, 1}, {9, 2}}, nasty}};
+  LspDiagnostic none_related = plain;
+  none_related.relatedInformation = std::vector<DiagnosticRelatedInformation>{};
+  cases.push_back({"file:///x.mgf", 12, {plain, full, none_related}});
+  cases.push_back({nasty, -3, {full}});
+  for (const PublishDiagnosticsParams& p : cases) {
+    const Json message = {
+        {"jsonrpc", "2.0"}, {"method", "textDocument/publishDiagnostics"}, {"params", to_json(p)}};
+    EXPECT_EQ(publish_diagnostics_message(p), dump_compact(message)) << p.uri;
+  }
+}
+
 TEST(DiagnosticsConversion, SeverityCodeSourceAndRanges) {
   std::vector<Diagnostic> in = {make(RuleId::UnknownEntity, 1, 0, "unknown"),
                                 make(RuleId::WrongArgumentCount, 2, 4, "count"),

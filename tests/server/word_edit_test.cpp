@@ -85,6 +85,24 @@ std::string generated_mesh(unsigned seed) {
   return s.str();
 }
 
+// A warped grid: more non-planar quads than the model lists (it keeps the first 1000 per rule and
+// file, and counts the rest in one summary finding).
+std::string capped_mesh(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::ostringstream s;
+  constexpr int kSide = 36;
+  for (int y = 0; y < kSide; ++y)
+    for (int x = 0; x < kSide; ++x)
+      s << "v g" << y * kSide + x << " =\n\tp " << x << " " << y << " " << u(rng) * 0.3 << "\n";
+  for (int y = 0; y + 1 < kSide; ++y)
+    for (int x = 0; x + 1 < kSide; ++x) {
+      const int a = y * kSide + x;
+      s << "f g" << a << " g" << a + 1 << " g" << a + kSide + 1 << " g" << a + kSide << "\n";
+    }
+  return s.str();
+}
+
 AnalysisInput input_for(const std::string& path, const std::string& text, std::int64_t version,
                         std::optional<TextChange> changed = {}) {
   AnalysisInput in;
@@ -226,13 +244,6 @@ void check_edits(const std::string& path, std::string text, int edits, unsigned 
       }
       text = *current;
     }
-    // The next line starts from a full analysis, as the server's idle refresh gives it.
-    if (previous->model_behind) {
-      auto again = std::make_shared<std::string>(text);
-      AnalysisInput in2 = input_for(path, *again, ++version);
-      in2.shared_text = again;
-      previous = analysis::analyze(in2, {}).snapshot;
-    }
   }
 }
 
@@ -247,6 +258,23 @@ TEST(WordEdit, EqualsAFullAnalysisOnAGeneratedMesh) {
   for (unsigned seed = 1; seed <= 3; ++seed)
     check_edits(scratch_path("mesh.mgf"), generated_mesh(seed), 120, seed, tally);
   // Most edits of a mesh are coordinates, vertex names and definitions: the tier takes them.
+  EXPECT_GT(tally.accepted, tally.tried * 6 / 10) << tally.accepted << " of " << tally.tried;
+}
+
+TEST(WordEdit, EqualsAFullAnalysisPastTheCapOfAGeometryRule) {
+  const std::string text = capped_mesh(3);
+  {
+    auto shared = std::make_shared<std::string>(text);
+    AnalysisInput in = input_for(scratch_path("capped.mgf"), *shared, 1);
+    in.shared_text = shared;
+    const std::vector<Diagnostic> ds = analysis::analyze(in, {}).files[0].diagnostics;
+    ASSERT_TRUE(std::any_of(ds.begin(), ds.end(), [](const Diagnostic& d) {
+      return d.message.find("more MGF316 findings") != std::string::npos;
+    })) << "the mesh must take MGF316 past its cap";
+  }
+  Tally tally;
+  check_edits(scratch_path("capped.mgf"), text, 150, 11, tally);
+  // The summary moves when findings before it come or go; the tier follows it.
   EXPECT_GT(tally.accepted, tally.tried * 6 / 10) << tally.accepted << " of " << tally.tried;
 }
 
@@ -275,6 +303,86 @@ TEST(WordEdit, EqualsAFullAnalysisOnCorpusScenes) {
   EXPECT_GT(tally.accepted, 0);
 }
 
+// An edit from `before` to `after` (texts that differ inside one line): the tier must take it and
+// give the full analysis's findings.
+void expect_accepted_and_equal(const std::string& path, const std::string& name,
+                               const std::string& before_text, const std::string& after_text) {
+  auto before = std::make_shared<std::string>(before_text);
+  AnalysisInput in = input_for(path, *before, 1);
+  in.shared_text = before;
+  std::shared_ptr<const Snapshot> base = analysis::analyze(in, {}).snapshot;
+  auto after = std::make_shared<std::string>(after_text);
+  std::size_t p = 0;
+  while ((*before)[p] == (*after)[p]) ++p;
+  std::size_t s = 0;
+  while (s < before->size() - p && s < after->size() - p &&
+         (*before)[before->size() - 1 - s] == (*after)[after->size() - 1 - s])
+    ++s;
+  TextChange change{
+      static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(after->size() - s),
+      static_cast<std::int64_t>(after->size()) - static_cast<std::int64_t>(before->size()),
+      line_of(*after, p)};
+  AnalysisInput next = input_for(path, *after, 2, change);
+  next.shared_text = after;
+  const std::optional<AnalysisResult> fast = analysis::reanalyze_words(base, next);
+  ASSERT_TRUE(fast) << name;
+  const std::vector<Diagnostic> want = analysis::analyze(next, {}).files[0].diagnostics;
+  EXPECT_TRUE(fast->files[0].diagnostics == want)
+      << name << "\ntier:\n"
+      << describe(fast->files[0].diagnostics) << "full analysis:\n"
+      << describe(want);
+}
+
+TEST(WordEdit, TargetedEditsEqualAFullAnalysis) {
+  const std::string path = scratch_path("targeted.mgf");
+  const std::string after_face =
+      "v a =\np 0 0 0\nv c =\np 0 1 0\nf a a c\nv b =\np 1 1 1\nn 0 0 1\nf a b c\n";
+  struct Case {
+    const char* name;
+    std::string before, after;
+  };
+  const std::vector<Case> cases = {
+      {"a definition broken after a surface: its field lines set the vertex before it", after_face,
+       "v a =\np 0 0 0\nv c =\np 0 1 0\nf a a c\nv b =7\np 1 1 1\nn 0 0 1\nf a b c\n"},
+      {"and mended again",
+       "v a =\np 0 0 0\nv c =\np 0 1 0\nf a a c\nv b =7\np 1 1 1\nn 0 0 1\nf a b c\n", after_face},
+      {"a coordinate that makes a face degenerate", after_face,
+       "v a =\np 0 0 0\nv c =\np 0 1 0\nf a a c\nv b =\np 0 2 0\nn 0 0 1\nf a b c\n"},
+      {"a vertex renamed: its uses become undefined", after_face,
+       "v a =\np 0 0 0\nv c =\np 0 1 0\nf a a c\nv b2 =\np 1 1 1\nn 0 0 1\nf a b c\n"},
+      {"a use renamed to a later name", after_face,
+       "v a =\np 0 0 0\nv c =\np 0 1 0\nf a a b\nv b =\np 1 1 1\nn 0 0 1\nf a b c\n"},
+      {"a radius", "v a =\np 0 0 0\nsph a 1\n", "v a =\np 0 0 0\nsph a 0\n"},
+      {"an object renamed", "o a\nv x =\np 0 0 0\nsph x 1\no\n",
+       "o a7\nv x =\np 0 0 0\nsph x 1\no\n"},
+      {"an object given a reserved name", "o a\nv x =\np 0 0 0\nsph x 1\no\n",
+       "o _a\nv x =\np 0 0 0\nsph x 1\no\n"},
+  };
+  for (const Case& c : cases) expect_accepted_and_equal(path, c.name, c.before, c.after);
+}
+
+// The first face of the capped mesh made planar (one finding fewer before the summary: the first
+// it left out is listed now, and it moves to the next) and back (one more: the last listed one is
+// left out, and the summary moves back to it).
+TEST(WordEdit, TheCapSummaryMovesWithFindingsBeforeIt) {
+  const std::string text = capped_mesh(3);
+  const auto z_of = [&](const std::string& vertex) {
+    const std::size_t at = text.find("v " + vertex + " =\n\tp ");
+    std::istringstream in(text.substr(at + vertex.size() + 7, 80));
+    double x, y, z;
+    in >> x >> y >> z;
+    return z;
+  };
+  const std::size_t line = text.find("\tp 0 0 ");
+  const std::size_t end = text.find('\n', line);
+  const std::string planar =
+      text.substr(0, line) +
+      fmt::format("\tp 0 0 {:.17g}", z_of("g1") + z_of("g36") - z_of("g37")) + text.substr(end);
+  const std::string path = scratch_path("capped_targeted.mgf");
+  expect_accepted_and_equal(path, "one finding fewer before the summary", text, planar);
+  expect_accepted_and_equal(path, "one finding more before the summary", planar, text);
+}
+
 TEST(WordEdit, RefusesWhatItCannotFollow) {
   const std::string path = scratch_path("refuse.mgf");
   struct Case {
@@ -288,8 +396,12 @@ TEST(WordEdit, RefusesWhatItCannotFollow) {
       {"a template", "v a =\np 0 0 0\nv b = a\n", "v a =\np 0 0 0\nv b = b\n"},
       {"a colour", "c red =\ncxy .3 .3\n", "c red =\ncxy .3 .4\n"},
       {"a syntax error", "v a =\np 0 0 0\n", "v a =\np 0 0 0x\n"},
+      {"an object renamed in a file with an open block", "o a\nv x =\np 0 0 0\n",
+       "o b\nv x =\np 0 0 0\n"},
       {"an include", "i other.mgf\nv a =\np 0 0 0\n", "i other.mgf\nv a =\np 0 0 1\n"},
-      {"a case variant", "v a =\np 0 0 0\nv B =\np 1 0 0\n", "v a =\np 0 0 0\nv b =\np 1 0 0\n"},
+      {"an undefined name with a case variant",
+       "v A =\np 0 0 0\nv b =\np 0 0 1\nv c =\np 1 0 0\nf A b c\n",
+       "v A =\np 0 0 0\nv b =\np 0 0 1\nv c =\np 1 0 0\nf a b c\n"},
   };
   for (const Case& c : cases) {
     auto before = std::make_shared<std::string>(c.before);
@@ -329,8 +441,31 @@ TEST(WordEdit, ReportOnAFile) {
   std::shared_ptr<const Snapshot> base = analysis::analyze(in, {}).snapshot;
   std::mt19937 rng(5);
   const std::vector<std::string> none;
-  for (int k = 0; k < 30; ++k) {
-    auto edit = word_edit(text, rng, std::nullopt, none);
+  const int count =
+      std::getenv("MGF_WORD_EDIT_COUNT") ? std::atoi(std::getenv("MGF_WORD_EDIT_COUNT")) : 30;
+  const bool append = std::getenv("MGF_WORD_EDIT_APPEND") != nullptr;
+  std::vector<std::size_t> starts{0};
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n' && i + 1 < text.size()) starts.push_back(i + 1);
+  for (int k = 0; k < count; ++k) {
+    std::optional<std::pair<std::string, TextChange>> edit;
+    if (append) {
+      // As tests/bench/lsp_bench does: a digit at the end of a random line (or of
+      // MGF_WORD_EDIT_LINE).
+      const std::size_t line =
+          std::getenv("MGF_WORD_EDIT_LINE")
+              ? static_cast<std::size_t>(std::atol(std::getenv("MGF_WORD_EDIT_LINE")))
+              : rng() % starts.size();
+      const std::size_t end = text.find('\n', starts[line]);
+      std::string out = text;
+      out.insert(end, "7");
+      for (std::size_t l = line + 1; l < starts.size(); ++l) ++starts[l];
+      edit = std::make_pair(std::move(out), TextChange{static_cast<std::uint32_t>(end),
+                                                       static_cast<std::uint32_t>(end + 1), 1,
+                                                       static_cast<std::uint32_t>(line)});
+    } else {
+      edit = word_edit(text, rng, std::nullopt, none);
+    }
     if (!edit) continue;
     auto current = std::make_shared<std::string>(std::move(edit->first));
     AnalysisInput next = input_for(scratch_path("big.mgf"), *current, 2 + k, edit->second);
@@ -338,6 +473,11 @@ TEST(WordEdit, ReportOnAFile) {
     const auto t0 = std::chrono::steady_clock::now();
     std::optional<AnalysisResult> fast = analysis::reanalyze_words(base, next);
     const auto t1 = std::chrono::steady_clock::now();
+    if (fast)
+      base = fast->snapshot;
+    else
+      base = analysis::analyze(next, {}).snapshot;
+    text = *current;
     std::printf("%-40.40s %s %.2f ms\n", line_text(*current, edit->second.line).c_str(),
                 fast ? "words" : "FULL ",
                 std::chrono::duration<double, std::milli>(t1 - t0).count());
