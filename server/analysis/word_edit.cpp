@@ -57,20 +57,9 @@ constexpr std::size_t kMaxBackwardBytes = 64u << 20;  // searched backwards for 
 constexpr std::size_t kMaxTransforms = 4096;
 constexpr std::size_t kMaxChain = 4096;  // lines changed before a full analysis starts afresh
 
+// The geometric entities, as the entity table groups them.
 bool is_surface(Entity e) {
-  switch (e) {
-    case Entity::Face:
-    case Entity::FaceHoles:
-    case Entity::Sphere:
-    case Entity::Cyl:
-    case Entity::Cone:
-    case Entity::Prism:
-    case Entity::Ring:
-    case Entity::Torus:
-      return true;
-    default:
-      return false;
-  }
+  return syntax::entity_spec(e).group == syntax::EntityGroup::Geometry;
 }
 
 // Whether word `i` of a surface line with `count` words names a vertex.

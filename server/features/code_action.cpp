@@ -265,7 +265,14 @@ constexpr std::size_t kMaxSuggestedFindings = 8;
 
 Json code_actions(Session& session, const Json& params) {
   const std::string uri = parse_text_document_uri(params);
-  const DocumentModel dm = document_model(session, uri);
+  // Only "did you mean" for an undefined name reads the model: other requests (a lightbulb on
+  // every cursor move) are answered from the findings, without waiting for a model that the
+  // word-edit tier left behind the text.
+  const auto documents = session.documents.find(uri);
+  if (documents == session.documents.end())
+    throw ResponseError(error_code::kInvalidParams, "document not open: " + uri);
+  session.diagnostics->ensure_findings(uri);
+  DocumentModel dm{&documents->second, session.diagnostics->snapshot(uri)};
   const Document& doc = *dm.document;
   const ClientRange asked = parse_range(require_member(params, "range"));
   const std::uint32_t from = doc.offset_of(asked.start, session.encoding);
@@ -274,11 +281,25 @@ Json code_actions(Session& session, const Json& params) {
   const Json* only = context ? member(*context, "only") : nullptr;
   Actions out(session, doc);
   if (!dm.snapshot || dm.snapshot->findings.empty()) return out.result();
+  const auto meets = [&](const Diagnostic& d) {
+    return d.range.start.offset <= to && from <= d.range.end.offset;
+  };
+  const auto needs_model = [](const Diagnostic& d) {
+    return d.rule == RuleId::UndefinedVertex || d.rule == RuleId::UndefinedColor ||
+           d.rule == RuleId::UndefinedMaterial;
+  };
+  if (dm.snapshot->model_behind && wanted(only, "quickfix") &&
+      std::any_of(dm.snapshot->findings.front().diagnostics.begin(),
+                  dm.snapshot->findings.front().diagnostics.end(),
+                  [&](const Diagnostic& d) { return meets(d) && needs_model(d); })) {
+    dm = document_model(session, uri);
+    if (!dm.snapshot || dm.snapshot->findings.empty()) return out.result();
+  }
   const std::vector<Diagnostic>& findings = dm.snapshot->findings.front().diagnostics;
   // Findings whose range meets the requested one (a cursor on a finding's word counts).
   std::vector<const Diagnostic*> under;
   for (const Diagnostic& d : findings)
-    if (d.range.start.offset <= to && from <= d.range.end.offset) under.push_back(&d);
+    if (meets(d)) under.push_back(&d);
   if (wanted(only, "quickfix")) {
     std::size_t suggested = 0;
     for (const Diagnostic* d : under) {

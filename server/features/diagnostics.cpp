@@ -132,6 +132,15 @@ void DiagnosticsScheduler::ensure_current(const std::string& uri) {
   analyse(uri, st);
 }
 
+void DiagnosticsScheduler::ensure_findings(const std::string& uri) {
+  const auto doc = session_.documents.find(uri);
+  if (doc == session_.documents.end()) return;
+  DocState& st = state(uri);
+  if (st.snapshot && st.snapshot->version == doc->second.version()) return;
+  st.due.reset();
+  analyse(uri, st);
+}
+
 void DiagnosticsScheduler::closed(const std::string& uri) {
   const auto it = docs_.find(uri);
   std::set<std::string> others;

@@ -83,8 +83,12 @@ class DiagnosticsScheduler {
   // analysis is pending.
   std::shared_ptr<const analysis::Snapshot> snapshot(const std::string& uri) const;
 
-  // Analyses `uri` now if it has no snapshot for its current version (a request needs one).
+  // Analyses `uri` now if it has no snapshot for its current version (a request needs one), or
+  // only one whose model is behind (word_edit.hpp).
   void ensure_current(const std::string& uri);
+  // The same for a request that reads only the findings: a snapshot of the current version is
+  // enough, whatever its model.
+  void ensure_findings(const std::string& uri);
 
   std::optional<Clock::time_point> next_deadline() const;
   // Runs the analyses due at `now`; with `all`, every pending one regardless of its deadline.

@@ -269,12 +269,70 @@ TEST(LayoutReuse, ABlankAtALineStartReusesTheModel) {
   const Json status = scheduling(c);
   EXPECT_EQ(status["layoutReuses"], 1);
   EXPECT_EQ(status["documents"][uri]["lastAnalysis"], "layout");
-  // A word typed is analysed in full.
+  // A word typed on a line the word-edit tier does not take (an unknown keyword) is analysed in
+  // full.
   change(c, uri, 3, {3, 2}, {3, 2}, "x");
   c.flush();
   const Json after = scheduling(c);
   EXPECT_EQ(after["layoutReuses"], 1);
   EXPECT_EQ(after["documents"][uri]["lastAnalysis"], "full");
+}
+
+// The word-edit tier (word_edit.hpp) through the server: an edited coordinate is answered without
+// a full analysis, with the diagnostics a fresh server publishes; the full analysis that follows
+// once the document is idle (here: the next flush), or that a request needs first, agrees.
+TEST(WordReuse, TheServerAnswersAWordEditAndAFullAnalysisAgreesLater) {
+  const std::string uri = "file:///nonexistent/words.mgf";
+  const std::string text =
+      "m grey =\n\tc\n\trd .5\nv a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 1 1 0\n"
+      "v d =\n\tp 0 1 0\nf a b c d\nf a b c\nsph d 1\n";
+  Json capabilities = Json::parse(kCapabilities);
+  capabilities["textDocument"]["codeAction"] = Json::parse(
+      R"({"codeActionLiteralSupport":{"codeActionKind":{"valueSet":["quickfix","source"]}}})");
+  TestClient c;
+  c.initialize(capabilities);
+  c.open(uri, text);
+  c.flush();
+  // `p 0 1 0` -> `p 0 1 07`: face `a b c d` is no longer planar.
+  change(c, uri, 2, {10, 8}, {10, 8}, "7");
+  c.flush();
+  Json status = scheduling(c);
+  EXPECT_EQ(status["documents"][uri]["lastAnalysis"], "words");
+  EXPECT_EQ(status["wordReuses"], 1);
+  EXPECT_TRUE(status["documents"][uri]["pending"].get<bool>()) << "the model is brought up to date";
+  std::string edited = text;
+  edited.insert(edited.find("\tp 0 1 0\n") + 8, "7");
+  TestClient fresh;
+  fresh.initialize(Json::parse(kCapabilities));
+  fresh.open(uri, edited, 2);
+  fresh.flush();
+  const Json published = c.last_diagnostics(uri);
+  EXPECT_EQ(published["diagnostics"], fresh.last_diagnostics(uri)["diagnostics"]);
+  EXPECT_TRUE(published["diagnostics"].dump().find("MGF316") != std::string::npos);
+  const std::size_t publications = scheduling(c)["publications"].get<std::size_t>();
+  c.flush();
+  status = scheduling(c);
+  EXPECT_EQ(status["documents"][uri]["lastAnalysis"], "full");
+  EXPECT_EQ(status["wordReusesConfirmed"], 1);
+  EXPECT_EQ(status["publications"], publications) << "the same findings are not published again";
+  // Another edit, then requests. Code actions where no undefined name is need only the findings:
+  // the model stays behind. Hover needs the model: it gets the full analysis's.
+  change(c, uri, 3, {10, 9}, {10, 9}, "7");
+  c.flush();
+  EXPECT_EQ(scheduling(c)["documents"][uri]["lastAnalysis"], "words");
+  const Json actions = c.request(
+      "textDocument/codeAction",
+      {{"textDocument", {{"uri", uri}}},
+       {"range",
+        {{"start", {{"line", 11}, {"character", 0}}}, {"end", {{"line", 11}, {"character", 1}}}}},
+       {"context", {{"diagnostics", Json::array()}}}});
+  EXPECT_TRUE(actions["result"].dump().find("MGF316") != std::string::npos) << actions.dump();
+  EXPECT_EQ(scheduling(c)["documents"][uri]["lastAnalysis"], "words");
+  const Json hover =
+      c.request("textDocument/hover",
+                {{"textDocument", {{"uri", uri}}}, {"position", {{"line", 11}, {"character", 8}}}});
+  EXPECT_TRUE(hover["result"].dump().find("p (0, 1, 77)") != std::string::npos) << hover.dump();
+  EXPECT_EQ(scheduling(c)["documents"][uri]["lastAnalysis"], "full");
 }
 
 TEST(LayoutReuse, TypingInACommentReusesTheModel) {

@@ -13,9 +13,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -105,8 +102,8 @@ std::string capped_mesh(unsigned seed) {
 
 AnalysisInput input_for(const std::string& path, const std::string& text, std::int64_t version,
                         std::optional<TextChange> changed = {}) {
+  // (The input views its strings: `path` must outlive it, and the URI is kept here.)
   AnalysisInput in;
-  in.uri = "file://" + path;
   static std::string uri_storage;
   uri_storage = "file://" + path;
   in.uri = uri_storage;
@@ -127,6 +124,20 @@ std::string line_text(const std::string& text, std::size_t line) {
   for (std::size_t i = 0; i <= line && std::getline(in, l); ++i) {
   }
   return l;
+}
+
+// The record a document keeps of the edit from `before` to `after`: the smallest span that
+// differs, with the line (of `after`) where it starts.
+TextChange change_between(const std::string& before, const std::string& after) {
+  std::size_t p = 0;
+  while (p < before.size() && p < after.size() && before[p] == after[p]) ++p;
+  std::size_t s = 0;
+  while (s < before.size() - p && s < after.size() - p &&
+         before[before.size() - 1 - s] == after[after.size() - 1 - s])
+    ++s;
+  return {static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(after.size() - s),
+          static_cast<std::int64_t>(after.size()) - static_cast<std::int64_t>(before.size()),
+          line_of(after, p)};
 }
 
 struct Tally {
@@ -174,18 +185,7 @@ std::optional<std::pair<std::string, TextChange>> word_edit(const std::string& t
   std::string out = text;
   out.replace(b + wb, we - wb, word);
   if (out == text) return std::nullopt;
-  // The record a document keeps: the replaced bytes, as the smallest span that differs.
-  std::size_t p = 0;
-  while (p < text.size() && p < out.size() && text[p] == out[p]) ++p;
-  std::size_t s = 0;
-  while (s < text.size() - p && s < out.size() - p &&
-         text[text.size() - 1 - s] == out[out.size() - 1 - s])
-    ++s;
-  TextChange c;
-  c.begin = static_cast<std::uint32_t>(p);
-  c.end = static_cast<std::uint32_t>(out.size() - s);
-  c.growth = static_cast<std::int64_t>(out.size()) - static_cast<std::int64_t>(text.size());
-  c.line = line_of(out, p);
+  const TextChange c = change_between(text, out);
   return std::make_pair(std::move(out), c);
 }
 
@@ -265,7 +265,8 @@ TEST(WordEdit, EqualsAFullAnalysisPastTheCapOfAGeometryRule) {
   const std::string text = capped_mesh(3);
   {
     auto shared = std::make_shared<std::string>(text);
-    AnalysisInput in = input_for(scratch_path("capped.mgf"), *shared, 1);
+    const std::string path = scratch_path("capped.mgf");
+    AnalysisInput in = input_for(path, *shared, 1);
     in.shared_text = shared;
     const std::vector<Diagnostic> ds = analysis::analyze(in, {}).files[0].diagnostics;
     ASSERT_TRUE(std::any_of(ds.begin(), ds.end(), [](const Diagnostic& d) {
@@ -312,17 +313,7 @@ void expect_accepted_and_equal(const std::string& path, const std::string& name,
   in.shared_text = before;
   std::shared_ptr<const Snapshot> base = analysis::analyze(in, {}).snapshot;
   auto after = std::make_shared<std::string>(after_text);
-  std::size_t p = 0;
-  while ((*before)[p] == (*after)[p]) ++p;
-  std::size_t s = 0;
-  while (s < before->size() - p && s < after->size() - p &&
-         (*before)[before->size() - 1 - s] == (*after)[after->size() - 1 - s])
-    ++s;
-  TextChange change{
-      static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(after->size() - s),
-      static_cast<std::int64_t>(after->size()) - static_cast<std::int64_t>(before->size()),
-      line_of(*after, p)};
-  AnalysisInput next = input_for(path, *after, 2, change);
+  AnalysisInput next = input_for(path, *after, 2, change_between(*before, *after));
   next.shared_text = after;
   const std::optional<AnalysisResult> fast = analysis::reanalyze_words(base, next);
   ASSERT_TRUE(fast) << name;
@@ -409,78 +400,9 @@ TEST(WordEdit, RefusesWhatItCannotFollow) {
     in.shared_text = before;
     std::shared_ptr<const Snapshot> base = analysis::analyze(in, {}).snapshot;
     auto after = std::make_shared<std::string>(c.after);
-    std::size_t p = 0;
-    while ((*before)[p] == (*after)[p]) ++p;
-    std::size_t s = 0;
-    while ((*before)[before->size() - 1 - s] == (*after)[after->size() - 1 - s]) ++s;
-    TextChange change{
-        static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(after->size() - s),
-        static_cast<std::int64_t>(after->size()) - static_cast<std::int64_t>(before->size()),
-        line_of(*after, p)};
-    AnalysisInput next = input_for(path, *after, 2, change);
+    AnalysisInput next = input_for(path, *after, 2, change_between(*before, *after));
     next.shared_text = after;
     EXPECT_FALSE(analysis::reanalyze_words(base, next)) << c.name;
-  }
-}
-
-}  // namespace
-}  // namespace mgf::lsp::test
-
-namespace mgf::lsp::test {
-namespace {
-
-// Not a timed test: with MGF_WORD_EDIT_FILE set, prints how the tier fares on that file.
-TEST(WordEdit, ReportOnAFile) {
-  const char* file = std::getenv("MGF_WORD_EDIT_FILE");
-  if (!file) GTEST_SKIP() << "set MGF_WORD_EDIT_FILE to report on a file";
-  std::ifstream f(file, std::ios::binary);
-  std::string text((std::istreambuf_iterator<char>(f)), {});
-  auto full = std::make_shared<std::string>(text);
-  AnalysisInput in = input_for(scratch_path("big.mgf"), *full, 1);
-  in.shared_text = full;
-  std::shared_ptr<const Snapshot> base = analysis::analyze(in, {}).snapshot;
-  std::mt19937 rng(5);
-  const std::vector<std::string> none;
-  const int count =
-      std::getenv("MGF_WORD_EDIT_COUNT") ? std::atoi(std::getenv("MGF_WORD_EDIT_COUNT")) : 30;
-  const bool append = std::getenv("MGF_WORD_EDIT_APPEND") != nullptr;
-  std::vector<std::size_t> starts{0};
-  for (std::size_t i = 0; i < text.size(); ++i)
-    if (text[i] == '\n' && i + 1 < text.size()) starts.push_back(i + 1);
-  for (int k = 0; k < count; ++k) {
-    std::optional<std::pair<std::string, TextChange>> edit;
-    if (append) {
-      // As tests/bench/lsp_bench does: a digit at the end of a random line (or of
-      // MGF_WORD_EDIT_LINE).
-      const std::size_t line =
-          std::getenv("MGF_WORD_EDIT_LINE")
-              ? static_cast<std::size_t>(std::atol(std::getenv("MGF_WORD_EDIT_LINE")))
-              : rng() % starts.size();
-      const std::size_t end = text.find('\n', starts[line]);
-      std::string out = text;
-      out.insert(end, "7");
-      for (std::size_t l = line + 1; l < starts.size(); ++l) ++starts[l];
-      edit = std::make_pair(std::move(out), TextChange{static_cast<std::uint32_t>(end),
-                                                       static_cast<std::uint32_t>(end + 1), 1,
-                                                       static_cast<std::uint32_t>(line)});
-    } else {
-      edit = word_edit(text, rng, std::nullopt, none);
-    }
-    if (!edit) continue;
-    auto current = std::make_shared<std::string>(std::move(edit->first));
-    AnalysisInput next = input_for(scratch_path("big.mgf"), *current, 2 + k, edit->second);
-    next.shared_text = current;
-    const auto t0 = std::chrono::steady_clock::now();
-    std::optional<AnalysisResult> fast = analysis::reanalyze_words(base, next);
-    const auto t1 = std::chrono::steady_clock::now();
-    if (fast)
-      base = fast->snapshot;
-    else
-      base = analysis::analyze(next, {}).snapshot;
-    text = *current;
-    std::printf("%-40.40s %s %.2f ms\n", line_text(*current, edit->second.line).c_str(),
-                fast ? "words" : "FULL ",
-                std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
 }
 
