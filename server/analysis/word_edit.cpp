@@ -33,6 +33,9 @@ struct WordIndex {
   // template): then a vertex's versions and use counts in the model say where it is defined and
   // how often it occurs, and the text is searched only as far as needed.
   bool simple_vertices = false;
+  // Every symbol name as (case-folded hash, exact hash), sorted: a name has a case variant when
+  // another entry has its folded hash (a collision only makes the tier decline).
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> folded;
 };
 
 // The lines a chain of word edits changed since the full analysis, in the current text's
@@ -232,6 +235,15 @@ std::optional<std::optional<Role>> role_of(const Line& l, std::string_view name)
 }
 
 // Equal but for the case of ASCII letters (names are compared as the reference does: bytes).
+std::uint64_t name_hash(std::string_view name, bool fold) {
+  std::uint64_t h = 0x9e3779b97f4a7c15ull;
+  for (char c : name) {
+    if (fold && c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+    h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
+  }
+  return h ^ (h >> 31);
+}
+
 bool same_folded(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
   const auto fold = [](char c) {
@@ -257,7 +269,8 @@ std::string summary_message(std::uint64_t more, RuleId rule, std::uint32_t kept)
 }
 
 std::optional<std::uint64_t> summary_count(const Diagnostic& d) {
-  if (d.message.find(fmt::format(" more {} finding", rule_info(d.rule).code)) == std::string::npos)
+  if (d.message.find(" more ") == std::string::npos ||
+      d.message.find(fmt::format(" more {} finding", rule_info(d.rule).code)) == std::string::npos)
     return std::nullopt;
   std::uint64_t n = 0;
   std::size_t i = 0;
@@ -352,11 +365,36 @@ class WordEdit {
   std::uint32_t to_current(std::uint32_t o) const {
     return o <= edit_begin_ + first_diff_ ? o : static_cast<std::uint32_t>(o + delta_);
   }
+  // Positions on the edited line follow its words (the line keeps its word count: the n-th word
+  // of the previous line is the n-th of the current one), whatever the change record spans.
   Position to_current(const Position& p) const {
-    if (p.offset <= edit_begin_ + first_diff_) return p;
-    const bool on_line = p.offset < prev_next_;
-    return {p.line, static_cast<std::uint32_t>(on_line ? p.column + delta_ : p.column),
-            static_cast<std::uint32_t>(p.offset + delta_)};
+    if (p.offset < edit_begin_) return p;
+    if (p.offset >= prev_next_)
+      return {p.line, p.column, static_cast<std::uint32_t>(p.offset + delta_)};
+    const std::uint32_t o = p.offset;
+    std::uint32_t mapped = edit_begin_;
+    const std::size_t n = old_words_.size();
+    if (n == 0) {
+      mapped = std::min<std::uint32_t>(o, cur_next_ - 1);
+    } else if (o < old_words_[0].first) {
+      // In the blanks before the first word: the line start stays the line start.
+      const std::uint32_t before = old_words_[0].first - o;
+      mapped = o == edit_begin_
+                   ? edit_begin_
+                   : new_words_[0].first - std::min(before, new_words_[0].first - edit_begin_);
+    } else {
+      std::size_t i = n - 1;
+      while (i > 0 && old_words_[i].first > o) --i;
+      const std::uint32_t old_end = old_words_[i].first + old_words_[i].second;
+      const std::uint32_t new_end = new_words_[i].first + new_words_[i].second;
+      if (o <= old_end) {
+        mapped = new_words_[i].first + std::min(o - old_words_[i].first, new_words_[i].second);
+      } else {
+        const std::uint32_t limit = i + 1 < n ? new_words_[i + 1].first : cur_next_ - 1;
+        mapped = std::min(new_end + (o - old_end), limit);
+      }
+    }
+    return {p.line, mapped - edit_begin_, mapped};
   }
   Range to_current(const Range& r) const { return {to_current(r.start), to_current(r.end)}; }
   std::uint32_t to_previous(std::uint32_t line_begin) const {
@@ -418,6 +456,8 @@ class WordEdit {
   const WordIndex* index_ = nullptr;
   std::uint32_t edit_begin_ = 0, prev_next_ = 0, cur_next_ = 0, edit_line_ = 0;
   std::uint32_t first_diff_ = 0;  // bytes the two versions of the line have in common first
+  // The edited line's words before and after: (offset, length) in the previous and current text.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> old_words_, new_words_;
   std::int64_t delta_ = 0;
   std::size_t backward_bytes_ = 0;
 };
@@ -483,12 +523,14 @@ bool WordEdit::known(std::string_view name) const {
   return in_chain(name);
 }
 
-// Whether a name that differs only in case exists (an undefined-name finding would suggest it):
-// a pass over the symbols, made only for names the edit reports undefined.
+// Whether a name that differs only in case exists (an undefined-name finding would suggest it),
+// among the model's symbols and the names the chain's edits wrote.
 bool WordEdit::variant(std::string_view name) const {
-  for (const model::Symbol& sym : m_.symbols)
-    if (sym.name.size() == name.size() && sym.name != name && same_folded(sym.name, name))
-      return true;
+  const std::uint64_t f = name_hash(name, true), e = name_hash(name, false);
+  const auto& all = index_->folded;
+  for (auto it = std::lower_bound(all.begin(), all.end(), std::make_pair(f, std::uint64_t{0}));
+       it != all.end() && it->first == f; ++it)
+    if (it->second != e) return true;
   for (const std::string& c : chain_.names)
     if (c != name && same_folded(c, name)) return true;
   return false;
@@ -772,6 +814,12 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
       before->words.size() != after->words.size())
     return std::nullopt;
   const Entity entity = *after->entity;
+  for (const std::string_view w : before->words)
+    old_words_.emplace_back(static_cast<std::uint32_t>(w.data() - prev_.text.data()),
+                            static_cast<std::uint32_t>(w.size()));
+  for (const std::string_view w : after->words)
+    new_words_.emplace_back(static_cast<std::uint32_t>(w.data() - cur_.text.data()),
+                            static_cast<std::uint32_t>(w.size()));
   std::vector<std::string> names;       // vertex names whose story changes
   std::vector<std::uint32_t> rechecks;  // surfaces (current line begins) checked again
   const auto add_name = [&](std::string_view n) {
@@ -873,6 +921,11 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
   // The story of every name involved, told by the engine from the lines that mention it.
   std::vector<Diagnostic> added;
   for (const std::string& n : names) {
+    // A name that is also a colour or material, or that has a case variant ("did you mean" in any
+    // undefined-name finding can name it, or stop naming it): its findings reach beyond its story.
+    if (m_.find_symbol(model::NameKind::Color, n) != model::kNone ||
+        m_.find_symbol(model::NameKind::Material, n) != model::kNone || variant(n))
+      return std::nullopt;
     std::vector<Mention> lines;
     if (known(n)) {
       std::optional<std::size_t> expected;
@@ -976,9 +1029,13 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
         if (p <= s) c.summary_line = true;
         std::erase_if(found, [&](const Diagnostic& d) { return d.rule == c.rule; });
       } else {
-        const auto listed = std::count_if(was.begin(), was.end(), [&](const Diagnostic& d) {
-          return d.rule == c.rule && d.range.start.offset >= p && d.range.start.offset < next;
-        });
+        // (Findings are in source order: only those on the line are looked at.)
+        const auto first = std::lower_bound(
+            was.begin(), was.end(), p,
+            [](const Diagnostic& d, std::uint32_t o) { return d.range.start.offset < o; });
+        std::int64_t listed = 0;
+        for (auto it = first; it != was.end() && it->range.start.offset < next; ++it)
+          listed += it->rule == c.rule;
         c.before += count_rule(found, c.rule) - listed;
         c.total += count_rule(found, c.rule) - listed;
       }
@@ -1108,7 +1165,8 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
     const std::uint32_t s = d.range.start.offset;
     if (std::any_of(caps.begin(), caps.end(), [&](const Cap& c) { return c.summary == i; }))
       continue;  // placed again below
-    if (naming_rule(d.rule)) {
+    if (naming_rule(d.rule) && d.rule != RuleId::UndefinedColor &&
+        d.rule != RuleId::UndefinedMaterial) {
       const std::uint32_t e = d.range.end.offset;
       if (e >= s && e <= prev_.text.size()) {
         const std::string_view word = prev_.text.substr(s, e - s);
@@ -1228,12 +1286,18 @@ std::shared_ptr<const WordIndex> index_of(const Snapshot& s) {
   for (const model::TransformRecord& t : m.transforms) {
     if (t.at.file != 0 || text.substr(t.at.offset, 2) != "xf") continue;
     const std::optional<std::uint32_t> begin = line_start(text, t.at.offset);
-    if (!begin) {
+    const std::size_t end = text.find('\n', t.at.offset);
+    // A transform line is copied into extracts whole: it must not continue onto the next line.
+    if (!begin || end == std::string_view::npos || (end > 0 && text[end - 1] == '\\')) {
       index->usable = false;
       return index;
     }
     index->transforms.push_back({*begin, t.closed.valid() ? t.closed.offset : UINT32_MAX});
   }
+  index->folded.reserve(m.symbols.size());
+  for (const model::Symbol& sym : m.symbols)
+    index->folded.emplace_back(name_hash(sym.name, true), name_hash(sym.name, false));
+  std::sort(index->folded.begin(), index->folded.end());
   index->simple_vertices = true;
   for (const model::Reference& r : m.references)
     if (r.kind == model::NameKind::Vertex &&
@@ -1245,6 +1309,11 @@ std::shared_ptr<const WordIndex> index_of(const Snapshot& s) {
 }
 
 }  // namespace
+
+void prepare_word_edits(const Snapshot& full) {
+  if (full.model && full.text && !full.reused() && !full.model_behind && !full.word_index)
+    full.word_index = index_of(full);
+}
 
 std::optional<AnalysisResult> reanalyze_words(const std::shared_ptr<const Snapshot>& previous,
                                               const AnalysisInput& input) {

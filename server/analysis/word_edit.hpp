@@ -49,4 +49,9 @@ struct Snapshot;
 std::optional<AnalysisResult> reanalyze_words(const std::shared_ptr<const Snapshot>& previous,
                                               const AnalysisInput& input);
 
+// Makes now what the tier needs of the full analysis `full` (a pass over its symbols and
+// references), which the first word edit would otherwise pay for. Call when idle; never throws
+// beyond allocation failure.
+void prepare_word_edits(const Snapshot& full);
+
 }  // namespace mgf::lsp::analysis

@@ -129,16 +129,18 @@ void DiagnosticsScheduler::ensure_current(const std::string& uri) {
       !st.snapshot->model_behind)
     return;
   st.due.reset();
-  analyse(uri, st);
+  analyse(uri, st, /*for_request=*/true);
 }
 
 void DiagnosticsScheduler::ensure_findings(const std::string& uri) {
   const auto doc = session_.documents.find(uri);
   if (doc == session_.documents.end()) return;
   DocState& st = state(uri);
-  if (st.snapshot && st.snapshot->version == doc->second.version()) return;
+  // Findings of this version, unless something besides the text changed since (settings, a file
+  // the document reads).
+  if (st.snapshot && st.snapshot->version == doc->second.version() && !st.full_needed) return;
   st.due.reset();
-  analyse(uri, st);
+  analyse(uri, st, /*for_request=*/true);
 }
 
 void DiagnosticsScheduler::closed(const std::string& uri) {
@@ -255,14 +257,14 @@ void DiagnosticsScheduler::run_due(Clock::time_point now, bool all) {
   }
 }
 
-void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st) {
+void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st, bool for_request) {
   const auto doc_it = session_.documents.find(uri);
   if (doc_it == session_.documents.end()) return;
   const Document& doc = doc_it->second;
   // A change for this document is already queued: this version's diagnostics would be stale on
   // arrival, and the change will schedule a new analysis.
   const auto stale = [this, &uri] { return session_.inbox.pending_changes(uri) > 0; };
-  if (stale()) {
+  if (stale() && !for_request) {
     ++dropped_stale_;
     return;
   }
@@ -301,8 +303,12 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st) {
   // line recomputes only what those words reach. The same version again means the word-edit
   // tier's model is to be brought up to date: a full analysis, whose findings must be the same.
   bool reused = false, words = false;
-  const bool refresh =
-      st.snapshot && st.snapshot->model_behind && st.snapshot->version == doc.version();
+  // Whether this document was analysed before: then a full analysis now is an edit's (or the
+  // model's refresh), and what the next word edit needs of it is made before publishing, while
+  // the edit that caused it waits anyway; after the first analysis it is made after publishing.
+  const bool again = st.snapshot != nullptr;
+  const bool refresh = st.snapshot && st.snapshot->model_behind &&
+                       st.snapshot->version == doc.version() && !st.full_needed;
   std::vector<Diagnostic> published_by_tier;
   if (refresh) published_by_tier = st.snapshot->findings[0].diagnostics;
   if (!st.full_needed && !refresh && st.snapshot && st.snapshot->includer == context) try {
@@ -324,7 +330,7 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st) {
     // request after a failed or dropped analysis analyses again (ensure_current).
     st.snapshot.reset();
     try {
-      result = analysis::analyze(input, stale);
+      result = analysis::analyze(input, for_request ? analysis::CancelCheck{} : stale);
     } catch (const std::exception& e) {
       session_.out.log(LogLevel::Error, "analysis of " + uri + " failed: " + e.what());
       return;
@@ -333,6 +339,7 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st) {
   }
   for (const std::string& p : result.problems) show_problem(p);
   st.snapshot = result.snapshot;
+  if (!reused && again && !refresh) prepare_word_edits(uri, *st.snapshot);
   st.included_keys.clear();
   if (result.snapshot->model)
     for (const auto& f : result.snapshot->model->files) st.included_keys.insert(f.key);
@@ -352,6 +359,7 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st) {
       ++word_reuses_confirmed_;
       st.debounce.record(took);
       st.last_analysis_ms = std::chrono::duration<double, std::milli>(took).count();
+      prepare_word_edits(uri, *st.snapshot);
       return;
     }
     session_.out.log(LogLevel::Error,
@@ -400,6 +408,16 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st) {
   for (const std::string& gone : st.other_files)
     if (!others.count(gone)) publish(gone, std::nullopt, {});
   st.other_files = std::move(others);
+  if (!reused && (!again || refresh)) prepare_word_edits(uri, *st.snapshot);
+}
+
+void DiagnosticsScheduler::prepare_word_edits(const std::string& uri,
+                                              const analysis::Snapshot& snapshot) {
+  try {
+    analysis::prepare_word_edits(snapshot);
+  } catch (const std::exception& e) {
+    session_.out.log(LogLevel::Error, "preparing word edits for " + uri + " failed: " + e.what());
+  }
 }
 
 void DiagnosticsScheduler::publish(const std::string& uri, std::optional<std::int64_t> version,

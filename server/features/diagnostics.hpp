@@ -122,7 +122,11 @@ class DiagnosticsScheduler {
   // The file to analyse the document at `path` through, or "" for the document alone.
   std::string context_for(const std::string& path);
   DocState& state(const std::string& uri);
-  void analyse(const std::string& uri, DocState& st);
+  // Analyses `uri` (incrementally where a tier can). `for_request`: a request is waiting for the
+  // result, so a change already queued behind it neither skips nor cancels the analysis.
+  void analyse(const std::string& uri, DocState& st, bool for_request = false);
+  // analysis::prepare_word_edits(), its failures logged.
+  void prepare_word_edits(const std::string& uri, const analysis::Snapshot& snapshot);
   void publish(const std::string& uri, std::optional<std::int64_t> version,
                std::vector<LspDiagnostic> diagnostics);
   void show_problem(const std::string& message);

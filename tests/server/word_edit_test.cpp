@@ -346,6 +346,10 @@ TEST(WordEdit, TargetedEditsEqualAFullAnalysis) {
       {"a radius", "v a =\np 0 0 0\nsph a 1\n", "v a =\np 0 0 0\nsph a 0\n"},
       {"an object renamed", "o a\nv x =\np 0 0 0\nsph x 1\no\n",
        "o a7\nv x =\np 0 0 0\nsph x 1\no\n"},
+      // (Found by review: a finding kept on the edited line follows its word even when the change
+      // record spans more than the changed word.)
+      {"an indent and a digit in one change, after a surface", "v a =\np 0 0 0\nsph a 1\np 1 1 1\n",
+       "v a =\np 0 0 0\nsph a 1\n\tp 1 1 2\n"},
       {"an object given a reserved name", "o a\nv x =\np 0 0 0\nsph x 1\no\n",
        "o _a\nv x =\np 0 0 0\nsph x 1\no\n"},
   };
@@ -387,6 +391,20 @@ TEST(WordEdit, RefusesWhatItCannotFollow) {
       {"a template", "v a =\np 0 0 0\nv b = a\n", "v a =\np 0 0 0\nv b = b\n"},
       {"a colour", "c red =\ncxy .3 .3\n", "c red =\ncxy .3 .4\n"},
       {"a syntax error", "v a =\np 0 0 0\n", "v a =\np 0 0 0x\n"},
+      // (Found by review.) A definition renamed while another name's undefined finding suggests
+      // it ("did you mean"), and names that are also colours or materials.
+      {"a rename that a did-you-mean names",
+       "v a =\np 0 0 0\nv b =\np 1 0 0\nv c =\np 0 1 0\nf A b c\n",
+       "v x =\np 0 0 0\nv b =\np 1 0 0\nv c =\np 0 1 0\nf A b c\n"},
+      {"a vertex that is also a colour",
+       "c b =\ncxy .3 .3\nv a =\np 0 0 0\nv b =\np 1 0 0\nv c =\np 0 1 0\nf a b c\n",
+       "c b =\ncxy .3 .3\nv a =\np 0 0 0\nv x =\np 1 0 0\nv c =\np 0 1 0\nf a b c\n"},
+      {"a use that is also an undefined colour",
+       "v red =\np 0 0 0\nv b =\np 1 0 0\nv c =\np 0 1 0\nf red b c\nc red\n",
+       "v red =\np 0 0 0\nv b =\np 1 0 0\nv c =\np 0 1 0\nf x b c\nc red\n"},
+      {"a transform line that continues",
+       "xf -t 1 0 \\\n 0\nv a =\np 0 0 0\nv b =\np 1 0 0\nv c =\np 0 1 0\nf a b c\nxf\n",
+       "xf -t 1 0 \\\n 0\nv a =\np 0 0 0\nv b =\np 1 0 0\nv c =\np 2 0 0\nf a b c\nxf\n"},
       {"an object renamed in a file with an open block", "o a\nv x =\np 0 0 0\n",
        "o b\nv x =\np 0 0 0\n"},
       {"an include", "i other.mgf\nv a =\np 0 0 0\n", "i other.mgf\nv a =\np 0 0 1\n"},
