@@ -2411,10 +2411,8 @@ void Interpreter::finish() {
   }
   for (const auto& [at, o] : overflow_)
     if (o.more > 0)
-      m_.diagnostics[at.first][o.summary].message = fmt::format(
-          "{} more {} finding{} in this file {} not listed, from here on (the first {} are)",
-          format_count(o.more), rule_info(at.second).code, o.more == 1 ? "" : "s",
-          o.more == 1 ? "is" : "are", o.kept);
+      m_.diagnostics[at.first][o.summary].message =
+          geometry_summary_message(at.second, o.more, o.kept);
   // Names left undefined after a failed include probably came from it.
   if (!suppressed_names_.empty() && failed_include_diagnostic_ != kNone) {
     Diagnostic& d = m_.diagnostics[failed_include_file_][failed_include_diagnostic_];
@@ -2436,6 +2434,13 @@ void Interpreter::finish() {
 }
 
 }  // namespace
+
+std::string geometry_summary_message(RuleId rule, std::uint64_t more, std::uint32_t kept) {
+  return fmt::format(
+      "{} more {} finding{} in this file {} not listed, from here on (the first {} are)",
+      format_count(more), rule_info(rule).code, more == 1 ? "" : "s", more == 1 ? "is" : "are",
+      kept);
+}
 
 Model analyze(const std::string& path, std::string_view text, FileSource& files,
               const Options& options) {

@@ -360,6 +360,11 @@ struct Options {
   std::uint32_t max_geometry_findings = 1000;
 };
 
+// The finding the model puts, for a geometry rule past Options::max_geometry_findings in a file,
+// at the first finding it leaves out: "N more MGF316 findings in this file are not listed, from
+// here on (the first K are)". (The server's word-edit tier rewrites it when N changes.)
+std::string geometry_summary_message(RuleId rule, std::uint64_t more, std::uint32_t kept);
+
 // Turns off the numeric checks whose rules are all disabled: `enabled(rule)` says whether the
 // linter's configuration reports a rule.
 template <typename Enabled>

@@ -147,18 +147,17 @@ class Reader {
   explicit Reader(std::string_view text) : text_(text), scanner_(text) {}
 
   // The line that starts at `begin` (a logical line start) numbered `number`; nullopt when it
-  // continues onto another physical line, ends with a CR, or there is no line there. With
-  // `clean`, also nullopt when the syntax layer finds anything on it.
-  std::optional<Line> at(std::uint32_t begin, std::uint32_t number, bool clean = false) {
+  // continues onto another physical line, ends with a CR, or there is no line there.
+  std::optional<Line> at(std::uint32_t begin, std::uint32_t number) {
     if (begin >= text_.size()) return std::nullopt;
     scanner_.seek(begin, number);
-    return read(clean);
+    return read();
   }
   // The line after the last one read.
-  std::optional<Line> next(bool clean = false) { return read(clean); }
+  std::optional<Line> next() { return read(); }
 
  private:
-  std::optional<Line> read(bool clean) {
+  std::optional<Line> read() {
     syntax::LogicalLine l;
     if (!scanner_.next(l)) return std::nullopt;
     if (l.first_line != l.last_line || !l.continuations.empty() ||
@@ -179,7 +178,6 @@ class Reader {
     if (v.entity != out.entity) return std::nullopt;
     out.usable = v.usable();
     out.clean = out.usable && findings_.empty();
-    if (clean && !out.clean) return std::nullopt;
     return out;
   }
 
@@ -254,20 +252,7 @@ bool same_folded(std::string_view a, std::string_view b) {
   return true;
 }
 
-// The summary the model puts at the first finding of a rule it no longer lists: "N more MGFxxx
-// findings in this file are not listed, from here on (the first K are)".
-std::string summary_message(std::uint64_t more, RuleId rule, std::uint32_t kept) {
-  std::string digits = std::to_string(more), count;
-  for (std::size_t i = 0; i < digits.size(); ++i) {
-    if (i > 0 && (digits.size() - i) % 3 == 0) count += ',';
-    count += digits[i];
-  }
-  return fmt::format(
-      "{} more {} finding{} in this file {} not listed, from here on (the first {} "
-      "are)",
-      count, rule_info(rule).code, more == 1 ? "" : "s", more == 1 ? "is" : "are", kept);
-}
-
+// The count in a summary finding (model::geometry_summary_message), or nullopt for any other.
 std::optional<std::uint64_t> summary_count(const Diagnostic& d) {
   if (d.message.find(" more ") == std::string::npos ||
       d.message.find(fmt::format(" more {} finding", rule_info(d.rule).code)) == std::string::npos)
@@ -963,8 +948,6 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
       if (!naming_rule(d.rule)) continue;
       const std::uint32_t s = d.range.start.offset, e = d.range.end.offset;
       if (e < s || e > x.text.size() || std::string_view(x.text).substr(s, e - s) != n) continue;
-      // The whole file's names could add "did you mean" to an undefined-name finding.
-      if (d.rule == RuleId::UndefinedVertex && variant(n)) return std::nullopt;
       map_from_extract(x, d);
       added.push_back(std::move(d));
     }
@@ -1213,7 +1196,7 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
     d.range = *sum.at;
     d.related.clear();
     d.fix.clear();
-    d.message = summary_message(sum.more, c.rule, cap);
+    d.message = model::geometry_summary_message(c.rule, sum.more, cap);
     Entry e{d.range.start.offset, category(d.rule), was.size() + added.size() + k, std::move(d)};
     out.insert(std::upper_bound(out.begin(), out.end(), e,
                                 [](const Entry& a, const Entry& b) {

@@ -18,14 +18,17 @@
 // every other finding of the last full analysis is kept, shifted by the edit.
 //
 // The check is conservative: anything it cannot prove equivalent sends the edit to a full
-// analysis. The document must be analysed alone (no includes, preloads or includer context, no
-// suppression comments, no CR or backslash continuations on the lines involved, no transform out
-// of range, no geometry rule near its per-file cap); the edited line must keep its entity (p, n,
-// a surface, or `v name =`), its word count and a clean syntax verdict; a name involved must
-// occur only as a `v name =` definition or a surface's vertex, and must have no case variant
-// (which "did you mean" would name). tests/server/word_edit_test.cpp checks, over random edits of
-// generated meshes and corpus scenes, that whatever the tier accepts gives exactly the findings
-// of a full analysis, and that it accepts most edits of a mesh.
+// analysis. The document must be analysed alone (no includes, preloads, `ies` files or includer
+// context, no suppression comments, no CR, no transform line that continues, no transform out of
+// range); the edited line must keep its entity and word count and, unless it is a `v` line,
+// stay free of syntax findings (a `v` line the syntax layer rejects is not interpreted: its field
+// lines then set the vertex before it, which the tier follows); it must be a `p`/`n` line, a
+// surface, a `v name =` line or an object name. A name involved must occur only as a
+// `v name =` definition or a surface's vertex, must not also name a colour or material, and must
+// have no case variant (which "did you mean" could name). Geometry rules past their per-file cap
+// are followed (their summary moves). tests/server/word_edit_test.cpp checks, over random edits
+// of generated meshes and corpus scenes, that whatever the tier accepts gives exactly the
+// findings of a full analysis, and that it accepts most edits of a mesh.
 //
 // The model is not rebuilt: the snapshot keeps the last full analysis's model and says so
 // (Snapshot::model_behind), and the server analyses in full before a request reads it, or when

@@ -274,8 +274,8 @@ int main(int argc, char** argv) {
     else
       ++line_lengths.back();
   const auto lines = static_cast<std::uint32_t>(line_lengths.size());
-  std::vector<std::string> text_lines;
-  for (std::size_t b = 0; b <= text.size();) {
+  std::vector<std::string> text_lines;  // for MGF_BENCH_SLOWEST only
+  for (std::size_t b = 0; std::getenv("MGF_BENCH_SLOWEST") && b <= text.size();) {
     const std::size_t e = std::min(text.find('\n', b), text.size());
     text_lines.push_back(text.substr(b, e - b));
     b = e + 1;
