@@ -1,10 +1,16 @@
 #include "server/documents/line_table.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cstring>
+
+#include "grammar/model/huge_pages.hpp"
 
 namespace mgf::lsp {
 namespace {
+
+constexpr std::size_t kReserveFromBytes = 1 << 20;
 
 // Appends the starts of lines that begin inside (from, to] of `text`. A CR immediately followed by
 // LF is one line end; the LF may lie beyond `to`, in which case it adds no start here (the start
@@ -16,12 +22,23 @@ void scan_starts(std::string_view text, std::size_t from, std::size_t to,
   // looking at every byte. (One extra byte is looked at for a CR LF pair straddling `to`.)
   const std::size_t cr_limit = std::min(text.size(), to + 1);
   if (from < cr_limit && !std::memchr(data + from, '\r', cr_limit - from)) {
-    const char* const stop = data + to;
-    for (const char* p = data + from; (p = static_cast<const char*>(std::memchr(
-                                           p, '\n', static_cast<std::size_t>(stop - p))));) {
-      ++p;
-      out.push_back(static_cast<std::uint32_t>(p - data));
+    std::size_t i = from;
+    if constexpr (std::endian::native == std::endian::little) {
+      // Eight bytes at a time, every LF of a word in turn (lines are short: a memchr per line
+      // costs more in calls than the search).
+      constexpr std::uint64_t ones = 0x0101010101010101ull, high = 0x8080808080808080ull;
+      for (; i + 8 <= to; i += 8) {
+        std::uint64_t x;
+        std::memcpy(&x, data + i, 8);
+        x ^= ones * '\n';
+        // Exact, not only the lowest: (b & 0x7F) + 0x7F carries into bit 7 for every nonzero b.
+        std::uint64_t m = ~(((x & ~high) + ~high) | x) & high;
+        for (; m; m &= m - 1)
+          out.push_back(static_cast<std::uint32_t>(i + (std::countr_zero(m) >> 3) + 1));
+      }
     }
+    for (; i < to; ++i)
+      if (data[i] == '\n') out.push_back(static_cast<std::uint32_t>(i + 1));
     return;
   }
   for (std::size_t i = from; i < to; ++i) {
@@ -39,6 +56,13 @@ void scan_starts(std::string_view text, std::size_t from, std::size_t to,
 
 void LineTable::rebuild(std::string_view text) {
   starts_.clear();
+  if (text.size() >= kReserveFromBytes && starts_.capacity() < text.size() / 16) {
+    // One start per 16 bytes is more than real files have (mesh lines are about 30): a large
+    // table then never copies itself while growing, and sits in huge pages (each fresh 4 KiB
+    // page is a fault that costs more than filling it). Untouched capacity costs nothing.
+    starts_.reserve(text.size() / 16);
+    model::advise_huge_pages(starts_);
+  }
   starts_.push_back(0);
   scan_starts(text, 0, text.size(), starts_);
 }

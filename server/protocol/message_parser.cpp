@@ -1,7 +1,9 @@
 #include "server/protocol/message_parser.hpp"
 
 #include <atomic>
+#include <bit>
 #include <charconv>
+#include <cstdint>
 #include <cstring>
 #include <string_view>
 #include <utility>
@@ -56,14 +58,30 @@ char* put_utf8(char* o, unsigned cp) {
   return o;
 }
 
-// The closing quote of the string literal whose content starts at `p`, or null.
-const char* find_close(const char* p, const char* end) {
-  while (p < end) {
-    const char c = *p;
-    if (c == '"') return p;
-    p += c == '\\' ? 2 : 1;
+// Eight bytes at a time (a long string literal is a document's text: 100 MB of it must not be
+// looked at byte by byte). Bit 7 of each byte of the result is set for the bytes of `x` that end
+// a plain run: a quote, a backslash, below 0x20 or above 0x7F. Only the lowest set bit is exact
+// (borrows may mark bytes above it), which is all a search for the first one needs.
+constexpr std::uint64_t special_bytes(std::uint64_t x) {
+  constexpr std::uint64_t ones = 0x0101010101010101ull, high = 0x8080808080808080ull;
+  const std::uint64_t quote = x ^ (ones * '"'), backslash = x ^ (ones * '\\');
+  const std::uint64_t m =
+      ((quote - ones) & ~quote) | ((backslash - ones) & ~backslash) | ((x - ones * 0x20) & ~x) | x;
+  return m & high;
+}
+
+// The length of the plain run (no special_bytes) at p[0..n).
+std::size_t plain_run(const unsigned char* p, std::size_t n) {
+  std::size_t i = 0;
+  if constexpr (std::endian::native == std::endian::little) {
+    for (; i + 8 <= n; i += 8) {
+      std::uint64_t x;
+      std::memcpy(&x, p + i, 8);
+      if (const std::uint64_t m = special_bytes(x)) return i + (std::countr_zero(m) >> 3);
+    }
   }
-  return nullptr;
+  while (i < n && p[i] >= 0x20 && p[i] < 0x80 && p[i] != '"' && p[i] != '\\') ++i;
+  return i;
 }
 
 // Decodes the content [p, end) of a string literal to `o`, which may be `p` itself (decoding in
@@ -71,8 +89,14 @@ const char* find_close(const char* p, const char* end) {
 // of the output, or null when anything in it is not plainly valid (the caller then falls back to
 // nlohmann, which reports the error). With Write false it only validates and writes nothing;
 // `o` must still point where the output would go, since it is advanced as if writing.
-template <bool Write>
-char* decode_into(const char* p, const char* end, char* o) {
+//
+// With FindClose (validation only) the content's end is not known yet: [p, end) runs to the end of
+// the body, an unescaped quote ends the content and is stored in `*close`, and reaching `end`
+// without one is a failure. `*lookalike` is set when the content holds our placeholder's text
+// (which would confuse the substitution: the caller then takes the slow path).
+template <bool Write, bool FindClose = false>
+char* decode_into(const char* p, const char* end, char* o, const char** close = nullptr,
+                  bool* lookalike = nullptr) {
   const auto* u = reinterpret_cast<const unsigned char*>(p);
   const auto* uend = reinterpret_cast<const unsigned char*>(end);
   const auto put = [&o](char c) {
@@ -82,11 +106,19 @@ char* decode_into(const char* p, const char* end, char* o) {
   while (u < uend) {
     // Plain ASCII runs: the bulk of any document.
     const unsigned char* run = u;
-    while (u < uend && *u >= 0x20 && *u < 0x80 && *u != '"' && *u != '\\') ++u;
-    if constexpr (Write) std::memmove(o, run, static_cast<std::size_t>(u - run));
+    u += plain_run(u, static_cast<std::size_t>(uend - u));
+    if constexpr (Write)
+      if (o != reinterpret_cast<const char*>(run))
+        std::memmove(o, run, static_cast<std::size_t>(u - run));
     o += u - run;
     if (u == uend) break;
     const unsigned char c = *u;
+    if constexpr (FindClose) {
+      if (c == '"') {
+        *close = reinterpret_cast<const char*>(u);
+        return o;
+      }
+    }
     if (c < 0x20 || c == '"') return nullptr;
     if (c >= 0x80) {
       const std::size_t n = utf8::sequence_length(
@@ -128,6 +160,12 @@ char* decode_into(const char* p, const char* end, char* o) {
         put('\t');
         break;
       case 'u': {
+        if constexpr (FindClose) {
+          const auto* backslash = reinterpret_cast<const char*>(u - 2);
+          if (static_cast<std::size_t>(end - backslash) >= kPlaceholder.size() &&
+              std::string_view(backslash, kPlaceholder.size()) == kPlaceholder)
+            *lookalike = true;
+        }
         unsigned cp;
         if (!read_hex4(reinterpret_cast<const char*>(u), end, cp)) return nullptr;
         u += 4;
@@ -151,6 +189,7 @@ char* decode_into(const char* p, const char* end, char* o) {
         return nullptr;
     }
   }
+  if constexpr (FindClose) return nullptr;  // no closing quote
   return o;
 }
 
@@ -214,8 +253,7 @@ std::size_t substitute(Json& j, std::vector<std::string>& strings) {
 }  // namespace
 
 Json parse_message(std::string body) {
-  if (body.size() < kLongStringBytes || body.find(kPlaceholder) != std::string::npos)
-    return Json::parse(body, nullptr, false);
+  if (body.size() < kLongStringBytes) return Json::parse(body, nullptr, false);
   // The first long string (a document's text, as a rule the only one) is decoded in place, and
   // the body's buffer becomes that string: a 100 MB didOpen then needs no second 100 MB buffer.
   // In place destroys the body, which the fallbacks need, so it happens last, after the string
@@ -230,12 +268,15 @@ Json parse_message(std::string body) {
   for (const char* p = begin; p < end;) {
     p = static_cast<const char*>(std::memchr(p, '"', static_cast<std::size_t>(end - p)));
     if (!p) break;
-    const char* close = find_close(p + 1, end);
-    if (!close) return Json::parse(body, nullptr, false);
+    // One pass finds the literal's end and validates it (anything not plainly valid, short or
+    // long, is left to nlohmann, which reports it), and looks out for our placeholder's text.
+    const char* close = nullptr;
+    bool lookalike = false;
+    if (!decode_into<false, true>(p + 1, end, body.data() + (p + 1 - begin), &close, &lookalike) ||
+        lookalike)
+      return Json::parse(body, nullptr, false);
     if (static_cast<std::size_t>(close - p - 1) >= kLongStringBytes) {
       if (!in_place) {
-        if (!decode_into<false>(p + 1, close, body.data() + (p + 1 - begin)))
-          return Json::parse(body, nullptr, false);
         in_place = p + 1;
         in_place_end = close;
       } else {
@@ -259,11 +300,10 @@ Json parse_message(std::string body) {
   // A long object key is not substituted (keys are not values): then the count differs, and the
   // answer must not depend on the fast path.
   if (count_placeholders(j) != strings.size()) return Json::parse(body, nullptr, false);
-  const std::size_t offset = static_cast<std::size_t>(in_place - begin);
-  char* const o = decode_into<true>(in_place, in_place_end, body.data() + offset);
-  const std::size_t length = static_cast<std::size_t>(o - (body.data() + offset));
-  body.erase(0, offset);
-  body.resize(length);
+  // Decoded to the start of the buffer, where it ends up: the output stays behind the input
+  // all the same, and no 100 MB shift follows.
+  char* const o = decode_into<true>(in_place, in_place_end, body.data());
+  body.resize(static_cast<std::size_t>(o - body.data()));
   strings[0] = std::move(body);
   substitute(j, strings);
   ++fast_paths;

@@ -5,10 +5,15 @@
 #include <cstring>
 #include <utility>
 
+#include "grammar/model/huge_pages.hpp"
+
 namespace mgf::lsp {
 namespace {
 
 constexpr std::size_t kChunk = 64 * 1024;
+// Bodies from this size on are read straight into their own buffer, not through buffer_: each
+// byte is then copied once, from the kernel (a 100 MB didOpen was copied twice more).
+constexpr std::size_t kDirectBodyBytes = 1 << 20;
 
 bool iequals(std::string_view a, std::string_view b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
@@ -147,6 +152,16 @@ Frame MessageReader::next() {
     frame.status = FrameStatus::TooLarge;
     return frame;
   }
+  if (length >= kDirectBodyBytes) {
+    if (!read_large_body(length, frame.body)) {
+      frame.body.clear();
+      frame.status = FrameStatus::TruncatedInput;
+      frame.error = "input ended inside a message body";
+      return frame;
+    }
+    frame.status = FrameStatus::Message;
+    return frame;
+  }
   frame.body.reserve(length);
   while (frame.body.size() < length) {
     if (pos_ == buffer_.size() && !fill()) {
@@ -161,6 +176,28 @@ Frame MessageReader::next() {
   }
   frame.status = FrameStatus::Message;
   return frame;
+}
+
+bool MessageReader::read_large_body(std::size_t length, std::string& body) {
+  // Room for a document to grow by editing without a copy: a large body is nearly always a
+  // didOpen whose text is decoded in place and becomes the document's buffer, which wants
+  // 1/64 of head room (Document::capacity_for). Huge pages: the body is touched once, in order.
+  body.reserve(length + length / 32);
+  model::advise_huge_pages(body.data(), body.capacity());
+  const std::size_t buffered = std::min(length, buffer_.size() - pos_);
+  body.append(buffer_, pos_, buffered);
+  pos_ += buffered;
+  body.resize(length);
+  for (std::size_t got = buffered; got < length;) {
+    if (eof_) return false;
+    const std::size_t n = std::min(read_(body.data() + got, length - got), length - got);
+    if (n == 0) {
+      eof_ = true;
+      return false;
+    }
+    got += n;
+  }
+  return true;
 }
 
 std::string frame_message(std::string_view body) {

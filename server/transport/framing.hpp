@@ -59,6 +59,7 @@ class MessageReader {
   bool fill();                               // reads more bytes; false at end of input
   bool read_header_line(std::string& line);  // false at end of input
   bool skip_body(std::size_t length);
+  bool read_large_body(std::size_t length, std::string& body);  // false at end of input
 
   ReadFunction read_;
   std::size_t max_message_bytes_;

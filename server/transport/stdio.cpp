@@ -1,13 +1,28 @@
 #include "server/transport/stdio.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <memory>
 
 namespace mgf::lsp {
+namespace {
+
+constexpr int kPipeBytes = 1 << 20;
+
+}  // namespace
 
 ReadFunction stdin_reader() {
+#if defined(F_SETPIPE_SZ)
+  // A pipe holds 64 KiB by default: a 100 MB didOpen then takes some 1,600 round trips between
+  // the client's writes and our reads. A larger pipe takes it in a sixteenth of them. Only a
+  // hint: where it is refused (not a pipe, a lower limit) nothing changes.
+  struct stat st {};
+  if (::fstat(STDIN_FILENO, &st) == 0 && S_ISFIFO(st.st_mode))
+    ::fcntl(STDIN_FILENO, F_SETPIPE_SZ, kPipeBytes);
+#endif
   return [](char* buffer, std::size_t size) -> std::size_t {
     for (;;) {
       const ssize_t n = ::read(STDIN_FILENO, buffer, size);

@@ -7,6 +7,25 @@
 namespace mgf::lsp {
 namespace {
 
+// The line starts of random texts, line feeds at every alignment (the scan reads eight bytes at
+// a time), with and without CRs, small and past the size from which the table reserves.
+TEST(LineTable, StartsEqualANaiveScan) {
+  std::mt19937 rng(11);
+  for (const std::size_t size :
+       {std::size_t{0}, std::size_t{1}, std::size_t{17}, std::size_t{300}, std::size_t{1} << 21}) {
+    for (const char* alphabet : {"a\n", "ab\n\n\n", "a\r\n", "abcdefghijklmnopqrstuvwxyz\n\x80"}) {
+      const std::string_view letters(alphabet);
+      std::string text(size, ' ');
+      for (char& c : text) c = letters[rng() % letters.size()];
+      std::vector<std::uint32_t> expected{0};
+      for (std::size_t i = 0; i < text.size(); ++i)
+        if (text[i] == '\n' || (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n')))
+          expected.push_back(static_cast<std::uint32_t>(i + 1));
+      EXPECT_EQ(LineTable(text).starts(), expected) << size << " " << alphabet;
+    }
+  }
+}
+
 TEST(LineTable, LineEnds) {
   const LineTable t("a\nbc\r\nd\re\r\r\n");
   EXPECT_EQ(t.starts(), (std::vector<std::uint32_t>{0, 2, 6, 8, 10, 12}));

@@ -123,6 +123,40 @@ TEST(Framing, TruncatedInput) {
   EXPECT_EQ(frames[0].status, FrameStatus::TruncatedInput) << "oversized and truncated";
 }
 
+// Bodies of a mebibyte and more are read straight into their own buffer: the same frames under
+// any split of the input, whatever was buffered with the header, and room to grow as a document.
+TEST(Framing, LargeBodiesUnderAnySplit) {
+  std::string big(3u << 20, 'x');
+  for (std::size_t i = 0; i < big.size(); i += 4093) big[i] = static_cast<char>('a' + i % 26);
+  const std::string at_threshold(1u << 20, 'y');
+  const std::string input = frame_message("s") + frame_message(big) + frame_message("t") +
+                            frame_message(at_threshold) + frame_message(big) + frame_message("u");
+  for (const std::size_t chunk : {std::size_t{1} << 20, std::size_t{65536}, std::size_t{4099},
+                                  std::size_t{7}, input.size()}) {
+    const auto frames = read_all(input, chunk);
+    ASSERT_EQ(frames.size(), 7u) << "chunk " << chunk;
+    EXPECT_EQ(frames[0].body, "s");
+    EXPECT_TRUE(frames[1].body == big) << "chunk " << chunk;
+    EXPECT_EQ(frames[2].body, "t");
+    EXPECT_TRUE(frames[3].body == at_threshold) << "chunk " << chunk;
+    EXPECT_TRUE(frames[4].body == big) << "chunk " << chunk;
+    EXPECT_EQ(frames[5].body, "u");
+    EXPECT_EQ(frames[6].status, FrameStatus::EndOfInput);
+    EXPECT_GE(frames[1].body.capacity(), big.size() + big.size() / 64 + 256)
+        << "a document made of the body edits without copying it first";
+  }
+  // The whole input in one read, then ended inside a large body.
+  const std::string cut = frame_message(big).substr(0, 2u << 20);
+  for (const std::size_t chunk : {std::size_t{5}, cut.size()}) {
+    const auto frames = read_all(frame_message("a") + cut, chunk);
+    ASSERT_EQ(frames.size(), 2u);
+    EXPECT_EQ(frames[0].body, "a");
+    EXPECT_EQ(frames[1].status, FrameStatus::TruncatedInput);
+    EXPECT_EQ(frames[1].error, "input ended inside a message body");
+    EXPECT_TRUE(frames[1].body.empty());
+  }
+}
+
 TEST(Framing, EmptyInputIsACleanEnd) {
   const auto frames = read_all("", 1);
   ASSERT_EQ(frames.size(), 1u);

@@ -116,10 +116,50 @@ TEST(MessageParser, RandomDocumentsRoundTrip) {
   }
 }
 
+// The scan that finds a literal's end also validates it eight bytes at a time: every byte that
+// ends a plain run (quote, backslash, control, non-ASCII, and their neighbours 0x20 and 0x7F)
+// at every position within a word, in short and long literals.
+TEST(MessageParser, SpecialBytesAtEveryAlignment) {
+  const std::string specials[] = {"\\\"", "\\\\", "\\n",  "\\u00e9", "\xc3\xa9", " ",  "\x7f",
+                                  "\x1f", "\t",   "\xff", "\xc3",    "\\x",      "\"", "\\ud800"};
+  for (const std::string& special : specials)
+    for (std::size_t at = 0; at < 24; ++at)
+      for (const std::size_t length : {std::size_t{30}, kLongStringBytes + 50}) {
+        std::string content(length, 'a');
+        content.insert(at, special);
+        content.insert(content.size() - at, special);
+        const std::string body = "{\"k\":\"" + content + "\",\"n\":[1,\"b\"]}";
+        expect_same(body);
+      }
+}
+
+// The placeholder's text in a message must not be mistaken for one of ours, in a short string,
+// a long one, or a key; escaped once more it is ordinary text.
+TEST(MessageParser, PlaceholderLookalikes) {
+  const std::string filler = long_text(kLongStringBytes + 10, "abc ");
+  const std::string lookalike = "\\u0000mgfls-long-string-0";
+  for (const std::string& body : {
+           "{\"a\":\"" + lookalike + "\",\"t\":\"" + filler + "\"}",
+           "{\"t\":\"" + filler + lookalike + "\"}",
+           "{\"" + lookalike + "\":\"" + filler + "\"}",
+           "{\"a\":\"\\" + lookalike + "\",\"t\":\"" + filler + "\"}",
+           "{\"t\":\"" + filler + "\",\"u\":\"" + filler + "\",\"a\":\"" + lookalike + "1\"}",
+       }) {
+    expect_same(body);
+    const Json j = parse_message(body);
+    ASSERT_FALSE(j.is_discarded());
+  }
+}
+
 TEST(MessageParser, ShortBodiesAndGarbage) {
   for (const char* s :
        {"", "{", "{}", "[1,2]", "\"x\"", "nul", R"({"a":"\ud83d\ude00"})", "{\"a\":1}  x"})
     expect_same(s);
+  // Long bodies that end inside a literal, or inside an escape.
+  const std::string filler = long_text(kLongStringBytes + 10, "abc ");
+  for (const std::string& body : {"{\"t\":\"" + filler, "{\"t\":\"" + filler + "\\",
+                                  "{\"t\":\"" + filler + "\\u00", "{\"a\":\"x\",\"t\":\"" + filler})
+    expect_same(body);
 }
 
 }  // namespace
