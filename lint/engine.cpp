@@ -3,7 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <exception>
 #include <iterator>
+#include <optional>
+#include <thread>
 
 #include "grammar/model/model.hpp"
 #include "grammar/quoted.hpp"
@@ -50,6 +53,21 @@ void recount_include_errors(std::vector<FileFindings>& files) {
   }
 }
 
+// What the text rules and the suppression comments make of one file: functions of its text
+// alone, so for a large main file they run on a second thread while the model is built (about a
+// twentieth of a converter mesh's analysis).
+struct TextFindings {
+  std::vector<Diagnostic> findings;
+  Suppressions suppressions;
+};
+
+TextFindings text_findings(std::string_view text, LineEnds line_ends) {
+  TextFindings out;
+  check_text(text, line_ends, out.findings);
+  out.suppressions = parse_suppressions(text);
+  return out;
+}
+
 }  // namespace
 
 LintResult lint_text(const std::string& path, std::string_view text, model::FileSource& files,
@@ -65,7 +83,22 @@ LintResult lint_text(const std::string& path, std::string_view text, model::File
   mo.record_references = options.keep_model;
   mo.from_stdin = options.from_stdin;
   mo.main_key = options.main_key;
-  model::Model m = model::analyze(path, text, files, mo);
+  std::optional<TextFindings> main_text;
+  std::exception_ptr main_text_failure;
+  model::Model m;
+  {
+    std::jthread side;
+    if (text.size() >= options.text_rules_thread_bytes && std::thread::hardware_concurrency() > 1)
+      side = std::jthread([&] {
+        try {
+          main_text = text_findings(text, main_settings.line_ends);
+        } catch (...) {
+          main_text_failure = std::current_exception();
+        }
+      });
+    m = model::analyze(path, text, files, mo);
+  }  // joined here, and when the analysis throws
+  if (main_text_failure) std::rethrow_exception(main_text_failure);
 
   LintResult result;
   result.problems = m.problems;
@@ -82,8 +115,13 @@ LintResult lint_text(const std::string& path, std::string_view text, model::File
     ff.line_ends = settings.line_ends;
     std::vector<Diagnostic> all = std::move(m.diagnostics[f]);
     add_text_fixes(ff.text, all);
-    check_text(ff.text, settings.line_ends, all);
-    ff.suppressions = parse_suppressions(ff.text);
+    TextFindings t =
+        input && main_text && ff.text.data() == text.data() && ff.text.size() == text.size()
+            ? std::move(*main_text)
+            : text_findings(ff.text, settings.line_ends);
+    all.insert(all.end(), std::make_move_iterator(t.findings.begin()),
+               std::make_move_iterator(t.findings.end()));
+    ff.suppressions = std::move(t.suppressions);
     all.insert(all.end(), ff.suppressions.problems.begin(), ff.suppressions.problems.end());
     sort_findings(all);
     for (Diagnostic& d : all) {

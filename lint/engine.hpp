@@ -32,6 +32,10 @@ struct LintOptions {
   // Keep the model (with every use recorded) in LintResult::model, for editor features. Its
   // string views point into `text` and into the FileSource's files, which must outlive it.
   bool keep_model = false;
+  // From this size on, the input's text rules and suppression comments (which need no model)
+  // are read on a second thread while the model is built, on machines with more than one core.
+  // The findings are the same either way; tests move the threshold to compare.
+  std::size_t text_rules_thread_bytes = std::size_t{4} << 20;
 };
 
 // The findings of one file of an analysis.

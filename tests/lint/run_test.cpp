@@ -8,7 +8,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
+#include "lint/disk_file_source.hpp"
 #include "lint/inputs.hpp"
 #include "lint/machine_report.hpp"
 #include "tests/lint/lint_fixture.hpp"
@@ -55,6 +57,66 @@ TEST(Engine, IncludeSearchPath) {
       missing.result.files[0].diagnostics[0].message.find("(also searched 1 include directory)"),
       std::string::npos)
       << missing.result.files[0].diagnostics[0].message;
+}
+
+// A large input's text rules and suppression comments are read on a second thread while the model
+// is built. What it finds must be what the same analysis finds on one thread: for a scene that
+// exercises every text rule and suppression form (with an include, whose rules stay inline), and
+// for every corpus scene.
+TEST(Engine, TextRulesOnASecondThreadFindTheSame) {
+  const auto both = [](model::FileSource& files, const std::string& path, const std::string& text,
+                       const Config& config) {
+    LintOptions o;
+    o.config = &config;
+    o.main_key = path;
+    o.text_rules_thread_bytes = SIZE_MAX;
+    LintResult inline_result = lint_text(path, text, files, o);
+    o.text_rules_thread_bytes = 0;
+    LintResult threaded = lint_text(path, text, files, o);
+    ASSERT_EQ(threaded.files.size(), inline_result.files.size()) << path;
+    for (std::size_t i = 0; i < threaded.files.size(); ++i) {
+      FileFindings& a = inline_result.files[i];
+      FileFindings& b = threaded.files[i];
+      finish_suppressions(a);
+      finish_suppressions(b);
+      EXPECT_EQ(b.key, a.key);
+      EXPECT_TRUE(b.diagnostics == a.diagnostics) << path << " file " << i;
+      ASSERT_EQ(b.suppressions.entries.size(), a.suppressions.entries.size()) << path;
+      for (std::size_t k = 0; k < a.suppressions.entries.size(); ++k)
+        EXPECT_EQ(b.suppressions.entries[k].used, a.suppressions.entries[k].used) << path;
+    }
+  };
+  model::MemoryFileSource files;
+  files.add("/project/part.mgf", "v a =  \r\n\tp 0 0 0\nsph a 1 \n");
+  const std::string scene =
+      "# mgflint: disable-next-line MGF102\n"
+      "Sph a 1\t\r\n"
+      "i part.mgf\n"
+      "# mgflint: disable MGF503\n"
+      "v b =   \n"
+      "\tp 1 0 0\r\n"
+      "# mgflint: enable MGF503\n"
+      "# mgflint: disable-next-line MGF999 unused-variable\n"
+      "#mgflint: disable MGF101\n"
+      "sph b 2  \r\n"
+      "# mgflint: disable-next-line MGF101\n"
+      "c\n";
+  both(files, "/project/m.mgf", scene, default_config("/project"));
+  both(files, "/project/m.mgf", scene, test::config_from(R"({"line-ends": "lf"})"));
+  both(files, "/project/m.mgf", scene, test::config_from(R"({"line-ends": "crlf"})"));
+
+  const fs::path corpus = MGF_CORPUS_DIR;
+  if (!fs::exists(corpus / "MANIFEST.json")) GTEST_SKIP() << "corpus not found at " << corpus;
+  DiskFileSource disk;
+  std::size_t scenes = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(corpus)) {
+    if (entry.path().extension() != ".mgf") continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    both(disk, entry.path().string(), text, default_config(entry.path().parent_path().string()));
+    ++scenes;
+  }
+  EXPECT_GT(scenes, 150u);
 }
 
 class RunTest : public ::testing::Test {
