@@ -195,6 +195,9 @@ class Interpreter {
     advise_huge_pages(m_.vertices);
     advise_huge_pages(bind_epoch_);
     advise_huge_pages(value_epoch_[index_of(NameKind::Vertex)]);
+    // Vertex names: converter output defines one per ~120 bytes. Sized for that, the table of a
+    // large mesh never re-places its entries while it fills (more names still grow it).
+    tables_[index_of(NameKind::Vertex)].reserve(bytes / 128);
   }
 
  private:

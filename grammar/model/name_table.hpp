@@ -75,6 +75,14 @@ class NameTable {
     ++count_;
   }
 
+  // Makes room for `names` entries without growing: every growth re-places all entries so far,
+  // a cache miss each once the table outgrows the caches. Only grows the table.
+  void reserve(std::size_t names) {
+    std::size_t size = 64;
+    while (size < names * 2) size *= 2;
+    if (size > slots_.size()) resize(size);
+  }
+
   std::size_t size() const { return count_; }
   std::size_t memory_bytes() const { return slots_.capacity() * sizeof(Slot); }
 
@@ -92,9 +100,9 @@ class NameTable {
       }
   }
 
-  void grow() {
+  void grow() { resize(slots_.empty() ? 64 : slots_.size() * 2); }
+  void resize(std::size_t size) {
     std::vector<Slot> old = std::move(slots_);
-    const std::size_t size = old.empty() ? 64 : old.size() * 2;
     slots_.reserve(size);
     advise_huge_pages(slots_);
     slots_.assign(size, Slot{});
