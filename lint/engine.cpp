@@ -6,6 +6,7 @@
 #include <exception>
 #include <iterator>
 #include <optional>
+#include <system_error>
 #include <thread>
 
 #include "grammar/model/model.hpp"
@@ -89,13 +90,17 @@ LintResult lint_text(const std::string& path, std::string_view text, model::File
   {
     std::jthread side;
     if (text.size() >= options.text_rules_thread_bytes && std::thread::hardware_concurrency() > 1)
-      side = std::jthread([&] {
-        try {
-          main_text = text_findings(text, main_settings.line_ends);
-        } catch (...) {
-          main_text_failure = std::current_exception();
-        }
-      });
+      try {
+        side = std::jthread([&] {
+          try {
+            main_text = text_findings(text, main_settings.line_ends);
+          } catch (...) {
+            main_text_failure = std::current_exception();
+          }
+        });
+      } catch (const std::system_error&) {
+        // No thread to be had: the text rules run inline below, as for a small file.
+      }
     m = model::analyze(path, text, files, mo);
   }  // joined here, and when the analysis throws
   if (main_text_failure) std::rethrow_exception(main_text_failure);

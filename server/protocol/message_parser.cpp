@@ -84,16 +84,18 @@ std::size_t plain_run(const unsigned char* p, std::size_t n) {
   return i;
 }
 
-// Decodes the content [p, end) of a string literal to `o`, which may be `p` itself (decoding in
-// place: the decoded text is never longer, so writing never overtakes reading). Returns the end
+// Decodes the content [p, end) of a string literal to `o`, which may lie in the same buffer at
+// or before `p` (decoding in place: the decoded text is never longer than what it is read from,
+// so writing never overtakes reading). Returns the end
 // of the output, or null when anything in it is not plainly valid (the caller then falls back to
 // nlohmann, which reports the error). With Write false it only validates and writes nothing;
 // `o` must still point where the output would go, since it is advanced as if writing.
 //
 // With FindClose (validation only) the content's end is not known yet: [p, end) runs to the end of
 // the body, an unescaped quote ends the content and is stored in `*close`, and reaching `end`
-// without one is a failure. `*lookalike` is set when the content holds our placeholder's text
-// (which would confuse the substitution: the caller then takes the slow path).
+// without one is a failure. `*lookalike` is set when the content holds a NUL, as our
+// placeholders do (one in the message could confuse the substitution: the caller then takes the
+// slow path; real messages never carry NULs).
 template <bool Write, bool FindClose = false>
 char* decode_into(const char* p, const char* end, char* o, const char** close = nullptr,
                   bool* lookalike = nullptr) {
@@ -160,15 +162,13 @@ char* decode_into(const char* p, const char* end, char* o, const char** close = 
         put('\t');
         break;
       case 'u': {
-        if constexpr (FindClose) {
-          const auto* backslash = reinterpret_cast<const char*>(u - 2);
-          if (static_cast<std::size_t>(end - backslash) >= kPlaceholder.size() &&
-              std::string_view(backslash, kPlaceholder.size()) == kPlaceholder)
-            *lookalike = true;
-        }
         unsigned cp;
         if (!read_hex4(reinterpret_cast<const char*>(u), end, cp)) return nullptr;
         u += 4;
+        // A NUL is what our placeholders begin with, and JSON can only write one as an escape
+        // (in any spelling: \u0000, \u0000 followed by escaped letters, ...).
+        if constexpr (FindClose)
+          if (cp == 0) *lookalike = true;
         if (cp >= 0xd800 && cp <= 0xdbff) {
           unsigned low;
           if (uend - u < 6 || u[0] != '\\' || u[1] != 'u' ||

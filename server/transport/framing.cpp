@@ -12,7 +12,7 @@ namespace {
 
 constexpr std::size_t kChunk = 64 * 1024;
 // Bodies from this size on are read straight into their own buffer, not through buffer_: each
-// byte is then copied once, from the kernel (a 100 MB didOpen was copied twice more).
+// byte is then copied from the kernel once (a 100 MB didOpen was copied twice more).
 constexpr std::size_t kDirectBodyBytes = 1 << 20;
 
 bool iequals(std::string_view a, std::string_view b) {
@@ -180,9 +180,12 @@ Frame MessageReader::next() {
 
 bool MessageReader::read_large_body(std::size_t length, std::string& body) {
   // Room for a document to grow by editing without a copy: a large body is nearly always a
-  // didOpen whose text is decoded in place and becomes the document's buffer, which wants
-  // 1/64 of head room (Document::capacity_for). Huge pages: the body is touched once, in order.
-  body.reserve(length + length / 32);
+  // didOpen whose text is decoded in place and becomes the document's buffer, which wants 1/64
+  // of head room and 256 bytes (Document::capacity_for); the text is never longer than the body.
+  // Huge pages: on a virtual machine each fresh 4 KiB page is a fault that costs more than
+  // filling it. (The resize below zero-fills the buffer before the reads overwrite it: a
+  // std::string cannot grow uninitialised; the pages are faulted in either way.)
+  body.reserve(length + length / 64 + 256);
   model::advise_huge_pages(body.data(), body.capacity());
   const std::size_t buffered = std::min(length, buffer_.size() - pos_);
   body.append(buffer_, pos_, buffered);

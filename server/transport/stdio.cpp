@@ -15,12 +15,14 @@ constexpr int kPipeBytes = 1 << 20;
 }  // namespace
 
 ReadFunction stdin_reader() {
-#if defined(F_SETPIPE_SZ)
-  // A pipe holds 64 KiB by default: a 100 MB didOpen then takes some 1,600 round trips between
-  // the client's writes and our reads. A larger pipe takes it in a sixteenth of them. Only a
-  // hint: where it is refused (not a pipe, a lower limit) nothing changes.
+#if defined(F_SETPIPE_SZ) && defined(F_GETPIPE_SZ)
+  // A pipe holds 64 KiB by default: a 100 MB didOpen then passes in some 1,600 pipefuls, each a
+  // round trip between the client's writes and our reads; a 1 MiB pipe needs a sixteenth of them
+  // (the benchmark's client writes through a pipe; editors may hand us a socket, left alone).
+  // Only ever grown, and only a hint: where it is refused nothing changes.
   struct stat st {};
-  if (::fstat(STDIN_FILENO, &st) == 0 && S_ISFIFO(st.st_mode))
+  if (::fstat(STDIN_FILENO, &st) == 0 && S_ISFIFO(st.st_mode) &&
+      ::fcntl(STDIN_FILENO, F_GETPIPE_SZ) < kPipeBytes)
     ::fcntl(STDIN_FILENO, F_SETPIPE_SZ, kPipeBytes);
 #endif
   return [](char* buffer, std::size_t size) -> std::size_t {

@@ -144,6 +144,8 @@ TEST(Framing, LargeBodiesUnderAnySplit) {
     EXPECT_EQ(frames[6].status, FrameStatus::EndOfInput);
     EXPECT_GE(frames[1].body.capacity(), big.size() + big.size() / 64 + 256)
         << "a document made of the body edits without copying it first";
+    EXPECT_LE(frames[1].body.capacity(), big.size() + big.size() / 32)
+        << "the head room is what a document asks for, not more";
   }
   // The whole input in one read, then ended inside a large body.
   const std::string cut = frame_message(big).substr(0, 2u << 20);

@@ -117,20 +117,38 @@ TEST(MessageParser, RandomDocumentsRoundTrip) {
 }
 
 // The scan that finds a literal's end also validates it eight bytes at a time: every byte that
-// ends a plain run (quote, backslash, control, non-ASCII, and their neighbours 0x20 and 0x7F)
-// at every position within a word, in short and long literals.
+// ends a plain run (quote, backslash, control, non-ASCII) and its plain neighbours (0x20, 0x7F)
+// at every position within a word, in short literals and in the long one of a long body. A
+// valid body must take the fast path (a plain byte taken for a special one would fall back to
+// nlohmann, unseen by the comparison alone).
 TEST(MessageParser, SpecialBytesAtEveryAlignment) {
-  const std::string specials[] = {"\\\"", "\\\\", "\\n",  "\\u00e9", "\xc3\xa9", " ",  "\x7f",
-                                  "\x1f", "\t",   "\xff", "\xc3",    "\\x",      "\"", "\\ud800"};
-  for (const std::string& special : specials)
-    for (std::size_t at = 0; at < 24; ++at)
-      for (const std::size_t length : {std::size_t{30}, kLongStringBytes + 50}) {
-        std::string content(length, 'a');
-        content.insert(at, special);
-        content.insert(content.size() - at, special);
-        const std::string body = "{\"k\":\"" + content + "\",\"n\":[1,\"b\"]}";
+  struct Special {
+    std::string text;
+    bool valid;
+  };
+  const Special specials[] = {
+      {"\\\"", true},     {"\\\\", true},  {"\\n", true},  {"\\u00e9", true},
+      {"\xc3\xa9", true}, {" ", true},     {"\x7f", true}, {"~", true},
+      {"!", true},        {"\x1f", false}, {"\t", false},  {"\xff", false},
+      {"\xc3", false},    {"\\x", false},  {"\"", false},  {"\\ud800", false}};
+  const std::string filler = long_text(kLongStringBytes + 10, "abc ");
+  for (const Special& special : specials)
+    for (std::size_t at = 0; at < 24; ++at) {
+      std::string content(kLongStringBytes + 50, 'a');
+      content.insert(at, special.text);
+      content.insert(content.size() - at, special.text);
+      const std::string short_content = std::string(at, 'b') + special.text + std::string(9, 'c');
+      for (const std::string& body : {"{\"k\":\"" + content + "\",\"n\":[1,\"b\"]}",
+                                      "{\"s\":\"" + short_content + "\",\"t\":\"" + filler + "\"}",
+                                      "{\"" + short_content + "\":1,\"t\":\"" + filler + "\"}"}) {
+        const std::size_t before = parse_message_fast_paths();
         expect_same(body);
+        if (special.valid) {
+          EXPECT_EQ(parse_message_fast_paths(), before + 1)
+              << "fast path for " << special.text << " at " << at;
+        }
       }
+    }
 }
 
 // The placeholder's text in a message must not be mistaken for one of ours, in a short string,
@@ -144,6 +162,10 @@ TEST(MessageParser, PlaceholderLookalikes) {
            "{\"" + lookalike + "\":\"" + filler + "\"}",
            "{\"a\":\"\\" + lookalike + "\",\"t\":\"" + filler + "\"}",
            "{\"t\":\"" + filler + "\",\"u\":\"" + filler + "\",\"a\":\"" + lookalike + "1\"}",
+           // A duplicate key drops one of our placeholders and keeps a lookalike spelled
+           // otherwise: the counts would agree, and only the NUL gives it away.
+           "{\"a\":\"" + filler + "\",\"a\":\"\\u0000\\u006dgfls-long-string-0\"}",
+           "{\"a\":\"" + filler + "\",\"a\":\"\\u0000mgfls-long-string-0\"}",
        }) {
     expect_same(body);
     const Json j = parse_message(body);
