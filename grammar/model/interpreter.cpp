@@ -195,9 +195,6 @@ class Interpreter {
     advise_huge_pages(m_.vertices);
     advise_huge_pages(bind_epoch_);
     advise_huge_pages(value_epoch_[index_of(NameKind::Vertex)]);
-    // Vertex names: converter output defines one per ~120 bytes. Sized for that, the table of a
-    // large mesh never re-places its entries while it fills (more names still grow it).
-    tables_[index_of(NameKind::Vertex)].reserve(bytes / 128);
   }
 
  private:
@@ -707,6 +704,18 @@ class Interpreter {
     return s == kNone ? kNone : m_.symbols[s].latest;
   }
 
+  // A name table about to grow, a mebibyte or more into the main file: sized at once for the
+  // names the rest of the file will bring at the rate seen so far (and a tenth more), instead of
+  // doubling again and again. Each growth re-places every name so far, a cache miss each once
+  // the table outgrows the caches; a unique-name mesh would pay that a few times over. A file
+  // whose names recur (the table stops growing) or that has few never gets here.
+  void grow_for_the_rest(NameTable& t) const {
+    if (!reading_main_ || frames_.size() != 1 || main_position_ < (1u << 20)) return;
+    const std::uint64_t size = m_.files[frames_.back().file].text.size();
+    const std::uint64_t expected = t.size() * size / main_position_ * 11 / 10;
+    t.reserve(static_cast<std::size_t>(std::max<std::uint64_t>(expected, t.size() + 1)));
+  }
+
   std::uint32_t new_version(NameKind k, std::string_view name, Site at, std::uint32_t value,
                             bool unknown) {
     const std::uint64_t h = hash_of(name);
@@ -715,6 +724,7 @@ class Interpreter {
       s = static_cast<std::uint32_t>(m_.symbols.size());
       m_.symbols.push_back({name, kNone, kNone});
       bind_epoch_.push_back(0);
+      if (table(k).full()) grow_for_the_rest(table(k));
       table(k).insert(h, s);
       last_ = {name, h, k, s};
     }

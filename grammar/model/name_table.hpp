@@ -75,6 +75,9 @@ class NameTable {
     ++count_;
   }
 
+  // Whether the next insert grows the table (it holds at most one name per two slots).
+  bool full() const { return (count_ + 1) * 2 > slots_.size(); }
+
   // Makes room for `names` entries without growing: every growth re-places all entries so far,
   // a cache miss each once the table outgrows the caches. Only grows the table.
   void reserve(std::size_t names) {

@@ -75,8 +75,11 @@ TEST(NameTable, AReservationIsFilledWithoutGrowing) {
     EXPECT_EQ(t.table.memory_bytes(), reserved) << n;
     // The table holds up to one name per two slots: filled to that, it has not grown yet.
     const std::size_t capacity = reserved / 8 / 2;
-    for (std::size_t i = n; i < capacity; ++i)
+    for (std::size_t i = n; i < capacity; ++i) {
+      EXPECT_FALSE(t.table.full()) << i;
       t.add("n" + std::to_string(i), hash_name("n" + std::to_string(i)));
+    }
+    EXPECT_TRUE(t.table.full());
     EXPECT_EQ(t.table.memory_bytes(), reserved) << n;
     t.add("one more", hash_name("one more"));
     EXPECT_GT(t.table.memory_bytes(), reserved) << "more names than reserved still grow it";
