@@ -6,6 +6,7 @@
 // the keys (which would be a cache miss per name).
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -81,8 +82,7 @@ class NameTable {
   // Makes room for `names` entries without growing: every growth re-places all entries so far,
   // a cache miss each once the table outgrows the caches. Only grows the table.
   void reserve(std::size_t names) {
-    std::size_t size = 64;
-    while (size < names * 2) size *= 2;
+    const std::size_t size = std::bit_ceil(std::max<std::size_t>(64, names * 2));
     if (size > slots_.size()) resize(size);
   }
 

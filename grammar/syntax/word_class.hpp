@@ -15,6 +15,7 @@
 #include <cstring>
 #include <string_view>
 
+#include "grammar/swar.hpp"
 #include "grammar/syntax/lexical.hpp"
 
 namespace mgf::syntax::detail {
@@ -40,29 +41,14 @@ constexpr bool is_letter(unsigned char c) {
 }
 
 // Bit 7 of each byte of the result is set for bytes of `x` that are not clean (below 0x21, DEL, or
-// above 0x7E). Only the lowest set bit is exact (borrows may mark bytes above it), which is all a
-// search for the first such byte needs.
+// above 0x7E). Only the lowest set bit is exact, which is all a search for the first one needs.
 constexpr std::uint64_t unclean_bytes(std::uint64_t x) {
-  constexpr std::uint64_t ones = 0x0101010101010101ull, high = 0x8080808080808080ull;
-  const std::uint64_t below = (x - ones * 0x21) & ~x & high;
-  const std::uint64_t del_x = x ^ (ones * 0x7f);
-  const std::uint64_t del = (del_x - ones) & ~del_x & high;
-  return below | del | (x & high);
+  return swar::below(x, 0x21) | swar::equal(x, 0x7f) | (x & swar::kHigh);
 }
 
-// Offset of the first unclean byte in p[0..n), or n. Reads in eight-byte steps while at least
-// eight bytes remain, then byte by byte.
+// Offset of the first unclean byte in p[0..n), or n.
 inline std::size_t clean_prefix(const unsigned char* p, std::size_t n) {
-  std::size_t i = 0;
-  if constexpr (std::endian::native == std::endian::little) {
-    for (; i + 8 <= n; i += 8) {
-      std::uint64_t x;
-      std::memcpy(&x, p + i, 8);
-      if (const std::uint64_t m = unclean_bytes(x)) return i + (std::countr_zero(m) >> 3);
-    }
-  }
-  while (i < n && is_clean(p[i])) ++i;
-  return i;
+  return swar::find_first(p, n, unclean_bytes, [](unsigned char c) { return !is_clean(c); });
 }
 
 struct Classified {

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "grammar/model/huge_pages.hpp"
+#include "grammar/swar.hpp"
 
 namespace mgf::lsp {
 namespace {
@@ -26,16 +27,10 @@ void scan_starts(std::string_view text, std::size_t from, std::size_t to,
     if constexpr (std::endian::native == std::endian::little) {
       // Eight bytes at a time, every LF of a word in turn (lines are short: a memchr per line
       // costs more in calls than the search).
-      constexpr std::uint64_t ones = 0x0101010101010101ull, high = 0x8080808080808080ull;
-      for (; i + 8 <= to; i += 8) {
-        std::uint64_t x;
-        std::memcpy(&x, data + i, 8);
-        x ^= ones * '\n';
-        // Exact, not only the lowest: (b & 0x7F) + 0x7F carries into bit 7 for every nonzero b.
-        std::uint64_t m = ~(((x & ~high) + ~high) | x) & high;
-        for (; m; m &= m - 1)
+      const auto* bytes = reinterpret_cast<const unsigned char*>(data);
+      for (; i + 8 <= to; i += 8)
+        for (std::uint64_t m = swar::equal_exact(swar::load(bytes + i), '\n'); m; m &= m - 1)
           out.push_back(static_cast<std::uint32_t>(i + (std::countr_zero(m) >> 3) + 1));
-      }
     }
     for (; i < to; ++i)
       if (data[i] == '\n') out.push_back(static_cast<std::uint32_t>(i + 1));

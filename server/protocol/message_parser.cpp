@@ -1,7 +1,6 @@
 #include "server/protocol/message_parser.hpp"
 
 #include <atomic>
-#include <bit>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
@@ -9,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "grammar/swar.hpp"
 #include "grammar/utf8.hpp"
 
 namespace mgf::lsp {
@@ -58,30 +58,17 @@ char* put_utf8(char* o, unsigned cp) {
   return o;
 }
 
-// Eight bytes at a time (a long string literal is a document's text: 100 MB of it must not be
-// looked at byte by byte). Bit 7 of each byte of the result is set for the bytes of `x` that end
-// a plain run: a quote, a backslash, below 0x20 or above 0x7F. Only the lowest set bit is exact
-// (borrows may mark bytes above it), which is all a search for the first one needs.
-constexpr std::uint64_t special_bytes(std::uint64_t x) {
-  constexpr std::uint64_t ones = 0x0101010101010101ull, high = 0x8080808080808080ull;
-  const std::uint64_t quote = x ^ (ones * '"'), backslash = x ^ (ones * '\\');
-  const std::uint64_t m =
-      ((quote - ones) & ~quote) | ((backslash - ones) & ~backslash) | ((x - ones * 0x20) & ~x) | x;
-  return m & high;
-}
-
-// The length of the plain run (no special_bytes) at p[0..n).
+// The length of the plain run at p[0..n): the bytes before the first quote, backslash, control
+// (below 0x20) or non-ASCII byte. Eight bytes at a time: a long string literal is a document's
+// text, and 100 MB of it must not be looked at byte by byte.
 std::size_t plain_run(const unsigned char* p, std::size_t n) {
-  std::size_t i = 0;
-  if constexpr (std::endian::native == std::endian::little) {
-    for (; i + 8 <= n; i += 8) {
-      std::uint64_t x;
-      std::memcpy(&x, p + i, 8);
-      if (const std::uint64_t m = special_bytes(x)) return i + (std::countr_zero(m) >> 3);
-    }
-  }
-  while (i < n && p[i] >= 0x20 && p[i] < 0x80 && p[i] != '"' && p[i] != '\\') ++i;
-  return i;
+  return swar::find_first(
+      p, n,
+      [](std::uint64_t x) {
+        return swar::equal(x, '"') | swar::equal(x, '\\') | swar::below(x, 0x20) |
+               (x & swar::kHigh);
+      },
+      [](unsigned char c) { return c < 0x20 || c >= 0x80 || c == '"' || c == '\\'; });
 }
 
 // Decodes the content [p, end) of a string literal to `o`, which may lie in the same buffer at
