@@ -4,21 +4,44 @@
 // briefly holds the old and the new copy: measured on a 1M-line mesh, the references alone
 // took 58.7 MB for 31 MB of records and peaked at 88 MB. Chunks never move and never sit more
 // than one chunk's worth unused; the first chunk grows like a vector, so small files stay small.
+// The later chunks are one huge page each (HugeBlock), faulted in 2 MiB at a time: as 4 KiB
+// pages from malloc, the 100 MB mesh's 17 MB of references cost 4,300 page faults, a sixteenth
+// of the server's first analysis on a virtual machine where a fault costs ~14 us.
 // Elements are addressed by index as in a vector. Once the first chunk is full nothing moves
-// again: pointers to elements stay valid as the sequence grows.
+// again: pointers to elements stay valid as the sequence grows. Elements must be trivially
+// copyable and destructible (records, not owners).
 #pragma once
 
 #include <cstddef>
 #include <iterator>
-#include <memory>
+#include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
+
+#include "grammar/model/huge_pages.hpp"
 
 namespace mgf::model {
 
-template <typename T, unsigned ChunkBits = 15>
+template <typename T, std::size_t ChunkBytes = kHugePageBytes>
 class ChunkedVector {
+  static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>);
+
  public:
-  static constexpr std::size_t kChunk = std::size_t{1} << ChunkBits;
+  static constexpr std::size_t kChunk = ChunkBytes / sizeof(T);  // elements per chunk
+  static_assert(kChunk > 0);
+
+  ChunkedVector() = default;
+  ChunkedVector(const ChunkedVector& o) {
+    for (const T& x : o) push_back(x);
+  }
+  ChunkedVector& operator=(const ChunkedVector& o) {
+    if (this != &o) *this = ChunkedVector(o);
+    return *this;
+  }
+  // A moved vector keeps its buffer, so the chunk addresses stay right.
+  ChunkedVector(ChunkedVector&&) noexcept = default;
+  ChunkedVector& operator=(ChunkedVector&&) noexcept = default;
 
   class const_iterator {
    public:
@@ -61,21 +84,34 @@ class ChunkedVector {
   bool empty() const { return size_ == 0; }
 
   // Index must be below size() (unchecked, as a vector's operator[]).
-  const T& operator[](std::size_t i) const { return chunks_[i >> ChunkBits][i & (kChunk - 1)]; }
-  T& operator[](std::size_t i) { return chunks_[i >> ChunkBits][i & (kChunk - 1)]; }
+  const T& operator[](std::size_t i) const { return bases_[i / kChunk][i % kChunk]; }
+  T& operator[](std::size_t i) { return bases_[i / kChunk][i % kChunk]; }
   const T& back() const { return (*this)[size_ - 1]; }
 
   void push_back(const T& value) {
-    if (chunks_.empty() || chunks_.back().size() == kChunk) {
-      chunks_.emplace_back();
-      if (chunks_.size() > 1) chunks_.back().reserve(kChunk);
+    if (size_ < kChunk) {
+      // The first chunk's vector is never given more room than a chunk.
+      if (first_.size() == first_.capacity() && first_.capacity() * 2 > kChunk)
+        first_.reserve(kChunk);
+      first_.push_back(value);
+      if (bases_.empty()) bases_.push_back(nullptr);
+      bases_[0] = first_.data();
+    } else {
+      const std::size_t offset = size_ % kChunk;
+      if (offset == 0) {
+        bases_.reserve(bases_.size() + 1);  // nothing below can fail once the block is had
+        blocks_.emplace_back(ChunkBytes);
+        bases_.push_back(static_cast<T*>(blocks_.back().data()));
+      }
+      ::new (static_cast<void*>(bases_.back() + offset)) T(value);
     }
-    chunks_.back().push_back(value);
     ++size_;
   }
 
   void clear() {
-    chunks_.clear();
+    first_.clear();
+    blocks_.clear();
+    bases_.clear();
     size_ = 0;
   }
 
@@ -84,13 +120,14 @@ class ChunkedVector {
 
   // Bytes held, including the unused end of the last chunk.
   std::size_t memory_bytes() const {
-    std::size_t bytes = chunks_.capacity() * sizeof(std::vector<T>);
-    for (const auto& c : chunks_) bytes += c.capacity() * sizeof(T);
-    return bytes;
+    return first_.capacity() * sizeof(T) + blocks_.size() * ChunkBytes +
+           blocks_.capacity() * sizeof(HugeBlock) + bases_.capacity() * sizeof(T*);
   }
 
  private:
-  std::vector<std::vector<T>> chunks_;
+  std::vector<T> first_;           // chunk 0
+  std::vector<HugeBlock> blocks_;  // chunks 1, 2, ...
+  std::vector<T*> bases_;          // where each chunk starts
   std::size_t size_ = 0;
 };
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "grammar/entities.hpp"
+#include "grammar/model/huge_pages.hpp"
 #include "grammar/rules.hpp"
 #include "grammar/syntax/line_check.hpp"
 #include "grammar/syntax/scanner.hpp"
@@ -1278,6 +1279,7 @@ std::shared_ptr<const WordIndex> index_of(const Snapshot& s) {
     index->transforms.push_back({*begin, t.closed.valid() ? t.closed.offset : UINT32_MAX});
   }
   index->folded.reserve(m.symbols.size());
+  model::advise_huge_pages(index->folded);  // 16 bytes a name: 14 MB for the 100 MB mesh
   for (const model::Symbol& sym : m.symbols)
     index->folded.emplace_back(name_hash(sym.name, true), name_hash(sym.name, false));
   std::sort(index->folded.begin(), index->folded.end());

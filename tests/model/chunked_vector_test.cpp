@@ -1,18 +1,20 @@
-// The chunked store behind Model::references: a vector's contract (order, indexing, iteration)
-// without a vector's growth (no copies, no more than one chunk unused, stable addresses).
+// The chunked store behind Model::references: a vector's contract (order, indexing, iteration,
+// copies) without a vector's growth (no copies, no more than one chunk unused, stable
+// addresses), and chunks of the default size that are whole huge pages.
 #include "grammar/model/chunked_vector.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <vector>
 
 namespace mgf::model {
 namespace {
 
-using Small = ChunkedVector<std::uint32_t, 4>;  // 16 per chunk, so boundaries are easy to reach
+using Small = ChunkedVector<std::uint32_t, 64>;  // 16 per chunk, so boundaries are easy to reach
 
 TEST(ChunkedVector, StartsEmpty) {
   const Small v;
@@ -68,8 +70,8 @@ TEST(ChunkedVector, HoldsAtMostOneChunkUnused) {
   const std::size_t used = v.size() * sizeof(std::uint32_t);
   const std::size_t chunk = Small::kChunk * sizeof(std::uint32_t);
   EXPECT_GE(v.memory_bytes(), used);
-  // Elements, one chunk's slack, and the small table of chunks.
-  EXPECT_LE(v.memory_bytes(), used + chunk + 16 * sizeof(std::vector<std::uint32_t>));
+  // Elements, one chunk's slack, and the small tables of chunks.
+  EXPECT_LE(v.memory_bytes(), used + chunk + 16 * (sizeof(HugeBlock) + sizeof(void*)));
 }
 
 TEST(ChunkedVector, ClearEmptiesIt) {
@@ -80,6 +82,47 @@ TEST(ChunkedVector, ClearEmptiesIt) {
   v.push_back(9);
   EXPECT_EQ(v[0], 9u);
   EXPECT_EQ(v.size(), 1u);
+}
+
+TEST(ChunkedVector, CopiesAreDeepAndMovesKeepTheElements) {
+  Small v;
+  for (std::uint32_t i = 0; i < 40; ++i) v.push_back(i);
+  Small copy = v;
+  v.push_back(40);
+  EXPECT_EQ(copy.size(), 40u);
+  EXPECT_EQ(copy[39], 39u);
+  const std::uint32_t* at = &v[20];
+  Small moved = std::move(v);
+  EXPECT_EQ(&moved[20], at);
+  EXPECT_EQ(moved.size(), 41u);
+  EXPECT_EQ(moved.back(), 40u);
+  copy = moved;
+  EXPECT_EQ(copy.size(), 41u);
+  EXPECT_EQ(std::vector<std::uint32_t>(copy.begin(), copy.end()),
+            std::vector<std::uint32_t>(moved.begin(), moved.end()));
+}
+
+// A record the size of Model::references' (20 bytes), so that a chunk does not divide evenly
+// into a power of two of them.
+struct Record {
+  std::uint32_t a, b, c, d, e;
+};
+
+// The default chunk is one huge page: the chunks after the first each start on a 2 MiB boundary
+// (where the kernel can back them with one huge page) and hold as many elements as fit.
+TEST(ChunkedVector, LaterChunksAreWholeAlignedHugePages) {
+  using Big = ChunkedVector<Record>;
+  static_assert(Big::kChunk == kHugePageBytes / sizeof(Record));
+  Big v;
+  const std::size_t n = Big::kChunk * 2 + 7;
+  for (std::uint32_t i = 0; i < n; ++i) v.push_back({i, i + 1, i + 2, i + 3, i + 4});
+  ASSERT_EQ(v.size(), n);
+  for (std::uint32_t i = 0; i < n; ++i) ASSERT_EQ(v[i].e, i + 4) << i;
+#if defined(__linux__)
+  for (const std::size_t start : {Big::kChunk, 2 * Big::kChunk})
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(&v[start]) % kHugePageBytes, 0u) << start;
+#endif
+  EXPECT_LE(v.memory_bytes(), (n + 2 * Big::kChunk) * sizeof(Record) + 4096);
 }
 
 }  // namespace
