@@ -25,6 +25,7 @@
 #include "grammar/model/queries.hpp"
 #include "grammar/numerics/work_counters.hpp"
 #include "grammar/quoted.hpp"
+#include "grammar/swar.hpp"
 #include "grammar/syntax/line_check.hpp"
 #include "grammar/syntax/scanner.hpp"
 #include "grammar/syntax/transform_words.hpp"
@@ -685,9 +686,12 @@ class Interpreter {
   void prefetch_vertex_definition(std::string_view text, std::uint32_t next) {
     constexpr std::size_t kLongestLine = 256, kLongestHint = 64;
     const std::size_t window = std::min(text.size() - next, kLongestLine);
-    const void* feed = std::memchr(text.data() + next, '\n', window);
-    if (!feed) return;
-    const std::size_t at = static_cast<const char*>(feed) - text.data() + 1;
+    const std::size_t feed = swar::find_first(
+        reinterpret_cast<const unsigned char*>(text.data()) + next, window,
+        [](std::uint64_t x) { return swar::equal(x, '\n'); },
+        [](unsigned char c) { return c == '\n'; });
+    if (feed == window) return;
+    const std::size_t at = next + feed + 1;
     if (text.size() - at < 4 || text[at] != 'v' || (text[at + 1] != ' ' && text[at + 1] != '\t'))
       return;
     std::size_t b = at + 2;
