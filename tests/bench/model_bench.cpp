@@ -2,11 +2,14 @@
 // `wc -l` on the same file in the same run: MB/s and peak memory. Each analysis runs in a forked
 // child so that its peak resident memory is its own; the child reports what the memory is:
 // anonymous (the model) or file-backed (the mapped input, which the page cache owns).
-//   usage: model_bench FILE... [--runs N]
+//   usage: model_bench FILE... [--runs N] [--references]
+// --references keeps every use, as the language server's analysis does (mgflint does not); the
+// targets are not applied then.
 // Exits non-zero when a target is missed: at least 450 MB/s, and model memory below the input.
+#include <fmt/format.h>
+#include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
-#include <spawn.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,8 +19,6 @@
 #include <fstream>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "grammar/model/model.hpp"
 #include "lint/disk_file_source.hpp"
@@ -58,7 +59,7 @@ struct Run {
 };
 
 // Analyses `path` in a child process; the child writes its figures into a pipe.
-Run analyse_in_child(const std::string& path) {
+Run analyse_in_child(const std::string& path, bool references) {
   int fds[2];
   if (pipe(fds) != 0) std::exit(2);
   const pid_t pid = fork();
@@ -70,12 +71,13 @@ Run analyse_in_child(const std::string& path) {
     const mgf::model::LoadedFile* f = disk.load(path, error);
     if (!f) _exit(3);
     mgf::model::Options o;
-    o.record_references = false;  // as mgflint runs it
+    o.record_references = references;  // off as mgflint runs it, on as the server does
     o.main_key = f->key;
     const mgf::model::Model m = mgf::model::analyze(path, f->text, disk, o);
     const double s = std::chrono::duration<double>(Clock::now() - t0).count();
-    const std::string out = fmt::format("{} {} {} {} {}", s, status_kb("VmHWM:"), status_kb("RssAnon:"),
-                                        status_kb("RssFile:"), m.stats.logical_lines);
+    const std::string out =
+        fmt::format("{} {} {} {} {}", s, status_kb("VmHWM:"), status_kb("RssAnon:"),
+                    status_kb("RssFile:"), m.stats.logical_lines);
     if (write(fds[1], out.data(), out.size()) < 0) _exit(4);
     _exit(0);
   }
@@ -86,8 +88,8 @@ Run analyse_in_child(const std::string& path) {
   int status = 0;
   waitpid(pid, &status, 0);
   Run r{};
-  if (n <= 0 || std::sscanf(buf, "%lf %ld %ld %ld %lu", &r.seconds, &r.peak_kb, &r.anon_kb, &r.file_kb,
-                            reinterpret_cast<unsigned long*>(&r.lines)) != 5) {
+  if (n <= 0 || std::sscanf(buf, "%lf %ld %ld %ld %lu", &r.seconds, &r.peak_kb, &r.anon_kb,
+                            &r.file_kb, reinterpret_cast<unsigned long*>(&r.lines)) != 5) {
     std::fprintf(stderr, "analysis of %s failed\n", path.c_str());
     std::exit(2);
   }
@@ -99,17 +101,23 @@ Run analyse_in_child(const std::string& path) {
 int main(int argc, char** argv) {
   std::vector<std::string> files;
   int runs = 5;
+  bool references = false;
   for (int i = 1; i < argc; ++i) {
-    if (std::string(argv[i]) == "--runs" && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
-    else files.emplace_back(argv[i]);
+    if (std::string(argv[i]) == "--runs" && i + 1 < argc)
+      runs = std::max(1, std::atoi(argv[++i]));
+    else if (std::string(argv[i]) == "--references")
+      references = true;
+    else
+      files.emplace_back(argv[i]);
   }
   if (files.empty()) {
-    std::fprintf(stderr, "usage: model_bench FILE... [--runs N]\n");
+    std::fprintf(stderr, "usage: model_bench FILE... [--runs N] [--references]\n");
     return 2;
   }
   bool speed_ok = true, memory_ok = true;
-  fmt::print("| input | MB | wc -l MB/s | analysis MB/s | ratio to wc | peak RSS MiB | model (anon) MiB | "
-             "mapped input MiB |\n|---|---|---|---|---|---|---|---|\n");
+  fmt::print(
+      "| input | MB | wc -l MB/s | analysis MB/s | ratio to wc | peak RSS MiB | model (anon) MiB | "
+      "mapped input MiB |\n|---|---|---|---|---|---|---|---|\n");
   for (const std::string& path : files) {
     std::ifstream in(path, std::ios::binary | std::ios::ate);
     const double mb = static_cast<double>(in.tellg()) / 1e6;
@@ -117,15 +125,22 @@ int main(int argc, char** argv) {
     Run best{1e300, 0, 0, 0, 0};
     for (int r = 0; r < runs; ++r) {  // alternating, so both see the same machine conditions
       best_wc = std::min(best_wc, time_wc(path));
-      const Run x = analyse_in_child(path);
+      const Run x = analyse_in_child(path, references);
       if (x.seconds < best.seconds) best = x;
     }
     const double rate = mb / best.seconds;
     const double anon_mib = static_cast<double>(best.anon_kb) / 1024.0;
-    fmt::print("| {} | {:.1f} | {:.0f} | {:.0f} | {:.3f} | {:.1f} | {:.1f} | {:.1f} |\n", path, mb, mb / best_wc,
-               rate, best_wc / best.seconds, static_cast<double>(best.peak_kb) / 1024.0, anon_mib, static_cast<double>(best.file_kb) / 1024.0);
+    fmt::print("| {} | {:.1f} | {:.0f} | {:.0f} | {:.3f} | {:.1f} | {:.1f} | {:.1f} |\n", path, mb,
+               mb / best_wc, rate, best_wc / best.seconds,
+               static_cast<double>(best.peak_kb) / 1024.0, anon_mib,
+               static_cast<double>(best.file_kb) / 1024.0);
     speed_ok &= rate >= 450;
     memory_ok &= anon_mib * 1.048576 < mb;
+  }
+  if (references) {
+    // The targets are for the analysis as mgflint runs it; this is the server's cost.
+    fmt::print("every use kept, as the language server runs it: the targets apply without it\n");
+    return 0;
   }
   fmt::print("target analysis >= 450 MB/s: {}; target model memory below the input size: {}\n",
              speed_ok ? "met" : "MISSED", memory_ok ? "met" : "MISSED");
