@@ -26,6 +26,7 @@ namespace mgf::model {
 template <typename T, std::size_t ChunkBytes = kHugePageBytes>
 class ChunkedVector {
   static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>);
+  static_assert(alignof(T) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__);  // HugeBlock's operator new
 
  public:
   static constexpr std::size_t kChunk = ChunkBytes / sizeof(T);  // elements per chunk
@@ -39,9 +40,24 @@ class ChunkedVector {
     if (this != &o) *this = ChunkedVector(o);
     return *this;
   }
-  // A moved vector keeps its buffer, so the chunk addresses stay right.
-  ChunkedVector(ChunkedVector&&) noexcept = default;
-  ChunkedVector& operator=(ChunkedVector&&) noexcept = default;
+  // A moved vector keeps its buffer, so the chunk addresses stay right; the source is left empty.
+  ChunkedVector(ChunkedVector&& o) noexcept
+      : first_(std::move(o.first_)),
+        blocks_(std::move(o.blocks_)),
+        bases_(std::move(o.bases_)),
+        size_(std::exchange(o.size_, 0)) {
+    o.clear();
+  }
+  ChunkedVector& operator=(ChunkedVector&& o) noexcept {
+    if (this != &o) {
+      first_ = std::move(o.first_);
+      blocks_ = std::move(o.blocks_);
+      bases_ = std::move(o.bases_);
+      size_ = std::exchange(o.size_, 0);
+      o.clear();
+    }
+    return *this;
+  }
 
   class const_iterator {
    public:
@@ -93,8 +109,8 @@ class ChunkedVector {
       // The first chunk's vector is never given more room than a chunk.
       if (first_.size() == first_.capacity() && first_.capacity() * 2 > kChunk)
         first_.reserve(kChunk);
+      if (bases_.empty()) bases_.push_back(nullptr);  // before the element: nothing after throws
       first_.push_back(value);
-      if (bases_.empty()) bases_.push_back(nullptr);
       bases_[0] = first_.data();
     } else {
       const std::size_t offset = size_ % kChunk;

@@ -680,26 +680,30 @@ class Interpreter {
   // NAME's lookup will begin. A definition of a new name probes a slot nobody has touched, a wait
   // for memory per vertex of a converter's mesh; issued two lines early (`v`, `p`, `n` make a
   // vertex), the load overlaps the work on those lines (measured on the 100 MB unique-name mesh:
-  // the fold 8% faster one line early, 12% two lines early). A wrong guess (a comment, a continued
-  // line) costs one needless load and changes nothing else; the search for the line is bounded,
-  // so a file without line feeds costs nothing more.
+  // the fold 8% faster one line early, 12% two lines early). A wrong guess (a comment, a
+  // continued line) costs one needless load and changes nothing else. Every step is bounded (the
+  // line end within 256 bytes, the blanks and the name within 64 more), so that no text, however
+  // its lines are made, costs more than a few words' reads per logical line.
   void prefetch_vertex_definition(std::string_view text, std::uint32_t next) {
     constexpr std::size_t kLongestLine = 256, kLongestHint = 64;
     const std::size_t window = std::min(text.size() - next, kLongestLine);
-    const std::size_t feed = swar::find_first(
+    // The line end as the scanner counts them: LF, CR LF, or a lone CR.
+    const std::size_t end = swar::find_first(
         reinterpret_cast<const unsigned char*>(text.data()) + next, window,
-        [](std::uint64_t x) { return swar::equal(x, '\n'); },
-        [](unsigned char c) { return c == '\n'; });
-    if (feed == window) return;
-    const std::size_t at = next + feed + 1;
+        [](std::uint64_t x) { return swar::equal(x, '\n') | swar::equal(x, '\r'); },
+        [](unsigned char c) { return c == '\n' || c == '\r'; });
+    if (end == window) return;
+    std::size_t at = next + end + 1;
+    if (text[at - 1] == '\r' && at < text.size() && text[at] == '\n') ++at;
     if (text.size() - at < 4 || text[at] != 'v' || (text[at + 1] != ' ' && text[at + 1] != '\t'))
       return;
+    const std::size_t limit = std::min(text.size(), at + 2 + kLongestHint);
     std::size_t b = at + 2;
-    while (b < text.size() && (text[b] == ' ' || text[b] == '\t')) ++b;
-    const std::size_t limit = std::min(text.size(), b + kLongestHint);
+    while (b < limit && (text[b] == ' ' || text[b] == '\t')) ++b;
+    const std::size_t word_limit = std::min(text.size(), b + kLongestHint);
     std::size_t e = b;
     const auto in_word = [](char c) { return static_cast<unsigned char>(c) > ' '; };
-    while (e < limit && in_word(text[e])) ++e;
+    while (e < word_limit && in_word(text[e])) ++e;
     if (e > b) table(NameKind::Vertex).prefetch(hash_name(text.substr(b, e - b)));
   }
 

@@ -1,6 +1,7 @@
 #include "server/documents/document.hpp"
 
 #include <algorithm>
+#include <system_error>
 #include <utility>
 
 #include "grammar/model/huge_pages.hpp"
@@ -19,13 +20,46 @@ ClientPosition to_client(std::string_view text, const LineTable& lines, const Po
 
 }  // namespace
 
-Document::Document(std::string uri, std::string language_id, std::int64_t version, std::string text)
+struct Document::PendingLines {
+  LineTable table;
+  std::jthread builder;  // declared last: joined before the table goes
+};
+
+Document::Document(std::string uri, std::string language_id, std::int64_t version, std::string text,
+                   std::size_t lines_thread_bytes)
     : uri_(std::move(uri)),
       language_id_(std::move(language_id)),
       version_(version),
-      text_(std::make_shared<std::string>(std::move(text))),
-      lines_(*text_) {
+      text_(std::make_shared<std::string>(std::move(text))) {
+  // First, so that the buffer the builder reads never moves.
   text_->reserve(capacity_for(text_->size()));
+  if (text_->size() >= lines_thread_bytes && std::thread::hardware_concurrency() > 1) {
+    try {
+      auto pending = std::make_unique<PendingLines>();
+      pending->builder = std::jthread(
+          [table = &pending->table, text = std::string_view(*text_)] { table->rebuild(text); });
+      pending_ = std::move(pending);
+      return;
+    } catch (const std::system_error&) {
+      // No thread to be had: built here, as for a small text.
+    }
+  }
+  lines_.rebuild(*text_);
+}
+
+Document::~Document() {
+  pending_.reset();  // the build reads the text, which goes next
+}
+Document::Document(Document&&) noexcept = default;
+Document& Document::operator=(Document&&) noexcept = default;
+
+LineTable& Document::table() const {
+  if (pending_) {
+    pending_->builder.join();
+    lines_ = std::move(pending_->table);
+    pending_.reset();
+  }
+  return lines_;
 }
 
 std::size_t Document::capacity_for(std::size_t size) {
@@ -35,11 +69,12 @@ std::size_t Document::capacity_for(std::size_t size) {
 }
 
 bool Document::apply_change(TextDocumentContentChangeEvent change, PositionEncoding encoding) {
+  table();  // a pending build reads the text about to change
   if (!change.range) {
     if (change.text.size() > kMaxDocumentBytes) return false;
     const std::size_t old_size = text_->size();
     text_ = std::make_shared<std::string>(std::move(change.text));
-    lines_.rebuild(*text_);
+    table().rebuild(*text_);
     if (tracking_)
       changed_ = analysis::TextChange{
           0, static_cast<std::uint32_t>(text_->size()),
@@ -74,7 +109,7 @@ bool Document::apply_change(TextDocumentContentChangeEvent change, PositionEncod
     text_ = std::move(next);
   }
   text_->replace(begin, end - begin, change.text);
-  lines_.apply_edit(*text_, begin, end, static_cast<std::uint32_t>(change.text.size()));
+  table().apply_edit(*text_, begin, end, static_cast<std::uint32_t>(change.text.size()));
   record_change(begin, end, change.text.size());
   return true;
 }
@@ -92,14 +127,14 @@ void Document::record_change(std::uint32_t begin, std::uint32_t end, std::size_t
     changed_->end = static_cast<std::uint32_t>(e + growth);
     changed_->growth += growth;
   }
-  changed_->line = lines_.line_of(changed_->begin);
+  changed_->line = table().line_of(changed_->begin);
 }
 
 std::size_t Document::memory_bytes() const {
   std::size_t spare = 0;
   for (const auto& s : spares_)
     if (s.use_count() == 1) spare += s->capacity();  // the others belong to snapshots too
-  return text_->capacity() + spare + lines_.memory_bytes();
+  return text_->capacity() + spare + table().memory_bytes();
 }
 
 std::shared_ptr<const std::string> Document::shared_text() const {
@@ -113,19 +148,19 @@ std::optional<analysis::TextChange> Document::changed_since_shared() const {
 }
 
 std::uint32_t Document::offset_of(ClientPosition p, PositionEncoding encoding) const {
-  if (p.line >= lines_.line_count()) return static_cast<std::uint32_t>(text_->size());
-  return lines_.line_start(p.line) +
-         to_byte_column(lines_.line_text(*text_, p.line), p.character, encoding);
+  if (p.line >= table().line_count()) return static_cast<std::uint32_t>(text_->size());
+  return table().line_start(p.line) +
+         to_byte_column(table().line_text(*text_, p.line), p.character, encoding);
 }
 
 Position Document::engine_position(ClientPosition p, PositionEncoding encoding) const {
   const std::uint32_t offset = offset_of(p, encoding);
-  const std::uint32_t line = lines_.line_of(offset);
-  return {line, offset - lines_.line_start(line), offset};
+  const std::uint32_t line = table().line_of(offset);
+  return {line, offset - table().line_start(line), offset};
 }
 
 ClientPosition Document::client_position(const Position& p, PositionEncoding encoding) const {
-  return to_client(*text_, lines_, p, encoding);
+  return to_client(*text_, table(), p, encoding);
 }
 
 ClientRange Document::client_range(const Range& r, PositionEncoding encoding) const {

@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "grammar/source_range.hpp"
@@ -27,9 +28,20 @@ namespace mgf::lsp {
 // Documents must stay below the engine's 4 GiB offset range; we refuse far earlier.
 inline constexpr std::size_t kMaxDocumentBytes = 1u << 30;
 
+// From this size on, an opened document's line table is built on a second thread (below).
+inline constexpr std::size_t kLinesOnAThreadBytes = std::size_t{4} << 20;
+
 class Document {
  public:
-  Document(std::string uri, std::string language_id, std::int64_t version, std::string text);
+  // A text of `lines_thread_bytes` or more has its line table built on a second thread, while
+  // the first analysis (which needs only the text) runs: on the 100 MB mesh that is 40 ms off
+  // the first diagnostics. Whatever reads or edits the table waits for it; nothing else does.
+  // Tests move the threshold to compare.
+  Document(std::string uri, std::string language_id, std::int64_t version, std::string text,
+           std::size_t lines_thread_bytes = kLinesOnAThreadBytes);
+  ~Document();
+  Document(Document&&) noexcept;
+  Document& operator=(Document&&) noexcept;
 
   const std::string& uri() const { return uri_; }
   const std::string& language_id() const { return language_id_; }
@@ -42,7 +54,7 @@ class Document {
   // What the edits since the last shared_text() changed: nullopt when nothing did (or the text
   // was never shared).
   std::optional<analysis::TextChange> changed_since_shared() const;
-  const LineTable& lines() const { return lines_; }
+  const LineTable& lines() const { return table(); }
 
   // Applies one content change. A change without a range replaces the whole text. Positions past
   // the end of a line or of the document are clamped, as the specification says. Takes the change
@@ -66,10 +78,17 @@ class Document {
   std::int64_t version_;
   static std::size_t capacity_for(std::size_t size);
   void record_change(std::uint32_t begin, std::uint32_t end, std::size_t inserted);
+  // The line table, once a build on the second thread (if any) has been joined.
+  LineTable& table() const;
+  // A build in progress: its thread, and the table it fills. It reads text_'s buffer, so it is
+  // joined before that buffer can change or go: declared before text_, so that a move assignment
+  // joins it first; the destructor joins it explicitly; apply_change waits for it.
+  struct PendingLines;
+  mutable std::unique_ptr<PendingLines> pending_;
   // Our own buffer, written only while nobody else holds it.
   std::shared_ptr<std::string> text_;
   std::vector<std::shared_ptr<std::string>> spares_;  // earlier buffers, for reuse (at most 2)
-  LineTable lines_;
+  mutable LineTable lines_;
   mutable bool tracking_ = false;
   mutable std::optional<analysis::TextChange> changed_;
 };

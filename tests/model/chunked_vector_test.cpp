@@ -96,6 +96,19 @@ TEST(ChunkedVector, CopiesAreDeepAndMovesKeepTheElements) {
   EXPECT_EQ(&moved[20], at);
   EXPECT_EQ(moved.size(), 41u);
   EXPECT_EQ(moved.back(), 40u);
+  // The source of a move is empty, and usable again.
+  EXPECT_TRUE(v.empty());  // NOLINT(bugprone-use-after-move): the state after a move is the point
+  EXPECT_EQ(v.begin(), v.end());
+  v.push_back(7);
+  EXPECT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0], 7u);
+  Small assigned;
+  assigned.push_back(1);
+  assigned = std::move(moved);
+  EXPECT_EQ(assigned.size(), 41u);
+  EXPECT_EQ(&assigned[20], at);
+  EXPECT_TRUE(moved.empty());  // NOLINT(bugprone-use-after-move)
+  moved = std::move(assigned);
   copy = moved;
   EXPECT_EQ(copy.size(), 41u);
   EXPECT_EQ(std::vector<std::uint32_t>(copy.begin(), copy.end()),

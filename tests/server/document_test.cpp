@@ -110,5 +110,67 @@ TEST(Document, PositionConversions) {
       << "a line past the end maps to the end";
 }
 
+// A document whose line table is built on the second thread (threshold 0) answers exactly as
+// one built inline, whatever comes first after opening it: a position query, an edit, a move,
+// a full replacement, or nothing (destroyed while the build may still run).
+TEST(Document, LineTableOnASecondThreadAnswersTheSame) {
+  using E = TextDocumentContentChangeEvent;
+  std::mt19937 rng(5);
+  const char* alphabet = "ab \n\n\r\xc3\xa9";
+  for (int round = 0; round < 40; ++round) {
+    std::string text(static_cast<std::size_t>(rng() % 5000), ' ');
+    for (char& c : text) c = alphabet[rng() % 8];
+    const Document inline_built("u", "mgf", 1, text, SIZE_MAX);
+    const std::uint32_t lines = inline_built.lines().line_count();
+    for (int first = 0; first < 7; ++first) {
+      Document d("u", "mgf", 1, text, 0);
+      const ClientPosition p{static_cast<std::uint32_t>(rng() % (lines + 1)),
+                             static_cast<std::uint32_t>(rng() % 30)};
+      switch (first) {
+        case 0:  // a query
+          EXPECT_EQ(d.offset_of(p, PositionEncoding::Utf16),
+                    inline_built.offset_of(p, PositionEncoding::Utf16));
+          EXPECT_EQ(d.lines().starts(), inline_built.lines().starts());
+          break;
+        case 1: {  // an edit, compared with the same edit on the inline document
+          Document e("u", "mgf", 1, text, SIZE_MAX);
+          ASSERT_TRUE(d.apply_change(E{ClientRange{p, p}, "x\ny"}, PositionEncoding::Utf16));
+          ASSERT_TRUE(e.apply_change(E{ClientRange{p, p}, "x\ny"}, PositionEncoding::Utf16));
+          EXPECT_EQ(d.text(), e.text());
+          EXPECT_EQ(d.lines().starts(), e.lines().starts());
+          EXPECT_EQ(d.lines().starts(), LineTable(d.text()).starts());
+          break;
+        }
+        case 2: {  // moved away, then asked
+          Document moved = std::move(d);
+          EXPECT_EQ(moved.lines().starts(), inline_built.lines().starts());
+          EXPECT_EQ(
+              moved.client_position(inline_built.engine_position(p, PositionEncoding::Utf8),
+                                    PositionEncoding::Utf8),
+              inline_built.client_position(inline_built.engine_position(p, PositionEncoding::Utf8),
+                                           PositionEncoding::Utf8));
+          break;
+        }
+        case 3:  // replaced whole
+          ASSERT_TRUE(d.apply_change(E{std::nullopt, "one\ntwo"}, PositionEncoding::Utf16));
+          EXPECT_EQ(d.lines().line_count(), 2u);
+          break;
+        case 4: {  // assigned over another document whose build may still run
+          Document other("u", "mgf", 1, text + "z\n", 0);
+          other = std::move(d);
+          EXPECT_EQ(other.lines().starts(), inline_built.lines().starts());
+          break;
+        }
+        case 5:  // replaced by an assignment while its own build may still run
+          d = Document("u", "mgf", 2, "x\ny\n", SIZE_MAX);
+          EXPECT_EQ(d.lines().line_count(), 3u);
+          break;
+        default:  // nothing: the destructor joins the build
+          break;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mgf::lsp
