@@ -183,22 +183,28 @@ bool MessageReader::read_large_body(std::size_t length, std::string& body) {
   // didOpen whose text is decoded in place and becomes the document's buffer, which wants 1/64
   // of head room and 256 bytes (Document::capacity_for); the text is never longer than the body.
   // Huge pages: on a virtual machine each fresh 4 KiB page is a fault that costs more than
-  // filling it. (The resize below zero-fills the buffer before the reads overwrite it: a
-  // std::string cannot grow uninitialised; the pages are faulted in either way.)
+  // filling it. A std::string cannot grow uninitialised, so the buffer is grown (zero-filled)
+  // a piece at a time just ahead of the read that overwrites it: the zeros stay in the cache,
+  // and the faults happen while the writer refills the pipe, not all before the first read
+  // (zero-filling 100 MB at once took 16-20 ms, or 190 ms in memory the host had not backed yet,
+  // with the writer stalled behind it).
+  constexpr std::size_t kPiece = std::size_t{1} << 20;  // the pipe's size (stdio.cpp)
   body.reserve(length + length / 64 + 256);
   model::advise_huge_pages(body.data(), body.capacity());
   const std::size_t buffered = std::min(length, buffer_.size() - pos_);
   body.append(buffer_, pos_, buffered);
   pos_ += buffered;
-  body.resize(length);
   for (std::size_t got = buffered; got < length;) {
     if (eof_) return false;
-    const std::size_t n = std::min(read_(body.data() + got, length - got), length - got);
+    const std::size_t want = std::min(length - got, kPiece);
+    body.resize(got + want);
+    const std::size_t n = std::min(read_(body.data() + got, want), want);
     if (n == 0) {
       eof_ = true;
       return false;
     }
     got += n;
+    body.resize(got);
   }
   return true;
 }
