@@ -22,6 +22,7 @@ ClientPosition to_client(std::string_view text, const LineTable& lines, const Po
 
 struct Document::PendingLines {
   LineTable table;
+  bool failed = false;   // the build threw (out of memory): table() builds it again, inline
   std::jthread builder;  // declared last: joined before the table goes
 };
 
@@ -36,8 +37,14 @@ Document::Document(std::string uri, std::string language_id, std::int64_t versio
   if (text_->size() >= lines_thread_bytes && std::thread::hardware_concurrency() > 1) {
     try {
       auto pending = std::make_unique<PendingLines>();
-      pending->builder = std::jthread(
-          [table = &pending->table, text = std::string_view(*text_)] { table->rebuild(text); });
+      pending->builder = std::jthread([p = pending.get(), text = std::string_view(*text_)] {
+        try {
+          if (before_line_build_for_tests) before_line_build_for_tests();
+          p->table.rebuild(text);
+        } catch (...) {
+          p->failed = true;  // an exception must not leave the thread (std::terminate)
+        }
+      });
       pending_ = std::move(pending);
       return;
     } catch (const std::system_error&) {
@@ -56,8 +63,11 @@ Document& Document::operator=(Document&&) noexcept = default;
 LineTable& Document::table() const {
   if (pending_) {
     pending_->builder.join();
-    lines_ = std::move(pending_->table);
+    const bool failed = pending_->failed;
+    if (!failed) lines_ = std::move(pending_->table);
     pending_.reset();
+    // Where an allocation failure surfaces for a small document too, and is handled as one.
+    if (failed) lines_.rebuild(*text_);
   }
   return lines_;
 }

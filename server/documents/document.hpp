@@ -1,5 +1,7 @@
 // An open document: its text, its line table, its version, and the conversions between client
-// positions and engine positions (byte offsets, byte columns) that need both.
+// positions and engine positions (byte offsets, byte columns) that need both. A Document is
+// used by one thread at a time: const methods too may update its caches and join the build of
+// its line table.
 //
 // The text is one contiguous buffer because the syntax layer scans contiguous buffers; edits are
 // applied in place (a ranged change moves the bytes after it once, which for the largest files we
@@ -42,6 +44,11 @@ class Document {
   ~Document();
   Document(Document&&) noexcept;
   Document& operator=(Document&&) noexcept;
+
+  // Test hook: when set, the second thread calls it before building a line table. A test slows
+  // the build with it, so that what follows the constructor certainly meets a build in progress,
+  // or throws from it, as a failed allocation would.
+  inline static void (*before_line_build_for_tests)() = nullptr;
 
   const std::string& uri() const { return uri_; }
   const std::string& language_id() const { return language_id_; }

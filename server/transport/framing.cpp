@@ -194,17 +194,18 @@ bool MessageReader::read_large_body(std::size_t length, std::string& body) {
   const std::size_t buffered = std::min(length, buffer_.size() - pos_);
   body.append(buffer_, pos_, buffered);
   pos_ += buffered;
+  // body.size() is how far it has been grown: each byte is zero-filled once, whatever the reads
+  // return (a pipe may hand over a few bytes at a time).
   for (std::size_t got = buffered; got < length;) {
     if (eof_) return false;
-    const std::size_t want = std::min(length - got, kPiece);
-    body.resize(got + want);
-    const std::size_t n = std::min(read_(body.data() + got, want), want);
+    if (got == body.size()) body.resize(std::min(length, got + kPiece));
+    const std::size_t room = body.size() - got;
+    const std::size_t n = std::min(read_(body.data() + got, room), room);
     if (n == 0) {
       eof_ = true;
       return false;
     }
     got += n;
-    body.resize(got);
   }
   return true;
 }

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
+#include <new>
 #include <random>
+#include <thread>
 
 namespace mgf::lsp {
 namespace {
@@ -114,7 +118,15 @@ TEST(Document, PositionConversions) {
 // one built inline, whatever comes first after opening it: a position query, an edit, a move,
 // a full replacement, or nothing (destroyed while the build may still run).
 TEST(Document, LineTableOnASecondThreadAnswersTheSame) {
+  if (std::thread::hardware_concurrency() <= 1) GTEST_SKIP() << "one core: no second thread";
   using E = TextDocumentContentChangeEvent;
+  // Each build waits a moment first, so that what follows the constructor meets it in progress.
+  static std::atomic<int> builds{0};
+  builds = 0;
+  Document::before_line_build_for_tests = [] {
+    ++builds;
+    std::this_thread::sleep_for(std::chrono::microseconds(300));
+  };
   std::mt19937 rng(5);
   const char* alphabet = "ab \n\n\r\xc3\xa9";
   for (int round = 0; round < 40; ++round) {
@@ -170,6 +182,20 @@ TEST(Document, LineTableOnASecondThreadAnswersTheSame) {
       }
     }
   }
+  // Every document of threshold 0 was built on the thread: seven a round, and case 4's other.
+  EXPECT_EQ(builds, 40 * 8);
+  Document::before_line_build_for_tests = nullptr;
+}
+
+// A build that fails on the second thread (out of memory) does not end the process: the table is
+// built again where it is first needed, as for a small document.
+TEST(Document, AFailedBuildOnTheSecondThreadIsDoneAgainInline) {
+  if (std::thread::hardware_concurrency() <= 1) GTEST_SKIP() << "one core: no second thread";
+  Document::before_line_build_for_tests = [] { throw std::bad_alloc(); };
+  const std::string text = "a\nbc\r\nd\re\n";
+  const Document d("u", "mgf", 1, text, 0);
+  EXPECT_EQ(d.lines().starts(), LineTable(text).starts());
+  Document::before_line_build_for_tests = nullptr;
 }
 
 }  // namespace
