@@ -84,9 +84,6 @@ class HugeBlock {
   void* data() const {
     return data_;
   }
-  std::size_t size() const {
-    return bytes_;
-  }
 
  private:
   void release() {

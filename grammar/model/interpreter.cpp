@@ -29,6 +29,7 @@
 #include "grammar/syntax/line_check.hpp"
 #include "grammar/syntax/scanner.hpp"
 #include "grammar/syntax/transform_words.hpp"
+#include "grammar/syntax/word_class.hpp"
 
 namespace mgf::model {
 namespace {
@@ -686,25 +687,25 @@ class Interpreter {
   // its lines are made, costs more than a few words' reads per logical line.
   void prefetch_vertex_definition(std::string_view text, std::uint32_t next) {
     constexpr std::size_t kLongestLine = 256, kLongestHint = 64;
+    const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
     const std::size_t window = std::min(text.size() - next, kLongestLine);
     // The line end as the scanner counts them: LF, CR LF, or a lone CR.
     const std::size_t end = swar::find_first(
-        reinterpret_cast<const unsigned char*>(text.data()) + next, window,
+        bytes + next, window,
         [](std::uint64_t x) { return swar::equal(x, '\n') | swar::equal(x, '\r'); },
         [](unsigned char c) { return c == '\n' || c == '\r'; });
     if (end == window) return;
     std::size_t at = next + end + 1;
-    if (text[at - 1] == '\r' && at < text.size() && text[at] == '\n') ++at;
-    if (text.size() - at < 4 || text[at] != 'v' || (text[at + 1] != ' ' && text[at + 1] != '\t'))
-      return;
+    if (bytes[at - 1] == '\r' && at < text.size() && bytes[at] == '\n') ++at;
+    if (text.size() - at < 4 || bytes[at] != 'v' || !syntax::is_blank(bytes[at + 1])) return;
+    // Blanks and word ends as the scanner has them (a name with other than ASCII graphics hashes
+    // short here, which only wastes the hint).
     const std::size_t limit = std::min(text.size(), at + 2 + kLongestHint);
     std::size_t b = at + 2;
-    while (b < limit && (text[b] == ' ' || text[b] == '\t')) ++b;
-    const std::size_t word_limit = std::min(text.size(), b + kLongestHint);
-    std::size_t e = b;
-    const auto in_word = [](char c) { return static_cast<unsigned char>(c) > ' '; };
-    while (e < word_limit && in_word(text[e])) ++e;
-    if (e > b) table(NameKind::Vertex).prefetch(hash_name(text.substr(b, e - b)));
+    while (b < limit && syntax::is_blank(bytes[b])) ++b;
+    const std::size_t length =
+        syntax::detail::clean_prefix(bytes + b, std::min(text.size() - b, kLongestHint));
+    if (length > 0) table(NameKind::Vertex).prefetch(hash_name(text.substr(b, length)));
   }
 
   // The symbol of `name`, or kNone. The last lookup is remembered, because a definition first
