@@ -6,6 +6,7 @@ add_library(mgf_grammar STATIC
   model/ies.cpp
   model/interpreter.cpp
   model/model.cpp
+  model/page_warmer.cpp
   model/queries.cpp
   quoted.cpp
   rules.cpp
@@ -16,7 +17,8 @@ add_library(mgf_grammar STATIC
   syntax/transform_words.cpp
 )
 target_include_directories(mgf_grammar PUBLIC ${MGF_SOURCE_ROOT})
-target_link_libraries(mgf_grammar PUBLIC fmt::fmt PRIVATE mgf_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(mgf_grammar PUBLIC fmt::fmt Threads::Threads PRIVATE mgf_warnings)
 
 # Numerics on demand (issue 4): colour, transforms, geometry. The model links them through
 # mgf_grammar.

@@ -45,6 +45,7 @@ class ChunkedVector {
       : first_(std::move(o.first_)),
         blocks_(std::move(o.blocks_)),
         bases_(std::move(o.bases_)),
+        spare_(std::move(o.spare_)),
         size_(std::exchange(o.size_, 0)) {
     o.clear();
   }
@@ -53,6 +54,7 @@ class ChunkedVector {
       first_ = std::move(o.first_);
       blocks_ = std::move(o.blocks_);
       bases_ = std::move(o.bases_);
+      spare_ = std::move(o.spare_);
       size_ = std::exchange(o.size_, 0);
       o.clear();
     }
@@ -116,7 +118,11 @@ class ChunkedVector {
       const std::size_t offset = size_ % kChunk;
       if (offset == 0) {
         bases_.reserve(bases_.size() + 1);  // nothing below can fail once the block is had
-        blocks_.emplace_back(ChunkBytes);
+        blocks_.reserve(blocks_.size() + 1);
+        if (spare_.data())
+          blocks_.push_back(std::move(spare_));
+        else
+          blocks_.emplace_back(ChunkBytes);
         bases_.push_back(static_cast<T*>(blocks_.back().data()));
       }
       ::new (static_cast<void*>(bases_.back() + offset)) T(value);
@@ -124,8 +130,18 @@ class ChunkedVector {
     ++size_;
   }
 
+  // Where the next chunk will be, allocating it now (but not touching it) if need be, so that
+  // its pages can be faulted in ahead of the first element (page_warmer.hpp). Null while the
+  // sequence is in its first chunk, which grows as a vector. Throws std::bad_alloc.
+  const void* next_chunk() {
+    if (size_ < kChunk) return nullptr;
+    if (!spare_.data()) spare_ = HugeBlock(ChunkBytes);
+    return spare_.data();
+  }
+
   void clear() {
     first_.clear();
+    spare_ = HugeBlock();
     blocks_.clear();
     bases_.clear();
     size_ = 0;
@@ -136,7 +152,7 @@ class ChunkedVector {
 
   // Bytes held, including the unused end of the last chunk.
   std::size_t memory_bytes() const {
-    return first_.capacity() * sizeof(T) + blocks_.size() * ChunkBytes +
+    return first_.capacity() * sizeof(T) + (blocks_.size() + (spare_.data() ? 1 : 0)) * ChunkBytes +
            blocks_.capacity() * sizeof(HugeBlock) + bases_.capacity() * sizeof(T*);
   }
 
@@ -144,6 +160,7 @@ class ChunkedVector {
   std::vector<T> first_;           // chunk 0
   std::vector<HugeBlock> blocks_;  // chunks 1, 2, ...
   std::vector<T*> bases_;          // where each chunk starts
+  HugeBlock spare_;                // the next chunk, if next_chunk() made it already
   std::size_t size_ = 0;
 };
 

@@ -45,6 +45,7 @@ void advise_huge_pages(const Vector& v) {
 // get none). Other sizes come from operator new. Allocation failure throws std::bad_alloc.
 class HugeBlock {
  public:
+  HugeBlock() = default;  // holds nothing (data() is null)
   explicit HugeBlock(std::size_t bytes) : bytes_(bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
     if (bytes % kHugePageBytes == 0 && bytes > 0) {

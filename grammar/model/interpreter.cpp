@@ -22,6 +22,7 @@
 #include "grammar/model/ies.hpp"
 #include "grammar/model/model.hpp"
 #include "grammar/model/name_table.hpp"
+#include "grammar/model/page_warmer.hpp"
 #include "grammar/model/queries.hpp"
 #include "grammar/numerics/work_counters.hpp"
 #include "grammar/quoted.hpp"
@@ -197,9 +198,42 @@ class Interpreter {
     advise_huge_pages(m_.vertices);
     advise_huge_pages(bind_epoch_);
     advise_huge_pages(value_epoch_[index_of(NameKind::Vertex)]);
+    if (options_.warm_pages && bytes >= kWarmFromBytes && PageWarmer::supported())
+      warmer_ = std::make_unique<PageWarmer>(kWarmedArrays, kWarmLead);
   }
 
  private:
+  // ---- fresh memory -----------------------------------------------------------------------------
+
+  // A large main file grows the arrays reserve() made front to back, by tens of megabytes; a
+  // second core faults their pages in just ahead of the fold (page_warmer.hpp). Below a few
+  // megabytes the thread would cost more than the faults.
+  static constexpr std::size_t kWarmFromBytes = std::size_t{8} << 20;
+  static constexpr std::size_t kWarmedArrays = 6;
+  static constexpr std::size_t kWarmLead = std::size_t{256} << 10;
+  static constexpr std::uint32_t kWarmEveryLines = 1024;
+
+  // Tells the warmer how far the fold has filled each array (it may have moved, if the file
+  // defines more names than reserve() allowed for).
+  void report_to_warmer() {
+    std::size_t i = 0;
+    const auto track = [&](const auto& v) {
+      const std::size_t element = sizeof(*v.data());
+      warmer_->advance(i++, v.data(), v.capacity() * element, v.size() * element);
+    };
+    track(m_.versions);
+    track(m_.symbols);
+    track(m_.vertices);
+    track(bind_epoch_);
+    track(value_epoch_[index_of(NameKind::Vertex)]);
+    // The references grow a huge page at a time: past the middle of one, the next is made and
+    // warmed whole (it would be faulted in whole at its first element anyway).
+    using References = decltype(m_.references);
+    if (m_.references.size() % References::kChunk > References::kChunk / 2)
+      if (const void* next = m_.references.next_chunk())
+        warmer_->advance(i, next, References::kChunk * sizeof(Reference), 0);
+  }
+
   // ---- small helpers ----------------------------------------------------------------------------
 
   std::string_view word(FileId f, const Token& t) const { return t.text(m_.files[f].text); }
@@ -302,6 +336,10 @@ class Interpreter {
         break;
       }
       ++m_.stats.logical_lines;
+      if (main_top && warmer_ && ++lines_since_warm_ == kWarmEveryLines) {
+        lines_since_warm_ = 0;
+        report_to_warmer();
+      }
       prefetch_vertex_definition(text, line.next);
       std::vector<Diagnostic>* out = first_visit ? &m_.diagnostics[f] : nullptr;
       const std::size_t before = out ? out->size() : 0;
@@ -2392,6 +2430,8 @@ class Interpreter {
     NameKind kind = NameKind::Vertex;
     std::uint32_t symbol = kNone;
   } last_;
+  std::unique_ptr<PageWarmer> warmer_;  // for a large main file, when the platform can
+  std::uint32_t lines_since_warm_ = 0;
   std::vector<std::pair<std::size_t, std::uint32_t>> contour_;  // face(): token index, version
   std::vector<std::uint32_t> shape_;   // f, fh, prism: vertex versions (fh without `-`)
   std::vector<std::uint32_t> sizes_;   // f, fh: vertices per contour
@@ -2421,6 +2461,11 @@ class Interpreter {
 };
 
 void Interpreter::finish() {
+  if (warmer_) {
+    warmer_->stop();
+    m_.warmed_bytes = warmer_->populated_bytes();
+    warmer_.reset();
+  }
   for (int k = 0; k < kNameKinds; ++k) m_.current[k] = current_[k];
   if (options_.record_references)
     for (int k = 0; k < kNameKinds; ++k) m_.name_tables[k] = std::move(tables_[k]);

@@ -265,6 +265,9 @@ struct Model {
   // are left out (unless Options::record_main_geometry): they are most of a large file's
   // references, and main_vertex_use_at() / main_vertex_uses() find them from the text.
   ChunkedVector<Reference> references;
+  // Bytes of the arrays above that a second core faulted in ahead of the fold (Options::
+  // warm_pages); 0 for a small file, or where the platform cannot.
+  std::uint64_t warmed_bytes = 0;
   // What those queries need: a version bound again after it was made (re-read or replayed
   // includes), where in the main file, and how many versions existed then.
   struct Rebinding {
@@ -339,6 +342,9 @@ struct Options {
   // Replay an include from a summary of an earlier read when everything it depends on is
   // unchanged (same results, without reading it again). Off only to test exactly that.
   bool memoize_includes = true;
+  // Fault a large main file's arrays in on a second core just ahead of the fold
+  // (page_warmer.hpp). Off only to measure it and to test that it changes nothing.
+  bool warm_pages = true;
 
   // Numeric checks, each skipped with all its work when off (so a linter configuration that
   // disables the rules also saves the time; see set_checks_for_rules()):

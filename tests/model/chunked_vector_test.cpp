@@ -115,6 +115,35 @@ TEST(ChunkedVector, CopiesAreDeepAndMovesKeepTheElements) {
             std::vector<std::uint32_t>(moved.begin(), moved.end()));
 }
 
+// next_chunk() makes the chunk the sequence moves into next, ahead of time, so that it can be
+// faulted in early: the next element past the chunk boundary lands at exactly that address,
+// the spare counts in memory_bytes() and travels with a move, and clear() drops it.
+TEST(ChunkedVector, TheNextChunkCanBeMadeAheadAndIsTheOneUsed) {
+  Small v;
+  for (std::uint32_t i = 0; i < Small::kChunk - 1; ++i) v.push_back(i);
+  EXPECT_EQ(v.next_chunk(), nullptr);  // still in the first chunk, which grows as a vector
+  for (std::uint32_t i = Small::kChunk - 1; i < Small::kChunk + 3; ++i) v.push_back(i);
+  const std::size_t without = v.memory_bytes();
+  const void* next = v.next_chunk();
+  ASSERT_NE(next, nullptr);
+  EXPECT_EQ(v.next_chunk(), next);  // made once
+  EXPECT_EQ(v.memory_bytes(), without + 64);
+  Small moved = std::move(v);
+  EXPECT_EQ(moved.memory_bytes(), without + 64);
+  EXPECT_EQ(moved.next_chunk(), next);
+  while (moved.size() < 2 * Small::kChunk + 1)
+    moved.push_back(static_cast<std::uint32_t>(moved.size()));
+  EXPECT_EQ(static_cast<const void*>(&moved[2 * Small::kChunk]), next);
+  for (std::uint32_t i = 0; i < moved.size(); ++i) ASSERT_EQ(moved[i], i);
+  const void* after = moved.next_chunk();
+  EXPECT_NE(after, next);
+  // 33 elements: the first chunk, two more and the spare, which clear() all let go.
+  const std::size_t before_clear = moved.memory_bytes();
+  moved.clear();
+  EXPECT_EQ(moved.memory_bytes(), before_clear - 3 * 64);
+  EXPECT_EQ(moved.next_chunk(), nullptr);
+}
+
 // A record the size of Model::references' (20 bytes), so that a chunk does not divide evenly
 // into a power of two of them.
 struct Record {
