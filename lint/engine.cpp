@@ -82,6 +82,7 @@ LintResult lint_text(const std::string& path, std::string_view text, model::File
   mo.preload = main_settings.preload;
   mo.include_path = main_settings.include_path;
   mo.record_references = options.keep_model;
+  mo.warm_pages = options.warm_pages;
   mo.from_stdin = options.from_stdin;
   mo.main_key = options.main_key;
   std::optional<TextFindings> main_text;

@@ -36,6 +36,11 @@ struct LintOptions {
   // are read on a second thread while the model is built, on machines with more than one core.
   // The findings are the same either way; tests move the threshold to compare.
   std::size_t text_rules_thread_bytes = std::size_t{4} << 20;
+  // Fault a large input's model arrays in on a second core ahead of the fold
+  // (model::Options::warm_pages). The language server turns it on: during its first analysis
+  // that core is idle. mgflint leaves it off: there the core runs the text rules, or other files,
+  // and the warmer measured slower (100 MB mesh: 0.65 s against 0.62 s, median of 8).
+  bool warm_pages = false;
 };
 
 // The findings of one file of an analysis.

@@ -139,6 +139,9 @@ class ChunkedVector {
     return spare_.data();
   }
 
+  // Lets go of a chunk next_chunk() made that no element has reached.
+  void release_spare() { spare_ = HugeBlock(); }
+
   void clear() {
     first_.clear();
     spare_ = HugeBlock();

@@ -216,22 +216,44 @@ class Interpreter {
   // Tells the warmer how far the fold has filled each array (it may have moved, if the file
   // defines more names than reserve() allowed for).
   void report_to_warmer() {
+    for_each_warmed_array([&](std::size_t i, const void* base, std::size_t capacity,
+                              std::size_t used) { warmer_->advance(i, base, capacity, used); });
+    // The references grow a huge page at a time: past the middle of one, the next is made and
+    // warmed whole (it would be faulted in whole at its first element anyway). Only a prefetch:
+    // without memory for it, the chunk is made when needed, as without a warmer.
+    using References = decltype(m_.references);
+    if (m_.references.size() % References::kChunk > References::kChunk / 2) try {
+        if (const void* next = m_.references.next_chunk())
+          warmer_->advance(kWarmedArrays - 1, next, References::kChunk * sizeof(Reference), 0);
+      } catch (const std::bad_alloc&) {
+      }
+  }
+
+  // Calls f(track, base, capacity bytes, used bytes) for each array the warmer follows ahead.
+  template <typename F>
+  void for_each_warmed_array(const F& f) {
     std::size_t i = 0;
     const auto track = [&](const auto& v) {
       const std::size_t element = sizeof(*v.data());
-      warmer_->advance(i++, v.data(), v.capacity() * element, v.size() * element);
+      f(i++, v.data(), v.capacity() * element, v.size() * element);
     };
     track(m_.versions);
     track(m_.symbols);
     track(m_.vertices);
     track(bind_epoch_);
     track(value_epoch_[index_of(NameKind::Vertex)]);
-    // The references grow a huge page at a time: past the middle of one, the next is made and
-    // warmed whole (it would be faulted in whole at its first element anyway).
-    using References = decltype(m_.references);
-    if (m_.references.size() % References::kChunk > References::kChunk / 2)
-      if (const void* next = m_.references.next_chunk())
-        warmer_->advance(i, next, References::kChunk * sizeof(Reference), 0);
+  }
+
+  // Stops the warmer and gives back what it populated beyond what the fold used: the arrays'
+  // unused huge pages, and a references chunk made ahead that the fold never reached.
+  void finish_warming() {
+    if (!warmer_) return;
+    warmer_->stop();
+    m_.warmed_bytes = warmer_->populated_bytes();
+    for_each_warmed_array([&](std::size_t i, const void* base, std::size_t capacity,
+                              std::size_t used) { warmer_->trim(i, base, capacity, used); });
+    m_.references.release_spare();
+    warmer_.reset();
   }
 
   // ---- small helpers ----------------------------------------------------------------------------
@@ -2430,7 +2452,9 @@ class Interpreter {
     NameKind kind = NameKind::Vertex;
     std::uint32_t symbol = kNone;
   } last_;
-  std::unique_ptr<PageWarmer> warmer_;  // for a large main file, when the platform can
+  // For a large main file, when the platform can. Declared after the arrays it follows (the
+  // Model's outlive the interpreter), so that its thread is joined before they go.
+  std::unique_ptr<PageWarmer> warmer_;
   std::uint32_t lines_since_warm_ = 0;
   std::vector<std::pair<std::size_t, std::uint32_t>> contour_;  // face(): token index, version
   std::vector<std::uint32_t> shape_;   // f, fh, prism: vertex versions (fh without `-`)
@@ -2461,11 +2485,7 @@ class Interpreter {
 };
 
 void Interpreter::finish() {
-  if (warmer_) {
-    warmer_->stop();
-    m_.warmed_bytes = warmer_->populated_bytes();
-    warmer_.reset();
-  }
+  finish_warming();
   for (int k = 0; k < kNameKinds; ++k) m_.current[k] = current_[k];
   if (options_.record_references)
     for (int k = 0; k < kNameKinds; ++k) m_.name_tables[k] = std::move(tables_[k]);

@@ -343,8 +343,10 @@ struct Options {
   // unchanged (same results, without reading it again). Off only to test exactly that.
   bool memoize_includes = true;
   // Fault a large main file's arrays in on a second core just ahead of the fold
-  // (page_warmer.hpp). Off only to measure it and to test that it changes nothing.
-  bool warm_pages = true;
+  // (page_warmer.hpp), where that core would otherwise be idle (the language server's first
+  // analysis). The model is the same either way (tests prove it); only where the faults are
+  // taken differs.
+  bool warm_pages = false;
 
   // Numeric checks, each skipped with all its work when off (so a linter configuration that
   // disables the rules also saves the time; see set_checks_for_rules()):

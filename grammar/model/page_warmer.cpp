@@ -1,7 +1,6 @@
 #include "grammar/model/page_warmer.hpp"
 
 #include <algorithm>
-#include <cerrno>
 
 #include "grammar/model/huge_pages.hpp"
 
@@ -27,16 +26,6 @@ std::uintptr_t page_size() {
   return size;
 }
 
-// Populates the pages overlapping [begin, end). False when the kernel refuses the advice itself
-// (EINVAL: too old to know it); other failures (a range no longer mapped) are not the warmer's
-// business and count as done.
-bool populate(std::uintptr_t begin, std::uintptr_t end) {
-  begin &= ~(page_size() - 1);
-  if (end <= begin) return true;
-  if (madvise(reinterpret_cast<void*>(begin), end - begin, kPopulateWrite) == 0) return true;
-  return errno != EINVAL;
-}
-
 // Whether this kernel knows the advice: asked once, of a page of our own.
 bool kernel_populates() {
   static const bool known = [] {
@@ -50,6 +39,13 @@ bool kernel_populates() {
   return known;
 }
 #endif
+
+std::uintptr_t huge_floor(std::uintptr_t a) {
+  return a & ~(kHugePageBytes - 1);
+}
+std::uintptr_t huge_ceil(std::uintptr_t a) {
+  return (a + kHugePageBytes - 1) & ~(kHugePageBytes - 1);
+}
 
 }  // namespace
 
@@ -65,10 +61,12 @@ PageWarmer::PageWarmer(std::size_t tracks, std::size_t lead_bytes) noexcept
     : lead_(lead_bytes), count_(tracks) {
   if (!supported()) return;
   try {
-    tracks_ = std::make_unique<Track[]>(tracks);
+    reported_ = std::make_unique<Track[]>(tracks);
+    published_ = std::make_unique<Track[]>(tracks);
+    progress_ = std::make_unique<Progress[]>(tracks);
     thread_ = std::thread([this] { run(); });
   } catch (...) {  // no memory or no thread: the writer simply faults its own pages
-    tracks_.reset();
+    progress_.reset();
   }
 }
 
@@ -83,58 +81,77 @@ void PageWarmer::stop() noexcept {
 void PageWarmer::advance(std::size_t i, const void* base, std::size_t capacity,
                          std::size_t used) noexcept {
   if (!active() || i >= count_) return;
-  Track& t = tracks_[i];
+  Track& r = reported_[i];
   const auto* b = static_cast<const char*>(base);
-  const bool moved = t.base.load(std::memory_order_relaxed) != b;
   // Between reports the thread has `lead_` bytes in hand; a report every half lead keeps it
   // ahead without waking it for every few kilobytes.
-  if (!moved && used < t.reported + lead_ / 2 &&
-      capacity == t.capacity.load(std::memory_order_relaxed))
-    return;
-  t.reported = used;
-  t.capacity.store(capacity, std::memory_order_relaxed);
-  t.used.store(used, std::memory_order_relaxed);
-  t.base.store(b, std::memory_order_relaxed);
+  if (b == r.base && capacity == r.capacity && used < r.used + lead_ / 2) return;
+  r = {b, capacity, used};
+  {
+    std::lock_guard lock(mutex_);
+    published_[i] = r;
+  }
   generation_.fetch_add(1, std::memory_order_release);
   generation_.notify_one();
 }
 
 void PageWarmer::run() noexcept {
 #if defined(__linux__)
-  // What the thread has populated of each track: up to `done[i]` from `seen[i]`.
-  std::vector<const char*> seen(count_, nullptr);
-  std::vector<std::size_t> done(count_, 0);
-  while (!stop_.load(std::memory_order_relaxed)) {
+  for (;;) {
+    // Stop is checked after the generation is read: a stop() that bumped it before is seen here,
+    // and one after it makes the wait below return at once.
     const std::uint64_t generation = generation_.load(std::memory_order_acquire);
+    if (stop_.load(std::memory_order_relaxed)) return;
     bool worked = false;
-    for (std::size_t i = 0; i < count_ && !stop_.load(std::memory_order_relaxed); ++i) {
-      const Track& t = tracks_[i];
-      const char* base = t.base.load(std::memory_order_relaxed);
-      const std::size_t capacity = t.capacity.load(std::memory_order_relaxed);
-      const std::size_t used = std::min(t.used.load(std::memory_order_relaxed), capacity);
-      if (base != seen[i]) {
-        seen[i] = base;
-        done[i] = 0;
+    for (std::size_t i = 0; i < count_; ++i) {
+      Track t;
+      {
+        std::lock_guard lock(mutex_);
+        t = published_[i];
       }
-      if (!base) continue;
+      Progress& p = progress_[i];
+      if (t.base != p.base || t.capacity != p.capacity) p = {t.base, t.capacity, 0};
+      if (!t.base) continue;
       // The target ends on a huge page boundary (a fault populates the whole huge page anyway),
       // but never past the track.
-      const auto start = reinterpret_cast<std::uintptr_t>(base);
-      std::uintptr_t target = start + std::min(capacity, used + lead_);
-      target = std::min((target + kHugePageBytes - 1) & ~(kHugePageBytes - 1), start + capacity);
-      std::uintptr_t from = std::max(start + done[i], start + used);
+      const auto start = reinterpret_cast<std::uintptr_t>(t.base);
+      const std::size_t used = std::min(t.used, t.capacity);
+      const std::uintptr_t end = start + t.capacity;
+      const std::uintptr_t target = std::min(huge_ceil(start + used + lead_), end);
+      std::uintptr_t from = start + std::max(p.done, used);
       // One huge page at a time, so that a stop or a track further behind is seen soon.
       while (from < target && !stop_.load(std::memory_order_relaxed)) {
-        const std::uintptr_t to = std::min(target, (from + kHugePageBytes) & ~(kHugePageBytes - 1));
-        if (!populate(from, to)) return;  // the kernel cannot: stop warming altogether
-        populated_.fetch_add(to - from, std::memory_order_relaxed);
+        const std::uintptr_t to = std::min(target, huge_floor(from) + kHugePageBytes);
+        const std::uintptr_t page_from = from & ~(page_size() - 1);
+        // A failure (the range no longer mapped, or not writable) just skips the range.
+        if (madvise(reinterpret_cast<void*>(page_from), to - page_from, kPopulateWrite) == 0)
+          populated_.fetch_add(to - from, std::memory_order_relaxed);
         from = to;
         worked = true;
       }
-      done[i] = std::max(done[i], static_cast<std::size_t>(from - start));
+      p.done = std::max(p.done, static_cast<std::size_t>(from - start));
     }
     if (!worked) generation_.wait(generation, std::memory_order_acquire);
   }
+#endif
+}
+
+void PageWarmer::trim(std::size_t i, const void* base, std::size_t capacity,
+                      std::size_t used) noexcept {
+#if defined(__linux__)
+  if (thread_.joinable() || !progress_ || i >= count_) return;
+  const Progress& p = progress_[i];
+  if (p.base != base || p.capacity != capacity) return;
+  const auto start = reinterpret_cast<std::uintptr_t>(p.base);
+  // Whole huge pages only: the one holding the last byte used stays whole, as without a warmer.
+  const std::uintptr_t from = huge_ceil(start + std::min(used, capacity));
+  const std::uintptr_t to = huge_floor(start + std::min(p.done, capacity));
+  if (to > from) madvise(reinterpret_cast<void*>(from), to - from, MADV_DONTNEED);
+#else
+  (void)i;
+  (void)base;
+  (void)capacity;
+  (void)used;
 #endif
 }
 

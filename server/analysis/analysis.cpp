@@ -250,6 +250,7 @@ lint::LintResult lint_main(const AnalysisInput& input, const std::string& main_p
   options.command_line = input.client_settings;
   options.main_key = main_key;
   options.keep_model = true;
+  options.warm_pages = true;
   lint::LintResult lint = lint::lint_text(main_path, main_text, source, options);
   for (std::string& p : lint.problems) problems.push_back(std::move(p));
   snapshot.model = std::move(lint.model);

@@ -137,7 +137,12 @@ TEST(ChunkedVector, TheNextChunkCanBeMadeAheadAndIsTheOneUsed) {
   for (std::uint32_t i = 0; i < moved.size(); ++i) ASSERT_EQ(moved[i], i);
   const void* after = moved.next_chunk();
   EXPECT_NE(after, next);
-  // 33 elements: the first chunk, two more and the spare, which clear() all let go.
+  const std::size_t with_spare = moved.memory_bytes();
+  moved.release_spare();
+  EXPECT_EQ(moved.memory_bytes(), with_spare - 64);
+  EXPECT_NE(moved.next_chunk(), nullptr);  // made again on demand
+  // 33 elements: two chunks after the first and the spare, which clear() lets go (the first
+  // chunk's vector keeps its capacity, as a vector's clear() does).
   const std::size_t before_clear = moved.memory_bytes();
   moved.clear();
   EXPECT_EQ(moved.memory_bytes(), before_clear - 3 * 64);

@@ -1,8 +1,10 @@
 // The page warmer (grammar/model/page_warmer.hpp): it populates exactly the pages ahead of the
 // writer that its lead asks for (rounded up to the huge page, never past the track), follows a
-// track that moves, never changes what memory holds, and stops when told. Residency is read
-// with mincore(), on fresh anonymous mappings that are not advised for huge pages, so it is
-// exact to the 4 KiB page. And a large file's model is the same whether or not it is warmed.
+// track that moves, skips a range the kernel refuses, never changes what memory holds, gives
+// back what the writer did not reach, and stops when told. Residency is read with mincore(), on
+// fresh anonymous mappings advised against huge pages (MADV_NOHUGEPAGE, so that neither a fault
+// nor khugepaged makes a huge page of them), so it is exact to the 4 KiB page. And a large
+// file's model is the same whether or not it is warmed.
 #include "grammar/model/page_warmer.hpp"
 
 #include <gtest/gtest.h>
@@ -179,11 +181,70 @@ TEST(PageWarmer, StopsSoonWithWorkLeftAndIsInactiveAfterwards) {
   w.stop();  // returns after at most the huge page in progress (a hang fails by timeout)
   EXPECT_FALSE(w.active());
   const std::size_t at_stop = w.populated_bytes();
+  EXPECT_LT(at_stop, 64 * kMiB);          // the whole 256 MiB takes far longer than stopping
   w.advance(0, r.data(), 256 * kMiB, 0);  // ignored once stopped
   w.stop();
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   EXPECT_EQ(w.populated_bytes(), at_stop);
   EXPECT_EQ(r.resident(0, 256 * kMiB), at_stop);
+}
+
+// stop() at any moment of the thread's pass (right after a report, while it populates, or
+// while it waits) returns: a stop that the thread could miss would hang a round here, which the
+// test's timeout fails. (The narrowest window, a stop between the thread's look at the flag and
+// its wait, is closed by the order of those two steps; see run().)
+TEST(PageWarmer, StoppingAtAnyMomentReturns) {
+  SKIP_UNLESS_SUPPORTED();
+  Region r(4 * kMiB);
+  ASSERT_TRUE(r.ok());
+  for (int round = 0; round < 300; ++round) {
+    PageWarmer w(1, 64 * 1024);
+    w.advance(0, r.data(), 4 * kMiB, 0);
+    if (round % 3 == 0) std::this_thread::yield();
+    w.advance(0, r.data(), 4 * kMiB, static_cast<std::size_t>(round % 4) * kMiB);
+    w.stop();
+  }
+  SUCCEED();
+}
+
+// A range the kernel will not populate (here, memory that cannot be written) is skipped, not
+// counted, and does not stop the warming of the other tracks.
+TEST(PageWarmer, ARefusedRangeIsSkippedAndTheOthersAreStillWarmed) {
+  SKIP_UNLESS_SUPPORTED();
+  Region locked(4 * kMiB), open(4 * kMiB);
+  ASSERT_TRUE(locked.ok() && open.ok());
+  ASSERT_EQ(mprotect(locked.data(), 4 * kMiB, PROT_NONE), 0);
+  PageWarmer w(2, 4 * kMiB);
+  w.advance(0, locked.data(), 4 * kMiB, 0);
+  w.advance(1, open.data(), 4 * kMiB, 0);
+  ASSERT_TRUE(wait_for(w, 4 * kMiB));
+  w.stop();
+  EXPECT_EQ(w.populated_bytes(), 4 * kMiB);
+  EXPECT_EQ(open.resident(0, 4 * kMiB), 4 * kMiB);
+  EXPECT_EQ(locked.resident(0, 4 * kMiB), 0u);
+}
+
+// trim() gives back the whole huge pages past the one holding the writer's last byte; the rest
+// of what the writer used is left alone.
+TEST(PageWarmer, TrimGivesBackWhatTheWriterDidNotReach) {
+  SKIP_UNLESS_SUPPORTED();
+  Region r(16 * kMiB);
+  ASSERT_TRUE(r.ok());
+  PageWarmer w(1, 8 * kMiB);
+  std::memset(r.data(), 5, kMiB);
+  w.advance(0, r.data(), 16 * kMiB, kMiB);
+  ASSERT_TRUE(wait_for(w, 7 * kMiB));  // [1 MiB, 10 MiB): the lead, to the huge page boundary
+  w.stop();
+  EXPECT_EQ(r.resident(0, 16 * kMiB), 10 * kMiB);
+  w.trim(0, r.data(), 16 * kMiB, 3 * kMiB);  // the writer went on to 3 MiB, then stopped
+  EXPECT_EQ(r.resident(0, 4 * kMiB), 4 * kMiB);
+  EXPECT_EQ(r.resident(4 * kMiB, 16 * kMiB), 0u);
+  for (std::size_t i = 0; i < kMiB; ++i) ASSERT_EQ(r.data()[i], 5) << "byte " << i;
+  // Another buffer than the track's is left alone.
+  Region other(4 * kMiB);
+  std::memset(other.data(), 1, 4 * kMiB);
+  w.trim(0, other.data(), 4 * kMiB, 0);
+  EXPECT_EQ(other.resident(0, 4 * kMiB), 4 * kMiB);
 }
 
 TEST(PageWarmer, AnIndexOutOfRangeIsIgnored) {
@@ -219,10 +280,14 @@ TEST(PageWarmer, ALargeFilesModelIsTheSameWarmedOrNot) {
   const std::string text = mesh_text(12u << 20);  // past the fold's 8 MiB threshold
   MemoryFileSource files;
   Options warm, cold;
-  cold.warm_pages = false;
-  const Model a = analyze("mesh.mgf", text, files, warm);
+  warm.warm_pages = true;
+  Model a = analyze("mesh.mgf", text, files, warm);
   const Model b = analyze("mesh.mgf", text, files, cold);
   if (PageWarmer::supported()) {
+    // The thread must have been scheduled during the fold (~0.1 s): on a machine busy enough
+    // to prevent that three times running, the comparison below still holds.
+    for (int again = 0; again < 2 && a.warmed_bytes == 0; ++again)
+      a = analyze("mesh.mgf", text, files, warm);
     EXPECT_GT(a.warmed_bytes, 0u);
   } else {
     EXPECT_EQ(a.warmed_bytes, 0u);

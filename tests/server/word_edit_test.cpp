@@ -18,6 +18,7 @@
 #include <random>
 #include <sstream>
 
+#include "grammar/model/page_warmer.hpp"
 #include "grammar/rules.hpp"
 #include "server/analysis/analysis.hpp"
 
@@ -422,6 +423,36 @@ TEST(WordEdit, RefusesWhatItCannotFollow) {
     next.shared_text = after;
     EXPECT_FALSE(analysis::reanalyze_words(base, next)) << c.name;
   }
+}
+
+}  // namespace
+}  // namespace mgf::lsp::test
+
+namespace mgf::lsp::test {
+namespace {
+
+// The server's own analysis of a large document has a second core fault the model's arrays in
+// ahead of the fold (lint::LintOptions::warm_pages, on for the server only), where the machine
+// can; its findings are the engine's either way (tests/model/page_warmer_test.cpp).
+TEST(Analysis, ALargeDocumentIsWarmedWhereTheMachineCan) {
+  std::string text;
+  for (int i = 0; text.size() < (9u << 20); ++i)
+    text += fmt::format("v v{} =\n\tp {} {} 0\n", i, i % 101, i % 103);
+  auto shared = std::make_shared<std::string>(text);
+  const std::string path = scratch_path("warmed.mgf");
+  AnalysisInput in = input_for(path, *shared, 1);
+  in.shared_text = shared;
+  std::uint64_t warmed = 0;
+  // Three tries: the thread must be scheduled during a fold of ~0.1 s.
+  for (int attempt = 0; attempt < 3 && warmed == 0; ++attempt) {
+    const AnalysisResult r = analysis::analyze(in, {});
+    ASSERT_TRUE(r.snapshot && r.snapshot->model);
+    warmed = r.snapshot->model->warmed_bytes;
+  }
+  if (model::PageWarmer::supported())
+    EXPECT_GT(warmed, 0u);
+  else
+    EXPECT_EQ(warmed, 0u);
 }
 
 }  // namespace
