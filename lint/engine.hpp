@@ -37,9 +37,10 @@ struct LintOptions {
   // The findings are the same either way; tests move the threshold to compare.
   std::size_t text_rules_thread_bytes = std::size_t{4} << 20;
   // Fault a large input's model arrays in on a second core ahead of the fold
-  // (model::Options::warm_pages). The language server turns it on: during its first analysis
-  // that core is idle. mgflint leaves it off: there the core runs the text rules, or other files,
-  // and the warmer measured slower (100 MB mesh: 0.65 s against 0.62 s, median of 8).
+  // (model::Options::warm_pages). The language server turns it on for every analysis of 8 MiB
+  // or more: its first diagnostics for the 100 MB mesh came 0.1 s sooner. mgflint leaves it off:
+  // there it measured slower (100 MB mesh: 0.65 s against 0.62 s, median of 8), and with
+  // `--jobs` the second core has other files to lint.
   bool warm_pages = false;
 };
 

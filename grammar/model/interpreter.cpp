@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -209,7 +210,9 @@ class Interpreter {
   // second core faults their pages in just ahead of the fold (page_warmer.hpp). Below a few
   // megabytes the thread would cost more than the faults.
   static constexpr std::size_t kWarmFromBytes = std::size_t{8} << 20;
-  static constexpr std::size_t kWarmedArrays = 6;
+  static constexpr std::size_t kWarmedVectors = 5;                 // for_each_warmed_array()'s
+  static constexpr std::size_t kReferencesTrack = kWarmedVectors;  // the references' next chunk
+  static constexpr std::size_t kWarmedArrays = kWarmedVectors + 1;
   static constexpr std::size_t kWarmLead = std::size_t{256} << 10;
   static constexpr std::uint32_t kWarmEveryLines = 1024;
 
@@ -218,13 +221,14 @@ class Interpreter {
   void report_to_warmer() {
     for_each_warmed_array([&](std::size_t i, const void* base, std::size_t capacity,
                               std::size_t used) { warmer_->advance(i, base, capacity, used); });
-    // The references grow a huge page at a time: past the middle of one, the next is made and
-    // warmed whole (it would be faulted in whole at its first element anyway). Only a prefetch:
-    // without memory for it, the chunk is made when needed, as without a warmer.
+    // After their first chunk (a vector, which grows as vectors do), the references grow a huge
+    // page at a time: past the middle of one, the next is made and warmed whole (with huge
+    // pages, its first element would fault it in whole anyway). Only a prefetch: without memory
+    // for it, the chunk is made when needed, as without a warmer.
     using References = decltype(m_.references);
     if (m_.references.size() % References::kChunk > References::kChunk / 2) try {
         if (const void* next = m_.references.next_chunk())
-          warmer_->advance(kWarmedArrays - 1, next, References::kChunk * sizeof(Reference), 0);
+          warmer_->advance(kReferencesTrack, next, References::kChunk * sizeof(Reference), 0);
       } catch (const std::bad_alloc&) {
       }
   }
@@ -237,15 +241,17 @@ class Interpreter {
       const std::size_t element = sizeof(*v.data());
       f(i++, v.data(), v.capacity() * element, v.size() * element);
     };
-    track(m_.versions);
-    track(m_.symbols);
-    track(m_.vertices);
-    track(bind_epoch_);
-    track(value_epoch_[index_of(NameKind::Vertex)]);
+    const auto arrays = std::tie(m_.versions, m_.symbols, m_.vertices, bind_epoch_,
+                                 value_epoch_[index_of(NameKind::Vertex)]);
+    static_assert(std::tuple_size_v<decltype(arrays)> == kWarmedVectors);
+    std::apply([&](const auto&... v) { (track(v), ...); }, arrays);
   }
 
-  // Stops the warmer and gives back what it populated beyond what the fold used: the arrays'
-  // unused huge pages, and a references chunk made ahead that the fold never reached.
+  // Stops the warmer and gives back what is resident beyond what the fold used: each array's
+  // pages past its last element (what the warmer populated ahead, and the rest of the huge page
+  // the last element is in), and a references chunk made ahead that the fold never reached.
+  // (A buffer an array left behind when it grew is not tracked any more: what the warmer
+  // populated of it before it saw the move stays with whoever has that memory now.)
   void finish_warming() {
     if (!warmer_) return;
     warmer_->stop();

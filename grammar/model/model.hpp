@@ -265,8 +265,9 @@ struct Model {
   // are left out (unless Options::record_main_geometry): they are most of a large file's
   // references, and main_vertex_use_at() / main_vertex_uses() find them from the text.
   ChunkedVector<Reference> references;
-  // Bytes of the arrays above that a second core faulted in ahead of the fold (Options::
-  // warm_pages); 0 for a small file, or where the platform cannot.
+  // Bytes that a second core faulted in ahead of the fold (Options::warm_pages): of the arrays
+  // above and of the interpreter's own per-name tables, counting what was given back at the
+  // end. 0 for a small file, or where the platform cannot.
   std::uint64_t warmed_bytes = 0;
   // What those queries need: a version bound again after it was made (re-read or replayed
   // includes), where in the main file, and how many versions existed then.
@@ -343,9 +344,9 @@ struct Options {
   // unchanged (same results, without reading it again). Off only to test exactly that.
   bool memoize_includes = true;
   // Fault a large main file's arrays in on a second core just ahead of the fold
-  // (page_warmer.hpp), where that core would otherwise be idle (the language server's first
-  // analysis). The model is the same either way (tests prove it); only where the faults are
-  // taken differs.
+  // (page_warmer.hpp), and give back at the end what is resident past their last elements. The
+  // model is the same either way (tests prove it); only where the faults are taken differs.
+  // The language server turns it on (lint::LintOptions::warm_pages).
   bool warm_pages = false;
 
   // Numeric checks, each skipped with all its work when off (so a linter configuration that

@@ -143,10 +143,15 @@ void PageWarmer::trim(std::size_t i, const void* base, std::size_t capacity,
   const Progress& p = progress_[i];
   if (p.base != base || p.capacity != capacity) return;
   const auto start = reinterpret_cast<std::uintptr_t>(p.base);
-  // Whole huge pages only: the one holding the last byte used stays whole, as without a warmer.
-  const std::uintptr_t from = huge_ceil(start + std::min(used, capacity));
-  const std::uintptr_t to = huge_floor(start + std::min(p.done, capacity));
-  if (to > from) madvise(reinterpret_cast<void*>(from), to - from, MADV_DONTNEED);
+  // From the first page wholly past the last byte used: where a huge page holds that byte, the
+  // kernel splits it and frees the rest, so the track ends with less resident than a writer
+  // without a warmer, whose first touch of that huge page faulted all of it in.
+  const std::uintptr_t page = page_size();
+  const std::uintptr_t from = (start + std::min(used, capacity) + page - 1) & ~(page - 1);
+  const std::uintptr_t to = (start + std::min(std::max(p.done, used), capacity)) & ~(page - 1);
+  const std::uintptr_t last = huge_ceil(start + std::min(used, capacity));
+  const std::uintptr_t end = std::min(std::max(to, last), (start + capacity) & ~(page - 1));
+  if (end > from) madvise(reinterpret_cast<void*>(from), end - from, MADV_DONTNEED);
 #else
   (void)i;
   (void)base;

@@ -7,13 +7,15 @@
 // ahead of where the writer is (madvise MADV_POPULATE_WRITE), so the writer finds them present.
 // Populating never changes what memory holds (present pages are left alone, absent ones become
 // the zeros a first touch would have found), so it cannot race with the writer's data. The
-// ranges are the writer's own buffers, published under a lock (never torn), so the thread only
-// ever touches memory the writer allocated: at worst a buffer it has just given back, whose
-// pages are then faulted in for nothing (a failure of the advice just skips the range).
+// ranges are the writer's buffers, published under a lock (never torn). When a buffer moves,
+// the thread may go on populating the old one until it sees the report of the new: pages of
+// memory the writer has given back, faulted in for nothing (a failure of the advice just skips
+// the range).
 //
 // The writer reports progress now and then (advance); the thread keeps each track populated up
-// to `lead` bytes beyond it, rounded up to the huge page. At the end, trim() gives back the whole
-// huge pages it populated past what the writer used, so the warmer costs no memory.
+// to `lead` bytes beyond it, rounded up to the huge page. At the end, trim() gives back every
+// page past the writer's last one, which leaves a track with no more resident than a writer
+// without a warmer would have (less, where a huge page held the last byte).
 //
 // Where the platform cannot populate pages (not Linux, a kernel before 5.14) or there is no
 // second core, a warmer does nothing and costs nothing.
@@ -52,10 +54,11 @@ class PageWarmer {
   // a wake-up. Ignored when inactive or when `i` is not below `tracks`.
   void advance(std::size_t i, const void* base, std::size_t capacity, std::size_t used) noexcept;
 
-  // After stop(): gives back the whole huge pages of [base + used, base + capacity) that the
-  // thread populated (MADV_DONTNEED: that part of the buffer is unused, and reads as zeros
-  // again), so that a writer that stopped short of them holds no more memory than without a
-  // warmer. `base` and `capacity` must be what track `i` was last advanced with.
+  // After stop(): gives back the pages of [base + used, base + capacity) from the first one
+  // wholly past `used`, up to the end of what the thread populated or of the huge page holding
+  // the last byte used, whichever is further (MADV_DONTNEED: that part of the buffer is unused,
+  // and reads as zeros again). Does nothing unless `base` and `capacity` are what the thread
+  // last saw of track `i`.
   void trim(std::size_t i, const void* base, std::size_t capacity, std::size_t used) noexcept;
 
   // Total bytes the kernel populated at the thread's request (for tests and benchmarks).

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstring>
@@ -178,10 +179,12 @@ TEST(PageWarmer, StopsSoonWithWorkLeftAndIsInactiveAfterwards) {
   ASSERT_TRUE(r.ok());
   PageWarmer w(1, 256 * kMiB);
   w.advance(0, r.data(), 256 * kMiB, 0);
+  const std::size_t before = w.populated_bytes();
   w.stop();  // returns after at most the huge page in progress (a hang fails by timeout)
   EXPECT_FALSE(w.active());
   const std::size_t at_stop = w.populated_bytes();
-  EXPECT_LT(at_stop, 64 * kMiB);          // the whole 256 MiB takes far longer than stopping
+  // The huge page in progress, and at most one begun before the flag was seen.
+  EXPECT_LE(at_stop, before + 2 * kHuge);
   w.advance(0, r.data(), 256 * kMiB, 0);  // ignored once stopped
   w.stop();
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -233,12 +236,14 @@ TEST(PageWarmer, TrimGivesBackWhatTheWriterDidNotReach) {
   PageWarmer w(1, 8 * kMiB);
   std::memset(r.data(), 5, kMiB);
   w.advance(0, r.data(), 16 * kMiB, kMiB);
-  ASSERT_TRUE(wait_for(w, 7 * kMiB));  // [1 MiB, 10 MiB): the lead, to the huge page boundary
+  ASSERT_TRUE(wait_for(w, 9 * kMiB));  // [1 MiB, 10 MiB): the lead, to the huge page boundary
   w.stop();
   EXPECT_EQ(r.resident(0, 16 * kMiB), 10 * kMiB);
-  w.trim(0, r.data(), 16 * kMiB, 3 * kMiB);  // the writer went on to 3 MiB, then stopped
-  EXPECT_EQ(r.resident(0, 4 * kMiB), 4 * kMiB);
-  EXPECT_EQ(r.resident(4 * kMiB, 16 * kMiB), 0u);
+  // The writer went on to 3 MiB and a few bytes, then stopped: the page holding its last byte
+  // stays, everything after it goes.
+  w.trim(0, r.data(), 16 * kMiB, 3 * kMiB + 100);
+  EXPECT_EQ(r.resident(0, 3 * kMiB + 4096), 3 * kMiB + 4096);
+  EXPECT_EQ(r.resident(3 * kMiB + 4096, 16 * kMiB), 0u);
   for (std::size_t i = 0; i < kMiB; ++i) ASSERT_EQ(r.data()[i], 5) << "byte " << i;
   // Another buffer than the track's is left alone.
   Region other(4 * kMiB);
@@ -293,6 +298,21 @@ TEST(PageWarmer, ALargeFilesModelIsTheSameWarmedOrNot) {
     EXPECT_EQ(a.warmed_bytes, 0u);
   }
   EXPECT_EQ(b.warmed_bytes, 0u);
+#if defined(__linux__)
+  // The fold's arrays were trimmed: nothing is resident past their last element's page (the
+  // vertex versions here; a mismatch between what is reported and what is trimmed shows).
+  if (a.warmed_bytes > 0) {
+    const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+    const auto begin = reinterpret_cast<std::uintptr_t>(a.versions.data());
+    const std::uintptr_t from =
+        (begin + a.versions.size() * sizeof(Version) + page - 1) & ~(page - 1);
+    const std::uintptr_t to = (begin + a.versions.capacity() * sizeof(Version)) & ~(page - 1);
+    ASSERT_GT(to, from + 4 * kHuge);
+    std::vector<unsigned char> v((to - from) / page);
+    ASSERT_EQ(mincore(reinterpret_cast<void*>(from), to - from, v.data()), 0);
+    EXPECT_EQ(std::count_if(v.begin(), v.end(), [](unsigned char c) { return c & 1; }), 0);
+  }
+#endif
   ASSERT_EQ(a.diagnostics.size(), b.diagnostics.size());
   EXPECT_GT(a.diagnostics[0].size(), 2u);
   EXPECT_EQ(a.diagnostics, b.diagnostics);
