@@ -18,13 +18,19 @@ namespace mgf::model {
 
 inline constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
 
+// An address rounded down / up to a huge page boundary.
+constexpr std::uintptr_t huge_page_floor(std::uintptr_t a) {
+  return a & ~std::uintptr_t{kHugePageBytes - 1};
+}
+constexpr std::uintptr_t huge_page_ceil(std::uintptr_t a) {
+  return huge_page_floor(a + kHugePageBytes - 1);
+}
+
 // Advises huge pages for the whole 2 MiB pages inside [data, data + bytes). Never fails.
 inline void advise_huge_pages(const void* data, std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kHuge = kHugePageBytes;
   const auto begin = reinterpret_cast<std::uintptr_t>(data);
-  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1),
-                       last = (begin + bytes) & ~(kHuge - 1);
+  const std::uintptr_t first = huge_page_ceil(begin), last = huge_page_floor(begin + bytes);
   if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
 #else
   (void)data;
@@ -53,7 +59,7 @@ class HugeBlock {
       void* p = mmap(nullptr, span, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
       if (p == MAP_FAILED) throw std::bad_alloc();
       const auto base = reinterpret_cast<std::uintptr_t>(p);
-      const std::uintptr_t aligned = (base + kHugePageBytes - 1) & ~(kHugePageBytes - 1);
+      const std::uintptr_t aligned = huge_page_ceil(base);
       if (aligned > base) munmap(p, aligned - base);
       if (base + span > aligned + bytes)
         munmap(reinterpret_cast<void*>(aligned + bytes), base + span - (aligned + bytes));

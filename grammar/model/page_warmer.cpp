@@ -40,13 +40,6 @@ bool kernel_populates() {
 }
 #endif
 
-std::uintptr_t huge_floor(std::uintptr_t a) {
-  return a & ~(kHugePageBytes - 1);
-}
-std::uintptr_t huge_ceil(std::uintptr_t a) {
-  return (a + kHugePageBytes - 1) & ~(kHugePageBytes - 1);
-}
-
 }  // namespace
 
 bool PageWarmer::supported() noexcept {
@@ -117,11 +110,11 @@ void PageWarmer::run() noexcept {
       const auto start = reinterpret_cast<std::uintptr_t>(t.base);
       const std::size_t used = std::min(t.used, t.capacity);
       const std::uintptr_t end = start + t.capacity;
-      const std::uintptr_t target = std::min(huge_ceil(start + used + lead_), end);
+      const std::uintptr_t target = std::min(huge_page_ceil(start + used + lead_), end);
       std::uintptr_t from = start + std::max(p.done, used);
       // One huge page at a time, so that a stop or a track further behind is seen soon.
       while (from < target && !stop_.load(std::memory_order_relaxed)) {
-        const std::uintptr_t to = std::min(target, huge_floor(from) + kHugePageBytes);
+        const std::uintptr_t to = std::min(target, huge_page_floor(from) + kHugePageBytes);
         const std::uintptr_t page_from = from & ~(page_size() - 1);
         // A failure (the range no longer mapped, or not writable) just skips the range.
         if (madvise(reinterpret_cast<void*>(page_from), to - page_from, kPopulateWrite) == 0)
@@ -146,12 +139,12 @@ void PageWarmer::trim(std::size_t i, const void* base, std::size_t capacity,
   // From the first page wholly past the last byte used: where a huge page holds that byte, the
   // kernel splits it and frees the rest, so the track ends with less resident than a writer
   // without a warmer, whose first touch of that huge page faulted all of it in.
-  const std::uintptr_t page = page_size();
-  const std::uintptr_t from = (start + std::min(used, capacity) + page - 1) & ~(page - 1);
-  const std::uintptr_t to = (start + std::min(std::max(p.done, used), capacity)) & ~(page - 1);
-  const std::uintptr_t last = huge_ceil(start + std::min(used, capacity));
-  const std::uintptr_t end = std::min(std::max(to, last), (start + capacity) & ~(page - 1));
-  if (end > from) madvise(reinterpret_cast<void*>(from), end - from, MADV_DONTNEED);
+  const std::uintptr_t mask = ~(page_size() - 1);
+  const std::uintptr_t used_end = start + std::min(used, capacity);
+  const std::uintptr_t from = (used_end + page_size() - 1) & mask;
+  const std::uintptr_t to =
+      std::min(std::max(start + p.done, huge_page_ceil(used_end)), start + capacity) & mask;
+  if (to > from) madvise(reinterpret_cast<void*>(from), to - from, MADV_DONTNEED);
 #else
   (void)i;
   (void)base;

@@ -42,7 +42,7 @@ class Region {
     raw_ = mmap(nullptr, span_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (raw_ == MAP_FAILED) raw_ = nullptr;
     const auto base = reinterpret_cast<std::uintptr_t>(raw_);
-    data_ = reinterpret_cast<char*>((base + kHuge - 1) & ~(kHuge - 1));
+    data_ = reinterpret_cast<char*>(huge_page_ceil(base));
     if (raw_) madvise(raw_, span_, MADV_NOHUGEPAGE);
   }
   ~Region() {
