@@ -2,6 +2,8 @@
 # numerics). Depends only on the standard library and fmt.
 add_library(mgf_grammar STATIC
   entities.cpp
+  model/face_check_thread.cpp
+  model/face_checks.cpp
   model/file_source.cpp
   model/ies.cpp
   model/interpreter.cpp

@@ -5,10 +5,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <memory>
+#include <system_error>
+#include <thread>
 #include <tuple>
 #include <unordered_map>
 #include <unordered_set>
@@ -19,6 +23,8 @@
 #include "grammar/geometry/predicates.hpp"
 #include "grammar/geometry/primitives.hpp"
 #include "grammar/geometry/xf_steps.hpp"
+#include "grammar/model/face_check_thread.hpp"
+#include "grammar/model/face_checks.hpp"
 #include "grammar/model/huge_pages.hpp"
 #include "grammar/model/ies.hpp"
 #include "grammar/model/model.hpp"
@@ -46,12 +52,11 @@ constexpr int index_of(NameKind k) {
 }
 
 // Thresholds, with the reason for each value.
-constexpr double kReferenceTiny = 1e-6;     // FTINY: the reference rounds smaller radii to 0
-constexpr double kEnergyTolerance = 1e-9;   // "exactly 1" allowing for decimal input
-constexpr double kUnusualRoughness = 0.2;   // the specification's "unusual" bound
-constexpr double kMinTemperature = 1000;    // the reference's floor for cct
-constexpr double kMaxTemperature = 1e6;     // above, the locus has converged to its limit
-constexpr double kWrittenPrecision = 4e-6;  // %g's 6 digits: ±5e-7 of each coordinate, ×√3, ×2
+constexpr double kReferenceTiny = 1e-6;    // FTINY: the reference rounds smaller radii to 0
+constexpr double kEnergyTolerance = 1e-9;  // "exactly 1" allowing for decimal input
+constexpr double kUnusualRoughness = 0.2;  // the specification's "unusual" bound
+constexpr double kMinTemperature = 1000;   // the reference's floor for cct
+constexpr double kMaxTemperature = 1e6;    // above, the locus has converged to its limit
 constexpr std::uint64_t kManyInstances = 1'000'000;      // beyond this the reference takes minutes
 constexpr std::size_t kReferenceMaxArrayDims = 8;        // XF_MAXDIM
 constexpr std::int64_t kReferenceMaxArrayCount = 32767;  // the count is a 16-bit short
@@ -159,7 +164,7 @@ struct WorldAtEntry {
   geometry::Transform transform;
 };
 
-class Interpreter {
+class Interpreter final : private FindingSink {
  public:
   Interpreter(Model& m, FileSource& files, const Options& options)
       : m_(m), files_(files), options_(options) {
@@ -301,32 +306,47 @@ class Interpreter {
                      Args&&... args) {
     return report_message(f, rule, range, fmt::format(format, std::forward<Args>(args)...), false);
   }
-  // Once per (place, rule) whatever the message: for the numeric geometry findings, whose numbers
-  // differ in the last digits between reads of an include under different transforms. The first
-  // read's finding stands (the same read whether later ones are replayed or not).
+  // Once per (place, rule) whatever the message: for the numeric geometry findings
+  // (face_checks.hpp), whose numbers differ in the last digits between reads of an include under
+  // different transforms. The first read's finding stands (the same read whether later ones are
+  // replayed or not).
   //
   // These rules can fire on every face of a big mesh (a terrain of warped quads), so each keeps
   // at most Options::max_geometry_findings per file; the rest are counted on the file's first
   // read (what every read mode has in common) and summed up in one finding at the first one left
-  // out. Nothing is formatted for them.
-  template <typename... Args>
-  Diagnostic* report_once(FileId f, RuleId rule, Range range, fmt::format_string<Args...> format,
-                          Args&&... args) {
+  // out. Nothing is formatted for them (wants() says so to the checks).
+  void report_once_now(FileId f, RuleId rule, Range range, std::string message) {
     Overflow& o = overflow_[{f, rule}];
-    if (options_.max_geometry_findings != 0 && o.kept >= options_.max_geometry_findings) {
-      if (visits_[f] != 1) return nullptr;
+    if (capped(o.kept)) {
+      if (visits_[f] != 1) return;
       if (rule_info(rule).default_severity == Severity::Error) ++error_events_[f];
       if (o.more++ == 0) {
         m_.diagnostics[f].push_back(make_diagnostic(rule, range, std::string()));
         o.summary = m_.diagnostics[f].size() - 1;
       }
-      return nullptr;
+      return;
     }
-    Diagnostic* d =
-        report_message(f, rule, range, fmt::format(format, std::forward<Args>(args)...), true);
-    if (d) ++o.kept;
-    return d;
+    if (report_message(f, rule, range, std::move(message), true)) ++o.kept;
   }
+  bool capped(std::uint32_t kept) const {
+    return options_.max_geometry_findings != 0 && kept >= options_.max_geometry_findings;
+  }
+  // While the face thread checks this file's faces, the fold's own findings of its rules wait
+  // for them (finish_face_thread()).
+  bool deferring(FileId f) const { return face_thread_ && f == m_.main_file; }
+
+  // FindingSink, for checks_.
+  std::string_view file_text(FileId f) override { return m_.files[f].text; }
+  bool wants_finding(FileId f, RuleId rule) override {
+    return deferring(f) || !capped(overflow_[{f, rule}].kept);
+  }
+  void report_finding(FileId f, RuleId rule, Range range, std::string message) override {
+    if (deferring(f))
+      deferred_.push_back({face_thread_->faces(), f, rule, range, std::move(message)});
+    else
+      report_once_now(f, rule, range, std::move(message));
+  }
+
   Diagnostic* report_message(FileId f, RuleId rule, Range range, std::string message,
                              bool per_place) {
     if (rule_info(rule).default_severity == Severity::Error) ++error_events_[f];
@@ -557,10 +577,10 @@ class Interpreter {
   void note_geometry() {
     for (Recorder& r : recorders_) r.world.geometry = true;
   }
-  void note_sensitive() {
+  void note_sensitive() override {
     for (Recorder& r : recorders_) r.world.sensitive = true;
   }
-  void note_world(double magnitude, double feature) {
+  void note_world(double magnitude, double feature) override {
     for (Recorder& r : recorders_) {
       r.world.magnitude = std::fmax(r.world.magnitude, magnitude);
       if (feature > 0) r.world.feature = std::fmin(r.world.feature, feature);
@@ -970,7 +990,7 @@ class Interpreter {
       case Entity::Prism:
       case Entity::Ring:
       case Entity::Torus:
-        return geometry(f, t, e);
+        return geometry(f, line, e);
       case Entity::Object:
         return t.size() == 1 ? close_scope(f, t[0], true) : open_object(f, t[1]);
       case Entity::Transform:
@@ -1474,7 +1494,8 @@ class Interpreter {
     return &m_.vertices[m_.versions[v].value];
   }
 
-  void geometry(FileId f, std::span<const Token> t, Entity e) {
+  void geometry(FileId f, const LogicalLine& line, Entity e) {
+    const std::span<const Token> t = line.tokens;
     use(current(NameKind::Material));
     ++m_.stats.surfaces;
     m_.stats.surface_instances += instances_;
@@ -1488,7 +1509,7 @@ class Interpreter {
     switch (e) {
       case Entity::Face:
       case Entity::FaceHoles:
-        return face(f, t, e == Entity::FaceHoles);
+        return face(f, line, e == Entity::FaceHoles);
       case Entity::Prism: {
         shape_.clear();
         for (std::size_t i = 1; i + 1 < t.size(); ++i) shape_.push_back(vertex_use(f, t[i]));
@@ -1601,7 +1622,8 @@ class Interpreter {
            word(f, t));
   }
 
-  void face(FileId f, std::span<const Token> t, bool holes) {
+  void face(FileId f, const LogicalLine& line, bool holes) {
+    const std::span<const Token> t = line.tokens;
     // Consecutive repeats are found by comparing the versions the names resolved to (the same
     // name resolves to the same version), which is cheaper than comparing the words.
     contour_.clear();
@@ -1634,7 +1656,7 @@ class Interpreter {
       contour_.emplace_back(i, shape_.back());
     }
     check_contour();
-    if (options_.geometry_checks && !repeated) check_face(f, t, holes);
+    if (options_.geometry_checks && !repeated) check_face(f, t, holes, line);
   }
 
   // ---- numeric geometry checks ----
@@ -1708,242 +1730,104 @@ class Interpreter {
     }
   }
 
-  // World-space positions of `versions` into world_, as written into local_ (the origin for a
-  // vertex without `p`). False when a vertex is unknown, or a world position overflows (then
-  // reported at `keyword`).
-  bool gather(FileId f, const Token& keyword, std::span<const std::uint32_t> versions,
-              const geometry::Transform* w) {
-    local_.clear();
-    world_.clear();
+  // The positions of `versions` for the checks (face_checks.hpp) into points_, and whether one
+  // has a normal. False when a vertex is unknown.
+  bool point_refs(std::span<const std::uint32_t> versions, bool* has_normals = nullptr) {
+    points_.clear();
+    bool normals = false;
     for (std::uint32_t v : versions) {
       const VertexValue* vv = vertex_value(v);
       if (!vv) return false;
-      local_.push_back(point_of(*vv, m_.versions[v].value));
+      points_.push_back({vv->point, m_.versions[v].value});
+      normals |= vv->normal.valid();
     }
-    if (!w) {
-      world_ = local_;
-      return true;
-    }
-    for (const geometry::Vec3& p : local_) {
-      world_.push_back(w->point(p));
-      if (!geometry::is_finite(world_.back())) {
-        beyond_range(f, keyword);
-        return false;
-      }
-    }
+    if (has_normals) *has_normals = normals;
     return true;
   }
-
-  // The position a vertex value refers to, parsed from its `p` line. A mesh uses each vertex in
-  // several faces, defined near them, so a small direct-mapped cache by line (a pure function of
-  // the text) saves most of the parsing at a bounded cost.
-  // Slots are chosen by the value's index, which is dense and follows the text.
-  geometry::Vec3 point_of(const VertexValue& v, std::uint32_t value) {
-    if (!v.point.valid()) return {};
-    PointSlot& slot = point_cache_[value & (kPointCacheSize - 1)];
-    if (slot.file != v.point.file || slot.offset != v.point.offset) {
-      const auto p = m_.vertex_point(v);
-      m_.stats.numbers_parsed += 3;
-      slot = {v.point.file, v.point.offset,
-              p ? geometry::Vec3{(*p)[0], (*p)[1], (*p)[2]} : geometry::Vec3{}};
-    }
-    return slot.point;
+  bool gather(FileId f, const Token& keyword, std::span<const std::uint32_t> versions,
+              const geometry::Transform* w) {
+    return point_refs(versions) && checks_.gather(f, keyword, points_, w);
   }
 
-  void beyond_range(FileId f, const Token& keyword) {
-    report_once(
-        f, RuleId::TransformOutOfRange, keyword.range(),
-        "in world space (after the enclosing transforms) this {} lies beyond the double range",
-        keyword.text(m_.files[f].text));
-    note_sensitive();
-  }
-
-  static double magnitude_of(std::span<const geometry::Vec3> points) {
-    double m = 0;
-    for (const geometry::Vec3& p : points) {
-      const double a = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-      if (a > m) m = a;
-    }
-    return m;
-  }
-
-  // A feature below the resolution of its world coordinates (MGF317). Returns true if reported.
-  bool collapses(FileId f, const Token& keyword, std::string_view what, double feature,
-                 double magnitude) {
-    note_world(magnitude, feature);
-    if (!(feature > 0) || !geometry::collapses_at(feature, magnitude)) return false;
-    report_once(
-        f, RuleId::FeatureCollapses, keyword.range(),
-        "the {} ({:.3g} in world space) is below the resolution of doubles at its coordinates "
-        "(about {:.3g}, where positions are {:.3g} apart): its shape is lost to rounding",
-        what, feature, magnitude, geometry::resolvable_length(magnitude) / 64);
-    note_sensitive();
-    return true;
-  }
-
-  void check_face(FileId f, std::span<const Token> t, bool holes) {
+  // A face of a large main file goes to the face thread (started at the first one); anything
+  // else, or when no thread can be had, is checked here.
+  void check_face(FileId f, std::span<const Token> t, bool holes, const LogicalLine& line) {
     bool skip = false;
     const geometry::Transform* w = geometry_world(skip);
-    if (skip || !gather(f, t[0], shape_, w)) return;
-    const std::size_t outline = sizes_.empty() ? 0 : sizes_[0];
-    if (outline < 3) return;  // MGF106 / MGF102 said why
-    // Two names at one position in a row (the same name twice is MGF313's other half).
-    for (std::size_t c = 0, base = 0; c < sizes_.size(); base += sizes_[c++])
-      for (std::size_t i = 0; i < sizes_[c]; ++i) {
-        const std::size_t a = base + i, b = base + (i + 1) % sizes_[c];
-        if (local_[a] == local_[b]) {
-          const Token& ta = t[token_of(f, t, holes, a)];
-          const Token& tb = t[token_of(f, t, holes, b)];
-          // At the second of the two, or at the last for the closing edge (as for names).
-          report_once(f, RuleId::RepeatedVertex, i + 1 == sizes_[c] ? ta.range() : tb.range(),
-                      "vertices {} and {} are at the same position: a zero-length edge",
-                      mgf::quoted(word(f, ta)), mgf::quoted(word(f, tb)));
-          return;
-        }
+    bool normals = false;
+    if (skip || !point_refs(shape_, &normals)) return;
+    if (FaceCheckThread* thread = face_thread_for(f)) {
+      bool known = true;
+      for (const PointRef& p : points_) known &= !p.point.valid() || thread->knows(p.point.file);
+      if (known) {
+        if (w) keep_world_alive();
+        thread->add(line.begin, line.first_line, holes, normals, w, sizes_, points_);
+        return;
       }
-    // The true edge lengths (as written, times the scale), against the world magnitude: rounding
-    // in world space is what destroys them. Edges within each contour only (seams are not edges).
-    double shortest2 = std::numeric_limits<double>::infinity();
-    for (std::size_t c = 0, base = 0; c < sizes_.size(); base += sizes_[c++])
-      for (std::size_t i = 0; i < sizes_[c]; ++i) {
-        const geometry::Vec3 e = local_[base + i] - local_[base + (i + 1) % sizes_[c]];
-        const double e2 = e.x * e.x + e.y * e.y + e.z * e.z;
-        if (e2 < shortest2) shortest2 = e2;
-      }
-    // Squares can under- or overflow at extreme coordinates: then measure the edges exactly.
-    double shortest = std::sqrt(shortest2);
-    if (!(shortest2 > 0x1p-900 && shortest2 < 0x1p900)) {
-      shortest = std::numeric_limits<double>::infinity();
-      for (std::size_t c = 0, base = 0; c < sizes_.size(); base += sizes_[c++])
-        for (std::size_t i = 0; i < sizes_[c]; ++i)
-          shortest = std::fmin(
-              shortest, geometry::length(local_[base + i] - local_[base + (i + 1) % sizes_[c]]));
     }
-    if (w) shortest = w->length(shortest);
-    if (collapses(f, t[0], "shortest edge", shortest, magnitude_of(world_))) return;
-    if (!polygon_checks(f, t[0], std::span<const geometry::Vec3>(local_.data(), outline),
-                        holes ? "the outline" : "face"))
-      return;
-    if (!holes && outline > 3 && has_normals(shape_) &&
-        geometry::collinear(local_[0], local_[1], local_[2]))
-      report_once(
-          f, RuleId::CollinearFaceStart, {t[1].start(), t[3].end()},
-          "the first three vertices lie on one line and the vertices have normals: Radiance's "
-          "translator drops this face (start the list at a corner)");
-    if (holes && sizes_.size() > 1) check_holes(f, t);
+    checks_.check_face(f, t, holes, sizes_, points_, w, normals);
   }
 
-  // Degenerate (MGF315) and non-planar (MGF316) on the positions as written: a similarity cannot
-  // change either, while rounding in world space adds noise in proportion to the world
-  // coordinates (what MGF317 is about), which would make the verdicts depend on where an
-  // include is placed. Non-planarity must also exceed what rounding the coordinates to the 6
-  // significant digits converters write (%g) explains: 4e-6 of their magnitude. False when
-  // degenerate.
-  bool polygon_checks(FileId f, const Token& keyword, std::span<const geometry::Vec3> points,
-                      std::string_view what) {
-    if (!options_.eager_numerics && clearly_fine(points)) {
-      ++numerics::work_counters().faces_cleared;
-      return true;
+  // The face thread, if faces of file `f` read now go to it: the main file's own lines (where
+  // no include is being recorded), from Options::face_thread_bytes on, with a second core.
+  FaceCheckThread* face_thread_for(FileId f) {
+    if (!reading_main_ || frames_.size() != 1 || recording()) return nullptr;
+    if (face_thread_ || face_thread_tried_) return face_thread_.get();
+    face_thread_tried_ = true;
+    const std::size_t bytes = m_.files[f].text.size();
+    if (options_.face_thread_bytes == 0 || bytes < options_.face_thread_bytes ||
+        std::thread::hardware_concurrency() < 2)
+      return nullptr;
+    std::vector<std::string_view> texts;
+    for (const FileInfo& info : m_.files) texts.push_back(info.text);
+    try {
+      face_thread_ = std::make_unique<FaceCheckThread>(
+          std::move(texts), f, options_.max_geometry_findings, options_.eager_numerics);
+    } catch (const std::system_error&) {
+      return nullptr;  // no thread to be had: checked inline, as for a small file
     }
-    const geometry::FaceAnalysis a = geometry::analyze_face(points);
-    if (a.issues & geometry::kFaceDegenerate) {
-      report_once(f, RuleId::DegenerateFace, keyword.range(),
-                  "{} has no area at double precision: its vertices lie on one line", what);
-      return false;
-    }
-    if (points.size() > 3 && (a.issues & geometry::kFaceNonPlanar) &&
-        a.max_plane_distance > kWrittenPrecision * magnitude_of(points))
-      report_once(f, RuleId::NonPlanarFace, keyword.range(),
-                  "{} is not planar: a vertex is {:.2g} of its size away from its plane (tolerance "
-                  "1e-6, and more than 6-digit coordinates can explain)",
-                  what, a.max_plane_distance / a.diameter);
-    return true;
+    return face_thread_.get();
   }
 
-  // A filter in plain doubles with an error bound, so that the common face (planar, with an
-  // area far from zero) costs a few dozen operations instead of the full analysis: true only
-  // when neither MGF315 nor MGF316 can apply, whatever the rounding; anything near a threshold,
-  // or at extreme magnitudes, goes to analyze_face(). Triangles need no planarity test.
-  static bool clearly_fine(std::span<const geometry::Vec3> v) {
-    const std::size_t m = v.size();
-    if (m < 3 || m > 64) return false;
-    constexpr double u = 0x1p-53;
-    double big = 0;
-    for (const geometry::Vec3& p : v)
-      big = std::max({big, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-    if (!(big > 0x1p-300 && big < 0x1p300)) return false;  // also rejects NaN
-    // Relative to the first vertex; the bounding box of the offsets.
-    geometry::Vec3 d[64], lo, hi, sum;
-    for (std::size_t i = 0; i < m; ++i) {
-      d[i] = v[i] - v[0];
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], d[i][k]);
-        hi[k] = std::max(hi[k], d[i][k]);
-      }
-      sum = sum + d[i];
-    }
-    const geometry::Vec3 span = hi - lo;
-    const double diameter2 = span.x * span.x + span.y * span.y + span.z * span.z;
-    // Newell's vector of the fan from vertex 0 (twice the vector area) and a bound on its error:
-    // offsets are off by at most 2u·big per coordinate, each cross product by a few u·D·(D+big).
-    geometry::Vec3 n;
-    for (std::size_t i = 1; i + 1 < m; ++i) n = n + geometry::cross(d[i], d[i + 1]);
-    const double n2 = n.x * n.x + n.y * n.y + n.z * n.z;
-    const double diameter = std::sqrt(diameter2), area2 = std::sqrt(n2);
-    const double error = 16 * static_cast<double>(m) * u * diameter * (diameter + big);
-    // Not degenerate with room to spare (the analysis's bound is 2A <= 8·m·u·D²).
-    if (!(area2 > 4 * error + 32 * static_cast<double>(m) * u * diameter2)) return false;
-    if (m == 3) return true;
-    const geometry::Vec3 unit{n.x / area2, n.y / area2, n.z / area2};
-    const double inv_m = 1.0 / static_cast<double>(m);
-    const geometry::Vec3 centre{sum.x * inv_m, sum.y * inv_m, sum.z * inv_m};
-    double far = 0;
-    for (std::size_t i = 0; i < m; ++i)
-      far = std::max(far, std::abs(geometry::dot(d[i] - centre, unit)));
-    // The normal's direction is off by at most error/area2 radians.
-    const double slack = diameter * (error / area2) + 8 * u * (diameter + big);
-    const double tolerance = std::max(1e-6 * diameter, kWrittenPrecision * big);
-    return far + slack < 0.5 * tolerance;
+  // The world a handed-over face refers to lives in its transform context, which the fold may
+  // drop when the transform closes: kept until the thread is done.
+  void keep_world_alive() {
+    const std::shared_ptr<const geometry::TransformContext>& c = innermost_transform()->context;
+    if (face_thread_worlds_.empty() || face_thread_worlds_.back() != c)
+      face_thread_worlds_.push_back(c);
   }
 
-  // Token index of the k-th vertex of a face (fh words include the `-` separators).
-  std::size_t token_of(FileId f, std::span<const Token> t, bool holes, std::size_t k) const {
-    if (!holes) return k + 1;
-    std::size_t seen = 0;
-    for (std::size_t i = 1; i < t.size(); ++i) {
-      if (word(f, t[i]).starts_with('-')) continue;
-      if (seen++ == k) return i;
+  // Waits for the face thread and stores its findings, in the order an inline run would have
+  // made them (interleaved with the fold's own findings of those rules in that file).
+  void finish_face_thread() {
+    if (!face_thread_) return;
+    FaceCheckThread::Result r = face_thread_->finish();
+    face_thread_.reset();
+    face_thread_worlds_.clear();
+    numerics::work_counters() += r.work;
+    m_.stats.numbers_parsed += r.numbers_parsed;
+    std::vector<Deferred> mine = std::move(deferred_);
+    std::size_t next = 0;
+    for (FaceCheckThread::Finding& x : r.findings) {
+      for (; next < mine.size() && mine[next].face <= x.face; ++next)
+        report_once_now(mine[next].file, mine[next].rule, mine[next].range,
+                        std::move(mine[next].message));
+      report_once_now(x.file, x.rule, x.range, std::move(x.message));
     }
-    return 1;
-  }
-
-  bool has_normals(std::span<const std::uint32_t> versions) {
-    for (std::uint32_t v : versions)
-      if (const VertexValue* vv = vertex_value(v); vv && vv->normal.valid()) return true;
-    return false;
-  }
-
-  void check_holes(FileId f, std::span<const Token> t) {
-    const geometry::SplicedFace spliced = geometry::splice_holes(local_, sizes_);
-    if (spliced.issues & geometry::kHoleDegenerate) {
-      report_once(f, RuleId::DegenerateFace, t[0].range(),
-                  "a hole has no area: its vertices lie on one line");
-      return;
+    for (; next < mine.size(); ++next)
+      report_once_now(mine[next].file, mine[next].rule, mine[next].range,
+                      std::move(mine[next].message));
+    // The thread's findings past its first max_geometry_findings + 1 of a rule: left out, as
+    // they would have been inline (the summary is already at the first one left out).
+    for (std::size_t i = 0; i < r.more.size(); ++i) {
+      if (r.more[i] == 0) continue;
+      const auto rule = static_cast<RuleId>(i);
+      Overflow& o = overflow_[{m_.main_file, rule}];
+      assert(capped(o.kept) && o.summary != kNone);
+      o.more += r.more[i];
+      if (rule_info(rule).default_severity == Severity::Error)
+        error_events_[m_.main_file] += r.more[i];
     }
-    if (spliced.issues &
-        (geometry::kHoleOutside | geometry::kHoleContoursCross | geometry::kHoleBridgeFailed)) {
-      report_once(f, RuleId::InvalidHole, t[0].range(), "{}",
-                  spliced.issues & geometry::kHoleOutside
-                      ? "a hole is not inside the outline (or lies inside another hole)"
-                      : "two contours of this face cross or touch");
-      return;
-    }
-    if (spliced.issues & geometry::kHoleErrors) return;
-    if (geometry::has_proper_crossing(local_, geometry::reference_hole_splice(sizes_)))
-      report_once(
-          f, RuleId::HoleSpliceCrosses, t[0].range(),
-          "Radiance's parser joins the holes at their last vertices in file order, and here "
-          "its seams cross the face's edges: the converted polygon crosses itself");
   }
 
   void check_prism(FileId f, std::span<const Token> t, double length) {
@@ -1952,11 +1836,12 @@ class Interpreter {
     const geometry::Transform* w = geometry_world(skip);
     if (skip || shape_.size() < 3 || !gather(f, t[0], shape_, w)) return;
     const double world_length = w ? w->length(length) : length;
-    geometry::Prism prism{world_, world_length};
-    const double at = magnitude_of(world_);
-    if (geometry::check_primitive(prism) & geometry::kPrimNonFinite) return beyond_range(f, t[0]);
-    if (collapses(f, t[0], "prism length", std::fabs(world_length), at)) return;
-    (void)polygon_checks(f, t[0], local_, "the prism's base");
+    geometry::Prism prism{{checks_.world().begin(), checks_.world().end()}, world_length};
+    const double at = FaceChecker::magnitude_of(checks_.world());
+    if (geometry::check_primitive(prism) & geometry::kPrimNonFinite)
+      return checks_.beyond_range(f, t[0]);
+    if (checks_.collapses(f, t[0], "prism length", std::fabs(world_length), at)) return;
+    (void)checks_.polygon_checks(f, t[0], checks_.local(), "the prism's base");
   }
 
   // sph, cyl, cone, ring, torus whose raw values passed MGF301: world-space range and collapse.
@@ -1978,38 +1863,39 @@ class Interpreter {
     std::string_view what = "radius";
     switch (e) {
       case Entity::Sphere:
-        prim = geometry::Sphere{world_[0], len(r1)};
+        prim = geometry::Sphere{checks_.world()[0], len(r1)};
         feature = std::fabs(len(r1));
         break;
       case Entity::Cyl:
       case Entity::Cone: {
         const double a1 = std::fabs(len(r1)), a2 = std::fabs(len(r2));
-        const double ax = len(geometry::length(local_[0] - local_[1]));
+        const double ax = len(geometry::length(checks_.local()[0] - checks_.local()[1]));
         if (e == Entity::Cyl)
-          prim = geometry::Cylinder{world_[0], len(r1), world_[1]};
+          prim = geometry::Cylinder{checks_.world()[0], len(r1), checks_.world()[1]};
         else
-          prim = geometry::Cone{world_[0], len(r1), world_[1], len(r2)};
+          prim = geometry::Cone{checks_.world()[0], len(r1), checks_.world()[1], len(r2)};
         feature = std::fmax(a1, a2);
         if (std::fmin(a1, a2) > 0) feature = std::fmin(a1, a2);
         if (ax < feature) feature = ax, what = "axis";
         break;
       }
       case Entity::Ring:
-        prim = geometry::Ring{world_[0], axis, len(r1), len(r2)};
+        prim = geometry::Ring{checks_.world()[0], axis, len(r1), len(r2)};
         feature = len(r2) - len(r1);
         if (r1 > 0) feature = std::fmin(feature, len(r1));
         what = "ring width";
         break;
       default:
-        prim = geometry::Torus{world_[0], axis, len(r1), len(r2)};
+        prim = geometry::Torus{checks_.world()[0], axis, len(r1), len(r2)};
         feature = std::fabs(len(r2) / 2 - len(r1) / 2);
         what = "tube radius";
         break;
     }
     // The other error bits are MGF301's, already checked on the raw values (or a consequence of
     // the collapse, such as cone ends that round to one point).
-    if (geometry::check_primitive(prim) & geometry::kPrimNonFinite) return beyond_range(f, t[0]);
-    (void)collapses(f, t[0], what, feature, magnitude_of(world_));
+    if (geometry::check_primitive(prim) & geometry::kPrimNonFinite)
+      return checks_.beyond_range(f, t[0]);
+    (void)checks_.collapses(f, t[0], what, feature, FaceChecker::magnitude_of(checks_.world()));
   }
 
   // ---- objects and transforms ----
@@ -2463,18 +2349,10 @@ class Interpreter {
   std::unique_ptr<PageWarmer> warmer_;
   std::uint32_t lines_since_warm_ = 0;
   std::vector<std::pair<std::size_t, std::uint32_t>> contour_;  // face(): token index, version
-  std::vector<std::uint32_t> shape_;   // f, fh, prism: vertex versions (fh without `-`)
-  std::vector<std::uint32_t> sizes_;   // f, fh: vertices per contour
-  std::vector<geometry::Vec3> local_;  // their positions as written
-  std::vector<geometry::Vec3> world_;  // ... and in world space
-  struct PointSlot {
-    FileId file = kNone;
-    std::uint32_t offset = 0;
-    geometry::Vec3 point;
-  };
-  static constexpr std::size_t kPointCacheSize = 16384;  // 512 KiB
-  std::vector<PointSlot> point_cache_ = std::vector<PointSlot>(kPointCacheSize);
-  std::vector<Recorder> recorders_;  // one per include being read
+  std::vector<std::uint32_t> shape_;  // f, fh, prism: vertex versions (fh without `-`)
+  std::vector<std::uint32_t> sizes_;  // f, fh: vertices per contour
+  std::vector<PointRef> points_;      // ... their positions (point_refs())
+  std::vector<Recorder> recorders_;   // one per include being read
   std::unordered_map<FileId, Summary> summaries_;
   std::unordered_map<std::string, FileId> file_by_key_;
 
@@ -2488,10 +2366,29 @@ class Interpreter {
   FileId failed_include_file_ = kNone;
   std::size_t failed_include_diagnostic_ = kNone;
   std::vector<std::string> suppressed_names_;
+
+  // The numeric checks of geometry (face_checks.hpp), reporting to this interpreter.
+  FaceChecker checks_{*this, m_.stats.numbers_parsed, options_.eager_numerics};
+  // A large main file's faces are checked on a second thread. While it runs, the fold's own
+  // findings of those rules in that file wait here, numbered by the faces handed over before
+  // them, to be merged with the thread's in order. The thread is declared after the worlds it
+  // reads, so that it is joined before they go.
+  struct Deferred {
+    std::uint32_t face;
+    FileId file;
+    RuleId rule;
+    Range range;
+    std::string message;
+  };
+  std::vector<Deferred> deferred_;
+  std::vector<std::shared_ptr<const geometry::TransformContext>> face_thread_worlds_;
+  bool face_thread_tried_ = false;
+  std::unique_ptr<FaceCheckThread> face_thread_;
 };
 
 void Interpreter::finish() {
   finish_warming();
+  finish_face_thread();
   for (int k = 0; k < kNameKinds; ++k) m_.current[k] = current_[k];
   if (options_.record_references)
     for (int k = 0; k < kNameKinds; ++k) m_.name_tables[k] = std::move(tables_[k]);

@@ -69,19 +69,22 @@ bool three_numbers_fast(std::string_view text, std::size_t i, std::array<double,
 // Reads the three numbers of the `p` or `n` line that starts at `ref`.
 std::optional<std::array<double, 3>> three_numbers(const Model& m, TextRef ref) {
   if (!ref.valid() || ref.file >= m.files.size()) return std::nullopt;
-  if (std::array<double, 3> fast{}; three_numbers_fast(m.files[ref.file].text, ref.offset, fast))
-    return fast;
-  syntax::Scanner scanner(m.files[ref.file].text);
-  scanner.seek(ref.offset, 0);
-  syntax::LogicalLine line;
-  if (!scanner.next(line) || line.tokens.size() != 4) return std::nullopt;
-  std::array<double, 3> v{};
-  for (int i = 0; i < 3; ++i)
-    v[i] = syntax::parse_float(line.tokens[i + 1].text(m.files[ref.file].text));
-  return v;
+  return read_three_numbers(m.files[ref.file].text, ref.offset);
 }
 
 }  // namespace
+
+std::optional<std::array<double, 3>> read_three_numbers(std::string_view text,
+                                                        std::uint32_t offset) {
+  if (std::array<double, 3> fast{}; three_numbers_fast(text, offset, fast)) return fast;
+  syntax::Scanner scanner(text);
+  scanner.seek(offset, 0);
+  syntax::LogicalLine line;
+  if (!scanner.next(line) || line.tokens.size() != 4) return std::nullopt;
+  std::array<double, 3> v{};
+  for (int i = 0; i < 3; ++i) v[i] = syntax::parse_float(line.tokens[i + 1].text(text));
+  return v;
+}
 
 std::optional<std::array<double, 3>> Model::vertex_point(const VertexValue& v) const {
   return three_numbers(*this, v.point);

@@ -321,6 +321,12 @@ struct Model {
   std::size_t error_count(FileId f) const;
 };
 
+// The three numbers of the `p` or `n` line that starts at byte `offset` of `text`, as the
+// syntax layer accepted it; nullopt when no such line starts there. Reads only `text`: safe on
+// any thread.
+std::optional<std::array<double, 3>> read_three_numbers(std::string_view text,
+                                                        std::uint32_t offset);
+
 struct Options {
   // Files analysed before the main file, in order: names they define count as defined there
   // (a face file that relies on a vertex library loaded first). Their own findings are kept in
@@ -348,6 +354,12 @@ struct Options {
   // model is the same either way (tests prove it); only where the faults are taken differs.
   // The language server turns it on (lint::LintOptions::warm_pages).
   bool warm_pages = false;
+  // From this size of the main file on, the numeric checks of its faces (what positions say:
+  // the same-position part of MGF313, MGF314's world-space half, MGF315-MGF318, MGF515, MGF516)
+  // run on a second thread while the fold goes on (face_check_thread.hpp), on machines with
+  // more than one core. The findings are the same either way (tests prove it, moving the
+  // threshold); they only come in later. 0 never uses the thread.
+  std::size_t face_thread_bytes = std::size_t{4} << 20;
 
   // Numeric checks, each skipped with all its work when off (so a linter configuration that
   // disables the rules also saves the time; see set_checks_for_rules()):

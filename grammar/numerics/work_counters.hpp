@@ -45,6 +45,8 @@ void reset_work_counters();
 
 // Field-wise difference `after - before` (for measuring one operation).
 WorkCounters operator-(const WorkCounters& after, const WorkCounters& before);
+// Field-wise sum (a helper thread's work added to the thread it worked for).
+WorkCounters& operator+=(WorkCounters& into, const WorkCounters& more);
 
 // Measures the work done on this thread during the lifetime of the scope:
 //   numerics::WorkScope scope;  ...;  EXPECT_EQ(scope.delta().color_evaluations, 1u);

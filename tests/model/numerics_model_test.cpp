@@ -499,6 +499,87 @@ TEST(Evaluation, DeferredAndEagerGiveIdenticalDiagnostics) {
     EXPECT_EQ(full(analyze_disk(p, disk, {})), full(analyze_disk(p, disk, eager))) << p;
 }
 
+// ---- the face thread ----------------------------------------------------------------------------
+
+// The counters of the checks themselves (what either thread does for the same faces).
+std::vector<std::uint64_t> check_work(const WorkCounters& w) {
+  return {w.face_analyses, w.faces_cleared, w.predicate_calls, w.exact_fallbacks, w.hole_splices};
+}
+
+// A large file's faces are checked on a second thread (Options::face_thread_bytes); the fold's
+// own geometry findings in that file wait to be merged with the thread's. Every finding, message,
+// cap, summary and the order of the diagnostics must be those of an inline run, and the checks'
+// work is counted on the caller's thread either way.
+TEST(FaceThread, FindsExactlyWhatAnInlineRunFinds) {
+  // Faces that use vertices of an include read after the thread started (checked inline), of
+  // a preload (known to the thread), faces inside the include (inline), transforms that close
+  // while their faces are still queued, and enough of everything for the caps.
+  const std::string part =
+      "v q1 =\n\tp 0 0 0\nv q2 =\n\tp 1 0 0\nv q3 =\n\tp 1 1 0.2\nv q4 =\n\tp 0 1 0\n"
+      "f q1 q2 q3 q4\nf q1 q2 q2 q3\n";
+  std::string block;
+  for (int i = 0; i < 40; ++i)
+    block +=
+        "f a b c2 d\nprism a b c2 d 0.5\nf lib1 lib2 lib3 lib4\nf q1 q2 q3 q4\n"
+        "xf -t 1e15 0 0\nf a b c d\nsph n 0.001\nxf\nf a b e\nfh a b c d - h4 h1 h2\n";
+  const std::string main_text = kHard + "i part.mgf\n" + block + "f a a2 b c\n" + kHard;
+  const std::string lib =
+      "v lib1 =\n\tp 0 0 0\nv lib2 =\n\tp 2 0 0\nv lib3 =\n\tp 2 2 0.5\nv lib4 =\n\tp 0 2 0\n";
+  const std::vector<std::string> scenes = {kHard, near_threshold_faces(), main_text};
+  for (const std::string& text : scenes)
+    for (std::uint32_t cap : {0u, 1u, 3u, 1000u})
+      for (bool eager : {false, true}) {
+        Scene scene(text);
+        scene.add("part.mgf", part);
+        scene.add("lib.mgf", lib);
+        Options o;
+        o.preload = {"lib.mgf"};
+        o.max_geometry_findings = cap;
+        o.eager_numerics = eager;
+        o.face_thread_bytes = 0;
+        (void)scene.analyze(o);  // once before counting: some tables are built on first use
+        WorkScope inline_scope;
+        const Model a = scene.analyze(o);
+        const WorkCounters inline_work = inline_scope.delta();
+        o.face_thread_bytes = 1;
+        WorkScope thread_scope;
+        const Model b = scene.analyze(o);
+        const WorkCounters thread_work = thread_scope.delta();
+        const std::string what = fmt::format("scene {} cap {} eager {}", text.size(), cap, eager);
+        EXPECT_EQ(full(b), full(a)) << what;
+        EXPECT_EQ(check_work(thread_work), check_work(inline_work)) << what;
+        EXPECT_GT(b.stats.numbers_parsed, 0u) << what;
+        EXPECT_GT(full(a).size(), 3u) << what;
+      }
+  // The capped run of the big scene really has left-out findings summed up.
+  Scene scene(main_text);
+  scene.add("part.mgf", part);
+  Options o;
+  o.max_geometry_findings = 3;
+  o.face_thread_bytes = 1;
+  const Model m = scene.analyze(o);
+  std::size_t summaries = 0;
+  for (const Diagnostic& d : m.diagnostics[m.main_file])
+    summaries += d.message.find("more MGF") != std::string::npos;
+  EXPECT_GE(summaries, 3u);
+}
+
+TEST(FaceThread, TheRealScenesFindTheSame) {
+  std::vector<fs::path> files = example_scenes();
+  const fs::path corpus = MGF_CORPUS_DIR;
+  if (fs::exists(corpus))
+    for (const auto& e : fs::recursive_directory_iterator(corpus))
+      if (e.is_regular_file() && e.path().extension() == ".mgf") files.push_back(e.path());
+  ASSERT_GT(files.size(), 5u);
+  for (const fs::path& p : files) {
+    lint::DiskFileSource disk;
+    Options inline_run, threaded;
+    inline_run.face_thread_bytes = 0;
+    threaded.face_thread_bytes = 1;
+    EXPECT_EQ(full(analyze_disk(p, disk, threaded)), full(analyze_disk(p, disk, inline_run))) << p;
+  }
+}
+
 // ---- scale invariance ---------------------------------------------------------------------------
 
 // The text with every coordinate, translation, radius and length multiplied by 2^e (exact for

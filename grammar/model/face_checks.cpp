@@ -1,0 +1,247 @@
+#include "grammar/model/face_checks.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "grammar/geometry/face.hpp"
+#include "grammar/geometry/holes.hpp"
+#include "grammar/geometry/predicates.hpp"
+#include "grammar/geometry/primitives.hpp"
+#include "grammar/numerics/work_counters.hpp"
+#include "grammar/quoted.hpp"
+
+namespace mgf::model {
+namespace {
+
+using syntax::Token;
+
+constexpr double kWrittenPrecision = 4e-6;  // %g's 6 digits: ±5e-7 of each coordinate, ×√3, ×2
+
+// Token index of the k-th vertex of a face (fh words include the `-` separators).
+std::size_t token_of(std::string_view text, std::span<const Token> t, bool holes, std::size_t k) {
+  if (!holes) return k + 1;
+  std::size_t seen = 0;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (t[i].text(text).starts_with('-')) continue;
+    if (seen++ == k) return i;
+  }
+  return 1;
+}
+
+// A filter in plain doubles with an error bound, so that the common face (planar, with an
+// area far from zero) costs a few dozen operations instead of the full analysis: true only
+// when neither MGF315 nor MGF316 can apply, whatever the rounding; anything near a threshold,
+// or at extreme magnitudes, goes to analyze_face(). Triangles need no planarity test.
+bool clearly_fine(std::span<const geometry::Vec3> v) {
+  const std::size_t m = v.size();
+  if (m < 3 || m > 64) return false;
+  constexpr double u = 0x1p-53;
+  double big = 0;
+  for (const geometry::Vec3& p : v)
+    big = std::max({big, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  if (!(big > 0x1p-300 && big < 0x1p300)) return false;  // also rejects NaN
+  // Relative to the first vertex; the bounding box of the offsets.
+  geometry::Vec3 d[64], lo, hi, sum;
+  for (std::size_t i = 0; i < m; ++i) {
+    d[i] = v[i] - v[0];
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], d[i][k]);
+      hi[k] = std::max(hi[k], d[i][k]);
+    }
+    sum = sum + d[i];
+  }
+  const geometry::Vec3 span = hi - lo;
+  const double diameter2 = span.x * span.x + span.y * span.y + span.z * span.z;
+  // Newell's vector of the fan from vertex 0 (twice the vector area) and a bound on its error:
+  // offsets are off by at most 2u·big per coordinate, each cross product by a few u·D·(D+big).
+  geometry::Vec3 n;
+  for (std::size_t i = 1; i + 1 < m; ++i) n = n + geometry::cross(d[i], d[i + 1]);
+  const double n2 = n.x * n.x + n.y * n.y + n.z * n.z;
+  const double diameter = std::sqrt(diameter2), area2 = std::sqrt(n2);
+  const double error = 16 * static_cast<double>(m) * u * diameter * (diameter + big);
+  // Not degenerate with room to spare (the analysis's bound is 2A <= 8·m·u·D²).
+  if (!(area2 > 4 * error + 32 * static_cast<double>(m) * u * diameter2)) return false;
+  if (m == 3) return true;
+  const geometry::Vec3 unit{n.x / area2, n.y / area2, n.z / area2};
+  const double inv_m = 1.0 / static_cast<double>(m);
+  const geometry::Vec3 centre{sum.x * inv_m, sum.y * inv_m, sum.z * inv_m};
+  double far = 0;
+  for (std::size_t i = 0; i < m; ++i)
+    far = std::max(far, std::abs(geometry::dot(d[i] - centre, unit)));
+  // The normal's direction is off by at most error/area2 radians.
+  const double slack = diameter * (error / area2) + 8 * u * (diameter + big);
+  const double tolerance = std::max(1e-6 * diameter, kWrittenPrecision * big);
+  return far + slack < 0.5 * tolerance;
+}
+
+}  // namespace
+
+FaceChecker::FaceChecker(FindingSink& sink, std::uint64_t& numbers_parsed, bool eager)
+    : sink_(sink), numbers_parsed_(numbers_parsed), eager_(eager) {}
+
+// Slots are chosen by the key, which is dense and follows the text.
+geometry::Vec3 FaceChecker::point_of(const PointRef& p) {
+  if (!p.point.valid()) return {};
+  PointSlot& slot = point_cache_[p.key & (kPointCacheSize - 1)];
+  if (slot.file != p.point.file || slot.offset != p.point.offset) {
+    const auto xyz = read_three_numbers(sink_.file_text(p.point.file), p.point.offset);
+    numbers_parsed_ += 3;
+    slot = {p.point.file, p.point.offset,
+            xyz ? geometry::Vec3{(*xyz)[0], (*xyz)[1], (*xyz)[2]} : geometry::Vec3{}};
+  }
+  return slot.point;
+}
+
+bool FaceChecker::gather(FileId f, const Token& keyword, std::span<const PointRef> points,
+                         const geometry::Transform* w) {
+  local_.clear();
+  world_.clear();
+  for (const PointRef& p : points) local_.push_back(point_of(p));
+  if (!w) {
+    world_ = local_;
+    return true;
+  }
+  for (const geometry::Vec3& p : local_) {
+    world_.push_back(w->point(p));
+    if (!geometry::is_finite(world_.back())) {
+      beyond_range(f, keyword);
+      return false;
+    }
+  }
+  return true;
+}
+
+void FaceChecker::beyond_range(FileId f, const Token& keyword) {
+  report_once(
+      f, RuleId::TransformOutOfRange, keyword.range(),
+      "in world space (after the enclosing transforms) this {} lies beyond the double range",
+      word(f, keyword));
+  sink_.note_sensitive();
+}
+
+double FaceChecker::magnitude_of(std::span<const geometry::Vec3> points) {
+  double m = 0;
+  for (const geometry::Vec3& p : points) {
+    const double a = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    if (a > m) m = a;
+  }
+  return m;
+}
+
+bool FaceChecker::collapses(FileId f, const Token& keyword, std::string_view what, double feature,
+                            double magnitude) {
+  sink_.note_world(magnitude, feature);
+  if (!(feature > 0) || !geometry::collapses_at(feature, magnitude)) return false;
+  report_once(
+      f, RuleId::FeatureCollapses, keyword.range(),
+      "the {} ({:.3g} in world space) is below the resolution of doubles at its coordinates "
+      "(about {:.3g}, where positions are {:.3g} apart): its shape is lost to rounding",
+      what, feature, magnitude, geometry::resolvable_length(magnitude) / 64);
+  sink_.note_sensitive();
+  return true;
+}
+
+void FaceChecker::check_face(FileId f, std::span<const Token> t, bool holes,
+                             std::span<const std::uint32_t> sizes, std::span<const PointRef> points,
+                             const geometry::Transform* w, bool has_normals) {
+  if (!gather(f, t[0], points, w)) return;
+  const std::size_t outline = sizes.empty() ? 0 : sizes[0];
+  if (outline < 3) return;  // MGF106 / MGF102 said why
+  const std::string_view text = sink_.file_text(f);
+  // Two names at one position in a row (the same name twice is MGF313's other half).
+  for (std::size_t c = 0, base = 0; c < sizes.size(); base += sizes[c++])
+    for (std::size_t i = 0; i < sizes[c]; ++i) {
+      const std::size_t a = base + i, b = base + (i + 1) % sizes[c];
+      if (local_[a] == local_[b]) {
+        const Token& ta = t[token_of(text, t, holes, a)];
+        const Token& tb = t[token_of(text, t, holes, b)];
+        // At the second of the two, or at the last for the closing edge (as for names).
+        report_once(f, RuleId::RepeatedVertex, i + 1 == sizes[c] ? ta.range() : tb.range(),
+                    "vertices {} and {} are at the same position: a zero-length edge",
+                    mgf::quoted(word(f, ta)), mgf::quoted(word(f, tb)));
+        return;
+      }
+    }
+  // The true edge lengths (as written, times the scale), against the world magnitude: rounding
+  // in world space is what destroys them. Edges within each contour only (seams are not edges).
+  double shortest2 = std::numeric_limits<double>::infinity();
+  for (std::size_t c = 0, base = 0; c < sizes.size(); base += sizes[c++])
+    for (std::size_t i = 0; i < sizes[c]; ++i) {
+      const geometry::Vec3 e = local_[base + i] - local_[base + (i + 1) % sizes[c]];
+      const double e2 = e.x * e.x + e.y * e.y + e.z * e.z;
+      if (e2 < shortest2) shortest2 = e2;
+    }
+  // Squares can under- or overflow at extreme coordinates: then measure the edges exactly.
+  double shortest = std::sqrt(shortest2);
+  if (!(shortest2 > 0x1p-900 && shortest2 < 0x1p900)) {
+    shortest = std::numeric_limits<double>::infinity();
+    for (std::size_t c = 0, base = 0; c < sizes.size(); base += sizes[c++])
+      for (std::size_t i = 0; i < sizes[c]; ++i)
+        shortest = std::fmin(
+            shortest, geometry::length(local_[base + i] - local_[base + (i + 1) % sizes[c]]));
+  }
+  if (w) shortest = w->length(shortest);
+  if (collapses(f, t[0], "shortest edge", shortest, magnitude_of(world_))) return;
+  if (!polygon_checks(f, t[0], std::span<const geometry::Vec3>(local_.data(), outline),
+                      holes ? "the outline" : "face"))
+    return;
+  if (!holes && outline > 3 && has_normals && geometry::collinear(local_[0], local_[1], local_[2]))
+    report_once(f, RuleId::CollinearFaceStart, {t[1].start(), t[3].end()},
+                "the first three vertices lie on one line and the vertices have normals: "
+                "Radiance's translator drops this face (start the list at a corner)");
+  if (holes && sizes.size() > 1) check_holes(f, t, sizes);
+}
+
+// Degenerate (MGF315) and non-planar (MGF316) on the positions as written: a similarity cannot
+// change either, while rounding in world space adds noise in proportion to the world
+// coordinates (what MGF317 is about), which would make the verdicts depend on where an
+// include is placed. Non-planarity must also exceed what rounding the coordinates to the 6
+// significant digits converters write (%g) explains: 4e-6 of their magnitude.
+bool FaceChecker::polygon_checks(FileId f, const Token& keyword,
+                                 std::span<const geometry::Vec3> points, std::string_view what) {
+  if (!eager_ && clearly_fine(points)) {
+    ++numerics::work_counters().faces_cleared;
+    return true;
+  }
+  const geometry::FaceAnalysis a = geometry::analyze_face(points);
+  if (a.issues & geometry::kFaceDegenerate) {
+    report_once(f, RuleId::DegenerateFace, keyword.range(),
+                "{} has no area at double precision: its vertices lie on one line", what);
+    return false;
+  }
+  if (points.size() > 3 && (a.issues & geometry::kFaceNonPlanar) &&
+      a.max_plane_distance > kWrittenPrecision * magnitude_of(points))
+    report_once(f, RuleId::NonPlanarFace, keyword.range(),
+                "{} is not planar: a vertex is {:.2g} of its size away from its plane (tolerance "
+                "1e-6, and more than 6-digit coordinates can explain)",
+                what, a.max_plane_distance / a.diameter);
+  return true;
+}
+
+void FaceChecker::check_holes(FileId f, std::span<const Token> t,
+                              std::span<const std::uint32_t> sizes) {
+  const geometry::SplicedFace spliced = geometry::splice_holes(local_, sizes);
+  if (spliced.issues & geometry::kHoleDegenerate) {
+    report_once(f, RuleId::DegenerateFace, t[0].range(),
+                "a hole has no area: its vertices lie on one line");
+    return;
+  }
+  if (spliced.issues &
+      (geometry::kHoleOutside | geometry::kHoleContoursCross | geometry::kHoleBridgeFailed)) {
+    report_once(f, RuleId::InvalidHole, t[0].range(), "{}",
+                spliced.issues & geometry::kHoleOutside
+                    ? "a hole is not inside the outline (or lies inside another hole)"
+                    : "two contours of this face cross or touch");
+    return;
+  }
+  if (spliced.issues & geometry::kHoleErrors) return;
+  if (geometry::has_proper_crossing(local_, geometry::reference_hole_splice(sizes)))
+    report_once(f, RuleId::HoleSpliceCrosses, t[0].range(),
+                "Radiance's parser joins the holes at their last vertices in file order, and here "
+                "its seams cross the face's edges: the converted polygon crosses itself");
+}
+
+}  // namespace mgf::model
