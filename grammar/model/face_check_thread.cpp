@@ -61,6 +61,7 @@ FaceCheckThread::FaceCheckThread(std::vector<std::string_view> texts, FileId fil
       max_formatted_(max_formatted),
       eager_(eager) {
   filling_.reserve(kBatchWords + 64);
+  spare_.reserve(kMaxQueued + 1);
   thread_ = std::thread([this] { run(); });
 }
 
@@ -131,42 +132,50 @@ FaceCheckThread::Result FaceCheckThread::finish() {
 }
 
 void FaceCheckThread::run() noexcept {
-  // The thread's own copy, in memory it allocates: the fold's small allocations sit next to the
-  // original, and their writes made every read of it a miss.
-  std::vector<std::string_view> texts;
   try {
-    texts = texts_;
+    check_until_done();
   } catch (...) {
-    std::lock_guard lock(mutex_);
-    failure_ = std::current_exception();
-  }
-  Sink sink(texts, max_formatted_, result_);
-  FaceChecker checker(sink, result_.numbers_parsed, eager_);
-  bool failed = failure_ != nullptr;
-  for (;;) {
-    Batch batch;
+    // Nothing more is checked; the fold's batches are still taken (it never waits on a thread
+    // that stopped), and finish() rethrows.
     {
-      std::unique_lock lock(mutex_);
-      work_.wait(lock, [this] { return !queued_.empty() || done_; });
-      if (queued_.empty()) break;  // done, and nothing left
-      batch = std::move(queued_.front());
-      queued_.pop_front();
+      std::lock_guard lock(mutex_);
+      failure_ = std::current_exception();
     }
-    space_.notify_one();
-    if (!failed) try {
-        check_batch(batch, checker, sink);
-      } catch (...) {
-        // Nothing more is checked; the fold's batches are still taken (it never waits on a
-        // thread that stopped), and finish() rethrows.
-        failed = true;
-        std::lock_guard lock(mutex_);
-        failure_ = std::current_exception();
-      }
-    batch.clear();
-    std::lock_guard lock(mutex_);
-    if (spare_.size() < kMaxQueued) spare_.push_back(std::move(batch));
+    for (Batch b; take(b);) give_back(b);
   }
   result_.work = numerics::work_counters();
+}
+
+void FaceCheckThread::check_until_done() {
+  // The thread's own copy, in memory it allocates: the fold's small allocations sit next to the
+  // original, and their writes made every read of it a miss.
+  const std::vector<std::string_view> texts = texts_;
+  Sink sink(texts, max_formatted_, result_);
+  FaceChecker checker(sink, result_.numbers_parsed, eager_);
+  for (Batch b; take(b);) {
+    check_batch(b, checker, sink);
+    give_back(b);
+  }
+}
+
+bool FaceCheckThread::take(Batch& b) {
+  {
+    std::unique_lock lock(mutex_);
+    work_.wait(lock, [this] { return !queued_.empty() || done_; });
+    if (queued_.empty()) return false;  // done, and nothing left
+    b = std::move(queued_.front());
+    queued_.pop_front();
+  }
+  space_.notify_one();
+  return true;
+}
+
+// Never throws: spare_ has room for every batch there can be (reserved at the start).
+void FaceCheckThread::give_back(Batch& b) {
+  b.clear();
+  std::lock_guard lock(mutex_);
+  if (spare_.size() < spare_.capacity()) spare_.push_back(std::move(b));
+  b = Batch();
 }
 
 void FaceCheckThread::check_batch(const Batch& b, FaceChecker& checker, Sink& sink) {

@@ -87,6 +87,9 @@ class FaceCheckThread {
   class Sink;
   void submit();
   void run() noexcept;
+  void check_until_done();
+  bool take(Batch& b);
+  void give_back(Batch& b);
   void check_batch(const Batch& batch, FaceChecker& checker, Sink& sink);
 
   // Three groups on their own cache lines: what only the fold touches, what both do under the

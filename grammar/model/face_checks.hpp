@@ -1,7 +1,7 @@
 // The numeric checks of geometry that read vertex positions: a face's zero-length edges and
 // same positions (MGF313's position half), coordinates beyond the double range (MGF314's
 // world-space half), degenerate and non-planar polygons (MGF315, MGF316), features lost to
-// rounding (MGF317), collinear starts (MGF318) and holes (MGF515, MGF516).
+// rounding (MGF317), holes (MGF318, MGF515) and collinear starts (MGF516).
 //
 // They are a pure function of the text (the `p` lines the vertices refer to), the face's words
 // and the world transform it lives in. So they live apart from the fold: the fold runs them

@@ -338,13 +338,29 @@ class Interpreter final : private FindingSink {
   // FindingSink, for checks_.
   std::string_view file_text(FileId f) override { return m_.files[f].text; }
   bool wants_finding(FileId f, RuleId rule) override {
-    return deferring(f) || !capped(overflow_[{f, rule}].kept);
+    if (deferring(f)) return !capped(deferred_count(rule));
+    return !capped(overflow_[{f, rule}].kept);
   }
+  // While deferring, each rule keeps its first max_geometry_findings + 1 findings (messages for
+  // the first that many) and counts the rest, as the thread does, and for the same reason: the
+  // stored ones of a rule are among the first that many of each side, and its summary is at
+  // the latest at either side's next.
   void report_finding(FileId f, RuleId rule, Range range, std::string message) override {
-    if (deferring(f))
-      deferred_.push_back({face_thread_->faces(), f, rule, range, std::move(message)});
-    else
-      report_once_now(f, rule, range, std::move(message));
+    if (!deferring(f)) return report_once_now(f, rule, range, std::move(message));
+    std::uint32_t& n = deferred_count(rule);
+    if (options_.max_geometry_findings != 0 && n > options_.max_geometry_findings) {
+      const auto i = static_cast<std::size_t>(rule);
+      if (i >= deferred_more_.size()) deferred_more_.resize(i + 1, 0);
+      ++deferred_more_[i];
+      return;
+    }
+    ++n;
+    deferred_.push_back({face_thread_->faces(), f, rule, range, std::move(message)});
+  }
+  std::uint32_t& deferred_count(RuleId rule) {
+    const auto i = static_cast<std::size_t>(rule);
+    if (i >= deferred_kept_.size()) deferred_kept_.resize(i + 1, 0);
+    return deferred_kept_[i];
   }
 
   Diagnostic* report_message(FileId f, RuleId rule, Range range, std::string message,
@@ -1775,22 +1791,26 @@ class Interpreter final : private FindingSink {
     if (face_thread_ || face_thread_tried_) return face_thread_.get();
     face_thread_tried_ = true;
     const std::size_t bytes = m_.files[f].text.size();
+    // Not for a stopped analysis (analyze_until): its diagnostics are not sorted at the end, so
+    // the merged ones would not be where an inline run puts them; and it is a query's, short.
     if (options_.face_thread_bytes == 0 || bytes < options_.face_thread_bytes ||
-        std::thread::hardware_concurrency() < 2)
+        options_.stop_file || std::thread::hardware_concurrency() < 2)
       return nullptr;
     std::vector<std::string_view> texts;
     for (const FileInfo& info : m_.files) texts.push_back(info.text);
     try {
       face_thread_ = std::make_unique<FaceCheckThread>(
           std::move(texts), f, options_.max_geometry_findings, options_.eager_numerics);
-    } catch (const std::system_error&) {
-      return nullptr;  // no thread to be had: checked inline, as for a small file
+    } catch (const std::exception&) {
+      return nullptr;  // no thread (or memory for it) to be had: checked inline, as for a small
+                       // file
     }
     return face_thread_.get();
   }
 
-  // The world a handed-over face refers to lives in its transform context, which the fold may
-  // drop when the transform closes: kept until the thread is done.
+  // The world a handed-over face refers to lives in its transform context. The transform records
+  // keep every context of the main file alive as it is; held here too, so that what the thread
+  // reads does not depend on what the records keep.
   void keep_world_alive() {
     const std::shared_ptr<const geometry::TransformContext>& c = innermost_transform()->context;
     if (face_thread_worlds_.empty() || face_thread_worlds_.back() != c)
@@ -1801,6 +1821,7 @@ class Interpreter final : private FindingSink {
   // made them (interleaved with the fold's own findings of those rules in that file).
   void finish_face_thread() {
     if (!face_thread_) return;
+    m_.stats.faces_threaded += face_thread_->faces();
     FaceCheckThread::Result r = face_thread_->finish();
     face_thread_.reset();
     face_thread_worlds_.clear();
@@ -1817,17 +1838,23 @@ class Interpreter final : private FindingSink {
     for (; next < mine.size(); ++next)
       report_once_now(mine[next].file, mine[next].rule, mine[next].range,
                       std::move(mine[next].message));
-    // The thread's findings past its first max_geometry_findings + 1 of a rule: left out, as
+    // Either side's findings past its first max_geometry_findings + 1 of a rule: left out, as
     // they would have been inline (the summary is already at the first one left out).
-    for (std::size_t i = 0; i < r.more.size(); ++i) {
-      if (r.more[i] == 0) continue;
-      const auto rule = static_cast<RuleId>(i);
-      Overflow& o = overflow_[{m_.main_file, rule}];
-      assert(capped(o.kept) && o.summary != kNone);
-      o.more += r.more[i];
-      if (rule_info(rule).default_severity == Severity::Error)
-        error_events_[m_.main_file] += r.more[i];
-    }
+    const auto left_out = [&](const std::vector<std::uint64_t>& more) {
+      for (std::size_t i = 0; i < more.size(); ++i) {
+        if (more[i] == 0) continue;
+        const auto rule = static_cast<RuleId>(i);
+        Overflow& o = overflow_[{m_.main_file, rule}];
+        assert(capped(o.kept) && o.summary != kNone);
+        o.more += more[i];
+        if (rule_info(rule).default_severity == Severity::Error)
+          error_events_[m_.main_file] += more[i];
+      }
+    };
+    left_out(r.more);
+    left_out(deferred_more_);
+    deferred_more_.clear();
+    deferred_kept_.clear();
   }
 
   void check_prism(FileId f, std::span<const Token> t, double length) {
@@ -2381,6 +2408,8 @@ class Interpreter final : private FindingSink {
     std::string message;
   };
   std::vector<Deferred> deferred_;
+  std::vector<std::uint32_t> deferred_kept_;  // by rule: in deferred_
+  std::vector<std::uint64_t> deferred_more_;  // by rule: only counted
   std::vector<std::shared_ptr<const geometry::TransformContext>> face_thread_worlds_;
   bool face_thread_tried_ = false;
   std::unique_ptr<FaceCheckThread> face_thread_;

@@ -245,8 +245,11 @@ struct Statistics {
   std::uint64_t entities[syntax::kEntityCount] = {};
   std::uint64_t surfaces = 0;           // geometric entities read
   std::uint64_t surface_instances = 0;  // ... times the array instances they are made in
-  std::uint64_t numbers_parsed = 0;     // numeric words converted to double
+  // Numeric words converted to double. Parsed positions are cached per thread, so with the
+  // face thread (Options::face_thread_bytes) the count can differ from a run without it.
+  std::uint64_t numbers_parsed = 0;
   std::uint64_t includes_replayed = 0;  // includes whose effect was replayed from a summary
+  std::uint64_t faces_threaded = 0;     // faces whose numeric checks ran on the face thread
 };
 
 struct Model {

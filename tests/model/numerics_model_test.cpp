@@ -10,6 +10,7 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "grammar/model/model.hpp"
 #include "grammar/numerics/work_counters.hpp"
@@ -56,8 +57,10 @@ std::vector<std::string> full(const Model& m) {
   std::vector<std::string> out;
   for (FileId f = 0; f < m.files.size(); ++f)
     for (const Diagnostic& d : m.diagnostics[f]) {
-      std::string s = fmt::format("{}|{}:{}|{}|{}", m.files[f].path, d.range.start.offset,
-                                  d.range.end.offset, rule_info(d.rule).code, d.message);
+      std::string s =
+          fmt::format("{}|{}:{}|{}:{}-{}:{}|{}|{}", m.files[f].path, d.range.start.offset,
+                      d.range.end.offset, d.range.start.line, d.range.start.column,
+                      d.range.end.line, d.range.end.column, rule_info(d.rule).code, d.message);
       for (const auto& r : d.related)
         s += fmt::format("|{}@{}:{}", r.file, r.range.start.offset, r.message);
       out.push_back(std::move(s));
@@ -517,11 +520,14 @@ TEST(FaceThread, FindsExactlyWhatAnInlineRunFinds) {
   const std::string part =
       "v q1 =\n\tp 0 0 0\nv q2 =\n\tp 1 0 0\nv q3 =\n\tp 1 1 0.2\nv q4 =\n\tp 0 1 0\n"
       "f q1 q2 q3 q4\nf q1 q2 q2 q3\n";
+  // Enough faces for several of the thread's batches, so that it runs alongside the fold; faces
+  // continued over two physical lines, with findings on each.
   std::string block;
-  for (int i = 0; i < 40; ++i)
+  for (int i = 0; i < 600; ++i)
     block +=
         "f a b c2 d\nprism a b c2 d 0.5\nf lib1 lib2 lib3 lib4\nf q1 q2 q3 q4\n"
-        "xf -t 1e15 0 0\nf a b c d\nsph n 0.001\nxf\nf a b e\nfh a b c d - h4 h1 h2\n";
+        "xf -t 1e15 0 0\nf a b c d\nsph n 0.001\nxf\nf a b e\nfh a b c d - h4 h1 h2\n"
+        "f a b \\\n  c2 d\nf a b c \\\n\ta2\n";
   const std::string main_text = kHard + "i part.mgf\n" + block + "f a a2 b c\n" + kHard;
   const std::string lib =
       "v lib1 =\n\tp 0 0 0\nv lib2 =\n\tp 2 0 0\nv lib3 =\n\tp 2 2 0.5\nv lib4 =\n\tp 0 2 0\n";
@@ -550,6 +556,14 @@ TEST(FaceThread, FindsExactlyWhatAnInlineRunFinds) {
         EXPECT_EQ(check_work(thread_work), check_work(inline_work)) << what;
         EXPECT_GT(b.stats.numbers_parsed, 0u) << what;
         EXPECT_GT(full(a).size(), 3u) << what;
+        // The comparison is of something: the faces went to the thread where there is a core
+        // for it.
+        EXPECT_EQ(a.stats.faces_threaded, 0u);
+        if (std::thread::hardware_concurrency() >= 2) {
+          EXPECT_GT(b.stats.faces_threaded, 0u) << what;
+        } else {
+          EXPECT_EQ(b.stats.faces_threaded, 0u) << what;
+        }
       }
   // The capped run of the big scene really has left-out findings summed up.
   Scene scene(main_text);
@@ -571,12 +585,18 @@ TEST(FaceThread, TheRealScenesFindTheSame) {
     for (const auto& e : fs::recursive_directory_iterator(corpus))
       if (e.is_regular_file() && e.path().extension() == ".mgf") files.push_back(e.path());
   ASSERT_GT(files.size(), 5u);
+  std::uint64_t faces_threaded = 0;
   for (const fs::path& p : files) {
     lint::DiskFileSource disk;
     Options inline_run, threaded;
     inline_run.face_thread_bytes = 0;
     threaded.face_thread_bytes = 1;
-    EXPECT_EQ(full(analyze_disk(p, disk, threaded)), full(analyze_disk(p, disk, inline_run))) << p;
+    const Model b = analyze_disk(p, disk, threaded);
+    EXPECT_EQ(full(b), full(analyze_disk(p, disk, inline_run))) << p;
+    faces_threaded += b.stats.faces_threaded;
+  }
+  if (std::thread::hardware_concurrency() >= 2) {
+    EXPECT_GT(faces_threaded, 1000u);
   }
 }
 
