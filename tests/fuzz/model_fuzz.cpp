@@ -3,7 +3,8 @@
 // `ies` are all reachable. The model must never crash, hang or grow without bound, every
 // diagnostic must lie inside its file, replaying include summaries must give exactly the
 // findings that reading every include again gives, and the main file's unrecorded geometry uses
-// must be found from the text as the fold records them.
+// must be found from the text as the fold records them; and the faces checked on a second thread
+// must give what checking them inline gives.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -67,6 +68,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const model::Model b = model::analyze("main.mgf", main_text, files, without);
   require(findings(a) == findings(b));
   require(a.stats.surface_instances == b.stats.surface_instances);
+  // The faces' numeric checks on their own thread find exactly what the fold finds inline, caps
+  // and summaries included (a small cap, so that inputs reach it).
+  for (std::uint32_t cap : {1000u, 2u}) {
+    model::Options inline_run = with_replay, threaded = with_replay;
+    inline_run.max_geometry_findings = threaded.max_geometry_findings = cap;
+    inline_run.face_thread_bytes = 0;
+    threaded.face_thread_bytes = 1;
+    require(findings(model::analyze("main.mgf", main_text, files, threaded)) ==
+            findings(model::analyze("main.mgf", main_text, files, inline_run)));
+  }
   for (model::FileId f = 0; f < a.files.size(); ++f)
     for (const Diagnostic& d : a.diagnostics[f]) {
       require(d.range.start.offset <= d.range.end.offset);
