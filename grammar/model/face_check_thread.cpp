@@ -15,7 +15,8 @@ constexpr std::uint32_t kHoles = 1, kNormals = 2, kWorld = 4, kSameFile = 8;
 
 // The thread's sink: collects findings with their face's number and formats the messages of the
 // first `max_formatted` of each rule. No include is being recorded on the top level, so the
-// world notes have nothing to do.
+// world notes have nothing to do. It counts findings where the model's cap counts stored ones:
+// the same, since a face reports each rule at most once and at its own place (no repeats).
 class FaceCheckThread::Sink final : public FindingSink {
  public:
   Sink(const std::vector<std::string_view>& texts, std::uint32_t max_formatted, Result& result)

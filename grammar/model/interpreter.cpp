@@ -344,7 +344,10 @@ class Interpreter final : private FindingSink {
   // While deferring, each rule keeps its first max_geometry_findings + 1 findings (messages for
   // the first that many) and counts the rest, as the thread does, and for the same reason: the
   // stored ones of a rule are among the first that many of each side, and its summary is at
-  // the latest at either side's next.
+  // the latest at either side's next. This counts findings where report_once_now() counts what
+  // it stores; the two agree because no finding of the main file is a repeat (it is read once,
+  // and each check reports a rule at most once per line). A check that reported one rule twice
+  // at one place would break that.
   void report_finding(FileId f, RuleId rule, Range range, std::string message) override {
     if (!deferring(f)) return report_once_now(f, rule, range, std::move(message));
     std::uint32_t& n = deferred_count(rule);
@@ -1802,8 +1805,9 @@ class Interpreter final : private FindingSink {
       face_thread_ = std::make_unique<FaceCheckThread>(
           std::move(texts), f, options_.max_geometry_findings, options_.eager_numerics);
     } catch (const std::exception&) {
-      return nullptr;  // no thread (or memory for it) to be had: checked inline, as for a small
-                       // file
+      // No thread (or memory for it) to be had: checked inline, as for a small file.
+      m_.stats.face_thread_refused = true;
+      return nullptr;
     }
     return face_thread_.get();
   }

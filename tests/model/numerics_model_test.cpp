@@ -531,7 +531,13 @@ TEST(FaceThread, FindsExactlyWhatAnInlineRunFinds) {
   const std::string main_text = kHard + "i part.mgf\n" + block + "f a a2 b c\n" + kHard;
   const std::string lib =
       "v lib1 =\n\tp 0 0 0\nv lib2 =\n\tp 2 0 0\nv lib3 =\n\tp 2 2 0.5\nv lib4 =\n\tp 0 2 0\n";
-  const std::vector<std::string> scenes = {kHard, near_threshold_faces(), main_text};
+  // Findings of the same rules before the first face (so the fold has stored some, or reached
+  // the cap, before the thread starts).
+  std::string before = "v n =\n\tp 0 0 0\n\tn 0 0 1\nxf -t 1e15 0 0\n";
+  for (int i = 0; i < 5; ++i) before += "sph n 0.001\n";
+  before += "xf\n";
+  const std::vector<std::string> scenes = {kHard, near_threshold_faces(), main_text,
+                                           before + main_text};
   for (const std::string& text : scenes)
     for (std::uint32_t cap : {0u, 1u, 3u, 1000u})
       for (bool eager : {false, true}) {
@@ -559,7 +565,9 @@ TEST(FaceThread, FindsExactlyWhatAnInlineRunFinds) {
         // The comparison is of something: the faces went to the thread where there is a core
         // for it.
         EXPECT_EQ(a.stats.faces_threaded, 0u);
-        if (std::thread::hardware_concurrency() >= 2) {
+        if (b.stats.face_thread_refused) {
+          EXPECT_EQ(b.stats.faces_threaded, 0u) << what;  // the system had no thread to give
+        } else if (std::thread::hardware_concurrency() >= 2) {
           EXPECT_GT(b.stats.faces_threaded, 0u) << what;
         } else {
           EXPECT_EQ(b.stats.faces_threaded, 0u) << what;
@@ -586,6 +594,7 @@ TEST(FaceThread, TheRealScenesFindTheSame) {
       if (e.is_regular_file() && e.path().extension() == ".mgf") files.push_back(e.path());
   ASSERT_GT(files.size(), 5u);
   std::uint64_t faces_threaded = 0;
+  bool refused = false;
   for (const fs::path& p : files) {
     lint::DiskFileSource disk;
     Options inline_run, threaded;
@@ -594,9 +603,11 @@ TEST(FaceThread, TheRealScenesFindTheSame) {
     const Model b = analyze_disk(p, disk, threaded);
     EXPECT_EQ(full(b), full(analyze_disk(p, disk, inline_run))) << p;
     faces_threaded += b.stats.faces_threaded;
+    refused |= b.stats.face_thread_refused;
   }
-  if (std::thread::hardware_concurrency() >= 2) {
-    EXPECT_GT(faces_threaded, 1000u);
+  // The corpus has thousands of faces; the example scenes a dozen.
+  if (std::thread::hardware_concurrency() >= 2 && !refused) {
+    EXPECT_GT(faces_threaded, fs::exists(corpus) ? 1000u : 0u);
   }
 }
 
