@@ -13,44 +13,44 @@ constexpr std::uint32_t kHoles = 1, kNormals = 2, kWorld = 4, kSameFile = 8;
 
 }  // namespace
 
-// The thread's sink: collects findings with their face's number and formats the messages of the
-// first `max_formatted` of each rule. No include is being recorded on the top level, so the
-// world notes have nothing to do. It counts findings where the model's cap counts stored ones:
-// the same, since a face reports each rule at most once and at its own place (no repeats).
+std::uint32_t& CappedFindings::kept(RuleId rule) {
+  const auto i = static_cast<std::size_t>(rule);
+  if (i >= kept_.size()) kept_.resize(i + 1, 0);
+  return kept_[i];
+}
+
+void CappedFindings::add(std::uint32_t face, FileId file, RuleId rule, Range range,
+                         std::string message) {
+  std::uint32_t& n = kept(rule);
+  if (cap_ != 0 && n > cap_) {
+    const auto i = static_cast<std::size_t>(rule);
+    if (i >= more.size()) more.resize(i + 1, 0);
+    ++more[i];
+    return;
+  }
+  ++n;
+  findings.push_back({face, file, rule, range, std::move(message)});
+}
+
+// The thread's sink: collects findings with their face's number. No include is being recorded on
+// the top level, so the world notes have nothing to do.
 class FaceCheckThread::Sink final : public FindingSink {
  public:
-  Sink(const std::vector<std::string_view>& texts, std::uint32_t max_formatted, Result& result)
-      : texts_(texts), max_formatted_(max_formatted), result_(result) {}
+  Sink(const std::vector<std::string_view>& texts, CappedFindings& findings)
+      : texts_(texts), findings_(findings) {}
   std::uint32_t face = 0;
 
   std::string_view file_text(FileId f) override { return texts_[f]; }
-  bool wants_finding(FileId, RuleId rule) override {
-    return max_formatted_ == 0 || count(rule) < max_formatted_;
-  }
+  bool wants_finding(FileId, RuleId rule) override { return findings_.wants(rule); }
   void report_finding(FileId f, RuleId rule, Range range, std::string message) override {
-    std::uint32_t& n = count(rule);
-    if (max_formatted_ != 0 && n > max_formatted_) {
-      const auto i = static_cast<std::size_t>(rule);
-      if (i >= result_.more.size()) result_.more.resize(i + 1, 0);
-      ++result_.more[i];
-      return;
-    }
-    ++n;
-    result_.findings.push_back({face, f, rule, range, std::move(message)});
+    findings_.add(face, f, rule, range, std::move(message));
   }
   void note_world(double, double) override {}
   void note_sensitive() override {}
 
  private:
-  std::uint32_t& count(RuleId rule) {
-    const auto i = static_cast<std::size_t>(rule);
-    if (i >= formatted_.size()) formatted_.resize(i + 1, 0);
-    return formatted_[i];
-  }
   const std::vector<std::string_view>& texts_;
-  const std::uint32_t max_formatted_;
-  Result& result_;
-  std::vector<std::uint32_t> formatted_;  // by rule: findings kept in full
+  CappedFindings& findings_;
 };
 
 FaceCheckThread::FaceCheckThread(std::vector<std::string_view> texts, FileId file,
@@ -59,8 +59,8 @@ FaceCheckThread::FaceCheckThread(std::vector<std::string_view> texts, FileId fil
       file_(file),
       texts_(std::move(texts)),
       checked_file_(file),
-      max_formatted_(max_formatted),
-      eager_(eager) {
+      eager_(eager),
+      result_{CappedFindings(max_formatted), {}, 0} {
   filling_.reserve(kBatchWords + 64);
   spare_.reserve(kMaxQueued + 1);
   thread_ = std::thread([this] { run(); });
@@ -151,7 +151,7 @@ void FaceCheckThread::check_until_done() {
   // The thread's own copy, in memory it allocates: the fold's small allocations sit next to the
   // original, and their writes made every read of it a miss.
   const std::vector<std::string_view> texts = texts_;
-  Sink sink(texts, max_formatted_, result_);
+  Sink sink(texts, result_.findings);
   FaceChecker checker(sink, result_.numbers_parsed, eager_);
   for (Batch b; take(b);) {
     check_batch(b, checker, sink);

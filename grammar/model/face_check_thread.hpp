@@ -4,10 +4,10 @@
 // For a converter's mesh these checks were about two fifths of the model's time (the 100 MB
 // mesh: 0.25 of 0.66 s), and they need nothing of the fold's state that cannot be copied in a
 // few words: the `p` lines the face's vertices refer to (immutable text), the world transform
-// (built by the fold before the hand-off, immutable, kept alive by the fold) and the contour
-// sizes. The thread re-reads the face's words from the text itself, so a face costs the fold
-// a few words in a batch (reused, so no fresh memory is touched); batches go over under a lock,
-// a bounded number in flight.
+// (built by the fold before the hand-off, immutable, kept by the model's transform records)
+// and the contour sizes. The thread re-reads the face's words from the text itself, so a face
+// costs the fold a few words in a batch (reused, so no fresh memory is touched); batches go
+// over under a lock, a bounded number in flight.
 //
 // The thread's findings come back with the number of the face they belong to. The fold keeps
 // its own findings of the same rules in that file in the same numbering (in the order the checks
@@ -31,32 +31,49 @@
 
 namespace mgf::model {
 
-class FaceCheckThread {
+// The numeric findings of one side of a split run (the face thread, or the fold while the thread
+// runs), numbered by face, kept as the merge needs them to reproduce a run on one thread: of each
+// rule the first `cap` + 1 (Options::max_geometry_findings; 0 keeps all), with messages for the
+// first `cap`, and the rest only counted. That is enough: whatever the other side found, the
+// first `cap` stored of a rule are among the first `cap` of each side, and the summary goes at
+// the first one left out, which is at the latest either side's next. (Findings are counted where
+// the model's cap counts stored ones: the same, because no finding of the main file is a repeat:
+// it is read once, and each check reports a rule at most once per line.)
+class CappedFindings {
  public:
   struct Finding {
-    std::uint32_t face;  // the number of the face (add() calls before it)
+    std::uint32_t face;  // the number of the face (FaceCheckThread::add() calls before it)
     FileId file;
     RuleId rule;
     Range range;
-    std::string message;  // empty when past `max_formatted` findings of its rule
+    std::string message;  // empty past the first `cap` of its rule
   };
+
+  explicit CappedFindings(std::uint32_t cap) : cap_(cap) {}
+  // Whether a finding of `rule` added now gets its message (so it is worth formatting).
+  bool wants(RuleId rule) { return cap_ == 0 || kept(rule) < cap_; }
+  void add(std::uint32_t face, FileId file, RuleId rule, Range range, std::string message);
+
+  std::vector<Finding> findings;    // in the order added
+  std::vector<std::uint64_t> more;  // by rule: findings only counted
+
+ private:
+  std::uint32_t& kept(RuleId rule);
+  std::uint32_t cap_;
+  std::vector<std::uint32_t> kept_;  // by rule: in `findings`
+};
+
+class FaceCheckThread {
+ public:
   struct Result {
-    // In face order, then in the order the checks made them; of each rule, the first
-    // `max_formatted` + 1 (or all, when 0).
-    std::vector<Finding> findings;
-    // By rule: findings after those, only counted. An inline run would leave them all out:
-    // whatever the fold found itself, the first `max_formatted` stored of a rule are among the
-    // thread's first `max_formatted` and the fold's own, and the summary goes at the first one
-    // left out, which is at the latest the thread's next.
-    std::vector<std::uint64_t> more;
+    CappedFindings findings;      // in face order, then in the order the checks made them
     numerics::WorkCounters work;  // what the thread's checks did
     std::uint64_t numbers_parsed = 0;
   };
 
   // Checks faces of file `file`, whose vertices may refer to any of `texts` (FileId -> text;
-  // the views must outlive the thread). `max_formatted` is Options::max_geometry_findings (0:
-  // all): messages are formatted for the first that many of each rule, which covers every one
-  // an inline run would store. Throws
+  // the views must outlive the thread), keeping the findings as CappedFindings(`max_formatted`)
+  // does. Throws
   // std::system_error when no thread can be made.
   FaceCheckThread(std::vector<std::string_view> texts, FileId file, std::uint32_t max_formatted,
                   bool eager);
@@ -110,7 +127,6 @@ class FaceCheckThread {
 
   alignas(64) const std::vector<std::string_view> texts_;  // the thread's side
   const FileId checked_file_;
-  const std::uint32_t max_formatted_;
   const bool eager_;
   Result result_;  // until the thread ends
 

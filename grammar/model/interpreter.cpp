@@ -16,6 +16,7 @@
 #include <tuple>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 
 #include "grammar/color/color.hpp"
 #include "grammar/geometry/face.hpp"
@@ -338,32 +339,14 @@ class Interpreter final : private FindingSink {
   // FindingSink, for checks_.
   std::string_view file_text(FileId f) override { return m_.files[f].text; }
   bool wants_finding(FileId f, RuleId rule) override {
-    if (deferring(f)) return !capped(deferred_count(rule));
+    if (deferring(f)) return deferred_.wants(rule);
     return !capped(overflow_[{f, rule}].kept);
   }
-  // While deferring, each rule keeps its first max_geometry_findings + 1 findings (messages for
-  // the first that many) and counts the rest, as the thread does, and for the same reason: the
-  // stored ones of a rule are among the first that many of each side, and its summary is at
-  // the latest at either side's next. This counts findings where report_once_now() counts what
-  // it stores; the two agree because no finding of the main file is a repeat (it is read once,
-  // and each check reports a rule at most once per line). A check that reported one rule twice
-  // at one place would break that.
   void report_finding(FileId f, RuleId rule, Range range, std::string message) override {
-    if (!deferring(f)) return report_once_now(f, rule, range, std::move(message));
-    std::uint32_t& n = deferred_count(rule);
-    if (options_.max_geometry_findings != 0 && n > options_.max_geometry_findings) {
-      const auto i = static_cast<std::size_t>(rule);
-      if (i >= deferred_more_.size()) deferred_more_.resize(i + 1, 0);
-      ++deferred_more_[i];
-      return;
-    }
-    ++n;
-    deferred_.push_back({face_thread_->faces(), f, rule, range, std::move(message)});
-  }
-  std::uint32_t& deferred_count(RuleId rule) {
-    const auto i = static_cast<std::size_t>(rule);
-    if (i >= deferred_kept_.size()) deferred_kept_.resize(i + 1, 0);
-    return deferred_kept_[i];
+    if (deferring(f))
+      deferred_.add(face_thread_->faces(), f, rule, range, std::move(message));
+    else
+      report_once_now(f, rule, range, std::move(message));
   }
 
   Diagnostic* report_message(FileId f, RuleId rule, Range range, std::string message,
@@ -1779,7 +1762,8 @@ class Interpreter final : private FindingSink {
       bool known = true;
       for (const PointRef& p : points_) known &= !p.point.valid() || thread->knows(p.point.file);
       if (known) {
-        if (w) keep_world_alive();
+        // The world lives in its transform context, which the main file's transform record
+        // keeps until the model goes: past the thread's end.
         thread->add(line.begin, line.first_line, holes, normals, w, sizes_, points_);
         return;
       }
@@ -1812,15 +1796,6 @@ class Interpreter final : private FindingSink {
     return face_thread_.get();
   }
 
-  // The world a handed-over face refers to lives in its transform context. The transform records
-  // keep every context of the main file alive as it is; held here too, so that what the thread
-  // reads does not depend on what the records keep.
-  void keep_world_alive() {
-    const std::shared_ptr<const geometry::TransformContext>& c = innermost_transform()->context;
-    if (face_thread_worlds_.empty() || face_thread_worlds_.back() != c)
-      face_thread_worlds_.push_back(c);
-  }
-
   // Waits for the face thread and stores its findings, in the order an inline run would have
   // made them (interleaved with the fold's own findings of those rules in that file).
   void finish_face_thread() {
@@ -1828,37 +1803,31 @@ class Interpreter final : private FindingSink {
     m_.stats.faces_threaded += face_thread_->faces();
     FaceCheckThread::Result r = face_thread_->finish();
     face_thread_.reset();
-    face_thread_worlds_.clear();
     numerics::work_counters() += r.work;
     m_.stats.numbers_parsed += r.numbers_parsed;
-    std::vector<Deferred> mine = std::move(deferred_);
-    std::size_t next = 0;
-    for (FaceCheckThread::Finding& x : r.findings) {
-      for (; next < mine.size() && mine[next].face <= x.face; ++next)
-        report_once_now(mine[next].file, mine[next].rule, mine[next].range,
-                        std::move(mine[next].message));
+    CappedFindings mine = std::exchange(deferred_, CappedFindings(options_.max_geometry_findings));
+    const auto store = [&](CappedFindings::Finding& x) {
       report_once_now(x.file, x.rule, x.range, std::move(x.message));
+    };
+    std::size_t next = 0;
+    for (CappedFindings::Finding& x : r.findings.findings) {
+      for (; next < mine.findings.size() && mine.findings[next].face <= x.face; ++next)
+        store(mine.findings[next]);
+      store(x);
     }
-    for (; next < mine.size(); ++next)
-      report_once_now(mine[next].file, mine[next].rule, mine[next].range,
-                      std::move(mine[next].message));
-    // Either side's findings past its first max_geometry_findings + 1 of a rule: left out, as
-    // they would have been inline (the summary is already at the first one left out).
-    const auto left_out = [&](const std::vector<std::uint64_t>& more) {
-      for (std::size_t i = 0; i < more.size(); ++i) {
-        if (more[i] == 0) continue;
+    for (; next < mine.findings.size(); ++next) store(mine.findings[next]);
+    // Either side's counted findings: left out, as they would have been inline (the summary is
+    // already at the first one left out).
+    for (const std::vector<std::uint64_t>* more : {&r.findings.more, &mine.more})
+      for (std::size_t i = 0; i < more->size(); ++i) {
+        if ((*more)[i] == 0) continue;
         const auto rule = static_cast<RuleId>(i);
         Overflow& o = overflow_[{m_.main_file, rule}];
         assert(capped(o.kept) && o.summary != kNone);
-        o.more += more[i];
+        o.more += (*more)[i];
         if (rule_info(rule).default_severity == Severity::Error)
-          error_events_[m_.main_file] += more[i];
+          error_events_[m_.main_file] += (*more)[i];
       }
-    };
-    left_out(r.more);
-    left_out(deferred_more_);
-    deferred_more_.clear();
-    deferred_kept_.clear();
   }
 
   void check_prism(FileId f, std::span<const Token> t, double length) {
@@ -2402,19 +2371,8 @@ class Interpreter final : private FindingSink {
   FaceChecker checks_{*this, m_.stats.numbers_parsed, options_.eager_numerics};
   // A large main file's faces are checked on a second thread. While it runs, the fold's own
   // findings of those rules in that file wait here, numbered by the faces handed over before
-  // them, to be merged with the thread's in order. The thread is declared after the worlds it
-  // reads, so that it is joined before they go.
-  struct Deferred {
-    std::uint32_t face;
-    FileId file;
-    RuleId rule;
-    Range range;
-    std::string message;
-  };
-  std::vector<Deferred> deferred_;
-  std::vector<std::uint32_t> deferred_kept_;  // by rule: in deferred_
-  std::vector<std::uint64_t> deferred_more_;  // by rule: only counted
-  std::vector<std::shared_ptr<const geometry::TransformContext>> face_thread_worlds_;
+  // them, to be merged with the thread's in order (finish_face_thread()).
+  CappedFindings deferred_{options_.max_geometry_findings};
   bool face_thread_tried_ = false;
   std::unique_ptr<FaceCheckThread> face_thread_;
 };

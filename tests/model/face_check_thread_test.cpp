@@ -48,18 +48,19 @@ TEST(FaceCheckThread, NumbersFindingsByFaceAndKeepsTheFirstOfEachRule) {
   const FaceCheckThread::Result r = thread.finish();
   // Bent faces are 0, 2, 4, ...: the first two in full, the third without its message (it may be
   // where an inline run puts the summary), the other seven counted.
-  ASSERT_EQ(r.findings.size(), 3u);
+  const std::vector<CappedFindings::Finding>& kept = r.findings.findings;
+  ASSERT_EQ(kept.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
-    EXPECT_EQ(r.findings[i].face, 2 * i);
-    EXPECT_EQ(r.findings[i].rule, RuleId::NonPlanarFace);
-    EXPECT_EQ(r.findings[i].range.start.offset, bent.face_begin + 1);  // the `f`, after the TAB
-    EXPECT_EQ(r.findings[i].range.start.line, 4u);
-    EXPECT_EQ(r.findings[i].range.start.column, 1u);
-    EXPECT_EQ(r.findings[i].message.empty(), i == 2) << r.findings[i].message;
+    EXPECT_EQ(kept[i].face, 2 * i);
+    EXPECT_EQ(kept[i].rule, RuleId::NonPlanarFace);
+    EXPECT_EQ(kept[i].range.start.offset, bent.face_begin + 1);  // the `f`, after the TAB
+    EXPECT_EQ(kept[i].range.start.line, 4u);
+    EXPECT_EQ(kept[i].range.start.column, 1u);
+    EXPECT_EQ(kept[i].message.empty(), i == 2) << kept[i].message;
   }
   const auto rule = static_cast<std::size_t>(RuleId::NonPlanarFace);
-  ASSERT_GT(r.more.size(), rule);
-  EXPECT_EQ(r.more[rule], 7u);
+  ASSERT_GT(r.findings.more.size(), rule);
+  EXPECT_EQ(r.findings.more[rule], 7u);
   EXPECT_EQ(r.work.face_analyses + r.work.faces_cleared, 20u);  // the thread's own counters
   EXPECT_EQ(r.numbers_parsed, 2u * 4 * 3);  // each position parsed once (cached after)
 }
@@ -71,8 +72,8 @@ TEST(FaceCheckThread, WithoutACapEveryFindingIsKeptInFull) {
   for (int i = 0; i < 5; ++i)
     thread.add(bent.face_begin, bent.face_line, false, false, nullptr, one, bent.points);
   const FaceCheckThread::Result r = thread.finish();
-  ASSERT_EQ(r.findings.size(), 5u);
-  for (const auto& f : r.findings) EXPECT_FALSE(f.message.empty());
+  ASSERT_EQ(r.findings.findings.size(), 5u);
+  for (const auto& f : r.findings.findings) EXPECT_FALSE(f.message.empty());
   EXPECT_EQ(r.work.face_analyses, 5u);  // eager: no filter
 }
 
