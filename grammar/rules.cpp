@@ -179,8 +179,10 @@ constexpr std::array kCatalog = {
         RuleId::UnusedDefinition, "MGF205", "unused-definition", Reference, Warning, false,
         "Named context is defined but never used",
         "A vertex that no surface uses, or a colour or material that nothing reads, is usually a "
-        "leftover or a typo in a later use. Colours and materials are reported only in files "
-        "that contain geometry, so material libraries are not flagged for what they offer.",
+        "leftover or a typo in a later use. Definitions are reported only in files with "
+        "surfaces (well formed or not, or a misspelt surface keyword such as `Sph`), so "
+        "libraries of colours, materials or vertices (included, or loaded first with "
+        "`--preload`) are not flagged for what they offer.",
         "v spare =\n\tp 1 1 1\nf a b c", "f a b c", ""},
     RuleInfo{RuleId::RedefinedBeforeUse, "MGF206", "redefined-before-use", Reference, Warning,
              false, "Name is redefined before its previous definition was ever used",

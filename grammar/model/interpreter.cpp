@@ -280,7 +280,7 @@ class Interpreter final : private FindingSink {
   FileId add_file(const std::string& path, const std::string& key, std::string_view text,
                   bool preloaded) {
     const auto id = static_cast<FileId>(m_.files.size());
-    m_.files.push_back({path, key, text, preloaded});
+    m_.files.push_back({path, key, text, preloaded, false});
     m_.diagnostics.emplace_back();
     visits_.push_back(0);
     error_events_.push_back(0);
@@ -402,14 +402,20 @@ class Interpreter final : private FindingSink {
       error_events_[f] += verdict.errors;
       if (out && inside_include())
         for (std::size_t i = before; i < out->size(); ++i) add_chain((*out)[i]);
-      if (!verdict.entity) continue;
+      if (!verdict.entity) {
+        if (!line.blank()) note_misspelt_surface(f, line.tokens[0].text(text));
+        continue;
+      }
       ++m_.stats.entities[static_cast<std::size_t>(*verdict.entity)];
       // A malformed `o`, `xf` or `i` still opens its scope (and an include is still read), so
       // one bad word does not turn the matching close, or every name of the file, into errors.
       const bool structural = *verdict.entity == Entity::Object ||
                               *verdict.entity == Entity::Transform ||
                               (*verdict.entity == Entity::Include && line.tokens.size() > 1);
-      if (verdict.usable() || structural) interpret(f, line, *verdict.entity);
+      if (verdict.usable() || structural)
+        interpret(f, line, *verdict.entity);
+      else if (is_surface(*verdict.entity))
+        has_geometry_[f] = true;  // a malformed surface still makes the file a scene
     }
     if (first_visit && !stopped_) {
       std::vector<Diagnostic>& out = m_.diagnostics[f];
@@ -420,6 +426,19 @@ class Interpreter final : private FindingSink {
     }
     if (!stopped_) close_file_scopes(f);
     frames_.pop_back();
+  }
+
+  // Whether file `f` is a scene rather than a library (what MGF205 looks at) counts its
+  // surfaces as written, well formed or not, and unknown keywords that are misspelt surfaces
+  // (`Sph`, `sphere`): a vertex whose only uses are on such lines is reported as unused, which
+  // points at them, while a file of definitions alone is taken as offered to others.
+  static bool is_surface(Entity e) {
+    return syntax::entity_spec(e).group == syntax::EntityGroup::Geometry;
+  }
+  void note_misspelt_surface(FileId f, std::string_view keyword) {
+    if (has_geometry_[f]) return;
+    if (const auto e = syntax::suggest_entity(keyword); e && is_surface(*e))
+      has_geometry_[f] = true;
   }
 
   // Every context opened in a file must be closed in it; at its end, close the rest with a
@@ -2400,15 +2419,17 @@ void Interpreter::finish() {
   for (int k = 0; k < kNameKinds; ++k) m_.current[k] = current_[k];
   if (options_.record_references)
     for (int k = 0; k < kNameKinds; ++k) m_.name_tables[k] = std::move(tables_[k]);
+  for (std::size_t f = 0; f < m_.files.size(); ++f) m_.files[f].has_geometry = has_geometry_[f];
   m_.stopped = stopped_;
   if (const Scope* s = innermost_transform()) m_.current_transform = s->record;
   if (stopped_) return;
-  // Unused definitions: superseded versions were already reported as redefined-before-use.
+  // Unused definitions: superseded versions were already reported as redefined-before-use. Only
+  // in files with geometry: a library's definitions are there to be used by others.
   for (const Version& v : m_.versions) {
     if (v.unknown || v.preloaded || v.uses > 0 || !v.defined.valid()) continue;
     if (m_.symbols[v.symbol].latest != static_cast<std::uint32_t>(&v - m_.versions.data()))
       continue;
-    if (v.kind != NameKind::Vertex && !has_geometry_[v.defined.file]) continue;
+    if (!has_geometry_[v.defined.file]) continue;
     const FileId f = v.defined.file;
     const std::string_view name = m_.symbols[v.symbol].name;
     std::string message =

@@ -237,6 +237,9 @@ struct FileInfo {
   std::string key;   // identity from the FileSource
   std::string_view text;
   bool preloaded = false;
+  // The file has a surface of its own. A file without one is a library (of colours, materials
+  // or vertices): what it defines is offered, so MGF205 does not call it unused.
+  bool has_geometry = false;
 };
 
 // Counts of what the analysis saw, for dumps and the "simulate only what is called for" tests.

@@ -426,6 +426,11 @@ class WordEdit {
       if (text.empty() || text.back() != '\n') text.push_back('\n');
       lines.push_back(m);
     }
+    // A surface that mentions nothing of the story of `name`, last: the model reports unused
+    // definitions only in files with geometry (a library's are offered), so an extract of a file
+    // with geometry must have some too. Its own findings are about another name and are dropped
+    // with the rest that do not concern `name`; nothing maps back into it.
+    void add_surface(std::string_view name) { text.append("sph ").append(name).append("_ 1\n"); }
   };
   std::vector<Diagnostic> lint_extract(const Extract& x) const;
   Position from_extract(const Extract& x, const Position& p) const;
@@ -945,6 +950,7 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
       if (entity == Entity::Vertex && l.role == Role::Use && l.begin >= cur_next_)
         rechecks.push_back(l.begin);
     }
+    if (m_.files[m_.main_file].has_geometry) x.add_surface(n);
     for (Diagnostic& d : lint_extract(x)) {
       if (!naming_rule(d.rule)) continue;
       const std::uint32_t s = d.range.start.offset, e = d.range.end.offset;

@@ -86,8 +86,9 @@ TEST(Fix, SeveralRoundsUntilStable) {
   // `#x ` needs the comment fix and the trailing-blank fix; CR-only line ends with a CR LF
   // continuation style request overlap with cr-line-end: everything converges.
   EXPECT_EQ(round_trip("#x  \n").fixed, "# x\n");
-  const RoundTrip r = round_trip("v a =\r\tp 0 0 0 \r", R"({"line-ends": "lf"})");
-  EXPECT_EQ(r.fixed, "v a =\n\tp 0 0 0\n");
+  const RoundTrip r =
+      round_trip("v a =\r\tp 0 0 0 \rv b =\r\tp 1 0 0\rsph b 1\r", R"({"line-ends": "lf"})");
+  EXPECT_EQ(r.fixed, "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nsph b 1\n");
   EXPECT_EQ(r.after, (test::Findings{"MGF205@1:3"}));  // the unused vertex has no fix
 }
 

@@ -47,7 +47,7 @@ TEST(Engine, IncludedFilesGetTheirOwnOverridesAndSuppressions) {
 
 TEST(Engine, IncludeSearchPath) {
   model::MemoryFileSource files;
-  files.add("/project/shared/tile.mgf", "v a =\n");
+  files.add("/project/shared/tile.mgf", "v a =\nv b =\n\tp 0 0 0\nsph b 1\n");
   const Config c = test::config_from(R"({"include-path": ["shared"]})");
   const auto found = test::lint(files, "/project/scenes/m.mgf", "i tile.mgf\n", c);
   EXPECT_EQ(found.findings, (Findings{"/project/shared/tile.mgf|MGF205@1:3"}));
@@ -169,8 +169,11 @@ TEST_F(RunTest, SharedIncludeFindingsAreReportedOnceAtTheFirstInput) {
 }
 
 TEST_F(RunTest, ASuppressionInASharedIncludeIsUsedIfAnyInputUsesIt) {
-  // The vertex is used by a.mgf only; in b.mgf's reading the suppression hides nothing.
-  write("lib.mgf", "# mgflint: disable-next-line MGF205\nv spare =\n\tp 0 0 0\n");
+  // The vertex is used by a.mgf only: in b.mgf's reading the suppression hides its MGF205 (the
+  // library has a surface of its own, so its definitions are checked), in a.mgf's it hides
+  // nothing.
+  write("lib.mgf",
+        "# mgflint: disable-next-line MGF205\nv spare =\n\tp 0 0 0\nv q =\n\tp 0 0 1\nsph q 1\n");
   write("a.mgf", "i lib.mgf\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\nf spare b c\n");
   write("b.mgf", "i lib.mgf\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\nv d =\n\tp 1 1 0\nf d b c\n");
   EXPECT_EQ(run({"a.mgf", "b.mgf"}, 1), (Findings{}));

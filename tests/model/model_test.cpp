@@ -103,8 +103,18 @@ TEST(Names, SelfTemplate) {
 TEST(Names, UnusedDefinitions) {
   EXPECT_EQ(findings(kVertices + "v spare =\n\tp 1 1 1\nf a b c\nring n0 0 1\n"),
             (Findings{"MGF205@10:3"}));
-  // Materials and colours only in files with geometry: a library is not flagged.
+  // Only in files with geometry: a library of materials, colours or vertices is not flagged.
   EXPECT_EQ(findings("c red =\n\tcxy .6 .3\nm paint =\n\tc red\n\trd .5\n"), Findings{});
+  EXPECT_EQ(findings(kVertices + "v spare =\n\tp 1 1 1\n"), Findings{});
+  // A surface anywhere in the file counts, before the definitions too; so does a malformed
+  // one, and a misspelt surface keyword (the vertex's only use is on that line).
+  EXPECT_EQ(findings("sph spare 1\nv spare =\n\tp 1 1 1\n"),
+            (Findings{"MGF201@1:5", "MGF205@2:3"}));
+  EXPECT_EQ(findings("v spare =\n\tp 1 1 1\nsph spare\n"), (Findings{"MGF205@1:3", "MGF102@3:1"}));
+  EXPECT_EQ(findings("v spare =\n\tp 1 1 1\nSph spare 1\n"),
+            (Findings{"MGF205@1:3", "MGF101@3:1"}));
+  // ... but not an unknown keyword that suggests no surface.
+  EXPECT_EQ(findings("v spare =\n\tp 1 1 1\nvv spare\n"), (Findings{"MGF101@3:1"}));
   EXPECT_EQ(findings(kVertices + "m unused =\n\trd .5\nm\nf a b c\nring n0 0 1\n"),
             (Findings{"MGF205@10:3"}));
 }
@@ -120,7 +130,8 @@ TEST(Names, RedefinedBeforeUse) {
 }
 
 TEST(Names, ReservedAndTemporaryNames) {
-  EXPECT_EQ(findings("v _corner =\n\tp 0 0 0\n"), (Findings{"MGF207@1:3", "MGF205@1:3"}));
+  EXPECT_EQ(findings("v _corner =\n\tp 0 0 0\nsph a 1\n"),
+            (Findings{"MGF207@1:3", "MGF205@1:3", "MGF201@3:5"}));
   EXPECT_EQ(findings("m _x =\n"), (Findings{"MGF207@1:3"}));
   EXPECT_EQ(findings(kVertices + "v _sv2 =\n\tp 0 0 0\nsph _sv2 1\nf a b c\nring n0 0 1\n"),
             (Findings{"MGF510@10:3"}));

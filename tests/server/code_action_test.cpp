@@ -163,13 +163,13 @@ TEST_F(CodeActions, SuppressingForTheFile) {
 }
 
 TEST_F(CodeActions, FixAllAppliesEveryFix) {
-  open("#one\nv a = \n\tp 0 0 0\t\n#two\n");
+  open("#one\nv a = \n\tp 0 0 0\t\nv b =\n\tp 1 0 0\nsph b 1\n#two\n");
   const Json a = actions(0, 0, 0, Json::array({"source.fixAll"}));
   ASSERT_EQ(a.size(), 1u) << a.dump();
   EXPECT_EQ(a[0]["kind"], "source.fixAll.mgf");
   EXPECT_EQ(a[0]["edit"]["changes"][kUri].size(), 4u);
   const std::vector<std::string> after = apply_and_reanalyse(a[0]);
-  EXPECT_EQ(text_, "# one\nv a =\n\tp 0 0 0\n# two\n");
+  EXPECT_EQ(text_, "# one\nv a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nsph b 1\n# two\n");
   EXPECT_EQ(after, std::vector<std::string>{"MGF205"}) << "the unused vertex has no automatic fix";
   // Nothing left to fix: no fix-all action; quick fixes only when asked for them.
   EXPECT_TRUE(actions(0, 0, 0, Json::array({"source.fixAll"})).empty());

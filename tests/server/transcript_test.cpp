@@ -685,15 +685,17 @@ TEST(Analysis, ConfigFileAndOpenIncludesAreUsed) {
   c.open(lib_uri, "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\n");
   c.notify("textDocument/didChange",
            {{"textDocument", {{"uri", lib_uri}, {"version", 2}}},
-            {"contentChanges", {{{"text", "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\n\n"}}}}});
+            {"contentChanges", {{{"text", "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nsph b 1\n\n"}}}}});
   c.flush();
   EXPECT_EQ(published(c.last_diagnostics(main_uri)), std::vector<std::string>{});
   EXPECT_EQ(published(c.last_diagnostics(lib_uri)), std::vector<std::string>{}) << "configured off";
-  // Without the configuration file, the unused-definition rule is back for the library.
+  // Without the configuration file, the unused-definition rule is back for the library (which
+  // has a surface of its own, so its definitions are checked at all).
   std::filesystem::remove(dir / ".mgflint.json");
   c.notify("textDocument/didChange",
            {{"textDocument", {{"uri", lib_uri}, {"version", 3}}},
-            {"contentChanges", {{{"text", "v a =\n\tp 0 0 0\nv c =\n\tp 1 0 0\n"}}}}});
+            {"contentChanges",
+             {{{"text", "v a =\n\tp 0 0 0\nv c =\n\tp 1 0 0\nv d =\n\tp 0 1 0\nsph d 1\n"}}}}});
   c.flush();
   EXPECT_EQ(published(c.last_diagnostics(main_uri)), (std::vector<std::string>{"MGF201@2:4"}));
   EXPECT_EQ(published(c.last_diagnostics(lib_uri)),

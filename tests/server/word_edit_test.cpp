@@ -353,6 +353,12 @@ TEST(WordEdit, TargetedEditsEqualAFullAnalysis) {
        "v a =\np 0 0 0\nsph a 1\n\tp 1 1 2\n"},
       {"an object given a reserved name", "o a\nv x =\np 0 0 0\nsph x 1\no\n",
        "o _a\nv x =\np 0 0 0\nsph x 1\no\n"},
+      // A library (no surface): its definitions are not unused, before or after a rename; in a
+      // scene, a vertex renamed away from its uses is.
+      {"a vertex of a library renamed", "v a =\np 0 0 0\nv b =\np 1 0 0\n",
+       "v a =\np 0 0 0\nv b7 =\np 1 0 0\n"},
+      {"a vertex of a scene renamed away from its use", "v a =\np 0 0 0\nv b =\np 1 0 0\nsph b 1\n",
+       "v a =\np 0 0 0\nv b7 =\np 1 0 0\nsph b 1\n"},
   };
   for (const Case& c : cases) expect_accepted_and_equal(path, c.name, c.before, c.after);
 }
