@@ -372,10 +372,15 @@ class Interpreter final : private FindingSink {
     const bool first_visit = visits_[f]++ == 0;
     const bool stop_here = options_.stop_file && *options_.stop_file == m_.files[f].path;
     syntax::Scanner scanner(text);
-    LogicalLine line;
+    // The line being read and the one after it, read ahead so that the definition hint below
+    // knows where the line after that begins without a scan of its own.
+    LogicalLine lines[2];
+    bool more = scanner.next(lines[0]);
     const bool main_top = reading_main_ && frames_.size() == 1;
     std::uint32_t main_lines = 0;
-    while (!stopped_ && scanner.next(line)) {
+    for (unsigned current = 0; !stopped_ && more; current ^= 1) {
+      const LogicalLine& line = lines[current];
+      more = scanner.next(lines[current ^ 1]);
       if (main_top) {
         main_position_ = line.begin;
         if (options_.record_references && main_lines++ % Model::kMainLineStride == 0)
@@ -395,7 +400,7 @@ class Interpreter final : private FindingSink {
       // and the hint below reads two lines ahead (100 MB mesh: the fold 3% faster).
       if (text.size() - line.next > kTextAhead)
         __builtin_prefetch(text.data() + line.next + kTextAhead);
-      prefetch_vertex_definition(text, line.next);
+      if (more) prefetch_vertex_definition(text, lines[current ^ 1].next);
       std::vector<Diagnostic>* out = first_visit ? &m_.diagnostics[f] : nullptr;
       const std::size_t before = out ? out->size() : 0;
       const syntax::SyntaxLine verdict = syntax::check_line(line, text, out);
@@ -788,27 +793,18 @@ class Interpreter final : private FindingSink {
 
   NameTable& table(NameKind k) { return tables_[index_of(k)]; }
 
-  // A hint, read from the raw text: when the line after the one at `next` (the begin of the
-  // next logical line) looks like `v NAME ...`, starts loading the vertex table's slot where
-  // NAME's lookup will begin. A definition of a new name probes a slot nobody has touched, a wait
-  // for memory per vertex of a converter's mesh; issued two lines early (`v`, `p`, `n` make a
-  // vertex), the load overlaps the work on those lines (measured on the 100 MB unique-name mesh:
-  // the fold 8% faster one line early, 12% two lines early). A wrong guess (a comment, a
-  // continued line) costs one needless load and changes nothing else. Every step is bounded (the
-  // line end within 256 bytes, the blanks and the name within 64 more), so that no text, however
-  // its lines are made, costs more than a few words' reads per logical line.
-  void prefetch_vertex_definition(std::string_view text, std::uint32_t next) {
-    constexpr std::size_t kLongestLine = 256, kLongestHint = 64;
+  // A hint, read from the raw text: when the line that begins at `at` (two lines after the one
+  // being read, whose next line the fold has read ahead) looks like `v NAME ...`, starts loading
+  // the vertex table's slot where NAME's lookup will begin. A definition of a new name probes a
+  // slot nobody has touched, a wait for memory per vertex of a converter's mesh; issued two lines
+  // early (`v`, `p`, `n` make a vertex), the load overlaps the work on those lines (measured on
+  // the 100 MB unique-name mesh: the fold 8% faster one line early, 12% two lines early). A wrong
+  // guess (a comment, a continued line) costs one needless load and changes nothing else. The
+  // blanks and the name are read within 64 bytes, so no text costs more than a few words' reads
+  // per logical line.
+  void prefetch_vertex_definition(std::string_view text, std::uint32_t at) {
+    constexpr std::size_t kLongestHint = 64;
     const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
-    const std::size_t window = std::min(text.size() - next, kLongestLine);
-    // The line end as the scanner counts them: LF, CR LF, or a lone CR.
-    const std::size_t end = swar::find_first(
-        bytes + next, window,
-        [](std::uint64_t x) { return swar::equal(x, '\n') | swar::equal(x, '\r'); },
-        [](unsigned char c) { return c == '\n' || c == '\r'; });
-    if (end == window) return;
-    std::size_t at = next + end + 1;
-    if (bytes[at - 1] == '\r' && at < text.size() && bytes[at] == '\n') ++at;
     if (text.size() - at < 4 || bytes[at] != 'v' || !syntax::is_blank(bytes[at + 1])) return;
     // Blanks and word ends as the scanner has them (a name with other than ASCII graphics hashes
     // short here, which only wastes the hint).

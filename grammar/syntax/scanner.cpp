@@ -23,8 +23,8 @@ std::size_t first_invalid_utf8(const unsigned char* p, std::size_t n) {
 }  // namespace
 
 Scanner::Scanner(std::string_view text) : text_(text) {
-  tokens_.reserve(64);
-  continuations_.reserve(4);
+  for (auto& t : tokens_) t.reserve(64);
+  for (auto& c : continuations_) c.reserve(4);
 }
 
 void Scanner::seek(std::uint32_t offset, std::uint32_t line) {
@@ -37,9 +37,13 @@ bool Scanner::next(LogicalLine& out) {
   const auto* const end = data + text_.size();
   const auto* p = data + pos_;
   if (p >= end) return false;
+  // The buffers of the line before stay as they are, for the caller that holds two lines.
+  std::vector<Token>& tokens = tokens_[buffer_];
+  std::vector<Continuation>& continuations = continuations_[buffer_];
+  buffer_ ^= 1;
 
-  tokens_.clear();
-  continuations_.clear();
+  tokens.clear();
+  continuations.clear();
   out.begin = pos_;
   out.first_line = line_;
   out.flags = 0;
@@ -48,7 +52,7 @@ bool Scanner::next(LogicalLine& out) {
   for (;;) {  // one physical line per iteration
     const auto* const line_start = p;
     const auto line_start_offset = static_cast<std::uint32_t>(line_start - data);
-    const std::size_t first_token_of_line = tokens_.size();
+    const std::size_t first_token_of_line = tokens.size();
 
     // Words. Before the last word-ending byte of the buffer a word cannot run off the end, so
     // that loop needs no bounds check; only a word at the very end takes the checked loop.
@@ -76,7 +80,7 @@ bool Scanner::next(LogicalLine& out) {
       t.cls = c.cls;
       if (c.check_range)
         t.flags = detail::number_range_flags({reinterpret_cast<const char*>(w), t.length});
-      tokens_.push_back(t);
+      tokens.push_back(t);
     }
 
     LineEnd line_end = LineEnd::None;
@@ -102,13 +106,13 @@ bool Scanner::next(LogicalLine& out) {
     // A backslash right before the line end is the last byte of the last word: take it out,
     // and classify what is left of the word again (rare).
     const bool continued = line_end != LineEnd::None && p > line_start && p[-1] == '\\';
-    const bool has_word_here = tokens_.size() > first_token_of_line;
+    const bool has_word_here = tokens.size() > first_token_of_line;
     if (continued) {
-      Token& last = tokens_.back();
+      Token& last = tokens.back();
       const auto bs = static_cast<std::uint32_t>(p - 1 - data);
-      continuations_.push_back({{line_, bs - line_start_offset, bs}, line_end});
+      continuations.push_back({{line_, bs - line_start_offset, bs}, line_end});
       if (--last.length == 0) {
-        tokens_.pop_back();
+        tokens.pop_back();
       } else {
         const WordClass wc = classify_word(text_.substr(last.offset, last.length));
         last.cls = wc.cls;
@@ -117,7 +121,7 @@ bool Scanner::next(LogicalLine& out) {
     } else if (has_word_here && !(out.flags & kLineStrayBackslash)) {
       // A physical line whose last word ends in a backslash that continues nothing: blanks
       // follow it, or it is the last byte of the buffer.
-      const Token& last = tokens_.back();
+      const Token& last = tokens.back();
       const std::uint32_t bs = last.offset + last.length - 1;
       if (data[bs] == '\\') {
         out.flags |= kLineStrayBackslash;
@@ -145,7 +149,7 @@ bool Scanner::next(LogicalLine& out) {
   if (bad_bytes) {
     // Rare: find the first offending bytes for precise diagnostics. Positions are computed from
     // the tokens, which carry their physical line.
-    for (const Token& t : tokens_) {
+    for (const Token& t : tokens) {
       const auto* w = data + t.offset;
       for (std::uint32_t k = 0; k < t.length; ++k) {
         const Position at{t.line, t.column + k, t.offset + k};
@@ -169,8 +173,8 @@ bool Scanner::next(LogicalLine& out) {
     }
   }
 
-  out.tokens = tokens_;
-  out.continuations = continuations_;
+  out.tokens = tokens;
+  out.continuations = continuations;
   return true;
 }
 

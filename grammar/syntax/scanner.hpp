@@ -8,7 +8,7 @@
 //
 // Every byte of the buffer belongs to exactly one logical line: consecutive lines tile it
 // ([begin, next) ranges). Tokens keep their physical line, byte column and byte span. The scanner
-// never fails and never allocates per token: it reuses one token vector across lines.
+// never fails and never allocates per token: it reuses two token vectors in turn.
 #pragma once
 
 #include <cstdint>
@@ -64,8 +64,10 @@ struct LogicalLine {
   Position first_non_ascii{};         // valid with kLineNonAscii
   Position first_bad_utf8{};          // valid with kLineInvalidUtf8
   Position stray_backslash{};         // valid with kLineStrayBackslash
-  std::span<const Token> tokens;      // words; tokens[0] is the keyword. Valid until next()
-  std::span<const Continuation> continuations;  // valid until next()
+  // Words; tokens[0] is the keyword. Valid until the second next() after the one that read the
+  // line, so that a caller can read one line ahead.
+  std::span<const Token> tokens;
+  std::span<const Continuation> continuations;  // valid as long as `tokens`
 
   bool blank() const { return tokens.empty(); }
   // Byte length the reference parser's line limit counts: content, continuations, line ends.
@@ -86,7 +88,8 @@ class Scanner {
   explicit Scanner(std::string_view text);
 
   // Reads the next logical line into `out`. Returns false, leaving `out` untouched, when the
-  // buffer is exhausted. An empty buffer has no lines; a final line end starts no new line.
+  // buffer is exhausted. An empty buffer has no lines; a final line end starts no new line. The
+  // line's words stay valid through the following call too (see LogicalLine::tokens).
   bool next(LogicalLine& out);
 
   // Restarts at `offset` (which must be the begin of a logical line), numbering its first
@@ -100,8 +103,9 @@ class Scanner {
   std::uint32_t pos_ = 0;
   std::uint32_t line_ = 0;
   LineEndCounts line_ends_;
-  std::vector<Token> tokens_;
-  std::vector<Continuation> continuations_;
+  std::vector<Token> tokens_[2];  // two lines' worth, used in turn
+  std::vector<Continuation> continuations_[2];
+  unsigned buffer_ = 0;
 };
 
 inline constexpr std::uint64_t kMaxBufferBytes = 0xffff'ffffull;

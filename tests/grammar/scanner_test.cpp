@@ -35,6 +35,27 @@ std::vector<ScannedLine> scan(std::string_view text) {
 
 using Words = std::vector<std::string>;
 
+// A caller that reads one line ahead (the model's fold) keeps the line before intact: its words
+// and continuations are still those of its own line after the next call.
+TEST(Scanner, ALineOutlivesTheNextCall) {
+  const std::string text = "v a =\n\tp 1 2 \\\n3\nf a b c d e\n";
+  Scanner s(text);
+  LogicalLine lines[2];
+  ASSERT_TRUE(s.next(lines[0]));
+  std::vector<Words> seen;
+  std::vector<std::size_t> continued;
+  for (unsigned current = 0, more = 1; more; current ^= 1) {
+    more = s.next(lines[current ^ 1]);
+    Words w;
+    for (const Token& t : lines[current].tokens) w.emplace_back(t.text(text));
+    seen.push_back(w);
+    continued.push_back(lines[current].continuations.size());
+  }
+  EXPECT_EQ(seen, (std::vector<Words>{
+                      {"v", "a", "="}, {"p", "1", "2", "3"}, {"f", "a", "b", "c", "d", "e"}}));
+  EXPECT_EQ(continued, (std::vector<std::size_t>{0, 1, 0}));
+}
+
 TEST(Scanner, EmptyBufferHasNoLines) {
   EXPECT_TRUE(scan("").empty());
 }
