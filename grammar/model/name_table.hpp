@@ -45,6 +45,29 @@ inline std::uint64_t hash_name(std::string_view s) {
   return h ^ (h >> 29);
 }
 
+// Whether two names are equal, compared in at most two loads each for names of up to 16 bytes
+// (overlapping loads of the first and last bytes, never past either name): most lookups are of
+// short names whose tags already matched, where a call to memcmp costs more than the compare.
+inline bool names_equal(std::string_view a, std::string_view b) {
+  const std::size_t n = a.size();
+  if (n != b.size()) return false;
+  const char *p = a.data(), *q = b.data();
+  auto same = [&](std::size_t at, auto word) {
+    decltype(word) x, y;
+    std::memcpy(&x, p + at, sizeof x);
+    std::memcpy(&y, q + at, sizeof y);
+    return x == y;
+  };
+  if (n >= 8 && n <= 16) return same(0, std::uint64_t{}) && same(n - 8, std::uint64_t{});
+  if (n >= 4 && n < 8) return same(0, std::uint32_t{}) && same(n - 4, std::uint32_t{});
+  if (n < 4) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (p[i] != q[i]) return false;
+    return true;
+  }
+  return std::memcmp(p, q, n) == 0;
+}
+
 class NameTable {
  public:
   static constexpr std::uint32_t kAbsent = 0xffffffffu;
@@ -57,7 +80,7 @@ class NameTable {
     for (std::size_t i = tag >> shift_;; i = (i + 1) & mask_) {
       const Slot& s = slots_[i];
       if (s.index == kAbsent) return kAbsent;
-      if (s.tag == tag && key_of(s.index) == name) return s.index;
+      if (s.tag == tag && names_equal(key_of(s.index), name)) return s.index;
     }
   }
 

@@ -25,6 +25,28 @@ struct Names {
   }
 };
 
+// Every length from empty to past the word-sized compares, equal and differing at each byte,
+// and names of other lengths that share a prefix.
+TEST(NameTable, NamesEqualComparesEveryByte) {
+  for (std::size_t n = 0; n <= 40; ++n) {
+    const std::string a(n, 'v');
+    std::string b = a;
+    EXPECT_TRUE(names_equal(a, b)) << n;
+    for (std::size_t i = 0; i < n; ++i) {
+      b[i] = 'w';
+      EXPECT_FALSE(names_equal(a, b)) << n << " at " << i;
+      EXPECT_FALSE(names_equal(b, a)) << n << " at " << i;
+      b[i] = 'v';
+    }
+    EXPECT_FALSE(names_equal(a, a + "v")) << n;
+    EXPECT_FALSE(names_equal(a + "v", a)) << n;
+  }
+  // Views into a longer buffer: the bytes after each name do not count.
+  const std::string text = "v12345678x v12345678y";
+  EXPECT_TRUE(
+      names_equal(std::string_view(text).substr(0, 9), std::string_view(text).substr(11, 9)));
+}
+
 TEST(NameTable, FindsEveryNameAfterGrowing) {
   for (const std::size_t n : {0u, 1u, 31u, 32u, 33u, 1000u, 70000u}) {
     Names t;
