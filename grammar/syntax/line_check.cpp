@@ -458,10 +458,72 @@ std::optional<Entity> suggest_entity(std::string_view w) {
   return std::nullopt;
 }
 
-SyntaxLine check_line(const LogicalLine& line, std::string_view text,
-                      std::vector<Diagnostic>* out) {
+std::optional<SyntaxLine> detail::clean_verdict(const LogicalLine& line, std::string_view text) {
+  const std::span<const Token> t = line.tokens;
+  if (t.empty() || line.flags != 0 || !line.continuations.empty() ||
+      line.byte_length() > kReferenceMaxLineBytes || t.size() > kMaxWords)
+    return std::nullopt;
+  const std::optional<Entity> e = find_entity(t[0].text(text));
+  if (!e) return std::nullopt;
+  const EntitySpec& spec = entity_spec(*e);
+  // What the checker accepts without a word: an ordinary number in a float slot, a name in a
+  // name slot, `=` where it belongs. Integer slots and everything else take the full check.
+  const auto fits = [&](const ArgSlot& slot, const Token& w) {
+    if (w.flags != 0) return false;
+    switch (slot.type) {
+      case ArgType::Float:
+        return w.cls == TokenClass::Float || w.cls == TokenClass::Integer;
+      case ArgType::NewName:
+      case ArgType::VertexRef:
+      case ArgType::ColorRef:
+      case ArgType::ContextRef:
+        return w.cls == TokenClass::Name;
+      case ArgType::Equals:
+        return w.length == 1 && text[w.offset] == '=';
+      default:
+        return false;
+    }
+  };
+  const std::size_t n = t.size() - 1;
+  const std::size_t pre = spec.prefix.size();
+  switch (spec.shape) {
+    case ShapeKind::Fixed:
+      if (n != pre) return std::nullopt;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!fits(spec.prefix[i], t[i + 1])) return std::nullopt;
+      break;
+    case ShapeKind::Variadic: {
+      const std::size_t suf = spec.suffix.size(), rep = spec.repeat.size();
+      if (n < pre + suf + rep * spec.min_repeat || (n - pre - suf) % rep != 0) return std::nullopt;
+      for (std::size_t i = 0; i < n; ++i) {
+        const ArgSlot& slot = i < pre        ? spec.prefix[i]
+                              : i >= n - suf ? spec.suffix[i - (n - suf)]
+                                             : spec.repeat[(i - pre) % rep];
+        if (!fits(slot, t[i + 1])) return std::nullopt;
+      }
+      break;
+    }
+    case ShapeKind::ContextControl:
+      if (n > 3) return std::nullopt;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!fits(spec.prefix[i], t[i + 1])) return std::nullopt;
+      break;
+    default:
+      return std::nullopt;
+  }
+  return SyntaxLine{e, 0};
+}
+
+SyntaxLine detail::check_line_in_full(const LogicalLine& line, std::string_view text,
+                                      std::vector<Diagnostic>* out) {
   DiagnosticSink sink(out);
   return Checker(line, text, sink).run();
+}
+
+SyntaxLine check_line(const LogicalLine& line, std::string_view text,
+                      std::vector<Diagnostic>* out) {
+  if (const std::optional<SyntaxLine> v = detail::clean_verdict(line, text)) return *v;
+  return detail::check_line_in_full(line, text, out);
 }
 
 void check_line_ends(const LineEndCounts& ends, std::vector<Diagnostic>& out) {

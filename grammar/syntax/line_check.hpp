@@ -34,6 +34,16 @@ inline constexpr std::size_t kMaxWords = 1023;                 // keyword includ
 // counts errors (a dry run, used to ask "would this be a valid entity?").
 SyntaxLine check_line(const LogicalLine& line, std::string_view text, std::vector<Diagnostic>* out);
 
+namespace detail {
+// The verdict on a line the checker would find nothing wrong with, decided in one pass over its
+// words for the shapes that make up most of a file (positional numbers and names, `K name =`);
+// nullopt when the line needs the full check. check_line() asks this first.
+std::optional<SyntaxLine> clean_verdict(const LogicalLine& line, std::string_view text);
+// check_line() without that shortcut: what the shortcut is tested against.
+SyntaxLine check_line_in_full(const LogicalLine& line, std::string_view text,
+                              std::vector<Diagnostic>* out);
+}  // namespace detail
+
 // The keyword closest to an unknown one, for "did you mean" (case change, prefix, one edit).
 std::optional<Entity> suggest_entity(std::string_view unknown_keyword);
 

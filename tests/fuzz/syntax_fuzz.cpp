@@ -1,8 +1,9 @@
 // libFuzzer target for the syntax layer. Any byte string must scan and check without crashing,
 // hanging or reading out of bounds, and the results must keep the layer's invariants:
 // logical lines tile the buffer, tokens lie inside their line in increasing order and are
-// classified exactly as classify_word() classifies them in isolation, and every
-// diagnostic has a sane range and a printable, non-empty message.
+// classified exactly as classify_word() classifies them in isolation, the shortcut for clean
+// lines agrees with the full check, and every diagnostic has a sane range and a printable,
+// non-empty message.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -50,6 +51,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const Diagnostic& d : per_line) errors += d.severity == Severity::Error;
     require(errors == verdict.errors);
     require(syntax::check_line(line, text, nullptr).errors == verdict.errors);
+    // The shortcut for clean lines decides only lines the full check finds nothing in.
+    if (const auto clean = syntax::detail::clean_verdict(line, text)) {
+      std::vector<Diagnostic> full;
+      const auto in_full = syntax::detail::check_line_in_full(line, text, &full);
+      require(full.empty() && in_full.errors == 0 && in_full.entity == clean->entity);
+    }
   }
   require(expected_begin == size);
 

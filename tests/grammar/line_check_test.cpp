@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 
@@ -282,6 +285,78 @@ TEST(LineCheck, DryRunCountsTheSameErrors) {
     for (const Diagnostic& d : out) errors += d.severity == Severity::Error;
     EXPECT_EQ(real.errors, errors) << text;
   }
+}
+
+// The shortcut for clean lines (detail::clean_verdict) against the full check: every line it
+// decides must be one the full check finds nothing in, with the same entity; over every case of
+// the table above (valid, short, long, mistyped), lines with the limits and flags it must leave
+// alone, and every line of the corpus and of the bundled examples. It must also decide the
+// common lines, or the check_line() fast path would be tested on nothing.
+TEST(LineCheck, CleanVerdictOnlyDecidesCleanLines) {
+  std::size_t decided = 0, lines = 0;
+  auto check_text = [&](std::string_view text, const std::string& where) {
+    Scanner s(text);
+    LogicalLine l;
+    while (s.next(l)) {
+      ++lines;
+      const std::optional<SyntaxLine> clean = detail::clean_verdict(l, text);
+      if (!clean) continue;
+      ++decided;
+      std::vector<Diagnostic> out;
+      const SyntaxLine full = detail::check_line_in_full(l, text, &out);
+      ASSERT_TRUE(out.empty() && full.errors == 0 && full.entity == clean->entity)
+          << where << ": `" << text.substr(l.begin, l.end - l.begin) << "`";
+    }
+  };
+  for (const EntityCase& c : kCases)
+    for (const char* t : {c.valid, c.too_few, c.too_many, c.wrong_type})
+      if (t) check_text(t, c.keyword);
+  for (const char* t : {"p 1 2 3\\\n",
+                        "p 1 2 3 \\\n4",
+                        "f a b c\r\n",
+                        "p 1 2 1e999",
+                        "p 1 2 4e-320",
+                        "p 1 2 1e-400",
+                        "v a = =",
+                        "v = = a",
+                        "v a b c d",
+                        "f a\x01 b c",
+                        "f a b \xc3\xa9",
+                        "sides 1",
+                        "f _a b c",
+                        "f a b -",
+                        "cmix .5 a .5",
+                        "cmix 1 a 1 b",
+                        "m m = m",
+                        "c c",
+                        "v",
+                        "o a",
+                        "xf",
+                        "i x.mgf",
+                        "# c"})
+    check_text(t, "edge");
+  check_text(std::string("p 1 2 3 ") + std::string(5000, ' ') + "\n", "long line");
+  check_text(
+      "f" + std::string(2000, ' ') +
+          [] {
+            std::string s;
+            for (int i = 0; i < 1100; ++i) s += " v";
+            return s;
+          }(),
+      "many words");
+  const std::size_t edge_decided = decided;
+  EXPECT_GT(edge_decided, 20u);
+  namespace fs = std::filesystem;
+  for (const char* dir : {MGF_CORPUS_DIR, MGF_SOURCE_DIR "/tests/examples"}) {
+    if (!fs::is_directory(dir)) continue;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+      if (e.path().extension() == ".mgf") {
+        std::ifstream in(e.path(), std::ios::binary);
+        const std::string text((std::istreambuf_iterator<char>(in)), {});
+        check_text(text, e.path().string());
+      }
+  }
+  EXPECT_GT(decided, edge_decided);
 }
 
 TEST(LineCheck, UsableOnlyWithoutErrors) {
