@@ -441,7 +441,8 @@ class Interpreter final : private FindingSink {
     return syntax::entity_spec(e).group == syntax::EntityGroup::Geometry;
   }
   void note_misspelt_surface(FileId f, std::string_view keyword) {
-    if (has_geometry_[f]) return;
+    // `#f` and the like are comments missing their blank (MGF114), not misspelt keywords.
+    if (has_geometry_[f] || keyword.starts_with('#')) return;
     if (const auto e = syntax::suggest_entity(keyword); e && is_surface(*e))
       has_geometry_[f] = true;
   }
@@ -799,7 +800,8 @@ class Interpreter final : private FindingSink {
   // slot nobody has touched, a wait for memory per vertex of a converter's mesh; issued two lines
   // early (`v`, `p`, `n` make a vertex), the load overlaps the work on those lines (measured on
   // the 100 MB unique-name mesh: the fold 8% faster one line early, 12% two lines early). A wrong
-  // guess (a comment, a continued line) costs one needless load and changes nothing else. The
+  // guess (a `v` line that selects rather than defines) costs one needless load and changes
+  // nothing else. The
   // blanks and the name are read within 64 bytes, so no text costs more than a few words' reads
   // per logical line.
   void prefetch_vertex_definition(std::string_view text, std::uint32_t at) {

@@ -237,8 +237,10 @@ struct FileInfo {
   std::string key;   // identity from the FileSource
   std::string_view text;
   bool preloaded = false;
-  // The file has a surface of its own. A file without one is a library (of colours, materials
-  // or vertices): what it defines is offered, so MGF205 does not call it unused.
+  // The file has a surface of its own, as written: well formed or not, or a misspelt surface
+  // keyword (`Sph`); for a stopped analysis, among the lines read. A file without one is a
+  // library (of colours, materials or vertices): what it defines is offered, so MGF205 does not
+  // call it unused.
   bool has_geometry = false;
 };
 

@@ -23,8 +23,8 @@ std::size_t first_invalid_utf8(const unsigned char* p, std::size_t n) {
 }  // namespace
 
 Scanner::Scanner(std::string_view text) : text_(text) {
+  // Continuations are rare and grow on demand: two allocations per scanner, as with one buffer.
   for (auto& t : tokens_) t.reserve(64);
-  for (auto& c : continuations_) c.reserve(4);
 }
 
 void Scanner::seek(std::uint32_t offset, std::uint32_t line) {

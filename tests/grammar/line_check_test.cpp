@@ -333,7 +333,9 @@ TEST(LineCheck, CleanVerdictOnlyDecidesCleanLines) {
                         "o a",
                         "xf",
                         "i x.mgf",
-                        "# c"})
+                        "# c",
+                        "f a b c\\ \n",
+                        "sph a 1\\"})
     check_text(t, "edge");
   check_text(std::string("p 1 2 3 ") + std::string(5000, ' ') + "\n", "long line");
   check_text(

@@ -113,8 +113,9 @@ TEST(Names, UnusedDefinitions) {
   EXPECT_EQ(findings("v spare =\n\tp 1 1 1\nsph spare\n"), (Findings{"MGF205@1:3", "MGF102@3:1"}));
   EXPECT_EQ(findings("v spare =\n\tp 1 1 1\nSph spare 1\n"),
             (Findings{"MGF205@1:3", "MGF101@3:1"}));
-  // ... but not an unknown keyword that suggests no surface.
+  // ... but not an unknown keyword that suggests no surface, nor a comment missing its blank.
   EXPECT_EQ(findings("v spare =\n\tp 1 1 1\nvv spare\n"), (Findings{"MGF101@3:1"}));
+  EXPECT_EQ(findings("v spare =\n\tp 1 1 1\n#f spare\n"), (Findings{"MGF114@3:1"}));
   EXPECT_EQ(findings(kVertices + "m unused =\n\trd .5\nm\nf a b c\nring n0 0 1\n"),
             (Findings{"MGF205@10:3"}));
 }
