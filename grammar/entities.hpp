@@ -128,6 +128,11 @@ struct EntitySpec {
 std::span<const EntitySpec> entity_table();
 const EntitySpec& entity_spec(Entity e);
 
+// Whether `e` is a surface (the Geometry group: f, fh, sph, cyl, cone, prism, ring, torus).
+inline bool is_surface(Entity e) {
+  return entity_spec(e).group == EntityGroup::Geometry;
+}
+
 // Exact, case-sensitive keyword lookup (as the reference parser does).
 std::optional<Entity> find_entity(std::string_view keyword);
 

@@ -285,7 +285,6 @@ class Interpreter final : private FindingSink {
     visits_.push_back(0);
     error_events_.push_back(0);
     seen_.emplace_back();
-    has_geometry_.push_back(false);
     if (!key.empty()) file_by_key_.emplace(key, id);
     return id;
   }
@@ -419,8 +418,8 @@ class Interpreter final : private FindingSink {
                               (*verdict.entity == Entity::Include && line.tokens.size() > 1);
       if (verdict.usable() || structural)
         interpret(f, line, *verdict.entity);
-      else if (is_surface(*verdict.entity))
-        has_geometry_[f] = true;  // a malformed surface still makes the file a scene
+      else if (syntax::is_surface(*verdict.entity))
+        m_.files[f].has_geometry = true;  // a malformed surface still makes the file a scene
     }
     if (first_visit && !stopped_) {
       std::vector<Diagnostic>& out = m_.diagnostics[f];
@@ -433,18 +432,15 @@ class Interpreter final : private FindingSink {
     frames_.pop_back();
   }
 
-  // Whether file `f` is a scene rather than a library (what MGF205 looks at) counts its
-  // surfaces as written, well formed or not, and unknown keywords that are misspelt surfaces
-  // (`Sph`, `sphere`): a vertex whose only uses are on such lines is reported as unused, which
-  // points at them, while a file of definitions alone is taken as offered to others.
-  static bool is_surface(Entity e) {
-    return syntax::entity_spec(e).group == syntax::EntityGroup::Geometry;
-  }
+  // Whether file `f` is a scene rather than a library (FileInfo::has_geometry, what MGF205 looks
+  // at) counts its surfaces as written, well formed or not, and unknown keywords that are
+  // misspelt surfaces (`Sph`, `sphere`): a vertex whose only uses are on such lines is reported as
+  // unused, which points at them, while a file of definitions alone is taken as offered to others.
   void note_misspelt_surface(FileId f, std::string_view keyword) {
     // `#f` and the like are comments missing their blank (MGF114), not misspelt keywords.
-    if (has_geometry_[f] || keyword.starts_with('#')) return;
-    if (const auto e = syntax::suggest_entity(keyword); e && is_surface(*e))
-      has_geometry_[f] = true;
+    if (m_.files[f].has_geometry || keyword.starts_with('#')) return;
+    if (const auto e = syntax::suggest_entity(keyword); e && syntax::is_surface(*e))
+      m_.files[f].has_geometry = true;
   }
 
   // Every context opened in a file must be closed in it; at its end, close the rest with a
@@ -801,9 +797,8 @@ class Interpreter final : private FindingSink {
   // early (`v`, `p`, `n` make a vertex), the load overlaps the work on those lines (measured on
   // the 100 MB unique-name mesh: the fold 8% faster one line early, 12% two lines early). A wrong
   // guess (a `v` line that selects rather than defines) costs one needless load and changes
-  // nothing else. The
-  // blanks and the name are read within 64 bytes, so no text costs more than a few words' reads
-  // per logical line.
+  // nothing else. The blanks and the name are read within 64 bytes, so no text costs more than a
+  // few words' reads per logical line.
   void prefetch_vertex_definition(std::string_view text, std::uint32_t at) {
     constexpr std::size_t kLongestHint = 64;
     const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
@@ -1531,7 +1526,7 @@ class Interpreter final : private FindingSink {
     use(current(NameKind::Material));
     ++m_.stats.surfaces;
     m_.stats.surface_instances += instances_;
-    has_geometry_[f] = true;
+    m_.files[f].has_geometry = true;
     set_geometry_flag(true);
     if (options_.record_surfaces) {
       const Scope* s = innermost_transform();
@@ -2308,7 +2303,6 @@ class Interpreter final : private FindingSink {
   // once), so that each include can tell whether reading the file failed this time.
   std::vector<std::uint64_t> error_events_;
   std::vector<std::unordered_set<std::uint64_t>> seen_;  // per file: findings already reported
-  std::vector<bool> has_geometry_;                       // per file
   std::unordered_map<FileId, std::unordered_map<std::uint64_t, std::uint32_t>> records_;
 
   // Include summaries (see "include summaries" above). Epochs order every change of a binding,
@@ -2417,7 +2411,6 @@ void Interpreter::finish() {
   for (int k = 0; k < kNameKinds; ++k) m_.current[k] = current_[k];
   if (options_.record_references)
     for (int k = 0; k < kNameKinds; ++k) m_.name_tables[k] = std::move(tables_[k]);
-  for (std::size_t f = 0; f < m_.files.size(); ++f) m_.files[f].has_geometry = has_geometry_[f];
   m_.stopped = stopped_;
   if (const Scope* s = innermost_transform()) m_.current_transform = s->record;
   if (stopped_) return;
@@ -2427,7 +2420,7 @@ void Interpreter::finish() {
     if (v.unknown || v.preloaded || v.uses > 0 || !v.defined.valid()) continue;
     if (m_.symbols[v.symbol].latest != static_cast<std::uint32_t>(&v - m_.versions.data()))
       continue;
-    if (!has_geometry_[v.defined.file]) continue;
+    if (!m_.files[v.defined.file].has_geometry) continue;
     const FileId f = v.defined.file;
     const std::string_view name = m_.symbols[v.symbol].name;
     std::string message =

@@ -42,6 +42,22 @@ std::string_view kind_noun(ArgType t) {
   }
 }
 
+// A line with nothing for the line-level rules to say (no odd bytes, no continuation, within
+// the length and word limits): what Checker::line_level() and clean_verdict() both skip.
+bool plain_line(const LogicalLine& line) {
+  return line.flags == 0 && line.continuations.empty() &&
+         line.byte_length() <= kReferenceMaxLineBytes && line.tokens.size() <= kMaxWords;
+}
+
+// The slot of argument `i` (0-based, after the keyword) of a Variadic entity with `n` arguments:
+// the prefix, the suffix at the end, the repeated group in between.
+const ArgSlot& variadic_slot(const EntitySpec& spec, std::size_t i, std::size_t n) {
+  const std::size_t pre = spec.prefix.size(), suf = spec.suffix.size();
+  if (i < pre) return spec.prefix[i];
+  if (n >= pre + suf && i >= n - suf) return spec.suffix[i - (n - suf)];
+  return spec.repeat[(i - pre) % spec.repeat.size()];
+}
+
 class Checker {
  public:
   Checker(const LogicalLine& line, std::string_view text, DiagnosticSink& sink)
@@ -75,10 +91,8 @@ class Checker {
   // ---- line level -------------------------------------------------------------------------------
 
   void line_level(std::optional<Entity> entity) {
+    if (plain_line(line_)) return;  // the common case: nothing to report
     const std::uint32_t bytes = line_.byte_length();
-    if (line_.flags == 0 && line_.continuations.empty() && bytes <= kReferenceMaxLineBytes &&
-        tokens_.size() <= kMaxWords)
-      return;  // the common case: nothing to report
     const Range line_range{line_.start(), line_.stop()};
     if (bytes > kSpecMaxLineBytes)
       sink_.report(RuleId::LineTooLong, line_range,
@@ -337,16 +351,8 @@ class Checker {
     else if ((n - pre - suf) % rep != 0)
       count_error(spec,
                   fmt::format("takes its arguments in groups of {} after the first {}", rep, pre));
-    // Type-check by position: the prefix, the suffix at the end, the repeated group in between.
-    for (std::size_t i = 0; i < n; ++i) {
-      const Token& t = tokens_[i + 1];
-      if (i < pre)
-        check(spec, spec.prefix[i], t);
-      else if (n >= pre + suf && i >= n - suf)
-        check(spec, spec.suffix[i - (n - suf)], t);
-      else
-        check(spec, spec.repeat[(i - pre) % rep], t);
-    }
+    // Type-check by position.
+    for (std::size_t i = 0; i < n; ++i) check(spec, variadic_slot(spec, i, n), tokens_[i + 1]);
   }
 
   // check_slot() with the overwhelmingly common cases decided inline: an ordinary number in a
@@ -460,9 +466,7 @@ std::optional<Entity> suggest_entity(std::string_view w) {
 
 std::optional<SyntaxLine> detail::clean_verdict(const LogicalLine& line, std::string_view text) {
   const std::span<const Token> t = line.tokens;
-  if (t.empty() || line.flags != 0 || !line.continuations.empty() ||
-      line.byte_length() > kReferenceMaxLineBytes || t.size() > kMaxWords)
-    return std::nullopt;
+  if (t.empty() || !plain_line(line)) return std::nullopt;
   const std::optional<Entity> e = find_entity(t[0].text(text));
   if (!e) return std::nullopt;
   const EntitySpec& spec = entity_spec(*e);
@@ -495,12 +499,8 @@ std::optional<SyntaxLine> detail::clean_verdict(const LogicalLine& line, std::st
     case ShapeKind::Variadic: {
       const std::size_t suf = spec.suffix.size(), rep = spec.repeat.size();
       if (n < pre + suf + rep * spec.min_repeat || (n - pre - suf) % rep != 0) return std::nullopt;
-      for (std::size_t i = 0; i < n; ++i) {
-        const ArgSlot& slot = i < pre        ? spec.prefix[i]
-                              : i >= n - suf ? spec.suffix[i - (n - suf)]
-                                             : spec.repeat[(i - pre) % rep];
-        if (!fits(slot, t[i + 1])) return std::nullopt;
-      }
+      for (std::size_t i = 0; i < n; ++i)
+        if (!fits(variadic_slot(spec, i, n), t[i + 1])) return std::nullopt;
       break;
     }
     case ShapeKind::ContextControl:

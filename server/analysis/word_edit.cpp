@@ -61,10 +61,7 @@ constexpr std::size_t kMaxBackwardBytes = 64u << 20;  // searched backwards for 
 constexpr std::size_t kMaxTransforms = 4096;
 constexpr std::size_t kMaxChain = 4096;  // lines changed before a full analysis starts afresh
 
-// The geometric entities, as the entity table groups them.
-bool is_surface(Entity e) {
-  return syntax::entity_spec(e).group == syntax::EntityGroup::Geometry;
-}
+using syntax::is_surface;
 
 // Whether word `i` of a surface line with `count` words names a vertex.
 bool vertex_slot(Entity e, std::size_t i, std::size_t count, std::string_view word) {
