@@ -182,7 +182,10 @@ constexpr std::array kCatalog = {
         "leftover or a typo in a later use. Definitions are reported only in files with "
         "surfaces (well formed or not, or a misspelt surface keyword such as `Sph`), so "
         "libraries of colours, materials or vertices (included, or loaded first with "
-        "`--preload`) are not flagged for what they offer.",
+        "`--preload`) are not flagged for what they offer. A file lists at most 1,000 of them, "
+        "the first in reading order; one more finding, at the first left out, counts the rest "
+        "(a scene with a whole vertex library pasted in would otherwise get a warning per "
+        "vertex).",
         "v spare =\n\tp 1 1 1\nf a b c", "f a b c", ""},
     RuleInfo{RuleId::RedefinedBeforeUse, "MGF206", "redefined-before-use", Reference, Warning,
              false, "Name is redefined before its previous definition was ever used",

@@ -2415,21 +2415,36 @@ void Interpreter::finish() {
   if (const Scope* s = innermost_transform()) m_.current_transform = s->record;
   if (stopped_) return;
   // Unused definitions: superseded versions were already reported as redefined-before-use. Only
-  // in files with geometry: a library's definitions are there to be used by others.
+  // in files with geometry: a library's definitions are there to be used by others. Listed per
+  // file in reading order up to Options::max_unused_findings, and only those are formatted (a
+  // scene with a pasted vertex library has hundreds of thousands). A file's versions are made in
+  // reading order, except that an include read again can make a version at an earlier place than
+  // the last one; one place defines one name, so a place is listed once.
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> unused(m_.files.size());
   for (const Version& v : m_.versions) {
     if (v.unknown || v.preloaded || v.uses > 0 || !v.defined.valid()) continue;
-    if (m_.symbols[v.symbol].latest != static_cast<std::uint32_t>(&v - m_.versions.data()))
-      continue;
-    if (!m_.files[v.defined.file].has_geometry) continue;
-    const FileId f = v.defined.file;
-    const std::string_view name = m_.symbols[v.symbol].name;
-    std::string message =
-        fmt::format("{} {} is defined but never used", kind_noun(v.kind), mgf::quoted(name));
-    const std::uint64_t key = (std::uint64_t{v.defined.offset} << 20) ^
-                              (static_cast<std::uint64_t>(RuleId::UnusedDefinition) << 4);
-    if (!seen_[f].insert(key).second) continue;
-    m_.diagnostics[f].push_back(
-        make_diagnostic(RuleId::UnusedDefinition, v.defined.range(), std::move(message)));
+    const auto index = static_cast<std::uint32_t>(&v - m_.versions.data());
+    if (m_.symbols[v.symbol].latest != index || !m_.files[v.defined.file].has_geometry) continue;
+    unused[v.defined.file].emplace_back(v.defined.offset, index);
+  }
+  const std::uint32_t cap = options_.max_unused_findings;
+  for (FileId f = 0; f < unused.size(); ++f) {
+    auto& list = unused[f];
+    std::stable_sort(list.begin(), list.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    list.erase(std::unique(list.begin(), list.end(),
+                           [](const auto& a, const auto& b) { return a.first == b.first; }),
+               list.end());
+    const std::size_t listed = cap == 0 ? list.size() : std::min<std::size_t>(list.size(), cap);
+    for (std::size_t i = 0; i < list.size() && i <= listed; ++i) {
+      const Version& v = m_.versions[list[i].second];
+      m_.diagnostics[f].push_back(make_diagnostic(
+          RuleId::UnusedDefinition, v.defined.range(),
+          i < listed
+              ? fmt::format("{} {} is defined but never used", kind_noun(v.kind),
+                            mgf::quoted(m_.symbols[v.symbol].name))
+              : geometry_summary_message(RuleId::UnusedDefinition, list.size() - listed, cap)));
+    }
   }
   // An undefined name that is defined later: say so.
   for (const auto& [version, rep] : undefined_reports_) {

@@ -388,11 +388,17 @@ struct Options {
   // world-space half, MGF315-MGF318, MGF515, MGF516); the rest are counted in one summary
   // finding. 0 keeps all.
   std::uint32_t max_geometry_findings = 1000;
+  // Unused definitions (MGF205) listed per file, the first in reading order; the rest are
+  // counted in one summary finding at the first left out, as for the geometry rules: a scene
+  // with a whole vertex library pasted in would otherwise get a warning per vertex (857,000 for
+  // a 100 MB mesh whose faces were cut). 0 keeps all.
+  std::uint32_t max_unused_findings = 1000;
 };
 
-// The finding the model puts, for a geometry rule past Options::max_geometry_findings in a file,
-// at the first finding it leaves out: "N more MGF316 findings in this file are not listed, from
-// here on (the first K are)". (The server's word-edit tier rewrites it when N changes.)
+// The finding the model puts, for a geometry rule past Options::max_geometry_findings in a file
+// (or MGF205 past Options::max_unused_findings), at the first finding it leaves out: "N more
+// MGF316 findings in this file are not listed, from here on (the first K are)". (The server's
+// word-edit tier rewrites it when N changes.)
 std::string geometry_summary_message(RuleId rule, std::uint64_t more, std::uint32_t kept);
 
 // Turns off the numeric checks whose rules are all disabled: `enabled(rule)` says whether the

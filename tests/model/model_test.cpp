@@ -120,6 +120,34 @@ TEST(Names, UnusedDefinitions) {
             (Findings{"MGF205@10:3"}));
 }
 
+TEST(Names, UnusedDefinitionsPastTheCapAreSummedUp) {
+  // Per file, the first in reading order (of every kind together), then one summary finding at
+  // the first left out.
+  std::string text = kVertices + "i part.mgf\nring n0 0 1\n";  // 11 lines
+  for (int i = 0; i < 4; ++i) text += "v spare" + std::to_string(i) + " =\n\tp 1 1 1\n";
+  text += "m dull =\n\trd .5\nm\nf a b c\n";  // the material: line 20
+  Scene scene(text);
+  scene.add("part.mgf", "v p1 =\n\tp 0 0 0\nv p2 =\n\tp 1 0 0\nv p3 =\n\tp 0 1 0\nsph a 1\n");
+  Options o;
+  o.max_unused_findings = 2;
+  const Model m = scene.analyze(o);
+  EXPECT_EQ(test::findings_of(m),
+            (Findings{"MGF205@12:3", "MGF205@14:3", "MGF205@16:3", "part.mgf|MGF205@1:3",
+                      "part.mgf|MGF205@3:3", "part.mgf|MGF205@5:3"}));
+  EXPECT_EQ(m.diagnostics[m.main_file][2].message,
+            "3 more MGF205 findings in this file are not listed, from here on (the first 2 are)");
+  EXPECT_EQ(m.diagnostics[1][2].message,
+            "1 more MGF205 finding in this file is not listed, from here on (the first 2 are)");
+  // At the cap nothing is summed up; 0 keeps all.
+  o.max_unused_findings = 3;
+  const Model at_cap = scene.analyze(o);
+  EXPECT_EQ(test::findings_of(at_cap).size(), 7u);
+  EXPECT_EQ(at_cap.diagnostics[1].back().message, "vertex `p3` is defined but never used");
+  o.max_unused_findings = 0;
+  EXPECT_EQ(scene.findings(o).size(), 8u);
+  EXPECT_EQ(scene.findings().size(), 8u) << "the default lists a thousand";
+}
+
 TEST(Names, RedefinedBeforeUse) {
   const std::string text =
       "v a =\n\tp 0 0 0\nv a =\n\tp 1 0 0\nv b =\n\tp 1 1 0\nv c =\n\tp 0 1 0\nf a b c\n";
