@@ -927,6 +927,10 @@ class Interpreter final : private FindingSink {
     const std::string_view name = word(f, t);
     const std::uint32_t existing = resolve(k, name);
     if (existing != kNone) {  // already reported (or suppressed): just note the use
+      if (existing < unlisted_.size() && unlisted_[existing]) {
+        ++error_events_[f];  // an error here too, only counted (past the cap)
+        return existing;
+      }
       auto it = undefined_reports_.find(existing);
       if (it != undefined_reports_.end() && it->second.file != kNone &&
           m_.diagnostics[it->second.file].size() > it->second.index) {
@@ -945,10 +949,28 @@ class Interpreter final : private FindingSink {
     }
     static constexpr RuleId kRule[] = {RuleId::UndefinedColor, RuleId::UndefinedMaterial,
                                        RuleId::UndefinedVertex};
+    // Past the cap of its rule in this file (a face file read without its vertex library has an
+    // undefined name per vertex), the name is only counted; the summary stands at the first.
+    // Each undefined name comes here once, at its first use, however often the file is read.
+    Overflow& o = names_overflow_[{f, kRule[index_of(k)]}];
+    if (options_.max_name_findings != 0 && o.kept >= options_.max_name_findings) {
+      ++error_events_[f];
+      if (o.more++ == 0) {
+        m_.diagnostics[f].push_back(make_diagnostic(kRule[index_of(k)], t.range(), std::string()));
+        o.summary = m_.diagnostics[f].size() - 1;
+      }
+      if (unlisted_.size() <= v)
+        unlisted_.resize(std::max<std::size_t>(v + 1, unlisted_.size() * 2));
+      unlisted_[v] = true;
+      return v;
+    }
     const std::string hint = undefined_hint(k, name);
     Diagnostic* d = report(f, kRule[index_of(k)], t.range(), "{} {} is not defined{}", kind_noun(k),
                            mgf::quoted(name), hint);
-    if (d) undefined_reports_[v] = {f, static_cast<std::size_t>(d - m_.diagnostics[f].data()), 0};
+    if (d) {
+      undefined_reports_[v] = {f, static_cast<std::size_t>(d - m_.diagnostics[f].data()), 0};
+      ++o.kept;
+    }
     (void)role;
     return v;
   }
@@ -2221,7 +2243,7 @@ class Interpreter final : private FindingSink {
       recompute_instances();
     }
     if (error_events_[target] > events_before) {
-      const std::size_t errors = m_.error_count(target);
+      const std::size_t errors = m_.error_count(target) + errors_past_caps(target);
       const Diagnostic* first = nullptr;
       for (const Diagnostic& d : m_.diagnostics[target])
         if (d.severity == Severity::Error) {
@@ -2234,6 +2256,18 @@ class Interpreter final : private FindingSink {
           d && first)
         d->related.push_back({m_.files[target].path, first->range, first->message});
     }
+  }
+
+  // The errors of file `f` that its cap summaries stand for beyond themselves: each summary is
+  // stored at the first finding it leaves out and counts that one and the rest.
+  std::size_t errors_past_caps(FileId f) const {
+    std::size_t n = 0;
+    for (const auto* table : {&overflow_, &names_overflow_})
+      for (auto it = table->lower_bound({f, static_cast<RuleId>(0)});
+           it != table->end() && it->first.first == f; ++it)
+        if (it->second.more > 0 && rule_info(it->first.second).default_severity == Severity::Error)
+          n += it->second.more - 1;
+    return n;
   }
 
   // From now on, undefined names are probably the failed include's: they are not reported one by
@@ -2390,6 +2424,11 @@ class Interpreter final : private FindingSink {
     std::size_t more;   // further uses seen
   };
   std::unordered_map<std::uint32_t, UndefinedReport> undefined_reports_;  // by unknown version
+  // By version: undefined names past the cap of their rule, only counted (a bit each, as a face
+  // file read without its library has one per vertex).
+  std::vector<bool> unlisted_;
+  // MGF201-MGF203 per file and rule, capped at Options::max_name_findings.
+  std::map<std::pair<FileId, RuleId>, Overflow> names_overflow_;
   std::uint32_t failed_include_ = kNone;  // first include that could not be read
   FileId failed_include_file_ = kNone;
   std::size_t failed_include_diagnostic_ = kNone;
@@ -2416,7 +2455,7 @@ void Interpreter::finish() {
   if (stopped_) return;
   // Unused definitions: superseded versions were already reported as redefined-before-use. Only
   // in files with geometry: a library's definitions are there to be used by others. Listed per
-  // file in reading order up to Options::max_unused_findings, and only those are formatted (a
+  // file in reading order up to Options::max_name_findings, and only those are formatted (a
   // scene with a pasted vertex library has hundreds of thousands). A file's versions are made in
   // reading order, except that an include read again can make a version at an earlier place than
   // the last one; one place defines one name, so a place is listed once.
@@ -2427,7 +2466,7 @@ void Interpreter::finish() {
     if (m_.symbols[v.symbol].latest != index || !m_.files[v.defined.file].has_geometry) continue;
     unused[v.defined.file].emplace_back(v.defined.offset, index);
   }
-  const std::uint32_t cap = options_.max_unused_findings;
+  const std::uint32_t cap = options_.max_name_findings;
   for (FileId f = 0; f < unused.size(); ++f) {
     auto& list = unused[f];
     std::stable_sort(list.begin(), list.end(),
@@ -2464,6 +2503,13 @@ void Interpreter::finish() {
     if (o.more > 0)
       m_.diagnostics[at.first][o.summary].message =
           geometry_summary_message(at.second, o.more, o.kept);
+  for (const auto& [at, o] : names_overflow_)
+    if (o.more > 0)
+      m_.diagnostics[at.first][o.summary].message = fmt::format(
+          "{}; a file that uses this many names it does not define is usually meant to be read "
+          "after a library that defines them (mgflint --preload LIBRARY, or \"preload\" in "
+          ".mgflint.json)",
+          geometry_summary_message(at.second, o.more, o.kept));
   // Names left undefined after a failed include probably came from it.
   if (!suppressed_names_.empty() && failed_include_diagnostic_ != kNone) {
     Diagnostic& d = m_.diagnostics[failed_include_file_][failed_include_diagnostic_];
@@ -2488,9 +2534,9 @@ void Interpreter::finish() {
 
 std::string geometry_summary_message(RuleId rule, std::uint64_t more, std::uint32_t kept) {
   return fmt::format(
-      "{} more {} finding{} in this file {} not listed, from here on (the first {} are)",
+      "{} more {} finding{} in this file {} not listed, from here on (the first {} {})",
       format_count(more), rule_info(rule).code, more == 1 ? "" : "s", more == 1 ? "is" : "are",
-      kept);
+      format_count(kept), kept == 1 ? "is" : "are");
 }
 
 Model analyze(const std::string& path, std::string_view text, FileSource& files,

@@ -388,17 +388,18 @@ struct Options {
   // world-space half, MGF315-MGF318, MGF515, MGF516); the rest are counted in one summary
   // finding. 0 keeps all.
   std::uint32_t max_geometry_findings = 1000;
-  // Unused definitions (MGF205) listed per file, the first in reading order; the rest are
-  // counted in one summary finding at the first left out, as for the geometry rules: a scene
-  // with a whole vertex library pasted in would otherwise get a warning per vertex (857,000 for
-  // a 100 MB mesh whose faces were cut). 0 keeps all.
-  std::uint32_t max_unused_findings = 1000;
+  // Undefined names (MGF201-MGF203) and unused definitions (MGF205) listed per file and rule,
+  // the first in reading order; the rest are counted in one summary finding at the first left
+  // out, as for the geometry rules. Without it a face file read without its vertex library gets
+  // an error per vertex (856,560 for the faces of the 100 MB mesh: 13 s and 1.6 GB), and a scene
+  // with a whole vertex library pasted in a warning per vertex. 0 keeps all.
+  std::uint32_t max_name_findings = 1000;
 };
 
 // The finding the model puts, for a geometry rule past Options::max_geometry_findings in a file
-// (or MGF205 past Options::max_unused_findings), at the first finding it leaves out: "N more
-// MGF316 findings in this file are not listed, from here on (the first K are)". (The server's
-// word-edit tier rewrites it when N changes.)
+// (or MGF201-MGF203 and MGF205 past Options::max_name_findings), at the first finding it leaves
+// out: "N more MGF316 findings in this file are not listed, from here on (the first K are)". (The
+// server's word-edit tier rewrites it when N changes.) The undefined-name rules add a hint.
 std::string geometry_summary_message(RuleId rule, std::uint64_t more, std::uint32_t kept);
 
 // Turns off the numeric checks whose rules are all disabled: `enabled(rule)` says whether the

@@ -1218,13 +1218,19 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
           ++counts[static_cast<std::size_t>(e.d.rule) % 512] + 1 >= cap)
         return std::nullopt;
   }
-  // Nor may MGF205 go past its own cap: which unused definitions are listed would then depend on
-  // every other one in the file. (A previous analysis past the cap has its summary among them,
-  // so it counts one more than the cap too.)
-  if (const std::uint32_t unused_cap = base_.model_options.max_unused_findings; unused_cap != 0) {
-    std::uint32_t unused = 0;
-    for (const Entry& e : out)
-      if (e.d.rule == RuleId::UnusedDefinition && ++unused > unused_cap) return std::nullopt;
+  // Nor may the undefined and unused names (MGF201-MGF203, MGF205) go past their own cap: which
+  // of them are listed would then depend on every other one in the file. (A previous analysis
+  // past the cap has its summary among them, so it counts one more than the cap too.)
+  if (const std::uint32_t name_cap = base_.model_options.max_name_findings; name_cap != 0) {
+    std::uint32_t counts[4] = {};
+    for (const Entry& e : out) {
+      const int i = e.d.rule == RuleId::UndefinedVertex     ? 0
+                    : e.d.rule == RuleId::UndefinedColor    ? 1
+                    : e.d.rule == RuleId::UndefinedMaterial ? 2
+                    : e.d.rule == RuleId::UnusedDefinition  ? 3
+                                                            : -1;
+      if (i >= 0 && ++counts[i] > name_cap) return std::nullopt;
+    }
   }
 
   AnalysisResult result;

@@ -4,8 +4,8 @@
 // diagnostic must lie inside its file, replaying include summaries must give exactly the
 // findings that reading every include again gives, and the main file's unrecorded geometry uses
 // must be found from the text as the fold records them; the faces checked on a second thread
-// must give what checking them inline gives; and a cap on unused definitions must list the first
-// ones and count the rest.
+// must give what checking them inline gives; and a cap on undefined and unused names must list
+// the first ones and count the rest.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -64,7 +64,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   model::Options with_replay;
   with_replay.preload = {"pre.mgf"};
-  with_replay.max_unused_findings = 0;
+  with_replay.max_name_findings = 0;
   model::Options without = with_replay;
   without.memoize_includes = false;
   const model::Model a = model::analyze("main.mgf", main_text, files, with_replay);
@@ -81,33 +81,39 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     require(findings(model::analyze("main.mgf", main_text, files, threaded)) ==
             findings(model::analyze("main.mgf", main_text, files, inline_run)));
   }
-  // Unused definitions past a cap of one: the first of each file as listed without a cap, then
-  // one summary at the next that counts the rest; every other finding as it was.
-  model::Options one_unused = with_replay;
-  one_unused.max_unused_findings = 1;
-  const model::Model u = model::analyze("main.mgf", main_text, files, one_unused);
+  // Undefined and unused names past a cap of one: of each file and rule, the first as listed
+  // without a cap, then one summary at the next that counts the rest; every other finding as it
+  // was (include errors count what the summaries stand for).
+  model::Options one_name = with_replay;
+  one_name.max_name_findings = 1;
+  const model::Model u = model::analyze("main.mgf", main_text, files, one_name);
   require(u.files.size() == a.files.size());
+  const auto capped_rule = [](RuleId r) {
+    return r == RuleId::UndefinedVertex || r == RuleId::UndefinedColor ||
+           r == RuleId::UndefinedMaterial || r == RuleId::UnusedDefinition;
+  };
   for (model::FileId f = 0; f < a.files.size(); ++f) {
-    std::vector<const Diagnostic*> all, capped;
     std::vector<std::string> others_all, others_capped;
     for (const Diagnostic& d : a.diagnostics[f])
-      if (d.rule == RuleId::UnusedDefinition)
-        all.push_back(&d);
-      else
-        others_all.push_back(d.message);
+      if (!capped_rule(d.rule)) others_all.push_back(d.message);
     for (const Diagnostic& d : u.diagnostics[f])
-      if (d.rule == RuleId::UnusedDefinition)
-        capped.push_back(&d);
-      else
-        others_capped.push_back(d.message);
+      if (!capped_rule(d.rule)) others_capped.push_back(d.message);
     require(others_all == others_capped);
-    require(capped.size() == std::min<std::size_t>(all.size(), 2));
-    for (std::size_t i = 0; i < capped.size(); ++i)
-      require(capped[i]->range.start.offset == all[i]->range.start.offset);
-    if (!capped.empty()) require(capped[0]->message == all[0]->message);
-    if (capped.size() == 2)
-      require(capped[1]->message ==
-              model::geometry_summary_message(RuleId::UnusedDefinition, all.size() - 1, 1));
+    for (RuleId rule : {RuleId::UndefinedVertex, RuleId::UndefinedColor, RuleId::UndefinedMaterial,
+                        RuleId::UnusedDefinition}) {
+      std::vector<const Diagnostic*> all, capped;
+      for (const Diagnostic& d : a.diagnostics[f])
+        if (d.rule == rule) all.push_back(&d);
+      for (const Diagnostic& d : u.diagnostics[f])
+        if (d.rule == rule) capped.push_back(&d);
+      require(capped.size() == std::min<std::size_t>(all.size(), 2));
+      for (std::size_t i = 0; i < capped.size(); ++i)
+        require(capped[i]->range.start.offset == all[i]->range.start.offset);
+      if (!capped.empty()) require(capped[0]->message == all[0]->message);
+      if (capped.size() == 2)
+        require(capped[1]->message.starts_with(
+            model::geometry_summary_message(rule, all.size() - 1, 1)));
+    }
   }
   for (model::FileId f = 0; f < a.files.size(); ++f)
     for (const Diagnostic& d : a.diagnostics[f]) {

@@ -129,7 +129,7 @@ TEST(Names, UnusedDefinitionsPastTheCapAreSummedUp) {
   Scene scene(text);
   scene.add("part.mgf", "v p1 =\n\tp 0 0 0\nv p2 =\n\tp 1 0 0\nv p3 =\n\tp 0 1 0\nsph a 1\n");
   Options o;
-  o.max_unused_findings = 2;
+  o.max_name_findings = 2;
   const Model m = scene.analyze(o);
   EXPECT_EQ(test::findings_of(m),
             (Findings{"MGF205@12:3", "MGF205@14:3", "MGF205@16:3", "part.mgf|MGF205@1:3",
@@ -139,13 +139,44 @@ TEST(Names, UnusedDefinitionsPastTheCapAreSummedUp) {
   EXPECT_EQ(m.diagnostics[1][2].message,
             "1 more MGF205 finding in this file is not listed, from here on (the first 2 are)");
   // At the cap nothing is summed up; 0 keeps all.
-  o.max_unused_findings = 3;
+  o.max_name_findings = 3;
   const Model at_cap = scene.analyze(o);
   EXPECT_EQ(test::findings_of(at_cap).size(), 7u);
   EXPECT_EQ(at_cap.diagnostics[1].back().message, "vertex `p3` is defined but never used");
-  o.max_unused_findings = 0;
+  o.max_name_findings = 0;
   EXPECT_EQ(scene.findings(o).size(), 8u);
   EXPECT_EQ(scene.findings().size(), 8u) << "the default lists a thousand";
+}
+
+TEST(Names, UndefinedNamesPastTheCapAreSummedUp) {
+  // A face file read without its vertex library: per file and rule, the first undefined names
+  // are listed (with their other uses), the rest counted in one summary at the first left out,
+  // which says what such files usually lack. What an include's errors add up to is unchanged.
+  const std::string text = "i part.mgf\nxf -t 1 0 0\ni part.mgf\nxf\nsph q 1\nf a b c\nf c b a\n";
+  Scene scene(text);
+  scene.add("part.mgf", "f x y z\nf z y x\nm m1\nm m2\n");
+  Options o;
+  o.max_name_findings = 1;
+  const Model m = scene.analyze(o);
+  EXPECT_EQ(test::findings_of(m),
+            (Findings{"MGF308@1:3", "MGF308@3:3", "MGF201@5:5", "MGF201@6:3", "part.mgf|MGF201@1:3",
+                      "part.mgf|MGF201@1:5", "part.mgf|MGF203@3:3", "part.mgf|MGF203@4:3"}));
+  const std::vector<Diagnostic>& main = m.diagnostics[m.main_file];
+  EXPECT_EQ(main[3].message,
+            "3 more MGF201 findings in this file are not listed, from here on (the first 1 is); a "
+            "file that uses this many names it does not define is usually meant to be read after "
+            "a library that defines them (mgflint --preload LIBRARY, or \"preload\" in "
+            ".mgflint.json)");
+  EXPECT_EQ(main[2].message, "vertex `q` is not defined");
+  EXPECT_TRUE(main[3].related.empty()) << "the uses of names only counted are not listed";
+  EXPECT_TRUE(m.diagnostics[1][1].message.starts_with("2 more MGF201 findings"));
+  EXPECT_EQ(m.diagnostics[1][0].related.size(), 4u) << "the include, and x's uses on both reads";
+  EXPECT_TRUE(m.diagnostics[1][3].message.starts_with("1 more MGF203 finding in this file is"));
+  // Without the cap: every name listed, and the same include errors.
+  o.max_name_findings = 0;
+  const Model all = scene.analyze(o);
+  EXPECT_EQ(test::findings_of(all).size(), 2u + 4 + 5);
+  for (int i : {0, 1}) EXPECT_EQ(all.diagnostics[0][i].message, main[i].message);
 }
 
 TEST(Names, RedefinedBeforeUse) {

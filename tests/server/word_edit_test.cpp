@@ -280,44 +280,49 @@ TEST(WordEdit, EqualsAFullAnalysisPastTheCapOfAGeometryRule) {
   EXPECT_GT(tally.accepted, tally.tried * 6 / 10) << tally.accepted << " of " << tally.tried;
 }
 
-// A scene with `unused` vertices no surface uses, and one sphere on a vertex of its own.
-std::string scene_with_unused(int unused) {
+// A scene with `count` vertices no surface uses (or, `undefined`, `count` spheres on vertices
+// nobody defines), and one sphere on a vertex of its own.
+std::string scene_with_names(int count, bool undefined) {
   std::string s = "v g0 =\n\tp 0 0 0\n";
-  for (int i = 0; i < unused; ++i) s += fmt::format("v u{} =\n\tp {} 0 0\n", i, i);
+  for (int i = 0; i < count; ++i)
+    s += undefined ? fmt::format("sph u{} 1\n", i) : fmt::format("v u{} =\n\tp {} 0 0\n", i, i);
   return s + "sph g0 1\n";
 }
 
-TEST(WordEdit, EqualsAFullAnalysisAtTheCapOfUnusedDefinitions) {
-  // The model lists the first 1000 unused definitions of a file and sums up the rest; an edit that
-  // leaves `g0` unused makes one more. Below the cap the tier takes the edit; past it, where the
-  // summary would have to appear, only a full analysis can say which are listed.
-  for (const int unused : {998, 999, 1000, 1200}) {
-    SCOPED_TRACE(unused);
-    const std::string path = scratch_path("unused.mgf");
-    auto base = std::make_shared<std::string>(scene_with_unused(unused));
-    AnalysisInput in = input_for(path, *base, 1);
-    in.shared_text = base;
-    const std::shared_ptr<const Snapshot> previous = analysis::analyze(in, {}).snapshot;
-    auto edited = std::make_shared<std::string>(*base);
-    const std::size_t at = edited->rfind("g0");
-    edited->replace(at, 2, "g01");
-    AnalysisInput next = input_for(path, *edited, 2, change_between(*base, *edited));
-    next.shared_text = edited;
-    const std::optional<AnalysisResult> fast = analysis::reanalyze_words(previous, next);
-    const std::vector<Diagnostic> want = analysis::analyze(next, {}).files[0].diagnostics;
-    EXPECT_EQ(std::count_if(want.begin(), want.end(),
-                            [](const Diagnostic& d) { return d.rule == RuleId::UnusedDefinition; }),
-              std::min(unused + 1, 1001));
-    if (unused + 1 <= 1000) {
-      ASSERT_TRUE(fast) << "below the cap the tier takes a vertex name edit";
+TEST(WordEdit, EqualsAFullAnalysisAtTheCapOfNameRules) {
+  // The model lists the first 1000 undefined names (MGF201) and unused definitions (MGF205) of a
+  // file and sums up the rest. An edit of the last sphere's vertex to `g01` leaves `g0` unused
+  // and uses an undefined name: one more of each. Below the cap the tier takes the edit; past
+  // it, where the summary would have to appear, only a full analysis can say which are listed.
+  for (const bool undefined : {false, true})
+    for (const int count : {998, 999, 1000, 1200}) {
+      SCOPED_TRACE(fmt::format("{} {}", count, undefined ? "undefined" : "unused"));
+      const RuleId rule = undefined ? RuleId::UndefinedVertex : RuleId::UnusedDefinition;
+      const std::string path = scratch_path("names.mgf");
+      auto base = std::make_shared<std::string>(scene_with_names(count, undefined));
+      AnalysisInput in = input_for(path, *base, 1);
+      in.shared_text = base;
+      const std::shared_ptr<const Snapshot> previous = analysis::analyze(in, {}).snapshot;
+      auto edited = std::make_shared<std::string>(*base);
+      const std::size_t at = edited->rfind("g0");
+      edited->replace(at, 2, "g01");
+      AnalysisInput next = input_for(path, *edited, 2, change_between(*base, *edited));
+      next.shared_text = edited;
+      const std::optional<AnalysisResult> fast = analysis::reanalyze_words(previous, next);
+      const std::vector<Diagnostic> want = analysis::analyze(next, {}).files[0].diagnostics;
+      EXPECT_EQ(std::count_if(want.begin(), want.end(),
+                              [&](const Diagnostic& d) { return d.rule == rule; }),
+                std::min(count + 1, 1001));
+      if (count + 1 <= 1000) {
+        ASSERT_TRUE(fast) << "below the cap the tier takes a vertex name edit";
+      }
+      if (fast) {
+        EXPECT_TRUE(fast->files[0].diagnostics == want)
+            << "tier:\n"
+            << describe(fast->files[0].diagnostics) << "full analysis:\n"
+            << describe(want);
+      }
     }
-    if (fast) {
-      EXPECT_TRUE(fast->files[0].diagnostics == want)
-          << "tier:\n"
-          << describe(fast->files[0].diagnostics) << "full analysis:\n"
-          << describe(want);
-    }
-  }
 }
 
 TEST(WordEdit, KeystrokesOnOneLineChainOnOneFullAnalysis) {
