@@ -591,7 +591,9 @@ constexpr std::array kCatalog = {
         "separate no words, so they mean nothing in MGF; they only make diffs noisy and hide "
         "stray characters. The fix removes them. Blanks after a backslash are left alone: removing "
         "them would turn the backslash into a line continuation and change the file's meaning "
-        "(that case is reported as stray-backslash).",
+        "(that case is reported as stray-backslash). A file lists at most 1,000 such lines; one "
+        "more finding, at the first line left out, counts the rest, and its fix removes the "
+        "blanks of all of them (so `--fix` or an editor's fix-all still cleans the whole file).",
         "p 0 0 0   \nf a b c\t", "p 0 0 0\nf a b c", ""},
     RuleInfo{
         RuleId::LineEndStyle, "MGF604", "line-end-style", Style, Warning, true,

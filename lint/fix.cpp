@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <system_error>
 #include <vector>
 
@@ -19,11 +20,6 @@ struct Span {
   std::uint32_t begin, end;
 };
 
-bool conflict(Span a, Span b) {
-  // Overlapping ranges, or two edits at the same place (their order would be ambiguous).
-  return (a.begin < b.end && b.begin < a.end) || a.begin == b.begin;
-}
-
 }  // namespace
 
 std::size_t apply_fixes(std::string_view text, std::span<const Diagnostic> diagnostics,
@@ -33,20 +29,41 @@ std::size_t apply_fixes(std::string_view text, std::span<const Diagnostic> diagn
     const std::string* replacement;
   };
   std::vector<Edit> taken;
+  // Two edits conflict when their ranges overlap or they start at the same place (their order
+  // would be ambiguous). The spans taken so far, by begin: they conflict with none of each
+  // other, so they are disjoint and their ends rise with their begins, and a new span can only
+  // conflict with its neighbours. (A fix of every line of a large file has a million edits:
+  // comparing each with all taken before cost minutes.)
+  std::map<std::uint32_t, std::uint32_t> spans;
+  const auto clashes = [&](Span s) {
+    const auto next = spans.lower_bound(s.begin);
+    if (next != spans.end() && (next->first == s.begin || next->first < s.end)) return true;
+    return next != spans.begin() && std::prev(next)->second > s.begin;
+  };
+  std::vector<Span> own;
   std::size_t applied = 0;
   for (const Diagnostic& d : diagnostics) {
     if (d.fix.empty()) continue;
+    own.clear();
     bool ok = true;
-    for (std::size_t i = 0; i < d.fix.size() && ok; ++i) {
-      const Span s{d.fix[i].range.start.offset, d.fix[i].range.end.offset};
-      if (s.begin > s.end || s.end > text.size()) ok = false;
-      for (const Edit& e : taken) ok = ok && !conflict(s, e.span);
-      for (std::size_t j = 0; j < i && ok; ++j)
-        ok = !conflict(s, {d.fix[j].range.start.offset, d.fix[j].range.end.offset});
+    for (const TextEdit& e : d.fix) {
+      const Span s{e.range.start.offset, e.range.end.offset};
+      if (s.begin > s.end || s.end > text.size() || clashes(s)) ok = false;
+      own.push_back(s);
+    }
+    // The fix's own edits must not conflict with each other either: sorted by begin, a span
+    // conflicts with an earlier one when it starts where that one does or before one ends.
+    std::sort(own.begin(), own.end(), [](Span a, Span b) { return a.begin < b.begin; });
+    std::uint32_t reach = 0;
+    for (std::size_t i = 0; i < own.size() && ok; ++i) {
+      if (i > 0 && (own[i].begin == own[i - 1].begin || own[i].begin < reach)) ok = false;
+      reach = std::max(reach, own[i].end);
     }
     if (!ok) continue;
-    for (const TextEdit& e : d.fix)
+    for (const TextEdit& e : d.fix) {
       taken.push_back({{e.range.start.offset, e.range.end.offset}, &e.text});
+      spans.emplace(e.range.start.offset, e.range.end.offset);
+    }
     ++applied;
   }
   std::sort(taken.begin(), taken.end(),

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "grammar/model/model.hpp"
 #include "grammar/syntax/lexical.hpp"
 
 namespace mgf::lint {
@@ -64,20 +65,30 @@ std::uint32_t end_length(End e) {
 
 }  // namespace
 
-void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& out) {
+void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& out,
+                std::uint32_t max_trailing) {
   Diagnostic style_finding;
   std::uint32_t wrong[4] = {0, 0, 0, 0};
+  std::uint64_t trailing = 0;
+  std::size_t summary = 0;  // index in `out` of the finding past the cap
   for_each_line(text, [&](const PhysicalLine& l) {
     std::uint32_t j = l.end;
     while (j > l.begin && syntax::is_blank(static_cast<unsigned char>(text[j - 1]))) --j;
     // Blanks after a backslash make it a stray backslash (MGF115); deleting them would turn it
     // into a continuation and change what the file means.
     if (j < l.end && !(j > l.begin && text[j - 1] == '\\')) {
-      Diagnostic d = make_diagnostic(RuleId::TrailingWhitespace, {at(l, j), at(l, l.end)},
-                                     fmt::format("{} trailing blank{} at the end of the line",
-                                                 l.end - j, l.end - j == 1 ? "" : "s"));
-      d.fix.push_back({d.range, ""});
-      out.push_back(std::move(d));
+      const Range r{at(l, j), at(l, l.end)};
+      if (max_trailing != 0 && trailing > max_trailing) {
+        out[summary].fix.push_back({r, ""});
+      } else {
+        Diagnostic d = make_diagnostic(RuleId::TrailingWhitespace, r,
+                                       fmt::format("{} trailing blank{} at the end of the line",
+                                                   l.end - j, l.end - j == 1 ? "" : "s"));
+        d.fix.push_back({r, ""});
+        if (max_trailing != 0 && trailing == max_trailing) summary = out.size();
+        out.push_back(std::move(d));
+      }
+      ++trailing;
     }
     if (style == LineEnds::Any || l.kind == End::None) return;
     const bool continued = l.end > l.begin && text[l.end - 1] == '\\';
@@ -95,6 +106,13 @@ void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& 
     ++wrong[static_cast<int>(l.kind)];
     style_finding.fix.push_back({r, want == End::Lf ? "\n" : "\r\n"});
   });
+  if (max_trailing != 0 && trailing > max_trailing) {
+    const std::uint64_t more = trailing - max_trailing;
+    out[summary].message =
+        fmt::format("{}; this one's fix removes the trailing blanks of {}",
+                    model::geometry_summary_message(RuleId::TrailingWhitespace, more, max_trailing),
+                    more == 1 ? "its line" : "all of them");
+  }
   const std::uint32_t total = wrong[1] + wrong[2] + wrong[3];
   if (total == 0) return;
   std::string kinds;

@@ -8,6 +8,7 @@
 // are pure functions of the text, like the syntax layer.
 #pragma once
 
+#include <cstdint>
 #include <string_view>
 #include <vector>
 
@@ -16,10 +17,16 @@
 
 namespace mgf::lint {
 
-// Appends the trailing-whitespace findings (one per physical line) and, unless `style` is Any,
-// one line-end-style finding whose fix rewrites every line end of another kind. Each finding
-// carries its fix.
-void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& out);
+// Trailing-blank findings listed per file: an exporter that ends every line with a blank would
+// otherwise give a million-line mesh a million findings (5.9 s and 780 MB for the 31 MB mesh).
+inline constexpr std::uint32_t kMaxTrailingFindings = 1000;
+
+// Appends the trailing-whitespace findings (one per physical line, the first `max_trailing`;
+// then one at the first line left out that counts the rest, and whose fix removes the blanks of
+// every one of them; 0 lists all) and, unless `style` is Any, one line-end-style finding whose
+// fix rewrites every line end of another kind. Each finding carries its fix.
+void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& out,
+                std::uint32_t max_trailing = kMaxTrailingFindings);
 
 // Gives every MGF501 finding in `diagnostics` (made for `text`) its fix: each lone CR becomes LF.
 void add_text_fixes(std::string_view text, std::vector<Diagnostic>& diagnostics);

@@ -339,16 +339,46 @@ std::optional<AnalysisResult> reanalyze_layout(const std::shared_ptr<const Snaps
   // places text findings: after the model's at the same offset.
   if (previous->document_rules.on(RuleId::TrailingWhitespace)) {
     std::vector<Diagnostic> found;
-    lint::check_text(map->current_region(), lint::LineEnds::Any, found);
+    lint::check_text(map->current_region(), lint::LineEnds::Any, found, 0);
+    std::erase_if(found, [](const Diagnostic& d) { return d.rule != RuleId::TrailingWhitespace; });
     std::vector<Diagnostic>& out = result.files[0].diagnostics;
-    for (Diagnostic& d : found) {
-      if (d.rule != RuleId::TrailingWhitespace) continue;
-      shift(d, first, begin);
-      d.severity = previous->document_rules.level(d.rule);
-      const auto at = std::upper_bound(
-          out.begin(), out.end(), d.range.start.offset,
-          [](std::uint32_t off, const Diagnostic& x) { return off < x.range.start.offset; });
-      out.insert(at, std::move(d));
+    const auto trailing = [](const std::vector<Diagnostic>& ds) {
+      return static_cast<std::size_t>(std::count_if(ds.begin(), ds.end(), [](const Diagnostic& d) {
+        return d.rule == RuleId::TrailingWhitespace;
+      }));
+    };
+    if (trailing(before[0].diagnostics) > lint::kMaxTrailingFindings ||
+        trailing(out) + found.size() > lint::kMaxTrailingFindings) {
+      // Past the cap, which lines are listed and what the summary counts depend on the whole
+      // text: the rule runs on all of it again (a pass over the bytes, still far less than an
+      // analysis), and its findings are merged in.
+      found.clear();
+      lint::check_text(input.text, lint::LineEnds::Any, found);
+      std::erase_if(found,
+                    [](const Diagnostic& d) { return d.rule != RuleId::TrailingWhitespace; });
+      std::vector<Diagnostic> model_findings;
+      model_findings.reserve(out.size());
+      for (Diagnostic& d : out)
+        if (d.rule != RuleId::TrailingWhitespace) model_findings.push_back(std::move(d));
+      out.clear();
+      std::size_t k = 0;
+      for (Diagnostic& d : found) {
+        while (k < model_findings.size() &&
+               model_findings[k].range.start.offset <= d.range.start.offset)
+          out.push_back(std::move(model_findings[k++]));
+        d.severity = previous->document_rules.level(d.rule);
+        out.push_back(std::move(d));
+      }
+      for (; k < model_findings.size(); ++k) out.push_back(std::move(model_findings[k]));
+    } else {
+      for (Diagnostic& d : found) {
+        shift(d, first, begin);
+        d.severity = previous->document_rules.level(d.rule);
+        const auto at = std::upper_bound(
+            out.begin(), out.end(), d.range.start.offset,
+            [](std::uint32_t off, const Diagnostic& x) { return off < x.range.start.offset; });
+        out.insert(at, std::move(d));
+      }
     }
   }
 

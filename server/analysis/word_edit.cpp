@@ -1232,6 +1232,11 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
       if (i >= 0 && ++counts[i] > name_cap) return std::nullopt;
     }
   }
+  // The same for trailing blanks (lint::check_text's cap): past it, a full analysis.
+  std::size_t trailing = 0;
+  for (const Entry& e : out)
+    if (e.d.rule == RuleId::TrailingWhitespace && ++trailing > lint::kMaxTrailingFindings)
+      return std::nullopt;
 
   AnalysisResult result;
   result.files.emplace_back();

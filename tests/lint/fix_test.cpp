@@ -6,8 +6,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <set>
 
 #include "tests/lint/lint_fixture.hpp"
@@ -111,6 +113,58 @@ TEST(Fix, OverlappingFixesAreAppliedOneAtATime) {
   bad[0].fix = {{{{0, 5, 5}, {0, 9, 9}}, ""}};
   EXPECT_EQ(apply_fixes("abc", bad, out), 0u);
   EXPECT_EQ(out, "abc");
+}
+
+// The rule apply_fixes() follows, spelled out pair by pair: a fix is taken when none of its
+// edits overlaps or starts where another of its edits or an edit taken before does.
+std::string apply_pairwise(std::string_view text, const std::vector<Diagnostic>& ds) {
+  const auto conflict = [](const TextEdit& a, const TextEdit& b) {
+    const std::uint32_t ab = a.range.start.offset, ae = a.range.end.offset,
+                        bb = b.range.start.offset, be = b.range.end.offset;
+    return (ab < be && bb < ae) || ab == bb;
+  };
+  std::vector<TextEdit> taken;
+  for (const Diagnostic& d : ds) {
+    bool ok = !d.fix.empty();
+    for (std::size_t i = 0; i < d.fix.size() && ok; ++i) {
+      ok = d.fix[i].range.start.offset <= d.fix[i].range.end.offset &&
+           d.fix[i].range.end.offset <= text.size();
+      for (const TextEdit& t : taken) ok = ok && !conflict(d.fix[i], t);
+      for (std::size_t j = 0; j < i; ++j) ok = ok && !conflict(d.fix[i], d.fix[j]);
+    }
+    if (ok) taken.insert(taken.end(), d.fix.begin(), d.fix.end());
+  }
+  std::sort(taken.begin(), taken.end(), [](const TextEdit& a, const TextEdit& b) {
+    return a.range.start.offset < b.range.start.offset;
+  });
+  std::string out;
+  std::size_t at = 0;
+  for (const TextEdit& t : taken) {
+    out += text.substr(at, t.range.start.offset - at);
+    out += t.text;
+    at = t.range.end.offset;
+  }
+  return out + std::string(text.substr(at));
+}
+
+TEST(Fix, TakesExactlyTheFixesThatConflictWithNoneBefore) {
+  // Random fixes of one to four edits (empty ones, ones at the same place, ones out of order)
+  // over a short text, so that every way two edits can meet comes up.
+  std::mt19937 rng(7);
+  const std::string text = "0123456789abcdef";
+  for (int round = 0; round < 3000; ++round) {
+    std::vector<Diagnostic> ds(1 + rng() % 6);
+    for (Diagnostic& d : ds)
+      for (std::size_t k = 1 + rng() % 4; k-- > 0;) {
+        const std::uint32_t b = rng() % 17,
+                            e = std::min<std::uint32_t>(b + rng() % 4, 17 + rng() % 2);
+        d.fix.push_back(
+            {{{0, b, b}, {0, e, e}}, std::string(1, static_cast<char>('A' + rng() % 26))});
+      }
+    std::string out;
+    apply_fixes(text, ds, out);
+    ASSERT_EQ(out, apply_pairwise(text, ds)) << "round " << round;
+  }
 }
 
 TEST(Fix, IncludedFilesAreNotChanged) {

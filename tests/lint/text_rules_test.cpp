@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "lint/fix.hpp"
 #include "tests/lint/lint_fixture.hpp"
 
 namespace mgf::lint {
@@ -43,6 +44,35 @@ TEST(TrailingWhitespace, TheFindingCoversTheBlanksAndItsFixDeletesThem) {
   ASSERT_EQ(d[0].fix.size(), 1u);
   EXPECT_EQ(d[0].fix[0].range, d[0].range);
   EXPECT_EQ(d[0].fix[0].text, "");
+}
+
+TEST(TrailingWhitespace, PastTheCapOneFindingCountsTheRestAndFixesThemAll) {
+  const std::string text = "a \nb\nc \t\nd \ne \nf\ng \n";  // five lines end in blanks
+  std::vector<Diagnostic> d;
+  check_text(text, LineEnds::Any, d, 2);
+  ASSERT_EQ(d.size(), 3u);
+  EXPECT_EQ(d[1].message, "2 trailing blanks at the end of the line");
+  EXPECT_EQ(d[2].range.start.line, 3u) << "the summary stands at the first line left out";
+  EXPECT_EQ(d[2].message,
+            "3 more MGF603 findings in this file are not listed, from here on (the first 2 are); "
+            "this one's fix removes the trailing blanks of all of them");
+  ASSERT_EQ(d[2].fix.size(), 3u);
+  std::string fixed;
+  EXPECT_EQ(apply_fixes(text, d, fixed), 3u);
+  EXPECT_EQ(fixed, "a\nb\nc\nd\ne\nf\ng\n");
+  // At the cap all are listed; 0 lists every one; the default is a thousand.
+  d.clear();
+  check_text(text, LineEnds::Any, d, 5);
+  EXPECT_EQ(d.size(), 5u);
+  d.clear();
+  check_text(text, LineEnds::Any, d, 0);
+  EXPECT_EQ(d.size(), 5u);
+  std::string many;
+  for (int i = 0; i < 1500; ++i) many += "p 0 0 0 \n";
+  d.clear();
+  check_text(many, LineEnds::Any, d);
+  ASSERT_EQ(d.size(), 1001u);
+  EXPECT_EQ(d.back().fix.size(), 500u);
 }
 
 TEST(LineEndStyle, OnlyWhenConfigured) {

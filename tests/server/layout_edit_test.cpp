@@ -7,6 +7,7 @@
 // must equal those of a server that opens the edited text fresh.
 #include "server/analysis/layout_edit.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -400,6 +401,57 @@ TEST(LayoutReuse, EqualsAFullAnalysisOnCorpusScenes) {
   for (std::size_t i = 0; i < files.size(); i += 7)
     reuses += check_against_fresh(files[i], 12, static_cast<unsigned>(100 + i));
   EXPECT_GT(reuses, 20u);
+}
+
+TEST(LayoutReuse, EqualsAFullAnalysisAroundTheCapOfTrailingBlanks) {
+  // 1,000 lines ending in a blank among as many plain ones. Blanks typed at the end of plain
+  // lines take the file past the linter's cap of 1,000 listed findings (one summary at the first
+  // line left out counts the rest), further past it, and before the summary (which moves it);
+  // deleting them brings it back. After each edit the server shows what a fresh one shows.
+  const fs::path dir = fs::temp_directory_path() / ("mgfls_trailing_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "blanks.mgf").string();
+  const std::string uri = "file://" + path;
+  std::string text = "v a =\n\tp 0 0 0\nsph a 1\n";
+  for (int i = 0; i < 1000; ++i) text += fmt::format("# line {} \n# plain {}\n", i, i);
+  TestClient c;
+  c.initialize(Json::parse(kCapabilities));
+  c.open(uri, text);
+  c.flush();
+  const std::size_t reuses_before = scheduling(c)["layoutReuses"].get<std::size_t>();
+  int version = 1;
+  // (line, add): blanks appended to a plain line (lines 4, 6, ...), or deleted again.
+  const std::pair<std::uint32_t, bool> edits[] = {{1004, true},  {1802, true}, {6, true},
+                                                  {1004, false}, {6, false},   {1802, false}};
+  for (const auto& [line, add] : edits) {
+    const std::size_t begin = [&] {
+      std::size_t at = 0;
+      for (std::uint32_t l = 0; l < line; ++l) at = text.find('\n', at) + 1;
+      return at;
+    }();
+    const std::size_t end = text.find('\n', begin);
+    const auto column = static_cast<std::uint32_t>(end - begin);
+    if (add) {
+      change(c, uri, ++version, {line, column}, {line, column}, "  ");
+      text.insert(end, "  ");
+    } else {
+      change(c, uri, ++version, {line, column - 2}, {line, column}, "");
+      text.erase(end - 2, 2);
+    }
+    c.flush();
+    TestClient fresh;
+    fresh.initialize(Json::parse(kCapabilities));
+    fresh.open(uri, text, version);
+    fresh.flush();
+    const Json got = observe(c, uri, text), want = observe(fresh, uri, text);
+    ASSERT_TRUE(got == want) << "line " << line << (add ? " +" : " -") << ": "
+                             << Json::diff(want, got).dump().substr(0, 2000);
+  }
+  const Json last = c.last_diagnostics(uri)["diagnostics"];
+  EXPECT_EQ(last.size(), 1000u);
+  EXPECT_EQ(scheduling(c)["layoutReuses"].get<std::size_t>() - reuses_before, std::size(edits))
+      << "every edit was taken by the first tier";
+  fs::remove_all(dir);
 }
 
 TEST(LayoutReuse, EqualsAFullAnalysisInAnIncludersContext) {

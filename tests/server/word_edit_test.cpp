@@ -325,6 +325,39 @@ TEST(WordEdit, EqualsAFullAnalysisAtTheCapOfNameRules) {
     }
 }
 
+TEST(WordEdit, EqualsAFullAnalysisPastTheCapOfTrailingBlanks) {
+  // 1,200 `p` lines end in a blank: the linter lists 1,000 and counts the rest in one finding,
+  // whose fix covers them. The tier would give the last line, past the cap, a finding of its own
+  // when its coordinate is edited, so it declines; below the cap it takes the edit.
+  for (const int count : {900, 1200}) {
+    SCOPED_TRACE(count);
+    std::string text;
+    for (int i = 0; i < count; ++i)
+      text += fmt::format("v u{} =\n\tp {} 0 0 \nsph u{} 1\n", i, i, i);
+    const std::string path = scratch_path("blanks.mgf");
+    auto base = std::make_shared<std::string>(text);
+    AnalysisInput in = input_for(path, *base, 1);
+    in.shared_text = base;
+    const std::shared_ptr<const Snapshot> previous = analysis::analyze(in, {}).snapshot;
+    auto edited = std::make_shared<std::string>(text);
+    const std::size_t at = edited->rfind("\tp ") + 3;  // the last vertex's x
+    edited->insert(at, "1");
+    AnalysisInput next = input_for(path, *edited, 2, change_between(*base, *edited));
+    next.shared_text = edited;
+    const std::optional<AnalysisResult> fast = analysis::reanalyze_words(previous, next);
+    const std::vector<Diagnostic> want = analysis::analyze(next, {}).files[0].diagnostics;
+    if (count < 1000) {
+      ASSERT_TRUE(fast) << "below the cap the tier takes a coordinate edit";
+    }
+    if (fast) {
+      EXPECT_TRUE(fast->files[0].diagnostics == want)
+          << "tier:\n"
+          << describe(fast->files[0].diagnostics).substr(0, 3000) << "full analysis:\n"
+          << describe(want).substr(0, 3000);
+    }
+  }
+}
+
 TEST(WordEdit, KeystrokesOnOneLineChainOnOneFullAnalysis) {
   Tally tally;
   check_edits(scratch_path("typing.mgf"), generated_mesh(7), 40, 7, tally, 5);
