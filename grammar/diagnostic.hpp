@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -38,6 +39,10 @@ struct Diagnostic {
   std::string message;
   std::vector<RelatedLocation> related;
   std::vector<TextEdit> fix;  // empty: no automatic fix
+  // A rule past its per-file cap is summed up in one finding at the first it leaves out: the
+  // findings of its rule that finding stands for besides its own (0 for every other finding).
+  // Counts of findings (the summary line, --max-warnings, reports, statistics) include them.
+  std::uint64_t unlisted = 0;
   friend bool operator==(const Diagnostic&, const Diagnostic&) = default;
 };
 

@@ -128,8 +128,8 @@ std::vector<RuleCount> rule_statistics(const std::vector<ReportedFile>& files) {
     for (const Diagnostic& d : f.diagnostics) {
       RuleCount& c = by_rule[d.rule];
       c.rule = d.rule;
-      ++c.count;
-      if (!d.fix.empty()) ++c.fixable;
+      c.count += 1 + d.unlisted;  // a summary counts what it stands for
+      if (!d.fix.empty()) c.fixable += d.rule == RuleId::TrailingWhitespace ? 1 + d.unlisted : 1;
     }
   std::vector<RuleCount> counts;
   for (const auto& [id, c] : by_rule) counts.push_back(c);
@@ -158,7 +158,7 @@ std::string render_json(const MachineReportInput& in) {
   for (const ReportedFile& f : *in.files)
     for (const Diagnostic& d : f.diagnostics) {
       const RuleInfo& r = rule_info(d.rule);
-      ++counts[static_cast<int>(d.severity)];
+      counts[static_cast<int>(d.severity)] += 1 + d.unlisted;
       ordered_json related = ordered_json::array();
       for (const RelatedLocation& l : d.related) {
         ordered_json j = {{"file", l.file.empty() ? f.path : l.file}};

@@ -108,6 +108,7 @@ void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& 
   });
   if (max_trailing != 0 && trailing > max_trailing) {
     const std::uint64_t more = trailing - max_trailing;
+    out[summary].unlisted = more - 1;
     out[summary].message =
         fmt::format("{}; this one's fix removes the trailing blanks of {}",
                     model::geometry_summary_message(RuleId::TrailingWhitespace, more, max_trailing),

@@ -2483,6 +2483,7 @@ void Interpreter::finish() {
               ? fmt::format("{} {} is defined but never used", kind_noun(v.kind),
                             mgf::quoted(m_.symbols[v.symbol].name))
               : geometry_summary_message(RuleId::UnusedDefinition, list.size() - listed, cap)));
+      if (i == listed) m_.diagnostics[f].back().unlisted = list.size() - listed - 1;
     }
   }
   // An undefined name that is defined later: say so.
@@ -2500,16 +2501,21 @@ void Interpreter::finish() {
       }
   }
   for (const auto& [at, o] : overflow_)
-    if (o.more > 0)
-      m_.diagnostics[at.first][o.summary].message =
-          geometry_summary_message(at.second, o.more, o.kept);
+    if (o.more > 0) {
+      Diagnostic& d = m_.diagnostics[at.first][o.summary];
+      d.message = geometry_summary_message(at.second, o.more, o.kept);
+      d.unlisted = o.more - 1;
+    }
   for (const auto& [at, o] : names_overflow_)
-    if (o.more > 0)
-      m_.diagnostics[at.first][o.summary].message = fmt::format(
+    if (o.more > 0) {
+      Diagnostic& d = m_.diagnostics[at.first][o.summary];
+      d.message = fmt::format(
           "{}; a file that uses this many names it does not define is usually meant to be read "
           "after a library that defines them (mgflint --preload LIBRARY, or \"preload\" in "
           ".mgflint.json)",
           geometry_summary_message(at.second, o.more, o.kept));
+      d.unlisted = o.more - 1;
+    }
   // Names left undefined after a failed include probably came from it.
   if (!suppressed_names_.empty() && failed_include_diagnostic_ != kNone) {
     Diagnostic& d = m_.diagnostics[failed_include_file_][failed_include_diagnostic_];

@@ -88,12 +88,13 @@ Tally tally(const std::vector<ReportedFile>& files) {
   Tally t;
   for (const ReportedFile& f : files)
     for (const Diagnostic& d : f.diagnostics) {
+      const std::size_t n = 1 + d.unlisted;  // a summary counts what it stands for
       if (d.severity == Severity::Error)
-        ++t.errors;
+        t.errors += n;
       else if (d.severity == Severity::Warning)
-        ++t.warnings;
+        t.warnings += n;
       else
-        ++t.notes;
+        t.notes += n;
     }
   return t;
 }

@@ -1201,6 +1201,7 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
     d.related.clear();
     d.fix.clear();
     d.message = model::geometry_summary_message(c.rule, sum.more, cap);
+    d.unlisted = sum.more - 1;
     Entry e{d.range.start.offset, category(d.rule), was.size() + added.size() + k, std::move(d)};
     out.insert(std::upper_bound(out.begin(), out.end(), e,
                                 [](const Entry& a, const Entry& b) {

@@ -44,6 +44,19 @@ expect 0 "warnings only" "$mgflint" two_warnings.mgf
 expect 0 "warnings within --max-warnings" "$mgflint" --max-warnings 2 two_warnings.mgf
 expect 1 "warnings over --max-warnings" "$mgflint" --max-warnings=1 two_warnings.mgf
 contains err "2 warnings found, more than --max-warnings 1" "--max-warnings message"
+# Past a rule's cap (1,000 listed per file), the summary finding counts what it stands for.
+{
+  for i in $(seq 1500); do printf 'v u%d =\n\tp 0 0 0\n' "$i"; done
+  printf 'v a =\n\tp 0 0 0\nsph a 1\n'
+} >many_unused.mgf
+expect 1 "a capped rule counts every finding for --max-warnings" "$mgflint" --max-warnings 1200 many_unused.mgf
+contains err "1500 warnings found, more than --max-warnings 1200" "--max-warnings counts the summary's"
+contains out "1500 warnings in 1 file of 1 checked" "the summary line counts the summary's"
+expect 0 "within --max-warnings with the summary's" "$mgflint" --max-warnings 1500 many_unused.mgf
+expect 0 "statistics count the summary's" "$mgflint" --statistics many_unused.mgf
+contains out "1500  MGF205" "--statistics counts the summary's"
+expect 0 "the JSON summary counts the summary's" "$mgflint" --format=json many_unused.mgf
+contains out '"warnings": 1500' "JSON summary"
 expect 1 "errors" "$mgflint" error.mgf
 expect 2 "errors and an unreadable file" "$mgflint" error.mgf missing.mgf
 contains err "missing.mgf: cannot open: No such file or directory" "unreadable input named"

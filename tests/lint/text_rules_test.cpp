@@ -57,6 +57,7 @@ TEST(TrailingWhitespace, PastTheCapOneFindingCountsTheRestAndFixesThemAll) {
             "3 more MGF603 findings in this file are not listed, from here on (the first 2 are); "
             "this one's fix removes the trailing blanks of all of them");
   ASSERT_EQ(d[2].fix.size(), 3u);
+  EXPECT_EQ(d[2].unlisted, 2u) << "it stands for three lines";
   std::string fixed;
   EXPECT_EQ(apply_fixes(text, d, fixed), 3u);
   EXPECT_EQ(fixed, "a\nb\nc\nd\ne\nf\ng\n");

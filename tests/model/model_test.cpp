@@ -136,6 +136,8 @@ TEST(Names, UnusedDefinitionsPastTheCapAreSummedUp) {
                       "part.mgf|MGF205@3:3", "part.mgf|MGF205@5:3"}));
   EXPECT_EQ(m.diagnostics[m.main_file][2].message,
             "3 more MGF205 findings in this file are not listed, from here on (the first 2 are)");
+  EXPECT_EQ(m.diagnostics[m.main_file][2].unlisted, 2u) << "the summary stands for three";
+  EXPECT_EQ(m.diagnostics[m.main_file][1].unlisted, 0u);
   EXPECT_EQ(m.diagnostics[1][2].message,
             "1 more MGF205 finding in this file is not listed, from here on (the first 2 are)");
   // At the cap nothing is summed up; 0 keeps all.
@@ -170,6 +172,8 @@ TEST(Names, UndefinedNamesPastTheCapAreSummedUp) {
   EXPECT_EQ(main[2].message, "vertex `q` is not defined");
   EXPECT_TRUE(main[3].related.empty()) << "the uses of names only counted are not listed";
   EXPECT_TRUE(m.diagnostics[1][1].message.starts_with("2 more MGF201 findings"));
+  EXPECT_EQ(main[3].unlisted, 2u);
+  EXPECT_EQ(m.diagnostics[1][1].unlisted, 1u);
   EXPECT_EQ(m.diagnostics[1][0].related.size(), 4u) << "the include, and x's uses on both reads";
   EXPECT_TRUE(m.diagnostics[1][3].message.starts_with("1 more MGF203 finding in this file is"));
   // Without the cap: every name listed, and the same include errors.

@@ -329,6 +329,7 @@ TEST(GeometryRules, AMeshOfWarpedFacesIsSummedUp) {
   EXPECT_EQ(test::findings_of(m), (Findings{"MGF316@11:1", "MGF316@13:1", "MGF316@15:1"}));
   EXPECT_EQ(m.diagnostics[m.main_file].back().message,
             "3 more MGF316 findings in this file are not listed, from here on (the first 2 are)");
+  EXPECT_EQ(m.diagnostics[m.main_file].back().unlisted, 2u);
   o.max_geometry_findings = 0;
   EXPECT_EQ(scene.findings(o).size(), 5u);
 }
