@@ -41,7 +41,10 @@ void recount_include_errors(std::vector<FileFindings>& files) {
       const Diagnostic* first = nullptr;
       std::size_t errors = 0;
       for (const Diagnostic& e : target->diagnostics)
-        if (e.severity == Severity::Error && ++errors == 1) first = &e;
+        if (e.severity == Severity::Error) {
+          if (!first) first = &e;
+          errors += 1 + e.unlisted;  // a summary counts what it stands for
+        }
       if (errors == 0) return true;
       const std::string_view word =
           f.text.substr(d.range.start.offset, d.range.end.offset - d.range.start.offset);
@@ -133,6 +136,20 @@ LintResult lint_text(const std::string& path, std::string_view text, model::File
     for (Diagnostic& d : all) {
       if (!ff.rules.on(d.rule)) continue;
       if (ff.suppressions.suppress(d)) continue;
+      // The trailing-blank summary fixes every line it counts: a line suppressed among them is
+      // left alone, and no longer counted (and its suppression is used).
+      if (d.rule == RuleId::TrailingWhitespace && d.fix.size() > 1 &&
+          !ff.suppressions.entries.empty()) {
+        std::size_t kept = 1;  // the summary's own line, not suppressed (checked above)
+        for (std::size_t i = 1; i < d.fix.size(); ++i)
+          if (!ff.suppressions.suppress(make_diagnostic(d.rule, d.fix[i].range, std::string())))
+            d.fix[kept++] = std::move(d.fix[i]);
+        if (kept < d.fix.size()) {
+          d.unlisted -= d.fix.size() - kept;
+          d.fix.resize(kept);
+          d.message = trailing_summary_message(d.unlisted + 1);
+        }
+      }
       d.severity = ff.rules.level(d.rule);
       ff.diagnostics.push_back(std::move(d));
     }

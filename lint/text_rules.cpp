@@ -109,10 +109,7 @@ void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& 
   if (max_trailing != 0 && trailing > max_trailing) {
     const std::uint64_t more = trailing - max_trailing;
     out[summary].unlisted = more - 1;
-    out[summary].message =
-        fmt::format("{}; this one's fix removes the trailing blanks of {}",
-                    model::geometry_summary_message(RuleId::TrailingWhitespace, more, max_trailing),
-                    more == 1 ? "its line" : "all of them");
+    out[summary].message = trailing_summary_message(more, max_trailing);
   }
   const std::uint32_t total = wrong[1] + wrong[2] + wrong[3];
   if (total == 0) return;
@@ -128,6 +125,12 @@ void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& 
       total == 1 ? "es" : "", style == LineEnds::Lf ? "LF" : "CR LF", kinds,
       style == LineEnds::CrLf ? "; continuation lines keep LF" : "");
   out.push_back(std::move(style_finding));
+}
+
+std::string trailing_summary_message(std::uint64_t more, std::uint32_t kept) {
+  return fmt::format("{}; this one's fix removes the trailing blanks of {}",
+                     model::geometry_summary_message(RuleId::TrailingWhitespace, more, kept),
+                     more == 1 ? "its line" : "all of them");
 }
 
 void add_text_fixes(std::string_view text, std::vector<Diagnostic>& diagnostics) {

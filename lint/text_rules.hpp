@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -27,6 +28,10 @@ inline constexpr std::uint32_t kMaxTrailingFindings = 1000;
 // fix rewrites every line end of another kind. Each finding carries its fix.
 void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& out,
                 std::uint32_t max_trailing = kMaxTrailingFindings);
+
+// The message of the trailing-blank finding at the first line past the cap, which counts `more`
+// lines (its own among them) after the first `kept`.
+std::string trailing_summary_message(std::uint64_t more, std::uint32_t kept = kMaxTrailingFindings);
 
 // Gives every MGF501 finding in `diagnostics` (made for `text`) its fix: each lone CR becomes LF.
 void add_text_fixes(std::string_view text, std::vector<Diagnostic>& diagnostics);

@@ -1219,25 +1219,36 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
           ++counts[static_cast<std::size_t>(e.d.rule) % 512] + 1 >= cap)
         return std::nullopt;
   }
-  // Nor may the undefined and unused names (MGF201-MGF203, MGF205) go past their own cap: which
-  // of them are listed would then depend on every other one in the file. (A previous analysis
-  // past the cap has its summary among them, so it counts one more than the cap too.)
-  if (const std::uint32_t name_cap = base_.model_options.max_name_findings; name_cap != 0) {
-    std::uint32_t counts[4] = {};
-    for (const Entry& e : out) {
-      const int i = e.d.rule == RuleId::UndefinedVertex     ? 0
-                    : e.d.rule == RuleId::UndefinedColor    ? 1
-                    : e.d.rule == RuleId::UndefinedMaterial ? 2
-                    : e.d.rule == RuleId::UnusedDefinition  ? 3
-                                                            : -1;
-      if (i >= 0 && ++counts[i] > name_cap) return std::nullopt;
+  // Nor may the undefined and unused names (MGF201-MGF203, MGF205) and trailing blanks
+  // (lint::check_text) be past their own caps, before the edit or after it: which of them are
+  // listed then depends on every other one in the file, and a finding the edit removes would
+  // let the first one left out into the list. (Past the cap, the summary makes the count one
+  // more than the cap.)
+  const std::uint32_t name_cap = base_.model_options.max_name_findings;
+  const auto slot = [&](RuleId r) {
+    switch (r) {
+      case RuleId::UndefinedVertex:
+      case RuleId::UndefinedColor:
+      case RuleId::UndefinedMaterial:
+      case RuleId::UnusedDefinition:
+        return name_cap == 0 ? -1
+                             : static_cast<int>(r == RuleId::UndefinedVertex     ? 0
+                                                : r == RuleId::UndefinedColor    ? 1
+                                                : r == RuleId::UndefinedMaterial ? 2
+                                                                                 : 3);
+      case RuleId::TrailingWhitespace:
+        return 4;
+      default:
+        return -1;
     }
-  }
-  // The same for trailing blanks (lint::check_text's cap): past it, a full analysis.
-  std::size_t trailing = 0;
+  };
+  const std::size_t limits[5] = {name_cap, name_cap, name_cap, name_cap,
+                                 lint::kMaxTrailingFindings};
+  std::size_t before_edit[5] = {}, after_edit[5] = {};
+  for (const Diagnostic& d : was)
+    if (const int i = slot(d.rule); i >= 0 && ++before_edit[i] > limits[i]) return std::nullopt;
   for (const Entry& e : out)
-    if (e.d.rule == RuleId::TrailingWhitespace && ++trailing > lint::kMaxTrailingFindings)
-      return std::nullopt;
+    if (const int i = slot(e.d.rule); i >= 0 && ++after_edit[i] > limits[i]) return std::nullopt;
 
   AnalysisResult result;
   result.files.emplace_back();

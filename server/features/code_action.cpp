@@ -256,8 +256,8 @@ std::vector<TextEdit> all_fixes(const std::vector<Diagnostic>& findings) {
   return taken;
 }
 
-// Without `only`, a code-action menu lists fix-all too, but not for a document with more fixes
-// than this: a lightbulb request on every cursor move would carry all of them.
+// Without `only`, a code-action menu lists fix-all too, but not for a document with more edits
+// to make than this: a lightbulb request on every cursor move would carry all of them.
 constexpr std::size_t kMaxUnrequestedFixes = 1000;
 // "Did you mean" suggestions are worked out for at most this many findings per request (each
 // costs a pass over the visible names).
@@ -319,7 +319,7 @@ Json code_actions(Session& session, const Json& params) {
   }
   if (wanted(only, "source.fixAll.mgf")) {
     std::size_t fixes = 0;
-    for (const Diagnostic& d : findings) fixes += d.fix.empty() ? 0 : 1;
+    for (const Diagnostic& d : findings) fixes += d.fix.size();  // edits: a summary has many
     if (fixes > 0 && (only || fixes <= kMaxUnrequestedFixes))
       out.add("Fix all automatically fixable problems", "source.fixAll.mgf", all_fixes(findings),
               nullptr);

@@ -57,6 +57,10 @@ expect 0 "statistics count the summary's" "$mgflint" --statistics many_unused.mg
 contains out "1500  MGF205" "--statistics counts the summary's"
 expect 0 "the JSON summary counts the summary's" "$mgflint" --format=json many_unused.mgf
 contains out '"warnings": 1500' "JSON summary"
+for i in $(seq 1500); do printf 'sph u%d 1\n' "$i"; done >many_undefined.mgf
+printf 'i many_undefined.mgf\n' >includes_many.mgf
+expect 1 "an include past a cap" "$mgflint" --format=gcc includes_many.mgf
+contains out "included file \`many_undefined.mgf\` has 1500 errors" "an include's error count includes the summary's"
 expect 1 "errors" "$mgflint" error.mgf
 expect 2 "errors and an unreadable file" "$mgflint" error.mgf missing.mgf
 contains err "missing.mgf: cannot open: No such file or directory" "unreadable input named"

@@ -167,6 +167,25 @@ TEST(Fix, TakesExactlyTheFixesThatConflictWithNoneBefore) {
   }
 }
 
+TEST(Fix, ALineSuppressedPastTheTrailingBlankCapKeepsItsBlank) {
+  // 1,200 lines end in a blank: the 1,001st finding counts the last 200 and fixes them all,
+  // except the one a suppression comment covers (whose suppression is then used).
+  std::string text, want;
+  for (int i = 0; i < 1200; ++i) {
+    if (i == 1100) {
+      text += "# mgflint: disable-next-line trailing-whitespace\n";
+      want += "# mgflint: disable-next-line trailing-whitespace\n";
+    }
+    text += "# c \n";
+    want += i == 1100 ? "# c \n" : "# c\n";
+  }
+  const RoundTrip r = round_trip(text);
+  EXPECT_FALSE(has_rule(r.before, "MGF601")) << "the suppression hides a line the summary counts";
+  EXPECT_EQ(r.before.size(), 1001u);
+  EXPECT_EQ(r.fixed, want);
+  EXPECT_TRUE(r.after.empty());
+}
+
 TEST(Fix, IncludedFilesAreNotChanged) {
   model::MemoryFileSource files;
   files.add("/project/lib.mgf", "#lib  \n");

@@ -325,6 +325,30 @@ TEST(WordEdit, EqualsAFullAnalysisAtTheCapOfNameRules) {
     }
 }
 
+TEST(WordEdit, EqualsAFullAnalysisWhenAnEditRemovesAFindingPastTheCap) {
+  // 1,200 spheres on undefined vertices: 1,000 listed, one summary. The fifth sphere's vertex
+  // edited to the defined `g0` removes a listed finding, so the first name left out joins the
+  // list and the summary moves: only a full analysis knows which that is.
+  const std::string path = scratch_path("fewer.mgf");
+  auto base = std::make_shared<std::string>(scene_with_names(1200, true));
+  AnalysisInput in = input_for(path, *base, 1);
+  in.shared_text = base;
+  const std::shared_ptr<const Snapshot> previous = analysis::analyze(in, {}).snapshot;
+  auto edited = std::make_shared<std::string>(*base);
+  const std::size_t at = edited->find("sph u4 ") + 4;
+  edited->replace(at, 2, "g0");
+  AnalysisInput next = input_for(path, *edited, 2, change_between(*base, *edited));
+  next.shared_text = edited;
+  const std::optional<AnalysisResult> fast = analysis::reanalyze_words(previous, next);
+  const std::vector<Diagnostic> want = analysis::analyze(next, {}).files[0].diagnostics;
+  if (fast) {
+    EXPECT_TRUE(fast->files[0].diagnostics == want)
+        << "tier:\n"
+        << describe(fast->files[0].diagnostics).substr(0, 2000) << "full analysis:\n"
+        << describe(want).substr(0, 2000);
+  }
+}
+
 TEST(WordEdit, EqualsAFullAnalysisPastTheCapOfTrailingBlanks) {
   // 1,200 `p` lines end in a blank: the linter lists 1,000 and counts the rest in one finding,
   // whose fix covers them. The tier would give the last line, past the cap, a finding of its own
