@@ -37,8 +37,10 @@ std::string fix_title(const Diagnostic& d) {
       return "Use LF line ends";
     case RuleId::CrlfContinuation:
       return "Remove the CR after the continuation backslash";
-    case RuleId::TrailingWhitespace:
-      return "Remove the trailing blanks";
+    case RuleId::TrailingWhitespace:  // past the cap, one finding fixes every line it counts
+      return d.fix.size() > 1
+                 ? fmt::format("Remove the trailing blanks of these {} lines", d.fix.size())
+                 : "Remove the trailing blanks";
     case RuleId::LineEndStyle:
       return "Use the configured line ends";
     default: {

@@ -130,6 +130,19 @@ TEST_F(CodeActions, AFixIsAPreferredQuickFix) {
   EXPECT_EQ(std::count(after.begin(), after.end(), "MGF114"), 0);
 }
 
+TEST_F(CodeActions, PastTheTrailingBlankCapOneFixCleansEveryLineItCounts) {
+  std::string text;
+  for (int i = 0; i < 1005; ++i) text += "# c \n";
+  open(text);
+  const Json a = actions(1000, 3, 4);  // the 1,001st line: the summary
+  const Json* fix = titled(a, "Remove the trailing blanks of these 5 lines");
+  ASSERT_NE(fix, nullptr) << a.dump().substr(0, 2000);
+  EXPECT_EQ((*fix)["edit"]["changes"][kUri].size(), 5u);
+  const std::vector<std::string> after = apply_and_reanalyse(*fix);
+  EXPECT_EQ(std::count(after.begin(), after.end(), "MGF603"), 1000) << "the first 1,000 remain";
+  EXPECT_EQ(text_.substr(text_.size() - 25), "# c \n# c\n# c\n# c\n# c\n# c\n");
+}
+
 TEST_F(CodeActions, SuppressingForALineKeepsItsIndentation) {
   open("v a =\n\tp 0 0 0\no box\n\tf a b q\no\n");
   const Json a = actions(3, 7, 7);
