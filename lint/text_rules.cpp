@@ -129,7 +129,7 @@ void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& 
 
 std::string trailing_summary_message(std::uint64_t more, std::uint32_t kept) {
   return fmt::format("{}; this one's fix removes the trailing blanks of {}",
-                     model::geometry_summary_message(RuleId::TrailingWhitespace, more, kept),
+                     model::cap_summary_message(RuleId::TrailingWhitespace, more, kept),
                      more == 1 ? "its line" : "all of them");
 }
 

@@ -320,13 +320,20 @@ class Interpreter final : private FindingSink {
     if (capped(o.kept)) {
       if (visits_[f] != 1) return;
       if (rule_info(rule).default_severity == Severity::Error) ++error_events_[f];
-      if (o.more++ == 0) {
-        m_.diagnostics[f].push_back(make_diagnostic(rule, range, std::string()));
-        o.summary = m_.diagnostics[f].size() - 1;
-      }
+      count_past_cap(f, rule, range, o);
       return;
     }
     if (report_message(f, rule, range, std::move(message), true)) ++o.kept;
+  }
+  // Counts a finding of `rule` past its cap in file `f`: the first one left out becomes the
+  // summary (its message is written at the end), and the summary's count follows as they come,
+  // so that Model::error_count() is right at any time (an include's MGF308 asks mid-fold).
+  void count_past_cap(FileId f, RuleId rule, Range range, auto& o) {  // o: an Overflow
+    if (o.more++ == 0) {
+      m_.diagnostics[f].push_back(make_diagnostic(rule, range, std::string()));
+      o.summary = m_.diagnostics[f].size() - 1;
+    }
+    m_.diagnostics[f][o.summary].unlisted = o.more - 1;
   }
   bool capped(std::uint32_t kept) const {
     return options_.max_geometry_findings != 0 && kept >= options_.max_geometry_findings;
@@ -952,13 +959,10 @@ class Interpreter final : private FindingSink {
     // Past the cap of its rule in this file (a face file read without its vertex library has an
     // undefined name per vertex), the name is only counted; the summary stands at the first.
     // Each undefined name comes here once, at its first use, however often the file is read.
-    Overflow& o = names_overflow_[{f, kRule[index_of(k)]}];
+    Overflow& o = overflow_[{f, kRule[index_of(k)]}];
     if (options_.max_name_findings != 0 && o.kept >= options_.max_name_findings) {
       ++error_events_[f];
-      if (o.more++ == 0) {
-        m_.diagnostics[f].push_back(make_diagnostic(kRule[index_of(k)], t.range(), std::string()));
-        o.summary = m_.diagnostics[f].size() - 1;
-      }
+      count_past_cap(f, kRule[index_of(k)], t.range(), o);
       if (unlisted_.size() <= v)
         unlisted_.resize(std::max<std::size_t>(v + 1, unlisted_.size() * 2));
       unlisted_[v] = true;
@@ -2243,7 +2247,7 @@ class Interpreter final : private FindingSink {
       recompute_instances();
     }
     if (error_events_[target] > events_before) {
-      const std::size_t errors = m_.error_count(target) + errors_past_caps(target);
+      const std::size_t errors = m_.error_count(target);
       const Diagnostic* first = nullptr;
       for (const Diagnostic& d : m_.diagnostics[target])
         if (d.severity == Severity::Error) {
@@ -2256,18 +2260,6 @@ class Interpreter final : private FindingSink {
           d && first)
         d->related.push_back({m_.files[target].path, first->range, first->message});
     }
-  }
-
-  // The errors of file `f` that its cap summaries stand for beyond themselves: each summary is
-  // stored at the first finding it leaves out and counts that one and the rest.
-  std::size_t errors_past_caps(FileId f) const {
-    std::size_t n = 0;
-    for (const auto* table : {&overflow_, &names_overflow_})
-      for (auto it = table->lower_bound({f, static_cast<RuleId>(0)});
-           it != table->end() && it->first.first == f; ++it)
-        if (it->second.more > 0 && rule_info(it->first.second).default_severity == Severity::Error)
-          n += it->second.more - 1;
-    return n;
   }
 
   // From now on, undefined names are probably the failed include's: they are not reported one by
@@ -2332,7 +2324,9 @@ class Interpreter final : private FindingSink {
     std::uint64_t more = 0;       // left out, on the first read
     std::size_t summary = kNone;  // index of the summary in m_.diagnostics[file]
   };
-  std::map<std::pair<FileId, RuleId>, Overflow> overflow_;  // report_once()'s, per file and rule
+  // Capped rules per file and rule: report_once()'s (Options::max_geometry_findings) and the
+  // undefined names' (Options::max_name_findings).
+  std::map<std::pair<FileId, RuleId>, Overflow> overflow_;
   // Per file: errors found, counting repeats on every read (the findings themselves are kept
   // once), so that each include can tell whether reading the file failed this time.
   std::vector<std::uint64_t> error_events_;
@@ -2427,8 +2421,6 @@ class Interpreter final : private FindingSink {
   // By version: undefined names past the cap of their rule, only counted (a bit each, as a face
   // file read without its library has one per vertex).
   std::vector<bool> unlisted_;
-  // MGF201-MGF203 per file and rule, capped at Options::max_name_findings.
-  std::map<std::pair<FileId, RuleId>, Overflow> names_overflow_;
   std::uint32_t failed_include_ = kNone;  // first include that could not be read
   FileId failed_include_file_ = kNone;
   std::size_t failed_include_diagnostic_ = kNone;
@@ -2479,10 +2471,9 @@ void Interpreter::finish() {
       const Version& v = m_.versions[list[i].second];
       m_.diagnostics[f].push_back(make_diagnostic(
           RuleId::UnusedDefinition, v.defined.range(),
-          i < listed
-              ? fmt::format("{} {} is defined but never used", kind_noun(v.kind),
-                            mgf::quoted(m_.symbols[v.symbol].name))
-              : geometry_summary_message(RuleId::UnusedDefinition, list.size() - listed, cap)));
+          i < listed ? fmt::format("{} {} is defined but never used", kind_noun(v.kind),
+                                   mgf::quoted(m_.symbols[v.symbol].name))
+                     : cap_summary_message(RuleId::UnusedDefinition, list.size() - listed, cap)));
       if (i == listed) m_.diagnostics[f].back().unlisted = list.size() - listed - 1;
     }
   }
@@ -2500,22 +2491,19 @@ void Interpreter::finish() {
         break;
       }
   }
-  for (const auto& [at, o] : overflow_)
-    if (o.more > 0) {
-      Diagnostic& d = m_.diagnostics[at.first][o.summary];
-      d.message = geometry_summary_message(at.second, o.more, o.kept);
-      d.unlisted = o.more - 1;
-    }
-  for (const auto& [at, o] : names_overflow_)
-    if (o.more > 0) {
-      Diagnostic& d = m_.diagnostics[at.first][o.summary];
-      d.message = fmt::format(
-          "{}; a file that uses this many names it does not define is usually meant to be read "
+  for (const auto& [at, o] : overflow_) {
+    if (o.more == 0) continue;
+    Diagnostic& d = m_.diagnostics[at.first][o.summary];
+    d.message = cap_summary_message(at.second, o.more, o.kept);
+    const RuleId r = at.second;
+    if (r == RuleId::UndefinedVertex || r == RuleId::UndefinedColor ||
+        r == RuleId::UndefinedMaterial)
+      d.message +=
+          "; a file that uses this many names it does not define is usually meant to be read "
           "after a library that defines them (mgflint --preload LIBRARY, or \"preload\" in "
-          ".mgflint.json)",
-          geometry_summary_message(at.second, o.more, o.kept));
-      d.unlisted = o.more - 1;
-    }
+          ".mgflint.json)";
+    d.unlisted = o.more - 1;  // with the face thread's, merged since
+  }
   // Names left undefined after a failed include probably came from it.
   if (!suppressed_names_.empty() && failed_include_diagnostic_ != kNone) {
     Diagnostic& d = m_.diagnostics[failed_include_file_][failed_include_diagnostic_];
@@ -2538,7 +2526,7 @@ void Interpreter::finish() {
 
 }  // namespace
 
-std::string geometry_summary_message(RuleId rule, std::uint64_t more, std::uint32_t kept) {
+std::string cap_summary_message(RuleId rule, std::uint64_t more, std::uint32_t kept) {
   return fmt::format(
       "{} more {} finding{} in this file {} not listed, from here on (the first {} {})",
       format_count(more), rule_info(rule).code, more == 1 ? "" : "s", more == 1 ? "is" : "are",

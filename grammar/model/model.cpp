@@ -97,7 +97,8 @@ std::optional<std::array<double, 3>> Model::vertex_normal(const VertexValue& v) 
 std::size_t Model::error_count(FileId f) const {
   std::size_t n = 0;
   if (f < diagnostics.size())
-    for (const Diagnostic& d : diagnostics[f]) n += d.severity == Severity::Error;
+    for (const Diagnostic& d : diagnostics[f])
+      if (d.severity == Severity::Error) n += 1 + d.unlisted;  // a summary counts the rest
   return n;
 }
 

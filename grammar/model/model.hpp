@@ -326,7 +326,7 @@ struct Model {
   // Parses the coordinates a vertex value refers to. nullopt if the value is not set.
   std::optional<std::array<double, 3>> vertex_point(const VertexValue& v) const;
   std::optional<std::array<double, 3>> vertex_normal(const VertexValue& v) const;
-  // Total error-severity diagnostics in a file.
+  // Error-severity findings of a file, a summary past a cap counting those it stands for.
   std::size_t error_count(FileId f) const;
 };
 
@@ -396,11 +396,12 @@ struct Options {
   std::uint32_t max_name_findings = 1000;
 };
 
-// The finding the model puts, for a geometry rule past Options::max_geometry_findings in a file
-// (or MGF201-MGF203 and MGF205 past Options::max_name_findings), at the first finding it leaves
-// out: "N more MGF316 findings in this file are not listed, from here on (the first K are)". (The
-// server's word-edit tier rewrites it when N changes.) The undefined-name rules add a hint.
-std::string geometry_summary_message(RuleId rule, std::uint64_t more, std::uint32_t kept);
+// The message of the finding put at the first one a rule's per-file cap leaves out (geometry
+// rules past Options::max_geometry_findings, MGF201-MGF203 and MGF205 past
+// Options::max_name_findings, and the linter's MGF603): "N more MGF316 findings in this file are
+// not listed, from here on (the first K are)". The undefined-name rules and MGF603 add to it;
+// the server's word-edit tier rewrites it when N changes.
+std::string cap_summary_message(RuleId rule, std::uint64_t more, std::uint32_t kept);
 
 // Turns off the numeric checks whose rules are all disabled: `enabled(rule)` says whether the
 // linter's configuration reports a rule.

@@ -4,6 +4,7 @@
 #include <string.h>  // memmem, memrchr (GNU)
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <string_view>
@@ -250,7 +251,7 @@ bool same_folded(std::string_view a, std::string_view b) {
   return true;
 }
 
-// The count in a summary finding (model::geometry_summary_message), or nullopt for any other.
+// The count in a summary finding (model::cap_summary_message), or nullopt for any other.
 std::optional<std::uint64_t> summary_count(const Diagnostic& d) {
   if (d.message.find(" more ") == std::string::npos ||
       d.message.find(fmt::format(" more {} finding", rule_info(d.rule).code)) == std::string::npos)
@@ -1200,7 +1201,7 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
     d.range = *sum.at;
     d.related.clear();
     d.fix.clear();
-    d.message = model::geometry_summary_message(c.rule, sum.more, cap);
+    d.message = model::cap_summary_message(c.rule, sum.more, cap);
     d.unlisted = sum.more - 1;
     Entry e{d.range.start.offset, category(d.rule), was.size() + added.size() + k, std::move(d)};
     out.insert(std::upper_bound(out.begin(), out.end(), e,
@@ -1224,26 +1225,26 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
   // listed then depends on every other one in the file, and a finding the edit removes would
   // let the first one left out into the list. (Past the cap, the summary makes the count one
   // more than the cap.)
-  const std::uint32_t name_cap = base_.model_options.max_name_findings;
-  const auto slot = [&](RuleId r) {
+  const std::size_t name_cap =
+      base_.model_options.max_name_findings == 0 ? SIZE_MAX : base_.model_options.max_name_findings;
+  const std::size_t limits[5] = {name_cap, name_cap, name_cap, name_cap,
+                                 lint::kMaxTrailingFindings};
+  const auto slot = [](RuleId r) {
     switch (r) {
       case RuleId::UndefinedVertex:
+        return 0;
       case RuleId::UndefinedColor:
+        return 1;
       case RuleId::UndefinedMaterial:
+        return 2;
       case RuleId::UnusedDefinition:
-        return name_cap == 0 ? -1
-                             : static_cast<int>(r == RuleId::UndefinedVertex     ? 0
-                                                : r == RuleId::UndefinedColor    ? 1
-                                                : r == RuleId::UndefinedMaterial ? 2
-                                                                                 : 3);
+        return 3;
       case RuleId::TrailingWhitespace:
         return 4;
       default:
         return -1;
     }
   };
-  const std::size_t limits[5] = {name_cap, name_cap, name_cap, name_cap,
-                                 lint::kMaxTrailingFindings};
   std::size_t before_edit[5] = {}, after_edit[5] = {};
   for (const Diagnostic& d : was)
     if (const int i = slot(d.rule); i >= 0 && ++before_edit[i] > limits[i]) return std::nullopt;

@@ -112,7 +112,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (!capped.empty()) require(capped[0]->message == all[0]->message);
       if (capped.size() == 2)
         require(capped[1]->message.starts_with(
-            model::geometry_summary_message(rule, all.size() - 1, 1)));
+            model::cap_summary_message(rule, all.size() - 1, 1)));
     }
   }
   for (model::FileId f = 0; f < a.files.size(); ++f)

@@ -156,8 +156,9 @@ TEST(Fix, TakesExactlyTheFixesThatConflictWithNoneBefore) {
     std::vector<Diagnostic> ds(1 + rng() % 6);
     for (Diagnostic& d : ds)
       for (std::size_t k = 1 + rng() % 4; k-- > 0;) {
-        const std::uint32_t b = rng() % 17,
-                            e = std::min<std::uint32_t>(b + rng() % 4, 17 + rng() % 2);
+        const auto b = static_cast<std::uint32_t>(rng() % 17);
+        const auto e = std::min(b + static_cast<std::uint32_t>(rng() % 4),
+                                static_cast<std::uint32_t>(17 + rng() % 2));
         d.fix.push_back(
             {{{0, b, b}, {0, e, e}}, std::string(1, static_cast<char>('A' + rng() % 26))});
       }

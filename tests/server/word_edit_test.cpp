@@ -280,6 +280,33 @@ TEST(WordEdit, EqualsAFullAnalysisPastTheCapOfAGeometryRule) {
   EXPECT_GT(tally.accepted, tally.tried * 6 / 10) << tally.accepted << " of " << tally.tried;
 }
 
+// The edit from `before` to `after` (texts that differ inside one line) through the tier and
+// through a full analysis: whether the tier took it, and the full analysis's findings. When the
+// tier took it, its findings must be those (`name` says which edit in the failure).
+struct EditOutcome {
+  bool taken;
+  std::vector<Diagnostic> want;
+};
+EditOutcome tier_and_full(const std::string& path, const std::string& before_text,
+                          const std::string& after_text, const std::string& name = "") {
+  auto before = std::make_shared<std::string>(before_text);
+  AnalysisInput in = input_for(path, *before, 1);
+  in.shared_text = before;
+  const std::shared_ptr<const Snapshot> base = analysis::analyze(in, {}).snapshot;
+  auto after = std::make_shared<std::string>(after_text);
+  AnalysisInput next = input_for(path, *after, 2, change_between(*before, *after));
+  next.shared_text = after;
+  const std::optional<AnalysisResult> fast = analysis::reanalyze_words(base, next);
+  std::vector<Diagnostic> want = analysis::analyze(next, {}).files[0].diagnostics;
+  if (fast) {
+    EXPECT_TRUE(fast->files[0].diagnostics == want)
+        << name << "\ntier:\n"
+        << describe(fast->files[0].diagnostics).substr(0, 3000) << "full analysis:\n"
+        << describe(want).substr(0, 3000);
+  }
+  return {fast.has_value(), std::move(want)};
+}
+
 // A scene with `count` vertices no surface uses (or, `undefined`, `count` spheres on vertices
 // nobody defines), and one sphere on a vertex of its own.
 std::string scene_with_names(int count, bool undefined) {
@@ -298,29 +325,15 @@ TEST(WordEdit, EqualsAFullAnalysisAtTheCapOfNameRules) {
     for (const int count : {998, 999, 1000, 1200}) {
       SCOPED_TRACE(fmt::format("{} {}", count, undefined ? "undefined" : "unused"));
       const RuleId rule = undefined ? RuleId::UndefinedVertex : RuleId::UnusedDefinition;
-      const std::string path = scratch_path("names.mgf");
-      auto base = std::make_shared<std::string>(scene_with_names(count, undefined));
-      AnalysisInput in = input_for(path, *base, 1);
-      in.shared_text = base;
-      const std::shared_ptr<const Snapshot> previous = analysis::analyze(in, {}).snapshot;
-      auto edited = std::make_shared<std::string>(*base);
-      const std::size_t at = edited->rfind("g0");
-      edited->replace(at, 2, "g01");
-      AnalysisInput next = input_for(path, *edited, 2, change_between(*base, *edited));
-      next.shared_text = edited;
-      const std::optional<AnalysisResult> fast = analysis::reanalyze_words(previous, next);
-      const std::vector<Diagnostic> want = analysis::analyze(next, {}).files[0].diagnostics;
-      EXPECT_EQ(std::count_if(want.begin(), want.end(),
+      const std::string base = scene_with_names(count, undefined);
+      std::string edited = base;
+      edited.replace(edited.rfind("g0"), 2, "g01");
+      const EditOutcome e = tier_and_full(scratch_path("names.mgf"), base, edited);
+      EXPECT_EQ(std::count_if(e.want.begin(), e.want.end(),
                               [&](const Diagnostic& d) { return d.rule == rule; }),
                 std::min(count + 1, 1001));
       if (count + 1 <= 1000) {
-        ASSERT_TRUE(fast) << "below the cap the tier takes a vertex name edit";
-      }
-      if (fast) {
-        EXPECT_TRUE(fast->files[0].diagnostics == want)
-            << "tier:\n"
-            << describe(fast->files[0].diagnostics) << "full analysis:\n"
-            << describe(want);
+        EXPECT_TRUE(e.taken) << "below the cap the tier takes the edit";
       }
     }
 }
@@ -329,24 +342,10 @@ TEST(WordEdit, EqualsAFullAnalysisWhenAnEditRemovesAFindingPastTheCap) {
   // 1,200 spheres on undefined vertices: 1,000 listed, one summary. The fifth sphere's vertex
   // edited to the defined `g0` removes a listed finding, so the first name left out joins the
   // list and the summary moves: only a full analysis knows which that is.
-  const std::string path = scratch_path("fewer.mgf");
-  auto base = std::make_shared<std::string>(scene_with_names(1200, true));
-  AnalysisInput in = input_for(path, *base, 1);
-  in.shared_text = base;
-  const std::shared_ptr<const Snapshot> previous = analysis::analyze(in, {}).snapshot;
-  auto edited = std::make_shared<std::string>(*base);
-  const std::size_t at = edited->find("sph u4 ") + 4;
-  edited->replace(at, 2, "g0");
-  AnalysisInput next = input_for(path, *edited, 2, change_between(*base, *edited));
-  next.shared_text = edited;
-  const std::optional<AnalysisResult> fast = analysis::reanalyze_words(previous, next);
-  const std::vector<Diagnostic> want = analysis::analyze(next, {}).files[0].diagnostics;
-  if (fast) {
-    EXPECT_TRUE(fast->files[0].diagnostics == want)
-        << "tier:\n"
-        << describe(fast->files[0].diagnostics).substr(0, 2000) << "full analysis:\n"
-        << describe(want).substr(0, 2000);
-  }
+  const std::string base = scene_with_names(1200, true);
+  std::string edited = base;
+  edited.replace(edited.find("sph u4 ") + 4, 2, "g0");
+  tier_and_full(scratch_path("fewer.mgf"), base, edited);
 }
 
 TEST(WordEdit, EqualsAFullAnalysisPastTheCapOfTrailingBlanks) {
@@ -358,26 +357,11 @@ TEST(WordEdit, EqualsAFullAnalysisPastTheCapOfTrailingBlanks) {
     std::string text;
     for (int i = 0; i < count; ++i)
       text += fmt::format("v u{} =\n\tp {} 0 0 \nsph u{} 1\n", i, i, i);
-    const std::string path = scratch_path("blanks.mgf");
-    auto base = std::make_shared<std::string>(text);
-    AnalysisInput in = input_for(path, *base, 1);
-    in.shared_text = base;
-    const std::shared_ptr<const Snapshot> previous = analysis::analyze(in, {}).snapshot;
-    auto edited = std::make_shared<std::string>(text);
-    const std::size_t at = edited->rfind("\tp ") + 3;  // the last vertex's x
-    edited->insert(at, "1");
-    AnalysisInput next = input_for(path, *edited, 2, change_between(*base, *edited));
-    next.shared_text = edited;
-    const std::optional<AnalysisResult> fast = analysis::reanalyze_words(previous, next);
-    const std::vector<Diagnostic> want = analysis::analyze(next, {}).files[0].diagnostics;
+    std::string edited = text;
+    edited.insert(edited.rfind("\tp ") + 3, "1");  // the last vertex's x
+    const EditOutcome e = tier_and_full(scratch_path("blanks.mgf"), text, edited);
     if (count < 1000) {
-      ASSERT_TRUE(fast) << "below the cap the tier takes a coordinate edit";
-    }
-    if (fast) {
-      EXPECT_TRUE(fast->files[0].diagnostics == want)
-          << "tier:\n"
-          << describe(fast->files[0].diagnostics).substr(0, 3000) << "full analysis:\n"
-          << describe(want).substr(0, 3000);
+      EXPECT_TRUE(e.taken) << "below the cap the tier takes the edit";
     }
   }
 }
@@ -411,20 +395,7 @@ TEST(WordEdit, EqualsAFullAnalysisOnCorpusScenes) {
 // give the full analysis's findings.
 void expect_accepted_and_equal(const std::string& path, const std::string& name,
                                const std::string& before_text, const std::string& after_text) {
-  auto before = std::make_shared<std::string>(before_text);
-  AnalysisInput in = input_for(path, *before, 1);
-  in.shared_text = before;
-  std::shared_ptr<const Snapshot> base = analysis::analyze(in, {}).snapshot;
-  auto after = std::make_shared<std::string>(after_text);
-  AnalysisInput next = input_for(path, *after, 2, change_between(*before, *after));
-  next.shared_text = after;
-  const std::optional<AnalysisResult> fast = analysis::reanalyze_words(base, next);
-  ASSERT_TRUE(fast) << name;
-  const std::vector<Diagnostic> want = analysis::analyze(next, {}).files[0].diagnostics;
-  EXPECT_TRUE(fast->files[0].diagnostics == want)
-      << name << "\ntier:\n"
-      << describe(fast->files[0].diagnostics) << "full analysis:\n"
-      << describe(want);
+  EXPECT_TRUE(tier_and_full(path, before_text, after_text, name).taken) << name;
 }
 
 TEST(WordEdit, TargetedEditsEqualAFullAnalysis) {
