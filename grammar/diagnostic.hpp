@@ -56,16 +56,30 @@ inline Diagnostic make_diagnostic(RuleId rule, Range range, std::string message)
   return d;
 }
 
+// Decides, before a finding is built, whether it is stored: the model lists at most so many
+// findings of a rule per file and only counts the rest (model::Options::max_findings_per_rule).
+// admit() returns false for a finding that is only to be counted, and counts it.
+class FindingGate {
+ public:
+  virtual bool admit(RuleId rule, Range range) = 0;
+
+ protected:
+  ~FindingGate() = default;
+};
+
 // Collects diagnostics from one pass and counts errors. With a null target it only counts, and
-// skips building messages: the syntax checker uses that for dry runs.
+// skips building messages: the syntax checker uses that for dry runs. With a gate, a finding the
+// gate does not admit is counted as an error (if it is one) but neither formatted nor stored.
+// report() returns the stored diagnostic, for the caller to add to, or nullptr.
 class DiagnosticSink {
  public:
-  explicit DiagnosticSink(std::vector<Diagnostic>* out) : out_(out) {}
+  explicit DiagnosticSink(std::vector<Diagnostic>* out, FindingGate* gate = nullptr)
+      : out_(out), gate_(gate) {}
 
   template <typename... Args>
   Diagnostic* report(RuleId rule, Range range, fmt::format_string<Args...> format, Args&&... args) {
     if (rule_info(rule).default_severity == Severity::Error) ++errors_;
-    if (!out_) return nullptr;
+    if (!out_ || (gate_ && !gate_->admit(rule, range))) return nullptr;
     out_->push_back(make_diagnostic(rule, range, fmt::format(format, std::forward<Args>(args)...)));
     return &out_->back();
   }
@@ -75,6 +89,7 @@ class DiagnosticSink {
 
  private:
   std::vector<Diagnostic>* out_;
+  FindingGate* gate_;
   std::size_t errors_ = 0;
 };
 

@@ -33,7 +33,7 @@ namespace mgf::model {
 
 // The numeric findings of one side of a split run (the face thread, or the fold while the thread
 // runs), numbered by face, kept as the merge needs them to reproduce a run on one thread: of each
-// rule the first `cap` + 1 (Options::max_geometry_findings; 0 keeps all), with messages for the
+// rule the first `cap` + 1 (Options::max_findings_per_rule; 0 keeps all), with messages for the
 // first `cap`, and the rest only counted. That is enough: whatever the other side found, the
 // first `cap` stored of a rule are among the first `cap` of each side, and the summary goes at
 // the first one left out, which is at the latest either side's next. (Findings are counted where

@@ -7,7 +7,7 @@
 // and the world transform it lives in. So they live apart from the fold: the fold runs them
 // inline, or, for a large file, hands faces to a second thread that runs its own FaceChecker
 // (face_check_thread.hpp). Findings go to a FindingSink, which decides whether a finding is
-// stored (the per-rule cap of Options::max_geometry_findings) and keeps the include summaries'
+// stored (the per-rule cap of Options::max_findings_per_rule) and keeps the include summaries'
 // bookkeeping of what the geometry depended on.
 #pragma once
 

@@ -300,30 +300,43 @@ class Interpreter final : private FindingSink {
   bool inside_include() const { return frames_.size() > 1 && frames_.back().include != kNone; }
 
   // Reports a finding in file `f`, once per (place, rule, message) however often the file is
-  // read. Returns the stored diagnostic, or nullptr if it was a repeat.
+  // read. Returns the stored diagnostic, or nullptr if it was a repeat or past the rule's cap in
+  // this file (then it is only counted, and never formatted).
   template <typename... Args>
   Diagnostic* report(FileId f, RuleId rule, Range range, fmt::format_string<Args...> format,
                      Args&&... args) {
-    return report_message(f, rule, range, fmt::format(format, std::forward<Args>(args)...), false);
+    Overflow& o = overflow_[{f, rule}];
+    if (capped(o.kept)) {
+      count_once_past_cap(f, rule, range, o);
+      return nullptr;
+    }
+    Diagnostic* d =
+        store_message(f, rule, range, fmt::format(format, std::forward<Args>(args)...), false);
+    if (d) ++o.kept;
+    return d;
   }
   // Once per (place, rule) whatever the message: for the numeric geometry findings
   // (face_checks.hpp), whose numbers differ in the last digits between reads of an include under
   // different transforms. The first read's finding stands (the same read whether later ones are
   // replayed or not).
   //
-  // These rules can fire on every face of a big mesh (a terrain of warped quads), so each keeps
-  // at most Options::max_geometry_findings per file; the rest are counted on the file's first
-  // read (what every read mode has in common) and summed up in one finding at the first one left
-  // out. Nothing is formatted for them (wants() says so to the checks).
+  // These rules can fire on every face of a big mesh (a terrain of warped quads). Past the cap,
+  // nothing is formatted for them (wants() says so to the checks).
   void report_once_now(FileId f, RuleId rule, Range range, std::string message) {
     Overflow& o = overflow_[{f, rule}];
     if (capped(o.kept)) {
-      if (visits_[f] != 1) return;
-      if (rule_info(rule).default_severity == Severity::Error) ++error_events_[f];
-      count_past_cap(f, rule, range, o);
+      count_once_past_cap(f, rule, range, o);
       return;
     }
-    if (report_message(f, rule, range, std::move(message), true)) ++o.kept;
+    if (store_message(f, rule, range, std::move(message), true)) ++o.kept;
+  }
+  // A finding past the cap of its rule in `f` is counted on the file's first read only (what
+  // every read mode has in common: later reads of an include may be replayed), where each place
+  // is read once. As an error it counts on every read, as the listed ones do (an include line
+  // says whether its read found errors).
+  void count_once_past_cap(FileId f, RuleId rule, Range range, auto& o) {  // o: an Overflow
+    if (rule_info(rule).default_severity == Severity::Error) ++error_events_[f];
+    if (visits_[f] == 1) count_past_cap(f, rule, range, o);
   }
   // Counts a finding of `rule` past its cap in file `f`: the first one left out becomes the
   // summary (its message is written at the end), and the summary's count follows as they come,
@@ -332,12 +345,28 @@ class Interpreter final : private FindingSink {
     if (o.more++ == 0) {
       m_.diagnostics[f].push_back(make_diagnostic(rule, range, std::string()));
       o.summary = m_.diagnostics[f].size() - 1;
+      if (inside_include() && frames_.back().file == f) add_chain(m_.diagnostics[f].back());
     }
     m_.diagnostics[f][o.summary].unlisted = o.more - 1;
   }
   bool capped(std::uint32_t kept) const {
-    return options_.max_geometry_findings != 0 && kept >= options_.max_geometry_findings;
+    return options_.max_findings_per_rule != 0 && kept >= options_.max_findings_per_rule;
   }
+  // The syntax layer's findings in file `f`, through the same caps.
+  struct SyntaxGate final : FindingGate {
+    SyntaxGate(Interpreter& interpreter, FileId file) : in(interpreter), f(file) {}
+    bool admit(RuleId rule, Range range) override {
+      Overflow& o = in.overflow_[{f, rule}];
+      if (!in.capped(o.kept)) {
+        ++o.kept;
+        return true;
+      }
+      in.count_past_cap(f, rule, range, o);  // read once: check_line() only stores on a first read
+      return false;
+    }
+    Interpreter& in;
+    FileId f;
+  };
   // While the face thread checks this file's faces, the fold's own findings of its rules wait
   // for them (finish_face_thread()).
   bool deferring(FileId f) const { return face_thread_ && f == m_.main_file; }
@@ -355,17 +384,23 @@ class Interpreter final : private FindingSink {
       report_once_now(f, rule, range, std::move(message));
   }
 
-  Diagnostic* report_message(FileId f, RuleId rule, Range range, std::string message,
-                             bool per_place) {
+  // Stores a finding in `f` unless it is a repeat, whatever the rule's cap (callers see to it).
+  Diagnostic* store_message(FileId f, RuleId rule, Range range, std::string message,
+                            bool per_place) {
     if (rule_info(rule).default_severity == Severity::Error) ++error_events_[f];
-    const std::uint64_t key = (std::uint64_t{range.start.offset} << 20) ^
-                              (static_cast<std::uint64_t>(rule) << 4) ^
-                              (per_place ? 0xfull : hash_name(message) & 0xfffffffffff00000ull);
+    const std::uint64_t key =
+        per_place ? place_key(rule, range)
+                  : place_key(rule, range) ^ 0xfull ^ (hash_name(message) & 0xfffffffffff00000ull);
     if (!seen_[f].insert(key).second) return nullptr;
     auto& list = m_.diagnostics[f];
     list.push_back(make_diagnostic(rule, range, std::move(message)));
     if (inside_include() && frames_.back().file == f) add_chain(list.back());
     return &list.back();
+  }
+
+  static std::uint64_t place_key(RuleId rule, Range range) {
+    return (std::uint64_t{range.start.offset} << 20) ^ (static_cast<std::uint64_t>(rule) << 4) ^
+           0xfull;
   }
 
   // ---- files
@@ -378,6 +413,7 @@ class Interpreter final : private FindingSink {
     const bool first_visit = visits_[f]++ == 0;
     const bool stop_here = options_.stop_file && *options_.stop_file == m_.files[f].path;
     syntax::Scanner scanner(text);
+    SyntaxGate gate(*this, f);
     // The line being read and the one after it, read ahead so that the definition hint below
     // knows where the line after that begins without a scan of its own.
     LogicalLine lines[2];
@@ -409,10 +445,11 @@ class Interpreter final : private FindingSink {
       if (more) prefetch_vertex_definition(text, lines[current ^ 1].next);
       std::vector<Diagnostic>* out = first_visit ? &m_.diagnostics[f] : nullptr;
       const std::size_t before = out ? out->size() : 0;
-      const syntax::SyntaxLine verdict = syntax::check_line(line, text, out);
+      const syntax::SyntaxLine verdict = syntax::check_line(line, text, out, &gate);
       error_events_[f] += verdict.errors;
-      if (out && inside_include())
-        for (std::size_t i = before; i < out->size(); ++i) add_chain((*out)[i]);
+      if (out && inside_include())  // (a cap's summary made here has its chain already)
+        for (std::size_t i = before; i < out->size(); ++i)
+          if ((*out)[i].related.empty()) add_chain((*out)[i]);
       if (!verdict.entity) {
         if (!line.blank()) note_misspelt_surface(f, line.tokens[0].text(text));
         continue;
@@ -428,6 +465,9 @@ class Interpreter final : private FindingSink {
       else if (syntax::is_surface(*verdict.entity))
         m_.files[f].has_geometry = true;  // a malformed surface still makes the file a scene
     }
+    // The faces of the main file are all read: the thread's findings join the fold's before the
+    // findings of the file's end, which an inline run also makes after them.
+    if (main_top) finish_face_thread();
     if (first_visit && !stopped_) {
       std::vector<Diagnostic>& out = m_.diagnostics[f];
       const std::size_t before = out.size();
@@ -960,7 +1000,7 @@ class Interpreter final : private FindingSink {
     // undefined name per vertex), the name is only counted; the summary stands at the first.
     // Each undefined name comes here once, at its first use, however often the file is read.
     Overflow& o = overflow_[{f, kRule[index_of(k)]}];
-    if (options_.max_name_findings != 0 && o.kept >= options_.max_name_findings) {
+    if (capped(o.kept)) {
       ++error_events_[f];
       count_past_cap(f, kRule[index_of(k)], t.range(), o);
       if (unlisted_.size() <= v)
@@ -969,8 +1009,9 @@ class Interpreter final : private FindingSink {
       return v;
     }
     const std::string hint = undefined_hint(k, name);
-    Diagnostic* d = report(f, kRule[index_of(k)], t.range(), "{} {} is not defined{}", kind_noun(k),
-                           mgf::quoted(name), hint);
+    Diagnostic* d = store_message(
+        f, kRule[index_of(k)], t.range(),
+        fmt::format("{} {} is not defined{}", kind_noun(k), mgf::quoted(name), hint), false);
     if (d) {
       undefined_reports_[v] = {f, static_cast<std::size_t>(d - m_.diagnostics[f].data()), 0};
       ++o.kept;
@@ -1689,9 +1730,11 @@ class Interpreter final : private FindingSink {
         const std::size_t next = i + 1 < n ? i + 1 : 0;
         if (contour_[i].second != contour_[next].second) continue;
         const Token& at = t[contour_[next == 0 ? i : next].first];
-        report(f, RuleId::RepeatedVertex, at.range(),
-               "vertex {} follows itself{}: a zero-length edge", mgf::quoted(word(f, at)),
-               next == 0 ? " (last and first)" : "");
+        // Through the face checks' sink: with theirs, these findings wait for the face thread
+        // and keep their place among its own under the rule's cap.
+        report_finding(f, RuleId::RepeatedVertex, at.range(),
+                       fmt::format("vertex {} follows itself{}: a zero-length edge",
+                                   mgf::quoted(word(f, at)), next == 0 ? " (last and first)" : ""));
         repeated = true;
         break;
       }
@@ -1765,19 +1808,25 @@ class Interpreter final : private FindingSink {
             const std::string_view whose =
                 own ? "this transform's" : "this transform's composed (with the enclosing ones)";
             if (w.issues & geometry::kXfScaleUnderflow)
-              report(s.at.file, RuleId::TransformOutOfRange, s.at.range(),
-                     "{} scale underflows the double range: everything inside collapses to one "
-                     "point (the geometry inside is not checked)",
-                     whose);
+              report_finding(
+                  s.at.file, RuleId::TransformOutOfRange, s.at.range(),
+                  fmt::format(
+                      "{} scale underflows the double range: everything inside collapses to one "
+                      "point (the geometry inside is not checked)",
+                      whose));
             else if (w.issues & geometry::kXfScaleOverflow)
-              report(s.at.file, RuleId::TransformOutOfRange, s.at.range(),
-                     "{} scale overflows the double range: everything inside is sent to infinity "
-                     "(the geometry inside is not checked)",
-                     whose);
+              report_finding(
+                  s.at.file, RuleId::TransformOutOfRange, s.at.range(),
+                  fmt::format(
+                      "{} scale overflows the double range: everything inside is sent to infinity "
+                      "(the geometry inside is not checked)",
+                      whose));
             else
-              report(s.at.file, RuleId::TransformOutOfRange, s.at.range(),
-                     "{} matrix overflows the double range (the geometry inside is not checked)",
-                     whose);
+              report_finding(
+                  s.at.file, RuleId::TransformOutOfRange, s.at.range(),
+                  fmt::format(
+                      "{} matrix overflows the double range (the geometry inside is not checked)",
+                      whose));
             if (!own) note_sensitive();
           }
         }
@@ -1841,7 +1890,7 @@ class Interpreter final : private FindingSink {
     for (const FileInfo& info : m_.files) texts.push_back(info.text);
     try {
       face_thread_ = std::make_unique<FaceCheckThread>(
-          std::move(texts), f, options_.max_geometry_findings, options_.eager_numerics);
+          std::move(texts), f, options_.max_findings_per_rule, options_.eager_numerics);
     } catch (const std::exception&) {
       // No thread (or memory for it) to be had: checked inline, as for a small file.
       m_.stats.face_thread_refused = true;
@@ -1859,7 +1908,7 @@ class Interpreter final : private FindingSink {
     face_thread_.reset();
     numerics::work_counters() += r.work;
     m_.stats.numbers_parsed += r.numbers_parsed;
-    CappedFindings mine = std::exchange(deferred_, CappedFindings(options_.max_geometry_findings));
+    CappedFindings mine = std::exchange(deferred_, CappedFindings(options_.max_findings_per_rule));
     const auto store = [&](CappedFindings::Finding& x) {
       report_once_now(x.file, x.rule, x.range, std::move(x.message));
     };
@@ -2324,8 +2373,7 @@ class Interpreter final : private FindingSink {
     std::uint64_t more = 0;       // left out, on the first read
     std::size_t summary = kNone;  // index of the summary in m_.diagnostics[file]
   };
-  // Capped rules per file and rule: report_once()'s (Options::max_geometry_findings) and the
-  // undefined names' (Options::max_name_findings).
+  // Every rule's cap, per file (Options::max_findings_per_rule).
   std::map<std::pair<FileId, RuleId>, Overflow> overflow_;
   // Per file: errors found, counting repeats on every read (the findings themselves are kept
   // once), so that each include can tell whether reading the file failed this time.
@@ -2431,7 +2479,7 @@ class Interpreter final : private FindingSink {
   // A large main file's faces are checked on a second thread. While it runs, the fold's own
   // findings of those rules in that file wait here, numbered by the faces handed over before
   // them, to be merged with the thread's in order (finish_face_thread()).
-  CappedFindings deferred_{options_.max_geometry_findings};
+  CappedFindings deferred_{options_.max_findings_per_rule};
   bool face_thread_tried_ = false;
   std::unique_ptr<FaceCheckThread> face_thread_;
 };
@@ -2447,7 +2495,7 @@ void Interpreter::finish() {
   if (stopped_) return;
   // Unused definitions: superseded versions were already reported as redefined-before-use. Only
   // in files with geometry: a library's definitions are there to be used by others. Listed per
-  // file in reading order up to Options::max_name_findings, and only those are formatted (a
+  // file in reading order up to Options::max_findings_per_rule, and only those are formatted (a
   // scene with a pasted vertex library has hundreds of thousands). A file's versions are made in
   // reading order, except that an include read again can make a version at an earlier place than
   // the last one; one place defines one name, so a place is listed once.
@@ -2458,7 +2506,7 @@ void Interpreter::finish() {
     if (m_.symbols[v.symbol].latest != index || !m_.files[v.defined.file].has_geometry) continue;
     unused[v.defined.file].emplace_back(v.defined.offset, index);
   }
-  const std::uint32_t cap = options_.max_name_findings;
+  const std::uint32_t cap = options_.max_findings_per_rule;
   for (FileId f = 0; f < unused.size(); ++f) {
     auto& list = unused[f];
     std::stable_sort(list.begin(), list.end(),

@@ -384,23 +384,20 @@ struct Options {
   bool eager_numerics = false;
   // Keep Model::surfaces (for --dump-model): one record per geometric entity read.
   bool record_surfaces = false;
-  // Findings of each geometry rule kept per file (MGF313's same-position half, MGF314's
-  // world-space half, MGF315-MGF318, MGF515, MGF516); the rest are counted in one summary
-  // finding. 0 keeps all.
-  std::uint32_t max_geometry_findings = 1000;
-  // Undefined names (MGF201-MGF203) and unused definitions (MGF205) listed per file and rule,
-  // the first in reading order; the rest are counted in one summary finding at the first left
-  // out, as for the geometry rules. Without it a face file read without its vertex library gets
-  // an error per vertex (856,560 for the faces of the 100 MB mesh: 13 s and 1.6 GB), and a scene
-  // with a whole vertex library pasted in a warning per vertex. 0 keeps all.
-  std::uint32_t max_name_findings = 1000;
+  // Findings listed per file and rule, the first in reading order; the rest are counted in one
+  // summary finding at the first left out (Diagnostic::unlisted), whose message says how many
+  // and, for undefined names, what such a file usually lacks. Every rule of the model is capped
+  // so: a converter's mesh can have a finding per face (warped quads), per vertex (a face file
+  // read without its vertex library: 856,560 undefined names in the 100 MB mesh, 13 s and
+  // 1.6 GB when all were listed) or per line (a whole file of a misspelt keyword). Past the
+  // cap a finding is counted once per place, on the file's first read. 0 keeps all.
+  std::uint32_t max_findings_per_rule = 1000;
 };
 
-// The message of the finding put at the first one a rule's per-file cap leaves out (geometry
-// rules past Options::max_geometry_findings, MGF201-MGF203 and MGF205 past
-// Options::max_name_findings, and the linter's MGF603): "N more MGF316 findings in this file are
-// not listed, from here on (the first K are)". The undefined-name rules and MGF603 add to it;
-// the server's word-edit tier rewrites it when N changes.
+// The message of the finding put at the first one a rule's per-file cap leaves out
+// (Options::max_findings_per_rule, and the linter's MGF603): "N more MGF316 findings in this file
+// are not listed, from here on (the first K are)". The undefined-name rules and MGF603 add to
+// it; the server's word-edit tier rewrites it when N changes.
 std::string cap_summary_message(RuleId rule, std::uint64_t more, std::uint32_t kept);
 
 // Turns off the numeric checks whose rules are all disabled: `enabled(rule)` says whether the

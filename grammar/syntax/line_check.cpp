@@ -515,15 +515,15 @@ std::optional<SyntaxLine> detail::clean_verdict(const LogicalLine& line, std::st
 }
 
 SyntaxLine detail::check_line_in_full(const LogicalLine& line, std::string_view text,
-                                      std::vector<Diagnostic>* out) {
-  DiagnosticSink sink(out);
+                                      std::vector<Diagnostic>* out, FindingGate* gate) {
+  DiagnosticSink sink(out, gate);
   return Checker(line, text, sink).run();
 }
 
-SyntaxLine check_line(const LogicalLine& line, std::string_view text,
-                      std::vector<Diagnostic>* out) {
+SyntaxLine check_line(const LogicalLine& line, std::string_view text, std::vector<Diagnostic>* out,
+                      FindingGate* gate) {
   if (const std::optional<SyntaxLine> v = detail::clean_verdict(line, text)) return *v;
-  return detail::check_line_in_full(line, text, out);
+  return detail::check_line_in_full(line, text, out, gate);
 }
 
 void check_line_ends(const LineEndCounts& ends, std::vector<Diagnostic>& out) {

@@ -31,8 +31,10 @@ inline constexpr std::uint32_t kReferenceMaxLineBytes = 4094;  // what Radiance'
 inline constexpr std::size_t kMaxWords = 1023;                 // keyword included
 
 // Checks `line` (scanned from `text`). Diagnostics go to `out`; with a null `out` the check only
-// counts errors (a dry run, used to ask "would this be a valid entity?").
-SyntaxLine check_line(const LogicalLine& line, std::string_view text, std::vector<Diagnostic>* out);
+// counts errors (a dry run, used to ask "would this be a valid entity?"). A `gate` decides which
+// findings are stored (the model's per-rule cap); the verdict counts every error either way.
+SyntaxLine check_line(const LogicalLine& line, std::string_view text, std::vector<Diagnostic>* out,
+                      FindingGate* gate = nullptr);
 
 namespace detail {
 // The verdict on a line the checker would find nothing wrong with, decided in one pass over its
@@ -41,7 +43,7 @@ namespace detail {
 std::optional<SyntaxLine> clean_verdict(const LogicalLine& line, std::string_view text);
 // check_line() without that shortcut: what the shortcut is tested against.
 SyntaxLine check_line_in_full(const LogicalLine& line, std::string_view text,
-                              std::vector<Diagnostic>* out);
+                              std::vector<Diagnostic>* out, FindingGate* gate = nullptr);
 }  // namespace detail
 
 // The keyword closest to an unknown one, for "did you mean" (case change, prefix, one edit).

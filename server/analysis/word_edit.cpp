@@ -101,7 +101,8 @@ bool naming_rule(RuleId r) {
   }
 }
 
-// The rules the model keeps at most Options::max_geometry_findings of per file.
+// The geometry rules, whose findings the model keeps at most Options::max_findings_per_rule of
+// per file, and whose summaries this tier can keep current (some of them: countable_cap()).
 bool capped_rule(RuleId r) {
   switch (r) {
     case RuleId::DegenerateFace:
@@ -964,7 +965,7 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
   // Rules past their per-file cap: the model lists the first `cap` findings in reading order and
   // puts one summary at the first it leaves out, counting the rest.
   const std::vector<Diagnostic>& was = previous_.findings[0].diagnostics;
-  const std::uint32_t cap = base_.model_options.max_geometry_findings;
+  const std::uint32_t cap = base_.model_options.max_findings_per_rule;
   struct Cap {
     RuleId rule;
     std::size_t summary;        // index in `was`
@@ -1220,36 +1221,28 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
           ++counts[static_cast<std::size_t>(e.d.rule) % 512] + 1 >= cap)
         return std::nullopt;
   }
-  // Nor may the undefined and unused names (MGF201-MGF203, MGF205) and trailing blanks
-  // (lint::check_text) be past their own caps, before the edit or after it: which of them are
-  // listed then depends on every other one in the file, and a finding the edit removes would
-  // let the first one left out into the list. (Past the cap, the summary makes the count one
-  // more than the cap.)
-  const std::size_t name_cap =
-      base_.model_options.max_name_findings == 0 ? SIZE_MAX : base_.model_options.max_name_findings;
-  const std::size_t limits[5] = {name_cap, name_cap, name_cap, name_cap,
-                                 lint::kMaxTrailingFindings};
-  const auto slot = [](RuleId r) {
-    switch (r) {
-      case RuleId::UndefinedVertex:
-        return 0;
-      case RuleId::UndefinedColor:
-        return 1;
-      case RuleId::UndefinedMaterial:
-        return 2;
-      case RuleId::UnusedDefinition:
-        return 3;
-      case RuleId::TrailingWhitespace:
-        return 4;
-      default:
-        return -1;
-    }
-  };
-  std::size_t before_edit[5] = {}, after_edit[5] = {};
-  for (const Diagnostic& d : was)
-    if (const int i = slot(d.rule); i >= 0 && ++before_edit[i] > limits[i]) return std::nullopt;
-  for (const Entry& e : out)
-    if (const int i = slot(e.d.rule); i >= 0 && ++after_edit[i] > limits[i]) return std::nullopt;
+  // Nor may any other rule (every one has the model's cap, and trailing blanks have
+  // lint::check_text's) be past its cap, before the edit or after it: which of its findings are
+  // listed then depends on every other one in the file, and a finding the edit removes would let
+  // the first one left out into the list. Past the cap, the summary makes the count one more
+  // than the cap; a summary is also recognised by its message, for when suppressions hid some of
+  // the listed findings.
+  {
+    const auto limit = [&](RuleId r) -> std::size_t {
+      if (r == RuleId::TrailingWhitespace) return lint::kMaxTrailingFindings;
+      return cap == 0 ? SIZE_MAX : cap;
+    };
+    std::size_t before_edit[512] = {}, after_edit[512] = {};
+    for (const Diagnostic& d : was)
+      if (!capped_rule(d.rule) &&
+          (++before_edit[static_cast<std::size_t>(d.rule) % 512] > limit(d.rule) ||
+           summary_count(d)))
+        return std::nullopt;
+    for (const Entry& e : out)
+      if (!capped_rule(e.d.rule) &&
+          ++after_edit[static_cast<std::size_t>(e.d.rule) % 512] > limit(e.d.rule))
+        return std::nullopt;
+  }
 
   AnalysisResult result;
   result.files.emplace_back();

@@ -4,11 +4,14 @@
 // diagnostic must lie inside its file, replaying include summaries must give exactly the
 // findings that reading every include again gives, and the main file's unrecorded geometry uses
 // must be found from the text as the fold records them; the faces checked on a second thread
-// must give what checking them inline gives; and a cap on undefined and unused names must list
-// the first ones and count the rest.
+// must give what checking them inline gives; and the per-rule cap must list findings of the
+// uncapped analysis and count (some of) the rest.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <optional>
 #include <string>
@@ -20,8 +23,11 @@
 
 namespace {
 
-void require(bool ok) {
-  if (!ok) std::abort();
+// Aborts (a finding for the fuzzer) naming the property that failed.
+void require(bool ok, unsigned line = __builtin_LINE()) {
+  if (ok) return;
+  std::fprintf(stderr, "model_fuzz: property at line %u failed\n", line);
+  std::abort();
 }
 
 std::vector<std::string> findings(const mgf::model::Model& m) {
@@ -64,7 +70,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   model::Options with_replay;
   with_replay.preload = {"pre.mgf"};
-  with_replay.max_name_findings = 0;
+  with_replay.max_findings_per_rule = 0;
   model::Options without = with_replay;
   without.memoize_includes = false;
   const model::Model a = model::analyze("main.mgf", main_text, files, with_replay);
@@ -75,44 +81,63 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // and summaries included (a small cap, so that inputs reach it).
   for (std::uint32_t cap : {1000u, 2u}) {
     model::Options inline_run = with_replay, threaded = with_replay;
-    inline_run.max_geometry_findings = threaded.max_geometry_findings = cap;
+    inline_run.max_findings_per_rule = threaded.max_findings_per_rule = cap;
     inline_run.face_thread_bytes = 0;
     threaded.face_thread_bytes = 1;
     require(findings(model::analyze("main.mgf", main_text, files, threaded)) ==
             findings(model::analyze("main.mgf", main_text, files, inline_run)));
   }
-  // Undefined and unused names past a cap of one: of each file and rule, the first as listed
-  // without a cap, then one summary at the next that counts the rest; every other finding as it
-  // was (include errors count what the summaries stand for).
-  model::Options one_name = with_replay;
-  one_name.max_name_findings = 1;
-  const model::Model u = model::analyze("main.mgf", main_text, files, one_name);
+  // Every rule past a cap of one: of each file and rule, one finding as listed without the cap,
+  // then one summary at another that counts some of the rest. Undefined and unused names are
+  // found in reading order, once each: for them the listed one is the first and the summary
+  // counts all the rest. Include errors count what the summaries stand for.
+  model::Options one = with_replay;
+  one.max_findings_per_rule = 1;
+  const model::Model u = model::analyze("main.mgf", main_text, files, one);
   require(u.files.size() == a.files.size());
-  const auto capped_rule = [](RuleId r) {
+  const auto names_rule = [](RuleId r) {
     return r == RuleId::UndefinedVertex || r == RuleId::UndefinedColor ||
            r == RuleId::UndefinedMaterial || r == RuleId::UnusedDefinition;
   };
   for (model::FileId f = 0; f < a.files.size(); ++f) {
-    std::vector<std::string> others_all, others_capped;
-    for (const Diagnostic& d : a.diagnostics[f])
-      if (!capped_rule(d.rule)) others_all.push_back(d.message);
+    std::vector<RuleId> rules;
+    for (const Diagnostic& d : a.diagnostics[f]) rules.push_back(d.rule);
     for (const Diagnostic& d : u.diagnostics[f])
-      if (!capped_rule(d.rule)) others_capped.push_back(d.message);
-    require(others_all == others_capped);
-    for (RuleId rule : {RuleId::UndefinedVertex, RuleId::UndefinedColor, RuleId::UndefinedMaterial,
-                        RuleId::UnusedDefinition}) {
+      require(std::count(rules.begin(), rules.end(), d.rule));
+    std::sort(rules.begin(), rules.end());
+    rules.erase(std::unique(rules.begin(), rules.end()), rules.end());
+    for (RuleId rule : rules) {
       std::vector<const Diagnostic*> all, capped;
       for (const Diagnostic& d : a.diagnostics[f])
         if (d.rule == rule) all.push_back(&d);
       for (const Diagnostic& d : u.diagnostics[f])
         if (d.rule == rule) capped.push_back(&d);
-      require(capped.size() == std::min<std::size_t>(all.size(), 2));
-      for (std::size_t i = 0; i < capped.size(); ++i)
-        require(capped[i]->range.start.offset == all[i]->range.start.offset);
-      if (!capped.empty()) require(capped[0]->message == all[0]->message);
-      if (capped.size() == 2)
-        require(capped[1]->message.starts_with(
-            model::cap_summary_message(rule, all.size() - 1, 1)));
+      if (all.size() <= 1) {
+        require(capped.size() == all.size() && capped[0]->message == all[0]->message &&
+                capped[0]->range == all[0]->range);
+        continue;
+      }
+      require(capped.size() == 2 || (!names_rule(rule) && capped.size() == 1));
+      const std::string summary_start = fmt::format(" more {} finding", rule_info(rule).code);
+      std::size_t summaries = 0;
+      for (const Diagnostic* c : capped) {
+        const std::string_view m = c->message;
+        const std::size_t digits = m.find_first_not_of("0123456789,");
+        if (digits != 0 && m.substr(digits).starts_with(summary_start)) {
+          ++summaries;
+          require(c->unlisted + 2 <= all.size());
+          if (names_rule(rule)) require(c->unlisted + 2 == all.size());
+          require(m.starts_with(model::cap_summary_message(rule, c->unlisted + 1, 1)));
+          require(std::any_of(all.begin(), all.end(),
+                              [&](const Diagnostic* x) { return x->range == c->range; }));
+        } else {
+          require(std::any_of(all.begin(), all.end(), [&](const Diagnostic* x) {
+            return x->range == c->range && x->message == c->message;
+          }));
+          if (names_rule(rule)) require(c == capped[0] && c->range == all[0]->range);
+        }
+      }
+      require(summaries == capped.size() - 1);
     }
   }
   for (model::FileId f = 0; f < a.files.size(); ++f)

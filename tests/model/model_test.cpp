@@ -129,7 +129,7 @@ TEST(Names, UnusedDefinitionsPastTheCapAreSummedUp) {
   Scene scene(text);
   scene.add("part.mgf", "v p1 =\n\tp 0 0 0\nv p2 =\n\tp 1 0 0\nv p3 =\n\tp 0 1 0\nsph a 1\n");
   Options o;
-  o.max_name_findings = 2;
+  o.max_findings_per_rule = 2;
   const Model m = scene.analyze(o);
   EXPECT_EQ(test::findings_of(m),
             (Findings{"MGF205@12:3", "MGF205@14:3", "MGF205@16:3", "part.mgf|MGF205@1:3",
@@ -141,11 +141,11 @@ TEST(Names, UnusedDefinitionsPastTheCapAreSummedUp) {
   EXPECT_EQ(m.diagnostics[1][2].message,
             "1 more MGF205 finding in this file is not listed, from here on (the first 2 are)");
   // At the cap nothing is summed up; 0 keeps all.
-  o.max_name_findings = 3;
+  o.max_findings_per_rule = 3;
   const Model at_cap = scene.analyze(o);
   EXPECT_EQ(test::findings_of(at_cap).size(), 7u);
   EXPECT_EQ(at_cap.diagnostics[1].back().message, "vertex `p3` is defined but never used");
-  o.max_name_findings = 0;
+  o.max_findings_per_rule = 0;
   EXPECT_EQ(scene.findings(o).size(), 8u);
   EXPECT_EQ(scene.findings().size(), 8u) << "the default lists a thousand";
 }
@@ -158,7 +158,7 @@ TEST(Names, UndefinedNamesPastTheCapAreSummedUp) {
   Scene scene(text);
   scene.add("part.mgf", "f x y z\nf z y x\nm m1\nm m2\n");
   Options o;
-  o.max_name_findings = 1;
+  o.max_findings_per_rule = 1;
   const Model m = scene.analyze(o);
   EXPECT_EQ(test::findings_of(m),
             (Findings{"MGF308@1:3", "MGF308@3:3", "MGF201@5:5", "MGF201@6:3", "part.mgf|MGF201@1:3",
@@ -170,6 +170,9 @@ TEST(Names, UndefinedNamesPastTheCapAreSummedUp) {
             "a library that defines them (mgflint --preload LIBRARY, or \"preload\" in "
             ".mgflint.json)");
   EXPECT_EQ(main[2].message, "vertex `q` is not defined");
+  EXPECT_EQ(main[1].message,
+            "1 more MGF308 finding in this file is not listed, from here on (the first 1 is)")
+      << "every rule has the cap";
   EXPECT_TRUE(main[3].related.empty()) << "the uses of names only counted are not listed";
   EXPECT_TRUE(m.diagnostics[1][1].message.starts_with("2 more MGF201 findings"));
   EXPECT_EQ(main[3].unlisted, 2u);
@@ -177,10 +180,60 @@ TEST(Names, UndefinedNamesPastTheCapAreSummedUp) {
   EXPECT_EQ(m.diagnostics[1][0].related.size(), 4u) << "the include, and x's uses on both reads";
   EXPECT_TRUE(m.diagnostics[1][3].message.starts_with("1 more MGF203 finding in this file is"));
   // Without the cap: every name listed, and the same include errors.
-  o.max_name_findings = 0;
+  o.max_findings_per_rule = 0;
   const Model all = scene.analyze(o);
   EXPECT_EQ(test::findings_of(all).size(), 2u + 4 + 5);
-  for (int i : {0, 1}) EXPECT_EQ(all.diagnostics[0][i].message, main[i].message);
+  EXPECT_EQ(all.diagnostics[0][0].message, main[0].message);
+  EXPECT_EQ(all.diagnostics[0][1].message, "included file `part.mgf` has 5 errors");
+}
+
+TEST(Caps, EveryRuleListsItsFirstFindingsPerFileAndCountsTheRest) {
+  // A misspelt keyword on every line (MGF101), a syntax error per line (MGF102, in an include
+  // read twice) and model warnings per definition (MGF207, MGF205): per file and rule, the first
+  // two are listed and one finding at the first left out counts the rest. An include's summary
+  // carries the include chain, its errors are counted once however often it is read, and the
+  // include lines count what the summary stands for.
+  Scene scene("vv a\nvv b\nvv c\nvv d\ni part.mgf\nm _a =\nm _b =\nm _c =\ni part.mgf\n");
+  scene.add("part.mgf", "sph\nsph\nsph\nsph\nsph\nm _p =\nm _q =\nm _r =\n");
+  Options o;
+  o.max_findings_per_rule = 2;
+  const Model m = scene.analyze(o);
+  EXPECT_EQ(test::findings_of(m),
+            (Findings{"MGF101@1:1", "MGF101@2:1", "MGF101@3:1", "MGF308@5:3", "MGF207@6:3",
+                      "MGF207@7:3", "MGF207@8:3", "MGF308@9:3", "part.mgf|MGF102@1:1",
+                      "part.mgf|MGF102@2:1", "part.mgf|MGF102@3:1", "part.mgf|MGF207@6:3",
+                      "part.mgf|MGF205@6:3", "part.mgf|MGF207@7:3", "part.mgf|MGF205@7:3",
+                      "part.mgf|MGF207@8:3", "part.mgf|MGF205@8:3"}));
+  const std::vector<Diagnostic>& main = m.diagnostics[m.main_file];
+  EXPECT_EQ(main[2].message,
+            "2 more MGF101 findings in this file are not listed, from here on (the first 2 are)");
+  EXPECT_EQ(main[2].unlisted, 1u);
+  EXPECT_EQ(main[1].message, "unknown entity `vv`; did you mean `v`?");
+  EXPECT_EQ(main[6].message,
+            "1 more MGF207 finding in this file is not listed, from here on (the first 2 are)");
+  EXPECT_EQ(main[6].unlisted, 0u);
+  const std::vector<Diagnostic>& part = m.diagnostics[1];
+  EXPECT_EQ(part[2].message,
+            "3 more MGF102 findings in this file are not listed, from here on (the first 2 are)");
+  EXPECT_EQ(part[2].unlisted, 2u) << "counted on the first read only";
+  ASSERT_EQ(part[2].related.size(), 1u);
+  EXPECT_EQ(part[2].related[0].message, "included from here");
+  EXPECT_EQ(part[7].message,
+            "1 more MGF207 finding in this file is not listed, from here on (the first 2 are)");
+  EXPECT_EQ(m.error_count(1), 5u);
+  EXPECT_EQ(main[3].message, "included file `part.mgf` has 5 errors");
+  EXPECT_EQ(main[7].message, "included file `part.mgf` has 5 errors");
+  // Reading the include again (instead of replaying what its first read found) counts the same.
+  Options again = o;
+  again.memoize_includes = false;
+  const Model m2 = scene.analyze(again);
+  EXPECT_EQ(test::findings_of(m2), test::findings_of(m));
+  for (std::size_t i = 0; i < part.size(); ++i)
+    EXPECT_EQ(m2.diagnostics[1][i].message, part[i].message);
+  // Without the cap, every finding; the default lists a thousand.
+  o.max_findings_per_rule = 0;
+  EXPECT_EQ(scene.findings(o).size(), 4u + 2 + 3 + 5 + 3 + 3);
+  EXPECT_EQ(scene.findings().size(), 4u + 2 + 3 + 5 + 3 + 3);
 }
 
 TEST(Names, RedefinedBeforeUse) {

@@ -323,14 +323,14 @@ TEST(GeometryRules, AMeshOfWarpedFacesIsSummedUp) {
   std::string text = kSquare + "v c2 =\n\tp 1 1 0.01\n";  // 10 lines
   for (int i = 0; i < 5; ++i) text += "f a b c2 d\nf a b c d\n";
   Options o;
-  o.max_geometry_findings = 2;
+  o.max_findings_per_rule = 2;
   Scene scene(text);
   const Model m = scene.analyze(o);
   EXPECT_EQ(test::findings_of(m), (Findings{"MGF316@11:1", "MGF316@13:1", "MGF316@15:1"}));
   EXPECT_EQ(m.diagnostics[m.main_file].back().message,
             "3 more MGF316 findings in this file are not listed, from here on (the first 2 are)");
   EXPECT_EQ(m.diagnostics[m.main_file].back().unlisted, 2u);
-  o.max_geometry_findings = 0;
+  o.max_findings_per_rule = 0;
   EXPECT_EQ(scene.findings(o).size(), 5u);
 }
 
@@ -482,9 +482,9 @@ TEST(Evaluation, DeferredAndEagerGiveIdenticalDiagnostics) {
   {
     Options eager;
     eager.eager_numerics = true;
-    eager.max_geometry_findings = 0;
+    eager.max_findings_per_rule = 0;
     Options deferred;
-    deferred.max_geometry_findings = 0;
+    deferred.max_findings_per_rule = 0;
     const std::string faces = near_threshold_faces();
     numerics::WorkScope scope;
     const auto d = full(Scene(faces).analyze(deferred));
@@ -537,8 +537,15 @@ TEST(FaceThread, FindsExactlyWhatAnInlineRunFinds) {
   std::string before = "v n =\n\tp 0 0 0\n\tn 0 0 1\nxf -t 1e15 0 0\n";
   for (int i = 0; i < 5; ++i) before += "sph n 0.001\n";
   before += "xf\n";
-  const std::vector<std::string> scenes = {kHard, near_threshold_faces(), main_text,
-                                           before + main_text};
+  // Both halves of MGF313 in turn: the fold finds a name twice in a row, the checks two names
+  // at one position; under a cap, which are listed depends on their order.
+  std::string halves = "v a =\n\tp 0 0 0\nv a2 =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\n";
+  for (int i = 0; i < 3; ++i) halves += "f a a2 b c\nf a a b c\n";
+  // A transform whose scale underflows, left open: the fold's finding about the scale and the
+  // one at the end of the file stand at the same place, in the order the fold made them.
+  const std::string open_end = halves + "xf -s 1e-200\nxf -s 1e-200\nf a b c\n";
+  const std::vector<std::string> scenes = {
+      kHard, near_threshold_faces(), main_text, before + main_text, halves, open_end};
   for (const std::string& text : scenes)
     for (std::uint32_t cap : {0u, 1u, 3u, 1000u})
       for (bool eager : {false, true}) {
@@ -547,7 +554,7 @@ TEST(FaceThread, FindsExactlyWhatAnInlineRunFinds) {
         scene.add("lib.mgf", lib);
         Options o;
         o.preload = {"lib.mgf"};
-        o.max_geometry_findings = cap;
+        o.max_findings_per_rule = cap;
         o.eager_numerics = eager;
         o.face_thread_bytes = 0;
         (void)scene.analyze(o);  // once before counting: some tables are built on first use
@@ -562,7 +569,7 @@ TEST(FaceThread, FindsExactlyWhatAnInlineRunFinds) {
         EXPECT_EQ(full(b), full(a)) << what;
         EXPECT_EQ(check_work(thread_work), check_work(inline_work)) << what;
         EXPECT_GT(b.stats.numbers_parsed, 0u) << what;
-        EXPECT_GT(full(a).size(), 3u) << what;
+        EXPECT_GT(full(a).size(), cap == 1 ? 1u : 3u) << what;  // (one rule's under a cap of 1)
         // The comparison is of something: the faces went to the thread where there is a core
         // for it.
         EXPECT_EQ(a.stats.faces_threaded, 0u);
@@ -578,7 +585,7 @@ TEST(FaceThread, FindsExactlyWhatAnInlineRunFinds) {
   Scene scene(main_text);
   scene.add("part.mgf", part);
   Options o;
-  o.max_geometry_findings = 3;
+  o.max_findings_per_rule = 3;
   o.face_thread_bytes = 1;
   const Model m = scene.analyze(o);
   std::size_t summaries = 0;

@@ -454,6 +454,44 @@ TEST(LayoutReuse, EqualsAFullAnalysisAroundTheCapOfTrailingBlanks) {
   fs::remove_all(dir);
 }
 
+TEST(LayoutReuse, EqualsAFullAnalysisPastTheCapOfASyntaxRule) {
+  // 1,200 lines with a misspelt keyword: the model lists 1,000 MGF101 findings and puts one
+  // summary at line 1,001. Blanks typed before and between the words of a listed line, of the
+  // summary's line and of a line past it move findings, never change which are listed: the
+  // first tier takes every edit, and the server shows what a fresh one shows.
+  const std::string uri = "file:///nonexistent/keywords.mgf";
+  std::string text;
+  for (int i = 0; i < 1200; ++i) text += fmt::format("vv a{}\n", i);
+  TestClient c;
+  c.initialize(Json::parse(kCapabilities));
+  c.open(uri, text);
+  c.flush();
+  const std::size_t reuses_before = scheduling(c)["layoutReuses"].get<std::size_t>();
+  int version = 1;
+  // (line, column) where two blanks are typed.
+  const std::pair<std::uint32_t, std::uint32_t> edits[] = {
+      {1000, 0}, {1000, 4}, {4, 0}, {1100, 2}, {999, 2}};
+  for (const auto& [line, column] : edits) {
+    std::size_t at = 0;
+    for (std::uint32_t l = 0; l < line; ++l) at = text.find('\n', at) + 1;
+    change(c, uri, ++version, {line, column}, {line, column}, "  ");
+    text.insert(at + column, "  ");
+    c.flush();
+    TestClient fresh;
+    fresh.initialize(Json::parse(kCapabilities));
+    fresh.open(uri, text, version);
+    fresh.flush();
+    const Json got = observe(c, uri, text), want = observe(fresh, uri, text);
+    ASSERT_TRUE(got == want) << "line " << line << ":" << column << ": "
+                             << Json::diff(want, got).dump().substr(0, 2000);
+  }
+  const Json last = c.last_diagnostics(uri)["diagnostics"];
+  ASSERT_EQ(last.size(), 1001u);
+  EXPECT_EQ(last[1000]["range"]["start"], Json::parse(R"({"line":1000,"character":2})"));
+  EXPECT_EQ(scheduling(c)["layoutReuses"].get<std::size_t>() - reuses_before, std::size(edits))
+      << "every edit was taken by the first tier";
+}
+
 TEST(LayoutReuse, EqualsAFullAnalysisInAnIncludersContext) {
   const std::string dir = std::string(MGF_SOURCE_DIR) + "/tests/e2e/fixtures";
   const std::size_t reuses = check_against_fresh(dir + "/nav_lib.mgf", 30, 7, "file://" + dir) +

@@ -366,6 +366,38 @@ TEST(WordEdit, EqualsAFullAnalysisPastTheCapOfTrailingBlanks) {
   }
 }
 
+TEST(WordEdit, EqualsAFullAnalysisAroundTheCapOfEveryRule) {
+  // Every rule of the model lists at most 1,000 findings per file: here a sphere of radius 1,
+  // then `count` of radius 1e-7 (MGF509, which Radiance reads as 0). Editing the first radius
+  // adds a finding, and editing the fifth tiny one removes one; past the cap either moves the
+  // summary, which only a full analysis can place. Below it the tier takes both edits.
+  for (const int count : {900, 999, 1000, 1200}) {
+    SCOPED_TRACE(count);
+    std::string text = "v g0 =\n\tp 0 0 0\nsph g0 1\n";
+    for (int i = 0; i < count; ++i) text += "sph g0 1e-7\n";
+    std::string more = text;
+    more.replace(more.find("g0 1") + 3, 1, "2e-7");
+    const EditOutcome added = tier_and_full(scratch_path("radii.mgf"), text, more, "added");
+    EXPECT_EQ(std::count_if(added.want.begin(), added.want.end(),
+                            [](const Diagnostic& d) { return d.rule == RuleId::TinyDimension; }),
+              std::min(count + 1, 1001));
+    std::string fewer = text;
+    std::size_t fifth = 0;
+    for (int i = 0; i < 5; ++i) fifth = fewer.find("1e-7", fifth) + 1;
+    fewer.replace(fifth - 1, 4, "3");
+    const EditOutcome removed = tier_and_full(scratch_path("radii.mgf"), text, fewer, "removed");
+    EXPECT_EQ(std::count_if(removed.want.begin(), removed.want.end(),
+                            [](const Diagnostic& d) { return d.rule == RuleId::TinyDimension; }),
+              std::min(count - 1, 1001));
+    if (count + 1 <= 1000) {
+      EXPECT_TRUE(added.taken) << "below the cap the tier takes the edit";
+    }
+    if (count <= 1000) {
+      EXPECT_TRUE(removed.taken) << "below the cap the tier takes the edit";
+    }
+  }
+}
+
 TEST(WordEdit, KeystrokesOnOneLineChainOnOneFullAnalysis) {
   Tally tally;
   check_edits(scratch_path("typing.mgf"), generated_mesh(7), 40, 7, tally, 5);
