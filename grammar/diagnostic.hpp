@@ -58,10 +58,12 @@ inline Diagnostic make_diagnostic(RuleId rule, Range range, std::string message)
 
 // Decides, before a finding is built, whether it is stored: the model lists at most so many
 // findings of a rule per file and only counts the rest (model::Options::max_findings_per_rule).
-// admit() returns false for a finding that is only to be counted, and counts it.
+// admit() returns false for a finding that is only to be counted, and counts it; it may then set
+// `collect` to the finding that takes its fix edits instead (a summary that fixes what it
+// counts).
 class FindingGate {
  public:
-  virtual bool admit(RuleId rule, Range range) = 0;
+  virtual bool admit(RuleId rule, Range range, Diagnostic*& collect) = 0;
 
  protected:
   ~FindingGate() = default;
@@ -70,7 +72,8 @@ class FindingGate {
 // Collects diagnostics from one pass and counts errors. With a null target it only counts, and
 // skips building messages: the syntax checker uses that for dry runs. With a gate, a finding the
 // gate does not admit is counted as an error (if it is one) but neither formatted nor stored.
-// report() returns the stored diagnostic, for the caller to add to, or nullptr.
+// report() returns the stored diagnostic, for the caller to add fix edits to (for a finding the
+// gate only counted, the one it names to collect them), or nullptr.
 class DiagnosticSink {
  public:
   explicit DiagnosticSink(std::vector<Diagnostic>* out, FindingGate* gate = nullptr)
@@ -79,7 +82,8 @@ class DiagnosticSink {
   template <typename... Args>
   Diagnostic* report(RuleId rule, Range range, fmt::format_string<Args...> format, Args&&... args) {
     if (rule_info(rule).default_severity == Severity::Error) ++errors_;
-    if (!out_ || (gate_ && !gate_->admit(rule, range))) return nullptr;
+    if (!out_) return nullptr;
+    if (Diagnostic* collect = nullptr; gate_ && !gate_->admit(rule, range, collect)) return collect;
     out_->push_back(make_diagnostic(rule, range, fmt::format(format, std::forward<Args>(args)...)));
     return &out_->back();
   }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <exception>
 #include <iterator>
+#include <map>
 #include <optional>
 #include <system_error>
 #include <thread>
@@ -72,6 +73,51 @@ TextFindings text_findings(std::string_view text, LineEnds line_ends) {
   return out;
 }
 
+// The model's FindingFilter: what the inline suppressions of each file hide, for the findings it
+// only counts past a rule's cap (the listed ones are hidden below, as every finding is). Rules a
+// file does not report are left alone: their findings are dropped whole, and a suppression that
+// names them is not used by them. Each file's suppressions are read when the model first asks
+// about one of its findings; what they hid is merged into the file's own below.
+class CountedFindingFilter final : public model::FindingFilter {
+ public:
+  CountedFindingFilter(const Config& config, const CommandLineSettings& cli,
+                       const std::string& input_path, const RuleTable& input_rules)
+      : config_(config), cli_(cli), input_path_(input_path), input_rules_(input_rules) {}
+
+  bool may_hide(std::string_view, std::string_view text) override {
+    return text.find("mgflint") != std::string_view::npos;
+  }
+  bool hides(std::string_view path, std::string_view text, RuleId rule, Range range) override {
+    auto it = files_.find(path);
+    if (it == files_.end()) {
+      File f{parse_suppressions(text), path == input_path_
+                                           ? input_rules_
+                                           : settings_for(config_, std::string(path), cli_).rules};
+      it = files_.emplace(std::string(path), std::move(f)).first;
+    }
+    return it->second.rules.on(rule) &&
+           it->second.suppressions.suppress(make_diagnostic(rule, range, std::string()));
+  }
+  // Marks used in `s` (the same file's suppressions, read again) what hid counted findings.
+  void merge_used(std::string_view path, Suppressions& s) const {
+    const auto it = files_.find(path);
+    if (it == files_.end() || it->second.suppressions.entries.size() != s.entries.size()) return;
+    for (std::size_t i = 0; i < s.entries.size(); ++i)
+      s.entries[i].used = s.entries[i].used || it->second.suppressions.entries[i].used;
+  }
+
+ private:
+  struct File {
+    Suppressions suppressions;
+    RuleTable rules;
+  };
+  const Config& config_;
+  const CommandLineSettings& cli_;
+  const std::string& input_path_;
+  const RuleTable& input_rules_;
+  std::map<std::string, File, std::less<>> files_;
+};
+
 }  // namespace
 
 LintResult lint_text(const std::string& path, std::string_view text, model::FileSource& files,
@@ -88,6 +134,8 @@ LintResult lint_text(const std::string& path, std::string_view text, model::File
   mo.warm_pages = options.warm_pages;
   mo.from_stdin = options.from_stdin;
   mo.main_key = options.main_key;
+  CountedFindingFilter filter(config, cli, path, main_settings.rules);
+  mo.filter = &filter;
   std::optional<TextFindings> main_text;
   std::exception_ptr main_text_failure;
   model::Model m;
@@ -111,7 +159,10 @@ LintResult lint_text(const std::string& path, std::string_view text, model::File
 
   LintResult result;
   result.problems = m.problems;
-  if (options.keep_model) result.model_options = mo;
+  if (options.keep_model) {
+    result.model_options = mo;
+    result.model_options.filter = nullptr;  // this analysis's, gone with it
+  }
   auto add = [&](model::FileId f) {
     FileFindings ff;
     const bool input = f == m.main_file;
@@ -131,24 +182,29 @@ LintResult lint_text(const std::string& path, std::string_view text, model::File
     all.insert(all.end(), std::make_move_iterator(t.findings.begin()),
                std::make_move_iterator(t.findings.end()));
     ff.suppressions = std::move(t.suppressions);
+    filter.merge_used(m.files[f].path, ff.suppressions);
     all.insert(all.end(), ff.suppressions.problems.begin(), ff.suppressions.problems.end());
     sort_findings(all);
     for (Diagnostic& d : all) {
       if (!ff.rules.on(d.rule)) continue;
-      if (ff.suppressions.suppress(d)) continue;
-      // The trailing-blank summary fixes every line it counts: a line suppressed among them is
-      // left alone, and no longer counted (and its suppression is used).
+      // The trailing-blank summary (the linter's own, past its cap) fixes every line it counts:
+      // a line suppressed among them, its own too, is left alone and no longer counted (and its
+      // suppression is used); the summary moves to the first line left.
       if (d.rule == RuleId::TrailingWhitespace && d.fix.size() > 1 &&
           !ff.suppressions.entries.empty()) {
-        std::size_t kept = 1;  // the summary's own line, not suppressed (checked above)
-        for (std::size_t i = 1; i < d.fix.size(); ++i)
+        std::size_t kept = 0;
+        for (std::size_t i = 0; i < d.fix.size(); ++i)
           if (!ff.suppressions.suppress(make_diagnostic(d.rule, d.fix[i].range, std::string())))
             d.fix[kept++] = std::move(d.fix[i]);
+        if (kept == 0) continue;
         if (kept < d.fix.size()) {
           d.unlisted -= d.fix.size() - kept;
           d.fix.resize(kept);
+          d.range = d.fix[0].range;
           d.message = trailing_summary_message(d.unlisted + 1);
         }
+      } else if (ff.suppressions.suppress(d)) {
+        continue;
       }
       d.severity = ff.rules.level(d.rule);
       ff.diagnostics.push_back(std::move(d));

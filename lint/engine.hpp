@@ -6,7 +6,9 @@
 // Steps, for the input and for each file it includes: the model's diagnostics (syntax,
 // references, semantics, physics, portability), the text rules (trailing blanks, line-end style),
 // fix data the model does not carry, then the rule table of that file (enabled rules, their
-// severities), then the file's inline suppressions. Unused suppressions are decided separately
+// severities), then the file's inline suppressions (which the model also asks about the findings
+// it only counts past a rule's cap, so that its summaries count what is not hidden). Unused
+// suppressions are decided separately
 // (finish_suppressions) because a file included by several inputs may use a suppression in only
 // one of them.
 #pragma once

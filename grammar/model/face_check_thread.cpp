@@ -23,6 +23,10 @@ void CappedFindings::add(std::uint32_t face, FileId file, RuleId rule, Range ran
                          std::string message) {
   std::uint32_t& n = kept(rule);
   if (cap_ != 0 && n > cap_) {
+    if (keep_counted_) {
+      findings.push_back({face, file, rule, range, std::string()});
+      return;
+    }
     const auto i = static_cast<std::size_t>(rule);
     if (i >= more.size()) more.resize(i + 1, 0);
     ++more[i];
@@ -54,13 +58,13 @@ class FaceCheckThread::Sink final : public FindingSink {
 };
 
 FaceCheckThread::FaceCheckThread(std::vector<std::string_view> texts, FileId file,
-                                 std::uint32_t max_formatted, bool eager)
+                                 std::uint32_t max_formatted, bool keep_counted, bool eager)
     : files_known_(texts.size()),
       file_(file),
       texts_(std::move(texts)),
       checked_file_(file),
       eager_(eager),
-      result_{CappedFindings(max_formatted), {}, 0} {
+      result_{CappedFindings(max_formatted, keep_counted), {}, 0} {
   filling_.reserve(kBatchWords + 64);
   spare_.reserve(kMaxQueued + 1);
   thread_ = std::thread([this] { run(); });

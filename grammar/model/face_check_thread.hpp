@@ -49,7 +49,10 @@ class CappedFindings {
     std::string message;  // empty past the first `cap` of its rule
   };
 
-  explicit CappedFindings(std::uint32_t cap) : cap_(cap) {}
+  // With `keep_counted`, the findings past the cap are kept too (without messages), so that the
+  // merge can ask Options::filter about each.
+  explicit CappedFindings(std::uint32_t cap, bool keep_counted = false)
+      : cap_(cap), keep_counted_(keep_counted) {}
   // Whether a finding of `rule` added now gets its message (so it is worth formatting).
   bool wants(RuleId rule) { return cap_ == 0 || kept(rule) < cap_; }
   void add(std::uint32_t face, FileId file, RuleId rule, Range range, std::string message);
@@ -60,6 +63,7 @@ class CappedFindings {
  private:
   std::uint32_t& kept(RuleId rule);
   std::uint32_t cap_;
+  bool keep_counted_;
   std::vector<std::uint32_t> kept_;  // by rule: in `findings`
 };
 
@@ -72,11 +76,11 @@ class FaceCheckThread {
   };
 
   // Checks faces of file `file`, whose vertices may refer to any of `texts` (FileId -> text;
-  // the views must outlive the thread), keeping the findings as CappedFindings(`max_formatted`)
-  // does. Throws
+  // the views must outlive the thread), keeping the findings as CappedFindings(`max_formatted`,
+  // `keep_counted`) does. Throws
   // std::system_error when no thread can be made.
   FaceCheckThread(std::vector<std::string_view> texts, FileId file, std::uint32_t max_formatted,
-                  bool eager);
+                  bool keep_counted, bool eager);
   // Stops the thread and joins it (findings not taken are dropped).
   ~FaceCheckThread();
   FaceCheckThread(const FaceCheckThread&) = delete;

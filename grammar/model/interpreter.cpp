@@ -338,16 +338,30 @@ class Interpreter final : private FindingSink {
     if (rule_info(rule).default_severity == Severity::Error) ++error_events_[f];
     if (visits_[f] == 1) count_past_cap(f, rule, range, o);
   }
-  // Counts a finding of `rule` past its cap in file `f`: the first one left out becomes the
-  // summary (its message is written at the end), and the summary's count follows as they come,
-  // so that Model::error_count() is right at any time (an include's MGF308 asks mid-fold).
-  void count_past_cap(FileId f, RuleId rule, Range range, auto& o) {  // o: an Overflow
+  // Counts a finding of `rule` past its cap in file `f`, unless Options::filter hides it: the
+  // first one counted becomes the summary (its message is written at the end), and the
+  // summary's count follows as they come, so that Model::error_count() is right at any time (an
+  // include's MGF308 asks mid-fold). Returns the summary, or nullptr for a hidden finding.
+  Diagnostic* count_past_cap(FileId f, RuleId rule, Range range, auto& o) {  // o: an Overflow
+    if (hidden(f, rule, range)) return nullptr;
     if (o.more++ == 0) {
       m_.diagnostics[f].push_back(make_diagnostic(rule, range, std::string()));
       o.summary = m_.diagnostics[f].size() - 1;
       if (inside_include() && frames_.back().file == f) add_chain(m_.diagnostics[f].back());
     }
-    m_.diagnostics[f][o.summary].unlisted = o.more - 1;
+    Diagnostic& summary = m_.diagnostics[f][o.summary];
+    summary.unlisted = o.more - 1;
+    return &summary;
+  }
+  bool may_hide(FileId f) {
+    if (may_hide_.size() <= f) may_hide_.resize(m_.files.size(), -1);
+    if (may_hide_[f] < 0)
+      may_hide_[f] = options_.filter->may_hide(m_.files[f].path, m_.files[f].text) ? 1 : 0;
+    return may_hide_[f] == 1;
+  }
+  bool hidden(FileId f, RuleId rule, Range range) {
+    return options_.filter && may_hide(f) &&
+           options_.filter->hides(m_.files[f].path, m_.files[f].text, rule, range);
   }
   bool capped(std::uint32_t kept) const {
     return options_.max_findings_per_rule != 0 && kept >= options_.max_findings_per_rule;
@@ -355,13 +369,16 @@ class Interpreter final : private FindingSink {
   // The syntax layer's findings in file `f`, through the same caps.
   struct SyntaxGate final : FindingGate {
     SyntaxGate(Interpreter& interpreter, FileId file) : in(interpreter), f(file) {}
-    bool admit(RuleId rule, Range range) override {
+    bool admit(RuleId rule, Range range, Diagnostic*& collect) override {
       Overflow& o = in.overflow_[{f, rule}];
       if (!in.capped(o.kept)) {
         ++o.kept;
         return true;
       }
-      in.count_past_cap(f, rule, range, o);  // read once: check_line() only stores on a first read
+      // Read once: check_line() only stores on a first read. A fixable rule's summary collects
+      // the fix of every finding it counts, so that fixing it fixes them all.
+      Diagnostic* summary = in.count_past_cap(f, rule, range, o);
+      if (rule_info(rule).fixable) collect = summary;
       return false;
     }
     Interpreter& in;
@@ -1889,8 +1906,13 @@ class Interpreter final : private FindingSink {
     std::vector<std::string_view> texts;
     for (const FileInfo& info : m_.files) texts.push_back(info.text);
     try {
-      face_thread_ = std::make_unique<FaceCheckThread>(
-          std::move(texts), f, options_.max_findings_per_rule, options_.eager_numerics);
+      // Where a filter may hide findings past the cap, both sides keep those too, for the merge
+      // to ask it about each in order.
+      const bool keep_counted = options_.filter && may_hide(f);
+      face_thread_ =
+          std::make_unique<FaceCheckThread>(std::move(texts), f, options_.max_findings_per_rule,
+                                            keep_counted, options_.eager_numerics);
+      deferred_ = CappedFindings(options_.max_findings_per_rule, keep_counted);
     } catch (const std::exception&) {
       // No thread (or memory for it) to be had: checked inline, as for a small file.
       m_.stats.face_thread_refused = true;
@@ -2375,6 +2397,7 @@ class Interpreter final : private FindingSink {
   };
   // Every rule's cap, per file (Options::max_findings_per_rule).
   std::map<std::pair<FileId, RuleId>, Overflow> overflow_;
+  std::vector<signed char> may_hide_;  // per file: Options::filter's may_hide(), -1 unasked
   // Per file: errors found, counting repeats on every read (the findings themselves are kept
   // once), so that each include can tell whether reading the file failed this time.
   std::vector<std::uint64_t> error_events_;
@@ -2515,14 +2538,28 @@ void Interpreter::finish() {
                            [](const auto& a, const auto& b) { return a.first == b.first; }),
                list.end());
     const std::size_t listed = cap == 0 ? list.size() : std::min<std::size_t>(list.size(), cap);
-    for (std::size_t i = 0; i < list.size() && i <= listed; ++i) {
+    for (std::size_t i = 0; i < listed; ++i) {
       const Version& v = m_.versions[list[i].second];
-      m_.diagnostics[f].push_back(make_diagnostic(
-          RuleId::UnusedDefinition, v.defined.range(),
-          i < listed ? fmt::format("{} {} is defined but never used", kind_noun(v.kind),
-                                   mgf::quoted(m_.symbols[v.symbol].name))
-                     : cap_summary_message(RuleId::UnusedDefinition, list.size() - listed, cap)));
-      if (i == listed) m_.diagnostics[f].back().unlisted = list.size() - listed - 1;
+      m_.diagnostics[f].push_back(
+          make_diagnostic(RuleId::UnusedDefinition, v.defined.range(),
+                          fmt::format("{} {} is defined but never used", kind_noun(v.kind),
+                                      mgf::quoted(m_.symbols[v.symbol].name))));
+    }
+    // The rest are counted, those Options::filter hides excepted; the summary stands at the
+    // first counted.
+    std::size_t summary = kNone, more = 0;
+    for (std::size_t i = listed; i < list.size(); ++i) {
+      const Range at = m_.versions[list[i].second].defined.range();
+      if (hidden(f, RuleId::UnusedDefinition, at)) continue;
+      if (more++ == 0) {
+        m_.diagnostics[f].push_back(make_diagnostic(RuleId::UnusedDefinition, at, std::string()));
+        summary = m_.diagnostics[f].size() - 1;
+      }
+    }
+    if (more > 0) {
+      Diagnostic& d = m_.diagnostics[f][summary];
+      d.message = cap_summary_message(RuleId::UnusedDefinition, more, cap);
+      d.unlisted = more - 1;
     }
   }
   // An undefined name that is defined later: say so.

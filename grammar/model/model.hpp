@@ -336,6 +336,24 @@ struct Model {
 std::optional<std::array<double, 3>> read_three_numbers(std::string_view text,
                                                         std::uint32_t offset);
 
+// What hides findings (the linter's inline suppressions), for those past a rule's cap: the model
+// lists the first findings of a rule whether hidden or not (the linter hides listed ones
+// itself), but counts only what is not hidden, and puts the summary at the first of those; a
+// summary's fix collects only their edits. hides() is asked once per such finding, on the
+// fold's thread, and may note what it hid (a suppression that hides only counted findings is
+// still used).
+class FindingFilter {
+ public:
+  // Whether anything in file `path` (its text `text`) can be hidden: asked before the others, so
+  // that a file without suppressions costs nothing more. Must be cheap.
+  virtual bool may_hide(std::string_view path, std::string_view text) = 0;
+  // Whether the finding of `rule` at `range` of that file is hidden.
+  virtual bool hides(std::string_view path, std::string_view text, RuleId rule, Range range) = 0;
+
+ protected:
+  ~FindingFilter() = default;
+};
+
 struct Options {
   // Files analysed before the main file, in order: names they define count as defined there
   // (a face file that relies on a vertex library loaded first). Their own findings are kept in
@@ -392,6 +410,9 @@ struct Options {
   // 1.6 GB when all were listed) or per line (a whole file of a misspelt keyword). Past the
   // cap a finding is counted once per place, on the file's first read. 0 keeps all.
   std::uint32_t max_findings_per_rule = 1000;
+  // Hides findings past a cap (see FindingFilter); null hides none. Not owned; must outlive the
+  // analysis.
+  FindingFilter* filter = nullptr;
 };
 
 // The message of the finding put at the first one a rule's per-file cap leaves out

@@ -31,12 +31,18 @@ namespace {
 
 std::string fix_title(const Diagnostic& d) {
   switch (d.rule) {
+    // Past its cap, a fixable rule's one finding fixes every finding it counts.
     case RuleId::CommentNeedsSpace:
-      return "Insert a blank after `#`";
+      return d.fix.size() > 1
+                 ? fmt::format("Insert a blank after `#` on these {} lines", d.fix.size())
+                 : "Insert a blank after `#`";
     case RuleId::CrLineEnd:
       return "Use LF line ends";
     case RuleId::CrlfContinuation:
-      return "Remove the CR after the continuation backslash";
+      return d.unlisted > 0
+                 ? fmt::format("Remove the CR after the continuation backslashes of these {} lines",
+                               d.unlisted + 1)
+                 : "Remove the CR after the continuation backslash";
     case RuleId::TrailingWhitespace:  // past the cap, one finding fixes every line it counts
       return d.fix.size() > 1
                  ? fmt::format("Remove the trailing blanks of these {} lines", d.fix.size())

@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "grammar/model/model.hpp"
@@ -79,9 +80,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   require(a.stats.surface_instances == b.stats.surface_instances);
   // The faces' numeric checks on their own thread find exactly what the fold finds inline, caps
   // and summaries included (a small cap, so that inputs reach it).
-  for (std::uint32_t cap : {1000u, 2u}) {
+  // With a filter that hides findings past the cap (as suppressions do) too.
+  struct OddLines final : model::FindingFilter {
+    bool may_hide(std::string_view, std::string_view) override { return true; }
+    bool hides(std::string_view, std::string_view, RuleId, Range r) override {
+      return r.start.line % 2 == 1;
+    }
+  } odd_lines;
+  for (const auto& [cap, filter] : {std::pair<std::uint32_t, model::FindingFilter*>{1000u, nullptr},
+                                    {2u, nullptr},
+                                    {2u, &odd_lines}}) {
     model::Options inline_run = with_replay, threaded = with_replay;
     inline_run.max_findings_per_rule = threaded.max_findings_per_rule = cap;
+    inline_run.filter = threaded.filter = filter;
     inline_run.face_thread_bytes = 0;
     threaded.face_thread_bytes = 1;
     require(findings(model::analyze("main.mgf", main_text, files, threaded)) ==

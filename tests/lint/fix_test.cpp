@@ -187,6 +187,33 @@ TEST(Fix, ALineSuppressedPastTheTrailingBlankCapKeepsItsBlank) {
   EXPECT_TRUE(r.after.empty());
 }
 
+TEST(Fix, ASyntaxRulesSummaryFixesEveryLineItCounts) {
+  // 1,500 `#word` lines (MGF114, a blank missing after `#`): the model lists 1,000 and the
+  // summary at the 1,001st collects the fix of each line it counts, so one --fix cleans them
+  // all, except a line whose suppression hides it (and is then used).
+  std::string text, want;
+  for (int i = 0; i < 1500; ++i) {
+    if (i == 1300) {
+      text += "# mgflint: disable-next-line comment-needs-space\n";
+      want += "# mgflint: disable-next-line comment-needs-space\n";
+    }
+    text += "#c" + std::to_string(i) + "\n";
+    want += (i == 1300 ? "#c" : "# c") + std::to_string(i) + "\n";
+  }
+  const RoundTrip r = round_trip(text);
+  EXPECT_FALSE(has_rule(r.before, "MGF601"));
+  EXPECT_EQ(r.before.size(), 1001u);
+  EXPECT_EQ(r.fixed, want);
+  EXPECT_TRUE(r.after.empty()) << r.after.size();
+  // In one round (an editor's fix-all applies one): the summary carries the 499 edits.
+  model::MemoryFileSource files;
+  const test::Linted l = test::lint(files, "/project/m.mgf", text, default_config("/project"));
+  const std::vector<Diagnostic>& ds = l.result.files[0].diagnostics;
+  ASSERT_EQ(ds.size(), 1001u);
+  EXPECT_EQ(ds.back().fix.size(), 499u);
+  EXPECT_EQ(ds.back().unlisted, 498u);
+}
+
 TEST(Fix, IncludedFilesAreNotChanged) {
   model::MemoryFileSource files;
   files.add("/project/lib.mgf", "#lib  \n");

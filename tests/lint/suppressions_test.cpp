@@ -2,7 +2,10 @@
 // directives that hide nothing or are malformed.
 #include "lint/suppressions.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "tests/lint/lint_fixture.hpp"
 
@@ -126,6 +129,95 @@ TEST(Suppressions, MalformedDirectiveMessages) {
             "disable-file");
   EXPECT_EQ(s.problems[1].message, "unknown rule 'MGF1O1'; did you mean 'MGF101'?");
   EXPECT_EQ(s.problems[2].message, "`enable MGF102` has no matching `disable MGF102` before it");
+}
+
+// The diagnostics of the input, MGF601 among them, and the line (1-based) where `needle` is.
+struct CapCase {
+  std::vector<Diagnostic> diagnostics;
+  std::uint32_t line_of(const std::string& text, const std::string& needle) const {
+    return static_cast<std::uint32_t>(
+        std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find(needle)),
+                   '\n') +
+        1);
+  }
+};
+CapCase lint_capped(const std::string& text) {
+  model::MemoryFileSource files;
+  test::Linted l = test::lint(files, "/project/main.mgf", text, default_config("/project"));
+  return {l.result.files[0].diagnostics};
+}
+std::size_t count_rule(const std::vector<Diagnostic>& ds, RuleId r) {
+  return static_cast<std::size_t>(
+      std::count_if(ds.begin(), ds.end(), [&](const Diagnostic& d) { return d.rule == r; }));
+}
+
+TEST(Suppressions, PastACapTheyHideWhatIsOnlyCounted) {
+  // 1,500 unknown keywords: 1,000 are listed, the rest counted in one summary. A suppression of
+  // one line past the cap, and a disabled region over the line where the summary would stand:
+  // what they hide is not counted, the summary stands at the first line after the region, and
+  // neither suppression is reported as unused.
+  std::string text;
+  for (int i = 0; i < 1500; ++i) {
+    if (i == 1000) text += "# mgflint: disable unknown-entity\n";
+    if (i == 1010) text += "# mgflint: enable unknown-entity\n";
+    if (i == 1200) text += "# mgflint: disable-next-line MGF101\n";
+    text += "vv a" + std::to_string(i) + "\n";
+  }
+  const CapCase c = lint_capped(text);
+  EXPECT_EQ(count_rule(c.diagnostics, RuleId::UnusedSuppression), 0u);
+  ASSERT_EQ(c.diagnostics.size(), 1001u);
+  const Diagnostic& summary = c.diagnostics.back();
+  EXPECT_EQ(summary.range.start.line + 1, c.line_of(text, "vv a1010\n"));
+  EXPECT_EQ(summary.message,
+            "489 more MGF101 findings in this file are not listed, from here on (the first 1,000 "
+            "are)");
+  EXPECT_EQ(summary.unlisted, 488u);
+}
+
+TEST(Suppressions, PastTheNameCapsTheyHideWhatIsOnlyCounted) {
+  // 1,200 spheres on undefined vertices and 1,200 unused ones: of each rule 1,000 are listed and
+  // the rest counted; a name suppressed past the cap is not counted, and its suppression is used.
+  std::string text = "v g0 =\n\tp 0 0 0\n";
+  for (int i = 0; i < 1200; ++i) {
+    if (i == 1100) text += "# mgflint: disable-next-line unused-definition\n";
+    text += fmt::format("v u{} =\n\tp {} 0 0\n", i, i);
+  }
+  for (int i = 0; i < 1200; ++i) {
+    if (i == 1100) text += "# mgflint: disable-next-line undefined-vertex\n";
+    text += fmt::format("sph w{} 1\n", i);
+  }
+  text += "sph g0 1\n";
+  const CapCase c = lint_capped(text);
+  EXPECT_EQ(count_rule(c.diagnostics, RuleId::UnusedSuppression), 0u);
+  for (const RuleId r : {RuleId::UnusedDefinition, RuleId::UndefinedVertex}) {
+    SCOPED_TRACE(rule_info(r).code);
+    const auto summary =
+        std::find_if(c.diagnostics.begin(), c.diagnostics.end(), [&](const Diagnostic& d) {
+          return d.rule == r && d.message.find(" more ") != std::string::npos;
+        });
+    ASSERT_NE(summary, c.diagnostics.end());
+    EXPECT_TRUE(summary->message.starts_with("199 more")) << summary->message;
+    EXPECT_EQ(summary->unlisted, 198u);
+    EXPECT_EQ(count_rule(c.diagnostics, r), 1001u);
+  }
+}
+
+TEST(Suppressions, TheTrailingBlankSummaryMovesOffASuppressedLine) {
+  // 1,200 lines end in a blank; the line where the summary would stand is suppressed, so it
+  // stands at the next, counts one line fewer, and its fix leaves the suppressed line alone.
+  std::string text;
+  for (int i = 0; i < 1200; ++i) {
+    if (i == 1000) text += "# mgflint: disable-next-line trailing-whitespace\n";
+    text += "# c" + std::to_string(i) + " \n";
+  }
+  const CapCase c = lint_capped(text);
+  EXPECT_EQ(count_rule(c.diagnostics, RuleId::UnusedSuppression), 0u);
+  ASSERT_EQ(c.diagnostics.size(), 1001u);
+  const Diagnostic& summary = c.diagnostics.back();
+  EXPECT_EQ(summary.range.start.line + 1, c.line_of(text, "# c1001 \n"));
+  EXPECT_EQ(summary.unlisted, 198u);
+  EXPECT_EQ(summary.fix.size(), 199u);
+  EXPECT_TRUE(summary.message.starts_with("199 more")) << summary.message;
 }
 
 TEST(Suppressions, TextWithoutTheWordIsNotScanned) {

@@ -36,7 +36,7 @@ Quad quad(double lift) {
 
 TEST(FaceCheckThread, NumbersFindingsByFaceAndKeepsTheFirstOfEachRule) {
   const Quad bent = quad(0.5), flat = quad(0);
-  FaceCheckThread thread({bent.text, flat.text}, 0, 2, false);
+  FaceCheckThread thread({bent.text, flat.text}, 0, 2, false, false);
   std::vector<PointRef> flat_points = flat.points;
   for (PointRef& p : flat_points) p.point.file = 1;
   const std::uint32_t one[] = {4};
@@ -67,7 +67,7 @@ TEST(FaceCheckThread, NumbersFindingsByFaceAndKeepsTheFirstOfEachRule) {
 
 TEST(FaceCheckThread, WithoutACapEveryFindingIsKeptInFull) {
   const Quad bent = quad(0.5);
-  FaceCheckThread thread({bent.text}, 0, 0, true);
+  FaceCheckThread thread({bent.text}, 0, 0, false, true);
   const std::uint32_t one[] = {4};
   for (int i = 0; i < 5; ++i)
     thread.add(bent.face_begin, bent.face_line, false, false, nullptr, one, bent.points);
@@ -81,7 +81,7 @@ TEST(FaceCheckThread, CanBeDroppedWithFacesQueued) {
   const Quad bent = quad(0.5);
   const std::uint32_t one[] = {4};
   for (int round = 0; round < 3; ++round) {
-    FaceCheckThread thread({bent.text}, 0, 1000, false);
+    FaceCheckThread thread({bent.text}, 0, 1000, false, false);
     // Far more than the batches in flight: the fold waits for the thread now and then.
     for (int i = 0; i < 20000 * (round + 1); ++i)
       thread.add(bent.face_begin, bent.face_line, false, false, nullptr, one, bent.points);

@@ -78,8 +78,7 @@ TEST(Include, Cycles) {
 
 TEST(Include, DepthIsBounded) {
   Scene s("i f1.mgf\n");
-  for (int i = 1; i <= 80; ++i)
-    s.add(fmt::format("f{}.mgf", i), fmt::format("i f{}.mgf\n", i + 1));
+  for (int i = 1; i <= 80; ++i) s.add(fmt::format("f{}.mgf", i), fmt::format("i f{}.mgf\n", i + 1));
   const Model m = s.analyze();
   bool too_deep = false;
   for (const auto& list : m.diagnostics)

@@ -546,9 +546,18 @@ TEST(FaceThread, FindsExactlyWhatAnInlineRunFinds) {
   const std::string open_end = halves + "xf -s 1e-200\nxf -s 1e-200\nf a b c\n";
   const std::vector<std::string> scenes = {
       kHard, near_threshold_faces(), main_text, before + main_text, halves, open_end};
+  // Findings past a cap that a filter hides (as the linter's suppressions do) are left out of
+  // the count, and the summary moves past them: the thread keeps those it counts for the merge.
+  struct EvenLines final : FindingFilter {
+    bool may_hide(std::string_view, std::string_view) override { return true; }
+    bool hides(std::string_view, std::string_view, RuleId, Range r) override {
+      return r.start.line % 2 == 0;
+    }
+  } filter;
   for (const std::string& text : scenes)
     for (std::uint32_t cap : {0u, 1u, 3u, 1000u})
-      for (bool eager : {false, true}) {
+      for (int mode = 0; mode < 3; ++mode) {
+        const bool eager = mode == 1;
         Scene scene(text);
         scene.add("part.mgf", part);
         scene.add("lib.mgf", lib);
@@ -556,6 +565,7 @@ TEST(FaceThread, FindsExactlyWhatAnInlineRunFinds) {
         o.preload = {"lib.mgf"};
         o.max_findings_per_rule = cap;
         o.eager_numerics = eager;
+        if (mode == 2) o.filter = &filter;
         o.face_thread_bytes = 0;
         (void)scene.analyze(o);  // once before counting: some tables are built on first use
         WorkScope inline_scope;
@@ -565,7 +575,7 @@ TEST(FaceThread, FindsExactlyWhatAnInlineRunFinds) {
         WorkScope thread_scope;
         const Model b = scene.analyze(o);
         const WorkCounters thread_work = thread_scope.delta();
-        const std::string what = fmt::format("scene {} cap {} eager {}", text.size(), cap, eager);
+        const std::string what = fmt::format("scene {} cap {} mode {}", text.size(), cap, mode);
         EXPECT_EQ(full(b), full(a)) << what;
         EXPECT_EQ(check_work(thread_work), check_work(inline_work)) << what;
         EXPECT_GT(b.stats.numbers_parsed, 0u) << what;
@@ -581,6 +591,15 @@ TEST(FaceThread, FindsExactlyWhatAnInlineRunFinds) {
           EXPECT_EQ(b.stats.faces_threaded, 0u) << what;
         }
       }
+  // The filter hides something there: counts past the cap differ from the unfiltered run's.
+  {
+    Scene scene(near_threshold_faces());
+    Options o;
+    o.max_findings_per_rule = 1;
+    const std::vector<std::string> unfiltered = full(scene.analyze(o));
+    o.filter = &filter;
+    EXPECT_NE(full(scene.analyze(o)), unfiltered);
+  }
   // The capped run of the big scene really has left-out findings summed up.
   Scene scene(main_text);
   scene.add("part.mgf", part);

@@ -143,6 +143,19 @@ TEST_F(CodeActions, PastTheTrailingBlankCapOneFixCleansEveryLineItCounts) {
   EXPECT_EQ(text_.substr(text_.size() - 25), "# c \n# c\n# c\n# c\n# c\n# c\n");
 }
 
+TEST_F(CodeActions, PastACapOfASyntaxRuleOneFixCleansEveryLineItCounts) {
+  std::string text;
+  for (int i = 0; i < 1004; ++i) text += "#c\n";
+  open(text);
+  const Json a = actions(1000, 0, 1);  // the 1,001st line: the summary
+  const Json* fix = titled(a, "Insert a blank after `#` on these 4 lines");
+  ASSERT_NE(fix, nullptr) << a.dump().substr(0, 2000);
+  EXPECT_EQ((*fix)["edit"]["changes"][kUri].size(), 4u);
+  const std::vector<std::string> after = apply_and_reanalyse(*fix);
+  EXPECT_EQ(std::count(after.begin(), after.end(), "MGF114"), 1000) << "the first 1,000 remain";
+  EXPECT_EQ(text_.substr(text_.size() - 19), "#c\n# c\n# c\n# c\n# c\n");
+}
+
 TEST_F(CodeActions, SuppressingForALineKeepsItsIndentation) {
   open("v a =\n\tp 0 0 0\no box\n\tf a b q\no\n");
   const Json a = actions(3, 7, 7);
