@@ -34,7 +34,10 @@ void recount_include_errors(std::vector<FileFindings>& files) {
   for (std::size_t k = files.size(); k-- > 0;) {
     FileFindings& f = files[k];
     std::erase_if(f.diagnostics, [&](Diagnostic& d) {
-      if (d.rule != RuleId::IncludeHasErrors || d.related.empty()) return false;
+      // (A summary past the rule's cap counts include lines, not errors: it stays as it is.)
+      if (d.rule != RuleId::IncludeHasErrors || d.related.empty() ||
+          d.related.front().message == "included from here")
+        return false;
       const auto target = std::find_if(files.begin(), files.end(), [&](const FileFindings& g) {
         return !g.is_input && g.path == d.related.front().file;
       });

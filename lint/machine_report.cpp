@@ -129,7 +129,8 @@ std::vector<RuleCount> rule_statistics(const std::vector<ReportedFile>& files) {
       RuleCount& c = by_rule[d.rule];
       c.rule = d.rule;
       c.count += 1 + d.unlisted;  // a summary counts what it stands for
-      if (!d.fix.empty()) c.fixable += d.rule == RuleId::TrailingWhitespace ? 1 + d.unlisted : 1;
+      // A summary's fix fixes every finding it counts (MGF114, MGF502, MGF603 past their caps).
+      if (!d.fix.empty()) c.fixable += 1 + d.unlisted;
     }
   std::vector<RuleCount> counts;
   for (const auto& [id, c] : by_rule) counts.push_back(c);

@@ -307,7 +307,11 @@ class Interpreter final : private FindingSink {
                      Args&&... args) {
     Overflow& o = overflow_[{f, rule}];
     if (capped(o.kept)) {
-      count_once_past_cap(f, rule, range, o);
+      count_once_past_cap(
+          f, rule, range, o,
+          read_once(f)
+              ? 0
+              : message_key(rule, range, fmt::format(format, std::forward<Args>(args)...)));
       return nullptr;
     }
     Diagnostic* d =
@@ -325,19 +329,21 @@ class Interpreter final : private FindingSink {
   void report_once_now(FileId f, RuleId rule, Range range, std::string message) {
     Overflow& o = overflow_[{f, rule}];
     if (capped(o.kept)) {
-      count_once_past_cap(f, rule, range, o);
+      count_once_past_cap(f, rule, range, o, place_key(rule, range));
       return;
     }
     if (store_message(f, rule, range, std::move(message), true)) ++o.kept;
   }
-  // A finding past the cap of its rule in `f` is counted on the file's first read only (what
-  // every read mode has in common: later reads of an include may be replayed), where each place
-  // is read once. As an error it counts on every read, as the listed ones do (an include line
-  // says whether its read found errors).
-  void count_once_past_cap(FileId f, RuleId rule, Range range, auto& o) {  // o: an Overflow
+  // A finding past the cap of its rule in `f` is counted once, as a listed one is stored once:
+  // `key` is what store_message() would key it by. The main file is read once, so its findings
+  // need no key (a flood of them costs no memory). As an error a finding counts on every read,
+  // as the listed ones do (an include line says whether its read found errors).
+  void count_once_past_cap(FileId f, RuleId rule, Range range, auto& o,
+                           std::uint64_t key) {  // o: an Overflow
     if (rule_info(rule).default_severity == Severity::Error) ++error_events_[f];
-    if (visits_[f] == 1) count_past_cap(f, rule, range, o);
+    if (read_once(f) || seen_[f].insert(key).second) count_past_cap(f, rule, range, o);
   }
+  bool read_once(FileId f) const { return reading_main_ && f == m_.main_file; }
   // Counts a finding of `rule` past its cap in file `f`, unless Options::filter hides it: the
   // first one counted becomes the summary (its message is written at the end), and the
   // summary's count follows as they come, so that Model::error_count() is right at any time (an
@@ -406,8 +412,7 @@ class Interpreter final : private FindingSink {
                             bool per_place) {
     if (rule_info(rule).default_severity == Severity::Error) ++error_events_[f];
     const std::uint64_t key =
-        per_place ? place_key(rule, range)
-                  : place_key(rule, range) ^ 0xfull ^ (hash_name(message) & 0xfffffffffff00000ull);
+        per_place ? place_key(rule, range) : message_key(rule, range, message);
     if (!seen_[f].insert(key).second) return nullptr;
     auto& list = m_.diagnostics[f];
     list.push_back(make_diagnostic(rule, range, std::move(message)));
@@ -418,6 +423,9 @@ class Interpreter final : private FindingSink {
   static std::uint64_t place_key(RuleId rule, Range range) {
     return (std::uint64_t{range.start.offset} << 20) ^ (static_cast<std::uint64_t>(rule) << 4) ^
            0xfull;
+  }
+  static std::uint64_t message_key(RuleId rule, Range range, std::string_view message) {
+    return place_key(rule, range) ^ 0xfull ^ (hash_name(message) & 0xfffffffffff00000ull);
   }
 
   // ---- files
@@ -2328,8 +2336,9 @@ class Interpreter final : private FindingSink {
       if (Diagnostic* d = report(f, RuleId::IncludeHasErrors, path_token.range(),
                                  "included file {} has {} error{}",
                                  mgf::quoted(word(f, path_token)), errors, errors == 1 ? "" : "s");
-          d && first)
-        d->related.push_back({m_.files[target].path, first->range, first->message});
+          d && first)  // first, before the include chain of this file (the linter reads it)
+        d->related.insert(d->related.begin(),
+                          {m_.files[target].path, first->range, first->message});
     }
   }
 

@@ -408,7 +408,8 @@ struct Options {
   // so: a converter's mesh can have a finding per face (warped quads), per vertex (a face file
   // read without its vertex library: 856,560 undefined names in the 100 MB mesh, 13 s and
   // 1.6 GB when all were listed) or per line (a whole file of a misspelt keyword). Past the
-  // cap a finding is counted once per place, on the file's first read. 0 keeps all.
+  // cap a finding is counted once, however often its file is read, as a listed one is stored
+  // once. 0 keeps all.
   std::uint32_t max_findings_per_rule = 1000;
   // Hides findings past a cap (see FindingFilter); null hides none. Not owned; must outlive the
   // analysis.

@@ -99,9 +99,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             findings(model::analyze("main.mgf", main_text, files, inline_run)));
   }
   // Every rule past a cap of one: of each file and rule, one finding as listed without the cap,
-  // then one summary at another that counts some of the rest. Undefined and unused names are
-  // found in reading order, once each: for them the listed one is the first and the summary
-  // counts all the rest. Include errors count what the summaries stand for.
+  // then one summary at another that counts all the rest. Undefined and unused names are found
+  // in reading order, once each: for them the listed one is the first. Include errors count what
+  // the summaries stand for.
   model::Options one = with_replay;
   one.max_findings_per_rule = 1;
   const model::Model u = model::analyze("main.mgf", main_text, files, one);
@@ -128,7 +128,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 capped[0]->range == all[0]->range);
         continue;
       }
-      require(capped.size() == 2 || (!names_rule(rule) && capped.size() == 1));
+      require(capped.size() == 2);
       const std::string summary_start = fmt::format(" more {} finding", rule_info(rule).code);
       std::size_t summaries = 0;
       for (const Diagnostic* c : capped) {
@@ -136,8 +136,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const std::size_t digits = m.find_first_not_of("0123456789,");
         if (digits != 0 && m.substr(digits).starts_with(summary_start)) {
           ++summaries;
-          require(c->unlisted + 2 <= all.size());
-          if (names_rule(rule)) require(c->unlisted + 2 == all.size());
+          require(c->unlisted + 2 == all.size());
           require(m.starts_with(model::cap_summary_message(rule, c->unlisted + 1, 1)));
           require(std::any_of(all.begin(), all.end(),
                               [&](const Diagnostic* x) { return x->range == c->range; }));

@@ -125,6 +125,14 @@ TEST(Statistics, CountsPerRuleMostFrequentFirst) {
   EXPECT_EQ(statistics_table(counts),
             "      2  MGF102  wrong-argument-count           error\n"
             "      1  MGF101  unknown-entity                 warning  1 fixable\n");
+  // A summary past a cap stands for more findings, and its fix fixes them all.
+  s.files[0].diagnostics[0].unlisted = 4;
+  const auto summed = rule_statistics(s.files);
+  ASSERT_EQ(summed.size(), 2u);
+  EXPECT_EQ(summed[0].rule, RuleId::UnknownEntity);
+  EXPECT_EQ(summed[0].count, 5u);
+  EXPECT_EQ(summed[0].fixable, 5u);
+  EXPECT_EQ(summed[1].count, 2u);
 }
 
 }  // namespace

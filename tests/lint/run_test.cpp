@@ -45,6 +45,23 @@ TEST(Engine, IncludedFilesGetTheirOwnOverridesAndSuppressions) {
                                       "/project/lib/a.mgf|MGF102@4:1"}));
 }
 
+TEST(Engine, NestedIncludesCountTheErrorsTheirFilesReport) {
+  // main -> a -> b: b has two errors, one suppressed. a's include line counts the one b reports
+  // (its finding names b's first error before a's own include chain).
+  model::MemoryFileSource files;
+  files.add("/project/b.mgf", "# mgflint: disable-next-line MGF102\nsph\nsph\n");
+  files.add("/project/a.mgf", "i b.mgf\n");
+  const auto l = test::lint(files, "/project/m.mgf", "i a.mgf\n", default_config("/project"));
+  ASSERT_EQ(l.findings, (Findings{"MGF308@1:3", "/project/a.mgf|MGF308@1:3",
+                                  "/project/b.mgf|MGF102@3:1"}));
+  const Diagnostic& in_a = l.result.files[1].diagnostics[0];
+  EXPECT_EQ(in_a.message, "included file `b.mgf` has 1 error");
+  ASSERT_EQ(in_a.related.size(), 2u);
+  EXPECT_EQ(in_a.related[0].range.start.line, 2u) << "b's first error it reports";
+  EXPECT_EQ(in_a.related[1].message, "included from here");
+  EXPECT_EQ(l.result.files[0].diagnostics[0].message, "included file `a.mgf` has 1 error");
+}
+
 TEST(Engine, IncludeSearchPath) {
   model::MemoryFileSource files;
   files.add("/project/shared/tile.mgf", "v a =\nv b =\n\tp 0 0 0\nsph b 1\n");

@@ -236,6 +236,26 @@ TEST(Caps, EveryRuleListsItsFirstFindingsPerFileAndCountsTheRest) {
   EXPECT_EQ(scene.findings().size(), 4u + 2 + 3 + 5 + 3 + 3);
 }
 
+TEST(Caps, AFindingOnlyALaterReadOfAnIncludeMakesIsCounted) {
+  // part.mgf's ring and torus use `a`, which has a normal on the first read and none on the
+  // second: both findings come from the second read only. Under a cap of one, one is listed and
+  // the summary counts the other; the second include line counts both errors.
+  Scene scene("v a =\n\tp 0 0 0\n\tn 0 0 1\ni part.mgf\nv a =\n\tp 0 0 0\ni part.mgf\nsph a 1\n");
+  scene.add("part.mgf", "ring a .1 .2\ntorus a .1 .2\n");
+  for (const bool memoize : {true, false}) {
+    SCOPED_TRACE(memoize);
+    Options o;
+    o.memoize_includes = memoize;
+    o.max_findings_per_rule = 1;
+    const Model m = scene.analyze(o);
+    EXPECT_EQ(test::findings_of(m),
+              (Findings{"MGF308@7:3", "part.mgf|MGF301@1:6", "part.mgf|MGF301@2:7"}));
+    EXPECT_EQ(m.diagnostics[1][1].message,
+              "1 more MGF301 finding in this file is not listed, from here on (the first 1 is)");
+    EXPECT_EQ(m.diagnostics[0][0].message, "included file `part.mgf` has 2 errors");
+  }
+}
+
 TEST(Names, RedefinedBeforeUse) {
   const std::string text =
       "v a =\n\tp 0 0 0\nv a =\n\tp 1 0 0\nv b =\n\tp 1 1 0\nv c =\n\tp 0 1 0\nf a b c\n";
