@@ -53,6 +53,10 @@ std::string catalog_markdown() {
       "Every finding has a stable code (`MGF` and three digits; the hundreds give the family: "
       "1 syntax, 2 references, 3 semantics, 4 physics, 5 portability, 6 style), a kebab-case "
       "name, and a default severity.\n\n"
+      "Every rule lists at most 1,000 findings per file, the first in reading order; one more "
+      "finding, at the first left out, counts the rest (and for a fixable rule, its fix fixes "
+      "them all). Counts of findings include the ones such a finding stands for, and inline "
+      "suppressions apply to them too.\n\n"
       "| code | name | default | summary |\n|---|---|---|---|\n";
   for (const RuleInfo& r : rule_catalog())
     fmt::format_to(std::back_inserter(out), "| [{}](#{}) | `{}` | {} | {} |\n", r.code,
