@@ -36,7 +36,7 @@ void recount_include_errors(std::vector<FileFindings>& files) {
     std::erase_if(f.diagnostics, [&](Diagnostic& d) {
       // (A summary past the rule's cap counts include lines, not errors: it stays as it is.)
       if (d.rule != RuleId::IncludeHasErrors || d.related.empty() ||
-          d.related.front().message == "included from here")
+          d.related.front().message == model::kIncludedFromHere)
         return false;
       const auto target = std::find_if(files.begin(), files.end(), [&](const FileFindings& g) {
         return !g.is_input && g.path == d.related.front().file;

@@ -293,7 +293,8 @@ class Interpreter final : private FindingSink {
   void add_chain(Diagnostic& d) const {
     for (std::size_t i = frames_.size(); i-- > 1;) {
       const IncludeRecord& inc = m_.includes[frames_[i].include];
-      d.related.push_back({m_.files[inc.from].path, inc.at.range(), "included from here"});
+      d.related.push_back(
+          {m_.files[inc.from].path, inc.at.range(), std::string(kIncludedFromHere)});
     }
   }
 
@@ -305,17 +306,16 @@ class Interpreter final : private FindingSink {
   template <typename... Args>
   Diagnostic* report(FileId f, RuleId rule, Range range, fmt::format_string<Args...> format,
                      Args&&... args) {
+    const auto message = [&] {
+      return fmt::vformat(fmt::string_view(format), fmt::make_format_args(args...));
+    };
     Overflow& o = overflow_[{f, rule}];
     if (capped(o.kept)) {
-      count_once_past_cap(
-          f, rule, range, o,
-          read_once(f)
-              ? 0
-              : message_key(rule, range, fmt::format(format, std::forward<Args>(args)...)));
+      count_once_past_cap(f, rule, range, o,
+                          read_once(f) ? 0 : message_key(rule, range, message()));
       return nullptr;
     }
-    Diagnostic* d =
-        store_message(f, rule, range, fmt::format(format, std::forward<Args>(args)...), false);
+    Diagnostic* d = store_message(f, rule, range, message(), false);
     if (d) ++o.kept;
     return d;
   }
@@ -2538,37 +2538,27 @@ void Interpreter::finish() {
     if (m_.symbols[v.symbol].latest != index || !m_.files[v.defined.file].has_geometry) continue;
     unused[v.defined.file].emplace_back(v.defined.offset, index);
   }
-  const std::uint32_t cap = options_.max_findings_per_rule;
   for (FileId f = 0; f < unused.size(); ++f) {
     auto& list = unused[f];
+    if (list.empty()) continue;
     std::stable_sort(list.begin(), list.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     list.erase(std::unique(list.begin(), list.end(),
                            [](const auto& a, const auto& b) { return a.first == b.first; }),
                list.end());
-    const std::size_t listed = cap == 0 ? list.size() : std::min<std::size_t>(list.size(), cap);
-    for (std::size_t i = 0; i < listed; ++i) {
-      const Version& v = m_.versions[list[i].second];
+    // Through the same cap as every rule (its summary is written with the others' below).
+    Overflow& o = overflow_[{f, RuleId::UnusedDefinition}];
+    for (const auto& entry : list) {
+      const Version& v = m_.versions[entry.second];
+      if (capped(o.kept)) {
+        count_past_cap(f, RuleId::UnusedDefinition, v.defined.range(), o);
+        continue;
+      }
       m_.diagnostics[f].push_back(
           make_diagnostic(RuleId::UnusedDefinition, v.defined.range(),
                           fmt::format("{} {} is defined but never used", kind_noun(v.kind),
                                       mgf::quoted(m_.symbols[v.symbol].name))));
-    }
-    // The rest are counted, those Options::filter hides excepted; the summary stands at the
-    // first counted.
-    std::size_t summary = kNone, more = 0;
-    for (std::size_t i = listed; i < list.size(); ++i) {
-      const Range at = m_.versions[list[i].second].defined.range();
-      if (hidden(f, RuleId::UnusedDefinition, at)) continue;
-      if (more++ == 0) {
-        m_.diagnostics[f].push_back(make_diagnostic(RuleId::UnusedDefinition, at, std::string()));
-        summary = m_.diagnostics[f].size() - 1;
-      }
-    }
-    if (more > 0) {
-      Diagnostic& d = m_.diagnostics[f][summary];
-      d.message = cap_summary_message(RuleId::UnusedDefinition, more, cap);
-      d.unlisted = more - 1;
+      ++o.kept;
     }
   }
   // An undefined name that is defined later: say so.

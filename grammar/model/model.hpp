@@ -336,6 +336,10 @@ struct Model {
 std::optional<std::array<double, 3>> read_three_numbers(std::string_view text,
                                                         std::uint32_t offset);
 
+// The message of the related locations that give a finding in an included file its include
+// chain (one per include, innermost first).
+inline constexpr std::string_view kIncludedFromHere = "included from here";
+
 // What hides findings (the linter's inline suppressions), for those past a rule's cap: the model
 // lists the first findings of a rule whether hidden or not (the linter hides listed ones
 // itself), but counts only what is not hidden, and puts the summary at the first of those; a

@@ -131,20 +131,19 @@ TEST(Suppressions, MalformedDirectiveMessages) {
   EXPECT_EQ(s.problems[2].message, "`enable MGF102` has no matching `disable MGF102` before it");
 }
 
-// The diagnostics of the input, MGF601 among them, and the line (1-based) where `needle` is.
-struct CapCase {
-  std::vector<Diagnostic> diagnostics;
-  std::uint32_t line_of(const std::string& text, const std::string& needle) const {
-    return static_cast<std::uint32_t>(
-        std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find(needle)),
-                   '\n') +
-        1);
-  }
-};
-CapCase lint_capped(const std::string& text) {
+// The diagnostics of the input, MGF601 among them.
+std::vector<Diagnostic> lint_capped(const std::string& text) {
   model::MemoryFileSource files;
-  test::Linted l = test::lint(files, "/project/main.mgf", text, default_config("/project"));
-  return {l.result.files[0].diagnostics};
+  return test::lint(files, "/project/main.mgf", text, default_config("/project"))
+      .result.files[0]
+      .diagnostics;
+}
+// The line (1-based) of `text` where `needle` is.
+std::uint32_t line_of(const std::string& text, const std::string& needle) {
+  return static_cast<std::uint32_t>(
+      std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find(needle)),
+                 '\n') +
+      1);
 }
 std::size_t count_rule(const std::vector<Diagnostic>& ds, RuleId r) {
   return static_cast<std::size_t>(
@@ -163,11 +162,11 @@ TEST(Suppressions, PastACapTheyHideWhatIsOnlyCounted) {
     if (i == 1200) text += "# mgflint: disable-next-line MGF101\n";
     text += "vv a" + std::to_string(i) + "\n";
   }
-  const CapCase c = lint_capped(text);
-  EXPECT_EQ(count_rule(c.diagnostics, RuleId::UnusedSuppression), 0u);
-  ASSERT_EQ(c.diagnostics.size(), 1001u);
-  const Diagnostic& summary = c.diagnostics.back();
-  EXPECT_EQ(summary.range.start.line + 1, c.line_of(text, "vv a1010\n"));
+  const std::vector<Diagnostic> ds = lint_capped(text);
+  EXPECT_EQ(count_rule(ds, RuleId::UnusedSuppression), 0u);
+  ASSERT_EQ(ds.size(), 1001u);
+  const Diagnostic& summary = ds.back();
+  EXPECT_EQ(summary.range.start.line + 1, line_of(text, "vv a1010\n"));
   EXPECT_EQ(summary.message,
             "489 more MGF101 findings in this file are not listed, from here on (the first 1,000 "
             "are)");
@@ -187,18 +186,17 @@ TEST(Suppressions, PastTheNameCapsTheyHideWhatIsOnlyCounted) {
     text += fmt::format("sph w{} 1\n", i);
   }
   text += "sph g0 1\n";
-  const CapCase c = lint_capped(text);
-  EXPECT_EQ(count_rule(c.diagnostics, RuleId::UnusedSuppression), 0u);
+  const std::vector<Diagnostic> ds = lint_capped(text);
+  EXPECT_EQ(count_rule(ds, RuleId::UnusedSuppression), 0u);
   for (const RuleId r : {RuleId::UnusedDefinition, RuleId::UndefinedVertex}) {
     SCOPED_TRACE(rule_info(r).code);
-    const auto summary =
-        std::find_if(c.diagnostics.begin(), c.diagnostics.end(), [&](const Diagnostic& d) {
-          return d.rule == r && d.message.find(" more ") != std::string::npos;
-        });
-    ASSERT_NE(summary, c.diagnostics.end());
+    const auto summary = std::find_if(ds.begin(), ds.end(), [&](const Diagnostic& d) {
+      return d.rule == r && d.message.find(" more ") != std::string::npos;
+    });
+    ASSERT_NE(summary, ds.end());
     EXPECT_TRUE(summary->message.starts_with("199 more")) << summary->message;
     EXPECT_EQ(summary->unlisted, 198u);
-    EXPECT_EQ(count_rule(c.diagnostics, r), 1001u);
+    EXPECT_EQ(count_rule(ds, r), 1001u);
   }
 }
 
@@ -210,11 +208,11 @@ TEST(Suppressions, TheTrailingBlankSummaryMovesOffASuppressedLine) {
     if (i == 1000) text += "# mgflint: disable-next-line trailing-whitespace\n";
     text += "# c" + std::to_string(i) + " \n";
   }
-  const CapCase c = lint_capped(text);
-  EXPECT_EQ(count_rule(c.diagnostics, RuleId::UnusedSuppression), 0u);
-  ASSERT_EQ(c.diagnostics.size(), 1001u);
-  const Diagnostic& summary = c.diagnostics.back();
-  EXPECT_EQ(summary.range.start.line + 1, c.line_of(text, "# c1001 \n"));
+  const std::vector<Diagnostic> ds = lint_capped(text);
+  EXPECT_EQ(count_rule(ds, RuleId::UnusedSuppression), 0u);
+  ASSERT_EQ(ds.size(), 1001u);
+  const Diagnostic& summary = ds.back();
+  EXPECT_EQ(summary.range.start.line + 1, line_of(text, "# c1001 \n"));
   EXPECT_EQ(summary.unlisted, 198u);
   EXPECT_EQ(summary.fix.size(), 199u);
   EXPECT_TRUE(summary.message.starts_with("199 more")) << summary.message;
