@@ -464,7 +464,7 @@ std::optional<Entity> suggest_entity(std::string_view w) {
   return std::nullopt;
 }
 
-std::optional<SyntaxLine> detail::clean_verdict(const LogicalLine& line, std::string_view text) {
+std::optional<Entity> detail::clean_verdict(const LogicalLine& line, std::string_view text) {
   const std::span<const Token> t = line.tokens;
   if (t.empty() || !plain_line(line)) return std::nullopt;
   const std::optional<Entity> e = find_entity(t[0].text(text));
@@ -511,7 +511,7 @@ std::optional<SyntaxLine> detail::clean_verdict(const LogicalLine& line, std::st
     default:
       return std::nullopt;
   }
-  return SyntaxLine{e, 0};
+  return e;
 }
 
 SyntaxLine detail::check_line_in_full(const LogicalLine& line, std::string_view text,
@@ -522,7 +522,7 @@ SyntaxLine detail::check_line_in_full(const LogicalLine& line, std::string_view 
 
 SyntaxLine check_line(const LogicalLine& line, std::string_view text, std::vector<Diagnostic>* out,
                       FindingGate* gate) {
-  if (const std::optional<SyntaxLine> v = detail::clean_verdict(line, text)) return *v;
+  if (const std::optional<Entity> e = detail::clean_verdict(line, text)) return {e, 0};
   return detail::check_line_in_full(line, text, out, gate);
 }
 

@@ -38,9 +38,11 @@ SyntaxLine check_line(const LogicalLine& line, std::string_view text, std::vecto
 
 namespace detail {
 // The verdict on a line the checker would find nothing wrong with, decided in one pass over its
-// words for the shapes that make up most of a file (positional numbers and names, `K name =`);
-// nullopt when the line needs the full check. check_line() asks this first.
-std::optional<SyntaxLine> clean_verdict(const LogicalLine& line, std::string_view text);
+// words for the shapes that make up most of a file (positional numbers and names, `K name =`):
+// the line's entity, which has no errors; nullopt when the line needs the full check.
+// check_line() asks this first. (Only the entity is returned: an optional SyntaxLine comes
+// back through memory, and that round trip cost a tenth of a mesh's analysis.)
+std::optional<Entity> clean_verdict(const LogicalLine& line, std::string_view text);
 // check_line() without that shortcut: what the shortcut is tested against.
 SyntaxLine check_line_in_full(const LogicalLine& line, std::string_view text,
                               std::vector<Diagnostic>* out, FindingGate* gate = nullptr);

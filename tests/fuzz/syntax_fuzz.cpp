@@ -55,7 +55,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (const auto clean = syntax::detail::clean_verdict(line, text)) {
       std::vector<Diagnostic> full;
       const auto in_full = syntax::detail::check_line_in_full(line, text, &full);
-      require(full.empty() && in_full.errors == 0 && in_full.entity == clean->entity);
+      require(full.empty() && in_full.errors == 0 && in_full.entity == *clean);
     }
   }
   require(expected_begin == size);

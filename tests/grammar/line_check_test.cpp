@@ -299,12 +299,12 @@ TEST(LineCheck, CleanVerdictOnlyDecidesCleanLines) {
     LogicalLine l;
     while (s.next(l)) {
       ++lines;
-      const std::optional<SyntaxLine> clean = detail::clean_verdict(l, text);
+      const std::optional<Entity> clean = detail::clean_verdict(l, text);
       if (!clean) continue;
       ++decided;
       std::vector<Diagnostic> out;
       const SyntaxLine full = detail::check_line_in_full(l, text, &out);
-      ASSERT_TRUE(out.empty() && full.errors == 0 && full.entity == clean->entity)
+      ASSERT_TRUE(out.empty() && full.errors == 0 && full.entity == *clean)
           << where << ": `" << text.substr(l.begin, l.end - l.begin) << "`";
     }
   };
