@@ -147,12 +147,13 @@ constexpr std::array kCatalog = {
         "Vertex name is used but not defined before this line",
         "Geometry refers to vertices by name, and a name is usable only after its `v name =` line, "
         "in reading order (includes count where they are read). Colours, materials and vertices "
-        "are separate name spaces. Each undefined name is reported once, at its first use, with "
-        "its other uses as related locations. A file meant to be read after a vertex library is "
-        "analysed with `--preload LIBRARY` (or the same setting in the configuration). A file "
-        "lists at most 1,000 undefined names, the first in reading order; one more finding, at "
-        "the first left out, counts the rest and says what such a file usually lacks (read "
-        "without its library, a face file would otherwise get an error per vertex).",
+        "are separate name spaces. Every use of an undefined name is reported, each where it is, "
+        "so that a suppression, or a rule turned off for one file, hides only the uses it "
+        "covers. A file meant to be read after a vertex library is analysed with `--preload "
+        "LIBRARY` (or the same setting in the configuration). A file lists at most 1,000 such "
+        "uses, the first in reading order; one more finding, at the first left out, counts the "
+        "rest and says what such a file usually lacks (read without its library, a face file "
+        "would otherwise get an error per vertex use).",
         "f a b c\nv a =\n\tp 0 0 0", "v a =\n\tp 0 0 0\nf a b c",
         "MG_EUNDEF \"Undefined reference\" (fatal)"},
     RuleInfo{
@@ -161,7 +162,8 @@ constexpr std::array kCatalog = {
         "`c name`, `c x = name` and the operands of `cmix` need a colour defined earlier with "
         "`c name =`. Material libraries usually define the colours a scene uses: analyse the scene "
         "with `--preload` of the library if it is loaded first by the renderer. As for vertices, a "
-        "file lists at most 1,000 undefined colours and counts the rest in one more finding.",
+        "file lists at most 1,000 uses of undefined colours and counts the rest in one more "
+        "finding.",
         "c Asphalt\n\trd .2", "c Asphalt =\n\tcxy .35 .35\nm road =\n\tc Asphalt\n\trd .2",
         "MG_EUNDEF \"Undefined reference\" (fatal)"},
     RuleInfo{
@@ -169,8 +171,8 @@ constexpr std::array kCatalog = {
         "Material name is selected or copied but not defined before this line",
         "`m name` and `m x = name` need a material defined earlier with `m name =`. A colour of "
         "the same name does not help: colours and materials are separate name spaces, and the "
-        "message says so when that is the likely mistake. As for vertices, a file lists at most "
-        "1,000 undefined materials and counts the rest in one more finding.",
+        "message says so when that is the likely mistake. As for vertices, each use is reported, "
+        "and a file lists at most 1,000 of them and counts the rest in one more finding.",
         "c gold =\n\tcxy .45 .4\nm gold", "c gold =\n\tcxy .45 .4\nm gold =\n\tc gold\n\trs .8 .1",
         "MG_EUNDEF \"Undefined reference\" (fatal)"},
     RuleInfo{

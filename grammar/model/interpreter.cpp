@@ -62,7 +62,6 @@ constexpr std::uint64_t kManyInstances = 1'000'000;      // beyond this the refe
 constexpr std::size_t kReferenceMaxArrayDims = 8;        // XF_MAXDIM
 constexpr std::int64_t kReferenceMaxArrayCount = 32767;  // the count is a 16-bit short
 constexpr std::size_t kReferencePathBuffer = 96;         // MG_FCTXT.fname
-constexpr std::size_t kMaxRelatedUses = 16;              // other uses listed for an undefined name
 constexpr std::size_t kSuggestionScanLimit = 50'000;     // names scanned for "did you mean"
 
 std::string format_count(std::uint64_t n) {
@@ -993,55 +992,46 @@ class Interpreter final : private FindingSink {
     if (version != kNone) ++m_.versions[version].uses;
   }
 
-  // A use of a name that has no version: report it once (later uses become related locations of
-  // that report) and create an unknown version, so nothing cascades from it.
+  // A use of a name that has no version. Every use is an error of its own (so a suppression, a
+  // rule turned off in one file, or a preloaded file whose findings are not shown hides that use
+  // only), and its place binds an unknown version made at the first, so that nothing cascades
+  // from it. Uses of an unknown version that stands for a failed definition, or for a name a
+  // failed include probably defined, are not reported.
   std::uint32_t undefined(FileId f, const Token& t, NameKind k, Role role) {
+    (void)role;
     const std::string_view name = word(f, t);
-    const std::uint32_t existing = resolve(k, name);
-    if (existing != kNone) {  // already reported (or suppressed): just note the use
-      if (existing < unlisted_.size() && unlisted_[existing]) {
-        ++error_events_[f];  // an error here too, only counted (past the cap)
-        return existing;
+    std::uint32_t v = resolve(k, name);
+    if (v == kNone) {
+      v = new_version(k, name, site(f, t), new_value(k, kNone), true);
+      if (failed_include_ != kNone) {
+        suppressed_names_.push_back(std::string(name));
+        return v;
       }
-      auto it = undefined_reports_.find(existing);
-      if (it != undefined_reports_.end() && it->second.file != kNone &&
-          m_.diagnostics[it->second.file].size() > it->second.index) {
-        ++error_events_[f];  // still an error here, reported once with this use as related
-        Diagnostic& d = m_.diagnostics[it->second.file][it->second.index];
-        if (++it->second.more <= kMaxRelatedUses)
-          d.related.push_back({m_.files[f].path, t.range(), "also used here"});
-      }
-      return existing;
-    }
-    const std::uint32_t v = new_version(k, name, site(f, t), new_value(k, kNone), true);
-    if (failed_include_ != kNone) {
-      suppressed_names_.push_back(std::string(name));
-      undefined_reports_[v] = {kNone, 0, 0};
+      if (reported_undefined_.size() <= v)
+        reported_undefined_.resize(std::max<std::size_t>(v + 1, reported_undefined_.size() * 2));
+      reported_undefined_[v] = true;
+    } else if (v >= reported_undefined_.size() || !reported_undefined_[v]) {
       return v;
     }
     static constexpr RuleId kRule[] = {RuleId::UndefinedColor, RuleId::UndefinedMaterial,
                                        RuleId::UndefinedVertex};
+    const RuleId rule = kRule[index_of(k)];
     // Past the cap of its rule in this file (a face file read without its vertex library has an
-    // undefined name per vertex), the name is only counted; the summary stands at the first.
-    // Each undefined name comes here once, at its first use, however often the file is read.
-    Overflow& o = overflow_[{f, kRule[index_of(k)]}];
+    // undefined name per vertex), the use is only counted; the summary stands at the first.
+    Overflow& o = overflow_[{f, rule}];
     if (capped(o.kept)) {
-      ++error_events_[f];
-      count_past_cap(f, kRule[index_of(k)], t.range(), o);
-      if (unlisted_.size() <= v)
-        unlisted_.resize(std::max<std::size_t>(v + 1, unlisted_.size() * 2));
-      unlisted_[v] = true;
+      count_once_past_cap(f, rule, t.range(), o, read_once(f) ? 0 : place_key(rule, t.range()));
       return v;
     }
-    const std::string hint = undefined_hint(k, name);
-    Diagnostic* d = store_message(
-        f, kRule[index_of(k)], t.range(),
-        fmt::format("{} {} is not defined{}", kind_noun(k), mgf::quoted(name), hint), false);
-    if (d) {
-      undefined_reports_[v] = {f, static_cast<std::size_t>(d - m_.diagnostics[f].data()), 0};
+    // The message, with its hint, is made once per name: every use of it reads the same.
+    auto [message, fresh] = undefined_messages_.try_emplace(v);
+    if (fresh)
+      message->second = fmt::format("{} {} is not defined{}", kind_noun(k), mgf::quoted(name),
+                                    undefined_hint(k, name));
+    if (Diagnostic* d = store_message(f, rule, t.range(), message->second, true)) {
+      undefined_uses_[v].push_back({f, static_cast<std::size_t>(d - m_.diagnostics[f].data())});
       ++o.kept;
     }
-    (void)role;
     return v;
   }
 
@@ -2492,15 +2482,17 @@ class Interpreter final : private FindingSink {
   std::unordered_map<FileId, Summary> summaries_;
   std::unordered_map<std::string, FileId> file_by_key_;
 
-  struct UndefinedReport {
-    FileId file;        // kNone when suppressed after a failed include
+  // By version: the unknown versions undefined() made for names whose uses it reports (a bit
+  // each, as a face file read without its library has one per vertex).
+  std::vector<bool> reported_undefined_;
+  struct ListedUse {
+    FileId file;
     std::size_t index;  // in m_.diagnostics[file]
-    std::size_t more;   // further uses seen
   };
-  std::unordered_map<std::uint32_t, UndefinedReport> undefined_reports_;  // by unknown version
-  // By version: undefined names past the cap of their rule, only counted (a bit each, as a face
-  // file read without its library has one per vertex).
-  std::vector<bool> unlisted_;
+  // By unknown version, for the names with listed findings only (so bounded by the caps): the
+  // message of their uses, and where those findings are.
+  std::unordered_map<std::uint32_t, std::string> undefined_messages_;
+  std::unordered_map<std::uint32_t, std::vector<ListedUse>> undefined_uses_;
   std::uint32_t failed_include_ = kNone;  // first include that could not be read
   FileId failed_include_file_ = kNone;
   std::size_t failed_include_diagnostic_ = kNone;
@@ -2561,17 +2553,18 @@ void Interpreter::finish() {
       ++o.kept;
     }
   }
-  // An undefined name that is defined later: say so.
-  for (const auto& [version, rep] : undefined_reports_) {
-    if (rep.file == kNone) continue;
+  // An undefined name that is defined later: say so at each of its listed uses.
+  for (const auto& [version, uses] : undefined_uses_) {
     const Symbol& s = m_.symbols[m_.versions[version].symbol];
     for (std::uint32_t v = s.latest; v != kNone && v != version; v = m_.versions[v].previous)
       if (!m_.versions[v].unknown && m_.versions[v].previous == version) {
-        Diagnostic& d = m_.diagnostics[rep.file][rep.index];
-        d.message += "; it is defined only later, and names must be defined before they are used";
-        d.related.insert(d.related.begin(),
-                         {m_.files[m_.versions[v].defined.file].path,
-                          m_.versions[v].defined.range(), "defined here, later"});
+        for (const ListedUse& u : uses) {
+          Diagnostic& d = m_.diagnostics[u.file][u.index];
+          d.message += "; it is defined only later, and names must be defined before they are used";
+          d.related.insert(d.related.begin(),
+                           {m_.files[m_.versions[v].defined.file].path,
+                            m_.versions[v].defined.range(), "defined here, later"});
+        }
         break;
       }
   }

@@ -52,14 +52,40 @@ TEST(Engine, NestedIncludesCountTheErrorsTheirFilesReport) {
   files.add("/project/b.mgf", "# mgflint: disable-next-line MGF102\nsph\nsph\n");
   files.add("/project/a.mgf", "i b.mgf\n");
   const auto l = test::lint(files, "/project/m.mgf", "i a.mgf\n", default_config("/project"));
-  ASSERT_EQ(l.findings, (Findings{"MGF308@1:3", "/project/a.mgf|MGF308@1:3",
-                                  "/project/b.mgf|MGF102@3:1"}));
+  ASSERT_EQ(l.findings,
+            (Findings{"MGF308@1:3", "/project/a.mgf|MGF308@1:3", "/project/b.mgf|MGF102@3:1"}));
   const Diagnostic& in_a = l.result.files[1].diagnostics[0];
   EXPECT_EQ(in_a.message, "included file `b.mgf` has 1 error");
   ASSERT_EQ(in_a.related.size(), 2u);
   EXPECT_EQ(in_a.related[0].range.start.line, 2u) << "b's first error it reports";
   EXPECT_EQ(in_a.related[1].message, "included from here");
   EXPECT_EQ(l.result.files[0].diagnostics[0].message, "included file `a.mgf` has 1 error");
+}
+
+TEST(Engine, AUseOfAnUndefinedNameHiddenWhereItIsHidesNoOther) {
+  // Each use of an undefined name is a finding of its own: one in an included file whose rule is
+  // turned off there, or in a preloaded file (whose findings are not shown), leaves the main
+  // file's use of the same name reported.
+  model::MemoryFileSource files;
+  files.add("/project/legacy/old.inc", "m wood\n");
+  const Config ignore_legacy =
+      test::config_from(R"({"overrides": [{"files": ["legacy/**"], "ignore": ["MGF203"]}]})");
+  EXPECT_EQ(
+      test::lint(files, "/project/scene.mgf", "i legacy/old.inc\nm wood\n", ignore_legacy).findings,
+      (Findings{"MGF203@2:3"}));
+  files.add("/project/pre.mgf", "m foo\n");
+  const Config preload = test::config_from(R"({"preload": ["pre.mgf"]})");
+  EXPECT_EQ(test::lint(files, "/project/scene.mgf", "m foo\nm bar\n", preload).findings,
+            (Findings{"MGF203@1:3", "MGF203@2:3"}));
+  // Two includes with the same undefined name each have their error, and their include lines
+  // say so (a name reported only once made the second say "has 0 errors").
+  files.add("/project/a.inc", "m wood\n");
+  files.add("/project/b.inc", "m wood\n");
+  const auto both =
+      test::lint(files, "/project/scene.mgf", "i a.inc\ni b.inc\n", default_config("/project"));
+  ASSERT_EQ(both.findings, (Findings{"MGF308@1:3", "MGF308@2:3", "/project/a.inc|MGF203@1:3",
+                                     "/project/b.inc|MGF203@1:3"}));
+  EXPECT_EQ(both.result.files[0].diagnostics[1].message, "included file `b.inc` has 1 error");
 }
 
 TEST(Engine, IncludeSearchPath) {

@@ -28,6 +28,11 @@ TEST(Suppressions, DisableNextLineHidesTheNextLineOnly) {
             (Findings{}));
 }
 
+TEST(Suppressions, OneUseOfAnUndefinedNameHidesNoOther) {
+  EXPECT_EQ(findings("# mgflint: disable-next-line MGF203\nm wood\nm wood\n"),
+            (Findings{"MGF203@3:3"}));
+}
+
 TEST(Suppressions, NextLineMeansTheNextLogicalLineAfterOtherDirectives) {
   // Directives stack, blank lines are skipped, and a continued line is covered whole.
   EXPECT_EQ(findings("# mgflint: disable-next-line MGF101\n"

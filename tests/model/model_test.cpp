@@ -31,20 +31,25 @@ TEST(Names, DefinitionBeforeUseIsClean) {
   EXPECT_EQ(findings(kVertices + "f a b c\nring n0 0 1\n"), Findings{});
 }
 
-TEST(Names, UndefinedVertexReportedOnceWithOtherUsesRelated) {
+TEST(Names, UndefinedNamesAreReportedAtEveryUse) {
   Scene s("f a b c\nf a b c\nv a =\n\tp 0 0 0\n");
   const Model m = s.analyze();
-  // a, b, c each once, at their first use; `a` is defined later, which the message says (and
-  // that later definition is itself never used).
-  EXPECT_EQ(test::findings_of(m),
-            (Findings{"MGF201@1:3", "MGF201@1:5", "MGF201@1:7", "MGF205@3:3"}));
-  const Diagnostic& a = m.diagnostics[m.main_file][0];
-  EXPECT_NE(a.message.find("defined only later"), std::string::npos) << a.message;
-  ASSERT_EQ(a.related.size(), 2u);
-  EXPECT_EQ(a.related[0].message, "defined here, later");
-  EXPECT_EQ(a.related[0].range.start.line, 2u);
-  EXPECT_EQ(a.related[1].message, "also used here");
-  EXPECT_EQ(a.related[1].range.start.line, 1u);
+  // Each use is an error of its own, so that hiding one (a suppression, a rule turned off in the
+  // file it is in) hides no other. `a` is defined later, which each of its uses says (and that
+  // later definition is itself never used).
+  EXPECT_EQ(test::findings_of(m), (Findings{"MGF201@1:3", "MGF201@1:5", "MGF201@1:7", "MGF201@2:3",
+                                            "MGF201@2:5", "MGF201@2:7", "MGF205@3:3"}));
+  for (const std::size_t i : {0, 3}) {
+    const Diagnostic& a = m.diagnostics[m.main_file][i];
+    EXPECT_EQ(a.message,
+              "vertex `a` is not defined; it is defined only later, and names must be defined "
+              "before they are used");
+    ASSERT_EQ(a.related.size(), 1u);
+    EXPECT_EQ(a.related[0].message, "defined here, later");
+    EXPECT_EQ(a.related[0].range.start.line, 2u);
+  }
+  EXPECT_EQ(m.diagnostics[m.main_file][4].message, "vertex `b` is not defined");
+  EXPECT_TRUE(m.diagnostics[m.main_file][4].related.empty());
 }
 
 TEST(Names, NameSpacesAreSeparate) {
@@ -60,9 +65,10 @@ TEST(Names, NameSpacesAreSeparate) {
 }
 
 TEST(Names, SelectingAnUndefinedNameMakesItUnknownWithoutCascades) {
-  // The reference stops; here `m blue` is one error, and the fields after it are silent.
+  // The reference stops; here each `m blue` is an error, and the fields and surfaces after it
+  // are silent.
   EXPECT_EQ(findings(kVertices + "m blue\n\trd .5\nf a b c\nm blue\nring n0 0 1\n"),
-            (Findings{"MGF203@10:3"}));
+            (Findings{"MGF203@10:3", "MGF203@13:3"}));
 }
 
 TEST(Names, BlankBeforeEqualsHint) {
@@ -151,8 +157,8 @@ TEST(Names, UnusedDefinitionsPastTheCapAreSummedUp) {
 }
 
 TEST(Names, UndefinedNamesPastTheCapAreSummedUp) {
-  // A face file read without its vertex library: per file and rule, the first undefined names
-  // are listed (with their other uses), the rest counted in one summary at the first left out,
+  // A face file read without its vertex library: per file and rule, the first uses of undefined
+  // names are listed, the rest counted in one summary at the first left out,
   // which says what such files usually lack. What an include's errors add up to is unchanged.
   const std::string text = "i part.mgf\nxf -t 1 0 0\ni part.mgf\nxf\nsph q 1\nf a b c\nf c b a\n";
   Scene scene(text);
@@ -165,7 +171,7 @@ TEST(Names, UndefinedNamesPastTheCapAreSummedUp) {
                       "part.mgf|MGF201@1:5", "part.mgf|MGF203@3:3", "part.mgf|MGF203@4:3"}));
   const std::vector<Diagnostic>& main = m.diagnostics[m.main_file];
   EXPECT_EQ(main[3].message,
-            "3 more MGF201 findings in this file are not listed, from here on (the first 1 is); a "
+            "6 more MGF201 findings in this file are not listed, from here on (the first 1 is); a "
             "file that uses this many names it does not define is usually meant to be read after "
             "a library that defines them (mgflint --preload LIBRARY, or \"preload\" in "
             ".mgflint.json)");
@@ -174,17 +180,19 @@ TEST(Names, UndefinedNamesPastTheCapAreSummedUp) {
             "1 more MGF308 finding in this file is not listed, from here on (the first 1 is)")
       << "every rule has the cap";
   EXPECT_TRUE(main[3].related.empty()) << "the uses of names only counted are not listed";
-  EXPECT_TRUE(m.diagnostics[1][1].message.starts_with("2 more MGF201 findings"));
-  EXPECT_EQ(main[3].unlisted, 2u);
-  EXPECT_EQ(m.diagnostics[1][1].unlisted, 1u);
-  EXPECT_EQ(m.diagnostics[1][0].related.size(), 4u) << "the include, and x's uses on both reads";
+  EXPECT_TRUE(m.diagnostics[1][1].message.starts_with("5 more MGF201 findings"))
+      << "each use once, however often the include is read";
+  EXPECT_EQ(main[3].unlisted, 5u);
+  EXPECT_EQ(m.diagnostics[1][1].unlisted, 4u);
+  ASSERT_EQ(m.diagnostics[1][0].related.size(), 1u);
+  EXPECT_EQ(m.diagnostics[1][0].related[0].message, model::kIncludedFromHere);
   EXPECT_TRUE(m.diagnostics[1][3].message.starts_with("1 more MGF203 finding in this file is"));
-  // Without the cap: every name listed, and the same include errors.
+  // Without the cap: every use listed, and the same include errors.
   o.max_findings_per_rule = 0;
   const Model all = scene.analyze(o);
-  EXPECT_EQ(test::findings_of(all).size(), 2u + 4 + 5);
+  EXPECT_EQ(test::findings_of(all).size(), 2u + 7 + 8);
   EXPECT_EQ(all.diagnostics[0][0].message, main[0].message);
-  EXPECT_EQ(all.diagnostics[0][1].message, "included file `part.mgf` has 5 errors");
+  EXPECT_EQ(all.diagnostics[0][1].message, "included file `part.mgf` has 8 errors");
 }
 
 TEST(Caps, EveryRuleListsItsFirstFindingsPerFileAndCountsTheRest) {
