@@ -189,7 +189,9 @@ constexpr std::array kCatalog = {
         "leftover or a typo in a later use. Definitions are reported only in files with "
         "surfaces (well formed or not, or a misspelt surface keyword such as `Sph`), so "
         "libraries of colours, materials or vertices (included, or loaded first with "
-        "`--preload`) are not flagged for what they offer. A file lists at most 1,000 of them, "
+        "`--preload`) are not flagged for what they offer. Nor is a name whose uses are on lines "
+        "with a syntax error: those lines' errors say what is wrong (the model does not read "
+        "such a line, as Radiance's parser stops there). A file lists at most 1,000 of them, "
         "the first in reading order; one more finding, at the first left out, counts the rest "
         "(a scene with a whole vertex library pasted in would otherwise get a warning per "
         "vertex).",

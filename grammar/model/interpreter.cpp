@@ -484,10 +484,13 @@ class Interpreter final : private FindingSink {
       const bool structural = *verdict.entity == Entity::Object ||
                               *verdict.entity == Entity::Transform ||
                               (*verdict.entity == Entity::Include && line.tokens.size() > 1);
-      if (verdict.usable() || structural)
+      if (verdict.usable() || structural) {
         interpret(f, line, *verdict.entity);
-      else if (syntax::is_surface(*verdict.entity))
-        m_.files[f].has_geometry = true;  // a malformed surface still makes the file a scene
+      } else {
+        if (syntax::is_surface(*verdict.entity))
+          m_.files[f].has_geometry = true;  // a malformed surface still makes the file a scene
+        note_rejected_mentions(f, line, *verdict.entity);
+      }
     }
     // The faces of the main file are all read: the thread's findings join the fold's before the
     // findings of the file's end, which an inline run also makes after them.
@@ -501,6 +504,30 @@ class Interpreter final : private FindingSink {
     }
     if (!stopped_) close_file_scopes(f);
     frames_.pop_back();
+  }
+
+  // A line the syntax layer rejected is not interpreted (the reference parser stops there), but
+  // the names it refers to are not then reported as unused or as redefined before use: its own
+  // error says what is wrong with it (a face one vertex short would otherwise also make a
+  // warning per vertex). Only the names the line's entity refers to, where they already exist.
+  void note_rejected_mentions(FileId f, const LogicalLine& line, Entity e) {
+    const std::span<const Token> t = line.tokens;
+    const auto mention = [&](NameKind k, const Token& w) {
+      if (w.cls != TokenClass::Name) return;
+      const std::uint32_t v = resolve(k, word(f, w));
+      if (v != kNone && !m_.versions[v].unknown) mentioned_on_rejected_.insert(v);
+    };
+    if (syntax::is_surface(e)) {
+      for (std::size_t i = 1; i < t.size(); ++i) mention(NameKind::Vertex, t[i]);
+    } else if (e == Entity::Cmix) {
+      for (std::size_t i = 1; i < t.size(); ++i) mention(NameKind::Color, t[i]);
+    } else if ((e == Entity::Color || e == Entity::Material) && t.size() > 2 &&
+               word(f, t[2]) != "=") {
+      mention(e == Entity::Color ? NameKind::Color : NameKind::Material, t[1]);
+    }
+  }
+  bool mentioned_on_rejected(std::uint32_t v) const {
+    return !mentioned_on_rejected_.empty() && mentioned_on_rejected_.count(v) > 0;
   }
 
   // Whether file `f` is a scene rather than a library (FileInfo::has_geometry, what MGF205 looks
@@ -1169,7 +1196,7 @@ class Interpreter final : private FindingSink {
         previous != kNone && visits_[f] > 1 && m_.versions[previous].defined.file == f;
     if (previous != kNone && previous != again && !own_earlier) {
       const Version& p = m_.versions[previous];
-      if (!p.unknown && p.uses == 0 && !p.preloaded)
+      if (!p.unknown && p.uses == 0 && !p.preloaded && !mentioned_on_rejected(previous))
         if (Diagnostic* d = report(f, RuleId::RedefinedBeforeUse, name_token.range(),
                                    "{} {} is redefined before its previous definition was used",
                                    kind_noun(k), mgf::quoted(name)))
@@ -2485,6 +2512,7 @@ class Interpreter final : private FindingSink {
   // By version: the unknown versions undefined() made for names whose uses it reports (a bit
   // each, as a face file read without its library has one per vertex).
   std::vector<bool> reported_undefined_;
+  std::unordered_set<std::uint32_t> mentioned_on_rejected_;  // versions (note_rejected_mentions)
   struct ListedUse {
     FileId file;
     std::size_t index;  // in m_.diagnostics[file]
@@ -2527,6 +2555,7 @@ void Interpreter::finish() {
   for (const Version& v : m_.versions) {
     if (v.unknown || v.preloaded || v.uses > 0 || !v.defined.valid()) continue;
     const auto index = static_cast<std::uint32_t>(&v - m_.versions.data());
+    if (mentioned_on_rejected(index)) continue;
     if (m_.symbols[v.symbol].latest != index || !m_.files[v.defined.file].has_geometry) continue;
     unused[v.defined.file].emplace_back(v.defined.offset, index);
   }

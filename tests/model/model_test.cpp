@@ -113,10 +113,11 @@ TEST(Names, UnusedDefinitions) {
   EXPECT_EQ(findings("c red =\n\tcxy .6 .3\nm paint =\n\tc red\n\trd .5\n"), Findings{});
   EXPECT_EQ(findings(kVertices + "v spare =\n\tp 1 1 1\n"), Findings{});
   // A surface anywhere in the file counts, before the definitions too; so does a malformed
-  // one, and a misspelt surface keyword (the vertex's only use is on that line).
+  // one (though the names it refers to are not reported: see the next test), and a misspelt
+  // surface keyword (the vertex's only use is on that line).
   EXPECT_EQ(findings("sph spare 1\nv spare =\n\tp 1 1 1\n"),
             (Findings{"MGF201@1:5", "MGF205@2:3"}));
-  EXPECT_EQ(findings("v spare =\n\tp 1 1 1\nsph spare\n"), (Findings{"MGF205@1:3", "MGF102@3:1"}));
+  EXPECT_EQ(findings("v spare =\n\tp 1 1 1\nsph other\n"), (Findings{"MGF205@1:3", "MGF102@3:1"}));
   EXPECT_EQ(findings("v spare =\n\tp 1 1 1\nSph spare 1\n"),
             (Findings{"MGF205@1:3", "MGF101@3:1"}));
   // ... but not an unknown keyword that suggests no surface, nor a comment missing its blank.
@@ -124,6 +125,25 @@ TEST(Names, UnusedDefinitions) {
   EXPECT_EQ(findings("v spare =\n\tp 1 1 1\n#f spare\n"), (Findings{"MGF114@3:1"}));
   EXPECT_EQ(findings(kVertices + "m unused =\n\trd .5\nm\nf a b c\nring n0 0 1\n"),
             (Findings{"MGF205@10:3"}));
+}
+
+TEST(Names, NamesOnARejectedLineAreNotReportedUnused) {
+  // The line's own error says what is wrong; its names are not also unused, or redefined before
+  // use, because of it: a face one vertex short, a face of more words than the reference reads,
+  // a malformed sphere, mixture and material selection.
+  EXPECT_EQ(findings("v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nf a b\n"), (Findings{"MGF102@5:1"}));
+  std::string wide = "v a =\n\tp 0 0 0\nf";
+  for (int i = 0; i < 1100; ++i) wide += " a";
+  EXPECT_EQ(findings(wide + "\n"), (Findings{"MGF108@3:2047"}));
+  EXPECT_EQ(findings("v a =\n\tp 0 0 0\nsph a 1 2\nv a =\n\tp 1 0 0\nsph a 1\n"),
+            (Findings{"MGF102@3:9"}));
+  EXPECT_EQ(
+      findings(kVertices + "c red =\n\tcxy .6 .3\nc mix =\n\tcmix 1 red 2\nm wood =\n\trd .5\n"
+                           "m wood x\nf a b c\nring n0 0 1\n"),
+      (Findings{"MGF102@13:2", "MGF103@16:8"}));
+  // Only names that exist: an undefined one on a rejected line is not reported either (the
+  // line is not read), and a misspelt keyword's words are not names of anything.
+  EXPECT_EQ(findings("f x y\n"), (Findings{"MGF102@1:1"}));
 }
 
 TEST(Names, UnusedDefinitionsPastTheCapAreSummedUp) {

@@ -309,15 +309,14 @@ TEST(Diagnostics, PublishedOnOpenVersionedAndClearedOnClose) {
   ASSERT_FALSE(d.is_null());
   EXPECT_EQ(d["version"], 7);
   EXPECT_EQ(published(d), expected_for(text));
-  // The vertex is unused: the only line that names it is malformed, so it is no use (MGF205).
-  EXPECT_EQ(published(d),
-            (std::vector<std::string>{"MGF205@0:2", "MGF102@1:1", "MGF102@2:8", "MGF101@3:0"}));
-  const Json& error = d["diagnostics"][1];
+  // The only line that names the vertex is malformed: its error is reported, and the vertex
+  // is not also reported as unused (MGF205) because of it.
+  EXPECT_EQ(published(d), (std::vector<std::string>{"MGF102@1:1", "MGF102@2:8", "MGF101@3:0"}));
+  const Json& error = d["diagnostics"][0];
   EXPECT_EQ(error["severity"], 1);
   EXPECT_EQ(error["source"], "mgf");
   EXPECT_FALSE(error.contains("codeDescription"));
-  EXPECT_EQ(d["diagnostics"][0]["severity"], 2);
-  EXPECT_EQ(d["diagnostics"][3]["severity"], 2);
+  EXPECT_EQ(d["diagnostics"][2]["severity"], 2);
   c.notify("textDocument/didClose", {{"textDocument", {{"uri", kUri}}}});
   const Json cleared = c.last_diagnostics(kUri);
   EXPECT_TRUE(cleared["diagnostics"].empty());
@@ -362,8 +361,7 @@ TEST(Diagnostics, IncrementalEditSequencesMatchAFullReparse) {
     Json d = c.last_diagnostics(kUri);
     EXPECT_EQ(d["version"], 2);
     EXPECT_EQ(published(d), expected_for(text));
-    EXPECT_EQ(published(d),
-              (std::vector<std::string>{"MGF205@0:2", "MGF101@2:0", "MGF102@3:0", "MGF102@4:0"}));
+    EXPECT_EQ(published(d), (std::vector<std::string>{"MGF101@2:0", "MGF102@3:0", "MGF102@4:0"}));
     // A multi-line deletion that joins lines, then an edit on the joined line.
     c.notify("textDocument/didChange", {{"textDocument", {{"uri", kUri}, {"version", 3}}},
                                         {"contentChanges",
