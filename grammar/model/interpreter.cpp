@@ -1050,12 +1050,11 @@ class Interpreter final : private FindingSink {
       count_once_past_cap(f, rule, t.range(), o, read_once(f) ? 0 : place_key(rule, t.range()));
       return v;
     }
-    // The message, with its hint, is made once per name: every use of it reads the same.
-    auto [message, fresh] = undefined_messages_.try_emplace(v);
-    if (fresh)
-      message->second = fmt::format("{} {} is not defined{}", kind_noun(k), mgf::quoted(name),
-                                    undefined_hint(k, name));
-    if (Diagnostic* d = store_message(f, rule, t.range(), message->second, true)) {
+    // The hint is made for each listed use, from what is defined then (so a use reads the same
+    // whatever the cap left out before it); there are at most the cap's number per file.
+    std::string message = fmt::format("{} {} is not defined{}", kind_noun(k), mgf::quoted(name),
+                                      undefined_hint(k, name));
+    if (Diagnostic* d = store_message(f, rule, t.range(), std::move(message), true)) {
       undefined_uses_[v].push_back({f, static_cast<std::size_t>(d - m_.diagnostics[f].data())});
       ++o.kept;
     }
@@ -2517,9 +2516,8 @@ class Interpreter final : private FindingSink {
     FileId file;
     std::size_t index;  // in m_.diagnostics[file]
   };
-  // By unknown version, for the names with listed findings only (so bounded by the caps): the
-  // message of their uses, and where those findings are.
-  std::unordered_map<std::uint32_t, std::string> undefined_messages_;
+  // By unknown version, for the names with listed findings only (so bounded by the caps): where
+  // those findings are.
   std::unordered_map<std::uint32_t, std::vector<ListedUse>> undefined_uses_;
   std::uint32_t failed_include_ = kNone;  // first include that could not be read
   FileId failed_include_file_ = kNone;

@@ -99,9 +99,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             findings(model::analyze("main.mgf", main_text, files, inline_run)));
   }
   // Every rule past a cap of one: of each file and rule, one finding as listed without the cap,
-  // then one summary at another that counts all the rest. Undefined and unused names are found
-  // in reading order, once each: for them the listed one is the first. Include errors count what
-  // the summaries stand for.
+  // then one summary at another that counts all the rest. Uses of undefined names and unused
+  // names are found in reading order: for them the listed one is the first. Include errors count
+  // what the summaries stand for.
   model::Options one = with_replay;
   one.max_findings_per_rule = 1;
   const model::Model u = model::analyze("main.mgf", main_text, files, one);
