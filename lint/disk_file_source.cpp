@@ -19,6 +19,15 @@ const model::LoadedFile* DiskFileSource::load(const std::string& path, std::stri
     by_path_[path] = it->second.get();
     return &it->second->file;
   }
+  // Included and preloaded files must be regular files: opening a named pipe waits for a writer,
+  // and a device would be read for ever. (Inputs named on the command line may be pipes.)
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+      !std::filesystem::is_directory(status)) {
+    error = "is not a regular file (a device, pipe or socket)";
+    return nullptr;
+  }
   auto entry = std::make_unique<Entry>();
   if (!entry->source.open(path, error)) {
     // Keep the message short: the model adds the path.

@@ -14,6 +14,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// An input's path as reports name it: without `.` steps or `dir/..`, as included files are named,
+// so that an input another input includes reads the same in both places (`mgflint .` walks
+// `./a.mgf`, which `i a.mgf` names `a.mgf`). The analysis keeps the path as given: Radiance's
+// parser joins include paths to it as written, and MGF506 measures what that gives.
+std::string tidy(const std::string& path) {
+  const std::string t = fs::path(path).lexically_normal().string();
+  return t.empty() ? path : t;
+}
+
 std::string absolute_directory(const std::string& d) {
   std::error_code ec;
   fs::path p = fs::absolute(d.empty() ? fs::path(".") : fs::path(d), ec).lexically_normal();
@@ -131,7 +140,7 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
       const Config* c = config_for(fs::path(in).parent_path().string());
       if (!c) break;
       if (options.force_exclude && excluded(*c, options, in, in)) continue;
-      out.files.push_back({in, in, c, std::nullopt});
+      out.files.push_back({in, tidy(in), c, std::nullopt});
       continue;
     }
     // Walk the directory. Each folder's own nearest configuration decides its patterns, so a
@@ -143,7 +152,9 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
       pending.pop_back();
       const Config* c = config_for(dir.string());
       if (!c) break;
-      fs::directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec);
+      // A folder that cannot be listed is an error, as an unreadable input file is: its files
+      // would otherwise go unchecked without a word.
+      fs::directory_iterator it(dir, ec);
       if (ec) {
         out.errors.push_back(
             fmt::format("{}: cannot list directory: {}", dir.string(), ec.message()));
@@ -177,7 +188,7 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
     for (auto& [path, unused] : found) {
       const Config* c = config_for(fs::path(path).parent_path().string());
       if (!c) break;
-      out.files.push_back({path, path, c, std::nullopt});
+      out.files.push_back({path, tidy(path), c, std::nullopt});
     }
   }
   return out;

@@ -68,7 +68,20 @@ LintOptions options_for(const InputFile& in, const RunOptions& options) {
 // Standard input without --stdin-filename resolves its includes against the current
 // directory, as the reference does for a file given without a directory.
 std::string analysis_name(const InputFile& in) {
-  return in.path == "-" && in.shown == "<stdin>" ? std::string() : in.shown;
+  if (in.path != "-") return in.path;  // as given (InputFile::shown may be tidied)
+  return in.shown == "<stdin>" ? std::string() : in.shown;
+}
+
+// Names the input of `r`, analysed as `name`, as reports show it (InputFile::shown), in its own
+// findings and wherever a finding refers to it (an included file's "included from here").
+void rename_input(LintResult& r, const std::string& name, const std::string& shown) {
+  if (r.files.empty() || name == shown) return;
+  r.files.front().path = shown;
+  if (name.empty()) return;  // standard input: related locations in it name no file
+  for (FileFindings& f : r.files)
+    for (Diagnostic& d : f.diagnostics)
+      for (RelatedLocation& l : d.related)
+        if (l.file == name) l.file = shown;
 }
 
 // A guess at how long an input takes, only to schedule the costly ones first: a costly input
@@ -199,8 +212,7 @@ RunResult lint_inputs(const std::vector<InputFile>& inputs, DiskFileSource& disk
     const std::string name = analysis_name(inputs[i]);
     slots[i].result =
         lint_text(name, run.sources[i]->text(), disk, options_for(inputs[i], options));
-    if (name.empty() && !slots[i].result.files.empty())
-      slots[i].result.files.front().path = inputs[i].shown;
+    rename_input(slots[i].result, name, inputs[i].shown);
   });
 
   // Suppressions of files seen by several analyses: used if any analysis used them.

@@ -68,6 +68,13 @@ bool SourceFile::open(const std::string& path, std::string& error) {
     if (!is_stdin) ::close(fd);
     return false;
   }
+  // A device named as a file (/dev/zero, a disk) would be read until the 4 GiB limit, or for
+  // ever; standard input may be a terminal, and pipes are read to their end.
+  if (!is_stdin && (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode))) {
+    error = "is a device, not a file";
+    ::close(fd);
+    return false;
+  }
   auto too_large = [&](std::uint64_t size) {
     if (size <= syntax::kMaxBufferBytes) return false;
     error = fmt::format("file is too large ({} bytes; the limit is 4 GiB)", size);
@@ -80,8 +87,8 @@ bool SourceFile::open(const std::string& path, std::string& error) {
     }
     // MAP_POPULATE maps the whole file at once: one call instead of a page fault every 4 KiB,
     // since the scanner reads every byte anyway.
-    void* p = mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE,
-                   fd, 0);
+    void* p = mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ,
+                   MAP_PRIVATE | MAP_POPULATE, fd, 0);
     if (p != MAP_FAILED) {
       madvise(p, static_cast<std::size_t>(st.st_size), MADV_SEQUENTIAL);
       map_ = p;

@@ -135,12 +135,18 @@ std::string render(const Options& o, const RunResult& run, const std::vector<Rep
   return out;
 }
 
-int dump_model_of(const Options& o, const InputFile& in, DiskFileSource& disk) {
+// Prints the model of `in`. Returns 0, or 2 when the input or a preload cannot be read or the
+// dump cannot be written. Standard input is kept in `in.content`, for the run that follows.
+int dump_model_of(const Options& o, InputFile& in, DiskFileSource& disk) {
   SourceFile file;
   std::string problem;
   if (!file.open(in.path, problem)) {
     error_message(fmt::format("{}: {}", in.shown, problem));
     return 2;
+  }
+  if (in.path == "-") {
+    in.content = std::string(file.text());
+    file.assign(*in.content);
   }
   const FileSettings settings = settings_for(*in.config, in.shown, o.settings);
   model::Options mo;
@@ -158,11 +164,19 @@ int dump_model_of(const Options& o, const InputFile& in, DiskFileSource& disk) {
     ok = false;
   }
   if (!deliver(o, dump_model(m))) return 2;
-  if (!ok) return 2;
-  // The exit status still says whether the scene has errors, as for a normal run.
-  for (const std::vector<Diagnostic>& in_file : m.diagnostics)
-    for (const Diagnostic& d : in_file)
-      if (d.severity == Severity::Error) return 1;
+  return ok ? 0 : 2;
+}
+
+// The exit status of a run whose inputs were all read (io_ok) or not, from what it found.
+int exit_status(const Options& o, const Tally& t, bool io_ok) {
+  if (!io_ok) return 2;
+  if (t.errors > 0) return 1;
+  if (o.max_warnings && t.warnings > *o.max_warnings) {
+    // Said under --quiet too: it is why the status is 1.
+    fmt::print(stderr, "mgflint: {} found, more than --max-warnings {}\n",
+               plural(t.warnings, "warning"), *o.max_warnings);
+    return 1;
+  }
   return 0;
 }
 
@@ -228,7 +242,16 @@ int run_lint(const Options& o) {
       error_message("--dump-model takes exactly one file");
       return 2;
     }
-    return dump_model_of(o, expanded.files.front(), disk);
+    if (const int status = dump_model_of(o, expanded.files.front(), disk); status != 0)
+      return status;
+    // The exit status is that of a normal run over the input (a second analysis): the
+    // configuration, suppressions and --max-warnings apply.
+    const RunResult run = lint_inputs(expanded.files, disk, ro);
+    for (const std::string& e : run.errors) {
+      error_message(e);
+      io_ok = false;
+    }
+    return exit_status(o, tally(run.files), io_ok);
   }
 
   const bool stdin_fixed = o.fix && !expanded.files.empty() &&
@@ -266,16 +289,7 @@ int run_lint(const Options& o) {
     if (!deliver(o, render(o, run, shown, use_color(o.color, terminal)))) return 2;
   }
 
-  const Tally t = tally(run.files);
-  if (!io_ok) return 2;
-  if (t.errors > 0) return 1;
-  if (o.max_warnings && t.warnings > *o.max_warnings) {
-    if (!o.quiet)
-      fmt::print(stderr, "mgflint: {} found, more than --max-warnings {}\n",
-                 plural(t.warnings, "warning"), *o.max_warnings);
-    return 1;
-  }
-  return 0;
+  return exit_status(o, tally(run.files), io_ok);
 }
 
 }  // namespace

@@ -10,8 +10,9 @@
 namespace mgf::lint {
 namespace {
 
-// Splits "--name=value"; for "--name" alone the value comes from the next argument if the
-// option requires one.
+// Splits "--name=value", and a short option with its value attached ("-j2", "-Ilib", "-oout",
+// as compilers and getopt take them); for "--name" or "-j" alone the value comes from the next
+// argument if the option requires one.
 struct Arg {
   std::string_view name;
   std::optional<std::string_view> value;
@@ -21,6 +22,9 @@ Arg split(std::string_view a) {
   const auto eq = a.find('=');
   if (a.starts_with("--") && eq != std::string_view::npos)
     return {a.substr(0, eq), a.substr(eq + 1)};
+  constexpr std::string_view kShortWithValue = "jIo";
+  if (a.size() > 2 && a[0] == '-' && kShortWithValue.find(a[1]) != std::string_view::npos)
+    return {a.substr(0, 2), a.substr(2)};
   return {a, std::nullopt};
 }
 
@@ -294,7 +298,8 @@ Output:
                         never
   --statistics          also print the number of findings per rule
   -q, --quiet           print only errors (no warnings, notes or summary)
-  --max-warnings N      exit 1 when there are more than N warnings
+  --max-warnings N      exit 1 when there are more than N warnings (said on
+                        standard error, with --quiet too)
 
 Rules (the command line overrides the configuration file):
   --select LIST         enable exactly these rules (comma-separated codes such

@@ -44,6 +44,15 @@ expect 0 "warnings only" "$mgflint" two_warnings.mgf
 expect 0 "warnings within --max-warnings" "$mgflint" --max-warnings 2 two_warnings.mgf
 expect 1 "warnings over --max-warnings" "$mgflint" --max-warnings=1 two_warnings.mgf
 contains err "2 warnings found, more than --max-warnings 1" "--max-warnings message"
+expect 1 "--quiet hides the warnings, not why the status is 1" "$mgflint" -q --max-warnings 1 two_warnings.mgf
+contains err "2 warnings found, more than --max-warnings 1" "--max-warnings message under --quiet"
+# --dump-model's status is that of a normal run, configuration and --max-warnings included.
+expect 0 "a dump whose errors the configuration turns off" "$mgflint" --dump-model --ignore all error.mgf
+expect 1 "a dump with too many warnings" "$mgflint" --dump-model --max-warnings 1 two_warnings.mgf
+contains out '"schema": "mgflint-model"' "the dump is printed before the status is decided"
+printf 'sph a 1\n' | "$mgflint" --dump-model - >out 2>err
+[ $? = 1 ] || fail "a dump of standard input with an error: status $?"
+contains out '"schema": "mgflint-model"' "a dump of standard input"
 # Past a rule's cap (1,000 listed per file), the summary finding counts what it stands for.
 {
   for i in $(seq 1500); do printf 'v u%d =\n\tp 0 0 0\n' "$i"; done

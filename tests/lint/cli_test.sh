@@ -72,6 +72,35 @@ if [ "$(cut -d: -f1 "$tmp/out" | xargs -n1 basename | tr '\n' ' ')" != "a.mgf b.
   echo "FAIL: directory walk order or filtering:"; cat "$tmp/out"; failures=$((failures + 1))
 fi
 
+# Devices and pipes: a device named as an input is refused, and an included or preloaded file
+# must be a regular file (opening a named pipe waits for a writer; /dev/zero never ends).
+expect 2 "a device as an input" timeout 20 "$mgflint" /dev/zero
+contains "$tmp/err" "/dev/zero: is a device, not a file" "device input message"
+mkfifo "$tmp/fifo"
+printf 'i fifo\n' >"$tmp/include_fifo.mgf"
+expect 1 "an include of a named pipe" timeout 20 "$mgflint" "$tmp/include_fifo.mgf"
+contains "$tmp/out" "/fifo\`): is not a regular file (a device, pipe or socket)" "include of a pipe message"
+printf 'i /dev/zero\n' >"$tmp/include_device.mgf"
+expect 1 "an include of a device" timeout 20 "$mgflint" "$tmp/include_device.mgf"
+contains "$tmp/out" "is not a regular file" "include of a device message"
+expect 2 "a preloaded device" timeout 20 "$mgflint" --preload /dev/zero "$examples/cube_room.mgf"
+contains "$tmp/err" "cannot read preload file: is not a regular file" "preload of a device message"
+
+# A folder that cannot be listed is an error, not a silent skip (root reads any folder, so as
+# root the run is made as an unprivileged user).
+mkdir -p "$tmp/locked_tree/locked"
+printf 'sph a 1\n' >"$tmp/locked_tree/locked/x.mgf"
+chmod 755 "$tmp" "$tmp/locked_tree"
+chmod 000 "$tmp/locked_tree/locked"
+if [ "$(id -u)" = 0 ]; then
+  expect 2 "a folder that cannot be listed" \
+    setpriv --reuid=nobody --regid=nogroup --clear-groups "$mgflint" "$tmp/locked_tree"
+else
+  expect 2 "a folder that cannot be listed" "$mgflint" "$tmp/locked_tree"
+fi
+contains "$tmp/err" "locked: cannot list directory: Permission denied" "unlistable folder message"
+chmod 755 "$tmp/locked_tree/locked"
+
 # Colour: never on a pipe by default, always when asked, never with NO_COLOR... unless forced.
 "$mgflint" "$examples/arguments.mgf" >"$tmp/out"
 grep -q $'\033' "$tmp/out" && { echo "FAIL: colour on a pipe"; failures=$((failures + 1)); }

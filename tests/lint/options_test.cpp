@@ -101,6 +101,18 @@ TEST(Options, OutputAndExitControls) {
   EXPECT_FALSE(parse({"x"}).options.max_warnings);
 }
 
+TEST(Options, ShortOptionsTakeAnAttachedValue) {
+  // As compilers and getopt do: -j2, -Ilib, -oreport.txt.
+  const auto p = parse({"-j2", "-Ilib", "-I", "more", "-oreport.txt", "x"});
+  ASSERT_TRUE(p.error.empty()) << p.error;
+  EXPECT_EQ(p.options.jobs, 2u);
+  EXPECT_EQ(*p.options.settings.paths.include_path, (std::vector<std::string>{"lib", "more"}));
+  EXPECT_EQ(p.options.output_file, "report.txt");
+  EXPECT_EQ(p.options.inputs, (std::vector<std::string>{"x"}));
+  EXPECT_EQ(parse({"-jx", "x"}).error, "--jobs needs a non-negative integer, not 'x'");
+  EXPECT_EQ(parse({"-qx", "x"}).error, "unknown option '-qx'") << "flags take no value";
+}
+
 TEST(Options, RuleSettingsBecomeTheCommandLineLayer) {
   const auto p =
       parse({"--select", "syntax,MGF205", "--select=style", "--extend-select", "MGF5", "--ignore",

@@ -211,6 +211,32 @@ TEST_F(RunTest, SharedIncludeFindingsAreReportedOnceAtTheFirstInput) {
   EXPECT_EQ(run({"b.mgf", "a.mgf"}, 2), (Findings{"b.mgf|MGF101@2:1", "lib.mgf|MGF101@1:1"}));
 }
 
+TEST_F(RunTest, AnInputIsNamedAsAnIncludeOfItWouldBe) {
+  // `dir/./a.mgf` (what walking `dir/.` gives) and `dir/sub/../b.mgf` are named without their
+  // `.` and `..` steps, in their findings, in the files checked and in the notes that point
+  // at them, as an included file is named; the analysis keeps the path as given.
+  write("a.mgf", "i b.mgf\nSph a 1\n");
+  write("b.mgf", "Sph b 1\n");
+  write("sub/keep.txt", "");
+  ConfigResolver configs(ConfigResolver::Mode::Discover);
+  const std::string root = root_.string();
+  ExpandedInputs in = expand_inputs({root + "/.", root + "/sub/../b.mgf"}, {}, configs);
+  ASSERT_EQ(in.files.size(), 3u);
+  EXPECT_EQ(in.files[0].path, root + "/./a.mgf") << "opened as found";
+  EXPECT_EQ(in.files[0].shown, root + "/a.mgf");
+  EXPECT_EQ(in.files[2].shown, root + "/b.mgf");
+  DiskFileSource disk;
+  const RunResult r = lint_inputs(in.files, disk, RunOptions{});
+  EXPECT_EQ(r.checked,
+            (std::vector<std::string>{root + "/a.mgf", root + "/b.mgf", root + "/b.mgf"}));
+  ASSERT_EQ(r.files.size(), 2u);
+  EXPECT_EQ(r.files[0].path, root + "/a.mgf");
+  EXPECT_EQ(r.files[1].path, root + "/b.mgf");
+  ASSERT_FALSE(r.files[1].diagnostics.empty());
+  ASSERT_FALSE(r.files[1].diagnostics[0].related.empty());
+  EXPECT_EQ(r.files[1].diagnostics[0].related[0].file, root + "/a.mgf") << "included from here";
+}
+
 TEST_F(RunTest, ASuppressionInASharedIncludeIsUsedIfAnyInputUsesIt) {
   // The vertex is used by a.mgf only: in b.mgf's reading the suppression hides its MGF205 (the
   // library has a surface of its own, so its definitions are checked), in a.mgf's it hides

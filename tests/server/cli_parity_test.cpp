@@ -31,9 +31,11 @@ std::vector<std::string> cli_findings(const std::string& path) {
   char buffer[4096];
   for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) all.append(buffer, n);
   pclose(pipe);
+  // mgflint names an input without `.` and `dir/..` steps, as it names included files.
+  const std::string shown = fs::path(path).lexically_normal().string();
   std::istringstream lines(all);
   for (std::string line; std::getline(lines, line);)
-    if (line.rfind(path + ":", 0) == 0) out.push_back(line.substr(path.size() + 1));
+    if (line.rfind(shown + ":", 0) == 0) out.push_back(line.substr(shown.size() + 1));
   return out;
 }
 
