@@ -397,10 +397,10 @@ constexpr std::array kCatalog = {
         "cmix 1 red -0.5 green", "cmix 1 red 0.5 green", "accepted"},
     RuleInfo{
         RuleId::DegenerateChromaticity, "MGF404", "degenerate-chromaticity", Physics, Warning,
-        false, "Chromaticity lies on the degenerate boundary (y = 0 or x + y = 1)",
+        false, "Chromaticity lies on the degenerate boundary (x = 0, y = 0 or x + y = 1)",
         "With y = 0 the colour has no luminance and every conversion to XYZ divides by zero; with "
-        "x + y = 1 its z is zero. The specification requires 0 < x, 0 < y and x + y < 1; "
-        "Radiance's parser accepts the boundary.",
+        "x = 0 its X is zero, and with x + y = 1 its Z. The specification requires 0 < x, 0 < y "
+        "and x + y < 1; Radiance's parser accepts the boundary.",
         "cxy 0.4 0", "cxy 0.4 0.35", "accepted; conversions divide by zero"},
     RuleInfo{
         RuleId::SpectrumOutsideVisible, "MGF405", "spectrum-outside-visible", Physics, Warning,

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iterator>
 
 namespace mgf::lint {
@@ -21,11 +22,13 @@ void indent_block(std::string& out, std::string_view block, std::string_view pre
 }  // namespace
 
 std::string catalog_table() {
-  std::string out =
-      fmt::format("{:<7} {:<26} {:<8} {:<12} {}\n", "CODE", "NAME", "DEFAULT", "FAMILY", "SUMMARY");
+  std::size_t name_width = 4;  // the widest name, so that every column lines up
+  for (const RuleInfo& r : rule_catalog()) name_width = std::max(name_width, r.name.size());
+  std::string out = fmt::format("{:<7} {:<{}} {:<8} {:<12} {}\n", "CODE", "NAME", name_width,
+                                "DEFAULT", "FAMILY", "SUMMARY");
   for (const RuleInfo& r : rule_catalog())
-    fmt::format_to(std::back_inserter(out), "{:<7} {:<26} {:<8} {:<12} {}{}\n", r.code, r.name,
-                   severity_name(r.default_severity), family_name(r.family), r.summary,
+    fmt::format_to(std::back_inserter(out), "{:<7} {:<{}} {:<8} {:<12} {}{}\n", r.code, r.name,
+                   name_width, severity_name(r.default_severity), family_name(r.family), r.summary,
                    r.fixable ? " (fixable)" : "");
   return out;
 }

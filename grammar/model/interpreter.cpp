@@ -1287,12 +1287,12 @@ class Interpreter final : private FindingSink {
     const bool boundary = y == 0 || x == 0 || x + y == 1;
     if (boundary)
       report(f, RuleId::DegenerateChromaticity, {t[1].start(), t[2].end()},
-             "chromaticity ({}, {}) lies on the degenerate boundary ({}); conversions to XYZ "
-             "divide by zero or lose a primary",
+             "chromaticity ({}, {}) lies on the degenerate boundary {}; the specification "
+             "requires x > 0, y > 0 and x + y < 1",
              word(f, t[1]), word(f, t[2]),
-             y == 0   ? "y = 0"
-             : x == 0 ? "x = 0"
-                      : "x + y = 1");
+             y == 0   ? "y = 0: the colour has no luminance, and conversions to XYZ divide by zero"
+             : x == 0 ? "x = 0: its X is zero"
+                      : "x + y = 1: its Z is zero");
     auto c = std::make_shared<ColorDef>();
     c->form = ColorDef::Form::Chromaticity;
     c->x = x;
@@ -2150,9 +2150,8 @@ class Interpreter final : private FindingSink {
         report(f, RuleId::CountNotPositive, {words[step.word].start(), count_token.end()}, "{}",
                array ? fmt::format("`-a {}` makes no instances here; Radiance's parser makes one",
                                    count)
-                     : fmt::format("`-i {}` applies the following options zero times (a negative "
-                                   "count does not invert them)",
-                                   count));
+                     : fmt::format("`-i {}` applies the following options zero times{}", count,
+                                   count < 0 ? " (a negative count does not invert them)" : ""));
       if (!array) {
         if (count > static_cast<std::int64_t>(kManyInstances))
           report(

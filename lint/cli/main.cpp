@@ -231,6 +231,12 @@ int run_lint(const Options& o) {
   }
   bool io_ok = expanded.errors.empty();
   for (const std::string& e : expanded.errors) error_message(e);
+  if (expanded.files.empty() && io_ok)
+    // Not an error (an empty folder is no problem), but never silent: a pattern that matches
+    // nothing would otherwise pass a CI check without checking anything.
+    fmt::print(stderr,
+               "mgflint: warning: no files to check (the folders hold no file matching the "
+               "patterns, or every input is excluded)\n");
 
   RunOptions ro;
   ro.command_line = &o.settings;

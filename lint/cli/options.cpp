@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <optional>
 
@@ -68,6 +69,7 @@ ParsedOptions parse_options(std::span<const std::string_view> args) {
   Options& o = r.options;
   CommandLineSettings& s = o.settings;
   bool only_inputs = false;
+  bool format_given = false;  // --format applies to reports only
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view a = args[i];
     if (only_inputs || a == "-" || !a.starts_with("-")) {
@@ -93,6 +95,7 @@ ParsedOptions parse_options(std::span<const std::string_view> args) {
     } else if (n == "--format") {
       const auto v = value();
       if (!v) return r;
+      format_given = true;
       if (*v == "text")
         o.format = OutputFormat::Text;
       else if (*v == "gcc")
@@ -264,6 +267,11 @@ ParsedOptions parse_options(std::span<const std::string_view> args) {
     r.error = "--dump-model takes exactly one input";
   } else if ((o.fix || o.diff) && o.dump_model) {
     r.error = "--dump-model cannot be combined with --fix or --diff";
+  } else if (format_given && (o.diff || o.dump_model)) {
+    r.error = o.diff ? "--format does not apply to --diff, which prints a unified diff"
+                     : "--format does not apply to --dump-model, which prints JSON";
+  } else if (std::count(o.inputs.begin(), o.inputs.end(), "-") > 1) {
+    r.error = "standard input (-) can be read only once";
   }
   return r;
 }

@@ -31,6 +31,16 @@ TEST(CatalogDoc, TableHasOneLinePerRule) {
   EXPECT_EQ(static_cast<std::size_t>(std::count(t.begin(), t.end(), '\n')),
             rule_catalog().size() + 1);
   for (const RuleInfo& r : rule_catalog()) EXPECT_NE(t.find(r.code), std::string::npos);
+  // The columns line up: every line's severity starts where the header's DEFAULT does.
+  const std::size_t column = t.find("DEFAULT");
+  for (const RuleInfo& r : rule_catalog()) {
+    const std::size_t line = t.find(std::string(r.code) + " ");
+    ASSERT_NE(line, std::string::npos);
+    EXPECT_EQ(t.compare(line + column, severity_name(r.default_severity).size(),
+                        severity_name(r.default_severity)),
+              0)
+        << r.code;
+  }
 }
 
 TEST(CatalogDoc, ExplainShowsExamplesAndReference) {

@@ -72,6 +72,11 @@ if [ "$(cut -d: -f1 "$tmp/out" | xargs -n1 basename | tr '\n' ' ')" != "a.mgf b.
   echo "FAIL: directory walk order or filtering:"; cat "$tmp/out"; failures=$((failures + 1))
 fi
 
+# Nothing to check is not an error, but it is said.
+mkdir -p "$tmp/empty"
+expect 0 "an empty folder" "$mgflint" "$tmp/empty"
+contains "$tmp/err" "warning: no files to check" "an empty folder is said"
+
 # Devices and pipes: a device named as an input is refused, and an included or preloaded file
 # must be a regular file (opening a named pipe waits for a writer; /dev/zero never ends).
 expect 2 "a device as an input" timeout 20 "$mgflint" /dev/zero

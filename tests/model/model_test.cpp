@@ -348,6 +348,14 @@ TEST(Color, ChromaticityRange) {
   EXPECT_EQ(findings("c\ncxy 0.4 0\n"), (Findings{"MGF404@2:5"}));
   EXPECT_EQ(findings("c\ncxy 0.6 0.4\n"), (Findings{"MGF404@2:5"}));
   EXPECT_EQ(findings("c\ncxy 0.3 0.3\n"), Findings{});
+  // Each boundary says what it does to the colour.
+  EXPECT_EQ(message("c\ncxy 0 0.38\n", "MGF404"),
+            "chromaticity (0, 0.38) lies on the degenerate boundary x = 0: its X is zero; the "
+            "specification requires x > 0, y > 0 and x + y < 1");
+  EXPECT_NE(message("c\ncxy 0.4 0\n", "MGF404").find("y = 0: the colour has no luminance"),
+            std::string::npos);
+  EXPECT_NE(message("c\ncxy 0.6 0.4\n", "MGF404").find("x + y = 1: its Z is zero"),
+            std::string::npos);
 }
 
 TEST(Color, Spectra) {
@@ -548,6 +556,11 @@ TEST(Transforms, CountsThatAreNotPositive) {
   EXPECT_EQ(findings("xf -i -1 -t 1 0 0\nxf\n"), (Findings{"MGF311@1:4"}));  // EXAMPLES.md §7
   EXPECT_EQ(findings("xf -a 0 -t 1 0 0\nxf\nxf -a -3 -t 1 0 0\nxf\n"),
             (Findings{"MGF311@1:4", "MGF311@3:4"}));
+  EXPECT_EQ(message("xf -i -1 -t 1 0 0\nxf\n", "MGF311"),
+            "`-i -1` applies the following options zero times (a negative count does not invert "
+            "them)");
+  EXPECT_EQ(message("xf -i 0 -t 1 0 0\nxf\n", "MGF311"),
+            "`-i 0` applies the following options zero times");
 }
 
 TEST(Transforms, ReferenceArrayLimits) {
