@@ -72,6 +72,8 @@ bool wanted(const Json* only, std::string_view kind) {
 class Actions {
  public:
   Actions(const Session& session, const Document& doc) : session_(session), doc_(doc) {}
+  // The snapshot the findings come from, which names the files of their related locations.
+  void from(std::shared_ptr<const analysis::Snapshot> snapshot) { snapshot_ = std::move(snapshot); }
 
   Json edit_json(const std::vector<TextEdit>& edits) const {
     Json list = Json::array();
@@ -84,7 +86,12 @@ class Actions {
     const auto convert = [&](const std::string&, const Range& r) {
       return doc_.client_range(r, session_.encoding);
     };
-    return to_json(to_lsp_diagnostics({d}, doc_.uri(), convert, session_.client, "").front());
+    const auto uri_of = [&](const std::string& path) {
+      return snapshot_ ? analysis::uri_of_model_path(*snapshot_, path)
+                       : analysis::normalized_path_to_uri(path);
+    };
+    return to_json(
+        to_lsp_diagnostics({d}, doc_.uri(), convert, uri_of, session_.client, "").front());
   }
   void add(std::string title, std::string_view kind, const std::vector<TextEdit>& edits,
            const Diagnostic* d, bool preferred = false) {
@@ -98,6 +105,7 @@ class Actions {
  private:
   const Session& session_;
   const Document& doc_;
+  std::shared_ptr<const analysis::Snapshot> snapshot_;
   Json out_ = Json::array();
 };
 
@@ -303,6 +311,7 @@ Json code_actions(Session& session, const Json& params) {
     dm = document_model(session, uri);
     if (!dm.snapshot || dm.snapshot->findings.empty()) return out.result();
   }
+  out.from(dm.snapshot);
   const std::vector<Diagnostic>& findings = dm.snapshot->findings.front().diagnostics;
   // Findings whose range meets the requested one (a cursor on a finding's word counts).
   std::vector<const Diagnostic*> under;

@@ -58,8 +58,9 @@ DebouncePolicy::Duration DebouncePolicy::delay() const {
 
 std::vector<LspDiagnostic> to_lsp_diagnostics(
     const std::vector<Diagnostic>& diagnostics, const std::string& document_uri,
-    const std::function<ClientRange(const std::string& file, const Range&)>& convert,
-    const ClientFeatures& client, const std::string& rule_url) {
+    const std::function<ClientRange(const std::string& uri, const Range&)>& convert,
+    const std::function<std::string(const std::string& path)>& uri_of, const ClientFeatures& client,
+    const std::string& rule_url) {
   std::vector<LspDiagnostic> out;
   out.reserve(diagnostics.size());
   for (const Diagnostic& d : diagnostics) {
@@ -76,8 +77,8 @@ std::vector<LspDiagnostic> to_lsp_diagnostics(
       if (client.related_information) {
         l.relatedInformation.emplace();
         for (const RelatedLocation& r : d.related) {
-          const std::string& file = r.file.empty() ? document_uri : r.file;
-          l.relatedInformation->push_back({file, convert(file, r.range), r.message});
+          const std::string uri = r.file.empty() ? document_uri : uri_of(r.file);
+          l.relatedInformation->push_back({uri, convert(uri, r.range), r.message});
         }
       } else {
         // Without relatedInformation the explanation would be lost; keep it in the message.
@@ -386,6 +387,15 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st, bool fo
     return {{range.start.line, range.start.column}, {range.end.line, range.end.column}};
   };
 
+  // Related locations name files by the model's paths; clients need their URIs (the buffer's
+  // own for an open one).
+  std::map<std::string, std::string> uri_by_path;
+  const auto uri_of = [&](const std::string& file) -> std::string {
+    auto it = uri_by_path.find(file);
+    if (it == uri_by_path.end())
+      it = uri_by_path.emplace(file, analysis::uri_of_model_path(*st.snapshot, file)).first;
+    return it->second;
+  };
   std::set<std::string> others;
   for (const auto& r : results) {
     if (r.uri != uri) {
@@ -393,7 +403,8 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st, bool fo
       // publication only to clear what an earlier analysis published there (below).
       if (session_.documents.count(r.uri) || r.diagnostics.empty()) continue;
     }
-    auto lsp = to_lsp_diagnostics(r.diagnostics, r.uri, convert, session_.client, rule_url_);
+    auto lsp =
+        to_lsp_diagnostics(r.diagnostics, r.uri, convert, uri_of, session_.client, rule_url_);
     if (r.uri == uri) {
       publish(uri, doc.version(), std::move(lsp));
     } else {

@@ -40,13 +40,15 @@ class DebouncePolicy {
   std::deque<Duration> recent_;
 };
 
-// Converts engine diagnostics to LSP ones in `encoding`, using `convert` for positions.
-// `rule_url` is a template with `{code}` and `{name}` placeholders, or empty for no
-// codeDescription.
+// Converts engine diagnostics to LSP ones in `encoding`, using `convert` for positions (in the
+// file of the URI it is given). Related locations name files as the model does (a path, or ""
+// for the document itself); `uri_of` gives the client URI of such a path. `rule_url` is a
+// template with `{code}` and `{name}` placeholders, or empty for no codeDescription.
 std::vector<LspDiagnostic> to_lsp_diagnostics(
     const std::vector<Diagnostic>& diagnostics, const std::string& document_uri,
-    const std::function<ClientRange(const std::string& file, const Range&)>& convert,
-    const ClientFeatures& client, const std::string& rule_url);
+    const std::function<ClientRange(const std::string& uri, const Range&)>& convert,
+    const std::function<std::string(const std::string& path)>& uri_of, const ClientFeatures& client,
+    const std::string& rule_url);
 
 class DiagnosticsScheduler {
  public:

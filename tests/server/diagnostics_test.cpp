@@ -62,6 +62,11 @@ TEST(DiagnosticsConversion, DirectSerialisationEqualsTheLibrarys) {
   }
 }
 
+// Related locations' files, as the publication gives them: a path's `file:` URI.
+const std::function<std::string(const std::string&)> kUriOf = [](const std::string& path) {
+  return "file://" + path;
+};
+
 TEST(DiagnosticsConversion, SeverityCodeSourceAndRanges) {
   std::vector<Diagnostic> in = {make(RuleId::UnknownEntity, 1, 0, "unknown"),
                                 make(RuleId::WrongArgumentCount, 2, 4, "count"),
@@ -70,7 +75,7 @@ TEST(DiagnosticsConversion, SeverityCodeSourceAndRanges) {
   const auto convert = [](const std::string&, const Range& r) {
     return ClientRange{{r.start.line, r.start.column * 10}, {r.end.line, r.end.column * 10}};
   };
-  const auto out = to_lsp_diagnostics(in, "file:///a.mgf", convert, ClientFeatures{}, "");
+  const auto out = to_lsp_diagnostics(in, "file:///a.mgf", convert, kUriOf, ClientFeatures{}, "");
   ASSERT_EQ(out.size(), 3u);
   EXPECT_EQ(out[0].severity, 2);
   EXPECT_EQ(out[0].code, "MGF101");
@@ -88,25 +93,29 @@ TEST(DiagnosticsConversion, SeverityCodeSourceAndRanges) {
 TEST(DiagnosticsConversion, RelatedInformationAndCodeDescription) {
   Diagnostic d = make(RuleId::WrongArgumentType, 5, 0, "bad");
   d.related.push_back({"", {{1, 0, 0}, {1, 3, 0}}, "defined here"});
-  d.related.push_back({"file:///other.mgf", {{0, 0, 0}, {0, 1, 0}}, "included from here"});
-  const auto convert = [](const std::string&, const Range& r) {
-    return ClientRange{{r.start.line, r.start.column}, {r.end.line, r.end.column}};
+  d.related.push_back({"/work/other.mgf", {{0, 0, 0}, {0, 1, 0}}, "included from here"});
+  // Positions are converted in the file of the related location's URI.
+  const auto convert = [](const std::string& uri, const Range& r) {
+    const std::uint32_t shift = uri == "file:///work/other.mgf" ? 100 : 0;
+    return ClientRange{{r.start.line, r.start.column + shift}, {r.end.line, r.end.column + shift}};
   };
   ClientFeatures rich;
   rich.related_information = true;
   rich.code_description = true;
-  auto out =
-      to_lsp_diagnostics({d}, "file:///a.mgf", convert, rich, "https://x.org/rules#{code}-{name}");
+  auto out = to_lsp_diagnostics({d}, "file:///a.mgf", convert, kUriOf, rich,
+                                "https://x.org/rules#{code}-{name}");
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].codeDescriptionHref, "https://x.org/rules#MGF103-wrong-argument-type");
   ASSERT_TRUE(out[0].relatedInformation);
   ASSERT_EQ(out[0].relatedInformation->size(), 2u);
   EXPECT_EQ((*out[0].relatedInformation)[0].uri, "file:///a.mgf");
-  EXPECT_EQ((*out[0].relatedInformation)[1].uri, "file:///other.mgf");
-  EXPECT_EQ(to_json(out[0])["relatedInformation"][1]["location"]["range"]["end"]["character"], 1);
+  EXPECT_EQ((*out[0].relatedInformation)[1].uri, "file:///work/other.mgf")
+      << "a path as the model names files becomes a URI";
+  EXPECT_EQ(to_json(out[0])["relatedInformation"][1]["location"]["range"]["end"]["character"], 101);
 
   // A client without relatedInformation still gets the explanation, in the message.
-  out = to_lsp_diagnostics({d}, "file:///a.mgf", convert, ClientFeatures{}, "https://x.org/{code}");
+  out = to_lsp_diagnostics({d}, "file:///a.mgf", convert, kUriOf, ClientFeatures{},
+                           "https://x.org/{code}");
   EXPECT_EQ(out[0].message, "bad\ndefined here\nincluded from here");
   EXPECT_FALSE(out[0].codeDescriptionHref) << "the client did not offer codeDescriptionSupport";
 }

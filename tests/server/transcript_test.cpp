@@ -701,5 +701,43 @@ TEST(Analysis, ConfigFileAndOpenIncludesAreUsed) {
   std::filesystem::remove_all(dir);
 }
 
+// Related locations are client URIs, in the encoding's columns of their own file: the document's
+// (open) and an included file's on disk, in a folder whose name needs percent-encoding.
+TEST(Diagnostics, RelatedLocationsNameFilesByTheirUris) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("mgfls related " + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string part = "# caf\xc3\xa9\nsph q 1 # \xc3\xa9t\xc3\xa9\n";
+  std::ofstream(dir / "part.mgf", std::ios::binary) << part;
+  const std::string main_text = "i part.mgf\n";
+  std::ofstream(dir / "main.mgf", std::ios::binary) << main_text;
+  const std::string main_uri = analysis::path_to_uri((dir / "main.mgf").string());
+  const std::string part_uri = analysis::path_to_uri((dir / "part.mgf").string());
+  ASSERT_NE(main_uri.find("%20"), std::string::npos);
+  TestClient c;
+  c.initialize(
+      Json::parse(R"({"textDocument":{"publishDiagnostics":{"relatedInformation":true}}})"));
+  c.open(main_uri, main_text);
+  c.flush();
+  const Json in_main = c.last_diagnostics(main_uri);
+  ASSERT_EQ(published(in_main), (std::vector<std::string>{"MGF308@0:2"}));
+  const Json in_part = c.last_diagnostics(part_uri);
+  const Json* error = nullptr;
+  for (const Json& d : in_part["diagnostics"])
+    if (!error && d["severity"] == 1) error = &d;
+  ASSERT_TRUE(error);
+  // MGF308 names the included file's first error where that file's own publication has it (in
+  // UTF-16 columns after the non-ASCII bytes: the trailing comment `# été` is 5 code units).
+  const Json& first_error = in_main["diagnostics"][0]["relatedInformation"][0]["location"];
+  EXPECT_EQ(first_error["uri"], part_uri);
+  EXPECT_EQ(first_error["range"], (*error)["range"]);
+  EXPECT_EQ(first_error["range"]["end"]["character"], 13);
+  // ... and the included file's findings point back at the include line, in the open document.
+  const Json& from = (*error)["relatedInformation"].back()["location"];
+  EXPECT_EQ(from["uri"], main_uri);
+  EXPECT_EQ(from["range"]["start"], (Json{{"line", 0}, {"character", 2}}));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace mgf::lsp::test
