@@ -152,8 +152,27 @@ void DiagnosticsScheduler::closed(const std::string& uri) {
     docs_.erase(it);
   }
   publish(uri, std::nullopt, {});
-  for (const std::string& other : others)
-    if (!session_.documents.count(other)) publish(other, std::nullopt, {});
+  const auto again = [&](DocState& st) {
+    st.full_needed = true;
+    if (!st.due) st.due = Clock::now();
+  };
+  // Open documents that read this one read its buffer, and now read the disk: analyse them again
+  // (which also publishes the closed file's findings again, as an included file's).
+  const std::string key = lint::DiskFileSource::key_for(uri_to_path(uri));
+  for (auto& [other, ost] : docs_)
+    if (ost.included_keys.count(key)) again(ost);
+  // What this document's analysis published for the files it read goes, unless another open
+  // document's analysis publishes those files too: that one publishes them again.
+  for (const std::string& other : others) {
+    if (session_.documents.count(other)) continue;
+    bool shared = false;
+    for (auto& [d, ost] : docs_)
+      if (ost.other_files.count(other)) {
+        shared = true;
+        again(ost);
+      }
+    if (!shared) publish(other, std::nullopt, {});
+  }
 }
 
 void DiagnosticsScheduler::workspace_files_changed() {
@@ -416,8 +435,10 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st, bool fo
               std::move(lsp));
     }
   }
+  // Files an earlier analysis published for that this one does not: cleared, unless they are
+  // open now (their own analysis publishes them).
   for (const std::string& gone : st.other_files)
-    if (!others.count(gone)) publish(gone, std::nullopt, {});
+    if (!others.count(gone) && !session_.documents.count(gone)) publish(gone, std::nullopt, {});
   st.other_files = std::move(others);
   if (!reused && (!again || refresh)) prepare_word_edits(uri, *st.snapshot);
 }

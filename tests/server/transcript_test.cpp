@@ -739,5 +739,60 @@ TEST(Diagnostics, RelatedLocationsNameFilesByTheirUris) {
   std::filesystem::remove_all(dir);
 }
 
+// Included files that are open, or read by several open documents, keep the diagnostics their
+// own analysis (or the remaining readers') gives, through edits and closes of the others.
+TEST(Diagnostics, OpenAndSharedIncludedFilesKeepTheirDiagnostics) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("mgfls_shared_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name, std::ios::binary) << text;
+  };
+  write("lib.mgf", "m wood =\n\trd .5\nsph q 1\n");
+  write("a.mgf", "i lib.mgf\nm wood\n");
+  write("b.mgf", "i lib.mgf\n");
+  const auto uri = [&](const std::string& name) {
+    return analysis::path_to_uri((dir / name).string());
+  };
+  TestClient c;
+  c.initialize();
+  c.open(uri("a.mgf"), "i lib.mgf\nm wood\n");
+  c.flush();
+  EXPECT_EQ(published(c.last_diagnostics(uri("lib.mgf"))),
+            (std::vector<std::string>{"MGF201@2:4"}));
+  // Open the library and edit it: its own analysis publishes it, and the includer's analysis
+  // that follows must leave that alone (it cleared it).
+  c.open(uri("lib.mgf"), "m wood =\n\trd .5\nsph q 1\n");
+  c.notify("textDocument/didChange",
+           {{"textDocument", {{"uri", uri("lib.mgf")}, {"version", 2}}},
+            {"contentChanges", {{{"text", "m oak =\n\trd .5\nsph q 1\n"}}}}});
+  c.flush();
+  Json lib = c.last_diagnostics(uri("lib.mgf"));
+  EXPECT_EQ(lib["version"], 2);
+  EXPECT_EQ(published(lib), (std::vector<std::string>{"MGF201@2:4"}));
+  EXPECT_EQ(published(c.last_diagnostics(uri("a.mgf"))),
+            (std::vector<std::string>{"MGF308@0:2", "MGF203@1:2"}))
+      << "the buffer renamed the material";
+  // Closing the library without saving: the includer reads the disk again, and publishes the
+  // library's findings as an included file's.
+  c.notify("textDocument/didClose", {{"textDocument", {{"uri", uri("lib.mgf")}}}});
+  c.flush();
+  EXPECT_EQ(published(c.last_diagnostics(uri("a.mgf"))), (std::vector<std::string>{"MGF308@0:2"}));
+  lib = c.last_diagnostics(uri("lib.mgf"));
+  EXPECT_FALSE(lib.contains("version"));
+  EXPECT_EQ(published(lib), (std::vector<std::string>{"MGF201@2:4"}));
+  // Two open scenes read the library; closing one leaves its findings published.
+  c.open(uri("b.mgf"), "i lib.mgf\n");
+  c.flush();
+  c.notify("textDocument/didClose", {{"textDocument", {{"uri", uri("a.mgf")}}}});
+  c.flush();
+  EXPECT_EQ(published(c.last_diagnostics(uri("lib.mgf"))),
+            (std::vector<std::string>{"MGF201@2:4"}));
+  c.notify("textDocument/didClose", {{"textDocument", {{"uri", uri("b.mgf")}}}});
+  c.flush();
+  EXPECT_TRUE(c.last_diagnostics(uri("lib.mgf"))["diagnostics"].empty()) << "no reader left";
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace mgf::lsp::test
