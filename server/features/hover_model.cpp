@@ -189,14 +189,31 @@ std::optional<std::string> name_hover(const DocumentModel& dm, const model::Refe
     return head + ", not defined at this line";
   const model::Version& v = m.versions[r.version];
   const model::Symbol& sym = m.symbols[v.symbol];
-  std::size_t count = 0, index = 0;
-  for (std::uint32_t i = sym.latest; i != model::kNone; i = m.versions[i].previous) {
-    ++count;
-    if (i == r.version) index = count;
+  // Which version of how many, in the order they were made: the chain from the latest has them
+  // all, unless a file read again made one of its versions current again (an include read twice:
+  // Model::rebindings), which takes the ones made since off the chain; then all are counted.
+  std::size_t count = 0, position = 0;  // position: 1-based, from the first made
+  const bool rebound =
+      std::any_of(m.rebindings.begin(), m.rebindings.end(),
+                  [&](const model::Model::Rebinding& b) { return b.symbol == v.symbol; });
+  if (!rebound)
+    for (std::uint32_t i = sym.latest; i != model::kNone; i = m.versions[i].previous) {
+      ++count;
+      if (i == r.version) position = count;
+    }
+  if (position != 0) {
+    position = count - position + 1;
+  } else {
+    count = 0;
+    for (std::uint32_t i = 0; i < m.versions.size(); ++i)
+      if (m.versions[i].symbol == v.symbol) {
+        ++count;
+        if (i == r.version) position = count;
+      }
   }
   std::string out = head;
   if (r.role != model::Role::Define) out += ", defined at " + where(dm, v.defined);
-  if (count > 1) out += fmt::format(" (version {} of {})", count - index + 1, count);
+  if (count > 1) out += fmt::format(" (version {} of {})", position, count);
 
   // Values: a definition's as finally set; a use's at its line, which are the final ones unless
   // the version changed after some use.
@@ -258,17 +275,29 @@ std::string include_hover(const model::Model& m, const model::IncludeRecord& inc
   if (inc.to == model::kNone)
     return fmt::format("**include** `{}` — could not be read", inc.resolved);
   std::string out = fmt::format("**include** → `{}`", m.files[inc.to].path);
-  // What the file defines, by kind, first names in reading order.
+  // The file and what it includes, however deep (a lamp file that includes its vertices).
+  std::vector<bool> reached(m.files.size(), false);
+  reached[inc.to] = true;
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const model::IncludeRecord& e : m.includes)
+      if (e.to != model::kNone && e.from < reached.size() && reached[e.from] && !reached[e.to])
+        reached[e.to] = grew = true;
+  }
+  // What they define, by kind, first names in reading order.
   constexpr std::size_t kShown = 8;
   std::map<model::NameKind, std::vector<std::string_view>> names;
+  bool nested = false;
   for (const model::Version& v : m.versions)
-    if (v.defined.valid() && v.defined.file == inc.to && !v.unknown) {
+    if (v.defined.valid() && v.defined.file < reached.size() && reached[v.defined.file] &&
+        !v.unknown) {
       auto& list = names[v.kind];
       const std::string_view name = m.symbols[v.symbol].name;
       if (std::find(list.begin(), list.end(), name) == list.end()) list.push_back(name);
+      nested |= v.defined.file != inc.to;
     }
   if (names.empty()) return out + "\n\ndefines no colours, materials or vertices";
-  out += "\n\ndefines";
+  out += nested ? "\n\ndefines, with the files it includes," : "\n\ndefines";
   bool first = true;
   for (const auto& [kind, list] : names) {
     std::string shown;

@@ -794,5 +794,60 @@ TEST(Diagnostics, OpenAndSharedIncludedFilesKeepTheirDiagnostics) {
   std::filesystem::remove_all(dir);
 }
 
+// A hover says which version of a name it is, of how many, in the order they were made, also when
+// an include read again makes its own version current again (which takes the versions made
+// between its reads off the chain from the latest: the hover said "version 3 of 2").
+TEST(Hover, VersionsAreCountedInTheOrderMade) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("mgfls_versions_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "x.mgf", std::ios::binary) << "v q =\n\tp 2 0 0\n";
+  const std::string text = "v q =\n\tp 0 0 0\ni x.mgf\nv q =\n\tp 1 0 0\ni x.mgf\nsph q 1\n";
+  const std::string uri = analysis::path_to_uri((dir / "main.mgf").string());
+  TestClient c;
+  c.initialize();
+  c.open(uri, text);
+  c.flush();
+  const auto hover = [&](std::uint32_t line) {
+    return c
+        .request("textDocument/hover",
+                 {{"textDocument", {{"uri", uri}}},
+                  {"position", {{"line", line}, {"character", 2}}}})["result"]["contents"]["value"]
+        .get<std::string>();
+  };
+  EXPECT_NE(hover(0).find("(version 1 of 3)"), std::string::npos) << hover(0);
+  EXPECT_NE(hover(3).find("(version 3 of 3)"), std::string::npos) << hover(3);
+  std::filesystem::remove_all(dir);
+}
+
+// An include's hover counts what the file defines through its own includes too.
+TEST(Hover, AnIncludeDefinesWhatItsIncludesDefine) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("mgfls_nested_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "lamp.mgf", std::ios::binary) << "i bulb.mgf\nm black =\n\trd .1\n";
+  std::ofstream(dir / "bulb.mgf", std::ios::binary) << "v a =\n\tp 0 0 0\n";
+  std::ofstream(dir / "empty.mgf", std::ios::binary) << "# nothing\n";
+  const std::string text = "i lamp.mgf\ni empty.mgf\n";
+  const std::string uri = analysis::path_to_uri((dir / "main.mgf").string());
+  TestClient c;
+  c.initialize();
+  c.open(uri, text);
+  c.flush();
+  const auto hover = [&](std::uint32_t line) {
+    return c
+        .request("textDocument/hover",
+                 {{"textDocument", {{"uri", uri}}},
+                  {"position", {{"line", line}, {"character", 3}}}})["result"]["contents"]["value"]
+        .get<std::string>();
+  };
+  EXPECT_NE(hover(0).find("defines, with the files it includes, 1 material (`black`); 1 vertex "
+                          "(`a`)"),
+            std::string::npos)
+      << hover(0);
+  EXPECT_NE(hover(1).find("defines no colours, materials or vertices"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace mgf::lsp::test
