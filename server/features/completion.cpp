@@ -182,16 +182,17 @@ void names(Items& out, const DocumentModel& dm, const CursorLine& c, model::Name
   std::optional<model::Model> stopped;  // a replayed model the names point into
   const std::vector<model::VisibleName> visible = visible_names_at(dm, kind, c.begin, stopped);
   const model::Model& vm = stopped ? *stopped : dm.model();
-  // Nearest definition above the cursor first (vertices), else by name.
+  // The name typed in full first; then this file's names, the nearest definition above the
+  // cursor first (a face's vertices, the colour a material is about to use); then the others
+  // (includes, preloads, libraries), by name.
   std::vector<std::pair<std::uint64_t, const model::VisibleName*>> ranked;
   ranked.reserve(visible.size());
   for (const model::VisibleName& n : visible) {
     const model::Site& d = vm.versions[n.version].defined;
-    std::uint64_t rank = ranked.size();
-    if (kind == model::NameKind::Vertex)
-      rank = d.valid() && d.file == dm.file() && d.offset < line_begin
-                 ? line_begin - d.offset
-                 : (std::uint64_t{1} << 33) + ranked.size();
+    std::uint64_t rank = d.valid() && d.file == dm.file() && d.offset < line_begin
+                             ? std::uint64_t{1} + (line_begin - d.offset)
+                             : (std::uint64_t{1} << 33) + ranked.size();
+    if (!prefix.empty() && n.name == prefix) rank = 0;
     ranked.emplace_back(rank, &n);
   }
   if (ranked.size() > kMaxItems) {
@@ -233,6 +234,7 @@ void names(Items& out, const DocumentModel& dm, const CursorLine& c, model::Name
         const model::MaterialValue& mat = vm.materials[v.value];
         detail = fmt::format("rd {} td {} rs {} ts {}", num(mat.rd), num(mat.td), num(mat.rs),
                              num(mat.ts));
+        if (mat.ed > 0) detail += fmt::format(" ed {}", num(mat.ed));  // what matters for a light
         break;
       }
     }
@@ -275,6 +277,7 @@ void paths(Items& out, const Document& doc, std::string_view typed, bool photome
       found.emplace_back(name, true);
       continue;
     }
+    if (std::error_code same_ec; fs::equivalent(it->path(), path, same_ec)) continue;  // itself
     std::string ext = it->path().extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });

@@ -118,9 +118,10 @@ TEST_F(Completion, VerticesVisibleAtTheLineNearestFirst) {
   EXPECT_EQ(r["items"][1]["detail"], "vertex p 0 0 0 · n 0 0 1 · line 1");
   EXPECT_EQ(r["items"][0]["kind"], 6);
   EXPECT_EQ(r["items"][0]["textEdit"]["range"], range(5, 6, 5, 6));
-  // In a word: the range covers the typed part; the vertex defined after it is visible below.
+  // In a word: the range covers the typed part; the vertex defined after it is visible below,
+  // and the name typed in full comes first.
   const Json in_word = complete(c, 8, 5);
-  EXPECT_EQ(labels(in_word), (std::vector<std::string>{"later", "b", "a"}));
+  EXPECT_EQ(labels(in_word), (std::vector<std::string>{"b", "later", "a"}));
   EXPECT_EQ(in_word["items"][0]["textEdit"]["range"], range(8, 4, 8, 5));
   // The radius of a sphere is a number, not a name.
   EXPECT_TRUE(complete(c, 8, 7)["items"].empty());
@@ -138,10 +139,10 @@ TEST_F(Completion, ColoursMaterialsTemplatesAndEquals) {
       "m \n"                      // 10
       "c red \n";                 // 11
   open(c, text);
-  // A cmix operand: the colours made above (`mix` too: its version exists from line 5 on),
-  // with a swatch.
+  // A cmix operand: the colours made above, the nearest first (`mix` too: its version exists
+  // from line 5 on), with a swatch.
   const Json cmix = complete(c, 5, 8);
-  EXPECT_EQ(labels(cmix), (std::vector<std::string>{"mix", "red", "warm"}));
+  EXPECT_EQ(labels(cmix), (std::vector<std::string>{"mix", "warm", "red"}));
   const Json* red = item(cmix, "red");
   ASSERT_NE(red, nullptr);
   EXPECT_EQ((*red)["kind"], 16);
@@ -150,11 +151,16 @@ TEST_F(Completion, ColoursMaterialsTemplatesAndEquals) {
   EXPECT_TRUE((*red)["documentation"].get<std::string>().starts_with("#"));
   // The weight before it is a number.
   EXPECT_TRUE(complete(c, 5, 6)["items"].empty());
-  EXPECT_EQ(labels(complete(c, 7, 3)), (std::vector<std::string>{"mix", "red", "warm"}));
+  EXPECT_EQ(labels(complete(c, 7, 3)), (std::vector<std::string>{"mix", "warm", "red"}));
   const Json tmpl = complete(c, 9, 10);
   EXPECT_EQ(labels(tmpl), (std::vector<std::string>{"paint"}));
   EXPECT_EQ(tmpl["items"][0]["detail"], "material rd 0.5 td 0 rs 0 ts 0 · line 7");
-  EXPECT_EQ(labels(complete(c, 10, 2)), (std::vector<std::string>{"paint", "shiny"}));
+  EXPECT_EQ(labels(complete(c, 10, 2)), (std::vector<std::string>{"shiny", "paint"}));
+  TestClient lit;
+  open(lit, "m lamp =\n\ted 100\nm \n");
+  EXPECT_EQ(complete(lit, 2, 2)["items"][0]["detail"],
+            "material rd 0 td 0 rs 0 ts 0 ed 100 · line 1")
+      << "an emitter's detail says so";
   EXPECT_EQ(labels(complete(c, 11, 6)), (std::vector<std::string>{"="}));
 }
 
@@ -177,8 +183,10 @@ TEST_F(Completion, TransformOptions) {
 
 TEST_F(Completion, PathsRelativeToTheDocument) {
   TestClient c;
+  std::ofstream(dir_ / "scene.mgf") << "i \nies \ni sub/ \n";  // the document itself, saved
   open(c, "i \nies \ni sub/ \n");
-  EXPECT_EQ(labels(complete(c, 0, 2)), (std::vector<std::string>{"sub/", "walls.mgf"}));
+  EXPECT_EQ(labels(complete(c, 0, 2)), (std::vector<std::string>{"sub/", "walls.mgf"}))
+      << "not the document itself";
   EXPECT_EQ(labels(complete(c, 1, 4)), (std::vector<std::string>{"lamp.ies", "sub/"}));
   const Json sub = complete(c, 2, 6);
   EXPECT_EQ(labels(sub), (std::vector<std::string>{"chair.mgf"}));
@@ -216,7 +224,8 @@ TEST_F(Completion, LongListsAreFilteredByThePrefixAndIncomplete) {
   for (const Json& i : r["items"]) got.insert(i["label"].get<std::string>());
   EXPECT_EQ(got, (std::set<std::string>{"v69", "v690", "v691", "v692", "v693", "v694", "v695",
                                         "v696", "v697", "v698", "v699"}));
-  EXPECT_EQ(r["items"][0]["label"], "v699") << "the nearest definition first";
+  EXPECT_EQ(r["items"][0]["label"], "v69") << "the name typed in full first";
+  EXPECT_EQ(r["items"][1]["label"], "v699") << "then the nearest definition";
 }
 
 TEST_F(Completion, ADocumentSeenThroughItsIncluder) {

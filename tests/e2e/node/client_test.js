@@ -238,9 +238,10 @@ async function session(encoding) {
         path.basename(found[0].location.uri) === 'nav_lib.mgf' && found[0].location.range.start.line === 5,
         `${label} workspace symbol p1: ${found.map((s) => s.name).join(' ')}`);
   // Completion, signature help and rename on the same scene.
+  // The cursor ends the word `p2`: the name typed in full first, then the library's by name.
   const completion = await conn.sendRequest(p.CompletionRequest.type, at(7, 11));
   const vertices = completion.items.map((i) => i.label).join(' ');
-  check(completion.isIncomplete === false && vertices === 'p0 p1 p2' &&
+  check(completion.isIncomplete === false && vertices === 'p2 p0 p1' &&
         completion.items.every((i) => i.kind === p.CompletionItemKind.Variable &&
                                       i.detail.startsWith('vertex p ')),
         `${label} completion of a face vertex: ${vertices}`);

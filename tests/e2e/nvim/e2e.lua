@@ -122,7 +122,8 @@ local res = nclient.request_sync("textDocument/completion", {
 }, 3000, nbuf)
 local labels = {}
 for _, item in ipairs(res and res.result and res.result.items or {}) do table.insert(labels, item.label) end
-check(table.concat(labels, " ") == "p0 p1 p2", "completion of a face vertex: " .. table.concat(labels, " "))
+-- The cursor ends the word `p2`: the name typed in full first, then the library's by name.
+check(table.concat(labels, " ") == "p2 p0 p1", "completion of a face vertex: " .. table.concat(labels, " "))
 vim.api.nvim_win_set_cursor(0, { 8, 6 })
 vim.lsp.buf.rename("q1")
 check(vim.wait(5000, function()
