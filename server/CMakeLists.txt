@@ -22,6 +22,7 @@ add_library(mgf_server STATIC
   features/document_highlight.cpp
   features/document_link.cpp
   features/document_symbol.cpp
+  features/folding_range.cpp
   features/hover.cpp
   features/hover_model.cpp
   features/lifecycle.cpp

@@ -26,6 +26,7 @@ Server::Server(ServerOptions options)
   register_document_highlight(table_, session_);
   register_document_symbol(table_, session_);
   register_document_link(table_, session_);
+  register_folding_range(table_, session_);
   register_completion(table_, session_);
   register_signature_help(table_, session_);
   register_code_action(table_, session_);

@@ -42,6 +42,8 @@ void register_code_action(MethodTable& table, Session& session);
 void register_rename(MethodTable& table, Session& session);
 // workspace/symbol (features/workspace_symbol.cpp).
 void register_workspace_symbol(MethodTable& table, Session& session);
+// textDocument/foldingRange (features/folding_range.cpp).
+void register_folding_range(MethodTable& table, Session& session);
 // workspace/didChangeConfiguration and the workspace/configuration pull.
 void register_configuration(MethodTable& table, Session& session);
 // workspace/didChangeWatchedFiles and its dynamic registration.

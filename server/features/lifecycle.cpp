@@ -1,4 +1,5 @@
 // initialize / initialized / shutdown: capability negotiation in both directions.
+#include <algorithm>
 #include <string>
 
 #include "server/features/diagnostics.hpp"
@@ -38,6 +39,10 @@ ClientFeatures read_client_features(const Json& caps) {
   f.configuration_pull = flag(caps, {"workspace", "configuration"});
   f.watched_files_registration =
       flag(caps, {"workspace", "didChangeWatchedFiles", "dynamicRegistration"});
+  if (const Json* limit = member_path(caps, {"textDocument", "foldingRange", "rangeLimit"});
+      limit && limit->is_number_unsigned() && limit->get<std::uint64_t>() > 0)
+    f.folding_range_limit =
+        static_cast<std::size_t>(std::min<std::uint64_t>(limit->get<std::uint64_t>(), 1u << 20));
   return f;
 }
 

@@ -32,6 +32,7 @@ struct ClientFeatures {
   bool prepare_rename = false;              // rename.prepareSupport
   bool configuration_pull = false;          // workspace.configuration
   bool watched_files_registration = false;  // didChangeWatchedFiles.dynamicRegistration
+  std::size_t folding_range_limit = 0;      // foldingRange.rangeLimit (0: none given)
   std::string name;                         // clientInfo.name, for logs only
 };
 

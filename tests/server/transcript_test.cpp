@@ -75,8 +75,8 @@ TEST(Lifecycle, InitializeAdvertisesWhatTheTableImplements) {
   EXPECT_EQ(caps["positionEncoding"], "utf-16");
   EXPECT_EQ(caps["textDocumentSync"], Json::parse(R"({"openClose":true,"change":2})"));
   EXPECT_EQ(caps["hoverProvider"], true);
-  for (const char* present :
-       {"completionProvider", "signatureHelpProvider", "codeActionProvider", "renameProvider"})
+  for (const char* present : {"completionProvider", "signatureHelpProvider", "codeActionProvider",
+                              "renameProvider", "foldingRangeProvider"})
     EXPECT_TRUE(caps.contains(present)) << present;
   EXPECT_EQ(caps["experimental"]["serverStatusRequest"], "mgf/serverStatus");
   // What is not implemented is not advertised.
@@ -90,7 +90,8 @@ TEST(Lifecycle, InitializeAdvertisesWhatTheTableImplements) {
         "textDocument/didClose", "textDocument/definition", "textDocument/declaration",
         "textDocument/references", "textDocument/documentHighlight", "textDocument/documentSymbol",
         "textDocument/documentLink", "textDocument/completion", "textDocument/signatureHelp",
-        "textDocument/codeAction", "textDocument/prepareRename", "textDocument/rename"})
+        "textDocument/codeAction", "textDocument/prepareRename", "textDocument/rename",
+        "textDocument/foldingRange"})
     EXPECT_TRUE(c.server().methods().find(method)) << method;
   EXPECT_EQ(error_of(c.request("initialize", {{"capabilities", Json::object()}})), kInvalidRequest);
 }

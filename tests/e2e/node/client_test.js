@@ -229,6 +229,10 @@ async function session(encoding) {
     ? symbols.map((s) => s.name + (s.children ? `[${s.children.map((c) => c.name).join(',')}]` : '')).join(' ')
     : symbols.map((s) => s.name + (s.containerName ? `<${s.containerName}` : '')).join(' ');
   check(names === 'nav_lib.mgf wall xf -t 0 0 2', `${label} document symbols: ${names}`);
+  // Folding: the material's field lines, and the transform block up to its close.
+  const folds = (await conn.sendRequest(p.FoldingRangeRequest.type, { textDocument: { uri: sceneUri } }))
+    .map((f) => `${f.startLine}-${f.endLine}${f.kind ? ' ' + f.kind : ''}`).join(' ');
+  check(folds === '2-4 5-7 region', `${label} folding ranges: ${folds}`);
   const named = await conn.sendRequest(p.HoverRequest.type, at(7, 7));
   check(named && named.contents.value === '**`p1`** — vertex, defined at nav_lib.mgf:6\n\np (1, 0, 0)\n\n' +
         'in world space (under `-t 0 0 2`): p (1, 0, 2)', `${label} hover on a face vertex`);
