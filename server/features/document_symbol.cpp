@@ -1,12 +1,14 @@
 // textDocument/documentSymbol: the outline of the document. Objects (`o name` … `o`) and
 // transform blocks (`xf …` … `xf`) are containers spanning their block; colour, material and
-// vertex definitions and `i` includes are leaves on their line. Containment comes from the
-// positions, so a definition inside an object is its child. Hierarchical DocumentSymbol[] when
-// the client supports it, else SymbolInformation[] with the enclosing symbol as containerName.
+// vertex definitions are leaves spanning their field lines, `i` includes leaves on their line.
+// Containment comes from the positions, so a definition inside an object is its child. Hierarchical
+// DocumentSymbol[] when the client supports it, else SymbolInformation[] with the enclosing symbol
+// as containerName.
 #include <algorithm>
 #include <string>
 #include <vector>
 
+#include "server/features/definition_body.hpp"
 #include "server/features/features.hpp"
 #include "server/features/model_query.hpp"
 
@@ -25,6 +27,7 @@ struct Item {
   Position start, end;
   model::Site selection;
   std::vector<std::size_t> children;
+  bool definition = false;  // a c/m/v definition: its range takes its body (definition_body.hpp)
 };
 
 Position line_start(const model::Site& s) {
@@ -89,7 +92,8 @@ std::vector<Item> collect(const DocumentModel& dm) {
                        line_start(at),
                        line_end(text, at),
                        at,
-                       {}});
+                       {},
+                       true});
     }
   for (const model::IncludeRecord& inc : m.includes)
     if (inc.at.file == file) {
@@ -114,6 +118,16 @@ std::vector<Item> collect(const DocumentModel& dm) {
                           }),
               items.end());
   if (items.size() > kMaxSymbols) items.resize(kMaxSymbols);
+  // A definition's range covers its field lines, so that breadcrumbs and the outline follow the
+  // cursor into them (only for the symbols kept: a mesh has a definition per vertex).
+  for (Item& it : items)
+    if (it.definition) {
+      const std::uint32_t end = definition_body_end(text, it.start.offset, it.start.line);
+      if (end > it.end.offset) {
+        const std::uint32_t line = lines.line_of(end);
+        it.end = {line, end - lines.line_start(line), end};
+      }
+    }
   return items;
 }
 

@@ -1,7 +1,7 @@
 // textDocument/foldingRange: the blocks of the document an editor can fold. Objects (`o name` …
 // `o`) and transform blocks (`xf …` … `xf`) fold from their opening line to the line before
-// their close, so the close stays in view; a definition (`c`/`m`/`v name =`) folds its field
-// lines (a material's `c` selections and colour fields included); runs of two or more comment
+// their close, so the close stays in view; a definition (`c`/`m`/`v name =`) folds its body
+// (definition_body.hpp); runs of two or more comment
 // lines fold as comments. Found from the document's current text alone, with the scanner: no
 // model is needed, so the answer never waits for an analysis and follows every keystroke.
 // Closes without an opening (or in another file) fold nothing.
@@ -12,6 +12,7 @@
 
 #include "grammar/entities.hpp"
 #include "grammar/syntax/scanner.hpp"
+#include "server/features/definition_body.hpp"
 #include "server/features/features.hpp"
 
 namespace mgf::lsp {
@@ -23,27 +24,6 @@ struct Fold {
   std::uint32_t start, end;  // 0-based lines, start < end
   const char* kind;          // "comment", "region", or nullptr
 };
-
-bool vertex_field(Entity e) {
-  return e == Entity::Point || e == Entity::Normal;
-}
-bool color_field(Entity e) {
-  return e == Entity::Cxy || e == Entity::Cspec || e == Entity::Cct || e == Entity::Cmix;
-}
-bool material_field(Entity e) {
-  switch (e) {
-    case Entity::Sides:
-    case Entity::Rd:
-    case Entity::Td:
-    case Entity::Ed:
-    case Entity::Rs:
-    case Entity::Ts:
-    case Entity::Ir:
-      return true;
-    default:
-      return false;
-  }
-}
 
 // The folds of `text`, in the order their first lines come (an editor nests them by lines).
 std::vector<Fold> folds_of(std::string_view text, std::size_t limit) {
@@ -88,17 +68,10 @@ std::vector<Fold> folds_of(std::string_view text, std::size_t limit) {
     }
     close_comments();
     const bool defines = n >= 3 && line.tokens[2].text(text) == "=";
-    // Field lines extend the definition being read: a vertex's p and n; a colour's fields; a
-    // material's fields, and its colour (`c`, `c name`, then that colour's fields).
-    if (body && e && !defines) {
-      const bool field = body->kind == Entity::Vertex ? vertex_field(*e)
-                         : body->kind == Entity::Color
-                             ? color_field(*e)
-                             : material_field(*e) || color_field(*e) || *e == Entity::Color;
-      if (field) {
-        body->last = line.last_line;
-        continue;
-      }
+    // Field lines extend the definition being read.
+    if (body && e && !defines && continues_body(body->kind, *e)) {
+      body->last = line.last_line;
+      continue;
     }
     close_body();
     if (!e) continue;
@@ -133,6 +106,26 @@ std::vector<Fold> folds_of(std::string_view text, std::size_t limit) {
 }
 
 }  // namespace
+
+std::uint32_t definition_body_end(std::string_view text, std::uint32_t begin, std::uint32_t line) {
+  syntax::Scanner scanner(text);
+  scanner.seek(begin, line);
+  syntax::LogicalLine l;
+  if (!scanner.next(l) || l.blank()) return begin;
+  const std::optional<Entity> definition = syntax::find_entity(l.tokens[0].text(text));
+  std::uint32_t end = l.end;
+  if (!definition) return end;
+  while (scanner.next(l)) {
+    if (l.blank()) continue;
+    const std::optional<Entity> e = syntax::find_entity(l.tokens[0].text(text));
+    if (e == Entity::Comment) continue;  // a comment between fields is inside the body
+    if (!e || (l.tokens.size() >= 3 && l.tokens[2].text(text) == "=") ||
+        !continues_body(*definition, *e))
+      break;
+    end = l.end;
+  }
+  return end;
+}
 
 void register_folding_range(MethodTable& table, Session& session) {
   table.add_request(

@@ -205,13 +205,15 @@ TEST_F(Navigation, DocumentSymbolsAreATreeOfBlocks) {
             R"({"textDocument":{"documentSymbol":{"hierarchicalDocumentSymbolSupport":true}}})"));
   const Json s =
       c.request("textDocument/documentSymbol", {{"textDocument", {{"uri", main_uri_}}}})["result"];
+  // A definition spans its field lines (a material's colour selection included).
   EXPECT_EQ(outline(s), Json::parse(R"([
-    ["red", 14, 0, 0, 2],
-    ["paint", 23, 2, 2, 2],
+    ["red", 14, 0, 1, 2],
+    ["paint", 23, 2, 4, 2],
     ["lïb/verts.mgf", 1, 5, 5, 2],
     ["box", 19, 6, 12, 2, [["xf -t 1 0 0", 3, 9, 11, 1]]],
-    ["red", 14, 13, 13, 2],
+    ["red", 14, 13, 14, 2],
     ["shiny", 23, 15, 15, 2]])"));
+  EXPECT_EQ(s[1]["range"], range(2, 0, 4, 7));
   EXPECT_EQ(s[3]["range"], range(6, 0, 12, 1));
   EXPECT_EQ(s[3]["selectionRange"], range(6, 2, 6, 5));
   EXPECT_EQ(s[0]["detail"], "colour");
