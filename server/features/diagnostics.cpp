@@ -8,6 +8,7 @@
 
 #include "grammar/rules.hpp"
 #include "lint/disk_file_source.hpp"
+#include "lint/source_file.hpp"
 #include "server/analysis/analysis.hpp"
 #include "server/analysis/word_edit.hpp"
 
@@ -441,6 +442,39 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st, bool fo
     if (!others.count(gone) && !session_.documents.count(gone)) publish(gone, std::nullopt, {});
   st.other_files = std::move(others);
   if (!reused && (!again || refresh)) prepare_word_edits(uri, *st.snapshot);
+}
+
+std::shared_ptr<const analysis::Snapshot> DiagnosticsScheduler::analyse_elsewhere(
+    const std::string& path) {
+  std::map<std::string, const Document*> by_key;
+  for (const auto& [uri, doc] : session_.documents)
+    if (const std::string p = uri_to_path(uri); !p.empty())
+      by_key.emplace(lint::DiskFileSource::key_for(p), &doc);
+  const std::string key = lint::DiskFileSource::key_for(path);
+  std::string uri = analysis::path_to_uri(path), text;
+  if (const auto it = by_key.find(key); it != by_key.end()) {
+    uri = it->second->uri();
+    text = it->second->text();
+  } else {
+    lint::SourceFile file;
+    std::string problem;
+    if (!file.open(path, problem)) return nullptr;
+    text = std::string(file.text());
+  }
+  const auto open_documents = [&](const std::string& k) -> std::optional<analysis::OpenDocument> {
+    const auto it = by_key.find(k);
+    if (it == by_key.end() || k == key) return std::nullopt;
+    return analysis::OpenDocument{it->second->uri(),
+                                  std::make_shared<const std::string>(it->second->text())};
+  };
+  const analysis::AnalysisInput input{
+      uri, path, text, 0, &client_settings_, open_documents, "", nullptr, std::nullopt};
+  try {
+    return analysis::analyze(input, {}).snapshot;
+  } catch (const std::exception& e) {
+    session_.out.log(LogLevel::Error, "analysis of " + path + " failed: " + e.what());
+    return nullptr;
+  }
 }
 
 void DiagnosticsScheduler::prepare_word_edits(const std::string& uri,

@@ -99,6 +99,12 @@ class DiagnosticsScheduler {
   // The workspace's files: who includes whom, and what each defines (workspace/symbol).
   analysis::IncluderIndex& workspace_index() { return includers_; }
 
+  // A full analysis of the workspace file `path` on its own, for a query that reaches past the
+  // documents' analyses (references and rename across the scenes that read a library): its open
+  // buffer's text when it is open, else the disk's; nothing is published or kept. Null when the
+  // file cannot be read.
+  std::shared_ptr<const analysis::Snapshot> analyse_elsewhere(const std::string& path);
+
   // Counters for tests and the status request.
   std::size_t analyses() const { return analyses_; }
   std::size_t layout_reuses() const { return layout_reuses_; }  // analyses that reused a model

@@ -1,5 +1,9 @@
 #include "server/features/model_query.hpp"
 
+#include <algorithm>
+#include <set>
+#include <utility>
+
 #include "server/dispatch/method_table.hpp"
 #include "server/features/diagnostics.hpp"
 #include "server/protocol/position_encoding.hpp"
@@ -116,6 +120,76 @@ int symbol_kind(model::NameKind k) {
       return 13;  // Variable
   }
   return 13;
+}
+
+std::vector<ElsewhereReference> references_elsewhere(Session& session, const DocumentModel& dm,
+                                                     const model::Reference& target,
+                                                     bool with_definitions, bool& truncated) {
+  truncated = false;
+  std::vector<ElsewhereReference> out;
+  if (!dm.has_model()) return out;
+  const model::Model& m = dm.model();
+  const std::string_view name = m.files[target.file].text.substr(target.offset, target.length);
+  const std::uint32_t symbol = m.find_symbol(target.kind, name);
+  if (symbol == model::kNone) return out;
+  // Where this analysis defines the name (file key, offset), and the files that do.
+  std::set<std::pair<std::string, std::uint32_t>> sites;
+  std::set<std::string> defining;
+  for (const model::Version& v : m.versions)
+    if (v.symbol == symbol && !v.unknown && !v.preloaded && v.defined.valid()) {
+      const std::string& key = m.files[v.defined.file].key;
+      sites.emplace(key, v.defined.offset);
+      defining.insert(key);
+    }
+  // The scenes that read those files: the includers nobody includes, up from each.
+  std::set<std::string> read_here;
+  for (const model::FileInfo& f : m.files) read_here.insert(f.key);
+  analysis::IncluderIndex& index = session.diagnostics->workspace_index();
+  std::set<std::string> seen(defining.begin(), defining.end()), scenes;
+  std::vector<std::string> todo(defining.begin(), defining.end());
+  while (!todo.empty()) {
+    const std::string key = std::move(todo.back());
+    todo.pop_back();
+    const std::vector<std::string>& up = index.includers_of(key);
+    if (up.empty() && !read_here.count(key)) scenes.insert(key);
+    for (const std::string& u : up)
+      if (seen.insert(u).second) todo.push_back(u);
+  }
+  std::size_t analysed = 0;
+  for (const std::string& scene : scenes) {
+    if (analysed == kMaxScenesElsewhere) {
+      truncated = true;
+      break;
+    }
+    ++analysed;
+    std::shared_ptr<const analysis::Snapshot> snap = session.diagnostics->analyse_elsewhere(scene);
+    if (!snap || !snap->model) continue;
+    const model::Model& other = *snap->model;
+    const std::uint32_t s = other.find_symbol(target.kind, name);
+    if (s == model::kNone) continue;
+    // A reference to the name in that model, to ask for the others.
+    std::optional<model::Reference> probe;
+    for (const model::Version& v : other.versions)
+      if (v.symbol == s && v.defined.valid()) {
+        model::Reference r;
+        r.file = v.defined.file;
+        r.offset = v.defined.offset;
+        r.line = v.defined.line;
+        r.column = v.defined.column & model::Reference::kMaxColumn;
+        r.length = v.defined.length & model::Reference::kMaxLength;
+        r.kind = target.kind;
+        r.version = static_cast<std::uint32_t>(&v - other.versions.data());
+        probe = r;
+        break;
+      }
+    if (!probe) continue;
+    for (const model::Reference& r : model::references_to(other, *probe, with_definitions)) {
+      if (r.version == model::kNone || other.versions[r.version].unknown) continue;
+      const model::Site& d = other.versions[r.version].defined;
+      if (d.valid() && sites.count({other.files[d.file].key, d.offset})) out.push_back({snap, r});
+    }
+  }
+  return out;
 }
 
 }  // namespace mgf::lsp

@@ -4,8 +4,10 @@
 // the negotiated encoding), for the document and for every file its analysis read.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "grammar/model/queries.hpp"
 #include "server/analysis/analysis.hpp"
@@ -69,6 +71,22 @@ std::string transform_words_now(const DocumentModel& dm, const model::Model& m,
 // When the document was analysed as included by another file: a markdown sentence naming that
 // file and the `i` line that reads the document; "" for a document analysed alone.
 std::string context_note(const DocumentModel& dm);
+
+// The references to the name of `target` (a reference of dm's model) that the workspace's other
+// scenes make: the files that read, directly or through others, a file of dm's analysis that
+// defines the name (found with the workspace's includer index), each analysed on its own; of
+// their references, those that bind to a version defined at a place where dm's analysis defines
+// the name (a scene's own, unrelated definition of the same name is not one). Preloads are not
+// followed. At most kMaxScenesElsewhere scenes are analysed; `truncated` says whether more would
+// have been.
+inline constexpr std::size_t kMaxScenesElsewhere = 32;
+struct ElsewhereReference {
+  std::shared_ptr<const analysis::Snapshot> snapshot;  // the scene's analysis (owns the model)
+  model::Reference reference;
+};
+std::vector<ElsewhereReference> references_elsewhere(Session& session, const DocumentModel& dm,
+                                                     const model::Reference& target,
+                                                     bool with_definitions, bool& truncated);
 
 // The file name of a path, for short messages.
 std::string_view file_name(std::string_view path);

@@ -1,9 +1,11 @@
 // textDocument/prepareRename and textDocument/rename for colour, material and vertex names.
 // A name is global in MGF (a later `K name =` redefines the same name), so a rename changes every
 // definition and use of the name in every file the document's analysis read: its includes, the
-// includer it is analysed through, and preloaded libraries. Refused, with the reason, for a
-// position on no name, a name nothing defines, a new name that is not an MGF name, and a new name
-// already in use by the same kind (the two would merge and change the scene's meaning).
+// includer it is analysed through, and preloaded libraries; and the uses the workspace's other
+// scenes make of those definitions (every scene that includes the library). Refused, with the
+// reason, for a position on no name, a name nothing defines, a new name that is not an MGF name,
+// and a new name already in use by the same kind (the two would merge and change the scene's
+// meaning).
 #include <fmt/format.h>
 
 #include <map>
@@ -77,18 +79,29 @@ Json rename(Session& session, const Json& params) {
                                     model::kind_noun(r.name.kind), mgf::quoted(new_name), where,
                                     mgf::quoted(r.spelling)));
   }
-  const analysis::Snapshot& snap = *r.dm.snapshot;
   std::map<std::string, Json> by_uri;
-  // A file read more than once records its words on every reading: edit each word once.
-  std::set<std::tuple<model::FileId, std::uint32_t>> seen;
-  for (const model::Reference& x : model::references_to(m, r.name, true)) {
-    if (!seen.emplace(x.file, x.offset).second) continue;
-    Json& edits = by_uri[uri_of(snap, x.file)];
+  // A file read more than once records its words on every reading, and a library is read by this
+  // analysis and the other scenes': edit each word once.
+  std::set<std::tuple<std::string, std::uint32_t, std::uint32_t>> seen;
+  const auto edit = [&](const analysis::Snapshot& snap, const model::Reference& x) {
+    const std::string uri = uri_of(snap, x.file);
+    const ClientRange range = client_range_of(snap, x.file, x.at().range(), session.encoding);
+    if (!seen.emplace(uri, range.start.line, range.start.character).second) return;
+    Json& edits = by_uri[uri];
     if (edits.is_null()) edits = Json::array();
-    edits.push_back(
-        {{"range", to_json(client_range_of(snap, x.file, x.at().range(), session.encoding))},
-         {"newText", new_name}});
-  }
+    edits.push_back({{"range", to_json(range)}, {"newText", new_name}});
+  };
+  for (const model::Reference& x : model::references_to(m, r.name, true)) edit(*r.dm.snapshot, x);
+  // The uses the workspace's other scenes make of these definitions, so that no scene is left
+  // using the old name.
+  bool truncated = false;
+  for (const ElsewhereReference& e : references_elsewhere(session, r.dm, r.name, true, truncated))
+    edit(*e.snapshot, e.reference);
+  if (truncated)
+    throw ResponseError(error_code::kRequestFailed,
+                        fmt::format("more than {} scenes read {}: a rename would miss some of "
+                                    "them",
+                                    kMaxScenesElsewhere, mgf::quoted(r.spelling)));
   Json changes = Json::object();
   for (auto& [uri, edits] : by_uri) changes[uri] = std::move(edits);
   return {{"changes", std::move(changes)}};

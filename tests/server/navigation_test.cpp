@@ -591,5 +591,52 @@ TEST_F(IncluderContext, WorkspaceSymbols) {
       << "the vertex `a` is gone from the buffer";
 }
 
+// References and rename of a library's name reach every scene of the workspace that reads the
+// library, not only the one the document is analysed in; a scene's own definition of the same
+// name, and its uses, are left alone.
+TEST(Workspace, ReferencesAndRenameReachEveryScene) {
+  const fs::path dir = fs::temp_directory_path() / ("mgfls_scenes_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "lib");
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name, std::ios::binary) << text;
+  };
+  write("lib/wood.mgf", "m OakWood =\n\trd .4\n");
+  write("a.mgf", "i lib/wood.mgf\nm OakWood\n");
+  write("b.mgf", "i lib/wood.mgf\nm OakWood\n");
+  write("own.mgf", "m OakWood =\n\trd .2\nm OakWood\n");
+  write("mixed.mgf", "i lib/wood.mgf\nm OakWood\nm OakWood =\n\trd .2\nm OakWood\n");
+  const auto uri = [&](const std::string& name) {
+    return analysis::path_to_uri((dir / name).string());
+  };
+  TestClient c;
+  c.initialize(Json::object(), nullptr, analysis::path_to_uri(dir.string()));
+  c.open(uri("a.mgf"), "i lib/wood.mgf\nm OakWood\n");
+  c.flush();
+  const Json at_use = {{"textDocument", {{"uri", uri("a.mgf")}}},
+                       {"position", {{"line", 1}, {"character", 3}}},
+                       {"context", {{"includeDeclaration", true}}}};
+  std::vector<std::string> found;
+  const Json refs = c.request("textDocument/references", at_use);
+  ASSERT_TRUE(refs.contains("result")) << refs.dump();
+  for (const Json& l : refs["result"])
+    found.push_back(fs::path(uri_to_path(l["uri"].get<std::string>())).filename().string() + ":" +
+                    std::to_string(l["range"]["start"]["line"].get<int>()));
+  std::sort(found.begin(), found.end());
+  EXPECT_EQ(found, (std::vector<std::string>{"a.mgf:1", "b.mgf:1", "mixed.mgf:1", "wood.mgf:0"}));
+  Json rename = at_use;
+  rename.erase("context");
+  rename["newName"] = "Oak";
+  const Json changes = c.request("textDocument/rename", rename)["result"]["changes"];
+  std::vector<std::string> edited;
+  for (const auto& [u, edits] : changes.items())
+    for (const Json& e : edits)
+      edited.push_back(fs::path(uri_to_path(u)).filename().string() + ":" +
+                       std::to_string(e["range"]["start"]["line"].get<int>()));
+  std::sort(edited.begin(), edited.end());
+  EXPECT_EQ(edited, (std::vector<std::string>{"a.mgf:1", "b.mgf:1", "mixed.mgf:1", "wood.mgf:0"}))
+      << "own.mgf's material, and mixed.mgf's own after its redefinition, keep their name";
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace mgf::lsp::test
