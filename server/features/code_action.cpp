@@ -189,7 +189,8 @@ std::vector<TextEdit> suppress_file(const Document& doc, std::string_view rule) 
 }
 
 // The names an undefined one may have been meant as: visible at its line, within a third of its
-// length in edits (at least one), closest first, then defined nearest before it; at most three.
+// length in edits (at least one), or that it begins (a name cut short, of three bytes or more),
+// closest first, then defined nearest before it; at most three.
 std::vector<std::string> nearest_names(const DocumentModel& dm, model::NameKind kind,
                                        std::string_view word, std::uint32_t line_begin) {
   std::optional<model::Model> replayed;
@@ -199,10 +200,12 @@ std::vector<std::string> nearest_names(const DocumentModel& dm, model::NameKind 
   const std::uint32_t at = dm.snapshot->to_model_offset(line_begin);
   std::vector<std::tuple<std::size_t, std::uint32_t, std::string_view>> found;
   for (const model::VisibleName& n : visible) {
+    const bool cut_short =
+        word.size() >= 3 && n.name.size() > word.size() && n.name.starts_with(word);
     const std::size_t longer = std::max(n.name.size(), word.size());
-    if (longer - std::min(n.name.size(), word.size()) > limit) continue;
-    const std::size_t d = edit_distance(word, n.name);
-    if (d == 0 || d > limit) continue;
+    if (!cut_short && longer - std::min(n.name.size(), word.size()) > limit) continue;
+    const std::size_t d = cut_short ? n.name.size() - word.size() : edit_distance(word, n.name);
+    if (d == 0 || (!cut_short && d > limit)) continue;
     const model::Site& def = m.versions[n.version].defined;
     const std::uint32_t away =
         def.valid() && def.file == dm.file() && def.offset < at ? at - def.offset : UINT32_MAX;

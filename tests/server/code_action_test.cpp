@@ -242,6 +242,15 @@ TEST_F(CodeActions, DidYouMeanAVisibleName) {
   EXPECT_EQ(std::count(after.begin(), after.end(), "MGF201"), 1) << text_;
 }
 
+TEST_F(CodeActions, DidYouMeanANameCutShort) {
+  // `OakWo` is two edits from `OakWood`, more than a third of its length, but it begins it.
+  open("m OakWood =\n\trd .4\nm Oa\nm OakWo\n");
+  EXPECT_NE(titled(actions(3, 3, 3), "Change to `OakWood`"), nullptr);
+  for (const Json& a : actions(2, 3, 3))
+    EXPECT_FALSE(a["title"].get<std::string>().starts_with("Change to"))
+        << "two bytes are too short to tell: " << a.dump();
+}
+
 TEST_F(CodeActions, NoSuggestionFarFromEveryName) {
   open("v corner =\n\tp 0 0 0\nsph zzz 1\n");
   for (const Json& a : actions(2, 5, 5))
