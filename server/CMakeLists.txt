@@ -21,6 +21,7 @@ add_library(mgf_server STATIC
   features/diagnostics.cpp
   features/document_highlight.cpp
   features/document_link.cpp
+  features/definition_body.cpp
   features/document_symbol.cpp
   features/folding_range.cpp
   features/hover.cpp

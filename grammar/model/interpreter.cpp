@@ -1024,8 +1024,7 @@ class Interpreter final : private FindingSink {
   // only), and its place binds an unknown version made at the first, so that nothing cascades
   // from it. Uses of an unknown version that stands for a failed definition, or for a name a
   // failed include probably defined, are not reported.
-  std::uint32_t undefined(FileId f, const Token& t, NameKind k, Role role) {
-    (void)role;
+  std::uint32_t undefined(FileId f, const Token& t, NameKind k) {
     const std::string_view name = word(f, t);
     std::uint32_t v = resolve(k, name);
     if (v == kNone) {
@@ -1167,9 +1166,9 @@ class Interpreter final : private FindingSink {
     if (t.size() == 2) {  // select an existing name
       std::uint32_t v = resolve(k, name);
       if (v == kNone)
-        v = undefined(f, name_token, k, Role::Select);
+        v = undefined(f, name_token, k);
       else if (m_.versions[v].unknown)
-        undefined(f, name_token, k, Role::Select);
+        undefined(f, name_token, k);
       note_reference(f, name_token, k, Role::Select, v);
       set_current(k, v);
       return;
@@ -1217,7 +1216,7 @@ class Interpreter final : private FindingSink {
       } else {
         std::uint32_t tv = resolve(k, tname);
         if (tv == kNone || m_.versions[tv].unknown) {
-          tv = undefined(f, tmpl, k, Role::Template);
+          tv = undefined(f, tmpl, k);
           failed = true;
         } else {
           copy_from = m_.versions[tv].value;
@@ -1469,7 +1468,7 @@ class Interpreter final : private FindingSink {
       const Token& name = t[i + 1];
       std::uint32_t v = resolve(NameKind::Color, word(f, name));
       if (v == kNone || m_.versions[v].unknown) {
-        v = undefined(f, name, NameKind::Color, Role::Operand);
+        v = undefined(f, name, NameKind::Color);
         failed = true;
       } else {
         use(v);
@@ -1612,7 +1611,7 @@ class Interpreter final : private FindingSink {
   std::uint32_t vertex_use(FileId f, const Token& t, std::uint64_t hash) {
     std::uint32_t v = resolve_hashed(NameKind::Vertex, word(f, t), hash);
     if (v == kNone || m_.versions[v].unknown)
-      v = undefined(f, t, NameKind::Vertex, Role::Geometry);
+      v = undefined(f, t, NameKind::Vertex);
     else
       use(v);
     // The main file's geometry uses are most of a large file's references; queries find them

@@ -144,10 +144,8 @@ int dump_model_of(const Options& o, InputFile& in, DiskFileSource& disk) {
     error_message(fmt::format("{}: {}", in.shown, problem));
     return 2;
   }
-  if (in.path == "-") {
-    in.content = std::string(file.text());
-    file.assign(*in.content);
-  }
+  std::string_view text = file.text();
+  if (in.path == "-") text = in.content.emplace(text);
   const FileSettings settings = settings_for(*in.config, in.shown, o.settings);
   model::Options mo;
   mo.preload = settings.preload;
@@ -157,7 +155,7 @@ int dump_model_of(const Options& o, InputFile& in, DiskFileSource& disk) {
   mo.from_stdin = in.path == "-";
   mo.main_key = in.path == "-" ? in.shown : DiskFileSource::key_for(in.path);
   const bool unnamed = in.path == "-" && o.stdin_filename.empty();
-  const model::Model m = model::analyze(unnamed ? std::string() : in.shown, file.text(), disk, mo);
+  const model::Model m = model::analyze(unnamed ? std::string() : in.shown, text, disk, mo);
   bool ok = true;
   for (const std::string& p : m.problems) {
     error_message(p);

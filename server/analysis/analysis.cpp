@@ -186,17 +186,6 @@ std::string path_to_uri(std::string_view path) {
   return uri;
 }
 
-std::string uri_of_model_path(const Snapshot& snapshot, const std::string& path) {
-  if (snapshot.model)
-    for (const model::FileInfo& f : snapshot.model->files)
-      if (f.path == path) {
-        if (const auto it = snapshot.open_uris.find(f.key); it != snapshot.open_uris.end())
-          return it->second;
-        break;
-      }
-  return normalized_path_to_uri(path);
-}
-
 std::string normalized_path_to_uri(const std::string& path) {
   return path_to_uri(fs::path(path).lexically_normal().string());
 }

@@ -176,9 +176,6 @@ std::shared_ptr<const std::string> keep_text(const AnalysisInput& input);
 std::string path_to_uri(std::string_view path);
 // The same for a path as the model names files, normalised first (`a/./b/../c` -> `a/c`).
 std::string normalized_path_to_uri(const std::string& path);
-// The client URI of a file of `snapshot`'s model, named by its path as the model names it (in
-// related locations): the URI of the open buffer it was read from, else its `file:` URI.
-std::string uri_of_model_path(const Snapshot& snapshot, const std::string& path);
 
 // Reads the client's lint settings: `lint.select`, `lint.ignore` (string arrays of rule
 // selectors, as mgflint's --select/--ignore), `lint.rules` (object: selector -> off, hint, info,

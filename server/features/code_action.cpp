@@ -87,8 +87,7 @@ class Actions {
       return doc_.client_range(r, session_.encoding);
     };
     const auto uri_of = [&](const std::string& path) {
-      return snapshot_ ? analysis::uri_of_model_path(*snapshot_, path)
-                       : analysis::normalized_path_to_uri(path);
+      return snapshot_ ? uri_of_path(*snapshot_, path) : analysis::normalized_path_to_uri(path);
     };
     return to_json(
         to_lsp_diagnostics({d}, doc_.uri(), convert, uri_of, session_.client, "").front());

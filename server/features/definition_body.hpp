@@ -1,7 +1,8 @@
 // Which lines belong to a definition (`c`/`m`/`v name =`): the field lines that follow it, which
 // the outline and folding both show as the definition's body. A vertex's `p` and `n`; a colour's
 // `cxy`, `cspec`, `cct`, `cmix`; a material's fields, and its colour (`c`, `c name`, and that
-// colour's fields). Another definition, or any other entity, ends the body; blank lines do not.
+// colour's fields). Another definition, or any other entity, ends the body; blank lines and
+// comments do not.
 #pragma once
 
 #include <cstdint>
@@ -12,33 +13,20 @@
 namespace mgf::lsp {
 
 // Whether a line of entity `line` continues the body of a definition of kind `definition`
-// (Color, Material or Vertex). A line that defines a name (`K name =`) never does.
+// (Color, Material or Vertex): an entity that sets only that context (from the entity table), and
+// for a material also its colour (`c`, `c name` and the colour's fields). A line that defines a
+// name (`K name =`) never does; callers check that.
 inline bool continues_body(syntax::Entity definition, syntax::Entity line) {
   using syntax::Entity;
-  const bool color_field =
-      line == Entity::Cxy || line == Entity::Cspec || line == Entity::Cct || line == Entity::Cmix;
-  switch (definition) {
-    case Entity::Vertex:
-      return line == Entity::Point || line == Entity::Normal;
-    case Entity::Color:
-      return color_field;
-    case Entity::Material:
-      switch (line) {
-        case Entity::Sides:
-        case Entity::Rd:
-        case Entity::Td:
-        case Entity::Ed:
-        case Entity::Rs:
-        case Entity::Ts:
-        case Entity::Ir:
-        case Entity::Color:
-          return true;
-        default:
-          return color_field;
-      }
-    default:
-      return false;
-  }
+  if (line == Entity::Color) return definition == Entity::Material;
+  const syntax::EntitySpec& spec = syntax::entity_spec(line);
+  if (spec.shape == syntax::ShapeKind::ContextControl) return false;
+  const std::uint8_t body = definition == Entity::Vertex  ? syntax::kVertexContext
+                            : definition == Entity::Color ? syntax::kColorContext
+                            : definition == Entity::Material
+                                ? syntax::kMaterialContext | syntax::kColorContext
+                                : 0;
+  return (spec.writes & body) != 0 && (spec.writes & ~body) == 0;
 }
 
 // The end offset of the body of the definition whose logical line starts at `begin` (on

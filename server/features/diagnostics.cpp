@@ -11,6 +11,7 @@
 #include "lint/source_file.hpp"
 #include "server/analysis/analysis.hpp"
 #include "server/analysis/word_edit.hpp"
+#include "server/features/model_query.hpp"
 
 namespace mgf::lsp {
 namespace {
@@ -292,21 +293,7 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st, bool fo
   const std::string path = uri_to_path(uri);
   const auto started = Clock::now();
   analysis::AnalysisResult result;
-  // Other open documents by canonical path, found once per analysis that includes something.
-  std::optional<std::map<std::string, const Document*>> by_key;
-  const auto open_documents = [&](const std::string& key) -> std::optional<analysis::OpenDocument> {
-    if (!by_key) {
-      by_key.emplace();
-      for (const auto& [other_uri, other] : session_.documents)
-        if (other_uri != uri)
-          if (const std::string p = uri_to_path(other_uri); !p.empty())
-            by_key->emplace(lint::DiskFileSource::key_for(p), &other);
-    }
-    const auto it = by_key->find(key);
-    if (it == by_key->end()) return std::nullopt;
-    return analysis::OpenDocument{it->second->uri(),
-                                  std::make_shared<const std::string>(it->second->text())};
-  };
+  const analysis::OpenDocumentLookup open_documents = open_documents_except(uri);
   const std::string context = context_for(path);
   // Read before shared_text(), which starts the next record.
   const std::optional<analysis::TextChange> changed = doc.changed_since_shared();
@@ -413,7 +400,7 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st, bool fo
   const auto uri_of = [&](const std::string& file) -> std::string {
     auto it = uri_by_path.find(file);
     if (it == uri_by_path.end())
-      it = uri_by_path.emplace(file, analysis::uri_of_model_path(*st.snapshot, file)).first;
+      it = uri_by_path.emplace(file, uri_of_path(*st.snapshot, file)).first;
     return it->second;
   };
   std::set<std::string> others;
@@ -444,31 +431,45 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st, bool fo
   if (!reused && (!again || refresh)) prepare_word_edits(uri, *st.snapshot);
 }
 
+analysis::OpenDocumentLookup DiagnosticsScheduler::open_documents_except(
+    const std::string& uri) const {
+  // By canonical path, found on the first question (an analysis that includes nothing asks none).
+  auto by_key = std::make_shared<std::optional<std::map<std::string, const Document*>>>();
+  return [this, uri, by_key](const std::string& key) -> std::optional<analysis::OpenDocument> {
+    if (!*by_key) {
+      by_key->emplace();
+      for (const auto& [other_uri, other] : session_.documents)
+        if (other_uri != uri)
+          if (const std::string p = uri_to_path(other_uri); !p.empty())
+            (*by_key)->emplace(lint::DiskFileSource::key_for(p), &other);
+    }
+    const auto it = (*by_key)->find(key);
+    if (it == (*by_key)->end()) return std::nullopt;
+    return analysis::OpenDocument{it->second->uri(),
+                                  std::make_shared<const std::string>(it->second->text())};
+  };
+}
+
 std::shared_ptr<const analysis::Snapshot> DiagnosticsScheduler::analyse_elsewhere(
     const std::string& path) {
-  std::map<std::string, const Document*> by_key;
-  for (const auto& [uri, doc] : session_.documents)
-    if (const std::string p = uri_to_path(uri); !p.empty())
-      by_key.emplace(lint::DiskFileSource::key_for(p), &doc);
   const std::string key = lint::DiskFileSource::key_for(path);
   std::string uri = analysis::path_to_uri(path), text;
-  if (const auto it = by_key.find(key); it != by_key.end()) {
-    uri = it->second->uri();
-    text = it->second->text();
+  const Document* open = nullptr;
+  for (const auto& [doc_uri, doc] : session_.documents)
+    if (const std::string p = uri_to_path(doc_uri);
+        !p.empty() && lint::DiskFileSource::key_for(p) == key)
+      open = &doc;
+  if (open) {
+    uri = open->uri();
+    text = open->text();
   } else {
     lint::SourceFile file;
     std::string problem;
     if (!file.open(path, problem)) return nullptr;
     text = std::string(file.text());
   }
-  const auto open_documents = [&](const std::string& k) -> std::optional<analysis::OpenDocument> {
-    const auto it = by_key.find(k);
-    if (it == by_key.end() || k == key) return std::nullopt;
-    return analysis::OpenDocument{it->second->uri(),
-                                  std::make_shared<const std::string>(it->second->text())};
-  };
   const analysis::AnalysisInput input{
-      uri, path, text, 0, &client_settings_, open_documents, "", nullptr, std::nullopt};
+      uri, path, text, 0, &client_settings_, open_documents_except(uri), "", nullptr, std::nullopt};
   try {
     return analysis::analyze(input, {}).snapshot;
   } catch (const std::exception& e) {

@@ -115,6 +115,8 @@ class DiagnosticsScheduler {
   Json status() const;
 
  private:
+  // The open documents other than `uri`, for an analysis to read instead of the disk.
+  analysis::OpenDocumentLookup open_documents_except(const std::string& uri) const;
   struct DocState {
     std::optional<Clock::time_point> due;
     DebouncePolicy debounce;

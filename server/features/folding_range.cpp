@@ -82,17 +82,14 @@ std::vector<Fold> folds_of(std::string_view text, std::size_t limit) {
         if (defines) body = Body{*e, line.first_line, line.last_line};
         break;
       case Entity::Object:
+      case Entity::Transform: {  // with words it opens a block, alone it closes one
+        std::vector<std::uint32_t>& open = *e == Entity::Object ? objects : transforms;
         if (n > 1)
-          objects.push_back(line.first_line);
+          open.push_back(line.first_line);
         else
-          block(objects, line.first_line);
+          block(open, line.first_line);
         break;
-      case Entity::Transform:
-        if (n > 1)
-          transforms.push_back(line.first_line);
-        else
-          block(transforms, line.first_line);
-        break;
+      }
       default:
         break;
     }
@@ -106,26 +103,6 @@ std::vector<Fold> folds_of(std::string_view text, std::size_t limit) {
 }
 
 }  // namespace
-
-std::uint32_t definition_body_end(std::string_view text, std::uint32_t begin, std::uint32_t line) {
-  syntax::Scanner scanner(text);
-  scanner.seek(begin, line);
-  syntax::LogicalLine l;
-  if (!scanner.next(l) || l.blank()) return begin;
-  const std::optional<Entity> definition = syntax::find_entity(l.tokens[0].text(text));
-  std::uint32_t end = l.end;
-  if (!definition) return end;
-  while (scanner.next(l)) {
-    if (l.blank()) continue;
-    const std::optional<Entity> e = syntax::find_entity(l.tokens[0].text(text));
-    if (e == Entity::Comment) continue;  // a comment between fields is inside the body
-    if (!e || (l.tokens.size() >= 3 && l.tokens[2].text(text) == "=") ||
-        !continues_body(*definition, *e))
-      break;
-    end = l.end;
-  }
-  return end;
-}
 
 void register_folding_range(MethodTable& table, Session& session) {
   table.add_request(

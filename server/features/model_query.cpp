@@ -32,6 +32,13 @@ std::string uri_of(const analysis::Snapshot& snapshot, model::FileId file) {
   return analysis::normalized_path_to_uri(info.path);
 }
 
+std::string uri_of_path(const analysis::Snapshot& snapshot, const std::string& path) {
+  if (snapshot.model)
+    for (model::FileId f = 0; f < snapshot.model->files.size(); ++f)
+      if (snapshot.model->files[f].path == path) return uri_of(snapshot, f);
+  return analysis::normalized_path_to_uri(path);
+}
+
 ClientPosition client_position_in(std::string_view text, const Position& p,
                                   PositionEncoding encoding) {
   const std::size_t start =
@@ -146,14 +153,14 @@ std::vector<ElsewhereReference> references_elsewhere(Session& session, const Doc
   for (const model::FileInfo& f : m.files) read_here.insert(f.key);
   analysis::IncluderIndex& index = session.diagnostics->workspace_index();
   std::set<std::string> seen(defining.begin(), defining.end()), scenes;
-  std::vector<std::string> todo(defining.begin(), defining.end());
-  while (!todo.empty()) {
-    const std::string key = std::move(todo.back());
-    todo.pop_back();
+  std::vector<std::string> pending(defining.begin(), defining.end());
+  while (!pending.empty()) {
+    const std::string key = std::move(pending.back());
+    pending.pop_back();
     const std::vector<std::string>& up = index.includers_of(key);
     if (up.empty() && !read_here.count(key)) scenes.insert(key);
     for (const std::string& u : up)
-      if (seen.insert(u).second) todo.push_back(u);
+      if (seen.insert(u).second) pending.push_back(u);
   }
   std::size_t analysed = 0;
   for (const std::string& scene : scenes) {

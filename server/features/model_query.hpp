@@ -50,6 +50,9 @@ inline constexpr int kObjectSymbolKind = 19;
 
 // The URI of a model file: the open buffer's when it was read from one, else a `file:` URI.
 std::string uri_of(const analysis::Snapshot& snapshot, model::FileId file);
+// The same for a file named by its path as the model names files (in related locations); a
+// path the model does not know gets its `file:` URI.
+std::string uri_of_path(const analysis::Snapshot& snapshot, const std::string& path);
 
 // Converts an engine position of `text` (a model file's text) to the client's units; the line
 // is found from the position's offset and byte column, so no line table is needed.

@@ -2,9 +2,12 @@
 // which, and the client's limit.
 #include <gtest/gtest.h>
 
+#include <set>
 #include <string>
 #include <vector>
 
+#include "grammar/entities.hpp"
+#include "server/features/definition_body.hpp"
 #include "tests/server/lsp_test_client.hpp"
 
 namespace mgf::lsp::test {
@@ -20,6 +23,23 @@ std::vector<std::string> folds(TestClient& c) {
     out.push_back(std::to_string(f["startLine"].get<int>()) + "-" +
                   std::to_string(f["endLine"].get<int>()) + " " + f.value("kind", "-"));
   return out;
+}
+
+// What continues a definition's body, for every entity of the table.
+TEST(DefinitionBody, TheFieldsOfEachKind) {
+  using syntax::Entity;
+  const std::set<Entity> vertex{Entity::Point, Entity::Normal};
+  const std::set<Entity> color{Entity::Cxy, Entity::Cspec, Entity::Cct, Entity::Cmix};
+  std::set<Entity> material{Entity::Sides, Entity::Rd, Entity::Td, Entity::Ed,
+                            Entity::Rs,    Entity::Ts, Entity::Ir, Entity::Color};
+  material.insert(color.begin(), color.end());
+  for (const syntax::EntitySpec& s : syntax::entity_table()) {
+    SCOPED_TRACE(std::string(s.keyword));
+    EXPECT_EQ(continues_body(Entity::Vertex, s.entity), vertex.count(s.entity) > 0);
+    EXPECT_EQ(continues_body(Entity::Color, s.entity), color.count(s.entity) > 0);
+    EXPECT_EQ(continues_body(Entity::Material, s.entity), material.count(s.entity) > 0);
+    EXPECT_FALSE(continues_body(Entity::Face, s.entity)) << "only definitions have bodies";
+  }
 }
 
 TEST(FoldingRange, BlocksDefinitionsAndCommentRuns) {

@@ -702,6 +702,34 @@ TEST(Analysis, ConfigFileAndOpenIncludesAreUsed) {
   std::filesystem::remove_all(dir);
 }
 
+// A folder of scene files under the temporary directory, removed at the end of the test.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& name)
+      : path_(std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(path_);
+  }
+  ~ScratchDir() { std::filesystem::remove_all(path_); }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(path_ / name, std::ios::binary) << text;
+  }
+  std::string uri(const std::string& name) const {
+    return analysis::path_to_uri((path_ / name).string());
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// The hover text at a position of `uri`.
+std::string hover_at(TestClient& c, const std::string& uri, std::uint32_t line,
+                     std::uint32_t character) {
+  const Json r = c.request(
+      "textDocument/hover",
+      {{"textDocument", {{"uri", uri}}}, {"position", {{"line", line}, {"character", character}}}});
+  return r["result"]["contents"]["value"].get<std::string>();
+}
+
 // Related locations are client URIs, in the encoding's columns of their own file: the document's
 // (open) and an included file's on disk, in a folder whose name needs percent-encoding.
 TEST(Diagnostics, RelatedLocationsNameFilesByTheirUris) {
@@ -737,24 +765,16 @@ TEST(Diagnostics, RelatedLocationsNameFilesByTheirUris) {
   const Json& from = (*error)["relatedInformation"].back()["location"];
   EXPECT_EQ(from["uri"], main_uri);
   EXPECT_EQ(from["range"]["start"], (Json{{"line", 0}, {"character", 2}}));
-  std::filesystem::remove_all(dir);
 }
 
 // Included files that are open, or read by several open documents, keep the diagnostics their
 // own analysis (or the remaining readers') gives, through edits and closes of the others.
 TEST(Diagnostics, OpenAndSharedIncludedFilesKeepTheirDiagnostics) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("mgfls_shared_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto write = [&](const std::string& name, const std::string& text) {
-    std::ofstream(dir / name, std::ios::binary) << text;
-  };
-  write("lib.mgf", "m wood =\n\trd .5\nsph q 1\n");
-  write("a.mgf", "i lib.mgf\nm wood\n");
-  write("b.mgf", "i lib.mgf\n");
-  const auto uri = [&](const std::string& name) {
-    return analysis::path_to_uri((dir / name).string());
-  };
+  const ScratchDir dir("mgfls_shared_");
+  dir.write("lib.mgf", "m wood =\n\trd .5\nsph q 1\n");
+  dir.write("a.mgf", "i lib.mgf\nm wood\n");
+  dir.write("b.mgf", "i lib.mgf\n");
+  const auto uri = [&](const std::string& name) { return dir.uri(name); };
   TestClient c;
   c.initialize();
   c.open(uri("a.mgf"), "i lib.mgf\nm wood\n");
@@ -792,62 +812,40 @@ TEST(Diagnostics, OpenAndSharedIncludedFilesKeepTheirDiagnostics) {
   c.notify("textDocument/didClose", {{"textDocument", {{"uri", uri("b.mgf")}}}});
   c.flush();
   EXPECT_TRUE(c.last_diagnostics(uri("lib.mgf"))["diagnostics"].empty()) << "no reader left";
-  std::filesystem::remove_all(dir);
 }
 
 // A hover says which version of a name it is, of how many, in the order they were made, also when
 // an include read again makes its own version current again (which takes the versions made
 // between its reads off the chain from the latest: the hover said "version 3 of 2").
 TEST(Hover, VersionsAreCountedInTheOrderMade) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("mgfls_versions_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "x.mgf", std::ios::binary) << "v q =\n\tp 2 0 0\n";
-  const std::string text = "v q =\n\tp 0 0 0\ni x.mgf\nv q =\n\tp 1 0 0\ni x.mgf\nsph q 1\n";
-  const std::string uri = analysis::path_to_uri((dir / "main.mgf").string());
+  const ScratchDir dir("mgfls_versions_");
+  dir.write("x.mgf", "v q =\n\tp 2 0 0\n");
+  const std::string uri = dir.uri("main.mgf");
   TestClient c;
   c.initialize();
-  c.open(uri, text);
+  c.open(uri, "v q =\n\tp 0 0 0\ni x.mgf\nv q =\n\tp 1 0 0\ni x.mgf\nsph q 1\n");
   c.flush();
-  const auto hover = [&](std::uint32_t line) {
-    return c
-        .request("textDocument/hover",
-                 {{"textDocument", {{"uri", uri}}},
-                  {"position", {{"line", line}, {"character", 2}}}})["result"]["contents"]["value"]
-        .get<std::string>();
-  };
-  EXPECT_NE(hover(0).find("(version 1 of 3)"), std::string::npos) << hover(0);
-  EXPECT_NE(hover(3).find("(version 3 of 3)"), std::string::npos) << hover(3);
-  std::filesystem::remove_all(dir);
+  EXPECT_NE(hover_at(c, uri, 0, 2).find("(version 1 of 3)"), std::string::npos);
+  EXPECT_NE(hover_at(c, uri, 3, 2).find("(version 3 of 3)"), std::string::npos);
 }
 
 // An include's hover counts what the file defines through its own includes too.
 TEST(Hover, AnIncludeDefinesWhatItsIncludesDefine) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("mgfls_nested_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "lamp.mgf", std::ios::binary) << "i bulb.mgf\nm black =\n\trd .1\n";
-  std::ofstream(dir / "bulb.mgf", std::ios::binary) << "v a =\n\tp 0 0 0\n";
-  std::ofstream(dir / "empty.mgf", std::ios::binary) << "# nothing\n";
-  const std::string text = "i lamp.mgf\ni empty.mgf\n";
-  const std::string uri = analysis::path_to_uri((dir / "main.mgf").string());
+  const ScratchDir dir("mgfls_nested_");
+  dir.write("lamp.mgf", "i bulb.mgf\nm black =\n\trd .1\n");
+  dir.write("bulb.mgf", "v a =\n\tp 0 0 0\n");
+  dir.write("empty.mgf", "# nothing\n");
+  const std::string uri = dir.uri("main.mgf");
   TestClient c;
   c.initialize();
-  c.open(uri, text);
+  c.open(uri, "i lamp.mgf\ni empty.mgf\n");
   c.flush();
-  const auto hover = [&](std::uint32_t line) {
-    return c
-        .request("textDocument/hover",
-                 {{"textDocument", {{"uri", uri}}},
-                  {"position", {{"line", line}, {"character", 3}}}})["result"]["contents"]["value"]
-        .get<std::string>();
-  };
-  EXPECT_NE(hover(0).find("defines, with the files it includes, 1 material (`black`); 1 vertex "
-                          "(`a`)"),
+  EXPECT_NE(hover_at(c, uri, 0, 3)
+                .find("defines, with the files it includes, 1 material (`black`); 1 vertex (`a`)"),
             std::string::npos)
-      << hover(0);
-  EXPECT_NE(hover(1).find("defines no colours, materials or vertices"), std::string::npos);
-  std::filesystem::remove_all(dir);
+      << hover_at(c, uri, 0, 3);
+  EXPECT_NE(hover_at(c, uri, 1, 3).find("defines no colours, materials or vertices"),
+            std::string::npos);
 }
 
 }  // namespace
