@@ -199,7 +199,15 @@ std::string render_json(const MachineReportInput& in) {
                         {"warnings", counts[1]},
                         {"infos", counts[2]},
                         {"hints", counts[3]},
-                        {"files_with_findings", in.files->size()}}}};
+                        {"files_with_findings", distinct_paths(*in.files)}}}};
+  if (in.unfiltered) {
+    std::size_t all[4] = {0, 0, 0, 0};
+    for (const ReportedFile& f : *in.unfiltered)
+      for (const Diagnostic& d : f.diagnostics) all[static_cast<int>(d.severity)] += 1 + d.unlisted;
+    out["summary"]["left_out_by_quiet"] = {{"warnings", all[1] - counts[1]},
+                                           {"infos", all[2] - counts[2]},
+                                           {"hints", all[3] - counts[3]}};
+  }
   if (in.statistics) {
     ordered_json stats = ordered_json::array();
     for (const RuleCount& c : rule_statistics(*in.files))

@@ -35,6 +35,9 @@ struct MachineReportInput {
   const std::vector<std::string>* errors = nullptr;   // I/O and preload problems
   bool statistics = false;                            // add the per-rule counts
   std::string working_directory;                      // absolute: the base of SARIF URIs
+  // With --quiet: every finding, listed or not, so that the JSON summary can count what --quiet
+  // left out (which --max-warnings still counts). Null otherwise.
+  const std::vector<ReportedFile>* unfiltered = nullptr;
 };
 
 // The JSON report (one object, pretty-printed, ending in a newline).

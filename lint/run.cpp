@@ -19,6 +19,12 @@
 
 namespace mgf::lint {
 
+std::size_t distinct_paths(const std::vector<ReportedFile>& files) {
+  std::unordered_set<std::string_view> paths;
+  for (const ReportedFile& f : files) paths.insert(f.path);
+  return paths.size();
+}
+
 unsigned effective_jobs(unsigned jobs) {
   if (jobs > 0) return jobs;
   const unsigned hw = std::thread::hardware_concurrency();

@@ -34,6 +34,10 @@ struct ReportedFile {
   std::vector<Diagnostic> diagnostics;
 };
 
+// How many different files `files` names: an included file whose findings differ between the
+// inputs that read it (it sees other names in each) is listed once per such input.
+std::size_t distinct_paths(const std::vector<ReportedFile>& files);
+
 struct RunResult {
   std::vector<ReportedFile> files;   // files with findings, in output order
   std::vector<std::string> checked;  // every input that was read, in input order (as shown)

@@ -103,8 +103,12 @@ std::string render(const Options& o, const RunResult& run, const std::vector<Rep
                    bool color) {
   std::string out;
   std::error_code ec;
-  MachineReportInput in{&shown, &run.checked, &run.errors, o.statistics,
-                        fs::current_path(ec).string()};
+  MachineReportInput in{&shown,
+                        &run.checked,
+                        &run.errors,
+                        o.statistics,
+                        fs::current_path(ec).string(),
+                        o.quiet ? &run.files : nullptr};
   switch (o.format) {
     case OutputFormat::Json:
       return render_json(in);
@@ -125,7 +129,7 @@ std::string render(const Options& o, const RunResult& run, const std::vector<Rep
     for (std::size_t i = 1; i < parts.size(); ++i)
       counts += (i + 1 == parts.size() ? " and " : ", ") + parts[i];
     fmt::format_to(std::back_inserter(out), "{} in {} of {} checked\n", counts,
-                   plural(shown.size(), "file"), run.checked.size());
+                   plural(distinct_paths(shown), "file"), run.checked.size());
   }
   if (o.statistics) {
     const auto counts = rule_statistics(shown);
@@ -236,6 +240,19 @@ int run_lint(const Options& o) {
                "mgflint: warning: no files to check (the folders hold no file matching the "
                "patterns, or every input is excluded)\n");
 
+  // A report written over a scene would lose it: refused before anything is read or written.
+  if (!o.output_file.empty())
+    for (const InputFile& f : expanded.files) {
+      std::error_code ec;
+      if (f.path != "-" && fs::equivalent(o.output_file, f.path, ec)) {
+        error_message(
+            fmt::format("--output-file {} is one of the inputs; the report would "
+                        "overwrite it",
+                        o.output_file));
+        return 2;
+      }
+    }
+
   RunOptions ro;
   ro.command_line = &o.settings;
   ro.jobs = o.jobs;
@@ -287,7 +304,11 @@ int run_lint(const Options& o) {
       if (expanded.files[i].path == "-" && expanded.files[i].content)
         write_to(stdout, *expanded.files[i].content);
     std::fflush(stdout);
-    write_to(stderr, render(o, run, shown, use_color(o.color, isatty(STDERR_FILENO))));
+    // The findings go to --output-file when there is one, as without --fix.
+    if (o.output_file.empty())
+      write_to(stderr, render(o, run, shown, use_color(o.color, isatty(STDERR_FILENO))));
+    else if (!deliver(o, render(o, run, shown, use_color(o.color, false))))
+      return 2;
   } else {
     const bool terminal = o.output_file.empty() && isatty(STDOUT_FILENO);
     if (!deliver(o, render(o, run, shown, use_color(o.color, terminal)))) return 2;

@@ -87,10 +87,18 @@ ParsedOptions parse_options(std::span<const std::string_view> args) {
       r.error = fmt::format("option {} needs a value", arg.name);
       return std::nullopt;
     };
+    // An on/off option takes no value: "--fix=no" is a mistake to report, not a "--fix".
+    auto no_value = [&]() {
+      if (!arg.value) return true;
+      r.error = fmt::format("option {} takes no value (found '{}')", arg.name, a);
+      return false;
+    };
     const std::string_view n = arg.name;
     if (n == "-h" || n == "--help") {
+      if (!no_value()) return r;
       o.action = Action::Help;
     } else if (n == "--version") {
+      if (!no_value()) return r;
       o.action = Action::Version;
     } else if (n == "--format") {
       const auto v = value();
@@ -165,6 +173,7 @@ ParsedOptions parse_options(std::span<const std::string_view> args) {
       if (!v) return r;
       o.stdin_filename = *v;
     } else if (n == "--dump-model") {
+      if (!no_value()) return r;
       o.dump_model = true;
     } else if (n == "--explain") {
       const auto v = value();
@@ -178,10 +187,12 @@ ParsedOptions parse_options(std::span<const std::string_view> args) {
         r.error = "--output-file needs a file name";
         return r;
       }
-      o.output_file = *v;
+      o.output_file = *v == "-" ? std::string() : std::string(*v);  // "-": standard output
     } else if (n == "--statistics") {
+      if (!no_value()) return r;
       o.statistics = true;
     } else if (n == "-q" || n == "--quiet") {
+      if (!no_value()) return r;
       o.quiet = true;
     } else if (n == "--max-warnings") {
       const auto v = value();
@@ -204,6 +215,7 @@ ParsedOptions parse_options(std::span<const std::string_view> args) {
       if (!v) return r;
       o.config_file = *v;
     } else if (n == "--no-config") {
+      if (!no_value()) return r;
       o.no_config = true;
     } else if (n == "--select") {
       const auto v = value();
@@ -246,10 +258,13 @@ ParsedOptions parse_options(std::span<const std::string_view> args) {
       if (!s.exclude) s.exclude.emplace();
       s.exclude->emplace_back(*v);
     } else if (n == "--force-exclude") {
+      if (!no_value()) return r;
       o.force_exclude = true;
     } else if (n == "--fix") {
+      if (!no_value()) return r;
       o.fix = true;
     } else if (n == "--diff") {
+      if (!no_value()) return r;
       o.diff = true;
     } else {
       r.error = fmt::format("unknown option '{}'", a);
@@ -272,6 +287,9 @@ ParsedOptions parse_options(std::span<const std::string_view> args) {
                      : "--format does not apply to --dump-model, which prints JSON";
   } else if (std::count(o.inputs.begin(), o.inputs.end(), "-") > 1) {
     r.error = "standard input (-) can be read only once";
+  } else if (!o.stdin_filename.empty() &&
+             std::find(o.inputs.begin(), o.inputs.end(), "-") == o.inputs.end()) {
+    r.error = "--stdin-filename names standard input, but - is not among the inputs";
   }
   return r;
 }
@@ -300,7 +318,8 @@ Output:
                           json    one JSON object (schema version 1, see README)
                           sarif   SARIF 2.1.0 (GitHub code scanning and others)
                           github  GitHub Actions annotations (::error ...::...)
-  -o, --output-file F   write the report to F instead of standard output
+  -o, --output-file F   write the report to F instead of standard output (- for
+                        standard output; never one of the inputs)
   --color=WHEN          colour the text format: auto (default: when standard
                         output is a terminal and NO_COLOR is unset), always,
                         never

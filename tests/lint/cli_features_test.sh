@@ -160,6 +160,35 @@ printf 'p 0 0 0  \r\n' >ends.mgf
 expect 0 "--line-ends with --fix" "$mgflint" --fix --line-ends=lf ends.mgf
 [ "$(od -An -c ends.mgf | tr -d ' ')" = 'p000\n' ] || { fail "--line-ends=lf fix"; od -c ends.mgf; }
 
+# ---- on/off options, the report file, and summaries -------------------------------------------
+printf '#x\n' >onoff.mgf
+cp onoff.mgf onoff.before
+expect 2 "--fix=no is a usage error" "$mgflint" --fix=no onoff.mgf
+contains err "option --fix takes no value (found '--fix=no')" "on/off option with a value"
+cmp -s onoff.mgf onoff.before || fail "--fix=no rewrote the file"
+expect 2 "--statistics=yes" "$mgflint" --statistics=yes onoff.mgf
+expect 2 "--output-file naming an input" "$mgflint" -o ./onoff.mgf onoff.mgf
+contains err "--output-file ./onoff.mgf is one of the inputs" "report over an input"
+cmp -s onoff.mgf onoff.before || fail "the report overwrote the input"
+expect 0 "-o - is standard output" "$mgflint" --format=gcc -o - onoff.mgf
+contains out "onoff.mgf:1:1: warning:" "-o - writes to standard output"
+[ -e ./- ] && fail "-o - made a file named -"
+expect 0 "--fix - with --output-file" sh -c "printf '#x \nSph a 1\n' | '$mgflint' --fix --format=gcc -o fixrep.txt -"
+contains fixrep.txt "<stdin>:2:1: warning: unknown entity" "--fix - -o writes the findings to the file"
+[ -s err ] && { fail "--fix - -o printed findings on standard error"; head -3 err; }
+expect 2 "--stdin-filename without -" "$mgflint" --stdin-filename x.mgf onoff.mgf
+contains err "--stdin-filename names standard input, but - is not among the inputs" "stdin-filename"
+# An included file whose findings differ between two inputs is listed under each, and counted once.
+printf 'f a b c\n' >lib2.inc && printf 'i lib2.inc\n' >x2.mgf
+printf 'v a =\n\tp 0 0 0\ni lib2.inc\n' >y2.mgf
+expect 1 "one include, two inputs" "$mgflint" y2.mgf x2.mgf
+contains out "in 3 files of 2 checked" "the summary counts different files"
+expect 1 "one include, two inputs (json)" "$mgflint" --format=json y2.mgf x2.mgf
+contains out '"files_with_findings": 3' "files_with_findings counts different files"
+expect 1 "--quiet json summary" "$mgflint" -q --format=json --max-warnings 0 two_warnings.mgf
+contains out '"left_out_by_quiet": {' "--quiet says what it left out"
+contains out '"warnings": 2' "the warnings --max-warnings counted"
+
 # ---- directories and jobs --------------------------------------------------------------------
 mkdir -p tree/.git tree/build tree/sub && printf 'Sph\n' >tree/.git/x.mgf && printf 'Sph\n' >tree/build/y.mgf
 printf 'Sph\n' >tree/sub/z.mgf && printf 'Sph\n' >tree/a.inc && printf 'Sph\n' >tree/a.mgf

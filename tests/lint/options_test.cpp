@@ -83,6 +83,19 @@ TEST(Options, UsageErrors) {
       {{"-o", "", "x"}, "--output-file needs a file name"},
       {{"--explain"}, "option --explain needs a value"},
       {{"--list-rules=html"}, "unknown --list-rules format 'html' (expected text or markdown)"},
+      // On/off options take no value: "--fix=no" must not fix.
+      {{"--fix=no", "x"}, "option --fix takes no value (found '--fix=no')"},
+      {{"--diff=false", "x"}, "option --diff takes no value (found '--diff=false')"},
+      {{"--statistics=no", "x"}, "option --statistics takes no value (found '--statistics=no')"},
+      {{"--quiet=yes", "x"}, "option --quiet takes no value (found '--quiet=yes')"},
+      {{"--dump-model=1", "x"}, "option --dump-model takes no value (found '--dump-model=1')"},
+      {{"--no-config=1", "x"}, "option --no-config takes no value (found '--no-config=1')"},
+      {{"--force-exclude=0", "x"},
+       "option --force-exclude takes no value (found '--force-exclude=0')"},
+      {{"--help=x"}, "option --help takes no value (found '--help=x')"},
+      {{"--version=2"}, "option --version takes no value (found '--version=2')"},
+      {{"--stdin-filename", "a.mgf", "x"},
+       "--stdin-filename names standard input, but - is not among the inputs"},
   };
   for (const Case& c : cases) EXPECT_EQ(parse(c.args).error, c.error);
 }
@@ -102,7 +115,8 @@ TEST(Options, OutputAndExitControls) {
   EXPECT_TRUE(p.options.quiet);
   EXPECT_EQ(p.options.max_warnings, 3u);
   EXPECT_EQ(p.options.jobs, 2u);
-  EXPECT_EQ(parse({"x"}).options.jobs, 0u);  // default: one per hardware thread
+  EXPECT_EQ(parse({"x"}).options.jobs, 0u);                    // default: one per hardware thread
+  EXPECT_EQ(parse({"-o", "-", "x"}).options.output_file, "");  // "-": standard output
   EXPECT_FALSE(parse({"x"}).options.max_warnings);
 }
 
