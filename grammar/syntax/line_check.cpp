@@ -129,11 +129,20 @@ class Checker {
       const auto first =
           std::find_if(line_.continuations.begin(), line_.continuations.end(),
                        [](const Continuation& c) { return c.line_end == LineEnd::CrLf; });
+      // A comment's continuation is the one case where joining the lines can lose an entity
+      // (Radiance reads the next line, the specification makes it part of the comment), and
+      // which was meant only the author knows: no fix, and the finding says so.
+      const bool comment = entity == Entity::Comment;
       if (Diagnostic* d = sink_.report(
               RuleId::CrlfContinuation, byte_range(first->backslash),
               "backslash continuation before CR LF{}: Radiance's parser does not join these "
-              "lines, because it only recognises LF line ends",
-              crlf > 1 ? fmt::format(" ({} in this entity)", crlf) : std::string())) {
+              "lines, because it only recognises LF line ends{}",
+              crlf > 1 ? fmt::format(" ({} in this {})", crlf, comment ? "comment" : "entity")
+                       : std::string(),
+              comment ? "; in a comment, that decides whether the next line is read (no fix: "
+                        "remove the backslash, or the CR, as meant)"
+                      : "");
+          d && !comment) {
         // The fix deletes the CR after each such backslash: `\` LF is joined by every parser,
         // and the file's other line ends stay as they are.
         for (const Continuation& c : line_.continuations)

@@ -74,6 +74,15 @@ TEST(Fix, EveryFixableRuleHasARoundTripCase) {
     }
 }
 
+TEST(Fix, ACommentsCrLfContinuationIsNotFixed) {
+  // Radiance reads the `sph` (its continuation does not join), the specification makes it part
+  // of the comment: removing the CR would make Radiance drop it too, so there is no safe fix.
+  const std::string text = "v a =\r\n\tp 0 0 0\r\n# note \\\r\nsph a 1\r\n";
+  const RoundTrip r = round_trip(text);
+  EXPECT_TRUE(has_rule(r.before, "MGF502"));
+  EXPECT_EQ(r.fixed, text);
+}
+
 TEST(Fix, EveryOtherByteIsPreserved) {
   // Binary junk, non-ASCII, NUL, unknown entities: only the trailing blank goes.
   const std::string text =
