@@ -105,8 +105,8 @@ Suppressions parse_suppressions(std::string_view text) {
                                  line.tokens[2].text(text).starts_with("enable"));
       if (head_text.starts_with(kPrefix) || verb_follows)
         s.problems.push_back(problem(head.range(),
-                                     "a suppression comment starts with `# mgflint: ` followed by "
-                                     "a blank, then the directive"));
+                                     "a suppression comment is `# mgflint:` and a blank, then the "
+                                     "directive (`# mgflint: disable MGF101`)"));
       continue;
     }
     if (line.tokens.size() < 3) {

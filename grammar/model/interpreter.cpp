@@ -1455,16 +1455,14 @@ class Interpreter final : private FindingSink {
     c->form = ColorDef::Form::Mixture;
     c->site = site(f, t[0]);
     double total = 0;
-    bool weight_warned = false, failed = false;
+    bool failed = false;
     const std::uint32_t current_color = current(NameKind::Color);
     for (std::size_t i = 1; i + 1 < t.size(); i += 2) {
       const double w = number(f, t[i]);
       total += w;
-      if (w <= 0 && !weight_warned) {
+      if (w <= 0)  // each weight: a zero and a negative one on a line are two mistakes
         report(f, RuleId::MixWeight, t[i].range(), "mixture weight {} is {}", word(f, t[i]),
                w == 0 ? "zero: the colour contributes nothing" : "negative: it subtracts light");
-        weight_warned = true;
-      }
       const Token& name = t[i + 1];
       std::uint32_t v = resolve(NameKind::Color, word(f, name));
       if (v == kNone || m_.versions[v].unknown) {
@@ -1577,8 +1575,10 @@ class Interpreter final : private FindingSink {
       case Entity::Ir: {
         const double nr = number(f, t[1]), ni = number(f, t[2]);
         if (!(nr > kReferenceTiny)) {
-          report(f, RuleId::IllegalValue, t[1].range(), "index of refraction {} is not above 0",
-                 word(f, t[1]));
+          report(f, RuleId::IllegalValue, t[1].range(), "index of refraction {} is {}",
+                 word(f, t[1]),
+                 nr > 0 ? "too small: Radiance's parser rejects values at or below 1e-6"
+                        : "not above 0");
           return;
         }
         m.nr = nr;
@@ -2307,10 +2307,10 @@ class Interpreter final : private FindingSink {
     for (const Frame& fr : frames_)
       if (m_.files[fr.file].key == loaded->key) {
         // The include chain (the cycle's path) is added as related locations by report().
-        failed_include(f,
-                       report(f, RuleId::IncludeCycle, path_token.range(),
-                              "{} includes itself{}; not following it", mgf::quoted(resolved, 200),
-                              fr.file == f ? "" : " through the files that include this one"));
+        failed_include(f, report(f, RuleId::IncludeCycle, path_token.range(),
+                                 "{} includes itself{}; not following it",
+                                 mgf::quoted(m_.files[fr.file].path, 200),
+                                 fr.file == f ? "" : " through the files that include this one"));
         return;
       }
     FileId target;

@@ -46,7 +46,7 @@ std::string_view number_mistake_hint(std::string_view w) {
     if (exponent.empty()) return "the exponent has no digits";
   }
   if (!w.empty() && w.back() == '\\')
-    return "a backslash only continues a line when nothing follows it";
+    return "a backslash continues a line only when a line end follows it directly";
   return {};
 }
 

@@ -7,6 +7,7 @@
 #include "grammar/quoted.hpp"
 #include "grammar/syntax/argument_checks.hpp"
 #include "grammar/syntax/transform_words.hpp"
+#include "grammar/utf8.hpp"
 
 namespace mgf::syntax {
 namespace {
@@ -118,7 +119,7 @@ class Checker {
                    static_cast<unsigned char>(text_[line_.first_bad_utf8.offset]));
     else if ((line_.flags & kLineNonAscii) && (!entity || entity == Entity::Comment ||
                                                entity == Entity::Include || entity == Entity::Ies))
-      sink_.report(RuleId::NonAscii, byte_range(line_.first_non_ascii),
+      sink_.report(RuleId::NonAscii, character_range(line_.first_non_ascii),
                    "non-ASCII character; MGF is an ASCII format");
     // One finding per logical line, at its first CR LF continuation: the fix (LF line ends) is
     // the same for all of them.
@@ -161,6 +162,13 @@ class Checker {
   }
 
   static Range byte_range(Position p) { return {p, {p.line, p.column + 1, p.offset + 1}}; }
+  // The whole UTF-8 character that starts at `p` (the line is valid UTF-8 there), so that the
+  // range never cuts one in two.
+  Range character_range(Position p) const {
+    const auto n = static_cast<std::uint32_t>(
+        std::max<std::size_t>(1, utf8::sequence_length(text_, p.offset)));
+    return {p, {p.line, p.column + n, p.offset + n}};
+  }
 
   // ---- unknown keywords -----------------------------------------------------------------------
 
@@ -358,8 +366,10 @@ class Checker {
     if (n < min)
       count_error(spec, fmt::format("needs at least {} arguments", min));
     else if ((n - pre - suf) % rep != 0)
-      count_error(spec,
-                  fmt::format("takes its arguments in groups of {} after the first {}", rep, pre));
+      count_error(spec, pre == 0 ? fmt::format("takes its arguments in groups of {}", rep)
+                                 : fmt::format("takes its arguments in groups of {} after the "
+                                               "first {}",
+                                               rep, pre));
     // Type-check by position.
     for (std::size_t i = 0; i < n; ++i) check(spec, variadic_slot(spec, i, n), tokens_[i + 1]);
   }

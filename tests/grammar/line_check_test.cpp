@@ -147,7 +147,7 @@ TEST(LineCheck, TrailingCommentIsExplained) {
 TEST(LineCheck, OddCmixIsAGroupingError) {
   const auto d = syntax_diagnostics("cmix 1 a 2 b 3\n");
   EXPECT_EQ(test::message_of(d, "MGF102"),
-            "`cmix` takes its arguments in groups of 2 after the first 0 (usage: cmix w1 c1 w2 c2 "
+            "`cmix` takes its arguments in groups of 2 (usage: cmix w1 c1 w2 c2 "
             "...); found 5");
 }
 

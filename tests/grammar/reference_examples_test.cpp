@@ -122,6 +122,14 @@ TEST(Lexical, NonAsciiInCommentsIsANote) {
       "e\n",
       "MGF504@1:5");
   EXPECT_FINDINGS("# caf\xe9\n", "MGF118@1:6");
+  // The range is the whole character (two bytes here), never half of one.
+  const auto d = test::syntax_diagnostics("# caf\xc3\xa9 ok\n");
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].range.start.offset, 5u);
+  EXPECT_EQ(d[0].range.end.offset, 7u);
+  const auto four = test::syntax_diagnostics("# \xf0\x9f\x98\x80\n");
+  ASSERT_EQ(four.size(), 1u);
+  EXPECT_EQ(four[0].range.end.offset - four[0].range.start.offset, 4u);
 }
 
 // ---- EXAMPLES.md --------------------------------------------------------------------------------

@@ -391,6 +391,9 @@ TEST(Color, Mixtures) {
   EXPECT_EQ(findings(defs + "c w =\n\tcmix 1 r 1 nosuch\n"), (Findings{"MGF202@6:13"}));
   EXPECT_EQ(findings(defs + "c w =\n\tcmix 1 r -1 g\n"), (Findings{"MGF301@6:7", "MGF403@6:11"}));
   EXPECT_EQ(findings(defs + "c w =\n\tcmix 1 r 0 g\n"), (Findings{"MGF403@6:11"}));
+  // Every weight that is not positive is reported, not only the first.
+  EXPECT_EQ(findings(defs + "c w =\n\tcmix 0 r -1 g 3 r\n"),
+            (Findings{"MGF403@6:7", "MGF403@6:11"}));
   // EXAMPLES.md §14: the current colour as a later operand of its own mixture.
   EXPECT_EQ(findings(defs + "c g\n\tcmix 1 r 1 g\n"), (Findings{"MGF512@6:13"}));
   EXPECT_EQ(findings(defs + "c r\n\tcmix 1 r 1 g\n"),
