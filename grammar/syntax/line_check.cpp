@@ -117,8 +117,9 @@ class Checker {
       sink_.report(RuleId::InvalidUtf8, byte_range(line_.first_bad_utf8),
                    "byte 0x{:02X} is not valid UTF-8",
                    static_cast<unsigned char>(text_[line_.first_bad_utf8.offset]));
-    else if ((line_.flags & kLineNonAscii) && (!entity || entity == Entity::Comment ||
-                                               entity == Entity::Include || entity == Entity::Ies))
+    else if ((line_.flags & kLineNonAscii) && line_.first_non_ascii.offset != 0 &&
+             (!entity || entity == Entity::Comment || entity == Entity::Include ||
+              entity == Entity::Ies))
       sink_.report(RuleId::NonAscii, character_range(line_.first_non_ascii),
                    "non-ASCII character; MGF is an ASCII format");
     // One finding per logical line, at its first CR LF continuation: the fix (LF line ends) is
@@ -161,6 +162,7 @@ class Checker {
                        : "blanks follow it before the line end");
   }
 
+  static constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
   static Range byte_range(Position p) { return {p, {p.line, p.column + 1, p.offset + 1}}; }
   // The whole UTF-8 character that starts at `p` (the line is valid UTF-8 there), so that the
   // range never cuts one in two.
@@ -175,6 +177,18 @@ class Checker {
   void unknown_entity() {
     const Token& kw = tokens_[0];
     const std::string_view w = word(kw);
+    if (kw.offset == 0 && w.starts_with(kUtf8Bom)) {
+      // Invisible in an editor, so the plain message (`v` is unknown) would baffle. Radiance's
+      // parser does read the line as an unknown entity and skips it: a finding, not a repair.
+      const std::string_view rest = w.substr(kUtf8Bom.size());
+      sink_.report(RuleId::UnknownEntity, kw.range(),
+                   "the file begins with a UTF-8 byte-order mark, which Radiance's parser reads "
+                   "as part of {}: the line is an unknown entity and is skipped (save the file "
+                   "without a byte-order mark)",
+                   rest.empty() ? std::string("the first word")
+                                : fmt::format("the keyword {}", quoted(rest)));
+      return;
+    }
     if (w.size() > 1 && w[0] == '#') {
       if (Diagnostic* d =
               sink_.report(RuleId::CommentNeedsSpace, kw.range(),
@@ -467,6 +481,15 @@ std::optional<Entity> suggest_entity(std::string_view w) {
   std::string lower(w);
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (auto e = find_entity(lower)) return e;
+  // The English words that the one-letter keywords stand for (and their usual short forms),
+  // which neither a prefix nor an edit distance of one reaches.
+  static constexpr std::pair<std::string_view, std::string_view> kWords[] = {
+      {"vertex", "v"},     {"vert", "v"},      {"point", "p"},    {"normal", "n"}, {"norm", "n"},
+      {"color", "c"},      {"colour", "c"},    {"material", "m"}, {"mat", "m"},    {"include", "i"},
+      {"face", "f"},       {"polygon", "f"},   {"poly", "f"},     {"object", "o"}, {"obj", "o"},
+      {"transform", "xf"}, {"cylinder", "cyl"}};
+  for (const auto& [english, keyword] : kWords)
+    if (lower == english) return find_entity(keyword);
   // A keyword that starts the word: `sphere` -> `sph`, `xform` -> `xf`. Longest wins.
   const EntitySpec* best = nullptr;
   for (const EntitySpec& s : entity_table())

@@ -268,6 +268,33 @@ TEST(LineCheck, SuggestEntityIsConservative) {
   EXPECT_FALSE(suggest_entity("zzzzzz"));
   EXPECT_FALSE(suggest_entity("q"));
   EXPECT_FALSE(suggest_entity(""));
+  // The English words of the one-letter keywords.
+  EXPECT_EQ(suggest_entity("vertex"), Entity::Vertex);
+  EXPECT_EQ(suggest_entity("Color"), Entity::Color);
+  EXPECT_EQ(suggest_entity("colour"), Entity::Color);
+  EXPECT_EQ(suggest_entity("include"), Entity::Include);
+  EXPECT_EQ(suggest_entity("face"), Entity::Face);
+  EXPECT_EQ(suggest_entity("material"), Entity::Material);
+  EXPECT_EQ(suggest_entity("transform"), Entity::Transform);
+}
+
+TEST(LineCheck, AByteOrderMarkIsNamed) {
+  // Radiance reads the mark as part of the first keyword: one finding that says so, and no
+  // separate non-ASCII note for the invisible bytes.
+  const auto d = syntax_diagnostics("\xEF\xBB\xBFv a =\n\tp 0 0 0\n");
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].rule, RuleId::UnknownEntity);
+  EXPECT_EQ(d[0].range.start.offset, 0u);
+  EXPECT_EQ(d[0].range.end.offset, 4u);
+  EXPECT_EQ(d[0].message,
+            "the file begins with a UTF-8 byte-order mark, which Radiance's parser reads as part "
+            "of the keyword `v`: the line is an unknown entity and is skipped (save the file "
+            "without a byte-order mark)");
+  EXPECT_EQ(test::findings(syntax_diagnostics("\xEF\xBB\xBF\n")),
+            (std::vector<std::string>{"MGF101@1:1"}));
+  // Elsewhere the same bytes are an ordinary zero-width no-break space.
+  EXPECT_EQ(test::findings(syntax_diagnostics("# a\n\xEF\xBB\xBFv a =\n")),
+            (std::vector<std::string>{"MGF101@2:1", "MGF504@2:1"}));
 }
 
 // A dry run (null output) counts exactly the errors a real run reports.
