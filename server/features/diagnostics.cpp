@@ -132,7 +132,8 @@ void DiagnosticsScheduler::ensure_current(const std::string& uri) {
       !st.snapshot->model_behind)
     return;
   st.due.reset();
-  analyse(uri, st, /*for_request=*/true);
+  // The model itself is wanted: the word-edit tier, whose model stays behind, cannot answer.
+  analyse(uri, st, /*for_request=*/true, /*need_model=*/true);
 }
 
 void DiagnosticsScheduler::ensure_findings(const std::string& uri) {
@@ -279,7 +280,8 @@ void DiagnosticsScheduler::run_due(Clock::time_point now, bool all) {
   }
 }
 
-void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st, bool for_request) {
+void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st, bool for_request,
+                                   bool need_model) {
   const auto doc_it = session_.documents.find(uri);
   if (doc_it == session_.documents.end()) return;
   const Document& doc = doc_it->second;
@@ -325,7 +327,7 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st, bool fo
         result = std::move(*r);
         reused = true;
       } else if (std::optional<analysis::AnalysisResult> w =
-                     analysis::reanalyze_words(st.snapshot, input)) {
+                     need_model ? std::nullopt : analysis::reanalyze_words(st.snapshot, input)) {
         result = std::move(*w);
         reused = words = true;
       }

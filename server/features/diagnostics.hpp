@@ -134,7 +134,10 @@ class DiagnosticsScheduler {
   DocState& state(const std::string& uri);
   // Analyses `uri` (incrementally where a tier can). `for_request`: a request is waiting for the
   // result, so a change already queued behind it neither skips nor cancels the analysis.
-  void analyse(const std::string& uri, DocState& st, bool for_request = false);
+  // `need_model`: the request queries the model, so the word-edit tier (whose model stays
+  // behind the text) is not used.
+  void analyse(const std::string& uri, DocState& st, bool for_request = false,
+               bool need_model = false);
   // analysis::prepare_word_edits(), its failures logged.
   void prepare_word_edits(const std::string& uri, const analysis::Snapshot& snapshot);
   void publish(const std::string& uri, std::optional<std::int64_t> version,

@@ -336,6 +336,38 @@ TEST(WordReuse, TheServerAnswersAWordEditAndAFullAnalysisAgreesLater) {
   EXPECT_EQ(scheduling(c)["documents"][uri]["lastAnalysis"], "full");
 }
 
+TEST(WordReuse, ARequestRightAfterAWordEditGetsTheCurrentModel) {
+  // Edits that the word-edit tier could answer (a vertex renamed and renamed back), each followed
+  // at once by requests, with no idle time between: every answer is that of the current text.
+  const std::string uri = "file:///nonexistent/rename_back.mgf";
+  TestClient c;
+  c.initialize(Json::parse(kCapabilities));
+  c.open(uri, "v a =\n\tp 0 0 0\nsph a 2\n");
+  c.flush();
+  const auto definition = [&](std::uint32_t line, std::uint32_t character) {
+    const Json r = c.request("textDocument/definition",
+                             {{"textDocument", {{"uri", uri}}},
+                              {"position", {{"line", line}, {"character", character}}}});
+    return r["result"];
+  };
+  change(c, uri, 2, {0, 2}, {0, 3}, "c");  // `v c =`: the sphere's `a` is undefined
+  EXPECT_TRUE(definition(2, 4).is_null());
+  change(c, uri, 3, {0, 2}, {0, 3}, "a");  // `v a =` again
+  const Json back = definition(2, 4);
+  ASSERT_FALSE(back.is_null()) << "answered from the model of version 2";
+  EXPECT_EQ(back.dump().find("\"line\":0") != std::string::npos, true) << back.dump();
+  // A rename after the use and then the definition were changed to the same new name reaches both.
+  change(c, uri, 4, {2, 4}, {2, 5}, "b");
+  (void)c.request("textDocument/hover",
+                  {{"textDocument", {{"uri", uri}}}, {"position", {{"line", 2}, {"character", 4}}}});
+  change(c, uri, 5, {0, 2}, {0, 3}, "b");
+  const Json rename = c.request("textDocument/rename",
+                                {{"textDocument", {{"uri", uri}}},
+                                 {"position", {{"line", 0}, {"character", 2}}},
+                                 {"newName", "q"}});
+  EXPECT_EQ(rename["result"]["changes"][uri].size(), 2u) << rename.dump();
+}
+
 TEST(LayoutReuse, TypingInACommentReusesTheModel) {
   const std::string uri = "file:///nonexistent/comment.mgf";
   TestClient c;
