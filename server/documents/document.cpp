@@ -9,13 +9,24 @@
 namespace mgf::lsp {
 namespace {
 
+// Clients have no position inside a line end, nor past one on the same line; the engine does
+// (its fixes replace a CR, or a CR LF, by LF). A byte column past the line's content is the end
+// of the content while it is inside the line end, and the start of the next line from the byte
+// after it; `end` moves a position between the CR and the LF of a CR LF forward rather than back,
+// so that a range covering part of a line end covers all of it.
 ClientPosition to_client(std::string_view text, const LineTable& lines, const Position& p,
-                         PositionEncoding encoding) {
+                         PositionEncoding encoding, bool end = false) {
   if (p.line >= lines.line_count()) {
     const std::uint32_t last = lines.line_count() - 1;
     return {last, to_client_column(lines.line_text(text, last), UINT32_MAX, encoding)};
   }
-  return {p.line, to_client_column(lines.line_text(text, p.line), p.column, encoding)};
+  const std::string_view content = lines.line_text(text, p.line);
+  if (p.column > content.size() && p.line + 1 < lines.line_count()) {
+    const std::uint64_t at = std::uint64_t{lines.line_start(p.line)} + p.column;
+    const std::uint32_t next = lines.line_start(p.line + 1);
+    if (at >= next || end) return {p.line + 1, 0};
+  }
+  return {p.line, to_client_column(content, p.column, encoding)};
 }
 
 }  // namespace
@@ -174,12 +185,37 @@ ClientPosition Document::client_position(const Position& p, PositionEncoding enc
 }
 
 ClientRange Document::client_range(const Range& r, PositionEncoding encoding) const {
-  return {client_position(r.start, encoding), client_position(r.end, encoding)};
+  return client_range_in(*text_, table(), r, encoding);
 }
 
 ClientRange client_range_in(std::string_view text, const LineTable& lines, const Range& r,
                             PositionEncoding encoding) {
-  return {to_client(text, lines, r.start, encoding), to_client(text, lines, r.end, encoding)};
+  return {to_client(text, lines, r.start, encoding),
+          to_client(text, lines, r.end, encoding, /*end=*/true)};
+}
+
+TextEdit Document::whole_line_ends(TextEdit e) const {
+  // Only a CR LF has an inside: the LF of one, with its CR before it.
+  const auto inside = [&](std::uint32_t offset) {
+    return offset > 0 && offset < text_->size() && (*text_)[offset] == '\n' &&
+           (*text_)[offset - 1] == '\r';
+  };
+  if (inside(e.range.start.offset)) {
+    const Position at = engine_position_of_offset(e.range.start.offset - 1);
+    e.range.start = at;
+    e.text.insert(0, "\r");
+  }
+  if (inside(e.range.end.offset) && e.range.end.offset > e.range.start.offset) {
+    e.range.end = engine_position_of_offset(e.range.end.offset + 1);
+    e.text += '\n';
+  }
+  return e;
+}
+
+Position Document::engine_position_of_offset(std::uint32_t offset) const {
+  const LineTable& t = table();
+  const std::uint32_t line = t.line_of(offset);
+  return {line, offset - t.line_start(line), offset};
 }
 
 }  // namespace mgf::lsp

@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "grammar/diagnostic.hpp"
 #include "grammar/source_range.hpp"
 #include "server/analysis/text_change.hpp"
 #include "server/documents/line_table.hpp"
@@ -76,6 +77,12 @@ class Document {
   // Client position of an engine position; uses the line and byte column, clamped to the document.
   ClientPosition client_position(const Position& p, PositionEncoding encoding) const;
   ClientRange client_range(const Range& r, PositionEncoding encoding) const;
+  // `e` widened to whole line ends where it starts or ends between the CR and the LF of a CR LF
+  // (the engine's fixes may delete a CR alone; a client cannot address that position), with the
+  // text it writes adjusted to keep what it means.
+  TextEdit whole_line_ends(TextEdit e) const;
+  // Engine position of byte `offset` (clamped to the text).
+  Position engine_position_of_offset(std::uint32_t offset) const;
 
   std::size_t memory_bytes() const;
 

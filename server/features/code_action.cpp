@@ -77,9 +77,11 @@ class Actions {
 
   Json edit_json(const std::vector<TextEdit>& edits) const {
     Json list = Json::array();
-    for (const TextEdit& e : edits)
+    for (const TextEdit& edit : edits) {
+      const TextEdit e = doc_.whole_line_ends(edit);
       list.push_back(
           {{"range", to_json(doc_.client_range(e.range, session_.encoding))}, {"newText", e.text}});
+    }
     return {{"changes", {{doc_.uri(), std::move(list)}}}};
   }
   Json diagnostic_json(const Diagnostic& d) const {

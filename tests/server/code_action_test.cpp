@@ -12,12 +12,20 @@ const char* kLiterals =
     R"({"textDocument":{"codeAction":{"codeActionLiteralSupport":{"codeActionKind":{
         "valueSet":["quickfix","source.fixAll"]}}}}})";
 
-// Applies LSP text edits (ASCII text: characters are bytes) to `text`, last first.
+// Applies LSP text edits (ASCII text: characters are bytes) to `text`, last first. Lines end as
+// the protocol says: at LF, CR LF or a lone CR; a character past a line's end is its end.
 std::string apply(std::string text, Json edits) {
+  std::vector<std::size_t> starts{0}, ends;
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n' || text[i] == '\r') {
+      ends.push_back(i);
+      if (text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+      starts.push_back(i + 1);
+    }
+  ends.push_back(text.size());
   const auto offset = [&](const Json& p) {
-    std::size_t at = 0;
-    for (std::uint32_t l = 0; l < p["line"].get<std::uint32_t>(); ++l) at = text.find('\n', at) + 1;
-    return at + p["character"].get<std::size_t>();
+    const auto line = p["line"].get<std::size_t>();
+    return std::min(starts.at(line) + p["character"].get<std::size_t>(), ends.at(line));
   };
   std::vector<std::pair<std::size_t, Json>> sorted;
   for (const Json& e : edits) sorted.emplace_back(offset(e["range"]["start"]), e);
@@ -199,6 +207,31 @@ TEST_F(CodeActions, FixAllAppliesEveryFix) {
   EXPECT_EQ(after, std::vector<std::string>{"MGF205"}) << "the unused vertex has no automatic fix";
   // Nothing left to fix: no fix-all action; quick fixes only when asked for them.
   EXPECT_TRUE(actions(0, 0, 0, Json::array({"source.fixAll"})).empty());
+}
+
+TEST_F(CodeActions, FixesOfLineEndsAreWholeLineEnds) {
+  // The engine deletes the CR of a continuation's CR LF, and replaces lone CRs by LF: positions
+  // inside or just past a line end, which clients address as whole line ends. Applied as a client
+  // applies them, the fixes must give what mgflint --fix writes.
+  open("c x =\r\ncspec 380 780 1 2 \\\r\n  3 4\r\n");
+  Json a = actions(0, 0, 0, Json::array({"source.fixAll"}));
+  ASSERT_EQ(a.size(), 1u) << a.dump();
+  EXPECT_EQ(a[0]["edit"]["changes"][kUri][0]["range"], range(1, 19, 2, 0));
+  EXPECT_EQ(a[0]["edit"]["changes"][kUri][0]["newText"], "\n");
+  (void)apply_and_reanalyse(a[0]);
+  EXPECT_EQ(text_, "c x =\r\ncspec 380 780 1 2 \\\n  3 4\r\n");
+}
+
+TEST_F(CodeActions, LoneCrFixesReplaceEachLineEnd) {
+  open("v a =\rp 0 0 0\rsph a 1\r");
+  const Json published = c_.last_diagnostics(kUri);
+  ASSERT_EQ(published["diagnostics"].size(), 1u) << published.dump();
+  EXPECT_EQ(published["diagnostics"][0]["range"], range(0, 5, 1, 0)) << "the whole CR";
+  const Json a = actions(0, 0, 0, Json::array({"source.fixAll"}));
+  ASSERT_EQ(a.size(), 1u) << a.dump();
+  const std::vector<std::string> after = apply_and_reanalyse(a[0]);
+  EXPECT_EQ(text_, "v a =\np 0 0 0\nsph a 1\n");
+  EXPECT_TRUE(after.empty());
 }
 
 TEST_F(CodeActions, OnlyTheKindsAskedFor) {

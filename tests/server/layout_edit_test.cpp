@@ -358,13 +358,13 @@ TEST(WordReuse, ARequestRightAfterAWordEditGetsTheCurrentModel) {
   EXPECT_EQ(back.dump().find("\"line\":0") != std::string::npos, true) << back.dump();
   // A rename after the use and then the definition were changed to the same new name reaches both.
   change(c, uri, 4, {2, 4}, {2, 5}, "b");
-  (void)c.request("textDocument/hover",
-                  {{"textDocument", {{"uri", uri}}}, {"position", {{"line", 2}, {"character", 4}}}});
+  (void)c.request("textDocument/hover", {{"textDocument", {{"uri", uri}}},
+                                         {"position", {{"line", 2}, {"character", 4}}}});
   change(c, uri, 5, {0, 2}, {0, 3}, "b");
-  const Json rename = c.request("textDocument/rename",
-                                {{"textDocument", {{"uri", uri}}},
-                                 {"position", {{"line", 0}, {"character", 2}}},
-                                 {"newName", "q"}});
+  const Json rename =
+      c.request("textDocument/rename", {{"textDocument", {{"uri", uri}}},
+                                        {"position", {{"line", 0}, {"character", 2}}},
+                                        {"newName", "q"}});
   EXPECT_EQ(rename["result"]["changes"][uri].size(), 2u) << rename.dump();
 }
 
