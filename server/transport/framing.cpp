@@ -88,6 +88,14 @@ bool MessageReader::skip_body(std::size_t length) {
 
 Frame MessageReader::next() {
   Frame frame;
+  if (skip_pending_ > 0) {
+    const std::size_t n = std::exchange(skip_pending_, 0);
+    if (!skip_body(n)) {
+      frame.status = FrameStatus::TruncatedInput;
+      frame.error = "input ended inside the body of the message over the limit";
+      return frame;
+    }
+  }
   std::string line;
   std::string problem;
   bool have_length = false;
@@ -143,12 +151,11 @@ Frame MessageReader::next() {
     return frame;
   }
   if (length > max_message_bytes_) {
+    // Said at once, before the body is skipped (by the next call): a client that sent a wrong
+    // length learns why the server reads on without answering.
     frame.error = "message of " + std::to_string(length) + " bytes exceeds the limit of " +
-                  std::to_string(max_message_bytes_) + " bytes";
-    if (!skip_body(length)) {
-      frame.status = FrameStatus::TruncatedInput;
-      return frame;
-    }
+                  std::to_string(max_message_bytes_) + " bytes; its body is skipped";
+    skip_pending_ = length;
     frame.status = FrameStatus::TooLarge;
     return frame;
   }

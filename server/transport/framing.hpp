@@ -35,7 +35,8 @@ enum class FrameStatus {
   TruncatedInput,  // the input ended inside a header block or a body (the bytes are discarded)
   BadHeader,       // malformed header block (no/invalid Content-Length, unparsable line, too
                    // long); it was skipped up to its blank line and `error` says why
-  TooLarge,        // Content-Length above the limit; the body was read and discarded
+  TooLarge,        // Content-Length above the limit; the next call reads and discards the body
+                   // (first, so that this is known before the body has arrived)
 };
 
 struct Frame {
@@ -67,6 +68,7 @@ class MessageReader {
   std::string scratch_;  // what read_ fills
   std::size_t pos_ = 0;
   bool eof_ = false;
+  std::size_t skip_pending_ = 0;  // the body of a message over the limit, still to be skipped
 };
 
 // `Content-Length: N\r\n\r\n` followed by `body`.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -104,7 +105,8 @@ TEST(Framing, OversizedBodyIsDiscardedAndTheStreamContinues) {
   const auto frames = read_all(input, 64, /*limit=*/999);
   ASSERT_EQ(frames.size(), 3u);
   EXPECT_EQ(frames[0].status, FrameStatus::TooLarge);
-  EXPECT_EQ(frames[0].error, "message of 1000 bytes exceeds the limit of 999 bytes");
+  EXPECT_EQ(frames[0].error,
+            "message of 1000 bytes exceeds the limit of 999 bytes; its body is skipped");
   EXPECT_TRUE(frames[0].body.empty());
   EXPECT_EQ(frames[1].body, "next");
 }
@@ -118,9 +120,29 @@ TEST(Framing, TruncatedInput) {
   ASSERT_EQ(frames.size(), 2u);
   EXPECT_EQ(frames[1].status, FrameStatus::TruncatedInput);
   EXPECT_EQ(frames[1].error, "input ended inside a message header");
+  // Oversized and truncated: said as soon as the header is read, then the input's end.
   frames = read_all("Content-Length: 5000\r\n\r\n", 1, 10);
-  ASSERT_EQ(frames.size(), 1u);
-  EXPECT_EQ(frames[0].status, FrameStatus::TruncatedInput) << "oversized and truncated";
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[0].status, FrameStatus::TooLarge);
+  EXPECT_EQ(frames[1].status, FrameStatus::TruncatedInput);
+  EXPECT_EQ(frames[1].error, "input ended inside the body of the message over the limit");
+}
+
+TEST(Framing, AnOversizedMessageIsReportedBeforeItsBodyArrives) {
+  // The reader must not wait for a body of a gigabyte before saying that it will skip it.
+  std::string input = "Content-Length: 1000000000000\r\n\r\n";
+  std::size_t reads = 0;
+  MessageReader reader([&](char* buf, std::size_t cap) -> std::size_t {
+    ++reads;
+    if (input.empty()) return 0;
+    const std::size_t n = std::min(cap, input.size());
+    std::memcpy(buf, input.data(), n);
+    input.erase(0, n);
+    return n;
+  });
+  const Frame f = reader.next();
+  EXPECT_EQ(f.status, FrameStatus::TooLarge);
+  EXPECT_EQ(reads, 1u);
 }
 
 // Bodies of a mebibyte and more are read straight into their own buffer: the same frames under
