@@ -519,6 +519,17 @@ class Interpreter final : private FindingSink {
     };
     if (syntax::is_surface(e)) {
       for (std::size_t i = 1; i < t.size(); ++i) mention(NameKind::Vertex, t[i]);
+      // Its vertex words are still uses to references, rename and hover (a half-typed line is
+      // renamed with the rest), recorded as an interpreted line's are and bound to the version
+      // in effect, though not counted as uses; a name not defined yet binds nothing.
+      if (options_.record_references && rejected_surface_with_uses(line, e) &&
+          (options_.record_main_geometry || !reading_main_ || frames_.size() != 1)) {
+        vertex_arguments(e, t, m_.files[f].text, rejected_args_);
+        for (const std::size_t i : rejected_args_)
+          if (t[i].cls == TokenClass::Name)
+            if (const std::uint32_t v = resolve(NameKind::Vertex, word(f, t[i])); v != kNone)
+              note_reference(f, t[i], NameKind::Vertex, Role::Geometry, v);
+      }
     } else if (e == Entity::Cmix) {
       for (std::size_t i = 1; i < t.size(); ++i) mention(NameKind::Color, t[i]);
     } else if ((e == Entity::Color || e == Entity::Material) && t.size() > 2 &&
@@ -526,6 +537,7 @@ class Interpreter final : private FindingSink {
       mention(e == Entity::Color ? NameKind::Color : NameKind::Material, t[1]);
     }
   }
+  std::vector<std::size_t> rejected_args_;  // note_rejected_mentions()'s scratch
   bool mentioned_on_rejected(std::uint32_t v) const {
     return !mentioned_on_rejected_.empty() && mentioned_on_rejected_.count(v) > 0;
   }

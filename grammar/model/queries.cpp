@@ -17,10 +17,10 @@ FileId file_of(const Model& m, std::string_view path) {
   return kNone;
 }
 
-namespace {
+bool rejected_surface_with_uses(const syntax::LogicalLine& line, syntax::Entity e) {
+  return syntax::is_surface(e) && line.byte_length() <= syntax::kSpecMaxLineBytes;
+}
 
-// The vertex-use arguments of an interpreted geometry line, as Interpreter::geometry() reads
-// them (tests compare the two on every example and corpus file).
 void vertex_arguments(syntax::Entity e, std::span<const syntax::Token> t, std::string_view text,
                       std::vector<std::size_t>& out) {
   using syntax::Entity;
@@ -39,17 +39,19 @@ void vertex_arguments(syntax::Entity e, std::span<const syntax::Token> t, std::s
     case Entity::Sphere:
     case Entity::Ring:
     case Entity::Torus:
-      out.push_back(1);
+      if (t.size() > 1) out.push_back(1);
       return;
     case Entity::Cyl:
     case Entity::Cone:
-      out.push_back(1);
-      out.push_back(3);
+      if (t.size() > 1) out.push_back(1);
+      if (t.size() > 3) out.push_back(3);
       return;
     default:
       return;
   }
 }
+
+namespace {
 
 // What resolving the main file's uses of one symbol needs: its versions in the order they were
 // made (which is reading order, so their `bound_at` does not decrease) and its rebindings.
@@ -95,8 +97,10 @@ class MainLines {
     }
   }
 
-  // The logical line that holds `offset`, if it was interpreted. Offsets must not decrease
-  // from one call to the next.
+  // The logical line that holds `offset`, if it was interpreted, or if it is a surface that the
+  // syntax layer rejected: its names are still the user's uses of them (half-typed lines, which
+  // references and rename must reach, and definition and hover explain), though the fold did not
+  // count them. Offsets must not decrease from one call to the next.
   const syntax::LogicalLine* line_at(std::uint32_t offset) {
     // A line holds the offsets from its begin to its end, the end included (a cursor after the
     // last word, also at the end of a file without a final line end).
@@ -112,7 +116,7 @@ class MainLines {
       usable_ = verdict.usable();
       entity_ = verdict.entity.value_or(syntax::Entity::Comment);
     }
-    return usable_ ? &line_ : nullptr;
+    return usable_ || rejected_surface_with_uses(line_, entity_) ? &line_ : nullptr;
   }
   syntax::Entity entity() const { return entity_; }
   std::string_view text() const { return text_; }
@@ -140,8 +144,11 @@ std::optional<Reference> make_use(const Model& m, const MainLines& lines,
     own = bindings_of(m, symbol);
     bindings = &own;
   }
-  return Reference::of(m.main_file, t, NameKind::Vertex, Role::Geometry,
-                       main_binding(m, *bindings, line.begin));
+  // No version bound there: a rejected line's use of a name defined only later (an interpreted
+  // use always binds, an undefined name to the unknown version its first use made).
+  const std::uint32_t version = main_binding(m, *bindings, line.begin);
+  if (version == kNone) return std::nullopt;
+  return Reference::of(m.main_file, t, NameKind::Vertex, Role::Geometry, version);
 }
 
 bool is_word_byte(char c) {

@@ -8,11 +8,14 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "grammar/entities.hpp"
 #include "grammar/model/model.hpp"
+#include "grammar/syntax/scanner.hpp"
 
 namespace mgf::model {
 
@@ -34,6 +37,15 @@ std::optional<Reference> reference_at(const Model& m, FileId file, std::uint32_t
 // those uses already).
 std::optional<Reference> main_vertex_use_at(const Model& m, std::uint32_t offset);
 std::vector<Reference> main_vertex_uses(const Model& m, std::string_view name);
+
+// The token indices of the vertex uses on a line of surface `e` (`t` its words, `text` theirs),
+// as Interpreter::geometry() reads them; also on a line the syntax layer rejected, where indices
+// past the words are left out. Tests compare the two on every example and corpus file.
+void vertex_arguments(syntax::Entity e, std::span<const syntax::Token> t, std::string_view text,
+                      std::vector<std::size_t>& out);
+// Whether the vertex words of a line the syntax layer rejected are uses to queries: a surface's
+// line within the specification's length (a longer one, MGF107, is not read as one line at all).
+bool rejected_surface_with_uses(const syntax::LogicalLine& line, syntax::Entity e);
 
 // Where the version a reference binds to was defined: the `K name =` in effect at the use.
 // nullopt for undefined names.

@@ -30,7 +30,8 @@ std::size_t compare(test::Scene& s, const std::string& label, Options o = {}) {
 TEST(UnrecordedUses, AwkwardScenesResolveAsTheFoldDid) {
   // Redefinitions, an undefined first use, an include read twice (its own versions bound again
   // on the second reading), every geometry entity, holes, continuations, a line with a syntax
-  // error (not interpreted), a CR LF line end, and a vertex named like a number.
+  // error (not interpreted, but their vertex words are uses to queries: 14 of them), a CR LF line
+  // end, and a vertex named like a number.
   test::Scene s(
       "v a =\n\tp 0 0 0\n\tn 0 0 1\nv b =\n\tp 1 0 0\nv 7 =\n\tp 0 1 0\n"
       "f a b 7\nf a b q\nf q a b\n"
@@ -39,7 +40,7 @@ TEST(UnrecordedUses, AwkwardScenesResolveAsTheFoldDid) {
       "torus a .1 1\nf a \\\n  b \\\n  c\nf a b\nf a b c 1.5.5\r\nf b c 7\r\n"
       "xf -t 1 0 0\nf a b c\nxf\no box\nf c b a\no\n");
   s.add("lib/v.mgf", "v a =\n\tp 5 5 5\nv c =\n\tp 0 0 3\nf a c c\n");
-  EXPECT_EQ(compare(s, "awkward"), 34u);
+  EXPECT_EQ(compare(s, "awkward"), 48u);
 }
 
 TEST(UnrecordedUses, PreloadsAndStoppedModels) {

@@ -539,6 +539,34 @@ TEST_F(Navigation, RenameAcrossIncludes) {
   EXPECT_EQ(rename(8, 3, "a")["result"]["changes"], Json::object()) << "same name: no edits";
 }
 
+TEST_F(Navigation, NamesOnRejectedSurfacesAreUsesToQueries) {
+  // Half-typed surfaces (too many or too few words, a number for a vertex): the syntax error is
+  // their finding, but their vertex words are still the user's uses of the names.
+  TestClient c;
+  c.initialize();
+  const std::string uri = analysis::path_to_uri((dir_ / "rejected.mgf").string());
+  c.open(uri,
+         "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nf a b\nsph a 1 2\nsph a x\ncyl a 1\n"
+         "fh a b b - a\nsph a 1\n");
+  c.flush();
+  const auto where = [&](std::uint32_t line, std::uint32_t character) {
+    return Json{{"textDocument", {{"uri", uri}}},
+                {"position", {{"line", line}, {"character", character}}}};
+  };
+  const Json definition = c.request("textDocument/definition", where(5, 4))["result"];
+  ASSERT_FALSE(definition.is_null());
+  EXPECT_EQ(definition.dump().find("\"line\":0") != std::string::npos, true) << definition.dump();
+  Json params = where(0, 2);
+  params["newName"] = "aa";
+  const Json renamed = c.request("textDocument/rename", params)["result"];
+  std::vector<Json> ranges;
+  for (const Json& e : renamed["changes"][uri]) ranges.push_back(e["range"]);
+  EXPECT_EQ(ranges, (std::vector<Json>{range(0, 2, 0, 3), range(4, 2, 4, 3), range(5, 4, 5, 5),
+                                       range(6, 4, 6, 5), range(7, 4, 7, 5), range(8, 3, 8, 4),
+                                       range(8, 11, 8, 12), range(9, 4, 9, 5)}))
+      << renamed.dump();
+}
+
 TEST_F(Navigation, RenameOfAnUndefinedNameIsRefused) {
   TestClient c;
   c.initialize();
