@@ -65,6 +65,13 @@ Json rename(Session& session, const Json& params) {
                                     why.empty() ? "" : ": ", why));
   }
   if (new_name == r.spelling) return {{"changes", Json::object()}};
+  // A rename must not make a finding of its own: names with a leading underscore are reserved
+  // (MGF207), unless the name had one already.
+  if (new_name.starts_with('_') && !r.spelling.starts_with('_'))
+    throw ResponseError(error_code::kRequestFailed,
+                        fmt::format("{} starts with an underscore, which the specification "
+                                    "reserves for the parser's own names (MGF207)",
+                                    mgf::quoted(new_name)));
   if (const std::uint32_t other = m.find_symbol(r.name.kind, new_name); other != model::kNone) {
     const model::Symbol& s = m.symbols[other];
     std::string where;

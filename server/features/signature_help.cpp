@@ -128,11 +128,19 @@ std::optional<Signature> signature_at(std::string_view text, const CursorLine& c
           ++position;
         }
       }
+      // On a `-` itself: the separator that ends this contour and starts the next hole.
+      const bool on_separator = c.index < c.words.size() && c.words[c.index].text(text) == "-";
       const std::string_view v = contour == 0 ? "v" : "h";
-      for (std::size_t k = 0; k < std::max<std::size_t>(3, position + 1); ++k) {
-        words.push_back({fmt::format("{}{}", v, k + 1), k == position});
+      const std::size_t shown = on_separator ? std::max<std::size_t>(3, position)
+                                             : std::max<std::size_t>(3, position + 1);
+      for (std::size_t k = 0; k < shown; ++k) {
+        words.push_back({fmt::format("{}{}", v, k + 1), !on_separator && k == position});
         docs.push_back(contour == 0 ? "a vertex of the outer contour"
                                     : fmt::format("a vertex of hole {}", contour));
+      }
+      if (on_separator) {
+        words.push_back({"-", true});
+        docs.push_back(fmt::format("starts hole {}", contour + 1));
       }
       words.push_back({"...", false});
       docs.emplace_back("");

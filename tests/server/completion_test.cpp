@@ -298,6 +298,9 @@ TEST_F(SignatureHelp, TheLineAsTyped) {
   EXPECT_EQ(active_label(h), "factor");
   h = help(c, 5, 13);
   EXPECT_EQ(active_label(h), "h2");
+  h = help(c, 5, 10);  // on the `-`: the separator that starts a hole, as hover says
+  EXPECT_EQ(h["signatures"][0]["label"], "fh v1 v2 v3 - ...");
+  EXPECT_EQ(active_label(h), "-");
   EXPECT_TRUE(help(c, 6, 5).is_null());
   EXPECT_TRUE(help(c, 0, 0).is_null()) << "the keyword itself";
   EXPECT_TRUE(help(c, 7, 9).is_null()) << "a surplus argument has no parameter";

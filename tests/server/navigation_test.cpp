@@ -537,6 +537,9 @@ TEST_F(Navigation, RenameAcrossIncludes) {
   EXPECT_EQ(c.request("textDocument/prepareRename", at(8, 1))["error"]["code"],
             error_code::kRequestFailed);
   EXPECT_EQ(rename(8, 3, "a")["result"]["changes"], Json::object()) << "same name: no edits";
+  const Json reserved = rename(8, 3, "__b");
+  EXPECT_EQ(reserved["error"]["code"], error_code::kRequestFailed);
+  EXPECT_NE(reserved["error"]["message"].get<std::string>().find("reserves"), std::string::npos);
 }
 
 TEST_F(Navigation, NamesOnRejectedSurfacesAreUsesToQueries) {
