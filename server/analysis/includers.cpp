@@ -65,25 +65,45 @@ void IncluderIndex::scan_file(const std::string& path) {
   syntax::LogicalLine line;
   while (scanner.next(line)) {
     record_definition(line, text, defined, vertices);
-    if (line.tokens.size() < 2 || line.tokens[0].text(text) != "i") continue;
-    const std::string written(line.tokens[1].text(text));
-    // Resolved as the model resolves it: absolute, or relative to the including file, or else
-    // in the first include-path directory that has it.
-    std::string resolved = !written.empty() && written[0] == '/'
-                               ? written
-                               : std::string(model::directory_of(path)) + written;
-    if (written[0] != '/' && !include_path_.empty()) {
-      std::error_code ec;
-      if (!fs::exists(resolved, ec))
-        for (const std::string& dir : include_path_)
-          if (const std::string there = (fs::path(dir) / written).string(); fs::exists(there, ec)) {
-            resolved = there;
-            break;
-          }
+    if (std::optional<std::string> target = included_key(path, line, text)) {
+      auto& list = includers_[*target];
+      if (std::find(list.begin(), list.end(), includer) == list.end()) list.push_back(includer);
     }
-    auto& list = includers_[lint::DiskFileSource::key_for(resolved)];
-    if (std::find(list.begin(), list.end(), includer) == list.end()) list.push_back(includer);
   }
+}
+
+std::optional<std::string> IncluderIndex::included_key(const std::string& path,
+                                                       const syntax::LogicalLine& line,
+                                                       std::string_view text) const {
+  if (line.tokens.size() < 2 || line.tokens[0].text(text) != "i") return std::nullopt;
+  const std::string written(line.tokens[1].text(text));
+  // Resolved as the model resolves it: absolute, or relative to the including file, or else
+  // in the first include-path directory that has it.
+  std::string resolved = !written.empty() && written[0] == '/'
+                             ? written
+                             : std::string(model::directory_of(path)) + written;
+  if (written[0] != '/' && !include_path_.empty()) {
+    std::error_code ec;
+    if (!fs::exists(resolved, ec))
+      for (const std::string& dir : include_path_)
+        if (const std::string there = (fs::path(dir) / written).string(); fs::exists(there, ec)) {
+          resolved = there;
+          break;
+        }
+  }
+  return lint::DiskFileSource::key_for(resolved);
+}
+
+std::vector<std::string> IncluderIndex::included_keys(const std::string& path,
+                                                      std::string_view text) const {
+  std::vector<std::string> out;
+  if (text.size() >= syntax::kMaxBufferBytes) return out;
+  syntax::Scanner scanner(text);
+  syntax::LogicalLine line;
+  while (scanner.next(line))
+    if (std::optional<std::string> target = included_key(path, line, text))
+      if (std::find(out.begin(), out.end(), *target) == out.end()) out.push_back(*target);
+  return out;
 }
 
 void IncluderIndex::build() {
@@ -136,12 +156,21 @@ const std::vector<std::string>& IncluderIndex::includers_of(const std::string& k
 }
 
 std::optional<std::string> IncluderIndex::context_for(const std::string& key,
-                                                      const std::set<std::string>& open) {
-  if (roots_.empty()) return std::nullopt;
+                                                      const std::set<std::string>& open,
+                                                      const OpenIncludes& open_includes) {
+  if (roots_.empty() && open_includes.empty()) return std::nullopt;
   std::set<std::string> seen{key};
   std::string current = key;
   for (int step = 0; step < 16; ++step) {
-    const std::vector<std::string>& up = includers_of(current);
+    // The disk's includers, but an open buffer's includes replace its file's; open buffers
+    // (saved or not) that include `current` come first.
+    std::vector<std::string> up;
+    for (const auto& [includer, targets] : open_includes)
+      if (std::find(targets.begin(), targets.end(), current) != targets.end())
+        up.push_back(includer);
+    if (!roots_.empty())
+      for (const std::string& k : includers_of(current))
+        if (!open_includes.count(k)) up.push_back(k);
     // An includer already on the chain would be a cycle: skip it.
     std::vector<std::string> candidates;
     for (const std::string& k : up)

@@ -19,9 +19,14 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "server/protocol/json.hpp"
+
+namespace mgf::syntax {
+struct LogicalLine;
+}
 
 namespace mgf::lsp::analysis {
 
@@ -38,11 +43,20 @@ class IncluderIndex {
   // Forget what was read; the next question rescans.
   void invalidate() { built_ = false; }
 
+  // What open documents include, by the document's key: their buffers, saved or not, replace
+  // what the scan read of their files (an `i` line just typed counts at once).
+  using OpenIncludes = std::map<std::string, std::vector<std::string>>;
+
   // The file to analyse `key` (a FileSource key: a canonical path) through: follows includers
-  // upwards, preferring at each step an includer in `open` (keys of open documents), then the
-  // first by path, and stops at a file nobody includes (or at a cycle, or after 16 steps).
-  // nullopt when no workspace file includes `key`.
-  std::optional<std::string> context_for(const std::string& key, const std::set<std::string>& open);
+  // upwards, preferring at each step an open document that includes it (`open_includes`), then
+  // an includer in `open` (keys of open documents), then the first by path, and stops at a file
+  // nobody includes (or at a cycle, or after 16 steps). nullopt when nothing includes `key`.
+  std::optional<std::string> context_for(const std::string& key, const std::set<std::string>& open,
+                                         const OpenIncludes& open_includes = {});
+
+  // The keys of the files that `text` (the text of the file at `path`) includes, resolved as the
+  // model resolves includes.
+  std::vector<std::string> included_keys(const std::string& path, std::string_view text) const;
 
   // The direct includers of `key`, sorted.
   const std::vector<std::string>& includers_of(const std::string& key);
@@ -68,6 +82,9 @@ class IncluderIndex {
  private:
   void build();
   void scan_file(const std::string& path);
+  // The key of the file an `i` line includes, or nullopt for another line.
+  std::optional<std::string> included_key(const std::string& path, const syntax::LogicalLine& line,
+                                          std::string_view text) const;
 
   std::vector<std::string> roots_;
   std::vector<std::string> include_path_;

@@ -102,13 +102,52 @@ DiagnosticsScheduler::DocState& DiagnosticsScheduler::state(const std::string& u
   return it->second;
 }
 
+namespace {
+
+// Whether the lines that [begin, end) touches hold an `i` line: an edit there may give another
+// document an includer (an edit that removes one re-analyses its includees anyway, since they
+// read this document).
+bool touches_include_line(std::string_view text, std::uint32_t begin, std::uint32_t end) {
+  std::size_t at = text.find_last_of("\n\r", begin == 0 ? 0 : begin - 1);
+  at = at == std::string_view::npos || begin == 0 ? 0 : at + 1;
+  while (at < text.size() && at <= end) {
+    while (at < text.size() && (text[at] == ' ' || text[at] == '\t')) ++at;
+    if (at + 1 < text.size() && text[at] == 'i' && (text[at + 1] == ' ' || text[at + 1] == '\t'))
+      return true;
+    at = text.find_first_of("\n\r", at);
+    if (at == std::string_view::npos) break;
+    ++at;
+  }
+  return false;
+}
+
+}  // namespace
+
 void DiagnosticsScheduler::opened(const std::string& uri) {
   state(uri).due = Clock::now();
+  if (const auto doc = session_.documents.find(uri); doc != session_.documents.end()) {
+    const std::string_view text = doc->second.text();
+    if (touches_include_line(text, 0, static_cast<std::uint32_t>(text.size())))
+      reconsider_contexts(uri);
+  }
+}
+
+void DiagnosticsScheduler::reconsider_contexts(const std::string& uri) {
+  for (auto& [other, ost] : docs_)
+    if (other != uri && ost.snapshot && ost.snapshot->includer.empty()) {
+      ost.full_needed = true;
+      if (!ost.due) ost.due = Clock::now() + ost.debounce.delay();
+    }
 }
 
 void DiagnosticsScheduler::changed(const std::string& uri) {
   DocState& st = state(uri);
   st.due = Clock::now() + st.debounce.delay();
+  // A document analysed alone may have just gained an includer in this one's buffer.
+  if (const auto doc = session_.documents.find(uri); doc != session_.documents.end())
+    if (const auto change = doc->second.changed_since_shared();
+        change && touches_include_line(doc->second.text(), change->begin, change->end))
+      reconsider_contexts(uri);
   // Open documents that include this one see the edit through their overlay: analyse them again.
   const std::string key = lint::DiskFileSource::key_for(uri_to_path(uri));
   for (auto& [other, ost] : docs_)
@@ -153,6 +192,7 @@ void DiagnosticsScheduler::closed(const std::string& uri) {
   if (it != docs_.end()) {
     others = std::move(it->second.other_files);
     docs_.erase(it);
+    open_includes_.erase(uri);
   }
   publish(uri, std::nullopt, {});
   const auto again = [&](DocState& st) {
@@ -247,10 +287,20 @@ std::string DiagnosticsScheduler::context_for(const std::string& path) {
     return it->second == path ? "" : it->second;
   if (!includer_context_) return "";
   std::set<std::string> open;
-  for (const auto& [uri, doc] : session_.documents)
-    if (const std::string p = uri_to_path(uri); !p.empty())
-      open.insert(lint::DiskFileSource::key_for(p));
-  return includers_.context_for(key, open).value_or("");
+  analysis::IncluderIndex::OpenIncludes open_includes;
+  for (const auto& [uri, doc] : session_.documents) {
+    const std::string p = uri_to_path(uri);
+    if (p.empty()) continue;
+    const std::string doc_key = lint::DiskFileSource::key_for(p);
+    open.insert(doc_key);
+    if (doc_key == key) continue;
+    // What each other open buffer includes, read once per version of it.
+    auto& cached = open_includes_[uri];
+    if (!cached.first || *cached.first != doc.version())
+      cached = {doc.version(), includers_.included_keys(p, doc.text())};
+    open_includes.emplace(doc_key, cached.second);
+  }
+  return includers_.context_for(key, open, open_includes).value_or("");
 }
 
 void DiagnosticsScheduler::show_problem(const std::string& message) {

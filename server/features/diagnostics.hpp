@@ -71,9 +71,9 @@ class DiagnosticsScheduler {
   // Applies the effective settings: `diagnostics.debounce.{minMs,maxMs}`,
   // `diagnostics.ruleDocumentationUrl`, the lint settings passed to every analysis
   // (`lint.select`, `lint.extendSelect`, `lint.ignore`, `lint.rules`, `preload`, `includePath`),
-  // and the choice of context: `includerContext` (default true: a document that a workspace file
-  // includes is analysed through that file) and `contexts` (object: document path -> the file to
-  // analyse it through; relative paths are taken from the first workspace folder).
+  // and the choice of context: `includerContext` (default true: a document that a workspace file or
+  // an open document includes is analysed through that file) and `contexts` (object: document path
+  // -> the file to analyse it through; relative paths are taken from the first workspace folder).
   void configure(const Json& settings);
 
   // The workspace folders (paths) where includers are looked for; none: documents are analysed
@@ -129,6 +129,9 @@ class DiagnosticsScheduler {
     // must be full. Otherwise a layout-only edit reuses the last one (layout_edit.hpp).
     bool full_needed = true;
   };
+  // The documents analysed alone are analysed again (fully): an `i` line of `uri`'s buffer may
+  // give them an includer, which an open buffer is as soon as it is typed.
+  void reconsider_contexts(const std::string& uri);
   // The file to analyse the document at `path` through, or "" for the document alone.
   std::string context_for(const std::string& path);
   DocState& state(const std::string& uri);
@@ -155,6 +158,9 @@ class DiagnosticsScheduler {
   analysis::IncluderIndex includers_;
   bool includer_context_ = true;
   std::map<std::string, std::string> contexts_;  // document key -> includer path (configured)
+  // uri -> the version of the open buffer last read, and the keys of the files it includes.
+  std::map<std::string, std::pair<std::optional<std::int64_t>, std::vector<std::string>>>
+      open_includes_;
   std::size_t analyses_ = 0, dropped_stale_ = 0, publications_ = 0, layout_reuses_ = 0;
   // Word edits answered by the word-edit tier, and those a later full analysis agreed with.
   std::size_t word_reuses_ = 0, word_reuses_confirmed_ = 0;

@@ -402,6 +402,37 @@ TEST_F(IncluderContext, ALibraryOpenedAloneIsAnalysedThroughItsIncluder) {
   EXPECT_EQ(status["diagnostics"]["includers"]["filesRead"], 2) << "the hidden one is skipped";
 }
 
+TEST_F(IncluderContext, AnUnsavedIncluderCounts) {
+  // A buffer that is not on disk includes a library of the workspace: it is the context.
+  const std::string lib = (dir_ / "parts" / "lib2.mgf").string();
+  std::ofstream(lib) << "sph p0 1\n";
+  const std::string lib_uri = analysis::path_to_uri(lib);
+  const std::string top_uri = analysis::path_to_uri((dir_ / "unsaved_top.mgf").string());
+  {
+    TestClient c;
+    c.initialize(Json::object(), nullptr, root_uri_);
+    c.open(top_uri, "v p0 =\n\tp 0 0 0\ni parts/lib2.mgf\n");
+    c.open(lib_uri, "sph p0 1\n");
+    c.flush();
+    EXPECT_EQ(codes(c, lib_uri), std::vector<std::string>{});
+    const Json status = c.request("mgf/serverStatus", Json::object())["result"];
+    EXPECT_EQ(status["diagnostics"]["documents"][lib_uri]["context"],
+              (dir_ / "unsaved_top.mgf").string());
+  }
+  // The library is open first, alone; the `i` line is then typed into the includer's buffer.
+  TestClient c;
+  c.initialize(Json::object(), nullptr, root_uri_);
+  c.open(lib_uri, "sph p0 1\n");
+  c.open(top_uri, "v p0 =\n\tp 0 0 0\n");
+  c.flush();
+  EXPECT_EQ(codes(c, lib_uri), std::vector<std::string>{"MGF201"});
+  c.notify("textDocument/didChange",
+           {{"textDocument", {{"uri", top_uri}, {"version", 2}}},
+            {"contentChanges", {{{"range", range(2, 0, 2, 0)}, {"text", "i parts/lib2.mgf\n"}}}}});
+  c.flush();
+  EXPECT_EQ(codes(c, lib_uri), std::vector<std::string>{}) << "the new includer is its context";
+}
+
 TEST_F(IncluderContext, AloneWithoutAWorkspaceOrWhenTurnedOff) {
   {
     TestClient c;

@@ -689,7 +689,8 @@ TEST(Analysis, ConfigFileAndOpenIncludesAreUsed) {
   EXPECT_EQ(published(c.last_diagnostics(main_uri)), std::vector<std::string>{});
   EXPECT_EQ(published(c.last_diagnostics(lib_uri)), std::vector<std::string>{}) << "configured off";
   // Without the configuration file, the unused-definition rule is back for the library (which
-  // has a surface of its own, so its definitions are checked at all).
+  // has a surface of its own, so its definitions are checked at all). The library is analysed
+  // through the open main.mgf that includes it (no workspace folder needed), where `a` is used.
   std::filesystem::remove(dir / ".mgflint.json");
   c.notify("textDocument/didChange",
            {{"textDocument", {{"uri", lib_uri}, {"version", 3}}},
@@ -698,7 +699,7 @@ TEST(Analysis, ConfigFileAndOpenIncludesAreUsed) {
   c.flush();
   EXPECT_EQ(published(c.last_diagnostics(main_uri)), (std::vector<std::string>{"MGF201@2:4"}));
   EXPECT_EQ(published(c.last_diagnostics(lib_uri)),
-            (std::vector<std::string>{"MGF205@0:2", "MGF205@2:2"}));
+            (std::vector<std::string>{"MGF205@2:2"}));
   std::filesystem::remove_all(dir);
 }
 
