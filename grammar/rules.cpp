@@ -213,7 +213,7 @@ constexpr std::array kCatalog = {
         "Value outside the legal range of the entity",
         "The reference parser rejects values outside each entity's range: chromaticities with "
         "x < 0, y < 0 or x + y > 1; spectra that are reversed, outside the visible range or all "
-        "zero; mixtures whose weights do not sum to more than 0, and spectra or mixtures whose "
+        "zero; black bodies below 1000 K; mixtures whose weights do not sum to more than 0, and spectra or mixtures whose "
         "negative parts leave them with no luminance or no chromaticity; `sides` other than 1 or "
         "2; "
         "reflectances and transmittances outside 0..1; negative emittance or roughness; an index "
@@ -423,15 +423,11 @@ constexpr std::array kCatalog = {
         "rs 0.05 0.5", "rs 0.05 0.05", "accepted"},
     RuleInfo{
         RuleId::TemperatureRange, "MGF408", "temperature-range", Physics, Warning, false,
-        "Black-body temperature below 1000 K or above 1e6 K",
-        "`cct` is meant for light sources; below 1000 K a black body emits almost nothing "
-        "visible, and Radiance's parser rejects such temperatures outright (the colour computed "
-        "here is still correct). Above 1e6 K the chromaticity has converged to its limit "
-        "(0.23988, 0.23403): every hotter temperature is the same colour, and such a value is "
-        "usually a unit mistake.",
-        "cct 800\ncct 3e7", "cct 1800\ncct 30000",
-        "MG_EILL \"Illegal argument value\" (fatal) below 1000 K; above 1e6 K its colour "
-        "approximation degrades to grey"},
+        "Black-body temperature above 1e6 K",
+        "Above 1e6 K the chromaticity of a black body has converged to its limit (0.23988, "
+        "0.23403): every hotter temperature is the same colour, and such a value is usually a unit "
+        "mistake. (Below 1000 K, which Radiance's parser rejects, is an illegal-value error.)",
+        "cct 3e7", "cct 30000", "above 1e6 K its colour approximation degrades to grey"},
     RuleInfo{
         RuleId::OutsideSpectralLocus, "MGF409", "outside-spectral-locus", Physics, Warning, false,
         "Colour lies outside the spectral locus: not a physical colour",

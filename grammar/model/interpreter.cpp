@@ -1443,12 +1443,16 @@ class Interpreter final : private FindingSink {
              word(f, t[1]));
       return;
     }
-    if (temperature < kMinTemperature)
-      report(f, RuleId::TemperatureRange, t[1].range(),
-             "black body at {} K is below 1000 K: it emits almost no visible light, and Radiance's "
-             "parser rejects it",
+    // The reference's own check (EILL): an error like its other illegal values, and the colour
+    // is left as it was.
+    if (temperature < kMinTemperature) {
+      report(f, RuleId::IllegalValue, t[1].range(),
+             "black body at {} K is below 1000 K, which Radiance's parser rejects (it emits almost "
+             "no visible light)",
              word(f, t[1]));
-    else if (temperature > kMaxTemperature)
+      return;
+    }
+    if (temperature > kMaxTemperature)
       report(f, RuleId::TemperatureRange, t[1].range(),
              "black body at {} K is above 1e6 K, where every temperature has the same colour "
              "(x 0.23988, y 0.23403); is the unit right?",

@@ -379,7 +379,7 @@ TEST(Color, SpectraTheReferenceRejects) {
 }
 
 TEST(Color, Temperature) {
-  EXPECT_EQ(findings("c\ncct 800\n"), (Findings{"MGF408@2:5"}));
+  EXPECT_EQ(findings("c\ncct 800\n"), (Findings{"MGF301@2:5"}));
   EXPECT_EQ(findings("c\ncct 0\n"), (Findings{"MGF301@2:5"}));
   EXPECT_EQ(findings("c\ncct -3000\n"), (Findings{"MGF301@2:5"}));
   EXPECT_EQ(findings("c\ncct 2856\n"), Findings{});

@@ -136,7 +136,7 @@ TEST(ColorRules, TemperatureAboveTheTypicalRange) {
   EXPECT_EQ(findings("c\ncct 3e7\n"), (Findings{"MGF408@2:5"}));
   EXPECT_NE(Scene("c\ncct 3e7\n").message("MGF408").find("above 1e6 K"), std::string::npos);
   EXPECT_EQ(findings("c\ncct 1e6\n"), Findings{});
-  EXPECT_EQ(findings("c\ncct 800\n"), (Findings{"MGF408@2:5"}));
+  EXPECT_EQ(findings("c\ncct 800\n"), (Findings{"MGF301@2:5"}));
 }
 
 TEST(ColorRules, ColourChecksOffMeansNoWork) {
