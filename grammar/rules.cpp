@@ -219,7 +219,7 @@ constexpr std::array kCatalog = {
         "reflectances and transmittances outside 0..1; negative emittance or roughness; an index "
         "of refraction at or below 0; and geometry that cannot exist: zero radii, radii of "
         "opposite sign, coincident cone ends, rings and tori around a vertex without a normal, "
-        "zero-length prisms.",
+        "zero-length prisms, prism bases exactly on one line.",
         "rd 1.2\nring c 0.5 0.2", "rd 0.9\nring c 0.2 0.5",
         "MG_EILL \"Illegal argument value\" (fatal)"},
     RuleInfo{RuleId::UnmatchedClose, "MGF302", "unmatched-close", Semantics, Error, false,
@@ -331,7 +331,8 @@ constexpr std::array kCatalog = {
         "test is relative to the face's own size, so it does not depend on the units. It is made "
         "on the positions as written: the enclosing transforms cannot change the answer, and "
         "what rounding at large world coordinates does to a face is MGF317's. A face that repeats "
-        "a vertex name in a row is reported by MGF313 instead.",
+        "a vertex name in a row is reported by MGF313 instead, and a prism base exactly on one "
+        "line, which Radiance's parser rejects, by MGF301.",
         "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 2 0 0\nf a b c",
         "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 2 1 0\nf a b c",
         "accepted; the face has no normal"},

@@ -1699,13 +1699,23 @@ class Interpreter final : private FindingSink {
                  "cone radii {} and {} have opposite signs", word(f, t[2]), word(f, r2_token));
           return;
         }
-        for (const Token* r : {&t[2], &r2_token}) {
-          const double v = number(f, *r);
-          if (v != 0 && std::abs(v) <= kReferenceTiny) {
-            tiny(f, *r, "radius");
-            break;
+        // Radiance's parser rounds a radius at or below 1e-6 to 0: when that leaves no radius
+        // (a cylinder's, or both of a cone's), it rejects the surface. Valid MGF, so a
+        // portability finding (MGF509), which says what happens.
+        if (std::abs(r1) <= kReferenceTiny && std::abs(r2) <= kReferenceTiny) {
+          report(f, RuleId::TinyDimension, {t[2].start(), r2_token.end()},
+                 "{} at most 1e-6, which Radiance's parser rounds to 0 whatever the units: it "
+                 "then rejects the {}",
+                 e == Entity::Cyl ? "the radius is" : "both radii are",
+                 e == Entity::Cyl ? "cylinder" : "cone");
+        } else
+          for (const Token* r : {&t[2], &r2_token}) {
+            const double v = number(f, *r);
+            if (v != 0 && std::abs(v) <= kReferenceTiny) {
+              tiny(f, *r, "radius");
+              break;
+            }
           }
-        }
         const VertexValue *va = vertex_value(a), *vb = vertex_value(b);
         if (va && vb) {
           const auto pa = m_.vertex_point(*va), pb = m_.vertex_point(*vb);
@@ -1730,10 +1740,19 @@ class Interpreter final : private FindingSink {
         if (const VertexValue* vc = vertex_value(c)) {
           const auto n = m_.vertex_normal(*vc);
           m_.stats.numbers_parsed += 3;
-          if (!n || (*n)[0] * (*n)[0] + (*n)[1] * (*n)[1] + (*n)[2] * (*n)[2] <= 1e-12) {
+          // The squared length as Radiance's parser computes it: a normal too short (1e-200) or
+          // too long (1e200, the square overflows) is no normal to it either.
+          const double squared = n ? (*n)[0] * (*n)[0] + (*n)[1] * (*n)[1] + (*n)[2] * (*n)[2] : 0;
+          const bool given = n && ((*n)[0] != 0 || (*n)[1] != 0 || (*n)[2] != 0);
+          if (!given || squared <= 1e-12 || !std::isfinite(squared)) {
             report(f, RuleId::IllegalValue, t[1].range(),
-                   "{} centre {} has no normal, which gives the {}'s axis",
+                   "{} centre {} has no normal{}: the normal gives the {}'s axis",
                    syntax::entity_spec(e).keyword, mgf::quoted(word(f, t[1])),
+                   !given ? ""
+                   : squared <= 1e-12
+                       ? " that Radiance's parser can use (it is too short)"
+                       : " that Radiance's parser can use (it is too long: its squared "
+                         "length overflows)",
                    e == Entity::Ring ? "ring" : "torus");
             ok = false;
           }
@@ -2005,6 +2024,20 @@ class Interpreter final : private FindingSink {
     if (geometry::check_primitive(prism) & geometry::kPrimNonFinite)
       return checks_.beyond_range(f, t[0]);
     if (checks_.collapses(f, t[0], "prism length", std::fabs(world_length), at)) return;
+    // A base exactly on one line has a zero normal, which Radiance's parser rejects (EILL): an
+    // error, where a base merely too thin to tell from a line is MGF315's warning.
+    const std::span<const geometry::Vec3> base = checks_.local();
+    std::size_t other = 1;
+    while (other < base.size() && base[other] == base[0]) ++other;
+    bool on_a_line = true;
+    for (std::size_t i = other + 1; on_a_line && i < base.size(); ++i)
+      on_a_line = geometry::collinear(base[0], base[other], base[i]);
+    if (on_a_line) {
+      report(f, RuleId::IllegalValue, {t[1].start(), t[t.size() - 2].end()},
+             "the prism's base vertices lie on one line: the base has no normal, and Radiance's "
+             "parser rejects the prism");
+      return;
+    }
     (void)checks_.polygon_checks(f, t[0], checks_.local(), "the prism's base");
   }
 

@@ -456,6 +456,30 @@ TEST(Geometry, RadiiAndAxes) {
   EXPECT_EQ(findings(kVertices + "cone a 0 b 0\nf a b c\nring n0 0 1\n"),
             (Findings{"MGF301@10:8"}));
   EXPECT_EQ(findings(kVertices + "cone a 0 b 0.5\nf a b c\nring n0 0 1\n"), Findings{});
+  // Radii that Radiance rounds to 0 (at most 1e-6): a tiny cone radius is a warning; when no
+  // radius is left, the warning says the surface is rejected (valid MGF: portability).
+  EXPECT_EQ(findings(kVertices + "cone a 1 b 1e-7\nf a b c\nring n0 0 1\n"),
+            (Findings{"MGF509@10:12"}));
+  for (const char* radii : {"1e-7 b 1e-7", "0 b 1e-7"}) {
+    const std::string text = kVertices + "cone a " + radii + "\nf a b c\nring n0 0 1\n";
+    EXPECT_EQ(findings(text), (Findings{"MGF509@10:8"})) << radii;
+    EXPECT_NE(Scene(text).message("MGF509").find("rejects the cone"), std::string::npos);
+  }
+  EXPECT_NE(Scene(kVertices + "cyl a 1e-7 b\nf a b c\nring n0 0 1\n")
+                .message("MGF509")
+                .find("rejects the cylinder"),
+            std::string::npos);
+}
+
+TEST(Geometry, ANormalRadianceCannotUseIsNoNormal) {
+  // REFERENCE.md §11: the squared length underflows (1e-200) or overflows (1e200) there.
+  for (const char* n : {"1e-200 0 0", "1e200 0 0", "0 1e160 1e160"}) {
+    const std::string text = std::string("v c =\n\tp 0 0 0\n\tn ") + n + "\nring c 0 1\n";
+    EXPECT_EQ(findings(text), (Findings{"MGF301@4:6"})) << n;
+    EXPECT_NE(Scene(text).message("MGF301").find("that Radiance's parser can use"),
+              std::string::npos);
+  }
+  EXPECT_EQ(findings("v c =\n\tp 0 0 0\n\tn 1e100 0 0\nring c 0 1\n"), Findings{});
 }
 
 TEST(Geometry, RingsAndToriNeedANormal) {

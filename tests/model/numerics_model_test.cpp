@@ -231,8 +231,12 @@ TEST(GeometryRules, DegenerateFaces) {
             Findings{});
   // A face whose name repeats is MGF313's only.
   EXPECT_EQ(findings(kSquare + "f a b b\n"), (Findings{"MGF313@9:7"}));
-  // Degenerate prism base (and its length checks still run: MGF301 for 0).
-  EXPECT_EQ(findings(kSquare + line3 + "prism a b e 1\n"), (Findings{"MGF315@11:1"}));
+  // A prism base exactly on one line: Radiance's parser rejects it (MGF301, on the base); one
+  // too thin to tell from a line at double precision is MGF315. Its length checks still run
+  // first (MGF301 for 0).
+  EXPECT_EQ(findings(kSquare + line3 + "prism a b e 1\n"), (Findings{"MGF301@11:7"}));
+  EXPECT_EQ(findings("v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0.5 1e-20 0\nprism a b c 1\n"),
+            (Findings{"MGF315@7:1"}));
   EXPECT_EQ(findings(kSquare + line3 + "prism a b e 0\n"), (Findings{"MGF301@11:13"}));
 }
 
