@@ -213,7 +213,8 @@ constexpr std::array kCatalog = {
         "Value outside the legal range of the entity",
         "The reference parser rejects values outside each entity's range: chromaticities with "
         "x < 0, y < 0 or x + y > 1; spectra that are reversed, outside the visible range or all "
-        "zero; black bodies below 1000 K; mixtures whose weights do not sum to more than 0, and spectra or mixtures whose "
+        "zero; black bodies below 1000 K; mixtures whose weights do not sum to more than 0, and "
+        "spectra or mixtures whose "
         "negative parts leave them with no luminance or no chromaticity; `sides` other than 1 or "
         "2; "
         "reflectances and transmittances outside 0..1; negative emittance or roughness; an index "
@@ -275,7 +276,9 @@ constexpr std::array kCatalog = {
         "IES photometry file is missing or malformed",
         "`ies` names an IES LM-63 photometry file: an optional `IESNA` header and keyword lines, "
         "a `TILT=` line, then the lamp data, the vertical and horizontal angles and the candela "
-        "values, with counts that agree. The file is checked here; it is never converted.",
+        "values, with counts that agree (a whole column of numbers left over after the data means "
+        "they do not), and a `TILT=` file beside it when the line names one. The file is checked "
+        "here; it is never converted.",
         "ies lamp.ies   (lamp.ies missing)", "ies lamp.ies   (a valid LM-63 file)",
         "not checked by the parser; mgf2rad fails with MG_ENOFILE or MG_EINCL"},
     RuleInfo{

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <vector>
@@ -41,7 +42,7 @@ bool is_count(double v) {
 
 }  // namespace
 
-std::optional<std::string> check_ies(std::string_view text) {
+std::optional<std::string> check_ies(std::string_view text, std::string* tilt_file) {
   // Find the TILT= line among the header lines.
   std::size_t pos = 0, line = 0;
   std::string_view tilt;
@@ -64,6 +65,8 @@ std::optional<std::string> check_ies(std::string_view text) {
   }
   if (tilt.data() == nullptr) return "no TILT= line: this is not an IES LM-63 photometry file";
   while (!tilt.empty() && tilt.front() == ' ') tilt.remove_prefix(1);
+  // TILT=<file>: the tilt data are in another file, which the caller looks for.
+  if (tilt_file && !tilt.empty() && tilt != "NONE" && tilt != "INCLUDE") *tilt_file = tilt;
 
   NumberStream in{text, std::min(pos, text.size()), {}};
   auto need = [&](std::string_view) { return in.next(); };
@@ -113,7 +116,14 @@ std::optional<std::string> check_ies(std::string_view text) {
     for (std::size_t k = 0; k < n; ++k) {
       const auto v = need(what);
       if (!v) return fmt::format("{} (expected {} {}, found {})", missing(what), n, what, k);
-      if (*v < previous) return fmt::format("the {} are not in increasing order", what);
+      // Where only the last one breaks the order, it is more likely the next list's first
+      // number, read because the header's count is one too many.
+      if (*v < previous)
+        return fmt::format(
+            "the {} are not in increasing order: number {} of {} is {:g}, after "
+            "{:g}{}",
+            what, k + 1, n, *v, previous,
+            k + 1 == n ? fmt::format(" (is the count of {} right?)", what) : "");
       previous = *v;
     }
     return std::nullopt;
@@ -127,6 +137,17 @@ std::optional<std::string> check_ies(std::string_view text) {
       return fmt::format("{} (expected {} candela values, found {})", missing("candela values"),
                          values, k);
   }
+  // A whole column of numbers or more left over means that the header's counts do not describe
+  // the data (a horizontal angle too few leaves one column of values). Fewer are taken as notes
+  // after the data, which real files have ("92.5 paint reflectance") and ies2rad ignores.
+  std::size_t extra = 0;
+  while (in.next()) ++extra;
+  if (extra >= std::max<std::size_t>(vertical, 3))
+    return fmt::format(
+        "{} more number{} after the {} candela values that {} vertical by {} "
+        "horizontal angles call for: the counts in the header do not match the "
+        "data",
+        extra, extra == 1 ? "" : "s", values, vertical, horizontal);
   return std::nullopt;
 }
 

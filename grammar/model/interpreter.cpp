@@ -2439,9 +2439,19 @@ class Interpreter final : private FindingSink {
              mgf::quoted(word(f, path_token)), error);
       return;
     }
-    if (auto problem = check_ies(loaded->text))
+    std::string tilt;
+    if (auto problem = check_ies(loaded->text, &tilt)) {
       report(f, RuleId::InvalidIes, path_token.range(), "{}: {}", mgf::quoted(word(f, path_token)),
              *problem);
+    } else if (!tilt.empty()) {
+      // The tilt file is found as ies2rad finds it: an absolute path, or beside the photometry.
+      const std::string at = tilt[0] == '/' ? tilt : std::string(directory_of(resolved)) + tilt;
+      std::string tilt_error;
+      if (!files_.load(at, tilt_error))
+        report(f, RuleId::InvalidIes, path_token.range(),
+               "{}: its TILT= line names the tilt file {}, which cannot be read: {}",
+               mgf::quoted(word(f, path_token)), mgf::quoted(tilt, 200), tilt_error);
+    }
   }
 
   Model& m_;

@@ -169,6 +169,13 @@ TEST(Ies, MissingOrMalformedPhotometry) {
       {"TILT=NONE\n1 1000 1 3 1 1 2 .3 .3 0\n1 1 60\n0 90 45\n0\n100 50 0\n",
        "not in increasing order"},
       {"TILT=NONE\n1 1000 1 x 1 1 2 .3 .3 0\n", "`x` where the number of vertical angles"},
+      // One vertical angle too many: the last "vertical angle" is the first horizontal one.
+      {"TILT=NONE\n1 1000 1 4 1 1 2 .3 .3 0\n1 1 60\n0 45 90\n0\n100 50 0\n",
+       "number 4 of 4 is 0, after 90 (is the count of vertical angles right?)"},
+      // One horizontal angle too few: a whole column of values is left over.
+      {"TILT=NONE\n1 1000 1 3 1 1 2 .3 .3 0\n1 1 60\n0 45 90\n0\n100 50 0\n90 40 0\n",
+       "3 more numbers after the 3 candela values that 3 vertical by 1 horizontal angles call "
+       "for"},
   };
   for (const Case& c : cases) {
     Scene s("ies bad.ies\n");
@@ -180,6 +187,20 @@ TEST(Ies, MissingOrMalformedPhotometry) {
   tilt.add("old.pho",
            "REPORT\nTILT=INCLUDE\n1\n2\n0 90\n1 1\n1 1000 1 1 1 1 1 1 1 1\n1 1 10\n0\n0\n5\n");
   EXPECT_EQ(tilt.findings(), Findings{});
+  // A few numbers after the data are notes (real files have "92.5 paint reflectance").
+  Scene notes("ies lamp.ies\n");
+  notes.add("lamp.ies", good + "92.5 paint reflectance\n");
+  EXPECT_EQ(notes.findings(), Findings{});
+  // TILT=<file>: the tilt file must exist beside the photometry.
+  const std::string data = "1 1000 1 3 1 1 2 .3 .3 0\n1 1 60\n0 45 90\n0\n100 50 0\n";
+  Scene no_tilt("ies lamps/lamp.ies\n");
+  no_tilt.add("lamps/lamp.ies", "TILT=lamp.tlt\n" + data);
+  EXPECT_NE(no_tilt.message("MGF309").find("names the tilt file `lamp.tlt`, which cannot be read"),
+            std::string::npos);
+  Scene with_tilt("ies lamps/lamp.ies\n");
+  with_tilt.add("lamps/lamp.ies", "TILT=lamp.tlt\n" + data);
+  with_tilt.add("lamps/lamp.tlt", "1\n2\n0 90\n1 1\n");
+  EXPECT_EQ(with_tilt.findings(), Findings{});
 }
 
 // ---- summary replay ---------------------------------------------------------------------------
