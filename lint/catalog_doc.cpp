@@ -24,10 +24,11 @@ void indent_block(std::string& out, std::string_view block, std::string_view pre
 std::string catalog_table() {
   std::size_t name_width = 4;  // the widest name, so that every column lines up
   for (const RuleInfo& r : rule_catalog()) name_width = std::max(name_width, r.name.size());
-  std::string out = fmt::format("{:<7} {:<{}} {:<8} {:<12} {}\n", "CODE", "NAME", name_width,
+  // Two blanks between columns, so that the widest name never touches the next column.
+  std::string out = fmt::format("{:<7}  {:<{}}  {:<8}  {:<12}  {}\n", "CODE", "NAME", name_width,
                                 "DEFAULT", "FAMILY", "SUMMARY");
   for (const RuleInfo& r : rule_catalog())
-    fmt::format_to(std::back_inserter(out), "{:<7} {:<{}} {:<8} {:<12} {}{}\n", r.code, r.name,
+    fmt::format_to(std::back_inserter(out), "{:<7}  {:<{}}  {:<8}  {:<12}  {}{}\n", r.code, r.name,
                    name_width, severity_name(r.default_severity), family_name(r.family), r.summary,
                    r.fixable ? " (fixable)" : "");
   return out;

@@ -141,11 +141,14 @@ std::vector<RuleCount> rule_statistics(const std::vector<ReportedFile>& files) {
 
 std::string statistics_table(const std::vector<RuleCount>& counts) {
   std::string out;
+  std::size_t name_width = 0;  // the widest name of the catalog: every table lines up the same
+  for (const RuleInfo& r : rule_catalog()) name_width = std::max(name_width, r.name.size());
   for (const RuleCount& c : counts) {
     const RuleInfo& r = rule_info(c.rule);
-    std::string line = fmt::format(
-        "{:>7}  {}  {:<30} {:<7}{}", c.count, r.code, r.name, severity_name(r.default_severity),
-        c.fixable ? fmt::format("  {} fixable", c.fixable) : std::string());
+    std::string line =
+        fmt::format("{:>7}  {}  {:<{}}  {:<7}{}", c.count, r.code, r.name, name_width,
+                    severity_name(r.default_severity),
+                    c.fixable ? fmt::format("  {} fixable", c.fixable) : std::string());
     while (line.back() == ' ') line.pop_back();
     out += line;
     out += '\n';

@@ -123,8 +123,8 @@ TEST(Statistics, CountsPerRuleMostFrequentFirst) {
   EXPECT_EQ(counts[0].count, 2u);
   EXPECT_EQ(counts[1].fixable, 1u);
   EXPECT_EQ(statistics_table(counts),
-            "      2  MGF102  wrong-argument-count           error\n"
-            "      1  MGF101  unknown-entity                 warning  1 fixable\n");
+            "      2  MGF102  wrong-argument-count            error\n"
+            "      1  MGF101  unknown-entity                  warning  1 fixable\n");
   // A summary past a cap stands for more findings, and its fix fixes them all.
   s.files[0].diagnostics[0].unlisted = 4;
   const auto summed = rule_statistics(s.files);
