@@ -139,6 +139,14 @@ class TreeBuilder {
     Node key;
     key.kind = Node::Kind::String;
     key.offset = string_start();
+    // JSON leaves a repeated key to the reader (the last would win here): a mistake to report,
+    // since one of the two settings is silently lost.
+    for (const Member& m : stack_.back()->members)
+      if (m.key.string == k) {
+        error_ = "duplicate key \"" + k + "\" (it is also set above)";
+        error_offset_ = key.offset;
+        return false;
+      }
     key.string = std::move(k);
     stack_.back()->members.push_back(Member{std::move(key), Node{}});
     return true;
@@ -480,7 +488,9 @@ std::optional<std::string> find_config(const std::string& directory) {
       fs::absolute(directory.empty() ? fs::path(".") : fs::path(directory), ec).lexically_normal();
   while (true) {
     const fs::path candidate = dir / kConfigFileName;
-    if (fs::is_regular_file(candidate, ec)) return candidate.string();
+    // Anything of that name is meant as the configuration: a folder or a device is an error
+    // (load_config says so), not a reason to look further up.
+    if (fs::exists(candidate, ec)) return candidate.string();
     if (!dir.has_relative_path()) return std::nullopt;  // the root
     const fs::path parent = dir.parent_path();
     if (parent == dir) return std::nullopt;

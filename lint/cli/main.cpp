@@ -240,6 +240,14 @@ int run_lint(const Options& o) {
                "mgflint: warning: no files to check (the folders hold no file matching the "
                "patterns, or every input is excluded)\n");
 
+  // As compilers' -Wmissing-include-dirs: a mistyped -I would otherwise only show as includes
+  // not found.
+  if (o.settings.paths.include_path)
+    for (const std::string& dir : *o.settings.paths.include_path) {
+      std::error_code ec;
+      if (!fs::is_directory(dir, ec))
+        fmt::print(stderr, "mgflint: warning: include directory {} is not a folder\n", dir);
+    }
   // A report written over a scene would lose it: refused before anything is read or written.
   if (!o.output_file.empty())
     for (const InputFile& f : expanded.files) {

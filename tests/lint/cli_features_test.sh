@@ -178,6 +178,15 @@ contains fixrep.txt "<stdin>:2:1: warning: unknown entity" "--fix - -o writes th
 [ -s err ] && { fail "--fix - -o printed findings on standard error"; head -3 err; }
 expect 2 "--stdin-filename without -" "$mgflint" --stdin-filename x.mgf onoff.mgf
 contains err "--stdin-filename names standard input, but - is not among the inputs" "stdin-filename"
+expect 0 "-I naming no folder" "$mgflint" -I nothere onoff.mgf
+contains err "warning: include directory nothere is not a folder" "-I warns about a missing folder"
+mkdir -p cfgdir/.mgflint.json && printf 'p 0 0 0\n' >cfgdir/a.mgf
+expect 2 "a configuration that is a folder" "$mgflint" cfgdir/a.mgf
+contains err ".mgflint.json: is a directory" "configuration folder"
+mkdir -p dupkey && printf '{"select": ["MGF101"],\n "select": ["all"]}\n' >dupkey/.mgflint.json
+printf 'p 0 0 0\n' >dupkey/a.mgf
+expect 2 "a configuration with a key twice" "$mgflint" dupkey/a.mgf
+contains err '.mgflint.json:2:2: duplicate key "select"' "duplicate key"
 # An included file whose findings differ between two inputs is listed under each, and counted once.
 printf 'f a b c\n' >lib2.inc && printf 'i lib2.inc\n' >x2.mgf
 printf 'v a =\n\tp 0 0 0\ni lib2.inc\n' >y2.mgf

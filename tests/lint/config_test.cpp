@@ -86,6 +86,10 @@ TEST(Config, ErrorsNameTheExactPlace) {
       {"",
        "cfg/.mgflint.json:1:1: syntax error while parsing value - unexpected end of input; "
        "expected '[', '{', or a literal"},
+      {"{ \"select\": [\"MGF101\"],\n  \"select\": [\"all\"] }",
+       "cfg/.mgflint.json:2:3: duplicate key \"select\" (it is also set above)"},
+      {"{ \"rules\": { \"MGF101\": \"off\", \"MGF101\": \"error\" } }",
+       "cfg/.mgflint.json:1:33: duplicate key \"MGF101\" (it is also set above)"},
   };
   for (const Case& c : cases) EXPECT_EQ(error_of(c.json), c.error) << c.json;
 }
