@@ -89,7 +89,7 @@ TEST(Config, ErrorsNameTheExactPlace) {
       {"{ \"select\": [\"MGF101\"],\n  \"select\": [\"all\"] }",
        "cfg/.mgflint.json:2:3: duplicate key \"select\" (it is also set above)"},
       {"{ \"rules\": { \"MGF101\": \"off\", \"MGF101\": \"error\" } }",
-       "cfg/.mgflint.json:1:33: duplicate key \"MGF101\" (it is also set above)"},
+       "cfg/.mgflint.json:1:31: duplicate key \"MGF101\" (it is also set above)"},
   };
   for (const Case& c : cases) EXPECT_EQ(error_of(c.json), c.error) << c.json;
 }
