@@ -152,6 +152,10 @@ void register_document_symbol(MethodTable& table, Session& session) {
           } else {
             parent[i] = open.back();
             items[open.back()].children.push_back(i);
+            // Overlapping `o` and `xf` scopes (an error of their own) do not nest: the child is
+            // cut at its parent's end, so that the outline stays a tree, as clients expect.
+            if (items[i].end.offset > items[open.back()].end.offset)
+              items[i].end = items[open.back()].end;
           }
           if (items[i].kind == kObject || items[i].kind == kNamespace) open.push_back(i);
         }

@@ -229,6 +229,24 @@ TEST_F(Navigation, DocumentSymbolsAreATreeOfBlocks) {
   EXPECT_FALSE(f[0].contains("containerName"));
 }
 
+TEST_F(Navigation, OverlappingScopesStillMakeATreeOfSymbols) {
+  // `xf` opened inside `o a` and closed after it (MGF303): the transform is cut at the object's
+  // end, so every child lies inside its parent.
+  TestClient c;
+  c.initialize(Json::parse(R"({"textDocument":{"documentSymbol":{
+      "hierarchicalDocumentSymbolSupport":true}}})"));
+  const std::string uri = analysis::path_to_uri((dir_ / "overlap.mgf").string());
+  c.open(uri, "o a\nxf -t 1 0 0\nv q =\n\tp 0 0 0\no\nsph q 1\nxf\n");
+  c.flush();
+  const Json symbols =
+      c.request("textDocument/documentSymbol", {{"textDocument", {{"uri", uri}}}})["result"];
+  ASSERT_EQ(symbols.size(), 1u) << symbols.dump();
+  const Json& object = symbols[0];
+  EXPECT_EQ(object["range"], range(0, 0, 4, 1));
+  ASSERT_EQ(object["children"].size(), 1u) << symbols.dump();
+  EXPECT_EQ(object["children"][0]["range"], range(1, 0, 4, 1));
+}
+
 TEST_F(Navigation, DocumentLinksForReadableIncludes) {
   std::ofstream(dir_ / "lamp.ies") << "IESNA:LM-63-2002\n";
   const std::string text = kMain + "i missing.mgf\nies lamp.ies\nies gone.ies\n";
