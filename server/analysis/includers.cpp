@@ -1,6 +1,7 @@
 #include "server/analysis/includers.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 
 #include "grammar/model/file_source.hpp"
@@ -98,11 +99,38 @@ std::vector<std::string> IncluderIndex::included_keys(const std::string& path,
                                                       std::string_view text) const {
   std::vector<std::string> out;
   if (text.size() >= syntax::kMaxBufferBytes) return out;
+  // Asked of an open buffer on each of its versions, which may be a 100 MB mesh: physical lines
+  // are found with memchr, and only one whose first word is `i` (and that no backslash joins
+  // to the line before) is scanned as a logical line.
   syntax::Scanner scanner(text);
   syntax::LogicalLine line;
-  while (scanner.next(line))
-    if (std::optional<std::string> target = included_key(path, line, text))
-      if (std::find(out.begin(), out.end(), *target) == out.end()) out.push_back(*target);
+  std::uint32_t number = 0;
+  for (std::size_t start = 0; start < text.size();) {
+    std::size_t at = start;
+    while (at < text.size() && (text[at] == ' ' || text[at] == '\t')) ++at;
+    const bool continued =
+        start >= 2 && text[start - 1] == '\n'
+            ? (text[start - 2] == '\\' ||
+               (start >= 3 && text[start - 2] == '\r' && text[start - 3] == '\\'))
+            : start >= 2 && text[start - 1] == '\r' && text[start - 2] == '\\';
+    if (!continued && at + 1 < text.size() && text[at] == 'i' &&
+        (text[at + 1] == ' ' || text[at + 1] == '\t')) {
+      scanner.seek(static_cast<std::uint32_t>(start), number);
+      if (scanner.next(line))
+        if (std::optional<std::string> target = included_key(path, line, text))
+          if (std::find(out.begin(), out.end(), *target) == out.end()) out.push_back(*target);
+    }
+    const auto* nl =
+        static_cast<const char*>(std::memchr(text.data() + start, '\n', text.size() - start));
+    // A lone CR ends a line too: look for one only in the stretch before the next LF.
+    const std::size_t lf = nl ? static_cast<std::size_t>(nl - text.data()) : text.size();
+    const auto* cr = static_cast<const char*>(std::memchr(text.data() + start, '\r', lf - start));
+    const std::size_t end = cr && static_cast<std::size_t>(cr - text.data()) + 1 < lf
+                                ? static_cast<std::size_t>(cr - text.data())
+                                : lf;
+    start = end + 1;
+    ++number;
+  }
   return out;
 }
 

@@ -108,6 +108,15 @@ namespace {
 // document an includer (an edit that removes one re-analyses its includees anyway, since they
 // read this document).
 bool touches_include_line(std::string_view text, std::uint32_t begin, std::uint32_t end) {
+  // A large change (a whole text sent again) is searched for the usual spellings only, with
+  // memchr-fast searches: no per-line walk of a 100 MB mesh on every keystroke.
+  if (end - begin > (1u << 20)) {
+    const std::string_view part = text.substr(begin, end - begin);
+    return part.starts_with("i ") || part.starts_with("i\t") ||
+           part.find("\ni ") != std::string_view::npos ||
+           part.find("\ni\t") != std::string_view::npos ||
+           part.find("\ri ") != std::string_view::npos;
+  }
   std::size_t at = text.find_last_of("\n\r", begin == 0 ? 0 : begin - 1);
   at = at == std::string_view::npos || begin == 0 ? 0 : at + 1;
   while (at < text.size() && at <= end) {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "lint/disk_file_source.hpp"
+#include "server/analysis/includers.hpp"
+
 namespace mgf::lsp {
 namespace {
 
@@ -138,3 +141,23 @@ TEST(UriToPath, FileUrisArePercentDecodedOthersAreNotPaths) {
 
 }  // namespace
 }  // namespace mgf::lsp
+
+namespace mgf::lsp::analysis {
+namespace {
+
+// What an open buffer includes, found line by line without scanning every line: `i` lines at any
+// indentation and after any line end, but not a word `i` that a backslash joins to the line
+// before (it is an argument there).
+TEST(IncluderIndex, IncludedKeysOfABuffer) {
+  const IncluderIndex index;
+  const std::string text =
+      "i a.mgf\n  i b.mgf\r\nv x =\\\ni c.mgf\r\ti d.mgf\rf p q r\ni a.mgf\nincluded e.mgf\ni";
+  const auto key = [](const char* name) { return lint::DiskFileSource::key_for(name); };
+  EXPECT_EQ(
+      index.included_keys("/scenes/top.mgf", text),
+      (std::vector<std::string>{key("/scenes/a.mgf"), key("/scenes/b.mgf"), key("/scenes/d.mgf")}));
+  EXPECT_TRUE(index.included_keys("/scenes/top.mgf", "").empty());
+}
+
+}  // namespace
+}  // namespace mgf::lsp::analysis
