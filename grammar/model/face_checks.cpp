@@ -209,7 +209,9 @@ bool FaceChecker::polygon_checks(FileId f, const Token& keyword,
   const geometry::FaceAnalysis a = geometry::analyze_face(points);
   if (a.issues & geometry::kFaceDegenerate) {
     report_once(f, RuleId::DegenerateFace, keyword.range(),
-                "{} has no area at double precision: its vertices lie on one line", what);
+                "{} has no area at double precision: its vertices lie on one line, or its parts "
+                "cancel out",
+                what);
     return false;
   }
   if (points.size() > 3 && (a.issues & geometry::kFaceNonPlanar) &&

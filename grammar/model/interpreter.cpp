@@ -2024,18 +2024,29 @@ class Interpreter final : private FindingSink {
     if (geometry::check_primitive(prism) & geometry::kPrimNonFinite)
       return checks_.beyond_range(f, t[0]);
     if (checks_.collapses(f, t[0], "prism length", std::fabs(world_length), at)) return;
-    // A base exactly on one line has a zero normal, which Radiance's parser rejects (EILL): an
-    // error, where a base merely too thin to tell from a line is MGF315's warning.
+    // Radiance's parser takes the base's normal as the sum of its fan's cross products and
+    // rejects the prism when that is zero (EILL): a base on one line, or one whose parts cancel
+    // (a bow tie). Computed as it computes it, in double precision; a base merely too thin to
+    // tell from a line is MGF315's warning.
+    // The differences are first scaled by a power of two to about 1 (exactly), so that the
+    // verdict is about the shape, not about where under- or overflow sets in (what units do).
     const std::span<const geometry::Vec3> base = checks_.local();
-    std::size_t other = 1;
-    while (other < base.size() && base[other] == base[0]) ++other;
-    bool on_a_line = true;
-    for (std::size_t i = other + 1; on_a_line && i < base.size(); ++i)
-      on_a_line = geometry::collinear(base[0], base[other], base[i]);
-    if (on_a_line) {
+    double largest = 0;
+    for (const geometry::Vec3& p : base) {
+      const geometry::Vec3 d = p - base[0];
+      largest =
+          std::fmax(largest, std::fmax(std::fabs(d.x), std::fmax(std::fabs(d.y), std::fabs(d.z))));
+    }
+    const double scale =
+        largest > 0 && std::isfinite(largest) ? std::ldexp(1.0, -std::ilogb(largest)) : 1;
+    geometry::Vec3 normal{0, 0, 0};
+    for (std::size_t i = 1; i + 1 < base.size(); ++i)
+      normal =
+          normal + geometry::cross((base[i] - base[0]) * scale, (base[i + 1] - base[0]) * scale);
+    if (std::isfinite(largest) && geometry::dot(normal, normal) == 0) {
       report(f, RuleId::IllegalValue, {t[1].start(), t[t.size() - 2].end()},
-             "the prism's base vertices lie on one line: the base has no normal, and Radiance's "
-             "parser rejects the prism");
+             "the prism's base has no normal (its vertices lie on one line, or its parts cancel "
+             "out), and Radiance's parser rejects the prism");
       return;
     }
     (void)checks_.polygon_checks(f, t[0], checks_.local(), "the prism's base");

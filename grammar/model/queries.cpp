@@ -21,34 +21,15 @@ bool rejected_surface_with_uses(const syntax::LogicalLine& line, syntax::Entity 
   return syntax::is_surface(e) && line.byte_length() <= syntax::kSpecMaxLineBytes;
 }
 
-void vertex_arguments(syntax::Entity e, std::span<const syntax::Token> t, std::string_view text,
+void vertex_arguments(syntax::Entity e, std::span<const syntax::Token> t, std::string_view,
                       std::vector<std::size_t>& out) {
-  using syntax::Entity;
+  // On a line the syntax layer accepted, the vertex slots are exactly the words of the name
+  // class (radii and lengths are numbers, and `-` separates holes); on a rejected line, every
+  // name is taken as a vertex, the half-typed `prism a b c` included.
   out.clear();
-  switch (e) {
-    case Entity::Face:
-      for (std::size_t i = 1; i < t.size(); ++i) out.push_back(i);
-      return;
-    case Entity::FaceHoles:
-      for (std::size_t i = 1; i < t.size(); ++i)
-        if (text.substr(t[i].offset, t[i].length)[0] != '-') out.push_back(i);
-      return;
-    case Entity::Prism:
-      for (std::size_t i = 1; i + 1 < t.size(); ++i) out.push_back(i);
-      return;
-    case Entity::Sphere:
-    case Entity::Ring:
-    case Entity::Torus:
-      if (t.size() > 1) out.push_back(1);
-      return;
-    case Entity::Cyl:
-    case Entity::Cone:
-      if (t.size() > 1) out.push_back(1);
-      if (t.size() > 3) out.push_back(3);
-      return;
-    default:
-      return;
-  }
+  if (!syntax::is_surface(e)) return;
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (t[i].cls == syntax::TokenClass::Name) out.push_back(i);
 }
 
 namespace {

@@ -38,9 +38,10 @@ std::optional<Reference> reference_at(const Model& m, FileId file, std::uint32_t
 std::optional<Reference> main_vertex_use_at(const Model& m, std::uint32_t offset);
 std::vector<Reference> main_vertex_uses(const Model& m, std::string_view name);
 
-// The token indices of the vertex uses on a line of surface `e` (`t` its words, `text` theirs),
-// as Interpreter::geometry() reads them; also on a line the syntax layer rejected, where indices
-// past the words are left out. Tests compare the two on every example and corpus file.
+// The token indices of the vertex uses on a line of surface `e` (`t` its words, `text` theirs):
+// its words of the name class, which on an accepted line are the vertex slots exactly as
+// Interpreter::geometry() reads them (tests compare the two on every example and corpus file),
+// and on a line the syntax layer rejected, every name it has.
 void vertex_arguments(syntax::Entity e, std::span<const syntax::Token> t, std::string_view text,
                       std::vector<std::size_t>& out);
 // Whether the vertex words of a line the syntax layer rejected are uses to queries: a surface's

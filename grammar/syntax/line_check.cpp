@@ -117,7 +117,8 @@ class Checker {
       sink_.report(RuleId::InvalidUtf8, byte_range(line_.first_bad_utf8),
                    "byte 0x{:02X} is not valid UTF-8",
                    static_cast<unsigned char>(text_[line_.first_bad_utf8.offset]));
-    else if ((line_.flags & kLineNonAscii) && line_.first_non_ascii.offset != 0 &&
+    else if ((line_.flags & kLineNonAscii) &&
+             !(line_.first_non_ascii.offset == 0 && text_.starts_with(kUtf8Bom)) &&
              (!entity || entity == Entity::Comment || entity == Entity::Include ||
               entity == Entity::Ies))
       sink_.report(RuleId::NonAscii, character_range(line_.first_non_ascii),

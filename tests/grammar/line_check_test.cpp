@@ -292,6 +292,9 @@ TEST(LineCheck, AByteOrderMarkIsNamed) {
             "without a byte-order mark)");
   EXPECT_EQ(test::findings(syntax_diagnostics("\xEF\xBB\xBF\n")),
             (std::vector<std::string>{"MGF101@1:1"}));
+  // Another non-ASCII character at the start is no mark: its note stays.
+  EXPECT_EQ(test::findings(syntax_diagnostics("\xC3\xA9t 1\n")),
+            (std::vector<std::string>{"MGF101@1:1", "MGF504@1:1"}));
   // Elsewhere the same bytes are an ordinary zero-width no-break space.
   EXPECT_EQ(test::findings(syntax_diagnostics("# a\n\xEF\xBB\xBFv a =\n")),
             (std::vector<std::string>{"MGF101@2:1", "MGF504@2:1"}));

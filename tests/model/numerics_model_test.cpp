@@ -235,6 +235,10 @@ TEST(GeometryRules, DegenerateFaces) {
   // too thin to tell from a line at double precision is MGF315. Its length checks still run
   // first (MGF301 for 0).
   EXPECT_EQ(findings(kSquare + line3 + "prism a b e 1\n"), (Findings{"MGF301@11:7"}));
+  // A bow tie: not on one line, but its two halves cancel, so its normal is zero too.
+  const std::string bow_tie =
+      "v a =\n\tp 0 0 0\nv b =\n\tp 1 1 0\nv c =\n\tp 1 0 0\nv d =\n\tp 0 1 0\n";
+  EXPECT_EQ(findings(bow_tie + "prism a b c d 1\n"), (Findings{"MGF301@9:7"}));
   EXPECT_EQ(findings("v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0.5 1e-20 0\nprism a b c 1\n"),
             (Findings{"MGF315@7:1"}));
   EXPECT_EQ(findings(kSquare + line3 + "prism a b e 0\n"), (Findings{"MGF301@11:13"}));

@@ -599,7 +599,7 @@ TEST_F(Navigation, NamesOnRejectedSurfacesAreUsesToQueries) {
   const std::string uri = analysis::path_to_uri((dir_ / "rejected.mgf").string());
   c.open(uri,
          "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nf a b\nsph a 1 2\nsph a x\ncyl a 1\n"
-         "fh a b b - a\nsph a 1\n");
+         "fh a b b - a\nsph a 1\nprism b a\n");
   c.flush();
   const auto where = [&](std::uint32_t line, std::uint32_t character) {
     return Json{{"textDocument", {{"uri", uri}}},
@@ -615,7 +615,8 @@ TEST_F(Navigation, NamesOnRejectedSurfacesAreUsesToQueries) {
   for (const Json& e : renamed["changes"][uri]) ranges.push_back(e["range"]);
   EXPECT_EQ(ranges, (std::vector<Json>{range(0, 2, 0, 3), range(4, 2, 4, 3), range(5, 4, 5, 5),
                                        range(6, 4, 6, 5), range(7, 4, 7, 5), range(8, 3, 8, 4),
-                                       range(8, 11, 8, 12), range(9, 4, 9, 5)}))
+                                       range(8, 11, 8, 12), range(9, 4, 9, 5),
+                                       range(10, 8, 10, 9)}))
       << renamed.dump();
 }
 
