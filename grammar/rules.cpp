@@ -458,8 +458,9 @@ constexpr std::array kCatalog = {
              "POSIX systems it does not join the lines: the backslash becomes an argument and the "
              "next physical line is read as a separate, usually unknown, entity. The fix removes "
              "the CR after each continuation backslash; converting the whole file to LF line ends "
-             "(line-end-style) also works. A comment gets no fix: there the two readings differ "
-             "in whether the next line is read at all, and only the author knows which was meant.",
+             "(line-end-style) also works. A comment gets no fix, from either rule: there the two "
+             "readings differ in whether the next line is read at all, and only the author knows "
+             "which was meant.",
              "cspec 380 780 1 2 \\\\\\r\\n  3 4\\r\\n", "cspec 380 780 1 2 \\\\\\n  3 4\\n",
              "the lines are not joined: MG_ETYPE, MG_EARGC or MG_EUNK"},
     RuleInfo{RuleId::ReferenceLineLimit, "MGF503", "reference-line-limit", Portability, Warning,

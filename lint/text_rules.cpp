@@ -71,7 +71,17 @@ void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& 
   std::uint32_t wrong[4] = {0, 0, 0, 0};
   std::uint64_t trailing = 0;
   std::size_t summary = 0;  // index in `out` of the finding past the cap
+  // Whether the logical line that the physical line belongs to is a comment (a backslash before
+  // the previous line end joined them), for its continuations below.
+  bool joined = false, comment = false;
   for_each_line(text, [&](const PhysicalLine& l) {
+    if (!joined) {
+      std::uint32_t k = l.begin;
+      while (k < l.end && syntax::is_blank(static_cast<unsigned char>(text[k]))) ++k;
+      comment = k < l.end && text[k] == '#' &&
+                (k + 1 == l.end || syntax::is_blank(static_cast<unsigned char>(text[k + 1])));
+    }
+    joined = l.kind != End::None && l.end > l.begin && text[l.end - 1] == '\\';
     std::uint32_t j = l.end;
     while (j > l.begin && syntax::is_blank(static_cast<unsigned char>(text[j - 1]))) --j;
     // Blanks after a backslash make it a stray backslash (MGF115); deleting them would turn it
@@ -99,6 +109,9 @@ void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& 
       if (l.kind == End::CrLf) return;
       want = End::Lf;
     }
+    // A comment's `\` CR LF is left alone too: making it LF would have Radiance's parser join
+    // the next line to the comment, which it reads now (MGF502 says so, with no fix).
+    if (continued && comment && l.kind == End::CrLf) return;
     if (l.kind == want) return;
     const Range r{at(l, l.end), at(l, l.end + end_length(l.kind))};
     if (wrong[0] + wrong[1] + wrong[2] + wrong[3] == 0)

@@ -112,6 +112,18 @@ TEST(LineEndStyle, CrLfKeepsLfOnContinuations) {
   EXPECT_EQ(text_findings("a \\\r\n b\r\n", LineEnds::CrLf), (Findings{}));
 }
 
+TEST(LineEndStyle, LfLeavesACommentsCrLfContinuation) {
+  // `# note \` CR LF: Radiance reads the next line as an entity; LF would join it to the
+  // comment. MGF502 reports it (with no fix); the style's fix leaves it, and so does its count.
+  std::vector<Diagnostic> d;
+  check_text("v a =\r\n  # note \\\r\nsph a 1\r\np 1 \\\r\n2 3\r\n", LineEnds::Lf, d);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].message, "4 line ends do not match the configured style LF (4 CR LF)");
+  std::vector<std::uint32_t> starts;
+  for (const TextEdit& e : d[0].fix) starts.push_back(e.range.start.offset);
+  EXPECT_EQ(starts, (std::vector<std::uint32_t>{5, 26, 33, 38}));  // not 17, the comment's
+}
+
 TEST(CrLineEndFix, EveryLoneCrBecomesLf) {
   std::vector<Diagnostic> d{make_diagnostic(RuleId::CrLineEnd, {}, "x")};
   add_text_fixes("a\rb\r\nc\r", d);
