@@ -142,11 +142,23 @@ void DiagnosticsScheduler::opened(const std::string& uri) {
 }
 
 void DiagnosticsScheduler::reconsider_contexts(const std::string& uri) {
-  for (auto& [other, ost] : docs_)
-    if (other != uri && ost.snapshot && ost.snapshot->includer.empty()) {
-      ost.full_needed = true;
-      if (!ost.due) ost.due = Clock::now() + ost.debounce.delay();
-    }
+  if (!includer_context_) return;
+  const auto doc = session_.documents.find(uri);
+  const std::string path = uri_to_path(uri);
+  if (doc == session_.documents.end() || path.empty()) return;
+  // What the buffer includes now (kept for context_for): only a document it names, and that is
+  // analysed alone, can have gained a context.
+  auto& cached = open_includes_[uri];
+  cached = {doc->second.version(), includers_.included_keys(path, doc->second.text())};
+  for (auto& [other, ost] : docs_) {
+    if (other == uri || !ost.snapshot || !ost.snapshot->includer.empty()) continue;
+    const std::string other_path = uri_to_path(other);
+    if (other_path.empty()) continue;
+    const std::string key = lint::DiskFileSource::key_for(other_path);
+    if (std::find(cached.second.begin(), cached.second.end(), key) == cached.second.end()) continue;
+    ost.full_needed = true;
+    if (!ost.due) ost.due = Clock::now() + ost.debounce.delay();
+  }
 }
 
 void DiagnosticsScheduler::changed(const std::string& uri) {
@@ -233,6 +245,9 @@ void DiagnosticsScheduler::workspace_files_changed() {
 }
 
 void DiagnosticsScheduler::invalidate_all() {
+  // What the open buffers include is resolved against the disk and the include path, which may
+  // be what changed: read again on the next question.
+  open_includes_.clear();
   for (const auto& [uri, doc] : session_.documents) {
     state(uri).full_needed = true;
     changed(uri);

@@ -129,8 +129,8 @@ class DiagnosticsScheduler {
     // must be full. Otherwise a layout-only edit reuses the last one (layout_edit.hpp).
     bool full_needed = true;
   };
-  // The documents analysed alone are analysed again (fully): an `i` line of `uri`'s buffer may
-  // give them an includer, which an open buffer is as soon as it is typed.
+  // The documents analysed alone that `uri`'s buffer now includes are analysed again (fully):
+  // an `i` line gives them an includer as soon as it is typed.
   void reconsider_contexts(const std::string& uri);
   // The file to analyse the document at `path` through, or "" for the document alone.
   std::string context_for(const std::string& path);

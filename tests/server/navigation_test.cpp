@@ -451,6 +451,25 @@ TEST_F(IncluderContext, AnUnsavedIncluderCounts) {
   EXPECT_EQ(codes(c, lib_uri), std::vector<std::string>{}) << "the new includer is its context";
 }
 
+TEST_F(IncluderContext, WhatAnOpenBufferIncludesIsResolvedAgainWhenTheIncludePathChanges) {
+  // top.mgf's `i lib3.mgf` names nothing beside it; once `inc` is on the include path, it names
+  // inc/lib3.mgf, which is then analysed through the buffer.
+  fs::create_directories(dir_ / "inc");
+  std::ofstream(dir_ / "inc" / "lib3.mgf") << "sph p0 1\n";
+  const std::string lib_uri = analysis::path_to_uri((dir_ / "inc" / "lib3.mgf").string());
+  const std::string top_uri = analysis::path_to_uri((dir_ / "top3.mgf").string());
+  TestClient c;
+  c.initialize(Json::object(), nullptr, root_uri_);
+  c.open(top_uri, "v p0 =\n\tp 0 0 0\ni lib3.mgf\n");
+  c.open(lib_uri, "sph p0 1\n");
+  c.flush();
+  EXPECT_EQ(codes(c, lib_uri), std::vector<std::string>{"MGF201"});
+  c.notify("workspace/didChangeConfiguration",
+           {{"settings", {{"mgf", {{"includePath", Json::array({(dir_ / "inc").string()})}}}}}});
+  c.flush();
+  EXPECT_EQ(codes(c, lib_uri), std::vector<std::string>{});
+}
+
 TEST_F(IncluderContext, AloneWithoutAWorkspaceOrWhenTurnedOff) {
   {
     TestClient c;
@@ -613,10 +632,10 @@ TEST_F(Navigation, NamesOnRejectedSurfacesAreUsesToQueries) {
   const Json renamed = c.request("textDocument/rename", params)["result"];
   std::vector<Json> ranges;
   for (const Json& e : renamed["changes"][uri]) ranges.push_back(e["range"]);
-  EXPECT_EQ(ranges, (std::vector<Json>{range(0, 2, 0, 3), range(4, 2, 4, 3), range(5, 4, 5, 5),
-                                       range(6, 4, 6, 5), range(7, 4, 7, 5), range(8, 3, 8, 4),
-                                       range(8, 11, 8, 12), range(9, 4, 9, 5),
-                                       range(10, 8, 10, 9)}))
+  EXPECT_EQ(ranges,
+            (std::vector<Json>{range(0, 2, 0, 3), range(4, 2, 4, 3), range(5, 4, 5, 5),
+                               range(6, 4, 6, 5), range(7, 4, 7, 5), range(8, 3, 8, 4),
+                               range(8, 11, 8, 12), range(9, 4, 9, 5), range(10, 8, 10, 9)}))
       << renamed.dump();
 }
 
