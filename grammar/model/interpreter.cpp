@@ -2441,8 +2441,9 @@ class Interpreter final : private FindingSink {
     const LoadedFile* loaded = files_.load(resolved, error);
     // One record per line, however often its file is read (include and ies paths never share
     // an offset, so the include slot serves both).
+    std::size_t record = m_.ies_files.size();  // this line's record, if made now
     if (std::uint32_t* prior = reused(f, Record::Include, path_token.offset); !prior || !*prior) {
-      m_.ies_files.push_back({site(f, path_token), f, resolved, loaded != nullptr});
+      m_.ies_files.push_back({site(f, path_token), f, resolved, loaded != nullptr, {}});
       if (prior) *prior = static_cast<std::uint32_t>(m_.ies_files.size());
     }
     if (!loaded) {
@@ -2457,6 +2458,7 @@ class Interpreter final : private FindingSink {
     } else if (!tilt.empty()) {
       // The tilt file is found as ies2rad finds it: an absolute path, or beside the photometry.
       const std::string at = tilt[0] == '/' ? tilt : std::string(directory_of(resolved)) + tilt;
+      if (record < m_.ies_files.size()) m_.ies_files[record].tilt = at;  // (its date is watched)
       std::string tilt_error;
       if (!files_.load(at, tilt_error))
         report(f, RuleId::InvalidIes, path_token.range(),

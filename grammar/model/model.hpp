@@ -230,6 +230,7 @@ struct IesRecord {
   FileId from;
   std::string resolved;
   bool readable = false;  // the file could be read
+  std::string tilt;       // the tilt file its TILT= line names, resolved; empty when none
 };
 
 struct FileInfo {

@@ -128,8 +128,9 @@ std::string render(const Options& o, const RunResult& run, const std::vector<Rep
     std::string counts = parts[0];
     for (std::size_t i = 1; i < parts.size(); ++i)
       counts += (i + 1 == parts.size() ? " and " : ", ") + parts[i];
-    fmt::format_to(std::back_inserter(out), "{} in {} of {} checked\n", counts,
-                   plural(distinct_paths(shown), "file"), run.checked.size());
+    // Files with findings include the files the inputs include: counted apart from the inputs.
+    fmt::format_to(std::back_inserter(out), "{} in {} ({} checked)\n", counts,
+                   plural(distinct_paths(shown), "file"), plural(run.checked.size(), "input"));
   }
   if (o.statistics) {
     const auto counts = rule_statistics(shown);

@@ -276,8 +276,10 @@ void keep_source(std::shared_ptr<OverlaySource> source, Snapshot& snapshot) {
   if (!snapshot.model) return;
   for (const model::FileInfo& f : snapshot.model->files)
     if (!snapshot.open_uris.count(f.key)) snapshot.disk_inputs.push_back(Snapshot::stamp(f.key));
-  for (const model::IesRecord& ies : snapshot.model->ies_files)
+  for (const model::IesRecord& ies : snapshot.model->ies_files) {
     snapshot.disk_inputs.push_back(Snapshot::stamp(ies.resolved));
+    if (!ies.tilt.empty()) snapshot.disk_inputs.push_back(Snapshot::stamp(ies.tilt));
+  }
   // An include that was missing counts too: it may appear.
   for (const model::IncludeRecord& inc : snapshot.model->includes)
     if (inc.to == model::kNone && !inc.resolved.empty())

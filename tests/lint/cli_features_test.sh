@@ -60,7 +60,7 @@ contains out '"schema": "mgflint-model"' "a dump of standard input"
 } >many_unused.mgf
 expect 1 "a capped rule counts every finding for --max-warnings" "$mgflint" --max-warnings 1200 many_unused.mgf
 contains err "1500 warnings found, more than --max-warnings 1200" "--max-warnings counts the summary's"
-contains out "1500 warnings in 1 file of 1 checked" "the summary line counts the summary's"
+contains out "1500 warnings in 1 file (1 input checked)" "the summary line counts the summary's"
 expect 0 "within --max-warnings with the summary's" "$mgflint" --max-warnings 1500 many_unused.mgf
 expect 0 "statistics count the summary's" "$mgflint" --statistics many_unused.mgf
 contains out "1500  MGF205" "--statistics counts the summary's"
@@ -191,12 +191,14 @@ contains err '.mgflint.json:2:2: duplicate key "select"' "duplicate key"
 printf 'f a b c\n' >lib2.inc && printf 'i lib2.inc\n' >x2.mgf
 printf 'v a =\n\tp 0 0 0\ni lib2.inc\n' >y2.mgf
 expect 1 "one include, two inputs" "$mgflint" y2.mgf x2.mgf
-contains out "in 3 files of 2 checked" "the summary counts different files"
+contains out "in 3 files (2 inputs checked)" "the summary counts different files"
 expect 1 "one include, two inputs (json)" "$mgflint" --format=json y2.mgf x2.mgf
 contains out '"files_with_findings": 3' "files_with_findings counts different files"
 expect 1 "--quiet json summary" "$mgflint" -q --format=json --max-warnings 0 two_warnings.mgf
-contains out '"left_out_by_quiet": {' "--quiet says what it left out"
-contains out '"warnings": 2' "the warnings --max-warnings counted"
+python3 -c 'import json, sys
+s = json.load(open("out"))["summary"]
+sys.exit(0 if s["warnings"] == 0 and s["left_out_by_quiet"] == {"warnings": 2, "infos": 0, "hints": 0} else 1)' ||
+  { fail "--quiet: the summary lists no warning and says it left 2 out"; head -40 out | tail -12; }
 
 # ---- directories and jobs --------------------------------------------------------------------
 mkdir -p tree/.git tree/build tree/sub && printf 'Sph\n' >tree/.git/x.mgf && printf 'Sph\n' >tree/build/y.mgf

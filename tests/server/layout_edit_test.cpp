@@ -410,6 +410,36 @@ TEST(LayoutReuse, AFileReadFromDiskThatChangedMeansAFullAnalysis) {
   fs::remove_all(dir);
 }
 
+TEST(LayoutReuse, ATiltFileThatAppearsMeansAFullAnalysis) {
+  // The photometry names a tilt file that is missing (MGF309); once it exists, a layout edit
+  // notices, as it notices an included file that changed.
+  const fs::path dir = fs::temp_directory_path() / ("mgfls_tilt_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "lamp.ies") << "TILT=lamp.tlt\n1 1000 1 3 1 1 2 .3 .3 0\n1 1 60\n0 45 90\n0\n"
+                                     "100 50 0\n";
+  const std::string uri = analysis::path_to_uri((dir / "scene.mgf").string());
+  TestClient c;
+  c.initialize(Json::parse(kCapabilities));
+  c.open(uri, "ies lamp.ies\n# a\n");
+  c.flush();
+  const auto codes = [&] {
+    std::vector<std::string> out;
+    const Json published = c.last_diagnostics(uri);
+    for (const Json& d : published["diagnostics"]) out.push_back(d["code"]);
+    return out;
+  };
+  EXPECT_EQ(codes(), std::vector<std::string>{"MGF309"});
+  change(c, uri, 2, {1, 0}, {1, 0}, " ");
+  c.flush();
+  EXPECT_EQ(scheduling(c)["documents"][uri]["lastAnalysis"], "layout");
+  std::ofstream(dir / "lamp.tlt") << "1\n2\n0 90\n1 1\n";
+  change(c, uri, 3, {1, 0}, {1, 0}, " ");
+  c.flush();
+  EXPECT_EQ(scheduling(c)["documents"][uri]["lastAnalysis"], "full");
+  EXPECT_TRUE(codes().empty());
+  fs::remove_all(dir);
+}
+
 TEST(LayoutReuse, EqualsAFullAnalysisOnTheExamples) {
   std::size_t reuses = 0;
   unsigned seed = 1;
