@@ -143,7 +143,7 @@ class TreeBuilder {
     // since one of the two settings is silently lost.
     for (const Member& m : stack_.back()->members)
       if (m.key.string == k) {
-        error_ = "duplicate key \"" + k + "\" (it is also set above)";
+        error_ = "duplicate key \"" + k + "\" (it is set earlier in the same object)";
         error_offset_ = key.offset;
         return false;
       }

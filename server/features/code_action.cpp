@@ -256,17 +256,27 @@ bool suggestions(Actions& out, const DocumentModel& dm, const Diagnostic& d) {
 // source order: the rule lint::apply_fixes() follows. O(n log n) in the number of edits.
 std::vector<TextEdit> all_fixes(const std::vector<Diagnostic>& findings) {
   std::vector<TextEdit> taken;
-  std::map<std::uint32_t, std::uint32_t> spans;  // begin -> end of the edits taken
+  // begin -> (end, index in `taken`) of the edits taken.
+  std::map<std::uint32_t, std::pair<std::uint32_t, std::size_t>> spans;
+  // An edit that another fix already makes (the same bytes replaced by the same text: a lone CR
+  // made LF by both MGF501 and the line-end style) is no clash; it is made once.
+  const auto made = [&](const TextEdit& e) {
+    const auto it = spans.find(e.range.start.offset);
+    return it != spans.end() && it->second.first == e.range.end.offset &&
+           taken[it->second.second].text == e.text;
+  };
   const auto clashes = [&](const TextEdit& e) {
+    if (made(e)) return false;
     const std::uint32_t b = e.range.start.offset, en = e.range.end.offset;
     auto it = spans.lower_bound(b);
     if (it != spans.end() && (it->first == b || it->first < en)) return true;
-    return it != spans.begin() && std::prev(it)->second > b;
+    return it != spans.begin() && std::prev(it)->second.first > b;
   };
   for (const Diagnostic& d : findings) {
     if (d.fix.empty() || std::any_of(d.fix.begin(), d.fix.end(), clashes)) continue;
     for (const TextEdit& e : d.fix) {
-      spans.emplace(e.range.start.offset, e.range.end.offset);
+      if (made(e)) continue;
+      spans.emplace(e.range.start.offset, std::pair{e.range.end.offset, taken.size()});
       taken.push_back(e);
     }
   }

@@ -87,9 +87,9 @@ TEST(Config, ErrorsNameTheExactPlace) {
        "cfg/.mgflint.json:1:1: syntax error while parsing value - unexpected end of input; "
        "expected '[', '{', or a literal"},
       {"{ \"select\": [\"MGF101\"],\n  \"select\": [\"all\"] }",
-       "cfg/.mgflint.json:2:3: duplicate key \"select\" (it is also set above)"},
+       "cfg/.mgflint.json:2:3: duplicate key \"select\" (it is set earlier in the same object)"},
       {"{ \"rules\": { \"MGF101\": \"off\", \"MGF101\": \"error\" } }",
-       "cfg/.mgflint.json:1:31: duplicate key \"MGF101\" (it is also set above)"},
+       "cfg/.mgflint.json:1:31: duplicate key \"MGF101\" (it is set earlier in the same object)"},
   };
   for (const Case& c : cases) EXPECT_EQ(error_of(c.json), c.error) << c.json;
 }

@@ -1,6 +1,10 @@
 // Transcript tests of code actions: the linter's fixes as quick fixes, suppression comments
 // (checked by applying them and reading the diagnostics published afterwards), and fix-all.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "tests/server/lsp_test_client.hpp"
 
@@ -232,6 +236,27 @@ TEST_F(CodeActions, LoneCrFixesReplaceEachLineEnd) {
   const std::vector<std::string> after = apply_and_reanalyse(a[0]);
   EXPECT_EQ(text_, "v a =\np 0 0 0\nsph a 1\n");
   EXPECT_TRUE(after.empty());
+}
+
+TEST_F(CodeActions, FixAllMakesAnEditTwoFixesShareOnce) {
+  // A lone CR then a CR LF: MGF501 and the line-end style both make the CR an LF; the style's
+  // other edits are not lost to that overlap.
+  const std::string dir = "/tmp/mgfls_code_action_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/.mgflint.json") << R"({"line-ends": "lf"})";
+  const std::string uri = "file://" + dir + "/scene.mgf";
+  c_.initialize(Json::parse(kLiterals));
+  text_ = "v a =\r\r\n\tp 0 0 0\r\nsph a 1\r\n";
+  c_.open(uri, text_);
+  c_.flush();
+  const Json r =
+      c_.request("textDocument/codeAction",
+                 {{"textDocument", {{"uri", uri}}},
+                  {"range", range(0, 0, 0, 0)},
+                  {"context", {{"diagnostics", Json::array()}, {"only", {"source.fixAll"}}}}});
+  ASSERT_EQ(r["result"].size(), 1u) << r.dump();
+  EXPECT_EQ(apply(text_, r["result"][0]["edit"]["changes"][uri]), "v a =\n\n\tp 0 0 0\nsph a 1\n");
+  std::filesystem::remove_all(dir);
 }
 
 TEST_F(CodeActions, OnlyTheKindsAskedFor) {
