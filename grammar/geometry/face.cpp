@@ -142,4 +142,21 @@ FaceAnalysis analyze_face(std::span<const Vec3> v, FaceTolerances tol) {
   return r;
 }
 
+bool reference_fan_normal_is_zero(std::span<const Vec3> vertices) {
+  if (vertices.empty()) return false;
+  double largest = 0;
+  for (const Vec3& p : vertices) {
+    const Vec3 d = p - vertices[0];
+    largest =
+        std::fmax(largest, std::fmax(std::fabs(d.x), std::fmax(std::fabs(d.y), std::fabs(d.z))));
+  }
+  if (!std::isfinite(largest)) return false;
+  const double scale = largest > 0 ? std::ldexp(1.0, -std::ilogb(largest)) : 1;
+  Vec3 normal{0, 0, 0};
+  for (std::size_t i = 1; i + 1 < vertices.size(); ++i)
+    normal = normal +
+             cross((vertices[i] - vertices[0]) * scale, (vertices[i + 1] - vertices[0]) * scale);
+  return dot(normal, normal) == 0;
+}
+
 }  // namespace mgf::geometry

@@ -64,6 +64,12 @@ FaceAnalysis analyze_face(std::span<const Vec3> vertices, FaceTolerances toleran
 // zero for fewer than 3 vertices or non-finite input.
 Vec3 newell_vector(std::span<const Vec3> vertices);
 
+// Whether the normal Radiance's parser gives a prism base is zero, which makes it reject the
+// prism: the sum of the base's fan cross products (from the first vertex), computed in doubles on
+// the differences scaled by a power of two to about 1, so that the answer is about the shape
+// (a line, or a bow tie whose parts cancel) and not about the units. False for non-finite input.
+bool reference_fan_normal_is_zero(std::span<const Vec3> vertices);
+
 // Smallest length that is still resolvable at coordinate magnitude `magnitude`: 2^6 ulp. A feature
 // (radius, edge, axis length) shorter than this cannot keep its shape in doubles there: at 1e15
 // that is 8, so a 1 mm cylinder there collapses (numerics.md §2 row 29).

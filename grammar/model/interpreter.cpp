@@ -518,17 +518,17 @@ class Interpreter final : private FindingSink {
       if (v != kNone && !m_.versions[v].unknown) mentioned_on_rejected_.insert(v);
     };
     if (syntax::is_surface(e)) {
-      for (std::size_t i = 1; i < t.size(); ++i) mention(NameKind::Vertex, t[i]);
-      // Its vertex words are still uses to references, rename and hover (a half-typed line is
-      // renamed with the rest), recorded as an interpreted line's are and bound to the version
-      // in effect, though not counted as uses; a name not defined yet binds nothing.
-      if (options_.record_references && rejected_surface_with_uses(line, e) &&
-          (options_.record_main_geometry || !reading_main_ || frames_.size() != 1)) {
-        vertex_arguments(e, t, m_.files[f].text, rejected_args_);
-        for (const std::size_t i : rejected_args_)
-          if (t[i].cls == TokenClass::Name)
-            if (const std::uint32_t v = resolve(NameKind::Vertex, word(f, t[i])); v != kNone)
-              note_reference(f, t[i], NameKind::Vertex, Role::Geometry, v);
+      // Its vertex words (every name on it) are still uses to references, rename and hover (a
+      // half-typed line is renamed with the rest), recorded as an interpreted line's are and
+      // bound to the version in effect, though not counted as uses; a name not defined yet
+      // binds nothing.
+      const bool record = options_.record_references && rejected_surface_with_uses(line, e) &&
+                          (options_.record_main_geometry || !reading_main_ || frames_.size() != 1);
+      for (std::size_t i = 1; i < t.size(); ++i) {
+        mention(NameKind::Vertex, t[i]);
+        if (record && t[i].cls == TokenClass::Name)
+          if (const std::uint32_t v = resolve(NameKind::Vertex, word(f, t[i])); v != kNone)
+            note_reference(f, t[i], NameKind::Vertex, Role::Geometry, v);
       }
     } else if (e == Entity::Cmix) {
       for (std::size_t i = 1; i < t.size(); ++i) mention(NameKind::Color, t[i]);
@@ -537,7 +537,6 @@ class Interpreter final : private FindingSink {
       mention(e == Entity::Color ? NameKind::Color : NameKind::Material, t[1]);
     }
   }
-  std::vector<std::size_t> rejected_args_;  // note_rejected_mentions()'s scratch
   bool mentioned_on_rejected(std::uint32_t v) const {
     return !mentioned_on_rejected_.empty() && mentioned_on_rejected_.count(v) > 0;
   }
@@ -2026,24 +2025,8 @@ class Interpreter final : private FindingSink {
     if (checks_.collapses(f, t[0], "prism length", std::fabs(world_length), at)) return;
     // Radiance's parser takes the base's normal as the sum of its fan's cross products and
     // rejects the prism when that is zero (EILL): a base on one line, or one whose parts cancel
-    // (a bow tie). Computed as it computes it, in double precision; a base merely too thin to
-    // tell from a line is MGF315's warning.
-    // The differences are first scaled by a power of two to about 1 (exactly), so that the
-    // verdict is about the shape, not about where under- or overflow sets in (what units do).
-    const std::span<const geometry::Vec3> base = checks_.local();
-    double largest = 0;
-    for (const geometry::Vec3& p : base) {
-      const geometry::Vec3 d = p - base[0];
-      largest =
-          std::fmax(largest, std::fmax(std::fabs(d.x), std::fmax(std::fabs(d.y), std::fabs(d.z))));
-    }
-    const double scale =
-        largest > 0 && std::isfinite(largest) ? std::ldexp(1.0, -std::ilogb(largest)) : 1;
-    geometry::Vec3 normal{0, 0, 0};
-    for (std::size_t i = 1; i + 1 < base.size(); ++i)
-      normal =
-          normal + geometry::cross((base[i] - base[0]) * scale, (base[i + 1] - base[0]) * scale);
-    if (std::isfinite(largest) && geometry::dot(normal, normal) == 0) {
+    // (a bow tie). A base merely too thin to tell from a line is MGF315's warning.
+    if (geometry::reference_fan_normal_is_zero(checks_.local())) {
       report(f, RuleId::IllegalValue, {t[1].start(), t[t.size() - 2].end()},
              "the prism's base has no normal (its vertices lie on one line, or its parts cancel "
              "out), and Radiance's parser rejects the prism");

@@ -21,7 +21,7 @@ bool rejected_surface_with_uses(const syntax::LogicalLine& line, syntax::Entity 
   return syntax::is_surface(e) && line.byte_length() <= syntax::kSpecMaxLineBytes;
 }
 
-void vertex_arguments(syntax::Entity e, std::span<const syntax::Token> t, std::string_view,
+void vertex_arguments(syntax::Entity e, std::span<const syntax::Token> t,
                       std::vector<std::size_t>& out) {
   // On a line the syntax layer accepted, the vertex slots are exactly the words of the name
   // class (radii and lengths are numbers, and `-` separates holes); on a rejected line, every
@@ -146,7 +146,7 @@ std::optional<Reference> main_vertex_use_at(const Model& m, std::uint32_t offset
   // A cursor just after the last word of a line is still on it (the line end is at `end`).
   if (!line) return std::nullopt;
   std::vector<std::size_t> args;
-  vertex_arguments(lines.entity(), line->tokens, lines.text(), args);
+  vertex_arguments(lines.entity(), line->tokens, args);
   for (std::size_t i : args) {
     const syntax::Token& t = line->tokens[i];
     if (t.offset <= offset && offset < t.offset + t.length)
@@ -178,7 +178,7 @@ std::vector<Reference> main_vertex_uses(const Model& m, std::string_view name) {
     if (!lines) lines.emplace(m, offset);
     const syntax::LogicalLine* line = lines->line_at(offset);
     if (!line) continue;
-    vertex_arguments(lines->entity(), line->tokens, text, args);
+    vertex_arguments(lines->entity(), line->tokens, args);
     for (std::size_t i : args)
       if (line->tokens[i].offset == offset) {
         if (std::optional<Reference> r = make_use(m, *lines, *line, i, &bindings))

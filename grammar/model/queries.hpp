@@ -38,11 +38,11 @@ std::optional<Reference> reference_at(const Model& m, FileId file, std::uint32_t
 std::optional<Reference> main_vertex_use_at(const Model& m, std::uint32_t offset);
 std::vector<Reference> main_vertex_uses(const Model& m, std::string_view name);
 
-// The token indices of the vertex uses on a line of surface `e` (`t` its words, `text` theirs):
-// its words of the name class, which on an accepted line are the vertex slots exactly as
+// The token indices of the vertex uses on a line of surface `e` (`t` its words): its words of
+// the name class, which on an accepted line are the vertex slots exactly as
 // Interpreter::geometry() reads them (tests compare the two on every example and corpus file),
-// and on a line the syntax layer rejected, every name it has.
-void vertex_arguments(syntax::Entity e, std::span<const syntax::Token> t, std::string_view text,
+// and on a line the syntax layer rejected, every name it has (as the fold records them there).
+void vertex_arguments(syntax::Entity e, std::span<const syntax::Token> t,
                       std::vector<std::size_t>& out);
 // Whether the vertex words of a line the syntax layer rejected are uses to queries: a surface's
 // line within the specification's length (a longer one, MGF107, is not read as one line at all).

@@ -40,6 +40,12 @@ void record_definition(const syntax::LogicalLine& line, std::string_view text,
 
 }  // namespace
 
+bool starts_include_word(std::string_view text, std::size_t line_start) {
+  std::size_t at = line_start;
+  while (at < text.size() && (text[at] == ' ' || text[at] == '\t')) ++at;
+  return at + 1 < text.size() && text[at] == 'i' && (text[at + 1] == ' ' || text[at + 1] == '\t');
+}
+
 void IncluderIndex::set_roots(std::vector<std::string> roots) {
   roots_ = std::move(roots);
   built_ = false;
@@ -106,15 +112,12 @@ std::vector<std::string> IncluderIndex::included_keys(const std::string& path,
   syntax::LogicalLine line;
   std::uint32_t number = 0;
   for (std::size_t start = 0; start < text.size();) {
-    std::size_t at = start;
-    while (at < text.size() && (text[at] == ' ' || text[at] == '\t')) ++at;
     const bool continued =
         start >= 2 && text[start - 1] == '\n'
             ? (text[start - 2] == '\\' ||
                (start >= 3 && text[start - 2] == '\r' && text[start - 3] == '\\'))
             : start >= 2 && text[start - 1] == '\r' && text[start - 2] == '\\';
-    if (!continued && at + 1 < text.size() && text[at] == 'i' &&
-        (text[at + 1] == ' ' || text[at + 1] == '\t')) {
+    if (!continued && starts_include_word(text, start)) {
       scanner.seek(static_cast<std::uint32_t>(start), number);
       if (scanner.next(line))
         if (std::optional<std::string> target = included_key(path, line, text))

@@ -30,6 +30,10 @@ struct LogicalLine;
 
 namespace mgf::lsp::analysis {
 
+// Whether the physical line that starts at `line_start` has `i` and a blank as its first word
+// (after blanks): a quick test, on bytes alone, for a line that may include a file.
+bool starts_include_word(std::string_view text, std::size_t line_start);
+
 class IncluderIndex {
  public:
   static constexpr std::size_t kMaxFiles = 20000;

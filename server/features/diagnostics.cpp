@@ -120,9 +120,7 @@ bool touches_include_line(std::string_view text, std::uint32_t begin, std::uint3
   std::size_t at = text.find_last_of("\n\r", begin == 0 ? 0 : begin - 1);
   at = at == std::string_view::npos || begin == 0 ? 0 : at + 1;
   while (at < text.size() && at <= end) {
-    while (at < text.size() && (text[at] == ' ' || text[at] == '\t')) ++at;
-    if (at + 1 < text.size() && text[at] == 'i' && (text[at + 1] == ' ' || text[at + 1] == '\t'))
-      return true;
+    if (analysis::starts_include_word(text, at)) return true;
     at = text.find_first_of("\n\r", at);
     if (at == std::string_view::npos) break;
     ++at;

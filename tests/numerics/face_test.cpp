@@ -38,6 +38,30 @@ std::vector<Vec3> hexagon_with_midpoint(Vec3 centre, Vec3 w, double size) {
   return p;
 }
 
+TEST(ReferenceFanNormal, ZeroForALineOrABowTieWhateverTheUnits) {
+  struct Case {
+    std::vector<Vec3> base;
+    bool zero;
+  };
+  const Case cases[] = {
+      {{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, true},              // a line
+      {{{0, 0, 0}, {1, 1, 0}, {1, 0, 0}, {0, 1, 0}}, true},   // a bow tie: halves cancel
+      {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, false},  // a square
+      {{{0, 0, 0}, {1, 0, 0}, {0.5, 1e-20, 0}}, false},       // thin, but not zero
+      {{{1, 1, 1}, {1, 1, 1}, {1, 1, 1}}, true},              // one point
+      {{{0, 0, 0}, {1, 0, 0}, {INFINITY, 1, 0}}, false},      // non-finite: not decided
+  };
+  for (const Case& c : cases) {
+    EXPECT_EQ(reference_fan_normal_is_zero(c.base), c.zero);
+    // Scaled by 2^±300, where the cross products would under- or overflow unscaled.
+    for (int e : {300, -300}) {
+      std::vector<Vec3> scaled;
+      for (const Vec3& v : c.base) scaled.push_back(std::ldexp(1.0, e) * v);
+      EXPECT_EQ(reference_fan_normal_is_zero(scaled), c.zero) << e;
+    }
+  }
+}
+
 TEST(Newell, CollinearStartAtLargeOffsets) {
   std::mt19937_64 rng(1);
   for (double offset : {0.0, 1e3, 1e6}) {

@@ -355,7 +355,7 @@ TEST(WordReuse, ARequestRightAfterAWordEditGetsTheCurrentModel) {
   change(c, uri, 3, {0, 2}, {0, 3}, "a");  // `v a =` again
   const Json back = definition(2, 4);
   ASSERT_FALSE(back.is_null()) << "answered from the model of version 2";
-  EXPECT_EQ(back.dump().find("\"line\":0") != std::string::npos, true) << back.dump();
+  EXPECT_EQ(back, (Json{{"uri", uri}, {"range", range(0, 2, 0, 3)}})) << back.dump();
   // A rename after the use and then the definition were changed to the same new name reaches both.
   change(c, uri, 4, {2, 4}, {2, 5}, "b");
   (void)c.request("textDocument/hover", {{"textDocument", {{"uri", uri}}},

@@ -626,7 +626,7 @@ TEST_F(Navigation, NamesOnRejectedSurfacesAreUsesToQueries) {
   };
   const Json definition = c.request("textDocument/definition", where(5, 4))["result"];
   ASSERT_FALSE(definition.is_null());
-  EXPECT_EQ(definition.dump().find("\"line\":0") != std::string::npos, true) << definition.dump();
+  EXPECT_EQ(definition, location(uri, range(0, 2, 0, 3))) << definition.dump();
   Json params = where(0, 2);
   params["newName"] = "aa";
   const Json renamed = c.request("textDocument/rename", params)["result"];
