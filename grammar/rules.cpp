@@ -443,6 +443,15 @@ constexpr std::array kCatalog = {
         "converted when they have negative parts. A spectrum with negative samples is a basis "
         "function for `cmix`, which MGF406 reports.",
         "c green =\n\tcxy 0.08 0.9", "c green =\n\tcxy 0.30 0.60", "accepted"},
+    RuleInfo{
+        RuleId::LuminaireMultiplier, "MGF410", "luminaire-multiplier", Physics, Warning, false,
+        "Luminaire multiplier of `ies -m` is zero or negative",
+        "`-m` multiplies every candela value of the photometry file. Zero switches the luminaire "
+        "off, so its light is missing from the scene without a word; a negative factor makes it "
+        "emit negative light, which no real luminaire does. A dimmed luminaire has a small "
+        "positive factor.",
+        "ies lamp.ies -m 0", "ies lamp.ies -m 0.5",
+        "accepted: mgf2rad passes the factor on to ies2rad"},
     RuleInfo{RuleId::CrLineEnd, "MGF501", "cr-line-end", Portability, Warning, true,
              "File uses carriage returns alone as line ends",
              "The MGF specification allows LF, CR LF or CR alone to end a line, and these tools "

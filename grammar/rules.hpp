@@ -71,6 +71,7 @@ enum class RuleId : std::uint16_t {
   UnusualRoughness,
   TemperatureRange,
   OutsideSpectralLocus,
+  LuminaireMultiplier,
   CrLineEnd,
   CrlfContinuation,
   ReferenceLineLimit,

@@ -295,6 +295,14 @@ class Reader {
     for (const auto& [k, v] : n.members) {
       auto s = parse_selector(k.string);
       if (!s) return fail(k, unknown_selector_message(k.string));
+      // Two spellings of the same rules ("MGF201" and "undefined-vertex", "MGF1" and "syntax")
+      // are the same key: the later would silently win. (A family and one of its rules are not:
+      // the later, narrower setting is how one rule is singled out.)
+      for (const auto& [earlier, unused] : out)
+        if (earlier.rules == s->rules)
+          return fail(k, fmt::format("\"{}\" names the same rule{} as \"{}\", which is set earlier "
+                                     "in the same object",
+                                     k.string, s->rules.count() == 1 ? "" : "s", earlier.text));
       SeveritySetting level;
       if (v.kind != Node::Kind::String || !parse_severity(v.string, level))
         return fail(v, fmt::format("the severity of \"{}\" must be \"off\", \"hint\", \"info\", "

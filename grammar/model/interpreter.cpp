@@ -2419,6 +2419,19 @@ class Interpreter final : private FindingSink {
       open_transform(f, t, 2, true, true);
       scopes_.pop_back();
       recompute_instances();
+      // The syntax layer has checked that a `-m` in first place has a number after it.
+      if (t.size() > 3 && word(f, t[2]) == "-m") {
+        const double m = syntax::parse_float(word(f, t[3]));
+        if (m == 0)
+          report(f, RuleId::LuminaireMultiplier, {t[2].start(), t[3].end()},
+                 "`-m {}` scales every candela value to zero: the luminaire emits no light",
+                 word(f, t[3]));
+        else if (m < 0)
+          report(f, RuleId::LuminaireMultiplier, {t[2].start(), t[3].end()},
+                 "`-m {}` makes every candela value negative: the luminaire would emit negative "
+                 "light",
+                 word(f, t[3]));
+      }
     }
     std::string error;
     const LoadedFile* loaded = files_.load(resolved, error);

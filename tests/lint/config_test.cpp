@@ -90,6 +90,12 @@ TEST(Config, ErrorsNameTheExactPlace) {
        "cfg/.mgflint.json:2:3: duplicate key \"select\" (it is set earlier in the same object)"},
       {"{ \"rules\": { \"MGF101\": \"off\", \"MGF101\": \"error\" } }",
        "cfg/.mgflint.json:1:31: duplicate key \"MGF101\" (it is set earlier in the same object)"},
+      {"{ \"rules\": { \"MGF201\": \"off\", \"undefined-vertex\": \"error\" } }",
+       "cfg/.mgflint.json:1:31: \"undefined-vertex\" names the same rule as \"MGF201\", which is "
+       "set earlier in the same object"},
+      {"{ \"rules\": { \"syntax\": \"off\", \"mgf1\": \"error\" } }",
+       "cfg/.mgflint.json:1:31: \"mgf1\" names the same rules as \"syntax\", which is set earlier "
+       "in the same object"},
   };
   for (const Case& c : cases) EXPECT_EQ(error_of(c.json), c.error) << c.json;
 }
@@ -117,6 +123,18 @@ TEST(Config, LayersApplySelectThenExtendThenIgnoreThenRules) {
   EXPECT_FALSE(t.on(RuleId::UndefinedVertex));     // not selected
   EXPECT_TRUE(t.on(RuleId::CrLineEnd));            // a severity enables the rule
   EXPECT_EQ(t.level(RuleId::CrLineEnd), Severity::Info);
+}
+
+TEST(Config, ARuleAfterItsFamilyInRulesSinglesItOut) {
+  // Not two spellings of one key: the narrower, later setting wins for its rule alone.
+  const RuleTable t = settings_for(test::config_from(R"({
+    "rules": {"reference": "off", "undefined-vertex": "warning"}
+  })"),
+                                   "/project/a.mgf", {})
+                          .rules;
+  EXPECT_FALSE(t.on(RuleId::UndefinedColor));
+  EXPECT_TRUE(t.on(RuleId::UndefinedVertex));
+  EXPECT_EQ(t.level(RuleId::UndefinedVertex), Severity::Warning);
 }
 
 TEST(Config, OverridesMatchPathsRelativeToTheConfigurationAndTheCommandLineComesLast) {

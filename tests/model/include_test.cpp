@@ -203,6 +203,32 @@ TEST(Ies, MissingOrMalformedPhotometry) {
   EXPECT_EQ(with_tilt.findings(), Findings{});
 }
 
+TEST(Ies, AMultiplierOfZeroOrBelowIsReported) {
+  const std::string good =
+      "IESNA:LM-63-1995\nTILT=NONE\n1 1000 1 3 1 1 2 .3 .3 0\n1 1 60\n0 45 90\n0\n100 50 0\n";
+  struct Case {
+    const char* line;
+    Findings findings;
+    const char* message;  // of MGF410, if any
+  };
+  const Case cases[] = {
+      {"ies lamp.ies -m 0 -rz 90\n", {"MGF410@1:14"}, "`-m 0` scales every candela value to zero"},
+      {"ies lamp.ies -m 0e5\n", {"MGF410@1:14"}, "`-m 0e5` scales"},
+      {"ies lamp.ies -m -0.5\n", {"MGF410@1:14"}, "`-m -0.5` makes every candela value negative"},
+      {"ies lamp.ies -m 1e-300\n", {}, nullptr},  // dim, but on
+      {"ies lamp.ies -m 2\n", {}, nullptr},
+      {"ies lamp.ies -t 0 0 -1\n", {}, nullptr},
+  };
+  for (const Case& c : cases) {
+    Scene s(c.line);
+    s.add("lamp.ies", good);
+    EXPECT_EQ(s.findings(), c.findings) << c.line;
+    if (c.message) {
+      EXPECT_NE(s.message("MGF410").find(c.message), std::string::npos) << c.line;
+    }
+  }
+}
+
 // ---- summary replay ---------------------------------------------------------------------------
 
 // Replaying an include's summary must give exactly what reading it again gives.
