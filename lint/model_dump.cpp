@@ -237,7 +237,9 @@ std::string dump_model(const model::Model& m) {
                      {"surfaces", m.stats.surfaces},
                      {"surface_instances", m.stats.surface_instances},
                      {"includes_replayed", m.stats.includes_replayed}};
-  return j.dump(2) + "\n";
+  // Names, words and paths come from the files and may hold bytes that are not UTF-8, which
+  // JSON cannot carry: they are replaced by U+FFFD (as in the findings report).
+  return j.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace mgf::lint

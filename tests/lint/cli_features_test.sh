@@ -53,6 +53,13 @@ contains out '"schema": "mgflint-model"' "the dump is printed before the status 
 printf 'sph a 1\n' | "$mgflint" --dump-model - >out 2>err
 [ $? = 1 ] || fail "a dump of standard input with an error: status $?"
 contains out '"schema": "mgflint-model"' "a dump of standard input"
+# Bytes that are not UTF-8 in names, words and paths are replaced in the dump, not fatal.
+printf 'o obj\303\nxf -rz 9\377\nxf\no\ni we\377ird.mgf\n' >$'bad\377name.mgf'
+"$mgflint" --dump-model $'bad\377name.mgf' >out 2>err
+[ $? = 1 ] || fail "a dump of a file with bytes that are not UTF-8: status $?"
+python3 -m json.tool out >/dev/null || fail "the dump of a file with bytes that are not UTF-8 is not JSON"
+contains out "\"name\": \"obj"$'\357\277\275'"\"" "a name's stray byte is replaced in the dump"
+contains out "\"path\": \"bad"$'\357\277\275'"name.mgf\"" "a path's stray byte is replaced in the dump"
 # Past a rule's cap (1,000 listed per file), the summary finding counts what it stands for.
 {
   for i in $(seq 1500); do printf 'v u%d =\n\tp 0 0 0\n' "$i"; done
