@@ -1,6 +1,7 @@
 #include "lint/model_dump.hpp"
 
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "grammar/color/srgb.hpp"
@@ -236,6 +237,8 @@ std::string dump_model(const model::Model& m) {
                      {"entities", std::move(entities)},
                      {"surfaces", m.stats.surfaces},
                      {"surface_instances", m.stats.surface_instances},
+                     {"surface_instances_saturated",
+                      m.stats.surface_instances == std::numeric_limits<std::uint64_t>::max()},
                      {"includes_replayed", m.stats.includes_replayed}};
   // Names, words and paths come from the files and may hold bytes that are not UTF-8, which
   // JSON cannot carry: they are replaced by U+FFFD (as in the findings report).

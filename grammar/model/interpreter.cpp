@@ -822,7 +822,10 @@ class Interpreter final : private FindingSink {
     for (std::size_t e = 0; e < syntax::kEntityCount; ++e)
       s.delta.entities[e] -= r.stats.entities[e];
     s.delta.surfaces -= r.stats.surfaces;
-    s.delta.surface_instances -= r.stats.surface_instances;
+    // (Once the count has saturated, the visit's share is unknown: it saturates a replay too.)
+    s.delta.surface_instances = m_.stats.surface_instances == kSaturated
+                                    ? kSaturated
+                                    : m_.stats.surface_instances - r.stats.surface_instances;
     s.error_events = error_events_[f] - r.error_events;
     s.included.assign(r.included.begin(), r.included.end());
     s.absent_in = std::move(r.absent_in);
@@ -884,7 +887,7 @@ class Interpreter final : private FindingSink {
     for (std::size_t e = 0; e < syntax::kEntityCount; ++e)
       m_.stats.entities[e] += s.delta.entities[e];
     m_.stats.surfaces += s.delta.surfaces;
-    m_.stats.surface_instances += s.delta.surface_instances;
+    add_surface_instances(s.delta.surface_instances);
     note_included(f, s.depth + 1);
     for (FileId g : s.included) note_included(g, 0);
     for (Recorder& r : recorders_) r.world.merge(carried);
@@ -1647,7 +1650,7 @@ class Interpreter final : private FindingSink {
     const std::span<const Token> t = line.tokens;
     use(current(NameKind::Material));
     ++m_.stats.surfaces;
-    m_.stats.surface_instances += instances_;
+    add_surface_instances(instances_);
     m_.files[f].has_geometry = true;
     set_geometry_flag(true);
     if (options_.record_surfaces) {
@@ -2161,6 +2164,14 @@ class Interpreter final : private FindingSink {
   }
 
   // The product of the open arrays, recomputed (dividing would lose saturation).
+  // Statistics::surface_instances stops at its maximum (a lower bound then), as the instance
+  // counts it sums do.
+  static constexpr std::uint64_t kSaturated = std::numeric_limits<std::uint64_t>::max();
+  void add_surface_instances(std::uint64_t n) {
+    std::uint64_t& total = m_.stats.surface_instances;
+    total = n > kSaturated - total ? kSaturated : total + n;
+  }
+
   void recompute_instances() {
     bool saturated = false;
     std::uint64_t n = 1;
@@ -2414,7 +2425,7 @@ class Interpreter final : private FindingSink {
     const std::string resolved = resolve_path(f, word(f, path_token));
     check_path(f, path_token, resolved);
     ++m_.stats.surfaces;
-    m_.stats.surface_instances += instances_;
+    add_surface_instances(instances_);
     if (t.size() > 2) {
       open_transform(f, t, 2, true, true);
       scopes_.pop_back();

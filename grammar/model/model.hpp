@@ -249,8 +249,9 @@ struct FileInfo {
 struct Statistics {
   std::uint64_t logical_lines = 0;
   std::uint64_t entities[syntax::kEntityCount] = {};
-  std::uint64_t surfaces = 0;           // geometric entities read
-  std::uint64_t surface_instances = 0;  // ... times the array instances they are made in
+  std::uint64_t surfaces = 0;  // geometric entities read
+  // ... times the array instances they are made in; UINT64_MAX (a lower bound) on overflow.
+  std::uint64_t surface_instances = 0;
   // Numeric words converted to double. Parsed positions are cached per thread, so with the
   // face thread (Options::face_thread_bytes) the count can differ from a run without it.
   std::uint64_t numbers_parsed = 0;

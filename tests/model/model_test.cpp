@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "tests/support/scene.hpp"
 
 namespace mgf::model {
@@ -542,6 +544,24 @@ TEST(Scopes, ObjectTree) {
   EXPECT_EQ(m.objects[0].children, (std::vector<std::uint32_t>{1, 3}));
   EXPECT_EQ(m.objects[2].parent, 1u);
   EXPECT_EQ(m.objects[2].closed.line, 3u);
+}
+
+TEST(Transforms, TheSurfaceInstanceCountStopsAtItsMaximum) {
+  // 2^64 instances of each sphere: the sum stays at the maximum (a lower bound), and neither
+  // wraps past it nor comes back down with what follows, whether an include is read again or
+  // its summary replayed.
+  constexpr std::uint64_t kMax = std::numeric_limits<std::uint64_t>::max();
+  const std::string arrays = "xf -a 65536 -a 65536 -a 65536 -a 65536\n";
+  Scene two(kVertices + arrays + "sph a 1\nsph a 1\nxf\nsph a 1\n");
+  EXPECT_EQ(two.analyze().stats.surface_instances, kMax);
+  Scene under(kVertices + "xf -a 2147483647 -a 2147483647 -a 4\nsph a 1\nsph a 1\nsph a 1\nxf\n");
+  EXPECT_EQ(under.analyze().stats.surface_instances, kMax);
+  Scene included(kVertices + "i big.mgf\ni big.mgf\nsph a 1\n");
+  included.add("big.mgf", "v a =\n\tp 0 0 0\n" + arrays + "sph a 1\nsph a 1\nxf\n");
+  Options no_replay;
+  no_replay.memoize_includes = false;
+  EXPECT_EQ(included.analyze().stats.surface_instances, kMax);
+  EXPECT_EQ(included.analyze(no_replay).stats.surface_instances, kMax);
 }
 
 TEST(Transforms, InstanceCountsInClosedForm) {
