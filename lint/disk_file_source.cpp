@@ -11,6 +11,12 @@ std::string DiskFileSource::key_for(const std::string& path) {
   return ec ? path : canonical.string();
 }
 
+bool DiskFileSource::has_read(const std::string& path) {
+  const std::string key = key_for(path);
+  std::lock_guard lock(mutex_);
+  return by_key_.count(key) > 0;
+}
+
 const model::LoadedFile* DiskFileSource::load(const std::string& path, std::string& error) {
   std::lock_guard lock(mutex_);
   if (const auto it = by_path_.find(path); it != by_path_.end()) return &it->second->file;

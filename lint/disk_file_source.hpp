@@ -18,6 +18,10 @@ class DiskFileSource : public model::FileSource {
   // Thread-safe: several analyses may load through one source at once.
   const model::LoadedFile* load(const std::string& path, std::string& error) override;
 
+  // Whether `path` names a file this source has read (whatever the spelling): a report written
+  // there would replace an include or a preload.
+  bool has_read(const std::string& path);
+
   // The identity of `path`: its canonical form if it exists, else the path as given.
   static std::string key_for(const std::string& path);
 

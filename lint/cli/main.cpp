@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -58,13 +59,32 @@ std::string plural(std::size_t n, std::string_view word) {
   return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s");
 }
 
+// Writes to standard output; false, with a message, when that fails (a full disk, a closed
+// descriptor): the report or the fixed text would otherwise be lost with exit status 0.
+bool write_stdout(std::string_view s) {
+  write_to(stdout, s);
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    error_message(fmt::format("cannot write to standard output: {}",
+                              std::error_code(errno, std::generic_category()).message()));
+    return false;
+  }
+  return true;
+}
+
+// Whether --output-file names a file the run read (an include, a preload, an `ies` file): the
+// report would replace it. Said, and refused, before anything is written.
+bool output_overwrites_read_file(const Options& o, DiskFileSource& disk) {
+  if (o.output_file.empty() || !disk.has_read(o.output_file)) return false;
+  error_message(fmt::format(
+      "--output-file {} is a file this run reads (an include or a preload); the report would "
+      "overwrite it",
+      o.output_file));
+  return true;
+}
+
 // The report goes to standard output or to --output-file.
 bool deliver(const Options& o, std::string_view report) {
-  if (o.output_file.empty()) {
-    write_to(stdout, report);
-    std::fflush(stdout);
-    return true;
-  }
+  if (o.output_file.empty()) return write_stdout(report);
   std::FILE* f = std::fopen(o.output_file.c_str(), "wb");
   if (!f) {
     error_message(fmt::format("{}: cannot write the report: {}", o.output_file,
@@ -166,7 +186,7 @@ int dump_model_of(const Options& o, InputFile& in, DiskFileSource& disk) {
     error_message(p);
     ok = false;
   }
-  if (!deliver(o, dump_model(m))) return 2;
+  if (output_overwrites_read_file(o, disk) || !deliver(o, dump_model(m))) return 2;
   return ok ? 0 : 2;
 }
 
@@ -188,6 +208,7 @@ int fix_or_diff(const Options& o, std::vector<InputFile>& inputs, const RunOptio
                 bool& io_ok) {
   DiskFileSource disk;
   const std::vector<FixedInput> fixed = fix_inputs(inputs, disk, ro);
+  if (output_overwrites_read_file(o, disk)) return 2;  // before any fix is written
   std::string diffs;
   bool changed = false;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
@@ -298,6 +319,7 @@ int run_lint(const Options& o) {
     error_message(e);
     io_ok = false;
   }
+  if (output_overwrites_read_file(o, disk)) return 2;
 
   std::vector<ReportedFile> shown = run.files;
   if (o.quiet)
@@ -309,10 +331,11 @@ int run_lint(const Options& o) {
   if (stdin_fixed) {
     // `mgflint --fix -`: the fixed text on standard output (an editor replaces its buffer with
     // it), the remaining findings on standard error.
+    std::string fixed_text;
     for (std::size_t i = 0; i < expanded.files.size(); ++i)
       if (expanded.files[i].path == "-" && expanded.files[i].content)
-        write_to(stdout, *expanded.files[i].content);
-    std::fflush(stdout);
+        fixed_text += *expanded.files[i].content;
+    if (!write_stdout(fixed_text)) return 2;
     // The findings go to --output-file when there is one, as without --fix.
     if (o.output_file.empty())
       write_to(stderr, render(o, run, shown, use_color(o.color, isatty(STDERR_FILENO))));
@@ -340,23 +363,21 @@ int main(int argc, char** argv) {
   try {
     switch (o.action) {
       case Action::Help:
-        write_to(stdout, help_text());
-        return 0;
+        return write_stdout(help_text()) ? 0 : 2;
       case Action::Version:
-        write_to(stdout, fmt::format("mgflint {}\n", MGF_VERSION));
-        return 0;
+        return write_stdout(fmt::format("mgflint {}\n", MGF_VERSION)) ? 0 : 2;
       case Action::ListRules:
-        write_to(stdout, o.catalog_format == CatalogFormat::Markdown ? catalog_markdown()
-                                                                     : catalog_table());
-        return 0;
+        return write_stdout(o.catalog_format == CatalogFormat::Markdown ? catalog_markdown()
+                                                                        : catalog_table())
+                   ? 0
+                   : 2;
       case Action::Explain: {
         const auto id = find_rule(o.explain);
         if (!id) {
           error_message(fmt::format("unknown rule '{}' (see mgflint --list-rules)", o.explain));
           return 2;
         }
-        write_to(stdout, explain_rule(rule_info(*id)));
-        return 0;
+        return write_stdout(explain_rule(rule_info(*id))) ? 0 : 2;
       }
       case Action::Lint:
         return run_lint(o);

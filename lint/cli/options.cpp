@@ -319,7 +319,7 @@ Output:
                           sarif   SARIF 2.1.0 (GitHub code scanning and others)
                           github  GitHub Actions annotations (::error ...::...)
   -o, --output-file F   write the report to F instead of standard output (- for
-                        standard output; never one of the inputs)
+                        standard output; never a file the run reads)
   --color=WHEN          colour the text format: auto (default: when standard
                         output is a terminal and NO_COLOR is unset), always,
                         never

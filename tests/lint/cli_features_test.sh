@@ -177,6 +177,27 @@ expect 2 "--statistics=yes" "$mgflint" --statistics=yes onoff.mgf
 expect 2 "--output-file naming an input" "$mgflint" -o ./onoff.mgf onoff.mgf
 contains err "--output-file ./onoff.mgf is one of the inputs" "report over an input"
 cmp -s onoff.mgf onoff.before || fail "the report overwrote the input"
+# ... nor over a file the run reads: an include, a preload (whatever the spelling).
+mkdir -p rd && printf 'c red =\n\tcxy .3 .3\n' >rd/shared.mgf && cp rd/shared.mgf rd/shared.before
+printf 'i shared.mgf\nv a =\n\tp 0 0 0\nsph a 1\n' >rd/scene.mgf
+printf 'v a =\n\tp 0 0 0\n' >rd/lib.mgf && printf 'sph a 1\n' >rd/face.mgf && cp rd/lib.mgf rd/lib.before
+expect 2 "--output-file naming an include" "$mgflint" --no-config -o rd/../rd/shared.mgf rd/scene.mgf
+contains err "--output-file rd/../rd/shared.mgf is a file this run reads" "report over an include"
+expect 2 "--output-file naming an include, with --fix" "$mgflint" --no-config --fix -o rd/shared.mgf rd/scene.mgf
+expect 2 "--output-file naming an include, with --dump-model" "$mgflint" --no-config --dump-model -o rd/shared.mgf rd/scene.mgf
+cmp -s rd/shared.mgf rd/shared.before || fail "the report overwrote an include"
+expect 2 "--output-file naming a preload" "$mgflint" --no-config --preload rd/lib.mgf -o rd/lib.mgf rd/face.mgf
+cmp -s rd/lib.mgf rd/lib.before || fail "the report overwrote a preload"
+# Standard output that cannot be written is an I/O error (status 2, with a message).
+if [ -w /dev/full ]; then
+  "$mgflint" --format=json onoff.mgf >/dev/full 2>err
+  [ $? = 2 ] || fail "a report to a full standard output: status not 2"
+  contains err "cannot write to standard output" "a full standard output is said"
+  printf '#x\n' | "$mgflint" --fix - >/dev/full 2>err
+  [ $? = 2 ] || fail "fixed text to a full standard output: status not 2"
+  "$mgflint" --help >/dev/full 2>err
+  [ $? = 2 ] || fail "--help to a full standard output: status not 2"
+fi
 expect 0 "-o - is standard output" "$mgflint" --format=gcc -o - onoff.mgf
 contains out "onoff.mgf:1:1: warning:" "-o - writes to standard output"
 [ -e ./- ] && fail "-o - made a file named -"
