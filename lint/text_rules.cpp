@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 
 #include "grammar/model/model.hpp"
 #include "grammar/syntax/lexical.hpp"
+#include "grammar/syntax/line_check.hpp"
 
 namespace mgf::lint {
 namespace {
@@ -73,13 +75,16 @@ void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& 
   std::size_t summary = 0;  // index in `out` of the finding past the cap
   // Whether the logical line that the physical line belongs to is a comment (a backslash before
   // the previous line end joined them), for its continuations below.
+  // (A `#word` line counts as a comment: MGF114's fix makes it one.)
   bool joined = false, comment = false;
+  std::uint32_t logical_begin = 0;  // where that logical line begins
+  std::uint32_t too_long = 0;       // wrong line ends left alone: CR LF would make lines too long
   for_each_line(text, [&](const PhysicalLine& l) {
     if (!joined) {
       std::uint32_t k = l.begin;
       while (k < l.end && syntax::is_blank(static_cast<unsigned char>(text[k]))) ++k;
-      comment = k < l.end && text[k] == '#' &&
-                (k + 1 == l.end || syntax::is_blank(static_cast<unsigned char>(text[k + 1])));
+      comment = k < l.end && text[k] == '#';
+      logical_begin = l.begin;
     }
     joined = l.kind != End::None && l.end > l.begin && text[l.end - 1] == '\\';
     std::uint32_t j = l.end;
@@ -117,6 +122,13 @@ void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& 
     if (wrong[0] + wrong[1] + wrong[2] + wrong[3] == 0)
       style_finding = make_diagnostic(RuleId::LineEndStyle, r, "");
     ++wrong[static_cast<int>(l.kind)];
+    // A longer line end must not take the logical line past what Radiance's parser reads (its
+    // length counts the line end): the fix leaves that one, and the finding says so.
+    const std::uint32_t grows = end_length(want) - std::min(end_length(want), end_length(l.kind));
+    if (grows > 0 && l.end + end_length(want) - logical_begin > syntax::kReferenceMaxLineBytes) {
+      ++too_long;
+      return;
+    }
     style_finding.fix.push_back({r, want == End::Lf ? "\n" : "\r\n"});
   });
   if (max_trailing != 0 && trailing > max_trailing) {
@@ -134,9 +146,13 @@ void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& 
     kinds += fmt::format("{} {}", n, end_name(e));
   }
   style_finding.message = fmt::format(
-      "{} line end{} do{} not match the configured style {} ({}){}", total, total == 1 ? "" : "s",
+      "{} line end{} do{} not match the configured style {} ({}){}{}", total, total == 1 ? "" : "s",
       total == 1 ? "es" : "", style == LineEnds::Lf ? "LF" : "CR LF", kinds,
-      style == LineEnds::CrLf ? "; continuation lines keep LF" : "");
+      style == LineEnds::CrLf ? "; continuation lines keep LF" : "",
+      too_long == 0 ? std::string()
+                    : fmt::format("; the fix leaves {} of them, whose line{} CR LF would make "
+                                  "longer than Radiance's parser reads",
+                                  too_long, too_long == 1 ? "" : "s"));
   out.push_back(std::move(style_finding));
 }
 

@@ -135,7 +135,10 @@ class Checker {
       // A comment's continuation is the one case where joining the lines can lose an entity
       // (Radiance reads the next line, the specification makes it part of the comment), and
       // which was meant only the author knows: no fix, and the finding says so.
-      const bool comment = entity == Entity::Comment;
+      // (A `#word` line is one too: MGF114's fix makes it a comment, and joined as it stands,
+      // the next line would be part of an unknown entity that Radiance skips.)
+      const bool comment = entity == Entity::Comment ||
+                           (!entity && !tokens_.empty() && word(tokens_[0]).starts_with('#'));
       if (Diagnostic* d = sink_.report(
               RuleId::CrlfContinuation, byte_range(first->backslash),
               "backslash continuation before CR LF{}: Radiance's parser does not join these "
@@ -191,9 +194,19 @@ class Checker {
       return;
     }
     if (w.size() > 1 && w[0] == '#') {
-      if (Diagnostic* d =
-              sink_.report(RuleId::CommentNeedsSpace, kw.range(),
-                           "{} is not a comment: `#` must be followed by a blank", quoted(w))) {
+      // The fix adds a byte and a word: withheld where that would take the line past what
+      // Radiance's parser reads, which would make a safe fix break the file.
+      const bool too_long = line_.byte_length() + 1 > kReferenceMaxLineBytes;
+      const bool too_many = tokens_.size() + 1 > kMaxWords;
+      if (Diagnostic* d = sink_.report(
+              RuleId::CommentNeedsSpace, kw.range(),
+              "{} is not a comment: `#` must be followed by a blank{}", quoted(w),
+              too_long   ? " (no fix: the blank would make the line longer than Radiance's "
+                           "parser reads)"
+              : too_many ? " (no fix: the blank would make one word too many for Radiance's "
+                           "parser)"
+                         : "");
+          d && !too_long && !too_many) {
         const Position at{kw.line, kw.column + 1, kw.offset + 1};
         d->fix.push_back({{at, at}, " "});
       }

@@ -83,6 +83,39 @@ TEST(Fix, ACommentsCrLfContinuationIsNotFixed) {
   EXPECT_EQ(r.fixed, text);
 }
 
+TEST(Fix, AWouldBeCommentsCrLfContinuationIsNotFixedEither) {
+  // `#foo \` CR LF: MGF114's fix makes it a comment, and joined as it stands the next line would
+  // be part of an unknown entity; either way Radiance would lose the `v` it reads now.
+  const std::string text = "#foo \\\r\nv a =\r\n\tp 0 0 0\r\nsph a 1\r\n";
+  const RoundTrip r = round_trip(text);
+  EXPECT_TRUE(has_rule(r.before, "MGF502"));
+  EXPECT_EQ(r.fixed, "# foo \\\r\nv a =\r\n\tp 0 0 0\r\nsph a 1\r\n");
+  const RoundTrip crlf = round_trip(text, R"({"line-ends": "lf"})");
+  EXPECT_EQ(crlf.fixed, "# foo \\\r\nv a =\n\tp 0 0 0\nsph a 1\n");
+}
+
+TEST(Fix, NoFixTakesALinePastWhatRadiancesParserReads) {
+  // 4094 bytes with the line end is the most Radiance's parser reads: a fix that adds a byte
+  // (MGF114's blank, MGF604's CR) is withheld there, and the finding says so.
+  const std::string at_limit = "#" + std::string(4092, 'x') + "\nv a =\n\tp 0 0 0\nsph a 1\n";
+  const RoundTrip r = round_trip(at_limit);
+  EXPECT_TRUE(has_rule(r.before, "MGF114"));
+  EXPECT_EQ(r.fixed, at_limit);
+  const std::string one_shorter = "#" + std::string(4091, 'x') + "\nsph a 1\n";
+  EXPECT_EQ(round_trip(one_shorter).fixed, "# " + std::string(4091, 'x') + "\nsph a 1\n");
+  // A line of 1023 words (the most Radiance's parser reads) gets no 1024th; one of 1022 does.
+  std::string words = "#w";
+  for (int i = 1; i < 1022; ++i) words += " w";
+  EXPECT_EQ(round_trip(words + "\n").fixed, "# " + words.substr(1) + "\n");
+  words += " w";
+  EXPECT_EQ(round_trip(words + "\n").fixed, words + "\n");
+  // CR LF: the long line keeps its LF, the others are converted.
+  const std::string comment = "# " + std::string(4091, 'x') + "\n";
+  const RoundTrip ends = round_trip(comment + "v a =\n", R"({"line-ends": "crlf"})");
+  EXPECT_EQ(ends.fixed, comment + "v a =\r\n");
+  EXPECT_EQ(ends.after, (test::Findings{"MGF604@1:4094"}));
+}
+
 TEST(Fix, EveryOtherByteIsPreserved) {
   // Binary junk, non-ASCII, NUL, unknown entities: only the trailing blank goes.
   const std::string text =
