@@ -29,10 +29,12 @@ double magnitude(std::initializer_list<Vec3> points) {
   return m;
 }
 
-// The primitive's coordinates plus its size, or its area, leave the double range: nothing about it
-// can be computed (its extent or area would be infinite).
-bool beyond_range(double magnitude, double size, double area) {
-  return !std::isfinite(magnitude + size) || !std::isfinite(area);
+// The primitive's extent (its coordinates plus its diameter, twice `size`) leaves the double
+// range: it has no place, or no width, that a double can hold. Products of its sizes (its area,
+// a squared radius) overflow long before that, from sizes near 1e154, but the primitive itself
+// is still well defined there, and the checks and the tessellation never form them.
+bool beyond_range(double magnitude, double size) {
+  return !std::isfinite(magnitude + 2 * size);
 }
 
 void check_reference_rounding(std::uint32_t& issues, std::initializer_list<double> lengths) {
@@ -44,8 +46,7 @@ std::uint32_t check(const Sphere& s) {
   std::uint32_t i = 0;
   if (!is_finite(s.center) || !finite(s.radius)) return kPrimNonFinite;
   if (s.radius == 0) return kPrimZeroRadius;
-  if (beyond_range(max_abs(s.center), std::fabs(s.radius), 4 * kPi * s.radius * s.radius))
-    return kPrimNonFinite;
+  if (beyond_range(max_abs(s.center), std::fabs(s.radius))) return kPrimNonFinite;
   if (s.radius < 0) i |= kPrimInward;
   if (collapses_at(std::fabs(s.radius), max_abs(s.center))) i |= kPrimCollapses;
   check_reference_rounding(i, {s.radius});
@@ -63,9 +64,7 @@ std::uint32_t check(const Cone& c) {
   if (!finite(axis)) return kPrimNonFinite;  // the axis itself exceeds the double range
   const double a1 = std::fabs(c.r1), a2 = std::fabs(c.r2);
   const double big = std::fmax(a1, a2), small = std::fmin(a1, a2);
-  if (beyond_range(magnitude({c.p1, c.p2}), std::fmax(axis, big),
-                   kPi * (a1 + a2) * std::hypot(axis, a1 - a2)))
-    return kPrimNonFinite;
+  if (beyond_range(magnitude({c.p1, c.p2}), std::fmax(axis, big))) return kPrimNonFinite;
   if (c.r1 < 0 || c.r2 < 0) i |= kPrimInward;
   if (small > 0 && small < kRelativeTiny * big) i |= kPrimNearApex;
   if (axis < kRelativeTiny * big) i |= kPrimShortAxis;
@@ -89,7 +88,7 @@ std::uint32_t check(const Ring& r) {
   if (!normalize(r.normal)) i |= kPrimMissingNormal;
   if (r.rmin < 0 || r.rmin >= r.rmax) i |= kPrimBadRadii;
   if (i) return i;
-  if (beyond_range(max_abs(r.center), r.rmax, kPi * r.rmax * r.rmax)) return kPrimNonFinite;
+  if (beyond_range(max_abs(r.center), r.rmax)) return kPrimNonFinite;
   const double at = max_abs(r.center);
   if (collapses_at(r.rmax - r.rmin, at) || (r.rmin > 0 && collapses_at(r.rmin, at)))
     i |= kPrimCollapses;
@@ -112,7 +111,7 @@ std::uint32_t check(const Torus& t) {
   }
   if (i & kPrimitiveErrors) return i;
   const double a = std::fabs(t.rmax / 2 - t.rmin / 2), big_r = std::fabs(t.rmin / 2 + t.rmax / 2);
-  if (beyond_range(max_abs(t.center), big_r + a, 4 * kPi * kPi * big_r * a)) return kPrimNonFinite;
+  if (beyond_range(max_abs(t.center), big_r + a)) return kPrimNonFinite;
   if (a < kRelativeTiny * big_r) i |= kPrimThinTorus;
   if (collapses_at(a, max_abs(t.center))) i |= kPrimCollapses;
   check_reference_rounding(i, {t.rmin});
@@ -129,9 +128,7 @@ std::uint32_t check(const Prism& p) {
   const FaceAnalysis f = analyze_face(p.base);
   double base_at = 0;
   for (const Vec3& v : p.base) base_at = std::fmax(base_at, max_abs(v));
-  if (f.issues & kFaceNonFinite ||
-      beyond_range(base_at, f.diameter + std::fabs(p.length),
-                   4 * f.diameter * (f.diameter + std::fabs(p.length))))
+  if (f.issues & kFaceNonFinite || beyond_range(base_at, f.diameter + std::fabs(p.length)))
     return kPrimNonFinite;
   if (f.issues & (kFaceDegenerate | kFaceNonFinite)) i |= kPrimDegenerateBase;
   if (f.issues & kFaceNonPlanar) i |= kPrimNonPlanarBase;
@@ -155,6 +152,22 @@ void make_axes(Vec3 w, Vec3& u, Vec3& v) {
   e[i] = 1;
   u = normalize(cross(e, w)).value_or(Vec3{1, 0, 0});
   v = cross(w, u);
+}
+
+// The length of a polygon's Newell vector (twice its area), computed scaled by a power of two
+// near the polygon's size (exactly), so that the cross products neither overflow nor underflow:
+// a polygon too large for its area to be a double gives +inf, not NaN.
+double newell_length(std::span<const Vec3> poly) {
+  double size = 0;
+  for (const Vec3& v : poly) size = std::fmax(size, max_abs(v));
+  if (size == 0 || !std::isfinite(size)) return size == 0 ? 0 : HUGE_VAL;
+  int e = 0;
+  std::frexp(size, &e);
+  std::vector<Vec3> scaled;
+  scaled.reserve(poly.size());
+  for (const Vec3& v : poly)
+    scaled.push_back({std::ldexp(v.x, -e), std::ldexp(v.y, -e), std::ldexp(v.z, -e)});
+  return std::ldexp(length(newell_vector(scaled)), 2 * e);
 }
 
 class Builder {
@@ -278,7 +291,9 @@ void tessellate(const Torus& t, int n, Mesh& m) {
 void tessellate(const Prism& p, Mesh& m) {
   m.origin = p.base[0];
   Builder b(m);
-  const Vec3 nrm = *normalize(newell_vector(p.base));
+  // (The unit normal from the face analysis, which stays finite where the Newell vector of a
+  // base too large for its area to be a double overflows.)
+  const Vec3 nrm = analyze_face(p.base).normal;
   const Vec3 e = (-p.length) * nrm;
   const std::size_t k = p.base.size();
   std::vector<std::uint32_t> near(k), far(k);
@@ -336,7 +351,7 @@ double surface_area(const Primitive& prim) {
       double perimeter = 0;
       for (std::size_t i = 0; i < p.base.size(); ++i)
         perimeter += length(p.base[(i + 1) % p.base.size()] - p.base[i]);
-      return length(newell_vector(p.base)) + perimeter * std::fabs(p.length);
+      return newell_length(p.base) + perimeter * std::fabs(p.length);
     }
   };
   return std::visit(V{}, prim);
@@ -423,7 +438,7 @@ double Mesh::area() const {
   for (std::size_t i = 0; i < face_count(); ++i) {
     poly.clear();
     for (std::uint32_t id : face(i)) poly.push_back(vertices[id]);
-    a += length(newell_vector(poly)) / 2;
+    a += newell_length(poly) / 2;
   }
   return a;
 }

@@ -96,7 +96,7 @@ struct Box {
 
 // Exact area of the true surface (4πr² for a sphere, the lateral area for cyl and cone, the
 // annulus for a ring, 4π²Ra for a torus, caps plus sides for a prism). 0 for primitives with
-// errors.
+// errors; +inf when the true area exceeds the double range (sizes from about 1e154).
 double surface_area(const Primitive& p);
 
 // Axis-aligned bounding box of the true surface. Degenerate (lo = hi = a point of the primitive, or

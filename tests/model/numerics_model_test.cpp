@@ -170,6 +170,17 @@ TEST(TransformRules, ComposedUnderflowIsReportedOnceAtTheInnerXf) {
 
 TEST(TransformRules, WorldSpaceOverflowOfGeometry) {
   EXPECT_EQ(findings("v c =\n\tp 1e300 0 0\nxf -s 1e10\nsph c 1\nxf\n"), (Findings{"MGF314@4:1"}));
+  // The extent is what must fit: a radius whose square (or area) overflows is still a sphere
+  // with a place, from 1e154 up to the double range itself.
+  const std::string o = "v o =\n\tp 0 0 0\n\tn 0 0 1\nv z =\n\tp 0 0 1\n";
+  for (const char* fine : {"sph o 1e154\n", "sph o 1e300\n", "ring o 0 1e200\n",
+                           "cone o 1e200 z 0\n", "torus o 1 1e200\n", "cyl o 1e200 z\n",
+                           "xf -s 1e200\nsph o 1\nxf\n", "xf -s 1e150\nsph o 1e150\nxf\n"})
+    EXPECT_EQ(findings(o + fine), Findings{}) << fine;
+  const std::string far = "v o =\n\tp 1.5e308 0 0\n\tn 0 0 1\n";
+  for (const char* beyond : {"sph o 1e308\n", "ring o 0 1e308\n", "torus o 1 1e308\n"})
+    EXPECT_EQ(findings(far + beyond), (Findings{"MGF314@4:1"})) << beyond;
+  EXPECT_EQ(findings(o + "xf -s 1e200\nsph o 1e200\nxf\n"), (Findings{"MGF314@7:1"}));
 }
 
 TEST(TransformRules, MalformedWordsLeaveTheWorldUnknown) {

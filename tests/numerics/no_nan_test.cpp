@@ -150,12 +150,16 @@ TEST(NoNaN, Geometry) {
         geometry::Prism{poly, r2}};
     for (const geometry::Primitive& p : prims) {
       geometry::check_primitive(p);
-      ASSERT_TRUE(std::isfinite(geometry::surface_area(p))) << i;
+      // An area beyond the double range (sizes from about 1e154) is +inf, never NaN.
+      const double area = geometry::surface_area(p);
+      ASSERT_TRUE(area >= 0) << i;
+      if (!std::isfinite(area)) ASSERT_EQ(area, HUGE_VAL) << i;
       const geometry::Box b = geometry::surface_extent(p);
       ASSERT_TRUE(finite(b.lo) && finite(b.hi)) << i << " " << p.index();
       const geometry::Mesh m = geometry::tessellate(p, 1 + i % 4);
       for (const geometry::Vec3& v : m.vertices) ASSERT_TRUE(finite(v)) << i << " " << p.index();
-      ASSERT_TRUE(std::isfinite(m.area())) << i << " " << p.index();
+      ASSERT_TRUE(m.area() >= 0 && (std::isfinite(m.area()) || !std::isfinite(area)))
+          << i << " " << p.index();
     }
     std::vector<geometry::Vec3> contours = poly;
     for (int k = 0; k < 3; ++k) contours.push_back(h.vec(hostile));
