@@ -59,13 +59,14 @@ void IncluderIndex::set_include_path(std::vector<std::string> directories) {
 
 void IncluderIndex::scan_file(const std::string& path) {
   if (definitions_.count(path)) return;  // nested workspace folders reach it twice
-  lint::SourceFile file;                 // mapped, not copied
+  const std::string includer = lint::DiskFileSource::key_for(path);
+  if (!scanned_.insert(includer).second) return;  // reached by a walk and by an `i` line
+  lint::SourceFile file;                          // mapped, not copied
   std::string error;
   if (!file.open(path, error)) return;
   const std::string_view text = file.text();
   if (text.size() >= syntax::kMaxBufferBytes) return;
   ++files_read_;
-  const std::string includer = lint::DiskFileSource::key_for(path);
   std::vector<Definition>& defined = definitions_[path];
   std::size_t vertices = 0;
   syntax::Scanner scanner(text);
@@ -142,6 +143,7 @@ void IncluderIndex::build() {
   ++builds_;
   includers_.clear();
   definitions_.clear();
+  scanned_.clear();
   files_read_ = 0;
   truncated_ = false;
   for (const std::string& root : roots_) {
@@ -159,6 +161,28 @@ void IncluderIndex::build() {
         break;
       }
       scan_file(it->path().string());
+    }
+  }
+  // Included files are often not `.mgf` (`.inc` is the suggested suffix, and any name works):
+  // the walk skips them, so each file an `i` line names is read in turn, for its own `i` lines
+  // (a chain scene.mgf -> walls.inc -> brick.inc is followed to the top) and definitions.
+  for (bool grew = true; grew && !truncated_;) {
+    grew = false;
+    std::vector<std::string> pending;
+    for (const auto& [target, list] : includers_)
+      if (!scanned_.count(target)) pending.push_back(target);
+    for (const std::string& target : pending) {
+      std::error_code ec;
+      scanned_.insert(target);  // also when unreadable: asked once
+      if (!fs::is_regular_file(target, ec) || fs::file_size(target, ec) > kMaxFileBytes || ec)
+        continue;
+      if (files_read_ >= kMaxFiles) {
+        truncated_ = true;
+        break;
+      }
+      scanned_.erase(target);
+      scan_file(target);
+      grew = true;
     }
   }
   for (auto& [key, list] : includers_) std::sort(list.begin(), list.end());

@@ -137,6 +137,18 @@ void DiagnosticsScheduler::opened(const std::string& uri) {
     if (touches_include_line(text, 0, static_cast<std::uint32_t>(text.size())))
       reconsider_contexts(uri);
   }
+  // The buffer replaces the disk's copy for every open document that reads this file (an
+  // include, or the includer of its context), saved or not.
+  reanalyse_readers(uri);
+}
+
+void DiagnosticsScheduler::reanalyse_readers(const std::string& uri) {
+  const std::string key = lint::DiskFileSource::key_for(uri_to_path(uri));
+  for (auto& [other, ost] : docs_)
+    if (other != uri && ost.included_keys.count(key)) {
+      ost.full_needed = true;  // their own text is unchanged, but not what they read
+      if (!ost.due) ost.due = Clock::now() + ost.debounce.delay();
+    }
 }
 
 void DiagnosticsScheduler::reconsider_contexts(const std::string& uri) {
@@ -145,11 +157,19 @@ void DiagnosticsScheduler::reconsider_contexts(const std::string& uri) {
   const std::string path = uri_to_path(uri);
   if (doc == session_.documents.end() || path.empty()) return;
   // What the buffer includes now (kept for context_for): only a document it names, and that is
-  // analysed alone, can have gained a context.
+  // analysed alone or through an includer that is not open, can have gained a better context
+  // (of several includers an open one wins).
   auto& cached = open_includes_[uri];
   cached = {doc->second.version(), includers_.included_keys(path, doc->second.text())};
+  std::set<std::string> open_keys;
+  for (const auto& [open_uri, open_doc] : session_.documents)
+    if (const std::string p = uri_to_path(open_uri); !p.empty())
+      open_keys.insert(lint::DiskFileSource::key_for(p));
   for (auto& [other, ost] : docs_) {
-    if (other == uri || !ost.snapshot || !ost.snapshot->includer.empty()) continue;
+    if (other == uri || !ost.snapshot) continue;
+    if (!ost.snapshot->includer.empty() &&
+        open_keys.count(lint::DiskFileSource::key_for(ost.snapshot->includer)))
+      continue;
     const std::string other_path = uri_to_path(other);
     if (other_path.empty()) continue;
     const std::string key = lint::DiskFileSource::key_for(other_path);
@@ -168,12 +188,7 @@ void DiagnosticsScheduler::changed(const std::string& uri) {
         change && touches_include_line(doc->second.text(), change->begin, change->end))
       reconsider_contexts(uri);
   // Open documents that include this one see the edit through their overlay: analyse them again.
-  const std::string key = lint::DiskFileSource::key_for(uri_to_path(uri));
-  for (auto& [other, ost] : docs_)
-    if (other != uri && ost.included_keys.count(key)) {
-      ost.full_needed = true;  // their own text is unchanged, but not what they read
-      if (!ost.due) ost.due = Clock::now() + ost.debounce.delay();
-    }
+  reanalyse_readers(uri);
 }
 
 std::shared_ptr<const analysis::Snapshot> DiagnosticsScheduler::snapshot(

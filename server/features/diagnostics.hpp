@@ -129,9 +129,12 @@ class DiagnosticsScheduler {
     // must be full. Otherwise a layout-only edit reuses the last one (layout_edit.hpp).
     bool full_needed = true;
   };
-  // The documents analysed alone that `uri`'s buffer now includes are analysed again (fully):
-  // an `i` line gives them an includer as soon as it is typed.
+  // The documents analysed alone, or through an includer that is not open, that `uri`'s buffer
+  // now includes are analysed again (fully): an `i` line gives them an includer as soon as it is
+  // typed, and of several includers an open one wins.
   void reconsider_contexts(const std::string& uri);
+  // Schedules a full analysis of every other open document that read the file of `uri`.
+  void reanalyse_readers(const std::string& uri);
   // The file to analyse the document at `path` through, or "" for the document alone.
   std::string context_for(const std::string& path);
   DocState& state(const std::string& uri);

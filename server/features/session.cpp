@@ -1,11 +1,31 @@
 #include "server/features/session.hpp"
 
+#include <string>
+#include <vector>
+
 namespace mgf::lsp {
 
 Json Settings::effective() const {
   Json merged = initialization_options.is_object() ? initialization_options : Json::object();
   if (pushed.is_object()) merged.merge_patch(pushed);
   if (pulled.is_object()) merged.merge_patch(pulled);
+  // Settings that are tables of the user's own entries are taken whole from the latest source
+  // that has them: merged key by key, an entry deleted from the settings could never go.
+  static const std::vector<std::vector<std::string>> kWhole = {{"contexts"}, {"lint", "rules"}};
+  for (const auto& path : kWhole) {
+    for (const Json* source : {&pulled, &pushed, &initialization_options}) {
+      const Json* v = source;
+      for (const std::string& key : path) {
+        v = v->is_object() && v->contains(key) ? &(*v)[key] : nullptr;
+        if (!v) break;
+      }
+      if (!v) continue;
+      Json* target = &merged;
+      for (const std::string& key : path) target = &(*target)[key];
+      *target = *v;
+      break;
+    }
+  }
   return merged;
 }
 

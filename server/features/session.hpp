@@ -38,7 +38,9 @@ struct ClientFeatures {
 
 // Configuration as received, kept raw: the config file format belongs to the linter, and the
 // server stores whatever arrives. effective() merges the sources, later ones winning per key:
-// initializationOptions, then didChangeConfiguration's settings, then the pulled section.
+// initializationOptions, then didChangeConfiguration's settings, then the pulled section. The
+// tables of the user's own entries (`contexts`, `lint.rules`) are taken whole from the latest
+// source that has them, so that an entry removed from the settings goes.
 struct Settings {
   Json initialization_options = Json::object();
   Json pushed;  // null until a didChangeConfiguration with settings

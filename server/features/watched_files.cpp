@@ -10,7 +10,12 @@ namespace mgf::lsp {
 
 // The config file is the linter's: `.mgflint.json` / `.mgflint.jsonc` is its provisional name
 // (anchors-lsp.md §3.3); change it here when the linter settles on one.
-constexpr const char* kWatchedGlobs[] = {"**/*.mgf", "**/.mgflint.json", "**/.mgflint.jsonc"};
+// Besides `.mgf`, the suffixes included and photometry files usually have (`.inc` is the one
+// the specification suggests; `ies` files and their TILT= files); a file of another name that a
+// document reads is still checked for changes at its next analysis (Snapshot::disk_inputs).
+constexpr const char* kWatchedGlobs[] = {"**/*.mgf",         "**/*.inc",         "**/*.ies",
+                                         "**/*.IES",         "**/*.tlt",         "**/*.TLT",
+                                         "**/.mgflint.json", "**/.mgflint.jsonc"};
 
 void register_file_watchers(Session& session) {
   if (!session.client.watched_files_registration) return;

@@ -537,6 +537,86 @@ TEST_F(IncluderContext, EditsToAnOpenIncluderReanalyseTheLibrary) {
   EXPECT_EQ(codes(c, room_uri_), std::vector<std::string>{"MGF203"});
 }
 
+TEST_F(IncluderContext, AnIncluderOpenedLaterReplacesOneThatIsNotOpen) {
+  // alt.mgf includes the room too but defines no `wall`: chosen while nothing is open (first by
+  // path), it gives way to scene.mgf once that is opened, and again after its `i` line is
+  // deleted and typed back.
+  std::ofstream(dir_ / "alt.mgf") << "i parts/room.mgf\n";
+  const std::string scene_uri = analysis::path_to_uri((dir_ / "scene.mgf").string());
+  const std::string scene =
+      "c warm =\n\tcct 3000\nm wall =\n\tc warm\n\trd 0.5\ni parts/room.mgf\n";
+  TestClient c;
+  c.initialize(Json::object(), nullptr, root_uri_);
+  c.open(room_uri_, kRoom);
+  c.flush();
+  const auto context = [&] {
+    return c
+        .request("mgf/serverStatus",
+                 Json::object())["result"]["diagnostics"]["documents"][room_uri_]["context"]
+        .get<std::string>();
+  };
+  ASSERT_EQ(context(), (dir_ / "alt.mgf").string());
+  EXPECT_EQ(codes(c, room_uri_), std::vector<std::string>{"MGF203"});
+  c.open(scene_uri, scene);
+  c.flush();
+  EXPECT_EQ(context(), (dir_ / "scene.mgf").string());
+  EXPECT_EQ(codes(c, room_uri_), std::vector<std::string>{});
+  c.notify("textDocument/didChange",
+           {{"textDocument", {{"uri", scene_uri}, {"version", 2}}},
+            {"contentChanges", {{{"range", range(5, 0, 6, 0)}, {"text", ""}}}}});
+  c.flush();
+  EXPECT_EQ(context(), (dir_ / "alt.mgf").string());
+  c.notify("textDocument/didChange",
+           {{"textDocument", {{"uri", scene_uri}, {"version", 3}}},
+            {"contentChanges", {{{"range", range(5, 0, 5, 0)}, {"text", "i parts/room.mgf\n"}}}}});
+  c.flush();
+  EXPECT_EQ(context(), (dir_ / "scene.mgf").string());
+  EXPECT_EQ(codes(c, room_uri_), std::vector<std::string>{});
+}
+
+TEST_F(IncluderContext, OpeningAFileReanalysesTheOpenDocumentsThatReadIt) {
+  // The scene is open and reads the room from disk (an error in it: MGF308); the room is then
+  // opened with a fixed buffer, which the scene reads from then on, and the other way round.
+  const std::string scene_uri = analysis::path_to_uri((dir_ / "scene.mgf").string());
+  std::ofstream(dir_ / "parts" / "room.mgf") << "sph nowhere 1\n";
+  TestClient c;
+  c.initialize(Json::object(), nullptr, root_uri_);
+  c.open(scene_uri, "c warm =\n\tcct 3000\nm wall =\n\tc warm\n\trd 0.5\ni parts/room.mgf\n");
+  c.flush();
+  EXPECT_EQ(codes(c, scene_uri), std::vector<std::string>{"MGF308"});
+  c.open(room_uri_, "\n\n" + std::string(kRoom));
+  c.flush();
+  EXPECT_EQ(codes(c, scene_uri), std::vector<std::string>{});
+  // Definition from the scene's side would name the buffer's line, not the disk's.
+  EXPECT_EQ(codes(c, room_uri_), std::vector<std::string>{});
+  // An includer opened with a buffer that lacks what the open library uses.
+  TestClient d;
+  d.initialize(Json::object(), nullptr, root_uri_);
+  d.open(room_uri_, kRoom);
+  d.flush();
+  EXPECT_EQ(codes(d, room_uri_), std::vector<std::string>{});
+  d.open(scene_uri, "i parts/room.mgf\n");
+  d.flush();
+  EXPECT_EQ(codes(d, room_uri_), std::vector<std::string>{"MGF203"});
+}
+
+TEST_F(IncluderContext, IncludeChainsThroughFilesOfAnyNameAreFollowed) {
+  // scene.mgf -> parts/room.mgf -> parts/mid.inc -> parts/leaf.inc: the walk reads only .mgf
+  // files, the `i` lines lead through the others to the top.
+  std::ofstream(dir_ / "parts" / "room.mgf") << "v q =\n\tp 0 0 0\ni mid.inc\n";
+  std::ofstream(dir_ / "parts" / "mid.inc") << "i leaf.inc\n";
+  std::ofstream(dir_ / "parts" / "leaf.inc") << "m wall\nsph q 1\n";
+  const std::string leaf_uri = analysis::path_to_uri((dir_ / "parts" / "leaf.inc").string());
+  TestClient c;
+  c.initialize(Json::object(), nullptr, root_uri_);
+  c.open(leaf_uri, "m wall\nsph q 1\n");
+  c.flush();
+  EXPECT_EQ(codes(c, leaf_uri), std::vector<std::string>{});
+  const Json status = c.request("mgf/serverStatus", Json::object())["result"];
+  EXPECT_EQ(status["diagnostics"]["documents"][leaf_uri]["context"], (dir_ / "scene.mgf").string());
+  EXPECT_EQ(status["diagnostics"]["includers"]["filesRead"], 4) << "two .mgf, two reached by i";
+}
+
 TEST_F(Navigation, RequestsReuseACurrentSnapshotAndAnalyseAStaleOne) {
   TestClient c;
   start(c);

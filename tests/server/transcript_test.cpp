@@ -529,6 +529,25 @@ TEST(Configuration, InitOptionsPullAndPush) {
             0.0);
 }
 
+TEST(Configuration, TablesOfTheUsersEntriesAreTakenWhole) {
+  // An entry removed from `contexts` or `lint.rules` in a later source goes; other objects
+  // merge key by key.
+  TestClient c;
+  c.initialize(Json::parse(R"({"workspace":{"configuration":true}})"),
+               Json::parse(R"({"contexts":{"lib.inc":"scene.mgf"},
+                               "lint":{"rules":{"MGF205":"off"},"select":["all"]}})"));
+  Json ask;
+  for (const Json& m : c.received())
+    if (m.value("method", "") == "workspace/configuration") ask = m;
+  ASSERT_TRUE(ask.is_object());
+  c.send({{"jsonrpc", "2.0"},
+          {"id", ask["id"]},
+          {"result", Json::parse(R"([{"contexts":{},"lint":{"rules":{"MGF201":"warning"}}}])")}});
+  const Json effective = c.request("mgf/serverStatus", nullptr)["result"]["settings"]["effective"];
+  EXPECT_EQ(effective["contexts"], Json::object());
+  EXPECT_EQ(effective["lint"], Json::parse(R"({"rules":{"MGF201":"warning"},"select":["all"]})"));
+}
+
 TEST(Configuration, NoPullWithoutClientSupport) {
   TestClient c;
   c.initialize(Json::object(), Json::parse(R"({"x":1})"));
@@ -551,6 +570,8 @@ TEST(WatchedFiles, RegisteredDynamicallyAndEventsReanalyse) {
   std::set<std::string> globs;
   for (const Json& w : r["registerOptions"]["watchers"]) globs.insert(w["globPattern"]);
   EXPECT_TRUE(globs.count("**/*.mgf"));
+  EXPECT_TRUE(globs.count("**/*.inc")) << "the suffix the specification suggests for includes";
+  EXPECT_TRUE(globs.count("**/*.ies"));
   c.send({{"jsonrpc", "2.0"}, {"id", reg["id"]}, {"result", nullptr}});
   c.open(kUri, "sph a 1\n");
   c.flush();
@@ -698,8 +719,7 @@ TEST(Analysis, ConfigFileAndOpenIncludesAreUsed) {
              {{{"text", "v a =\n\tp 0 0 0\nv c =\n\tp 1 0 0\nv d =\n\tp 0 1 0\nsph d 1\n"}}}}});
   c.flush();
   EXPECT_EQ(published(c.last_diagnostics(main_uri)), (std::vector<std::string>{"MGF201@2:4"}));
-  EXPECT_EQ(published(c.last_diagnostics(lib_uri)),
-            (std::vector<std::string>{"MGF205@2:2"}));
+  EXPECT_EQ(published(c.last_diagnostics(lib_uri)), (std::vector<std::string>{"MGF205@2:2"}));
   std::filesystem::remove_all(dir);
 }
 
