@@ -238,6 +238,32 @@ std::string range_text(std::size_t start, std::size_t count) {
   return fmt::format("{},{}", count == 0 ? start : start + 1, count);
 }
 
+// A file name as a diff header writes it for `patch -p0`, as git does: a name with a blank gets
+// a tab after it (GNU patch reads a name up to a tab, else up to a blank), and one with a tab,
+// line end, quote, backslash or other control character is C-quoted (which GNU patch reads).
+std::string header_name(std::string_view name) {
+  const bool quote = std::any_of(name.begin(), name.end(), [](char c) {
+    return c == '"' || c == '\\' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+  });
+  if (!quote)
+    return name.find(' ') == std::string_view::npos ? std::string(name) : std::string(name) + '\t';
+  std::string out = "\"";
+  for (char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\')
+      out += {'\\', c};
+    else if (c == '\t')
+      out += "\\t";
+    else if (c == '\n')
+      out += "\\n";
+    else if (u < 0x20 || u == 0x7f)
+      out += fmt::format("\\{:03o}", u);
+    else
+      out += c;
+  }
+  return out + '"';
+}
+
 }  // namespace
 
 std::string unified_diff(std::string_view before, std::string_view after, std::string_view name) {
@@ -251,7 +277,8 @@ std::string unified_diff(std::string_view before, std::string_view after, std::s
     before_a[m + 1] = before_a[m] + (steps[m].op != Op::Insert);
     before_b[m + 1] = before_b[m] + (steps[m].op != Op::Delete);
   }
-  std::string out = fmt::format("--- {}\n+++ {}\n", name, name);
+  const std::string shown = header_name(name);
+  std::string out = fmt::format("--- {}\n+++ {}\n", shown, shown);
   std::size_t k = 0;
   while (k < steps.size()) {
     // Next change.

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -211,6 +212,7 @@ int fix_or_diff(const Options& o, std::vector<InputFile>& inputs, const RunOptio
   if (output_overwrites_read_file(o, disk)) return 2;  // before any fix is written
   std::string diffs;
   bool changed = false;
+  std::set<std::string> diffed;  // one diff per file, however often or under whatever name given
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const FixedInput& f = fixed[i];
     if (!f.read) {
@@ -221,7 +223,9 @@ int fix_or_diff(const Options& o, std::vector<InputFile>& inputs, const RunOptio
     if (f.after == f.before) continue;
     changed = true;
     if (o.diff) {
-      diffs += unified_diff(f.before, f.after, inputs[i].shown);
+      const std::string key =
+          inputs[i].path == "-" ? std::string("-") : DiskFileSource::key_for(inputs[i].path);
+      if (diffed.insert(key).second) diffs += unified_diff(f.before, f.after, inputs[i].shown);
       continue;
     }
     if (inputs[i].path == "-") continue;  // written to standard output below

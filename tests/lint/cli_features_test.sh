@@ -160,6 +160,16 @@ contains out "fixme.mgf:5:1: warning: unknown entity" "--fix reports what remain
 [ "$(stat -c %a fixme.mgf)" = 640 ] || fail "--fix changed the permissions"
 expect 0 "--diff after --fix" "$mgflint" --diff fixme.mgf
 [ -s out ] && fail "--diff after --fix still shows changes"
+# A name with a blank is applied by patch in place (the header has a tab after the name), and a
+# file named twice, or through a link, gets one diff.
+printf '#x\n' >'sp ace.mgf'
+cp 'sp ace.mgf' sp_before.mgf
+expect 1 "--diff of a name with a blank" "$mgflint" --diff 'sp ace.mgf'
+patch -s -p0 <out >/dev/null 2>&1 || fail "patch -p0 could not apply a diff of 'sp ace.mgf'"
+[ "$(cat 'sp ace.mgf')" = '# x' ] || fail "patch -p0 did not fix 'sp ace.mgf'"
+cp sp_before.mgf twice.mgf && ln -sf twice.mgf twice_link.mgf
+expect 1 "--diff of one file named twice" "$mgflint" --diff twice.mgf ./twice.mgf twice_link.mgf
+[ "$(grep -c '^+++ ' out)" = 1 ] || fail "--diff of one file named three ways: $(grep -c '^+++ ' out) diffs"
 expect 0 "--fix on standard input" sh -c "printf '#x \nSph a 1\n' | '$mgflint' --fix --format=gcc -"
 [ "$(cat out)" = "$(printf '# x\nSph a 1')" ] || { fail "--fix - output"; cat out; }
 contains err "<stdin>:2:1: warning: unknown entity" "--fix - reports on standard error"

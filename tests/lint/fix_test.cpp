@@ -300,6 +300,12 @@ TEST(Diff, UnifiedFormatWithContext) {
             "@@ -1,7 +1,7 @@\n 1\n 2\n 3\n-4 \n+4\n 5\n 6\n 7\n"
             "@@ -10,5 +10,5 @@\n 10\n 11\n 12\n-13 \n+13\n 14\n");
   EXPECT_EQ(unified_diff("a", "a", "x"), "");
+  // Names as patch -p0 reads them back (git's convention): a tab after one with a blank, C
+  // quotes around one with a tab, quote or backslash.
+  EXPECT_TRUE(
+      unified_diff("a\n", "b\n", "sp ace.mgf").starts_with("--- sp ace.mgf\t\n+++ sp ace.mgf\t\n"));
+  EXPECT_TRUE(
+      unified_diff("a\n", "b\n", "t\tab \"q\".mgf").starts_with("--- \"t\\tab \\\"q\\\".mgf\"\n"));
 }
 
 TEST(Diff, CloseChangesShareAHunkAndAMissingFinalNewlineIsMarked) {
