@@ -54,7 +54,8 @@ enum TransformIssue : std::uint32_t {
   kXfNonFiniteOperand = 1u << 0,       // error: an operand is inf or NaN (`-t 1e309 0 0`)
   kXfIterateNotPositive = 1u << 1,     // warning: `-i 0` or negative: its options are dropped
                                        // (as the reference does), a negative count does not invert
-  kXfArrayCountInvalid = 1u << 2,      // error: `-a` count below 1 (the reference makes 1 instance)
+  kXfArrayCountInvalid = 1u << 2,      // warning: `-a` count below 1: one instance (instance 0),
+                                       // as the reference makes
   kXfTooManyDimensions = 1u << 3,      // error: more than 8 `-a` (the reference runs out of memory)
   kXfScaleOverflow = 1u << 4,          // error: the cumulative scale exceeds the double range
   kXfScaleUnderflow = 1u << 5,         // error: the cumulative scale is below the double range
@@ -65,7 +66,7 @@ enum TransformIssue : std::uint32_t {
   kXfInstanceCountOverflow = 1u << 9,  // error: the instance count exceeds 2^64 - 1
 };
 inline constexpr std::uint32_t kTransformErrors =
-    kXfNonFiniteOperand | kXfArrayCountInvalid | kXfTooManyDimensions | kXfScaleOverflow |
+    kXfNonFiniteOperand | kXfTooManyDimensions | kXfScaleOverflow |
     kXfScaleUnderflow | kXfNonFiniteResult | kXfIndexOutOfRange | kXfInstanceCountOverflow;
 
 // A similarity transform p' = p·m + t with m = scale·Q, Q orthogonal.

@@ -2201,7 +2201,8 @@ class Interpreter final : private FindingSink {
       const bool array = step.option == syntax::TransformOption::Array;
       if (count <= 0)
         report(f, RuleId::CountNotPositive, {words[step.word].start(), count_token.end()}, "{}",
-               array ? fmt::format("`-a {}` makes no instances here; Radiance's parser makes one",
+               array ? fmt::format("`-a {}` asks for no instances; Radiance's parser makes one "
+                                           "(instance 0), which is what is checked here",
                                    count)
                      : fmt::format("`-i {}` applies the following options zero times{}", count,
                                    count < 0 ? " (a negative count does not invert them)" : ""));

@@ -608,6 +608,18 @@ TEST(Transforms, CountsThatAreNotPositive) {
             "them)");
   EXPECT_EQ(message("xf -i 0 -t 1 0 0\nxf\n", "MGF311"),
             "`-i 0` applies the following options zero times");
+  // `-a 0` gets the one instance Radiance makes, instance 0, and what is inside is checked in
+  // it (here a face that repeats a position).
+  EXPECT_EQ(message("xf -a 0 -t 1 0 0\nxf\n", "MGF311"),
+            "`-a 0` asks for no instances; Radiance's parser makes one (instance 0), which is what "
+            "is checked here");
+  Scene inside(kVertices + "v a2 =\n\tp 0 0 0\nxf -a 0 -t 1 0 0\nf a a2 b c\nxf\n");
+  const Model m = inside.analyze();
+  EXPECT_EQ(test::findings_of(m), (Findings{"MGF205@7:3", "MGF311@12:4", "MGF313@13:5"}));
+  ASSERT_EQ(m.transforms.size(), 1u);
+  EXPECT_EQ(m.transforms[0].instances, 1u);
+  ASSERT_TRUE(m.transforms[0].context);
+  EXPECT_TRUE(m.transforms[0].context->world().valid());
 }
 
 TEST(Transforms, ReferenceArrayLimits) {

@@ -208,6 +208,9 @@ TEST(Transform, InstanceCounts) {
   EXPECT_EQ(XfProgram(std::vector{count(Array, 1'000'000)}).instance_count().value, 1'000'000u);
   EXPECT_TRUE(XfProgram(std::vector{count(Array, 0)}).issues() & kXfArrayCountInvalid);
   EXPECT_TRUE(XfProgram(std::vector{count(Array, -5)}).issues() & kXfArrayCountInvalid);
+  // A warning: the one instance the reference makes is instance 0, a valid transform.
+  EXPECT_TRUE(XfProgram(std::vector{count(Array, 0)}).instance().valid());
+  EXPECT_EQ(XfProgram(std::vector{count(Array, 0)}).instance_count().value, 1u);
   std::vector<XfStep> eight(8, count(Array, 10));
   EXPECT_EQ(XfProgram(eight).instance_count().value, 100'000'000u);
   EXPECT_FALSE(XfProgram(eight).issues() & kXfTooManyDimensions);
