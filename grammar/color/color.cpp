@@ -42,7 +42,9 @@ ColorResult eval(const ChromaticityDef& d) {
     r.issues = kColorNonFinite;
     return r;
   }
-  if (d.y == 0) r.issues |= kColorXyZeroY;
+  // A y so small that x / y or z / y overflows (subnormal) has no XYZ either: as y = 0.
+  if (d.y == 0 || !std::isfinite(d.x / d.y) || !std::isfinite((1 - d.x - d.y) / d.y))
+    r.issues |= kColorXyZeroY;
   if (d.x < 0 || d.y < 0 || d.x + d.y > 1) r.issues |= kColorXyOutOfRange;
   if (!r.valid()) return r;
   if (d.y < kTinyY) r.issues |= kColorTinyY;

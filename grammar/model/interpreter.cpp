@@ -1297,15 +1297,19 @@ class Interpreter final : private FindingSink {
              word(f, t[1]), word(f, t[2]));
       return;
     }
-    const bool boundary = y == 0 || x == 0 || x + y == 1;
+    // A y so small that x / y or z / y overflows is the boundary y = 0 for every conversion.
+    const bool overflows = y > 0 && (!std::isfinite(x / y) || !std::isfinite((1 - x - y) / y));
+    const bool boundary = y == 0 || overflows || x == 0 || x + y == 1;
     if (boundary)
       report(f, RuleId::DegenerateChromaticity, {t[1].start(), t[2].end()},
              "chromaticity ({}, {}) lies on the degenerate boundary {}; the specification "
              "requires x > 0, y > 0 and x + y < 1",
              word(f, t[1]), word(f, t[2]),
-             y == 0   ? "y = 0: the colour has no luminance, and conversions to XYZ divide by zero"
-             : x == 0 ? "x = 0: its X is zero"
-                      : "x + y = 1: its Z is zero");
+             y == 0 ? "y = 0: the colour has no luminance, and conversions to XYZ divide by zero"
+             : overflows ? "y = 0 for every conversion: y is so small that x / y overflows the "
+                           "double range, so the colour has no XYZ (and no luminance)"
+             : x == 0    ? "x = 0: its X is zero"
+                         : "x + y = 1: its Z is zero");
     auto c = std::make_shared<ColorDef>();
     c->form = ColorDef::Form::Chromaticity;
     c->x = x;
@@ -2202,7 +2206,7 @@ class Interpreter final : private FindingSink {
       if (count <= 0)
         report(f, RuleId::CountNotPositive, {words[step.word].start(), count_token.end()}, "{}",
                array ? fmt::format("`-a {}` asks for no instances; Radiance's parser makes one "
-                                           "(instance 0), which is what is checked here",
+                                   "(instance 0), which is what is checked here",
                                    count)
                      : fmt::format("`-i {}` applies the following options zero times{}", count,
                                    count < 0 ? " (a negative count does not invert them)" : ""));

@@ -358,6 +358,11 @@ TEST(Color, ChromaticityRange) {
             std::string::npos);
   EXPECT_NE(message("c\ncxy 0.6 0.4\n", "MGF404").find("x + y = 1: its Z is zero"),
             std::string::npos);
+  // A subnormal y with which x / y overflows is the boundary y = 0 for every conversion; a tiny
+  // y with which it does not is a colour (below the purple line, so outside the locus).
+  EXPECT_EQ(findings("c\ncxy 0.5 1e-310\n"), (Findings{"MGF404@2:5", "MGF112@2:9"}));
+  EXPECT_NE(message("c\ncxy 0.5 1e-310\n", "MGF404").find("x / y overflows"), std::string::npos);
+  EXPECT_EQ(findings("c\ncxy 0.5 1e-300\n"), (Findings{"MGF409@2:5"}));
 }
 
 TEST(Color, Spectra) {

@@ -277,6 +277,9 @@ TEST(Chromaticity, HardCases) {
   // numerics.md §2 rows 12-13: y = 0 must not reach a division.
   EXPECT_TRUE(evaluate(ChromaticityDef{0.5, 0}).issues & kColorXyZeroY);
   EXPECT_TRUE(evaluate(ChromaticityDef{0, 0}).issues & kColorXyZeroY);
+  // y so small that x / y overflows: no XYZ either, never an infinite or zero stand-in.
+  EXPECT_TRUE(evaluate(ChromaticityDef{0.5, 1e-310}).issues & kColorXyZeroY);
+  EXPECT_FALSE(evaluate(ChromaticityDef{0.5, 1e-300}).issues & kColorXyZeroY);
   EXPECT_FALSE(evaluate(ChromaticityDef{0.5, 0}).valid());
   const ColorResult tiny = evaluate(ChromaticityDef{0.3, 1e-30});
   EXPECT_TRUE(tiny.issues & kColorTinyY);
