@@ -137,8 +137,9 @@ bool FaceChecker::collapses(FileId f, const Token& keyword, std::string_view wha
   if (!(feature > 0) || !geometry::collapses_at(feature, magnitude)) return false;
   report_once(
       f, RuleId::FeatureCollapses, keyword.range(),
-      "the {} ({:.3g} in world space) is below the resolution of doubles at its coordinates "
-      "(about {:.3g}, where positions are {:.3g} apart): its shape is lost to rounding",
+      "the {} ({:.3g} in world space) spans fewer than 64 of the steps between doubles at its "
+      "coordinates (about {:.3g}, where positions are {:.3g} apart): its shape is lost to "
+      "rounding",
       what, feature, magnitude, geometry::resolvable_length(magnitude) / 64);
   sink_.note_sensitive();
   return true;

@@ -294,7 +294,10 @@ TEST(GeometryRules, FeaturesThatCollapseAtTheirCoordinates) {
                      "f a b c\n"),
             (Findings{"MGF317@7:1"}));
   const std::string msg = Scene(far + "sph f 0.001\n").message("MGF317");
-  EXPECT_NE(msg.find("0.125 apart"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("spans fewer than 64 of the steps between doubles at its coordinates (about "
+                     "1e+15, where positions are 0.125 apart)"),
+            std::string::npos)
+      << msg;
 }
 
 TEST(GeometryRules, FaceWithHoles) {
