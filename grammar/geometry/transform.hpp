@@ -63,11 +63,12 @@ enum TransformIssue : std::uint32_t {
   kXfExtremeScale = 1u << 6,           // warning: cumulative |scale| below 1e-12 or above 1e12
   kXfNonFiniteResult = 1u << 7,        // error: matrix or translation overflowed
   kXfIndexOutOfRange = 1u << 8,        // error (caller's): an instance index outside its dimension
-  kXfInstanceCountOverflow = 1u << 9,  // error: the instance count exceeds 2^64 - 1
+  kXfInstanceCountOverflow = 1u << 9,  // warning: the instance count exceeds 2^64 - 1 (it is a
+                                       // count: each instance is still a valid transform)
 };
-inline constexpr std::uint32_t kTransformErrors =
-    kXfNonFiniteOperand | kXfTooManyDimensions | kXfScaleOverflow |
-    kXfScaleUnderflow | kXfNonFiniteResult | kXfIndexOutOfRange | kXfInstanceCountOverflow;
+inline constexpr std::uint32_t kTransformErrors = kXfNonFiniteOperand | kXfTooManyDimensions |
+                                                  kXfScaleOverflow | kXfScaleUnderflow |
+                                                  kXfNonFiniteResult | kXfIndexOutOfRange;
 
 // A similarity transform p' = p·m + t with m = scale·Q, Q orthogonal.
 struct Transform {

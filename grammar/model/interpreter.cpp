@@ -126,6 +126,8 @@ struct Scope {
   std::uint32_t record = kNone;
   bool opaque = false;
   bool world_checked = false;
+  bool last_checked = false;  // ... and that of the last instance of the arrays in force,
+  std::shared_ptr<const geometry::TransformContext> last;  // which is this (null: no arrays)
 };
 
 struct Frame {
@@ -1872,7 +1874,8 @@ class Interpreter final : private FindingSink {
   // Reports MGF314 at the outermost open transform whose world (its own matrix composed with the
   // enclosing ones) is out of range, once; the worlds are already built by the innermost's.
   void check_worlds() {
-    bool parent_valid = true;
+    bool parent_valid = true, last_valid = true;
+    const Scope* enclosing = nullptr;  // the transform scope before, whose `last` is made
     for (Scope& s : scopes_) {
       if (s.is_object || s.opaque || !s.context) continue;
       const geometry::Transform& w = s.context->world();
@@ -1913,7 +1916,63 @@ class Interpreter final : private FindingSink {
         }
       }
       parent_valid = parent_valid && w.valid();
+      // Instance 0 is what the geometry inside is checked in; the other instances of the arrays
+      // in force have their own scales and offsets (`-a 3 -s 1e200` makes 1e400 in its third):
+      // the last instance of every array is the extreme one, since an array repeats one step.
+      if (s.last_checked) {
+        enclosing = &s;
+        continue;
+      }
+      s.last_checked = true;
+      if (!parent_valid || !last_valid) {
+        last_valid = false;
+        enclosing = nullptr;  // (its `last` is not made)
+        continue;
+      }
+      s.last = last_instance(s.context, enclosing);
+      enclosing = &s;
+      if (!s.last) continue;
+      const geometry::Transform& lw = s.last->world();
+      constexpr std::uint32_t kRange =
+          geometry::kXfScaleOverflow | geometry::kXfScaleUnderflow | geometry::kXfNonFiniteResult;
+      if (lw.valid() || !(lw.issues & kRange)) continue;
+      last_valid = false;
+      report_finding(
+          s.at.file, RuleId::TransformOutOfRange, s.at.range(),
+          fmt::format("in the last instance of {} (each array at its last count), the {} the "
+                      "double range (the geometry inside is checked in instance 0 only)",
+                      s.context->program().dimensions() > 0 && !s.last->local().valid()
+                          ? "this transform's array"
+                          : "the arrays in force here (composed with the enclosing transforms)",
+                      lw.issues & geometry::kXfScaleUnderflow  ? "scale underflows"
+                      : lw.issues & geometry::kXfScaleOverflow ? "scale overflows"
+                                                               : "transform overflows"));
+      note_sensitive();
     }
+  }
+
+  // The context of the last instance of every array on `c`'s chain (each `-a` at its count
+  // minus one), or null when the chain has no array. `enclosing` is the enclosing scope when it
+  // holds c's parent, whose own answer is then reused (a deep nest is built once).
+  static std::shared_ptr<const geometry::TransformContext> last_instance(
+      const std::shared_ptr<const geometry::TransformContext>& c, const Scope* enclosing) {
+    std::vector<std::shared_ptr<const geometry::TransformContext>> chain{c};
+    std::shared_ptr<const geometry::TransformContext> base;
+    if (!(enclosing && enclosing->context == c->parent() && enclosing->last_checked))
+      for (auto p = c->parent(); p; p = p->parent()) chain.push_back(p);
+    else
+      base = enclosing->last;
+    bool arrays = base != nullptr;
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      const geometry::XfProgram& program = (*it)->program();
+      arrays |= program.dimensions() > 0;
+      if (!arrays) continue;
+      std::vector<std::int64_t> index;
+      for (const std::int64_t n : program.dimension_counts()) index.push_back(n - 1);
+      base = std::make_shared<const geometry::TransformContext>(
+          program, base ? base : (*it)->parent(), std::move(index));
+    }
+    return base;
   }
 
   // The positions of `versions` for the checks (face_checks.hpp) into points_, and whether one

@@ -168,6 +168,38 @@ TEST(TransformRules, ComposedUnderflowIsReportedOnceAtTheInnerXf) {
   EXPECT_EQ(findings("v c =\n\tp 0 0 0\nxf -i 400 -s 10\nsph c 1\nxf\n"), (Findings{"MGF314@3:1"}));
 }
 
+TEST(TransformRules, TheLastInstanceOfAnArrayIsCheckedToo) {
+  // Instance 0 is fine; the last (each array at its last count) leaves the double range.
+  const std::string o = "v o =\n\tp 0 0 0\n";
+  for (const char* xf :
+       {"xf -a 3 -s 1e200\n", "xf -a 3 -t 1e308 0 0\n", "xf -a 1100 -s 2\n", "xf -a 1100 -s 0.5\n"})
+    EXPECT_EQ(findings(o + xf + "sph o 1\nxf\n"), (Findings{"MGF314@3:1"})) << xf;
+  EXPECT_NE(
+      Scene(o + "xf -a 3 -s 1e200\nsph o 1\nxf\n")
+          .message("MGF314")
+          .find("in the last instance of this transform's array (each array at its last count), "
+                "the scale overflows the double range"),
+      std::string::npos);
+  EXPECT_NE(Scene(o + "xf -a 1100 -s 0.5\nsph o 1\nxf\n").message("MGF314").find("underflows"),
+            std::string::npos);
+  // Within range at the last instance; and a transform around no geometry is not checked.
+  EXPECT_EQ(findings(o + "xf -a 2 -s 1e200\nsph o 1\nxf\n"), Findings{});
+  EXPECT_EQ(findings(o + "xf -a 3 -s 1e200\nxf\n"), Findings{});
+  // Composed: each array alone is fine, together their last instances are not (reported once,
+  // at the inner one, with geometry inside both).
+  const std::string nested = o + "xf -a 3 -s 1e100\nxf -a 3 -s 1e100\nsph o 1\nxf\nsph o 2\nxf\n";
+  EXPECT_EQ(findings(nested), (Findings{"MGF314@4:1"}));
+  EXPECT_NE(Scene(nested).message("MGF314").find("composed with the enclosing"), std::string::npos);
+  // Through an include read twice (the second from its summary), the same.
+  Scene inc(o + "xf -a 3 -s 1e100\ni part.mgf\ni part.mgf\nxf\n");
+  inc.add("part.mgf", "v p =\n\tp 0 0 0\nxf -a 3 -s 1e100\nsph p 1\nxf\n");
+  const Findings expected{"MGF308@4:3", "MGF308@5:3", "part.mgf|MGF314@3:1"};
+  EXPECT_EQ(test::findings_of(inc.analyze()), expected);
+  Options no_replay;
+  no_replay.memoize_includes = false;
+  EXPECT_EQ(test::findings_of(inc.analyze(no_replay)), expected);
+}
+
 TEST(TransformRules, WorldSpaceOverflowOfGeometry) {
   EXPECT_EQ(findings("v c =\n\tp 1e300 0 0\nxf -s 1e10\nsph c 1\nxf\n"), (Findings{"MGF314@4:1"}));
   // The extent is what must fit: a radius whose square (or area) overflows is still a sphere

@@ -219,6 +219,7 @@ TEST(Transform, InstanceCounts) {
   std::vector<XfStep> huge(3, count(Array, std::int64_t{1} << 31));
   EXPECT_TRUE(XfProgram(huge).instance_count().overflow);
   EXPECT_TRUE(XfProgram(huge).issues() & kXfInstanceCountOverflow);
+  EXPECT_TRUE(XfProgram(huge).instance().valid()) << "a count too large is not a bad transform";
   const InstanceCount nested = multiply_instance_counts({1000, false}, {1u << 20, false});
   EXPECT_EQ(nested.value, 1000u << 20);
   EXPECT_TRUE(multiply_instance_counts({UINT64_MAX / 2, false}, {3, false}).overflow);
