@@ -266,6 +266,17 @@ async function session(encoding) {
   check(renamed === 'nav_lib.mgf:5:2=q1 nav_scene.mgf:7:6=q1', `${label} rename across the include: ${renamed}`);
   check(await errorCode(conn.sendRequest(p.RenameRequest.type, { ...at(7, 7), newName: 'p2' })) === -32803,
         `${label} renaming onto a taken name is refused`);
+  // Opening the included file with an unsaved buffer (p0 renamed) re-analyses the open scene,
+  // which reads the buffer from then on; closing it goes back to the disk's copy.
+  const libText = fs.readFileSync(path.join(fixtures, 'nav_lib.mgf'), 'utf8');
+  await conn.sendNotification(p.DidOpenTextDocumentNotification.type, {
+    textDocument: { uri: libUri, languageId: 'mgf', version: 1, text: libText.replace('v p0 =', 'v q0 =') } });
+  const broken = await waitDiagnostics(sceneUri, (d) => d.diagnostics.some((x) => x.code === 'MGF201'));
+  check(broken.diagnostics.some((x) => x.code === 'MGF201' && x.message.includes('p0')),
+        `${label} the scene reads the included file's unsaved buffer once it is opened`);
+  await conn.sendNotification(p.DidCloseTextDocumentNotification.type, { textDocument: { uri: libUri } });
+  const again = await waitDiagnostics(sceneUri, (d) => d.diagnostics.length === 0 && d !== broken);
+  check(again.diagnostics.length === 0, `${label} and the disk's copy once the buffer is closed`);
   await conn.sendNotification(p.DidCloseTextDocumentNotification.type, { textDocument: { uri: sceneUri } });
 
   // Code actions: the linter's fix as a quick fix, a suppression, and fix-all.
