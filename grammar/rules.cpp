@@ -403,8 +403,8 @@ constexpr std::array kCatalog = {
         RuleId::DegenerateChromaticity, "MGF404", "degenerate-chromaticity", Physics, Warning,
         false, "Chromaticity lies on the degenerate boundary (x = 0, y = 0 or x + y = 1)",
         "With y = 0 the colour has no luminance and every conversion to XYZ divides by zero; with "
-        "x = 0 its X is zero, and with x + y = 1 its Z. A y so small (subnormal) that x / y "
-        "overflows is y = 0 for every conversion. The specification requires 0 < x, 0 < y "
+        "x = 0 its X is zero, and with x + y = 1 its Z. A subnormal y (below 2.2e-308), whose "
+        "X and Z overflow, is y = 0 for every conversion. The specification requires 0 < x, 0 < y "
         "and x + y < 1; Radiance's parser accepts the boundary.",
         "cxy 0.4 0", "cxy 0.4 0.35", "accepted; conversions divide by zero"},
     RuleInfo{

@@ -76,7 +76,7 @@ void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& 
   // Whether the logical line that the physical line belongs to is a comment (a backslash before
   // the previous line end joined them), for its continuations below.
   // (A `#word` line counts as a comment: MGF114's fix makes it one.)
-  bool joined = false, comment = false;
+  bool joined = false, comment = false, word_comment = false;
   std::uint32_t logical_begin = 0;  // where that logical line begins
   std::uint32_t too_long = 0;       // wrong line ends left alone: CR LF would make lines too long
   for_each_line(text, [&](const PhysicalLine& l) {
@@ -84,6 +84,9 @@ void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& 
       std::uint32_t k = l.begin;
       while (k < l.end && syntax::is_blank(static_cast<unsigned char>(text[k]))) ++k;
       comment = k < l.end && text[k] == '#';
+      // A `#word` line: MGF114's fix will add a blank to it, which counts here too.
+      word_comment =
+          comment && k + 1 < l.end && !syntax::is_blank(static_cast<unsigned char>(text[k + 1]));
       logical_begin = l.begin;
     }
     joined = l.kind != End::None && l.end > l.begin && text[l.end - 1] == '\\';
@@ -124,8 +127,11 @@ void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& 
     ++wrong[static_cast<int>(l.kind)];
     // A longer line end must not take the logical line past what Radiance's parser reads (its
     // length counts the line end): the fix leaves that one, and the finding says so.
+    // MGF114's blank comes first (it is withheld itself where it alone would not fit).
     const std::uint32_t grows = end_length(want) - std::min(end_length(want), end_length(l.kind));
-    if (grows > 0 && l.end + end_length(want) - logical_begin > syntax::kReferenceMaxLineBytes) {
+    const std::uint32_t now = l.end + end_length(l.kind) - logical_begin;
+    const std::uint32_t blank = word_comment && now + 1 <= syntax::kReferenceMaxLineBytes ? 1 : 0;
+    if (grows > 0 && now + blank + grows > syntax::kReferenceMaxLineBytes) {
       ++too_long;
       return;
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "grammar/color/cie_tables.hpp"
 #include "grammar/color/spectrum.hpp"
@@ -42,9 +43,8 @@ ColorResult eval(const ChromaticityDef& d) {
     r.issues = kColorNonFinite;
     return r;
   }
-  // A y so small that x / y or z / y overflows (subnormal) has no XYZ either: as y = 0.
-  if (d.y == 0 || !std::isfinite(d.x / d.y) || !std::isfinite((1 - d.x - d.y) / d.y))
-    r.issues |= kColorXyZeroY;
+  // A subnormal y has no XYZ either (x / y, or sums of such, overflow): as y = 0.
+  if (d.y < std::numeric_limits<double>::min()) r.issues |= kColorXyZeroY;
   if (d.x < 0 || d.y < 0 || d.x + d.y > 1) r.issues |= kColorXyOutOfRange;
   if (!r.valid()) return r;
   if (d.y < kTinyY) r.issues |= kColorTinyY;
@@ -120,15 +120,24 @@ ColorResult eval(const MixDef& d) {
   if (any_spectral && any_xy) issues |= kColorMixesKinds;
   if (issues & kColorErrors) return from_xyz({}, issues, any_spectral);
   if (wmax == 0) return from_xyz({}, issues | kColorWeightSum, any_spectral);
-  // Weights relative to the largest: ratios are all that matter, and nothing can overflow.
+  // Weights relative to the largest, and the operands' XYZ scaled by a power of two near the
+  // largest component (exactly): ratios are all that matter, and nothing can overflow (an
+  // operand of tiny y has X and Z up to 4.5e307 per unit luminance).
+  double cmax = 0;
+  for (const MixTerm& t : d.terms) {
+    const Xyz& c = t.color->result().xyz;
+    cmax = std::fmax(cmax, std::fmax(std::fabs(c.x), std::fmax(std::fabs(c.y), std::fabs(c.z))));
+  }
+  int e = 0;
+  if (cmax > 0) std::frexp(cmax, &e);
   double sum = 0, abs_sum = 0;
   Xyz acc{0, 0, 0};
   for (const MixTerm& t : d.terms) {
     const double w = t.weight / wmax;
     const Xyz& c = t.color->result().xyz;  // Y = 1: XYZ per unit luminance
-    acc.x += w * c.x;
-    acc.y += w * c.y;
-    acc.z += w * c.z;
+    acc.x += w * std::ldexp(c.x, -e);
+    acc.y += w * std::ldexp(c.y, -e);
+    acc.z += w * std::ldexp(c.z, -e);
     sum += w;
     abs_sum += std::fabs(w);
   }

@@ -1299,8 +1299,9 @@ class Interpreter final : private FindingSink {
              word(f, t[1]), word(f, t[2]));
       return;
     }
-    // A y so small that x / y or z / y overflows is the boundary y = 0 for every conversion.
-    const bool overflows = y > 0 && (!std::isfinite(x / y) || !std::isfinite((1 - x - y) / y));
+    // A subnormal y is the boundary y = 0 for every conversion (x / y, or sums of such,
+    // overflow).
+    const bool overflows = y > 0 && y < std::numeric_limits<double>::min();
     const bool boundary = y == 0 || overflows || x == 0 || x + y == 1;
     if (boundary)
       report(f, RuleId::DegenerateChromaticity, {t[1].start(), t[2].end()},
@@ -1308,8 +1309,9 @@ class Interpreter final : private FindingSink {
              "requires x > 0, y > 0 and x + y < 1",
              word(f, t[1]), word(f, t[2]),
              y == 0 ? "y = 0: the colour has no luminance, and conversions to XYZ divide by zero"
-             : overflows ? "y = 0 for every conversion: y is so small that x / y overflows the "
-                           "double range, so the colour has no XYZ (and no luminance)"
+             : overflows ? "y = 0 for every conversion: y is subnormal, so small that its XYZ "
+                           "(x / y, z / y) overflows the double range, and the colour has no "
+                           "luminance"
              : x == 0    ? "x = 0: its X is zero"
                          : "x + y = 1: its Z is zero");
     auto c = std::make_shared<ColorDef>();
@@ -1917,10 +1919,14 @@ class Interpreter final : private FindingSink {
       }
       parent_valid = parent_valid && w.valid();
       // Instance 0 is what the geometry inside is checked in; the other instances of the arrays
-      // in force have their own scales and offsets (`-a 3 -s 1e200` makes 1e400 in its third):
-      // the last instance of every array is the extreme one, since an array repeats one step.
+      // in force have their own scales and offsets (`-a 3 -s 1e200` makes 1e400 in its third).
+      // The last instance of every array is checked as well: the extreme one for an array whose
+      // step scales or translates along a line; one whose step rotates can reach its farthest
+      // offset in an instance between, which is not checked.
       if (s.last_checked) {
         enclosing = &s;
+        // An out-of-range last instance was reported here; the ones inside it are not again.
+        if (s.last && !s.last->world().valid()) last_valid = false;
         continue;
       }
       s.last_checked = true;
@@ -1935,6 +1941,9 @@ class Interpreter final : private FindingSink {
       const geometry::Transform& lw = s.last->world();
       constexpr std::uint32_t kRange =
           geometry::kXfScaleOverflow | geometry::kXfScaleUnderflow | geometry::kXfNonFiniteResult;
+      // (A valid last instance bounds what a summary of an include read here may be replayed
+      // under, as instance 0's world does.)
+      if (lw.valid()) note_world_scale(lw);
       if (lw.valid() || !(lw.issues & kRange)) continue;
       last_valid = false;
       report_finding(

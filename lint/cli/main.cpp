@@ -274,15 +274,20 @@ int run_lint(const Options& o) {
       if (!fs::is_directory(dir, ec))
         fmt::print(stderr, "mgflint: warning: include directory {} is not a folder\n", dir);
     }
-  // A report written over a scene would lose it: refused before anything is read or written.
+  // A report written over a scene, or over the configuration, would lose it: refused before
+  // anything is read or written. (Includes and preloads are known once read; see below.)
   if (!o.output_file.empty())
     for (const InputFile& f : expanded.files) {
       std::error_code ec;
-      if (f.path != "-" && fs::equivalent(o.output_file, f.path, ec)) {
-        error_message(
-            fmt::format("--output-file {} is one of the inputs; the report would "
-                        "overwrite it",
-                        o.output_file));
+      const char* what = nullptr;
+      if (f.path != "-" && fs::equivalent(o.output_file, f.path, ec))
+        what = "one of the inputs";
+      else if (f.config && !f.config->path.empty() &&
+               fs::equivalent(o.output_file, f.config->path, ec))
+        what = "the configuration file of an input";
+      if (what) {
+        error_message(fmt::format("--output-file {} is {}; the report would overwrite it",
+                                  o.output_file, what));
         return 2;
       }
     }

@@ -75,6 +75,7 @@ void IncluderIndex::scan_file(const std::string& path) {
     record_definition(line, text, defined, vertices);
     if (std::optional<std::string> target = included_key(path, line, text)) {
       auto& list = includers_[*target];
+      if (list.empty()) newly_included_.push_back(*target);  // for build() to read in turn
       if (std::find(list.begin(), list.end(), includer) == list.end()) list.push_back(includer);
     }
   }
@@ -144,6 +145,7 @@ void IncluderIndex::build() {
   includers_.clear();
   definitions_.clear();
   scanned_.clear();
+  newly_included_.clear();
   files_read_ = 0;
   truncated_ = false;
   for (const std::string& root : roots_) {
@@ -166,25 +168,24 @@ void IncluderIndex::build() {
   // Included files are often not `.mgf` (`.inc` is the suggested suffix, and any name works):
   // the walk skips them, so each file an `i` line names is read in turn, for its own `i` lines
   // (a chain scene.mgf -> walls.inc -> brick.inc is followed to the top) and definitions.
-  for (bool grew = true; grew && !truncated_;) {
-    grew = false;
-    std::vector<std::string> pending;
-    for (const auto& [target, list] : includers_)
-      if (!scanned_.count(target)) pending.push_back(target);
-    for (const std::string& target : pending) {
-      std::error_code ec;
-      scanned_.insert(target);  // also when unreadable: asked once
-      if (!fs::is_regular_file(target, ec) || fs::file_size(target, ec) > kMaxFileBytes || ec)
-        continue;
-      if (files_read_ >= kMaxFiles) {
-        truncated_ = true;
-        break;
-      }
-      scanned_.erase(target);
-      scan_file(target);
-      grew = true;
+  // (A work list of the files named for the first time: linear in the length of a chain.)
+  // They are read wherever they are, as the analysis of their includer reads them.
+  while (!newly_included_.empty() && !truncated_) {
+    const std::string target = std::move(newly_included_.back());
+    newly_included_.pop_back();
+    if (scanned_.count(target)) continue;
+    std::error_code ec;
+    if (!fs::is_regular_file(target, ec) || fs::file_size(target, ec) > kMaxFileBytes || ec) {
+      scanned_.insert(target);  // asked once
+      continue;
     }
+    if (files_read_ >= kMaxFiles) {
+      truncated_ = true;
+      break;
+    }
+    scan_file(target);
   }
+  newly_included_.clear();
   for (auto& [key, list] : includers_) std::sort(list.begin(), list.end());
 }
 

@@ -96,6 +96,7 @@ class IncluderIndex {
   std::map<std::string, std::vector<std::string>> includers_;   // included key -> includer keys
   std::map<std::string, std::vector<Definition>> definitions_;  // path -> what it defines
   std::set<std::string> scanned_;                               // keys of the files read
+  std::vector<std::string> newly_included_;  // keys first named by an `i` line, to read
   std::size_t files_read_ = 0;
   std::size_t builds_ = 0;
   bool truncated_ = false;  // more than kMaxFiles files

@@ -20,9 +20,17 @@ Json Settings::effective() const {
         if (!v) break;
       }
       if (!v) continue;
+      // Where the merge left something other than an object on the way (a later `"lint": 1`),
+      // that stands, and the configuration reports it.
       Json* target = &merged;
-      for (const std::string& key : path) target = &(*target)[key];
-      *target = *v;
+      for (const std::string& key : path) {
+        if (!target->is_object()) {
+          target = nullptr;
+          break;
+        }
+        target = &(*target)[key];
+      }
+      if (target) *target = *v;
       break;
     }
   }

@@ -198,6 +198,10 @@ expect 2 "--output-file naming an include, with --dump-model" "$mgflint" --no-co
 cmp -s rd/shared.mgf rd/shared.before || fail "the report overwrote an include"
 expect 2 "--output-file naming a preload" "$mgflint" --no-config --preload rd/lib.mgf -o rd/lib.mgf rd/face.mgf
 cmp -s rd/lib.mgf rd/lib.before || fail "the report overwrote a preload"
+mkdir -p cfgout && printf '{}\n' >cfgout/.mgflint.json && printf 'sph a 1\n' >cfgout/a.mgf
+expect 2 "--output-file naming the configuration" "$mgflint" -o cfgout/.mgflint.json cfgout/a.mgf
+contains err "is the configuration file of an input" "report over the configuration"
+[ "$(cat cfgout/.mgflint.json)" = '{}' ] || fail "the report overwrote the configuration"
 # Standard output that cannot be written is an I/O error (status 2, with a message).
 if [ -w /dev/full ]; then
   "$mgflint" --format=json onoff.mgf >/dev/full 2>err

@@ -135,6 +135,13 @@ TEST(Config, ARuleAfterItsFamilyInRulesSinglesItOut) {
   EXPECT_FALSE(t.on(RuleId::UndefinedColor));
   EXPECT_TRUE(t.on(RuleId::UndefinedVertex));
   EXPECT_EQ(t.level(RuleId::UndefinedVertex), Severity::Warning);
+  // Also a block that holds that one rule alone (MGF41 holds MGF410 only, for now).
+  const RuleTable block = settings_for(test::config_from(R"({
+    "rules": {"MGF41": "off", "MGF410": "error"}
+  })"),
+                                       "/project/a.mgf", {})
+                              .rules;
+  EXPECT_EQ(block.level(RuleId::LuminaireMultiplier), Severity::Error);
 }
 
 TEST(Config, OverridesMatchPathsRelativeToTheConfigurationAndTheCommandLineComesLast) {

@@ -114,6 +114,10 @@ TEST(Fix, NoFixTakesALinePastWhatRadiancesParserReads) {
   const RoundTrip ends = round_trip(comment + "v a =\n", R"({"line-ends": "crlf"})");
   EXPECT_EQ(ends.fixed, comment + "v a =\r\n");
   EXPECT_EQ(ends.after, (test::Findings{"MGF604@1:4094"}));
+  // Both on one line: MGF114's blank fits alone, the CR with it would not; the blank wins.
+  const std::string both = "#ab " + std::string(4088, 'x') + "\n";
+  EXPECT_EQ(round_trip(both, R"({"line-ends": "crlf"})").fixed,
+            "# ab " + std::string(4088, 'x') + "\n");
 }
 
 TEST(Fix, EveryOtherByteIsPreserved) {

@@ -361,7 +361,13 @@ TEST(Color, ChromaticityRange) {
   // A subnormal y with which x / y overflows is the boundary y = 0 for every conversion; a tiny
   // y with which it does not is a colour (below the purple line, so outside the locus).
   EXPECT_EQ(findings("c\ncxy 0.5 1e-310\n"), (Findings{"MGF404@2:5", "MGF112@2:9"}));
-  EXPECT_NE(message("c\ncxy 0.5 1e-310\n", "MGF404").find("x / y overflows"), std::string::npos);
+  EXPECT_NE(message("c\ncxy 0.5 1e-310\n", "MGF404").find("y is subnormal"), std::string::npos);
+  EXPECT_EQ(findings("c\ncxy 0.3 6e-309\n"), (Findings{"MGF404@2:5", "MGF112@2:9"}));
+  // Just above the subnormals, X and Z per unit luminance are near 1e307: a mixture of such
+  // colours must not overflow into a false "cancelled" error.
+  EXPECT_EQ(findings("c a =\n\tcxy 0.3 3e-308\nc b =\n\tcmix 1 a 1 a 1 a 1 a 1 a 1 a 1 a\n"
+                     "m x =\n\tc b\n\trd .5\nv o =\n\tp 0 0 0\nsph o 1\n"),
+            (Findings{"MGF409@2:6", "MGF409@4:7"}));
   EXPECT_EQ(findings("c\ncxy 0.5 1e-300\n"), (Findings{"MGF409@2:5"}));
 }
 

@@ -193,6 +193,16 @@ TEST(TransformRules, TheLastInstanceOfAnArrayIsCheckedToo) {
   // Through an include read twice (the second from its summary), the same.
   Scene inc(o + "xf -a 3 -s 1e100\ni part.mgf\ni part.mgf\nxf\n");
   inc.add("part.mgf", "v p =\n\tp 0 0 0\nxf -a 3 -s 1e100\nsph p 1\nxf\n");
+  // An out-of-range last instance is reported once, not again at each transform inside.
+  EXPECT_EQ(findings(o + "xf -a 3 -s 1e200\nsph o 1\nxf -t 1 0 0\nsph o 1\nxf -t 1 0 0\nsph o "
+                         "1\nxf\nxf\nxf\n"),
+            (Findings{"MGF314@3:1"}));
+  // A summary is not replayed under a world that takes an include's last instance out of
+  // range: the second read, under -s 1e150, is read again and reports it.
+  Scene under(o + "i part.mgf\nxf -s 1e150\ni part.mgf\nxf\n");
+  under.add("part.mgf", "v p =\n\tp 0 0 0\nxf -a 3 -s 1e100\nsph p 1\nxf\n");
+  EXPECT_EQ(test::findings_of(under.analyze()),
+            (Findings{"MGF308@5:3", "part.mgf|MGF314@3:1"}));
   const Findings expected{"MGF308@4:3", "MGF308@5:3", "part.mgf|MGF314@3:1"};
   EXPECT_EQ(test::findings_of(inc.analyze()), expected);
   Options no_replay;

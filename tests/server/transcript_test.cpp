@@ -546,6 +546,11 @@ TEST(Configuration, TablesOfTheUsersEntriesAreTakenWhole) {
   const Json effective = c.request("mgf/serverStatus", nullptr)["result"]["settings"]["effective"];
   EXPECT_EQ(effective["contexts"], Json::object());
   EXPECT_EQ(effective["lint"], Json::parse(R"({"rules":{"MGF201":"warning"},"select":["all"]})"));
+  // A later `lint` that is not an object stands (and is reported), rather than failing.
+  c.notify("workspace/didChangeConfiguration", Json::parse(R"({"settings":{"mgf":{"lint":1}}})"));
+  const Json status = c.request("mgf/serverStatus", nullptr);
+  ASSERT_TRUE(status.contains("result")) << status.dump();
+  EXPECT_TRUE(status["result"]["settings"]["effective"].is_object());
 }
 
 TEST(Configuration, NoPullWithoutClientSupport) {
