@@ -73,6 +73,14 @@ bool is_vcs_directory(std::string_view name) {
 ConfigResolver::ConfigResolver(Mode mode, std::string fixed_path)
     : mode_(mode), fixed_path_(std::move(fixed_path)) {}
 
+std::vector<std::string> ConfigResolver::files_read() const {
+  std::vector<std::string> out;
+  for (const auto& [path, config] : by_file_)
+    if (config) out.push_back(path);
+  if (mode_ == Mode::Fixed && !fixed_path_.empty()) out.push_back(fixed_path_);
+  return out;
+}
+
 const Config* ConfigResolver::for_directory(const std::string& directory, ConfigError& error) {
   if (mode_ == Mode::None) {
     if (!defaults_) defaults_ = std::make_unique<Config>(default_config("."));

@@ -30,6 +30,9 @@ class ConfigResolver {
   // file that does not parse, or cannot be read).
   const Config* for_directory(const std::string& directory, ConfigError& error);
 
+  // The configuration files read so far (their paths), whether or not any input used them.
+  std::vector<std::string> files_read() const;
+
  private:
   Mode mode_;
   std::string fixed_path_;

@@ -127,6 +127,7 @@ struct Scope {
   bool opaque = false;
   bool world_checked = false;
   bool last_checked = false;  // ... and that of the last instance of the arrays in force,
+  bool last_built = false;
   std::shared_ptr<const geometry::TransformContext> last;  // which is this (null: no arrays)
 };
 
@@ -164,6 +165,10 @@ struct WorldUse {
 struct WorldAtEntry {
   bool unknown = false;
   geometry::Transform transform;
+  // The last instance of the arrays in force (each at its last count), when there are any: the
+  // checks inside depend on it too (MGF314's last-instance half).
+  bool arrays = false;
+  geometry::Transform last;
 };
 
 class Interpreter final : private FindingSink {
@@ -744,6 +749,10 @@ class Interpreter final : private FindingSink {
       return e;
     }
     e.transform = s->context->world();
+    if (const auto& last = last_of(static_cast<std::size_t>(s - scopes_.data()))) {
+      e.arrays = true;
+      e.last = last->world();
+    }
     return e;
   }
 
@@ -757,6 +766,9 @@ class Interpreter final : private FindingSink {
     // Under an unknown world nothing inside is checked, but the transforms inside still report
     // where the composition fails: read the file again.
     if (then.unknown || now.unknown) return false;
+    // Other arrays around (or none where there were some): their last instances are not bounded
+    // by these figures, read the file again.
+    if (then.arrays != now.arrays || (then.arrays && !(then.last == now.last))) return false;
     if (then.transform == now.transform) return true;
     if (use.sensitive) return false;
     const double k = now.transform.scale / then.transform.scale, lk = std::log2(k);
@@ -786,6 +798,7 @@ class Interpreter final : private FindingSink {
     if (const Scope* sc = innermost_transform()) {
       r.entry_context = sc->context;
       r.entry_unknown = sc->opaque || !sc->context;
+      if (!r.entry_unknown) r.entry_last = last_of(static_cast<std::size_t>(sc - scopes_.data()));
     }
     recorders_.push_back(std::move(r));
   }
@@ -836,6 +849,10 @@ class Interpreter final : private FindingSink {
     if (s.world.geometry) {
       s.entry.unknown = r.entry_unknown || (r.entry_context && !r.entry_context->world().valid());
       if (!s.entry.unknown && r.entry_context) s.entry.transform = r.entry_context->world();
+      if (!s.entry.unknown && r.entry_last) {
+        s.entry.arrays = true;
+        s.entry.last = r.entry_last->world();
+      }
     }
     summaries_[f] = std::move(s);
   }
@@ -1877,8 +1894,8 @@ class Interpreter final : private FindingSink {
   // enclosing ones) is out of range, once; the worlds are already built by the innermost's.
   void check_worlds() {
     bool parent_valid = true, last_valid = true;
-    const Scope* enclosing = nullptr;  // the transform scope before, whose `last` is made
-    for (Scope& s : scopes_) {
+    for (std::size_t i = 0; i < scopes_.size(); ++i) {
+      Scope& s = scopes_[i];
       if (s.is_object || s.opaque || !s.context) continue;
       const geometry::Transform& w = s.context->world();
       if (!s.world_checked) {
@@ -1923,41 +1940,55 @@ class Interpreter final : private FindingSink {
       // The last instance of every array is checked as well: the extreme one for an array whose
       // step scales or translates along a line; one whose step rotates can reach its farthest
       // offset in an instance between, which is not checked.
-      if (s.last_checked) {
-        enclosing = &s;
-        // An out-of-range last instance was reported here; the ones inside it are not again.
-        if (s.last && !s.last->world().valid()) last_valid = false;
-        continue;
+      const std::shared_ptr<const geometry::TransformContext>& last = last_of(i);
+      if (!s.last_checked && parent_valid && last) {
+        const geometry::Transform& lw = last->world();
+        constexpr std::uint32_t kRange =
+            geometry::kXfScaleOverflow | geometry::kXfScaleUnderflow | geometry::kXfNonFiniteResult;
+        const bool own = s.context->program().dimensions() > 0 && !last->local().valid();
+        // (A valid last instance bounds what a summary of an include read here may be replayed
+        // under, as instance 0's world does.)
+        if (lw.valid()) {
+          note_world_scale(lw);
+        } else if ((lw.issues & kRange) && (last_valid || own)) {
+          // Reported where it first goes out of range; inside, only a transform whose own array
+          // does so again (the enclosing one's part is in WorldAtEntry for summaries).
+          report_finding(
+              s.at.file, RuleId::TransformOutOfRange, s.at.range(),
+              fmt::format(
+                  "in the last instance of {} (each array at its last count), the {} the double "
+                  "range (the geometry inside is checked in instance 0 only)",
+                  own ? "this transform's array"
+                      : "the arrays in force here (composed with the enclosing transforms)",
+                  lw.issues & geometry::kXfScaleUnderflow  ? "scale underflows"
+                  : lw.issues & geometry::kXfScaleOverflow ? "scale overflows"
+                                                           : "transform overflows"));
+          note_sensitive();
+        }
       }
       s.last_checked = true;
-      if (!parent_valid || !last_valid) {
-        last_valid = false;
-        enclosing = nullptr;  // (its `last` is not made)
-        continue;
-      }
-      s.last = last_instance(s.context, enclosing);
-      enclosing = &s;
-      if (!s.last) continue;
-      const geometry::Transform& lw = s.last->world();
-      constexpr std::uint32_t kRange =
-          geometry::kXfScaleOverflow | geometry::kXfScaleUnderflow | geometry::kXfNonFiniteResult;
-      // (A valid last instance bounds what a summary of an include read here may be replayed
-      // under, as instance 0's world does.)
-      if (lw.valid()) note_world_scale(lw);
-      if (lw.valid() || !(lw.issues & kRange)) continue;
-      last_valid = false;
-      report_finding(
-          s.at.file, RuleId::TransformOutOfRange, s.at.range(),
-          fmt::format("in the last instance of {} (each array at its last count), the {} the "
-                      "double range (the geometry inside is checked in instance 0 only)",
-                      s.context->program().dimensions() > 0 && !s.last->local().valid()
-                          ? "this transform's array"
-                          : "the arrays in force here (composed with the enclosing transforms)",
-                      lw.issues & geometry::kXfScaleUnderflow  ? "scale underflows"
-                      : lw.issues & geometry::kXfScaleOverflow ? "scale overflows"
-                                                               : "transform overflows"));
-      note_sensitive();
+      last_valid = last_valid && (!last || last->world().valid());
     }
+  }
+
+  // The context of the last instance of the arrays in force in scopes_[i] (a transform scope),
+  // or null when none is; built once per scope, from the nearest enclosing scope's (so a deep
+  // nest is built once, front to back).
+  const std::shared_ptr<const geometry::TransformContext>& last_of(std::size_t i) {
+    const auto is_transform = [](const Scope& t) { return !t.is_object && !t.opaque && t.context; };
+    std::size_t from = i;  // the first scope still to build, going back to a built one
+    while (from > 0 && !(is_transform(scopes_[from - 1]) && scopes_[from - 1].last_built)) --from;
+    const Scope* enclosing = from > 0 ? &scopes_[from - 1] : nullptr;
+    for (std::size_t j = from; j <= i; ++j) {
+      Scope& t = scopes_[j];
+      if (!is_transform(t)) continue;
+      if (!t.last_built) {
+        t.last = last_instance(t.context, enclosing);
+        t.last_built = true;
+      }
+      enclosing = &t;
+    }
+    return scopes_[i].last;
   }
 
   // The context of the last instance of every array on `c`'s chain (each `-a` at its count
@@ -1967,7 +1998,7 @@ class Interpreter final : private FindingSink {
       const std::shared_ptr<const geometry::TransformContext>& c, const Scope* enclosing) {
     std::vector<std::shared_ptr<const geometry::TransformContext>> chain{c};
     std::shared_ptr<const geometry::TransformContext> base;
-    if (!(enclosing && enclosing->context == c->parent() && enclosing->last_checked))
+    if (!(enclosing && enclosing->context == c->parent() && enclosing->last_built))
       for (auto p = c->parent(); p; p = p->parent()) chain.push_back(p);
     else
       base = enclosing->last;
@@ -2603,6 +2634,7 @@ class Interpreter final : private FindingSink {
     WorldUse world;
     // The transform scope at entry, its world taken only if the visit checks geometry.
     std::shared_ptr<const geometry::TransformContext> entry_context;
+    std::shared_ptr<const geometry::TransformContext> entry_last;  // see WorldAtEntry::last
     bool entry_unknown = false;
   };
   struct Summary {

@@ -291,6 +291,18 @@ int run_lint(const Options& o) {
         return 2;
       }
     }
+  // (Also a configuration file read for the folders walked, that excluded every file there.)
+  if (!o.output_file.empty())
+    for (const std::string& config : configs.files_read()) {
+      std::error_code ec;
+      if (fs::equivalent(o.output_file, config, ec)) {
+        error_message(
+            fmt::format("--output-file {} is a configuration file this run reads; the report would "
+                        "overwrite it",
+                        o.output_file));
+        return 2;
+      }
+    }
 
   RunOptions ro;
   ro.command_line = &o.settings;

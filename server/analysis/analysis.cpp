@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <map>
@@ -216,6 +217,13 @@ lint::CommandLineSettings client_settings_from(const Json& settings,
         else
           out.rules.rules.emplace_back(*s, severity);
       }
+      // JSON objects arrive here with their keys sorted, not as written: the wider selectors
+      // are applied first, so that a rule named beside its family singles it out, as the later
+      // and narrower setting does in .mgflint.json.
+      std::stable_sort(out.rules.rules.begin(), out.rules.rules.end(),
+                       [](const auto& a, const auto& b) {
+                         return a.first.rules.count() > b.first.rules.count();
+                       });
     }
   }
   std::error_code ec;

@@ -202,6 +202,11 @@ mkdir -p cfgout && printf '{}\n' >cfgout/.mgflint.json && printf 'sph a 1\n' >cf
 expect 2 "--output-file naming the configuration" "$mgflint" -o cfgout/.mgflint.json cfgout/a.mgf
 contains err "is the configuration file of an input" "report over the configuration"
 [ "$(cat cfgout/.mgflint.json)" = '{}' ] || fail "the report overwrote the configuration"
+mkdir -p cfgall/skip && printf '{"exclude": ["skip"]}\n' >cfgall/.mgflint.json && printf 'sph a 1\n' >cfgall/skip/a.mgf
+expect 2 "--output-file naming a configuration that excluded every file" "$mgflint" -o cfgall/.mgflint.json cfgall
+grep -q exclude cfgall/.mgflint.json || fail "the report overwrote a configuration with no input left"
+printf '{}\n' >explicit.json
+expect 2 "--output-file naming --config" "$mgflint" --config explicit.json -o explicit.json onoff.mgf
 # Standard output that cannot be written is an I/O error (status 2, with a message).
 if [ -w /dev/full ]; then
   "$mgflint" --format=json onoff.mgf >/dev/full 2>err

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -201,8 +202,40 @@ TEST(TransformRules, TheLastInstanceOfAnArrayIsCheckedToo) {
   // range: the second read, under -s 1e150, is read again and reports it.
   Scene under(o + "i part.mgf\nxf -s 1e150\ni part.mgf\nxf\n");
   under.add("part.mgf", "v p =\n\tp 0 0 0\nxf -a 3 -s 1e100\nsph p 1\nxf\n");
-  EXPECT_EQ(test::findings_of(under.analyze()),
-            (Findings{"MGF308@5:3", "part.mgf|MGF314@3:1"}));
+  EXPECT_EQ(test::findings_of(under.analyze()), (Findings{"MGF308@5:3", "part.mgf|MGF314@3:1"}));
+  // The same instance-0 world but other arrays around: not replayed either (their last
+  // instances differ), in both directions.
+  const auto same_as_a_copy = [](const std::string& top, const std::string& part) {
+    Scene one(top), two(top);
+    one.add("a.inc", part);
+    two.add("a.inc", part);
+    std::string copied = top;
+    copied.replace(copied.rfind("a.inc"), 5, "b.inc");
+    Scene copy(copied);
+    copy.add("a.inc", part).add("b.inc", part);
+    std::vector<std::string> a = test::findings_of(one.analyze()),
+                             b = test::findings_of(copy.analyze());
+    for (std::string& f : b)
+      if (const auto at = f.find("b.inc|"); at != std::string::npos) f.replace(at, 5, "a.inc");
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    b.erase(std::unique(b.begin(), b.end()), b.end());  // (one file's finding is listed once)
+    return std::make_pair(a, b);
+  };
+  {
+    const auto [read, copy] =
+        same_as_a_copy("xf -a 3\ni a.inc\nxf\nxf -a 3 -s 1e100\ni a.inc\nxf\n",
+                       "v p0 =\n\tp 0 0 0\nxf -s 1e250\nsph p0 1\nxf\n");
+    EXPECT_EQ(read, copy);
+    EXPECT_EQ(read, (Findings{"MGF308@5:3", "a.inc|MGF314@3:1"}));
+  }
+  {
+    const auto [read, copy] =
+        same_as_a_copy("xf -a 3 -s 1e200\ni a.inc\nxf\nxf -a 3\ni a.inc\nxf\n",
+                       "v q =\n\tp 0 0 0\nxf -a 3 -s 1e200\nsph q 1\nxf\n");
+    EXPECT_EQ(read, copy);
+    EXPECT_EQ(read, (Findings{"MGF308@2:3", "MGF308@5:3", "MGF314@1:1", "a.inc|MGF314@3:1"}));
+  }
   const Findings expected{"MGF308@4:3", "MGF308@5:3", "part.mgf|MGF314@3:1"};
   EXPECT_EQ(test::findings_of(inc.analyze()), expected);
   Options no_replay;

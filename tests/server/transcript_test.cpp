@@ -685,6 +685,18 @@ TEST(Analysis, ClientLintSettingsApplyLikeTheCommandLine) {
     c.flush();
     EXPECT_EQ(c.notifications("window/showMessage").size(), 1u);
   }
+  {
+    // A rule beside its family singles it out, whatever order JSON keeps the keys in (sorted,
+    // here: "comment-needs-space" before "syntax").
+    TestClient c;
+    c.initialize(
+        Json::object(),
+        Json::parse(R"({"lint": {"rules": {"syntax": "off", "comment-needs-space": "error"}}})"));
+    c.open(kUri, text);
+    c.flush();
+    EXPECT_EQ(codes_and_severities(c.last_diagnostics(kUri)),
+              (std::vector<std::string>{"MGF114/1"}));
+  }
 }
 
 // A scene on disk: the nearest .mgflint.json applies (as for mgflint), and an include that is
