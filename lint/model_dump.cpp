@@ -148,14 +148,19 @@ ordered_json value_json(const model::Model& m, const model::Version& v) {
   return nullptr;
 }
 
-ordered_json object_json(const model::Model& m, std::uint32_t i) {
-  const model::ObjectNode& o = m.objects[i];
-  ordered_json children = ordered_json::array();
-  for (std::uint32_t c : o.children) children.push_back(object_json(m, c));
-  return {{"name", o.name},
-          {"opened", where(o.opened)},
-          {"closed", where(o.closed)},
-          {"children", std::move(children)}};
+// Every object in definition order, with its parent and children as indices into the list, as
+// the transforms are: flat, so that a file nesting objects thousands deep gives a dump of its
+// own size (a pretty-printed tree is indented quadratically in the depth).
+ordered_json object_list(const model::Model& m) {
+  ordered_json out = ordered_json::array();
+  for (const model::ObjectNode& o : m.objects)
+    out.push_back(
+        {{"name", o.name},
+         {"opened", where(o.opened)},
+         {"closed", where(o.closed)},
+         {"parent", o.parent == model::kNone ? ordered_json(nullptr) : ordered_json(o.parent)},
+         {"children", o.children}});
+  return out;
 }
 
 }  // namespace
@@ -194,10 +199,7 @@ std::string dump_model(const model::Model& m) {
   j["materials"] = std::move(names[1]);
   j["vertices"] = std::move(names[2]);
 
-  ordered_json objects = ordered_json::array();
-  for (std::uint32_t i = 0; i < m.objects.size(); ++i)
-    if (m.objects[i].parent == model::kNone) objects.push_back(object_json(m, i));
-  j["objects"] = std::move(objects);
+  j["objects"] = object_list(m);
 
   ordered_json includes = ordered_json::array();
   for (const model::IncludeRecord& inc : m.includes)

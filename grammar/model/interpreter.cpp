@@ -128,6 +128,7 @@ struct Scope {
   bool world_checked = false;
   bool last_checked = false;  // ... and that of the last instance of the arrays in force,
   bool last_built = false;
+  bool chain_valid = true, chain_last_valid = true;        // what check_worlds() found up to here
   std::shared_ptr<const geometry::TransformContext> last;  // which is this (null: no arrays)
 };
 
@@ -768,7 +769,10 @@ class Interpreter final : private FindingSink {
     if (then.unknown || now.unknown) return false;
     // Other arrays around (or none where there were some): their last instances are not bounded
     // by these figures, read the file again.
-    if (then.arrays != now.arrays || (then.arrays && !(then.last == now.last))) return false;
+    // (Out of range, a last instance holds no transform, so two such compare equal: refused.)
+    if (then.arrays != now.arrays ||
+        (then.arrays && (!then.last.valid() || !now.last.valid() || !(then.last == now.last))))
+      return false;
     if (then.transform == now.transform) return true;
     if (use.sensitive) return false;
     const double k = now.transform.scale / then.transform.scale, lk = std::log2(k);
@@ -798,7 +802,7 @@ class Interpreter final : private FindingSink {
     if (const Scope* sc = innermost_transform()) {
       r.entry_context = sc->context;
       r.entry_unknown = sc->opaque || !sc->context;
-      if (!r.entry_unknown) r.entry_last = last_of(static_cast<std::size_t>(sc - scopes_.data()));
+      r.entry_scope = static_cast<std::size_t>(sc - scopes_.data());
     }
     recorders_.push_back(std::move(r));
   }
@@ -849,9 +853,17 @@ class Interpreter final : private FindingSink {
     if (s.world.geometry) {
       s.entry.unknown = r.entry_unknown || (r.entry_context && !r.entry_context->world().valid());
       if (!s.entry.unknown && r.entry_context) s.entry.transform = r.entry_context->world();
-      if (!s.entry.unknown && r.entry_last) {
-        s.entry.arrays = true;
-        s.entry.last = r.entry_last->world();
+      // The entry scope is still open below the file's own (made only now, for visits that
+      // check geometry).
+      if (!s.entry.unknown && r.entry_context) {
+        const bool open =
+            r.entry_scope < scopes_.size() && scopes_[r.entry_scope].context == r.entry_context;
+        const std::shared_ptr<const geometry::TransformContext> last =
+            open ? last_of(r.entry_scope) : last_instance(r.entry_context, nullptr);
+        if (last) {
+          s.entry.arrays = true;
+          s.entry.last = last->world();
+        }
       }
     }
     summaries_[f] = std::move(s);
@@ -1894,7 +1906,15 @@ class Interpreter final : private FindingSink {
   // enclosing ones) is out of range, once; the worlds are already built by the innermost's.
   void check_worlds() {
     bool parent_valid = true, last_valid = true;
-    for (std::size_t i = 0; i < scopes_.size(); ++i) {
+    // Scopes are checked outermost first and stay so until popped: start above the innermost
+    // one checked, with what it found (a deep nest costs its depth once, not per scope).
+    std::size_t begin = scopes_.size();
+    while (begin > 0 && !(scopes_[begin - 1].last_checked)) --begin;
+    if (begin > 0) {
+      parent_valid = scopes_[begin - 1].chain_valid;
+      last_valid = scopes_[begin - 1].chain_last_valid;
+    }
+    for (std::size_t i = begin; i < scopes_.size(); ++i) {
       Scope& s = scopes_[i];
       if (s.is_object || s.opaque || !s.context) continue;
       const geometry::Transform& w = s.context->world();
@@ -1945,12 +1965,23 @@ class Interpreter final : private FindingSink {
         const geometry::Transform& lw = last->world();
         constexpr std::uint32_t kRange =
             geometry::kXfScaleOverflow | geometry::kXfScaleUnderflow | geometry::kXfNonFiniteResult;
-        const bool own = s.context->program().dimensions() > 0 && !last->local().valid();
+        // Whether this transform's own array leaves the range with the enclosing transforms at
+        // instance 0 (asked only inside an enclosing last instance that already does).
+        const auto own_array_leaves = [&] {
+          const geometry::XfProgram& program = s.context->program();
+          if (program.dimensions() == 0) return false;
+          std::vector<std::int64_t> index;
+          for (const std::int64_t n : program.dimension_counts()) index.push_back(n - 1);
+          return !geometry::TransformContext(program, s.context->parent(), std::move(index))
+                      .world()
+                      .valid();
+        };
         // (A valid last instance bounds what a summary of an include read here may be replayed
         // under, as instance 0's world does.)
         if (lw.valid()) {
           note_world_scale(lw);
-        } else if ((lw.issues & kRange) && (last_valid || own)) {
+        } else if ((lw.issues & kRange) && (last_valid || own_array_leaves())) {
+          const bool own = s.context->program().dimensions() > 0 && !last->local().valid();
           // Reported where it first goes out of range; inside, only a transform whose own array
           // does so again (the enclosing one's part is in WorldAtEntry for summaries).
           report_finding(
@@ -1968,6 +1999,8 @@ class Interpreter final : private FindingSink {
       }
       s.last_checked = true;
       last_valid = last_valid && (!last || last->world().valid());
+      s.chain_valid = parent_valid;
+      s.chain_last_valid = last_valid;
     }
   }
 
@@ -1976,6 +2009,7 @@ class Interpreter final : private FindingSink {
   // nest is built once, front to back).
   const std::shared_ptr<const geometry::TransformContext>& last_of(std::size_t i) {
     const auto is_transform = [](const Scope& t) { return !t.is_object && !t.opaque && t.context; };
+    if (scopes_[i].last_built) return scopes_[i].last;
     std::size_t from = i;  // the first scope still to build, going back to a built one
     while (from > 0 && !(is_transform(scopes_[from - 1]) && scopes_[from - 1].last_built)) --from;
     const Scope* enclosing = from > 0 ? &scopes_[from - 1] : nullptr;
@@ -2634,7 +2668,7 @@ class Interpreter final : private FindingSink {
     WorldUse world;
     // The transform scope at entry, its world taken only if the visit checks geometry.
     std::shared_ptr<const geometry::TransformContext> entry_context;
-    std::shared_ptr<const geometry::TransformContext> entry_last;  // see WorldAtEntry::last
+    std::size_t entry_scope = 0;  // its index in scopes_, for WorldAtEntry::last
     bool entry_unknown = false;
   };
   struct Summary {

@@ -205,8 +205,23 @@ contains err "is the configuration file of an input" "report over the configurat
 mkdir -p cfgall/skip && printf '{"exclude": ["skip"]}\n' >cfgall/.mgflint.json && printf 'sph a 1\n' >cfgall/skip/a.mgf
 expect 2 "--output-file naming a configuration that excluded every file" "$mgflint" -o cfgall/.mgflint.json cfgall
 grep -q exclude cfgall/.mgflint.json || fail "the report overwrote a configuration with no input left"
-printf '{}\n' >explicit.json
-expect 2 "--output-file naming --config" "$mgflint" --config explicit.json -o explicit.json onoff.mgf
+printf '{"exclude": ["skip"]}\n' >explicit.json
+expect 2 "--output-file naming --config, every input excluded" "$mgflint" --config explicit.json -o explicit.json cfgall
+contains err "is a configuration file this run reads" "report over --config"
+grep -q exclude explicit.json || fail "the report overwrote --config"
+# Objects nested 20,000 deep: the dump is made without recursion, and stays of the file's order
+# of size (a pretty-printed tree would be indented quadratically: 12 GB).
+python3 -c "print('o a\n' * 20000 + 'o\n' * 20000, end='')" >deep_objects.mgf
+"$mgflint" --dump-model deep_objects.mgf >out 2>err
+[ $? = 0 ] || fail "--dump-model of 20,000 nested objects: status $?"
+[ "$(stat -c %s out)" -lt 100000000 ] || fail "the dump of 20,000 nested objects is $(stat -c %s out) bytes"
+python3 -c "
+import json
+d = json.load(open('out'))
+o = d['objects']
+assert len(o) == 20000 and o[0]['parent'] is None and o[19999]['parent'] == 19998, 'flat list'
+assert o[0]['children'] == [1] and o[19999]['children'] == [], 'children'
+" || fail "the dump of 20,000 nested objects is not the flat list"
 # Standard output that cannot be written is an I/O error (status 2, with a message).
 if [ -w /dev/full ]; then
   "$mgflint" --format=json onoff.mgf >/dev/full 2>err

@@ -236,6 +236,20 @@ TEST(TransformRules, TheLastInstanceOfAnArrayIsCheckedToo) {
     EXPECT_EQ(read, copy);
     EXPECT_EQ(read, (Findings{"MGF308@2:3", "MGF308@5:3", "MGF314@1:1", "a.inc|MGF314@3:1"}));
   }
+  {
+    // Two different out-of-range arrays around an include: no transform to compare, refused,
+    // so the second enclosing transform is checked and reported too.
+    const auto [read, copy] = same_as_a_copy(
+        "v o =\n\tp 0 0 0\nxf -a 3 -s 1e200\nsph o 1\ni a.inc\nxf\nxf -a 3 -s 1e250\ni "
+        "a.inc\nxf\n",
+        "v q =\n\tp 0 0 0\nsph q 1\n");
+    EXPECT_EQ(read, copy);
+    EXPECT_EQ(read, (Findings{"MGF314@3:1", "MGF314@7:1"}));
+  }
+  // Inside an enclosing out-of-range last instance, a transform whose own array leaves the
+  // range at the enclosing instance 0 is reported, whether or not its scale alone does.
+  EXPECT_EQ(findings(o + "xf -s 1e100 -a 3 -s 1e150\nxf -a 3 -s 1e150\nsph o 1\nxf\nxf\n"),
+            (Findings{"MGF314@3:1", "MGF314@4:1"}));
   const Findings expected{"MGF308@4:3", "MGF308@5:3", "part.mgf|MGF314@3:1"};
   EXPECT_EQ(test::findings_of(inc.analyze()), expected);
   Options no_replay;
