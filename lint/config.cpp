@@ -296,10 +296,9 @@ class Reader {
       auto s = parse_selector(k.string);
       if (!s) return fail(k, unknown_selector_message(k.string));
       // Two spellings of the same rules ("MGF201" and "undefined-vertex", "MGF1" and "syntax")
-      // are the same key: the later would silently win. (A family and one of its rules are not:
-      // the later, narrower setting is how one rule is singled out.)
-      // (A group, a family or a block such as "MGF41", is not the same key as a rule it holds,
-      // even while it holds only that one.)
+      // are the same key: the later would silently win. A group (a family, or a block such as
+      // "MGF41", even while it holds one rule) and a rule it holds are not: the later, narrower
+      // setting is how one rule is singled out.
       const auto one_rule = [](const RuleSelector& r) { return find_rule(r.text).has_value(); };
       for (const auto& [earlier, unused] : out)
         if (earlier.rules == s->rules && one_rule(earlier) == one_rule(*s))

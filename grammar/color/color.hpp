@@ -70,7 +70,7 @@ enum ColorIssue : std::uint32_t {
   kColorNonFinite = 1u << 0,            // error: a value is inf or NaN
   kColorXyOutOfRange = 1u << 1,         // error: cxy with x < 0, y < 0 or x + y > 1 (the reference
                                         // rejects these too)
-  kColorXyZeroY = 1u << 2,              // error: cxy with y = 0 (or so small that x / y
+  kColorXyZeroY = 1u << 2,              // error: cxy with y = 0 (or subnormal, where x / y
                                         // overflows): no luminance, XYZ undefined
   kColorTinyY = 1u << 3,                // warning: cxy with 0 < y < 1e-4: extreme X/Y and Z/Y
   kColorOutsideLocus = 1u << 4,         // warning: chromaticity outside the spectral locus (not a

@@ -154,22 +154,6 @@ void make_axes(Vec3 w, Vec3& u, Vec3& v) {
   v = cross(w, u);
 }
 
-// The length of a polygon's Newell vector (twice its area), computed scaled by a power of two
-// near the polygon's size (exactly), so that the cross products neither overflow nor underflow:
-// a polygon too large for its area to be a double gives +inf, not NaN.
-double newell_length(std::span<const Vec3> poly) {
-  double size = 0;
-  for (const Vec3& v : poly) size = std::fmax(size, max_abs(v));
-  if (size == 0 || !std::isfinite(size)) return size == 0 ? 0 : HUGE_VAL;
-  int e = 0;
-  std::frexp(size, &e);
-  std::vector<Vec3> scaled;
-  scaled.reserve(poly.size());
-  for (const Vec3& v : poly)
-    scaled.push_back({std::ldexp(v.x, -e), std::ldexp(v.y, -e), std::ldexp(v.z, -e)});
-  return std::ldexp(length(newell_vector(scaled)), 2 * e);
-}
-
 class Builder {
  public:
   explicit Builder(Mesh& m) : m_(m) {}
@@ -351,7 +335,7 @@ double surface_area(const Primitive& prim) {
       double perimeter = 0;
       for (std::size_t i = 0; i < p.base.size(); ++i)
         perimeter += length(p.base[(i + 1) % p.base.size()] - p.base[i]);
-      return newell_length(p.base) + perimeter * std::fabs(p.length);
+      return length(newell_vector(p.base)) + perimeter * std::fabs(p.length);
     }
   };
   return std::visit(V{}, prim);
@@ -438,7 +422,7 @@ double Mesh::area() const {
   for (std::size_t i = 0; i < face_count(); ++i) {
     poly.clear();
     for (std::uint32_t id : face(i)) poly.push_back(vertices[id]);
-    a += newell_length(poly) / 2;
+    a += length(newell_vector(poly)) / 2;
   }
   return a;
 }

@@ -120,6 +120,12 @@ class XfProgram {
   // Number of `-a` dimensions and their counts (counts below 1 are reported and taken as 1).
   std::size_t dimensions() const { return dimension_counts_.size(); }
   std::span<const std::int64_t> dimension_counts() const { return dimension_counts_; }
+  // The index of the last instance: every dimension at its count minus one (empty without -a).
+  std::vector<std::int64_t> last_index() const {
+    std::vector<std::int64_t> index;
+    for (const std::int64_t n : dimension_counts_) index.push_back(n - 1);
+    return index;
+  }
 
   // Product of the dimension counts (1 without -a). O(dimensions), never iterates instances.
   InstanceCount instance_count() const { return instance_count_; }

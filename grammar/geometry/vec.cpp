@@ -1,5 +1,7 @@
 #include "grammar/geometry/vec.hpp"
 
+#include <cmath>
+
 namespace mgf::geometry {
 
 namespace {
@@ -15,8 +17,12 @@ bool squares_in_range(double m) {
 }  // namespace
 
 double length(Vec3 v) {
+  // NaN for a NaN component (which max_abs() would skip); +inf for an infinite one, whatever
+  // the signs of the others.
+  if (std::isnan(v.x) || std::isnan(v.y) || std::isnan(v.z)) return std::nan("");
   const double m = max_abs(v);
-  if (m == 0 || !std::isfinite(m)) return m == 0 ? 0.0 : m + v.x + v.y + v.z;  // 0, inf or NaN
+  if (m == 0) return 0;
+  if (!std::isfinite(m)) return HUGE_VAL;
   if (squares_in_range(m)) return std::sqrt(dot(v, v));
   // Scaling by a power of two near 1/m is exact and keeps the squares in range.
   const int e = std::ilogb(m);

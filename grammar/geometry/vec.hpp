@@ -52,7 +52,8 @@ inline double max_abs(Vec3 v) {
 }
 
 // Euclidean length without overflow or underflow of the squares. Returns +inf only when the
-// length itself exceeds the double range; NaN components give NaN.
+// length itself exceeds the double range (an infinite component included, whatever the signs);
+// a NaN component gives NaN.
 double length(Vec3 v);
 
 // Unit vector in the direction of v, accurate to about 2 ulp for every finite non-zero v

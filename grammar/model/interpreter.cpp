@@ -126,10 +126,12 @@ struct Scope {
   std::uint32_t record = kNone;
   bool opaque = false;
   bool world_checked = false;
-  bool last_checked = false;  // ... and that of the last instance of the arrays in force,
+  // The last instance of the arrays in force (null: none), made once (last_of()); whether it
+  // has been checked; and what check_worlds() found of the scopes up to this one.
+  std::shared_ptr<const geometry::TransformContext> last;
   bool last_built = false;
-  bool chain_valid = true, chain_last_valid = true;        // what check_worlds() found up to here
-  std::shared_ptr<const geometry::TransformContext> last;  // which is this (null: no arrays)
+  bool last_checked = false;
+  bool chain_valid = true, chain_last_valid = true;
 };
 
 struct Frame {
@@ -1905,6 +1907,8 @@ class Interpreter final : private FindingSink {
   // Reports MGF314 at the outermost open transform whose world (its own matrix composed with the
   // enclosing ones) is out of range, once; the worlds are already built by the innermost's.
   void check_worlds() {
+    constexpr std::uint32_t kRange =
+        geometry::kXfScaleOverflow | geometry::kXfScaleUnderflow | geometry::kXfNonFiniteResult;
     bool parent_valid = true, last_valid = true;
     // Scopes are checked outermost first and stay so until popped: start above the innermost
     // one checked, with what it found (a deep nest costs its depth once, not per scope).
@@ -1923,9 +1927,6 @@ class Interpreter final : private FindingSink {
         if (w.valid()) {
           note_world_scale(w);
         } else if (parent_valid) {
-          constexpr std::uint32_t kRange = geometry::kXfScaleOverflow |
-                                           geometry::kXfScaleUnderflow |
-                                           geometry::kXfNonFiniteResult;
           if (w.issues & kRange) {
             const bool own = !s.context->local().valid();
             const std::string_view whose =
@@ -1963,16 +1964,12 @@ class Interpreter final : private FindingSink {
       const std::shared_ptr<const geometry::TransformContext>& last = last_of(i);
       if (!s.last_checked && parent_valid && last) {
         const geometry::Transform& lw = last->world();
-        constexpr std::uint32_t kRange =
-            geometry::kXfScaleOverflow | geometry::kXfScaleUnderflow | geometry::kXfNonFiniteResult;
-        // Whether this transform's own array leaves the range with the enclosing transforms at
-        // instance 0 (asked only inside an enclosing last instance that already does).
+        // Whether this transform's own array leaves the range, with the enclosing transforms at
+        // instance 0 (made only for a last instance out of range).
         const auto own_array_leaves = [&] {
           const geometry::XfProgram& program = s.context->program();
-          if (program.dimensions() == 0) return false;
-          std::vector<std::int64_t> index;
-          for (const std::int64_t n : program.dimension_counts()) index.push_back(n - 1);
-          return !geometry::TransformContext(program, s.context->parent(), std::move(index))
+          return program.dimensions() > 0 &&
+                 !geometry::TransformContext(program, s.context->parent(), program.last_index())
                       .world()
                       .valid();
         };
@@ -1980,21 +1977,22 @@ class Interpreter final : private FindingSink {
         // under, as instance 0's world does.)
         if (lw.valid()) {
           note_world_scale(lw);
-        } else if ((lw.issues & kRange) && (last_valid || own_array_leaves())) {
-          const bool own = s.context->program().dimensions() > 0 && !last->local().valid();
+        } else if (lw.issues & kRange) {
           // Reported where it first goes out of range; inside, only a transform whose own array
           // does so again (the enclosing one's part is in WorldAtEntry for summaries).
-          report_finding(
-              s.at.file, RuleId::TransformOutOfRange, s.at.range(),
-              fmt::format(
-                  "in the last instance of {} (each array at its last count), the {} the double "
-                  "range (the geometry inside is checked in instance 0 only)",
-                  own ? "this transform's array"
-                      : "the arrays in force here (composed with the enclosing transforms)",
-                  lw.issues & geometry::kXfScaleUnderflow  ? "scale underflows"
-                  : lw.issues & geometry::kXfScaleOverflow ? "scale overflows"
-                                                           : "transform overflows"));
-          note_sensitive();
+          const bool own = own_array_leaves();
+          if (last_valid || own)
+            report_finding(
+                s.at.file, RuleId::TransformOutOfRange, s.at.range(),
+                fmt::format(
+                    "in the last instance of {} (each array at its last count), the {} the double "
+                    "range (the geometry inside is checked in instance 0 only)",
+                    own ? "this transform's array"
+                        : "the arrays in force here (composed with the enclosing transforms)",
+                    lw.issues & geometry::kXfScaleUnderflow  ? "scale underflows"
+                    : lw.issues & geometry::kXfScaleOverflow ? "scale overflows"
+                                                             : "transform overflows"));
+          note_sensitive();  // (reported here or not, what is reported depends on the world)
         }
       }
       s.last_checked = true;
@@ -2041,10 +2039,8 @@ class Interpreter final : private FindingSink {
       const geometry::XfProgram& program = (*it)->program();
       arrays |= program.dimensions() > 0;
       if (!arrays) continue;
-      std::vector<std::int64_t> index;
-      for (const std::int64_t n : program.dimension_counts()) index.push_back(n - 1);
       base = std::make_shared<const geometry::TransformContext>(
-          program, base ? base : (*it)->parent(), std::move(index));
+          program, base ? base : (*it)->parent(), program.last_index());
     }
     return base;
   }
@@ -2300,7 +2296,6 @@ class Interpreter final : private FindingSink {
       }
   }
 
-  // The product of the open arrays, recomputed (dividing would lose saturation).
   // Statistics::surface_instances stops at its maximum (a lower bound then), as the instance
   // counts it sums do.
   static constexpr std::uint64_t kSaturated = std::numeric_limits<std::uint64_t>::max();
@@ -2309,6 +2304,7 @@ class Interpreter final : private FindingSink {
     total = n > kSaturated - total ? kSaturated : total + n;
   }
 
+  // The product of the open arrays, recomputed (dividing would lose saturation).
   void recompute_instances() {
     bool saturated = false;
     std::uint64_t n = 1;

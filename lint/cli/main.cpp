@@ -274,35 +274,24 @@ int run_lint(const Options& o) {
       if (!fs::is_directory(dir, ec))
         fmt::print(stderr, "mgflint: warning: include directory {} is not a folder\n", dir);
     }
-  // A report written over a scene, or over the configuration, would lose it: refused before
-  // anything is read or written. (Includes and preloads are known once read; see below.)
-  if (!o.output_file.empty())
-    for (const InputFile& f : expanded.files) {
+  // A report written over a scene, or over a configuration file (an input's, or one that
+  // excluded every file of its folder), would lose it: refused before anything is read or
+  // written. (Includes and preloads are known once read; see output_overwrites_read_file().)
+  if (!o.output_file.empty()) {
+    std::vector<std::pair<std::string, const char*>> read;
+    for (const InputFile& f : expanded.files)
+      if (f.path != "-") read.emplace_back(f.path, "one of the inputs");
+    for (std::string& config : configs.files_read())
+      read.emplace_back(std::move(config), "a configuration file this run reads");
+    for (const auto& [path, what] : read) {
       std::error_code ec;
-      const char* what = nullptr;
-      if (f.path != "-" && fs::equivalent(o.output_file, f.path, ec))
-        what = "one of the inputs";
-      else if (f.config && !f.config->path.empty() &&
-               fs::equivalent(o.output_file, f.config->path, ec))
-        what = "the configuration file of an input";
-      if (what) {
+      if (fs::equivalent(o.output_file, path, ec)) {
         error_message(fmt::format("--output-file {} is {}; the report would overwrite it",
                                   o.output_file, what));
         return 2;
       }
     }
-  // (Also a configuration file read for the folders walked, that excluded every file there.)
-  if (!o.output_file.empty())
-    for (const std::string& config : configs.files_read()) {
-      std::error_code ec;
-      if (fs::equivalent(o.output_file, config, ec)) {
-        error_message(
-            fmt::format("--output-file {} is a configuration file this run reads; the report would "
-                        "overwrite it",
-                        o.output_file));
-        return 2;
-      }
-    }
+  }
 
   RunOptions ro;
   ro.command_line = &o.settings;

@@ -166,10 +166,10 @@ void IncluderIndex::build() {
     }
   }
   // Included files are often not `.mgf` (`.inc` is the suggested suffix, and any name works):
-  // the walk skips them, so each file an `i` line names is read in turn, for its own `i` lines
-  // (a chain scene.mgf -> walls.inc -> brick.inc is followed to the top) and definitions.
-  // (A work list of the files named for the first time: linear in the length of a chain.)
-  // They are read wherever they are, as the analysis of their includer reads them.
+  // the walk skips them, so each file an `i` line names is read in turn, wherever it is (as the
+  // analysis of its includer reads it), for its own `i` lines (a chain scene.mgf -> walls.inc ->
+  // brick.inc is followed to the top) and definitions. A work list of the files named for the
+  // first time keeps this linear in the length of a chain.
   while (!newly_included_.empty() && !truncated_) {
     const std::string target = std::move(newly_included_.back());
     newly_included_.pop_back();

@@ -200,7 +200,7 @@ expect 2 "--output-file naming a preload" "$mgflint" --no-config --preload rd/li
 cmp -s rd/lib.mgf rd/lib.before || fail "the report overwrote a preload"
 mkdir -p cfgout && printf '{}\n' >cfgout/.mgflint.json && printf 'sph a 1\n' >cfgout/a.mgf
 expect 2 "--output-file naming the configuration" "$mgflint" -o cfgout/.mgflint.json cfgout/a.mgf
-contains err "is the configuration file of an input" "report over the configuration"
+contains err "is a configuration file this run reads" "report over the configuration"
 [ "$(cat cfgout/.mgflint.json)" = '{}' ] || fail "the report overwrote the configuration"
 mkdir -p cfgall/skip && printf '{"exclude": ["skip"]}\n' >cfgall/.mgflint.json && printf 'sph a 1\n' >cfgall/skip/a.mgf
 expect 2 "--output-file naming a configuration that excluded every file" "$mgflint" -o cfgall/.mgflint.json cfgall

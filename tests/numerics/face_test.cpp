@@ -198,6 +198,11 @@ TEST(Normalize, EveryBinade) {
   EXPECT_EQ(*normalize({1e200, 0, 0}), (Vec3{1, 0, 0}));
   EXPECT_DOUBLE_EQ(length({3e200, 4e200, 0}), 5e200);  // within 4 ulp
   EXPECT_EQ(length({0, 0, 0}), 0);
+  // Infinite whatever the signs (+inf and -inf must not sum to NaN); NaN is never skipped.
+  EXPECT_EQ(length({INFINITY, -INFINITY, 0}), INFINITY);
+  EXPECT_EQ(length({-INFINITY, 1, 0}), INFINITY);
+  EXPECT_TRUE(std::isnan(length({NAN, 0, 0})));
+  EXPECT_TRUE(std::isnan(length({INFINITY, NAN, 0})));
 }
 
 TEST(Magnitude, ResolvableLength) {

@@ -388,6 +388,14 @@ class IncluderContext : public ::testing::Test {
     return out;
   }
 
+  // The includer the server analyses `uri` through ("" for none), as mgf/serverStatus says.
+  static std::string context_of(TestClient& c, const std::string& uri) {
+    return c
+        .request("mgf/serverStatus",
+                 Json::object())["result"]["diagnostics"]["documents"][uri]["context"]
+        .get<std::string>();
+  }
+
   Json at(std::uint32_t line, std::uint32_t character) const {
     return {{"textDocument", {{"uri", room_uri_}}},
             {"position", {{"line", line}, {"character", character}}}};
@@ -414,10 +422,11 @@ TEST_F(IncluderContext, ALibraryOpenedAloneIsAnalysedThroughItsIncluder) {
                 .get<std::string>()
                 .find("rd 0.5"),
             std::string::npos);
-  const Json status = c.request("mgf/serverStatus", Json::object())["result"];
-  EXPECT_EQ(status["diagnostics"]["documents"][room_uri_]["context"],
-            (dir_ / "scene.mgf").string());
-  EXPECT_EQ(status["diagnostics"]["includers"]["filesRead"], 2) << "the hidden one is skipped";
+  EXPECT_EQ(context_of(c, room_uri_), (dir_ / "scene.mgf").string());
+  EXPECT_EQ(c.request("mgf/serverStatus",
+                      Json::object())["result"]["diagnostics"]["includers"]["filesRead"],
+            2)
+      << "the hidden one is skipped";
 }
 
 TEST_F(IncluderContext, AnUnsavedIncluderCounts) {
@@ -433,9 +442,7 @@ TEST_F(IncluderContext, AnUnsavedIncluderCounts) {
     c.open(lib_uri, "sph p0 1\n");
     c.flush();
     EXPECT_EQ(codes(c, lib_uri), std::vector<std::string>{});
-    const Json status = c.request("mgf/serverStatus", Json::object())["result"];
-    EXPECT_EQ(status["diagnostics"]["documents"][lib_uri]["context"],
-              (dir_ / "unsaved_top.mgf").string());
+    EXPECT_EQ(context_of(c, lib_uri), (dir_ / "unsaved_top.mgf").string());
   }
   // The library is open first, alone; the `i` line is then typed into the includer's buffer.
   TestClient c;
@@ -497,9 +504,7 @@ TEST_F(IncluderContext, IncludesFoundThroughTheIncludePathCount) {
   c.open(room_uri_, kRoom);
   c.flush();
   EXPECT_EQ(codes(c, room_uri_), std::vector<std::string>{});
-  const Json status = c.request("mgf/serverStatus", Json::object())["result"];
-  EXPECT_EQ(status["diagnostics"]["documents"][room_uri_]["context"],
-            (dir_ / "scenes" / "scene2.mgf").string());
+  EXPECT_EQ(context_of(c, room_uri_), (dir_ / "scenes" / "scene2.mgf").string());
 }
 
 TEST_F(IncluderContext, AConfiguredContextWins) {
@@ -549,12 +554,7 @@ TEST_F(IncluderContext, AnIncluderOpenedLaterReplacesOneThatIsNotOpen) {
   c.initialize(Json::object(), nullptr, root_uri_);
   c.open(room_uri_, kRoom);
   c.flush();
-  const auto context = [&] {
-    return c
-        .request("mgf/serverStatus",
-                 Json::object())["result"]["diagnostics"]["documents"][room_uri_]["context"]
-        .get<std::string>();
-  };
+  const auto context = [&] { return context_of(c, room_uri_); };
   ASSERT_EQ(context(), (dir_ / "alt.mgf").string());
   EXPECT_EQ(codes(c, room_uri_), std::vector<std::string>{"MGF203"});
   c.open(scene_uri, scene);
@@ -612,9 +612,11 @@ TEST_F(IncluderContext, IncludeChainsThroughFilesOfAnyNameAreFollowed) {
   c.open(leaf_uri, "m wall\nsph q 1\n");
   c.flush();
   EXPECT_EQ(codes(c, leaf_uri), std::vector<std::string>{});
-  const Json status = c.request("mgf/serverStatus", Json::object())["result"];
-  EXPECT_EQ(status["diagnostics"]["documents"][leaf_uri]["context"], (dir_ / "scene.mgf").string());
-  EXPECT_EQ(status["diagnostics"]["includers"]["filesRead"], 4) << "two .mgf, two reached by i";
+  EXPECT_EQ(context_of(c, leaf_uri), (dir_ / "scene.mgf").string());
+  EXPECT_EQ(c.request("mgf/serverStatus",
+                      Json::object())["result"]["diagnostics"]["includers"]["filesRead"],
+            4)
+      << "two .mgf, two reached by i";
 }
 
 TEST_F(Navigation, RequestsReuseACurrentSnapshotAndAnalyseAStaleOne) {
