@@ -154,6 +154,7 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
     // Walk the directory. Each folder's own nearest configuration decides its patterns, so a
     // sub-project with its own .mgflint.json is walked by its rules.
     std::vector<std::pair<std::string, const Config*>> found;
+    std::vector<std::string> broken;  // messages for broken links, sorted as the files are
     std::vector<std::pair<fs::path, std::string>> pending = {{fs::path(in), ""}};
     while (!pending.empty() && !out.config_error) {
       auto [dir, rel_dir] = pending.back();
@@ -183,15 +184,32 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
           if (!excluded(*c, options, path, rel)) pending.emplace_back(it->path(), rel);
           continue;
         }
-        if (!it->is_regular_file(e2)) continue;
+        // A symbolic link to nothing that the patterns would take is reported, not skipped: a
+        // scene moved or renamed under its link would otherwise drop out of the check unseen.
+        // (A link in a loop counts too; a link to a folder or a device is skipped, as they are.)
+        std::error_code target_error;
+        const bool dangling =
+            !it->is_regular_file(e2) && it->is_symlink(e2) && !fs::exists(it->path(), target_error);
+        if (!dangling && !it->is_regular_file(e2)) continue;
         if (excluded(*c, options, path, rel)) continue;
         std::string for_files = relative_to(c->directory, path);
         if (for_files.empty()) for_files = rel;
         if (!matches_any(file_patterns(*c, options), for_files)) continue;
+        if (dangling) {
+          std::error_code e3;
+          const fs::path target = fs::read_symlink(it->path(), e3);
+          broken.push_back(
+              fmt::format("{}: broken symbolic link{}{}", tidy(path),
+                          e3 ? std::string() : fmt::format(" to '{}'", target.string()),
+                          target_error ? ": " + target_error.message() : std::string()));
+          continue;
+        }
         found.emplace_back(path, nullptr);
       }
     }
     if (out.config_error) break;
+    std::sort(broken.begin(), broken.end());
+    out.errors.insert(out.errors.end(), broken.begin(), broken.end());
     std::sort(found.begin(), found.end());
     for (auto& [path, unused] : found) {
       const Config* c = config_for(fs::path(path).parent_path().string());

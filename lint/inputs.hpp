@@ -54,7 +54,7 @@ struct InputOptions {
 
 struct ExpandedInputs {
   std::vector<InputFile> files;
-  std::vector<std::string> errors;  // "path: problem" for missing inputs and unlistable folders
+  std::vector<std::string> errors;  // "path: problem": unlistable folders, broken links found
   std::optional<ConfigError> config_error;  // the first invalid configuration met (fatal)
 };
 

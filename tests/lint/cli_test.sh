@@ -106,6 +106,27 @@ fi
 contains "$tmp/err" "locked: cannot list directory: Permission denied" "unlistable folder message"
 chmod 755 "$tmp/locked_tree/locked"
 
+# A link to nothing (or into a loop) that the patterns take is an unreadable input, named with its
+# target; the other files of the folder are still linted, and links to folders or to files the
+# patterns do not take are not reported.
+mkdir -p "$tmp/links/sub"
+printf 'sph a 1\n' >"$tmp/links/real.mgf"
+ln -s moved_away.mgf "$tmp/links/dangling.mgf"
+ln -s loop_b.mgf "$tmp/links/loop_a.mgf"
+ln -s loop_a.mgf "$tmp/links/loop_b.mgf"
+ln -s nowhere.txt "$tmp/links/notes.txt"
+ln -s sub "$tmp/links/folder.mgf"
+expect 2 "a broken link in a walked folder" "$mgflint" "$tmp/links"
+contains "$tmp/err" "dangling.mgf: broken symbolic link to 'moved_away.mgf'" "broken link named"
+contains "$tmp/err" "loop_a.mgf: broken symbolic link to 'loop_b.mgf': Too many levels" "link loop"
+contains "$tmp/out" "real.mgf:1:5: error" "the folder's other files still linted"
+[ "$(wc -l <"$tmp/err")" = 3 ] || {
+  echo "FAIL: only the broken .mgf links are reported"; sed 's/^/  | /' "$tmp/err"
+  failures=$((failures + 1))
+}
+expect 1 "a broken link that is excluded" "$mgflint" --exclude 'dangling.mgf' --exclude 'loop_*' \
+  "$tmp/links"
+
 # Colour: never on a pipe by default, always when asked, never with NO_COLOR... unless forced.
 "$mgflint" "$examples/arguments.mgf" >"$tmp/out"
 grep -q $'\033' "$tmp/out" && { echo "FAIL: colour on a pipe"; failures=$((failures + 1)); }
