@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 
+#include "grammar/rules.hpp"
 #include "grammar/syntax/scanner.hpp"
 #include "lint/disk_file_source.hpp"
 #include "lint/engine.hpp"
@@ -204,6 +205,7 @@ lint::CommandLineSettings client_settings_from(const Json& settings,
     if (!rules->is_object()) {
       problems.push_back("setting mgf.lint.rules must be an object of rule: severity");
     } else {
+      std::vector<std::string> keys;  // as written, for messages
       for (const auto& [rule, level] : rules->items()) {
         const std::optional<lint::RuleSelector> s = lint::parse_selector(rule);
         lint::SeveritySetting severity;
@@ -214,9 +216,36 @@ lint::CommandLineSettings client_settings_from(const Json& settings,
               "setting mgf.lint.rules: the severity of \"{}\" must be \"off\", \"hint\", "
               "\"info\", \"warning\" or \"error\", not {}",
               rule, level.dump()));
-        else
+        else {
           out.rules.rules.emplace_back(*s, severity);
+          keys.push_back(rule);
+        }
       }
+      // Two spellings of the same rules ("MGF201" and "undefined-vertex") cannot be ordered, as
+      // the configuration file orders them, since the keys arrive sorted: when they disagree,
+      // neither applies and the user is told. (A group and a rule it holds are not the same
+      // key: the narrower singles the rule out, below.)
+      const auto one_rule = [](const lint::RuleSelector& r) {
+        return mgf::find_rule(r.text).has_value();
+      };
+      auto& rules_set = out.rules.rules;
+      std::vector<bool> dropped(rules_set.size(), false);
+      for (std::size_t i = 0; i < rules_set.size(); ++i)
+        for (std::size_t j = i + 1; j < rules_set.size(); ++j) {
+          const auto& [a, a_level] = rules_set[i];
+          const auto& [b, b_level] = rules_set[j];
+          if (a.rules != b.rules || one_rule(a) != one_rule(b) || a_level == b_level) continue;
+          if (!dropped[i] && !dropped[j])
+            problems.push_back(fmt::format(
+                "setting mgf.lint.rules: \"{}\" and \"{}\" name the same rule{} with different "
+                "severities; neither is applied",
+                keys[i], keys[j], a.rules.count() == 1 ? "" : "s"));
+          dropped[i] = dropped[j] = true;
+        }
+      std::size_t kept = 0;
+      for (std::size_t i = 0; i < rules_set.size(); ++i)
+        if (!dropped[i]) rules_set[kept++] = std::move(rules_set[i]);
+      rules_set.resize(kept);
       // JSON objects arrive here with their keys sorted, not as written: the wider selectors
       // are applied first, so that a rule named beside its family singles it out, as the later
       // and narrower setting does in .mgflint.json.

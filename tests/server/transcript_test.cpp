@@ -697,6 +697,25 @@ TEST(Analysis, ClientLintSettingsApplyLikeTheCommandLine) {
     EXPECT_EQ(codes_and_severities(c.last_diagnostics(kUri)),
               (std::vector<std::string>{"MGF114/1"}));
   }
+  {
+    // Two spellings of one rule with different severities cannot be ordered (the keys arrive
+    // sorted): neither applies, and the user is told; the same severity twice is no conflict.
+    TestClient c;
+    c.initialize(Json::object(),
+                 Json::parse(R"({"lint": {"rules": {"MGF101": "error", "unknown-entity": "off",
+                                 "MGF114": "error", "comment-needs-space": "error"}}})"));
+    c.open(kUri, text);
+    c.flush();
+    EXPECT_EQ(codes_and_severities(c.last_diagnostics(kUri)),
+              (std::vector<std::string>{"MGF101/2", "MGF114/1"}));
+    const auto shown = c.notifications("window/showMessage");
+    ASSERT_EQ(shown.size(), 1u);
+    const auto message = shown[0]["message"].get<std::string>();
+    EXPECT_NE(message.find("\"MGF101\" and \"unknown-entity\" name the same rule"),
+              std::string::npos)
+        << message;
+    EXPECT_EQ(message.find("MGF114"), std::string::npos) << message;
+  }
 }
 
 // A scene on disk: the nearest .mgflint.json applies (as for mgflint), and an include that is
