@@ -457,8 +457,12 @@ constexpr std::array kCatalog = {
              "File uses carriage returns alone as line ends",
              "The MGF specification allows LF, CR LF or CR alone to end a line, and these tools "
              "accept all three. The reference parser only recognises LF, so it reads a file with "
-             "CR-only line ends (classic Mac OS) as one enormous line and rejects it. The fix "
-             "replaces every lone CR by LF, which keeps every line where it was.",
+             "CR-only line ends (classic Mac OS) as one enormous line and rejects it. Among LF line "
+             "ends, it reads a lone CR as a blank, so the lines on either side are one line to "
+             "it. The fix replaces the lone CRs by LF, which keeps every line where these tools "
+             "see it; in a file with LF line ends too, it leaves a CR that has words on both "
+             "sides within Radiance's line, or a backslash before it, since LF would change how "
+             "Radiance's parser reads that line.",
              "v a =\\rp 0 0 0\\r", "v a =\\np 0 0 0\\n",
              "the whole file is one line: MG_EARGC or MG_ELINE"},
     RuleInfo{RuleId::CrlfContinuation, "MGF502", "crlf-continuation", Portability, Warning, true,
@@ -529,8 +533,11 @@ constexpr std::array kCatalog = {
         Portability, Warning, false, "Spectrum that Radiance's parser rejects or misreads",
         "Radiance's parser checks a spectrum's luminance with an absolute threshold on the raw "
         "values (so `cspec 380 780 0.1 0.1` fails while `0.2 0.2` passes), pairs the samples "
-        "with the wrong wavelengths unless they start at 380 nm every 10 nm, and shifts or loses "
-        "samples finer than 10 nm that do not start at 380 nm. The spectrum is fine here.",
+        "with the wrong wavelengths unless they start at 380 nm every 10 nm, and averages samples "
+        "finer than 10 nm into 10-nm bins counted from 380 nm: data that start elsewhere are "
+        "shifted or lost, and data that start at 380 nm get one bin fewer than the grid points "
+        "read back, so the last of those (at 770 nm for `cspec 380 775` in 5-nm steps) comes "
+        "from memory never set. The spectrum is fine here.",
         "cspec 500 540 1 2 3 4 5 6 7 8 9", "cspec 500 540 1 3 5 7 9", "MG_EILL, or a wrong colour"},
     RuleInfo{RuleId::MixAliasing, "MGF512", "mix-aliasing", Portability, Warning, false,
              "`cmix` mixes the current colour into itself",

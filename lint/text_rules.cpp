@@ -173,9 +173,48 @@ void add_text_fixes(std::string_view text, std::vector<Diagnostic>& diagnostics)
   for (Diagnostic& d : diagnostics)
     if (d.rule == RuleId::CrLineEnd && d.fix.empty()) cr = &d;
   if (!cr) return;
+  // In a file that has LF line ends too, Radiance's parser reads a lone CR as a blank inside the
+  // LF-ended line around it. Replacing it by LF keeps that reading only where the line has words
+  // on at most one side of the CR (and no backslash before it, which LF would make a
+  // continuation); elsewhere the two readings differ and the fix leaves the CR alone.
+  const bool has_lf = text.find('\n') != std::string_view::npos;
+  std::uint32_t left = 0;
+  std::uint32_t segment = 0;  // where the LF-ended line around the current CR begins
+  std::uint32_t last_word = 0, first_word = 0;  // bounds of its words, found once per line
+  std::uint32_t scanned_to = 0;
+  const auto size = static_cast<std::uint32_t>(text.size());
+  // Radiance's blanks include CR (within an LF-ended line it is one).
+  const auto blank = [](char c) {
+    return syntax::is_blank(static_cast<unsigned char>(c)) || c == '\r';
+  };
   for_each_line(text, [&](const PhysicalLine& l) {
-    if (l.kind == End::Cr) cr->fix.push_back({{at(l, l.end), at(l, l.end + 1)}, "\n"});
+    if (l.kind != End::Cr) return;
+    if (has_lf) {
+      if (l.end >= scanned_to) {  // the first lone CR of a new LF-ended line
+        segment = l.begin;
+        while (segment > 0 && text[segment - 1] != '\n') --segment;
+        std::uint32_t e = l.end;
+        while (e < size && text[e] != '\n') ++e;
+        scanned_to = e;
+        first_word = segment;
+        while (first_word < e && blank(text[first_word])) ++first_word;
+        last_word = e;
+        while (last_word > first_word && blank(text[last_word - 1])) --last_word;
+      }
+      const bool words_both_sides = first_word < l.end && last_word > l.end + 1;
+      const bool backslash = l.end > l.begin && text[l.end - 1] == '\\';
+      if (words_both_sides || backslash) {
+        ++left;
+        return;
+      }
+    }
+    cr->fix.push_back({{at(l, l.end), at(l, l.end + 1)}, "\n"});
   });
+  if (left > 0)
+    cr->message += fmt::format(
+        "; the fix leaves {} of them, where LF would split what Radiance's parser reads as one "
+        "line",
+        left);
 }
 
 }  // namespace mgf::lint

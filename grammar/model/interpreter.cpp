@@ -1459,11 +1459,39 @@ class Interpreter final : private FindingSink {
     }
     std::vector<double> working(v.begin() + static_cast<std::ptrdiff_t>(first),
                                 v.begin() + static_cast<std::ptrdiff_t>(last));
-    if (step < 10 - 1e-7 && std::abs(a - 380) > 1e-7)
-      report(f, RuleId::SpectrumRejectedByReference, all,
-             "samples finer than 10 nm that do not start at 380 nm: Radiance's parser bins them "
-             "from 380 nm and so shifts or loses them");
-    if (step < 10 - 1e-7) return;  // the luminance below pairs 10-nm bins; not meaningful here
+    // Samples finer than 10 nm go through the reference's box filter, which counts its bins from
+    // 380 nm whatever the first wavelength, and makes one bin fewer than the grid points it then
+    // reads back.
+    bool unset_slot = false;
+    if (step < 10 - 1e-7) {
+      if (std::abs(a - 380) > 1e-7) {
+        report(f, RuleId::SpectrumRejectedByReference, all,
+               "samples finer than 10 nm that do not start at 380 nm: Radiance's parser bins them "
+               "from 380 nm and so shifts or loses them");
+        return;
+      }
+      const auto bins = static_cast<std::size_t>(std::floor((b - a) / 10 + 1e-7));
+      if (bins == 0) {
+        report(f, RuleId::SpectrumRejectedByReference, all,
+               "Radiance's parser rejects this spectrum: it averages samples finer than 10 nm "
+               "into 10-nm bins, and {}..{} nm fills none",
+               word(f, t[1]), word(f, t[2]));
+        return;
+      }
+      std::vector<double> binned;
+      binned.reserve(bins);
+      for (std::size_t i = 0, j = 0; i < bins; ++i) {
+        double sum = 0;
+        std::size_t count = 0;
+        for (; j < working.size() &&
+               static_cast<double>(j) * step / 10 < static_cast<double>(i) + 0.5;
+             ++j)
+          sum += working[j], ++count;
+        binned.push_back(count == 0 ? 0 : sum / static_cast<double>(count));
+      }
+      working = std::move(binned);
+      unset_slot = true;
+    }
     double y = 0, sum = 0;
     for (int k = 0; k < 41; ++k) sum += kReferenceYbar[k];
     for (std::size_t i = 0; i < working.size() && i < 41; ++i) y += working[i] * kReferenceYbar[i];
@@ -1475,6 +1503,12 @@ class Interpreter final : private FindingSink {
           "with the wrong wavelengths unless the data start at 380 nm every 10 nm) gives {:.3g}, "
           "not above 1e-6",
           y);
+    else if (unset_slot)
+      report(f, RuleId::SpectrumRejectedByReference, all,
+             "Radiance's parser misreads this spectrum: it averages samples finer than 10 nm "
+             "into {} bins of 10 nm, then reads its sample at {:g} nm from a bin it never set, "
+             "so that sample is whatever the memory held (use 10-nm steps)",
+             working.size(), a + 10 * static_cast<double>(working.size()));
   }
 
   void cct(FileId f, std::span<const Token> t) {

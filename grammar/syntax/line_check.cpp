@@ -585,11 +585,17 @@ SyntaxLine check_line(const LogicalLine& line, std::string_view text, std::vecto
 void check_line_ends(const LineEndCounts& ends, std::vector<Diagnostic>& out) {
   if (ends.cr == 0) return;
   const Position at = ends.first_cr;
+  // Among LF line ends, Radiance's parser reads a lone CR as a blank: the lines around it join.
+  const bool mixed = ends.lf + ends.crlf > 0;
   out.push_back(make_diagnostic(
       RuleId::CrLineEnd, {at, {at.line, at.column + 1, at.offset + 1}},
-      fmt::format("the file ends {} line{} with CR alone; Radiance's parser only recognises LF "
-                  "and reads such a file as one line",
-                  ends.cr, ends.cr == 1 ? "" : "s")));
+      mixed ? fmt::format("{} line{} end{} with CR alone among LF line ends: the MGF specification "
+                          "and these tools end a line there, but Radiance's parser reads a lone "
+                          "CR as a blank and joins the line with the next",
+                          ends.cr, ends.cr == 1 ? "" : "s", ends.cr == 1 ? "s" : "")
+            : fmt::format("the file ends {} line{} with CR alone; Radiance's parser only "
+                          "recognises LF and reads such a file as one line",
+                          ends.cr, ends.cr == 1 ? "" : "s")));
 }
 
 void check_syntax(std::string_view text, std::vector<Diagnostic>& out) {

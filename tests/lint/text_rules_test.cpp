@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include "grammar/syntax/line_check.hpp"
 #include "lint/fix.hpp"
 #include "tests/lint/lint_fixture.hpp"
+#include "tests/support/diagnostics_matchers.hpp"
 
 namespace mgf::lint {
 namespace {
@@ -126,11 +128,30 @@ TEST(LineEndStyle, LfLeavesACommentsCrLfContinuation) {
 
 TEST(CrLineEndFix, EveryLoneCrBecomesLf) {
   std::vector<Diagnostic> d{make_diagnostic(RuleId::CrLineEnd, {}, "x")};
-  add_text_fixes("a\rb\r\nc\r", d);
-  ASSERT_EQ(d[0].fix.size(), 2u);
+  add_text_fixes("a\rb\rc\r", d);  // no LF: Radiance's parser reads one line, and rejects it
+  ASSERT_EQ(d[0].fix.size(), 3u);
   EXPECT_EQ(d[0].fix[0].range.start.offset, 1u);
-  EXPECT_EQ(d[0].fix[1].range.start.offset, 6u);
-  EXPECT_EQ(d[0].fix[1].text, "\n");
+  EXPECT_EQ(d[0].fix[2].range.start.offset, 5u);
+  EXPECT_EQ(d[0].fix[2].text, "\n");
+}
+
+// Among LF line ends Radiance's parser reads a lone CR as a blank: LF may replace it only where
+// that keeps Radiance's one line as it is (words on one side of the CR at most, no backslash).
+TEST(CrLineEndFix, AmongLfEndsOnlyWhereRadiancesLineStaysWhole) {
+  const std::string text = "p 1\r2 3\n\r  p 4 5 6\nsph a 1 \r\nv b =\\\r  \nc\r\r\n";
+  std::vector<Diagnostic> d{make_diagnostic(RuleId::CrLineEnd, {}, "x")};
+  add_text_fixes(text, d);
+  std::vector<std::uint32_t> fixed;
+  for (const auto& e : d[0].fix) fixed.push_back(e.range.start.offset);
+  // Kept: `p 1` CR `2 3` (words both sides); `v b =\` CR (a backslash before it). Fixed: the CR
+  // before `  p 4 5 6` and the first of `c` CR CR LF (the CR LF after `sph a 1 ` is no lone CR).
+  EXPECT_EQ(fixed, (std::vector<std::uint32_t>{8, 40}));
+  EXPECT_NE(d[0].message.find("the fix leaves 2 of them"), std::string::npos) << d[0].message;
+  // The message says what Radiance's parser does with such a CR.
+  std::vector<Diagnostic> syntax;
+  syntax::check_syntax(text, syntax);
+  EXPECT_NE(mgf::test::message_of(syntax, "MGF501").find("reads a lone CR as a blank"),
+            std::string::npos);
 }
 
 TEST(TextRules, RunThroughTheEngineUnderConfiguration) {

@@ -386,7 +386,14 @@ TEST(Color, SpectraTheReferenceRejects) {
   EXPECT_EQ(findings("c\ncspec 380 780 0.2 0.2\n"), Findings{});
   EXPECT_EQ(findings("c\ncspec 500 540 1 2 3 4 5 6 7 8 9\n"), (Findings{"MGF511@2:1"}));
   EXPECT_EQ(findings("c\ncspec 500 540 1 3 5 7 9\n"), Findings{});
-  EXPECT_EQ(findings("c\ncspec 380 420 1 2 3 4 5 6 7 8 9\n"), Findings{});
+  // From 380 nm in 5-nm steps: four bins, and the sample at 420 nm read from a fifth, never set
+  // (REFERENCE.md §5.4 step 3); under 10 nm of such data fills no bin, one bin has no luminance.
+  EXPECT_EQ(findings("c\ncspec 380 420 1 2 3 4 5 6 7 8 9\n"), (Findings{"MGF511@2:1"}));
+  EXPECT_EQ(findings("c\ncspec 380 420 1 3 5 7 9\n"), Findings{});
+  EXPECT_EQ(findings("c\ncspec 380 385 1 1\n"), (Findings{"MGF511@2:1"}));
+  EXPECT_EQ(findings("c\ncspec 380 395 1 1 1 1\n"), (Findings{"MGF511@2:1"}));
+  EXPECT_EQ(findings("c\ncspec 380 399 0 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1 1\n"),
+            (Findings{"MGF511@2:1"}));  // 1-nm steps: one bin, ȳ(380) = 0
   EXPECT_EQ(findings("c\ncspec 380 390 1 0\n"), (Findings{"MGF511@2:1"}));  // y-bar(380) = 0
   EXPECT_EQ(findings("c\ncspec 380 390 0 1\n"), Findings{});
 }
