@@ -83,8 +83,22 @@ std::vector<Item> collect(const DocumentModel& dm) {
                        at,
                        {}});
     }
+  // A name used but never defined has an unknown version at its first use, for cascade control;
+  // that use is no definition. A definition that failed (`c q = undefined`) still is one.
+  const auto written_as_definition = [&](const model::Site& s) {
+    std::size_t k = s.offset + s.length;
+    while (k < model_text.size() && (model_text[k] == ' ' || model_text[k] == '\t' ||
+                                     model_text[k] == '\v' || model_text[k] == '\f' ||
+                                     (model_text[k] == '\\' && k + 1 < model_text.size() &&
+                                      (model_text[k + 1] == '\n' || model_text[k + 1] == '\r')) ||
+                                     ((model_text[k] == '\n' || model_text[k] == '\r') && k > 0 &&
+                                      (model_text[k - 1] == '\\' || model_text[k - 1] == '\r'))))
+      ++k;
+    return k < model_text.size() && model_text[k] == '=';
+  };
   for (const model::Version& v : m.versions)
-    if (v.defined.file == file && !v.preloaded) {
+    if (v.defined.file == file && !v.preloaded &&
+        (!v.unknown || written_as_definition(v.defined))) {
       const model::Site at = now(v.defined);
       items.push_back({std::string(model_text.substr(v.defined.offset, v.defined.length)),
                        std::string(model::kind_noun(v.kind)),

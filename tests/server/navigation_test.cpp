@@ -247,6 +247,24 @@ TEST_F(Navigation, OverlappingScopesStillMakeATreeOfSymbols) {
   EXPECT_EQ(object["children"][0]["range"], range(1, 0, 4, 1));
 }
 
+TEST_F(Navigation, UndefinedNamesAreNotSymbols) {
+  // Uses of names nothing defines are not definitions (they are the typos being hunted); a
+  // definition whose template is undefined still is one, also across a continuation.
+  TestClient c;
+  c.initialize(Json::parse(R"({"textDocument":{"documentSymbol":{
+      "hierarchicalDocumentSymbolSupport":true}}})"));
+  const std::string uri = analysis::path_to_uri((dir_ / "undefined.mgf").string());
+  c.open(uri,
+         "v b =\n\tp 1 0 0\nf x b y\nm nomat\nc nocol\nc q = nocol2\nc r \\\n = \\\n gone\n"
+         "sph zz 1\n");
+  c.flush();
+  const Json symbols =
+      c.request("textDocument/documentSymbol", {{"textDocument", {{"uri", uri}}}})["result"];
+  std::vector<std::string> names;
+  for (const Json& s : symbols) names.push_back(s["name"]);
+  EXPECT_EQ(names, (std::vector<std::string>{"b", "q", "r"})) << symbols.dump();
+}
+
 TEST_F(Navigation, DocumentLinksForReadableIncludes) {
   std::ofstream(dir_ / "lamp.ies") << "IESNA:LM-63-2002\n";
   const std::string text = kMain + "i missing.mgf\nies lamp.ies\nies gone.ies\n";
