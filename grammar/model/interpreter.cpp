@@ -667,7 +667,8 @@ class Interpreter final : private FindingSink {
   }
   void value_written(NameKind k, std::uint32_t slot) {
     if (const std::uint32_t v = current_[index_of(k)];
-        v != kNone && m_.versions[v].value == slot && m_.versions[v].uses > 0)
+        v != kNone && m_.versions[v].value == slot &&
+        (m_.versions[v].uses > 0 || selected_[index_of(k)]))
       m_.versions[v].changed_after_use = true;
     const std::uint64_t e = value_epoch_[index_of(k)][slot];
     for (auto r = recorders_.rbegin(); r != recorders_.rend() && e < r->start; ++r) {
@@ -688,6 +689,7 @@ class Interpreter final : private FindingSink {
   }
   void set_current(NameKind k, std::uint32_t v) {
     current_[index_of(k)] = v;
+    selected_[index_of(k)] = false;
     current_epoch_[index_of(k)] = tick();
     for (Recorder& r : recorders_) r.current_written[index_of(k)] = true;
   }
@@ -1218,6 +1220,7 @@ class Interpreter final : private FindingSink {
         undefined(f, name_token, k);
       note_reference(f, name_token, k, Role::Select, v);
       set_current(k, v);
+      selected_[index_of(k)] = true;
       return;
     }
     // `K name =` or `K name = template`
@@ -2647,6 +2650,9 @@ class Interpreter final : private FindingSink {
   const Options& options_;
   NameTable tables_[kNameKinds];
   std::uint32_t current_[kNameKinds] = {kNone, kNone, kNone};
+  // The current version was made current by a selection (`K name`), which is a reference whose
+  // hover shows the values at its line: field lines after it change the version after a use.
+  bool selected_[kNameKinds] = {false, false, false};
   std::vector<Scope> scopes_;
   std::vector<Frame> frames_;
   std::uint32_t innermost_object_ = kNone;

@@ -343,6 +343,22 @@ TEST_F(Navigation, HoverOnNamesShowsTheirValuesAtThatLine) {
   EXPECT_EQ(hover_text(c, at(14, 3)), "**`nothing`** — material, not defined at this line");
 }
 
+// A selection is a use of its own: field lines after it change the version it shows, also when
+// nothing else used the version before (a selection then showed the values as finally set).
+TEST_F(Navigation, HoverOnASelectionShowsTheValuesBeforeTheFieldLinesAfterIt) {
+  TestClient c;
+  c.initialize();
+  c.open(main_uri_,
+         "m paint =\n\trd .5\nm paint\n\trd .2\nm paint\n\trd .3\n"
+         "v a =\n\tp 0 0 0\nv a\n\tp 1 1 1\nc x =\n\tcxy .3 .3\nc x\n\tcxy .4 .4\n");
+  c.flush();
+  EXPECT_TRUE(has(hover_text(c, at(2, 3)), "rd 0.5 ·"));
+  EXPECT_TRUE(has(hover_text(c, at(4, 3)), "rd 0.2 ·"));
+  EXPECT_TRUE(has(hover_text(c, at(0, 3)), "rd 0.3 ·")) << "a definition: as finally set";
+  EXPECT_TRUE(has(hover_text(c, at(8, 2)), "p (0, 0, 0)"));
+  EXPECT_TRUE(has(hover_text(c, at(12, 2)), "`cxy 0.3 0.3`"));
+}
+
 TEST_F(Navigation, HoverOnIncludesAndTransformBlocks) {
   TestClient c;
   c.initialize();
