@@ -67,8 +67,22 @@ PositionIndex::PositionIndex(const model::Model& m) : model_(m) {
       add(at, TargetKind::TransformOpen, i);
     add(m.transforms[i].closed, TargetKind::TransformClose, i);
   }
-  for (std::size_t i = 0; i < m.objects.size(); ++i)
+  for (std::size_t i = 0; i < m.objects.size(); ++i) {
     add(m.objects[i].closed, TargetKind::ObjectClose, i);
+    // The opening line: its name word (what the model keeps) and the `o` before it.
+    const model::Site& name = m.objects[i].opened;
+    if (!name.valid()) continue;
+    add(name, TargetKind::ObjectOpen, i);
+    const std::string_view text = m.files[name.file].text;
+    std::uint32_t k = name.offset;
+    while (k > 0 && (text[k - 1] == ' ' || text[k - 1] == '\t' || text[k - 1] == '\v' ||
+                     text[k - 1] == '\f'))
+      --k;
+    if (k > 0 && k < name.offset && text[k - 1] == 'o' &&
+        (k == 1 || std::string_view(" \t\v\f\n\r").find(text[k - 2]) != std::string_view::npos))
+      add({name.file, k - 1, name.line, name.column - (name.offset - k + 1), 1},
+          TargetKind::ObjectOpen, i);
+  }
   std::stable_sort(others_.begin(), others_.end(), before);
   others_.erase(std::unique(others_.begin(), others_.end(),
                             [](const Target& a, const Target& b) {

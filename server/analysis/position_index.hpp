@@ -19,6 +19,7 @@ enum class TargetKind : std::uint8_t {
   TransformOpen,   // index: Model::transforms (the `xf` keyword that opens it)
   TransformClose,  // index: Model::transforms (the closing `xf`)
   ObjectClose,     // index: Model::objects (the closing `o`)
+  ObjectOpen,      // index: Model::objects (the opening `o` keyword and the object's name)
 };
 
 struct Target {

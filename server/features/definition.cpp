@@ -44,6 +44,7 @@ Json answer(Session& session, const Json& params, bool declaration) {
     case analysis::TargetKind::ObjectClose:
       return location_json(session, snap, m.objects[t->index].opened);
     case analysis::TargetKind::TransformOpen:
+    case analysis::TargetKind::ObjectOpen:
       return nullptr;
   }
   return nullptr;

@@ -1,6 +1,7 @@
 // textDocument/documentHighlight: in the document only, the definitions of the name under the
-// cursor as Write (3) and its other uses as Read (2); on a block's opening `xf` or its closing
-// `o` / `xf`, the pair of words that open and close it, as Text (1).
+// cursor as Write (3) and its other uses as Read (2); on a block's opening `xf`, its opening `o`
+// or object name, or its closing `o` / `xf`, the pair of words that open and close it, as Text
+// (1).
 #include <set>
 
 #include "grammar/model/queries.hpp"
@@ -44,6 +45,7 @@ void register_document_highlight(MethodTable& table, Session& session) {
             add(m.transforms[t->index].closed, kText);
             break;
           case analysis::TargetKind::ObjectClose:
+          case analysis::TargetKind::ObjectOpen:
             add(m.objects[t->index].opened, kText);
             add(m.objects[t->index].closed, kText);
             break;

@@ -357,10 +357,21 @@ std::optional<HoverInfo> model_hover(const DocumentModel& dm, std::uint32_t offs
       word = o.closed.range();
       break;
     }
+    case TargetKind::ObjectOpen: {
+      const model::ObjectNode& o = m.objects[t->index];
+      md =
+          fmt::format("**object `{}`**{}", o.name,
+                      o.closed.valid() ? " — closed at " + where(dm, o.closed) : " — never closed");
+      // The keyword is on the name's line, before it (the index found it over blanks only).
+      word = {{o.opened.line, o.opened.column - (o.opened.offset - t->offset), t->offset},
+              {o.opened.line, o.opened.column - (o.opened.offset - t->offset) + t->length,
+               t->offset + t->length}};
+      break;
+    }
   }
   if (!md) return std::nullopt;
   return HoverInfo{std::move(*md), dm.snapshot->to_current(dm.file(), word),
-                   t->kind == TargetKind::TransformOpen};
+                   t->kind == TargetKind::TransformOpen || t->kind == TargetKind::ObjectOpen};
 }
 
 }  // namespace mgf::lsp

@@ -184,6 +184,18 @@ TEST_F(Navigation, HighlightMarksDefinitionsAsWrites) {
   EXPECT_EQ(c.request("textDocument/documentHighlight", at(11, 1))["result"],
             (Json{{{"range", range(9, 1, 9, 3)}, {"kind", 1}},
                   {{"range", range(11, 1, 11, 3)}, {"kind", 1}}}));
+  // An object's two ends, from either end: its opening `o`, its name, or its closing `o`.
+  const Json object_ends{{{"range", range(6, 2, 6, 5)}, {"kind", 1}},
+                         {{"range", range(12, 0, 12, 1)}, {"kind", 1}}};
+  EXPECT_EQ(c.request("textDocument/documentHighlight", at(6, 0))["result"], object_ends);
+  EXPECT_EQ(c.request("textDocument/documentHighlight", at(6, 3))["result"], object_ends);
+  EXPECT_EQ(c.request("textDocument/documentHighlight", at(12, 0))["result"], object_ends);
+  // Hover on the opening `o` says where the object closes, then documents the keyword.
+  const Json hover = c.request("textDocument/hover", at(6, 0))["result"];
+  const std::string text = hover["contents"]["value"];
+  EXPECT_EQ(text.rfind("**object `box`** — closed at line 13\n\n---\n\n**`o`**", 0), 0u) << text;
+  EXPECT_EQ(hover["range"], range(6, 0, 6, 1));
+  EXPECT_TRUE(c.request("textDocument/definition", at(6, 3))["result"].is_null());
 }
 
 // name/kind/range/selectionRange of each symbol, children nested.
