@@ -35,7 +35,17 @@ std::optional<Expected> scan(const model::Model& m, model::FileId file, std::uin
       add(x.at, TargetKind::TransformOpen);
     add(x.closed, TargetKind::TransformClose);
   }
-  for (const auto& o : m.objects) add(o.closed, TargetKind::ObjectClose);
+  for (const auto& o : m.objects) {
+    add(o.closed, TargetKind::ObjectClose);
+    add(o.opened, TargetKind::ObjectOpen);
+    // The `o` keyword: the first word of the name's line.
+    if (!o.opened.valid()) continue;
+    const std::string_view text = m.files[o.opened.file].text;
+    std::uint32_t k = o.opened.offset - o.opened.column;
+    while (text[k] == ' ' || text[k] == '\t') ++k;
+    if (text[k] == 'o' && k + 1 < o.opened.offset)
+      all.push_back({o.opened.file, k, 1, TargetKind::ObjectOpen});
+  }
   for (const Expected& e : all)
     if (e.file == file && e.offset <= offset && offset < e.offset + e.length) return e;
   for (const Expected& e : all)
