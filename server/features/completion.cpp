@@ -35,6 +35,9 @@ using syntax::EntitySpec;
 using syntax::ShapeKind;
 
 constexpr std::size_t kMaxItems = 500;
+// Replaying the main file up to the cursor for the values of names changed after a use: not
+// above this size (a completion answers while the user types).
+constexpr std::size_t kMaxValueReplayBytes = 4u << 20;
 
 // CompletionItemKind values of the specification.
 enum Kind : int {
@@ -204,24 +207,46 @@ void names(Items& out, const DocumentModel& dm, const CursorLine& c, model::Name
     }
   }
   std::sort(ranked.begin(), ranked.end());
+  // The values shown are those at the cursor. In the main file the names come from the full
+  // model, whose values are final; a version that changes after some use (field lines after a
+  // selection or a use) may have other values here, so the file is replayed up to the cursor
+  // once, as hover does, unless it is too large for a keystroke's latency.
+  std::optional<model::Model> at_cursor;
+  if (!stopped && s.main_text.size() <= kMaxValueReplayBytes &&
+      std::any_of(ranked.begin(), ranked.end(), [&](const auto& r) {
+        return vm.versions[r.second->version].changed_after_use;
+      })) {
+    model::Options o = s.model_options;
+    o.record_references = false;
+    at_cursor = model::analyze_until(s.main_path, s.main_text, *s.files, o,
+                                     dm.model().files[dm.file()].path, line_begin);
+  }
   for (std::size_t i = 0; i < ranked.size(); ++i) {
     const model::VisibleName& n = *ranked[i].second;
     const model::Version& v = vm.versions[n.version];
+    const model::Model* values = &vm;
+    std::uint32_t value_index = v.value;
+    if (at_cursor && v.changed_after_use)
+      if (const std::uint32_t b = model::binding_of(*at_cursor, kind, n.name);
+          b != model::kNone && !at_cursor->versions[b].unknown) {
+        values = &*at_cursor;
+        value_index = at_cursor->versions[b].value;
+      }
     std::string detail;
     const std::string_view what = model::kind_noun(kind);
     int item_kind = kVariable;
     std::string swatch;
     switch (kind) {
       case model::NameKind::Vertex: {
-        const model::VertexValue& value = vm.vertices[v.value];
-        detail = line_words(vm, value.point);
-        if (const std::string normal = line_words(vm, value.normal); !normal.empty())
+        const model::VertexValue& value = values->vertices[value_index];
+        detail = line_words(*values, value.point);
+        if (const std::string normal = line_words(*values, value.normal); !normal.empty())
           detail += (detail.empty() ? "" : " · ") + normal;
         break;
       }
       case model::NameKind::Color: {
         item_kind = kColor;
-        const model::ColorDef& col = *vm.colors[v.value];
+        const model::ColorDef& col = *values->colors[value_index];
         detail = color_words(col);
         if (col.numeric && col.numeric->result().valid()) {
           const color::Srgb rgb = color::to_srgb(col.numeric->result().xyz);
@@ -231,7 +256,7 @@ void names(Items& out, const DocumentModel& dm, const CursorLine& c, model::Name
       }
       case model::NameKind::Material: {
         item_kind = kValue;
-        const model::MaterialValue& mat = vm.materials[v.value];
+        const model::MaterialValue& mat = values->materials[value_index];
         detail = fmt::format("rd {} td {} rs {} ts {}", num(mat.rd), num(mat.td), num(mat.rs),
                              num(mat.ts));
         if (mat.ed > 0) detail += fmt::format(" ed {}", num(mat.ed));  // what matters for a light

@@ -164,6 +164,22 @@ TEST_F(Completion, ColoursMaterialsTemplatesAndEquals) {
   EXPECT_EQ(labels(complete(c, 11, 6)), (std::vector<std::string>{"="}));
 }
 
+// Each name's value is the one at the cursor: a vertex, material or colour changed further down
+// (after a selection) shows what it holds at the cursor's line.
+TEST_F(Completion, ValuesAreThoseAtTheCursor) {
+  TestClient c;
+  open(c,
+       "v a =\n\tp 0 0 0\nm paint =\n\trd .5\nc red =\n\tcxy .6 .3\n"  // 0-5
+       "f \nm \nc \n"                                                  // 6-8
+       "v a\n\tp 9 9 9\nm paint\n\trd .1\nc red\n\tcxy .2 .2\n"        // 9-14
+       "f \n");                                                        // 15
+  EXPECT_EQ((*item(complete(c, 6, 2), "a"))["detail"], "vertex p 0 0 0 · line 1");
+  EXPECT_EQ((*item(complete(c, 7, 2), "paint"))["detail"],
+            "material rd 0.5 td 0 rs 0 ts 0 · line 3");
+  EXPECT_EQ((*item(complete(c, 8, 2), "red"))["detail"], "colour cxy 0.6 0.3 · line 5");
+  EXPECT_EQ((*item(complete(c, 15, 2), "a"))["detail"], "vertex p 9 9 9 · line 1");
+}
+
 TEST_F(Completion, TransformOptions) {
   TestClient c;
   open(c, "xf \nxf -t 1 \nxf -t 1 2 3 \nies lamp.ies \ni walls.mgf -s 2 \n", true);
