@@ -1242,7 +1242,9 @@ class Interpreter final : private FindingSink {
     // of course; the first read already reported what was wrong with them.
     const bool own_earlier =
         previous != kNone && visits_[f] > 1 && m_.versions[previous].defined.file == f;
-    if (previous != kNone && previous != again && !own_earlier) {
+    // `K name = name` copies the previous version into the new one: that is a use of it.
+    const bool copies_itself = t.size() == 4 && word(f, t[3]) == name;
+    if (previous != kNone && previous != again && !own_earlier && !copies_itself) {
       const Version& p = m_.versions[previous];
       if (!p.unknown && p.uses == 0 && !p.preloaded && !mentioned_on_rejected(previous))
         if (Diagnostic* d = report(f, RuleId::RedefinedBeforeUse, name_token.range(),

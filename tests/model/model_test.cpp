@@ -294,6 +294,10 @@ TEST(Names, RedefinedBeforeUse) {
   EXPECT_EQ(findings("v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\nf a b c\nv a =\n\tp 0 "
                      "0 1\nf a b c\n"),
             Findings{});
+  // A new version made as a copy of the previous one uses it (REFERENCE.md §3.1).
+  EXPECT_EQ(
+      findings("c y =\n\tcxy .3 .3\nc y = y\nm p =\n\tc y\n\trd .5\nv a =\n\tp 0 0 0\nsph a 1\n"),
+      Findings{});
 }
 
 TEST(Names, ReservedAndTemporaryNames) {
