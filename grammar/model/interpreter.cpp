@@ -1532,11 +1532,17 @@ class Interpreter final : private FindingSink {
              word(f, t[1]));
       return;
     }
+    // Radiance's exp(C2/λT) − 1 cancels at such temperatures (notes/numerics.md §4): it drifts
+    // from about 1e18 K and returns equal-energy grey from about 1e21 K.
     if (temperature > kMaxTemperature)
       report(f, RuleId::TemperatureRange, t[1].range(),
              "black body at {} K is above 1e6 K, where every temperature has the same colour "
-             "(x 0.23988, y 0.23403); is the unit right?",
-             word(f, t[1]));
+             "(x 0.23988, y 0.23403){}; is the unit right?",
+             word(f, t[1]),
+             temperature >= 1e21   ? ", but Radiance's parser makes it equal-energy grey (1/3, 1/3)"
+             : temperature >= 1e18 ? ", which Radiance's parser misses by up to 0.01 (its Planck "
+                                     "formula loses precision)"
+                                   : "");
     auto c = std::make_shared<ColorDef>();
     c->form = ColorDef::Form::Temperature;
     c->temperature = temperature;

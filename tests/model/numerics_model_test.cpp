@@ -138,6 +138,12 @@ TEST(ColorRules, TemperatureAboveTheTypicalRange) {
   EXPECT_NE(Scene("c\ncct 3e7\n").message("MGF408").find("above 1e6 K"), std::string::npos);
   EXPECT_EQ(findings("c\ncct 1e6\n"), Findings{});
   EXPECT_EQ(findings("c\ncct 800\n"), (Findings{"MGF301@2:5"}));
+  // Where Radiance's Planck formula breaks down (notes/numerics.md §4), the message says so.
+  EXPECT_EQ(Scene("c\ncct 1e17\n").message("MGF408").find("Radiance"), std::string::npos);
+  EXPECT_NE(Scene("c\ncct 1e19\n").message("MGF408").find("misses by up to 0.01"),
+            std::string::npos);
+  EXPECT_NE(Scene("c\ncct 1e25\n").message("MGF408").find("equal-energy grey (1/3, 1/3)"),
+            std::string::npos);
 }
 
 TEST(ColorRules, ColourChecksOffMeansNoWork) {
