@@ -453,18 +453,19 @@ constexpr std::array kCatalog = {
         "positive factor.",
         "ies lamp.ies -m 0", "ies lamp.ies -m 0.5",
         "accepted: mgf2rad passes the factor on to ies2rad"},
-    RuleInfo{RuleId::CrLineEnd, "MGF501", "cr-line-end", Portability, Warning, true,
-             "File uses carriage returns alone as line ends",
-             "The MGF specification allows LF, CR LF or CR alone to end a line, and these tools "
-             "accept all three. The reference parser only recognises LF, so it reads a file with "
-             "CR-only line ends (classic Mac OS) as one enormous line and rejects it. Among LF line "
-             "ends, it reads a lone CR as a blank, so the lines on either side are one line to "
-             "it. The fix replaces the lone CRs by LF, which keeps every line where these tools "
-             "see it; in a file with LF line ends too, it leaves a CR that has words on both "
-             "sides within Radiance's line, or a backslash before it, since LF would change how "
-             "Radiance's parser reads that line.",
-             "v a =\\rp 0 0 0\\r", "v a =\\np 0 0 0\\n",
-             "the whole file is one line: MG_EARGC or MG_ELINE"},
+    RuleInfo{
+        RuleId::CrLineEnd, "MGF501", "cr-line-end", Portability, Warning, true,
+        "File uses carriage returns alone as line ends",
+        "The MGF specification allows LF, CR LF or CR alone to end a line, and these tools "
+        "accept all three. The reference parser only recognises LF, so it reads a file with "
+        "CR-only line ends (classic Mac OS) as one enormous line and rejects it. Among LF line "
+        "ends, it reads a lone CR as a blank, so the lines on either side are one line to "
+        "it. The fix replaces the lone CRs by LF, which keeps every line where these tools "
+        "see it; in a file with LF line ends too, it leaves a CR that has words on both "
+        "sides within Radiance's line, or a backslash before it, since LF would change how "
+        "Radiance's parser reads that line.",
+        "v a =\\rp 0 0 0\\r", "v a =\\np 0 0 0\\n",
+        "the whole file is one line: MG_EARGC or MG_ELINE"},
     RuleInfo{RuleId::CrlfContinuation, "MGF502", "crlf-continuation", Portability, Warning, true,
              "Backslash continuation before a CR LF line end",
              "The specification allows CR LF line ends, and a backslash before them continues the "
@@ -559,20 +560,23 @@ constexpr std::array kCatalog = {
         "i ..\\lib\\tile.mgf", "i ../lib/tile.mgf", "passed to the operating system as is"},
     RuleInfo{
         RuleId::HoleSpliceCrosses, "MGF515", "hole-splice-crosses", Portability, Warning, false,
-        "Radiance's conversion of this `fh` gives a polygon that crosses itself",
-        "Radiance's parser turns a face with holes into one polygon by joining each hole, at its "
-        "last vertex, to the outline's last vertex, in file order. With several holes these seams "
-        "can cross hole edges, and the resulting `f` is not a simple polygon, so the holes render "
-        "wrongly filled or the face disappears. The face itself is fine (these tools splice "
-        "holes without crossings). Reordering the holes or their vertices, moving a hole off the "
-        "seam, or splitting the face avoids it.",
+        "Radiance's conversion of this `fh` gives a wrong polygon",
+        "Radiance's parser turns a face with holes into one polygon by replacing each `-` by the "
+        "last vertex of the hole after it and appending the outline's last vertex. With one hole "
+        "that is a correct seam there and back, unless the seam crosses an edge of the face. With "
+        "two or more holes the seams run from the outline's last vertex to the last vertex of "
+        "each hole in turn and back without retracing, so the polygon between those vertices is "
+        "covered twice: the face renders wrongly. The face itself is fine (these tools splice "
+        "holes properly). Split the face so that each part has at most one hole, whose last "
+        "vertex the outline's last vertex sees.",
         "v a =\n\tp 0 0 0\nv b =\n\tp 10 0 0\nv c =\n\tp 10 10 0\nv d =\n\tp 0 10 0\nv e =\n\tp 9 "
         "3 0\nv f =\n\tp 9 1 0\nv g =\n\tp 8 2 0\n"
         "v h =\n\tp 3 5 0\nv i =\n\tp 4 7 0\nv j =\n\tp 5 5 0\nfh a b c d - e f g - h i j",
-        "v a =\n\tp 0 0 0\nv b =\n\tp 10 0 0\nv c =\n\tp 10 10 0\nv d =\n\tp 0 10 0\nv e =\n\tp 9 "
-        "3 0\nv f =\n\tp 9 1 0\nv g =\n\tp 8 2 0\n"
-        "v h =\n\tp 1 4 0\nv i =\n\tp 1.5 5 0\nv j =\n\tp 2 4 0\nfh a b c d - e f g - h i j",
-        "the converted polygon crosses itself"},
+        "v a =\n\tp 0 0 0\nv m =\n\tp 6 0 0\nv b =\n\tp 10 0 0\nv c =\n\tp 10 10 0\nv n =\n\tp 6 "
+        "10 0\nv d =\n\tp 0 10 0\nv e =\n\tp 9 3 0\nv f =\n\tp 9 1 0\nv g =\n\tp 8 2 0\n"
+        "v h =\n\tp 3 5 0\nv i =\n\tp 4 7 0\nv j =\n\tp 5 5 0\nfh m b c n - e f g\nfh n d a m - h "
+        "i j",
+        "the converted polygon is wrong"},
     RuleInfo{
         RuleId::CollinearFaceStart, "MGF516", "collinear-face-start", Portability, Warning, false,
         "Face with vertex normals starts with three collinear vertices",

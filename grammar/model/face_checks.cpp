@@ -241,6 +241,34 @@ void FaceChecker::check_holes(FileId f, std::span<const Token> t,
     return;
   }
   if (spliced.issues & geometry::kHoleErrors) return;
+  // With two or more holes the reference's seams run from the outline's last vertex to the last
+  // vertex of each hole in turn and back, never retracing one (REFERENCE.md §7.3): the polygon
+  // through those vertices is covered twice, unless it has no area (then only crossings count).
+  if (sizes.size() >= 3) {
+    std::vector<geometry::Vec3> seams;
+    std::vector<std::string_view> names;
+    std::uint32_t first = 0;  // index in local_ of the contour's first vertex
+    std::size_t at = 1;       // index in t of the contour's first vertex
+    for (const std::uint32_t n : sizes) {
+      seams.push_back(local_[first + n - 1]);
+      if (at + n - 1 < t.size()) names.push_back(word(f, t[at + n - 1]));
+      first += n;
+      at += n + 1;  // and the `-`
+    }
+    if (!(geometry::analyze_face(seams).issues & geometry::kFaceDegenerate)) {
+      std::string listed;
+      for (const std::string_view n : names)
+        listed += fmt::format("{}{}", listed.empty() ? "" : ", ", mgf::quoted(n));
+      report_once(
+          f, RuleId::HoleSpliceCrosses, t[0].range(),
+          "Radiance's parser converts a face with {} holes wrongly: its seams run from the "
+          "outline's last vertex to the last vertex of each hole in turn and back without "
+          "retracing, so the polygon between {} is covered twice; only a face with one hole "
+          "converts correctly (split the face)",
+          sizes.size() - 1, listed);
+      return;
+    }
+  }
   if (geometry::has_proper_crossing(local_, geometry::reference_hole_splice(sizes)))
     report_once(f, RuleId::HoleSpliceCrosses, t[0].range(),
                 "Radiance's parser joins the holes at their last vertices in file order, and here "

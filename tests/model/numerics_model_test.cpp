@@ -410,6 +410,20 @@ TEST(GeometryRules, FaceWithHoles) {
   // A hole with no area.
   const std::string flat = "v h =\n\tp 1 1 0\nv i =\n\tp 2 1 0\nv j =\n\tp 3 1 0\n";
   EXPECT_EQ(findings(outline + flat + "fh a b c d - h j i\n"), (Findings{"MGF315@15:1"}));
+  // Two holes, no seam crossing an edge: Radiance's conversion still covers the triangle of the
+  // outline's and the holes' last vertices twice (REFERENCE.md §7.3); one hole converts right.
+  const std::string big =
+      "v a =\n\tp 0 0 0\nv b =\n\tp 10 0 0\nv c =\n\tp 10 10 0\nv d =\n\tp 0 10 0\n"
+      "v e =\n\tp 1 1 0\nv f =\n\tp 1 2 0\nv g =\n\tp 2 2 0\n"
+      "v h =\n\tp 8 2 0\nv i =\n\tp 7 2 0\nv j =\n\tp 7 3 0\n";  // lines 1-20
+  EXPECT_EQ(findings(big + "fh a b c d - e f g - h i j\n"), (Findings{"MGF515@21:1"}));
+  EXPECT_NE(Scene(big + "fh a b c d - e f g - h i j\n")
+                .message("MGF515")
+                .find("a face with 2 holes wrongly: its seams run from the outline's last vertex "
+                      "to the last vertex of each hole in turn and back without retracing, so "
+                      "the polygon between `d`, `g`, `j` is covered twice"),
+            std::string::npos);
+  EXPECT_EQ(findings(big + "fh a b c d - e f g\nfh a b c d - h i j\n"), (Findings{}));
 }
 
 // Finds the catalog's own examples triggering their rule, and the corrected text not.
