@@ -27,7 +27,7 @@ using analysis::TargetKind;
 
 // Numbers as a person reads them: up to 6 significant digits, no trailing zeros.
 std::string num(double v) {
-  return fmt::format("{:.6g}", v);
+  return fmt::format("{:.6g}", v == 0 ? 0.0 : v);  // never "-0"
 }
 
 std::string_view plural(model::NameKind k) {
@@ -259,9 +259,24 @@ std::optional<std::string> name_hover(const DocumentModel& dm, const model::Refe
         const model::TransformRecord& x = values->transforms[in_force];
         if (x.context && x.context->world().valid()) {
           const geometry::Transform& w = x.context->world();
-          out += fmt::format("\n\nin world space (under `{}`{}): p {}",
-                             transform_words_now(dm, *values, x),
-                             x.array_dims > 0 ? ", first instance" : "", triple(w.point(pv)));
+          // Every transform the position goes through, innermost first (a few, then a count).
+          std::string under = fmt::format("`{}`", transform_words_now(dm, *values, x));
+          bool arrays = x.array_dims > 0;
+          std::size_t shown = 1, more = 0;
+          for (std::uint32_t up = x.parent; up != model::kNone;
+               up = values->transforms[up].parent) {
+            const model::TransformRecord& outer = values->transforms[up];
+            arrays |= outer.array_dims > 0;
+            if (shown < 3) {
+              under += fmt::format(" inside `{}`", transform_words_now(dm, *values, outer));
+              ++shown;
+            } else {
+              ++more;
+            }
+          }
+          if (more > 0) under += fmt::format(" and {} more", more);
+          out += fmt::format("\n\nin world space (under {}{}): p {}", under,
+                             arrays ? ", first instance" : "", triple(w.point(pv)));
           if (n) out += fmt::format(" · n {}", triple(w.normal(nv)));
         }
       }

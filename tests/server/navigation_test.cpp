@@ -398,6 +398,20 @@ TEST_F(Navigation, HoverOnArraysCountsInstances) {
   EXPECT_TRUE(has(hover_text(c, at(1, 0)), "world transform (first instance)"));
 }
 
+// The world-space position names every transform it goes through, innermost first; a mirrored
+// block's zero translation prints as 0, not -0.
+TEST_F(Navigation, HoverNamesTheWholeTransformChain) {
+  TestClient c;
+  c.initialize();
+  c.open(main_uri_,
+         "v a =\n\tp 1 0 0\nxf -t 0 0 5 -rz 90\nxf -s 2\nsph a 1\nxf\nxf\n"
+         "xf -s -2\nsph a 1\nxf\n");
+  c.flush();
+  EXPECT_TRUE(has(hover_text(c, at(4, 4)),
+                  "in world space (under `-s 2` inside `-t 0 0 5 -rz 90`): p (0, 2, 5)"));
+  EXPECT_TRUE(has(hover_text(c, at(7, 0)), "t = (0, 0, 0), scale 2, mirrored"));
+}
+
 // A library opened alone is analysed through the scene that includes it: the names the scene
 // defines before the `i` line are defined, navigation reaches the scene, and the context shows.
 class IncluderContext : public ::testing::Test {
