@@ -8,6 +8,7 @@
 // meaning).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <tuple>
@@ -16,6 +17,7 @@
 #include "grammar/quoted.hpp"
 #include "grammar/syntax/argument_checks.hpp"
 #include "grammar/syntax/lexical.hpp"
+#include "grammar/syntax/line_check.hpp"
 #include "server/features/features.hpp"
 #include "server/features/model_query.hpp"
 
@@ -87,6 +89,44 @@ Json rename(Session& session, const Json& params) {
                                     mgf::quoted(r.spelling)));
   }
   std::map<std::string, Json> by_uri;
+  // A longer name must not take a logical line past what Radiance's parser reads (MGF107): per
+  // line, its length with its line end, how often the name is on it, and where it is.
+  struct LineGrowth {
+    std::uint32_t length = 0, count = 0, line = 0;
+    std::string path;
+  };
+  std::map<std::pair<std::string, std::uint32_t>, LineGrowth> lines;
+  const auto note_line = [&](const analysis::Snapshot& snap, const model::Reference& x,
+                             const std::string& uri) {
+    const std::string_view text = snap.model->files[x.file].text;
+    std::size_t begin = x.offset, end = x.offset;
+    for (;;) {  // back to the start of the logical line (over backslash continuations)
+      const std::size_t lf = text.rfind('\n', begin == 0 ? 0 : begin - 1);
+      if (begin == 0 || lf == std::string_view::npos) {
+        begin = 0;
+        break;
+      }
+      begin = lf + 1;
+      if (!(lf >= 1 && text[lf - 1] == '\\')) break;
+      begin = lf;
+    }
+    for (;;) {  // and on to its end
+      const std::size_t lf = text.find('\n', end);
+      if (lf == std::string_view::npos) {
+        end = text.size();
+        break;
+      }
+      end = lf + 1;
+      if (!(lf >= 1 && text[lf - 1] == '\\')) break;
+    }
+    LineGrowth& g = lines[{uri, static_cast<std::uint32_t>(begin)}];
+    g.length = static_cast<std::uint32_t>(end - begin);
+    ++g.count;
+    g.line = x.line + 1 -  // the logical line's first physical line, 1-based
+             static_cast<std::uint32_t>(std::count(
+                 text.begin() + static_cast<std::ptrdiff_t>(begin), text.begin() + x.offset, '\n'));
+    g.path = snap.model->files[x.file].path;
+  };
   // A file read more than once records its words on every reading, and a library is read by this
   // analysis and the other scenes': edit each word once.
   std::set<std::tuple<std::string, std::uint32_t, std::uint32_t>> seen;
@@ -94,6 +134,7 @@ Json rename(Session& session, const Json& params) {
     const std::string uri = uri_of(snap, x.file);
     const ClientRange range = client_range_of(snap, x.file, x.at().range(), session.encoding);
     if (!seen.emplace(uri, range.start.line, range.start.character).second) return;
+    note_line(snap, x, uri);
     Json& edits = by_uri[uri];
     if (edits.is_null()) edits = Json::array();
     edits.push_back({{"range", to_json(range)}, {"newText", new_name}});
@@ -109,6 +150,15 @@ Json rename(Session& session, const Json& params) {
                         fmt::format("more than {} scenes read {}: a rename would miss some of "
                                     "them",
                                     kMaxScenesElsewhere, mgf::quoted(r.spelling)));
+  if (new_name.size() > r.spelling.size())
+    for (const auto& [key, g] : lines)
+      if (g.length + std::uint64_t{g.count} * (new_name.size() - r.spelling.size()) >
+          syntax::kReferenceMaxLineBytes)
+        throw ResponseError(error_code::kRequestFailed,
+                            fmt::format("{} would make line {} of {} longer than the {} bytes "
+                                        "Radiance's parser reads (MGF107)",
+                                        mgf::quoted(new_name), g.line, file_name(g.path),
+                                        syntax::kReferenceMaxLineBytes));
   Json changes = Json::object();
   for (auto& [uri, edits] : by_uri) changes[uri] = std::move(edits);
   return {{"changes", std::move(changes)}};

@@ -795,6 +795,27 @@ TEST_F(Navigation, RenameOfAnUndefinedNameIsRefused) {
   EXPECT_NE(r["error"]["message"].get<std::string>().find("not defined"), std::string::npos);
 }
 
+// A longer name must not take a line past what Radiance's parser reads: the face below holds
+// the name twice, so 2044 more bytes each are too many; a name that fits is renamed.
+TEST_F(Navigation, RenameRefusesANameThatMakesALineTooLong) {
+  TestClient c;
+  c.initialize();
+  const std::string uri = analysis::path_to_uri((dir_ / "long.mgf").string());
+  c.open(uri, "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\nf a b \\\n c a\n");
+  c.flush();
+  Json params = {{"textDocument", {{"uri", uri}}},
+                 {"position", {{"line", 0}, {"character", 2}}},
+                 {"newName", "a" + std::string(2044, 'x')}};
+  const Json refused = c.request("textDocument/rename", params);
+  EXPECT_EQ(refused["error"]["code"], error_code::kRequestFailed) << refused.dump().substr(0, 200);
+  EXPECT_NE(refused["error"]["message"].get<std::string>().find(
+                "would make line 7 of long.mgf longer than the 4094 bytes Radiance's parser reads"),
+            std::string::npos)
+      << refused["error"]["message"].get<std::string>();
+  params["newName"] = "a" + std::string(2030, 'x');
+  EXPECT_EQ(c.request("textDocument/rename", params)["result"]["changes"][uri].size(), 3u);
+}
+
 TEST_F(Navigation, RenameCapabilityFollowsPrepareSupport) {
   TestClient with, without;
   EXPECT_EQ(with.initialize(Json::parse(
