@@ -461,9 +461,9 @@ constexpr std::array kCatalog = {
         "CR-only line ends (classic Mac OS) as one enormous line and rejects it. Among LF line "
         "ends, it reads a lone CR as a blank, so the lines on either side are one line to "
         "it. The fix replaces the lone CRs by LF, which keeps every line where these tools "
-        "see it; in a file with LF line ends too, it leaves a CR that has words on both "
-        "sides within Radiance's line, or a backslash before it, since LF would change how "
-        "Radiance's parser reads that line.",
+        "see it; in a file with LF line ends too, where Radiance's parser accepts a line as it "
+        "reads it (each lone CR a blank), the fix leaves the CRs with words on both sides in "
+        "it, or a backslash before them, since LF would change that reading.",
         "v a =\\rp 0 0 0\\r", "v a =\\np 0 0 0\\n",
         "the whole file is one line: MG_EARGC or MG_ELINE"},
     RuleInfo{RuleId::CrlfContinuation, "MGF502", "crlf-continuation", Portability, Warning, true,

@@ -154,7 +154,7 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
     // Walk the directory. Each folder's own nearest configuration decides its patterns, so a
     // sub-project with its own .mgflint.json is walked by its rules.
     std::vector<std::pair<std::string, const Config*>> found;
-    std::vector<std::string> broken;  // messages for broken links, sorted as the files are
+    std::vector<std::pair<std::string, std::string>> broken;  // path, message: sorted by path
     std::vector<std::pair<fs::path, std::string>> pending = {{fs::path(in), ""}};
     while (!pending.empty() && !out.config_error) {
       auto [dir, rel_dir] = pending.back();
@@ -198,10 +198,10 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
         if (dangling) {
           std::error_code e3;
           const fs::path target = fs::read_symlink(it->path(), e3);
-          broken.push_back(
-              fmt::format("{}: broken symbolic link{}{}", tidy(path),
-                          e3 ? std::string() : fmt::format(" to '{}'", target.string()),
-                          target_error ? ": " + target_error.message() : std::string()));
+          broken.emplace_back(
+              path, fmt::format("{}: broken symbolic link{}{}", tidy(path),
+                                e3 ? std::string() : fmt::format(" to '{}'", target.string()),
+                                target_error ? ": " + target_error.message() : std::string()));
           continue;
         }
         found.emplace_back(path, nullptr);
@@ -209,7 +209,7 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
     }
     if (out.config_error) break;
     std::sort(broken.begin(), broken.end());
-    out.errors.insert(out.errors.end(), broken.begin(), broken.end());
+    for (auto& [path, message] : broken) out.errors.push_back(std::move(message));
     std::sort(found.begin(), found.end());
     for (auto& [path, unused] : found) {
       const Config* c = config_for(fs::path(path).parent_path().string());

@@ -173,37 +173,53 @@ void add_text_fixes(std::string_view text, std::vector<Diagnostic>& diagnostics)
   for (Diagnostic& d : diagnostics)
     if (d.rule == RuleId::CrLineEnd && d.fix.empty()) cr = &d;
   if (!cr) return;
-  // In a file that has LF line ends too, Radiance's parser reads a lone CR as a blank inside the
-  // LF-ended line around it. Replacing it by LF keeps that reading only where the line has words
-  // on at most one side of the CR (and no backslash before it, which LF would make a
-  // continuation); elsewhere the two readings differ and the fix leaves the CR alone.
+  // In a file that has LF line ends too, Radiance's parser reads a lone CR as a blank inside its
+  // line, which ends at an LF that no backslash continues. Where it rejects that line anyway (the
+  // line, read as it reads it, has a syntax error), LF can only help. Where it accepts it, LF
+  // keeps its reading only for a CR with words on at most one side within the line and no
+  // backslash before it (LF would make that a continuation); the fix leaves the other CRs.
   const bool has_lf = text.find('\n') != std::string_view::npos;
   std::uint32_t left = 0;
-  std::uint32_t segment = 0;  // where the LF-ended line around the current CR begins
-  std::uint32_t last_word = 0, first_word = 0;  // bounds of its words, found once per line
-  std::uint32_t scanned_to = 0;
-  const auto size = static_cast<std::uint32_t>(text.size());
-  // Radiance's blanks include CR (within an LF-ended line it is one).
+  std::size_t line_begin = 0, line_end = 0;   // Radiance's line around the current CR
+  std::size_t first_word = 0, last_word = 0;  // bounds of its words
+  bool accepted = false;                      // Radiance's parser reads that line without error
+  // Radiance's blanks include CR.
   const auto blank = [](char c) {
     return syntax::is_blank(static_cast<unsigned char>(c)) || c == '\r';
   };
   for_each_line(text, [&](const PhysicalLine& l) {
     if (l.kind != End::Cr) return;
     if (has_lf) {
-      if (l.end >= scanned_to) {  // the first lone CR of a new LF-ended line
-        segment = l.begin;
-        while (segment > 0 && text[segment - 1] != '\n') --segment;
-        std::uint32_t e = l.end;
-        while (e < size && text[e] != '\n') ++e;
-        scanned_to = e;
-        first_word = segment;
-        while (first_word < e && blank(text[first_word])) ++first_word;
-        last_word = e;
-        while (last_word > first_word && blank(text[last_word - 1])) --last_word;
+      if (l.end >= line_end) {  // the first lone CR of another of Radiance's lines
+        line_begin = l.begin;
+        while (line_begin > 0 && !(text[line_begin - 1] == '\n' &&
+                                   !(line_begin >= 2 && text[line_begin - 2] == '\\')))
+          --line_begin;
+        line_end = l.end;
+        while (line_end < text.size() &&
+               !(text[line_end] == '\n' && !(line_end > 0 && text[line_end - 1] == '\\')))
+          ++line_end;
+        if (line_end < text.size()) ++line_end;  // with its LF
+        first_word = line_begin;
+        while (first_word < line_end && (blank(text[first_word]) || text[first_word] == '\n'))
+          ++first_word;
+        last_word = line_end;
+        while (last_word > first_word &&
+               (blank(text[last_word - 1]) || text[last_word - 1] == '\n'))
+          --last_word;
+        // The line as Radiance's parser reads it: each lone CR a blank.
+        std::string as_read(text.substr(line_begin, line_end - line_begin));
+        for (std::size_t k = 0; k < as_read.size(); ++k)
+          if (as_read[k] == '\r' && (k + 1 == as_read.size() || as_read[k + 1] != '\n'))
+            as_read[k] = ' ';
+        std::vector<Diagnostic> found;
+        syntax::check_syntax(as_read, found);
+        accepted = std::none_of(found.begin(), found.end(),
+                                [](const Diagnostic& d) { return d.severity == Severity::Error; });
       }
       const bool words_both_sides = first_word < l.end && last_word > l.end + 1;
       const bool backslash = l.end > l.begin && text[l.end - 1] == '\\';
-      if (words_both_sides || backslash) {
+      if (accepted && (words_both_sides || backslash)) {
         ++left;
         return;
       }

@@ -247,13 +247,13 @@ void FaceChecker::check_holes(FileId f, std::span<const Token> t,
   if (sizes.size() >= 3) {
     std::vector<geometry::Vec3> seams;
     std::vector<std::string_view> names;
+    const std::string_view file_text = sink_.file_text(f);
     std::uint32_t first = 0;  // index in local_ of the contour's first vertex
-    std::size_t at = 1;       // index in t of the contour's first vertex
     for (const std::uint32_t n : sizes) {
       seams.push_back(local_[first + n - 1]);
-      if (at + n - 1 < t.size()) names.push_back(word(f, t[at + n - 1]));
+      // (Empty holes, `- -` or a trailing `-`, have no size: count vertices, not words.)
+      names.push_back(word(f, t[token_of(file_text, t, true, first + n - 1)]));
       first += n;
-      at += n + 1;  // and the `-`
     }
     if (!(geometry::analyze_face(seams).issues & geometry::kFaceDegenerate)) {
       std::string listed;

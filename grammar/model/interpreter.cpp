@@ -1533,16 +1533,18 @@ class Interpreter final : private FindingSink {
       return;
     }
     // Radiance's exp(C2/λT) − 1 cancels at such temperatures (notes/numerics.md §4): it drifts
-    // from about 1e18 K and returns equal-energy grey from about 1e21 K.
+    // from about 1e18 K, its denominators reach 0 from about 1.7e20 K, at every grid wavelength
+    // from about 3.5e20 K (REFERENCE.md §5.5: grey).
     if (temperature > kMaxTemperature)
       report(f, RuleId::TemperatureRange, t[1].range(),
              "black body at {} K is above 1e6 K, where every temperature has the same colour "
              "(x 0.23988, y 0.23403){}; is the unit right?",
              word(f, t[1]),
-             temperature >= 1e21   ? ", but Radiance's parser makes it equal-energy grey (1/3, 1/3)"
-             : temperature >= 1e18 ? ", which Radiance's parser misses by up to 0.01 (its Planck "
-                                     "formula loses precision)"
-                                   : "");
+             temperature >= 1e18
+                 ? ", which Radiance's parser misses: its Planck formula loses precision from "
+                   "about 1e18 K (0.01 off at 1e20 K) and breaks down from about 1.7e20 K "
+                   "(infinite samples; equal-energy grey (1/3, 1/3) from about 3.5e20 K)"
+                 : "");
     auto c = std::make_shared<ColorDef>();
     c->form = ColorDef::Form::Temperature;
     c->temperature = temperature;
@@ -1575,11 +1577,13 @@ class Interpreter final : private FindingSink {
         value_read(NameKind::Color, m_.versions[v].value);
         c->parts.push_back({w, m_.colors[m_.versions[v].value]});
         c->may_leave_locus |= w < 0 || c->parts.back().color->may_leave_locus;
-        if (i > 1 && v == current_color && current_color != kNone)
+        if (i > 1 && v == current_color && current_color != kNone) {
+          c->reference_aliased = true;
           report(f, RuleId::MixAliasing, name.range(),
                  "{} is the current colour and an operand after the first: Radiance's parser "
                  "overwrites it with the partial mixture before reading it",
                  mgf::quoted(word(f, name)));
+        }
       }
       note_reference(f, name, NameKind::Color, Role::Operand, v);
     }

@@ -82,6 +82,9 @@ struct ColorDef {
   // samples or mixture weights anywhere in its making): only such colours need evaluating for
   // MGF409; a mixture of the others with positive weights stays inside (the locus is convex).
   bool may_leave_locus = false;
+  // A mixture into the current colour with that colour as a later operand (MGF512): Radiance's
+  // parser computes another colour than this one.
+  bool reference_aliased = false;
 };
 
 // The neutral grey of the unnamed colour and of every new colour.

@@ -589,8 +589,9 @@ void check_line_ends(const LineEndCounts& ends, std::vector<Diagnostic>& out) {
   const bool mixed = ends.lf + ends.crlf > 0;
   out.push_back(make_diagnostic(
       RuleId::CrLineEnd, {at, {at.line, at.column + 1, at.offset + 1}},
-      mixed ? fmt::format("{} line{} end{} with CR alone among LF line ends: the MGF specification "
-                          "and these tools end a line there, but Radiance's parser reads a lone "
+      mixed ? fmt::format("{} line{} end{} with CR alone in a file with LF line ends too: the MGF "
+                          "specification and these tools end a line there, but Radiance's parser "
+                          "reads a lone "
                           "CR as a blank and joins the line with the next",
                           ends.cr, ends.cr == 1 ? "" : "s", ends.cr == 1 ? "s" : "")
             : fmt::format("the file ends {} line{} with CR alone; Radiance's parser only "

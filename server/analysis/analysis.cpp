@@ -229,19 +229,34 @@ lint::CommandLineSettings client_settings_from(const Json& settings,
         return mgf::find_rule(r.text).has_value();
       };
       auto& rules_set = out.rules.rules;
-      std::vector<bool> dropped(rules_set.size(), false);
-      for (std::size_t i = 0; i < rules_set.size(); ++i)
-        for (std::size_t j = i + 1; j < rules_set.size(); ++j) {
-          const auto& [a, a_level] = rules_set[i];
-          const auto& [b, b_level] = rules_set[j];
-          if (a.rules != b.rules || one_rule(a) != one_rule(b) || a_level == b_level) continue;
-          if (!dropped[i] && !dropped[j])
-            problems.push_back(fmt::format(
-                "setting mgf.lint.rules: \"{}\" and \"{}\" name the same rule{} with different "
-                "severities; neither is applied",
-                keys[i], keys[j], a.rules.count() == 1 ? "" : "s"));
-          dropped[i] = dropped[j] = true;
+      std::vector<bool> dropped(rules_set.size(), false), grouped(rules_set.size(), false);
+      for (std::size_t i = 0; i < rules_set.size(); ++i) {
+        if (grouped[i]) continue;
+        // Every spelling of the same rules as entry i; a conflict drops them all.
+        std::vector<std::size_t> same{i};
+        bool conflict = false;
+        for (std::size_t j = i + 1; j < rules_set.size(); ++j)
+          if (rules_set[j].first.rules == rules_set[i].first.rules &&
+              one_rule(rules_set[j].first) == one_rule(rules_set[i].first)) {
+            same.push_back(j);
+            grouped[j] = true;
+            conflict |= rules_set[j].second != rules_set[i].second;
+          }
+        if (!conflict) continue;
+        std::string names;
+        for (std::size_t k = 0; k < same.size(); ++k) {
+          names += fmt::format("{}\"{}\"",
+                               k == 0                 ? ""
+                               : k + 1 == same.size() ? " and "
+                                                      : ", ",
+                               keys[same[k]]);
+          dropped[same[k]] = true;
         }
+        problems.push_back(fmt::format(
+            "setting mgf.lint.rules: {} name the same rule{} with different severities; none "
+            "is applied",
+            names, rules_set[i].first.rules.count() == 1 ? "" : "s"));
+      }
       std::size_t kept = 0;
       for (std::size_t i = 0; i < rules_set.size(); ++i)
         if (!dropped[i]) rules_set[kept++] = std::move(rules_set[i]);

@@ -35,9 +35,10 @@ using syntax::EntitySpec;
 using syntax::ShapeKind;
 
 constexpr std::size_t kMaxItems = 500;
-// Replaying the main file up to the cursor for the values of names changed after a use: not
-// above this size (a completion answers while the user types).
-constexpr std::size_t kMaxValueReplayBytes = 4u << 20;
+// Replaying the scene up to the cursor for the values of names changed after a use: not when
+// the files it read are larger than this in all (a completion answers while the user types;
+// about 5 ms here).
+constexpr std::size_t kMaxValueReplayBytes = 1u << 20;
 
 // CompletionItemKind values of the specification.
 enum Kind : int {
@@ -212,7 +213,9 @@ void names(Items& out, const DocumentModel& dm, const CursorLine& c, model::Name
   // selection or a use) may have other values here, so the file is replayed up to the cursor
   // once, as hover does, unless it is too large for a keystroke's latency.
   std::optional<model::Model> at_cursor;
-  if (!stopped && s.main_text.size() <= kMaxValueReplayBytes &&
+  std::size_t scene_bytes = 0;
+  for (const model::FileInfo& file : dm.model().files) scene_bytes += file.text.size();
+  if (!stopped && scene_bytes <= kMaxValueReplayBytes &&
       std::any_of(ranked.begin(), ranked.end(), [&](const auto& r) {
         return vm.versions[r.second->version].changed_after_use;
       })) {

@@ -84,7 +84,10 @@ std::string color_form(const model::ColorDef& c) {
 
 std::string color_text(const model::ColorDef& c) {
   const std::string meaning = color_meaning(c);
-  return meaning.empty() ? color_form(c) : color_form(c) + " → " + meaning;
+  return (meaning.empty() ? color_form(c) : color_form(c) + " → " + meaning) +
+         (c.reference_aliased ? " (Radiance's parser gets another colour: it mixes the current "
+                                "colour into itself, MGF512)"
+                              : "");
 }
 
 std::string material_text(const model::MaterialValue& v) {

@@ -90,42 +90,56 @@ Json rename(Session& session, const Json& params) {
   }
   std::map<std::string, Json> by_uri;
   // A longer name must not take a logical line past what Radiance's parser reads (MGF107): per
-  // line, its length with its line end, how often the name is on it, and where it is.
+  // logical line as these tools split them (LF, CR LF or a lone CR, joined over backslash
+  // continuations), its length with its line end, how often the name is on it, and where it is.
+  // Each line's extent is found once (`lines` keeps it, by its end), so a file of one long line
+  // costs one scan, not one per reference.
+  const bool grows = new_name.size() > r.spelling.size();
   struct LineGrowth {
-    std::uint32_t length = 0, count = 0, line = 0;
+    std::uint32_t begin = 0, count = 0, line = 0;
     std::string path;
   };
-  std::map<std::pair<std::string, std::uint32_t>, LineGrowth> lines;
+  std::map<std::pair<std::string, std::uint32_t>, LineGrowth> lines;  // (uri, end) -> line
+  const auto is_end = [](std::string_view text, std::size_t k) {
+    return text[k] == '\n' || (text[k] == '\r' && (k + 1 == text.size() || text[k + 1] != '\n'));
+  };
   const auto note_line = [&](const analysis::Snapshot& snap, const model::Reference& x,
                              const std::string& uri) {
+    if (!grows) return;
+    const auto known = lines.upper_bound({uri, x.offset});
+    if (known != lines.end() && known->first.first == uri && known->second.begin <= x.offset) {
+      ++known->second.count;
+      return;
+    }
     const std::string_view text = snap.model->files[x.file].text;
-    std::size_t begin = x.offset, end = x.offset;
-    for (;;) {  // back to the start of the logical line (over backslash continuations)
-      const std::size_t lf = text.rfind('\n', begin == 0 ? 0 : begin - 1);
-      if (begin == 0 || lf == std::string_view::npos) {
-        begin = 0;
-        break;
+    // The byte after a line end that a backslash does not continue, at or before `k`.
+    std::size_t begin = x.offset;
+    while (begin > 0 && !(is_end(text, begin - 1) &&
+                          !(begin >= 2 && (text[begin - 2] == '\\' ||
+                                           (text[begin - 2] == '\r' && text[begin - 1] == '\n' &&
+                                            begin >= 3 && text[begin - 3] == '\\')))))
+      --begin;
+    std::size_t end = x.offset;
+    while (end < text.size()) {
+      if (is_end(text, end)) {
+        const bool continued =
+            end >= 1 && (text[end - 1] == '\\' || (text[end] == '\n' && text[end - 1] == '\r' &&
+                                                   end >= 2 && text[end - 2] == '\\'));
+        ++end;
+        if (!continued) break;
+      } else {
+        ++end;
       }
-      begin = lf + 1;
-      if (!(lf >= 1 && text[lf - 1] == '\\')) break;
-      begin = lf;
     }
-    for (;;) {  // and on to its end
-      const std::size_t lf = text.find('\n', end);
-      if (lf == std::string_view::npos) {
-        end = text.size();
-        break;
-      }
-      end = lf + 1;
-      if (!(lf >= 1 && text[lf - 1] == '\\')) break;
-    }
-    LineGrowth& g = lines[{uri, static_cast<std::uint32_t>(begin)}];
-    g.length = static_cast<std::uint32_t>(end - begin);
-    ++g.count;
+    LineGrowth g;
+    g.begin = static_cast<std::uint32_t>(begin);
+    g.count = 1;
     g.line = x.line + 1 -  // the logical line's first physical line, 1-based
-             static_cast<std::uint32_t>(std::count(
-                 text.begin() + static_cast<std::ptrdiff_t>(begin), text.begin() + x.offset, '\n'));
+             static_cast<std::uint32_t>(std::count_if(
+                 text.begin() + static_cast<std::ptrdiff_t>(begin), text.begin() + x.offset,
+                 [&, k = begin](char) mutable { return is_end(text, k++); }));
     g.path = snap.model->files[x.file].path;
+    lines.emplace(std::pair{uri, static_cast<std::uint32_t>(end)}, std::move(g));
   };
   // A file read more than once records its words on every reading, and a library is read by this
   // analysis and the other scenes': edit each word once.
@@ -150,9 +164,9 @@ Json rename(Session& session, const Json& params) {
                         fmt::format("more than {} scenes read {}: a rename would miss some of "
                                     "them",
                                     kMaxScenesElsewhere, mgf::quoted(r.spelling)));
-  if (new_name.size() > r.spelling.size())
+  if (grows)
     for (const auto& [key, g] : lines)
-      if (g.length + std::uint64_t{g.count} * (new_name.size() - r.spelling.size()) >
+      if (key.second - g.begin + std::uint64_t{g.count} * (new_name.size() - r.spelling.size()) >
           syntax::kReferenceMaxLineBytes)
         throw ResponseError(error_code::kRequestFailed,
                             fmt::format("{} would make line {} of {} longer than the {} bytes "

@@ -135,23 +135,37 @@ TEST(CrLineEndFix, EveryLoneCrBecomesLf) {
   EXPECT_EQ(d[0].fix[2].text, "\n");
 }
 
-// Among LF line ends Radiance's parser reads a lone CR as a blank: LF may replace it only where
-// that keeps Radiance's one line as it is (words on one side of the CR at most, no backslash).
+// Among LF line ends Radiance's parser reads a lone CR as a blank: where it accepts the line so
+// read, LF may replace a CR only where that keeps the line as it is (words on one side of the CR
+// at most, no backslash before it); where it rejects the line anyway, every CR becomes LF.
 TEST(CrLineEndFix, AmongLfEndsOnlyWhereRadiancesLineStaysWhole) {
   const std::string text = "p 1\r2 3\n\r  p 4 5 6\nsph a 1 \r\nv b =\\\r  \nc\r\r\n";
   std::vector<Diagnostic> d{make_diagnostic(RuleId::CrLineEnd, {}, "x")};
   add_text_fixes(text, d);
   std::vector<std::uint32_t> fixed;
   for (const auto& e : d[0].fix) fixed.push_back(e.range.start.offset);
-  // Kept: `p 1` CR `2 3` (words both sides); `v b =\` CR (a backslash before it). Fixed: the CR
-  // before `  p 4 5 6` and the first of `c` CR CR LF (the CR LF after `sph a 1 ` is no lone CR).
-  EXPECT_EQ(fixed, (std::vector<std::uint32_t>{8, 40}));
-  EXPECT_NE(d[0].message.find("the fix leaves 2 of them"), std::string::npos) << d[0].message;
+  // Kept: `p 1` CR `2 3` (Radiance reads `p 1 2 3`). Fixed: the CR before `  p 4 5 6`, the one
+  // after `v b =\` (Radiance reads `v b =\`, an error), and the first of `c` CR CR LF (the CR LF
+  // after `sph a 1 ` is no lone CR).
+  EXPECT_EQ(fixed, (std::vector<std::uint32_t>{8, 35, 40}));
+  EXPECT_NE(d[0].message.find("the fix leaves 1 of them"), std::string::npos) << d[0].message;
   // The message says what Radiance's parser does with such a CR.
   std::vector<Diagnostic> syntax;
   syntax::check_syntax(text, syntax);
   EXPECT_NE(mgf::test::message_of(syntax, "MGF501").find("reads a lone CR as a blank"),
             std::string::npos);
+}
+
+// Radiance's line runs over a backslash continuation: `p 1 2 \` LF CR ` 3` is `p 1 2 3` to it.
+// A file of CR line ends with one LF at the end is one line to it, which it rejects: all fixed.
+TEST(CrLineEndFix, RadiancesLineRunsOverContinuationsAndToTheLf) {
+  std::vector<Diagnostic> d{make_diagnostic(RuleId::CrLineEnd, {}, "x")};
+  add_text_fixes("v a =\n\tp 1 2 \\\n\r 3\n", d);
+  EXPECT_TRUE(d[0].fix.empty());
+  std::vector<Diagnostic> e{make_diagnostic(RuleId::CrLineEnd, {}, "x")};
+  add_text_fixes("v a =\r\tp 0 0 0\rv b =\r\tp 1 0 0\rsph a 1\n", e);
+  EXPECT_EQ(e[0].fix.size(), 4u);
+  EXPECT_EQ(e[0].message, "x");
 }
 
 TEST(TextRules, RunThroughTheEngineUnderConfiguration) {

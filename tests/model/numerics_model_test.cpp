@@ -140,9 +140,10 @@ TEST(ColorRules, TemperatureAboveTheTypicalRange) {
   EXPECT_EQ(findings("c\ncct 800\n"), (Findings{"MGF301@2:5"}));
   // Where Radiance's Planck formula breaks down (notes/numerics.md §4), the message says so.
   EXPECT_EQ(Scene("c\ncct 1e17\n").message("MGF408").find("Radiance"), std::string::npos);
-  EXPECT_NE(Scene("c\ncct 1e19\n").message("MGF408").find("misses by up to 0.01"),
+  EXPECT_NE(Scene("c\ncct 1e19\n").message("MGF408").find("Radiance's parser misses"),
             std::string::npos);
-  EXPECT_NE(Scene("c\ncct 1e25\n").message("MGF408").find("equal-energy grey (1/3, 1/3)"),
+  EXPECT_NE(Scene("c\ncct 1e25\n").message("MGF408").find("equal-energy grey (1/3, 1/3) from "
+                                                           "about 3.5e20 K"),
             std::string::npos);
 }
 
@@ -422,6 +423,11 @@ TEST(GeometryRules, FaceWithHoles) {
                 .find("a face with 2 holes wrongly: its seams run from the outline's last vertex "
                       "to the last vertex of each hole in turn and back without retracing, so "
                       "the polygon between `d`, `g`, `j` is covered twice"),
+            std::string::npos);
+  // Empty holes (`- -`, a trailing `-`) hold no vertex: the seam's vertices are still these.
+  EXPECT_NE(Scene(big + "fh a b c d - - e f g - h i j -\n")
+                .message("MGF515")
+                .find("the polygon between `d`, `g`, `j` is covered twice"),
             std::string::npos);
   EXPECT_EQ(findings(big + "fh a b c d - e f g\nfh a b c d - h i j\n"), (Findings{}));
 }

@@ -178,6 +178,15 @@ TEST_F(Completion, ValuesAreThoseAtTheCursor) {
             "material rd 0.5 td 0 rs 0 ts 0 · line 3");
   EXPECT_EQ((*item(complete(c, 8, 2), "red"))["detail"], "colour cxy 0.6 0.3 · line 5");
   EXPECT_EQ((*item(complete(c, 15, 2), "a"))["detail"], "vertex p 9 9 9 · line 1");
+  // Not for a scene too large to replay at each keystroke, its includes counted: the value as
+  // finally set.
+  {
+    std::ofstream big(dir_ / "big.mgf");
+    for (int i = 0; i < 40000; ++i) big << "# a comment line that only adds bytes to the scene\n";
+  }
+  TestClient large;
+  open(large, "v a =\n\tp 0 0 0\ni big.mgf\nf \nv a\n\tp 9 9 9\n");
+  EXPECT_EQ((*item(complete(large, 3, 2), "a"))["detail"], "vertex p 9 9 9 · line 1");
 }
 
 TEST_F(Completion, TransformOptions) {

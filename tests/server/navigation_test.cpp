@@ -371,6 +371,21 @@ TEST_F(Navigation, HoverOnASelectionShowsTheValuesBeforeTheFieldLinesAfterIt) {
   EXPECT_TRUE(has(hover_text(c, at(12, 2)), "`cxy 0.3 0.3`"));
 }
 
+// A mixture into the current colour with that colour as a later operand (MGF512): the hover
+// shows the intended mixture and says that Radiance's parser gets another colour.
+TEST_F(Navigation, HoverOnAnAliasedMixtureSaysRadianceDiffers) {
+  TestClient c;
+  c.initialize();
+  c.open(main_uri_,
+         "c red =\n\tcxy .64 .33\nc green =\n\tcxy .29 .6\nc green\n\tcmix 1 red 1 green\n"
+         "c green\nc blue =\n\tcmix 1 red 1 green\nc blue\n");
+  c.flush();
+  EXPECT_TRUE(has(hover_text(c, at(6, 2)),
+                  "(Radiance's parser gets another colour: it mixes the "
+                  "current colour into itself, MGF512)"));
+  EXPECT_FALSE(has(hover_text(c, at(9, 2)), "Radiance's parser gets another colour"));
+}
+
 TEST_F(Navigation, HoverOnIncludesAndTransformBlocks) {
   TestClient c;
   c.initialize();
@@ -814,6 +829,17 @@ TEST_F(Navigation, RenameRefusesANameThatMakesALineTooLong) {
       << refused["error"]["message"].get<std::string>();
   params["newName"] = "a" + std::string(2030, 'x');
   EXPECT_EQ(c.request("textDocument/rename", params)["result"]["changes"][uri].size(), 3u);
+  // Lines end at a lone CR too, as everywhere in these tools: 600 short lines, not one long one.
+  std::string cr_only = "v a =\r\tp 0 0 0\rv b =\r\tp 1 0 0\rv c =\r\tp 0 1 0\r";
+  for (int i = 0; i < 600; ++i) cr_only += "f a b c\r";
+  const std::string cr_uri = analysis::path_to_uri((dir_ / "cr.mgf").string());
+  c.open(cr_uri, cr_only);
+  c.flush();
+  const Json renamed =
+      c.request("textDocument/rename", {{"textDocument", {{"uri", cr_uri}}},
+                                        {"position", {{"line", 0}, {"character", 2}}},
+                                        {"newName", "abc"}});
+  EXPECT_EQ(renamed["result"]["changes"][cr_uri].size(), 601u) << renamed.dump().substr(0, 300);
 }
 
 TEST_F(Navigation, RenameCapabilityFollowsPrepareSupport) {

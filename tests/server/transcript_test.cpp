@@ -703,7 +703,8 @@ TEST(Analysis, ClientLintSettingsApplyLikeTheCommandLine) {
     TestClient c;
     c.initialize(Json::object(),
                  Json::parse(R"({"lint": {"rules": {"MGF101": "error", "unknown-entity": "off",
-                                 "MGF114": "error", "comment-needs-space": "error"}}})"));
+                                 "mgf101": "error", "MGF114": "error",
+                                 "comment-needs-space": "error"}}})"));
     c.open(kUri, text);
     c.flush();
     EXPECT_EQ(codes_and_severities(c.last_diagnostics(kUri)),
@@ -711,7 +712,7 @@ TEST(Analysis, ClientLintSettingsApplyLikeTheCommandLine) {
     const auto shown = c.notifications("window/showMessage");
     ASSERT_EQ(shown.size(), 1u);
     const auto message = shown[0]["message"].get<std::string>();
-    EXPECT_NE(message.find("\"MGF101\" and \"unknown-entity\" name the same rule"),
+    EXPECT_NE(message.find("\"MGF101\", \"mgf101\" and \"unknown-entity\" name the same rule"),
               std::string::npos)
         << message;
     EXPECT_EQ(message.find("MGF114"), std::string::npos) << message;
