@@ -425,6 +425,12 @@ TEST_F(Navigation, HoverNamesTheWholeTransformChain) {
   EXPECT_TRUE(has(hover_text(c, at(4, 4)),
                   "in world space (under `-s 2` inside `-t 0 0 5 -rz 90`): p (0, 2, 5)"));
   EXPECT_TRUE(has(hover_text(c, at(7, 0)), "t = (0, 0, 0), scale 2, mirrored"));
+  // Two turns that make a right angle between them land exactly, with no rounding left over.
+  c.notify("textDocument/didChange",
+           {{"textDocument", {{"uri", main_uri_}, {"version", 2}}},
+            {"contentChanges", {{{"text", "v a =\n\tp 1 0 0\nxf -rz 30 -rz 60\nsph a 1\nxf\n"}}}}});
+  c.flush();
+  EXPECT_TRUE(has(hover_text(c, at(3, 4)), "): p (0, 1, 0)"));
 }
 
 // A library opened alone is analysed through the scene that includes it: the names the scene
