@@ -224,7 +224,10 @@ std::optional<std::string> name_hover(const DocumentModel& dm, const model::Refe
   std::uint32_t value = v.value;
   std::optional<model::Model> stopped;
   std::string caveat;
-  if (r.role != model::Role::Define && v.changed_after_use) {
+  // A file read more than once (an include read twice) binds its versions again on each
+  // reading, with that reading's values; the hover shows the first reading's, as its context
+  // note says, so such a version is replayed too.
+  if (r.role != model::Role::Define && (v.changed_after_use || rebound)) {
     if (dm.snapshot->main_text.size() > kMaxReplayBytes) {
       caveat =
           "\n\n(values as finally set: the version changes after some uses, and the file is "

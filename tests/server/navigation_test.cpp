@@ -510,6 +510,30 @@ TEST_F(IncluderContext, ALibraryOpenedAloneIsAnalysedThroughItsIncluder) {
       << "the hidden one is skipped";
 }
 
+// A library read twice, with another `base` before each `i`: a use in it shows the values of
+// the first reading, the one its context note names (the second reading's values were shown).
+TEST_F(IncluderContext, AFileReadTwiceShowsTheFirstReadingsValues) {
+  fs::create_directories(dir_ / "twice");
+  std::ofstream(dir_ / "twice" / "lib.mgf") << "c lc = base\nc lc\n";
+  std::ofstream(dir_ / "twice" / "main.mgf")
+      << "c base =\n\tcxy .3 .3\ni lib.mgf\nc base =\n\tcxy .4 .4\ni lib.mgf\n";
+  const std::string lib_uri = analysis::path_to_uri((dir_ / "twice" / "lib.mgf").string());
+  TestClient c;
+  c.initialize(Json::object(), nullptr, root_uri_);
+  c.open(lib_uri, "c lc = base\nc lc\n");
+  c.flush();
+  const auto hover = [&](std::uint32_t line, std::uint32_t character) {
+    return c
+        .request("textDocument/hover",
+                 {{"textDocument", {{"uri", lib_uri}}},
+                  {"position",
+                   {{"line", line}, {"character", character}}}})["result"]["contents"]["value"]
+        .get<std::string>();
+  };
+  EXPECT_NE(hover(0, 8).find("`cxy 0.3 0.3`"), std::string::npos) << hover(0, 8);
+  EXPECT_NE(hover(1, 2).find("`cxy 0.3 0.3`"), std::string::npos) << hover(1, 2);
+}
+
 TEST_F(IncluderContext, AnUnsavedIncluderCounts) {
   // A buffer that is not on disk includes a library of the workspace: it is the context.
   const std::string lib = (dir_ / "parts" / "lib2.mgf").string();
