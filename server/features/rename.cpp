@@ -11,13 +11,16 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <string_view>
 #include <tuple>
+#include <vector>
 
 #include "grammar/model/queries.hpp"
 #include "grammar/quoted.hpp"
 #include "grammar/syntax/argument_checks.hpp"
 #include "grammar/syntax/lexical.hpp"
 #include "grammar/syntax/line_check.hpp"
+#include "grammar/syntax/scanner.hpp"
 #include "server/features/features.hpp"
 #include "server/features/model_query.hpp"
 
@@ -89,58 +92,16 @@ Json rename(Session& session, const Json& params) {
                                     mgf::quoted(r.spelling)));
   }
   std::map<std::string, Json> by_uri;
-  // A longer name must not take a logical line past what Radiance's parser reads (MGF107): per
-  // logical line as these tools split them (LF, CR LF or a lone CR, joined over backslash
-  // continuations), its length with its line end, how often the name is on it, and where it is.
-  // Each line's extent is found once (`lines` keeps it, by its end), so a file of one long line
-  // costs one scan, not one per reference.
+  // A longer name must not take a logical line past what Radiance's parser reads (MGF107): the
+  // offsets edited in each file, measured afterwards against the file's logical lines as the
+  // scanner splits them (one pass per file, and only when the name grows).
   const bool grows = new_name.size() > r.spelling.size();
-  struct LineGrowth {
-    std::uint32_t begin = 0, count = 0, line = 0;
+  struct EditedFile {
+    std::string_view text;
     std::string path;
+    std::vector<std::uint32_t> offsets;
   };
-  std::map<std::pair<std::string, std::uint32_t>, LineGrowth> lines;  // (uri, end) -> line
-  const auto is_end = [](std::string_view text, std::size_t k) {
-    return text[k] == '\n' || (text[k] == '\r' && (k + 1 == text.size() || text[k + 1] != '\n'));
-  };
-  const auto note_line = [&](const analysis::Snapshot& snap, const model::Reference& x,
-                             const std::string& uri) {
-    if (!grows) return;
-    const auto known = lines.upper_bound({uri, x.offset});
-    if (known != lines.end() && known->first.first == uri && known->second.begin <= x.offset) {
-      ++known->second.count;
-      return;
-    }
-    const std::string_view text = snap.model->files[x.file].text;
-    // The byte after a line end that a backslash does not continue, at or before `k`.
-    std::size_t begin = x.offset;
-    while (begin > 0 && !(is_end(text, begin - 1) &&
-                          !(begin >= 2 && (text[begin - 2] == '\\' ||
-                                           (text[begin - 2] == '\r' && text[begin - 1] == '\n' &&
-                                            begin >= 3 && text[begin - 3] == '\\')))))
-      --begin;
-    std::size_t end = x.offset;
-    while (end < text.size()) {
-      if (is_end(text, end)) {
-        const bool continued =
-            end >= 1 && (text[end - 1] == '\\' || (text[end] == '\n' && text[end - 1] == '\r' &&
-                                                   end >= 2 && text[end - 2] == '\\'));
-        ++end;
-        if (!continued) break;
-      } else {
-        ++end;
-      }
-    }
-    LineGrowth g;
-    g.begin = static_cast<std::uint32_t>(begin);
-    g.count = 1;
-    g.line = x.line + 1 -  // the logical line's first physical line, 1-based
-             static_cast<std::uint32_t>(std::count_if(
-                 text.begin() + static_cast<std::ptrdiff_t>(begin), text.begin() + x.offset,
-                 [&, k = begin](char) mutable { return is_end(text, k++); }));
-    g.path = snap.model->files[x.file].path;
-    lines.emplace(std::pair{uri, static_cast<std::uint32_t>(end)}, std::move(g));
-  };
+  std::map<std::string, EditedFile> edited;  // by uri
   // A file read more than once records its words on every reading, and a library is read by this
   // analysis and the other scenes': edit each word once.
   std::set<std::tuple<std::string, std::uint32_t, std::uint32_t>> seen;
@@ -148,7 +109,12 @@ Json rename(Session& session, const Json& params) {
     const std::string uri = uri_of(snap, x.file);
     const ClientRange range = client_range_of(snap, x.file, x.at().range(), session.encoding);
     if (!seen.emplace(uri, range.start.line, range.start.character).second) return;
-    note_line(snap, x, uri);
+    if (grows) {
+      EditedFile& e = edited[uri];
+      e.text = snap.model->files[x.file].text;
+      e.path = snap.model->files[x.file].path;
+      e.offsets.push_back(x.offset);
+    }
     Json& edits = by_uri[uri];
     if (edits.is_null()) edits = Json::array();
     edits.push_back({{"range", to_json(range)}, {"newText", new_name}});
@@ -164,15 +130,23 @@ Json rename(Session& session, const Json& params) {
                         fmt::format("more than {} scenes read {}: a rename would miss some of "
                                     "them",
                                     kMaxScenesElsewhere, mgf::quoted(r.spelling)));
-  if (grows)
-    for (const auto& [key, g] : lines)
-      if (key.second - g.begin + std::uint64_t{g.count} * (new_name.size() - r.spelling.size()) >
+  for (auto& [uri, e] : edited) {
+    std::sort(e.offsets.begin(), e.offsets.end());
+    syntax::Scanner scanner(e.text);
+    syntax::LogicalLine line;
+    auto next = e.offsets.begin();
+    while (next != e.offsets.end() && scanner.next(line)) {
+      std::uint64_t count = 0;
+      for (; next != e.offsets.end() && *next < line.next; ++next) ++count;
+      if (line.byte_length() + count * (new_name.size() - r.spelling.size()) >
           syntax::kReferenceMaxLineBytes)
         throw ResponseError(error_code::kRequestFailed,
                             fmt::format("{} would make line {} of {} longer than the {} bytes "
                                         "Radiance's parser reads (MGF107)",
-                                        mgf::quoted(new_name), g.line, file_name(g.path),
-                                        syntax::kReferenceMaxLineBytes));
+                                        mgf::quoted(new_name), line.first_line + 1,
+                                        file_name(e.path), syntax::kReferenceMaxLineBytes));
+    }
+  }
   Json changes = Json::object();
   for (auto& [uri, edits] : by_uri) changes[uri] = std::move(edits);
   return {{"changes", std::move(changes)}};
