@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "grammar/syntax/scanner.hpp"
 #include "server/features/definition_body.hpp"
 #include "server/features/features.hpp"
 #include "server/features/model_query.hpp"
@@ -85,16 +86,15 @@ std::vector<Item> collect(const DocumentModel& dm) {
     }
   // A name used but never defined has an unknown version at its first use, for cascade control;
   // that use is no definition. A definition that failed (`c q = undefined`) still is one.
+  // Read with the scanner from the name's physical line: the word after the name is `=`.
+  syntax::Scanner scanner(model_text);
   const auto written_as_definition = [&](const model::Site& s) {
-    std::size_t k = s.offset + s.length;
-    while (k < model_text.size() && (model_text[k] == ' ' || model_text[k] == '\t' ||
-                                     model_text[k] == '\v' || model_text[k] == '\f' ||
-                                     (model_text[k] == '\\' && k + 1 < model_text.size() &&
-                                      (model_text[k + 1] == '\n' || model_text[k + 1] == '\r')) ||
-                                     ((model_text[k] == '\n' || model_text[k] == '\r') && k > 0 &&
-                                      (model_text[k - 1] == '\\' || model_text[k - 1] == '\r'))))
-      ++k;
-    return k < model_text.size() && model_text[k] == '=';
+    scanner.seek(s.offset - s.column, s.line);
+    syntax::LogicalLine l;
+    if (!scanner.next(l)) return false;
+    for (std::size_t i = 0; i + 1 < l.tokens.size(); ++i)
+      if (l.tokens[i].offset == s.offset) return l.tokens[i + 1].text(model_text) == "=";
+    return false;
   };
   for (const model::Version& v : m.versions)
     if (v.defined.file == file && !v.preloaded &&
