@@ -502,6 +502,12 @@ class Interpreter final : private FindingSink {
         note_rejected_mentions(f, line, *verdict.entity);
       }
     }
+    if (stop_here && !stopped_ && options_.stop_offset == Options::kStopAtFileEnd) {
+      stopped_ = true;
+      if (reading_main_)
+        m_.main_interpreted_end =
+            main_top ? static_cast<std::uint32_t>(text.size()) : main_position_;
+    }
     // The faces of the main file are all read: the thread's findings join the fold's before the
     // findings of the file's end, which an inline run also makes after them.
     if (main_top) finish_face_thread();

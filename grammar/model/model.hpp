@@ -379,9 +379,11 @@ struct Options {
   bool from_stdin = false;  // the main text is standard input (arrays cannot seek)
   std::string main_key;     // the main file's FileSource key (for include cycles)
   // Stop before interpreting the first logical line of `stop_file` that ends after
-  // `stop_offset`: the model then shows the state a use at that point sees.
+  // `stop_offset`: the model then shows the state a use at that point sees. kStopAtFileEnd
+  // stops where the first reading of `stop_file` ends instead (before its scopes are closed).
   std::optional<std::string> stop_file;
   std::uint32_t stop_offset = 0;
+  static constexpr std::uint32_t kStopAtFileEnd = 0xffff'ffffu;
   // Replay an include from a summary of an earlier read when everything it depends on is
   // unchanged (same results, without reading it again). Off only to test exactly that.
   bool memoize_includes = true;

@@ -6,7 +6,8 @@
 //    exactly what the use sees. Every other use sees the final values, read from the snapshot at
 //    no cost: a hover on every word of a large file stays cheap. A vertex used by geometry also
 //    gets its world-space position and normal under the transform in force there. A definition
-//    shows the version's values as finally set.
+//    shows the version's values as finally set; in a file read more than once (where a reading
+//    sets the same version afresh), as the first reading's field lines leave them.
 //  * an `i` / `ies` path: the resolved file and what it defines;
 //  * an `xf` that opens a block, and the `xf` / `o` words that close one: the composed world
 //    transform and the instance count (the keyword's documentation follows, from hover.cpp).
@@ -17,7 +18,9 @@
 #include <vector>
 
 #include "grammar/color/srgb.hpp"
+#include "grammar/entities.hpp"
 #include "grammar/model/queries.hpp"
+#include "grammar/syntax/scanner.hpp"
 #include "server/features/hover.hpp"
 
 namespace mgf::lsp {
@@ -121,6 +124,33 @@ model::Model model_before(const DocumentModel& dm, std::uint32_t offset) {
   o.geometry_checks = true;
   return model::analyze_until(s.main_path, s.main_text, *s.files, o,
                               dm.model().files[dm.file()].path, offset);
+}
+
+// Where the lines that give a definition its values end: the begin of the first logical line
+// after the one defining at `at` that is not one of its field lines (`p`/`n` for a vertex, the
+// colour entities for a colour, those and the material entities for a material; blank lines and
+// comments between them do not end it), or Options::kStopAtFileEnd when they run to the end.
+std::uint32_t field_lines_end(std::string_view text, const model::Site& at, model::NameKind k) {
+  syntax::Scanner scanner(text);
+  // From the start of the name's physical line: the logical line read first is the definition's
+  // (or its tail, when a continuation put the name on a later line); the next ones are whole.
+  scanner.seek(at.offset - at.column, at.line);
+  syntax::LogicalLine line;
+  if (!scanner.next(line)) return model::Options::kStopAtFileEnd;
+  while (scanner.next(line)) {
+    if (line.blank()) continue;
+    const std::optional<syntax::Entity> e = syntax::find_entity(line.tokens[0].text(text));
+    if (!e) return line.begin;
+    if (*e == syntax::Entity::Comment) continue;
+    const syntax::EntityGroup g = syntax::entity_spec(*e).group;
+    const bool field = k == model::NameKind::Vertex
+                           ? *e == syntax::Entity::Point || *e == syntax::Entity::Normal
+                       : k == model::NameKind::Color
+                           ? g == syntax::EntityGroup::Color && *e != syntax::Entity::Color
+                           : g == syntax::EntityGroup::Color || g == syntax::EntityGroup::Material;
+    if (!field || *e == syntax::Entity::Material) return line.begin;
+  }
+  return model::Options::kStopAtFileEnd;
 }
 
 // Replaying more than this to show a use's values is not worth a hover's latency: the final
@@ -227,13 +257,16 @@ std::optional<std::string> name_hover(const DocumentModel& dm, const model::Refe
   // A file read more than once (an include read twice) binds its versions again on each
   // reading, with that reading's values; the hover shows the first reading's, as its context
   // note says, so such a version is replayed too.
-  if (r.role != model::Role::Define && (v.changed_after_use || rebound)) {
+  // Its definition shows the values the first reading's field lines leave.
+  if (rebound || (r.role != model::Role::Define && v.changed_after_use)) {
     if (dm.snapshot->main_text.size() > kMaxReplayBytes) {
       caveat =
           "\n\n(values as finally set: the version changes after some uses, and the file is "
           "too large to replay up to this line for a hover)";
     } else {
-      stopped = model_before(dm, r.offset);
+      stopped = r.role == model::Role::Define
+                    ? model_before(dm, field_lines_end(m.files[r.file].text, v.defined, r.kind))
+                    : model_before(dm, r.offset);
       const std::uint32_t bound = model::binding_of(*stopped, r.kind, name);
       if (bound == model::kNone || stopped->versions[bound].unknown) return out;
       values = &*stopped;

@@ -532,6 +532,37 @@ TEST_F(IncluderContext, AFileReadTwiceShowsTheFirstReadingsValues) {
   };
   EXPECT_NE(hover(0, 8).find("`cxy 0.3 0.3`"), std::string::npos) << hover(0, 8);
   EXPECT_NE(hover(1, 2).find("`cxy 0.3 0.3`"), std::string::npos) << hover(1, 2);
+  EXPECT_NE(hover(0, 2).find("`cxy 0.3 0.3`"), std::string::npos) << hover(0, 2);
+}
+
+// The definition itself shows the version as the first reading's field lines leave it (a
+// reading sets the same version afresh, so its final values are the last reading's), through
+// blank lines and comments, up to the file's end.
+TEST_F(IncluderContext, ADefinitionInAFileReadTwiceShowsTheFirstReadingsFields) {
+  fs::create_directories(dir_ / "twice2");
+  const std::string lib_text =
+      "m lm =\n\tc base\n\n# the mirror half\n\trd .2\nv lv =\nc le = base\n";
+  std::ofstream(dir_ / "twice2" / "lib.mgf") << lib_text;
+  std::ofstream(dir_ / "twice2" / "main.mgf")
+      << "c base =\n\tcxy .3 .3\ni lib.mgf\nc base =\n\tcxy .4 .4\ni lib.mgf\n";
+  const std::string lib_uri = analysis::path_to_uri((dir_ / "twice2" / "lib.mgf").string());
+  TestClient c;
+  c.initialize(Json::object(), nullptr, root_uri_);
+  c.open(lib_uri, lib_text);
+  c.flush();
+  const std::string lm =
+      c.request("textDocument/hover",
+                {{"textDocument", {{"uri", lib_uri}}},
+                 {"position", {{"line", 0}, {"character", 2}}}})["result"]["contents"]["value"];
+  EXPECT_NE(lm.find("rd 0.2"), std::string::npos) << lm;
+  EXPECT_NE(lm.find("rd colour: `cxy 0.3 0.3`"), std::string::npos) << lm;
+  EXPECT_EQ(lm.find("0.4"), std::string::npos) << lm;
+  EXPECT_EQ(lm.find("version"), std::string::npos) << "one version, set afresh: " << lm;
+  const std::string le =
+      c.request("textDocument/hover",
+                {{"textDocument", {{"uri", lib_uri}}},
+                 {"position", {{"line", 6}, {"character", 2}}}})["result"]["contents"]["value"];
+  EXPECT_NE(le.find("`cxy 0.3 0.3`"), std::string::npos) << "to the file's end: " << le;
 }
 
 TEST_F(IncluderContext, AnUnsavedIncluderCounts) {
