@@ -212,8 +212,9 @@ constexpr std::array kCatalog = {
         RuleId::IllegalValue, "MGF301", "illegal-value", Semantics, Error, false,
         "Value outside the legal range of the entity",
         "The reference parser rejects values outside each entity's range: chromaticities with "
-        "x < 0, y < 0 or x + y > 1; spectra that are reversed, outside the visible range or all "
-        "zero; black bodies below 1000 K; mixtures whose weights do not sum to more than 0, and "
+        "x < 0, y < 0 or x + y > 1; spectra that are reversed, outside the visible range, all "
+        "zero, or zero wherever the eye sees (their light all below 360 nm or above 830 nm); "
+        "black bodies below 1000 K; mixtures whose weights do not sum to more than 0, and "
         "spectra or mixtures whose "
         "negative parts leave them with no luminance or no chromaticity; `sides` other than 1 or "
         "2; "

@@ -134,62 +134,94 @@ SpectrumXyz integrate_spectrum(double lo, double hi, std::span<const double> s) 
   if (lo < kCmfFirst || hi > kCmfLast) r.issues |= kSpectrumBeyondObserver;
   if (lo < 380 || hi > 780) r.issues |= kSpectrumReferenceClips;
   const std::size_t n = s.size();
-  const double step = (hi - lo) / static_cast<double>(n - 1);
-  if (step > 10) r.issues |= kSpectrumCoarse;
+  // Wavelengths are computed in halves, so that a range as wide as the doubles allow
+  // (-1e308..1e308) has a finite step: half_step and every difference of halves are finite.
+  const double half_step = (hi / 2 - lo / 2) / static_cast<double>(n - 1);
+  const auto wavelength = [&](std::size_t j) {
+    if (j + 1 == n) return hi;
+    const double d = half_step * static_cast<double>(j);
+    const double twice = 2 * d;  // exactly j·step, which overflows only for such ranges
+    return std::isfinite(twice) ? lo + twice : lo + d + d;
+  };
+  if (half_step > 5) r.issues |= kSpectrumCoarse;
 
-  const double scale = 1 / peak;
-  // Sprague through the samples when there are enough of them (6), linear otherwise.
-  const bool sprague_spectrum = n >= 6;
+  // Scaled by a power of two that brings the peak to [1, 2): exact, and finite for any peak
+  // (1/peak overflows for subnormal samples).
+  const int exponent = std::ilogb(peak);
+  // Sprague through the samples when there are enough of them (6), linear otherwise. Between two
+  // samples that are not negative the spectrum never is: where Sprague's curve rings below zero
+  // it is cut off at zero, and between two zero samples it is zero. Otherwise sparse samples
+  // could give light no luminance, or a colour outside the locus, which no spectrum without
+  // negative parts has. (Cutting keeps the curve's accuracy where the samples are smooth; a
+  // straight piece instead loses a factor of 3 at 10 nm, tests/bench/ACCURACY.md.) Should the cut
+  // curve still have no luminance (its light all in slivers between integration points), the
+  // samples are joined by straight lines instead, which have light wherever a sample does.
   std::vector<double> scaled(s.begin(), s.end());
-  for (double& v : scaled) v *= scale;
+  for (double& v : scaled) v = std::ldexp(v, -exponent);
   std::vector<Quintic> pieces;
-  if (sprague_spectrum) sprague(scaled, pieces);
-  double X = 0, Y = 0, Z = 0;
-  const double a_lo = std::fmax(lo, kCmfFirst), a_hi = std::fmin(hi, kCmfLast);
-  if (a_lo < a_hi) {
-    // Walk the spectrum's intervals that overlap the observer; split each at table wavelengths.
-    const auto first = static_cast<std::size_t>(
-        std::clamp(std::floor((a_lo - lo) / step), 0.0, static_cast<double>(n - 2)));
-    for (std::size_t j = first; j + 1 < n; ++j) {
-      const double w0 = lo + step * static_cast<double>(j);
-      const double w1 = j + 2 == n ? hi : lo + step * static_cast<double>(j + 1);
-      if (w0 >= a_hi) break;
+  std::vector<bool> cut;  // per piece: evaluated as max(curve, 0)
+  if (n >= 6) {
+    sprague(scaled, pieces);
+    cut.assign(pieces.size(), false);
+    for (std::size_t j = 0; j < pieces.size(); ++j) {
       const double s0 = scaled[j], s1 = scaled[j + 1];
-      auto spec = [&](double w) {
-        const double t = (w - w0) / (w1 - w0);
-        return sprague_spectrum ? horner(pieces[j], t) : s0 + t * (s1 - s0);
-      };
-      double a = std::fmax(w0, a_lo);
-      const double end = std::fmin(w1, a_hi);
-      while (a < end) {
-        int k = static_cast<int>(std::floor((a - kCmfFirst) / kCmfStep));
-        k = std::clamp(k, 0, kCmfCount - 2);
-        // Guard against a landing just below a table point through rounding.
-        if (kCmfFirst + kCmfStep * (k + 1) <= a && k < kCmfCount - 2) ++k;
-        const double b = std::fmin(end, kCmfFirst + kCmfStep * (k + 1));
-        if (!(b > a)) break;
-        const double mid = (a + b) / 2, half = (b - a) / 2;
-        for (int g = 0; g < 6; ++g) {
-          const double w = mid + half * kNode[g];
-          double cx, cy, cz;
-          cmf_at(k, w, cx, cy, cz);
-          const double f = kWeight[g] * half * spec(w);
-          X += f * cx;
-          Y += f * cy;
-          Z += f * cz;
-        }
-        a = b;
-      }
+      if (s0 < 0 || s1 < 0) continue;
+      if (s0 == 0 && s1 == 0) pieces[j] = {};
+      cut[j] = true;
     }
   }
-  r.relative_luminance = Y / flat_spectrum_luminance();
-  if (!(Y > 0)) {
-    r.issues |= kSpectrumNoLuminance;
+  for (bool sprague_spectrum = n >= 6;; sprague_spectrum = false) {
+    double X = 0, Y = 0, Z = 0;
+    const double a_lo = std::fmax(lo, kCmfFirst), a_hi = std::fmin(hi, kCmfLast);
+    if (a_lo < a_hi) {
+      // Walk the spectrum's intervals that overlap the observer; split each at table wavelengths.
+      // (One piece early, in case rounding put the estimate past the one holding a_lo: a piece
+      // wholly below a_lo adds nothing.)
+      const auto first = static_cast<std::size_t>(std::clamp(
+          std::floor((a_lo / 2 - lo / 2) / half_step) - 1, 0.0, static_cast<double>(n - 2)));
+      for (std::size_t j = first; j + 1 < n; ++j) {
+        const double w0 = wavelength(j), w1 = wavelength(j + 1);
+        if (w0 >= a_hi) break;
+        const double s0 = scaled[j], s1 = scaled[j + 1];
+        auto spec = [&](double w) {
+          const double t = (w / 2 - w0 / 2) / (w1 / 2 - w0 / 2);
+          if (!sprague_spectrum) return s0 + t * (s1 - s0);
+          const double v = horner(pieces[j], t);
+          return cut[j] ? std::fmax(v, 0.0) : v;
+        };
+        double a = std::fmax(w0, a_lo);
+        const double end = std::fmin(w1, a_hi);
+        while (a < end) {
+          int k = static_cast<int>(std::floor((a - kCmfFirst) / kCmfStep));
+          k = std::clamp(k, 0, kCmfCount - 2);
+          // Guard against a landing just below a table point through rounding.
+          if (kCmfFirst + kCmfStep * (k + 1) <= a && k < kCmfCount - 2) ++k;
+          const double b = std::fmin(end, kCmfFirst + kCmfStep * (k + 1));
+          if (!(b > a)) break;
+          const double mid = (a + b) / 2, half = (b - a) / 2;
+          for (int g = 0; g < 6; ++g) {
+            const double w = mid + half * kNode[g];
+            double cx, cy, cz;
+            cmf_at(k, w, cx, cy, cz);
+            const double f = kWeight[g] * half * spec(w);
+            X += f * cx;
+            Y += f * cy;
+            Z += f * cz;
+          }
+          a = b;
+        }
+      }
+    }
+    if (!(Y > 0) && !negative && sprague_spectrum) continue;  // the straight lines, then
+    r.relative_luminance = Y / flat_spectrum_luminance();
+    if (!(Y > 0)) {
+      r.issues |= kSpectrumNoLuminance;
+      return r;
+    }
+    if (r.relative_luminance < 1e-4) r.issues |= kSpectrumNearBlack;
+    r.xyz = {X, Y, Z};
     return r;
   }
-  if (r.relative_luminance < 1e-4) r.issues |= kSpectrumNearBlack;
-  r.xyz = {X, Y, Z};
-  return r;
 }
 
 }  // namespace mgf::color

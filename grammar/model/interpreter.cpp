@@ -1427,6 +1427,11 @@ class Interpreter final : private FindingSink {
       report(f, RuleId::IllegalValue, {t[3].start(), t.back().end()}, "spectrum is all zero");
       return;
     }
+    if (negative == kNone && !lit_where_seen(lo, hi, samples, max_abs)) {
+      report(f, RuleId::IllegalValue, {t[3].start(), t.back().end()},
+             "the spectrum is zero wherever the eye sees (360..830 nm): it has no luminance");
+      return;
+    }
     if (lo < 380 || hi > 780)
       report(f, RuleId::SpectrumOutsideVisible, bounds,
              "spectrum {}..{} nm extends beyond 380..780 nm; the samples outside are ignored "
@@ -1449,6 +1454,26 @@ class Interpreter final : private FindingSink {
     set_color(std::move(c));
   }
 
+  // Whether a spectrum without negative samples has light where the CIE observer is not zero:
+  // some sample above zero at an end of a sample interval that overlaps 360..830 nm. Between
+  // two samples that are not negative the evaluated spectrum is not negative either, and zero
+  // between two zero ones (color/spectrum.cpp), so this decides its luminance without
+  // evaluating it. Samples are scaled as there (peak to [1, 2)): one too small beside the peak
+  // to survive that is zero. Positions are kept in halves, finite for any range of doubles.
+  static bool lit_where_seen(double lo, double hi, const std::vector<double>& v, double peak) {
+    const std::size_t n = v.size();
+    const double half_step = (hi / 2 - lo / 2) / static_cast<double>(n - 1);
+    const int exponent = std::ilogb(peak);
+    const auto lit = [&](double s) { return std::ldexp(s, -exponent) > 0; };
+    for (std::size_t j = 0; j + 1 < n; ++j) {
+      if (!(lit(v[j]) || lit(v[j + 1]))) continue;
+      const double a = lo / 2 + half_step * static_cast<double>(j);
+      const double b = j + 2 == n ? hi / 2 : lo / 2 + half_step * static_cast<double>(j + 1);
+      if (a < 415 && b > 180) return true;
+    }
+    return false;
+  }
+
   // Reproduces the reference's luminance test and its fine-step box filter (REFERENCE.md §5.4),
   // which reject or distort spectra that are perfectly valid, and warns when they would.
   void reference_spectrum_check(FileId f, std::span<const Token> t, double lo, double hi,
@@ -1461,6 +1486,13 @@ class Interpreter final : private FindingSink {
     double a = lo, b = hi;
     while (a < 380 && first < last) a += step, ++first;
     while (b > 780 && last > first) b -= step, --last;
+    if (!std::isfinite(step)) {
+      report(f, RuleId::SpectrumRejectedByReference, all,
+             "Radiance's parser rejects this spectrum: its sample step, ({} - {}) / {}, overflows "
+             "the double range, so clipping to 380..780 nm leaves no sample",
+             word(f, t[2]), word(f, t[1]), n - 1);
+      return;
+    }
     if (last - first < 2 || a >= b) {
       report(f, RuleId::SpectrumRejectedByReference, all,
              "Radiance's parser clips this spectrum in whole {}-nm steps and then rejects it: "

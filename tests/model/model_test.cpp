@@ -382,6 +382,15 @@ TEST(Color, Spectra) {
   EXPECT_EQ(findings("c\ncspec 300 900 1 1 1 1 1 1 1\n"), (Findings{"MGF405@2:7"}));
   EXPECT_EQ(findings("c\ncspec 400 700 1 -0.5 1 1\n"), (Findings{"MGF406@2:17"}));
   EXPECT_EQ(findings("c\ncspec 400 700 1 2 3 4\n"), Findings{});
+  // Light only where the observer is zero (below 360 nm): no luminance, an error; a sample above
+  // zero next to an interval that reaches 360 nm is light, however little.
+  EXPECT_EQ(findings("c\ncspec 200 800 1 0 0 0 0 0 0\n"), (Findings{"MGF301@2:15"}));
+  EXPECT_EQ(findings("c\ncspec 260 780 1 0 0 0 0 0 0\n"), (Findings{"MGF301@2:15"}));  // to 347
+  EXPECT_EQ(findings("c\ncspec 290 780 1 0 0 0 0 0 0\n"), (Findings{"MGF511@2:1", "MGF405@2:7"}));
+  EXPECT_EQ(findings("c\ncspec 200 800 0 1e-300 0 0 0 0 0\n"),
+            (Findings{"MGF511@2:1", "MGF405@2:7"}));
+  // Samples too small beside the peak to survive its scaling are zero.
+  EXPECT_EQ(findings("c\ncspec 200 800 1e300 0 0 0 0 4e-320 0\n").front(), "MGF301@2:15");
 }
 
 TEST(Color, SpectraTheReferenceRejects) {
@@ -389,6 +398,10 @@ TEST(Color, SpectraTheReferenceRejects) {
   EXPECT_EQ(findings("c\ncspec 380 780 0.1 0.1\n"), (Findings{"MGF511@2:1"}));
   EXPECT_EQ(findings("c\ncspec 380 780 0.2 0.2\n"), Findings{});
   EXPECT_EQ(findings("c\ncspec 500 540 1 2 3 4 5 6 7 8 9\n"), (Findings{"MGF511@2:1"}));
+  // A range whose step overflows (the reference's too): said so, not "whole inf-nm steps".
+  EXPECT_EQ(message("c\ncspec -1e308 1e308 1 1\n", "MGF511"),
+            "Radiance's parser rejects this spectrum: its sample step, (1e308 - -1e308) / 1, "
+            "overflows the double range, so clipping to 380..780 nm leaves no sample");
   EXPECT_EQ(findings("c\ncspec 500 540 1 3 5 7 9\n"), Findings{});
   // From 380 nm in 5-nm steps: four bins, and the sample at 420 nm read from a fifth, never set
   // (REFERENCE.md §5.4 step 3); under 10 nm of such data fills no bin, one bin has no luminance.

@@ -5,9 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -248,6 +251,48 @@ TEST(Spectrum, HardCases) {
   const ColorResult one = evaluate(SpectrumDef{380, 780, {1, 1}});
   EXPECT_NEAR(huge.xy.x, one.xy.x, 1e-15);
   EXPECT_NEAR(huge.xy.y, one.xy.y, 1e-15);
+}
+
+// Samples that are not negative give a spectrum that is not negative: a colour with luminance,
+// inside the spectral locus. Sprague's curve through sparse samples rings below zero (through
+// 0.5 0 0 0 0.5 0.5 to Y < 0, through a lone spike to a point outside the locus); such pieces
+// are drawn straight.
+TEST(Spectrum, SamplesThatAreNotNegativeStayInsideTheLocus) {
+  const auto check = [](const std::vector<double>& v, double lo, double hi) {
+    const ColorResult r = evaluate(SpectrumDef{lo, hi, v});
+    ASSERT_TRUE(r.valid()) << std::hex << r.issues;
+    EXPECT_GT(r.xyz.y, 0);
+    EXPECT_TRUE(inside_spectral_locus(r.xy)) << r.xy.x << " " << r.xy.y;
+  };
+  check({0.5, 0, 0, 0, 0.5, 0.5}, 380, 780);
+  check({0, 1, 0, 0, 0, 0}, 380, 780);
+  check({2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}, 380, 780);
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (double step : {100.0, 50.0, 25.0, 20.0, 10.0})
+    for (int trial = 0; trial < 300; ++trial) {
+      SCOPED_TRACE(step);
+      SCOPED_TRACE(trial);
+      std::vector<double> v(static_cast<std::size_t>(400 / step) + 1);
+      for (double& s : v) s = u(gen) < 0.6 ? 0 : u(gen);
+      if (std::all_of(v.begin(), v.end(), [](double s) { return s == 0; })) v[v.size() / 2] = 1;
+      check(v, 380, 780);
+    }
+}
+
+// Extreme but valid inputs: a range as wide as the doubles allow (its step overflows when
+// computed as (hi - lo) / (n - 1)), and subnormal samples (1 / peak overflows). Both are flat.
+TEST(Spectrum, ExtremeRangesAndSamplesAreFlat) {
+  const ColorResult flat = evaluate(SpectrumDef{300, 900, {1, 1}});  // flat over the observer
+  for (const SpectrumDef& d :
+       {SpectrumDef{-1e308, 1e308, {1, 1}},
+        SpectrumDef{-1.7976931348623157e308, DBL_MAX, {1, 1, 1}},
+        SpectrumDef{300, 900, {4e-320, 4e-320}}, SpectrumDef{300, 900, {5e-324, 5e-324}}}) {
+    const ColorResult r = evaluate(d);
+    ASSERT_TRUE(r.valid()) << d.lambda_min << " " << std::hex << r.issues;
+    EXPECT_NEAR(r.xy.x, flat.xy.x, 1e-12);
+    EXPECT_NEAR(r.xy.y, flat.xy.y, 1e-12);
+  }
 }
 
 TEST(Spectrum, PowerOfTwoScaleIsBitIdentical) {
