@@ -440,8 +440,9 @@ constexpr std::array kCatalog = {
         "Every colour that light can have lies inside the CIE 1931 spectral locus closed by the "
         "purple line. A `cxy` outside it (such as x 0.08, y 0.9, greener than any light), or a "
         "mixture with negative weights or basis spectra that ends up outside it, has no physical "
-        "spectrum: renderers clip it in different ways. The test is exact against the tabulated "
-        "locus (360-830 nm); for `cxy` it needs no conversion at all, and mixtures are only "
+        "spectrum: renderers clip it in different ways. The test is exact against the hull of the "
+        "tabulated locus (360-830 nm; its points' chromaticities are rounded to doubles, so only "
+        "a point within about 1e-17 of an edge could be judged either way); for `cxy` it needs no conversion at all, and mixtures are only "
         "converted when they have negative parts. A spectrum with negative samples is a basis "
         "function for `cmix`, which MGF406 reports.",
         "c green =\n\tcxy 0.08 0.9", "c green =\n\tcxy 0.30 0.60", "accepted"},

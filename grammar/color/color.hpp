@@ -150,7 +150,9 @@ class Color {
 
 // True when the chromaticity lies inside or on the convex hull of the CIE 1931 spectral locus
 // (360-830 nm) closed by the purple line: the set of physically realisable chromaticities. Exact
-// orientation tests against the hull of the tabulated locus. Non-finite input gives false.
+// orientation tests against the hull of the tabulated locus, whose points' chromaticities are
+// rounded to doubles (a point within about 1e-17 of an edge may fall either way). Non-finite
+// input gives false.
 bool inside_spectral_locus(const Xy& c);
 
 }  // namespace mgf::color

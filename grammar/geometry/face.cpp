@@ -32,15 +32,21 @@ Vec3 centroid(std::span<const Vec3> v) {
 
 }  // namespace
 
-Vec3 newell_vector(std::span<const Vec3> v) {
+namespace {
+
+// The Newell vector of the polygon divided by 4^e, e the binary exponent of its extent around its
+// centroid: of order the polygon's area over its extent squared, so finite and free of underflow
+// whatever the units. Zero (e = 0) for fewer than three vertices or no finite extent.
+Vec3 scaled_newell(std::span<const Vec3> v, int& e) {
+  e = 0;
   if (v.size() < 3) return {};
   const Vec3 c = centroid(v);
   // Relative to the centroid and scaled by a power of two (exact), so that the products cannot
-  // overflow or underflow when the area itself is representable.
+  // overflow or underflow.
   double extent = 0;
   for (const Vec3& p : v) extent = std::fmax(extent, max_abs(p - c));
   if (!(extent > 0) || !std::isfinite(extent)) return {};
-  const int e = std::ilogb(extent);
+  e = std::ilogb(extent);
   auto scaled = [&](const Vec3& p) {
     const Vec3 d = p - c;
     return Vec3{std::scalbn(d.x, -e), std::scalbn(d.y, -e), std::scalbn(d.z, -e)};
@@ -50,7 +56,32 @@ Vec3 newell_vector(std::span<const Vec3> v) {
     const Vec3 a = scaled(v[i]), b = scaled(v[(i + 1) % v.size()]);
     n = n + Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
   }
+  return n;
+}
+
+}  // namespace
+
+Vec3 newell_vector(std::span<const Vec3> v) {
+  int e = 0;
+  const Vec3 n = scaled_newell(v, e);
   return {std::scalbn(n.x, 2 * e), std::scalbn(n.y, 2 * e), std::scalbn(n.z, 2 * e)};
+}
+
+std::span<const Vec3> rescaled(std::span<const Vec3> points, std::vector<Vec3>& out) {
+  double largest = 0;
+  for (const Vec3& p : points)
+    if (is_finite(p)) largest = std::fmax(largest, max_abs(p));
+  const int k = largest > 0 ? std::ilogb(largest) : 0;
+  out.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    out[i] = {std::scalbn(points[i].x, -k), std::scalbn(points[i].y, -k),
+              std::scalbn(points[i].z, -k)};
+  return out;
+}
+
+Vec3 newell_direction(std::span<const Vec3> v) {
+  int e = 0;
+  return scaled_newell(v, e);
 }
 
 double resolvable_length(double magnitude) {

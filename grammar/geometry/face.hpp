@@ -24,6 +24,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "grammar/geometry/vec.hpp"
 
@@ -63,6 +64,17 @@ FaceAnalysis analyze_face(std::span<const Vec3> vertices, FaceTolerances toleran
 // centroid and rescaled by a power of two, so it is finite whenever the area is. Not normalised;
 // zero for fewer than 3 vertices or non-finite input.
 Vec3 newell_vector(std::span<const Vec3> vertices);
+
+// `points` divided by 2^k, with 2^k at most their largest coordinate magnitude (exact, but for
+// parts below 2^-1074 of it; k may be negative), written into `out`; for checks of a shape that
+// does not depend on its units, on positions whose differences overflow. Returns `out`. Non-finite
+// points stay so.
+std::span<const Vec3> rescaled(std::span<const Vec3> points, std::vector<Vec3>& out);
+
+// A vector along the Newell vector, of no particular length (divided by a power of two that
+// keeps it near 1 for any units: the Newell vector itself underflows for a face 1e-200 across).
+// For where only the normal's direction matters. Zero as for newell_vector().
+Vec3 newell_direction(std::span<const Vec3> vertices);
 
 // Whether the normal Radiance's parser gives a prism base is zero, which makes it reject the
 // prism: the sum of the base's fan cross products (from the first vertex), computed in doubles on

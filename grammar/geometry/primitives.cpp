@@ -368,7 +368,7 @@ Box surface_extent(const Primitive& prim) {
       return {t.center - h, t.center + h};
     }
     Box operator()(const Prism& p) const {
-      const Vec3 e = (-p.length) * normalize(newell_vector(p.base)).value_or(Vec3{});
+      const Vec3 e = (-p.length) * normalize(newell_direction(p.base)).value_or(Vec3{});
       Box b = point_box(p.base[0]);
       for (const Vec3& v : p.base) include(b, v, v), include(b, v + e, v + e);
       return b;

@@ -207,7 +207,13 @@ bool FaceChecker::polygon_checks(FileId f, const Token& keyword,
     ++numerics::work_counters().faces_cleared;
     return true;
   }
-  const geometry::FaceAnalysis a = geometry::analyze_face(points);
+  geometry::FaceAnalysis a = geometry::analyze_face(points);
+  if (a.issues & geometry::kFaceNonFinite) {
+    // Finite positions whose differences overflow (a face wider than the double range): both
+    // verdicts are about the shape, not the units, so it is measured divided by a power of two.
+    points = geometry::rescaled(points, rescaled_);
+    a = geometry::analyze_face(points);
+  }
   if (a.issues & geometry::kFaceDegenerate) {
     report_once(f, RuleId::DegenerateFace, keyword.range(),
                 "{} has no area at double precision: its vertices lie on one line, or its parts "

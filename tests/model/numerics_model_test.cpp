@@ -142,8 +142,10 @@ TEST(ColorRules, TemperatureAboveTheTypicalRange) {
   EXPECT_EQ(Scene("c\ncct 1e17\n").message("MGF408").find("Radiance"), std::string::npos);
   EXPECT_NE(Scene("c\ncct 1e19\n").message("MGF408").find("Radiance's parser misses"),
             std::string::npos);
-  EXPECT_NE(Scene("c\ncct 1e25\n").message("MGF408").find("equal-energy grey (1/3, 1/3) from "
-                                                           "about 3.5e20 K"),
+  EXPECT_NE(Scene("c\ncct 1e25\n")
+                .message("MGF408")
+                .find("equal-energy grey (1/3, 1/3) from "
+                      "about 3.5e20 K"),
             std::string::npos);
 }
 
@@ -349,6 +351,13 @@ TEST(GeometryRules, DegenerateFaces) {
   EXPECT_EQ(findings("v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0.5 1e-20 0\nprism a b c 1\n"),
             (Findings{"MGF315@7:1"}));
   EXPECT_EQ(findings(kSquare + line3 + "prism a b e 0\n"), (Findings{"MGF301@11:13"}));
+  // Wider than the doubles (positions finite, their differences not): judged as at any scale.
+  EXPECT_EQ(findings("v a =\n\tp 1.7976931348623157e308 0 0\nv b =\n\tp -1.7976931348623157e308 0 "
+                     "0\nv c =\n\tp 0 0 0\nf a b c\n"),
+            (Findings{"MGF315@7:1"}));
+  EXPECT_EQ(findings("v a =\n\tp 1.5e308 0 0\nv b =\n\tp 0 1e308 0\nv c =\n\tp -1.5e308 0 0\n"
+                     "v d =\n\tp 0 0 1e308\nf a b c d\n"),
+            (Findings{"MGF316@9:1"}));
 }
 
 TEST(GeometryRules, SamePositionUnderTwoNames) {
@@ -411,6 +420,25 @@ TEST(GeometryRules, FaceWithHoles) {
   // A hole with no area.
   const std::string flat = "v h =\n\tp 1 1 0\nv i =\n\tp 2 1 0\nv j =\n\tp 3 1 0\n";
   EXPECT_EQ(findings(outline + flat + "fh a b c d - h j i\n"), (Findings{"MGF315@15:1"}));
+  // The same verdicts at 1e200 and 1e-200 (the hole's area overflowed, the outline's normal
+  // underflowed: both read as "no area").
+  for (const char* unit : {"e200", "e-200"}) {
+    SCOPED_TRACE(unit);
+    const auto at = [&](std::string s) {
+      std::string out;
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        out += s[i];
+        if (std::isdigit(static_cast<unsigned char>(s[i])) &&
+            (i + 1 == s.size() || !std::isdigit(static_cast<unsigned char>(s[i + 1]))) &&
+            s[i] != '0')
+          out += unit;
+      }
+      return out;
+    };
+    EXPECT_EQ(findings(at(outline + hole) + "fh a b c d - e g f\n"), Findings{});
+    EXPECT_EQ(findings(at(outline + crossing) + "fh a b c d - h j i\n"), (Findings{"MGF318@15:1"}));
+    EXPECT_EQ(findings(at(outline + flat) + "fh a b c d - h j i\n"), (Findings{"MGF315@15:1"}));
+  }
   // Two holes, no seam crossing an edge: Radiance's conversion still covers the triangle of the
   // outline's and the holes' last vertices twice (REFERENCE.md §7.3); one hole converts right.
   const std::string big =

@@ -166,6 +166,35 @@ TEST(HoleSplice, InvalidInput) {
   EXPECT_FALSE(has_proper_crossing(v, r.order));
 }
 
+// The verdicts are about the shape: the same face at any power-of-two scale the doubles hold,
+// and across the whole double range, gives the same splice and the same issues (at 1e200 the
+// hole's area, 1e400, overflowed into "no area"; at 1e-200 the outline's normal underflowed).
+TEST(HoleSplice, EveryScale) {
+  const Scene s = two_holes();
+  const SplicedFace unit = splice_holes(s.vertices, s.sizes);
+  ASSERT_EQ(unit.issues, 0u);
+  std::vector<Vec3> touching = s.vertices;
+  touching[10] = {touching[2].x, touching[10].y, 0};  // a hole vertex on the outline's edge
+  ASSERT_TRUE(splice_holes(touching, s.sizes).issues & kHoleContoursCross);
+  for (int k : {-1000, -700, -600, -300, -2, 2, 300, 500, 600, 700, 1000}) {
+    SCOPED_TRACE(k);
+    auto scaled = [k](std::vector<Vec3> v) {
+      for (Vec3& p : v) p = {std::ldexp(p.x, k), std::ldexp(p.y, k), std::ldexp(p.z, k)};
+      return v;
+    };
+    const SplicedFace r = splice_holes(scaled(s.vertices), s.sizes);
+    EXPECT_EQ(r.issues, 0u);
+    EXPECT_EQ(r.order, unit.order);
+    EXPECT_TRUE(splice_holes(scaled(touching), s.sizes).issues & kHoleContoursCross);
+  }
+  // Wider than the doubles: x from -1.5e308 to 1e308.
+  std::vector<Vec3> wide = s.vertices;
+  for (Vec3& p : wide) p = {(p.x - 6) * 2.5e307, (p.y - 4) * 2.5e307, 0};
+  const SplicedFace w = splice_holes(wide, s.sizes);
+  EXPECT_EQ(w.issues, 0u);
+  EXPECT_EQ(w.order, unit.order);
+}
+
 TEST(HoleSplice, Counted) {
   const Scene s = two_holes();
   numerics::WorkScope scope;

@@ -153,7 +153,9 @@ TEST(NoNaN, Geometry) {
       // An area beyond the double range (sizes from about 1e154) is +inf, never NaN.
       const double area = geometry::surface_area(p);
       ASSERT_TRUE(area >= 0) << i;
-      if (!std::isfinite(area)) ASSERT_EQ(area, HUGE_VAL) << i;
+      if (!std::isfinite(area)) {
+        ASSERT_EQ(area, HUGE_VAL) << i;
+      }
       const geometry::Box b = geometry::surface_extent(p);
       ASSERT_TRUE(finite(b.lo) && finite(b.hi)) << i << " " << p.index();
       const geometry::Mesh m = geometry::tessellate(p, 1 + i % 4);
