@@ -112,7 +112,9 @@ constexpr std::array kCatalog = {
         "`#` is not followed by a blank, so the line is not a comment",
         "A comment is the entity `#`, and keywords are whole words: `#note` is the unknown "
         "entity `#note`, not a comment. Many home-grown parsers accept it, the reference parser "
-        "does not. The fix inserts a blank after `#`.",
+        "does not. The fix inserts a blank after `#`, except where the line would then be longer, "
+        "or have more words, than Radiance's parser reads (on its line, which runs on through a "
+        "lone CR), and on `#mgflint:`, which it would make a suppression comment.",
         "#reception area", "# reception area",
         "MG_EUNK \"Unknown entity\" (a warning for the first occurrence only)"},
     RuleInfo{RuleId::StrayBackslash, "MGF115", "stray-backslash", Syntax, Warning, false,
@@ -442,7 +444,8 @@ constexpr std::array kCatalog = {
         "mixture with negative weights or basis spectra that ends up outside it, has no physical "
         "spectrum: renderers clip it in different ways. The test is exact against the hull of the "
         "tabulated locus (360-830 nm; its points' chromaticities are rounded to doubles, so only "
-        "a point within about 1e-17 of an edge could be judged either way); for `cxy` it needs no conversion at all, and mixtures are only "
+        "a point within about 1e-17 of an edge could be judged either way); for `cxy` it needs no "
+        "conversion at all, and mixtures are only "
         "converted when they have negative parts. A spectrum with negative samples is a basis "
         "function for `cmix`, which MGF406 reports.",
         "c green =\n\tcxy 0.08 0.9", "c green =\n\tcxy 0.30 0.60", "accepted"},
@@ -620,7 +623,9 @@ constexpr std::array kCatalog = {
         "separate no words, so they mean nothing in MGF; they only make diffs noisy and hide "
         "stray characters. The fix removes them. Blanks after a backslash are left alone: removing "
         "them would turn the backslash into a line continuation and change the file's meaning "
-        "(that case is reported as stray-backslash). A file lists at most 1,000 such lines; one "
+        "(that case is reported as stray-backslash), and so is a line of blanks between a lone CR "
+        "and the next line end, which removing them would make one CR LF. A file lists at most "
+        "1,000 such lines; one "
         "more finding, at the first line left out, counts the rest, and its fix removes the "
         "blanks of all of them (so `--fix` or an editor's fix-all still cleans the whole file).",
         "p 0 0 0   \nf a b c\t", "p 0 0 0\nf a b c", ""},

@@ -96,13 +96,21 @@ void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& 
     // into a continuation and change what the file means.
     if (j < l.end && !(j > l.begin && text[j - 1] == '\\')) {
       const Range r{at(l, j), at(l, l.end)};
+      // A line of blanks between a lone CR and a LF or CR LF: deleting them would make the two
+      // line ends one CR LF (or CR CR LF), one line fewer, which can join the lines around it.
+      const bool merges_line_ends = j == l.begin && l.begin > 0 && text[l.begin - 1] == '\r' &&
+                                    (l.kind == End::Lf || l.kind == End::CrLf);
       if (max_trailing != 0 && trailing > max_trailing) {
-        out[summary].fix.push_back({r, ""});
+        if (!merges_line_ends) out[summary].fix.push_back({r, ""});
       } else {
-        Diagnostic d = make_diagnostic(RuleId::TrailingWhitespace, r,
-                                       fmt::format("{} trailing blank{} at the end of the line",
-                                                   l.end - j, l.end - j == 1 ? "" : "s"));
-        d.fix.push_back({r, ""});
+        Diagnostic d = make_diagnostic(
+            RuleId::TrailingWhitespace, r,
+            fmt::format("{} trailing blank{} at the end of the line{}", l.end - j,
+                        l.end - j == 1 ? "" : "s",
+                        merges_line_ends ? " (no fix: this line of blanks keeps the CR before it "
+                                           "and the line end after it apart)"
+                                         : ""));
+        if (!merges_line_ends) d.fix.push_back({r, ""});
         if (max_trailing != 0 && trailing == max_trailing) summary = out.size();
         out.push_back(std::move(d));
       }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <optional>
 #include <string>
 
 #include "grammar/quoted.hpp"
@@ -48,6 +49,60 @@ std::string_view kind_noun(ArgType t) {
 bool plain_line(const LogicalLine& line) {
   return line.flags == 0 && line.continuations.empty() &&
          line.byte_length() <= kReferenceMaxLineBytes && line.tokens.size() <= kMaxWords;
+}
+
+// The line as Radiance's parser reads it around byte `at`: it ends lines at LF only (a lone CR is
+// a blank to it) and joins them across `\` LF, so where lone CRs join our logical lines its line
+// is longer than ours. [begin, end), `end` after its LF (or at the buffer's end), and its word
+// count; nullopt when it runs past the length Radiance reads (it rejects such a line whole).
+// Searched at most that far either way, so a file of lone CRs costs no more per line.
+struct RadianceLine {
+  std::uint32_t begin = 0, end = 0;
+  std::size_t words = 0;
+  std::uint32_t bytes() const { return end - begin; }
+};
+std::optional<RadianceLine> radiance_line_around(std::string_view text, std::uint32_t at) {
+  constexpr std::uint32_t kReach = kReferenceMaxLineBytes + 2;
+  RadianceLine r;
+  std::uint32_t b = at;
+  for (;;) {
+    if (b == 0) break;
+    if (text[b - 1] == '\n' && !(b >= 2 && text[b - 2] == '\\')) break;
+    if (at - b > kReach) return std::nullopt;
+    --b;
+  }
+  std::uint32_t e = at;
+  const auto size = static_cast<std::uint32_t>(text.size());
+  for (;;) {
+    if (e == size) break;
+    if (text[e] == '\n' && !(e > 0 && text[e - 1] == '\\')) {
+      ++e;
+      break;
+    }
+    if (e - b > kReach) return std::nullopt;
+    ++e;
+  }
+  r.begin = b;
+  r.end = e;
+  bool in_word = false;
+  for (std::uint32_t i = b; i < e; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const bool joins = c == '\\' && i + 1 < e && text[i + 1] == '\n';
+    const bool space = is_blank(c) || c == '\r' || c == '\n' || joins;
+    if (!space && !in_word) ++r.words;
+    in_word = !space;
+  }
+  return r;
+}
+
+// Whether Radiance's line `r` is a comment to it: its first word begins with `#`.
+bool radiance_comment(std::string_view text, const RadianceLine& r) {
+  for (std::uint32_t i = r.begin; i < r.end; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (is_blank(c) || c == '\r' || c == '\n') continue;
+    return c == '#';
+  }
+  return false;
 }
 
 // The slot of argument `i` (0-based, after the keyword) of a Variadic entity with `n` arguments:
@@ -137,8 +192,14 @@ class Checker {
       // which was meant only the author knows: no fix, and the finding says so.
       // (A `#word` line is one too: MGF114's fix makes it a comment, and joined as it stands,
       // the next line would be part of an unknown entity that Radiance skips.)
-      const bool comment = entity == Entity::Comment ||
-                           (!entity && !tokens_.empty() && word(tokens_[0]).starts_with('#'));
+      // (And so is a line that a lone CR joins to a comment before it, for Radiance: it reads
+      // on to the LF, and the comment's `#` begins its line.)
+      std::optional<RadianceLine> radiance;
+      if (joined_by_lone_cr()) radiance = radiance_line_around(text_, first->backslash.offset);
+      const bool comment =
+          entity == Entity::Comment ||
+          (!entity && !tokens_.empty() && word(tokens_[0]).starts_with('#')) ||
+          (joined_by_lone_cr() && (!radiance || radiance_comment(text_, *radiance)));
       if (Diagnostic* d = sink_.report(
               RuleId::CrlfContinuation, byte_range(first->backslash),
               "backslash continuation before CR LF{}: Radiance's parser does not join these "
@@ -164,6 +225,12 @@ class Checker {
                    line_.stray_backslash.offset + 1 == text_.size()
                        ? "it is the last byte of the file"
                        : "blanks follow it before the line end");
+  }
+
+  // Whether a lone CR ends this logical line or the one before it: Radiance's parser reads on
+  // across it (radiance_line_around()), so its line differs from this one.
+  bool joined_by_lone_cr() const {
+    return line_.line_end == LineEnd::Cr || (line_.begin > 0 && text_[line_.begin - 1] == '\r');
   }
 
   static constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
@@ -195,21 +262,35 @@ class Checker {
     }
     if (w.size() > 1 && w[0] == '#') {
       // The fix adds a byte and a word: withheld where that would take the line past what
-      // Radiance's parser reads, which would make a safe fix break the file.
-      const bool too_long = line_.byte_length() + 1 > kReferenceMaxLineBytes;
-      const bool too_many = tokens_.size() + 1 > kMaxWords;
+      // Radiance's parser reads, which would make a safe fix break the file. Its line is ours,
+      // unless a lone CR joins ours to a neighbour.
+      std::size_t bytes = line_.byte_length(), words = tokens_.size();
+      if (joined_by_lone_cr()) {
+        const std::optional<RadianceLine> r = radiance_line_around(text_, kw.offset);
+        bytes = r ? r->bytes() : kReferenceMaxLineBytes + 1;
+        words = r ? r->words : kMaxWords + 1;
+      }
+      const bool too_long = bytes + 1 > kReferenceMaxLineBytes;
+      const bool too_many = words + 1 > kMaxWords;
+      // `#mgflint:` with the blank is a suppression comment: the fix would switch findings off.
+      const bool directive = w.substr(1).starts_with("mgflint");
       if (Diagnostic* d = sink_.report(
               RuleId::CommentNeedsSpace, kw.range(),
               "{} is not a comment: `#` must be followed by a blank{}", quoted(w),
-              too_long   ? " (no fix: the blank would make the line longer than Radiance's "
-                           "parser reads)"
-              : too_many ? " (no fix: the blank would make one word too many for Radiance's "
-                           "parser)"
-                         : "");
-          d && !too_long && !too_many) {
+              too_long    ? " (no fix: the blank would make the line longer than Radiance's "
+                            "parser reads)"
+              : too_many  ? " (no fix: the blank would make one word too many for Radiance's "
+                            "parser)"
+              : directive ? " (no fix: with it, this line would become a suppression comment; "
+                            "write `# mgflint:` if one is meant)"
+                          : "");
+          d && !too_long && !too_many && !directive) {
         const Position at{kw.line, kw.column + 1, kw.offset + 1};
         d->fix.push_back({{at, at}, " "});
       }
+      // Read as it stands or as the comment the fix makes it, a backslash at its end swallows
+      // the next line.
+      check_comment();
       return;
     }
     if (kw.cls == TokenClass::Integer || kw.cls == TokenClass::Float) {

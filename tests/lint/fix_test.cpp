@@ -120,6 +120,55 @@ TEST(Fix, NoFixTakesALinePastWhatRadiancesParserReads) {
             "# ab " + std::string(4088, 'x') + "\n");
 }
 
+// A lone CR is a line end to the specification and a blank to Radiance's parser, which reads on
+// to the LF: a fix must not change either reading through it (each of these was changed).
+TEST(Fix, LoneCarriageReturnsKeepBothReadings) {
+  // MGF603: deleting a line of blanks between a lone CR and a LF made them one CR LF, which then
+  // joined `sph` to `foo \` for both readers (MGF502's fix in the next round).
+  for (const std::string& text : {std::string("v a =\np 0 0 0\nfoo \\\r \nsph a 1\n"),
+                                  std::string("v a =\r\np 0 0 0\r\n# see C:\\\r \nsph a 1\n")}) {
+    const RoundTrip r = round_trip(text, R"({"rules": {"MGF603": "warning"}})");
+    EXPECT_TRUE(has_rule(r.before, "MGF603"));
+    EXPECT_EQ(r.fixed, text);
+  }
+  // MGF502: the backslash is on a line of its own to the specification, but a lone CR makes it
+  // part of the comment before it to Radiance: deleting its CR would join the face to that
+  // comment, for Radiance.
+  const std::string comment = "v a =\nv b =\nv c =\n# triangle\r\\\r\nf a b c\n";
+  const RoundTrip c = round_trip(comment);
+  EXPECT_TRUE(has_rule(c.before, "MGF502"));
+  EXPECT_EQ(c.fixed, comment);
+  // MGF114: Radiance's line runs on through the lone CR; with the blank it would be 4095 bytes.
+  const std::string joined = "#x" + std::string(2000, 'a') + "\r# " + std::string(2088, 'b') + "\n";
+  const RoundTrip j = round_trip(joined);
+  EXPECT_TRUE(has_rule(j.before, "MGF114"));
+  EXPECT_EQ(j.fixed, joined);
+  // ... and so are its words: 1023 across the CR, with the blank 1024.
+  std::string words = "#w";
+  for (int i = 1; i < 1000; ++i) words += " w";
+  words += "\r";
+  for (int i = 0; i < 23; ++i) words += " w";
+  EXPECT_EQ(round_trip(words + "\n").fixed, words + "\n");
+}
+
+// MGF114's blank would make `#mgflint:` a suppression comment, which switches findings off: no
+// fix, and the finding says what to write if that is meant.
+TEST(Fix, AWouldBeDirectiveIsNotMadeOne) {
+  const std::string text = "#mgflint: disable-file all\nsph q 1\n";
+  const RoundTrip r = round_trip(text);
+  EXPECT_EQ(r.before, (test::Findings{"MGF114@1:1", "MGF201@2:5"}));
+  EXPECT_EQ(r.fixed, text);
+}
+
+// A `#word` line continued by `\` CR LF swallows the next line as it stands (an unknown entity)
+// and as the comment MGF114's fix makes it: MGF117 says so before the fix as after it.
+TEST(Fix, AWouldBeCommentSwallowingAnEntityIsSaidBeforeTheFix) {
+  const RoundTrip r = round_trip("#x \\\r\nsph a 1\r\n");
+  EXPECT_TRUE(has_rule(r.before, "MGF117"));
+  EXPECT_TRUE(has_rule(r.after, "MGF117"));
+  for (const std::string& f : r.after) EXPECT_TRUE(has_rule(r.before, f.substr(0, 6))) << f;
+}
+
 TEST(Fix, EveryOtherByteIsPreserved) {
   // Binary junk, non-ASCII, NUL, unknown entities: only the trailing blank goes.
   const std::string text =
