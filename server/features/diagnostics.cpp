@@ -238,6 +238,13 @@ void DiagnosticsScheduler::closed(const std::string& uri) {
   const std::string key = lint::DiskFileSource::key_for(uri_to_path(uri));
   for (auto& [other, ost] : docs_)
     if (ost.included_keys.count(key)) again(ost);
+  // The closed buffer's `i` lines counted in choosing the other documents' includers; the disk's
+  // copy counts now. A document whose includer changes with that is analysed again (one that
+  // went alone when the buffer dropped an `i` line is included by the disk's copy again).
+  for (auto& [other, ost] : docs_)
+    if (ost.snapshot && !ost.full_needed &&
+        context_for(uri_to_path(other)) != ost.snapshot->includer)
+      again(ost);
   // What this document's analysis published for the files it read goes, unless another open
   // document's analysis publishes those files too: that one publishes them again.
   for (const std::string& other : others) {

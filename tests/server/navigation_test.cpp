@@ -594,6 +594,26 @@ TEST_F(IncluderContext, AnUnsavedIncluderCounts) {
   EXPECT_EQ(codes(c, lib_uri), std::vector<std::string>{}) << "the new includer is its context";
 }
 
+// The includer's buffer drops its `i` line, so the library goes alone (and `wall` is undefined);
+// closing that buffer unsaved brings back the disk's copy, which includes it: the library is
+// analysed through it again (it kept the buffer's findings until its own next edit).
+TEST_F(IncluderContext, ClosingAnUnsavedIncluderBringsBackTheDisksIncludes) {
+  const std::string scene_uri = analysis::path_to_uri((dir_ / "scene.mgf").string());
+  TestClient c;
+  c.initialize(Json::object(), nullptr, root_uri_);
+  c.open(room_uri_, kRoom);
+  c.flush();
+  EXPECT_EQ(codes(c, room_uri_), std::vector<std::string>{});
+  c.open(scene_uri, "c warm =\n\tcct 3000\nm wall =\n\tc warm\n\trd 0.5\n");
+  c.flush();
+  EXPECT_EQ(codes(c, room_uri_), std::vector<std::string>{"MGF203"}) << "the buffer's includes";
+  EXPECT_EQ(context_of(c, room_uri_), "");
+  c.notify("textDocument/didClose", {{"textDocument", {{"uri", scene_uri}}}});
+  c.flush();
+  EXPECT_EQ(codes(c, room_uri_), std::vector<std::string>{}) << "the disk's includes";
+  EXPECT_EQ(context_of(c, room_uri_), (dir_ / "scene.mgf").string());
+}
+
 TEST_F(IncluderContext, WhatAnOpenBufferIncludesIsResolvedAgainWhenTheIncludePathChanges) {
   // top.mgf's `i lib3.mgf` names nothing beside it; once `inc` is on the include path, it names
   // inc/lib3.mgf, which is then analysed through the buffer.
