@@ -386,6 +386,6 @@ int main(int argc, char** argv) {
       "over 20 interleaved runs.");
   narrow.note(
       "The same for FWHM 10 nm lines, which 10 and 20 nm spacings cannot resolve whatever "
-      "the method (hence the coarse-spectrum warning above 10 nm).");
+      "the method (hence the colour library flags spacings above 10 nm as coarse).");
   return 0;
 }
