@@ -114,7 +114,8 @@ constexpr std::array kCatalog = {
         "entity `#note`, not a comment. Many home-grown parsers accept it, the reference parser "
         "does not. The fix inserts a blank after `#`, except where the line would then be longer, "
         "or have more words, than Radiance's parser reads (on its line, which runs on through a "
-        "lone CR), and on `#mgflint:`, which it would make a suppression comment.",
+        "lone CR), and on `#mgflint:` or `#mgflint disable…`, which it would make a suppression "
+        "comment.",
         "#reception area", "# reception area",
         "MG_EUNK \"Unknown entity\" (a warning for the first occurrence only)"},
     RuleInfo{RuleId::StrayBackslash, "MGF115", "stray-backslash", Syntax, Warning, false,
@@ -624,7 +625,7 @@ constexpr std::array kCatalog = {
         "stray characters. The fix removes them. Blanks after a backslash are left alone: removing "
         "them would turn the backslash into a line continuation and change the file's meaning "
         "(that case is reported as stray-backslash), and so is a line of blanks between a lone CR "
-        "and the next line end, which removing them would make one CR LF. A file lists at most "
+        "and a LF, which removing them would make one CR LF. A file lists at most "
         "1,000 such lines; one "
         "more finding, at the first line left out, counts the rest, and its fix removes the "
         "blanks of all of them (so `--fix` or an editor's fix-all still cleans the whole file).",

@@ -96,10 +96,11 @@ void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& 
     // into a continuation and change what the file means.
     if (j < l.end && !(j > l.begin && text[j - 1] == '\\')) {
       const Range r{at(l, j), at(l, l.end)};
-      // A line of blanks between a lone CR and a LF or CR LF: deleting them would make the two
-      // line ends one CR LF (or CR CR LF), one line fewer, which can join the lines around it.
-      const bool merges_line_ends = j == l.begin && l.begin > 0 && text[l.begin - 1] == '\r' &&
-                                    (l.kind == End::Lf || l.kind == End::CrLf);
+      // A line of blanks between a lone CR and a LF: deleting them would make the two line ends
+      // one CR LF, one line fewer, which can join the lines around it. (Before a CR LF they
+      // leave CR CR LF, still two line ends.)
+      const bool merges_line_ends =
+          j == l.begin && l.begin > 0 && text[l.begin - 1] == '\r' && l.kind == End::Lf;
       if (max_trailing != 0 && trailing > max_trailing) {
         if (!merges_line_ends) out[summary].fix.push_back({r, ""});
       } else {

@@ -81,6 +81,15 @@ std::span<const Vec3> rescaled(std::span<const Vec3> points, std::vector<Vec3>& 
 
 Vec3 newell_direction(std::span<const Vec3> v) {
   int e = 0;
+  // Positions beyond 2^500 may differ by more than the doubles hold (the centroid overflows):
+  // only the direction is asked for, so they are brought near 1 first.
+  double largest = 0;
+  for (const Vec3& p : v)
+    if (is_finite(p)) largest = std::fmax(largest, max_abs(p));
+  if (largest > 0x1p500) {
+    std::vector<Vec3> near_one;
+    return scaled_newell(rescaled(v, near_one), e);
+  }
   return scaled_newell(v, e);
 }
 

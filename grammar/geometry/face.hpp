@@ -72,8 +72,9 @@ Vec3 newell_vector(std::span<const Vec3> vertices);
 std::span<const Vec3> rescaled(std::span<const Vec3> points, std::vector<Vec3>& out);
 
 // A vector along the Newell vector, of no particular length (divided by a power of two that
-// keeps it near 1 for any units: the Newell vector itself underflows for a face 1e-200 across).
-// For where only the normal's direction matters. Zero as for newell_vector().
+// keeps it near 1 for any finite positions: the Newell vector itself underflows for a face
+// 1e-200 across, and overflows for one wider than the doubles). For where only the normal's
+// direction matters. Zero for fewer than 3 vertices, no area, or non-finite input.
 Vec3 newell_direction(std::span<const Vec3> vertices);
 
 // Whether the normal Radiance's parser gives a prism base is zero, which makes it reject the

@@ -232,7 +232,14 @@ bool FaceChecker::polygon_checks(FileId f, const Token& keyword,
 
 void FaceChecker::check_holes(FileId f, std::span<const Token> t,
                               std::span<const std::uint32_t> sizes) {
-  const geometry::SplicedFace spliced = geometry::splice_holes(local_, sizes);
+  // Far from 1 (beyond 2^±500) the seam and crossing tests below overflow or underflow; every
+  // verdict here is about the shape, so the face is brought near 1 by a power of two first.
+  std::span<const geometry::Vec3> points = local_;
+  double largest = 0;
+  for (const geometry::Vec3& p : local_) largest = std::fmax(largest, geometry::max_abs(p));
+  if (largest > 0x1p500 || (largest > 0 && largest < 0x1p-500))
+    points = geometry::rescaled(local_, rescaled_);
+  const geometry::SplicedFace spliced = geometry::splice_holes(points, sizes);
   if (spliced.issues & geometry::kHoleDegenerate) {
     report_once(f, RuleId::DegenerateFace, t[0].range(),
                 "a hole has no area: its vertices lie on one line");
@@ -256,12 +263,13 @@ void FaceChecker::check_holes(FileId f, std::span<const Token> t,
     const std::string_view file_text = sink_.file_text(f);
     std::uint32_t first = 0;  // index in local_ of the contour's first vertex
     for (const std::uint32_t n : sizes) {
-      seams.push_back(local_[first + n - 1]);
+      seams.push_back(points[first + n - 1]);
       // (Empty holes, `- -` or a trailing `-`, have no size: count vertices, not words.)
       names.push_back(word(f, t[token_of(file_text, t, true, first + n - 1)]));
       first += n;
     }
-    if (!(geometry::analyze_face(seams).issues & geometry::kFaceDegenerate)) {
+    if (!(geometry::analyze_face(seams).issues &
+          (geometry::kFaceDegenerate | geometry::kFaceNonFinite))) {
       std::string listed;
       for (const std::string_view n : names)
         listed += fmt::format("{}{}", listed.empty() ? "" : ", ", mgf::quoted(n));
@@ -275,7 +283,7 @@ void FaceChecker::check_holes(FileId f, std::span<const Token> t,
       return;
     }
   }
-  if (geometry::has_proper_crossing(local_, geometry::reference_hole_splice(sizes)))
+  if (geometry::has_proper_crossing(points, geometry::reference_hole_splice(sizes)))
     report_once(f, RuleId::HoleSpliceCrosses, t[0].range(),
                 "Radiance's parser joins the holes at their last vertices in file order, and here "
                 "its seams cross the face's edges: the converted polygon crosses itself");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 #include <optional>
 #include <string>
 
@@ -53,9 +54,14 @@ bool plain_line(const LogicalLine& line) {
 
 // The line as Radiance's parser reads it around byte `at`: it ends lines at LF only (a lone CR is
 // a blank to it) and joins them across `\` LF, so where lone CRs join our logical lines its line
-// is longer than ours. [begin, end), `end` after its LF (or at the buffer's end), and its word
-// count; nullopt when it runs past the length Radiance reads (it rejects such a line whole).
-// Searched at most that far either way, so a file of lone CRs costs no more per line.
+// is longer than ours. [begin, end), `end` after its LF (or at the buffer's end); nullopt when it
+// is longer than Radiance reads (it rejects such a line whole). `words` is counted only for a
+// line long enough to hold kMaxWords of them (0 otherwise).
+//
+// Each call searches at most that far either way (memchr), and the line found is remembered per
+// thread for the next call inside it: a file of lone CRs asks about one long line once per word.
+// What is remembered is used again only where its bytes, and the line ends around them, are
+// still there, so it cannot outlive its text.
 struct RadianceLine {
   std::uint32_t begin = 0, end = 0;
   std::size_t words = 0;
@@ -63,35 +69,90 @@ struct RadianceLine {
 };
 std::optional<RadianceLine> radiance_line_around(std::string_view text, std::uint32_t at) {
   constexpr std::uint32_t kReach = kReferenceMaxLineBytes + 2;
-  RadianceLine r;
+  struct Remembered {
+    std::string bytes;  // text[begin, begin + bytes.size())
+    std::uint32_t begin = 0;
+    bool whole = false;  // the line itself; else a stretch of a longer one, with no line end
+    bool at_buffer_end = false;  // (whole) it ended at the end of its buffer, not at a LF
+    RadianceLine line;
+  };
+  thread_local Remembered last;
+  const auto size = static_cast<std::uint32_t>(text.size());
+  const char* const data = text.data();
+  const auto line_starts_at = [&](std::uint32_t b) {
+    return b == 0 || (data[b - 1] == '\n' && !(b >= 2 && data[b - 2] == '\\'));
+  };
+  if (const auto n = static_cast<std::uint32_t>(last.bytes.size());
+      n > 0 && at >= last.begin && at - last.begin < n && last.begin + n <= size &&
+      std::memcmp(data + last.begin, last.bytes.data(), n) == 0) {
+    if (!last.whole) return std::nullopt;
+    if (line_starts_at(last.begin) && (!last.at_buffer_end || last.begin + n == size))
+      return last.line;
+  }
+  const auto remember = [&](std::uint32_t b, std::uint32_t e, bool whole) {
+    last.bytes.assign(data + b, e - b);
+    last.begin = b;
+    last.whole = whole;
+    last.at_buffer_end = whole && e == size && (e == b || data[e - 1] != '\n');
+  };
+  // Back to the line's start, over continued LFs.
+  const std::uint32_t floor = at > kReach ? at - kReach : 0;
   std::uint32_t b = at;
   for (;;) {
-    if (b == 0) break;
-    if (text[b - 1] == '\n' && !(b >= 2 && text[b - 2] == '\\')) break;
-    if (at - b > kReach) return std::nullopt;
-    --b;
-  }
-  std::uint32_t e = at;
-  const auto size = static_cast<std::uint32_t>(text.size());
-  for (;;) {
-    if (e == size) break;
-    if (text[e] == '\n' && !(e > 0 && text[e - 1] == '\\')) {
-      ++e;
-      break;
+    const void* lf = b > floor ? memrchr(data + floor, '\n', b - floor) : nullptr;
+    if (!lf) {
+      if (floor == 0) {
+        b = 0;
+        break;
+      }
+      // Remembered without a leading LF: whether one is continued is told by the byte before
+      // it, which must be part of what is compared.
+      std::uint32_t from = floor + 1;
+      while (from < at && data[from] == '\n') ++from;
+      if (from < at) remember(from, at, false);
+      return std::nullopt;
     }
-    if (e - b > kReach) return std::nullopt;
-    ++e;
+    const auto k = static_cast<std::uint32_t>(static_cast<const char*>(lf) - data);
+    if (k > 0 && data[k - 1] == '\\') {
+      b = k;  // a continuation: on before it
+      continue;
+    }
+    b = k + 1;
+    break;
   }
+  // On to its end, over continued LFs.
+  const auto ceiling =
+      static_cast<std::uint32_t>(std::min<std::uint64_t>(size, std::uint64_t{b} + kReach + 1));
+  std::uint32_t e = at;
+  for (;;) {
+    const void* lf = e < ceiling ? std::memchr(data + e, '\n', ceiling - e) : nullptr;
+    if (!lf) {
+      if (ceiling == size) {
+        e = size;
+        break;
+      }
+      remember(b, ceiling, false);
+      return std::nullopt;
+    }
+    const auto k = static_cast<std::uint32_t>(static_cast<const char*>(lf) - data);
+    e = k + 1;
+    if (!(k > 0 && data[k - 1] == '\\')) break;
+  }
+  RadianceLine r;
   r.begin = b;
   r.end = e;
-  bool in_word = false;
-  for (std::uint32_t i = b; i < e; ++i) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    const bool joins = c == '\\' && i + 1 < e && text[i + 1] == '\n';
-    const bool space = is_blank(c) || c == '\r' || c == '\n' || joins;
-    if (!space && !in_word) ++r.words;
-    in_word = !space;
+  if (r.bytes() + 1 >= 2 * kMaxWords) {  // a shorter line cannot hold kMaxWords words
+    bool in_word = false;
+    for (std::uint32_t i = b; i < e; ++i) {
+      const auto c = static_cast<unsigned char>(data[i]);
+      const bool joins = c == '\\' && i + 1 < e && data[i + 1] == '\n';
+      const bool space = is_blank(c) || c == '\r' || c == '\n' || joins;
+      if (!space && !in_word) ++r.words;
+      in_word = !space;
+    }
   }
+  remember(b, e, true);
+  last.line = r;
   return r;
 }
 
@@ -204,7 +265,10 @@ class Checker {
               RuleId::CrlfContinuation, byte_range(first->backslash),
               "backslash continuation before CR LF{}: Radiance's parser does not join these "
               "lines, because it only recognises LF line ends{}",
-              crlf > 1 ? fmt::format(" ({} in this {})", crlf, comment ? "comment" : "entity")
+              crlf > 1 ? fmt::format(" ({} in this {})", crlf,
+                                     entity == Entity::Comment ? "comment"
+                                     : entity                  ? "entity"
+                                                               : "line")
                        : std::string(),
               comment ? "; in a comment, that decides whether the next line is read (no fix: "
                         "remove the backslash, or the CR, as meant)"
@@ -272,8 +336,13 @@ class Checker {
       }
       const bool too_long = bytes + 1 > kReferenceMaxLineBytes;
       const bool too_many = words + 1 > kMaxWords;
-      // `#mgflint:` with the blank is a suppression comment: the fix would switch findings off.
-      const bool directive = w.substr(1).starts_with("mgflint");
+      // `#mgflint:` with the blank is a suppression comment (the fix would switch findings off),
+      // and `#mgflint:disable`, `#mgflint disable` would read as malformed ones; `#mgflint is
+      // run by CI` would be prose (lint/suppressions.cpp draws the same lines).
+      const std::string_view rest = w.substr(1);
+      const bool directive = rest.starts_with("mgflint:") ||
+                             (rest == "mgflint" && tokens_.size() >= 2 &&
+                              (word(1).starts_with("disable") || word(1).starts_with("enable")));
       if (Diagnostic* d = sink_.report(
               RuleId::CommentNeedsSpace, kw.range(),
               "{} is not a comment: `#` must be followed by a blank{}", quoted(w),
@@ -281,8 +350,8 @@ class Checker {
                             "parser reads)"
               : too_many  ? " (no fix: the blank would make one word too many for Radiance's "
                             "parser)"
-              : directive ? " (no fix: with it, this line would become a suppression comment; "
-                            "write `# mgflint:` if one is meant)"
+              : directive ? " (no fix: with it, this line would read as a suppression comment; "
+                            "write `# mgflint: ` and the directive if one is meant)"
                           : "");
           d && !too_long && !too_many && !directive) {
         const Position at{kw.line, kw.column + 1, kw.offset + 1};
@@ -290,7 +359,7 @@ class Checker {
       }
       // Read as it stands or as the comment the fix makes it, a backslash at its end swallows
       // the next line.
-      check_comment();
+      check_comment(fmt::format("the unknown entity {} above", quoted(w)));
       return;
     }
     if (kw.cls == TokenClass::Integer || kw.cls == TokenClass::Float) {
@@ -359,7 +428,7 @@ class Checker {
 
   // A continued comment swallows the next physical line; warn when that line reads as a valid
   // entity, which is what the author most likely meant.
-  void check_comment() {
+  void check_comment(std::string_view above = "the comment above") {
     for (const Continuation& c : line_.continuations) {
       const auto first = std::find_if(tokens_.begin(), tokens_.end(),
                                       [&](const Token& t) { return t.line > c.backslash.line; });
@@ -376,9 +445,9 @@ class Checker {
       Checker probe(sub, text_, dry);
       if (probe.run().errors == 0)
         sink_.report(RuleId::CommentSwallowsEntity, {first->start(), (last - 1)->end()},
-                     "this line is part of the comment above, which ends with a backslash; the "
-                     "`{}` entity here is ignored",
-                     entity_spec(*e).keyword);
+                     "this line is part of {}, which ends with a backslash; the `{}` entity "
+                     "here is ignored",
+                     above, entity_spec(*e).keyword);
     }
   }
 

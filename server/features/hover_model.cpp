@@ -7,7 +7,8 @@
 //    no cost: a hover on every word of a large file stays cheap. A vertex used by geometry also
 //    gets its world-space position and normal under the transform in force there. A definition
 //    shows the version's values as finally set; in a file read more than once (where a reading
-//    sets the same version afresh), as the first reading's field lines leave them.
+//    sets the same version afresh), as the first reading leaves them (later field lines of that
+//    reading change the version wherever they are, after a `c` line or another entity too).
 //  * an `i` / `ies` path: the resolved file and what it defines;
 //  * an `xf` that opens a block, and the `xf` / `o` words that close one: the composed world
 //    transform and the instance count (the keyword's documentation follows, from hover.cpp).
@@ -18,9 +19,7 @@
 #include <vector>
 
 #include "grammar/color/srgb.hpp"
-#include "grammar/entities.hpp"
 #include "grammar/model/queries.hpp"
-#include "grammar/syntax/scanner.hpp"
 #include "server/features/hover.hpp"
 
 namespace mgf::lsp {
@@ -124,33 +123,6 @@ model::Model model_before(const DocumentModel& dm, std::uint32_t offset) {
   o.geometry_checks = true;
   return model::analyze_until(s.main_path, s.main_text, *s.files, o,
                               dm.model().files[dm.file()].path, offset);
-}
-
-// Where the lines that give a definition its values end: the begin of the first logical line
-// after the one defining at `at` that is not one of its field lines (`p`/`n` for a vertex, the
-// colour entities for a colour, those and the material entities for a material; blank lines and
-// comments between them do not end it), or Options::kStopAtFileEnd when they run to the end.
-std::uint32_t field_lines_end(std::string_view text, const model::Site& at, model::NameKind k) {
-  syntax::Scanner scanner(text);
-  // From the start of the name's physical line: the logical line read first is the definition's
-  // (or its tail, when a continuation put the name on a later line); the next ones are whole.
-  scanner.seek(at.offset - at.column, at.line);
-  syntax::LogicalLine line;
-  if (!scanner.next(line)) return model::Options::kStopAtFileEnd;
-  while (scanner.next(line)) {
-    if (line.blank()) continue;
-    const std::optional<syntax::Entity> e = syntax::find_entity(line.tokens[0].text(text));
-    if (!e) return line.begin;
-    if (*e == syntax::Entity::Comment) continue;
-    const syntax::EntityGroup g = syntax::entity_spec(*e).group;
-    const bool field = k == model::NameKind::Vertex
-                           ? *e == syntax::Entity::Point || *e == syntax::Entity::Normal
-                       : k == model::NameKind::Color
-                           ? g == syntax::EntityGroup::Color && *e != syntax::Entity::Color
-                           : g == syntax::EntityGroup::Color || g == syntax::EntityGroup::Material;
-    if (!field || *e == syntax::Entity::Material) return line.begin;
-  }
-  return model::Options::kStopAtFileEnd;
 }
 
 // Replaying more than this to show a use's values is not worth a hover's latency: the final
@@ -257,17 +229,26 @@ std::optional<std::string> name_hover(const DocumentModel& dm, const model::Refe
   // A file read more than once (an include read twice) binds its versions again on each
   // reading, with that reading's values; the hover shows the first reading's, as its context
   // note says, so such a version is replayed too.
-  // Its definition shows the values the first reading's field lines leave.
+  // Its definition shows the values the first reading leaves: the replay stops where the file's
+  // first reading ends.
   if (rebound || (r.role != model::Role::Define && v.changed_after_use)) {
     if (dm.snapshot->main_text.size() > kMaxReplayBytes) {
       caveat =
           "\n\n(values as finally set: the version changes after some uses, and the file is "
           "too large to replay up to this line for a hover)";
     } else {
-      stopped = r.role == model::Role::Define
-                    ? model_before(dm, field_lines_end(m.files[r.file].text, v.defined, r.kind))
-                    : model_before(dm, r.offset);
-      const std::uint32_t bound = model::binding_of(*stopped, r.kind, name);
+      std::uint32_t bound = model::kNone;
+      if (r.role == model::Role::Define) {
+        // The version this line made (the name may have been bound again since, in the file).
+        stopped = model_before(dm, model::Options::kStopAtFileEnd);
+        for (std::uint32_t i = 0; i < stopped->versions.size() && bound == model::kNone; ++i)
+          if (stopped->versions[i].defined.file == v.defined.file &&
+              stopped->versions[i].defined.offset == v.defined.offset)
+            bound = i;
+      } else {
+        stopped = model_before(dm, r.offset);
+        bound = model::binding_of(*stopped, r.kind, name);
+      }
       if (bound == model::kNone || stopped->versions[bound].unknown) return out;
       values = &*stopped;
       value = stopped->versions[bound].value;

@@ -391,6 +391,43 @@ TEST(LineCheck, CleanVerdictOnlyDecidesCleanLines) {
   EXPECT_GT(decided, edge_decided);
 }
 
+// MGF114's fix is withheld where the line Radiance's parser reads (on through lone CRs, to a LF)
+// would grow too long. That line is remembered between calls; it must follow the text: the same
+// buffer changed in place (same address, same size) gets the new verdict.
+TEST(LineCheck, RadiancesLineFollowsTheText) {
+  const auto fixable = [](std::string_view text) {
+    std::vector<Diagnostic> out;
+    check_syntax(text, out);
+    std::vector<bool> r;
+    for (const Diagnostic& d : out)
+      if (d.rule == RuleId::CommentNeedsSpace) r.push_back(!d.fix.empty());
+    return r;
+  };
+  // 2000 `#w` lines joined by lone CRs: a 6000-byte line to Radiance, so no fix anywhere.
+  std::string buf;
+  for (int i = 0; i < 2000; ++i) buf += "#w\r";
+  buf += "\n";
+  const char* const address = buf.data();
+  EXPECT_EQ(fixable(buf), std::vector<bool>(2000, false));
+  // Every 100th CR made a LF: lines of 300 bytes, every blank fits.
+  for (std::size_t i = 299; i < buf.size(); i += 300) buf[i] = '\n';
+  ASSERT_EQ(buf.data(), address);
+  EXPECT_EQ(fixable(buf), std::vector<bool>(2000, true));
+  // And back, in place again.
+  for (std::size_t i = 299; i + 1 < buf.size(); i += 300) buf[i] = '\r';
+  EXPECT_EQ(fixable(buf), std::vector<bool>(2000, false));
+  // At the limit: 4094 bytes with the blank would be 4095; one byte fewer fits. And words: 1023
+  // across the CRs leave no room for one more.
+  const std::string at_limit = "#" + std::string(2000, 'a') + "\r#" + std::string(2090, 'b') + "\n";
+  EXPECT_EQ(fixable(at_limit), (std::vector<bool>{false, false}));
+  const std::string under = "#" + std::string(2000, 'a') + "\r#" + std::string(2089, 'b') + "\n";
+  EXPECT_EQ(fixable(under), (std::vector<bool>{true, true}));
+  std::string words;
+  for (int i = 0; i < 1022; ++i) words += "#w\r";
+  EXPECT_EQ(fixable(words + "\n"), std::vector<bool>(1022, true)) << "1022 words + 1";
+  EXPECT_EQ(fixable(words + "#w\n"), std::vector<bool>(1023, false)) << "1023 words + 1";
+}
+
 TEST(LineCheck, UsableOnlyWithoutErrors) {
   const char* text = "sph c 1\nsph c\n# x\nzz\n";
   Scanner s(text);

@@ -124,13 +124,18 @@ TEST(Fix, NoFixTakesALinePastWhatRadiancesParserReads) {
 // to the LF: a fix must not change either reading through it (each of these was changed).
 TEST(Fix, LoneCarriageReturnsKeepBothReadings) {
   // MGF603: deleting a line of blanks between a lone CR and a LF made them one CR LF, which then
-  // joined `sph` to `foo \` for both readers (MGF502's fix in the next round).
+  // joined `sph` to `foo \` for both readers (MGF502's fix in the next round). Before a CR LF
+  // the blanks go: CR CR LF is still two line ends.
   for (const std::string& text : {std::string("v a =\np 0 0 0\nfoo \\\r \nsph a 1\n"),
                                   std::string("v a =\r\np 0 0 0\r\n# see C:\\\r \nsph a 1\n")}) {
     const RoundTrip r = round_trip(text, R"({"rules": {"MGF603": "warning"}})");
     EXPECT_TRUE(has_rule(r.before, "MGF603"));
     EXPECT_EQ(r.fixed, text);
   }
+  EXPECT_EQ(
+      round_trip("p 0 0 0\r   \r\nfoo\n", R"({"rules": {"MGF603": "warning", "MGF501": "off"}})")
+          .fixed,
+      "p 0 0 0\r\r\nfoo\n");
   // MGF502: the backslash is on a line of its own to the specification, but a lone CR makes it
   // part of the comment before it to Radiance: deleting its CR would join the face to that
   // comment, for Radiance.
@@ -158,6 +163,11 @@ TEST(Fix, AWouldBeDirectiveIsNotMadeOne) {
   const RoundTrip r = round_trip(text);
   EXPECT_EQ(r.before, (test::Findings{"MGF114@1:1", "MGF201@2:5"}));
   EXPECT_EQ(r.fixed, text);
+  // Nor a malformed one (the blank would add an MGF602); prose that starts with the word is fixed.
+  for (const std::string& meant :
+       {std::string("#mgflint:disable MGF201\n"), std::string("#mgflint disable-file all\n")})
+    EXPECT_EQ(round_trip(meant + "sph q 1\n").fixed, meant + "sph q 1\n");
+  EXPECT_EQ(round_trip("#mgflint is run by CI\n").fixed, "# mgflint is run by CI\n");
 }
 
 // A `#word` line continued by `\` CR LF swallows the next line as it stands (an unknown entity)

@@ -439,6 +439,51 @@ TEST(GeometryRules, FaceWithHoles) {
     EXPECT_EQ(findings(at(outline + crossing) + "fh a b c d - h j i\n"), (Findings{"MGF318@15:1"}));
     EXPECT_EQ(findings(at(outline + flat) + "fh a b c d - h j i\n"), (Findings{"MGF315@15:1"}));
   }
+  // The splice checks too, at every power-of-two scale of the doubles: one hole whose seam
+  // (Radiance's, at the last vertices) crosses the outline, and two holes whose seam points lie
+  // on one line (no area: nothing covered twice), and two whose seam polygon has area. At 2^1020
+  // the first was lost and the second reported (MGF515).
+  const auto scene = [](const std::vector<std::pair<double, double>>& pts, int k,
+                        const std::string& fh) {
+    std::string out;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      out += fmt::format("v {} =\n\tp {:.17g} {:.17g} 0\n", static_cast<char>('a' + i),
+                         std::ldexp(pts[i].first, k), std::ldexp(pts[i].second, k));
+    return out + fh;
+  };
+  for (int k : {-1020, -600, 0, 600, 1020}) {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(findings(scene({{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 1}, {1, 2}, {2, 2}, {2, 1}}, k,
+                             "fh a b c d - e f g h\n")),
+              (Findings{"MGF515@17:1"}));
+    EXPECT_EQ(findings(scene({{-8, -8},
+                              {8, -8},
+                              {8, 8},
+                              {-8, 8},
+                              {-2, 1},
+                              {-2, 2},
+                              {-1, 2},
+                              {-1, 1},
+                              {5, -6},
+                              {5, -5},
+                              {6, -5},
+                              {6, -6}},
+                             k, "fh a b c d - e f g h - i j k l\n")),
+              Findings{});
+    // (At 2^1020 its corners, ±15, are 1.7e308: the seams span more than the doubles.)
+    EXPECT_EQ(findings(scene({{-15, -15},
+                              {15, -15},
+                              {15, 15},
+                              {-15, 15},
+                              {-2, 1},
+                              {-2, 2},
+                              {-1, 2},
+                              {10, -11},
+                              {10, -10},
+                              {11, -10}},
+                             k, "fh a b c d - e f g - h i j\n")),
+              (Findings{"MGF515@21:1"}));
+  }
   // Two holes, no seam crossing an edge: Radiance's conversion still covers the triangle of the
   // outline's and the holes' last vertices twice (REFERENCE.md §7.3); one hole converts right.
   const std::string big =

@@ -535,13 +535,14 @@ TEST_F(IncluderContext, AFileReadTwiceShowsTheFirstReadingsValues) {
   EXPECT_NE(hover(0, 2).find("`cxy 0.3 0.3`"), std::string::npos) << hover(0, 2);
 }
 
-// The definition itself shows the version as the first reading's field lines leave it (a
-// reading sets the same version afresh, so its final values are the last reading's), through
-// blank lines and comments, up to the file's end.
+// The definition itself shows the version as the first reading leaves it (a reading sets the
+// same version afresh, so its final values are the last reading's): its field lines wherever
+// they are in that reading, up to the file's end.
 TEST_F(IncluderContext, ADefinitionInAFileReadTwiceShowsTheFirstReadingsFields) {
   fs::create_directories(dir_ / "twice2");
   const std::string lib_text =
-      "m lm =\n\tc base\n\n# the mirror half\n\trd .2\nv lv =\nc le = base\n";
+      "m lm =\n\tc base\n\n# the mirror half\n\trd .2\nv lv =\n\tp 1 2 3\nc\n\tcxy .5 .5\n\tp 4 5 "
+      "6\nc le = base\nv lv =\n";
   std::ofstream(dir_ / "twice2" / "lib.mgf") << lib_text;
   std::ofstream(dir_ / "twice2" / "main.mgf")
       << "c base =\n\tcxy .3 .3\ni lib.mgf\nc base =\n\tcxy .4 .4\ni lib.mgf\n";
@@ -561,8 +562,15 @@ TEST_F(IncluderContext, ADefinitionInAFileReadTwiceShowsTheFirstReadingsFields) 
   const std::string le =
       c.request("textDocument/hover",
                 {{"textDocument", {{"uri", lib_uri}}},
-                 {"position", {{"line", 6}, {"character", 2}}}})["result"]["contents"]["value"];
+                 {"position", {{"line", 10}, {"character", 2}}}})["result"]["contents"]["value"];
   EXPECT_NE(le.find("`cxy 0.3 0.3`"), std::string::npos) << "to the file's end: " << le;
+  // A field line changes the current vertex after other entities too (the `p` after `c`), and
+  // the definition's own version is shown though the name is bound again further down.
+  const std::string lv =
+      c.request("textDocument/hover",
+                {{"textDocument", {{"uri", lib_uri}}},
+                 {"position", {{"line", 5}, {"character", 2}}}})["result"]["contents"]["value"];
+  EXPECT_NE(lv.find("p (4, 5, 6)"), std::string::npos) << lv;
 }
 
 TEST_F(IncluderContext, AnUnsavedIncluderCounts) {
