@@ -2411,6 +2411,7 @@ class Interpreter final : private FindingSink {
     std::uint64_t mine = 1;
     std::uint32_t dims = 0;
     bool saturated = false;
+    bool wrapped = false;  // a count Radiance's parser gets otherwise (MGF508)
     std::string factors;
     for (const syntax::TransformStep& step : steps) {
       if (step.option != syntax::TransformOption::Array &&
@@ -2436,6 +2437,7 @@ class Interpreter final : private FindingSink {
         continue;
       }
       ++dims;
+      wrapped |= count > kReferenceMaxArrayCount;
       if (count > kReferenceMaxArrayCount)
         report(f, RuleId::ArrayCountWraps, count_token.range(),
                "array count {} exceeds 32767: Radiance's parser stores it in 16 bits and gets {}",
@@ -2449,7 +2451,9 @@ class Interpreter final : private FindingSink {
              "{} array dimensions in one transform; Radiance's parser supports at most 8 (and "
              "reports more as \"Out of memory\")",
              dims);
-    if (dims > 0 && options_.from_stdin && f == m_.main_file && !stdin_array_warned_) {
+    // (Only an `xf` array re-reads the file it is in; an `i ... -a` one re-reads the include.)
+    if (dims > 0 && options_.from_stdin && f == m_.main_file && !stdin_array_warned_ &&
+        word(f, t[0]) == "xf") {
       stdin_array_warned_ = true;
       report(f, RuleId::ArrayFromStdin, t[0].range(),
              "arrays need a seekable file: read from standard input, Radiance's parser makes the "
@@ -2458,12 +2462,12 @@ class Interpreter final : private FindingSink {
     const std::uint64_t outer = instances_;
     instances_ = saturating_multiply(instances_, mine, saturated);
     if (dims > 0 && instances_ > kManyInstances && outer <= kManyInstances)
-      report(
-          f, RuleId::ManyInstances, t[0].range(),
-          "this array makes {}{} instances ({}{}); Radiance's parser re-reads the enclosed lines "
-          "once per instance",
-          saturated ? "more than " : "", format_count(instances_), factors,
-          outer > 1 ? fmt::format(", inside {} enclosing instances", format_count(outer)) : "");
+      report(f, RuleId::ManyInstances, t[0].range(), "this array makes {}{} instances ({}{}); {}",
+             saturated ? "more than " : "", format_count(instances_), factors,
+             outer > 1 ? fmt::format(", inside {} enclosing instances", format_count(outer)) : "",
+             wrapped
+                 ? "Radiance's parser wraps a count above 32767 (MGF508) and makes another number"
+                 : "Radiance's parser re-reads the enclosed lines once per instance");
     const std::string_view text = m_.files[f].text;
     Scope scope;
     scope.at = site(f, t[0]);

@@ -663,6 +663,11 @@ TEST(Transforms, ReferenceArrayLimits) {
   EXPECT_EQ(findings("xf -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2\nxf\n"),
             (Findings{"MGF507@1:4"}));
   EXPECT_EQ(findings("xf -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2\nxf\n"), Findings{});
+  // Many instances by wrapped counts: Radiance's parser does not make that many.
+  const std::string wrapped = message("xf -a 100000 -a 100000\nxf\n", "MGF310");
+  EXPECT_NE(wrapped.find("wraps a count above 32767"), std::string::npos) << wrapped;
+  EXPECT_EQ(wrapped.find("re-reads"), std::string::npos) << wrapped;
+  EXPECT_NE(message("xf -a 20000 -a 20000\nxf\n", "MGF310").find("re-reads"), std::string::npos);
 }
 
 TEST(Transforms, ArraysFromStandardInput) {
@@ -670,6 +675,10 @@ TEST(Transforms, ArraysFromStandardInput) {
   o.from_stdin = true;
   EXPECT_EQ(Scene("xf -a 2 -t 1 0 0\nxf\nxf -a 3 -t 1 0 0\nxf\n").findings(o),
             (Findings{"MGF513@1:1"}));
+  // An include's array re-reads the included file, which can be rewound (REFERENCE.md §4.6).
+  Scene inc("i two.mgf -a 2\n");
+  inc.add("two.mgf", "# two\n");
+  EXPECT_EQ(inc.findings(o), Findings{});
 }
 
 // ---- robustness ---------------------------------------------------------------------------------
