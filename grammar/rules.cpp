@@ -227,12 +227,15 @@ constexpr std::array kCatalog = {
         "zero-length prisms, prism bases exactly on one line.",
         "rd 1.2\nring c 0.5 0.2", "rd 0.9\nring c 0.2 0.5",
         "MG_EILL \"Illegal argument value\" (fatal)"},
-    RuleInfo{RuleId::UnmatchedClose, "MGF302", "unmatched-close", Semantics, Error, false,
-             "`o` or `xf` closes a context that is not open in this file",
-             "A bare `o` or `xf` closes the innermost open object or transform. With none open, or "
-             "with only the including file's open, the close is unmatched. In an included file, "
-             "closing the includer's transform makes Radiance's parser loop forever.",
-             "xf -t 1 0 0\nxf\nxf", "xf -t 1 0 0\nxf", "MG_ECNTXT \"Unmatched context close\""},
+    RuleInfo{
+        RuleId::UnmatchedClose, "MGF302", "unmatched-close", Semantics, Error, false,
+        "`o` or `xf` closes a context that is not open in this file",
+        "A bare `o` or `xf` closes the innermost open object or transform. With none open, or "
+        "with only the including file's open, the close is unmatched. In an included file, "
+        "closing the includer's transform makes Radiance's parser loop forever when the `i` line "
+        "has no transform of its own, and stop with MG_ECNTXT at the `i` line when it has "
+        "one.",
+        "xf -t 1 0 0\nxf\nxf", "xf -t 1 0 0\nxf", "MG_ECNTXT \"Unmatched context close\""},
     RuleInfo{
         RuleId::UnclosedContext, "MGF303", "unclosed-context", Semantics, Error, false,
         "Object or transform is still open at the end of the file",

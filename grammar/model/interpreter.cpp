@@ -2344,12 +2344,17 @@ class Interpreter final : private FindingSink {
     while (match > base && scopes_[match - 1].is_object != object) --match;
     if (match == base) {
       // The same finding whichever include reads the file (see close_file_scopes()).
-      report(f, RuleId::UnmatchedClose, keyword.range(), "no {} is open in this file{}", what,
-             inside_include()
-                 ? fmt::format("; an included file cannot close the including file's "
-                               "{0}s{1}",
-                               what, object ? "" : " (Radiance's parser loops forever then)")
-                 : std::string());
+      report(
+          f, RuleId::UnmatchedClose, keyword.range(), "no {} is open in this file{}", what,
+          inside_include()
+              ? fmt::format("; an included file cannot close the including file's "
+                            "{0}s{1}",
+                            what,
+                            object ? ""
+                                   : " (Radiance's parser then loops forever if the `i` line has "
+                                     "no transform, and stops with an unmatched-close error at "
+                                     "the `i` line if it has one)")
+              : std::string());
       return;
     }
     const Scope s = scopes_[match - 1];

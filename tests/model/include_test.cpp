@@ -127,6 +127,11 @@ TEST(Include, UnbalancedTransformsInIncludes) {
   EXPECT_EQ(over.findings(), (Findings{"MGF308@2:3", "lib/close.mgf|MGF302@1:1"}));
   EXPECT_NE(over.message("MGF302").find("cannot close the including file's transform"),
             std::string::npos);
+  // What Radiance's parser does depends on the `i` line (REFERENCE.md §3.2): the message names
+  // both cases, as the finding is the same whichever include reads the file.
+  const std::string says = over.message("MGF302");
+  EXPECT_NE(says.find("loops forever if the `i` line has no transform"), std::string::npos) << says;
+  EXPECT_NE(says.find("unmatched-close error at the `i` line if it has one"), std::string::npos);
 }
 
 TEST(Include, MalformedTransformStillReadsTheFile) {
