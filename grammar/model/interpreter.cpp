@@ -2518,9 +2518,16 @@ class Interpreter final : private FindingSink {
 
   // ---- includes ----
 
+  // Radiance's parser names an included file by the includer's name up to its last `/` and the
+  // path as written, and opens that: `link/../x.mgf` follows a symbolic link `link`, and the
+  // 96-byte limit counts that name. So an include in an included file is resolved from the name
+  // of this reading (its include record's), not from the file's path as shown (normalised).
   std::string resolve_path(FileId f, std::string_view written) const {
     if (!written.empty() && written[0] == '/') return std::string(written);
-    return std::string(directory_of(m_.files[f].path)) + std::string(written);
+    std::string_view name = m_.files[f].path;
+    if (!frames_.empty() && frames_.back().file == f && frames_.back().include != kNone)
+      name = m_.includes[frames_.back().include].resolved;
+    return std::string(directory_of(name)) + std::string(written);
   }
 
   void check_path(FileId f, const Token& t, const std::string& resolved) {

@@ -61,6 +61,16 @@ TEST(Include, PathPortability) {
   Scene long_path("i " + deep + "\n");
   long_path.add(deep, "# nothing\n");
   EXPECT_EQ(long_path.findings(), (Findings{"MGF506@1:3"}));
+  // An include in an included file is named from the name Radiance's parser gave that file, as
+  // written: `dd/../dd/` makes the nested name 101 bytes (95 from the tidied `dd/`). (The
+  // in-memory files are found by the names as given, as a disk finds them through a link.)
+  const std::string name = std::string(88, 'n') + ".mgf";  // 92 bytes
+  Scene nested("i dd/../dd/inc.mgf\n");
+  nested.add("dd/../dd/inc.mgf", "i " + name + "\n").add("dd/../dd/" + name, "# nothing\n");
+  EXPECT_EQ(nested.findings(), (Findings{"dd/inc.mgf|MGF506@1:3"}));
+  Scene tidy("i dd/inc.mgf\n");
+  tidy.add("dd/inc.mgf", "i " + name + "\n").add("dd/" + name, "# nothing\n");
+  EXPECT_EQ(tidy.findings(), Findings{});
 }
 
 TEST(Include, Cycles) {
