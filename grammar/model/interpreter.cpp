@@ -468,6 +468,7 @@ class Interpreter final : private FindingSink {
         break;
       }
       ++m_.stats.logical_lines;
+      if (!first_visit) ++reread_lines_;
       if (main_top && warmer_ && ++lines_since_warm_ == kWarmEveryLines) {
         lines_since_warm_ = 0;
         report_to_warmer();
@@ -721,7 +722,10 @@ class Interpreter final : private FindingSink {
   // A definition asked whether `name` exists and it did not: a replay needs it still absent, or
   // bound to the replayed file's own version (which a re-read would replace silently).
   void absent_read(NameKind k, std::string_view name) {
-    for (Recorder& r : recorders_) r.absent_in.emplace_back(k, name);
+    // Once per name and visit: replays of one summary repeat its names, and kept twice per level
+    // they would grow a diamond of includes' summaries as 2^depth.
+    for (Recorder& r : recorders_)
+      if (r.absent_seen[index_of(k)].insert(name).second) r.absent_in.emplace_back(k, name);
   }
 
   void not_replayable() {
@@ -886,13 +890,21 @@ class Interpreter final : private FindingSink {
     if (it == summaries_.end()) return false;
     const Summary& s = it->second;
     if (s.instances != instances_) return false;
-    if (frames_.size() + s.depth + 2 > options_.max_include_depth) return false;
+    // Reading it would check the depth at its deepest include line, frames_.size() + s.depth:
+    // past the limit, that reading must happen, to report it.
+    if (frames_.size() + s.depth > options_.max_include_depth) return false;
     for (FileId g : s.included)
       for (const Frame& fr : frames_)
         if (fr.file == g) return false;
+    // A name absent then may exist now only as a version that this visit's own lines made: in
+    // the file or in one it read (a diamond of includes, each file reading the next twice, is
+    // replayed at every level, not read 2^depth times).
     for (const auto& [k, name] : s.absent_in) {
       const std::uint32_t sym = find_symbol(k, name, hash_name(name));
-      if (sym != kNone && m_.versions[m_.symbols[sym].latest].defined.file != f) return false;
+      if (sym == kNone) continue;
+      const FileId by = m_.versions[m_.symbols[sym].latest].defined.file;
+      if (by != f && std::find(s.included.begin(), s.included.end(), by) == s.included.end())
+        return false;
     }
     for (const auto& [sym, v] : s.bindings_in)
       if (m_.symbols[sym].latest != v) return false;
@@ -924,12 +936,21 @@ class Interpreter final : private FindingSink {
       m_.materials[0] = s.unnamed_material, value_written(NameKind::Material, 0);
     if (s.unnamed_written[2]) m_.vertices[0] = s.unnamed_vertex, value_written(NameKind::Vertex, 0);
     if (s.flag_written) set_geometry_flag(s.flag_out);
-    m_.stats.logical_lines += s.delta.logical_lines;
+    // (Saturating: a diamond of includes 64 deep reads 2^64 lines as Radiance's parser reads.)
+    const auto add = [](std::uint64_t& to, std::uint64_t n) {
+      to = n > std::numeric_limits<std::uint64_t>::max() - to
+               ? std::numeric_limits<std::uint64_t>::max()
+               : to + n;
+    };
+    add(m_.stats.logical_lines, s.delta.logical_lines);
     for (std::size_t e = 0; e < syntax::kEntityCount; ++e)
-      m_.stats.entities[e] += s.delta.entities[e];
-    m_.stats.surfaces += s.delta.surfaces;
+      add(m_.stats.entities[e], s.delta.entities[e]);
+    add(m_.stats.surfaces, s.delta.surfaces);
     add_surface_instances(s.delta.surface_instances);
-    note_included(f, s.depth + 1);
+    // As reading it would: f one level below each recorder, its own nesting below that (one
+    // more here made every replayed level count twice, and a deep diamond of includes too deep
+    // to replay).
+    note_included(f, s.depth);
     for (FileId g : s.included) note_included(g, 0);
     for (Recorder& r : recorders_) r.world.merge(carried);
     ++m_.stats.includes_replayed;
@@ -2562,6 +2583,16 @@ class Interpreter final : private FindingSink {
       m_.includes.push_back({site(f, path_token), f, kNone, resolved, t.size() > 2});
       if (prior) *prior = record_index + 1;
     }
+    if (options_.memoize_includes && reread_lines_ > options_.max_reread_lines) {
+      // (Stored once per include line, however often it is reached, as every finding is.)
+      failed_include(
+          f, report(f, RuleId::IncludeTooDeep, path_token.range(),
+                    "the includes read so far have read files again for more than {} lines; not "
+                    "following {} (each file here reads the next more than once: Radiance's "
+                    "parser would read 2^depth files)",
+                    format_count(options_.max_reread_lines), mgf::quoted(word(f, path_token))));
+      return;
+    }
     if (frames_.size() > options_.max_include_depth) {
       failed_include(f, report(f, RuleId::IncludeTooDeep, path_token.range(),
                                "includes are nested more than {} deep here; not following {}",
@@ -2727,6 +2758,7 @@ class Interpreter final : private FindingSink {
   bool preloading_ = false;
   bool reading_main_ = false;  // the main file is being read (not a preload)
   std::unordered_map<std::uint32_t, std::uint32_t> last_rebinding_;  // symbol -> m_.rebindings
+  std::uint64_t reread_lines_ = 0;  // logical lines of files read again (Options::max_reread_lines)
   std::uint32_t main_position_ = 0;  // begin of the main-file logical line being read
   bool stopped_ = false;
   bool stdin_array_warned_ = false;
@@ -2765,7 +2797,8 @@ class Interpreter final : private FindingSink {
     std::unordered_set<std::uint32_t> bound;  // symbols (re)bound during the visit
     std::unordered_set<FileId> included;      // files read (or replayed) during the visit
     std::vector<std::pair<NameKind, std::string_view>>
-        absent_in;          // names a definition found absent
+        absent_in;  // names a definition found absent
+    std::unordered_set<std::string_view> absent_seen[kNameKinds];  // ... each once
     std::size_t depth = 0;  // deepest include nesting below the file
     WorldUse world;
     // The transform scope at entry, its world taken only if the visit checks geometry.

@@ -373,6 +373,12 @@ struct Options {
   // what the queries find from the text).
   bool record_main_geometry = false;
   std::uint32_t max_include_depth = 64;
+  // Logical lines of included files read again (a file read a second time, its summary not
+  // replayable) beyond which no further include is followed (MGF307): includes that each read
+  // the next twice, in a way no summary can stand for (one that reaches the depth limit), would
+  // read 2^depth files. (A real scene of trees included thousands of times reads 5M lines with
+  // summaries, 190M without; the bound applies only with memoize_includes, below.)
+  std::uint64_t max_reread_lines = 50'000'000;
   // Directories searched, in order, for a relative include (not `ies`) that is not found beside
   // the including file, as the reference resolves it. Empty: the reference's behaviour only.
   std::vector<std::string> include_path;

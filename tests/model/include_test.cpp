@@ -272,6 +272,50 @@ TEST(Replay, RepeatedIncludeIsReplayed) {
   expect_same_with_and_without_replay(s);
 }
 
+// Each file includes the next twice (2^depth readings): every level after the first reading is
+// replayed, whether the files define names or only include (a replayed level counted its depth
+// twice, names found absent were kept once per replay, and files defining nothing but reading
+// one that does were read again: 2^depth, exponential memory).
+TEST(Replay, ADiamondOfIncludesIsReplayedAtEveryLevel) {
+  for (const bool names : {false, true}) {
+    SCOPED_TRACE(names);
+    constexpr int kDepth = 60;
+    Scene s("i f1.mgf\ni f1.mgf\n");
+    for (int k = 1; k < kDepth; ++k)
+      s.add(fmt::format("f{}.mgf", k),
+            names
+                ? fmt::format("v a{0} =\n\tp 0 0 0\ni f{1}.mgf\ni f{1}.mgf\nsph a{0} 1\n", k, k + 1)
+                : fmt::format("i f{0}.mgf\ni f{0}.mgf\n", k + 1));
+    s.add(fmt::format("f{}.mgf", kDepth), "v z =\n\tp 0 0 0\nsph z 1\n");
+    const Model m = s.analyze();
+    EXPECT_EQ(test::findings_of(m), Findings{});
+    EXPECT_EQ(m.stats.includes_replayed, static_cast<std::uint64_t>(kDepth));
+    // The lines as Radiance's parser would read them: 2^60 of them, counted, not read.
+    EXPECT_GT(m.stats.logical_lines, std::uint64_t{1} << 60);
+  }
+}
+
+// Where no summary can stand for a level (here every reading reaches the depth limit), the
+// files read again are bounded: past Options::max_reread_lines no include is followed (MGF307).
+TEST(Replay, IncludesReadAgainAreBounded) {
+  constexpr int kDepth = 40;
+  Scene s("i f1.mgf\ni f1.mgf\n");
+  for (int k = 1; k < kDepth; ++k)
+    s.add(fmt::format("f{}.mgf", k), fmt::format("i f{0}.mgf\ni f{0}.mgf\n", k + 1));
+  s.add(fmt::format("f{}.mgf", kDepth), "# the end\n");
+  Options o;
+  o.max_include_depth = 30;
+  o.max_reread_lines = 10'000;
+  const Model m = s.analyze(o);
+  EXPECT_LT(m.stats.logical_lines, 20'000u);
+  std::size_t budget = 0;
+  for (const std::vector<Diagnostic>& ds : m.diagnostics)
+    for (const Diagnostic& d : ds)
+      budget += d.rule == RuleId::IncludeTooDeep &&
+                d.message.find("read files again for more than 10,000 lines") != std::string::npos;
+  EXPECT_GT(budget, 0u);
+}
+
 TEST(Replay, ChangedInputsForceARead) {
   // The included file uses the includer's current material and its vertex `t0`: when either
   // changes between includes, the file is read again and binds to the new ones.
