@@ -429,9 +429,14 @@ class Checker {
   // A continued comment swallows the next physical line; warn when that line reads as a valid
   // entity, which is what the author most likely meant.
   void check_comment(std::string_view above = "the comment above") {
+    // Continuations and words are both in line order: one pass over the words for all of them
+    // (a search from the first word each time made a comment continued 200,000 times take
+    // minutes).
+    auto from = tokens_.begin();
     for (const Continuation& c : line_.continuations) {
-      const auto first = std::find_if(tokens_.begin(), tokens_.end(),
+      const auto first = std::find_if(from, tokens_.end(),
                                       [&](const Token& t) { return t.line > c.backslash.line; });
+      from = first;
       if (first == tokens_.end() || first->line != c.backslash.line + 1) continue;
       const auto e = find_entity(word(*first));
       if (!e || *e == Entity::Comment) continue;

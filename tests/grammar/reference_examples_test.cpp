@@ -69,6 +69,9 @@ TEST(Lexical, CommentContinuationSwallowsTheNextLine) {
   EXPECT_CLEAN("# a long comment \\\n  continued in prose\n");
   EXPECT_CLEAN("# a long comment \\\n  p is for point\n");                  // not a valid `p`
   EXPECT_FINDINGS("# a long comment \\\n  f is a letter\n", "MGF117@2:3");  // a valid face!
+  // Every swallowed line of one comment continued many times (one pass over its words).
+  EXPECT_FINDINGS("# a \\\nsph a 1 \\\n# x\\\ncyl a 1 b \\\nzz\\\nsph b 2\n", "MGF117@2:1",
+                  "MGF117@4:1", "MGF117@6:1");
 }
 
 // ---- §1.3 limits --------------------------------------------------------------------------------
