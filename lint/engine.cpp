@@ -240,20 +240,37 @@ void finish_suppressions(FileFindings& f, const std::vector<bool>* used) {
     return e.selector.rules.test(rule_index(d.rule)) && d.range.start.line >= e.first_line &&
            d.range.start.line <= e.last_line;
   };
+  // Only entries that name unused-suppression can hide one (a file of 50,000 directives took
+  // seconds when every pair was tried).
+  std::vector<std::size_t> naming;
+  for (std::size_t j = 0; j < n; ++j)
+    if (entries[j].selector.rules.test(rule_index(RuleId::UnusedSuppression))) naming.push_back(j);
   std::vector<bool> hidden(n), hider(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (keep[i]) continue;
-    for (std::size_t j = 0; j < n; ++j)
+    for (const std::size_t j : naming)
       if (j != i && covers(j, candidate[i])) {
         hidden[i] = true;
         hider[j] = true;
       }
   }
+  // Listed up to the cap every rule has; the first left out counts the rest.
+  const std::uint32_t cap = model::Options{}.max_findings_per_rule;
   std::vector<Diagnostic> unused;
+  std::uint64_t more = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (keep[i] || hidden[i] || hider[i] || !f.rules.on(RuleId::UnusedSuppression)) continue;
+    if (unused.size() > cap) {
+      ++more;
+      continue;
+    }
     candidate[i].severity = f.rules.level(RuleId::UnusedSuppression);
     unused.push_back(std::move(candidate[i]));
+  }
+  if (unused.size() > cap) {
+    more += 1;  // the summary itself stands for one
+    unused.back().unlisted = more - 1;
+    unused.back().message = model::cap_summary_message(RuleId::UnusedSuppression, more, cap);
   }
   if (unused.empty()) return;
   f.diagnostics.insert(f.diagnostics.end(), std::make_move_iterator(unused.begin()),

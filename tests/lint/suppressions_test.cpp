@@ -100,6 +100,17 @@ TEST(Suppressions, UnusedMessagesSayWhy) {
   EXPECT_EQ(d[2].message, "this suppression of MGF101 hides nothing: no line follows it");
 }
 
+// As every rule, MGF601 lists 1,000 findings per file; the first left out counts the rest.
+TEST(Suppressions, UnusedOnesAreCapped) {
+  std::string text;
+  for (int i = 0; i < 1500; ++i) text += "# mgflint: disable-file MGF101\n";
+  const test::Findings f = findings(text);
+  ASSERT_EQ(f.size(), 1001u);
+  EXPECT_EQ(f.back(), "MGF601@1001:25");
+  // ... and the one that names unused-suppression still hides what it covers.
+  EXPECT_EQ(findings("# mgflint: disable-file unused-suppression\n" + text), Findings{});
+}
+
 TEST(Suppressions, UnusedSuppressionCanItselfBeSuppressed) {
   EXPECT_EQ(findings("# mgflint: disable-file unused-suppression\n"
                      "# mgflint: disable-next-line MGF101\n# fine\n"),
