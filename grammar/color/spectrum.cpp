@@ -159,17 +159,7 @@ SpectrumXyz integrate_spectrum(double lo, double hi, std::span<const double> s) 
   std::vector<double> scaled(s.begin(), s.end());
   for (double& v : scaled) v = std::ldexp(v, -exponent);
   std::vector<Quintic> pieces;
-  std::vector<bool> cut;  // per piece: evaluated as max(curve, 0)
-  if (n >= 6) {
-    sprague(scaled, pieces);
-    cut.assign(pieces.size(), false);
-    for (std::size_t j = 0; j < pieces.size(); ++j) {
-      const double s0 = scaled[j], s1 = scaled[j + 1];
-      if (s0 < 0 || s1 < 0) continue;
-      if (s0 == 0 && s1 == 0) pieces[j] = {};
-      cut[j] = true;
-    }
-  }
+  if (n >= 6) sprague(scaled, pieces);
   for (bool sprague_spectrum = n >= 6;; sprague_spectrum = false) {
     double X = 0, Y = 0, Z = 0;
     const double a_lo = std::fmax(lo, kCmfFirst), a_hi = std::fmin(hi, kCmfLast);
@@ -186,8 +176,8 @@ SpectrumXyz integrate_spectrum(double lo, double hi, std::span<const double> s) 
         auto spec = [&](double w) {
           const double t = (w / 2 - w0 / 2) / (w1 / 2 - w0 / 2);
           if (!sprague_spectrum) return s0 + t * (s1 - s0);
-          const double v = horner(pieces[j], t);
-          return cut[j] ? std::fmax(v, 0.0) : v;
+          if (s0 < 0 || s1 < 0) return horner(pieces[j], t);
+          return s0 == 0 && s1 == 0 ? 0.0 : std::fmax(horner(pieces[j], t), 0.0);
         };
         double a = std::fmax(w0, a_lo);
         const double end = std::fmin(w1, a_hi);

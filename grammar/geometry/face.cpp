@@ -79,18 +79,20 @@ std::span<const Vec3> rescaled(std::span<const Vec3> points, std::vector<Vec3>& 
   return out;
 }
 
+std::span<const Vec3> near_unit_scale(std::span<const Vec3> points, std::vector<Vec3>& out) {
+  double largest = 0;
+  for (const Vec3& p : points)
+    if (is_finite(p)) largest = std::fmax(largest, max_abs(p));
+  if (largest > 0x1p500 || (largest > 0 && largest < 0x1p-500)) return rescaled(points, out);
+  return points;
+}
+
 Vec3 newell_direction(std::span<const Vec3> v) {
-  int e = 0;
   // Positions beyond 2^500 may differ by more than the doubles hold (the centroid overflows):
   // only the direction is asked for, so they are brought near 1 first.
-  double largest = 0;
-  for (const Vec3& p : v)
-    if (is_finite(p)) largest = std::fmax(largest, max_abs(p));
-  if (largest > 0x1p500) {
-    std::vector<Vec3> near_one;
-    return scaled_newell(rescaled(v, near_one), e);
-  }
-  return scaled_newell(v, e);
+  std::vector<Vec3> near_one;
+  int e = 0;
+  return scaled_newell(near_unit_scale(v, near_one), e);
 }
 
 double resolvable_length(double magnitude) {

@@ -71,6 +71,11 @@ Vec3 newell_vector(std::span<const Vec3> vertices);
 // points stay so.
 std::span<const Vec3> rescaled(std::span<const Vec3> points, std::vector<Vec3>& out);
 
+// `points` as they are, or rescaled() into `out` when their largest finite coordinate is beyond
+// 2^±500, where differences and their products can overflow or underflow: for checks of a shape
+// that keep every bit at ordinary scales.
+std::span<const Vec3> near_unit_scale(std::span<const Vec3> points, std::vector<Vec3>& out);
+
 // A vector along the Newell vector, of no particular length (divided by a power of two that
 // keeps it near 1 for any finite positions: the Newell vector itself underflows for a face
 // 1e-200 across, and overflows for one wider than the doubles). For where only the normal's

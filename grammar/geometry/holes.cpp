@@ -43,34 +43,25 @@ bool segments_meet(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
          (o3 == 0 && within(c, d, a)) || (o4 == 0 && within(c, d, b));
 }
 
-// A contour's signed area and the square of its bounding box's diagonal, both in units of the
-// contour's own size: its coordinates are first divided by a power of two near their largest
-// magnitude (exactly), so that neither product overflows at 1e200 or underflows at 1e-200. The
-// degenerate test compares the two, and the common factor leaves it, and the area's sign, as
-// they are.
-struct ContourMeasure {
-  double area = 0, diameter2 = 0;
-};
-ContourMeasure measure(std::span<const Vec2> pts, std::span<const std::uint32_t> ids) {
-  double largest = 0;
-  for (std::uint32_t i : ids)
-    largest = std::fmax(largest, std::fmax(std::fabs(pts[i].x), std::fabs(pts[i].y)));
-  const int k = largest > 0 && std::isfinite(largest) ? std::ilogb(largest) : 0;
-  const auto at = [&](std::uint32_t i) {
-    return Vec2{std::ldexp(pts[i].x, -k), std::ldexp(pts[i].y, -k)};
-  };
-  ContourMeasure m;
-  const Vec2 o = at(ids[0]);
-  Vec2 lo = o, hi = o;
+// (On positions near_unit_scale() has brought near 1: the products below neither overflow nor
+// underflow at any units.)
+double signed_area(std::span<const Vec2> pts, std::span<const std::uint32_t> ids) {
+  double a = 0;
+  const Vec2 o = pts[ids[0]];
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    const Vec2 p = at(ids[i]), q = at(ids[(i + 1) % ids.size()]);
-    m.area += (p.x - o.x) * (q.y - o.y) - (q.x - o.x) * (p.y - o.y);
-    lo = {std::fmin(lo.x, p.x), std::fmin(lo.y, p.y)};
-    hi = {std::fmax(hi.x, p.x), std::fmax(hi.y, p.y)};
+    const Vec2 p = pts[ids[i]], q = pts[ids[(i + 1) % ids.size()]];
+    a += (p.x - o.x) * (q.y - o.y) - (q.x - o.x) * (p.y - o.y);
   }
-  m.area /= 2;
-  m.diameter2 = (hi.x - lo.x) * (hi.x - lo.x) + (hi.y - lo.y) * (hi.y - lo.y);
-  return m;
+  return a / 2;
+}
+
+double diameter2(std::span<const Vec2> pts, std::span<const std::uint32_t> ids) {
+  Vec2 lo = pts[ids[0]], hi = lo;
+  for (std::uint32_t i : ids) {
+    lo = {std::fmin(lo.x, pts[i].x), std::fmin(lo.y, pts[i].y)};
+    hi = {std::fmax(hi.x, pts[i].x), std::fmax(hi.y, pts[i].y)};
+  }
+  return (hi.x - lo.x) * (hi.x - lo.x) + (hi.y - lo.y) * (hi.y - lo.y);
 }
 
 // Winding number of p with respect to the closed polygon ids (p not on its boundary).
@@ -185,10 +176,7 @@ SplicedFace splice_holes(std::span<const Vec3> vertices,
   // distances that choose a bridge, at 1e-200): the verdicts are about the shape, so the face is
   // brought near 1 by a power of two first (only then, to keep every bit).
   std::vector<Vec3> near_one;
-  double largest = 0;
-  for (const Vec3& v : vertices) largest = std::fmax(largest, max_abs(v));
-  if (largest > 0x1p500 || (largest > 0 && largest < 0x1p-500))
-    vertices = rescaled(vertices, near_one);
+  vertices = near_unit_scale(vertices, near_one);
 
   std::vector<std::vector<std::uint32_t>> contours;
   std::uint32_t next = 0;
@@ -208,10 +196,9 @@ SplicedFace splice_holes(std::span<const Vec3> vertices,
 
   // Outline counter-clockwise by construction of the projection; holes must be clockwise.
   for (std::size_t c = 0; c < contours.size(); ++c) {
-    const ContourMeasure cm = measure(pt, contours[c]);
-    const double a = cm.area;
+    const double a = signed_area(pt, contours[c]);
     const double m = static_cast<double>(contours[c].size());
-    if (!(std::fabs(2 * a) > 8 * m * kU * cm.diameter2)) {
+    if (!(std::fabs(2 * a) > 8 * m * kU * diameter2(pt, contours[c]))) {
       r.issues |= kHoleDegenerate;
       if (c == 0) return r;
       continue;

@@ -234,11 +234,7 @@ void FaceChecker::check_holes(FileId f, std::span<const Token> t,
                               std::span<const std::uint32_t> sizes) {
   // Far from 1 (beyond 2^±500) the seam and crossing tests below overflow or underflow; every
   // verdict here is about the shape, so the face is brought near 1 by a power of two first.
-  std::span<const geometry::Vec3> points = local_;
-  double largest = 0;
-  for (const geometry::Vec3& p : local_) largest = std::fmax(largest, geometry::max_abs(p));
-  if (largest > 0x1p500 || (largest > 0 && largest < 0x1p-500))
-    points = geometry::rescaled(local_, rescaled_);
+  const std::span<const geometry::Vec3> points = geometry::near_unit_scale(local_, rescaled_);
   const geometry::SplicedFace spliced = geometry::splice_holes(points, sizes);
   if (spliced.issues & geometry::kHoleDegenerate) {
     report_once(f, RuleId::DegenerateFace, t[0].range(),

@@ -937,15 +937,10 @@ class Interpreter final : private FindingSink {
     if (s.unnamed_written[2]) m_.vertices[0] = s.unnamed_vertex, value_written(NameKind::Vertex, 0);
     if (s.flag_written) set_geometry_flag(s.flag_out);
     // (Saturating: a diamond of includes 64 deep reads 2^64 lines as Radiance's parser reads.)
-    const auto add = [](std::uint64_t& to, std::uint64_t n) {
-      to = n > std::numeric_limits<std::uint64_t>::max() - to
-               ? std::numeric_limits<std::uint64_t>::max()
-               : to + n;
-    };
-    add(m_.stats.logical_lines, s.delta.logical_lines);
+    saturating_add(m_.stats.logical_lines, s.delta.logical_lines);
     for (std::size_t e = 0; e < syntax::kEntityCount; ++e)
-      add(m_.stats.entities[e], s.delta.entities[e]);
-    add(m_.stats.surfaces, s.delta.surfaces);
+      saturating_add(m_.stats.entities[e], s.delta.entities[e]);
+    saturating_add(m_.stats.surfaces, s.delta.surfaces);
     add_surface_instances(s.delta.surface_instances);
     // As reading it would: f one level below each recorder, its own nesting below that (one
     // more here made every replayed level count twice, and a deep diamond of includes too deep
@@ -2412,10 +2407,10 @@ class Interpreter final : private FindingSink {
   // Statistics::surface_instances stops at its maximum (a lower bound then), as the instance
   // counts it sums do.
   static constexpr std::uint64_t kSaturated = std::numeric_limits<std::uint64_t>::max();
-  void add_surface_instances(std::uint64_t n) {
-    std::uint64_t& total = m_.stats.surface_instances;
+  static void saturating_add(std::uint64_t& total, std::uint64_t n) {
     total = n > kSaturated - total ? kSaturated : total + n;
   }
+  void add_surface_instances(std::uint64_t n) { saturating_add(m_.stats.surface_instances, n); }
 
   // The product of the open arrays, recomputed (dividing would lose saturation).
   void recompute_instances() {

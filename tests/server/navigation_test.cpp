@@ -469,6 +469,17 @@ class IncluderContext : public ::testing::Test {
     return out;
   }
 
+  // The hover text at a position of `uri`.
+  static std::string hover_text(TestClient& c, const std::string& uri, std::uint32_t line,
+                                std::uint32_t character) {
+    return c
+        .request("textDocument/hover",
+                 {{"textDocument", {{"uri", uri}}},
+                  {"position",
+                   {{"line", line}, {"character", character}}}})["result"]["contents"]["value"]
+        .get<std::string>();
+  }
+
   // The includer the server analyses `uri` through ("" for none), as mgf/serverStatus says.
   static std::string context_of(TestClient& c, const std::string& uri) {
     return c
@@ -523,12 +534,7 @@ TEST_F(IncluderContext, AFileReadTwiceShowsTheFirstReadingsValues) {
   c.open(lib_uri, "c lc = base\nc lc\n");
   c.flush();
   const auto hover = [&](std::uint32_t line, std::uint32_t character) {
-    return c
-        .request("textDocument/hover",
-                 {{"textDocument", {{"uri", lib_uri}}},
-                  {"position",
-                   {{"line", line}, {"character", character}}}})["result"]["contents"]["value"]
-        .get<std::string>();
+    return hover_text(c, lib_uri, line, character);
   };
   EXPECT_NE(hover(0, 8).find("`cxy 0.3 0.3`"), std::string::npos) << hover(0, 8);
   EXPECT_NE(hover(1, 2).find("`cxy 0.3 0.3`"), std::string::npos) << hover(1, 2);
@@ -551,25 +557,16 @@ TEST_F(IncluderContext, ADefinitionInAFileReadTwiceShowsTheFirstReadingsFields) 
   c.initialize(Json::object(), nullptr, root_uri_);
   c.open(lib_uri, lib_text);
   c.flush();
-  const std::string lm =
-      c.request("textDocument/hover",
-                {{"textDocument", {{"uri", lib_uri}}},
-                 {"position", {{"line", 0}, {"character", 2}}}})["result"]["contents"]["value"];
+  const std::string lm = hover_text(c, lib_uri, 0, 2);
   EXPECT_NE(lm.find("rd 0.2"), std::string::npos) << lm;
   EXPECT_NE(lm.find("rd colour: `cxy 0.3 0.3`"), std::string::npos) << lm;
   EXPECT_EQ(lm.find("0.4"), std::string::npos) << lm;
   EXPECT_EQ(lm.find("version"), std::string::npos) << "one version, set afresh: " << lm;
-  const std::string le =
-      c.request("textDocument/hover",
-                {{"textDocument", {{"uri", lib_uri}}},
-                 {"position", {{"line", 10}, {"character", 2}}}})["result"]["contents"]["value"];
+  const std::string le = hover_text(c, lib_uri, 10, 2);
   EXPECT_NE(le.find("`cxy 0.3 0.3`"), std::string::npos) << "to the file's end: " << le;
   // A field line changes the current vertex after other entities too (the `p` after `c`), and
   // the definition's own version is shown though the name is bound again further down.
-  const std::string lv =
-      c.request("textDocument/hover",
-                {{"textDocument", {{"uri", lib_uri}}},
-                 {"position", {{"line", 5}, {"character", 2}}}})["result"]["contents"]["value"];
+  const std::string lv = hover_text(c, lib_uri, 5, 2);
   EXPECT_NE(lv.find("p (4, 5, 6)"), std::string::npos) << lv;
 }
 
