@@ -197,7 +197,9 @@ constexpr std::array kCatalog = {
         "such a line, as Radiance's parser stops there). A file lists at most 1,000 of them, "
         "the first in reading order; one more finding, at the first left out, counts the rest "
         "(a scene with a whole vertex library pasted in would otherwise get a warning per "
-        "vertex).",
+        "vertex). A definition in an array's body that the body uses before it, such as "
+        "`f a b d` then `v d =`, is used: Radiance's parser reads the body again for each "
+        "instance, and the next one's face uses it.",
         "v spare =\n\tp 1 1 1\nf a b c", "f a b c", ""},
     RuleInfo{RuleId::RedefinedBeforeUse, "MGF206", "redefined-before-use", Reference, Warning,
              false, "Name is redefined before its previous definition was ever used",

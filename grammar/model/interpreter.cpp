@@ -115,9 +115,16 @@ using Epoch = std::uint32_t;  // orders changes for include summaries
 
 struct Scope {
   bool is_object = false;
-  Site at;                         // the opening keyword (or name, for objects)
-  std::uint32_t object = kNone;    // ObjectNode index
-  std::uint64_t instances = 1;     // instances this transform makes (1 for objects)
+  Site at;                       // the opening keyword (or name, for objects)
+  std::uint32_t object = kNone;  // ObjectNode index
+  std::uint64_t instances = 1;   // instances this transform makes (1 for objects)
+  // The product of `instances` of this scope and every one below it (saturating): what
+  // Interpreter::instances_ is while this is the innermost scope.
+  std::uint64_t instances_here = 1;
+  // The index in the scope stack of the innermost transform scope up to this one (this one, if
+  // a transform), or kNoScope: a surface inside thousands of objects finds its world at once.
+  std::size_t transform_here = kNoScope;
+  static constexpr std::size_t kNoScope = static_cast<std::size_t>(-1);
   bool include_transform = false;  // pushed by `i file xform`, popped at the end of that file
   // Transforms: the numeric context (null with geometry checks off, or when `opaque`), the
   // TransformRecord, whether its words were malformed (so the world is unknown, here and inside),
@@ -132,6 +139,11 @@ struct Scope {
   bool last_built = false;
   bool last_checked = false;
   bool chain_valid = true, chain_last_valid = true;
+  // An array that makes more than one instance, whose body Radiance's parser reads again for
+  // each: its number among such arrays (0: not one) and where its body's definitions begin in
+  // Interpreter::body_definitions_ (see close_reread()).
+  std::uint32_t reread = 0;
+  std::size_t reread_from = 0;
 };
 
 struct Frame {
@@ -576,6 +588,7 @@ class Interpreter final : private FindingSink {
     while (scopes_.size() > frame.scope_base) {
       const Scope s = scopes_.back();
       scopes_.pop_back();
+      close_reread(s, false);
       if (s.is_object) {
         report(f, RuleId::UnclosedContext, s.at.range(), "object {} is never closed in this file{}",
                mgf::quoted(m_.objects[s.object].name),
@@ -1087,7 +1100,77 @@ class Interpreter final : private FindingSink {
   }
 
   void use(std::uint32_t version) {
-    if (version != kNone) ++m_.versions[version].uses;
+    if (version == kNone) return;
+    ++m_.versions[version].uses;
+    if (!rereads_.empty()) note_use_in_reread(version);
+  }
+
+  // ---- array bodies read once for every instance ----
+  //
+  // The fold reads an array's body once, but Radiance's parser reads it once per instance, and
+  // each instance after the first starts with the names as the one before left them. So a body
+  // that uses a name and only then redefines it uses, from the second instance on, the version
+  // it made itself: that version is used (no MGF205), and a redefinition of it after the array
+  // does not discard an unused one (no MGF206). Found at the body's end from two facts kept
+  // while a body is open: which version each name had at its first definition in the body
+  // (body_definitions_), and whether that version was used since the body began (use_reread_).
+
+  void note_use_in_reread(std::uint32_t version) {
+    if (version >= use_reread_.size())
+      use_reread_.resize(std::max<std::size_t>(m_.versions.size(), version + 1), 0);
+    use_reread_[version] = reread_count_;
+  }
+
+  // A definition of `symbol` in an open body, replacing `before` (kNone: the name was new).
+  void note_definition_in_reread(std::uint32_t symbol, std::uint32_t before) {
+    if (rereads_.empty()) return;
+    const std::uint32_t innermost = rereads_.back();
+    if (symbol >= defined_in_reread_.size())
+      defined_in_reread_.resize(std::max<std::size_t>(m_.symbols.size(), symbol + 1), 0);
+    if (defined_in_reread_[symbol] == innermost) return;  // only the first in a body counts
+    defined_in_reread_[symbol] = innermost;
+    body_definitions_.push_back({symbol, before});
+  }
+
+  void open_reread(Scope& scope) {
+    scope.reread = ++reread_count_;
+    scope.reread_from = body_definitions_.size();
+    rereads_.push_back(scope.reread);
+  }
+
+  // At the end of the body of `scope` (a transform scope leaving the stack): with `carry`, the
+  // names the body used before redefining them keep their last version used, as the next
+  // instance's read of the body uses it. (Without: the scope ends at an end of file, where
+  // Radiance's parser reads no further instance, or it has no body.) Bounded work: each body
+  // looks at its own definitions, once per enclosing array; past kRereadBudget in all, the
+  // arrays left are treated as read once.
+  void close_reread(const Scope& scope, bool carry) {
+    if (scope.reread == 0) return;
+    // (Usually the innermost: searched from there.)
+    rereads_.erase(std::find(rereads_.rbegin(), rereads_.rend(), scope.reread).base() - 1);
+    if (carry && reread_work_ < kRereadBudget) {
+      const std::uint32_t close = ++reread_closes_;
+      if (seen_at_close_.size() < m_.symbols.size()) seen_at_close_.resize(m_.symbols.size(), 0);
+      for (std::size_t i = scope.reread_from; i < body_definitions_.size(); ++i) {
+        if (++reread_work_ > kRereadBudget) break;
+        const auto [symbol, before] = body_definitions_[i];
+        if (seen_at_close_[symbol] == close) continue;
+        seen_at_close_[symbol] = close;
+        if (before == kNone || before >= use_reread_.size() || use_reread_[before] < scope.reread)
+          continue;
+        const std::uint32_t last = m_.symbols[symbol].latest;
+        if (last == before) continue;
+        if (last >= carried_.size())
+          carried_.resize(std::max<std::size_t>(m_.versions.size(), last + 1));
+        carried_[last] = true;
+      }
+    }
+    if (rereads_.empty()) body_definitions_.clear();
+  }
+
+  // Whether a later instance of an array uses `version` (see above).
+  bool carried(std::uint32_t version) const {
+    return version < carried_.size() && carried_[version];
   }
 
   // A use of a name that has no version. Every use is an error of its own (so a suppression, a
@@ -1098,8 +1181,15 @@ class Interpreter final : private FindingSink {
   std::uint32_t undefined(FileId f, const Token& t, NameKind k) {
     const std::string_view name = word(f, t);
     std::uint32_t v = resolve(k, name);
+    if (!rereads_.empty() && v != kNone) note_use_in_reread(v);
     if (v == kNone) {
       v = new_version(k, name, site(f, t), new_value(k, kNone), true);
+      // As the first definition in an open array body, made by a use: the name's real
+      // definition later in the body is what the next instance's use reads.
+      if (!rereads_.empty()) {
+        note_definition_in_reread(m_.versions[v].symbol, v);
+        note_use_in_reread(v);
+      }
       if (failed_include_ != kNone) {
         suppressed_names_.push_back(std::string(name));
         return v;
@@ -1268,7 +1358,8 @@ class Interpreter final : private FindingSink {
     const bool copies_itself = t.size() == 4 && word(f, t[3]) == name;
     if (previous != kNone && previous != again && !own_earlier && !copies_itself) {
       const Version& p = m_.versions[previous];
-      if (!p.unknown && p.uses == 0 && !p.preloaded && !mentioned_on_rejected(previous))
+      if (!p.unknown && p.uses == 0 && !p.preloaded && !carried(previous) &&
+          !mentioned_on_rejected(previous))
         if (Diagnostic* d = report(f, RuleId::RedefinedBeforeUse, name_token.range(),
                                    "{} {} is redefined before its previous definition was used",
                                    kind_noun(k), mgf::quoted(name)))
@@ -1324,6 +1415,7 @@ class Interpreter final : private FindingSink {
       if (prior) *prior = v + 1;
     }
     note_reference(f, name_token, k, Role::Define, v);
+    note_definition_in_reread(m_.versions[v].symbol, previous);
     set_current(k, v);
   }
 
@@ -2349,6 +2441,8 @@ class Interpreter final : private FindingSink {
     scope.is_object = true;
     scope.at = site(f, name);
     scope.object = node;
+    scope.instances_here = instances_;
+    scope.transform_here = scopes_.empty() ? Scope::kNoScope : scopes_.back().transform_here;
     scopes_.push_back(std::move(scope));
     innermost_object_ = node;
   }
@@ -2384,6 +2478,21 @@ class Interpreter final : private FindingSink {
         d->related.push_back({m_.files[inner.at.file].path, inner.at.range(), "opened here"});
     }
     scopes_.erase(scopes_.begin() + static_cast<std::ptrdiff_t>(match - 1));
+    // Closed out of order (an error): the scopes above it move down, and lose its factor.
+    if (match - 1 < scopes_.size()) {
+      bool saturated = false;
+      std::uint64_t n = match - 1 == 0 ? 1 : scopes_[match - 2].instances_here;
+      std::size_t transform = match - 1 == 0 ? Scope::kNoScope : scopes_[match - 2].transform_here;
+      for (std::size_t i = match - 1; i < scopes_.size(); ++i) {
+        if (!scopes_[i].is_object) {
+          n = saturating_multiply(n, scopes_[i].instances, saturated);
+          transform = i;
+        }
+        scopes_[i].instances_here = n;
+        scopes_[i].transform_here = transform;
+      }
+    }
+    close_reread(s, true);
     if (object) {
       m_.objects[s.object].closed = site(f, keyword);
       restore_innermost_object();
@@ -2412,14 +2521,9 @@ class Interpreter final : private FindingSink {
   }
   void add_surface_instances(std::uint64_t n) { saturating_add(m_.stats.surface_instances, n); }
 
-  // The product of the open arrays, recomputed (dividing would lose saturation).
-  void recompute_instances() {
-    bool saturated = false;
-    std::uint64_t n = 1;
-    for (const Scope& open : scopes_)
-      if (!open.is_object) n = saturating_multiply(n, open.instances, saturated);
-    instances_ = n;
-  }
+  // The product of the open arrays after a scope left the stack (kept per scope: dividing
+  // would lose saturation, and multiplying them all again made closing cost the nesting depth).
+  void recompute_instances() { instances_ = scopes_.empty() ? 1 : scopes_.back().instances_here; }
 
   // Pushes the transform given by t[first..]; for `i` and `ies` the scope belongs to the include.
   void open_transform(FileId f, std::span<const Token> t, std::size_t first, bool for_include,
@@ -2493,6 +2597,8 @@ class Interpreter final : private FindingSink {
     Scope scope;
     scope.at = site(f, t[0]);
     scope.instances = mine;
+    scope.instances_here = instances_;
+    scope.transform_here = scopes_.size();
     scope.include_transform = for_include;
     const Scope* enclosing = innermost_transform();
     scope.opaque = !well_formed || (enclosing && enclosing->opaque);
@@ -2522,14 +2628,14 @@ class Interpreter final : private FindingSink {
       m_.transforms.push_back(std::move(record));
     }
     if (recording() && options_.geometry_checks) note_geometry();
+    if (mine > 1) open_reread(scope);
     scopes_.push_back(std::move(scope));
   }
 
   // The innermost open transform, or nullptr.
   Scope* innermost_transform() {
-    for (std::size_t i = scopes_.size(); i-- > 0;)
-      if (!scopes_[i].is_object) return &scopes_[i];
-    return nullptr;
+    if (scopes_.empty() || scopes_.back().transform_here == Scope::kNoScope) return nullptr;
+    return &scopes_[scopes_.back().transform_here];
   }
 
   // ---- includes ----
@@ -2653,6 +2759,7 @@ class Interpreter final : private FindingSink {
       if (summarise) end_recording(target);
     }
     if (t.size() > 2 && !scopes_.empty() && scopes_.back().include_transform) {
+      close_reread(scopes_.back(), true);
       scopes_.pop_back();
       recompute_instances();
     }
@@ -2691,6 +2798,7 @@ class Interpreter final : private FindingSink {
     add_surface_instances(instances_);
     if (t.size() > 2) {
       open_transform(f, t, 2, true, true);
+      close_reread(scopes_.back(), false);
       scopes_.pop_back();
       recompute_instances();
       // The syntax layer has checked that a `-m` in first place has a number after it.
@@ -2857,6 +2965,20 @@ class Interpreter final : private FindingSink {
   // By version: the unknown versions undefined() made for names whose uses it reports (a bit
   // each, as a face file read without its library has one per vertex).
   std::vector<bool> reported_undefined_;
+  // Array bodies read again (see close_reread()): the open ones' numbers, innermost
+  // last; by version, the number of the last such array opened when it was used (0: never in
+  // one); by symbol, the innermost array that saw its first definition; the first definitions in
+  // the open bodies (symbol, the version it replaced); by version, used by a later instance.
+  std::vector<std::uint32_t> rereads_;
+  std::uint32_t reread_count_ = 0;
+  std::vector<std::uint32_t> use_reread_;
+  std::vector<std::uint32_t> defined_in_reread_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> body_definitions_;
+  std::vector<bool> carried_;
+  std::vector<std::uint32_t> seen_at_close_;
+  std::uint32_t reread_closes_ = 0;
+  std::uint64_t reread_work_ = 0;
+  static constexpr std::uint64_t kRereadBudget = std::uint64_t{1} << 26;
   std::unordered_set<std::uint32_t> mentioned_on_rejected_;  // versions (note_rejected_mentions)
   struct ListedUse {
     FileId file;
@@ -2899,6 +3021,7 @@ void Interpreter::finish() {
   for (const Version& v : m_.versions) {
     if (v.unknown || v.preloaded || v.uses > 0 || !v.defined.valid()) continue;
     const auto index = static_cast<std::uint32_t>(&v - m_.versions.data());
+    if (carried(index)) continue;
     if (mentioned_on_rejected(index)) continue;
     if (m_.symbols[v.symbol].latest != index || !m_.files[v.defined.file].has_geometry) continue;
     unused[v.defined.file].emplace_back(v.defined.offset, index);

@@ -1296,6 +1296,12 @@ std::shared_ptr<const WordIndex> index_of(const Snapshot& s) {
       if (d.rule == RuleId::TransformOutOfRange) index->usable = false;
   if (!index->usable) return index;
   for (const model::TransformRecord& t : m.transforms) {
+    // An array's body is read again for each instance, which carries names from one instance
+    // into the next (interpreter.cpp, close_reread()): not followed here.
+    if (t.instances > 1) {
+      index->usable = false;
+      return index;
+    }
     if (t.at.file != 0 || text.substr(t.at.offset, 2) != "xf") continue;
     const std::optional<std::uint32_t> begin = line_start(text, t.at.offset);
     const std::size_t end = text.find('\n', t.at.offset);

@@ -3,9 +3,13 @@
 // child so that its peak resident memory is its own; the child reports what the memory is:
 // anonymous (the model) or file-backed (the mapped input, which the page cache owns).
 //   usage: model_bench FILE... [--runs N] [--references]
+//          model_bench --nesting [--runs N]
 // --references keeps every use, as the language server's analysis does (mgflint does not); the
 // targets are not applied then.
 // Exits non-zero when a target is missed: at least 450 MB/s, and model memory below the input.
+// --nesting times deep nests (transforms, objects, arrays that redefine names, each scope
+// around a surface) 10,000 and 100,000 deep: ten times the depth must cost about ten times the
+// time (target: below 20; a cost per scope that grows with the depth gives 100).
 #include <fmt/format.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -20,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "grammar/model/file_source.hpp"
 #include "grammar/model/model.hpp"
 #include "lint/disk_file_source.hpp"
 
@@ -96,22 +101,65 @@ Run analyse_in_child(const std::string& path, bool references) {
   return r;
 }
 
+// A nest `depth` deep of `kind`: each level opens a scope around a sphere (arrays also redefine
+// the vertex after using it, which the next instance reads), and all close at the end.
+std::string nest(const std::string& kind, int depth) {
+  std::string s = "v a =\n\tp 0 0 0\n";
+  for (int i = 0; i < depth; ++i) {
+    if (kind == "xf") s += "xf -t 1 0 0\nsph a 1\n";
+    if (kind == "o") s += fmt::format("o part{}\nsph a 1\n", i);
+    if (kind == "xf -a") s += "xf -a 2 -t 1 0 0\nsph a 1\nv a =\n\tp 0 0 0\n";
+    if (kind == "o + xf") s += fmt::format("o part{}\nxf -s 1.0001\nsph a 1\n", i);
+  }
+  for (int i = 0; i < depth; ++i) s += kind == "o" ? "o\n" : kind == "o + xf" ? "xf\no\n" : "xf\n";
+  return s;
+}
+
+double time_analysis(const std::string& text, int runs) {
+  mgf::model::MemoryFileSource none;
+  double best = 1e300;
+  for (int r = 0; r < runs; ++r) {
+    const auto t0 = Clock::now();
+    const mgf::model::Model m = mgf::model::analyze("nest.mgf", text, none, {});
+    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
+    if (m.stats.logical_lines == 0) std::exit(2);
+  }
+  return best;
+}
+
+int nesting(int runs) {
+  bool ok = true;
+  fmt::print("| nest | 10,000 deep (s) | 100,000 deep (s) | ratio |\n|---|---|---|---|\n");
+  for (const std::string kind : {"xf", "o", "xf -a", "o + xf"}) {
+    const double small = time_analysis(nest(kind, 10'000), runs);
+    const double big = time_analysis(nest(kind, 100'000), runs);
+    fmt::print("| `{}` | {:.3f} | {:.3f} | {:.1f} |\n", kind, small, big, big / small);
+    ok &= big / small < 20;
+  }
+  fmt::print("target: ten times as deep costs below 20 times the time: {}\n",
+             ok ? "met" : "MISSED");
+  return ok ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> files;
   int runs = 5;
-  bool references = false;
+  bool references = false, nests = false;
   for (int i = 1; i < argc; ++i) {
     if (std::string(argv[i]) == "--runs" && i + 1 < argc)
       runs = std::max(1, std::atoi(argv[++i]));
     else if (std::string(argv[i]) == "--references")
       references = true;
+    else if (std::string(argv[i]) == "--nesting")
+      nests = true;
     else
       files.emplace_back(argv[i]);
   }
+  if (nests) return nesting(runs);
   if (files.empty()) {
-    std::fprintf(stderr, "usage: model_bench FILE... [--runs N] [--references]\n");
+    std::fprintf(stderr, "usage: model_bench FILE... [--runs N] [--references] | --nesting\n");
     return 2;
   }
   bool speed_ok = true, memory_ok = true;

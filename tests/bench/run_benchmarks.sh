@@ -24,6 +24,8 @@ if [ "$which" != lsp ]; then
   "$build/tests/bench/syntax_bench" "$data/mesh_100mb.mgf" 7 || status=1
   echo "== full analysis (syntax + context model) =="
   "$build/tests/bench/model_bench" "$data/mesh_100mb.mgf" "$data/mesh_r_100mb.mgf" --runs 5 || status=1
+  echo "== deep nests: the cost of a scope does not grow with the depth =="
+  "$build/tests/bench/model_bench" --nesting --runs 3 || status=1
   echo "== the same analysis as the language server runs it (every use kept) =="
   "$build/tests/bench/model_bench" "$data/mesh_100mb.mgf" --runs 5 --references
   echo "== mgflint --jobs 2 against --jobs 1 over the corpus (target 1.7x, identical output) =="

@@ -566,6 +566,23 @@ TEST(Scopes, Overlap) {
             (Findings{"MGF304@12:1"}));
 }
 
+TEST(Scopes, OverlapLeavesTheRightTransformsInForce) {
+  // A transform closed under an object that it encloses no longer counts for what follows in
+  // that object; one that an object closed under it still does. The spheres are made 2 + 1 + 1
+  // and 6 + 2 + 1 times.
+  Scene closed_under(kVertices + "xf -a 2\no p\nsph a 1\nxf\nsph a 1\no\nsph a 1\n");
+  const Model a = closed_under.analyze();
+  EXPECT_EQ(test::findings_of(a),
+            (Findings{"MGF205@3:3", "MGF205@5:3", "MGF205@7:3", "MGF304@13:1"}));
+  EXPECT_EQ(a.stats.surface_instances, 4u);
+  Scene object_under(kVertices + "xf -a 2\no p\nxf -a 3\no\nsph a 1\nxf\nsph a 1\nxf\nsph a 1\n");
+  const Model b = object_under.analyze();
+  EXPECT_EQ(b.stats.surface_instances, 9u);
+  // ... and the sphere after the overlap is checked in the world of the transform still open.
+  EXPECT_EQ(findings("v a =\n\tp 1e300 0 0\nxf -s 1e10\no p\nxf -t 0 0 0\no\nsph a 1\nxf\nxf\n"),
+            (Findings{"MGF304@6:1", "MGF314@7:1"}));
+}
+
 TEST(Scopes, MalformedOpenersStillOpen) {
   // One bad word in `xf` or `o` does not make the matching close unmatched.
   EXPECT_EQ(findings("xf -t 1 0\nxf\no 1x\no\n"), (Findings{"MGF105@1:4", "MGF104@3:3"}));
@@ -622,6 +639,54 @@ TEST(Transforms, NestedArraysMultiply) {
   EXPECT_EQ(test::findings_of(m), (Findings{"MGF310@11:2"}));
   EXPECT_NE(m.diagnostics[m.main_file][0].message.find("inside 1,000 enclosing instances"),
             std::string::npos);
+}
+
+TEST(Transforms, LaterInstancesUseWhatTheBodyRedefines) {
+  // Radiance's parser reads an array's body once per instance, each starting with the names as
+  // the last left them: a body that uses `d` and then redefines it uses its own `d` from the
+  // second instance on, so that `d` is used, and redefining it after the array discards nothing
+  // unused (REFERENCE.md §4.6).
+  const std::string d = kVertices + "v d =\n\tp 1 1 0\n";  // d on line 10
+  const std::string body = "f a b d c\nv d =\n\tp 2 2 0\n";
+  EXPECT_EQ(findings(d + "xf -a 3 -t 1 0 0\n" + body + "xf\nring n0 0 1\n"), Findings{});
+  EXPECT_EQ(findings(d + "xf -a 3 -t 1 0 0\n" + body +
+                     "xf\nv d =\n\tp 3 3 0\nf a b d c\n"
+                     "ring n0 0 1\n"),
+            Findings{});
+  // The same body read once (no array, one instance, or an array never closed, whose next
+  // instance Radiance's parser never reads) leaves its `d` unused.
+  for (const std::string open : {"xf -t 1 0 0\n", "xf -a 1 -t 1 0 0\n", "xf -i 3 -t 1 0 0\n"})
+    EXPECT_EQ(findings(d + open + body + "xf\nring n0 0 1\n"), (Findings{"MGF205@14:3"})) << open;
+  EXPECT_EQ(findings(d + "xf -a 3 -t 1 0 0\n" + body + "ring n0 0 1\n"),
+            (Findings{"MGF303@12:1", "MGF205@14:3"}));
+  // Used only before the array, or only after the body redefined it: the body's `d` of one
+  // instance is not what the next one uses.
+  EXPECT_EQ(findings(d + "f a b d c\nxf -a 3 -t 1 0 0\nv d =\n\tp 2 2 0\nxf\nring n0 0 1\n"),
+            (Findings{"MGF205@14:3"}));
+  EXPECT_EQ(findings(d + "xf -a 2\nv d =\n\tp 2 2 0\nf a b d c\nv d =\n\tp 3 3 0\nxf\n"
+                         "ring n0 0 1\n"),
+            (Findings{"MGF206@13:3", "MGF205@16:3"}));
+  // Nested: the outer array's next instance reads the inner body again after the outer body's
+  // `d`; the inner array's own next instance reads it before (so the inner body's `d` is used,
+  // and the outer's, defined after the inner array, is used by the inner body of the next one).
+  EXPECT_EQ(findings(d + "xf -a 2\n\txf -a 2\n\t\tf a b d c\n\t\tv d =\n\t\t\tp 2 2 0\n\txf\n"
+                         "\tv d =\n\t\tp 3 3 0\nxf\nring n0 0 1\n"),
+            Findings{});
+  // ... while a `d` the inner body uses only after defining it is not the outer's.
+  EXPECT_EQ(findings(d + "xf -a 2\n\txf -a 2\n\t\tv d =\n\t\t\tp 2 2 0\n\t\tf a b d c\n\txf\n"
+                         "\tv d =\n\t\tp 3 3 0\nxf\nring n0 0 1\n"),
+            (Findings{"MGF206@14:5", "MGF205@18:4"}));
+  // A name undefined in the first instance is what the body defines in the next: one error,
+  // no cascade.
+  EXPECT_EQ(findings(kVertices + "xf -a 2\nf a b e c\nv e =\n\tp 2 2 0\nxf\nring n0 0 1\n"),
+            (Findings{"MGF201@11:7"}));
+  // An include read as an array is read again for every instance too.
+  Scene included(d + "i body.mgf -a 2 -t 1 0 0\nring n0 0 1\n");
+  included.add("body.mgf", body);
+  EXPECT_EQ(included.findings(), Findings{});
+  Scene once(d + "i body.mgf -t 1 0 0\nring n0 0 1\n");
+  once.add("body.mgf", body);
+  EXPECT_EQ(once.findings(), (Findings{"body.mgf|MGF205@2:3"}));
 }
 
 TEST(Transforms, SaturatingCounts) {

@@ -490,6 +490,34 @@ TEST(WordEdit, TheCapSummaryMovesWithFindingsBeforeIt) {
   expect_accepted_and_equal(path, "one finding more before the summary", planar, text);
 }
 
+TEST(WordEdit, ArrayBodiesReadOnceForEachInstance) {
+  // A body that uses a name and then redefines it uses its own version from the second instance
+  // on (tests/model/model_test.cpp): an edit of what the body uses changes which versions are
+  // used at all.
+  const std::string path = scratch_path("arrays.mgf");
+  const std::string before =
+      "v a =\np 0 0 0\nv b =\np 1 0 0\nv c =\np 0 1 0\nv d =\np 1 1 0\nxf -a 3 -t 1 0 0\n"
+      "f a b d c\nv d =\np 2 2 0\nxf\nv e =\np 2 2 0\nf a b e c\n";
+  const std::vector<std::string> afters = {
+      "v a =\np 0 0 0\nv b =\np 1 0 0\nv c =\np 0 1 0\nv d =\np 1 1 0\nxf -a 3 -t 1 0 0\n"
+      "f a b e c\nv d =\np 2 2 0\nxf\nv e =\np 2 2 0\nf a b e c\n",
+      "v a =\np 0 0 0\nv b =\np 1 0 0\nv c =\np 0 1 0\nv d =\np 1 1 0\nxf -a 3 -t 1 0 0\n"
+      "f a b c c\nv d =\np 2 2 0\nxf\nv e =\np 2 2 0\nf a b e c\n",
+      "v a =\np 0 0 0\nv b =\np 1 0 0\nv c =\np 0 1 0\nv d =\np 1 1 0\nxf -a 3 -t 1 0 0\n"
+      "f a b d c\nv d =\np 2 2 0\nxf\nv e =\np 2 2 0\nf a b d c\n",
+      "v a =\np 0 0 0\nv b =\np 1 0 0\nv c =\np 0 1 0\nv d =\np 1 1 0\nxf -a 3 -t 1 0 0\n"
+      "f a b d c\nv d7 =\np 2 2 0\nxf\nv e =\np 2 2 0\nf a b e c\n",
+      "v a =\np 0 0 0\nv b =\np 1 0 0\nv c =\np 0 1 0\nv d =\np 1 1 0\nxf -a 1 -t 1 0 0\n"
+      "f a b d c\nv d =\np 2 2 0\nxf\nv e =\np 2 2 0\nf a b e c\n",
+  };
+  // The tier does not follow such bodies: a file with an array is analysed in full (and where
+  // an edit makes one, whatever the tier takes equals a full analysis).
+  for (const std::string& after : afters) {
+    EXPECT_FALSE(tier_and_full(path, before, after, after).taken) << after;
+    tier_and_full(path, after, before, after + " (and back)");
+  }
+}
+
 TEST(WordEdit, RefusesWhatItCannotFollow) {
   const std::string path = scratch_path("refuse.mgf");
   struct Case {
