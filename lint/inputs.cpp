@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "lint/disk_file_source.hpp"
 #include "lint/glob.hpp"
 
 namespace mgf::lint {
@@ -18,9 +19,15 @@ namespace fs = std::filesystem;
 // so that an input another input includes reads the same in both places (`mgflint .` walks
 // `./a.mgf`, which `i a.mgf` names `a.mgf`). The analysis keeps the path as given: Radiance's
 // parser joins include paths to it as written, and MGF506 measures what that gives.
+// Where a `dir/..` step leaves a symbolic link `dir`, the tidied path is another file: then the
+// input is named by its canonical path, as the model names such an include.
 std::string tidy(const std::string& path) {
   const std::string t = fs::path(path).lexically_normal().string();
-  return t.empty() ? path : t;
+  if (t.empty()) return path;
+  std::error_code ec;
+  if (t != path && path.find("..") != std::string::npos && !fs::equivalent(t, path, ec) && !ec)
+    return DiskFileSource::key_for(path);
+  return t;
 }
 
 std::string absolute_directory(const std::string& d) {

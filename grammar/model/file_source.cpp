@@ -1,11 +1,15 @@
 #include "grammar/model/file_source.hpp"
 
+#include <filesystem>
+
 namespace mgf::model {
 
 void MemoryFileSource::add(std::string path, std::string text) {
   auto e = std::make_unique<Entry>();
   e->text = std::move(text);
-  e->file.key = path;
+  // Memory has no symbolic links: the tidied path names the file (`a/../b` is `b`).
+  const std::string tidy = std::filesystem::path(path).lexically_normal().generic_string();
+  e->file.key = tidy.empty() ? path : tidy;
   e->file.text = e->text;
   files_[std::move(path)] = std::move(e);
 }

@@ -28,7 +28,8 @@ class FileSource {
   virtual const LoadedFile* load(const std::string& path, std::string& error) = 0;
 };
 
-// Files held in memory, keyed by exact path. For tests, fuzzing, and unsaved editor buffers.
+// Files held in memory, found by exact path. Their key is the path tidied (`a/./../b` is `b`), as
+// there are no symbolic links. For tests, fuzzing, and unsaved editor buffers.
 class MemoryFileSource : public FileSource {
  public:
   void add(std::string path, std::string text);

@@ -2742,11 +2742,17 @@ class Interpreter final : private FindingSink {
       target = known->second;
     } else {
       // Messages show the path normalised (`a/./../b` as `b`); the reference's own, textual
-      // resolution is kept in the include record for the path-length check.
-      target = add_file(std::filesystem::path(m_.includes[record_index].resolved)
-                            .lexically_normal()
-                            .generic_string(),
-                        loaded->key, loaded->text, preloading_);
+      // resolution is kept in the include record for the path-length check. Where `a` is a
+      // symbolic link, `a/../b` is not `b` but b beside what `a` points to: then the file is
+      // shown by its key (for the disk, its canonical path), which names what was read.
+      const std::string& as_read = m_.includes[record_index].resolved;
+      std::string shown = std::filesystem::path(as_read).lexically_normal().generic_string();
+      if (shown != as_read && as_read.find("..") != std::string::npos) {
+        std::string ignored;
+        const LoadedFile* normal = files_.load(shown, ignored);
+        if (!normal || normal->key != loaded->key) shown = loaded->key;
+      }
+      target = add_file(std::move(shown), loaded->key, loaded->text, preloading_);
     }
     m_.includes[record_index].to = target;
     if (t.size() > 2) open_transform(f, t, 2, true);

@@ -237,6 +237,37 @@ TEST_F(RunTest, AnInputIsNamedAsAnIncludeOfItWouldBe) {
   EXPECT_EQ(r.files[1].diagnostics[0].related[0].file, root + "/a.mgf") << "included from here";
 }
 
+TEST_F(RunTest, ADotDotStepAfterASymbolicLinkIsNotTidiedAway) {
+  // `link/../b.mgf` with `link` a symbolic link to `real/sub` is real/b.mgf, not the b.mgf beside
+  // the link, for Radiance's parser as for the system: included or given as an input, it is
+  // named by its canonical path, and its findings are its own. Without a link, or through a
+  // link whose `..` lands where the tidied path does, the tidied path is kept.
+  write("real/b.mgf", "v a =\n\tp 0 0 0\nsph a 0\n");
+  write("real/sub/keep.txt", "");
+  write("scene/b.mgf", "v a =\n\tp 0 0 0\nsph a 1\n");
+  write("scene/main.mgf", "i link/../b.mgf\n");
+  write("scene/plain.mgf", "i sub2/../b.mgf\n");
+  write("scene/sub2/keep.txt", "");
+  fs::create_directory_symlink("../real/sub", root_ / "scene/link");
+  const std::string real = fs::canonical(root_ / "real/b.mgf").string();
+  DiskFileSource disk;
+  ConfigResolver configs(ConfigResolver::Mode::Discover);
+  ExpandedInputs in = expand_inputs(
+      {(root_ / "scene/main.mgf").string(), (root_ / "scene/plain.mgf").string(),
+       (root_ / "scene/link/../b.mgf").string(), (root_ / "scene/sub2/../b.mgf").string()},
+      {}, configs);
+  ASSERT_EQ(in.files.size(), 4u);
+  EXPECT_EQ(in.files[2].shown, real);
+  EXPECT_EQ(in.files[3].shown, (root_ / "scene/b.mgf").string());
+  const RunResult r = lint_inputs(in.files, disk, RunOptions{});
+  std::vector<std::string> files;
+  for (const ReportedFile& f : r.files)
+    for (const Diagnostic& d : f.diagnostics)
+      files.push_back(f.path + "|" + std::string(rule_info(d.rule).code));
+  EXPECT_EQ(files, (std::vector<std::string>{(root_ / "scene/main.mgf").string() + "|MGF308",
+                                             real + "|MGF301"}));
+}
+
 TEST_F(RunTest, ASuppressionInASharedIncludeIsUsedIfAnyInputUsesIt) {
   // The vertex is used by a.mgf only: in b.mgf's reading the suppression hides its MGF205 (the
   // library has a surface of its own, so its definitions are checked), in a.mgf's it hides
