@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 
 #include "grammar/geometry/face.hpp"
@@ -34,8 +35,44 @@ bool on_segment(Vec2 a, Vec2 b, Vec2 p) {
   return orient2d(a, b, p) == 0 && within(a, b, p);
 }
 
+// The bounding boxes of segments ab and cd overlap (closed): segments that share a point must,
+// so the exact predicates below run only for segments near each other (a face with hundreds of
+// holes compares every edge with every other).
+bool boxes_meet(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  return std::max(std::min(a.x, b.x), std::min(c.x, d.x)) <=
+             std::min(std::max(a.x, b.x), std::max(c.x, d.x)) &&
+         std::max(std::min(a.y, b.y), std::min(c.y, d.y)) <=
+             std::min(std::max(a.y, b.y), std::max(c.y, d.y));
+}
+
+// Calls `meet(i, j)` for the pairs of segments (from[i], to[i]) whose bounding boxes overlap,
+// each pair once, until it returns true; returns whether it did. A sweep in x: segments
+// far apart cost nothing, so a face of hundreds of holes costs about its edges, not their square.
+template <class Meet>
+bool any_overlapping_pair(std::span<const Vec2> from, std::span<const Vec2> to, Meet meet) {
+  const std::size_t n = from.size();
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  const auto lo = [&](std::uint32_t i) { return std::min(from[i].x, to[i].x); };
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return lo(a) < lo(b) || (lo(a) == lo(b) && a < b);
+  });
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[k];
+    const double hi = std::max(from[i].x, to[i].x);
+    const double ylo = std::min(from[i].y, to[i].y), yhi = std::max(from[i].y, to[i].y);
+    for (std::size_t m = k + 1; m < n && lo(order[m]) <= hi; ++m) {
+      const std::uint32_t j = order[m];
+      if (std::max(from[j].y, to[j].y) < ylo || std::min(from[j].y, to[j].y) > yhi) continue;
+      if (meet(std::min(i, j), std::max(i, j))) return true;
+    }
+  }
+  return false;
+}
+
 // Closed segments ab and cd share at least one point.
 bool segments_meet(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  if (!boxes_meet(a, b, c, d)) return false;
   const int o1 = orient2d(a, b, c), o2 = orient2d(a, b, d);
   const int o3 = orient2d(c, d, a), o4 = orient2d(c, d, b);
   if (o1 * o2 < 0 && o3 * o4 < 0) return true;
@@ -130,22 +167,25 @@ struct Splicer {
       if (a.x > b.x || (a.x == b.x && a.y > b.y)) mi = j;
     }
     const Vec2 m = pt[hole[mi]];
-    std::vector<std::size_t> order(cur.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    auto d2 = [&](std::size_t i) {
+    // Candidates nearest first (ties in polygon order), taken from a heap: the first is usually
+    // visible, and sorting them all made each hole cost the polygon's size times its logarithm.
+    std::vector<std::pair<double, std::size_t>> order(cur.size());
+    for (std::size_t i = 0; i < cur.size(); ++i) {
       const Vec2 v = pt[cur[i]];
-      return (v.x - m.x) * (v.x - m.x) + (v.y - m.y) * (v.y - m.y);
-    };
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return d2(a) < d2(b); });
-    std::size_t at = order.front();
+      order[i] = {(v.x - m.x) * (v.x - m.x) + (v.y - m.y) * (v.y - m.y), i};
+    }
+    const auto later = std::greater<std::pair<double, std::size_t>>();
+    std::make_heap(order.begin(), order.end(), later);
+    std::size_t at = order.front().second;
     bool found = false;
-    for (std::size_t i : order)
-      if (visible(hole[mi], i, h)) {
-        at = i;
+    for (auto end = order.end(); end != order.begin(); --end) {
+      std::pop_heap(order.begin(), end, later);
+      if (visible(hole[mi], end[-1].second, h)) {
+        at = end[-1].second;
         found = true;
         break;
       }
+    }
     std::vector<std::uint32_t> out;
     out.reserve(cur.size() + hole.size() + 2);
     out.insert(out.end(), cur.begin(), cur.begin() + static_cast<std::ptrdiff_t>(at) + 1);
@@ -209,22 +249,41 @@ SplicedFace splice_holes(std::span<const Vec3> vertices,
     }
   }
   // Contours must be disjoint, and every hole inside the outline and outside the other holes.
-  for (std::size_t c1 = 0; c1 < contours.size(); ++c1)
-    for (std::size_t c2 = c1 + 1; c2 < contours.size(); ++c2)
-      for (std::size_t i = 0; i < contours[c1].size(); ++i)
-        for (std::size_t j = 0; j < contours[c2].size(); ++j) {
-          const auto& a = contours[c1];
-          const auto& b = contours[c2];
-          if (segments_meet(pt[a[i]], pt[a[(i + 1) % a.size()]], pt[b[j]],
-                            pt[b[(j + 1) % b.size()]]))
-            r.issues |= kHoleContoursCross;
-        }
+  {
+    std::vector<Vec2> from, to;
+    std::vector<std::uint32_t> contour_of;
+    for (std::size_t c = 0; c < contours.size(); ++c)
+      for (std::size_t i = 0; i < contours[c].size(); ++i) {
+        from.push_back(pt[contours[c][i]]);
+        to.push_back(pt[contours[c][(i + 1) % contours[c].size()]]);
+        contour_of.push_back(static_cast<std::uint32_t>(c));
+      }
+    if (any_overlapping_pair(from, to, [&](std::uint32_t i, std::uint32_t j) {
+          return contour_of[i] != contour_of[j] && segments_meet(from[i], to[i], from[j], to[j]);
+        }))
+      r.issues |= kHoleContoursCross;
+  }
   if (!(r.issues & kHoleContoursCross)) {
+    // (A point outside a hole's bounding box is outside the hole: most pairs of holes of a face
+    // with hundreds cost four comparisons.)
+    std::vector<std::pair<Vec2, Vec2>> box(contours.size());
+    for (std::size_t c = 0; c < contours.size(); ++c) {
+      box[c] = {pt[contours[c][0]], pt[contours[c][0]]};
+      for (std::uint32_t i : contours[c]) {
+        box[c].first = {std::fmin(box[c].first.x, pt[i].x), std::fmin(box[c].first.y, pt[i].y)};
+        box[c].second = {std::fmax(box[c].second.x, pt[i].x), std::fmax(box[c].second.y, pt[i].y)};
+      }
+    }
+    const auto in_box = [&](std::size_t c, Vec2 at) {
+      return box[c].first.x <= at.x && at.x <= box[c].second.x && box[c].first.y <= at.y &&
+             at.y <= box[c].second.y;
+    };
     for (std::size_t c = 1; c < contours.size(); ++c) {
       const Vec2 probe = pt[contours[c][0]];
       if (winding(pt, contours[0], probe) == 0) r.issues |= kHoleOutside;
       for (std::size_t o = 1; o < contours.size(); ++o)
-        if (o != c && winding(pt, contours[o], probe) != 0) r.issues |= kHoleOutside;
+        if (o != c && in_box(o, probe) && winding(pt, contours[o], probe) != 0)
+          r.issues |= kHoleOutside;
     }
   }
 
@@ -271,17 +330,18 @@ bool has_proper_crossing(std::span<const Vec3> vertices, std::span<const std::ui
   for (std::uint32_t i : order) poly.push_back(vertices[i]);
   int p = 0, q = 1;
   if (!projection_axes(newell_direction(poly), p, q)) return false;
-  std::vector<Vec2> pt(n);
-  for (std::size_t i = 0; i < n; ++i) pt[i] = {poly[i][p], poly[i][q]};
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 2; j < n; ++j) {
-      if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
-      const Vec2 a = pt[i], b = pt[(i + 1) % n], c = pt[j], d = pt[(j + 1) % n];
-      const int o1 = orient2d(a, b, c), o2 = orient2d(a, b, d);
-      const int o3 = orient2d(c, d, a), o4 = orient2d(c, d, b);
-      if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-    }
-  return false;
+  std::vector<Vec2> from(n), to(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    from[i] = {poly[i][p], poly[i][q]};
+    to[(i + n - 1) % n] = from[i];
+  }
+  return any_overlapping_pair(from, to, [&](std::uint32_t i, std::uint32_t j) {
+    if (j == i + 1 || (i == 0 && j == n - 1)) return false;  // adjacent edges
+    const Vec2 a = from[i], b = to[i], c = from[j], d = to[j];
+    const int o1 = orient2d(a, b, c), o2 = orient2d(a, b, d);
+    const int o3 = orient2d(c, d, a), o4 = orient2d(c, d, b);
+    return o1 * o2 < 0 && o3 * o4 < 0;
+  });
 }
 
 }  // namespace mgf::geometry

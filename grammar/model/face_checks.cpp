@@ -266,9 +266,13 @@ void FaceChecker::check_holes(FileId f, std::span<const Token> t,
     }
     if (!(geometry::analyze_face(seams).issues &
           (geometry::kFaceDegenerate | geometry::kFaceNonFinite))) {
+      // (A face of hundreds of holes names the first few: a message, not a vertex list.)
+      constexpr std::size_t kNamed = 8;
       std::string listed;
-      for (const std::string_view n : names)
-        listed += fmt::format("{}{}", listed.empty() ? "" : ", ", mgf::quoted(n));
+      const std::size_t named = names.size() > kNamed ? kNamed - 2 : names.size();
+      for (std::size_t i = 0; i < named; ++i)
+        listed += fmt::format("{}{}", i == 0 ? "" : ", ", mgf::quoted(names[i]));
+      if (named < names.size()) listed += fmt::format(" and {} more", names.size() - named);
       report_once(
           f, RuleId::HoleSpliceCrosses, t[0].range(),
           "Radiance's parser converts a face with {} holes wrongly: its seams run from the "

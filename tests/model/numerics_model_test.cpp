@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "grammar/model/model.hpp"
 #include "grammar/numerics/work_counters.hpp"
@@ -503,6 +504,20 @@ TEST(GeometryRules, FaceWithHoles) {
                 .find("the polygon between `d`, `g`, `j` is covered twice"),
             std::string::npos);
   EXPECT_EQ(findings(big + "fh a b c d - e f g\nfh a b c d - h i j\n"), (Findings{}));
+  // Of hundreds of holes, the message names the first few.
+  std::string row = "v a =\n\tp 0 0 0\nv b =\n\tp 301 0 0\nv c =\n\tp 301 4 0\nv d =\n\tp 0 4 0\n";
+  std::string face = "fh a b c d";
+  for (int i = 0; i < 100; ++i) {
+    for (const auto& [k, x, y] : {std::tuple{0, 0, 1}, {1, 0, 2}, {2, 1, 2}, {3, 1, 1}})
+      row += fmt::format("v h{}_{} =\n\tp {} {} 0\n", i, k, 3 * i + 1 + x, y);
+    face += fmt::format(" - h{0}_0 h{0}_1 h{0}_2 h{0}_3", i);
+  }
+  const std::string many = Scene(row + face + "\n").message("MGF515");
+  EXPECT_NE(many.find("a face with 100 holes wrongly"), std::string::npos) << many;
+  EXPECT_NE(many.find("the polygon between `d`, `h0_3`, `h1_3`, `h2_3`, `h3_3`, `h4_3` and 95 more "
+                      "is covered twice"),
+            std::string::npos)
+      << many;
 }
 
 // Finds the catalog's own examples triggering their rule, and the corrected text not.

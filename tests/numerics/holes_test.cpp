@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "grammar/geometry/face.hpp"
+#include "grammar/geometry/predicates.hpp"
 #include "grammar/geometry/transform.hpp"
 #include "grammar/numerics/work_counters.hpp"
 
@@ -193,6 +194,61 @@ TEST(HoleSplice, EveryScale) {
   const SplicedFace w = splice_holes(wide, s.sizes);
   EXPECT_EQ(w.issues, 0u);
   EXPECT_EQ(w.order, unit.order);
+}
+
+// The crossing test against every pair of edges compared directly, on random polygons of a
+// small grid (so that edges touch, overlap and cross in every way, and boxes meet at an edge).
+TEST(HoleSplice, ProperCrossingsAsEveryPairFinds) {
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> coordinate(0, 4), size(4, 24);
+  int crossing = 0;
+  for (int t = 0; t < 5000; ++t) {
+    std::vector<Vec3> v(static_cast<std::size_t>(size(rng)));
+    for (Vec3& p : v) p = {double(coordinate(rng)), double(coordinate(rng)), 0};
+    v[0] = {0, 0, 0}, v[1] = {4, 0, 0}, v[2] = {4, 4, 0};  // a normal the plane keeps
+    std::vector<std::uint32_t> order(v.size());
+    std::iota(order.begin(), order.end(), 0u);
+    if (length(newell_vector(v)) == 0) continue;  // no plane to look in: not tested there
+    bool expected = false;
+    const std::size_t n = v.size();
+    const auto at = [&](std::size_t i) { return Vec2{v[i % n][0], v[i % n][1]}; };
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 2; j < n; ++j) {
+        if (i == 0 && j == n - 1) continue;
+        const int o1 = orient2d(at(i), at(i + 1), at(j)),
+                  o2 = orient2d(at(i), at(i + 1), at(j + 1));
+        const int o3 = orient2d(at(j), at(j + 1), at(i)),
+                  o4 = orient2d(at(j), at(j + 1), at(i + 1));
+        expected |= o1 * o2 < 0 && o3 * o4 < 0;
+      }
+    crossing += expected;
+    ASSERT_EQ(has_proper_crossing(v, order), expected) << t;
+  }
+  EXPECT_GT(crossing, 1000);
+  EXPECT_LT(crossing, 4900);
+}
+
+// Hundreds of holes (about as many as fit in one logical line of Radiance's parser): edges far
+// apart are never compared exactly, so the work grows with the edges, not with their square
+// (comparing every pair took 2.2 million predicates here).
+TEST(HoleSplice, ManyHolesCostAboutTheirEdges) {
+  constexpr int kHoles = 200;
+  Scene s;
+  s.vertices = {{0, 0, 0}, {3.0 * kHoles + 1, 0, 0}, {3.0 * kHoles + 1, 4, 0}, {0, 4, 0}};
+  s.sizes = {4};
+  for (int i = 0; i < kHoles; ++i) {
+    const double x = 3.0 * i + 1;
+    for (const auto& [dx, dy] : {std::pair{0, 1}, {0, 2}, {1, 2}, {1, 1}})  // clockwise
+      s.vertices.push_back({x + dx, double(dy), 0});
+    s.sizes.push_back(4);
+  }
+  numerics::WorkScope scope;
+  const SplicedFace f = splice_holes(s.vertices, s.sizes);
+  const std::uint64_t predicates = scope.delta().predicate_calls;
+  EXPECT_EQ(f.issues, 0u);
+  EXPECT_FALSE(has_proper_crossing(s.vertices, f.order));
+  EXPECT_DOUBLE_EQ(polygon_area(s.vertices, f.order), 4 * (3.0 * kHoles + 1) - kHoles);
+  EXPECT_LT(predicates, 100u * s.vertices.size()) << predicates;
 }
 
 TEST(HoleSplice, Counted) {
