@@ -135,6 +135,7 @@ LintResult lint_text(const std::string& path, std::string_view text, model::File
   mo.include_path = main_settings.include_path;
   mo.record_references = options.keep_model;
   mo.warm_pages = options.warm_pages;
+  mo.capped_fix_edits = options.capped_fix_edits;
   mo.from_stdin = options.from_stdin;
   mo.main_key = options.main_key;
   CountedFindingFilter filter(config, cli, path, main_settings.rules);

@@ -44,6 +44,9 @@ struct LintOptions {
   // there it measured slower (100 MB mesh: 0.65 s against 0.62 s, median of 8), and with
   // `--jobs` the second core has other files to lint.
   bool warm_pages = false;
+  // model::Options::capped_fix_edits: false where the findings' fix edits are neither applied
+  // nor printed.
+  bool capped_fix_edits = true;
 };
 
 // The findings of one file of an analysis.

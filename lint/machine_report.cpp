@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -19,6 +20,67 @@ std::string dump(const ordered_json& j) {
   // must be UTF-8, so such bytes are replaced (U+FFFD) rather than failing the report.
   return j.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
 }
+
+// Long arrays written after the document around them: a summary past its rule's cap fixes
+// every finding it counts, millions for a file of millions of `#x` lines, and as a document of
+// nodes each edit took 1.6 KB (16 GB for 10 million) where its text takes 300 bytes. The
+// document holds a placeholder string for each; splice() writes the elements in their place,
+// one at a time, exactly as dump() would have (indented to the placeholder's depth).
+class LongArrays {
+ public:
+  using Element = std::function<ordered_json(std::size_t)>;
+  static constexpr std::size_t kLong = 64;  // shorter arrays are built in place
+
+  // The placeholder of an array of `n` elements made by `element`.
+  ordered_json add(std::size_t n, Element element) {
+    arrays_.push_back({n, std::move(element)});
+    return fmt::format(
+        "\x01"
+        "array {}\x01",
+        arrays_.size() - 1);
+  }
+
+  std::string splice(const std::string& dumped) const {
+    if (arrays_.empty()) return dumped;
+    std::string out;
+    out.reserve(dumped.size());
+    std::size_t from = 0;
+    for (;;) {
+      const std::size_t at = dumped.find("\"\\u0001array ", from);
+      if (at == std::string::npos) break;
+      const std::size_t end = dumped.find("\\u0001\"", at);
+      const std::size_t index = std::stoul(dumped.substr(at + 13, end - at - 13));
+      const std::size_t line = dumped.rfind('\n', at) + 1;
+      const std::string indent(dumped.find_first_not_of(' ', line) - line, ' ');
+      out.append(dumped, from, at - from);
+      const Array& a = arrays_[index];
+      out += "[\n";
+      for (std::size_t i = 0; i < a.n; ++i) {
+        const std::string element =
+            a.element(i).dump(2, ' ', false, ordered_json::error_handler_t::replace);
+        out += indent;
+        out += "  ";
+        for (const char c : element) {
+          out += c;
+          if (c == '\n') out += indent + "  ";
+        }
+        out += i + 1 < a.n ? ",\n" : "\n";
+      }
+      out += indent;
+      out += ']';
+      from = end + 7;
+    }
+    out.append(dumped, from, std::string::npos);
+    return out;
+  }
+
+ private:
+  struct Array {
+    std::size_t n;
+    Element element;
+  };
+  std::vector<Array> arrays_;
+};
 
 ordered_json position(const Position& p) {
   return {{"line", p.line + 1}, {"column", p.column + 1}, {"offset", p.offset}};
@@ -157,6 +219,7 @@ std::string statistics_table(const std::vector<RuleCount>& counts) {
 }
 
 std::string render_json(const MachineReportInput& in) {
+  LongArrays long_arrays;
   ordered_json diagnostics = ordered_json::array();
   std::size_t counts[4] = {0, 0, 0, 0};
   for (const ReportedFile& f : *in.files)
@@ -172,13 +235,17 @@ std::string render_json(const MachineReportInput& in) {
       }
       ordered_json fix = nullptr;
       if (!d.fix.empty()) {
-        ordered_json edits = ordered_json::array();
-        for (const TextEdit& e : d.fix) {
+        const auto edit = [&d](std::size_t i) {
           ordered_json j = ordered_json::object();
-          put_range(j, e.range);
-          j["text"] = e.text;
-          edits.push_back(std::move(j));
-        }
+          put_range(j, d.fix[i].range);
+          j["text"] = d.fix[i].text;
+          return j;
+        };
+        ordered_json edits = ordered_json::array();
+        if (d.fix.size() > LongArrays::kLong)
+          edits = long_arrays.add(d.fix.size(), edit);
+        else
+          for (std::size_t i = 0; i < d.fix.size(); ++i) edits.push_back(edit(i));
         fix = {{"applicability", "safe"}, {"edits", std::move(edits)}};
       }
       ordered_json j = {{"file", f.path},
@@ -220,10 +287,11 @@ std::string render_json(const MachineReportInput& in) {
                        {"fixable", c.fixable}});
     out["statistics"] = std::move(stats);
   }
-  return dump(out);
+  return long_arrays.splice(dump(out));
 }
 
 std::string render_sarif(const MachineReportInput& in) {
+  LongArrays long_arrays;
   ordered_json rules = ordered_json::array();
   for (const RuleInfo& r : rule_catalog())
     rules.push_back({{"id", r.code},
@@ -271,12 +339,18 @@ std::string render_sarif(const MachineReportInput& in) {
         bool relative = false;
         ordered_json artifact = {{"uri", artifact_uri(f.path, in.working_directory, relative)}};
         if (relative) artifact["uriBaseId"] = "%SRCROOT%";
+        const auto replacement = [&d](std::size_t i) {
+          const TextEdit& e = d.fix[i];
+          return ordered_json{{"deletedRegion",
+                               {{"byteOffset", e.range.start.offset},
+                                {"byteLength", e.range.end.offset - e.range.start.offset}}},
+                              {"insertedContent", {{"text", e.text}}}};
+        };
         ordered_json replacements = ordered_json::array();
-        for (const TextEdit& e : d.fix)
-          replacements.push_back({{"deletedRegion",
-                                   {{"byteOffset", e.range.start.offset},
-                                    {"byteLength", e.range.end.offset - e.range.start.offset}}},
-                                  {"insertedContent", {{"text", e.text}}}});
+        if (d.fix.size() > LongArrays::kLong)
+          replacements = long_arrays.add(d.fix.size(), replacement);
+        else
+          for (std::size_t i = 0; i < d.fix.size(); ++i) replacements.push_back(replacement(i));
         result["fixes"] = ordered_json::array(
             {{{"description", {{"text", fmt::format("Fix {} {}", r.code, r.name)}}},
               {"artifactChanges",
@@ -314,7 +388,7 @@ std::string render_sarif(const MachineReportInput& in) {
   ordered_json log = {{"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
                       {"version", "2.1.0"},
                       {"runs", ordered_json::array({std::move(run)})}};
-  return dump(log);
+  return long_arrays.splice(dump(log));
 }
 
 }  // namespace mgf::lint

@@ -68,6 +68,7 @@ LintOptions options_for(const InputFile& in, const RunOptions& options) {
   lo.command_line = options.command_line;
   lo.from_stdin = in.path == "-";
   lo.main_key = lo.from_stdin ? in.shown : DiskFileSource::key_for(in.path);
+  lo.capped_fix_edits = options.capped_fix_edits;
   return lo;
 }
 

@@ -48,7 +48,8 @@ struct RunResult {
 
 struct RunOptions {
   const CommandLineSettings* command_line = nullptr;
-  unsigned jobs = 1;  // worker threads; 0 means one per hardware thread
+  unsigned jobs = 1;             // worker threads; 0 means one per hardware thread
+  bool capped_fix_edits = true;  // LintOptions::capped_fix_edits
 };
 
 // Lints every input. Includes are read through `disk`, which must outlive the result.

@@ -405,7 +405,9 @@ class Interpreter final : private FindingSink {
       // Read once: check_line() only stores on a first read. A fixable rule's summary collects
       // the fix of every finding it counts, so that fixing it fixes them all.
       Diagnostic* summary = in.count_past_cap(f, rule, range, o);
-      if (rule_info(rule).fixable) collect = summary;
+      if (rule_info(rule).fixable && summary &&
+          (in.options_.capped_fix_edits || summary->fix.empty()))
+        collect = summary;
       return false;
     }
     Interpreter& in;

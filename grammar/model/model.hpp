@@ -428,6 +428,10 @@ struct Options {
   // cap a finding is counted once, however often its file is read, as a listed one is stored
   // once. 0 keeps all.
   std::uint32_t max_findings_per_rule = 1000;
+  // A fixable rule's summary fixes every finding it counts: it collects their edits (one each:
+  // 10 million `#x` lines make 10 million). False keeps only the first, which still says that it
+  // is fixable, for a caller that neither applies nor prints the edits (mgflint's text report).
+  bool capped_fix_edits = true;
   // Hides findings past a cap (see FindingFilter); null hides none. Not owned; must outlive the
   // analysis.
   FindingFilter* filter = nullptr;

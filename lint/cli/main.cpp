@@ -307,6 +307,7 @@ int run_lint(const Options& o) {
       return status;
     // The exit status is that of a normal run over the input (a second analysis): the
     // configuration, suppressions and --max-warnings apply.
+    ro.capped_fix_edits = false;
     const RunResult run = lint_inputs(expanded.files, disk, ro);
     for (const std::string& e : run.errors) {
       error_message(e);
@@ -323,6 +324,9 @@ int run_lint(const Options& o) {
     if (status >= 0) return status;
   }
 
+  // The report prints fix edits only as JSON and SARIF (the fixes were applied above): the
+  // others need not collect every edit a summary past its cap stands for.
+  ro.capped_fix_edits = o.format == OutputFormat::Json || o.format == OutputFormat::Sarif;
   DiskFileSource disk;  // shared: includes used by several inputs are read once
   const RunResult run = lint_inputs(expanded.files, disk, ro);
   for (const std::string& e : run.errors) {
@@ -331,12 +335,17 @@ int run_lint(const Options& o) {
   }
   if (output_overwrites_read_file(o, disk)) return 2;
 
-  std::vector<ReportedFile> shown = run.files;
+  // With --quiet, only the errors are shown (the rest still count for the statistics): a copy
+  // of those alone. (Copying every finding doubled the memory of a run with millions.)
+  std::vector<ReportedFile> errors_only;
   if (o.quiet)
-    for (ReportedFile& f : shown)
-      std::erase_if(f.diagnostics,
-                    [](const Diagnostic& d) { return d.severity != Severity::Error; });
-  std::erase_if(shown, [](const ReportedFile& f) { return f.diagnostics.empty(); });
+    for (const ReportedFile& f : run.files) {
+      ReportedFile e{f.path, f.text, {}};
+      for (const Diagnostic& d : f.diagnostics)
+        if (d.severity == Severity::Error) e.diagnostics.push_back(d);
+      if (!e.diagnostics.empty()) errors_only.push_back(std::move(e));
+    }
+  const std::vector<ReportedFile>& shown = o.quiet ? errors_only : run.files;
 
   if (stdin_fixed) {
     // `mgflint --fix -`: the fixed text on standard output (an editor replaces its buffer with

@@ -276,5 +276,19 @@ for j in 2 3 8; do
   cmp -s jobs1.json jobs$j.json || fail "--jobs $j output differs from --jobs 1"
 done
 
+# ---- a fixable rule past its cap ---------------------------------------------------------------
+# 1500 `#x` lines: 1000 listed, one summary for the other 500 that fixes them all. The text report
+# needs none of those 500 edits (it counts them fixable all the same); JSON and --fix need them.
+awk 'BEGIN { for (i = 0; i < 1500; i++) print "#x" }' >hashes.mgf
+expect 0 "statistics past the cap" "$mgflint" --no-config --statistics hashes.mgf
+contains out "1500  MGF114" "every finding counted"
+contains out "1500 fixable" "every finding fixable"
+expect 0 "JSON past the cap" "$mgflint" --no-config --format=json hashes.mgf
+[ "$(python3 -c 'import json,sys; d=json.load(open("out"))["diagnostics"]; print(len(d), len(d[-1]["fix"]["edits"]))')" = "1001 500" ] ||
+  fail "the summary's JSON fix lists an edit for each of the 500 it counts"
+cp hashes.mgf fixed.mgf
+expect 0 "--fix past the cap" "$mgflint" --no-config --fix fixed.mgf
+[ "$(grep -c '^# x$' fixed.mgf)" = 1500 ] || fail "--fix fixes every line past the cap"
+
 [ $failures = 0 ] && echo "all mgflint feature checks passed"
 exit $((failures > 0))

@@ -63,6 +63,32 @@ TEST(JsonReport, InvalidUtf8InMessagesStillGivesValidJson) {
   EXPECT_EQ(j["diagnostics"][0]["message"], "bad \xef\xbf\xbd byte");
 }
 
+// A summary past its rule's cap carries the edits of every finding it counts: written one by
+// one, not as one document (tens of gigabytes for millions), byte for byte as the document
+// would have been written, at every count around where that starts, with text to escape.
+TEST(JsonReport, LongFixesAreWrittenAsTheDocumentWouldBe) {
+  for (const std::size_t n : {1u, 64u, 65u, 300u}) {
+    Sample s;
+    std::vector<TextEdit>& fix = s.files[0].diagnostics[0].fix;
+    fix.clear();
+    for (std::uint32_t i = 0; i < n; ++i)
+      fix.push_back({{{i, 1, 3 * i + 1}, {i, 1, 3 * i + 1}}, i % 3 == 0 ? "\"\n\\" : " "});
+    s.files[0].diagnostics[1].fix = fix;  // two long arrays in one report
+    s.files[0].diagnostics[1].message = "bad \xff byte";
+    for (const bool sarif : {false, true}) {
+      const std::string out = sarif ? render_sarif(s.input(true)) : render_json(s.input(true));
+      const nlohmann::ordered_json j = nlohmann::ordered_json::parse(out);
+      EXPECT_EQ(j.dump(2) + "\n", out) << n << (sarif ? " sarif" : " json");
+      const auto& edits =
+          sarif ? j["runs"][0]["results"][1]["fixes"][0]["artifactChanges"][0]["replacements"]
+                : j["diagnostics"][1]["fix"]["edits"];
+      ASSERT_EQ(edits.size(), n);
+      EXPECT_EQ(sarif ? edits[n - 1]["insertedContent"]["text"] : edits[n - 1]["text"],
+                (n - 1) % 3 == 0 ? "\"\n\\" : " ");
+    }
+  }
+}
+
 TEST(SarifReport, ToolRulesResultsAndUtf16Columns) {
   Sample s;
   const json j = json::parse(render_sarif(s.input()));
