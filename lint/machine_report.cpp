@@ -4,11 +4,11 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 
 #include "grammar/utf8.hpp"
+#include "lint/json_splice.hpp"
 
 namespace mgf::lint {
 namespace {
@@ -20,67 +20,6 @@ std::string dump(const ordered_json& j) {
   // must be UTF-8, so such bytes are replaced (U+FFFD) rather than failing the report.
   return j.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
 }
-
-// Long arrays written after the document around them: a summary past its rule's cap fixes
-// every finding it counts, millions for a file of millions of `#x` lines, and as a document of
-// nodes each edit took 1.6 KB (16 GB for 10 million) where its text takes 300 bytes. The
-// document holds a placeholder string for each; splice() writes the elements in their place,
-// one at a time, exactly as dump() would have (indented to the placeholder's depth).
-class LongArrays {
- public:
-  using Element = std::function<ordered_json(std::size_t)>;
-  static constexpr std::size_t kLong = 64;  // shorter arrays are built in place
-
-  // The placeholder of an array of `n` elements made by `element`.
-  ordered_json add(std::size_t n, Element element) {
-    arrays_.push_back({n, std::move(element)});
-    return fmt::format(
-        "\x01"
-        "array {}\x01",
-        arrays_.size() - 1);
-  }
-
-  std::string splice(const std::string& dumped) const {
-    if (arrays_.empty()) return dumped;
-    std::string out;
-    out.reserve(dumped.size());
-    std::size_t from = 0;
-    for (;;) {
-      const std::size_t at = dumped.find("\"\\u0001array ", from);
-      if (at == std::string::npos) break;
-      const std::size_t end = dumped.find("\\u0001\"", at);
-      const std::size_t index = std::stoul(dumped.substr(at + 13, end - at - 13));
-      const std::size_t line = dumped.rfind('\n', at) + 1;
-      const std::string indent(dumped.find_first_not_of(' ', line) - line, ' ');
-      out.append(dumped, from, at - from);
-      const Array& a = arrays_[index];
-      out += "[\n";
-      for (std::size_t i = 0; i < a.n; ++i) {
-        const std::string element =
-            a.element(i).dump(2, ' ', false, ordered_json::error_handler_t::replace);
-        out += indent;
-        out += "  ";
-        for (const char c : element) {
-          out += c;
-          if (c == '\n') out += indent + "  ";
-        }
-        out += i + 1 < a.n ? ",\n" : "\n";
-      }
-      out += indent;
-      out += ']';
-      from = end + 7;
-    }
-    out.append(dumped, from, std::string::npos);
-    return out;
-  }
-
- private:
-  struct Array {
-    std::size_t n;
-    Element element;
-  };
-  std::vector<Array> arrays_;
-};
 
 ordered_json position(const Position& p) {
   return {{"line", p.line + 1}, {"column", p.column + 1}, {"offset", p.offset}};

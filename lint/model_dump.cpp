@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "grammar/color/srgb.hpp"
+#include "lint/json_splice.hpp"
 
 namespace mgf::lint {
 namespace {
@@ -166,6 +167,15 @@ ordered_json object_list(const model::Model& m) {
 }  // namespace
 
 std::string dump_model(const model::Model& m) {
+  // The names, surfaces and transforms are written one by one into the document around them:
+  // as one document of nodes, a dump took 26 times its input in memory.
+  LongArrays long_arrays;
+  const auto array = [&long_arrays](std::size_t n, LongArrays::Element element) {
+    if (n > LongArrays::kLong) return long_arrays.add(n, std::move(element));
+    ordered_json out = ordered_json::array();
+    for (std::size_t i = 0; i < n; ++i) out.push_back(element(i));
+    return out;
+  };
   ordered_json j;
   j["schema"] = "mgflint-model";
   j["version"] = kModelDumpVersion;
@@ -177,9 +187,11 @@ std::string dump_model(const model::Model& m) {
                      {"main", f == m.main_file}});
   j["files"] = std::move(files);
 
-  ordered_json names[model::kNameKinds] = {ordered_json::array(), ordered_json::array(),
-                                           ordered_json::array()};
-  for (const model::Symbol& s : m.symbols) {
+  std::vector<std::uint32_t> of_kind[model::kNameKinds];
+  for (std::uint32_t s = 0; s < m.symbols.size(); ++s)
+    of_kind[static_cast<int>(m.kind_of(m.symbols[s]))].push_back(s);
+  const auto name = [&m](std::uint32_t symbol) {
+    const model::Symbol& s = m.symbols[symbol];
     std::vector<std::uint32_t> chain;
     for (std::uint32_t v = s.latest; v != model::kNone; v = m.versions[v].previous)
       chain.push_back(v);
@@ -192,12 +204,11 @@ std::string dump_model(const model::Model& m) {
       e["value"] = value_json(m, v);
       versions.push_back(std::move(e));
     }
-    names[static_cast<int>(m.kind_of(s))].push_back(
-        {{"name", s.name}, {"versions", std::move(versions)}});
-  }
-  j["colors"] = std::move(names[0]);
-  j["materials"] = std::move(names[1]);
-  j["vertices"] = std::move(names[2]);
+    return ordered_json{{"name", s.name}, {"versions", std::move(versions)}};
+  };
+  const char* const kinds[] = {"colors", "materials", "vertices"};
+  for (int k = 0; k < model::kNameKinds; ++k)
+    j[kinds[k]] = array(of_kind[k].size(), [&, k](std::size_t i) { return name(of_kind[k][i]); });
 
   j["objects"] = object_list(m);
 
@@ -210,8 +221,8 @@ std::string dump_model(const model::Model& m) {
          {"transform", inc.has_transform}});
   j["includes"] = std::move(includes);
 
-  ordered_json transforms = ordered_json::array();
-  for (const model::TransformRecord& t : m.transforms) {
+  j["transforms"] = array(m.transforms.size(), [&m](std::size_t i) {
+    const model::TransformRecord& t = m.transforms[i];
     ordered_json e{{"at", where(t.at)},
                    {"words", t.words},
                    {"array_dimensions", t.array_dims},
@@ -219,17 +230,16 @@ std::string dump_model(const model::Model& m) {
     if (t.saturated) e["instances_saturated"] = true;
     e["parent"] = t.parent == model::kNone ? ordered_json(nullptr) : ordered_json(t.parent);
     e["world"] = world_json(t);
-    transforms.push_back(std::move(e));
-  }
-  j["transforms"] = std::move(transforms);
+    return e;
+  });
 
   // One compact row per geometric entity read: [file, line, column, keyword, transform or null].
-  ordered_json surfaces = ordered_json::array();
-  for (const model::SurfaceRecord& s : m.surfaces)
-    surfaces.push_back(
-        {s.at.file, s.at.line + 1, s.at.column + 1, syntax::entity_spec(s.entity).keyword,
-         s.transform == model::kNone ? ordered_json(nullptr) : ordered_json(s.transform)});
-  j["surfaces"] = std::move(surfaces);
+  j["surfaces"] = array(m.surfaces.size(), [&m](std::size_t i) {
+    const model::SurfaceRecord& s = m.surfaces[i];
+    return ordered_json{
+        s.at.file, s.at.line + 1, s.at.column + 1, syntax::entity_spec(s.entity).keyword,
+        s.transform == model::kNone ? ordered_json(nullptr) : ordered_json(s.transform)};
+  });
 
   ordered_json entities = ordered_json::object();
   for (const auto& spec : syntax::entity_table())
@@ -244,7 +254,7 @@ std::string dump_model(const model::Model& m) {
                      {"includes_replayed", m.stats.includes_replayed}};
   // Names, words and paths come from the files and may hold bytes that are not UTF-8, which
   // JSON cannot carry: they are replaced by U+FFFD (as in the findings report).
-  return j.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
+  return long_arrays.splice(j.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace mgf::lint

@@ -1,10 +1,14 @@
 // The JSON and SARIF reports, GitHub annotations and statistics, asserted on their structure.
 #include "lint/machine_report.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
+#include "grammar/model/file_source.hpp"
+#include "grammar/model/model.hpp"
+#include "lint/model_dump.hpp"
 #include "lint/report.hpp"
 
 namespace mgf::lint {
@@ -75,6 +79,9 @@ TEST(JsonReport, LongFixesAreWrittenAsTheDocumentWouldBe) {
       fix.push_back({{{i, 1, 3 * i + 1}, {i, 1, 3 * i + 1}}, i % 3 == 0 ? "\"\n\\" : " "});
     s.files[0].diagnostics[1].fix = fix;  // two long arrays in one report
     s.files[0].diagnostics[1].message = "bad \xff byte";
+    // (Text that looks like a placeholder is text.)
+    s.files[0].diagnostics[0].message = "\"\x01\x01-0\x01\" \x01array 0\x01";
+    s.files[0].path = "\x01-1\x01";
     for (const bool sarif : {false, true}) {
       const std::string out = sarif ? render_sarif(s.input(true)) : render_json(s.input(true));
       const nlohmann::ordered_json j = nlohmann::ordered_json::parse(out);
@@ -86,6 +93,28 @@ TEST(JsonReport, LongFixesAreWrittenAsTheDocumentWouldBe) {
       EXPECT_EQ(sarif ? edits[n - 1]["insertedContent"]["text"] : edits[n - 1]["text"],
                 (n - 1) % 3 == 0 ? "\"\n\\" : " ");
     }
+  }
+}
+
+// The model dump writes its names, transforms and surfaces one by one as well: the same text.
+TEST(ModelDump, LongListsAreWrittenAsTheDocumentWouldBe) {
+  for (const int n : {3, 64, 65, 200}) {
+    std::string text = "c red =\n\tcxy .6 .3\n";
+    for (int i = 0; i < n; ++i)
+      text += fmt::format("xf -t {} 0 0\nv v{} =\n\tp {} 0 0\nsph v{} 1\nxf\n", i, i, i, i);
+    model::MemoryFileSource none;
+    model::Options o;
+    o.record_surfaces = true;
+    const model::Model m = model::analyze("scene.mgf", text, none, o);
+    const std::string out = dump_model(m);
+    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(out);
+    EXPECT_EQ(j.dump(2) + "\n", out) << n;
+    EXPECT_EQ(j["vertices"].size(), static_cast<std::size_t>(n));
+    EXPECT_EQ(j["transforms"].size(), static_cast<std::size_t>(n));
+    EXPECT_EQ(j["surfaces"].size(), static_cast<std::size_t>(n));
+    EXPECT_EQ(j["colors"].size(), 1u);
+    EXPECT_EQ(j["materials"].size(), 0u);
+    EXPECT_EQ(j["vertices"][n - 1]["name"], fmt::format("v{}", n - 1));
   }
 }
 
