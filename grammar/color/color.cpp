@@ -130,14 +130,20 @@ ColorResult eval(const MixDef& d) {
   }
   int e = 0;
   if (cmax > 0) std::frexp(cmax, &e);
+  // A product by 2^-e rounds exactly as ldexp(x, -e) does, and costs a ninth of the nine
+  // ldexp calls of three operands; 2^-e is a double for every exponent frexp gives but the
+  // smallest subnormals' (there, ldexp).
+  const bool by_factor = -e <= 1023;
+  const double factor = by_factor ? std::ldexp(1.0, -e) : 0;
+  const auto scaled = [&](double x) { return by_factor ? x * factor : std::ldexp(x, -e); };
   double sum = 0, abs_sum = 0;
   Xyz acc{0, 0, 0};
   for (const MixTerm& t : d.terms) {
     const double w = t.weight / wmax;
     const Xyz& c = t.color->result().xyz;  // Y = 1: XYZ per unit luminance
-    acc.x += w * std::ldexp(c.x, -e);
-    acc.y += w * std::ldexp(c.y, -e);
-    acc.z += w * std::ldexp(c.z, -e);
+    acc.x += w * scaled(c.x);
+    acc.y += w * scaled(c.y);
+    acc.z += w * scaled(c.z);
     sum += w;
     abs_sum += std::fabs(w);
   }
