@@ -17,6 +17,7 @@ class DiskFileSource : public model::FileSource {
  public:
   // Thread-safe: several analyses may load through one source at once.
   const model::LoadedFile* load(const std::string& path, std::string& error) override;
+  std::string identity(const std::string& path) override { return key_for(path); }
 
   // Whether `path` names a file this source has read (whatever the spelling): a report written
   // there would replace an include or a preload.

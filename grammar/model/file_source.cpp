@@ -23,6 +23,11 @@ const LoadedFile* MemoryFileSource::load(const std::string& path, std::string& e
   return &it->second->file;
 }
 
+std::string MemoryFileSource::identity(const std::string& path) {
+  const auto it = files_.find(path);
+  return it == files_.end() ? std::string() : it->second->file.key;
+}
+
 std::string_view directory_of(std::string_view path) {
   const auto slash = path.rfind('/');
   return slash == std::string_view::npos ? std::string_view() : path.substr(0, slash + 1);

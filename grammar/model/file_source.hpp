@@ -26,6 +26,9 @@ class FileSource {
   // and its text stay valid as long as the FileSource lives; loading the same file again may
   // return the same object (files are read once).
   virtual const LoadedFile* load(const std::string& path, std::string& error) = 0;
+  // The key `path` would load with, without reading it; empty when that cannot be told (then
+  // nothing may be concluded from it). Lets the model ask whether two paths name one file.
+  virtual std::string identity(const std::string& /*path*/) { return {}; }
 };
 
 // Files held in memory, found by exact path. Their key is the path tidied (`a/./../b` is `b`), as
@@ -34,6 +37,7 @@ class MemoryFileSource : public FileSource {
  public:
   void add(std::string path, std::string text);
   const LoadedFile* load(const std::string& path, std::string& error) override;
+  std::string identity(const std::string& path) override;
 
  private:
   struct Entry {

@@ -125,6 +125,8 @@ struct Scope {
   // a transform), or kNoScope: a surface inside thousands of objects finds its world at once.
   std::size_t transform_here = kNoScope;
   static constexpr std::size_t kNoScope = static_cast<std::size_t>(-1);
+  // The ObjectNode of the innermost object scope up to this one, or kNone.
+  std::uint32_t object_here = kNone;
   bool include_transform = false;  // pushed by `i file xform`, popped at the end of that file
   // Transforms: the numeric context (null with geometry checks off, or when `opaque`), the
   // TransformRecord, whether its words were malformed (so the world is unknown, here and inside),
@@ -710,6 +712,7 @@ class Interpreter final : private FindingSink {
     return current_[K];
   }
   void set_current(NameKind k, std::uint32_t v) {
+    if (!rereads_.empty()) rereads_.back().changed[index_of(k)] = true;
     current_[index_of(k)] = v;
     selected_[index_of(k)] = false;
     current_epoch_[index_of(k)] = tick();
@@ -901,6 +904,9 @@ class Interpreter final : private FindingSink {
   // Replays file f's summary if everything it read is unchanged. Returns false (doing nothing)
   // otherwise.
   bool replay(FileId f) {
+    // In an array's body the uses and definitions of what is read matter to the next instance
+    // (close_reread()), which a summary does not keep: read again.
+    if (!rereads_.empty()) return false;
     const auto it = summaries_.find(f);
     if (it == summaries_.end()) return false;
     const Summary& s = it->second;
@@ -1101,10 +1107,19 @@ class Interpreter final : private FindingSink {
     m_.references.push_back(*r);
   }
 
+  // A use of a version by its name (a surface's vertex, a template, a mixture's colour).
   void use(std::uint32_t version) {
     if (version == kNone) return;
     ++m_.versions[version].uses;
     if (!rereads_.empty()) note_use_in_reread(version);
+  }
+  // A use of the current colour or material (a surface's material, a material's colour): what is
+  // current, not what a name means, which the next instance of an array sees differently.
+  void use_current(NameKind k) {
+    const std::uint32_t version = current(k);
+    if (version != kNone) ++m_.versions[version].uses;
+    if (!rereads_.empty() && !rereads_.back().changed[index_of(k)])
+      rereads_.back().used_first[index_of(k)] = true;
   }
 
   // ---- array bodies read once for every instance ----
@@ -1115,7 +1130,10 @@ class Interpreter final : private FindingSink {
   // it made itself: that version is used (no MGF205), and a redefinition of it after the array
   // does not discard an unused one (no MGF206). Found at the body's end from two facts kept
   // while a body is open: which version each name had at its first definition in the body
-  // (body_definitions_), and whether that version was used since the body began (use_reread_).
+  // (body_definitions_), and whether that version was used by its name since the body began
+  // (use_reread_). The same for what is current: a body whose surfaces use the current material
+  // before it selects or defines one uses, from the second instance on, the one current at its
+  // end (Reread::used_first, Reread::changed).
 
   void note_use_in_reread(std::uint32_t version) {
     if (version >= use_reread_.size())
@@ -1126,7 +1144,7 @@ class Interpreter final : private FindingSink {
   // A definition of `symbol` in an open body, replacing `before` (kNone: the name was new).
   void note_definition_in_reread(std::uint32_t symbol, std::uint32_t before) {
     if (rereads_.empty()) return;
-    const std::uint32_t innermost = rereads_.back();
+    const std::uint32_t innermost = rereads_.back().number;
     if (symbol >= defined_in_reread_.size())
       defined_in_reread_.resize(std::max<std::size_t>(m_.symbols.size(), symbol + 1), 0);
     if (defined_in_reread_[symbol] == innermost) return;  // only the first in a body counts
@@ -1137,7 +1155,22 @@ class Interpreter final : private FindingSink {
   void open_reread(Scope& scope) {
     scope.reread = ++reread_count_;
     scope.reread_from = body_definitions_.size();
-    rereads_.push_back(scope.reread);
+    Reread r;
+    r.number = scope.reread;
+    for (int k = 0; k < kNameKinds; ++k)
+      r.outer_unchanged[k] = !rereads_.empty() && !rereads_.back().changed[k];
+    rereads_.push_back(r);
+  }
+
+  // Marks `version` used by a later instance (for MGF206 in this reading of its file, and for
+  // MGF205 in any).
+  void carry(std::uint32_t version) {
+    if (version >= carried_.size()) {
+      carried_.resize(std::max<std::size_t>(m_.versions.size(), version + 1));
+      ever_carried_.resize(carried_.size());
+    }
+    carried_[version] = true;
+    ever_carried_[version] = true;
   }
 
   // At the end of the body of `scope` (a transform scope leaving the stack): with `carry`, the
@@ -1146,11 +1179,25 @@ class Interpreter final : private FindingSink {
   // Radiance's parser reads no further instance, or it has no body.) Bounded work: each body
   // looks at its own definitions, once per enclosing array; past kRereadBudget in all, the
   // arrays left are treated as read once.
-  void close_reread(const Scope& scope, bool carry) {
+  void close_reread(const Scope& scope, bool next_instance) {
     if (scope.reread == 0) return;
     // (Usually the innermost: searched from there.)
-    rereads_.erase(std::find(rereads_.rbegin(), rereads_.rend(), scope.reread).base() - 1);
-    if (carry && reread_work_ < kRereadBudget) {
+    const auto found = std::find_if(rereads_.rbegin(), rereads_.rend(),
+                                    [&](const Reread& r) { return r.number == scope.reread; });
+    const Reread r = *found;
+    const bool innermost = found == rereads_.rbegin();
+    rereads_.erase(found.base() - 1);
+    // What is current: the enclosing body's view of this one (when it closes in order).
+    if (innermost && !rereads_.empty())
+      for (int k = 0; k < kNameKinds; ++k) {
+        Reread& outer = rereads_.back();
+        outer.used_first[k] |= r.outer_unchanged[k] && r.used_first[k];
+        outer.changed[k] |= r.changed[k];
+      }
+    if (next_instance)
+      for (int k = 0; k < kNameKinds; ++k)
+        if (r.used_first[k] && r.changed[k] && current_[k] != kNone) carry(current_[k]);
+    if (next_instance && reread_work_ < kRereadBudget) {
       const std::uint32_t close = ++reread_closes_;
       if (seen_at_close_.size() < m_.symbols.size()) seen_at_close_.resize(m_.symbols.size(), 0);
       for (std::size_t i = scope.reread_from; i < body_definitions_.size(); ++i) {
@@ -1161,18 +1208,19 @@ class Interpreter final : private FindingSink {
         if (before == kNone || before >= use_reread_.size() || use_reread_[before] < scope.reread)
           continue;
         const std::uint32_t last = m_.symbols[symbol].latest;
-        if (last == before) continue;
-        if (last >= carried_.size())
-          carried_.resize(std::max<std::size_t>(m_.versions.size(), last + 1));
-        carried_[last] = true;
+        if (last != before) carry(last);
       }
     }
     if (rereads_.empty()) body_definitions_.clear();
   }
 
-  // Whether a later instance of an array uses `version` (see above).
+  // Whether a later instance of an array uses `version` (see above): in the reading of its file
+  // that made it last (carried), or in any (ever_carried).
   bool carried(std::uint32_t version) const {
     return version < carried_.size() && carried_[version];
+  }
+  bool ever_carried(std::uint32_t version) const {
+    return version < ever_carried_.size() && ever_carried_[version];
   }
 
   // A use of a name that has no version. Every use is an error of its own (so a suppression, a
@@ -1333,6 +1381,9 @@ class Interpreter final : private FindingSink {
       else if (m_.versions[v].unknown)
         undefined(f, name_token, k);
       note_reference(f, name_token, k, Role::Select, v);
+      // (In an array's body, a select reads the name: the next instance's reads the version
+      // the body left, which the surfaces after it then use.)
+      if (!rereads_.empty()) note_use_in_reread(v);
       set_current(k, v);
       selected_[index_of(k)] = true;
       return;
@@ -1395,6 +1446,7 @@ class Interpreter final : private FindingSink {
     std::uint32_t v;
     if (again != kNone) {  // this definition ran before: same version, values set afresh
       v = again;
+      if (v < carried_.size()) carried_[v] = false;  // (this reading's own, from now on)
       Version& ver = m_.versions[v];
       ver.unknown = failed;
       if (copy_from != kNone) value_read(k, copy_from);
@@ -1766,7 +1818,7 @@ class Interpreter final : private FindingSink {
       return false;
     };
     auto current_color = [&]() {
-      use(current(NameKind::Color));
+      use_current(NameKind::Color);
       const std::uint32_t c = current_value(NameKind::Color);
       value_read(NameKind::Color, c);
       return m_.colors[c];
@@ -1884,7 +1936,7 @@ class Interpreter final : private FindingSink {
 
   void geometry(FileId f, const LogicalLine& line, Entity e) {
     const std::span<const Token> t = line.tokens;
-    use(current(NameKind::Material));
+    use_current(NameKind::Material);
     ++m_.stats.surfaces;
     add_surface_instances(instances_);
     m_.files[f].has_geometry = true;
@@ -2445,6 +2497,7 @@ class Interpreter final : private FindingSink {
     scope.object = node;
     scope.instances_here = instances_;
     scope.transform_here = scopes_.empty() ? Scope::kNoScope : scopes_.back().transform_here;
+    scope.object_here = node;
     scopes_.push_back(std::move(scope));
     innermost_object_ = node;
   }
@@ -2485,13 +2538,17 @@ class Interpreter final : private FindingSink {
       bool saturated = false;
       std::uint64_t n = match - 1 == 0 ? 1 : scopes_[match - 2].instances_here;
       std::size_t transform = match - 1 == 0 ? Scope::kNoScope : scopes_[match - 2].transform_here;
+      std::uint32_t node = match - 1 == 0 ? kNone : scopes_[match - 2].object_here;
       for (std::size_t i = match - 1; i < scopes_.size(); ++i) {
         if (!scopes_[i].is_object) {
           n = saturating_multiply(n, scopes_[i].instances, saturated);
           transform = i;
+        } else {
+          node = scopes_[i].object;
         }
         scopes_[i].instances_here = n;
         scopes_[i].transform_here = transform;
+        scopes_[i].object_here = node;
       }
     }
     close_reread(s, true);
@@ -2507,12 +2564,7 @@ class Interpreter final : private FindingSink {
   }
 
   void restore_innermost_object() {
-    innermost_object_ = kNone;
-    for (std::size_t i = scopes_.size(); i-- > 0;)
-      if (scopes_[i].is_object) {
-        innermost_object_ = scopes_[i].object;
-        break;
-      }
+    innermost_object_ = scopes_.empty() ? kNone : scopes_.back().object_here;
   }
 
   // Statistics::surface_instances stops at its maximum (a lower bound then), as the instance
@@ -2536,6 +2588,7 @@ class Interpreter final : private FindingSink {
     const bool well_formed =
         syntax::parse_transform_words(words, m_.files[f].text, allow_multiplier, &steps, dry);
     std::uint64_t mine = 1;
+    bool reread_by_reference = false;  // some count makes more than one instance for Radiance
     std::uint32_t dims = 0;
     bool saturated = false;
     bool wrapped = false;  // a count Radiance's parser gets otherwise (MGF508)
@@ -2571,6 +2624,11 @@ class Interpreter final : private FindingSink {
                count, static_cast<std::int16_t>(static_cast<std::uint16_t>(count)));
       const auto n = static_cast<std::uint64_t>(std::max<std::int64_t>(count, 1));
       mine = saturating_multiply(mine, n, saturated);
+      // What Radiance's parser makes of it (16 bits; one instance for a count below 1).
+      const std::int64_t theirs = count > kReferenceMaxArrayCount
+                                      ? static_cast<std::int16_t>(static_cast<std::uint16_t>(count))
+                                      : count;
+      reread_by_reference |= theirs > 1;
       factors += factors.empty() ? format_count(n) : " x " + format_count(n);
     }
     if (dims > kReferenceMaxArrayDims)
@@ -2601,6 +2659,7 @@ class Interpreter final : private FindingSink {
     scope.instances = mine;
     scope.instances_here = instances_;
     scope.transform_here = scopes_.size();
+    scope.object_here = scopes_.empty() ? kNone : scopes_.back().object_here;
     scope.include_transform = for_include;
     const Scope* enclosing = innermost_transform();
     scope.opaque = !well_formed || (enclosing && enclosing->opaque);
@@ -2630,7 +2689,10 @@ class Interpreter final : private FindingSink {
       m_.transforms.push_back(std::move(record));
     }
     if (recording() && options_.geometry_checks) note_geometry();
-    if (mine > 1) open_reread(scope);
+    // Radiance's parser reads the body again for the next instance: not from standard input,
+    // where it fails after the first (MGF513).
+    const bool from_stdin = options_.from_stdin && f == m_.main_file && word(f, t[0]) == "xf";
+    if (reread_by_reference && !from_stdin) open_reread(scope);
     scopes_.push_back(std::move(scope));
   }
 
@@ -2749,11 +2811,9 @@ class Interpreter final : private FindingSink {
       // shown by its key (for the disk, its canonical path), which names what was read.
       const std::string& as_read = m_.includes[record_index].resolved;
       std::string shown = std::filesystem::path(as_read).lexically_normal().generic_string();
-      if (shown != as_read && as_read.find("..") != std::string::npos) {
-        std::string ignored;
-        const LoadedFile* normal = files_.load(shown, ignored);
-        if (!normal || normal->key != loaded->key) shown = loaded->key;
-      }
+      if (shown != as_read && as_read.find("..") != std::string::npos &&
+          files_.identity(shown) != loaded->key)
+        shown = loaded->key;
       target = add_file(std::move(shown), loaded->key, loaded->text, preloading_);
     }
     m_.includes[record_index].to = target;
@@ -2977,12 +3037,20 @@ class Interpreter final : private FindingSink {
   // last; by version, the number of the last such array opened when it was used (0: never in
   // one); by symbol, the innermost array that saw its first definition; the first definitions in
   // the open bodies (symbol, the version it replaced); by version, used by a later instance.
-  std::vector<std::uint32_t> rereads_;
+  struct Reread {
+    std::uint32_t number = 0;
+    // By kind: what is current was set (defined or selected) in the body; used before that;
+    // the enclosing body had not set it when this one opened.
+    bool changed[kNameKinds] = {};
+    bool used_first[kNameKinds] = {};
+    bool outer_unchanged[kNameKinds] = {};
+  };
+  std::vector<Reread> rereads_;
   std::uint32_t reread_count_ = 0;
   std::vector<std::uint32_t> use_reread_;
   std::vector<std::uint32_t> defined_in_reread_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> body_definitions_;
-  std::vector<bool> carried_;
+  std::vector<bool> carried_, ever_carried_;
   std::vector<std::uint32_t> seen_at_close_;
   std::uint32_t reread_closes_ = 0;
   std::uint64_t reread_work_ = 0;
@@ -3029,7 +3097,7 @@ void Interpreter::finish() {
   for (const Version& v : m_.versions) {
     if (v.unknown || v.preloaded || v.uses > 0 || !v.defined.valid()) continue;
     const auto index = static_cast<std::uint32_t>(&v - m_.versions.data());
-    if (carried(index)) continue;
+    if (ever_carried(index)) continue;
     if (mentioned_on_rejected(index)) continue;
     if (m_.symbols[v.symbol].latest != index || !m_.files[v.defined.file].has_geometry) continue;
     unused[v.defined.file].emplace_back(v.defined.offset, index);
@@ -3130,7 +3198,12 @@ Model analyze(const std::string& path, std::string_view text, FileSource& files,
     if (in.knows_file(loaded->key)) continue;
     in.run_top_level(p, loaded->text, loaded->key, true);
   }
-  in.run_top_level(path, text, options.main_key.empty() ? path : options.main_key, false);
+  // (Without a key, the path tidied, as MemoryFileSource keys its files.)
+  in.run_top_level(path, text,
+                   options.main_key.empty()
+                       ? std::filesystem::path(path).lexically_normal().generic_string()
+                       : options.main_key,
+                   false);
   in.finish();
   return m;
 }

@@ -50,6 +50,10 @@ class OverlaySource : public model::FileSource {
     return disk_.load(path, error);
   }
 
+  std::string identity(const std::string& path) override {
+    return lint::DiskFileSource::key_for(path);
+  }
+
   // The client's URI of an open document this analysis read, by FileSource key, or nullptr.
   const std::string* uri_of(const std::string& key) const {
     const auto it = overlays_.find(key);

@@ -8,8 +8,9 @@
 // targets are not applied then.
 // Exits non-zero when a target is missed: at least 450 MB/s, and model memory below the input.
 // --nesting times deep nests (transforms, objects, arrays that redefine names, each scope
-// around a surface) 10,000 and 100,000 deep: ten times the depth must cost about ten times the
-// time (target: below 20; a cost per scope that grows with the depth gives 100).
+// around a surface; and objects opened and closed one after another inside a deep nest of
+// transforms) 10,000 and 100,000 deep: ten times the depth must cost about ten times the time
+// (target: below 20; a cost per scope that grows with the depth gives 100).
 #include <fmt/format.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -110,7 +111,10 @@ std::string nest(const std::string& kind, int depth) {
     if (kind == "o") s += fmt::format("o part{}\nsph a 1\n", i);
     if (kind == "xf -a") s += "xf -a 2 -t 1 0 0\nsph a 1\nv a =\n\tp 0 0 0\n";
     if (kind == "o + xf") s += fmt::format("o part{}\nxf -s 1.0001\nsph a 1\n", i);
+    if (kind == "xf, then objects") s += "xf -t 1 0 0\n";
   }
+  if (kind == "xf, then objects")
+    for (int i = 0; i < depth; ++i) s += fmt::format("o part{}\nsph a 1\no\n", i);
   for (int i = 0; i < depth; ++i) s += kind == "o" ? "o\n" : kind == "o + xf" ? "xf\no\n" : "xf\n";
   return s;
 }
@@ -130,7 +134,7 @@ double time_analysis(const std::string& text, int runs) {
 int nesting(int runs) {
   bool ok = true;
   fmt::print("| nest | 10,000 deep (s) | 100,000 deep (s) | ratio |\n|---|---|---|---|\n");
-  for (const std::string kind : {"xf", "o", "xf -a", "o + xf"}) {
+  for (const std::string kind : {"xf", "o", "xf -a", "o + xf", "xf, then objects"}) {
     const double small = time_analysis(nest(kind, 10'000), runs);
     const double big = time_analysis(nest(kind, 100'000), runs);
     fmt::print("| `{}` | {:.3f} | {:.3f} | {:.1f} |\n", kind, small, big, big / small);

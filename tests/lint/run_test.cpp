@@ -266,6 +266,12 @@ TEST_F(RunTest, ADotDotStepAfterASymbolicLinkIsNotTidiedAway) {
       files.push_back(f.path + "|" + std::string(rule_info(d.rule).code));
   EXPECT_EQ(files, (std::vector<std::string>{(root_ / "scene/main.mgf").string() + "|MGF308",
                                              real + "|MGF301"}));
+  // Telling the two apart reads neither the file beside the link nor anything else.
+  DiskFileSource alone;
+  ExpandedInputs main_only = expand_inputs({(root_ / "scene/main.mgf").string()}, {}, configs);
+  lint_inputs(main_only.files, alone, RunOptions{});
+  EXPECT_TRUE(alone.has_read(real));
+  EXPECT_FALSE(alone.has_read((root_ / "scene/b.mgf").string()));
 }
 
 TEST_F(RunTest, ASuppressionInASharedIncludeIsUsedIfAnyInputUsesIt) {

@@ -689,6 +689,53 @@ TEST(Transforms, LaterInstancesUseWhatTheBodyRedefines) {
   EXPECT_EQ(once.findings(), (Findings{"body.mgf|MGF205@2:3"}));
 }
 
+TEST(Transforms, LaterInstancesThroughIncludesCurrentContextsAndRadiancesCounts) {
+  const std::string abc = "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\n";  // 1-6
+  // An include in a body is read again, not replayed from its summary (which keeps no record of
+  // the uses the next instance depends on): the second array's `a` is used.
+  Scene replayed(abc +
+                 "sph b .1\nxf -a 2 -t 0 0 1\ni use.mgf\nxf\nxf -a 2 -t 0 0 1\ni use.mgf\n"
+                 "v a =\n\tp 0 0 2\nxf\n");
+  replayed.add("use.mgf", "f a b c\n");
+  EXPECT_EQ(replayed.findings(), Findings{});
+  // A version an include makes is carried for the reading in the body, not for a later one.
+  Scene again(abc +
+              "xf -a 2 -t 0 0 1\nf a b c\ni def.mgf\nxf\ni def.mgf\nv a =\n\tp 0 0 3\n"
+              "f a b c\n");
+  again.add("def.mgf", "v a =\n\tp 0 0 9\n");
+  EXPECT_EQ(again.findings(), (Findings{"MGF206@12:3"}));
+  // What is current: the next instance's first sphere has the material the body ended with,
+  // not the one its name meant at the start.
+  const std::string materials = "m blue =\n\trd .2\nm red =\n\trd .5\nv a =\n\tp 0 0 0\n";
+  EXPECT_EQ(findings(materials + "xf -a 2 -t 1 0 0\nsph a .1\nm red =\n\trd .3\nm blue\nsph a .2\n"
+                                 "xf\nm red =\n\trd .4\nsph a .3\n"),
+            (Findings{"MGF206@14:3"}));
+  EXPECT_EQ(findings("m blue =\n\trd .2\nv a =\n\tp 0 0 0\nxf -a 2 -t 1 0 0\nsph a .1\nm red =\n"
+                     "\trd .3\nxf\nm red =\n\trd .4\nsph a .3\n"),
+            Findings{});
+  // A select reads the name: the next instance's `m red` is the body's own `red`, which its
+  // sphere then uses.
+  EXPECT_EQ(findings(materials + "xf -a 2\nm red\nsph a .1\nm red =\n\trd .3\nm blue\nsph a .2\n"
+                                 "xf\nm red =\n\trd .4\nsph a .3\n"),
+            Findings{});
+  // ... and read once, the same body's `red` is unused.
+  EXPECT_EQ(findings("m blue =\n\trd .2\nv a =\n\tp 0 0 0\nxf -a 1 -t 1 0 0\nsph a .1\nm red =\n"
+                     "\trd .3\nxf\nm red =\n\trd .4\nsph a .3\n"),
+            (Findings{"MGF206@10:3"}));
+  // Counts Radiance's parser makes one instance of (16 bits: 65537 is 1, 40000 is negative),
+  // and arrays read from standard input (it fails after the first): read once.
+  const std::string body = "f a b c\nv a =\n\tp 0 0 2\nxf\n";
+  EXPECT_EQ(findings(abc + "xf -a 65537 -t 0 0 1\n" + body),
+            (Findings{"MGF508@7:7", "MGF205@9:3"}));
+  EXPECT_EQ(findings(abc + "xf -a 40000 -t 0 0 1\n" + body),
+            (Findings{"MGF508@7:7", "MGF205@9:3"}));
+  EXPECT_EQ(findings(abc + "xf -a 65538 -t 0 0 1\n" + body), (Findings{"MGF508@7:7"}));
+  Options stdin_options;
+  stdin_options.from_stdin = true;
+  EXPECT_EQ(Scene(abc + "xf -a 2 -t 0 0 1\n" + body).findings(stdin_options),
+            (Findings{"MGF513@7:1", "MGF205@9:3"}));
+}
+
 TEST(Transforms, SaturatingCounts) {
   Scene s(kVertices +
           "xf -a 30000 -a 30000 -a 30000 -a 30000 -a 30000\n\tf a b c\nxf\nring n0 0 1\n");
