@@ -904,9 +904,6 @@ class Interpreter final : private FindingSink {
   // Replays file f's summary if everything it read is unchanged. Returns false (doing nothing)
   // otherwise.
   bool replay(FileId f) {
-    // In an array's body the uses and definitions of what is read matter to the next instance
-    // (close_reread()), which a summary does not keep: read again.
-    if (!rereads_.empty()) return false;
     const auto it = summaries_.find(f);
     if (it == summaries_.end()) return false;
     const Summary& s = it->second;
@@ -940,6 +937,17 @@ class Interpreter final : private FindingSink {
       if (value_epoch_[index_of(m_.versions[o.version].kind)][m_.versions[o.version].value] !=
           o.value_epoch)
         return false;
+    // In an array's body, what the next instance depends on (close_reread()): a summary keeps
+    // which names were read, not which were used, so every name read counts as used, and every
+    // current context read as used before it was set (which can only hide an MGF205 or MGF206;
+    // reading such a file again instead made a diamond of includes in a body cost 25 s).
+    if (!rereads_.empty()) {
+      for (const auto& [sym, v] : s.bindings_in) note_use_in_reread(v);
+      for (int k = 0; k < kNameKinds; ++k)
+        if (s.current_read[k] && !rereads_.back().changed[k]) rereads_.back().used_first[k] = true;
+      for (const Summary::Out& o : s.bindings_out)
+        note_definition_in_reread(o.symbol, m_.symbols[o.symbol].latest);
+    }
     // Equivalent: apply the effects, through the tracked accessors so that enclosing visits
     // being recorded see the reads and writes as if the file had been read.
     for (const auto& [sym, v] : s.bindings_in) binding_read(sym);

@@ -691,13 +691,15 @@ TEST(Transforms, LaterInstancesUseWhatTheBodyRedefines) {
 
 TEST(Transforms, LaterInstancesThroughIncludesCurrentContextsAndRadiancesCounts) {
   const std::string abc = "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\n";  // 1-6
-  // An include in a body is read again, not replayed from its summary (which keeps no record of
-  // the uses the next instance depends on): the second array's `a` is used.
+  // An include replayed from its summary in a body: the names it read count as used (a summary
+  // keeps which were read, not which were used): the second array's `a` is used. (Replayed, not
+  // read again: a diamond of includes in a body would be read 2^depth times.)
   Scene replayed(abc +
                  "sph b .1\nxf -a 2 -t 0 0 1\ni use.mgf\nxf\nxf -a 2 -t 0 0 1\ni use.mgf\n"
                  "v a =\n\tp 0 0 2\nxf\n");
   replayed.add("use.mgf", "f a b c\n");
   EXPECT_EQ(replayed.findings(), Findings{});
+  EXPECT_EQ(replayed.analyze().stats.includes_replayed, 1u);
   // A version an include makes is carried for the reading in the body, not for a later one.
   Scene again(abc +
               "xf -a 2 -t 0 0 1\nf a b c\ni def.mgf\nxf\ni def.mgf\nv a =\n\tp 0 0 3\n"
