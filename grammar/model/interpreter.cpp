@@ -713,6 +713,7 @@ class Interpreter final : private FindingSink {
   }
   void set_current(NameKind k, std::uint32_t v) {
     if (!rereads_.empty()) rereads_.back().changed[index_of(k)] = true;
+    selected_in_body_[index_of(k)] = kNone;
     current_[index_of(k)] = v;
     selected_[index_of(k)] = false;
     current_epoch_[index_of(k)] = tick();
@@ -866,7 +867,7 @@ class Interpreter final : private FindingSink {
     for (std::uint32_t sym : r.bound) {
       const std::uint32_t v = m_.symbols[sym].latest;
       s.bindings_out.push_back(
-          {sym, v, value_epoch_[index_of(m_.versions[v].kind)][m_.versions[v].value]});
+          {sym, v, value_epoch_[index_of(m_.versions[v].kind)][m_.versions[v].value], carried(v)});
     }
     s.delta = m_.stats;
     s.delta.logical_lines -= r.stats.logical_lines;
@@ -957,7 +958,14 @@ class Interpreter final : private FindingSink {
     for (int k = 0; k < kNameKinds; ++k)
       if (s.current_read[k]) current(static_cast<NameKind>(k));
     if (s.flag_in >= 0) geometry_flag();
-    for (const Summary::Out& o : s.bindings_out) rebind(o.symbol, o.version);
+    for (const Summary::Out& o : s.bindings_out) {
+      rebind(o.symbol, o.version);
+      // (As reading it would leave it: carried for this reading only if its own array did.)
+      if (o.carried)
+        carry(o.version);
+      else if (o.version < carried_.size())
+        carried_[o.version] = false;
+    }
     for (int k = 0; k < kNameKinds; ++k)
       if (s.current_written[k]) set_current(static_cast<NameKind>(k), s.current_out[k]);
     if (s.unnamed_written[0]) m_.colors[0] = s.unnamed_color, value_written(NameKind::Color, 0);
@@ -1126,8 +1134,12 @@ class Interpreter final : private FindingSink {
   void use_current(NameKind k) {
     const std::uint32_t version = current(k);
     if (version != kNone) ++m_.versions[version].uses;
-    if (!rereads_.empty() && !rereads_.back().changed[index_of(k)])
-      rereads_.back().used_first[index_of(k)] = true;
+    if (rereads_.empty()) return;
+    if (!rereads_.back().changed[index_of(k)]) rereads_.back().used_first[index_of(k)] = true;
+    if (selected_in_body_[index_of(k)] == version && version != kNone) {
+      note_use_in_reread(version);
+      selected_in_body_[index_of(k)] = kNone;
+    }
   }
 
   // ---- array bodies read once for every instance ----
@@ -1156,6 +1168,8 @@ class Interpreter final : private FindingSink {
     if (symbol >= defined_in_reread_.size())
       defined_in_reread_.resize(std::max<std::size_t>(m_.symbols.size(), symbol + 1), 0);
     if (defined_in_reread_[symbol] == innermost) return;  // only the first in a body counts
+    if (symbol >= outer_stamp_.size()) outer_stamp_.resize(defined_in_reread_.size(), 0);
+    outer_stamp_[symbol] = defined_in_reread_[symbol];
     defined_in_reread_[symbol] = innermost;
     body_definitions_.push_back({symbol, before});
   }
@@ -1219,7 +1233,25 @@ class Interpreter final : private FindingSink {
         if (last != before) carry(last);
       }
     }
-    if (rereads_.empty()) body_definitions_.clear();
+    if (rereads_.empty()) {
+      body_definitions_.clear();
+    } else if (innermost) {
+      // What the enclosing body needs of this one's: the first definition of each name that it
+      // has none of yet (a body that replays a library in each of 80,000 inner arrays kept 80
+      // million entries).
+      const std::uint32_t outer = rereads_.back().number, close = ++reread_closes_;
+      if (seen_at_close_.size() < m_.symbols.size()) seen_at_close_.resize(m_.symbols.size(), 0);
+      std::size_t kept = scope.reread_from;
+      for (std::size_t i = scope.reread_from; i < body_definitions_.size(); ++i) {
+        const std::uint32_t symbol = body_definitions_[i].first;
+        const bool first = seen_at_close_[symbol] != close;
+        seen_at_close_[symbol] = close;
+        if (first && outer_stamp_[symbol] != outer)
+          body_definitions_[kept++] = body_definitions_[i];
+        defined_in_reread_[symbol] = outer;
+      }
+      body_definitions_.resize(kept);
+    }
   }
 
   // Whether a later instance of an array uses `version` (see above): in the reading of its file
@@ -1389,11 +1421,12 @@ class Interpreter final : private FindingSink {
       else if (m_.versions[v].unknown)
         undefined(f, name_token, k);
       note_reference(f, name_token, k, Role::Select, v);
-      // (In an array's body, a select reads the name: the next instance's reads the version
-      // the body left, which the surfaces after it then use.)
-      if (!rereads_.empty()) note_use_in_reread(v);
       set_current(k, v);
       selected_[index_of(k)] = true;
+      // In an array's body, a select reads the name: the next instance's selects the version
+      // the body left, which is used if a surface (or a material's colour) uses it while it is
+      // current (use_current()). A vertex select only makes `p` and `n` write there.
+      if (!rereads_.empty() && k != NameKind::Vertex) selected_in_body_[index_of(k)] = v;
       return;
     }
     // `K name =` or `K name = template`
@@ -2995,6 +3028,7 @@ class Interpreter final : private FindingSink {
     struct Out {
       std::uint32_t symbol, version;
       Epoch value_epoch;  // the version's value must be untouched since
+      bool carried;       // a later instance of an array in the file uses it (close_reread())
     };
     std::vector<Out> bindings_out;
     bool current_written[kNameKinds];
@@ -3055,14 +3089,16 @@ class Interpreter final : private FindingSink {
   };
   std::vector<Reread> rereads_;
   std::uint32_t reread_count_ = 0;
+  std::uint32_t selected_in_body_[kNameKinds] = {kNone, kNone, kNone};  // by a select, until used
   std::vector<std::uint32_t> use_reread_;
   std::vector<std::uint32_t> defined_in_reread_;
+  std::vector<std::uint32_t> outer_stamp_;  // by symbol: defined_in_reread_ before the last entry
   std::vector<std::pair<std::uint32_t, std::uint32_t>> body_definitions_;
   std::vector<bool> carried_, ever_carried_;
   std::vector<std::uint32_t> seen_at_close_;
   std::uint32_t reread_closes_ = 0;
   std::uint64_t reread_work_ = 0;
-  static constexpr std::uint64_t kRereadBudget = std::uint64_t{1} << 26;
+  static constexpr std::uint64_t kRereadBudget = std::uint64_t{1} << 28;
   std::unordered_set<std::uint32_t> mentioned_on_rejected_;  // versions (note_rejected_mentions)
   struct ListedUse {
     FileId file;

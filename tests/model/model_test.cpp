@@ -706,6 +706,19 @@ TEST(Transforms, LaterInstancesThroughIncludesCurrentContextsAndRadiancesCounts)
               "f a b c\n");
   again.add("def.mgf", "v a =\n\tp 0 0 9\n");
   EXPECT_EQ(again.findings(), (Findings{"MGF206@12:3"}));
+  // A replayed include leaves its versions carried as reading it would: here not (its `a` of
+  // the second reading is never used, whatever the array before made of the first).
+  Scene stale(
+      "v v =\np 0 0 0\nm z =\nrd .1\nsph v 1\ni inc.mgf\nm z\nxf -a 2 -t 1 0 0\nsph v 1\n"
+      "m a\nxf\ni inc.mgf\nm a =\nrd .2\nsph v 1\n");
+  stale.add("inc.mgf", "m a =\nrd .3\n");
+  const Model stale_model = stale.analyze();
+  EXPECT_EQ(test::findings_of(stale_model), (Findings{"MGF206@13:3"}));
+  EXPECT_EQ(stale_model.stats.includes_replayed, 1u);
+  // A select no surface uses while it is current is not a use, in any instance.
+  EXPECT_EQ(findings("v v =\np 0 0 0\nm x =\nrd .5\nm a =\nrd .5\nsph v 1\nxf -a 2 -t 1 0 0\n"
+                     "m a\nm x\nsph v 1\nm a =\nrd .3\nxf\nm a =\nrd .2\nsph v 1\n"),
+            (Findings{"MGF206@15:3"}));
   // What is current: the next instance's first sphere has the material the body ended with,
   // not the one its name meant at the start.
   const std::string materials = "m blue =\n\trd .2\nm red =\n\trd .5\nv a =\n\tp 0 0 0\n";
