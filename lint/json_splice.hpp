@@ -31,14 +31,35 @@ class LongArrays {
     key_ = fmt::format("{:08x}{:08x}", random(), random());
   }
 
-  // The placeholder of an array of `n` elements made by `element`.
-  nlohmann::ordered_json add(std::size_t n, Element element) {
+  // The array of `n` elements made by `element`: built here when short, else a placeholder
+  // that dump() replaces with it.
+  nlohmann::ordered_json array(std::size_t n, Element element) {
+    if (n <= kLong) {
+      nlohmann::ordered_json out = nlohmann::ordered_json::array();
+      for (std::size_t i = 0; i < n; ++i) out.push_back(element(i));
+      return out;
+    }
     arrays_.push_back({n, std::move(element)});
     return fmt::format("\x01{}-{}\x01", key_, arrays_.size() - 1);
   }
 
-  // `dumped` (a document holding the placeholders, dumped with indent 2) with each array in
-  // place of its placeholder.
+  // `document` as text, indented by 2 and ending in a newline, with each long array in place of
+  // its placeholder. Strings from the scanned files may hold bytes that are not UTF-8, which
+  // JSON cannot carry: they are replaced (U+FFFD) rather than failing the report.
+  std::string dump(const nlohmann::ordered_json& document) const {
+    return splice(text_of(document) + "\n");
+  }
+
+ private:
+  struct Array {
+    std::size_t n;
+    Element element;
+  };
+
+  static std::string text_of(const nlohmann::ordered_json& j) {
+    return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+  }
+
   std::string splice(const std::string& dumped) const {
     if (arrays_.empty()) return dumped;
     const std::string open = "\"\\u0001" + key_ + "-", close = "\\u0001\"";
@@ -59,12 +80,6 @@ class LongArrays {
     return out;
   }
 
- private:
-  struct Array {
-    std::size_t n;
-    Element element;
-  };
-
   static void write(const Array& a, const std::string& indent, std::string& out) {
     if (a.n == 0) {
       out += "[]";
@@ -72,8 +87,7 @@ class LongArrays {
     }
     out += "[\n";
     for (std::size_t i = 0; i < a.n; ++i) {
-      const std::string element =
-          a.element(i).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+      const std::string element = text_of(a.element(i));
       out += indent;
       out += "  ";
       for (const char c : element) {

@@ -15,12 +15,6 @@ namespace {
 
 using nlohmann::ordered_json;
 
-std::string dump(const ordered_json& j) {
-  // Messages quote words from the scanned file, which may hold bytes that are not UTF-8; JSON
-  // must be UTF-8, so such bytes are replaced (U+FFFD) rather than failing the report.
-  return j.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
-}
-
 ordered_json position(const Position& p) {
   return {{"line", p.line + 1}, {"column", p.column + 1}, {"offset", p.offset}};
 }
@@ -180,12 +174,7 @@ std::string render_json(const MachineReportInput& in) {
           j["text"] = d.fix[i].text;
           return j;
         };
-        ordered_json edits = ordered_json::array();
-        if (d.fix.size() > LongArrays::kLong)
-          edits = long_arrays.add(d.fix.size(), edit);
-        else
-          for (std::size_t i = 0; i < d.fix.size(); ++i) edits.push_back(edit(i));
-        fix = {{"applicability", "safe"}, {"edits", std::move(edits)}};
+        fix = {{"applicability", "safe"}, {"edits", long_arrays.array(d.fix.size(), edit)}};
       }
       ordered_json j = {{"file", f.path},
                         {"code", r.code},
@@ -226,7 +215,7 @@ std::string render_json(const MachineReportInput& in) {
                        {"fixable", c.fixable}});
     out["statistics"] = std::move(stats);
   }
-  return long_arrays.splice(dump(out));
+  return long_arrays.dump(out);
 }
 
 std::string render_sarif(const MachineReportInput& in) {
@@ -285,11 +274,7 @@ std::string render_sarif(const MachineReportInput& in) {
                                 {"byteLength", e.range.end.offset - e.range.start.offset}}},
                               {"insertedContent", {{"text", e.text}}}};
         };
-        ordered_json replacements = ordered_json::array();
-        if (d.fix.size() > LongArrays::kLong)
-          replacements = long_arrays.add(d.fix.size(), replacement);
-        else
-          for (std::size_t i = 0; i < d.fix.size(); ++i) replacements.push_back(replacement(i));
+        ordered_json replacements = long_arrays.array(d.fix.size(), replacement);
         result["fixes"] = ordered_json::array(
             {{{"description", {{"text", fmt::format("Fix {} {}", r.code, r.name)}}},
               {"artifactChanges",
@@ -327,7 +312,7 @@ std::string render_sarif(const MachineReportInput& in) {
   ordered_json log = {{"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
                       {"version", "2.1.0"},
                       {"runs", ordered_json::array({std::move(run)})}};
-  return long_arrays.splice(dump(log));
+  return long_arrays.dump(log);
 }
 
 }  // namespace mgf::lint

@@ -170,12 +170,6 @@ std::string dump_model(const model::Model& m) {
   // The names, surfaces and transforms are written one by one into the document around them:
   // as one document of nodes, a dump took 26 times its input in memory.
   LongArrays long_arrays;
-  const auto array = [&long_arrays](std::size_t n, LongArrays::Element element) {
-    if (n > LongArrays::kLong) return long_arrays.add(n, std::move(element));
-    ordered_json out = ordered_json::array();
-    for (std::size_t i = 0; i < n; ++i) out.push_back(element(i));
-    return out;
-  };
   ordered_json j;
   j["schema"] = "mgflint-model";
   j["version"] = kModelDumpVersion;
@@ -208,7 +202,8 @@ std::string dump_model(const model::Model& m) {
   };
   const char* const kinds[] = {"colors", "materials", "vertices"};
   for (int k = 0; k < model::kNameKinds; ++k)
-    j[kinds[k]] = array(of_kind[k].size(), [&, k](std::size_t i) { return name(of_kind[k][i]); });
+    j[kinds[k]] =
+        long_arrays.array(of_kind[k].size(), [&, k](std::size_t i) { return name(of_kind[k][i]); });
 
   j["objects"] = object_list(m);
 
@@ -221,7 +216,7 @@ std::string dump_model(const model::Model& m) {
          {"transform", inc.has_transform}});
   j["includes"] = std::move(includes);
 
-  j["transforms"] = array(m.transforms.size(), [&m](std::size_t i) {
+  j["transforms"] = long_arrays.array(m.transforms.size(), [&m](std::size_t i) {
     const model::TransformRecord& t = m.transforms[i];
     ordered_json e{{"at", where(t.at)},
                    {"words", t.words},
@@ -234,7 +229,7 @@ std::string dump_model(const model::Model& m) {
   });
 
   // One compact row per geometric entity read: [file, line, column, keyword, transform or null].
-  j["surfaces"] = array(m.surfaces.size(), [&m](std::size_t i) {
+  j["surfaces"] = long_arrays.array(m.surfaces.size(), [&m](std::size_t i) {
     const model::SurfaceRecord& s = m.surfaces[i];
     return ordered_json{
         s.at.file, s.at.line + 1, s.at.column + 1, syntax::entity_spec(s.entity).keyword,
@@ -252,9 +247,8 @@ std::string dump_model(const model::Model& m) {
                      {"surface_instances_saturated",
                       m.stats.surface_instances == std::numeric_limits<std::uint64_t>::max()},
                      {"includes_replayed", m.stats.includes_replayed}};
-  // Names, words and paths come from the files and may hold bytes that are not UTF-8, which
-  // JSON cannot carry: they are replaced by U+FFFD (as in the findings report).
-  return long_arrays.splice(j.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n");
+  // (Names, words and paths come from the files: bytes that are not UTF-8 become U+FFFD.)
+  return long_arrays.dump(j);
 }
 
 }  // namespace mgf::lint

@@ -597,7 +597,6 @@ class Interpreter final : private FindingSink {
         report(f, RuleId::UnclosedContext, s.at.range(), "object {} is never closed in this file{}",
                mgf::quoted(m_.objects[s.object].name),
                inside_include() ? " (Radiance's parser carries it into the including file)" : "");
-        restore_innermost_object();
       } else {
         // The same finding whichever include reads the file, so it says what happens in both
         // cases rather than depending on the include at hand.
@@ -1195,12 +1194,12 @@ class Interpreter final : private FindingSink {
     ever_carried_[version] = true;
   }
 
-  // At the end of the body of `scope` (a transform scope leaving the stack): with `carry`, the
-  // names the body used before redefining them keep their last version used, as the next
-  // instance's read of the body uses it. (Without: the scope ends at an end of file, where
-  // Radiance's parser reads no further instance, or it has no body.) Bounded work: each body
-  // looks at its own definitions, once per enclosing array; past kRereadBudget in all, the
-  // arrays left are treated as read once.
+  // At the end of the body of `scope` (a transform scope leaving the stack): with
+  // `next_instance`, the names the body used before redefining them keep their last version
+  // used, as the next instance's read of the body uses it. (Without: the scope ends at an end of
+  // file, where Radiance's parser reads no further instance, or it has no body.) Bounded work:
+  // each body looks at its own first definitions and hands the enclosing one only those it
+  // lacks; past kRereadBudget in all, the arrays left are treated as read once.
   void close_reread(const Scope& scope, bool next_instance) {
     if (scope.reread == 0) return;
     // (Usually the innermost: searched from there.)
@@ -2527,7 +2526,7 @@ class Interpreter final : private FindingSink {
       ObjectNode o;
       o.name = word(f, name);
       o.opened = site(f, name);
-      o.parent = innermost_object_;
+      o.parent = innermost_object();
       if (o.parent != kNone) m_.objects[o.parent].children.push_back(node);
       m_.objects.push_back(std::move(o));
       if (prior) *prior = node + 1;
@@ -2540,7 +2539,6 @@ class Interpreter final : private FindingSink {
     scope.transform_here = scopes_.empty() ? Scope::kNoScope : scopes_.back().transform_here;
     scope.object_here = node;
     scopes_.push_back(std::move(scope));
-    innermost_object_ = node;
   }
 
   void close_scope(FileId f, const Token& keyword, bool object) {
@@ -2595,7 +2593,6 @@ class Interpreter final : private FindingSink {
     close_reread(s, true);
     if (object) {
       m_.objects[s.object].closed = site(f, keyword);
-      restore_innermost_object();
     } else {
       // Include transforms are closed by the end of their file, not by a word.
       if (!s.include_transform && s.record != kNone && !m_.transforms[s.record].closed.valid())
@@ -2604,8 +2601,9 @@ class Interpreter final : private FindingSink {
     }
   }
 
-  void restore_innermost_object() {
-    innermost_object_ = scopes_.empty() ? kNone : scopes_.back().object_here;
+  // The ObjectNode of the innermost open object, or kNone.
+  std::uint32_t innermost_object() const {
+    return scopes_.empty() ? kNone : scopes_.back().object_here;
   }
 
   // Statistics::surface_instances stops at its maximum (a lower bound then), as the instance
@@ -2658,18 +2656,18 @@ class Interpreter final : private FindingSink {
         continue;
       }
       ++dims;
-      wrapped |= count > kReferenceMaxArrayCount;
-      if (count > kReferenceMaxArrayCount)
+      // What Radiance's parser makes of it: 16 bits (and one instance for a count below 1).
+      const bool wraps = count > kReferenceMaxArrayCount;
+      const std::int64_t theirs =
+          wraps ? static_cast<std::int16_t>(static_cast<std::uint16_t>(count)) : count;
+      wrapped |= wraps;
+      if (wraps)
         report(f, RuleId::ArrayCountWraps, count_token.range(),
                "array count {} exceeds 32767: Radiance's parser stores it in 16 bits and gets {}",
-               count, static_cast<std::int16_t>(static_cast<std::uint16_t>(count)));
+               count, theirs);
+      reread_by_reference |= theirs > 1;
       const auto n = static_cast<std::uint64_t>(std::max<std::int64_t>(count, 1));
       mine = saturating_multiply(mine, n, saturated);
-      // What Radiance's parser makes of it (16 bits; one instance for a count below 1).
-      const std::int64_t theirs = count > kReferenceMaxArrayCount
-                                      ? static_cast<std::int16_t>(static_cast<std::uint16_t>(count))
-                                      : count;
-      reread_by_reference |= theirs > 1;
       factors += factors.empty() ? format_count(n) : " x " + format_count(n);
     }
     if (dims > kReferenceMaxArrayDims)
@@ -2678,8 +2676,8 @@ class Interpreter final : private FindingSink {
              "reports more as \"Out of memory\")",
              dims);
     // (Only an `xf` array re-reads the file it is in; an `i ... -a` one re-reads the include.)
-    if (dims > 0 && options_.from_stdin && f == m_.main_file && !stdin_array_warned_ &&
-        word(f, t[0]) == "xf") {
+    const bool stdin_xf = options_.from_stdin && f == m_.main_file && word(f, t[0]) == "xf";
+    if (dims > 0 && stdin_xf && !stdin_array_warned_) {
       stdin_array_warned_ = true;
       report(f, RuleId::ArrayFromStdin, t[0].range(),
              "arrays need a seekable file: read from standard input, Radiance's parser makes the "
@@ -2732,8 +2730,7 @@ class Interpreter final : private FindingSink {
     if (recording() && options_.geometry_checks) note_geometry();
     // Radiance's parser reads the body again for the next instance: not from standard input,
     // where it fails after the first (MGF513).
-    const bool from_stdin = options_.from_stdin && f == m_.main_file && word(f, t[0]) == "xf";
-    if (reread_by_reference && !from_stdin) open_reread(scope);
+    if (reread_by_reference && !stdin_xf) open_reread(scope);
     scopes_.push_back(std::move(scope));
   }
 
@@ -2964,7 +2961,6 @@ class Interpreter final : private FindingSink {
   bool selected_[kNameKinds] = {false, false, false};
   std::vector<Scope> scopes_;
   std::vector<Frame> frames_;
-  std::uint32_t innermost_object_ = kNone;
   std::uint64_t instances_ = 1;  // product of the open arrays
   bool geometry_since_vertex_ = false;
   bool preloading_ = false;
