@@ -53,7 +53,10 @@ constexpr std::array kCatalog = {
         "`-ry`, `-rz` and `-s` with one number (the scale must not be zero), `-mx`, `-my`, "
         "`-mz` with none, `-i N` and `-a N` with an integer count. `-m f` (luminous "
         "multiplier) is allowed only as the first option of `ies`. Anything else, such as an "
-        "unknown option, a missing operand or a stray word, makes the whole transform invalid.",
+        "unknown option, a missing operand or a stray word, makes the whole transform invalid. "
+        "Radiance's parser reads an `-a` count with C `atoi` and no check, so `-a 2.5` makes "
+        "2 instances and `-a 1e3` one; the message says what it makes of the word, and the "
+        "model follows those instances.",
         "xf -t 1 0\nxf -rxx 90\nxf -a", "xf -t 1 0 0\nxf -rx 90\nxf -a 4 -t 1 0 0",
         "MG_ETYPE \"Wrong argument type\"; `-a` without a count crashes the reference parser"},
     RuleInfo{

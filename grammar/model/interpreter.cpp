@@ -2637,8 +2637,26 @@ class Interpreter final : private FindingSink {
           step.option != syntax::TransformOption::Iterate)
         continue;
       const Token& count_token = words[step.word + 1];
-      const std::int64_t count = syntax::parse_integer(word(f, count_token)).value_or(1);
       const bool array = step.option == syntax::TransformOption::Array;
+      std::optional<std::int64_t> written = count_token.cls == TokenClass::Integer
+                                                ? syntax::parse_integer(word(f, count_token))
+                                                : std::nullopt;
+      if (written && (*written > std::numeric_limits<std::int32_t>::max() ||
+                      *written < std::numeric_limits<std::int32_t>::min()))
+        written.reset();  // MGF113
+      if (!written && array) {
+        // A count that is no 32-bit integer (MGF105, MGF113 say so): as many instances as
+        // Radiance's parser makes of it (atoi, then 16 bits: `2.5` is 2, `1e3` 1, `x` none),
+        // without the count findings below, which are about integers as written.
+        const auto n = static_cast<std::uint64_t>(
+            syntax::reference_array_instances(syntax::reference_atoi(word(f, count_token))));
+        ++dims;
+        reread_by_reference |= n > 1;
+        mine = saturating_multiply(mine, n, saturated);
+        factors += factors.empty() ? format_count(n) : " x " + format_count(n);
+        continue;
+      }
+      const std::int64_t count = written.value_or(1);
       if (count <= 0)
         report(f, RuleId::CountNotPositive, {words[step.word].start(), count_token.end()}, "{}",
                array ? fmt::format("`-a {}` asks for no instances; Radiance's parser makes one "

@@ -2,9 +2,11 @@
 
 #include <locale.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <string>
 
 #include "grammar/syntax/word_class.hpp"
@@ -56,6 +58,21 @@ bool is_name(std::string_view w) {
 WordClass classify_word(std::string_view w) {
   const detail::Classified c = classify_bytes(w);
   return {c.cls, c.check_range ? detail::number_range_flags(w) : std::uint8_t{0}};
+}
+
+std::int64_t reference_atoi(std::string_view w) {
+  std::size_t i = 0;
+  const bool negative = !w.empty() && w[0] == '-';
+  if (!w.empty() && (w[0] == '-' || w[0] == '+')) i = 1;
+  constexpr std::uint64_t kLimit = std::uint64_t{1} << 63;  // |INT64_MIN|
+  std::uint64_t v = 0;
+  for (; i < w.size() && w[i] >= '0' && w[i] <= '9'; ++i) {
+    const auto d = static_cast<std::uint64_t>(w[i] - '0');
+    v = v > (kLimit - d) / 10 ? kLimit : v * 10 + d;
+  }
+  if (negative)
+    return v == kLimit ? std::numeric_limits<std::int64_t>::min() : -static_cast<std::int64_t>(v);
+  return static_cast<std::int64_t>(std::min(v, kLimit - 1));
 }
 
 double parse_float(std::string_view w) {

@@ -50,4 +50,16 @@ double parse_float(std::string_view word);
 // Converts a word of integer syntax to a 64-bit value; nullopt when it does not fit.
 std::optional<std::int64_t> parse_integer(std::string_view word);
 
+// What C's atoi reads of any word: an optional sign and the digits after it (0 when there are
+// none), saturated to 64 bits as glibc's strtol saturates. Radiance's parser reads array counts
+// so, unchecked (REFERENCE.md §4.6).
+std::int64_t reference_atoi(std::string_view word);
+
+// The instances Radiance's parser makes of an array count it read as `count`: a 16-bit short,
+// and one instance for a value below 1.
+inline std::int64_t reference_array_instances(std::int64_t count) {
+  const auto stored = static_cast<std::int16_t>(static_cast<std::uint16_t>(count));
+  return stored < 1 ? 1 : stored;
+}
+
 }  // namespace mgf::syntax

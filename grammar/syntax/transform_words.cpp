@@ -99,6 +99,17 @@ bool parse_transform_words(std::span<const Token> words, std::string_view text,
         break;
       }
       const ArgumentName what{spec.word, {}, true};
+      if (*option == TransformOption::Array && words[at].cls != TokenClass::Integer) {
+        // Radiance's parser takes any word here (atoi): say what it makes of this one.
+        const std::string_view count = words[at].text(text);
+        const std::int64_t made = reference_array_instances(reference_atoi(count));
+        sink.report(RuleId::MalformedTransform, words[at].range(),
+                    "the count of `-a` must be an integer; {} is not (Radiance's parser reads it "
+                    "as {}: {} instance{})",
+                    quoted(count), reference_atoi(count), made, made == 1 ? "" : "s");
+        ok = false;
+        continue;
+      }
       if (!check_number_word(words[at], text, spec.operand_type == ArgType::Integer, what, sink,
                              RuleId::MalformedTransform))
         ok = false;
@@ -108,7 +119,9 @@ bool parse_transform_words(std::span<const Token> words, std::string_view text,
                   "scale factor must not be zero");
       ok = false;
     }
-    if (ok && steps) steps->push_back({*option, static_cast<std::uint32_t>(i)});
+    const bool array_count_written = *option == TransformOption::Array && k == spec.operands;
+    if (steps && (ok || array_count_written))
+      steps->push_back({*option, static_cast<std::uint32_t>(i)});
     i += 1 + k;
   }
   return sink.errors() == errors_before;

@@ -22,7 +22,9 @@ struct TransformStep {
 // Parses `words` as transform words. With `allow_multiplier`, `-m f` may be the first option (the
 // `ies` form). Every problem is reported to `sink`; after an error the parser resumes at the next
 // known option, so one typo yields one diagnostic. Well-formed steps are appended to `steps` when
-// it is not null. Returns true when the words are free of errors.
+// it is not null, and so is an `-a` whose count is some other word (`-a 2.5`: an error, but
+// Radiance's parser reads every count with C's atoi and makes that many instances, which the
+// model follows). Returns true when the words are free of errors.
 bool parse_transform_words(std::span<const Token> words, std::string_view text,
                            bool allow_multiplier, std::vector<TransformStep>* steps,
                            DiagnosticSink& sink);

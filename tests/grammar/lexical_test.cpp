@@ -162,5 +162,35 @@ TEST(ParseInteger, Range) {
   EXPECT_EQ(parse_integer("1.0"), std::nullopt);
 }
 
+TEST(Lexical, ReferenceAtoi) {
+  // C's atoi on a whole word, saturating as glibc's strtol does (then the 16-bit array count).
+  const struct {
+    const char* word;
+    std::int64_t value, instances;
+  } cases[] = {
+      {"2.5", 2, 2},
+      {"1e3", 1, 1},
+      {"x", 0, 1},
+      {"", 0, 1},
+      {"+", 0, 1},
+      {"-", 0, 1},
+      {"+3x", 3, 3},
+      {"-7.5", -7, 1},
+      {"32767", 32767, 32767},
+      {"32768", 32768, 1},  // -32768
+      {"65537", 65537, 1},
+      {"65538.5", 65538, 2},
+      {"9223372036854775807", std::numeric_limits<std::int64_t>::max(), 1},
+      {"99999999999999999999999", std::numeric_limits<std::int64_t>::max(), 1},
+      {"-9223372036854775808", std::numeric_limits<std::int64_t>::min(), 1},
+      {"-99999999999999999999999", std::numeric_limits<std::int64_t>::min(), 1},
+      {"3000000000", 3000000000, 24064},
+  };
+  for (const auto& c : cases) {
+    EXPECT_EQ(reference_atoi(c.word), c.value) << c.word;
+    EXPECT_EQ(reference_array_instances(reference_atoi(c.word)), c.instances) << c.word;
+  }
+}
+
 }  // namespace
 }  // namespace mgf::syntax

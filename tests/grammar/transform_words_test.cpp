@@ -1,6 +1,7 @@
 // Transform words (REFERENCE.md §4.1): every option, its operands, and the error cases.
 #include "grammar/syntax/transform_words.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "tests/support/diagnostics_matchers.hpp"
@@ -12,6 +13,7 @@ struct Parsed {
   bool ok;
   std::vector<TransformStep> steps;
   std::vector<std::string> findings;
+  std::vector<std::string> messages;
 };
 
 Parsed parse(std::string_view words, bool ies = false) {
@@ -24,6 +26,7 @@ Parsed parse(std::string_view words, bool ies = false) {
   Parsed p;
   p.ok = parse_transform_words(l.tokens.subspan(1), text, ies, &p.steps, sink);
   p.findings = test::findings(d);
+  for (const Diagnostic& x : d) p.messages.push_back(x.message);
   return p;
 }
 
@@ -50,6 +53,35 @@ TEST(TransformWords, ReferenceErrorCases) {
     ASSERT_FALSE(p.findings.empty()) << bad;
     EXPECT_TRUE(p.findings[0].starts_with("MGF105")) << bad << ": " << p.findings[0];
   }
+}
+
+TEST(TransformWords, ArrayCountsThatAreNotIntegers) {
+  // Radiance's parser reads the count with atoi and makes that many instances: the message says
+  // how many, and the step stays (the model follows the instances); a bad `-i` is dropped.
+  using enum TransformOption;
+  const struct {
+    const char* count;
+    const char* reading;
+  } cases[] = {
+      {"2.5", "2: 2 instances"},  {"1e3", "1: 1 instance"},          {"x", "0: 1 instance"},
+      {"-7.5", "-7: 1 instance"}, {"65538.5", "65538: 2 instances"}, {"+3x", "3: 3 instances"}};
+  for (const auto& c : cases) {
+    const Parsed p = parse(std::string("-a ") + c.count + " -t 1 0 0");
+    EXPECT_FALSE(p.ok) << c.count;
+    EXPECT_EQ(p.findings, (std::vector<std::string>{"MGF105@1:7"})) << c.count;
+    ASSERT_EQ(p.messages.size(), 1u);
+    EXPECT_EQ(p.messages[0], fmt::format("the count of `-a` must be an integer; `{}` is not "
+                                         "(Radiance's parser reads it as {})",
+                                         c.count, c.reading));
+    ASSERT_EQ(p.steps.size(), 2u) << c.count;
+    EXPECT_EQ(p.steps[0].option, Array);
+    EXPECT_EQ(p.steps[1].option, Translate);
+  }
+  const Parsed bad_iterate = parse("-i 1.5 -t 1 0 0");
+  ASSERT_EQ(bad_iterate.steps.size(), 1u);
+  EXPECT_EQ(bad_iterate.steps[0].option, Translate);
+  // No count at all is another error, and no step.
+  EXPECT_TRUE(parse("-a -t 1 0 0").steps.size() == 1);
 }
 
 TEST(TransformWords, OneTypoOneFinding) {

@@ -745,6 +745,19 @@ TEST(Transforms, LaterInstancesThroughIncludesCurrentContextsAndRadiancesCounts)
   EXPECT_EQ(findings(abc + "xf -a 40000 -t 0 0 1\n" + body),
             (Findings{"MGF508@7:7", "MGF205@9:3"}));
   EXPECT_EQ(findings(abc + "xf -a 65538 -t 0 0 1\n" + body), (Findings{"MGF508@7:7"}));
+  // A count that is no integer (an error) makes what Radiance's atoi reads of it: `2.5` two
+  // instances, so the body's `a` is used; `1.5` one. A count beyond 32 bits likewise.
+  EXPECT_EQ(findings(abc + "xf -a 2.5 -t 0 0 1\n" + body), (Findings{"MGF105@7:7"}));
+  EXPECT_EQ(findings(abc + "xf -a 1.5 -t 0 0 1\n" + body), (Findings{"MGF105@7:7", "MGF205@9:3"}));
+  EXPECT_EQ(findings(abc + "xf -a 3000000000 -t 0 0 1\n" + body), (Findings{"MGF113@7:7"}));
+  EXPECT_EQ(findings(abc + "xf -a 9223372036854775807 -t 0 0 1\n" + body),
+            (Findings{"MGF113@7:7", "MGF205@9:3"}));
+  {
+    const Model m = Scene(abc + "xf -a 2.5 -a x -a 3000000000 -t 0 0 1\n" + body).analyze();
+    ASSERT_EQ(m.transforms.size(), 1u);
+    EXPECT_EQ(m.transforms[0].instances, 2u * 1u * 24064u);
+    EXPECT_EQ(m.transforms[0].array_dims, 3u);
+  }
   Options stdin_options;
   stdin_options.from_stdin = true;
   EXPECT_EQ(Scene(abc + "xf -a 2 -t 0 0 1\n" + body).findings(stdin_options),
