@@ -332,8 +332,11 @@ constexpr std::array kCatalog = {
         "singular: every point it holds collapses to one or becomes infinite. The finding is at "
         "the `xf` (or transformed `i`) where the composition first fails, once, and is made when "
         "geometry inside it needs its world transform (a transform around nothing transforms "
-        "nothing). Geometry whose own world-space coordinates overflow is reported at its line. "
-        "The checks inside such a transform are skipped.",
+        "nothing). Arrays are checked in every instance: the first and the last always, and the "
+        "ones between wherever bounds on their scales and translations do not rule it out (a "
+        "rotating step reaches its farthest offset between them: `xf -a 8 -rz 45 -t 1e308 0 0` "
+        "overflows at instance 4). Geometry whose own world-space coordinates overflow is "
+        "reported at its line. The checks inside such a transform are skipped.",
         "v c =\n\tp 0 0 0\nxf -s 1e-200\nxf -s 1e-200\nsph c 1\nxf\nxf",
         "v c =\n\tp 0 0 0\nxf -s 1e-3\nxf -s 1e-3\nsph c 1\nxf\nxf",
         "accepted; the translator writes zeros, infinities or NaN"},

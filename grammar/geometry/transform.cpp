@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "grammar/numerics/work_counters.hpp"
 
@@ -472,6 +473,49 @@ std::vector<std::int64_t> XfProgram::instance_index(std::uint64_t k, bool* ok) c
     k /= n;
   }
   return index;
+}
+
+double log2_sum(double a, double b) {
+  if (a < b) std::swap(a, b);
+  if (b == -std::numeric_limits<double>::infinity()) return a;
+  return a + std::log2(1 + std::exp2(b - a)) + 1e-9;
+}
+
+XfProgram::Bounds XfProgram::bounds() const {
+  Bounds b;
+  double lo = 0, hi = 0;  // running scale, as instance() accumulates it
+  for (const Group& g : groups_) {
+    const bool array = g.dimension >= 0;
+    const std::int64_t most =
+        array ? dimension_counts_[static_cast<std::size_t>(g.dimension)] - 1 : g.repeat;
+    if (most == 0 || g.ops.empty()) continue;
+    // One application: its scale, and a bound on its translation (a -t adds |d| <= √3·max|d_i|,
+    // the scales after it in the group multiply it, rotations and mirrors keep lengths).
+    double glog = 0, offset = -std::numeric_limits<double>::infinity();
+    for (const XfStep& op : g.ops) {
+      if (op.option == TransformOption::Translate) {
+        const double m = std::fmax(std::fabs(op.operand[0]),
+                                   std::fmax(std::fabs(op.operand[1]), std::fabs(op.operand[2])));
+        if (m > 0) offset = log2_sum(offset, std::log2(m) + 0.8);
+      } else if (op.option == TransformOption::Scale) {
+        glog += log2_abs(op.operand[0]);
+        offset += log2_abs(op.operand[0]);
+      }
+    }
+    const double n = static_cast<double>(most);
+    // Applied n times (arrays: 0 to n times): scale factor s^n at most (s^0 = 1 at least); the
+    // translation sums n terms of at most |v|·max(1, s^n) each.
+    const double g_hi = array ? std::fmax(0.0, n * glog) : n * glog;
+    const double g_lo = array ? std::fmin(0.0, n * glog) : n * glog;
+    lo += g_lo;
+    hi += g_hi;
+    if (hi > 1023.99 || lo < -1022) b.partial_out_of_range = true;
+    b.log2_offset =
+        log2_sum(b.log2_offset + g_hi, offset + std::log2(n) + std::fmax(0.0, n * glog));
+  }
+  b.log2_scale_lo = lo;
+  b.log2_scale_hi = hi;
+  return b;
 }
 
 Transform XfProgram::instance(std::span<const std::int64_t> index) const {

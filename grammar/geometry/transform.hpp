@@ -29,6 +29,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -101,6 +102,10 @@ struct InstanceCount {
   bool overflow = false;
 };
 
+// log2(2^a + 2^b), rounded up a little: for upper bounds kept as binary logarithms (which
+// cannot overflow). -inf stands for 0.
+double log2_sum(double a, double b);
+
 // Product of two instance counts (nested arrays), saturating.
 InstanceCount multiply_instance_counts(InstanceCount a, InstanceCount b);
 
@@ -139,6 +144,19 @@ class XfProgram {
   // to mean instance 0). O(groups) products plus O(log k) for groups that rotate about several
   // axes. Never fails: problems are in the result's issues, and an invalid result is the identity.
   Transform instance(std::span<const std::int64_t> index = {}) const;
+
+  // What every instance can reach, from the groups alone (no instance is built). Binary
+  // logarithms: of the scale, exact (it is linear in each index, so each group's extremes are
+  // at 0 and at its last count), and of an upper bound on the length of the translation (each
+  // application of a group adds at most its own translation, times the scales after it).
+  struct Bounds {
+    double log2_scale_lo = 0, log2_scale_hi = 0;  // of the whole instance
+    // Some instance's running scale leaves the range while instance() builds it (instance()
+    // then reports it, as for `-a 100 -s 1e-5 -a 100 -s 1e5`, whose parts underflow).
+    bool partial_out_of_range = false;
+    double log2_offset = -std::numeric_limits<double>::infinity();  // -inf: no translation
+  };
+  Bounds bounds() const;
 
  private:
   struct Group {

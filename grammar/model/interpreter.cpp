@@ -113,6 +113,22 @@ constexpr int kReferenceYbar[41] = {
 
 using Epoch = std::uint32_t;  // orders changes for include summaries
 
+// What every instance of the arrays in force at a transform can reach, composed with the
+// enclosing ones (XfProgram::Bounds along the chain): binary logarithms of the world's scale
+// range and of a bound on its translation's length, and whether some transform of the chain
+// leaves the range while an instance of it is built.
+struct ChainBounds {
+  double scale_lo = 0, scale_hi = 0;
+  double offset = -std::numeric_limits<double>::infinity();
+  bool partial_out = false;
+
+  // Far inside the range, with room for the instances' own arithmetic: no instance can leave it.
+  bool far_inside() const {
+    return !partial_out && scale_hi < 1000 && scale_lo > -1000 && offset < 1016;
+  }
+  friend bool operator==(const ChainBounds&, const ChainBounds&) = default;
+};
+
 struct Scope {
   bool is_object = false;
   Site at;                       // the opening keyword (or name, for objects)
@@ -141,6 +157,12 @@ struct Scope {
   bool last_built = false;
   bool last_checked = false;
   bool chain_valid = true, chain_last_valid = true;
+  // What every instance of the arrays in force can reach (bounds_of(), from the enclosing
+  // transform scope's and this one's XfProgram::bounds()), made once; and whether no transform
+  // of the chain has reported an instance between its first and its last.
+  ChainBounds bounds;
+  bool bounds_built = false;
+  bool chain_between_valid = true;
   // An array that makes more than one instance, whose body Radiance's parser reads again for
   // each: its number among such arrays (0: not one) and where its body's definitions begin in
   // Interpreter::body_definitions_ (see close_reread()).
@@ -182,10 +204,12 @@ struct WorldUse {
 struct WorldAtEntry {
   bool unknown = false;
   geometry::Transform transform;
-  // The last instance of the arrays in force (each at its last count), when there are any: the
-  // checks inside depend on it too (MGF314's last-instance half).
+  // The last instance of the arrays in force (each at its last count), when there are any, and
+  // what their instances between can reach: the checks inside depend on them too (MGF314's
+  // last-instance and between halves).
   bool arrays = false;
   geometry::Transform last;
+  ChainBounds between;
 };
 
 class Interpreter final : private FindingSink {
@@ -785,6 +809,7 @@ class Interpreter final : private FindingSink {
     if (const auto& last = last_of(static_cast<std::size_t>(s - scopes_.data()))) {
       e.arrays = true;
       e.last = last->world();
+      e.between = bounds_of(static_cast<std::size_t>(s - scopes_.data()));
     }
     return e;
   }
@@ -803,7 +828,8 @@ class Interpreter final : private FindingSink {
     // by these figures, read the file again.
     // (Out of range, a last instance holds no transform, so two such compare equal: refused.)
     if (then.arrays != now.arrays ||
-        (then.arrays && (!then.last.valid() || !now.last.valid() || !(then.last == now.last))))
+        (then.arrays && (!then.last.valid() || !now.last.valid() || !(then.last == now.last) ||
+                         !(then.between == now.between))))
       return false;
     if (then.transform == now.transform) return true;
     if (use.sensitive) return false;
@@ -895,6 +921,7 @@ class Interpreter final : private FindingSink {
         if (last) {
           s.entry.arrays = true;
           s.entry.last = last->world();
+          s.entry.between = open ? bounds_of(r.entry_scope) : bounds_along(*r.entry_context);
         }
       }
     }
@@ -2203,13 +2230,17 @@ class Interpreter final : private FindingSink {
     // one checked, with what it found (a deep nest costs its depth once, not per scope).
     std::size_t begin = scopes_.size();
     while (begin > 0 && !(scopes_[begin - 1].last_checked)) --begin;
+    const Scope* enclosing = nullptr;  // the transform scope around the one being checked
     if (begin > 0) {
-      parent_valid = scopes_[begin - 1].chain_valid;
-      last_valid = scopes_[begin - 1].chain_last_valid;
+      enclosing = &scopes_[begin - 1];
+      parent_valid = enclosing->chain_valid;
+      last_valid = enclosing->chain_last_valid;
     }
     for (std::size_t i = begin; i < scopes_.size(); ++i) {
       Scope& s = scopes_[i];
       if (s.is_object || s.opaque || !s.context) continue;
+      const Scope* around = std::exchange(enclosing, &s);
+      s.chain_between_valid = !around || around->chain_between_valid;
       const geometry::Transform& w = s.context->world();
       if (!s.world_checked) {
         s.world_checked = true;
@@ -2288,7 +2319,163 @@ class Interpreter final : private FindingSink {
       last_valid = last_valid && (!last || last->world().valid());
       s.chain_valid = parent_valid;
       s.chain_last_valid = last_valid;
+      if (last) check_between(i);
     }
+  }
+
+  // What the instances of the arrays in force at transform scope scopes_[i] can reach; built
+  // once per scope, from the nearest enclosing scope's (a deep nest is built once, front to back).
+  const ChainBounds& bounds_of(std::size_t i) {
+    const auto is_transform = [](const Scope& t) { return !t.is_object && !t.opaque && t.context; };
+    if (scopes_[i].bounds_built) return scopes_[i].bounds;
+    std::size_t from = i;
+    while (from > 0 && !(is_transform(scopes_[from - 1]) && scopes_[from - 1].bounds_built)) --from;
+    const ChainBounds* outer = from > 0 ? &scopes_[from - 1].bounds : nullptr;
+    for (std::size_t j = from; j <= i; ++j) {
+      Scope& t = scopes_[j];
+      if (!is_transform(t)) continue;
+      if (!t.bounds_built) {
+        t.bounds = extend_bounds(outer, t.context->program());
+        t.bounds_built = true;
+      }
+      outer = &t.bounds;
+    }
+    return scopes_[i].bounds;
+  }
+
+  // The bounds of a context whose enclosing ones have `outer` (null: none) and whose own
+  // transform is `p`.
+  static ChainBounds extend_bounds(const ChainBounds* outer, const geometry::XfProgram& p) {
+    const geometry::XfProgram::Bounds b = p.bounds();
+    ChainBounds c;
+    const double outer_hi = outer ? outer->scale_hi : 0;
+    c.scale_lo = (outer ? outer->scale_lo : 0) + b.log2_scale_lo;
+    c.scale_hi = outer_hi + b.log2_scale_hi;
+    // world = local·outer: t = t_local·m_outer + t_outer.
+    c.offset = geometry::log2_sum(b.log2_offset + outer_hi,
+                                  outer ? outer->offset : -std::numeric_limits<double>::infinity());
+    c.partial_out = (outer && outer->partial_out) || b.partial_out_of_range;
+    return c;
+  }
+
+  // The same for context `c` and its chain, from the contexts alone (for a scope closed since).
+  static ChainBounds bounds_along(const geometry::TransformContext& c) {
+    std::vector<const geometry::XfProgram*> chain;
+    for (const geometry::TransformContext* p = &c; p; p = p->parent().get())
+      chain.push_back(&p->program());
+    ChainBounds b;
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+      b = extend_bounds(it == chain.rbegin() ? nullptr : &b, **it);
+    return b;
+  }
+
+  // The instances between the first and the last of the arrays in force at transform scope `s`
+  // (`around`: the transform scope enclosing it): a rotating step reaches its farthest offset
+  // in one between (`xf -a 8 -rz 45 -t 1e308 0 0`), and of two dimensions that scale in
+  // opposite senses neither instance 0 nor the last is the extreme (`xf -s 1e200 -a 2 -s 1e-200
+  // -a 2 -s 1e200` has 1e400 at [0, 1]). Bounds rule it out for every sane file; where they do
+  // not, each instance is built (up to a budget), and past it the bounds decide where exact.
+  void check_between(std::size_t i) {
+    Scope& s = scopes_[i];
+    // Only where instance 0 and the last are in range (else they are what is reported), and
+    // once per chain.
+    if (!s.chain_between_valid || !s.chain_valid || !s.chain_last_valid) return;
+    const ChainBounds& bounds = bounds_of(i);
+    if (bounds.far_inside()) return;
+    const bool scale_out =
+        bounds.partial_out || bounds.scale_hi > 1023.99 || bounds.scale_lo < -1022;
+    note_sensitive();  // (what is found depends on the arrays around: no replay elsewhere)
+    std::vector<std::vector<std::int64_t>> at;
+    std::uint32_t issues = 0;
+    const BetweenSearch found = first_invalid_instance(*s.context, between_work_, at, issues);
+    if (found == BetweenSearch::AllValid) return;
+    s.chain_between_valid = false;
+    // Its own array alone, or with others around.
+    bool others = false;
+    for (auto c = s.context->parent(); c && !others; c = c->parent())
+      others = c->program().dimensions() > 0;
+    const std::string_view whose =
+        !others ? "this transform's array"
+                : "the arrays in force here (composed with the enclosing transforms)";
+    if (found == BetweenSearch::Found) {
+      std::string index;
+      for (const std::vector<std::int64_t>& dims : at)
+        for (const std::int64_t k : dims)
+          index += fmt::format("{}{}", index.empty() ? "" : ", ", k);
+      report_finding(
+          s.at.file, RuleId::TransformOutOfRange, s.at.range(),
+          fmt::format("in instance [{}] of {}, between the first and the last, the {} the double "
+                      "range (the geometry inside is checked in instance 0 only)",
+                      index, whose,
+                      issues & geometry::kXfScaleUnderflow  ? "scale underflows"
+                      : issues & geometry::kXfScaleOverflow ? "scale overflows"
+                                                            : "transform overflows"));
+      return;
+    }
+    // Too many instances to build: the bounds decide, where they are exact. The scale's are
+    // (up to the rounding of its logarithm); the translation's is only an upper bound (8 steps
+    // of -rz 45 reach 2.6 steps, the bound says 8·√3), and an error for what may not happen
+    // would be worse than the silence of before, so that case stays unreported.
+    if (scale_out)
+      report_finding(
+          s.at.file, RuleId::TransformOutOfRange, s.at.range(),
+          fmt::format("in an instance of {} between the first and the last, the scale {} the "
+                      "double range (the geometry inside is checked in instance 0 only)",
+                      whose, bounds.scale_hi > 1023.99 ? "overflows" : "underflows"));
+    else
+      s.chain_between_valid = true;  // (nothing said: the transforms inside may still be)
+  }
+
+  enum class BetweenSearch { AllValid, Found, TooMany };
+  // Instances built per chain, at most: every count Radiance's parser takes (32767) in one
+  // dimension, a few milliseconds; chains this deep at most; and transforms built in all.
+  static constexpr std::uint64_t kBetweenInstances = std::uint64_t{1} << 16;
+  static constexpr std::size_t kBetweenDepth = 64;
+  static constexpr std::uint64_t kBetweenWork = std::uint64_t{1} << 22;
+  // Builds the world of every instance of the arrays on `c`'s chain (each context's program at
+  // every index of its dimensions, the innermost fastest), within the budgets above (`work`
+  // counts the transforms built so far); the first invalid one's index vectors (outermost
+  // first) and issues.
+  static BetweenSearch first_invalid_instance(const geometry::TransformContext& c,
+                                              std::uint64_t& work,
+                                              std::vector<std::vector<std::int64_t>>& at,
+                                              std::uint32_t& issues) {
+    std::vector<const geometry::XfProgram*> chain;  // outermost first
+    for (const geometry::TransformContext* p = &c; p; p = p->parent().get()) {
+      if (chain.size() == kBetweenDepth) return BetweenSearch::TooMany;
+      chain.push_back(&p->program());
+    }
+    std::reverse(chain.begin(), chain.end());
+    std::uint64_t total = 1;
+    for (const geometry::XfProgram* p : chain) {
+      const geometry::InstanceCount n = p->instance_count();
+      if (n.overflow || n.value > kBetweenInstances || total * n.value > kBetweenInstances)
+        return BetweenSearch::TooMany;
+      total *= n.value;
+    }
+    if (work + total * chain.size() > kBetweenWork) return BetweenSearch::TooMany;
+    work += total * chain.size();
+    std::vector<std::uint64_t> number(chain.size());
+    for (std::uint64_t k = 0; k < total; ++k) {
+      std::uint64_t rest = k;
+      for (std::size_t j = chain.size(); j-- > 0;) {
+        const std::uint64_t n = chain[j]->instance_count().value;
+        number[j] = rest % n;
+        rest /= n;
+      }
+      geometry::Transform w;
+      for (std::size_t j = 0; j < chain.size(); ++j) {
+        const geometry::Transform local = chain[j]->instance(chain[j]->instance_index(number[j]));
+        w = j == 0 ? local : geometry::compose(local, w);
+        if (w.valid()) continue;
+        at.clear();
+        for (std::size_t d = 0; d < chain.size(); ++d)
+          if (chain[d]->dimensions() > 0) at.push_back(chain[d]->instance_index(number[d]));
+        issues = w.issues;
+        return BetweenSearch::Found;
+      }
+    }
+    return BetweenSearch::AllValid;
   }
 
   // The context of the last instance of the arrays in force in scopes_[i] (a transform scope),
@@ -3076,6 +3263,7 @@ class Interpreter final : private FindingSink {
   // For a large main file, when the platform can. Declared after the arrays it follows (the
   // Model's outlive the interpreter), so that its thread is joined before they go.
   std::unique_ptr<PageWarmer> warmer_;
+  std::uint64_t between_work_ = 0;  // transforms built by first_invalid_instance(), in all
   std::uint32_t lines_since_warm_ = 0;
   std::vector<std::pair<std::size_t, std::uint32_t>> contour_;  // face(): token index, version
   std::vector<std::uint32_t> shape_;   // f, fh, prism: vertex versions (fh without `-`)

@@ -267,6 +267,68 @@ TEST(TransformRules, TheLastInstanceOfAnArrayIsCheckedToo) {
   EXPECT_EQ(test::findings_of(inc.analyze(no_replay)), expected);
 }
 
+TEST(TransformRules, InstancesBetweenTheFirstAndTheLastAreCheckedToo) {
+  const std::string o = "v o =\n\tp 0 0 0\n";
+  const auto one = [&](const std::string& xf) { return Scene(o + xf + "sph o 1\nxf\n"); };
+  // A rotating step reaches its farthest offset between: instance 4 of 8 (its y is 2.4e308).
+  EXPECT_EQ(findings(o + "xf -a 8 -rz 45 -t 1e308 0 0\nsph o 1\nxf\n"), (Findings{"MGF314@3:1"}));
+  EXPECT_EQ(one("xf -a 8 -rz 45 -t 1e308 0 0\n").message("MGF314"),
+            "in instance [4] of this transform's array, between the first and the last, the "
+            "transform overflows the double range (the geometry inside is checked in instance 0 "
+            "only)");
+  // Two dimensions that scale (or translate) in opposite senses: [0, 1] is the extreme.
+  EXPECT_NE(one("xf -s 1e200 -a 2 -s 1e-200 -a 2 -s 1e200\n")
+                .message("MGF314")
+                .find("in instance [0, 1] of this transform's array, between the first and the "
+                      "last, the scale overflows"),
+            std::string::npos);
+  EXPECT_NE(one("xf -t 1.2e308 0 0 -a 2 -t -1e308 0 0 -a 2 -t 1e308 0 0\n")
+                .message("MGF314")
+                .find("in instance [0, 1] of this transform's array"),
+            std::string::npos);
+  // Composed with an enclosing array: the arrays in force, reported at the inner transform.
+  const std::string nested = o + "xf -s 1e200 -a 2 -s 1e-200\nxf -a 2 -s 1e200\nsph o 1\nxf\nxf\n";
+  EXPECT_EQ(findings(nested), (Findings{"MGF314@4:1"}));
+  EXPECT_NE(Scene(nested).message("MGF314").find("in instance [0, 1] of the arrays in force here"),
+            std::string::npos);
+  // Fine: far from the range (nothing is built), near it but within (every instance built: a
+  // rotating step's farthest offset is 2.6 times its step), and an array of 30000 such.
+  for (const char* fine :
+       {"xf -a 8 -rz 45 -t 1e300 0 0\n", "xf -a 8 -rz 45 -t 6e307 0 0\n",
+        "xf -a 30000 -rz 45 -t 1e304 0 0\n", "xf -s 1e200 -a 2 -s 1e-200 -a 2 -s 1e100\n"})
+    EXPECT_EQ(findings(o + fine + "sph o 1\nxf\n"), Findings{}) << fine;
+  // Too many instances to build: the scale's bounds are exact and decide; the translation's are
+  // not, and say nothing (this one stays within the range: no false error).
+  EXPECT_NE(one("xf -s 1e200 -a 2 -s 1e-200 -a 2 -s 1e200 -a 300 -rz 1 -a 300 -rz 2\n")
+                .message("MGF314")
+                .find("in an instance of this transform's array between the first and the last, "
+                      "the scale overflows"),
+            std::string::npos);
+  EXPECT_EQ(findings(o + "xf -a 300 -rz 45 -t 1e305 0 0 -a 300 -rz 1 -t 1e304 0 0\nsph o 1\nxf\n"),
+            Findings{});
+  {
+    // A chain deeper than the budget under such an array: no false error either.
+    std::string deep = o + "xf -a 8 -rz 45 -t 6e307 0 0\nsph o 1\n";
+    for (int i = 0; i < 100; ++i) deep += "xf -t 1 0 0\nsph o 1\n";
+    for (int i = 0; i < 101; ++i) deep += "xf\n";
+    EXPECT_EQ(findings(deep), Findings{});
+  }
+  // Once per chain: not again at a transform inside.
+  EXPECT_EQ(
+      findings(o + "xf -a 8 -rz 45 -t 1e308 0 0\nsph o 1\nxf -a 2 -t 1 0 0\nsph o 1\nxf\nxf\n"),
+      (Findings{"MGF314@3:1"}));
+  // Around includes, read again or replayed, the same findings.
+  Scene inc(o +
+            "xf -a 8 -rz 45 -t 1e300 0 0\ni part.mgf\nxf\nxf -a 8 -rz 45 -t 1e308 0 0\ni "
+            "part.mgf\nxf\n");
+  inc.add("part.mgf", "v p =\n\tp 0 0 0\nsph p 1\n");
+  const Findings expected{"MGF314@6:1"};
+  EXPECT_EQ(test::findings_of(inc.analyze()), expected);
+  Options no_replay;
+  no_replay.memoize_includes = false;
+  EXPECT_EQ(test::findings_of(inc.analyze(no_replay)), expected);
+}
+
 TEST(TransformRules, WorldSpaceOverflowOfGeometry) {
   EXPECT_EQ(findings("v c =\n\tp 1e300 0 0\nxf -s 1e10\nsph c 1\nxf\n"), (Findings{"MGF314@4:1"}));
   // The extent is what must fit: a radius whose square (or area) overflows is still a sphere

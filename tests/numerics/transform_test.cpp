@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "grammar/geometry/xf_steps.hpp"
@@ -313,6 +314,76 @@ Transform from_text(std::string_view words, std::vector<std::int64_t> index = {}
   const auto tokens = line.tokens.subspan(1);
   EXPECT_TRUE(syntax::parse_transform_words(tokens, text, false, &steps, sink));
   return XfProgram(xf_steps(tokens, text, steps)).instance(index);
+}
+
+TEST(Transform, BoundsHoldForEveryInstance) {
+  // External truth: every instance built. The scale range is exact (some instance reaches each
+  // end), the translation bound is an upper bound, and a running scale out of range is flagged
+  // exactly when some instance is invalid for it.
+  std::mt19937_64 rng(20261225);
+  std::uniform_int_distribution<int> pick(0, 6), counts(1, 6);
+  std::uniform_real_distribution<double> value(-3, 3), angle(-180, 180), exponent(-60, 60);
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<XfStep> steps;
+    const int n = 1 + trial % 7;
+    for (int k = 0; k < n; ++k) {
+      switch (pick(rng)) {
+        case 0:
+          steps.push_back(count(Array, counts(rng)));
+          break;
+        case 1:
+          steps.push_back(op(Translate, value(rng), value(rng), value(rng)));
+          break;
+        case 2:
+          steps.push_back(op(RotateZ, angle(rng)));
+          break;
+        case 3:
+          steps.push_back(op(RotateX, angle(rng)));
+          break;
+        case 4:
+          steps.push_back(op(Scale, std::exp2(exponent(rng) / 10)));
+          break;
+        case 5:
+          steps.push_back(count(Iterate, counts(rng)));
+          break;
+        default:
+          steps.push_back(op(MirrorY));
+          break;
+      }
+    }
+    const XfProgram p(steps);
+    const XfProgram::Bounds b = p.bounds();
+    double lo = INFINITY, hi = -INFINITY, far = 0;
+    for (std::uint64_t k = 0; k < p.instance_count().value; ++k) {
+      const Transform t = p.instance(p.instance_index(k));
+      ASSERT_TRUE(t.valid());
+      lo = std::fmin(lo, std::log2(t.scale));
+      hi = std::fmax(hi, std::log2(t.scale));
+      far = std::fmax(far, length(t.t));
+    }
+    EXPECT_NEAR(lo, b.log2_scale_lo, 1e-9) << trial;
+    EXPECT_NEAR(hi, b.log2_scale_hi, 1e-9) << trial;
+    EXPECT_FALSE(b.partial_out_of_range) << trial;
+    if (far > 0) {
+      EXPECT_LE(std::log2(far), b.log2_offset + 1e-9) << trial;
+    }
+  }
+  // A scale out of range while an instance is built, though no whole instance is.
+  EXPECT_TRUE(XfProgram(std::vector<XfStep>{count(Array, 100), op(Scale, 1e-5), count(Array, 100),
+                                            op(Scale, 1e5)})
+                  .bounds()
+                  .partial_out_of_range);
+  // Two dimensions scaling in opposite senses: the extreme is at neither end.
+  const XfStep opposite[] = {op(Scale, 1e200), count(Array, 2), op(Scale, 1e-200), count(Array, 2),
+                             op(Scale, 1e200)};
+  const XfProgram::Bounds b = XfProgram(opposite).bounds();
+  EXPECT_NEAR(b.log2_scale_hi, 2 * std::log2(1e200), 1e-9);
+  EXPECT_NEAR(b.log2_scale_lo, 0, 1e-9);
+  const std::vector<std::int64_t> corner{0, 1};
+  EXPECT_FALSE(XfProgram(opposite).instance(corner).valid());
+  // No translation at all: no offset.
+  EXPECT_EQ(XfProgram(std::vector<XfStep>{count(Array, 3), op(RotateZ, 10)}).bounds().log2_offset,
+            -INFINITY);
 }
 
 TEST(XfSteps, FromTransformWords) {
