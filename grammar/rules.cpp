@@ -528,9 +528,10 @@ constexpr std::array kCatalog = {
         "xf -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2 -a 2",
         "xf -a 2 -a 2 -a 2 -a 2\nxf -a 2 -a 2 ...", "MG_EMEM \"Out of memory\""},
     RuleInfo{RuleId::ArrayCountWraps, "MGF508", "array-count-wraps", Portability, Warning, false,
-             "Array count above 32767",
-             "Radiance's parser stores array counts in a 16-bit integer: larger counts wrap around "
-             "(65538 becomes 2, 40000 becomes a negative number and so one instance).",
+             "Array count outside the 16-bit range",
+             "Radiance's parser stores array counts in a 16-bit integer: counts above 32767 or "
+             "below -32768 wrap around (65538 becomes 2, 40000 becomes a negative number and so "
+             "one instance, -32769 becomes 32767).",
              "xf -a 40000 -t 1 0 0", "xf -a 200 -t 1 0 0 -a 200 -t 0 1 0", "the count wraps"},
     RuleInfo{
         RuleId::TinyDimension, "MGF509", "tiny-dimension", Portability, Warning, false,

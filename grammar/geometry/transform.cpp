@@ -509,6 +509,7 @@ XfProgram::Bounds XfProgram::bounds() const {
     const double g_lo = array ? std::fmin(0.0, n * glog) : n * glog;
     lo += g_lo;
     hi += g_hi;
+    if (hi > 1023.99) b.partial_overflow = true;
     if (hi > 1023.99 || lo < -1022) b.partial_out_of_range = true;
     b.log2_offset =
         log2_sum(b.log2_offset + g_hi, offset + std::log2(n) + std::fmax(0.0, n * glog));

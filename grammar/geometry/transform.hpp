@@ -154,6 +154,7 @@ class XfProgram {
     // Some instance's running scale leaves the range while instance() builds it (instance()
     // then reports it, as for `-a 100 -s 1e-5 -a 100 -s 1e5`, whose parts underflow).
     bool partial_out_of_range = false;
+    bool partial_overflow = false;                                  // ... above it (else below)
     double log2_offset = -std::numeric_limits<double>::infinity();  // -inf: no translation
   };
   Bounds bounds() const;

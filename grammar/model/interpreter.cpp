@@ -58,11 +58,10 @@ constexpr double kEnergyTolerance = 1e-9;  // "exactly 1" allowing for decimal i
 constexpr double kUnusualRoughness = 0.2;  // the specification's "unusual" bound
 constexpr double kMinTemperature = 1000;   // the reference's floor for cct
 constexpr double kMaxTemperature = 1e6;    // above, the locus has converged to its limit
-constexpr std::uint64_t kManyInstances = 1'000'000;      // beyond this the reference takes minutes
-constexpr std::size_t kReferenceMaxArrayDims = 8;        // XF_MAXDIM
-constexpr std::int64_t kReferenceMaxArrayCount = 32767;  // the count is a 16-bit short
-constexpr std::size_t kReferencePathBuffer = 96;         // MG_FCTXT.fname
-constexpr std::size_t kSuggestionScanLimit = 50'000;     // names scanned for "did you mean"
+constexpr std::uint64_t kManyInstances = 1'000'000;   // beyond this the reference takes minutes
+constexpr std::size_t kReferenceMaxArrayDims = 8;     // XF_MAXDIM
+constexpr std::size_t kReferencePathBuffer = 96;      // MG_FCTXT.fname
+constexpr std::size_t kSuggestionScanLimit = 50'000;  // names scanned for "did you mean"
 
 std::string format_count(std::uint64_t n) {
   std::string digits = std::to_string(n), out;
@@ -121,6 +120,7 @@ struct ChainBounds {
   double scale_lo = 0, scale_hi = 0;
   double offset = -std::numeric_limits<double>::infinity();
   bool partial_out = false;
+  bool partial_overflow = false;  // ... above the range (else below)
 
   // Far inside the range, with room for the instances' own arithmetic: no instance can leave it.
   bool far_inside() const {
@@ -188,6 +188,11 @@ struct WorldUse {
   double feature = std::numeric_limits<double>::infinity();        // smallest feature tested
   double log2_scale_lo = std::numeric_limits<double>::infinity();  // world scales built
   double log2_scale_hi = -std::numeric_limits<double>::infinity();
+  // What the arrays checked inside can reach in all their instances (ChainBounds, including the
+  // world around): their scale range and the bound on their translations.
+  double between_lo = std::numeric_limits<double>::infinity();
+  double between_hi = -std::numeric_limits<double>::infinity();
+  double between_offset = -std::numeric_limits<double>::infinity();
 
   void merge(const WorldUse& o) {
     geometry |= o.geometry;
@@ -196,6 +201,9 @@ struct WorldUse {
     feature = std::fmin(feature, o.feature);
     log2_scale_lo = std::fmin(log2_scale_lo, o.log2_scale_lo);
     log2_scale_hi = std::fmax(log2_scale_hi, o.log2_scale_hi);
+    between_lo = std::fmin(between_lo, o.between_lo);
+    between_hi = std::fmax(between_hi, o.between_hi);
+    between_offset = std::fmax(between_offset, o.between_offset);
   }
 };
 
@@ -806,10 +814,10 @@ class Interpreter final : private FindingSink {
       return e;
     }
     e.transform = s->context->world();
+    e.between = bounds_of(static_cast<std::size_t>(s - scopes_.data()));
     if (const auto& last = last_of(static_cast<std::size_t>(s - scopes_.data()))) {
       e.arrays = true;
       e.last = last->world();
-      e.between = bounds_of(static_cast<std::size_t>(s - scopes_.data()));
     }
     return e;
   }
@@ -844,6 +852,18 @@ class Interpreter final : private FindingSink {
     if (use.log2_scale_lo <= use.log2_scale_hi &&
         !(use.log2_scale_lo + lk > -1000 && use.log2_scale_hi + lk < 1000))
       return false;
+    // The arrays inside stay far inside the range in every instance (as they were, or the visit
+    // would be sensitive): their scales move by the same factor, and their translations' bound
+    // by at most that factor plus what the new world's own bound adds.
+    if (use.between_lo <= use.between_hi) {
+      out.between_lo = use.between_lo + lk;
+      out.between_hi = use.between_hi + lk;
+      out.between_offset =
+          geometry::log2_sum(use.between_offset + std::fmax(lk, 0.0), now.between.offset);
+      const ChainBounds moved{out.between_lo, out.between_hi, out.between_offset,
+                              now.between.partial_out};
+      if (!moved.far_inside()) return false;
+    }
     out.magnitude = bound;
     out.feature = k * use.feature;
     out.log2_scale_lo = use.log2_scale_lo + lk;
@@ -918,10 +938,10 @@ class Interpreter final : private FindingSink {
             r.entry_scope < scopes_.size() && scopes_[r.entry_scope].context == r.entry_context;
         const std::shared_ptr<const geometry::TransformContext> last =
             open ? last_of(r.entry_scope) : last_instance(r.entry_context, nullptr);
+        s.entry.between = open ? bounds_of(r.entry_scope) : bounds_along(*r.entry_context);
         if (last) {
           s.entry.arrays = true;
           s.entry.last = last->world();
-          s.entry.between = open ? bounds_of(r.entry_scope) : bounds_along(*r.entry_context);
         }
       }
     }
@@ -2355,6 +2375,7 @@ class Interpreter final : private FindingSink {
     c.offset = geometry::log2_sum(b.log2_offset + outer_hi,
                                   outer ? outer->offset : -std::numeric_limits<double>::infinity());
     c.partial_out = (outer && outer->partial_out) || b.partial_out_of_range;
+    c.partial_overflow = (outer && outer->partial_overflow) || b.partial_overflow;
     return c;
   }
 
@@ -2381,6 +2402,11 @@ class Interpreter final : private FindingSink {
     // once per chain.
     if (!s.chain_between_valid || !s.chain_valid || !s.chain_last_valid) return;
     const ChainBounds& bounds = bounds_of(i);
+    for (Recorder& r : recorders_) {  // (for replays under another world: carry_world())
+      r.world.between_lo = std::fmin(r.world.between_lo, bounds.scale_lo);
+      r.world.between_hi = std::fmax(r.world.between_hi, bounds.scale_hi);
+      r.world.between_offset = std::fmax(r.world.between_offset, bounds.offset);
+    }
     if (bounds.far_inside()) return;
     const bool scale_out =
         bounds.partial_out || bounds.scale_hi > 1023.99 || bounds.scale_lo < -1022;
@@ -2419,19 +2445,23 @@ class Interpreter final : private FindingSink {
     if (scale_out)
       report_finding(
           s.at.file, RuleId::TransformOutOfRange, s.at.range(),
-          fmt::format("in an instance of {} between the first and the last, the scale {} the "
-                      "double range (the geometry inside is checked in instance 0 only)",
-                      whose, bounds.scale_hi > 1023.99 ? "overflows" : "underflows"));
+          fmt::format(
+              "in an instance of {} between the first and the last, the scale {} the "
+              "double range (the geometry inside is checked in instance 0 only)",
+              whose,
+              bounds.scale_hi > 1023.99 || bounds.partial_overflow ? "overflows" : "underflows"));
     else
       s.chain_between_valid = true;  // (nothing said: the transforms inside may still be)
   }
 
   enum class BetweenSearch { AllValid, Found, TooMany };
-  // Instances built per chain, at most: every count Radiance's parser takes (32767) in one
-  // dimension, a few milliseconds; chains this deep at most; and transforms built in all.
+  // Instances built per chain, at most (every count Radiance's parser takes, 32767, in one
+  // dimension: a few milliseconds); chains this deep at most; transforms built per chain and in
+  // all (a second or two: past it, what is found depends on the order of the arrays).
   static constexpr std::uint64_t kBetweenInstances = std::uint64_t{1} << 16;
-  static constexpr std::size_t kBetweenDepth = 64;
-  static constexpr std::uint64_t kBetweenWork = std::uint64_t{1} << 22;
+  static constexpr std::size_t kBetweenDepth = 4096;
+  static constexpr std::uint64_t kBetweenChainWork = std::uint64_t{1} << 20;
+  static constexpr std::uint64_t kBetweenWork = std::uint64_t{1} << 23;
   // Builds the world of every instance of the arrays on `c`'s chain (each context's program at
   // every index of its dimensions, the innermost fastest), within the budgets above (`work`
   // counts the transforms built so far); the first invalid one's index vectors (outermost
@@ -2440,6 +2470,7 @@ class Interpreter final : private FindingSink {
                                               std::uint64_t& work,
                                               std::vector<std::vector<std::int64_t>>& at,
                                               std::uint32_t& issues) {
+    if (work >= kBetweenWork) return BetweenSearch::TooMany;
     std::vector<const geometry::XfProgram*> chain;  // outermost first
     for (const geometry::TransformContext* p = &c; p; p = p->parent().get()) {
       if (chain.size() == kBetweenDepth) return BetweenSearch::TooMany;
@@ -2453,8 +2484,13 @@ class Interpreter final : private FindingSink {
         return BetweenSearch::TooMany;
       total *= n.value;
     }
-    if (work + total * chain.size() > kBetweenWork) return BetweenSearch::TooMany;
-    work += total * chain.size();
+    const std::uint64_t cost = total * chain.size();
+    if (cost > kBetweenChainWork || work + cost > kBetweenWork) return BetweenSearch::TooMany;
+    work += cost;
+    // Transforms without arrays have one instance: built once.
+    std::vector<geometry::Transform> fixed(chain.size());
+    for (std::size_t j = 0; j < chain.size(); ++j)
+      if (chain[j]->dimensions() == 0) fixed[j] = chain[j]->instance();
     std::vector<std::uint64_t> number(chain.size());
     for (std::uint64_t k = 0; k < total; ++k) {
       std::uint64_t rest = k;
@@ -2465,7 +2501,9 @@ class Interpreter final : private FindingSink {
       }
       geometry::Transform w;
       for (std::size_t j = 0; j < chain.size(); ++j) {
-        const geometry::Transform local = chain[j]->instance(chain[j]->instance_index(number[j]));
+        const geometry::Transform local =
+            chain[j]->dimensions() == 0 ? fixed[j]
+                                        : chain[j]->instance(chain[j]->instance_index(number[j]));
         w = j == 0 ? local : geometry::compose(local, w);
         if (w.valid()) continue;
         at.clear();
@@ -2844,11 +2882,16 @@ class Interpreter final : private FindingSink {
         continue;
       }
       const std::int64_t count = written.value_or(1);
+      // What Radiance's parser makes of an array count: 16 bits (so -32769 is 32767), and one
+      // instance for a value below 1.
+      const bool wraps = array && static_cast<std::int16_t>(count) != count;
       if (count <= 0)
         report(f, RuleId::CountNotPositive, {words[step.word].start(), count_token.end()}, "{}",
-               array ? fmt::format("`-a {}` asks for no instances; Radiance's parser makes one "
-                                   "(instance 0), which is what is checked here",
-                                   count)
+               array ? fmt::format("`-a {}` asks for no instances; {}", count,
+                                   wraps ? "instance 0 is what is checked here (Radiance's parser "
+                                           "wraps the count, MGF508)"
+                                         : "Radiance's parser makes one (instance 0), which is "
+                                           "what is checked here")
                      : fmt::format("`-i {}` applies the following options zero times{}", count,
                                    count < 0 ? " (a negative count does not invert them)" : ""));
       if (!array) {
@@ -2861,15 +2904,14 @@ class Interpreter final : private FindingSink {
         continue;
       }
       ++dims;
-      // What Radiance's parser makes of it: 16 bits (and one instance for a count below 1).
-      const bool wraps = count > kReferenceMaxArrayCount;
-      const std::int64_t theirs =
-          wraps ? static_cast<std::int16_t>(static_cast<std::uint16_t>(count)) : count;
+      const std::int64_t theirs = static_cast<std::int16_t>(static_cast<std::uint16_t>(count));
       wrapped |= wraps;
       if (wraps)
         report(f, RuleId::ArrayCountWraps, count_token.range(),
-               "array count {} exceeds 32767: Radiance's parser stores it in 16 bits and gets {}",
-               count, theirs);
+               "array count {} is outside -32768..32767: Radiance's parser stores it in 16 bits "
+               "and gets {} ({} instance{})",
+               count, theirs, syntax::reference_array_instances(count),
+               syntax::reference_array_instances(count) == 1 ? "" : "s");
       reread_by_reference |= theirs > 1;
       const auto n = static_cast<std::uint64_t>(std::max<std::int64_t>(count, 1));
       mine = saturating_multiply(mine, n, saturated);

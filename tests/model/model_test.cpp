@@ -745,6 +745,17 @@ TEST(Transforms, LaterInstancesThroughIncludesCurrentContextsAndRadiancesCounts)
   EXPECT_EQ(findings(abc + "xf -a 40000 -t 0 0 1\n" + body),
             (Findings{"MGF508@7:7", "MGF205@9:3"}));
   EXPECT_EQ(findings(abc + "xf -a 65538 -t 0 0 1\n" + body), (Findings{"MGF508@7:7"}));
+  // Below -32768 too: -32769 is 32767 instances, -65534 two.
+  EXPECT_EQ(findings(abc + "xf -a -32769 -t 0 0 1\n" + body),
+            (Findings{"MGF311@7:4", "MGF508@7:7"}));
+  EXPECT_EQ(findings(abc + "xf -a -65534 -t 0 0 1\n" + body),
+            (Findings{"MGF311@7:4", "MGF508@7:7"}));
+  EXPECT_NE(message(abc + "xf -a -32769 -t 0 0 1\n" + body, "MGF508")
+                .find("outside -32768..32767: Radiance's parser stores it in 16 bits and gets "
+                      "32767 (32767 instances)"),
+            std::string::npos);
+  EXPECT_EQ(findings(abc + "xf -a -32768 -t 0 0 1\n" + body),
+            (Findings{"MGF311@7:4", "MGF205@9:3"}));
   // A count that is no integer (an error) makes what Radiance's atoi reads of it: `2.5` two
   // instances, so the body's `a` is used; `1.5` one. A count beyond 32 bits likewise.
   EXPECT_EQ(findings(abc + "xf -a 2.5 -t 0 0 1\n" + body), (Findings{"MGF105@7:7"}));

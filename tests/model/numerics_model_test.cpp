@@ -317,6 +317,37 @@ TEST(TransformRules, InstancesBetweenTheFirstAndTheLastAreCheckedToo) {
   EXPECT_EQ(
       findings(o + "xf -a 8 -rz 45 -t 1e308 0 0\nsph o 1\nxf -a 2 -t 1 0 0\nsph o 1\nxf\nxf\n"),
       (Findings{"MGF314@3:1"}));
+  // Budgets: other arrays checked before do not use up this one's, nor do plain transforms
+  // around it count as arrays.
+  {
+    std::string heavy;
+    for (int i = 0; i < 64; ++i)
+      heavy += "xf -a 256 -rz 90 -t 1e307 0 0 -a 256 -rx 90\nsph o 1\nxf\n";
+    EXPECT_EQ(findings(o + heavy + "xf -a 8 -rz 45 -t 1e308 0 0\nsph o 1\nxf\n"),
+              (Findings{"MGF314@195:1"}));
+    std::string wrapped = o;
+    for (int i = 0; i < 64; ++i) wrapped += "xf -t 0 0 0\n";
+    wrapped += "xf -a 8 -rz 45 -t 1e308 0 0\nsph o 1\nxf\n";
+    for (int i = 0; i < 64; ++i) wrapped += "xf\n";
+    EXPECT_EQ(findings(wrapped), (Findings{"MGF314@67:1"}));
+  }
+  // Past the budget, a running scale that overflows says so.
+  EXPECT_NE(one("xf -s 1e180 -a 3 -a 151 -s 0.1 -a 151 -s 10 -i 1 -s 1e-100\n")
+                .message("MGF314")
+                .find("the scale overflows"),
+            std::string::npos);
+  // An include whose own array is far inside the range under one world and not under another
+  // is read again there, not replayed (its instance [0, 1] is 1e410 under -s 1e10).
+  for (const char* array :
+       {"xf -s 1e100 -a 2 -s 1e-200 -a 2 -s 1e200\n", "xf -a 2 -t 1e300 0 0 -a 2 -t -1e300 0 0\n"}) {
+    Scene twice(o + "i inc.mgf\nxf -s 1e10\ni inc.mgf\nxf\n");
+    twice.add("inc.mgf", std::string("v p =\n\tp 0 0 0\n") + array + "sph p 1\nxf\n");
+    const Findings read_again{"MGF308@5:3", "inc.mgf|MGF314@3:1"};
+    EXPECT_EQ(test::findings_of(twice.analyze()), read_again) << array;
+    Options no_replay;
+    no_replay.memoize_includes = false;
+    EXPECT_EQ(test::findings_of(twice.analyze(no_replay)), read_again) << array;
+  }
   // Around includes, read again or replayed, the same findings.
   Scene inc(o +
             "xf -a 8 -rz 45 -t 1e300 0 0\ni part.mgf\nxf\nxf -a 8 -rz 45 -t 1e308 0 0\ni "
