@@ -151,8 +151,8 @@ double pow_minus_one(double s, double n) {
 // Σ_{j<n} c^j for real c and integer n >= 0.
 double geometric_real(double c, double n) {
   if (n == 0) return 0;
+  if (n == 1 || c == 0) return 1;  // (also for c = inf: the reflection branch's s² may be)
   if (c == 1) return n;
-  if (c == 0) return 1;
   if (c > 0) return pow_minus_one(c, n) / (c - 1);
   const double pm1 = pow_minus_one(-c, n);  // |c|^n - 1
   const bool odd = std::fmod(n, 2.0) != 0;
@@ -285,9 +285,13 @@ Affine power_single_axis(const SingleAxisForm& f, double n) {
     // in-plane signs are negative); along the axis as multiplication by s·d[axis].
     const double theta = f.d[p] < 0 ? std::fmod(f.phi + 180.0, 360.0) : f.phi;
     const Complex g = geometric_complex(f.s, theta, n);
-    const double bp = f.b[p], bq = f.b[q];
-    r.t[p] = bp * g.re - bq * g.im;
-    r.t[q] = bp * g.im + bq * g.re;
+    // Near the end of the double range the two products of a component can overflow where
+    // their sum does not: they are formed a power of two smaller.
+    const double big = std::fmax(std::fabs(f.b[p]), std::fabs(f.b[q]));
+    const double down = big > 0x1p1000 ? 0x1p-16 : 1, up = big > 0x1p1000 ? 0x1p16 : 1;
+    const double bp = f.b[p] * down, bq = f.b[q] * down;
+    r.t[p] = (bp * g.re - bq * g.im) * up;
+    r.t[q] = (bp * g.im + bq * g.re) * up;
     r.t[a] = f.b[a] * geometric_real(f.s * f.d[a], n);
   } else {
     // F = R(φ)·diag(d) is a reflection (F² = I): L^n = s^n F^(n mod 2), and the translation
@@ -306,8 +310,13 @@ Affine power_single_axis(const SingleAxisForm& f, double n) {
     const double s2 = f.s * f.s;
     const double even_sum = geometric_real(s2, std::ceil(n / 2));
     const double odd_sum = f.s * geometric_real(s2, std::floor(n / 2));
-    const Vec3 bf = times(f.b, fm);
-    r.t = even_sum * f.b + odd_sum * bf;
+    // b·(E·I + O·F), the matrix first: along F's -1 directions E and O cancel (a step that
+    // translates and mirrors alternates between b and 0), which b·E + b·F·O would only do after
+    // overflowing near the end of the range.
+    double series[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) series[i][j] = odd_sum * fm[i][j] + (i == j ? even_sum : 0.0);
+    r.t = times(f.b, series);
   }
   return r;
 }

@@ -316,6 +316,32 @@ Transform from_text(std::string_view words, std::vector<std::int64_t> index = {}
   return XfProgram(xf_steps(tokens, text, steps)).instance(index);
 }
 
+TEST(Transform, NoSpuriousOverflowNearTheEndOfTheRange) {
+  // Closed forms whose parts overflowed where the result does not (a review's differential test
+  // against 60-digit arithmetic): a mirror with a scale whose square overflows,
+  const Transform mirror = xf({op(MirrorX), op(Scale, 1e155)});
+  ASSERT_TRUE(mirror.valid());
+  EXPECT_EQ(mirror.m[0][0], -1e155);
+  EXPECT_EQ(mirror.m[1][1], 1e155);
+  // a step that translates and mirrors (its instances alternate between b and 0),
+  const std::vector<XfStep> flip{count(Array, 4), op(Translate, 1e308, 0, 0), op(MirrorX)};
+  for (std::int64_t k = 0; k < 4; ++k) {
+    const Transform t = xf(flip, {k});
+    ASSERT_TRUE(t.valid()) << k;
+    EXPECT_EQ(t.t.x, k % 2 ? -1e308 : 0.0) << k;
+  }
+  const Transform repeated = xf({count(Iterate, 1000), op(MirrorY), op(Translate, 0, 1e306, 0)});
+  ASSERT_TRUE(repeated.valid());
+  EXPECT_EQ(repeated.t.y, 0.0);
+  // and a rotating step whose instance is 1.785e308 long, just inside the range.
+  const Transform near = xf({count(Array, 3), op(Translate, 0, 0, -1e308), op(RotateX, 17)}, {2});
+  ASSERT_TRUE(near.valid());
+  const long double c = std::cos(17.0L * 3.14159265358979323846264338327950288L / 180);
+  const long double expected = 1e308L * std::sqrt(2 + 2 * c);  // |1 + e^{i17°}|
+  const long double x = near.t.x, y = near.t.y, z = near.t.z;  // (squares overflow doubles)
+  EXPECT_NEAR(static_cast<double>(std::sqrt(x * x + y * y + z * z) / expected), 1.0, 1e-13);
+}
+
 TEST(Transform, BoundsHoldForEveryInstance) {
   // External truth: every instance built. The scale range is exact (some instance reaches each
   // end), the translation bound is an upper bound, and a running scale out of range is flagged
