@@ -2247,18 +2247,23 @@ class Interpreter final : private FindingSink {
         geometry::kXfScaleOverflow | geometry::kXfScaleUnderflow | geometry::kXfNonFiniteResult;
     bool parent_valid = true, last_valid = true;
     // Scopes are checked outermost first and stay so until popped: start above the innermost
-    // one checked, with what it found (a deep nest costs its depth once, not per scope).
-    std::size_t begin = scopes_.size();
-    while (begin > 0 && !(scopes_[begin - 1].last_checked)) --begin;
+    // one checked, with what it found (a deep nest costs its depth once, not per scope; the
+    // transforms are found through their links, so objects between cost nothing).
+    std::vector<std::size_t>& todo = unchecked_;
+    todo.clear();
+    std::size_t j = scopes_.empty() ? Scope::kNoScope : scopes_.back().transform_here;
+    for (; j != Scope::kNoScope && !scopes_[j].last_checked; j = enclosing_transform(j))
+      todo.push_back(j);
     const Scope* enclosing = nullptr;  // the transform scope around the one being checked
-    if (begin > 0) {
-      enclosing = &scopes_[begin - 1];
+    if (j != Scope::kNoScope) {
+      enclosing = &scopes_[j];
       parent_valid = enclosing->chain_valid;
       last_valid = enclosing->chain_last_valid;
     }
-    for (std::size_t i = begin; i < scopes_.size(); ++i) {
+    for (auto it = todo.rbegin(); it != todo.rend(); ++it) {
+      const std::size_t i = *it;
       Scope& s = scopes_[i];
-      if (s.is_object || s.opaque || !s.context) continue;
+      if (s.opaque || !s.context) continue;
       const Scope* around = std::exchange(enclosing, &s);
       s.chain_between_valid = !around || around->chain_between_valid;
       const geometry::Transform& w = s.context->world();
@@ -2346,21 +2351,25 @@ class Interpreter final : private FindingSink {
   // What the instances of the arrays in force at transform scope scopes_[i] can reach; built
   // once per scope, from the nearest enclosing scope's (a deep nest is built once, front to back).
   const ChainBounds& bounds_of(std::size_t i) {
-    const auto is_transform = [](const Scope& t) { return !t.is_object && !t.opaque && t.context; };
     if (scopes_[i].bounds_built) return scopes_[i].bounds;
-    std::size_t from = i;
-    while (from > 0 && !(is_transform(scopes_[from - 1]) && scopes_[from - 1].bounds_built)) --from;
-    const ChainBounds* outer = from > 0 ? &scopes_[from - 1].bounds : nullptr;
-    for (std::size_t j = from; j <= i; ++j) {
-      Scope& t = scopes_[j];
-      if (!is_transform(t)) continue;
-      if (!t.bounds_built) {
-        t.bounds = extend_bounds(outer, t.context->program());
-        t.bounds_built = true;
-      }
+    std::vector<std::size_t>& todo = bounds_todo_;  // (check_worlds() calls this in its loop)
+    todo.clear();
+    std::size_t j = i;
+    for (; j != Scope::kNoScope && !scopes_[j].bounds_built; j = enclosing_transform(j))
+      todo.push_back(j);
+    const ChainBounds* outer = j != Scope::kNoScope ? &scopes_[j].bounds : nullptr;
+    for (auto it = todo.rbegin(); it != todo.rend(); ++it) {
+      Scope& t = scopes_[*it];
+      t.bounds = extend_bounds(outer, t.context->program());
+      t.bounds_built = true;
       outer = &t.bounds;
     }
     return scopes_[i].bounds;
+  }
+
+  // The transform scope enclosing transform scope scopes_[i], or kNoScope.
+  std::size_t enclosing_transform(std::size_t i) const {
+    return i == 0 ? Scope::kNoScope : scopes_[i - 1].transform_here;
   }
 
   // The bounds of a context whose enclosing ones have `outer` (null: none) and whose own
@@ -2520,18 +2529,17 @@ class Interpreter final : private FindingSink {
   // or null when none is; built once per scope, from the nearest enclosing scope's (so a deep
   // nest is built once, front to back).
   const std::shared_ptr<const geometry::TransformContext>& last_of(std::size_t i) {
-    const auto is_transform = [](const Scope& t) { return !t.is_object && !t.opaque && t.context; };
     if (scopes_[i].last_built) return scopes_[i].last;
-    std::size_t from = i;  // the first scope still to build, going back to a built one
-    while (from > 0 && !(is_transform(scopes_[from - 1]) && scopes_[from - 1].last_built)) --from;
-    const Scope* enclosing = from > 0 ? &scopes_[from - 1] : nullptr;
-    for (std::size_t j = from; j <= i; ++j) {
-      Scope& t = scopes_[j];
-      if (!is_transform(t)) continue;
-      if (!t.last_built) {
-        t.last = last_instance(t.context, enclosing);
-        t.last_built = true;
-      }
+    std::vector<std::size_t>& todo = last_todo_;  // (check_worlds() calls this in its loop)
+    todo.clear();
+    std::size_t j = i;
+    for (; j != Scope::kNoScope && !scopes_[j].last_built; j = enclosing_transform(j))
+      todo.push_back(j);
+    const Scope* enclosing = j != Scope::kNoScope ? &scopes_[j] : nullptr;
+    for (auto it = todo.rbegin(); it != todo.rend(); ++it) {
+      Scope& t = scopes_[*it];
+      t.last = last_instance(t.context, enclosing);
+      t.last_built = true;
       enclosing = &t;
     }
     return scopes_[i].last;
@@ -3306,6 +3314,8 @@ class Interpreter final : private FindingSink {
   // Model's outlive the interpreter), so that its thread is joined before they go.
   std::unique_ptr<PageWarmer> warmer_;
   std::uint64_t between_work_ = 0;  // transforms built by first_invalid_instance(), in all
+  // Work lists of check_worlds(), bounds_of() and last_of(): transform scopes not yet done.
+  std::vector<std::size_t> unchecked_, bounds_todo_, last_todo_;
   std::uint32_t lines_since_warm_ = 0;
   std::vector<std::pair<std::size_t, std::uint32_t>> contour_;  // face(): token index, version
   std::vector<std::uint32_t> shape_;   // f, fh, prism: vertex versions (fh without `-`)

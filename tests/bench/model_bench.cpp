@@ -112,10 +112,16 @@ std::string nest(const std::string& kind, int depth) {
     if (kind == "xf -a") s += "xf -a 2 -t 1 0 0\nsph a 1\nv a =\n\tp 0 0 0\n";
     if (kind == "o + xf") s += fmt::format("o part{}\nxf -s 1.0001\nsph a 1\n", i);
     if (kind == "xf, then objects") s += "xf -t 1 0 0\n";
+    if (kind == "objects, then xf") s += fmt::format("o part{}\n", i);
   }
   if (kind == "xf, then objects")
     for (int i = 0; i < depth; ++i) s += fmt::format("o part{}\nsph a 1\no\n", i);
-  for (int i = 0; i < depth; ++i) s += kind == "o" ? "o\n" : kind == "o + xf" ? "xf\no\n" : "xf\n";
+  if (kind == "objects, then xf")  // (each transform's world was found past every object)
+    for (int i = 0; i < depth; ++i) s += "xf -t 1 0 0\nsph a 1\nxf\n";
+  const char* close = kind == "o" || kind == "objects, then xf" ? "o\n"
+                      : kind == "o + xf"                        ? "xf\no\n"
+                                                                : "xf\n";
+  for (int i = 0; i < depth; ++i) s += close;
   return s;
 }
 
@@ -134,7 +140,8 @@ double time_analysis(const std::string& text, int runs) {
 int nesting(int runs) {
   bool ok = true;
   fmt::print("| nest | 10,000 deep (s) | 100,000 deep (s) | ratio |\n|---|---|---|---|\n");
-  for (const std::string kind : {"xf", "o", "xf -a", "o + xf", "xf, then objects"}) {
+  for (const std::string kind :
+       {"xf", "o", "xf -a", "o + xf", "xf, then objects", "objects, then xf"}) {
     const double small = time_analysis(nest(kind, 10'000), runs);
     const double big = time_analysis(nest(kind, 100'000), runs);
     fmt::print("| `{}` | {:.3f} | {:.3f} | {:.1f} |\n", kind, small, big, big / small);
