@@ -159,6 +159,28 @@ double geometric_real(double c, double n) {
   return (odd ? -(pm1 + 2) : pm1) / (c - 1);
 }
 
+// Σ_{j<m} s^(2j) for s > 0 and integer m >= 0: the reflection branch's even and odd series,
+// from s^(2m) - 1 itself (squaring s first rounds s², and that rounding is raised to the m-th
+// power: 1e-9 off at m = 1e7).
+double geometric_even(double s, double m) {
+  if (m == 0) return 0;
+  if (m == 1) return 1;
+  if (s == 1) return m;
+  const double sum = pow_minus_one(s, 2 * m) / ((s - 1) * (s + 1));
+  if (std::isfinite(sum) || s < 1) return sum;
+  // s^(2m) overflows: the sum is s^(2m-2)·(1 - s^-2m)/(1 - s^-2), about its largest term.
+  return std::pow(s, 2 * m - 2) / (1 - 1 / (s * s));
+}
+
+// The power of two that brings the largest of `v` near 1 (0 for none): near the end of the
+// double range, the products of a translation with a series can overflow where their sums do
+// not, so they are formed with the translation scaled by it and the result scaled back (which
+// changes no rounding away from the subnormals).
+int exponent_of(double a, double b, double c = 0) {
+  const double m = std::fmax(std::fabs(a), std::fmax(std::fabs(b), std::fabs(c)));
+  return m > 0 && std::isfinite(m) ? std::ilogb(m) : 0;
+}
+
 struct Complex {
   double re, im;
 };
@@ -285,13 +307,10 @@ Affine power_single_axis(const SingleAxisForm& f, double n) {
     // in-plane signs are negative); along the axis as multiplication by s·d[axis].
     const double theta = f.d[p] < 0 ? std::fmod(f.phi + 180.0, 360.0) : f.phi;
     const Complex g = geometric_complex(f.s, theta, n);
-    // Near the end of the double range the two products of a component can overflow where
-    // their sum does not: they are formed a power of two smaller.
-    const double big = std::fmax(std::fabs(f.b[p]), std::fabs(f.b[q]));
-    const double down = big > 0x1p1000 ? 0x1p-16 : 1, up = big > 0x1p1000 ? 0x1p16 : 1;
-    const double bp = f.b[p] * down, bq = f.b[q] * down;
-    r.t[p] = (bp * g.re - bq * g.im) * up;
-    r.t[q] = (bp * g.im + bq * g.re) * up;
+    const int e = exponent_of(f.b[p], f.b[q]);
+    const double bp = std::ldexp(f.b[p], -e), bq = std::ldexp(f.b[q], -e);
+    r.t[p] = std::ldexp(bp * g.re - bq * g.im, e);
+    r.t[q] = std::ldexp(bp * g.im + bq * g.re, e);
     r.t[a] = f.b[a] * geometric_real(f.s * f.d[a], n);
   } else {
     // F = R(φ)·diag(d) is a reflection (F² = I): L^n = s^n F^(n mod 2), and the translation
@@ -307,16 +326,18 @@ Affine power_single_axis(const SingleAxisForm& f, double n) {
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) r.m[i][j] = i == j ? sn_pow : 0.0;
     }
-    const double s2 = f.s * f.s;
-    const double even_sum = geometric_real(s2, std::ceil(n / 2));
-    const double odd_sum = f.s * geometric_real(s2, std::floor(n / 2));
+    const double even_sum = geometric_even(f.s, std::ceil(n / 2));
+    const double odd_sum = f.s * geometric_even(f.s, std::floor(n / 2));
     // b·(E·I + O·F), the matrix first: along F's -1 directions E and O cancel (a step that
     // translates and mirrors alternates between b and 0), which b·E + b·F·O would only do after
-    // overflowing near the end of the range.
+    // overflowing near the end of the range; and b scaled near 1 (exponent_of()).
     double series[3][3];
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) series[i][j] = odd_sum * fm[i][j] + (i == j ? even_sum : 0.0);
-    r.t = times(f.b, series);
+    const int e = exponent_of(f.b.x, f.b.y, f.b.z);
+    const Vec3 t =
+        times({std::ldexp(f.b.x, -e), std::ldexp(f.b.y, -e), std::ldexp(f.b.z, -e)}, series);
+    r.t = {std::ldexp(t.x, e), std::ldexp(t.y, e), std::ldexp(t.z, e)};
   }
   return r;
 }

@@ -928,6 +928,7 @@ class Interpreter final : private FindingSink {
     s.absent_in = std::move(r.absent_in);
     s.depth = r.depth;
     s.world = r.world;
+    s.between_work = r.between_work;
     if (s.world.geometry) {
       s.entry.unknown = r.entry_unknown || (r.entry_context && !r.entry_context->world().valid());
       if (!s.entry.unknown && r.entry_context) s.entry.transform = r.entry_context->world();
@@ -984,6 +985,17 @@ class Interpreter final : private FindingSink {
       if (value_epoch_[index_of(m_.versions[o.version].kind)][m_.versions[o.version].value] !=
           o.value_epoch)
         return false;
+    // The between-instance searches it made cost the same again; where the budget no longer
+    // holds them, reading it again finds what a reading finds.
+    if (s.between_work > 0 && between_work_ + s.between_work > kBetweenWork) return false;
+    // The transforms around it are checked as its first geometry would have them checked (a
+    // visit's findings are its own; theirs, the enclosing arrays', come from the check).
+    if (s.world.geometry && options_.geometry_checks) {
+      bool skip = false;
+      (void)geometry_world(skip);
+    }
+    between_work_ += s.between_work;
+    for (Recorder& r : recorders_) r.between_work += s.between_work;
     // In an array's body, what the next instance depends on (close_reread()): a summary keeps
     // which names were read, not which were used, so every name read counts as used, and every
     // current context read as used before it was set (which can only hide an MGF205 or MGF206;
@@ -2422,7 +2434,9 @@ class Interpreter final : private FindingSink {
     note_sensitive();  // (what is found depends on the arrays around: no replay elsewhere)
     std::vector<std::vector<std::int64_t>> at;
     std::uint32_t issues = 0;
+    const std::uint64_t spent = between_work_;
     const BetweenSearch found = first_invalid_instance(*s.context, between_work_, at, issues);
+    for (Recorder& r : recorders_) r.between_work += between_work_ - spent;
     if (found == BetweenSearch::AllValid) return;
     s.chain_between_valid = false;
     // Its own array alone, or with others around.
@@ -3264,6 +3278,7 @@ class Interpreter final : private FindingSink {
     std::unordered_set<std::string_view> absent_seen[kNameKinds];  // ... each once
     std::size_t depth = 0;  // deepest include nesting below the file
     WorldUse world;
+    std::uint64_t between_work = 0;  // transforms built for MGF314's between-instance searches
     // The transform scope at entry, its world taken only if the visit checks geometry.
     std::shared_ptr<const geometry::TransformContext> entry_context;
     std::size_t entry_scope = 0;  // its index in scopes_, for WorldAtEntry::last
@@ -3297,6 +3312,7 @@ class Interpreter final : private FindingSink {
     std::size_t depth;  // ... or if their nesting would exceed the depth limit
     WorldUse world;
     WorldAtEntry entry;
+    std::uint64_t between_work;  // spent again by a replay, as by a reading (the budget)
   };
   Epoch epoch_ = 0;
   std::vector<Epoch> bind_epoch_;               // per symbol

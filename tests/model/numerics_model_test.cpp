@@ -338,8 +338,8 @@ TEST(TransformRules, InstancesBetweenTheFirstAndTheLastAreCheckedToo) {
             std::string::npos);
   // An include whose own array is far inside the range under one world and not under another
   // is read again there, not replayed (its instance [0, 1] is 1e410 under -s 1e10).
-  for (const char* array :
-       {"xf -s 1e100 -a 2 -s 1e-200 -a 2 -s 1e200\n", "xf -a 2 -t 1e300 0 0 -a 2 -t -1e300 0 0\n"}) {
+  for (const char* array : {"xf -s 1e100 -a 2 -s 1e-200 -a 2 -s 1e200\n",
+                            "xf -a 2 -t 1e300 0 0 -a 2 -t -1e300 0 0\n"}) {
     Scene twice(o + "i inc.mgf\nxf -s 1e10\ni inc.mgf\nxf\n");
     twice.add("inc.mgf", std::string("v p =\n\tp 0 0 0\n") + array + "sph p 1\nxf\n");
     const Findings read_again{"MGF308@5:3", "inc.mgf|MGF314@3:1"};
@@ -347,6 +347,45 @@ TEST(TransformRules, InstancesBetweenTheFirstAndTheLastAreCheckedToo) {
     Options no_replay;
     no_replay.memoize_includes = false;
     EXPECT_EQ(test::findings_of(twice.analyze(no_replay)), read_again) << array;
+  }
+  // A replayed include has the arrays around it checked as its first geometry had them checked
+  // when read (through `xf` and through the include's own transform), and spends their
+  // budget again (or is read again when that has run out).
+  {
+    const auto both = [](const std::string& top, const std::string& part) {
+      Scene single(top);
+      single.add("a.inc", part);
+      std::string copied = top;
+      copied.replace(copied.rfind("a.inc"), 5, "b.inc");
+      Scene copy(copied);
+      copy.add("a.inc", part).add("b.inc", part);
+      return std::make_pair(test::findings_of(single.analyze()), test::findings_of(copy.analyze()));
+    };
+    const std::string part = "v a =\n\tp 0 0 0\nsph a 1\n";
+    const auto [replayed, copies] =
+        both("xf -a 8 -rz 45 -t 1e308 0 0\ni a.inc\nxf\nxf -a 8 -rz 45 -t 1e308 0 0\ni a.inc\nxf\n",
+             part);
+    EXPECT_EQ(replayed, (Findings{"MGF314@1:1", "MGF314@4:1"}));
+    EXPECT_EQ(replayed, copies);
+    const auto [tail, tail_copies] =
+        both("i a.inc -a 8 -rz 45 -t 1e308 0 0\ni a.inc -a 8 -rz 45 -t 1e308 0 0\n", part);
+    EXPECT_EQ(tail, tail_copies);
+    EXPECT_EQ(tail.size(), 2u);
+    // Eight searches of 2^20 transforms each use up the budget of 2^23: the ninth array is not
+    // searched, whether the eight are readings or replays.
+    std::string heavy = "v a =\n\tp 0 0 0\n";
+    for (int i = 0; i < 15; ++i) heavy += "xf -t 0 0 0\n";
+    heavy += "xf -a 256 -t 1e304 0 0 -a 256 -t 0 1e304 0\nsph a 1\n";
+    for (int i = 0; i < 16; ++i) heavy += "xf\n";
+    std::string top = "v o =\n\tp 0 0 0\n";
+    for (int i = 0; i < 8; ++i) top += "i h.inc\n";
+    top += "xf -a 8 -rz 45 -t 1e308 0 0\nsph o 1\nxf\n";
+    Scene once(top);
+    once.add("h.inc", heavy);
+    EXPECT_EQ(test::findings_of(once.analyze()), Findings{});
+    Options no_replay;
+    no_replay.memoize_includes = false;
+    EXPECT_EQ(test::findings_of(once.analyze(no_replay)), Findings{});
   }
   // Around includes, read again or replayed, the same findings.
   Scene inc(o +

@@ -333,6 +333,19 @@ TEST(Transform, NoSpuriousOverflowNearTheEndOfTheRange) {
   const Transform repeated = xf({count(Iterate, 1000), op(MirrorY), op(Translate, 0, 1e306, 0)});
   ASSERT_TRUE(repeated.valid());
   EXPECT_EQ(repeated.t.y, 0.0);
+  // a translation mirrored and rotated, whose terms cancel only after b multiplies them (exact
+  // results from 90-digit arithmetic: (7.5e307, 1.299e308, 0) and (1.7e308, -2.6e307, 0)),
+  const Transform cancel =
+      xf({count(Iterate, 2), op(Translate, 1.5e308, 0, 0), op(RotateZ, 60), op(MirrorX)});
+  ASSERT_TRUE(cancel.valid());
+  EXPECT_NEAR(cancel.t.x / 7.5e307, 1, 1e-14);
+  EXPECT_NEAR(cancel.t.y / (1.5e308 / 2 * std::sqrt(3.0)), 1, 1e-14);
+  ASSERT_TRUE(xf({count(Iterate, 3), op(MirrorX), op(RotateZ, 90), op(Scale, 2),
+                  op(Translate, 3.8e307, 1e307, 0)})
+                  .valid());
+  ASSERT_TRUE(
+      xf({count(Iterate, 13), op(RotateZ, 2.5), op(Scale, 4), op(Translate, 1e301, 3e300, 0)})
+          .valid());
   // and a rotating step whose instance is 1.785e308 long, just inside the range.
   const Transform near = xf({count(Array, 3), op(Translate, 0, 0, -1e308), op(RotateX, 17)}, {2});
   ASSERT_TRUE(near.valid());
@@ -340,6 +353,18 @@ TEST(Transform, NoSpuriousOverflowNearTheEndOfTheRange) {
   const long double expected = 1e308L * std::sqrt(2 + 2 * c);  // |1 + e^{i17°}|
   const long double x = near.t.x, y = near.t.y, z = near.t.z;  // (squares overflow doubles)
   EXPECT_NEAR(static_cast<double>(std::sqrt(x * x + y * y + z * z) / expected), 1.0, 1e-13);
+}
+
+TEST(Transform, MirroredSeriesKeepTheirAccuracy) {
+  // The mirror does not touch y: the series along it is the same with and without (squaring the
+  // scale first made it 8e-10 off at 2e7 terms).
+  for (const std::int64_t n : {32767, 20000000}) {
+    const Transform plain = xf({count(Iterate, n), op(Scale, 1.000001), op(Translate, 0, 1, 0)});
+    const Transform mirrored =
+        xf({count(Iterate, n), op(MirrorX), op(Scale, 1.000001), op(Translate, 0, 1, 0)});
+    ASSERT_TRUE(plain.valid() && mirrored.valid());
+    EXPECT_NEAR(mirrored.t.y / plain.t.y, 1, 1e-14) << n;
+  }
 }
 
 TEST(Transform, BoundsHoldForEveryInstance) {
