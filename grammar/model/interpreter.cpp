@@ -2363,20 +2363,32 @@ class Interpreter final : private FindingSink {
   // What the instances of the arrays in force at transform scope scopes_[i] can reach; built
   // once per scope, from the nearest enclosing scope's (a deep nest is built once, front to back).
   const ChainBounds& bounds_of(std::size_t i) {
-    if (scopes_[i].bounds_built) return scopes_[i].bounds;
-    std::vector<std::size_t>& todo = bounds_todo_;  // (check_worlds() calls this in its loop)
+    if (!scopes_[i].bounds_built)
+      build_along_chain(
+          i, bounds_todo_, [](const Scope& t) { return t.bounds_built; },
+          [](Scope& t, const Scope* enclosing) {
+            t.bounds =
+                extend_bounds(enclosing ? &enclosing->bounds : nullptr, t.context->program());
+            t.bounds_built = true;
+          });
+    return scopes_[i].bounds;
+  }
+
+  // Makes a value of the transform scopes on the chain ending at scopes_[i] that lack it
+  // (`done`), outermost first, each from the one around it (`make(scope, enclosing or null)`),
+  // starting at the nearest enclosing scope that has it. `todo` is the caller's own work list:
+  // check_worlds() calls bounds_of() and last_of() in its loop.
+  template <typename Done, typename Make>
+  void build_along_chain(std::size_t i, std::vector<std::size_t>& todo, Done done, Make make) {
     todo.clear();
     std::size_t j = i;
-    for (; j != Scope::kNoScope && !scopes_[j].bounds_built; j = enclosing_transform(j))
-      todo.push_back(j);
-    const ChainBounds* outer = j != Scope::kNoScope ? &scopes_[j].bounds : nullptr;
+    for (; j != Scope::kNoScope && !done(scopes_[j]); j = enclosing_transform(j)) todo.push_back(j);
+    const Scope* enclosing = j != Scope::kNoScope ? &scopes_[j] : nullptr;
     for (auto it = todo.rbegin(); it != todo.rend(); ++it) {
       Scope& t = scopes_[*it];
-      t.bounds = extend_bounds(outer, t.context->program());
-      t.bounds_built = true;
-      outer = &t.bounds;
+      make(t, enclosing);
+      enclosing = &t;
     }
-    return scopes_[i].bounds;
   }
 
   // The transform scope enclosing transform scope scopes_[i], or kNoScope.
@@ -2543,19 +2555,13 @@ class Interpreter final : private FindingSink {
   // or null when none is; built once per scope, from the nearest enclosing scope's (so a deep
   // nest is built once, front to back).
   const std::shared_ptr<const geometry::TransformContext>& last_of(std::size_t i) {
-    if (scopes_[i].last_built) return scopes_[i].last;
-    std::vector<std::size_t>& todo = last_todo_;  // (check_worlds() calls this in its loop)
-    todo.clear();
-    std::size_t j = i;
-    for (; j != Scope::kNoScope && !scopes_[j].last_built; j = enclosing_transform(j))
-      todo.push_back(j);
-    const Scope* enclosing = j != Scope::kNoScope ? &scopes_[j] : nullptr;
-    for (auto it = todo.rbegin(); it != todo.rend(); ++it) {
-      Scope& t = scopes_[*it];
-      t.last = last_instance(t.context, enclosing);
-      t.last_built = true;
-      enclosing = &t;
-    }
+    if (!scopes_[i].last_built)
+      build_along_chain(
+          i, last_todo_, [](const Scope& t) { return t.last_built; },
+          [](Scope& t, const Scope* enclosing) {
+            t.last = last_instance(t.context, enclosing);
+            t.last_built = true;
+          });
     return scopes_[i].last;
   }
 
