@@ -2255,109 +2255,101 @@ class Interpreter final : private FindingSink {
   // Reports MGF314 at the outermost open transform whose world (its own matrix composed with the
   // enclosing ones) is out of range, once; the worlds are already built by the innermost's.
   void check_worlds() {
+    // Scopes are checked outermost first and stay so until popped: from the innermost one
+    // checked, with what it found (a deep nest costs its depth once, not per scope).
+    if (scopes_.empty() || scopes_.back().transform_here == Scope::kNoScope) return;
+    build_along_chain(
+        scopes_.back().transform_here, unchecked_, [](const Scope& t) { return t.last_checked; },
+        [&](Scope& s, const Scope* around) { check_world(s, around); });
+  }
+
+  // check_worlds() for transform scope `s`, whose enclosing one `around` is checked.
+  void check_world(Scope& s, const Scope* around) {
     constexpr std::uint32_t kRange =
         geometry::kXfScaleOverflow | geometry::kXfScaleUnderflow | geometry::kXfNonFiniteResult;
-    bool parent_valid = true, last_valid = true;
-    // Scopes are checked outermost first and stay so until popped: start above the innermost
-    // one checked, with what it found (a deep nest costs its depth once, not per scope; the
-    // transforms are found through their links, so objects between cost nothing).
-    std::vector<std::size_t>& todo = unchecked_;
-    todo.clear();
-    std::size_t j = scopes_.empty() ? Scope::kNoScope : scopes_.back().transform_here;
-    for (; j != Scope::kNoScope && !scopes_[j].last_checked; j = enclosing_transform(j))
-      todo.push_back(j);
-    const Scope* enclosing = nullptr;  // the transform scope around the one being checked
-    if (j != Scope::kNoScope) {
-      enclosing = &scopes_[j];
-      parent_valid = enclosing->chain_valid;
-      last_valid = enclosing->chain_last_valid;
-    }
-    for (auto it = todo.rbegin(); it != todo.rend(); ++it) {
-      const std::size_t i = *it;
-      Scope& s = scopes_[i];
-      if (s.opaque || !s.context) continue;
-      const Scope* around = std::exchange(enclosing, &s);
-      s.chain_between_valid = !around || around->chain_between_valid;
-      const geometry::Transform& w = s.context->world();
-      if (!s.world_checked) {
-        s.world_checked = true;
-        if (w.valid()) {
-          note_world_scale(w);
-        } else if (parent_valid) {
-          if (w.issues & kRange) {
-            const bool own = !s.context->local().valid();
-            const std::string_view whose =
-                own ? "this transform's" : "this transform's composed (with the enclosing ones)";
-            if (w.issues & geometry::kXfScaleUnderflow)
-              report_finding(
-                  s.at.file, RuleId::TransformOutOfRange, s.at.range(),
-                  fmt::format(
-                      "{} scale underflows the double range: everything inside collapses to one "
-                      "point (the geometry inside is not checked)",
-                      whose));
-            else if (w.issues & geometry::kXfScaleOverflow)
-              report_finding(
-                  s.at.file, RuleId::TransformOutOfRange, s.at.range(),
-                  fmt::format(
-                      "{} scale overflows the double range: everything inside is sent to infinity "
-                      "(the geometry inside is not checked)",
-                      whose));
-            else
-              report_finding(
-                  s.at.file, RuleId::TransformOutOfRange, s.at.range(),
-                  fmt::format(
-                      "{} matrix overflows the double range (the geometry inside is not checked)",
-                      whose));
-            if (!own) note_sensitive();
-          }
-        }
-      }
-      parent_valid = parent_valid && w.valid();
-      // Instance 0 is what the geometry inside is checked in; the other instances of the arrays
-      // in force have their own scales and offsets (`-a 3 -s 1e200` makes 1e400 in its third).
-      // The last instance of every array is checked as well: the extreme one for an array whose
-      // step scales or translates along a line; one whose step rotates can reach its farthest
-      // offset in an instance between, which is not checked.
-      const std::shared_ptr<const geometry::TransformContext>& last = last_of(i);
-      if (!s.last_checked && parent_valid && last) {
-        const geometry::Transform& lw = last->world();
-        // Whether this transform's own array leaves the range, with the enclosing transforms at
-        // instance 0 (made only for a last instance out of range).
-        const auto own_array_leaves = [&] {
-          const geometry::XfProgram& program = s.context->program();
-          return program.dimensions() > 0 &&
-                 !geometry::TransformContext(program, s.context->parent(), program.last_index())
-                      .world()
-                      .valid();
-        };
-        // (A valid last instance bounds what a summary of an include read here may be replayed
-        // under, as instance 0's world does.)
-        if (lw.valid()) {
-          note_world_scale(lw);
-        } else if (lw.issues & kRange) {
-          // Reported where it first goes out of range; inside, only a transform whose own array
-          // does so again (the enclosing one's part is in WorldAtEntry for summaries).
-          const bool own = own_array_leaves();
-          if (last_valid || own)
+    // (Inside a malformed transform everything is: nothing to check, here or further in.)
+    if (s.opaque || !s.context) return;
+    const auto i = static_cast<std::size_t>(&s - scopes_.data());
+    bool parent_valid = !around || around->chain_valid;
+    bool last_valid = !around || around->chain_last_valid;
+    s.chain_between_valid = !around || around->chain_between_valid;
+    const geometry::Transform& w = s.context->world();
+    if (!s.world_checked) {
+      s.world_checked = true;
+      if (w.valid()) {
+        note_world_scale(w);
+      } else if (parent_valid) {
+        if (w.issues & kRange) {
+          const bool own = !s.context->local().valid();
+          const std::string_view whose =
+              own ? "this transform's" : "this transform's composed (with the enclosing ones)";
+          if (w.issues & geometry::kXfScaleUnderflow)
             report_finding(
                 s.at.file, RuleId::TransformOutOfRange, s.at.range(),
                 fmt::format(
-                    "in the last instance of {} (each array at its last count), the {} the double "
-                    "range (the geometry inside is checked in instance 0 only)",
-                    own ? "this transform's array"
-                        : "the arrays in force here (composed with the enclosing transforms)",
-                    lw.issues & geometry::kXfScaleUnderflow  ? "scale underflows"
-                    : lw.issues & geometry::kXfScaleOverflow ? "scale overflows"
-                                                             : "transform overflows"));
-          note_sensitive();  // (reported here or not, what is reported depends on the world)
+                    "{} scale underflows the double range: everything inside collapses to one "
+                    "point (the geometry inside is not checked)",
+                    whose));
+          else if (w.issues & geometry::kXfScaleOverflow)
+            report_finding(
+                s.at.file, RuleId::TransformOutOfRange, s.at.range(),
+                fmt::format(
+                    "{} scale overflows the double range: everything inside is sent to infinity "
+                    "(the geometry inside is not checked)",
+                    whose));
+          else
+            report_finding(
+                s.at.file, RuleId::TransformOutOfRange, s.at.range(),
+                fmt::format(
+                    "{} matrix overflows the double range (the geometry inside is not checked)",
+                    whose));
+          if (!own) note_sensitive();
         }
       }
-      s.last_checked = true;
-      last_valid = last_valid && (!last || last->world().valid());
-      s.chain_valid = parent_valid;
-      s.chain_last_valid = last_valid;
-      if (last) check_between(i);
     }
+    parent_valid = parent_valid && w.valid();
+    // Instance 0 is what the geometry inside is checked in; the other instances of the arrays
+    // in force have their own scales and offsets (`-a 3 -s 1e200` makes 1e400 in its third).
+    // The last instance of every array is checked here, the ones between by check_between().
+    const std::shared_ptr<const geometry::TransformContext>& last = last_of(i);
+    if (!s.last_checked && parent_valid && last) {
+      const geometry::Transform& lw = last->world();
+      // Whether this transform's own array leaves the range, with the enclosing transforms at
+      // instance 0 (made only for a last instance out of range).
+      const auto own_array_leaves = [&] {
+        const geometry::XfProgram& program = s.context->program();
+        return program.dimensions() > 0 &&
+               !geometry::TransformContext(program, s.context->parent(), program.last_index())
+                    .world()
+                    .valid();
+      };
+      // (A valid last instance bounds what a summary of an include read here may be replayed
+      // under, as instance 0's world does.)
+      if (lw.valid()) {
+        note_world_scale(lw);
+      } else if (lw.issues & kRange) {
+        // Reported where it first goes out of range; inside, only a transform whose own array
+        // does so again (the enclosing one's part is in WorldAtEntry for summaries).
+        const bool own = own_array_leaves();
+        if (last_valid || own)
+          report_finding(
+              s.at.file, RuleId::TransformOutOfRange, s.at.range(),
+              fmt::format(
+                  "in the last instance of {} (each array at its last count), the {} the double "
+                  "range (the geometry inside is checked in instance 0 only)",
+                  own ? "this transform's array"
+                      : "the arrays in force here (composed with the enclosing transforms)",
+                  lw.issues & geometry::kXfScaleUnderflow  ? "scale underflows"
+                  : lw.issues & geometry::kXfScaleOverflow ? "scale overflows"
+                                                           : "transform overflows"));
+        note_sensitive();  // (reported here or not, what is reported depends on the world)
+      }
+    }
+    s.last_checked = true;
+    last_valid = last_valid && (!last || last->world().valid());
+    s.chain_valid = parent_valid;
+    s.chain_last_valid = last_valid;
+    if (last) check_between(i);
   }
 
   // What the instances of the arrays in force at transform scope scopes_[i] can reach; built
@@ -2365,7 +2357,7 @@ class Interpreter final : private FindingSink {
   const ChainBounds& bounds_of(std::size_t i) {
     if (!scopes_[i].bounds_built)
       build_along_chain(
-          i, bounds_todo_, [](const Scope& t) { return t.bounds_built; },
+          i, bounds_pending_, [](const Scope& t) { return t.bounds_built; },
           [](Scope& t, const Scope* enclosing) {
             t.bounds =
                 extend_bounds(enclosing ? &enclosing->bounds : nullptr, t.context->program());
@@ -2376,15 +2368,16 @@ class Interpreter final : private FindingSink {
 
   // Makes a value of the transform scopes on the chain ending at scopes_[i] that lack it
   // (`done`), outermost first, each from the one around it (`make(scope, enclosing or null)`),
-  // starting at the nearest enclosing scope that has it. `todo` is the caller's own work list:
-  // check_worlds() calls bounds_of() and last_of() in its loop.
+  // starting at the nearest enclosing scope that has it. `pending` is the caller's own work
+  // list: check_worlds() calls bounds_of() and last_of() from its `make`.
   template <typename Done, typename Make>
-  void build_along_chain(std::size_t i, std::vector<std::size_t>& todo, Done done, Make make) {
-    todo.clear();
+  void build_along_chain(std::size_t i, std::vector<std::size_t>& pending, Done done, Make make) {
+    pending.clear();
     std::size_t j = i;
-    for (; j != Scope::kNoScope && !done(scopes_[j]); j = enclosing_transform(j)) todo.push_back(j);
+    for (; j != Scope::kNoScope && !done(scopes_[j]); j = enclosing_transform(j))
+      pending.push_back(j);
     const Scope* enclosing = j != Scope::kNoScope ? &scopes_[j] : nullptr;
-    for (auto it = todo.rbegin(); it != todo.rend(); ++it) {
+    for (auto it = pending.rbegin(); it != pending.rend(); ++it) {
       Scope& t = scopes_[*it];
       make(t, enclosing);
       enclosing = &t;
@@ -2449,8 +2442,12 @@ class Interpreter final : private FindingSink {
     const std::uint64_t spent = between_work_;
     const BetweenSearch found = first_invalid_instance(*s.context, between_work_, at, issues);
     for (Recorder& r : recorders_) r.between_work += between_work_ - spent;
-    if (found == BetweenSearch::AllValid) return;
-    s.chain_between_valid = false;
+    // Too many instances to build: the bounds decide, where they are exact. The scale's are
+    // (up to the rounding of its logarithm); the translation's is only an upper bound (8 steps
+    // of -rz 45 reach 2.6 steps, the bound says 8·√3), and an error for what may not happen
+    // would be worse than the silence of before, so that case stays unreported.
+    if (found == BetweenSearch::AllValid || (found == BetweenSearch::TooMany && !scale_out)) return;
+    s.chain_between_valid = false;  // (reported: not again inside)
     // Its own array alone, or with others around.
     bool others = false;
     for (auto c = s.context->parent(); c && !others; c = c->parent())
@@ -2473,20 +2470,13 @@ class Interpreter final : private FindingSink {
                                                             : "transform overflows"));
       return;
     }
-    // Too many instances to build: the bounds decide, where they are exact. The scale's are
-    // (up to the rounding of its logarithm); the translation's is only an upper bound (8 steps
-    // of -rz 45 reach 2.6 steps, the bound says 8·√3), and an error for what may not happen
-    // would be worse than the silence of before, so that case stays unreported.
-    if (scale_out)
-      report_finding(
-          s.at.file, RuleId::TransformOutOfRange, s.at.range(),
-          fmt::format(
-              "in an instance of {} between the first and the last, the scale {} the "
-              "double range (the geometry inside is checked in instance 0 only)",
-              whose,
-              bounds.scale_hi > 1023.99 || bounds.partial_overflow ? "overflows" : "underflows"));
-    else
-      s.chain_between_valid = true;  // (nothing said: the transforms inside may still be)
+    report_finding(
+        s.at.file, RuleId::TransformOutOfRange, s.at.range(),
+        fmt::format(
+            "in an instance of {} between the first and the last, the scale {} the "
+            "double range (the geometry inside is checked in instance 0 only)",
+            whose,
+            bounds.scale_hi > 1023.99 || bounds.partial_overflow ? "overflows" : "underflows"));
   }
 
   enum class BetweenSearch { AllValid, Found, TooMany };
@@ -2557,7 +2547,7 @@ class Interpreter final : private FindingSink {
   const std::shared_ptr<const geometry::TransformContext>& last_of(std::size_t i) {
     if (!scopes_[i].last_built)
       build_along_chain(
-          i, last_todo_, [](const Scope& t) { return t.last_built; },
+          i, last_pending_, [](const Scope& t) { return t.last_built; },
           [](Scope& t, const Scope* enclosing) {
             t.last = last_instance(t.context, enclosing);
             t.last_built = true;
@@ -2932,15 +2922,14 @@ class Interpreter final : private FindingSink {
         continue;
       }
       ++dims;
-      const std::int64_t theirs = static_cast<std::int16_t>(static_cast<std::uint16_t>(count));
+      const std::int64_t made = syntax::reference_array_instances(count);
       wrapped |= wraps;
       if (wraps)
         report(f, RuleId::ArrayCountWraps, count_token.range(),
                "array count {} is outside -32768..32767: Radiance's parser stores it in 16 bits "
                "and gets {} ({} instance{})",
-               count, theirs, syntax::reference_array_instances(count),
-               syntax::reference_array_instances(count) == 1 ? "" : "s");
-      reread_by_reference |= theirs > 1;
+               count, static_cast<std::int16_t>(count), made, made == 1 ? "" : "s");
+      reread_by_reference |= made > 1;
       const auto n = static_cast<std::uint64_t>(std::max<std::int64_t>(count, 1));
       mine = saturating_multiply(mine, n, saturated);
       factors += factors.empty() ? format_count(n) : " x " + format_count(n);
@@ -3337,7 +3326,7 @@ class Interpreter final : private FindingSink {
   std::unique_ptr<PageWarmer> warmer_;
   std::uint64_t between_work_ = 0;  // transforms built by first_invalid_instance(), in all
   // Work lists of check_worlds(), bounds_of() and last_of(): transform scopes not yet done.
-  std::vector<std::size_t> unchecked_, bounds_todo_, last_todo_;
+  std::vector<std::size_t> unchecked_, bounds_pending_, last_pending_;
   std::uint32_t lines_since_warm_ = 0;
   std::vector<std::pair<std::size_t, std::uint32_t>> contour_;  // face(): token index, version
   std::vector<std::uint32_t> shape_;   // f, fh, prism: vertex versions (fh without `-`)
