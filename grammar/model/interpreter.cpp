@@ -129,20 +129,25 @@ struct ChainBounds {
   friend bool operator==(const ChainBounds&, const ChainBounds&) = default;
 };
 
-struct Scope {
-  bool is_object = false;
-  Site at;                       // the opening keyword (or name, for objects)
+// Open objects and open transforms are two stacks, as in Radiance's parser: `o` closes the
+// innermost object and `xf` the innermost transform, whatever was opened after it (MGF304 says
+// when something was), so a close costs the same however the two interleave. The order of
+// opening, which the overlap finding and the closes at the end of a file need, is `opened`.
+struct ObjectScope {
+  Site at;                       // the object's name
   std::uint32_t object = kNone;  // ObjectNode index
-  std::uint64_t instances = 1;   // instances this transform makes (1 for objects)
+  std::uint64_t opened = 0;      // Interpreter::scopes_opened_ when it was opened
+};
+
+// An open transform.
+struct Scope {
+  Site at;                      // the opening keyword
+  std::uint64_t opened = 0;     // as ObjectScope::opened
+  std::uint64_t instances = 1;  // instances this transform makes
   // The product of `instances` of this scope and every one below it (saturating): what
-  // Interpreter::instances_ is while this is the innermost scope.
+  // Interpreter::instances_ is while this is the innermost transform.
   std::uint64_t instances_here = 1;
-  // The index in the scope stack of the innermost transform scope up to this one (this one, if
-  // a transform), or kNoScope: a surface inside thousands of objects finds its world at once.
-  std::size_t transform_here = kNoScope;
   static constexpr std::size_t kNoScope = static_cast<std::size_t>(-1);
-  // The ObjectNode of the innermost object scope up to this one, or kNone.
-  std::uint32_t object_here = kNone;
   bool include_transform = false;  // pushed by `i file xform`, popped at the end of that file
   // Transforms: the numeric context (null with geometry checks off, or when `opaque`), the
   // TransformRecord, whether its words were malformed (so the world is unknown, here and inside),
@@ -172,7 +177,8 @@ struct Scope {
 
 struct Frame {
   FileId file;
-  std::size_t scope_base;
+  std::size_t scope_base;         // transforms below this are the including files'
+  std::size_t object_base;        // ... and objects
   std::uint32_t include = kNone;  // IncludeRecord index; kNone for a top-level file
 };
 
@@ -491,7 +497,7 @@ class Interpreter final : private FindingSink {
   static constexpr std::uint32_t kTextAhead = 2048;
   void read_file(FileId f, std::uint32_t include) {
     const std::string_view text = m_.files[f].text;
-    frames_.push_back({f, scopes_.size(), include});
+    frames_.push_back({f, scopes_.size(), objects_.size(), include});
     const bool first_visit = visits_[f]++ == 0;
     const bool stop_here = options_.stop_file && *options_.stop_file == m_.files[f].path;
     syntax::Scanner scanner(text);
@@ -621,15 +627,21 @@ class Interpreter final : private FindingSink {
   // finding each (the include's own transform, which ends here legitimately, excepted).
   void close_file_scopes(FileId f) {
     const Frame& frame = frames_.back();
-    while (scopes_.size() > frame.scope_base) {
-      const Scope s = scopes_.back();
-      scopes_.pop_back();
-      close_reread(s, false);
-      if (s.is_object) {
-        report(f, RuleId::UnclosedContext, s.at.range(), "object {} is never closed in this file{}",
-               mgf::quoted(m_.objects[s.object].name),
+    // Innermost first, whichever stack it is on.
+    for (;;) {
+      const bool transform = scopes_.size() > frame.scope_base;
+      const bool object = objects_.size() > frame.object_base;
+      if (!transform && !object) break;
+      if (object && (!transform || objects_.back().opened > scopes_.back().opened)) {
+        const ObjectScope o = objects_.back();
+        objects_.pop_back();
+        report(f, RuleId::UnclosedContext, o.at.range(), "object {} is never closed in this file{}",
+               mgf::quoted(m_.objects[o.object].name),
                inside_include() ? " (Radiance's parser carries it into the including file)" : "");
       } else {
+        const Scope s = scopes_.back();
+        scopes_.pop_back();
+        close_reread(s, false);
         // The same finding whichever include reads the file, so it says what happens in both
         // cases rather than depending on the include at hand.
         report(f, RuleId::UnclosedContext, s.at.range(), "transform is never closed in this file{}",
@@ -2257,9 +2269,9 @@ class Interpreter final : private FindingSink {
   void check_worlds() {
     // Scopes are checked outermost first and stay so until popped: from the innermost one
     // checked, with what it found (a deep nest costs its depth once, not per scope).
-    if (scopes_.empty() || scopes_.back().transform_here == Scope::kNoScope) return;
+    if (scopes_.empty()) return;
     build_along_chain(
-        scopes_.back().transform_here, unchecked_, [](const Scope& t) { return t.last_checked; },
+        scopes_.size() - 1, unchecked_, [](const Scope& t) { return t.last_checked; },
         [&](Scope& s, const Scope* around) { check_world(s, around); });
   }
 
@@ -2385,9 +2397,7 @@ class Interpreter final : private FindingSink {
   }
 
   // The transform scope enclosing transform scope scopes_[i], or kNoScope.
-  std::size_t enclosing_transform(std::size_t i) const {
-    return i == 0 ? Scope::kNoScope : scopes_[i - 1].transform_here;
-  }
+  std::size_t enclosing_transform(std::size_t i) const { return i == 0 ? Scope::kNoScope : i - 1; }
 
   // The bounds of a context whose enclosing ones have `outer` (null: none) and whose own
   // transform is `p`.
@@ -2774,22 +2784,14 @@ class Interpreter final : private FindingSink {
       m_.objects.push_back(std::move(o));
       if (prior) *prior = node + 1;
     }
-    Scope scope;
-    scope.is_object = true;
-    scope.at = site(f, name);
-    scope.object = node;
-    scope.instances_here = instances_;
-    scope.transform_here = scopes_.empty() ? Scope::kNoScope : scopes_.back().transform_here;
-    scope.object_here = node;
-    scopes_.push_back(std::move(scope));
+    objects_.push_back({site(f, name), node, scopes_opened_++});
   }
 
   void close_scope(FileId f, const Token& keyword, bool object) {
-    const std::size_t base = frames_.back().scope_base;
     const std::string_view what = object ? "object" : "transform";
-    std::size_t match = scopes_.size();
-    while (match > base && scopes_[match - 1].is_object != object) --match;
-    if (match == base) {
+    const bool open = object ? objects_.size() > frames_.back().object_base
+                             : scopes_.size() > frames_.back().scope_base;
+    if (!open) {
       // The same finding whichever include reads the file (see close_file_scopes()).
       report(
           f, RuleId::UnmatchedClose, keyword.range(), "no {} is open in this file{}", what,
@@ -2804,49 +2806,38 @@ class Interpreter final : private FindingSink {
               : std::string());
       return;
     }
-    const Scope s = scopes_[match - 1];
-    if (match != scopes_.size()) {
-      const Scope& inner = scopes_.back();
+    // Something of the other kind opened inside it and still open: `opened` and `at` of the
+    // innermost such, if any.
+    const std::uint64_t opened = object ? objects_.back().opened : scopes_.back().opened;
+    const bool overlaps = object ? !scopes_.empty() && scopes_.back().opened > opened
+                                 : !objects_.empty() && objects_.back().opened > opened;
+    if (overlaps) {
+      const Site& outer = object ? objects_.back().at : scopes_.back().at;
+      const Site& inner = object ? scopes_.back().at : objects_.back().at;
       if (Diagnostic* d = report(
               f, RuleId::OverlappingContexts, keyword.range(),
               "this closes the {} opened at line {} while the {} opened inside it at line {} is "
               "still open: scopes must nest, not overlap",
-              what, s.at.line + 1, inner.is_object ? "object" : "transform", inner.at.line + 1))
-        d->related.push_back({m_.files[inner.at.file].path, inner.at.range(), "opened here"});
+              what, outer.line + 1, object ? "transform" : "object", inner.line + 1))
+        d->related.push_back({m_.files[inner.file].path, inner.range(), "opened here"});
     }
-    scopes_.erase(scopes_.begin() + static_cast<std::ptrdiff_t>(match - 1));
-    // Closed out of order (an error): the scopes above it move down, and lose its factor.
-    if (match - 1 < scopes_.size()) {
-      bool saturated = false;
-      std::uint64_t n = match - 1 == 0 ? 1 : scopes_[match - 2].instances_here;
-      std::size_t transform = match - 1 == 0 ? Scope::kNoScope : scopes_[match - 2].transform_here;
-      std::uint32_t node = match - 1 == 0 ? kNone : scopes_[match - 2].object_here;
-      for (std::size_t i = match - 1; i < scopes_.size(); ++i) {
-        if (!scopes_[i].is_object) {
-          n = saturating_multiply(n, scopes_[i].instances, saturated);
-          transform = i;
-        } else {
-          node = scopes_[i].object;
-        }
-        scopes_[i].instances_here = n;
-        scopes_[i].transform_here = transform;
-        scopes_[i].object_here = node;
-      }
-    }
-    close_reread(s, true);
     if (object) {
-      m_.objects[s.object].closed = site(f, keyword);
-    } else {
-      // Include transforms are closed by the end of their file, not by a word.
-      if (!s.include_transform && s.record != kNone && !m_.transforms[s.record].closed.valid())
-        m_.transforms[s.record].closed = site(f, keyword);
-      recompute_instances();
+      m_.objects[objects_.back().object].closed = site(f, keyword);
+      objects_.pop_back();
+      return;
     }
+    const Scope s = scopes_.back();
+    scopes_.pop_back();
+    close_reread(s, true);
+    // Include transforms are closed by the end of their file, not by a word.
+    if (!s.include_transform && s.record != kNone && !m_.transforms[s.record].closed.valid())
+      m_.transforms[s.record].closed = site(f, keyword);
+    recompute_instances();
   }
 
   // The ObjectNode of the innermost open object, or kNone.
   std::uint32_t innermost_object() const {
-    return scopes_.empty() ? kNone : scopes_.back().object_here;
+    return objects_.empty() ? kNone : objects_.back().object;
   }
 
   // Statistics::surface_instances stops at its maximum (a lower bound then), as the instance
@@ -2960,9 +2951,8 @@ class Interpreter final : private FindingSink {
     Scope scope;
     scope.at = site(f, t[0]);
     scope.instances = mine;
+    scope.opened = scopes_opened_++;
     scope.instances_here = instances_;
-    scope.transform_here = scopes_.size();
-    scope.object_here = scopes_.empty() ? kNone : scopes_.back().object_here;
     scope.include_transform = for_include;
     const Scope* enclosing = innermost_transform();
     scope.opaque = !well_formed || (enclosing && enclosing->opaque);
@@ -2999,10 +2989,7 @@ class Interpreter final : private FindingSink {
   }
 
   // The innermost open transform, or nullptr.
-  Scope* innermost_transform() {
-    if (scopes_.empty() || scopes_.back().transform_here == Scope::kNoScope) return nullptr;
-    return &scopes_[scopes_.back().transform_here];
-  }
+  Scope* innermost_transform() { return scopes_.empty() ? nullptr : &scopes_.back(); }
 
   // ---- includes ----
 
@@ -3223,7 +3210,9 @@ class Interpreter final : private FindingSink {
   // The current version was made current by a selection (`K name`), which is a reference whose
   // hover shows the values at its line: field lines after it change the version after a use.
   bool selected_[kNameKinds] = {false, false, false};
-  std::vector<Scope> scopes_;
+  std::vector<Scope> scopes_;  // open transforms
+  std::vector<ObjectScope> objects_;
+  std::uint64_t scopes_opened_ = 0;  // objects and transforms opened so far
   std::vector<Frame> frames_;
   std::uint64_t instances_ = 1;  // product of the open arrays
   bool geometry_since_vertex_ = false;

@@ -9,8 +9,9 @@
 // Exits non-zero when a target is missed: at least 450 MB/s, and model memory below the input.
 // --nesting times deep nests (transforms, objects, arrays that redefine names, each scope
 // around a surface; and objects opened and closed one after another inside a deep nest of
-// transforms) 10,000 and 100,000 deep: ten times the depth must cost about ten times the time
-// (target: below 20; a cost per scope that grows with the depth gives 100).
+// transforms; objects closed under the transforms opened inside them) 10,000 and 100,000 deep: ten
+// times the depth must cost about ten times the time (target: below 20; a cost per scope that grows
+// with the depth gives 100).
 #include <fmt/format.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -113,7 +114,11 @@ std::string nest(const std::string& kind, int depth) {
     if (kind == "o + xf") s += fmt::format("o part{}\nxf -s 1.0001\nsph a 1\n", i);
     if (kind == "xf, then objects") s += "xf -t 1 0 0\n";
     if (kind == "objects, then xf") s += fmt::format("o part{}\n", i);
+    if (kind == "o, xf, closed overlapping") s += fmt::format("o part{}\nxf -t 1 0 0\n", i);
   }
+  // Each `o` closes its object under the transforms opened inside it (an error, MGF304, each).
+  if (kind == "o, xf, closed overlapping")
+    for (int i = 0; i < depth; ++i) s += "o\n";
   if (kind == "xf, then objects")
     for (int i = 0; i < depth; ++i) s += fmt::format("o part{}\nsph a 1\no\n", i);
   if (kind == "objects, then xf")  // (each transform's world was found past every object)
@@ -140,8 +145,8 @@ double time_analysis(const std::string& text, int runs) {
 int nesting(int runs) {
   bool ok = true;
   fmt::print("| nest | 10,000 deep (s) | 100,000 deep (s) | ratio |\n|---|---|---|---|\n");
-  for (const std::string kind :
-       {"xf", "o", "xf -a", "o + xf", "xf, then objects", "objects, then xf"}) {
+  for (const std::string kind : {"xf", "o", "xf -a", "o + xf", "xf, then objects",
+                                 "objects, then xf", "o, xf, closed overlapping"}) {
     const double small = time_analysis(nest(kind, 10'000), runs);
     const double big = time_analysis(nest(kind, 100'000), runs);
     fmt::print("| `{}` | {:.3f} | {:.3f} | {:.1f} |\n", kind, small, big, big / small);
