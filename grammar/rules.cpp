@@ -395,9 +395,12 @@ constexpr std::array kCatalog = {
         RuleId::ReflectanceExceedsOne, "MGF401", "reflectance-exceeds-one", Physics, Error, false,
         "Material reflects and transmits more light than it receives",
         "The diffuse and specular reflectances and transmittances of a material, rd + td + rs + "
-        "ts, must add up to less than 1 (energy conservation). The finding is at the entity "
-        "that makes the sum exceed 1. mgf2rad rejects such materials at their first use (unless "
-        "they emit light).",
+        "ts, must add up to less than 1 (energy conservation). The sum is checked as the "
+        "material stands after each field, and the finding is at the field that makes it exceed "
+        "1, as the material's definition is where to fix it; a later field that brings it back "
+        "below 1 does not withdraw the finding (write the fields in an order that keeps the sum "
+        "below 1). mgf2rad rejects a material whose sum exceeds 1 when a surface uses it, unless "
+        "the material emits light (ed above 0.1).",
         "m x =\n\trd .6\n\trs .5 0", "m x =\n\trd .5\n\trs .4 0",
         "mgf2rad: MG_EBADMAT \"Illegal material specification\""},
     RuleInfo{
@@ -564,11 +567,14 @@ constexpr std::array kCatalog = {
              "current colour is also one of the operands after the first, it has already been "
              "overwritten when it is read: the result is wrong and the colour is destroyed.",
              "c green\n\tcmix 1 red 1 green", "c mix =\n\tcmix 1 red 1 green", "wrong result"},
-    RuleInfo{RuleId::ArrayFromStdin, "MGF513", "array-from-stdin", Portability, Warning, false,
-             "Array read from standard input",
-             "Radiance's parser makes array instances by seeking back in the file, which standard "
-             "input cannot do: it produces the first instance and then fails.",
-             "cat scene.mgf | mgf2rad -", "mgf2rad scene.mgf", "MG_ESEEK \"Seek failure\""},
+    RuleInfo{
+        RuleId::ArrayFromStdin, "MGF513", "array-from-stdin", Portability, Warning, false,
+        "Array read from standard input",
+        "Radiance's parser makes array instances by seeking back in the file, which standard "
+        "input cannot do: it produces the first instance and then fails. (Standard input named "
+        "by `--stdin-filename` stands for that file, which Radiance's parser would read "
+        "itself: no finding then.)",
+        "cat scene.mgf | mgf2rad -", "mgf2rad scene.mgf", "MG_ESEEK \"Seek failure\""},
     RuleInfo{
         RuleId::IncludePathSeparator, "MGF514", "include-path-separator", Portability, Warning,
         false, "Include path uses backslashes or a drive letter",

@@ -146,7 +146,7 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
       if (options.force_exclude && !options.stdin_filename.empty() &&
           excluded(*c, options, options.stdin_filename, ""))
         continue;
-      out.files.push_back({"-", shown, c, std::nullopt});
+      out.files.push_back({"-", shown, c, std::nullopt, !options.stdin_filename.empty()});
       continue;
     }
     std::error_code ec;

@@ -66,7 +66,7 @@ LintOptions options_for(const InputFile& in, const RunOptions& options) {
   LintOptions lo;
   lo.config = in.config;
   lo.command_line = options.command_line;
-  lo.from_stdin = in.path == "-";
+  lo.from_stdin = in.path == "-" && !in.stands_for_file;
   lo.main_key = lo.from_stdin ? in.shown : DiskFileSource::key_for(in.path);
   lo.capped_fix_edits = options.capped_fix_edits;
   return lo;
@@ -76,7 +76,7 @@ LintOptions options_for(const InputFile& in, const RunOptions& options) {
 // directory, as the reference does for a file given without a directory.
 std::string analysis_name(const InputFile& in) {
   if (in.path != "-") return in.path;  // as given (InputFile::shown may be tidied)
-  return in.shown == "<stdin>" ? std::string() : in.shown;
+  return in.stands_for_file ? in.shown : std::string();
 }
 
 // Names the input of `r`, analysed as `name`, as reports show it (InputFile::shown), in its own

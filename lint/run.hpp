@@ -25,6 +25,9 @@ struct InputFile {
   const Config* config = nullptr;  // the configuration that applies (never null)
   // The text to lint instead of reading `path` (standard input already read, a fixed text).
   std::optional<std::string> content;
+  // Standard input named by --stdin-filename: the buffer of that file (an editor's, a hook's),
+  // which Radiance's parser would read from the file itself, so arrays can seek (no MGF513).
+  bool stands_for_file = false;
 };
 
 // One file's findings in the merged output.

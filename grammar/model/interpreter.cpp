@@ -55,9 +55,12 @@ constexpr int index_of(NameKind k) {
 // Thresholds, with the reason for each value.
 constexpr double kReferenceTiny = 1e-6;    // FTINY: the reference rounds smaller radii to 0
 constexpr double kEnergyTolerance = 1e-9;  // "exactly 1" allowing for decimal input
-constexpr double kUnusualRoughness = 0.2;  // the specification's "unusual" bound
-constexpr double kMinTemperature = 1000;   // the reference's floor for cct
-constexpr double kMaxTemperature = 1e6;    // above, the locus has converged to its limit
+// mgf2rad checks the energy sum only of materials that are not emitters, which it takes to be
+// those with ed at most 0.1 (REFERENCE.md §6.2).
+constexpr double kEmitterEd = 0.1;
+constexpr double kUnusualRoughness = 0.2;             // the specification's "unusual" bound
+constexpr double kMinTemperature = 1000;              // the reference's floor for cct
+constexpr double kMaxTemperature = 1e6;               // above, the locus has converged to its limit
 constexpr std::uint64_t kManyInstances = 1'000'000;   // beyond this the reference takes minutes
 constexpr std::size_t kReferenceMaxArrayDims = 8;     // XF_MAXDIM
 constexpr std::size_t kReferencePathBuffer = 96;      // MG_FCTXT.fname
@@ -1780,18 +1783,28 @@ class Interpreter final : private FindingSink {
     // reads back.
     bool unset_slot = false;
     if (step < 10 - 1e-7) {
-      if (std::abs(a - 380) > 1e-7) {
-        report(f, RuleId::SpectrumRejectedByReference, all,
-               "samples finer than 10 nm that do not start at 380 nm: Radiance's parser bins them "
-               "from 380 nm and so shifts or loses them");
-        return;
-      }
       const auto bins = static_cast<std::size_t>(std::floor((b - a) / 10 + 1e-7));
       if (bins == 0) {
         report(f, RuleId::SpectrumRejectedByReference, all,
                "Radiance's parser rejects this spectrum: it averages samples finer than 10 nm "
                "into 10-nm bins, and {}..{} nm fills none",
                word(f, t[1]), word(f, t[2]));
+        return;
+      }
+      if (std::abs(a - 380) > 1e-7) {
+        // Sample j goes into the first bin i not yet filled with (a - 380) / 10 + j step / 10
+        // below i + 1/2: when even the first sample is past the last bin, every bin is empty,
+        // and the spectrum is all zero to the parser.
+        if ((a - 380) / 10 >= static_cast<double>(bins) - 0.5)
+          report(f, RuleId::SpectrumRejectedByReference, all,
+                 "Radiance's parser rejects this spectrum: it puts samples finer than 10 nm into "
+                 "{} 10-nm bin{} counted from 380 nm instead of from {:g} nm, and no sample falls "
+                 "into any of them, so the spectrum is all zero to it",
+                 bins, bins == 1 ? "" : "s", a);
+        else
+          report(f, RuleId::SpectrumRejectedByReference, all,
+                 "samples finer than 10 nm that do not start at 380 nm: Radiance's parser bins "
+                 "them from 380 nm and so shifts or loses them");
         return;
       }
       std::vector<double> binned;
@@ -1923,9 +1936,17 @@ class Interpreter final : private FindingSink {
     const double before = m.reflectance_sum();
     const Range args{t[1].start(), t.back().end()};
     const std::string_view kw = syntax::entity_spec(e).keyword;
+    // A field that reads the current colour and is rejected still mentions it, as a rejected
+    // line mentions the names it refers to (note_rejected_mentions()): its error says what is
+    // wrong, and the colour is not then reported as unused too.
+    auto rejected = [&] {
+      if (const std::uint32_t c = current(NameKind::Color); c != kNone && !m_.versions[c].unknown)
+        mentioned_on_rejected_.insert(c);
+    };
     auto fraction = [&](double v, const Token& at) {
       if (v >= 0 && v <= 1) return true;
       report(f, RuleId::IllegalValue, at.range(), "`{}` value {} is outside 0..1", kw, word(f, at));
+      rejected();
       return false;
     };
     auto current_color = [&]() {
@@ -1958,6 +1979,7 @@ class Interpreter final : private FindingSink {
         const double v = number(f, t[1]);
         if (!(v >= 0)) {
           report(f, RuleId::IllegalValue, t[1].range(), "emittance {} is negative", word(f, t[1]));
+          rejected();
           return;
         }
         m.ed = v;
@@ -1971,6 +1993,7 @@ class Interpreter final : private FindingSink {
         if (!fraction(rho, t[1])) return;
         if (!(alpha >= 0)) {
           report(f, RuleId::IllegalValue, t[2].range(), "roughness {} is negative", word(f, t[2]));
+          rejected();
           return;
         }
         if (alpha > kUnusualRoughness)
@@ -2013,7 +2036,8 @@ class Interpreter final : private FindingSink {
       report(f, RuleId::ReflectanceExceedsOne, args,
              "rd + td + rs + ts is now {:g}, more than 1: the material reflects and transmits "
              "more light than it receives{}",
-             after, m.ed > 0 ? " (mgf2rad skips this check for emitters)" : "");
+             after,
+             m.ed > kEmitterEd ? " (mgf2rad skips this check for emitters: ed above 0.1)" : "");
     else if (after >= 1 - kEnergyTolerance && after <= 1 + kEnergyTolerance &&
              before < 1 - kEnergyTolerance)
       report(f, RuleId::ReflectanceReachesOne, args,

@@ -141,6 +141,17 @@ contains out "cfg/sub/typed.mgf:1:1: error:" "stdin named and configured"
 printf 'i ../../lib/verts.mgf\nf a b c\n' >stdin.txt
 expect 0 "stdin includes resolve from --stdin-filename" sh -c \
   "'$mgflint' --stdin-filename cfg/sub/x.mgf - <stdin.txt"
+# An array seeks back in its file: standard input cannot (MGF513), but standard input named by
+# --stdin-filename is that file's buffer, and the body's second definition of `a` is then read
+# by the second instance (no MGF205 either), as when the file is named.
+printf 'v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\nxf -a 2 -t 1 0 0\nf a b c\nv a =\n\tp 0 0 1\nxf\n' >array.txt
+expect 0 "an array on standard input" sh -c "'$mgflint' --format=gcc - <array.txt"
+contains out "<stdin>:7:1: warning: arrays need a seekable file" "an array on unnamed standard input"
+expect 0 "an array on named standard input" sh -c \
+  "'$mgflint' --format=gcc --max-warnings 0 --stdin-filename cfg/arr.mgf - <array.txt"
+[ -s out ] && fail "named standard input with an array has findings: $(head -3 out)"
+expect 0 "an array in a dump of named standard input" sh -c \
+  "'$mgflint' --dump-model --max-warnings 0 --stdin-filename cfg/arr.mgf - <array.txt"
 rm cfg/.mgflint.json
 
 # ---- fixes ----------------------------------------------------------------------------------

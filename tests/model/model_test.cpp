@@ -398,6 +398,22 @@ TEST(Color, SpectraTheReferenceRejects) {
   EXPECT_EQ(findings("c\ncspec 380 780 0.1 0.1\n"), (Findings{"MGF511@2:1"}));
   EXPECT_EQ(findings("c\ncspec 380 780 0.2 0.2\n"), Findings{});
   EXPECT_EQ(findings("c\ncspec 500 540 1 2 3 4 5 6 7 8 9\n"), (Findings{"MGF511@2:1"}));
+  // Its four bins, counted from 380 nm, end at 420 nm: no sample falls into them, so the
+  // reference rejects it (REFERENCE.md §5.4 step 3). Starting one bin past 380 nm, the samples
+  // land in bins and are shifted instead.
+  EXPECT_EQ(message("c\ncspec 500 540 1 2 3 4 5 6 7 8 9\n", "MGF511"),
+            "Radiance's parser rejects this spectrum: it puts samples finer than 10 nm into 4 "
+            "10-nm bins counted from 380 nm instead of from 500 nm, and no sample falls into any "
+            "of them, so the spectrum is all zero to it");
+  EXPECT_EQ(message("c\ncspec 390 430 1 2 3 4 5 6 7 8 9\n", "MGF511"),
+            "samples finer than 10 nm that do not start at 380 nm: Radiance's parser bins them "
+            "from 380 nm and so shifts or loses them");
+  // The first sample at bin 3.5, the last bin's limit (415 nm against 4 bins): rejected; just
+  // below it, kept in the last bin.
+  EXPECT_NE(message("c\ncspec 415 455 1 2 3 4 5 6 7 8 9\n", "MGF511").find("rejects"),
+            std::string::npos);
+  EXPECT_EQ(message("c\ncspec 414 454 1 2 3 4 5 6 7 8 9\n", "MGF511").find("rejects"),
+            std::string::npos);
   // A range whose step overflows (the reference's too): said so, not "whole inf-nm steps".
   EXPECT_EQ(message("c\ncspec -1e308 1e308 1 1\n", "MGF511"),
             "Radiance's parser rejects this spectrum: its sample step, (1e308 - -1e308) / 1, "
@@ -469,8 +485,31 @@ TEST(Material, EnergySumReportedWhereItCrossesOne) {
   EXPECT_EQ(findings("m x =\n\trd .5\n\trs .45 0\n"), Findings{});
   // Once over, further changes that stay over are not reported again.
   EXPECT_EQ(findings("m x =\n\trd .6\n\trs .5 0\n\ttd .1\n"), (Findings{"MGF401@3:5"}));
+  // mgf2rad exempts emitters, which it takes to be materials with ed above 0.1.
   EXPECT_NE(message("m x =\n\ted 100\n\trd .6\n\trs .5 0\n", "MGF401").find("emitters"),
             std::string::npos);
+  EXPECT_NE(message("m x =\n\ted .11\n\trd .6\n\trs .5 0\n", "MGF401").find("emitters"),
+            std::string::npos);
+  for (const char* ed : {".1", ".05"})
+    EXPECT_EQ(message(std::string("m x =\n\ted ") + ed + "\n\trd .6\n\trs .5 0\n", "MGF401")
+                  .find("emitters"),
+              std::string::npos)
+        << ed;
+}
+
+// A field that reads the current colour and is rejected mentions it: one typo, one finding (not
+// also "colour never used").
+TEST(Material, ARejectedFieldMentionsTheCurrentColour) {
+  for (const char* field : {"rd 1.5", "td -1", "ed -1", "rs 1.5 0", "ts .5 -1"}) {
+    const std::string text = std::string("c red =\n\tcxy .6 .3\nm paint =\n\t") + field +
+                             "\nv a =\n\tp 0 0 0\nsph a 1\n";
+    const Findings got = findings(text);
+    ASSERT_EQ(got.size(), 1u) << field;
+    EXPECT_EQ(got[0].substr(0, 6), "MGF301") << field;
+  }
+  // A colour that nothing reads is still unused.
+  EXPECT_EQ(findings("c red =\n\tcxy .6 .3\nm paint =\n\tsides 3\nv a =\n\tp 0 0 0\nsph a 1\n"),
+            (Findings{"MGF205@1:3", "MGF301@4:8"}));
 }
 
 TEST(Material, FieldsCopyTheCurrentColourAtThatMoment) {
