@@ -555,8 +555,10 @@ class Interpreter final : private FindingSink {
       if (verdict.usable() || structural) {
         interpret(f, line, *verdict.entity);
       } else {
-        if (syntax::is_surface(*verdict.entity))
+        if (syntax::is_surface(*verdict.entity)) {
           m_.files[f].has_geometry = true;  // a malformed surface still makes the file a scene
+          ++m_.stats.rejected_surfaces;
+        }
         note_rejected_mentions(f, line, *verdict.entity);
       }
     }

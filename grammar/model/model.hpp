@@ -260,7 +260,9 @@ struct Statistics {
   std::uint64_t numbers_parsed = 0;
   std::uint64_t includes_replayed = 0;  // includes whose effect was replayed from a summary
   std::uint64_t faces_threaded = 0;     // faces whose numeric checks ran on the face thread
-  bool face_thread_refused = false;     // the face thread was wanted but could not be made
+  // Surface lines the syntax layer rejected (not interpreted; their names count as mentioned).
+  std::uint64_t rejected_surfaces = 0;
+  bool face_thread_refused = false;  // the face thread was wanted but could not be made
 };
 
 struct Model {

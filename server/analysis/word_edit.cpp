@@ -211,12 +211,17 @@ bool word_at(std::string_view text, std::size_t at, std::string_view name) {
 // What a line does with `name`: nullopt when it does something the tier does not follow (a
 // select, a template, a colour or material of that name, a number that spells it).
 std::optional<std::optional<Role>> role_of(const Line& l, std::string_view name) {
-  // A line the model does not interpret (a syntax error) means nothing to any name, nor does
-  // one where the name is only part of a word.
-  if (l.comment || l.words.empty() || (l.entity && !l.usable) ||
+  // A line where the name is only part of a word means nothing to it.
+  if (l.comment || l.words.empty() ||
       std::find(l.words.begin() + 1, l.words.end(), name) == l.words.end())
     return std::optional<Role>();
   if (!l.entity) return std::nullopt;
+  // A line the syntax layer rejects is not interpreted, but a surface's names still count as
+  // mentioned there (its own error says what is wrong, so they are not also unused or
+  // redefined before use): not followed here. Other rejected lines mean nothing to a vertex.
+  if (!l.usable)
+    return is_surface(*l.entity) ? std::nullopt
+                                 : std::optional<std::optional<Role>>(std::optional<Role>());
   if (*l.entity == Entity::Vertex) {
     if (l.words.size() == 3 && l.words[1] == name && l.words[2] == "=") return Role::Define;
     return std::nullopt;
@@ -917,7 +922,12 @@ std::optional<AnalysisResult> WordEdit::run(const std::shared_ptr<const Snapshot
         m_.find_symbol(model::NameKind::Material, n) != model::kNone || variant(n))
       return std::nullopt;
     std::vector<Mention> lines;
-    if (known(n)) {
+    // A surface the syntax layer rejected still mentions its names (MGF205 and MGF206 look at
+    // that), and the model keeps no symbol or count of such mentions: in a file with one, every
+    // line with the name is read, and mentions() refuses a rejected surface.
+    if (m_.stats.rejected_surfaces > 0) {
+      if (!mentions(cur_, n, 0, lines)) return std::nullopt;
+    } else if (known(n)) {
       std::optional<std::size_t> expected;
       std::uint32_t from = 0;
       if (const auto known_count = expected_occurrences(n)) {

@@ -24,9 +24,10 @@
 // stay free of syntax findings (a `v` line the syntax layer rejects is not interpreted: its field
 // lines then set the vertex before it, which the tier follows); it must be a `p`/`n` line, a
 // surface, a `v name =` line or an object name. A name involved must occur only as a
-// `v name =` definition or a surface's vertex, must not also name a colour or material, and must
-// have no case variant (which "did you mean" could name). Geometry rules past their per-file cap
-// are followed (their summary moves). tests/server/word_edit_test.cpp checks, over random edits
+// `v name =` definition or a surface's vertex (not on a surface the syntax layer rejected, which
+// still mentions it), must not also name a colour or material, and must have no case variant
+// (which "did you mean" could name). Geometry rules past their per-file cap are followed (their
+// summary moves). tests/server/word_edit_test.cpp checks, over random edits
 // of generated meshes and corpus scenes, that whatever the tier accepts gives exactly the
 // findings of a full analysis, and that it accepts most edits of a mesh.
 //

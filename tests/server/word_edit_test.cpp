@@ -548,6 +548,17 @@ TEST(WordEdit, RefusesWhatItCannotFollow) {
       {"an object renamed in a file with an open block", "o a\nv x =\np 0 0 0\n",
        "o b\nv x =\np 0 0 0\n"},
       {"an include", "i other.mgf\nv a =\np 0 0 0\n", "i other.mgf\nv a =\np 0 0 1\n"},
+      // (Found by review.) A surface the syntax layer rejects still mentions its names, so that
+      // a definition renamed to one of them is not unused, nor one renamed away from it.
+      {"a rename to a name a rejected face mentions", "v v29 =\n  p 0 0 0\nf v4 vx 1\n",
+       "v vx =\n  p 0 0 0\nf v4 vx 1\n"},
+      {"a rename away from a name a rejected face mentions", "v vx =\n  p 0 0 0\nf v4 vx 1\n",
+       "v v29 =\n  p 0 0 0\nf v4 vx 1\n"},
+      {"a rename to a name a rejected sphere mentions",
+       "v v4 =\n  p 0 0 0\nv v29 =\n  p 1 0 0\nsph vx x\n",
+       "v v4 =\n  p 0 0 0\nv vx =\n  p 1 0 0\nsph vx x\n"},
+      {"a use renamed away from a name a rejected face also mentions",
+       "v a =\np 0 0 0\nf a b 1\nsph a 1\n", "v a =\np 0 0 0\nf a b 1\nsph c 1\n"},
       {"an undefined name with a case variant",
        "v A =\np 0 0 0\nv b =\np 0 0 1\nv c =\np 1 0 0\nf A b c\n",
        "v A =\np 0 0 0\nv b =\np 0 0 1\nv c =\np 1 0 0\nf a b c\n"},
