@@ -392,8 +392,12 @@ bool interpret(const Node& root, Reader& r, Config& c) {
   for (const auto& [k, v] : root.members) {
     bool handled = false;
     if (!r.common(k, v, c.rules, c.paths, handled)) return false;
-    if (handled || k.string == "$schema") continue;
-    if (k.string == "files") {
+    if (handled) continue;
+    if (k.string == "$schema") {
+      // (Editors read it to validate the file; it is not ours to follow, but it is a string.)
+      if (v.kind != Node::Kind::String)
+        return r.fail(v, fmt::format("\"$schema\" must be a string, not {}", kind_name(v.kind)));
+    } else if (k.string == "files") {
       if (!r.patterns(v, "files", c.files.emplace())) return false;
     } else if (k.string == "exclude") {
       if (!r.patterns(v, "exclude", c.exclude)) return false;

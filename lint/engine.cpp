@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <filesystem>
 #include <iterator>
 #include <map>
 #include <optional>
@@ -123,6 +124,18 @@ class CountedFindingFilter final : public model::FindingFilter {
 
 }  // namespace
 
+void from_working_directory(std::vector<std::string>& paths) {
+  std::error_code ec;
+  const std::filesystem::path here = std::filesystem::current_path(ec);
+  if (ec) return;
+  for (std::string& p : paths) {
+    const std::filesystem::path path(p);
+    if (!path.is_absolute()) continue;
+    const std::filesystem::path rel = path.lexically_normal().lexically_relative(here);
+    if (!rel.empty() && *rel.begin() != "..") p = rel.string();
+  }
+}
+
 LintResult lint_text(const std::string& path, std::string_view text, model::FileSource& files,
                      const LintOptions& options) {
   static const CommandLineSettings kNoCommandLine;
@@ -133,6 +146,10 @@ LintResult lint_text(const std::string& path, std::string_view text, model::File
   model::Options mo;
   mo.preload = main_settings.preload;
   mo.include_path = main_settings.include_path;
+  if (options.paths_from_working_directory) {
+    from_working_directory(mo.preload);
+    from_working_directory(mo.include_path);
+  }
   mo.record_references = options.keep_model;
   mo.warm_pages = options.warm_pages;
   mo.capped_fix_edits = options.capped_fix_edits;

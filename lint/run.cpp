@@ -69,6 +69,7 @@ LintOptions options_for(const InputFile& in, const RunOptions& options) {
   lo.from_stdin = in.path == "-" && !in.stands_for_file;
   lo.main_key = lo.from_stdin ? in.shown : DiskFileSource::key_for(in.path);
   lo.capped_fix_edits = options.capped_fix_edits;
+  lo.paths_from_working_directory = true;
   return lo;
 }
 

@@ -176,6 +176,8 @@ int dump_model_of(const Options& o, InputFile& in, DiskFileSource& disk) {
   model::Options mo;
   mo.preload = settings.preload;
   mo.include_path = settings.include_path;
+  from_working_directory(mo.preload);  // (named in the dump as in a lint run's reports)
+  from_working_directory(mo.include_path);
   mo.record_references = false;
   mo.record_surfaces = true;
   mo.from_stdin = in.path == "-" && !in.stands_for_file;

@@ -271,6 +271,19 @@ ParsedOptions parse_options(std::span<const std::string_view> args) {
       return r;
     }
   }
+  if (o.action == Action::ListRules || o.action == Action::Explain) {
+    // (`--list-rules markdown` for `--list-rules=markdown` would otherwise print the text table
+    // and drop the word.)
+    if (!o.inputs.empty())
+      r.error = fmt::format(
+          "{} takes no input files, but '{}' was given{}",
+          o.action == Action::ListRules ? "--list-rules" : "--explain", o.inputs.front(),
+          o.action == Action::ListRules &&
+                  (o.inputs.front() == "markdown" || o.inputs.front() == "text")
+              ? fmt::format(" (for the format, --list-rules={})", o.inputs.front())
+              : "");
+    return r;
+  }
   if (o.action != Action::Lint) return r;
   if (o.inputs.empty()) {
     r.error = "no input files (use - for standard input)";

@@ -131,7 +131,20 @@ expect 1 "fragment without its library" "$mgflint" scenes/face.mgf
 printf '{"preload": ["lib/verts.mgf"], "include-path": ["lib"]}' >.mgflint.json
 expect 0 "preload and include path from the configuration" "$mgflint" scenes/face.mgf \
   scenes/uses_include.mgf
-rm .mgflint.json
+# A file found through the configuration's include path is named as through `-I lib`: relative
+# to the working directory it lies in, in every format (SARIF URIs relative to %SRCROOT%).
+printf 'Sph a 1\n' >lib/odd.mgf
+printf 'i odd.mgf\n' >scenes/uses_odd.mgf
+expect 0 "a finding in a file of the configuration's include path" "$mgflint" --format=gcc \
+  scenes/uses_odd.mgf
+contains out "lib/odd.mgf:1:1: warning: unknown entity" "named relative to the working directory"
+lacks out "$PWD" "no absolute path"
+expect 0 "the same in SARIF" "$mgflint" --format=sarif scenes/uses_odd.mgf
+contains out '"uri": "lib/odd.mgf"' "a relative SARIF URI"
+lacks out "file://$PWD/lib" "no absolute SARIF URI"
+(cd scenes && "$mgflint" --format=gcc uses_odd.mgf >../out 2>../err)
+contains out "$PWD/lib/odd.mgf:1:1:" "outside the working directory it stays absolute"
+rm .mgflint.json lib/odd.mgf scenes/uses_odd.mgf
 
 # ---- standard input -------------------------------------------------------------------------
 printf '{"rules": {"MGF101": "error"}}' >cfg/.mgflint.json

@@ -70,6 +70,7 @@ TEST(Config, ErrorsNameTheExactPlace) {
       {"{ \"line-ends\": \"mac\" }",
        "cfg/.mgflint.json:1:16: \"line-ends\" must be \"lf\", \"crlf\" or \"any\""},
       {"[]", "cfg/.mgflint.json:1:1: the configuration must be a JSON object, not an array"},
+      {"{\"$schema\": 5}", "cfg/.mgflint.json:1:13: \"$schema\" must be a string, not a number"},
       {"{\n  \"overrides\": [\n    {\"rules\": {}}\n  ]\n}",
        "cfg/.mgflint.json:3:5: an override needs a non-empty \"files\" list of path patterns"},
       {"{ \"overrides\": [ {\"files\": [\"*.inc\"], \"exclude\": []} ] }",

@@ -83,6 +83,10 @@ TEST(Options, UsageErrors) {
       {{"-o", "", "x"}, "--output-file needs a file name"},
       {{"--explain"}, "option --explain needs a value"},
       {{"--list-rules=html"}, "unknown --list-rules format 'html' (expected text or markdown)"},
+      {{"--list-rules", "markdown"},
+       "--list-rules takes no input files, but 'markdown' was given (for the format, "
+       "--list-rules=markdown)"},
+      {{"--explain", "MGF101", "x.mgf"}, "--explain takes no input files, but 'x.mgf' was given"},
       // On/off options take no value: "--fix=no" must not fix.
       {{"--fix=no", "x"}, "option --fix takes no value (found '--fix=no')"},
       {{"--diff=false", "x"}, "option --diff takes no value (found '--diff=false')"},
