@@ -49,6 +49,19 @@ TEST(Report, ExcerptKeepsUtf8AsOneColumn) {
   EXPECT_EQ(source_excerpt(text, Range{{0, 5, 5}, {0, 6, 6}}), " 1 | # \xc3\xa9 x\n   |     ^\n");
 }
 
+// Wide characters (CJK, emoji) take two terminal columns: the underline covers both, and what
+// follows stays under its own text.
+TEST(Report, ExcerptUnderlinesWideCharactersInFull) {
+  const std::string text = "sph a 1 \xe6\x97\xa5\xe6\x9c\xac\xe8\xaa\x9e 2\n";  // 日本語
+  EXPECT_EQ(source_excerpt(text, Range{{0, 8, 8}, {0, 17, 17}}),
+            " 1 | " + text.substr(0, text.size() - 1) + "\n   |         ^~~~~~\n");
+  EXPECT_EQ(source_excerpt(text, Range{{0, 18, 18}, {0, 19, 19}}),
+            " 1 | " + text.substr(0, text.size() - 1) + "\n   |                ^\n");
+  const std::string emoji = "# \xf0\x9f\x98\x80 x\n";  // U+1F600
+  EXPECT_EQ(source_excerpt(emoji, Range{{0, 7, 7}, {0, 8, 8}}),
+            " 1 | # \xf0\x9f\x98\x80 x\n   |      ^\n");
+}
+
 TEST(Report, ExcerptWindowsLongLines) {
   const std::string text = "# " + std::string(500, 'a') + " X " + std::string(500, 'b') + "\n";
   const std::string e = source_excerpt(text, Range{{0, 503, 503}, {0, 504, 504}});
