@@ -337,8 +337,9 @@ int run_lint(const Options& o) {
   }
   if (output_overwrites_read_file(o, disk)) return 2;
 
-  // With --quiet, only the errors are shown (the rest still count for the statistics): a copy
-  // of those alone. (Copying every finding doubled the memory of a run with millions.)
+  // With --quiet, only the errors are shown, and --statistics counts what is shown (the rest
+  // still count for --max-warnings and the JSON summary's left_out_by_quiet): a copy of those
+  // alone. (Copying every finding doubled the memory of a run with millions.)
   std::vector<ReportedFile> errors_only;
   if (o.quiet)
     for (const ReportedFile& f : run.files) {
