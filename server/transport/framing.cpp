@@ -86,8 +86,59 @@ bool MessageReader::skip_body(std::size_t length) {
   return true;
 }
 
+// After a header that could not be used, the length of the body that follows is unknown. A body
+// ends where the next message's header begins, with no line end between them, so the reader
+// skips to the next `Content-Length: digits` line end, wherever it starts: one bad header costs
+// its own message, not the next one too (which a read of the body as header lines swallowed).
+bool MessageReader::resync() {
+  static constexpr std::string_view kName = "content-length";
+  // Whether the bytes from `j` on complete a header line of a length: 1 yes, 0 no, -1 not known
+  // until more bytes are read.
+  const auto length_line = [&](std::size_t j) {
+    const std::size_t limit = j + kMaxHeaderBytes;
+    const auto at = [&](std::size_t k) {
+      return k < buffer_.size() ? static_cast<int>(static_cast<unsigned char>(buffer_[k])) : -1;
+    };
+    const auto blanks = [&] {
+      while (j < limit && (at(j) == ' ' || at(j) == '\t')) ++j;
+    };
+    blanks();
+    if (at(j) != ':') return at(j) < 0 && j < limit ? -1 : 0;
+    ++j;
+    blanks();
+    std::size_t digits = 0;
+    for (; at(j) >= '0' && at(j) <= '9' && digits <= 20; ++j) ++digits;
+    if (at(j) < 0 && j < limit) return -1;
+    if (digits == 0 || digits > 20) return 0;
+    blanks();
+    if (at(j) == '\r') ++j;
+    return at(j) == '\n' ? 1 : at(j) < 0 && j < limit ? -1 : 0;
+  };
+  for (;;) {
+    std::size_t i = pos_;
+    for (; i + kName.size() <= buffer_.size(); ++i) {
+      if ((buffer_[i] | 0x20) != 'c' ||
+          !iequals(std::string_view(buffer_).substr(i, kName.size()), kName))
+        continue;
+      const int verdict = length_line(i + kName.size());
+      if (verdict > 0) {
+        pos_ = i;
+        return true;
+      }
+      if (verdict < 0) break;  // decided once more is read
+    }
+    // From the undecided candidate, or the last bytes, which may begin the name.
+    pos_ = i;
+    if (!fill()) {
+      pos_ = buffer_.size();  // (the rest was that body's)
+      return false;
+    }
+  }
+}
+
 Frame MessageReader::next() {
   Frame frame;
+  if (std::exchange(resync_pending_, false) && !resync()) return frame;  // EndOfInput
   if (skip_pending_ > 0) {
     const std::size_t n = std::exchange(skip_pending_, 0);
     if (!skip_body(n)) {
@@ -148,6 +199,7 @@ Frame MessageReader::next() {
   if (!problem.empty()) {
     frame.status = FrameStatus::BadHeader;
     frame.error = std::move(problem);
+    resync_pending_ = true;
     return frame;
   }
   if (length > max_message_bytes_) {

@@ -34,7 +34,9 @@ enum class FrameStatus {
   EndOfInput,      // clean end: the input ended between messages
   TruncatedInput,  // the input ended inside a header block or a body (the bytes are discarded)
   BadHeader,       // malformed header block (no/invalid Content-Length, unparsable line, too
-                   // long); it was skipped up to its blank line and `error` says why
+                   // long); it was skipped up to its blank line and `error` says why, and the
+                   // next call skips what follows (the body, of unknown length) up to the next
+                   // `Content-Length` header
   TooLarge,        // Content-Length above the limit; the next call reads and discards the body
                    // (first, so that this is known before the body has arrived)
 };
@@ -60,6 +62,7 @@ class MessageReader {
   bool fill();                               // reads more bytes; false at end of input
   bool read_header_line(std::string& line);  // false at end of input
   bool skip_body(std::size_t length);
+  bool resync();  // skips to the next `Content-Length`; false at end of input
   bool read_large_body(std::size_t length, std::string& body);  // false at end of input
 
   ReadFunction read_;
@@ -69,6 +72,7 @@ class MessageReader {
   std::size_t pos_ = 0;
   bool eof_ = false;
   std::size_t skip_pending_ = 0;  // the body of a message over the limit, still to be skipped
+  bool resync_pending_ = false;   // the body after a bad header, still to be skipped
 };
 
 // `Content-Length: N\r\n\r\n` followed by `body`.

@@ -91,6 +91,35 @@ TEST(Framing, MalformedHeadersAreReportedAndSkipped) {
   }
 }
 
+// A bad header's body, of unknown length, is skipped up to the next message's header (which
+// follows it without a line end): the next message is read, at any chunk size, whatever the
+// body's size, also when the body spells the header's name.
+TEST(Framing, TheBodyOfABadHeaderIsSkippedToTheNextMessage) {
+  const std::string good = frame_message("ok");
+  const std::string small = R"({"jsonrpc":"2.0","id":1,"method":"initialize"})";
+  const std::string large = "{\"text\":\"" + std::string(100000, 'x') + "\"}";
+  for (const std::string& header : {std::string("Content-Length: abc\r\n\r\n"),
+                                    std::string("Content-Length: 1\r\nContent-Length: 2\r\n\r\n"),
+                                    std::string("Content-Type: x\r\n\r\n")})
+    for (const std::string* body : {&small, &large})
+      for (std::size_t chunk : {1, 7, 4096}) {
+        if (chunk == 1 && body == &large) continue;
+        const auto frames = read_all(header + *body + good + good, chunk);
+        ASSERT_EQ(frames.size(), 4u) << header << " chunk " << chunk;
+        EXPECT_EQ(frames[0].status, FrameStatus::BadHeader);
+        EXPECT_EQ(frames[1].body, "ok") << header << " chunk " << chunk;
+        EXPECT_EQ(frames[2].body, "ok");
+        EXPECT_EQ(frames[3].status, FrameStatus::EndOfInput);
+      }
+  const auto frames = read_all("Content-Length: x\r\n\r\n{\"t\":\"content-length: 5\"}" + good, 3);
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_EQ(frames[1].body, "ok");
+  // A bad header at the end of the input, with a body and no message after it: a clean end.
+  const auto last = read_all(good + "Content-Length: x\r\n\r\n{}", 5);
+  ASSERT_EQ(last.size(), 3u);
+  EXPECT_EQ(last[2].status, FrameStatus::EndOfInput);
+}
+
 TEST(Framing, OverlongHeaderIsBadAndBounded) {
   const std::string header = "X-Junk: " + std::string(20000, 'a') + "\r\n\r\n";
   const auto frames = read_all(header + frame_message("ok"), 4096);
