@@ -47,11 +47,11 @@ struct LintOptions {
   // model::Options::capped_fix_edits: false where the findings' fix edits are neither applied
   // nor printed.
   bool capped_fix_edits = true;
-  // Preloads and include directories inside the working directory are used relative to it (the
-  // configuration's are absolute, made from its own directory), so that a file found through
-  // them is named as through a relative `-I`: reports and SARIF URIs then do not depend on
-  // where the repository is checked out. mgflint sets it; the language server needs absolute
-  // paths for its URIs.
+  // Preloads and include directories inside the working directory are used relative to it
+  // (the configuration's, which are made absolute from its own directory, and absolute ones of
+  // the command line), so that a file found through them is named as through a relative `-I`:
+  // reports and SARIF URIs then do not depend on where the repository is checked out. mgflint
+  // sets it; the language server needs absolute paths for its URIs.
   bool paths_from_working_directory = false;
 };
 

@@ -67,7 +67,10 @@ LintOptions options_for(const InputFile& in, const RunOptions& options) {
   lo.config = in.config;
   lo.command_line = options.command_line;
   lo.from_stdin = in.path == "-" && !in.stands_for_file;
-  lo.main_key = lo.from_stdin ? in.shown : DiskFileSource::key_for(in.path);
+  // (Standard input named by --stdin-filename is that file: an include of it is a cycle.)
+  lo.main_key = lo.from_stdin        ? in.shown
+                : in.stands_for_file ? DiskFileSource::key_for(in.shown)
+                                     : DiskFileSource::key_for(in.path);
   lo.capped_fix_edits = options.capped_fix_edits;
   lo.paths_from_working_directory = true;
   return lo;

@@ -608,6 +608,11 @@ class Interpreter final : private FindingSink {
       }
     } else if (e == Entity::Cmix) {
       for (std::size_t i = 1; i < t.size(); ++i) mention(NameKind::Color, t[i]);
+    } else if (e == Entity::Rd || e == Entity::Td || e == Entity::Ed || e == Entity::Rs ||
+               e == Entity::Ts) {
+      // A field that reads the current colour mentions it (as one rejected for its value does).
+      if (const std::uint32_t c = current(NameKind::Color); c != kNone && !m_.versions[c].unknown)
+        mentioned_on_rejected_.insert(c);
     } else if ((e == Entity::Color || e == Entity::Material) && t.size() > 2 &&
                word(f, t[2]) != "=") {
       mention(e == Entity::Color ? NameKind::Color : NameKind::Material, t[1]);
@@ -3141,7 +3146,8 @@ class Interpreter final : private FindingSink {
       read_file(target, record_index);
       if (summarise) end_recording(target);
     }
-    if (t.size() > 2 && !scopes_.empty() && scopes_.back().include_transform) {
+    // (A stopped analysis keeps the include's transform: it is in force where the stop is.)
+    if (t.size() > 2 && !stopped_ && !scopes_.empty() && scopes_.back().include_transform) {
       close_reread(scopes_.back(), true);
       scopes_.pop_back();
       recompute_instances();

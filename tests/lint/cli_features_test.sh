@@ -165,7 +165,13 @@ expect 0 "an array on named standard input" sh -c \
 [ -s out ] && fail "named standard input with an array has findings: $(head -3 out)"
 expect 0 "an array in a dump of named standard input" sh -c \
   "'$mgflint' --dump-model --max-warnings 0 --stdin-filename cfg/arr.mgf - <array.txt"
-rm cfg/.mgflint.json
+# ... and an include of that file from it is the cycle it is on disk.
+printf 'i self.mgf\n' >cfg/self.mgf
+expect 1 "a named standard input that includes itself" sh -c \
+  "'$mgflint' --format=gcc --stdin-filename cfg/self.mgf - <cfg/self.mgf"
+contains out "MGF306" "the cycle is found"
+lacks out "MGF308" "the file is not read again as another"
+rm cfg/.mgflint.json cfg/self.mgf
 
 # ---- fixes ----------------------------------------------------------------------------------
 printf '#note  \nv a =\r\n\tp 0 0 \\\r\n 0\r\nSph a 1\n' >fixme.mgf

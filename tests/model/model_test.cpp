@@ -500,12 +500,17 @@ TEST(Material, EnergySumReportedWhereItCrossesOne) {
 // A field that reads the current colour and is rejected mentions it: one typo, one finding (not
 // also "colour never used").
 TEST(Material, ARejectedFieldMentionsTheCurrentColour) {
-  for (const char* field : {"rd 1.5", "td -1", "ed -1", "rs 1.5 0", "ts .5 -1"}) {
+  // (Also fields the syntax layer rejects: found by review.)
+  for (const char* field :
+       {"rd 1.5", "td -1", "ed -1", "rs 1.5 0", "ts .5 -1", "rd x", "rd 0.5 1", "rs 0.5", "ed"}) {
     const std::string text = std::string("c red =\n\tcxy .6 .3\nm paint =\n\t") + field +
                              "\nv a =\n\tp 0 0 0\nsph a 1\n";
     const Findings got = findings(text);
     ASSERT_EQ(got.size(), 1u) << field;
-    EXPECT_EQ(got[0].substr(0, 6), "MGF301") << field;
+    // The field's own error: its value (MGF301), or its words (MGF102, MGF103).
+    EXPECT_TRUE(got[0].starts_with("MGF301") || got[0].starts_with("MGF102") ||
+                got[0].starts_with("MGF103"))
+        << field << ": " << got[0];
   }
   // A colour that nothing reads is still unused.
   EXPECT_EQ(findings("c red =\n\tcxy .6 .3\nm paint =\n\tsides 3\nv a =\n\tp 0 0 0\nsph a 1\n"),

@@ -175,5 +175,21 @@ TEST(Queries, StopInsideAnInclude) {
   EXPECT_EQ(names, (std::vector<std::string>{"p", "q"}));
 }
 
+// A stop inside a file included with a transform has that transform in force (hover shows world
+// positions by it), whether or not the file has an object open there (found by review: with an
+// object open, the include's transform was popped).
+TEST(Queries, StopInsideAnIncludeWithATransform) {
+  for (const std::string lib :
+       {"v a =\n\tp 1 2 3\nsph a 1\n", "o box\nv a =\n\tp 1 2 3\nsph a 1\no\n"}) {
+    const std::string main = "i inc.mgf -t 10 0 0\n";
+    MemoryFileSource files;
+    files.add("inc.mgf", lib);
+    const Model m = analyze_until("main.mgf", main, files, {}, "inc.mgf", offset_of(lib, "sph a"));
+    ASSERT_TRUE(m.stopped) << lib;
+    ASSERT_NE(m.current_transform, kNone) << lib;
+    EXPECT_EQ(m.transforms[m.current_transform].words, "-t 10 0 0") << lib;
+  }
+}
+
 }  // namespace
 }  // namespace mgf::model
