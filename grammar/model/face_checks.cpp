@@ -18,7 +18,20 @@ namespace {
 
 using syntax::Token;
 
-constexpr double kWrittenPrecision = 4e-6;  // %g's 6 digits: ±5e-7 of each coordinate, ×√3, ×2
+// How far from its plane writing the coordinates with 6 significant digits (%g, as converters
+// do) can move a vertex of a planar face whose largest coordinate is `big`: each coordinate by
+// up to half a unit in its sixth digit, which is at most 5e-6 of the power of ten of `big`
+// (11.3 is written to 1e-4, so off by up to 5e-5: 4.4e-6 of it), and the vertex and the plane
+// through the others by √3 times that each.
+double written_tolerance(double big) {
+  if (!(big > 0) || !std::isfinite(big)) return 0;
+  double decade = std::pow(10.0, std::floor(std::log10(big)));
+  if (decade * 10 <= big) decade *= 10;  // (log10 of a power of ten may round below it)
+  return 2 * std::sqrt(3.0) * 5e-6 * decade;
+}
+// A lower bound on written_tolerance(big) / big (its power of ten is above big / 10), for the
+// filter's first, cheap test.
+constexpr double kWrittenTolerancePerMagnitude = 1.7e-6;
 
 // Token index of the k-th vertex of a face (fh words include the `-` separators).
 std::size_t token_of(std::string_view text, std::span<const Token> t, bool holes, std::size_t k) {
@@ -73,8 +86,9 @@ bool clearly_fine(std::span<const geometry::Vec3> v) {
     far = std::max(far, std::abs(geometry::dot(d[i] - centre, unit)));
   // The normal's direction is off by at most error/area2 radians.
   const double slack = diameter * (error / area2) + 8 * u * (diameter + big);
-  const double tolerance = std::max(1e-6 * diameter, kWrittenPrecision * big);
-  return far + slack < 0.5 * tolerance;
+  const double need = far + slack;
+  if (need < 0.5 * std::max(1e-6 * diameter, kWrittenTolerancePerMagnitude * big)) return true;
+  return need < 0.5 * std::max(1e-6 * diameter, written_tolerance(big));
 }
 
 }  // namespace
@@ -200,7 +214,7 @@ void FaceChecker::check_face(FileId f, std::span<const Token> t, bool holes,
 // change either, while rounding in world space adds noise in proportion to the world
 // coordinates (what MGF317 is about), which would make the verdicts depend on where an
 // include is placed. Non-planarity must also exceed what rounding the coordinates to the 6
-// significant digits converters write (%g) explains: 4e-6 of their magnitude.
+// significant digits converters write (%g) explains (written_tolerance()).
 bool FaceChecker::polygon_checks(FileId f, const Token& keyword,
                                  std::span<const geometry::Vec3> points, std::string_view what) {
   if (!eager_ && clearly_fine(points)) {
@@ -222,7 +236,7 @@ bool FaceChecker::polygon_checks(FileId f, const Token& keyword,
     return false;
   }
   if (points.size() > 3 && (a.issues & geometry::kFaceNonPlanar) &&
-      a.max_plane_distance > kWrittenPrecision * magnitude_of(points))
+      a.max_plane_distance > written_tolerance(magnitude_of(points)))
     report_once(f, RuleId::NonPlanarFace, keyword.range(),
                 "{} is not planar: a vertex is {:.2g} of its size away from its plane (tolerance "
                 "1e-6, and more than 6-digit coordinates can explain)",

@@ -513,6 +513,18 @@ TEST(GeometryRules, NonPlanarFacesWithARelativeTolerance) {
             (Findings{"MGF316@12:1"}));
   // Prism base.
   EXPECT_EQ(findings(kSquare + lifted + "prism a b c2 d 1\n"), (Findings{"MGF316@11:1"}));
+  // A planar quad near 11.3 written with 6 significant digits (found by review): rounding moved
+  // a vertex 4.5e-5 off the plane, which the half unit of 1e-4 in each coordinate explains (up to
+  // 1.7e-4 from the plane). A vertex 3.7e-4 away is not planar.
+  const auto quad = [](const char* dz) {
+    return std::string(
+               "v a =\n\tp 11.3022 -0.0130398 -0.00480415\nv b =\n\tp 11.3024 0.0460088 "
+               "-0.0288939\nv c =\n\tp 11.2986 0.0777652 -0.0218136\nv d =\n\tp 11.2975 "
+               "0.0188312 ") +
+           dz + "\nf a b c d\n";
+  };
+  EXPECT_EQ(findings(quad("0.00800469")), Findings{});
+  EXPECT_EQ(findings(quad("0.02")), (Findings{"MGF316@9:1"}));
 }
 
 TEST(GeometryRules, FeaturesThatCollapseAtTheirCoordinates) {
