@@ -335,8 +335,10 @@ constexpr std::array kCatalog = {
         "nothing). Arrays are checked in every instance: the first and the last always, and the "
         "ones between wherever bounds on their scales and translations do not rule it out (a "
         "rotating step reaches its farthest offset between them: `xf -a 8 -rz 45 -t 1e308 0 0` "
-        "overflows at instance 4). Geometry whose own world-space coordinates overflow is "
-        "reported at its line. The checks inside such a transform are skipped.",
+        "overflows at instance 4). Geometry whose own world-space coordinates overflow, or whose "
+        "extent does (a sphere of radius 1e308: its diameter is no double, nor is the size of "
+        "any box around it), is reported at its line. The checks inside such a transform are "
+        "skipped.",
         "v c =\n\tp 0 0 0\nxf -s 1e-200\nxf -s 1e-200\nsph c 1\nxf\nxf",
         "v c =\n\tp 0 0 0\nxf -s 1e-3\nxf -s 1e-3\nsph c 1\nxf\nxf",
         "accepted; the translator writes zeros, infinities or NaN"},
@@ -607,10 +609,12 @@ constexpr std::array kCatalog = {
         RuleId::CollinearFaceStart, "MGF516", "collinear-face-start", Portability, Warning, false,
         "Face with vertex normals starts with three collinear vertices",
         "Radiance's translator decides a face's smoothing from its first three vertices. When "
-        "they lie on one line (an edge midpoint inserted by a CAD export) and the vertices carry "
-        "normals, the face is silently dropped, while the same face listed from another starting "
+        "they lie on one line (an edge midpoint inserted by a CAD export) in a quadrilateral whose "
+        "four vertices all carry normals (it smooths only such faces and triangles), the face is "
+        "silently dropped, while the same face listed from another starting "
         "vertex is kept. Start the vertex list at a corner. The test is exact, on the coordinates "
-        "as written.",
+        "as written (a normal written as 0 0 0 counts as one here, though the translator does not "
+        "smooth with it).",
         "v a =\n\tp 0 0 0\n\tn 0 0 1\nv m =\n\tp 1 0 0\n\tn 0 0 1\nv b =\n\tp 2 0 0\n"
         "\tn 0 0 1\nv c =\n\tp 2 2 0\n\tn 0 0 1\nf a m b c",
         "v a =\n\tp 0 0 0\n\tn 0 0 1\nv m =\n\tp 1 0 0\n\tn 0 0 1\nv b =\n\tp 2 0 0\n"

@@ -131,7 +131,8 @@ bool FaceChecker::gather(FileId f, const Token& keyword, std::span<const PointRe
 void FaceChecker::beyond_range(FileId f, const Token& keyword) {
   report_once(
       f, RuleId::TransformOutOfRange, keyword.range(),
-      "in world space (after the enclosing transforms) this {} lies beyond the double range",
+      "in world space (after the enclosing transforms) this {} reaches beyond the double range, "
+      "or is wider than it (a sphere of radius 1e308 has no diameter a double can hold)",
       word(f, keyword));
   sink_.note_sensitive();
 }
@@ -203,7 +204,9 @@ void FaceChecker::check_face(FileId f, std::span<const Token> t, bool holes,
   if (!polygon_checks(f, t[0], std::span<const geometry::Vec3>(local_.data(), outline),
                       holes ? "the outline" : "face"))
     return;
-  if (!holes && outline > 3 && has_normals && geometry::collinear(local_[0], local_[1], local_[2]))
+  // (Radiance's translator smooths, and so may drop, only faces of at most 4 vertices that all
+  // have normals: a triangle with three collinear vertices is MGF315's.)
+  if (!holes && outline == 4 && has_normals && geometry::collinear(local_[0], local_[1], local_[2]))
     report_once(f, RuleId::CollinearFaceStart, {t[1].start(), t[3].end()},
                 "the first three vertices lie on one line and the vertices have normals: "
                 "Radiance's translator drops this face (start the list at a corner)");

@@ -62,7 +62,7 @@ class FaceChecker {
   // The numeric checks of a face whose names all resolved and repeat no vertex in a row: `t`
   // the line's words, `sizes` the vertices per contour (one contour for `f`), `points` the
   // vertices in order (fh without the `-` words), `world` its world transform (nullptr: the
-  // identity; must be valid), `has_normals` whether a vertex has a normal.
+  // identity; must be valid), `has_normals` whether every vertex has a normal.
   void check_face(FileId f, std::span<const syntax::Token> t, bool holes,
                   std::span<const std::uint32_t> sizes, std::span<const PointRef> points,
                   const geometry::Transform* world, bool has_normals);
@@ -80,7 +80,8 @@ class FaceChecker {
   // MGF317 for a feature of `feature` at world coordinates of `magnitude`; true if it applies.
   bool collapses(FileId f, const syntax::Token& keyword, std::string_view what, double feature,
                  double magnitude);
-  // MGF314: the geometry at `keyword` lies beyond the double range in world space.
+  // MGF314: the geometry at `keyword` reaches beyond the double range in world space, or its
+  // extent (a primitive's diameter, say) does not fit in it.
   void beyond_range(FileId f, const syntax::Token& keyword);
   static double magnitude_of(std::span<const geometry::Vec3> points);
 

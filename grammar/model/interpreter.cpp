@@ -2172,17 +2172,20 @@ class Interpreter final : private FindingSink {
         if (const VertexValue* vc = vertex_value(c)) {
           const auto n = m_.vertex_normal(*vc);
           m_.stats.numbers_parsed += 3;
-          // The squared length as Radiance's parser computes it: a normal too short (1e-200) or
-          // too long (1e200, the square overflows) is no normal to it either.
+          // The squared length as Radiance's parser computes it when it normalises the `n`
+          // line (REFERENCE.md §7.1): a normal so short that it underflows to 0 (1e-200) is kept
+          // unnormalised, and one so long that it overflows (1e200) is zeroed; either is then no
+          // normal to it. Any other (1e-7 included) becomes a unit vector.
           const double squared = n ? (*n)[0] * (*n)[0] + (*n)[1] * (*n)[1] + (*n)[2] * (*n)[2] : 0;
           const bool given = n && ((*n)[0] != 0 || (*n)[1] != 0 || (*n)[2] != 0);
-          if (!given || squared <= 1e-12 || !std::isfinite(squared)) {
+          if (!given || squared == 0 || !std::isfinite(squared)) {
             report(f, RuleId::IllegalValue, t[1].range(),
                    "{} centre {} has no normal{}: the normal gives the {}'s axis",
                    syntax::entity_spec(e).keyword, mgf::quoted(word(f, t[1])),
                    !given ? ""
-                   : squared <= 1e-12
-                       ? " that Radiance's parser can use (it is too short)"
+                   : squared == 0
+                       ? " that Radiance's parser can use (it is too short: its squared length "
+                         "underflows)"
                        : " that Radiance's parser can use (it is too long: its squared "
                          "length overflows)",
                    e == Entity::Ring ? "ring" : "torus");
@@ -2618,16 +2621,16 @@ class Interpreter final : private FindingSink {
     return base;
   }
 
-  // The positions of `versions` for the checks (face_checks.hpp) into points_, and whether one
-  // has a normal. False when a vertex is unknown.
+  // The positions of `versions` for the checks (face_checks.hpp) into points_, and whether
+  // every one has a normal (an `n` line). False when a vertex is unknown.
   bool point_refs(std::span<const std::uint32_t> versions, bool* has_normals = nullptr) {
     points_.clear();
-    bool normals = false;
+    bool normals = true;
     for (std::uint32_t v : versions) {
       const VertexValue* vv = vertex_value(v);
       if (!vv) return false;
       points_.push_back({vv->point, m_.versions[v].value});
-      normals |= vv->normal.valid();
+      normals &= vv->normal.valid();
     }
     if (has_normals) *has_normals = normals;
     return true;

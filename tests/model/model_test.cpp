@@ -561,6 +561,11 @@ TEST(Geometry, ANormalRadianceCannotUseIsNoNormal) {
               std::string::npos);
   }
   EXPECT_EQ(findings("v c =\n\tp 0 0 0\n\tn 1e100 0 0\nring c 0 1\n"), Findings{});
+  // Short, but its square does not underflow: normalised to a unit vector (found by review).
+  for (const char* n : {"0 0 1e-7", "1e-100 0 0", "1e-160 0 0"})
+    for (const char* e : {"ring c 0 1", "torus c 1 2"})
+      EXPECT_EQ(findings(std::string("v c =\n\tp 0 0 0\n\tn ") + n + "\n" + e + "\n"), Findings{})
+          << n << " " << e;
 }
 
 TEST(Geometry, RingsAndToriNeedANormal) {

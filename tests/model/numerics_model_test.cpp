@@ -685,7 +685,14 @@ TEST(GeometryRules, CollinearStartWithNormals) {
   const std::string v = "v a =\n\tp 0 0 0\nv m =\n\tp 1 0 0\nv b =\n\tp 2 0 0\nv c =\n\tp 2 2 0\n";
   // Without normals the reference keeps the face: nothing to say.
   EXPECT_EQ(findings(v + "f a m b c\n"), Findings{});
-  EXPECT_EQ(findings(v + "v m\n\tn 0 0 1\nf a m b c\n"), (Findings{"MGF516@11:3"}));
+  // Radiance's translator smooths only faces of at most 4 vertices that all have normals (found
+  // by review: one normal, or a fifth vertex, keeps the face).
+  std::string normals;
+  for (const char* name : {"a", "m", "b", "c"})
+    normals += std::string("v ") + name + "\n\tn 0 0 1\n";
+  EXPECT_EQ(findings(v + normals + "f a m b c\n"), (Findings{"MGF516@17:3"}));
+  EXPECT_EQ(findings(v + "v m\n\tn 0 0 1\nf a m b c\n"), Findings{});
+  EXPECT_EQ(findings(v + "v d =\n\tp 0 2 0\n\tn 0 0 1\n" + normals + "f a m b c d\n"), Findings{});
 }
 
 TEST(GeometryRules, AMeshOfWarpedFacesIsSummedUp) {
