@@ -220,6 +220,7 @@ void FaceChecker::check_face(FileId f, std::span<const Token> t, bool holes,
 // significant digits converters write (%g) explains (written_tolerance()).
 bool FaceChecker::polygon_checks(FileId f, const Token& keyword,
                                  std::span<const geometry::Vec3> points, std::string_view what) {
+  non_planar_ = false;
   if (!eager_ && clearly_fine(points)) {
     ++numerics::work_counters().faces_cleared;
     return true;
@@ -238,8 +239,9 @@ bool FaceChecker::polygon_checks(FileId f, const Token& keyword,
                 what);
     return false;
   }
-  if (points.size() > 3 && (a.issues & geometry::kFaceNonPlanar) &&
-      a.max_plane_distance > written_tolerance(magnitude_of(points)))
+  non_planar_ = points.size() > 3 && (a.issues & geometry::kFaceNonPlanar) &&
+                a.max_plane_distance > written_tolerance(magnitude_of(points));
+  if (non_planar_)
     report_once(f, RuleId::NonPlanarFace, keyword.range(),
                 "{} is not planar: a vertex is {:.2g} of its size away from its plane (tolerance "
                 "1e-6, and more than 6-digit coordinates can explain)",
@@ -252,6 +254,40 @@ void FaceChecker::check_holes(FileId f, std::span<const Token> t,
   // Far from 1 (beyond 2^±500) the seam and crossing tests below overflow or underflow; every
   // verdict here is about the shape, so the face is brought near 1 by a power of two first.
   const std::span<const geometry::Vec3> points = geometry::near_unit_scale(local_, rescaled_);
+  // The holes are spliced in the outline's plane: one far off it warps the face as a vertex of
+  // the outline would (the reference's conversion to one polygon through seams has it as one).
+  // Measured as the outline's planarity is (not at extreme magnitudes, where that plane's
+  // distances lose their meaning before the face does); not again for an outline found not
+  // planar itself (MGF316 once per face).
+  if (points.data() == local_.data() && !non_planar_) {
+    const std::span<const geometry::Vec3> outline = points.first(sizes[0]);
+    const geometry::Vec3 n = geometry::newell_vector(outline);
+    const double n_length = geometry::length(n);
+    if (n_length > 0) {
+      const geometry::Vec3 unit{n.x / n_length, n.y / n_length, n.z / n_length};
+      geometry::Vec3 centre, lo = points[0], hi = points[0];
+      for (const geometry::Vec3& p : outline) centre = centre + p;
+      const double inv = 1.0 / static_cast<double>(outline.size());
+      centre = {centre.x * inv, centre.y * inv, centre.z * inv};
+      double far = 0;
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min(lo[k], points[i][k]);
+          hi[k] = std::max(hi[k], points[i][k]);
+        }
+        if (i >= sizes[0]) far = std::max(far, std::abs(geometry::dot(points[i] - centre, unit)));
+      }
+      const double diameter = geometry::length(hi - lo);
+      if (far > 1e-6 * diameter && far > written_tolerance(magnitude_of(points))) {
+        report_once(f, RuleId::NonPlanarFace, t[0].range(),
+                    "face is not planar: a hole vertex is {:.2g} of its size away from the "
+                    "outline's plane (tolerance 1e-6, and more than 6-digit coordinates can "
+                    "explain)",
+                    far / diameter);
+        return;
+      }
+    }
+  }
   const geometry::SplicedFace spliced = geometry::splice_holes(points, sizes);
   if (spliced.issues & geometry::kHoleDegenerate) {
     report_once(f, RuleId::DegenerateFace, t[0].range(),

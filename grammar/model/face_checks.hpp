@@ -104,7 +104,8 @@ class FaceChecker {
   bool eager_;
   std::vector<geometry::Vec3> local_;     // positions as written
   std::vector<geometry::Vec3> rescaled_;  // a face far from the unit scale, brought near it
-  std::vector<geometry::Vec3> world_;     // ... and in world space
+  bool non_planar_ = false;            // the last polygon_checks() reported its polygon not planar
+  std::vector<geometry::Vec3> world_;  // ... and in world space
   // A mesh uses each vertex in several faces, defined near them, so a small direct-mapped cache
   // of parsed positions (a pure function of the text) saves most of the parsing.
   struct PointSlot {

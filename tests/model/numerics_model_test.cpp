@@ -565,6 +565,19 @@ TEST(GeometryRules, FaceWithHoles) {
   // A hole with no area.
   const std::string flat = "v h =\n\tp 1 1 0\nv i =\n\tp 2 1 0\nv j =\n\tp 3 1 0\n";
   EXPECT_EQ(findings(outline + flat + "fh a b c d - h j i\n"), (Findings{"MGF315@15:1"}));
+  // A hole off the outline's plane makes the face non-planar, as it does written as one polygon
+  // through a seam (found by review); within rounding of it, not.
+  for (const char* z : {"1000", "0.01", "1e-9", "0"}) {
+    const std::string lifted = fmt::format(
+        "v e =\n\tp 2 2 {0}\nv f =\n\tp 2 1 {0}\nv g =\n\tp 1 1 {0}\nv h =\n\tp 1 2 {0}\n", z);
+    const bool off = std::string(z) == "1000" || std::string(z) == "0.01";
+    EXPECT_EQ(findings(outline + lifted + "fh a b c d - e f g h\n"),
+              off ? Findings{"MGF316@17:1"} : Findings{})
+        << z;
+    EXPECT_EQ(findings(outline + lifted + "f a b c d h e f g h d\n"),
+              off ? Findings{"MGF316@17:1"} : Findings{})
+        << z << ", as one polygon";
+  }
   // The same verdicts at 1e200 and 1e-200 (the hole's area overflowed, the outline's normal
   // underflowed: both read as "no area").
   for (const char* unit : {"e200", "e-200"}) {
