@@ -591,7 +591,8 @@ constexpr std::array kCatalog = {
         "Radiance's conversion of this `fh` gives a wrong polygon",
         "Radiance's parser turns a face with holes into one polygon by replacing each `-` by the "
         "last vertex of the hole after it and appending the outline's last vertex. With one hole "
-        "that is a correct seam there and back, unless the seam crosses an edge of the face. With "
+        "that is a correct seam there and back, unless the seam crosses an edge of the face or "
+        "runs through a corner of a hole (and on across it). With "
         "two or more holes the seams run from the outline's last vertex to the last vertex of "
         "each hole in turn and back without retracing, so the polygon between those vertices is "
         "covered twice: the face renders wrongly. The face itself is fine (these tools splice "

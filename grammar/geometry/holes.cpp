@@ -340,7 +340,20 @@ bool has_proper_crossing(std::span<const Vec3> vertices, std::span<const std::ui
     const Vec2 a = from[i], b = to[i], c = from[j], d = to[j];
     const int o1 = orient2d(a, b, c), o2 = orient2d(a, b, d);
     const int o3 = orient2d(c, d, a), o4 = orient2d(c, d, b);
-    return o1 * o2 < 0 && o3 * o4 < 0;
+    if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+    // A vertex strictly inside the other edge, where neither of its own edges runs along that
+    // one (a seam through a corner of a hole: the polygon touches itself there, and past the
+    // corner the seam runs inside the hole). Along it is a seam retraced, as collinear seams
+    // of several holes are: no fault.
+    const auto along = [&](std::size_t e, Vec2 s, Vec2 t) {
+      return orient2d(s, t, from[e]) == 0 && orient2d(s, t, to[e]) == 0;
+    };
+    const auto touches = [&](std::uint32_t edge, std::size_t k) {
+      const Vec2 s = from[edge], t = to[edge], x = from[k];
+      if (x == s || x == t || orient2d(s, t, x) != 0 || !within(s, t, x)) return false;
+      return !along(k, s, t) && !along((k + n - 1) % n, s, t);
+    };
+    return touches(i, j) || touches(i, (j + 1) % n) || touches(j, i) || touches(j, (i + 1) % n);
   });
 }
 

@@ -339,7 +339,8 @@ void FaceChecker::check_holes(FileId f, std::span<const Token> t,
   if (geometry::has_proper_crossing(points, geometry::reference_hole_splice(sizes)))
     report_once(f, RuleId::HoleSpliceCrosses, t[0].range(),
                 "Radiance's parser joins the holes at their last vertices in file order, and here "
-                "its seams cross the face's edges: the converted polygon crosses itself");
+                "its seams cross the face's edges or run through a hole's corner: the converted "
+                "polygon crosses or touches itself");
 }
 
 }  // namespace mgf::model

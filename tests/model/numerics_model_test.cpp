@@ -614,6 +614,24 @@ TEST(GeometryRules, FaceWithHoles) {
     EXPECT_EQ(findings(scene({{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 1}, {1, 2}, {2, 2}, {2, 1}}, k,
                              "fh a b c d - e f g h\n")),
               (Findings{"MGF515@17:1"}));
+    // (Each hole beside the line, touching it at its last vertex: the seams run through no
+    // corner of a hole, which would take them inside it.)
+    EXPECT_EQ(findings(scene({{-8, -8},
+                              {8, -8},
+                              {8, 8},
+                              {-8, 8},
+                              {-1, 2},
+                              {0, 2},
+                              {0, 1},
+                              {-1, 1},
+                              {6, -5},
+                              {7, -5},
+                              {7, -6},
+                              {6, -6}},
+                             k, "fh a b c d - e f g h - i j k l\n")),
+              Findings{});
+    // With the holes' diagonals on the line, the seams run through their corners and across
+    // them (found by review).
     EXPECT_EQ(findings(scene({{-8, -8},
                               {8, -8},
                               {8, 8},
@@ -627,7 +645,7 @@ TEST(GeometryRules, FaceWithHoles) {
                               {6, -5},
                               {6, -6}},
                              k, "fh a b c d - e f g h - i j k l\n")),
-              Findings{});
+              (Findings{"MGF515@25:1"}));
     // (At 2^1020 its corners, ±15, are 1.7e308: the seams span more than the doubles.)
     EXPECT_EQ(findings(scene({{-15, -15},
                               {15, -15},

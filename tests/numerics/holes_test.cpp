@@ -118,6 +118,22 @@ Scene two_holes() {
   return s;
 }
 
+// The reference's seam from the outline's last vertex (0, 10) to the hole's last (6, 4) runs
+// through the hole's corner (4, 6) and on inside the hole: no two edges cross properly, but the
+// polygon touches itself there (found by review: only the same face rotated 30° was reported,
+// where rounding made the touch a crossing). With the hole listed from another corner, the
+// seam reaches it from outside.
+TEST(HoleSplice, AReferenceSeamThroughAHoleCornerCrosses) {
+  const std::vector<std::uint32_t> sizes = {4, 4};
+  const std::vector<std::uint32_t> ref = reference_hole_splice(sizes);
+  const std::vector<Vec3> through = {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0},
+                                     {4, 4, 0}, {4, 6, 0},  {6, 6, 0},   {6, 4, 0}};
+  EXPECT_TRUE(has_proper_crossing(through, ref));
+  const std::vector<Vec3> clear = {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0},
+                                   {6, 4, 0}, {4, 4, 0},  {4, 6, 0},   {6, 6, 0}};
+  EXPECT_FALSE(has_proper_crossing(clear, ref));
+}
+
 TEST(HoleSplice, ReferenceSpliceOfTwoHolesCrosses) {
   const Scene s = two_holes();
   const std::vector<std::uint32_t> ref = reference_hole_splice(s.sizes);
@@ -127,9 +143,14 @@ TEST(HoleSplice, ReferenceSpliceOfTwoHolesCrosses) {
   EXPECT_EQ(ours.issues, 0u);
   EXPECT_FALSE(has_proper_crossing(s.vertices, ours.order));
   EXPECT_DOUBLE_EQ(polygon_area(s.vertices, ours.order), s.expected_area);
-  // One hole: the reference's splice is a correct single seam.
+  // One hole: the reference's splice is a correct single seam, where the seam from the outline's
+  // last vertex reaches the hole's last from outside: (0, 4) to (1, 3), its top-left corner.
+  // To (3, 1), its opposite corner, it would run through (1, 3) and across the hole.
   const std::vector<std::uint32_t> one{4, 4};
-  EXPECT_FALSE(has_proper_crossing(s.vertices, reference_hole_splice(one)));
+  std::vector<Vec3> corner = {s.vertices.begin(), s.vertices.begin() + 8};
+  EXPECT_TRUE(has_proper_crossing(corner, reference_hole_splice(one)));
+  std::rotate(corner.begin() + 4, corner.begin() + 6, corner.begin() + 8);  // 3 3, 3 1, 1 1, 1 3
+  EXPECT_FALSE(has_proper_crossing(corner, reference_hole_splice(one)));
 }
 
 TEST(HoleSplice, InvalidInput) {
@@ -196,7 +217,8 @@ TEST(HoleSplice, EveryScale) {
   EXPECT_EQ(w.order, unit.order);
 }
 
-// The crossing test against every pair of edges compared directly, on random polygons of a
+// The crossing test (proper crossings, and ends inside other edges) against every pair of edges
+// compared directly, on random polygons of a
 // small grid (so that edges touch, overlap and cross in every way, and boxes meet at an edge).
 TEST(HoleSplice, ProperCrossingsAsEveryPairFinds) {
   std::mt19937_64 rng(7);
@@ -220,6 +242,18 @@ TEST(HoleSplice, ProperCrossingsAsEveryPairFinds) {
         const int o3 = orient2d(at(j), at(j + 1), at(i)),
                   o4 = orient2d(at(j), at(j + 1), at(i + 1));
         expected |= o1 * o2 < 0 && o3 * o4 < 0;
+        // ... or a vertex strictly inside the other edge, neither of its edges along that one.
+        const auto inside = [&](std::size_t s, std::size_t x) {
+          const Vec2 a = at(s), b = at(s + 1), p = at(x);
+          if (p == a || p == b || orient2d(a, b, p) != 0 || std::min(a.x, b.x) > p.x ||
+              p.x > std::max(a.x, b.x) || std::min(a.y, b.y) > p.y || p.y > std::max(a.y, b.y))
+            return false;
+          const auto along = [&](std::size_t k) {
+            return orient2d(a, b, at(k)) == 0 && orient2d(a, b, at(k + 1)) == 0;
+          };
+          return !along(x) && !along(x + n - 1);
+        };
+        expected |= inside(i, j) || inside(i, j + 1) || inside(j, i) || inside(j, i + 1);
       }
     crossing += expected;
     ASSERT_EQ(has_proper_crossing(v, order), expected) << t;
