@@ -402,8 +402,9 @@ constexpr std::array kCatalog = {
         "ts, must add up to less than 1 (energy conservation). The sum is checked as the "
         "material stands after each field, and the finding is at the field that makes it exceed "
         "1, as the material's definition is where to fix it; a later field that brings it back "
-        "below 1 does not withdraw the finding (write the fields in an order that keeps the sum "
-        "below 1). mgf2rad rejects a material whose sum exceeds 1 when a surface uses it, unless "
+        "below 1 does not withdraw the finding, nor does an `ed` above 0.1 written after it (write "
+        "the fields in an order that keeps the sum below 1, emission first). mgf2rad rejects a "
+        "material whose sum exceeds 1 when a surface uses it, unless "
         "the material emits light (ed above 0.1).",
         "m x =\n\trd .6\n\trs .5 0", "m x =\n\trd .5\n\trs .4 0",
         "mgf2rad: MG_EBADMAT \"Illegal material specification\""},

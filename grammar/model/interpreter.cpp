@@ -1788,7 +1788,7 @@ class Interpreter final : private FindingSink {
     // Samples finer than 10 nm go through the reference's box filter, which counts its bins from
     // 380 nm whatever the first wavelength, and makes one bin fewer than the grid points it then
     // reads back.
-    bool unset_slot = false;
+    bool unset_slot = false, shifted_bins = false;
     if (step < 10 - 1e-7) {
       const auto bins = static_cast<std::size_t>(std::floor((b - a) / 10 + 1e-7));
       if (bins == 0) {
@@ -1798,20 +1798,18 @@ class Interpreter final : private FindingSink {
                word(f, t[1]), word(f, t[2]));
         return;
       }
-      if (std::abs(a - 380) > 1e-7) {
-        // Sample j goes into the first bin i not yet filled with (a - 380) / 10 + j step / 10
-        // below i + 1/2: when even the first sample is past the last bin, every bin is empty,
-        // and the spectrum is all zero to the parser.
-        if ((a - 380) / 10 >= static_cast<double>(bins) - 0.5)
-          report(f, RuleId::SpectrumRejectedByReference, all,
-                 "Radiance's parser rejects this spectrum: it puts samples finer than 10 nm into "
-                 "{} 10-nm bin{} counted from 380 nm instead of from {:g} nm, and no sample falls "
-                 "into any of them, so the spectrum is all zero to it",
-                 bins, bins == 1 ? "" : "s", a);
-        else
-          report(f, RuleId::SpectrumRejectedByReference, all,
-                 "samples finer than 10 nm that do not start at 380 nm: Radiance's parser bins "
-                 "them from 380 nm and so shifts or loses them");
+      // Sample j goes into the first bin i not yet filled with (a - 380) / 10 + j step / 10
+      // below i + 1/2: bins are counted from 380 nm whatever the first wavelength.
+      const double start = (a - 380) / 10;
+      const bool shifted = std::abs(a - 380) > 1e-7;
+      if (shifted && start >= static_cast<double>(bins) - 0.5) {
+        // Even the first sample is past the last bin: every bin is empty, and the spectrum is
+        // all zero to the parser.
+        report(f, RuleId::SpectrumRejectedByReference, all,
+               "Radiance's parser rejects this spectrum: it puts samples finer than 10 nm into "
+               "{} 10-nm bin{} counted from 380 nm instead of from {:g} nm, and no sample falls "
+               "into any of them, so the spectrum is all zero to it",
+               bins, bins == 1 ? "" : "s", a);
         return;
       }
       std::vector<double> binned;
@@ -1820,13 +1818,14 @@ class Interpreter final : private FindingSink {
         double sum = 0;
         std::size_t count = 0;
         for (; j < working.size() &&
-               static_cast<double>(j) * step / 10 < static_cast<double>(i) + 0.5;
+               start + static_cast<double>(j) * step / 10 < static_cast<double>(i) + 0.5;
              ++j)
           sum += working[j], ++count;
         binned.push_back(count == 0 ? 0 : sum / static_cast<double>(count));
       }
       working = std::move(binned);
-      unset_slot = true;
+      unset_slot = !shifted;
+      shifted_bins = shifted;
     }
     double y = 0, sum = 0;
     for (int k = 0; k < 41; ++k) sum += kReferenceYbar[k];
@@ -1839,6 +1838,10 @@ class Interpreter final : private FindingSink {
           "with the wrong wavelengths unless the data start at 380 nm every 10 nm) gives {:.3g}, "
           "not above 1e-6",
           y);
+    else if (shifted_bins)
+      report(f, RuleId::SpectrumRejectedByReference, all,
+             "samples finer than 10 nm that do not start at 380 nm: Radiance's parser bins them "
+             "from 380 nm and so shifts or loses them");
     else if (unset_slot)
       report(f, RuleId::SpectrumRejectedByReference, all,
              "Radiance's parser misreads this spectrum: it averages samples finer than 10 nm "

@@ -408,6 +408,11 @@ TEST(Color, SpectraTheReferenceRejects) {
   EXPECT_EQ(message("c\ncspec 390 430 1 2 3 4 5 6 7 8 9\n", "MGF511"),
             "samples finer than 10 nm that do not start at 380 nm: Radiance's parser bins them "
             "from 380 nm and so shifts or loses them");
+  // Shifted into the bins from 380 nm, the samples still meet the luminance test: at 400 nm,
+  // nine values of .001 land in the bins of 400 and 410 nm, where y-bar is tiny (found by review).
+  EXPECT_NE(message("c\ncspec 400 440 .001 .001 .001 .001 .001 .001 .001 .001 .001\n", "MGF511")
+                .find("its luminance test"),
+            std::string::npos);
   // The first sample at bin 3.5, the last bin's limit (415 nm against 4 bins): rejected; just
   // below it, kept in the last bin.
   EXPECT_NE(message("c\ncspec 415 455 1 2 3 4 5 6 7 8 9\n", "MGF511").find("rejects"),
