@@ -364,9 +364,10 @@ constexpr std::array kCatalog = {
         "translators split it into triangles in different ways and each renders it differently. "
         "The tolerance is relative to the face's size, so units do not matter, and a deviation "
         "must also exceed what writing the coordinates with 6 significant digits (as converters "
-        "do with %g) explains, up to 1.7e-5 of the power of ten of their magnitude (half a unit in "
-        "the sixth digit, for the vertex and for the plane), so rounded coordinates are not "
-        "flagged. "
+        "do with %g) explains, so rounded coordinates are not flagged: half a unit in the sixth "
+        "digit of their magnitude's power of ten for the vertex and for the plane, and the tilt "
+        "of the plane that this moves (larger for thin or non-convex faces), never less than "
+        "4e-6 of the magnitude. "
         "Triangles are always planar. Split the face into planar parts.",
         "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 1 1 0.2\nv d =\n\tp 0 1 0\n"
         "f a b c d",

@@ -323,9 +323,16 @@ std::vector<std::uint32_t> reference_hole_splice(std::span<const std::uint32_t> 
   return out;
 }
 
-bool has_proper_crossing(std::span<const Vec3> vertices, std::span<const std::uint32_t> order) {
+bool has_proper_crossing(std::span<const Vec3> vertices, std::span<const std::uint32_t> order,
+                         std::span<const std::uint32_t> contour_sizes) {
   const std::size_t n = order.size();
   if (n < 4) return false;
+  // The contour of each vertex, where the contours are known: an edge between two is a seam.
+  std::vector<std::uint32_t> contour(vertices.size(), 0);
+  for (std::uint32_t c = 0, first = 0; c < contour_sizes.size(); first += contour_sizes[c++])
+    for (std::uint32_t k = first; k < first + contour_sizes[c] && k < contour.size(); ++k)
+      contour[k] = c;
+  const auto seam = [&](std::size_t e) { return contour[order[e]] != contour[order[(e + 1) % n]]; };
   std::vector<Vec3> poly;
   for (std::uint32_t i : order) poly.push_back(vertices[i]);
   int p = 0, q = 1;
@@ -341,17 +348,20 @@ bool has_proper_crossing(std::span<const Vec3> vertices, std::span<const std::ui
     const int o1 = orient2d(a, b, c), o2 = orient2d(a, b, d);
     const int o3 = orient2d(c, d, a), o4 = orient2d(c, d, b);
     if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-    // A vertex strictly inside the other edge, where neither of its own edges runs along that
-    // one (a seam through a corner of a hole: the polygon touches itself there, and past the
-    // corner the seam runs inside the hole). Along it is a seam retraced, as collinear seams
-    // of several holes are: no fault.
+    // A vertex strictly inside the other edge where a seam is involved, the edge or one of the
+    // vertex's own (a seam through a corner of a hole: the polygon touches itself there, and
+    // past the corner the seam runs inside the hole), unless one of the vertex's seams runs
+    // along the edge: a seam retraced, as collinear seams of several holes are. (Contours that
+    // touch each other are MGF318's, found before this.)
     const auto along = [&](std::size_t e, Vec2 s, Vec2 t) {
-      return orient2d(s, t, from[e]) == 0 && orient2d(s, t, to[e]) == 0;
+      return seam(e) && orient2d(s, t, from[e]) == 0 && orient2d(s, t, to[e]) == 0;
     };
     const auto touches = [&](std::uint32_t edge, std::size_t k) {
+      const std::size_t before = (k + n - 1) % n;
+      if (!seam(edge) && !seam(k) && !seam(before)) return false;
       const Vec2 s = from[edge], t = to[edge], x = from[k];
       if (x == s || x == t || orient2d(s, t, x) != 0 || !within(s, t, x)) return false;
-      return !along(k, s, t) && !along((k + n - 1) % n, s, t);
+      return !along(k, s, t) && !along(before, s, t);
     };
     return touches(i, j) || touches(i, (j + 1) % n) || touches(j, i) || touches(j, (i + 1) % n);
   });

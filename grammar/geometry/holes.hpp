@@ -55,9 +55,12 @@ SplicedFace splice_holes(std::span<const Vec3> vertices,
 std::vector<std::uint32_t> reference_hole_splice(std::span<const std::uint32_t> contour_sizes);
 
 // True when two non-adjacent edges of the closed polygon `order` (indices into `vertices`) cross
-// at a single interior point of both, or an end of one lies strictly inside the other (a seam
-// through a hole's corner), in the projection of the polygon's plane. Coincident seam edges
-// and touching at shared vertices are not crossings. O(n²) exact predicates.
-bool has_proper_crossing(std::span<const Vec3> vertices, std::span<const std::uint32_t> order);
+// at a single interior point of both, in the projection of the polygon's plane; with the sizes
+// of the contours `vertices` holds in turn (outline, holes), also when a seam (an edge between
+// two contours) runs through a vertex, or a seam's vertex lies inside an edge (a seam through a
+// hole's corner). Coincident seam edges and touching at shared vertices are not crossings.
+// O(n²) exact predicates.
+bool has_proper_crossing(std::span<const Vec3> vertices, std::span<const std::uint32_t> order,
+                         std::span<const std::uint32_t> contour_sizes = {});
 
 }  // namespace mgf::geometry

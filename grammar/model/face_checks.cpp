@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "grammar/geometry/face.hpp"
 #include "grammar/geometry/holes.hpp"
@@ -26,12 +27,51 @@ using syntax::Token;
 double written_tolerance(double big) {
   if (!(big > 0) || !std::isfinite(big)) return 0;
   double decade = std::pow(10.0, std::floor(std::log10(big)));
-  if (decade * 10 <= big) decade *= 10;  // (log10 of a power of ten may round below it)
+  if (decade * 10 <= big) decade *= 10;  // (log10 rounds either way next to a power of ten)
+  if (decade > big) decade /= 10;
   return 2 * std::sqrt(3.0) * 5e-6 * decade;
 }
-// A lower bound on written_tolerance(big) / big (its power of ten is above big / 10), for the
-// filter's first, cheap test.
-constexpr double kWrittenTolerancePerMagnitude = 1.7e-6;
+// The allowance before written_tolerance(), 4e-6 of the magnitude: never less is allowed, so
+// that what was planar stays so (and the filter's first test needs no logarithm).
+constexpr double kWrittenPerMagnitude = 4e-6;
+
+// The allowance for the distances of a polygon's vertices (or of points measured against its
+// plane, from up to `diameter` away) from its Newell plane through its vertices' average, with
+// its area `area` and largest coordinate `big`. Rounding moves each vertex by up to e (half of
+// written_tolerance()), and the plane more than that: a vertex moved by d changes the Newell
+// vector by d × (next - previous), summed over the places the vertex has in the polygon (a seam
+// there and back cancels), so the normal tilts by up to e·P/(2A) with P the sum of those
+// lengths, which a thin or non-convex polygon makes large (an L of thin arms tilts it by 14 e/D);
+// that tilt times the distance from the centre adds to it.
+double plane_tolerance(std::span<const geometry::Vec3> polygon, double area, double diameter,
+                       double big) {
+  const double e = written_tolerance(big) / 2;
+  const std::size_t m = polygon.size();
+  // (No allocation for the faces most files have: this runs for every face near a threshold.)
+  std::uint32_t small[64];
+  std::vector<std::uint32_t> large(m > 64 ? m : 0);
+  const std::span<std::uint32_t> order =
+      m > 64 ? std::span<std::uint32_t>(large) : std::span<std::uint32_t>(small, m);
+  for (std::uint32_t i = 0; i < m; ++i) order[i] = i;
+  const auto key = [&](std::uint32_t i) {
+    return std::tuple(polygon[i].x, polygon[i].y, polygon[i].z);
+  };
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+  double sweep = 0;
+  for (std::size_t k = 0; k < m;) {
+    geometry::Vec3 sum;
+    std::size_t j = k;
+    for (; j < m && key(order[j]) == key(order[k]); ++j) {
+      const std::uint32_t i = order[j];
+      sum = sum + (polygon[(i + 1) % m] - polygon[(i + m - 1) % m]);
+    }
+    sweep += geometry::length(sum);
+    k = j;
+  }
+  const double tilt = area > 0 ? e * sweep / (2 * area) : 0;
+  return std::max(kWrittenPerMagnitude * big, 2 * e + tilt * diameter);
+}
 
 // Token index of the k-th vertex of a face (fh words include the `-` separators).
 std::size_t token_of(std::string_view text, std::span<const Token> t, bool holes, std::size_t k) {
@@ -86,8 +126,9 @@ bool clearly_fine(std::span<const geometry::Vec3> v) {
     far = std::max(far, std::abs(geometry::dot(d[i] - centre, unit)));
   // The normal's direction is off by at most error/area2 radians.
   const double slack = diameter * (error / area2) + 8 * u * (diameter + big);
+  // (Both allowances are at most plane_tolerance()'s.)
   const double need = far + slack;
-  if (need < 0.5 * std::max(1e-6 * diameter, kWrittenTolerancePerMagnitude * big)) return true;
+  if (need < 0.5 * std::max(1e-6 * diameter, kWrittenPerMagnitude * big)) return true;
   return need < 0.5 * std::max(1e-6 * diameter, written_tolerance(big));
 }
 
@@ -239,8 +280,9 @@ bool FaceChecker::polygon_checks(FileId f, const Token& keyword,
                 what);
     return false;
   }
-  non_planar_ = points.size() > 3 && (a.issues & geometry::kFaceNonPlanar) &&
-                a.max_plane_distance > written_tolerance(magnitude_of(points));
+  non_planar_ =
+      points.size() > 3 && (a.issues & geometry::kFaceNonPlanar) &&
+      a.max_plane_distance > plane_tolerance(points, a.area, a.diameter, magnitude_of(points));
   if (non_planar_)
     report_once(f, RuleId::NonPlanarFace, keyword.range(),
                 "{} is not planar: a vertex is {:.2g} of its size away from its plane (tolerance "
@@ -263,7 +305,8 @@ void FaceChecker::check_holes(FileId f, std::span<const Token> t,
     const std::span<const geometry::Vec3> outline = points.first(sizes[0]);
     const geometry::Vec3 n = geometry::newell_vector(outline);
     const double n_length = geometry::length(n);
-    if (n_length > 0) {
+    const double outline_area = n_length > 0 ? geometry::analyze_face(outline).area : 0;
+    if (n_length > 0 && outline_area > 0) {
       const geometry::Vec3 unit{n.x / n_length, n.y / n_length, n.z / n_length};
       geometry::Vec3 centre, lo = points[0], hi = points[0];
       for (const geometry::Vec3& p : outline) centre = centre + p;
@@ -278,7 +321,8 @@ void FaceChecker::check_holes(FileId f, std::span<const Token> t,
         if (i >= sizes[0]) far = std::max(far, std::abs(geometry::dot(points[i] - centre, unit)));
       }
       const double diameter = geometry::length(hi - lo);
-      if (far > 1e-6 * diameter && far > written_tolerance(magnitude_of(points))) {
+      if (far > 1e-6 * diameter &&
+          far > plane_tolerance(outline, outline_area, diameter, magnitude_of(points))) {
         report_once(f, RuleId::NonPlanarFace, t[0].range(),
                     "face is not planar: a hole vertex is {:.2g} of its size away from the "
                     "outline's plane (tolerance 1e-6, and more than 6-digit coordinates can "
@@ -336,7 +380,7 @@ void FaceChecker::check_holes(FileId f, std::span<const Token> t,
       return;
     }
   }
-  if (geometry::has_proper_crossing(points, geometry::reference_hole_splice(sizes)))
+  if (geometry::has_proper_crossing(points, geometry::reference_hole_splice(sizes), sizes))
     report_once(f, RuleId::HoleSpliceCrosses, t[0].range(),
                 "Radiance's parser joins the holes at their last vertices in file order, and here "
                 "its seams cross the face's edges or run through a hole's corner: the converted "

@@ -514,8 +514,9 @@ TEST(GeometryRules, NonPlanarFacesWithARelativeTolerance) {
   // Prism base.
   EXPECT_EQ(findings(kSquare + lifted + "prism a b c2 d 1\n"), (Findings{"MGF316@11:1"}));
   // A planar quad near 11.3 written with 6 significant digits (found by review): rounding moved
-  // a vertex 4.5e-5 off the plane, which the half unit of 1e-4 in each coordinate explains (up to
-  // 1.7e-4 from the plane). A vertex 3.7e-4 away is not planar.
+  // a vertex 4.5e-5 off the plane, which the half unit of 1e-4 in each coordinate explains (with
+  // the tilt of the plane it moves, up to about 4e-4 for this 0.1-wide face). A vertex 6e-4 away
+  // is not planar.
   const auto quad = [](const char* dz) {
     return std::string(
                "v a =\n\tp 11.3022 -0.0130398 -0.00480415\nv b =\n\tp 11.3024 0.0460088 "
@@ -524,7 +525,20 @@ TEST(GeometryRules, NonPlanarFacesWithARelativeTolerance) {
            dz + "\nf a b c d\n";
   };
   EXPECT_EQ(findings(quad("0.00800469")), Findings{});
-  EXPECT_EQ(findings(quad("0.02")), (Findings{"MGF316@9:1"}));
+  EXPECT_EQ(findings(quad("0.05")), (Findings{"MGF316@9:1"}));
+  // (Found by review.) A thin L tilted in space, written with 6 digits: rounding tilts its plane
+  // far more than it moves a vertex. And a square out to just below 100 uses the allowance of
+  // the tens, not of the hundreds.
+  EXPECT_EQ(
+      findings("v v0 =\n\tp 1.5 1.5 1.5\nv v1 =\n\tp 6.81442 3.61169 7.09443\nv v2 =\n\tp "
+               "6.51544 3.70553 7.34303\nv v3 =\n\tp 1.46674 1.69942 2.02832\nv v4 =\n\tp "
+               "-4.21399 3.48233 6.75173\nv v5 =\n\tp -4.47971 3.37675 6.47201\nf v0 v1 v2 v3 "
+               "v4 v5\n"),
+      Findings{});
+  EXPECT_EQ(findings("v a =\n\tp 0 0 0\nv b =\n\tp 99.99999999999999 0 0\nv c =\n\tp "
+                     "99.99999999999999 99.99999999999999 0.004\nv d =\n\tp 0 99.99999999999999 "
+                     "0\nf a b c d\n"),
+            (Findings{"MGF316@9:1"}));
 }
 
 TEST(GeometryRules, FeaturesThatCollapseAtTheirCoordinates) {

@@ -128,10 +128,31 @@ TEST(HoleSplice, AReferenceSeamThroughAHoleCornerCrosses) {
   const std::vector<std::uint32_t> ref = reference_hole_splice(sizes);
   const std::vector<Vec3> through = {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0},
                                      {4, 4, 0}, {4, 6, 0},  {6, 6, 0},   {6, 4, 0}};
-  EXPECT_TRUE(has_proper_crossing(through, ref));
+  EXPECT_TRUE(has_proper_crossing(through, ref, sizes));
   const std::vector<Vec3> clear = {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0},
                                    {6, 4, 0}, {4, 4, 0},  {4, 6, 0},   {6, 6, 0}};
-  EXPECT_FALSE(has_proper_crossing(clear, ref));
+  EXPECT_FALSE(has_proper_crossing(clear, ref, sizes));
+  // Without the contours no edge is known for a seam: only proper crossings count.
+  EXPECT_FALSE(has_proper_crossing(through, ref));
+}
+
+// (Found by review.) A seam that runs along a hole's edge and on through its corner into the
+// hole is one; an outline that touches itself, with a clean seam, is not the seam's fault.
+TEST(HoleSplice, SeamsAlongHoleEdgesAndOutlinesThatTouch) {
+  const std::vector<std::uint32_t> sizes = {4, 4};
+  const std::vector<std::uint32_t> ref = reference_hole_splice(sizes);
+  // The seam from (-10, 0) to (6, 0) runs along the hole's bottom edge (-4, 0)-(-2, 0), then
+  // through the hole from its corner (-2, 0).
+  const std::vector<Vec3> along = {{-10, -10, 0}, {10, -10, 0}, {10, 10, 0}, {-10, 0, 0},
+                                   {-4, 0, 0},    {-2, 0, 0},   {6, 4, 0},   {6, 0, 0}};
+  EXPECT_TRUE(has_proper_crossing(along, ref, sizes));
+  // An outline whose notch touches its own bottom edge at (0, 0); the hole's seam from the
+  // outline's last vertex (-10, 10) to (-6, 6) is clean.
+  const std::vector<std::uint32_t> notch_sizes = {7, 4};
+  const std::vector<Vec3> notch = {{-10, 0, 0}, {10, 0, 0},  {10, 10, 0},  {1, 10, 0},
+                                   {0, 0, 0},   {-1, 10, 0}, {-10, 10, 0}, {-6, 4, 0},
+                                   {-4, 4, 0},  {-4, 6, 0},  {-6, 6, 0}};
+  EXPECT_FALSE(has_proper_crossing(notch, reference_hole_splice(notch_sizes), notch_sizes));
 }
 
 TEST(HoleSplice, ReferenceSpliceOfTwoHolesCrosses) {
@@ -148,9 +169,9 @@ TEST(HoleSplice, ReferenceSpliceOfTwoHolesCrosses) {
   // To (3, 1), its opposite corner, it would run through (1, 3) and across the hole.
   const std::vector<std::uint32_t> one{4, 4};
   std::vector<Vec3> corner = {s.vertices.begin(), s.vertices.begin() + 8};
-  EXPECT_TRUE(has_proper_crossing(corner, reference_hole_splice(one)));
+  EXPECT_TRUE(has_proper_crossing(corner, reference_hole_splice(one), one));
   std::rotate(corner.begin() + 4, corner.begin() + 6, corner.begin() + 8);  // 3 3, 3 1, 1 1, 1 3
-  EXPECT_FALSE(has_proper_crossing(corner, reference_hole_splice(one)));
+  EXPECT_FALSE(has_proper_crossing(corner, reference_hole_splice(one), one));
 }
 
 TEST(HoleSplice, InvalidInput) {
@@ -217,8 +238,7 @@ TEST(HoleSplice, EveryScale) {
   EXPECT_EQ(w.order, unit.order);
 }
 
-// The crossing test (proper crossings, and ends inside other edges) against every pair of edges
-// compared directly, on random polygons of a
+// The crossing test against every pair of edges compared directly, on random polygons of a
 // small grid (so that edges touch, overlap and cross in every way, and boxes meet at an edge).
 TEST(HoleSplice, ProperCrossingsAsEveryPairFinds) {
   std::mt19937_64 rng(7);
@@ -242,18 +262,6 @@ TEST(HoleSplice, ProperCrossingsAsEveryPairFinds) {
         const int o3 = orient2d(at(j), at(j + 1), at(i)),
                   o4 = orient2d(at(j), at(j + 1), at(i + 1));
         expected |= o1 * o2 < 0 && o3 * o4 < 0;
-        // ... or a vertex strictly inside the other edge, neither of its edges along that one.
-        const auto inside = [&](std::size_t s, std::size_t x) {
-          const Vec2 a = at(s), b = at(s + 1), p = at(x);
-          if (p == a || p == b || orient2d(a, b, p) != 0 || std::min(a.x, b.x) > p.x ||
-              p.x > std::max(a.x, b.x) || std::min(a.y, b.y) > p.y || p.y > std::max(a.y, b.y))
-            return false;
-          const auto along = [&](std::size_t k) {
-            return orient2d(a, b, at(k)) == 0 && orient2d(a, b, at(k + 1)) == 0;
-          };
-          return !along(x) && !along(x + n - 1);
-        };
-        expected |= inside(i, j) || inside(i, j + 1) || inside(j, i) || inside(j, i + 1);
       }
     crossing += expected;
     ASSERT_EQ(has_proper_crossing(v, order), expected) << t;
