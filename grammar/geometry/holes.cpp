@@ -342,27 +342,27 @@ bool has_proper_crossing(std::span<const Vec3> vertices, std::span<const std::ui
     from[i] = {poly[i][p], poly[i][q]};
     to[(i + n - 1) % n] = from[i];
   }
+  // Vertex k strictly inside `edge` where a seam is involved, the edge or one of the vertex's
+  // own (a seam through a corner of a hole: the polygon touches itself there, and past the
+  // corner the seam runs inside the hole), unless one of the vertex's seams runs along the edge:
+  // a seam retraced, as collinear seams of several holes are. (Contours that touch each other
+  // are MGF318's, found before this.)
+  const auto along = [&](std::size_t e, Vec2 s, Vec2 t) {
+    return seam(e) && orient2d(s, t, from[e]) == 0 && orient2d(s, t, to[e]) == 0;
+  };
+  const auto touches = [&](std::uint32_t edge, std::size_t k) {
+    const std::size_t before = (k + n - 1) % n;
+    if (!seam(edge) && !seam(k) && !seam(before)) return false;
+    const Vec2 s = from[edge], t = to[edge], x = from[k];
+    if (x == s || x == t || orient2d(s, t, x) != 0 || !within(s, t, x)) return false;
+    return !along(k, s, t) && !along(before, s, t);
+  };
   return any_overlapping_pair(from, to, [&](std::uint32_t i, std::uint32_t j) {
     if (j == i + 1 || (i == 0 && j == n - 1)) return false;  // adjacent edges
     const Vec2 a = from[i], b = to[i], c = from[j], d = to[j];
     const int o1 = orient2d(a, b, c), o2 = orient2d(a, b, d);
     const int o3 = orient2d(c, d, a), o4 = orient2d(c, d, b);
     if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-    // A vertex strictly inside the other edge where a seam is involved, the edge or one of the
-    // vertex's own (a seam through a corner of a hole: the polygon touches itself there, and
-    // past the corner the seam runs inside the hole), unless one of the vertex's seams runs
-    // along the edge: a seam retraced, as collinear seams of several holes are. (Contours that
-    // touch each other are MGF318's, found before this.)
-    const auto along = [&](std::size_t e, Vec2 s, Vec2 t) {
-      return seam(e) && orient2d(s, t, from[e]) == 0 && orient2d(s, t, to[e]) == 0;
-    };
-    const auto touches = [&](std::uint32_t edge, std::size_t k) {
-      const std::size_t before = (k + n - 1) % n;
-      if (!seam(edge) && !seam(k) && !seam(before)) return false;
-      const Vec2 s = from[edge], t = to[edge], x = from[k];
-      if (x == s || x == t || orient2d(s, t, x) != 0 || !within(s, t, x)) return false;
-      return !along(k, s, t) && !along(before, s, t);
-    };
     return touches(i, j) || touches(i, (j + 1) % n) || touches(j, i) || touches(j, (i + 1) % n);
   });
 }

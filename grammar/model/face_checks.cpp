@@ -20,10 +20,10 @@ namespace {
 using syntax::Token;
 
 // How far from its plane writing the coordinates with 6 significant digits (%g, as converters
-// do) can move a vertex of a planar face whose largest coordinate is `big`: each coordinate by
-// up to half a unit in its sixth digit, which is at most 5e-6 of the power of ten of `big`
-// (11.3 is written to 1e-4, so off by up to 5e-5: 4.4e-6 of it), and the vertex and the plane
-// through the others by √3 times that each.
+// do) moves a vertex of a planar face whose largest coordinate is `big`, where the plane only
+// shifts (plane_tolerance() adds its tilt): each coordinate by up to half a unit in its sixth
+// digit, which is at most 5e-6 of the power of ten of `big` (11.3 is written to 1e-4, so off by
+// up to 5e-5: 4.4e-6 of it), and the vertex and the plane by √3 times that each.
 double written_tolerance(double big) {
   if (!(big > 0) || !std::isfinite(big)) return 0;
   double decade = std::pow(10.0, std::floor(std::log10(big)));
@@ -303,11 +303,9 @@ void FaceChecker::check_holes(FileId f, std::span<const Token> t,
   // planar itself (MGF316 once per face).
   if (points.data() == local_.data() && !non_planar_) {
     const std::span<const geometry::Vec3> outline = points.first(sizes[0]);
-    const geometry::Vec3 n = geometry::newell_vector(outline);
-    const double n_length = geometry::length(n);
-    const double outline_area = n_length > 0 ? geometry::analyze_face(outline).area : 0;
-    if (n_length > 0 && outline_area > 0) {
-      const geometry::Vec3 unit{n.x / n_length, n.y / n_length, n.z / n_length};
+    const geometry::FaceAnalysis plane = geometry::analyze_face(outline);
+    if (plane.area > 0) {
+      const geometry::Vec3 unit = plane.normal;
       geometry::Vec3 centre, lo = points[0], hi = points[0];
       for (const geometry::Vec3& p : outline) centre = centre + p;
       const double inv = 1.0 / static_cast<double>(outline.size());
@@ -322,7 +320,7 @@ void FaceChecker::check_holes(FileId f, std::span<const Token> t,
       }
       const double diameter = geometry::length(hi - lo);
       if (far > 1e-6 * diameter &&
-          far > plane_tolerance(outline, outline_area, diameter, magnitude_of(points))) {
+          far > plane_tolerance(outline, plane.area, diameter, magnitude_of(points))) {
         report_once(f, RuleId::NonPlanarFace, t[0].range(),
                     "face is not planar: a hole vertex is {:.2g} of its size away from the "
                     "outline's plane (tolerance 1e-6, and more than 6-digit coordinates can "

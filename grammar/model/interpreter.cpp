@@ -610,13 +610,18 @@ class Interpreter final : private FindingSink {
       for (std::size_t i = 1; i < t.size(); ++i) mention(NameKind::Color, t[i]);
     } else if (e == Entity::Rd || e == Entity::Td || e == Entity::Ed || e == Entity::Rs ||
                e == Entity::Ts) {
-      // A field that reads the current colour mentions it (as one rejected for its value does).
-      if (const std::uint32_t c = current(NameKind::Color); c != kNone && !m_.versions[c].unknown)
-        mentioned_on_rejected_.insert(c);
+      mention_current_color();  // (read by the field, as by one rejected for its value)
     } else if ((e == Entity::Color || e == Entity::Material) && t.size() > 2 &&
                word(f, t[2]) != "=") {
       mention(e == Entity::Color ? NameKind::Color : NameKind::Material, t[1]);
     }
+  }
+  // A material field that reads the current colour and is rejected still mentions it, as a
+  // rejected line mentions the names it refers to: its error says what is wrong, and the colour
+  // is not then reported as unused too.
+  void mention_current_color() {
+    if (const std::uint32_t c = current(NameKind::Color); c != kNone && !m_.versions[c].unknown)
+      mentioned_on_rejected_.insert(c);
   }
   bool mentioned_on_rejected(std::uint32_t v) const {
     return !mentioned_on_rejected_.empty() && mentioned_on_rejected_.count(v) > 0;
@@ -1946,17 +1951,10 @@ class Interpreter final : private FindingSink {
     const double before = m.reflectance_sum();
     const Range args{t[1].start(), t.back().end()};
     const std::string_view kw = syntax::entity_spec(e).keyword;
-    // A field that reads the current colour and is rejected still mentions it, as a rejected
-    // line mentions the names it refers to (note_rejected_mentions()): its error says what is
-    // wrong, and the colour is not then reported as unused too.
-    auto rejected = [&] {
-      if (const std::uint32_t c = current(NameKind::Color); c != kNone && !m_.versions[c].unknown)
-        mentioned_on_rejected_.insert(c);
-    };
     auto fraction = [&](double v, const Token& at) {
       if (v >= 0 && v <= 1) return true;
       report(f, RuleId::IllegalValue, at.range(), "`{}` value {} is outside 0..1", kw, word(f, at));
-      rejected();
+      mention_current_color();
       return false;
     };
     auto current_color = [&]() {
@@ -1989,7 +1987,7 @@ class Interpreter final : private FindingSink {
         const double v = number(f, t[1]);
         if (!(v >= 0)) {
           report(f, RuleId::IllegalValue, t[1].range(), "emittance {} is negative", word(f, t[1]));
-          rejected();
+          mention_current_color();
           return;
         }
         m.ed = v;
@@ -2003,7 +2001,7 @@ class Interpreter final : private FindingSink {
         if (!fraction(rho, t[1])) return;
         if (!(alpha >= 0)) {
           report(f, RuleId::IllegalValue, t[2].range(), "roughness {} is negative", word(f, t[2]));
-          rejected();
+          mention_current_color();
           return;
         }
         if (alpha > kUnusualRoughness)
