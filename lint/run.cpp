@@ -60,17 +60,25 @@ void parallel_for(const std::vector<std::size_t>& order, unsigned jobs,
   if (failure) std::rethrow_exception(failure);
 }
 
+bool unseekable_stdin(const InputFile& in) {
+  return in.path == "-" && !in.stands_for_file;
+}
+
+// (Standard input named by --stdin-filename is that file: an include of it is a cycle.)
+std::string main_key_of(const InputFile& in) {
+  return unseekable_stdin(in) ? in.shown
+         : in.stands_for_file ? DiskFileSource::key_for(in.shown)
+                              : DiskFileSource::key_for(in.path);
+}
+
 namespace {
 
 LintOptions options_for(const InputFile& in, const RunOptions& options) {
   LintOptions lo;
   lo.config = in.config;
   lo.command_line = options.command_line;
-  lo.from_stdin = in.path == "-" && !in.stands_for_file;
-  // (Standard input named by --stdin-filename is that file: an include of it is a cycle.)
-  lo.main_key = lo.from_stdin        ? in.shown
-                : in.stands_for_file ? DiskFileSource::key_for(in.shown)
-                                     : DiskFileSource::key_for(in.path);
+  lo.from_stdin = unseekable_stdin(in);
+  lo.main_key = main_key_of(in);
   lo.capped_fix_edits = options.capped_fix_edits;
   lo.paths_from_working_directory = true;
   return lo;

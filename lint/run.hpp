@@ -30,6 +30,12 @@ struct InputFile {
   bool stands_for_file = false;
 };
 
+// Whether `in` is standard input that stands for no file (its arrays cannot seek it), and the
+// FileSource key of the text `in` is (for include cycles): what model::Options::from_stdin and
+// main_key get for it.
+bool unseekable_stdin(const InputFile& in);
+std::string main_key_of(const InputFile& in);
+
 // One file's findings in the merged output.
 struct ReportedFile {
   std::string path;

@@ -180,10 +180,8 @@ int dump_model_of(const Options& o, InputFile& in, DiskFileSource& disk) {
   from_working_directory(mo.include_path);
   mo.record_references = false;
   mo.record_surfaces = true;
-  mo.from_stdin = in.path == "-" && !in.stands_for_file;
-  mo.main_key = mo.from_stdin        ? in.shown
-                : in.stands_for_file ? DiskFileSource::key_for(in.shown)
-                                     : DiskFileSource::key_for(in.path);
+  mo.from_stdin = unseekable_stdin(in);
+  mo.main_key = main_key_of(in);
   const bool unnamed = in.path == "-" && o.stdin_filename.empty();
   const model::Model m = model::analyze(unnamed ? std::string() : in.shown, text, disk, mo);
   bool ok = true;
