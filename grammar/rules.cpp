@@ -35,7 +35,10 @@ constexpr std::array kCatalog = {
         "decimal point, and an optional exponent (`1`, `-.5`, `2.5e-3`). Hexadecimal, `inf`, "
         "`nan`, decimal commas and Fortran exponents are not numbers. Where an integer is "
         "required (`sides`, `-i`) a float such as `1.0` is wrong too. A vertex argument must "
-        "be a name, never a number. The second argument of `c`, `m` and `v` must be exactly `=`.",
+        "be a name, never a number. The second argument of `c`, `m` and `v` must be exactly `=`. "
+        "In `fh`, a word such as `-x` is reported too: Radiance's parser takes any word that "
+        "starts with `-` for a hole separator, where MGF has only `-` itself, and another reader "
+        "may take it for a vertex name.",
         "rd 0,5\nsides 1.0\nsph 0.5 centre", "rd 0.5\nsides 1\nsph centre 0.5",
         "MG_ETYPE \"Wrong argument type\""},
     RuleInfo{RuleId::IllegalName, "MGF104", "illegal-name", Syntax, Error, false,
@@ -546,8 +549,13 @@ constexpr std::array kCatalog = {
         RuleId::TinyDimension, "MGF509", "tiny-dimension", Portability, Warning, false,
         "Radius or length of 1e-6 or less",
         "Radiance's parser treats radii and prism lengths of magnitude at or below 1e-6 as zero, "
-        "whatever the units of the scene: tiny cylinders and cones become illegal, and small "
-        "spheres are rejected by its converter. Scale the geometry with `xf -s` instead.",
+        "whatever the units of the scene: tiny cylinders and cones become illegal, and spheres "
+        "of radius up to 3.24e-6 are rejected by its converter (for programs that do not read "
+        "spheres themselves, it makes a sphere of cones, and the radius of those at the poles, "
+        "r sin 18 degrees, rounds to 0). The same rounding makes it accept a few radii that MGF "
+        "forbids: a ring's or torus's tiny negative rmin, a cone whose tiny radius has the other "
+        "radius's opposite sign; those are reported here too, not as errors. Scale the geometry "
+        "with `xf -s` instead, and write 0 where 0 is meant.",
         "sph c 5e-7", "xf -s 1e-3\n\tsph c 5e-4\nxf", "rounded to 0"},
     RuleInfo{
         RuleId::ParserTemporaryName, "MGF510", "parser-temporary-name", Portability, Warning, false,

@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <cassert>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <system_error>
 #include <thread>
 #include <tuple>
@@ -53,7 +55,25 @@ constexpr int index_of(NameKind k) {
 }
 
 // Thresholds, with the reason for each value.
-constexpr double kReferenceTiny = 1e-6;    // FTINY: the reference rounds smaller radii to 0
+constexpr double kReferenceTiny = 1e-6;  // FTINY: the reference rounds smaller radii to 0
+
+// A radius as Radiance's parser takes it: of magnitude at most 1e-6, 0 (REFERENCE.md §7.5).
+double reference_rounded(double r) {
+  return std::abs(r) <= kReferenceTiny ? 0.0 : r;
+}
+
+// Whether Radiance's sphere converter rejects a sphere of radius `r`: its polar cones have radii 0
+// and r·sin(π/10) (N = 5 bands a quadrant, REFERENCE.md §8.4), written with 12 digits and read
+// back, and both round to 0.
+bool sphere_cones_vanish(double r) {
+  if (std::abs(r) > 4 * kReferenceTiny) return false;
+  const double rho = std::abs(r) * std::sin(std::numbers::pi / 10);
+  char text[32];
+  const auto written = std::to_chars(text, text + sizeof text, rho, std::chars_format::general, 12);
+  double read = rho;
+  std::from_chars(text, written.ptr, read);
+  return reference_rounded(read) == 0;
+}
 constexpr double kEnergyTolerance = 1e-9;  // "exactly 1" allowing for decimal input
 // mgf2rad checks the energy sum only of materials that are not emitters, which it takes to be
 // those with ed at most 0.1 (REFERENCE.md §6.2).
@@ -2112,7 +2132,13 @@ class Interpreter final : private FindingSink {
           report(f, RuleId::IllegalValue, t[2].range(), "sphere radius is 0");
           return;
         }
-        if (std::abs(r) <= kReferenceTiny) tiny(f, t[2], "sphere radius");
+        if (sphere_cones_vanish(r))
+          report(f, RuleId::TinyDimension, t[2].range(),
+                 "sphere radius {} is at most {}: Radiance's parser, for programs that do not read "
+                 "spheres themselves, makes a sphere of cones, and rounds the radius of the cones "
+                 "at its poles (r times sin 18 degrees) to 0 whatever the units; it then rejects "
+                 "the sphere",
+                 word(f, t[2]), std::abs(r) <= kReferenceTiny ? "1e-6" : "3.24e-6");
         const std::uint32_t vs[] = {c};
         check_curved(f, t, e, vs, r, 0);
         return;
@@ -2127,11 +2153,15 @@ class Interpreter final : private FindingSink {
                  e == Entity::Cyl ? "cylinder radius is 0" : "both cone radii are 0");
           return;
         }
-        if ((r1 < 0 && r2 > 0) || (r1 > 0 && r2 < 0)) {
+        // The signs are compared as Radiance's parser compares them, after its rounding: a radius
+        // of at most 1e-6 is an apex there, whatever its sign (reported below).
+        const double q1 = reference_rounded(r1), q2 = reference_rounded(r2);
+        if ((q1 < 0 && q2 > 0) || (q1 > 0 && q2 < 0)) {
           report(f, RuleId::IllegalValue, {t[2].start(), r2_token.end()},
                  "cone radii {} and {} have opposite signs", word(f, t[2]), word(f, r2_token));
           return;
         }
+        const bool signs_differ = (r1 < 0 && r2 > 0) || (r1 > 0 && r2 < 0);
         // Radiance's parser rounds a radius at or below 1e-6 to 0: when that leaves no radius
         // (a cylinder's, or both of a cone's), it rejects the surface. Valid MGF, so a
         // portability finding (MGF509), which says what happens.
@@ -2145,7 +2175,14 @@ class Interpreter final : private FindingSink {
           for (const Token* r : {&t[2], &r2_token}) {
             const double v = number(f, *r);
             if (v != 0 && std::abs(v) <= kReferenceTiny) {
-              tiny(f, *r, "radius");
+              if (signs_differ)
+                report(f, RuleId::TinyDimension, r->range(),
+                       "radius {} is at most 1e-6, which Radiance's parser rounds to 0 whatever "
+                       "the units; only so does it accept the cone, whose radii MGF requires to "
+                       "have one sign: write 0",
+                       word(f, *r));
+              else
+                tiny(f, *r, "radius");
               break;
             }
           }
@@ -2154,10 +2191,18 @@ class Interpreter final : private FindingSink {
           const auto pa = m_.vertex_point(*va), pb = m_.vertex_point(*vb);
           m_.stats.numbers_parsed += 6;
           const std::array<double, 3> origin{0, 0, 0};
-          if ((pa ? *pa : origin) == (pb ? *pb : origin)) {
+          const std::array<double, 3>& p1 = pa ? *pa : origin;
+          const std::array<double, 3>& p2 = pb ? *pb : origin;
+          // Radiance's parser rejects the axis when its squared length is 0, which ends a
+          // little apart (1e-163) also give: their square underflows.
+          const double dx = p1[0] - p2[0], dy = p1[1] - p2[1], dz = p1[2] - p2[2];
+          if (dx * dx + dy * dy + dz * dz == 0) {
             report(f, RuleId::IllegalValue, {t[1].start(), t[3].end()},
-                   "the axis ends {} and {} are at the same point", mgf::quoted(word(f, t[1])),
-                   mgf::quoted(word(f, t[3])));
+                   "the axis ends {} and {} {}", mgf::quoted(word(f, t[1])),
+                   mgf::quoted(word(f, t[3])),
+                   p1 == p2 ? "are at the same point"
+                            : "are so close that the square of their distance underflows to 0: "
+                              "Radiance's parser takes them for one point");
             return;
           }
         }
@@ -2194,16 +2239,22 @@ class Interpreter final : private FindingSink {
           }
         }
         const Range radii{t[2].start(), t[3].end()};
+        // Radiance's parser tests the radii with rmin rounded (at most 1e-6 is 0), so it accepts
+        // a few pairs that MGF forbids (a tiny negative rmin): those are portability findings.
+        const double qmin = reference_rounded(rmin);
+        bool legal;  // what MGF allows, with the radii as written
         if (e == Entity::Ring) {
-          if (rmin < 0 || rmax <= rmin) {
+          legal = rmin >= 0 && rmax > rmin;
+          if (qmin < 0 || rmax <= qmin) {
             report(f, RuleId::IllegalValue, radii,
                    "ring radii must satisfy 0 <= rmin < rmax; found rmin {} and rmax {}",
                    word(f, t[2]), word(f, t[3]));
             ok = false;
           }
         } else {
-          const double sign = rmin != 0 ? (rmin > 0 ? 1 : -1) : (rmax > 0 ? 1 : rmax < 0 ? -1 : 0);
-          if (sign == 0 || sign * (rmax - rmin) <= 0) {
+          legal = (rmin >= 0 && rmax > rmin) || (rmax < rmin && rmin <= 0);
+          const double sign = qmin != 0 ? (qmin > 0 ? 1 : -1) : (rmax > 0 ? 1 : rmax < 0 ? -1 : 0);
+          if (sign == 0 || sign * (rmax - qmin) <= 0) {
             report(
                 f, RuleId::IllegalValue, radii,
                 "torus radii {} and {} are impossible: use 0 <= rmin < rmax (outward normals) or "
@@ -2212,6 +2263,13 @@ class Interpreter final : private FindingSink {
             ok = false;
           }
         }
+        if (ok && !legal)
+          report(f, RuleId::TinyDimension, radii,
+                 "{} radii {} and {} break MGF's rule ({}); Radiance's parser accepts them only "
+                 "because it rounds an rmin of at most 1e-6 to 0: write 0",
+                 e == Entity::Ring ? "ring" : "torus", word(f, t[2]), word(f, t[3]),
+                 e == Entity::Ring ? "0 <= rmin < rmax"
+                                   : "0 <= rmin < rmax, or rmax < rmin <= 0 for inward normals");
         const std::uint32_t vs[] = {c};
         if (ok) check_curved(f, t, e, vs, rmin, rmax);
         return;

@@ -557,6 +557,53 @@ TEST(Geometry, RadiiAndAxes) {
             std::string::npos);
 }
 
+// Radiance's parser rounds radii of at most 1e-6 to 0 before it tests them (REFERENCE.md §2.3,
+// §7.7, §7.8): pairs that pass only so are MGF509 warnings, not MGF301 errors (found by review).
+TEST(Geometry, RadiiAreTestedAsRadianceRoundsThem) {
+  const std::string v = "v c =\n\tp 0 0 0\n\tn 0 0 1\n";
+  for (const char* e : {"ring c -1e-7 1", "ring c 5e-7 4e-7", "torus c -1e-7 2", "torus c 1e-7 -2",
+                        "torus c 5e-7 4e-7"}) {
+    const std::string text = v + e + "\n";
+    EXPECT_EQ(findings(text), (Findings{"MGF509@4:" + std::to_string(e[0] == 'r' ? 8 : 9)})) << e;
+    EXPECT_NE(Scene(text).message("MGF509").find("accepts them only because"), std::string::npos);
+  }
+  // Still impossible after the rounding.
+  for (const char* e : {"ring c -2e-6 1", "torus c -2e-6 2", "torus c 1e-7 0"})
+    EXPECT_EQ(findings(v + e + "\n")[0].substr(0, 6), "MGF301") << e;
+  // A cone whose tiny radius has the other's opposite sign is an apex cone there.
+  const std::string w = v + "v t =\n\tp 0 0 1\n";
+  EXPECT_EQ(findings(w + "cone c 1e-7 t -1\n"), (Findings{"MGF509@6:8"}));
+  EXPECT_NE(Scene(w + "cone c 1e-7 t -1\n").message("MGF509").find("one sign"), std::string::npos);
+  EXPECT_EQ(findings(w + "cone c 2e-6 t -1\n"), (Findings{"MGF301@6:8"}));
+  EXPECT_EQ(findings(w + "cone c 1e-7 t 1\n"), (Findings{"MGF509@6:8"}));
+  EXPECT_EQ(Scene(w + "cone c 1e-7 t 1\n").message("MGF509").find("one sign"), std::string::npos);
+}
+
+TEST(Geometry, ConeEndsWhoseSquaredDistanceUnderflowsAreOnePoint) {
+  // REFERENCE.md §2.3 and §11: EILL when the squared distance underflows to 0 (found by review).
+  const std::string v = "v a =\n\tp 0 0 0\nv b =\n\tp 1e-163 0 0\n";
+  EXPECT_EQ(findings(v + "cyl a 1 b\n"), (Findings{"MGF301@5:5"}));
+  EXPECT_EQ(findings(v + "cone a 1 b 2\n"), (Findings{"MGF301@5:6"}));
+  EXPECT_NE(Scene(v + "cyl a 1 b\n").message("MGF301").find("underflows"), std::string::npos);
+  // 1e-161 squared is subnormal, not 0: accepted there (what is left of it for the geometry
+  // checks is theirs to say).
+  for (const std::string& f : findings("v a =\n\tp 0 0 0\nv b =\n\tp 1e-161 0 0\ncyl a 1 b\n"))
+    EXPECT_FALSE(f.starts_with("MGF301")) << f;
+}
+
+TEST(Geometry, SpheresTheConverterRejects) {
+  // EXAMPLES.md §11: `sph c 3e-6` is MG_EILL via the converter; its polar cones' radii
+  // r·sin 18° round to 0 up to about 3.24e-6 (REFERENCE.md §11).
+  const std::string v = "v c =\n\tp 0 0 0\n";
+  for (const char* r : {"3e-6", "1.1e-6", "-3.2e-6", "5e-7"}) {
+    EXPECT_EQ(findings(v + "sph c " + r + "\n"), (Findings{"MGF509@3:7"})) << r;
+    EXPECT_NE(Scene(v + "sph c " + r + "\n").message("MGF509").find("rejects the sphere"),
+              std::string::npos);
+  }
+  for (const char* r : {"3.3e-6", "1e-5", "1"})
+    EXPECT_EQ(findings(v + "sph c " + r + "\n"), Findings{}) << r;
+}
+
 TEST(Geometry, ANormalRadianceCannotUseIsNoNormal) {
   // REFERENCE.md §11: the squared length underflows (1e-200) or overflows (1e200) there.
   for (const char* n : {"1e-200 0 0", "1e200 0 0", "0 1e160 1e160"}) {
