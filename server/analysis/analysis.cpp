@@ -171,6 +171,17 @@ std::uint32_t Snapshot::to_model_offset(std::uint32_t document_offset) const {
   return offset;
 }
 
+std::optional<Target> Snapshot::target_at(model::FileId file, std::uint32_t document_offset) const {
+  std::optional<Target> t = positions().at(file, to_model_offset(document_offset));
+  if (!t || file != document_file || layouts.empty()) return t;
+  const auto current = [&](std::uint32_t offset) {
+    return to_current(file, Position{0, 0, offset}).offset;
+  };
+  if (document_offset < current(t->offset) || document_offset > current(t->offset + t->length))
+    return std::nullopt;
+  return t;
+}
+
 std::shared_ptr<const std::string> keep_text(const AnalysisInput& input) {
   if (input.shared_text && input.shared_text->data() == input.text.data() &&
       input.shared_text->size() == input.text.size())

@@ -109,6 +109,11 @@ struct Snapshot {
   Position to_current(model::FileId file, const Position& p) const;
   Range to_current(model::FileId file, const Range& r) const;
   std::uint32_t to_model_offset(std::uint32_t document_offset) const;
+  // What a request at `document_offset` of the document's current text points at (see
+  // PositionIndex::at). After layout edits a position in inserted blanks maps to the edge of a
+  // word of the model's text; a target is returned only if its word holds the position in the
+  // current text too. Requires `model`.
+  std::optional<Target> target_at(model::FileId file, std::uint32_t document_offset) const;
 
   // Every position a request can point at, sorted; built on first use (handlers run on one
   // thread, so no lock), shared with `base`. Requires `model`.

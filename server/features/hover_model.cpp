@@ -350,8 +350,7 @@ std::string include_hover(const model::Model& m, const model::IncludeRecord& inc
 
 std::optional<HoverInfo> model_hover(const DocumentModel& dm, std::uint32_t offset) {
   if (!dm.has_model()) return std::nullopt;
-  const std::optional<analysis::Target> t =
-      dm.snapshot->positions().at(dm.file(), dm.snapshot->to_model_offset(offset));
+  const std::optional<analysis::Target> t = dm.snapshot->target_at(dm.file(), offset);
   if (!t) return std::nullopt;
   const model::Model& m = dm.model();
   std::optional<std::string> md;

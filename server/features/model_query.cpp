@@ -21,8 +21,7 @@ DocumentModel document_model(Session& session, const std::string& uri) {
 std::optional<analysis::Target> target_at(const Session& session, const DocumentModel& dm,
                                           ClientPosition position) {
   if (!dm.has_model()) return std::nullopt;
-  return dm.snapshot->positions().at(
-      dm.file(), dm.snapshot->to_model_offset(dm.document->offset_of(position, session.encoding)));
+  return dm.snapshot->target_at(dm.file(), dm.document->offset_of(position, session.encoding));
 }
 
 std::string uri_of(const analysis::Snapshot& snapshot, model::FileId file) {

@@ -168,14 +168,19 @@ Json scheduling(TestClient& c) {
   return c.request("mgf/serverStatus", Json::object())["result"]["diagnostics"];
 }
 
-// Word starts spread over the text (where requests are made).
+// Word starts spread over the text (where requests are made), each with the blank before it
+// when that blank is on no word (blanks an edit inserted map to the edge of a word: found by
+// review).
 std::vector<std::pair<std::uint32_t, std::uint32_t>> probe_positions(const std::string& text,
                                                                      std::size_t count) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> all;
   std::uint32_t line = 0, column = 0;
+  const auto inline_blank = [&](std::size_t i) { return text[i] == ' ' || text[i] == '\t'; };
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     const bool blank = c == ' ' || c == '\t' || c == '\n' || c == '\r';
+    if (!blank && i >= 2 && inline_blank(i - 1) && inline_blank(i - 2))
+      all.emplace_back(line, column - 1);
     if (!blank && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n'))
       all.emplace_back(line, column);
     if (c == '\n') {
@@ -277,6 +282,39 @@ TEST(LayoutReuse, ABlankAtALineStartReusesTheModel) {
   const Json after = scheduling(c);
   EXPECT_EQ(after["layoutReuses"], 1);
   EXPECT_EQ(after["documents"][uri]["lastAnalysis"], "full");
+}
+
+// Blanks inserted before a word map to that word's start in the model's text; a request on them
+// is on no word, as in a fresh analysis (found by review: hover, definition and rename answered
+// for the next vertex, or for the block of an indented `xf`).
+TEST(LayoutReuse, ARequestOnInsertedBlanksIsOnNoWord) {
+  const std::string uri = "file:///nonexistent/blanks.mgf";
+  TestClient c;
+  c.initialize(Json::parse(kCapabilities));
+  c.open(uri, "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\nxf -t 1 0 0\nf a b c\nxf\n");
+  c.flush();
+  change(c, uri, 2, {7, 4}, {7, 4}, "   ");
+  change(c, uri, 3, {8, 0}, {8, 0}, "  ");
+  c.flush();
+  EXPECT_EQ(scheduling(c)["documents"][uri]["lastAnalysis"], "layout");
+  const auto at = [&](std::uint32_t line, std::uint32_t character) {
+    return Json{{"textDocument", {{"uri", uri}}},
+                {"position", {{"line", line}, {"character", character}}}};
+  };
+  for (const auto& [line, character] :
+       std::vector<std::pair<std::uint32_t, std::uint32_t>>{{7, 4}, {7, 5}, {7, 6}, {8, 1}}) {
+    EXPECT_TRUE(c.request("textDocument/hover", at(line, character))["result"].is_null())
+        << line << ":" << character;
+    EXPECT_TRUE(c.request("textDocument/definition", at(line, character))["result"].is_null())
+        << line << ":" << character;
+    EXPECT_TRUE(c.request("textDocument/prepareRename", at(line, character)).contains("error") ||
+                c.request("textDocument/prepareRename", at(line, character))["result"].is_null())
+        << line << ":" << character;
+  }
+  // The words themselves, at their start and just after their end, still answer.
+  EXPECT_FALSE(c.request("textDocument/hover", at(7, 7))["result"].is_null());
+  EXPECT_FALSE(c.request("textDocument/definition", at(7, 3))["result"].is_null());
+  EXPECT_FALSE(c.request("textDocument/definition", at(8, 2))["result"].is_null());
 }
 
 // The word-edit tier (word_edit.hpp) through the server: an edited coordinate is answered without
