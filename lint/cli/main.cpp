@@ -120,13 +120,15 @@ Tally tally(const std::vector<ReportedFile>& files) {
   return t;
 }
 
-std::string render(const Options& o, const RunResult& run, const std::vector<ReportedFile>& shown,
-                   bool color) {
+// `errors`: every input the run could not read or write, for the machine reports (the walk's,
+// the fixes', the analysis's), as the exit status counts them.
+std::string render(const Options& o, const RunResult& run, const std::vector<std::string>& errors,
+                   const std::vector<ReportedFile>& shown, bool color) {
   std::string out;
   std::error_code ec;
   MachineReportInput in{&shown,
                         &run.checked,
-                        &run.errors,
+                        &errors,
                         o.statistics,
                         fs::current_path(ec).string(),
                         o.quiet ? &run.files : nullptr};
@@ -207,8 +209,10 @@ int exit_status(const Options& o, const Tally& t, bool io_ok) {
 }
 
 // --fix and --diff. Returns the exit status, or -1 to go on and report what remains (--fix).
-int fix_or_diff(const Options& o, std::vector<InputFile>& inputs, const RunOptions& ro,
-                bool& io_ok) {
+// Files the fixes could not be written to are added to `problems` (those it could not read are
+// the report's run's too).
+int fix_or_diff(const Options& o, std::vector<InputFile>& inputs, const RunOptions& ro, bool& io_ok,
+                std::vector<std::string>& problems) {
   DiskFileSource disk;
   const std::vector<FixedInput> fixed = fix_inputs(inputs, disk, ro);
   if (output_overwrites_read_file(o, disk)) return 2;  // before any fix is written
@@ -233,7 +237,8 @@ int fix_or_diff(const Options& o, std::vector<InputFile>& inputs, const RunOptio
     if (inputs[i].path == "-") continue;  // written to standard output below
     std::string problem;
     if (!write_atomically(inputs[i].path, f.after, problem)) {
-      error_message(fmt::format("{}: cannot apply the fixes: {}", inputs[i].shown, problem));
+      problems.push_back(fmt::format("{}: cannot apply the fixes: {}", inputs[i].shown, problem));
+      error_message(problems.back());
       io_ok = false;
     }
   }
@@ -261,6 +266,9 @@ int run_lint(const Options& o) {
   }
   bool io_ok = expanded.errors.empty();
   for (const std::string& e : expanded.errors) error_message(e);
+  // What the report lists as not read (or written): broken links and unlistable folders found
+  // by the walk too, not only the analysis's (found by review: exit 2 with a clean report).
+  std::vector<std::string> problems = expanded.errors;
   if (expanded.files.empty() && io_ok)
     // Not an error (an empty folder is no problem), but never silent: a pattern that matches
     // nothing would otherwise pass a CI check without checking anything.
@@ -322,7 +330,7 @@ int run_lint(const Options& o) {
                            std::any_of(expanded.files.begin(), expanded.files.end(),
                                        [](const InputFile& f) { return f.path == "-"; });
   if (o.fix || o.diff) {
-    const int status = fix_or_diff(o, expanded.files, ro, io_ok);
+    const int status = fix_or_diff(o, expanded.files, ro, io_ok, problems);
     if (status >= 0) return status;
   }
 
@@ -335,6 +343,7 @@ int run_lint(const Options& o) {
     error_message(e);
     io_ok = false;
   }
+  problems.insert(problems.end(), run.errors.begin(), run.errors.end());
   if (output_overwrites_read_file(o, disk)) return 2;
 
   // With --quiet, only the errors are shown, and --statistics counts what is shown (the rest
@@ -360,12 +369,12 @@ int run_lint(const Options& o) {
     if (!write_stdout(fixed_text)) return 2;
     // The findings go to --output-file when there is one, as without --fix.
     if (o.output_file.empty())
-      write_to(stderr, render(o, run, shown, use_color(o.color, isatty(STDERR_FILENO))));
-    else if (!deliver(o, render(o, run, shown, use_color(o.color, false))))
+      write_to(stderr, render(o, run, problems, shown, use_color(o.color, isatty(STDERR_FILENO))));
+    else if (!deliver(o, render(o, run, problems, shown, use_color(o.color, false))))
       return 2;
   } else {
     const bool terminal = o.output_file.empty() && isatty(STDOUT_FILENO);
-    if (!deliver(o, render(o, run, shown, use_color(o.color, terminal)))) return 2;
+    if (!deliver(o, render(o, run, problems, shown, use_color(o.color, terminal)))) return 2;
   }
 
   return exit_status(o, tally(run.files), io_ok);

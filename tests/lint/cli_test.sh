@@ -126,6 +126,32 @@ contains "$tmp/out" "real.mgf:1:5: error" "the folder's other files still linted
 }
 expect 1 "a broken link that is excluded" "$mgflint" --exclude 'dangling.mgf' --exclude 'loop_*' \
   "$tmp/links"
+# The machine reports list them as the exit status counts them (found by review: exit 2 with
+# "errors": [] and a successful SARIF invocation).
+expect 2 "a broken link, JSON" "$mgflint" --format=json "$tmp/links"
+python3 - "$tmp/out" <<'PY' || failures=$((failures + 1))
+import json, sys
+errors = json.load(open(sys.argv[1]))["errors"]
+if len(errors) != 3 or not any("dangling.mgf: broken symbolic link" in e for e in errors):
+    sys.exit(f"FAIL: JSON errors of a walk with broken links: {errors}")
+PY
+expect 2 "a broken link, SARIF" "$mgflint" --format=sarif "$tmp/links"
+python3 - "$tmp/out" <<'PY' || failures=$((failures + 1))
+import json, sys
+inv = json.load(open(sys.argv[1]))["runs"][0]["invocations"][0]
+if inv["executionSuccessful"] or len(inv["toolExecutionNotifications"]) != 3:
+    sys.exit(f"FAIL: SARIF invocation of a walk with broken links: {inv}")
+PY
+
+# A file the fixes cannot be written to is in the report's errors too (where `chattr` can make
+# a folder immutable: root ignores permissions).
+mkdir -p "$tmp/frozen"
+printf 'sph a 1 \n' >"$tmp/frozen/a.mgf"
+if chattr +i "$tmp/frozen" 2>/dev/null; then
+  expect 2 "fixes that cannot be written" "$mgflint" --fix --format=json "$tmp/frozen/a.mgf"
+  chattr -i "$tmp/frozen"
+  contains "$tmp/out" "a.mgf: cannot apply the fixes" "the JSON report lists the file"
+fi
 
 # Colour: never on a pipe by default, always when asked, never with NO_COLOR... unless forced.
 "$mgflint" "$examples/arguments.mgf" >"$tmp/out"
