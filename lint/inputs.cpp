@@ -38,36 +38,54 @@ std::string absolute_directory(const std::string& d) {
   return s;
 }
 
-bool matches_any(const std::vector<std::string>& patterns, const std::string& relative) {
-  return std::any_of(patterns.begin(), patterns.end(),
-                     [&](const std::string& p) { return glob_match(p, relative); });
+// Whether a pattern names a place (has a '/' before any trailing one) rather than a name at
+// any depth (see glob.hpp).
+bool anchored(std::string_view pattern) {
+  while (!pattern.empty() && pattern.back() == '/') pattern.remove_suffix(1);
+  return pattern.find('/') != std::string_view::npos;
 }
 
-const std::vector<std::string>& file_patterns(const Config& c, const InputOptions& o) {
+// Whether `path`, found as `walk_relative` below where the walk started, matches one of
+// `patterns`, or (`with_folders`) a folder above it does (`build` excludes `build/c.mgf`, as when
+// the walk prunes the folder). The configuration's patterns are relative to its folder
+// (`config_directory`), the command line's to the working directory. A path outside that folder
+// is matched by its path from where the walk started: by every pattern of the command line
+// (written for what was named there), but only by the configuration's names: an anchored
+// pattern in the file names a place inside its folder (found by review: `lib/*.mgf` excluded
+// another project's `lib`, depending on how the folder was named).
+bool matches(const std::vector<std::string>& patterns, bool from_command_line,
+             const std::string& config_directory, const std::string& path,
+             const std::string& walk_relative, bool with_folders) {
+  if (patterns.empty()) return false;
+  std::string rel = relative_to(from_command_line ? "." : config_directory, path);
+  const bool outside = rel.empty();
+  if (outside) rel = walk_relative;
+  if (rel.empty()) return false;
+  const auto any = [&](std::string_view r) {
+    return std::any_of(patterns.begin(), patterns.end(), [&](const std::string& p) {
+      return (!outside || from_command_line || !anchored(p)) && glob_match(p, r);
+    });
+  };
+  if (with_folders)
+    for (std::size_t slash = rel.find('/'); slash != std::string::npos;
+         slash = rel.find('/', slash + 1))
+      if (any(std::string_view(rel).substr(0, slash))) return true;
+  return any(rel);
+}
+
+// Taken by the `files` patterns (the configuration's, or --glob's).
+bool taken(const Config& c, const InputOptions& o, const std::string& path,
+           const std::string& walk_relative) {
   static const std::vector<std::string> kDefault = {"*.mgf"};
-  if (o.files) return *o.files;
-  return c.files ? *c.files : kDefault;
+  const std::vector<std::string>& patterns = o.files ? *o.files : c.files ? *c.files : kDefault;
+  return matches(patterns, o.files.has_value(), c.directory, path, walk_relative, false);
 }
 
-const std::vector<std::string>& exclude_patterns(const Config& c, const InputOptions& o) {
-  return o.exclude ? *o.exclude : c.exclude;
-}
-
-// Excluded by the patterns of `c`, matched against the path relative to the configuration's
-// directory (or, for a path outside it, relative to where the walk started).
+// Excluded by the `exclude` patterns (the configuration's, or --exclude's).
 bool excluded(const Config& c, const InputOptions& o, const std::string& path,
               const std::string& walk_relative) {
-  const auto& patterns = exclude_patterns(c, o);
-  if (patterns.empty()) return false;
-  std::string rel = relative_to(c.directory, path);
-  if (rel.empty()) rel = walk_relative;
-  if (rel.empty()) return false;
-  // A file is excluded when its path or the path of a folder above it matches (`build` excludes
-  // `build/c.mgf`), as when the walk prunes the folder.
-  for (std::size_t slash = rel.find('/'); slash != std::string::npos;
-       slash = rel.find('/', slash + 1))
-    if (matches_any(patterns, rel.substr(0, slash))) return true;
-  return matches_any(patterns, rel);
+  return matches(o.exclude ? *o.exclude : c.exclude, o.exclude.has_value(), c.directory, path,
+                 walk_relative, true);
 }
 
 }  // namespace
@@ -199,9 +217,7 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
             !it->is_regular_file(e2) && it->is_symlink(e2) && !fs::exists(it->path(), target_error);
         if (!dangling && !it->is_regular_file(e2)) continue;
         if (excluded(*c, options, path, rel)) continue;
-        std::string for_files = relative_to(c->directory, path);
-        if (for_files.empty()) for_files = rel;
-        if (!matches_any(file_patterns(*c, options), for_files)) continue;
+        if (!taken(*c, options, path, rel)) continue;
         if (dangling) {
           std::error_code e3;
           const fs::path target = fs::read_symlink(it->path(), e3);

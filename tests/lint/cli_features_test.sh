@@ -300,6 +300,30 @@ expect 0 "globs and excludes" "$mgflint" --format=gcc --glob '*.mgf' --glob '*.i
   { fail "walk order and filtering"; cat out; }
 expect 0 "--force-exclude" "$mgflint" --exclude build --force-exclude tree/build/y.mgf
 [ -s out ] && fail "--force-exclude linted an excluded file"
+# A configuration's anchored pattern names a place in its own folder: another project's `lib` is
+# linted, however the folder is named (found by review: `.` and an absolute path skipped it).
+mkdir -p anchor/conf anchor/proj/lib && printf '{"exclude": ["lib/*.mgf"]}\n' >anchor/conf/c.json
+printf 'Sph\n' >anchor/proj/lib/a.mgf
+for named in . "$PWD/anchor/proj" lib; do
+  (cd anchor/proj && "$mgflint" --format=gcc --config ../conf/c.json "$named" >../../out 2>&1)
+  contains out "lib/a.mgf:1:1" "an anchored exclude of another folder's configuration, input $named"
+done
+# A name pattern of the configuration still matches anywhere.
+printf '{"exclude": ["lib"]}\n' >anchor/conf/names.json
+expect 0 "a configuration's name pattern outside its folder" \
+  sh -c 'cd anchor/proj && "$0" --config ../conf/names.json .' "$mgflint"
+# The command line's patterns are relative to the working directory, whatever configuration
+# lies above (found by review: an empty `{}` two folders up re-anchored them).
+mkdir -p cli/proj/src/lib && printf 'Sph\n' >cli/proj/src/lib/c.mgf && printf 'Sph\n' >cli/proj/src/top.mgf
+for config in none '{}'; do
+  [ "$config" = none ] || printf '%s\n' "$config" >cli/proj/.mgflint.json
+  (cd cli/proj/src && "$mgflint" --format=gcc --exclude 'lib/*.mgf' . >../../../out 2>&1)
+  [ "$(cut -d: -f1 out | sort -u | tr '\n' ' ')" = "top.mgf " ] ||
+    { fail "--exclude lib/*.mgf with configuration $config"; cat out; }
+  (cd cli/proj/src && "$mgflint" --format=gcc --glob 'lib/*.mgf' . >../../../out 2>&1)
+  [ "$(cut -d: -f1 out | sort -u | tr '\n' ' ')" = "lib/c.mgf " ] ||
+    { fail "--glob lib/*.mgf with configuration $config"; cat out; }
+done
 "$mgflint" --no-config --format=json --jobs 1 "$examples" >jobs1.json 2>/dev/null
 for j in 2 3 8; do
   "$mgflint" --no-config --format=json --jobs $j "$examples" >jobs$j.json 2>/dev/null
