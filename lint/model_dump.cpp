@@ -176,7 +176,9 @@ std::string dump_model(const model::Model& m) {
   ordered_json files = ordered_json::array();
   for (std::size_t f = 0; f < m.files.size(); ++f)
     files.push_back({{"id", f},
-                     {"path", m.files[f].path},
+                     // (Empty only for standard input without --stdin-filename, which the
+                     // reports name so too.)
+                     {"path", m.files[f].path.empty() ? "<stdin>" : m.files[f].path},
                      {"preloaded", m.files[f].preloaded},
                      {"main", f == m.main_file}});
   j["files"] = std::move(files);

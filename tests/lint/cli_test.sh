@@ -38,6 +38,9 @@ contains "$tmp/out" "typos.mgf" "directories are searched"
 
 expect 0 "dump of a clean scene" "$mgflint" --dump-model "$examples/cube_room.mgf"
 contains "$tmp/out" '"schema": "mgflint-model"' "the dump is JSON with its schema"
+# Standard input is named as the reports name it (found by review: "path": "").
+expect 0 "dump of standard input" sh -c "printf 'v a =\n' | '$mgflint' --no-config --dump-model -"
+contains "$tmp/out" '"path": "<stdin>"' "the dump names standard input"
 expect 1 "dump of a scene with errors still says so" "$mgflint" --dump-model "$examples/arguments.mgf"
 contains "$tmp/out" '"schema": "mgflint-model"' "a scene with errors is still dumped"
 
