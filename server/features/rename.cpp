@@ -77,20 +77,26 @@ Json rename(Session& session, const Json& params) {
                         fmt::format("{} starts with an underscore, which the specification "
                                     "reserves for the parser's own names (MGF207)",
                                     mgf::quoted(new_name)));
-  if (const std::uint32_t other = m.find_symbol(r.name.kind, new_name); other != model::kNone) {
-    const model::Symbol& s = m.symbols[other];
+  // The new name must be free in this analysis and in every other scene the rename edits: a
+  // scene that defines or uses it would have its uses of the old name merged into it (found by
+  // review: renaming a library's `paint` to a `coat` that only an includer defines).
+  const auto refuse_if_taken = [&](const model::Model& in) {
+    const std::uint32_t other = in.find_symbol(r.name.kind, new_name);
+    if (other == model::kNone) return;
+    const model::Symbol& s = in.symbols[other];
     std::string where;
-    for (std::uint32_t v = s.latest; v != model::kNone; v = m.versions[v].previous)
-      if (!m.versions[v].unknown && m.versions[v].defined.valid()) {
-        const model::Site& d = m.versions[v].defined;
-        where = fmt::format(" ({}:{})", file_name(m.files[d.file].path), d.line + 1);
+    for (std::uint32_t v = s.latest; v != model::kNone; v = in.versions[v].previous)
+      if (!in.versions[v].unknown && in.versions[v].defined.valid()) {
+        const model::Site& d = in.versions[v].defined;
+        where = fmt::format(" ({}:{})", file_name(in.files[d.file].path), d.line + 1);
       }
     throw ResponseError(error_code::kRequestFailed,
                         fmt::format("a {} named {} already exists{}: renaming {} would merge the "
                                     "two",
                                     model::kind_noun(r.name.kind), mgf::quoted(new_name), where,
                                     mgf::quoted(r.spelling)));
-  }
+  };
+  refuse_if_taken(m);
   std::map<std::string, Json> by_uri;
   // A longer name must not take a logical line past what Radiance's parser reads (MGF107): the
   // offsets edited in each file, measured afterwards against the file's logical lines as the
@@ -123,13 +129,17 @@ Json rename(Session& session, const Json& params) {
   // The uses the workspace's other scenes make of these definitions, so that no scene is left
   // using the old name.
   bool truncated = false;
-  for (const ElsewhereReference& e : references_elsewhere(session, r.dm, r.name, true, truncated))
-    edit(*e.snapshot, e.reference);
+  const std::vector<ElsewhereReference> elsewhere =
+      references_elsewhere(session, r.dm, r.name, true, truncated);
   if (truncated)
     throw ResponseError(error_code::kRequestFailed,
                         fmt::format("more than {} scenes read {}: a rename would miss some of "
                                     "them",
                                     kMaxScenesElsewhere, mgf::quoted(r.spelling)));
+  std::set<const model::Model*> checked{&m};
+  for (const ElsewhereReference& e : elsewhere)
+    if (checked.insert(e.snapshot->model.get()).second) refuse_if_taken(*e.snapshot->model);
+  for (const ElsewhereReference& e : elsewhere) edit(*e.snapshot, e.reference);
   for (auto& [uri, e] : edited) {
     std::sort(e.offsets.begin(), e.offsets.end());
     syntax::Scanner scanner(e.text);

@@ -1013,5 +1013,40 @@ TEST(Workspace, ReferencesAndRenameReachEveryScene) {
   fs::remove_all(dir);
 }
 
+// A new name that another scene the rename edits already defines or uses is refused: that scene's
+// uses of the old name would bind to its own (found by review).
+TEST(Workspace, RenameRefusesANameAnotherSceneTakes) {
+  const fs::path dir = fs::temp_directory_path() / ("mgfls_taken_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name, std::ios::binary) << text;
+  };
+  const auto uri = [&](const std::string& name) {
+    return analysis::path_to_uri((dir / name).string());
+  };
+  write("lib.mgf", "m paint =\n\trd .5\n");
+  write("a.mgf", "i lib.mgf\nm paint\n");
+  for (const char* z :
+       {"i lib.mgf\nm coat =\n\trd .9\nm paint\n", "i lib.mgf\nm coat\nm paint\n"}) {
+    write("z.mgf", z);
+    TestClient c;
+    c.initialize(Json::object(), nullptr, analysis::path_to_uri(dir.string()));
+    c.open(uri("lib.mgf"), "m paint =\n\trd .5\n");
+    c.flush();
+    const Json r = c.request("textDocument/rename", {{"textDocument", {{"uri", uri("lib.mgf")}}},
+                                                     {"position", {{"line", 0}, {"character", 2}}},
+                                                     {"newName", "coat"}});
+    ASSERT_TRUE(r.contains("error")) << z << ": " << r.dump();
+    EXPECT_NE(r["error"]["message"].get<std::string>().find("already exists"), std::string::npos);
+    // A name free everywhere is still renamed in every scene.
+    const Json ok = c.request("textDocument/rename", {{"textDocument", {{"uri", uri("lib.mgf")}}},
+                                                      {"position", {{"line", 0}, {"character", 2}}},
+                                                      {"newName", "lacquer"}});
+    ASSERT_TRUE(ok.contains("result")) << ok.dump();
+    EXPECT_TRUE(ok["result"]["changes"].contains(uri("z.mgf"))) << ok.dump();
+  }
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace mgf::lsp::test
