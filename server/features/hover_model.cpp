@@ -130,9 +130,11 @@ model::Model model_before(const DocumentModel& dm, std::uint32_t offset) {
 constexpr std::size_t kMaxReplayBytes = 32u << 20;
 
 // The innermost transform in force at `s` (a position in a file of the full model): the innermost
-// `xf` block of that file around it, else the transform the file was included with. Records are
-// those of the first reading of each line. kNone for none.
-std::uint32_t transform_at(const model::Model& m, const model::Site& s) {
+// `xf` block of that file around it, else the one in force at the `i` line of the file's first
+// reading (that line's own transform, or what is in force around it in the including file: found
+// by review, the includer's `xf` blocks were missed and a later reading's transform was taken).
+// Records are those of the first reading of each line. kNone for none.
+std::uint32_t transform_at(const model::Model& m, const model::Site& s, std::size_t depth = 0) {
   std::uint32_t best = model::kNone;
   const std::string_view text = m.files[s.file].text;
   for (std::uint32_t i = 0; i < m.transforms.size(); ++i) {
@@ -145,10 +147,14 @@ std::uint32_t transform_at(const model::Model& m, const model::Site& s) {
   }
   if (best != model::kNone) return best;
   for (const model::IncludeRecord& inc : m.includes) {
-    if (inc.to != s.file || !inc.has_transform) continue;
-    for (std::uint32_t i = 0; i < m.transforms.size(); ++i)
-      if (m.transforms[i].at.file == inc.from && m.transforms[i].at.line == inc.at.line) return i;
-    break;
+    if (inc.to != s.file) continue;
+    if (inc.has_transform) {
+      for (std::uint32_t i = 0; i < m.transforms.size(); ++i)
+        if (m.transforms[i].at.file == inc.from && m.transforms[i].at.line == inc.at.line) return i;
+      return model::kNone;
+    }
+    // (First readings form a chain back to the main file; the depth only guards it.)
+    return depth < m.files.size() ? transform_at(m, inc.at, depth + 1) : model::kNone;
   }
   return model::kNone;
 }

@@ -685,6 +685,29 @@ TEST_F(IncluderContext, AConfiguredContextWins) {
             "5`): p (0, 0, 5)");
 }
 
+// An `xf` block around the `i` line counts, and a file read twice shows its first reading's
+// transform, as its context note says (found by review: no world position, or the second
+// reading's).
+TEST_F(IncluderContext, TheIncludersBlocksAroundTheFirstReadingApply) {
+  fs::create_directories(dir_ / "blocks");
+  std::ofstream(dir_ / "blocks" / "geo.mgf") << "sph va 1\n";
+  const std::string geo = analysis::path_to_uri((dir_ / "blocks" / "geo.mgf").string());
+  for (const char* later : {"", "i geo.mgf -t 0 0 7\n"}) {
+    std::ofstream(dir_ / "blocks" / "main.mgf") << "v va =\n\tp 1 1 1\nxf -t 5 0 0\ni geo.mgf\nxf\n"
+                                                << later;
+    TestClient c;
+    c.initialize(Json::object(), nullptr, root_uri_);
+    c.open(geo, "sph va 1\n");
+    c.flush();
+    const std::string hover =
+        c.request("textDocument/hover",
+                  {{"textDocument", {{"uri", geo}}},
+                   {"position", {{"line", 0}, {"character", 4}}}})["result"]["contents"]["value"];
+    EXPECT_NE(hover.find("in world space (under `-t 5 0 0`): p (6, 1, 1)"), std::string::npos)
+        << later << hover;
+  }
+}
+
 TEST_F(IncluderContext, EditsToAnOpenIncluderReanalyseTheLibrary) {
   TestClient c;
   c.initialize(Json::object(), nullptr, root_uri_);
