@@ -336,6 +336,9 @@ void suppression(Items& out, std::string_view text, const CursorLine& c) {
     }
     return;
   }
+  // After `--` comes the reason, free text (found by review: rules were offered there).
+  for (std::size_t i = 3; i < c.index && i < w.size(); ++i)
+    if (w[i].text(text) == "--") return;
   for (const RuleInfo& r : rule_catalog()) {
     Json& item = out.add(std::string(r.name), kValue, std::string(r.name));
     item["detail"] = fmt::format("{} · {}", r.code, r.summary);

@@ -222,7 +222,9 @@ TEST_F(Completion, PathsRelativeToTheDocument) {
 
 TEST_F(Completion, SuppressionComments) {
   TestClient c;
-  open(c, "# \n# mgflint: \n# mgflint: disable-next-line unused-\n# mgflint: disable MGF101,\n");
+  open(c,
+       "# \n# mgflint: \n# mgflint: disable-next-line unused-\n# mgflint: disable MGF101,\n"
+       "# mgflint: disable-next-line MGF101 -- because \n");
   EXPECT_EQ(labels(complete(c, 0, 2)), (std::vector<std::string>{"mgflint:"}));
   EXPECT_EQ(labels(complete(c, 1, 11)),
             (std::vector<std::string>{"disable-next-line", "disable", "enable", "disable-file"}));
@@ -234,6 +236,9 @@ TEST_F(Completion, SuppressionComments) {
   EXPECT_EQ((*unused)["textEdit"]["range"], range(2, 29, 2, 36));
   // In a list, the part after the last comma is replaced.
   EXPECT_EQ(complete(c, 3, 26)["items"][0]["textEdit"]["range"], range(3, 26, 3, 26));
+  // The reason after `--` is free text (found by review: every rule was offered there).
+  const Json reason = complete(c, 4, 45);
+  EXPECT_TRUE(reason.is_null() || reason["items"].empty()) << reason.dump();
 }
 
 TEST_F(Completion, LongListsAreFilteredByThePrefixAndIncomplete) {
