@@ -549,13 +549,16 @@ constexpr std::array kCatalog = {
         RuleId::TinyDimension, "MGF509", "tiny-dimension", Portability, Warning, false,
         "Radius or length of 1e-6 or less",
         "Radiance's parser treats radii and prism lengths of magnitude at or below 1e-6 as zero, "
-        "whatever the units of the scene: tiny cylinders and cones become illegal, and spheres "
-        "of radius up to 3.24e-6 are rejected by its converter (for programs that do not read "
-        "spheres themselves, it makes a sphere of cones, and the radius of those at the poles, "
-        "r sin 18 degrees, rounds to 0). The same rounding makes it accept a few radii that MGF "
-        "forbids: a ring's or torus's tiny negative rmin, a cone whose tiny radius has the other "
-        "radius's opposite sign; those are reported here too, not as errors. Scale the geometry "
-        "with `xf -s` instead, and write 0 where 0 is meant.",
+        "whatever the units of the scene: tiny cylinders and cones become illegal, spheres of "
+        "radius up to about 3.236e-6 are rejected by its converter (for programs that do not "
+        "read spheres themselves, it makes a sphere of cones, and the radii of those at the "
+        "poles, 0 and r sin 18 degrees, round to 0), and so are tiny tori (and horn tori with "
+        "rmax up to about 4e-5), whose converter's cones lose both radii. The same rounding makes "
+        "it "
+        "accept a few radii that MGF forbids: a ring's or torus's tiny rmin that breaks the "
+        "order or sign rule, a cone whose one tiny radius has the other's opposite sign; those "
+        "are reported here too, not as errors. Scale the geometry with `xf -s` instead, and "
+        "write 0 where 0 is meant.",
         "sph c 5e-7", "xf -s 1e-3\n\tsph c 5e-4\nxf", "rounded to 0"},
     RuleInfo{
         RuleId::ParserTemporaryName, "MGF510", "parser-temporary-name", Portability, Warning, false,

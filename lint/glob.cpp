@@ -107,17 +107,33 @@ bool match(std::string_view p, std::string_view s) {
   return true;
 }
 
+// A pattern without its trailing '/' and its leading "./" or '/', and whether it is anchored:
+// whether it had a '/' before its end (so `./lib` and `/lib` are, as `lib/` is not).
+struct Normalized {
+  std::string_view body;
+  bool anchored;
+};
+Normalized normalized(std::string_view pattern) {
+  while (pattern.size() > 1 && pattern.back() == '/') pattern.remove_suffix(1);
+  const bool anchored = pattern.find('/') != std::string_view::npos;
+  while (pattern.starts_with("./")) pattern.remove_prefix(2);
+  if (pattern.starts_with('/')) pattern.remove_prefix(1);
+  return {pattern, anchored};
+}
+
 }  // namespace
 
 bool glob_match(std::string_view pattern, std::string_view path) {
-  while (pattern.size() > 1 && pattern.back() == '/') pattern.remove_suffix(1);
-  while (pattern.starts_with("./")) pattern.remove_prefix(2);
-  if (pattern.find('/') == std::string_view::npos) {
+  const Normalized p = normalized(pattern);
+  if (!p.anchored) {
     const auto slash = path.rfind('/');
-    return match(pattern, slash == std::string_view::npos ? path : path.substr(slash + 1));
+    return match(p.body, slash == std::string_view::npos ? path : path.substr(slash + 1));
   }
-  if (pattern.starts_with('/')) pattern.remove_prefix(1);
-  return match(pattern, path);
+  return match(p.body, path);
+}
+
+bool glob_anchored(std::string_view pattern) {
+  return normalized(pattern).anchored;
 }
 
 std::string relative_to(const std::string& base, const std::string& path) {

@@ -15,9 +15,14 @@ namespace mgf::lint {
 //   [abc]  one of the characters; [a-z] ranges, [!abc] negation
 //   \x     the character x literally
 // A pattern without '/' matches the last path component alone, at any depth (`*.mgf`), as in
-// gitignore; a pattern with '/' is anchored at the base directory (`lib/*.mgf`, `**/tmp/*`). A
-// trailing '/' is ignored (directories are matched like files). Matching is case-sensitive.
+// gitignore; a pattern with '/' is anchored at the base directory (`lib/*.mgf`, `**/tmp/*`, and
+// `./lib` or `/lib`, whose leading "./" or '/' is dropped). A trailing '/' is ignored
+// (directories are matched like files). Matching is case-sensitive.
 bool glob_match(std::string_view pattern, std::string_view path);
+
+// Whether `pattern` is anchored at the base directory (has a '/' before a trailing one, as
+// `lib/*.mgf`, `./lib` and `/lib` do) rather than matching a name at any depth.
+bool glob_anchored(std::string_view pattern);
 
 // `path` relative to `base` with '/' separators, or nullopt-like "" when `path` is not inside
 // `base`. Both are made absolute and lexically normalised first; nothing touches the disk.

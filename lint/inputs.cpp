@@ -38,13 +38,6 @@ std::string absolute_directory(const std::string& d) {
   return s;
 }
 
-// Whether a pattern names a place (has a '/' before any trailing one) rather than a name at
-// any depth (see glob.hpp).
-bool anchored(std::string_view pattern) {
-  while (!pattern.empty() && pattern.back() == '/') pattern.remove_suffix(1);
-  return pattern.find('/') != std::string_view::npos;
-}
-
 // Whether `path`, found as `walk_relative` below where the walk started, matches one of
 // `patterns`, or (`with_folders`) a folder above it does (`build` excludes `build/c.mgf`, as when
 // the walk prunes the folder). The configuration's patterns are relative to its folder
@@ -63,7 +56,7 @@ bool matches(const std::vector<std::string>& patterns, bool from_command_line,
   if (rel.empty()) return false;
   const auto any = [&](std::string_view r) {
     return std::any_of(patterns.begin(), patterns.end(), [&](const std::string& p) {
-      return (!outside || from_command_line || !anchored(p)) && glob_match(p, r);
+      return (!outside || from_command_line || !glob_anchored(p)) && glob_match(p, r);
     });
   };
   if (with_folders)

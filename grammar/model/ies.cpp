@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "grammar/quoted.hpp"
 #include "grammar/syntax/lexical.hpp"
 
 namespace mgf::model {
@@ -71,7 +72,8 @@ std::optional<std::string> check_ies(std::string_view text, std::string* tilt_fi
   NumberStream in{text, std::min(pos, text.size()), {}};
   auto need = [&](std::string_view) { return in.next(); };
   auto missing = [&](std::string_view what) {
-    if (!in.bad.empty()) return fmt::format("`{}` where {} was expected", in.bad, what);
+    // (Quoted: the word comes from the file and may hold control bytes; found by review.)
+    if (!in.bad.empty()) return fmt::format("{} where {} was expected", mgf::quoted(in.bad), what);
     return fmt::format("the file ends before {}", what);
   };
 
@@ -117,13 +119,19 @@ std::optional<std::string> check_ies(std::string_view text, std::string* tilt_fi
       const auto v = need(what);
       if (!v) return fmt::format("{} (expected {} {}, found {})", missing(what), n, what, k);
       // Where only the last one breaks the order, it is more likely the next list's first
-      // number, read because the header's count is one too many.
-      if (*v < previous)
+      // number, read because the header's count is one too many. Where the second horizontal
+      // angle does, the first is more likely the last vertical angle, left over because the
+      // vertical count is one too few (found by review).
+      if (*v < previous) {
+        const bool vertical_short = what == "horizontal angles" && k == 1;
         return fmt::format(
             "the {} are not in increasing order: number {} of {} is {:g}, after "
             "{:g}{}",
             what, k + 1, n, *v, previous,
-            k + 1 == n ? fmt::format(" (is the count of {} right?)", what) : "");
+            vertical_short ? std::string(" (is the count of vertical angles right?)")
+            : k + 1 == n   ? fmt::format(" (is the count of {} right?)", what)
+                           : "");
+      }
       previous = *v;
     }
     return std::nullopt;

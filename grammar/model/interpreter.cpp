@@ -62,17 +62,43 @@ double reference_rounded(double r) {
   return std::abs(r) <= kReferenceTiny ? 0.0 : r;
 }
 
-// Whether Radiance's sphere converter rejects a sphere of radius `r`: its polar cones have radii 0
-// and r·sin(π/10) (N = 5 bands a quadrant, REFERENCE.md §8.4), written with 12 digits and read
-// back, and both round to 0.
-bool sphere_cones_vanish(double r) {
-  if (std::abs(r) > 4 * kReferenceTiny) return false;
-  const double rho = std::abs(r) * std::sin(std::numbers::pi / 10);
+// A radius that Radiance's converters hand to their cones, as the cone reads it: written with 12
+// digits, read back and rounded (REFERENCE.md §8.4).
+double converted_radius(double r) {
   char text[32];
-  const auto written = std::to_chars(text, text + sizeof text, rho, std::chars_format::general, 12);
-  double read = rho;
+  const auto written = std::to_chars(text, text + sizeof text, r, std::chars_format::general, 12);
+  double read = r;
   std::from_chars(text, written.ptr, read);
-  return reference_rounded(read) == 0;
+  return reference_rounded(read);
+}
+
+constexpr int kConverterBands = 5;  // N, the bands per quadrant of Radiance's converters
+double band_angle(int i) {
+  return i * (std::numbers::pi / 2) / kConverterBands;
+}
+
+// Whether Radiance's sphere converter rejects a sphere of radius `r`: its polar cones have radii 0
+// and r·sin(π/(2N)), which both round to 0 up to about 3.236e-6.
+bool sphere_cones_vanish(double r) {
+  return std::abs(r) <= 4 * kReferenceTiny &&
+         converted_radius(std::abs(r) * std::sin(band_angle(1))) == 0;
+}
+
+// Whether Radiance's torus converter rejects the torus: it makes it of 4N cones, outer half
+// radii R + a·sin θ from R, inner half -R - a·sin θ from -R (R and a from rmin rounded), and a
+// cone whose two radii both round to 0 is illegal (tiny tori, and horn tori up to about 4e-5).
+bool torus_cones_vanish(double rmin, double rmax) {
+  const double q = reference_rounded(rmin), a = (rmax - q) / 2, big_r = (q + rmax) / 2;
+  double rho = converted_radius(big_r);
+  for (int i = 1; i <= 4 * kConverterBands; ++i) {
+    const bool inner = i > 2 * kConverterBands;
+    if (i == 2 * kConverterBands + 1) rho = converted_radius(-big_r);
+    const double next = converted_radius(inner ? -big_r - a * std::sin(band_angle(i))
+                                               : big_r + a * std::sin(band_angle(i)));
+    if (rho == 0 && next == 0) return true;
+    rho = next;
+  }
+  return false;
 }
 constexpr double kEnergyTolerance = 1e-9;  // "exactly 1" allowing for decimal input
 // mgf2rad checks the energy sum only of materials that are not emitters, which it takes to be
@@ -2138,7 +2164,7 @@ class Interpreter final : private FindingSink {
                  "spheres themselves, makes a sphere of cones, and rounds the radius of the cones "
                  "at its poles (r times sin 18 degrees) to 0 whatever the units; it then rejects "
                  "the sphere",
-                 word(f, t[2]), std::abs(r) <= kReferenceTiny ? "1e-6" : "3.24e-6");
+                 word(f, t[2]), std::abs(r) <= kReferenceTiny ? "1e-6" : "about 3.236e-6");
         const std::uint32_t vs[] = {c};
         check_curved(f, t, e, vs, r, 0);
         return;
@@ -2155,13 +2181,14 @@ class Interpreter final : private FindingSink {
         }
         // The signs are compared as Radiance's parser compares them, after its rounding: a radius
         // of at most 1e-6 is an apex there, whatever its sign (reported below).
+        // Both tiny and of opposite signs: illegal in MGF and rejected there (both are 0).
         const double q1 = reference_rounded(r1), q2 = reference_rounded(r2);
-        if ((q1 < 0 && q2 > 0) || (q1 > 0 && q2 < 0)) {
+        const bool signs_differ = (r1 < 0 && r2 > 0) || (r1 > 0 && r2 < 0);
+        if ((q1 < 0 && q2 > 0) || (q1 > 0 && q2 < 0) || (signs_differ && q1 == 0 && q2 == 0)) {
           report(f, RuleId::IllegalValue, {t[2].start(), r2_token.end()},
                  "cone radii {} and {} have opposite signs", word(f, t[2]), word(f, r2_token));
           return;
         }
-        const bool signs_differ = (r1 < 0 && r2 > 0) || (r1 > 0 && r2 < 0);
         // Radiance's parser rounds a radius at or below 1e-6 to 0: when that leaves no radius
         // (a cylinder's, or both of a cone's), it rejects the surface. Valid MGF, so a
         // portability finding (MGF509), which says what happens.
@@ -2263,7 +2290,13 @@ class Interpreter final : private FindingSink {
             ok = false;
           }
         }
-        if (ok && !legal)
+        if (ok && e == Entity::Torus && torus_cones_vanish(rmin, rmax))
+          report(f, RuleId::TinyDimension, radii,
+                 "torus radii {} and {} are so small that Radiance's parser, for programs that do "
+                 "not read tori themselves, makes the torus of cones of which one has both radii "
+                 "at most 1e-6; it rounds them to 0 whatever the units and rejects the torus",
+                 word(f, t[2]), word(f, t[3]));
+        else if (ok && !legal)
           report(f, RuleId::TinyDimension, radii,
                  "{} radii {} and {} break MGF's rule ({}); Radiance's parser accepts them only "
                  "because it rounds an rmin of at most 1e-6 to 0: write 0",

@@ -21,6 +21,13 @@ TEST(Glob, PatternsWithSlashAreAnchored) {
   EXPECT_FALSE(glob_match("lib/*.mgf", "lib/sub/a.mgf"));  // * stops at '/'
   EXPECT_TRUE(glob_match("/lib/*.mgf", "lib/a.mgf"));
   EXPECT_TRUE(glob_match("./lib/*.mgf", "lib/a.mgf"));
+  // `./lib` and `/lib` name the folder at the base, as the README says of any pattern with a
+  // '/' (found by review: `./lib` matched `sub/lib` too); `lib/` is still a name.
+  for (const char* p : {"./lib", "/lib", "lib/sub", "./lib/"}) EXPECT_TRUE(glob_anchored(p)) << p;
+  for (const char* p : {"lib", "lib/", "*.mgf"}) EXPECT_FALSE(glob_anchored(p)) << p;
+  EXPECT_TRUE(glob_match("./lib", "lib"));
+  EXPECT_FALSE(glob_match("./lib", "sub/lib"));
+  EXPECT_TRUE(glob_match("lib/", "sub/lib"));
 }
 
 TEST(Glob, GlobstarCrossesDirectories) {

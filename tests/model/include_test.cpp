@@ -187,6 +187,13 @@ TEST(Ies, MissingOrMalformedPhotometry) {
       // One vertical angle too many: the last "vertical angle" is the first horizontal one.
       {"TILT=NONE\n1 1000 1 4 1 1 2 .3 .3 0\n1 1 60\n0 45 90\n0\n100 50 0\n",
        "number 4 of 4 is 0, after 90 (is the count of vertical angles right?)"},
+      // One vertical angle too few: the last vertical angle is read as the first horizontal one
+      // (found by review: the hint named the horizontal count).
+      {"TILT=NONE\n1 1000 1 2 2 1 2 .3 .3 0\n1 1 60\n0 45 90\n0 90\n100 50 0 100 50 0\n",
+       "number 2 of 2 is 0, after 90 (is the count of vertical angles right?)"},
+      // A word from the file is quoted, control bytes escaped (found by review: raw escapes
+      // reached the terminal).
+      {"TILT=NONE\n1 1000 1 \x1b[2J 1 1 2 .3 .3 0\n", "`\\x1B[2J` where the number of vertical"},
       // One horizontal angle too few: a whole column of values is left over.
       {"TILT=NONE\n1 1000 1 3 1 1 2 .3 .3 0\n1 1 60\n0 45 90\n0\n100 50 0\n90 40 0\n",
        "3 more numbers after the 3 candela values that 3 vertical by 1 horizontal angles call "

@@ -561,8 +561,8 @@ TEST(Geometry, RadiiAndAxes) {
 // §7.7, §7.8): pairs that pass only so are MGF509 warnings, not MGF301 errors (found by review).
 TEST(Geometry, RadiiAreTestedAsRadianceRoundsThem) {
   const std::string v = "v c =\n\tp 0 0 0\n\tn 0 0 1\n";
-  for (const char* e : {"ring c -1e-7 1", "ring c 5e-7 4e-7", "torus c -1e-7 2", "torus c 1e-7 -2",
-                        "torus c 5e-7 4e-7"}) {
+  for (const char* e :
+       {"ring c -1e-7 1", "ring c 5e-7 4e-7", "torus c -1e-7 2", "torus c 1e-7 -2"}) {
     const std::string text = v + e + "\n";
     EXPECT_EQ(findings(text), (Findings{"MGF509@4:" + std::to_string(e[0] == 'r' ? 8 : 9)})) << e;
     EXPECT_NE(Scene(text).message("MGF509").find("accepts them only because"), std::string::npos);
@@ -575,8 +575,26 @@ TEST(Geometry, RadiiAreTestedAsRadianceRoundsThem) {
   EXPECT_EQ(findings(w + "cone c 1e-7 t -1\n"), (Findings{"MGF509@6:8"}));
   EXPECT_NE(Scene(w + "cone c 1e-7 t -1\n").message("MGF509").find("one sign"), std::string::npos);
   EXPECT_EQ(findings(w + "cone c 2e-6 t -1\n"), (Findings{"MGF301@6:8"}));
+  // Both tiny and of opposite signs: illegal in MGF, and both are 0 there (found by review).
+  for (const char* radii : {"1e-7 t -1e-7", "-1e-6 t 1e-6"})
+    EXPECT_EQ(findings(w + "cone c " + radii + "\n"), (Findings{"MGF301@6:8"})) << radii;
   EXPECT_EQ(findings(w + "cone c 1e-7 t 1\n"), (Findings{"MGF509@6:8"}));
   EXPECT_EQ(Scene(w + "cone c 1e-7 t 1\n").message("MGF509").find("one sign"), std::string::npos);
+}
+
+// Radiance's torus converter makes cones whose radii it rounds like any cone's: one with both
+// at 0 rejects the torus (REFERENCE.md §8.4; found by review).
+TEST(Geometry, ToriTheConverterRejects) {
+  const std::string v = "v c =\n\tp 0 0 0\n\tn 0 0 1\n";
+  for (const char* radii :
+       {"0 5e-7", "-1e-7 5e-7", "1e-7 1e-7", "5e-7 4e-7", "0 4e-5", "0 -4e-5"}) {
+    const std::string text = v + "torus c " + radii + "\n";
+    EXPECT_EQ(findings(text), (Findings{"MGF509@4:9"})) << radii;
+    EXPECT_NE(Scene(text).message("MGF509").find("rejects the torus"), std::string::npos) << radii;
+  }
+  // A horn torus a little larger, and ordinary ones, keep their radii.
+  for (const char* radii : {"0 4.2e-5", "1e-3 2e-3", "1 2", "-1 -2"})
+    EXPECT_EQ(findings(v + "torus c " + radii + "\n"), Findings{}) << radii;
 }
 
 TEST(Geometry, ConeEndsWhoseSquaredDistanceUnderflowsAreOnePoint) {
