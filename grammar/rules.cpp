@@ -241,8 +241,8 @@ constexpr std::array kCatalog = {
         "A bare `o` or `xf` closes the innermost open object or transform. With none open, or "
         "with only the including file's open, the close is unmatched. In an included file, "
         "closing the includer's transform makes Radiance's parser loop forever when the `i` line "
-        "has no transform of its own, and stop with MG_ECNTXT at the `i` line when it has "
-        "one.",
+        "has no transform of its own (or fail with MG_ESEEK when that transform is an array), "
+        "and stop with MG_ECNTXT at the `i` line when it has one.",
         "xf -t 1 0 0\nxf\nxf", "xf -t 1 0 0\nxf", "MG_ECNTXT \"Unmatched context close\""},
     RuleInfo{
         RuleId::UnclosedContext, "MGF303", "unclosed-context", Semantics, Error, false,
@@ -284,7 +284,9 @@ constexpr std::array kCatalog = {
         "Included file contains errors",
         "Errors inside an included file are reported in that file, with the include chain as "
         "related locations; this summary at the `i` line says that the include fails and where "
-        "the first error is.",
+        "the first error is. Its count is of the errors reported in that file, over all its "
+        "readings (a file read twice in different states may have an error at one reading "
+        "only).",
         "i broken.mgf", "i fixed.mgf", "MG_EINCL \"Error in included file\" (fatal)"},
     RuleInfo{
         RuleId::InvalidIes, "MGF309", "invalid-ies", Semantics, Error, false,

@@ -2927,8 +2927,9 @@ class Interpreter final : private FindingSink {
                             what,
                             object ? ""
                                    : " (Radiance's parser then loops forever if the `i` line has "
-                                     "no transform, and stops with an unmatched-close error at "
-                                     "the `i` line if it has one)")
+                                     "no transform, or fails with a seek error if what this "
+                                     "closes is an array, and stops with an unmatched-close "
+                                     "error at the `i` line if it has one)")
               : std::string());
       return;
     }
@@ -3072,6 +3073,8 @@ class Interpreter final : private FindingSink {
              outer > 1 ? fmt::format(", inside {} enclosing instances", format_count(outer)) : "",
              wrapped
                  ? "Radiance's parser wraps a count above 32767 (MGF508) and makes another number"
+             : word(f, t[0]) == "ies"
+                 ? "each instance is a copy of the luminaire"
                  : "Radiance's parser re-reads the enclosed lines once per instance");
     const std::string_view text = m_.files[f].text;
     Scope scope;
@@ -3268,6 +3271,14 @@ class Interpreter final : private FindingSink {
   // one; the include's diagnostic `d` lists them at the end.
   void failed_include(FileId f, const Diagnostic* d) {
     not_replayable();  // whether an include fails depends on where it is read from
+    // A preload's findings are not reported (it is linted on its own), but this one hides the
+    // undefined names of the inputs read after it: it is a problem of the run (found by review:
+    // a library's missing include made a scene full of undefined names pass).
+    if (preloading_ && d)
+      m_.problems.push_back(fmt::format(
+          "{}:{}: {} (in a preload file: the names it would define are unknown, so undefined "
+          "names are not reported)",
+          m_.files[f].path, d->range.start.line + 1, d->message));
     if (failed_include_ != kNone) return;
     failed_include_ = 1;
     failed_include_file_ = f;
@@ -3279,9 +3290,10 @@ class Interpreter final : private FindingSink {
     const std::string resolved = resolve_path(f, word(f, path_token));
     check_path(f, path_token, resolved);
     ++m_.stats.surfaces;
-    add_surface_instances(instances_);
     if (t.size() > 2) {
       open_transform(f, t, 2, true, true);
+      // Counted under its own arrays too: as if enclosed in `xf` (found by review).
+      add_surface_instances(instances_);
       close_reread(scopes_.back(), false);
       scopes_.pop_back();
       recompute_instances();
@@ -3298,6 +3310,8 @@ class Interpreter final : private FindingSink {
                  "light",
                  word(f, t[3]));
       }
+    } else {
+      add_surface_instances(instances_);
     }
     std::string error;
     const LoadedFile* loaded = files_.load(resolved, error);

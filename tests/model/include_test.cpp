@@ -164,6 +164,24 @@ TEST(Preload, NamesFromPreloadedFilesCountAsDefined) {
   EXPECT_EQ(s.analyze(missing).problems.size(), 1u);
 }
 
+// A preload whose include cannot be read hides the undefined names that follow: not a finding
+// of its own (the preload's are not reported) but a problem of the run (found by review).
+TEST(Preload, AnIncludeAPreloadCannotReadIsAProblem) {
+  Scene s("m paint\nm typo\nf a b c\n");
+  s.add("lib/lib.mgf", "m paint =\n\trd .5\ni gone.mgf\n");
+  Options o;
+  o.preload = {"lib/lib.mgf"};
+  const Model m = s.analyze(o);
+  ASSERT_EQ(m.problems.size(), 1u);
+  EXPECT_NE(m.problems[0].find("lib/lib.mgf:3: cannot read `gone.mgf`"), std::string::npos)
+      << m.problems[0];
+  EXPECT_NE(m.problems[0].find("undefined names are not reported"), std::string::npos);
+  // The same include read by the scene itself is the scene's finding, not a problem.
+  Scene direct("i lib/lib.mgf\nm typo\n");
+  direct.add("lib/lib.mgf", "m paint =\n\trd .5\ni gone.mgf\n");
+  EXPECT_TRUE(direct.analyze().problems.empty());
+}
+
 TEST(Ies, MissingOrMalformedPhotometry) {
   const std::string good =
       "IESNA:LM-63-1995\n[TEST] x\nTILT=NONE\n1 1000 1 3 1 1 2 .3 .3 0\n1 1 60\n0 45 90\n0\n100 50 "
@@ -223,6 +241,28 @@ TEST(Ies, MissingOrMalformedPhotometry) {
   with_tilt.add("lamps/lamp.ies", "TILT=lamp.tlt\n" + data);
   with_tilt.add("lamps/lamp.tlt", "1\n2\n0 90\n1 1\n");
   EXPECT_EQ(with_tilt.findings(), Findings{});
+}
+
+// An `ies` line's own arrays count its instances, as if it were enclosed in `xf` (found by
+// review: nrcoff/design6.mgf's 14 troffers counted 2).
+TEST(Ies, ItsOwnArraysCountItsInstances) {
+  const std::string lamp =
+      "IESNA:LM-63-1995\nTILT=NONE\n1 1000 1 3 1 1 2 .3 .3 0\n1 1 60\n0 45 90\n0\n100 50 0\n";
+  for (const char* text : {"ies lamp.ies -a 3 -t 1 0 0\n", "xf -a 3 -t 1 0 0\nies lamp.ies\nxf\n",
+                           "xf -a 3 -t 1 0 0\nies lamp.ies -a 2 -t 0 1 0\nxf\n"}) {
+    Scene s(text);
+    s.add("lamp.ies", lamp);
+    const Model m = s.analyze();
+    EXPECT_EQ(test::findings_of(m), Findings{}) << text;
+    EXPECT_EQ(m.stats.surface_instances,
+              std::string_view(text).find("-a 2") == std::string::npos ? 3u : 6u)
+        << text;
+  }
+  // A luminaire encloses no lines to re-read (found by review: MGF310 said it did).
+  Scene many("ies lamp.ies -a 30000 -t 1 0 0 -a 30000 -t 0 1 0\n");
+  many.add("lamp.ies", lamp);
+  EXPECT_NE(many.message("MGF310").find("each instance is a copy of the luminaire"),
+            std::string::npos);
 }
 
 TEST(Ies, AMultiplierOfZeroOrBelowIsReported) {
