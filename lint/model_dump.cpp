@@ -3,6 +3,9 @@
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
 
 #include "grammar/color/srgb.hpp"
 #include "lint/json_splice.hpp"
@@ -24,54 +27,94 @@ ordered_json where(const model::Site& s) {
   return {{"file", s.file}, {"line", s.line + 1}, {"column", s.column + 1}};
 }
 
-ordered_json color_json(const model::Color& c) {
-  using Form = model::ColorDef::Form;
-  ordered_json j;
-  switch (c->form) {
-    case Form::Default:
-      j["form"] = "default";
-      break;
-    case Form::Chromaticity:
-      j["form"] = "chromaticity";
-      j["x"] = number(c->x);
-      j["y"] = number(c->y);
-      break;
-    case Form::Spectrum: {
-      j["form"] = "spectrum";
-      j["lambda_min"] = number(c->lambda_min);
-      j["lambda_max"] = number(c->lambda_max);
-      ordered_json samples = ordered_json::array();
-      for (double s : c->samples) samples.push_back(number(s));
-      j["samples"] = std::move(samples);
-      break;
-    }
-    case Form::Temperature:
-      j["form"] = "temperature";
-      j["kelvin"] = number(c->temperature);
-      break;
-    case Form::Mixture: {
-      j["form"] = "mixture";
-      ordered_json parts = ordered_json::array();
-      for (const auto& p : c->parts)
-        parts.push_back({{"weight", number(p.weight)}, {"color", color_json(p.color)}});
-      j["parts"] = std::move(parts);
-      break;
+// Colours as JSON. A mixture's operands are colour values of their own, shared (a value mixed
+// into many mixtures, or into one mixture twice), so printed inline they would make the dump of
+// a chain of mixtures grow with the cube of its length and of a tree with 2^depth (found by
+// review: a 407-byte file gave 720 MB). So every value some mixture mixes has an `id`, and an
+// operand printed before is `{"same_as": id}`: the dump stays linear in the model.
+class ColorPrinter {
+ public:
+  explicit ColorPrinter(const model::Model& m) {
+    std::vector<const model::ColorDef*> pending;
+    std::unordered_set<const model::ColorDef*> seen;
+    const auto visit = [&](const model::Color& c) {
+      if (c && seen.insert(c.get()).second) pending.push_back(c.get());
+    };
+    for (const model::Color& c : m.colors) visit(c);
+    for (const model::MaterialValue& v : m.materials)
+      for (const model::Color* c :
+           {&v.rd_color, &v.td_color, &v.ed_color, &v.rs_color, &v.ts_color})
+        visit(*c);
+    while (!pending.empty()) {
+      const model::ColorDef* c = pending.back();
+      pending.pop_back();
+      for (const auto& p : c->parts) {
+        if (p.color) mixed_.insert(p.color.get());
+        visit(p.color);
+      }
     }
   }
-  if (c->site.valid()) j["defined"] = where(c->site);
-  // What the colour means, evaluated here (the analysis evaluates only what its checks need).
-  if (c->numeric) {
-    const color::ColorResult& r = c->numeric->result();
-    j["valid"] = r.valid();
-    if (r.valid()) {
-      j["cie_xy"] = {number(r.xy.x), number(r.xy.y)};
-      const color::Srgb rgb = color::to_srgb(r.xyz);
-      j["srgb"] = {{"rgb8", {rgb.rgb8[0], rgb.rgb8[1], rgb.rgb8[2]}},
-                   {"out_of_gamut", rgb.out_of_gamut}};
+
+  ordered_json operator()(const model::Color& c) { return print(c, false); }
+
+ private:
+  ordered_json print(const model::Color& c, bool operand) {
+    using Form = model::ColorDef::Form;
+    ordered_json j;
+    if (mixed_.count(c.get())) {
+      const auto [it, first] = ids_.emplace(c.get(), ids_.size());
+      if (operand && !first) return {{"same_as", it->second}};
+      j["id"] = it->second;
     }
+    switch (c->form) {
+      case Form::Default:
+        j["form"] = "default";
+        break;
+      case Form::Chromaticity:
+        j["form"] = "chromaticity";
+        j["x"] = number(c->x);
+        j["y"] = number(c->y);
+        break;
+      case Form::Spectrum: {
+        j["form"] = "spectrum";
+        j["lambda_min"] = number(c->lambda_min);
+        j["lambda_max"] = number(c->lambda_max);
+        ordered_json samples = ordered_json::array();
+        for (double s : c->samples) samples.push_back(number(s));
+        j["samples"] = std::move(samples);
+        break;
+      }
+      case Form::Temperature:
+        j["form"] = "temperature";
+        j["kelvin"] = number(c->temperature);
+        break;
+      case Form::Mixture: {
+        j["form"] = "mixture";
+        ordered_json parts = ordered_json::array();
+        for (const auto& p : c->parts)
+          parts.push_back({{"weight", number(p.weight)}, {"color", print(p.color, true)}});
+        j["parts"] = std::move(parts);
+        break;
+      }
+    }
+    if (c->site.valid()) j["defined"] = where(c->site);
+    // What the colour means, evaluated here (the analysis evaluates only what its checks need).
+    if (c->numeric) {
+      const color::ColorResult& r = c->numeric->result();
+      j["valid"] = r.valid();
+      if (r.valid()) {
+        j["cie_xy"] = {number(r.xy.x), number(r.xy.y)};
+        const color::Srgb rgb = color::to_srgb(r.xyz);
+        j["srgb"] = {{"rgb8", {rgb.rgb8[0], rgb.rgb8[1], rgb.rgb8[2]}},
+                     {"out_of_gamut", rgb.out_of_gamut}};
+      }
+    }
+    return j;
   }
-  return j;
-}
+
+  std::unordered_set<const model::ColorDef*> mixed_;  // values some mixture mixes
+  std::unordered_map<const model::ColorDef*, std::size_t> ids_;
+};
 
 ordered_json transform_issues(std::uint32_t bits) {
   static constexpr std::pair<std::uint32_t, const char*> kNames[] = {
@@ -110,7 +153,7 @@ ordered_json world_json(const model::TransformRecord& t) {
   return j;
 }
 
-ordered_json material_json(const model::MaterialValue& m) {
+ordered_json material_json(const model::MaterialValue& m, ColorPrinter& color_json) {
   return {{"sides", m.sides},
           {"rd", number(m.rd)},
           {"td", number(m.td)},
@@ -135,12 +178,12 @@ ordered_json triple(const std::optional<std::array<double, 3>>& v) {
   return {number((*v)[0]), number((*v)[1]), number((*v)[2])};
 }
 
-ordered_json value_json(const model::Model& m, const model::Version& v) {
+ordered_json value_json(const model::Model& m, const model::Version& v, ColorPrinter& color_json) {
   switch (v.kind) {
     case model::NameKind::Color:
       return color_json(m.colors[v.value]);
     case model::NameKind::Material:
-      return material_json(m.materials[v.value]);
+      return material_json(m.materials[v.value], color_json);
     case model::NameKind::Vertex: {
       const model::VertexValue& x = m.vertices[v.value];
       return {{"point", triple(m.vertex_point(x))}, {"normal", triple(m.vertex_normal(x))}};
@@ -186,7 +229,8 @@ std::string dump_model(const model::Model& m) {
   std::vector<std::uint32_t> of_kind[model::kNameKinds];
   for (std::uint32_t s = 0; s < m.symbols.size(); ++s)
     of_kind[static_cast<int>(m.kind_of(m.symbols[s]))].push_back(s);
-  const auto name = [&m](std::uint32_t symbol) {
+  ColorPrinter color_json(m);  // (ids in the order printed: colours, then materials)
+  const auto name = [&m, &color_json](std::uint32_t symbol) {
     const model::Symbol& s = m.symbols[symbol];
     std::vector<std::uint32_t> chain;
     for (std::uint32_t v = s.latest; v != model::kNone; v = m.versions[v].previous)
@@ -197,7 +241,7 @@ std::string dump_model(const model::Model& m) {
       ordered_json e{{"defined", where(v.defined)}, {"uses", v.uses}};
       if (v.unknown) e["undefined"] = true;
       if (v.preloaded) e["preloaded"] = true;
-      e["value"] = value_json(m, v);
+      e["value"] = value_json(m, v, color_json);
       versions.push_back(std::move(e));
     }
     return ordered_json{{"name", s.name}, {"versions", std::move(versions)}};

@@ -9,7 +9,7 @@
 
 namespace mgf::lint {
 
-inline constexpr int kModelDumpVersion = 4;
+inline constexpr int kModelDumpVersion = 5;
 
 // The whole model as pretty-printed JSON (lines and columns 1-based).
 std::string dump_model(const model::Model& m);

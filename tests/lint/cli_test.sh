@@ -38,6 +38,22 @@ contains "$tmp/out" "typos.mgf" "directories are searched"
 
 expect 0 "dump of a clean scene" "$mgflint" --dump-model "$examples/cube_room.mgf"
 contains "$tmp/out" '"schema": "mgflint-model"' "the dump is JSON with its schema"
+# Mixtures of mixtures: an operand printed before is a reference, so the dump stays the size of
+# the model (found by review: a tree of 12 levels, 300 bytes, printed 35 MB, and 16 levels 720).
+python3 - "$tmp/tree.mgf" <<'PY'
+import sys
+lines = ["c c0 =", "\tcxy .3 .3"]
+for i in range(1, 13):
+    lines += [f"c c{i} =", f"\tcmix 1 c{i - 1} 1 c{i - 1}"]
+open(sys.argv[1], "w").write("\n".join(lines) + "\n")
+PY
+expect 0 "dump of a tree of mixtures" "$mgflint" --no-config --dump-model "$tmp/tree.mgf"
+[ "$(wc -c <"$tmp/out")" -lt 100000 ] || {
+  echo "FAIL: the dump of a 12-level tree of mixtures is $(wc -c <"$tmp/out") bytes"
+  failures=$((failures + 1))
+}
+contains "$tmp/out" '"same_as": 11' "a mixture's operand printed before is a reference"
+
 # Standard input is named as the reports name it (found by review: "path": "").
 expect 0 "dump of standard input" sh -c "printf 'v a =\n' | '$mgflint' --no-config --dump-model -"
 contains "$tmp/out" '"path": "<stdin>"' "the dump names standard input"
