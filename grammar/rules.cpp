@@ -426,7 +426,10 @@ constexpr std::array kCatalog = {
         "Mixture weight is zero or negative",
         "`cmix` weights are relative luminances of the components. A zero weight contributes "
         "nothing; a negative one subtracts light, which can give chromaticities outside the "
-        "spectral locus. Only the total must be positive, so this is accepted, but rarely meant.",
+        "spectral locus. Only the total must be positive, so this is accepted, but rarely meant. "
+        "Where the weights nearly cancel (their magnitudes add up to more than a million times "
+        "their sum), the mixture is reported once more: its colour, computed here with the "
+        "rounding errors kept, rests on a difference that Radiance's plain doubles may lose.",
         "cmix 1 red -0.5 green", "cmix 1 red 0.5 green", "accepted"},
     RuleInfo{
         RuleId::DegenerateChromaticity, "MGF404", "degenerate-chromaticity", Physics, Warning,

@@ -136,19 +136,41 @@ ColorResult eval(const MixDef& d) {
   const bool by_factor = -e <= 1023;
   const double factor = by_factor ? std::ldexp(1.0, -e) : 0;
   const auto scaled = [&](double x) { return by_factor ? x * factor : std::ldexp(x, -e); };
-  double sum = 0, abs_sum = 0;
-  Xyz acc{0, 0, 0};
+  // The weights are scaled by a power of two (exactly, where dividing by the largest rounded),
+  // and the products and sums kept with their rounding errors (an error-free product by fma, a
+  // compensated sum): weights that nearly cancel (`cmix 1 w -0.9999999999999999 w`) leave a
+  // difference of a few units in the last place, which plain sums lose whole (found by review:
+  // that mixture of one colour showed another).
+  int ew = 0;
+  std::frexp(wmax, &ew);
+  struct Compensated {
+    double sum = 0, error = 0;
+    void add(double p, double product_error = 0) {
+      const double s = sum + p;
+      const double z = s - sum;
+      error += (sum - (s - z)) + (p - z) + product_error;
+      sum = s;
+    }
+    void add_product(double a, double b) {
+      const double p = a * b;
+      add(p, std::fma(a, b, -p));
+    }
+    double value() const { return sum + error; }
+  };
+  Compensated sum, ax, ay, az;
+  double abs_sum = 0;
   for (const MixTerm& t : d.terms) {
-    const double w = t.weight / wmax;
+    const double w = std::ldexp(t.weight, -ew);
     const Xyz& c = t.color->result().xyz;  // Y = 1: XYZ per unit luminance
-    acc.x += w * scaled(c.x);
-    acc.y += w * scaled(c.y);
-    acc.z += w * scaled(c.z);
-    sum += w;
+    ax.add_product(w, scaled(c.x));
+    ay.add_product(w, scaled(c.y));
+    az.add_product(w, scaled(c.z));
+    sum.add(w);
     abs_sum += std::fabs(w);
   }
-  if (!(sum > 0)) return from_xyz({}, issues | kColorWeightSum, any_spectral);
-  if (abs_sum > kCancellation * sum) issues |= kColorCancellingWeights;
+  const Xyz acc{ax.value(), ay.value(), az.value()};
+  if (!(sum.value() > 0)) return from_xyz({}, issues | kColorWeightSum, any_spectral);
+  if (abs_sum > kCancellation * sum.value()) issues |= kColorCancellingWeights;
   if (!(acc.x + acc.y + acc.z > 0) || !std::isfinite(acc.x + acc.y + acc.z))
     return from_xyz({}, issues | kColorUndefinedMix, any_spectral);
   ColorResult r = from_xyz({acc.x / acc.y, 1, acc.z / acc.y}, issues, any_spectral);

@@ -1718,9 +1718,20 @@ class Interpreter final : private FindingSink {
       report(f, RuleId::IllegalValue, at, "{}",
              r.issues & color::kColorNoLuminance
                  ? "the spectrum's negative samples outweigh the rest: it has no luminance"
+             : c.form == ColorDef::Form::Spectrum
+                 ? "the spectrum's negative samples leave it with no chromaticity (its X + Y + Z "
+                   "is not above 0)"
                  : "the mixture's negative weights cancel it: it has no chromaticity");
       return false;
     }
+    // Computed with the rounding errors kept, the colour is right; Radiance's parser mixes in
+    // plain doubles, and loses the difference that is left (found by review: no finding).
+    if (r.valid() && (r.issues & color::kColorCancellingWeights))
+      report(f, RuleId::MixWeight, at,
+             "the weights nearly cancel (their magnitudes add up to more than a million times "
+             "their sum): the colour, ({:.4f}, {:.4f}) when mixed exactly, rests on a difference "
+             "that Radiance's parser, mixing in plain doubles, may lose",
+             r.xy.x, r.xy.y);
     // A spectrum with negative samples is a basis function for cmix, which MGF406 says; only
     // the mixtures made of them must end up inside the locus.
     // (The numerics flag a mixture outside only for negative weights; an operand outside the
@@ -1943,12 +1954,16 @@ class Interpreter final : private FindingSink {
     auto c = std::make_shared<ColorDef>();
     c->form = ColorDef::Form::Mixture;
     c->site = site(f, t[0]);
-    double total = 0;
+    double total = 0;               // as Radiance's parser adds the weights: in order, rounded
+    double sum = 0, sum_error = 0;  // the same with the rounding errors kept (Neumaier)
     bool failed = false;
     const std::uint32_t current_color = current(NameKind::Color);
     for (std::size_t i = 1; i + 1 < t.size(); i += 2) {
       const double w = number(f, t[i]);
       total += w;
+      const double next = sum + w;
+      sum_error += std::abs(sum) >= std::abs(w) ? (sum - next) + w : (w - next) + sum;
+      sum = next;
       if (w <= 0)  // each weight: a zero and a negative one on a line are two mistakes
         report(f, RuleId::MixWeight, t[i].range(), "mixture weight {} is {}", word(f, t[i]),
                w == 0 ? "zero: the colour contributes nothing" : "negative: it subtracts light");
@@ -1973,8 +1988,15 @@ class Interpreter final : private FindingSink {
       note_reference(f, name, NameKind::Color, Role::Operand, v);
     }
     if (!(total > 0)) {
-      report(f, RuleId::IllegalValue, {t[1].start(), t.back().end()},
-             "mixture weights add up to {:g}; the total must be above 0", total);
+      const double exact = sum + sum_error;
+      if (exact > 0)
+        report(f, RuleId::IllegalValue, {t[1].start(), t.back().end()},
+               "mixture weights add up to {:g}, but Radiance's parser adds them in order in "
+               "doubles and gets {:g}: it rejects the mixture (the weights cancel)",
+               exact, total);
+      else
+        report(f, RuleId::IllegalValue, {t[1].start(), t.back().end()},
+               "mixture weights add up to {:g}; the total must be above 0", total);
       return;
     }
     if (failed) return;

@@ -456,6 +456,24 @@ TEST(Color, Mixtures) {
   EXPECT_EQ(findings(defs + "c g\n\tcmix 1 r 1 g\n"), (Findings{"MGF512@6:13"}));
   EXPECT_EQ(findings(defs + "c r\n\tcmix 1 r 1 g\n"),
             Findings{});  // as the first operand: harmless
+  // Weights that nearly cancel: the colour mixed exactly, and a warning that Radiance's plain
+  // doubles may lose it; where its sum in order is 0, Radiance rejects the mixture, and the
+  // message says the weights do add up (found by review).
+  const std::string near = defs + "c w =\n\tcmix 1e15 r 1 g -1e15 r\n";
+  EXPECT_EQ(findings(near), (Findings{"MGF403@6:7", "MGF403@6:18"}));
+  bool said = false;
+  for (const auto& list : Scene(near).analyze().diagnostics)
+    for (const Diagnostic& d : list)
+      said |= d.message.find("nearly cancel") != std::string::npos &&
+              d.message.find("(0.2900, 0.6000) when mixed exactly") != std::string::npos;
+  EXPECT_TRUE(said);
+  const std::string zero = defs + "c w =\n\tcmix 1e16 r 1 g -1e16 r\n";
+  EXPECT_EQ(findings(zero), (Findings{"MGF301@6:7", "MGF403@6:18"}));
+  EXPECT_NE(Scene(zero).message("MGF301").find("add up to 1, but Radiance's parser adds them"),
+            std::string::npos);
+  // A spectrum whose negative samples leave no chromaticity says so, not "mixture".
+  EXPECT_NE(Scene("c s =\n\tcspec 380 780 1 -1 1 -1 1 -1\n").message("MGF301").find("spectrum's"),
+            std::string::npos);
 }
 
 TEST(Color, MixtureRecordsOperandsAsTheyWere) {

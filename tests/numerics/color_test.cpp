@@ -437,6 +437,24 @@ TEST(Mix, HardCases) {
   EXPECT_TRUE(mix({{1, xy(0.64, 0.33)}, {-0.5, xy(0.3, 0.6)}}).issues & kColorOutsideLocus);
 }
 
+// Weights that nearly cancel: the products and sums keep their rounding errors, so what is left
+// is the right colour (exact truth: a mixture of one colour is that colour; of r - r + 1e-15 g,
+// g), within a few units in the last place (found by review: 0.10 and 0.06 off).
+TEST(Mix, NearlyCancellingWeightsGiveTheRightColour) {
+  const auto w = xy(0.3127, 0.329), r = xy(0.64, 0.33), g = xy(0.3, 0.6);
+  const ColorResult one = mix({{1, w}, {-0.9999999999999999, w}});
+  ASSERT_TRUE(one.valid());
+  EXPECT_TRUE(one.issues & kColorCancellingWeights);
+  EXPECT_NEAR(one.xy.x, 0.3127, 1e-15);
+  EXPECT_NEAR(one.xy.y, 0.329, 1e-15);
+  for (const double big : {1e12, 1e15, 1e16}) {
+    const ColorResult left = mix({{big, r}, {1, g}, {-big, r}});
+    ASSERT_TRUE(left.valid()) << big;
+    EXPECT_NEAR(left.xy.x, 0.3, 1e-15) << big;
+    EXPECT_NEAR(left.xy.y, 0.6, 1e-15) << big;
+  }
+}
+
 TEST(Mix, LongChainEvaluatesIterativelyAndOnce) {
   // 100000 chained cmix versions (each mixing the previous one): evaluating the last one must not
   // recurse 100000 deep, and evaluates every version exactly once.
