@@ -190,6 +190,15 @@ std::shared_ptr<const std::string> keep_text(const AnalysisInput& input) {
 }
 
 std::string path_to_uri(std::string_view path) {
+  // A relative path (an include of a document that has none, such as an `untitled:` buffer,
+  // resolves against the working directory) is made absolute: `file://a.mgf` would name a host
+  // (found by review).
+  std::string absolute;
+  if (!path.empty() && path[0] != '/') {
+    std::error_code ec;
+    absolute = fs::absolute(fs::path(path), ec).lexically_normal().string();
+    if (!ec) path = absolute;
+  }
   std::string uri = "file://";
   for (const char c : path) {
     const auto u = static_cast<unsigned char>(c);

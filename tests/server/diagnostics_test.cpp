@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "lint/disk_file_source.hpp"
 #include "server/analysis/includers.hpp"
 
@@ -137,6 +139,15 @@ TEST(UriToPath, FileUrisArePercentDecodedOthersAreNotPaths) {
   EXPECT_EQ(uri_to_path("file://otherhost/tmp/a.mgf"), "") << "another machine's file";
   EXPECT_EQ(uri_to_path("untitled:Untitled-1"), "");
   EXPECT_EQ(uri_to_path(""), "");
+}
+
+// A relative path (what an `untitled:` buffer's includes resolve to) becomes an absolute URI;
+// `file://bad8.mgf` names a host (found by review).
+TEST(PathToUri, RelativePathsAreMadeAbsolute) {
+  EXPECT_EQ(analysis::path_to_uri("/tmp/a b.mgf"), "file:///tmp/a%20b.mgf");
+  const std::string cwd = std::filesystem::current_path().string();
+  EXPECT_EQ(analysis::path_to_uri("bad8.mgf"), analysis::path_to_uri(cwd + "/bad8.mgf"));
+  EXPECT_EQ(uri_to_path(analysis::path_to_uri("sub/../x.mgf")), cwd + "/x.mgf");
 }
 
 }  // namespace
