@@ -386,7 +386,11 @@ Transform finish(Affine a, double scale, bool reversed, std::uint32_t issues, do
   t.issues = issues;
   check_scale(t, log2_scale);
   if (t.valid() && (!all_finite(a) || !std::isfinite(scale) || !(scale > 0)))
-    t.issues |= kXfNonFiniteResult;
+    // A finite product that is 0 although its factors' logarithms add up to a scale in range:
+    // the running scale underflowed on the way (`-s 1e-300 -s 1e-300 -s 1e300 -s 1e300`), as it
+    // does in Radiance's parser, which then collapses everything to a point (found by review:
+    // called an overflow).
+    t.issues |= all_finite(a) && scale == 0 ? kXfScaleUnderflow : kXfNonFiniteResult;
   if (!t.valid()) return t;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) t.m[i][j] = a.m[i][j];

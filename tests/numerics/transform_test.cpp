@@ -271,6 +271,13 @@ TEST(Transform, OverflowAndSingularity) {
   const Transform under = xf({op(Scale, 1e-200), op(Scale, 1e-200)});
   EXPECT_TRUE(under.issues & kXfScaleUnderflow);
   EXPECT_TRUE(finite(under));
+  // A running scale that underflows on the way to one in range: an underflow, as in Radiance's
+  // parser, whose matrix is then 0 too (found by review: reported as a non-finite result).
+  const Transform dip =
+      xf({op(Scale, 1e-300), op(Scale, 1e-300), op(Scale, 1e300), op(Scale, 1e300)});
+  EXPECT_TRUE(dip.issues & kXfScaleUnderflow);
+  EXPECT_FALSE(dip.issues & kXfNonFiniteResult);
+  EXPECT_TRUE(finite(dip));
   const Transform tiny = xf({op(Scale, 1e-300)});
   EXPECT_TRUE(tiny.valid());
   EXPECT_TRUE(tiny.issues & kXfExtremeScale);
