@@ -19,18 +19,30 @@ void settings_changed(Session& session) {
 
 void pull_configuration(Session& session) {
   if (!session.client.configuration_pull) return;
+  // (Found by review: 2,000 changes left 2,000 pulls unanswered, and answers applied in the
+  // order they arrived, an older one last.)
+  if (session.settings.pull_in_flight) {
+    session.settings.pull_again = true;
+    return;
+  }
+  session.settings.pull_in_flight = true;
   ++session.settings.pull_requests;
   session.out.request("workspace/configuration", {{"items", {{{"section", kSection}}}}},
                       [&session](bool ok, const Json& result) {
+                        session.settings.pull_in_flight = false;
                         if (!ok || !result.is_array() || result.empty()) {
                           session.out.log(LogLevel::Warning,
                                           "workspace/configuration failed: " + result.dump());
-                          return;
+                        } else {
+                          ++session.settings.pull_responses;
+                          // A client without settings for the section answers null.
+                          session.settings.pulled = result[0].is_object() ? result[0] : Json();
+                          settings_changed(session);
                         }
-                        ++session.settings.pull_responses;
-                        // A client without settings for the section answers null.
-                        session.settings.pulled = result[0].is_object() ? result[0] : Json();
-                        settings_changed(session);
+                        if (session.settings.pull_again) {
+                          session.settings.pull_again = false;
+                          pull_configuration(session);
+                        }
                       });
 }
 

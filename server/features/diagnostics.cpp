@@ -316,7 +316,18 @@ void DiagnosticsScheduler::configure(const Json& settings) {
       }
     }
   }
-  for (const std::string& p : problems) show_problem(p);
+  // One message for a settings push, however many entries are wrong (found by review: 20,000
+  // junk rule names were 20,000 pop-ups); each is still logged.
+  for (const std::string& p : problems) session_.out.log(LogLevel::Warning, p);
+  constexpr std::size_t kShownSettingsProblems = 3;
+  if (!problems.empty()) {
+    std::string shown;
+    for (std::size_t i = 0; i < problems.size() && i < kShownSettingsProblems; ++i)
+      shown += (i ? "; " : "") + problems[i];
+    if (problems.size() > kShownSettingsProblems)
+      shown += fmt::format("; and {} more (see the log)", problems.size() - kShownSettingsProblems);
+    show_problem(shown, false);
+  }
 }
 
 void DiagnosticsScheduler::set_workspace_roots(std::vector<std::string> roots) {
@@ -347,9 +358,13 @@ std::string DiagnosticsScheduler::context_for(const std::string& path) {
   return includers_.context_for(key, open, open_includes).value_or("");
 }
 
-void DiagnosticsScheduler::show_problem(const std::string& message) {
-  session_.out.log(LogLevel::Warning, message);
+void DiagnosticsScheduler::show_problem(const std::string& message, bool log) {
+  if (log) session_.out.log(LogLevel::Warning, message);
   // Shown once per distinct message, so a broken config file does not pop up on every keystroke.
+  // The memory of what was shown is bounded: past it, it starts again (a message may then be
+  // shown twice; a client sending ever new bad settings cannot grow it without end).
+  constexpr std::size_t kRememberedProblems = 1024;
+  if (shown_problems_.size() >= kRememberedProblems) shown_problems_.clear();
   if (shown_problems_.insert(message).second)
     session_.out.notify("window/showMessage", {{"type", 2}, {"message", "mgf: " + message}});
 }

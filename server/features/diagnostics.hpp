@@ -148,7 +148,7 @@ class DiagnosticsScheduler {
   void prepare_word_edits(const std::string& uri, const analysis::Snapshot& snapshot);
   void publish(const std::string& uri, std::optional<std::int64_t> version,
                std::vector<LspDiagnostic> diagnostics);
-  void show_problem(const std::string& message);
+  void show_problem(const std::string& message, bool log = true);
 
   Session& session_;
   std::map<std::string, DocState> docs_;

@@ -47,6 +47,10 @@ struct Settings {
   Json pulled;  // null until a workspace/configuration response
   std::size_t pull_requests = 0;
   std::size_t pull_responses = 0;
+  // One pull at a time: a change notified while one is unanswered asks again once it is
+  // answered, so answers cannot arrive out of order and unanswered pulls do not pile up.
+  bool pull_in_flight = false;
+  bool pull_again = false;
   Json effective() const;
 };
 

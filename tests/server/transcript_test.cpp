@@ -529,6 +529,39 @@ TEST(Configuration, InitOptionsPullAndPush) {
             0.0);
 }
 
+// One pull at a time: changes while one is unanswered make one more pull after its answer, so
+// pulls do not pile up and an older answer never lands last (found by review).
+TEST(Configuration, PullsAreOneAtATime) {
+  TestClient c;
+  c.initialize(Json::parse(R"({"workspace":{"configuration":true}})"), Json::object());
+  const auto pulls = [&c] {
+    std::vector<Json> out;
+    for (const Json& m : c.received())
+      if (m.value("method", "") == "workspace/configuration") out.push_back(m);
+    return out;
+  };
+  ASSERT_EQ(pulls().size(), 1u);
+  c.send({{"jsonrpc", "2.0"}, {"id", pulls()[0]["id"]}, {"result", Json::parse("[null]")}});
+  c.clear();
+  for (int i = 0; i < 100; ++i)
+    c.notify("workspace/didChangeConfiguration", Json::parse(R"({"settings":null})"));
+  (void)c.request("mgf/serverStatus", nullptr);
+  ASSERT_EQ(pulls().size(), 1u) << "one pull in flight";
+  const Json first = pulls()[0];
+  c.clear();
+  c.send({{"jsonrpc", "2.0"},
+          {"id", first["id"]},
+          {"result", Json::parse(R"([{"diagnostics":{"ruleDocumentationUrl":"OLD"}}])")}});
+  (void)c.request("mgf/serverStatus", nullptr);
+  ASSERT_EQ(pulls().size(), 1u) << "the changes meanwhile ask once more";
+  c.send({{"jsonrpc", "2.0"},
+          {"id", pulls()[0]["id"]},
+          {"result", Json::parse(R"([{"diagnostics":{"ruleDocumentationUrl":"NEW"}}])")}});
+  const Json st = c.request("mgf/serverStatus", nullptr)["result"]["settings"];
+  EXPECT_EQ(st["pulled"]["diagnostics"]["ruleDocumentationUrl"], "NEW");
+  EXPECT_EQ(st["pullRequests"], 3);
+}
+
 TEST(Configuration, TablesOfTheUsersEntriesAreTakenWhole) {
   // An entry removed from `contexts` or `lint.rules` in a later source goes; other objects
   // merge key by key.
@@ -716,6 +749,20 @@ TEST(Analysis, ClientLintSettingsApplyLikeTheCommandLine) {
               std::string::npos)
         << message;
     EXPECT_EQ(message.find("MGF114"), std::string::npos) << message;
+  }
+  {
+    // Many bad entries are one message, not one pop-up each (found by review).
+    Json select = Json::array();
+    for (int i = 0; i < 2000; ++i) select.push_back("junk" + std::to_string(i));
+    TestClient c;
+    c.initialize(Json::object(), Json{{"lint", {{"select", select}}}});
+    c.open(kUri, text);
+    c.flush();
+    const auto shown = c.notifications("window/showMessage");
+    ASSERT_EQ(shown.size(), 1u);
+    const auto message = shown[0]["message"].get<std::string>();
+    EXPECT_NE(message.find("junk0"), std::string::npos) << message.substr(0, 500);
+    EXPECT_NE(message.find("and 1997 more"), std::string::npos) << message.substr(0, 500);
   }
 }
 
