@@ -372,7 +372,9 @@ constexpr std::array kCatalog = {
         "do with %g) explains, so rounded coordinates are not flagged: half a unit in the sixth "
         "digit of their magnitude's power of ten for the vertex and for the plane, and the tilt "
         "of the plane that this moves (larger for thin or non-convex faces), never less than "
-        "4e-6 of the magnitude. "
+        "4e-6 of the magnitude. That allowance is a bound on the worst rounding can do, not its "
+        "typical effect: a unit square written near 1000 (to 0.01) must have a vertex more than "
+        "0.05 off its plane, several times what rounding it usually gives. "
         "Triangles are always planar. Split the face into planar parts.",
         "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 1 1 0.2\nv d =\n\tp 0 1 0\n"
         "f a b c d",
