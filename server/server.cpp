@@ -1,5 +1,9 @@
 #include "server/server.hpp"
 
+#include <signal.h>
+
+#include <cerrno>
+#include <chrono>
 #include <thread>
 #include <utility>
 
@@ -77,16 +81,30 @@ int Server::run(ReadFunction read) {
         inbox_.close();
       });
 
+  // The client process, when initialize named one, is looked for every few seconds.
+  constexpr auto kClientCheck = std::chrono::seconds(2);
+  auto next_client_check = DiagnosticsScheduler::Clock::now() + kClientCheck;
   while (dispatcher_.lifecycle() != Lifecycle::Exited) {
-    auto item = inbox_.pop(diagnostics_.next_deadline());
+    auto deadline = diagnostics_.next_deadline();
+    if (session_.client_process && (!deadline || next_client_check < *deadline))
+      deadline = next_client_check;
+    auto item = inbox_.pop(deadline);
     if (item) {
       dispatch(std::move(*item));
     } else if (inbox_.closed_and_empty()) {
       dispatcher_.end_of_input();
       break;
     }
-    if (dispatcher_.lifecycle() != Lifecycle::Exited)
-      diagnostics_.run_due(DiagnosticsScheduler::Clock::now());
+    const auto now = DiagnosticsScheduler::Clock::now();
+    if (session_.client_process && now >= next_client_check) {
+      next_client_check = now + kClientCheck;
+      // (EPERM: it exists, as another user's process.)
+      if (::kill(static_cast<pid_t>(*session_.client_process), 0) != 0 && errno == ESRCH) {
+        dispatcher_.client_gone(*session_.client_process);
+        break;
+      }
+    }
+    if (dispatcher_.lifecycle() != Lifecycle::Exited) diagnostics_.run_due(now);
   }
   if (options_.on_exit) options_.on_exit(dispatcher_.exit_code());
   return dispatcher_.exit_code();

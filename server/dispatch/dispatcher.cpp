@@ -1,6 +1,7 @@
 #include "server/dispatch/dispatcher.hpp"
 
 #include <exception>
+#include <string>
 #include <utility>
 
 #include "server/protocol/types.hpp"
@@ -25,6 +26,14 @@ void Dispatcher::end_of_input() {
                                ? "input closed after shutdown"
                                : "input closed without shutdown/exit; exiting with status 1");
   exit_code_ = lifecycle_ == Lifecycle::ShutDown ? 0 : 1;
+  lifecycle_ = Lifecycle::Exited;
+}
+
+void Dispatcher::client_gone(long process_id) {
+  if (lifecycle_ == Lifecycle::Exited) return;
+  out_.log(LogLevel::Info, "the client process " + std::to_string(process_id) +
+                               " has exited; exiting with status 1");
+  exit_code_ = 1;
   lifecycle_ = Lifecycle::Exited;
 }
 

@@ -33,6 +33,9 @@ class Dispatcher {
   int exit_code() const { return exit_code_; }
   // End of input without `exit`: the session ends as an `exit` would end it now.
   void end_of_input();
+  // The client process is gone (initialize's processId): exits with status 1, as a client that
+  // closed the input without shutdown would have it.
+  void client_gone(long process_id);
 
   // Counters for tests and `mgf/serverStatus`.
   std::size_t handler_failures() const { return handler_failures_; }

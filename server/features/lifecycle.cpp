@@ -1,5 +1,6 @@
 // initialize / initialized / shutdown: capability negotiation in both directions.
 #include <algorithm>
+#include <limits>
 #include <string>
 
 #include "server/features/diagnostics.hpp"
@@ -63,6 +64,10 @@ void register_lifecycle(MethodTable& table, Session& session, ServerIdentity ide
           if (const Json* name = member(*info, "name"); name && name->is_string())
             session.client.name = name->get<std::string>();
         session.encoding = negotiate_position_encoding(*caps);
+        if (const Json* pid = member(params, "processId");
+            pid && pid->is_number_integer() && pid->get<long long>() > 0 &&
+            pid->get<long long>() <= std::numeric_limits<int>::max())
+          session.client_process = static_cast<long>(pid->get<long long>());
         // Workspace folders (where includers of a document are looked for): the folders, else
         // the deprecated rootUri, else rootPath.
         std::vector<std::string> roots;

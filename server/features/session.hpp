@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <deque>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "server/dispatch/inbox.hpp"
@@ -76,6 +77,9 @@ struct Session {
   std::map<std::string, Document, std::less<>> documents;  // by URI
   Settings settings;
   WatchedFiles watched;
+  // initialize's processId: the server exits when that process no longer exists (the LSP says
+  // it should; an editor that dies without closing the pipe would otherwise leave it running).
+  std::optional<long> client_process;
   DiagnosticsScheduler* diagnostics = nullptr;  // set by Server
 };
 
