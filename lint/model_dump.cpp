@@ -29,78 +29,89 @@ ordered_json where(const model::Site& s) {
 
 // Colours as JSON. A mixture's operands are colour values of their own, shared (a value mixed
 // into many mixtures, or into one mixture twice), so printed inline they would make the dump of
-// a chain of mixtures grow with the cube of its length and of a tree with 2^depth (found by
-// review: a 407-byte file gave 720 MB). So every value some mixture mixes has an `id`, and an
-// operand printed before is `{"same_as": id}`: the dump stays linear in the model.
+// a chain of mixtures grow with the square of its length and nest as deep, and of a tree with
+// 2^depth (found by review: a 407-byte file gave 720 MB). So every value some mixture mixes is
+// listed once, by id, in `mixed_colors`, and a mixture's part names its colour by that id: no
+// value is printed inside another, and the dump stays linear in the model whatever order its
+// arrays are written in.
 class ColorPrinter {
  public:
   explicit ColorPrinter(const model::Model& m) {
     std::vector<const model::ColorDef*> pending;
     std::unordered_set<const model::ColorDef*> seen;
-    const auto visit = [&](const model::Color& c) {
-      if (c && seen.insert(c.get()).second) pending.push_back(c.get());
+    const auto visit = [&](const model::ColorDef* c) {
+      if (c && seen.insert(c).second) pending.push_back(c);
     };
-    for (const model::Color& c : m.colors) visit(c);
+    // (Ids in the order found: deterministic for a model.)
+    const auto walk = [&](const model::Color& top) {
+      visit(top.get());
+      while (!pending.empty()) {
+        const model::ColorDef* c = pending.back();
+        pending.pop_back();
+        for (const auto& p : c->parts) {
+          if (!p.color) continue;
+          if (ids_.emplace(p.color.get(), mixed_.size()).second) mixed_.push_back(p.color.get());
+          visit(p.color.get());
+        }
+      }
+    };
+    for (const model::Color& c : m.colors) walk(c);
     for (const model::MaterialValue& v : m.materials)
       for (const model::Color* c :
            {&v.rd_color, &v.td_color, &v.ed_color, &v.rs_color, &v.ts_color})
-        visit(*c);
-    while (!pending.empty()) {
-      const model::ColorDef* c = pending.back();
-      pending.pop_back();
-      for (const auto& p : c->parts) {
-        if (p.color) mixed_.insert(p.color.get());
-        visit(p.color);
-      }
-    }
+        walk(*c);
   }
 
-  ordered_json operator()(const model::Color& c) { return print(c, false); }
+  ordered_json operator()(const model::Color& c) const { return print(*c); }
+
+  // The values mixtures mix, by id: `{"id", ...the value}`.
+  std::size_t mixed_count() const { return mixed_.size(); }
+  ordered_json mixed(std::size_t id) const {
+    ordered_json j{{"id", id}};
+    j.update(print(*mixed_[id]));
+    return j;
+  }
 
  private:
-  ordered_json print(const model::Color& c, bool operand) {
+  ordered_json print(const model::ColorDef& c) const {
     using Form = model::ColorDef::Form;
     ordered_json j;
-    if (mixed_.count(c.get())) {
-      const auto [it, first] = ids_.emplace(c.get(), ids_.size());
-      if (operand && !first) return {{"same_as", it->second}};
-      j["id"] = it->second;
-    }
-    switch (c->form) {
+    switch (c.form) {
       case Form::Default:
         j["form"] = "default";
         break;
       case Form::Chromaticity:
         j["form"] = "chromaticity";
-        j["x"] = number(c->x);
-        j["y"] = number(c->y);
+        j["x"] = number(c.x);
+        j["y"] = number(c.y);
         break;
       case Form::Spectrum: {
         j["form"] = "spectrum";
-        j["lambda_min"] = number(c->lambda_min);
-        j["lambda_max"] = number(c->lambda_max);
+        j["lambda_min"] = number(c.lambda_min);
+        j["lambda_max"] = number(c.lambda_max);
         ordered_json samples = ordered_json::array();
-        for (double s : c->samples) samples.push_back(number(s));
+        for (double s : c.samples) samples.push_back(number(s));
         j["samples"] = std::move(samples);
         break;
       }
       case Form::Temperature:
         j["form"] = "temperature";
-        j["kelvin"] = number(c->temperature);
+        j["kelvin"] = number(c.temperature);
         break;
       case Form::Mixture: {
         j["form"] = "mixture";
         ordered_json parts = ordered_json::array();
-        for (const auto& p : c->parts)
-          parts.push_back({{"weight", number(p.weight)}, {"color", print(p.color, true)}});
+        for (const auto& p : c.parts)
+          parts.push_back({{"weight", number(p.weight)},
+                           {"color", p.color ? ordered_json(ids_.at(p.color.get())) : nullptr}});
         j["parts"] = std::move(parts);
         break;
       }
     }
-    if (c->site.valid()) j["defined"] = where(c->site);
+    if (c.site.valid()) j["defined"] = where(c.site);
     // What the colour means, evaluated here (the analysis evaluates only what its checks need).
-    if (c->numeric) {
-      const color::ColorResult& r = c->numeric->result();
+    if (c.numeric) {
+      const color::ColorResult& r = c.numeric->result();
       j["valid"] = r.valid();
       if (r.valid()) {
         j["cie_xy"] = {number(r.xy.x), number(r.xy.y)};
@@ -112,7 +123,7 @@ class ColorPrinter {
     return j;
   }
 
-  std::unordered_set<const model::ColorDef*> mixed_;  // values some mixture mixes
+  std::vector<const model::ColorDef*> mixed_;  // by id
   std::unordered_map<const model::ColorDef*, std::size_t> ids_;
 };
 
@@ -153,7 +164,7 @@ ordered_json world_json(const model::TransformRecord& t) {
   return j;
 }
 
-ordered_json material_json(const model::MaterialValue& m, ColorPrinter& color_json) {
+ordered_json material_json(const model::MaterialValue& m, const ColorPrinter& color_json) {
   return {{"sides", m.sides},
           {"rd", number(m.rd)},
           {"td", number(m.td)},
@@ -178,7 +189,8 @@ ordered_json triple(const std::optional<std::array<double, 3>>& v) {
   return {number((*v)[0]), number((*v)[1]), number((*v)[2])};
 }
 
-ordered_json value_json(const model::Model& m, const model::Version& v, ColorPrinter& color_json) {
+ordered_json value_json(const model::Model& m, const model::Version& v,
+                        const ColorPrinter& color_json) {
   switch (v.kind) {
     case model::NameKind::Color:
       return color_json(m.colors[v.value]);
@@ -229,7 +241,7 @@ std::string dump_model(const model::Model& m) {
   std::vector<std::uint32_t> of_kind[model::kNameKinds];
   for (std::uint32_t s = 0; s < m.symbols.size(); ++s)
     of_kind[static_cast<int>(m.kind_of(m.symbols[s]))].push_back(s);
-  ColorPrinter color_json(m);  // (ids in the order printed: colours, then materials)
+  const ColorPrinter color_json(m);
   const auto name = [&m, &color_json](std::uint32_t symbol) {
     const model::Symbol& s = m.symbols[symbol];
     std::vector<std::uint32_t> chain;
@@ -250,6 +262,8 @@ std::string dump_model(const model::Model& m) {
   for (int k = 0; k < model::kNameKinds; ++k)
     j[kinds[k]] =
         long_arrays.array(of_kind[k].size(), [&, k](std::size_t i) { return name(of_kind[k][i]); });
+  j["mixed_colors"] = long_arrays.array(color_json.mixed_count(),
+                                        [&](std::size_t id) { return color_json.mixed(id); });
 
   j["objects"] = object_list(m);
 

@@ -30,7 +30,7 @@ struct NumberStream {
       ++pos;
     const std::string_view w = text.substr(start, pos - start);
     if (!syntax::is_float_syntax(w)) {
-      bad = std::string(w.substr(0, 40));
+      bad = std::string(w.substr(0, 64));  // (quoted() shortens it, marking the cut)
       return std::nullopt;
     }
     return syntax::parse_float(w);

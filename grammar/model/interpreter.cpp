@@ -1996,7 +1996,7 @@ class Interpreter final : private FindingSink {
                exact, total);
       else
         report(f, RuleId::IllegalValue, {t[1].start(), t.back().end()},
-               "mixture weights add up to {:g}; the total must be above 0", total);
+               "mixture weights add up to {:g}; the total must be above 0", exact);
       return;
     }
     if (failed) return;

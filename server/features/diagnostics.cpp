@@ -365,7 +365,18 @@ void DiagnosticsScheduler::show_problem(const std::string& message, bool log) {
   // shown twice; a client sending ever new bad settings cannot grow it without end).
   constexpr std::size_t kRememberedProblems = 1024;
   if (shown_problems_.size() >= kRememberedProblems) shown_problems_.clear();
-  if (shown_problems_.insert(message).second)
+  // Known by its text without the quoted words and the numbers, which change as a file is
+  // typed (found by review: a preload's include typed letter by letter, `mi`, `mis`, ..., was a
+  // pop-up per letter, and one per line number as blank lines went above it).
+  std::string known;
+  bool quoted = false;
+  for (const char ch : message) {
+    if (ch == '`')
+      quoted = !quoted;
+    else if (!quoted && !(ch >= '0' && ch <= '9'))
+      known += ch;
+  }
+  if (shown_problems_.insert(known).second)
     session_.out.notify("window/showMessage", {{"type", 2}, {"message", "mgf: " + message}});
 }
 

@@ -38,21 +38,40 @@ contains "$tmp/out" "typos.mgf" "directories are searched"
 
 expect 0 "dump of a clean scene" "$mgflint" --dump-model "$examples/cube_room.mgf"
 contains "$tmp/out" '"schema": "mgflint-model"' "the dump is JSON with its schema"
-# Mixtures of mixtures: an operand printed before is a reference, so the dump stays the size of
-# the model (found by review: a tree of 12 levels, 300 bytes, printed 35 MB, and 16 levels 720).
-python3 - "$tmp/tree.mgf" <<'PY'
+# Mixtures of mixtures: the values mixtures mix are listed once, by id, and parts name them by
+# id, so the dump stays the size of the model whatever the order of the names (found by review:
+# a tree of 12 levels, 300 bytes, printed 35 MB; a chain defined in reverse order nested 800 deep).
+python3 - "$tmp/tree.mgf" "$tmp/chain.mgf" <<'PY'
 import sys
 lines = ["c c0 =", "\tcxy .3 .3"]
 for i in range(1, 13):
     lines += [f"c c{i} =", f"\tcmix 1 c{i - 1} 1 c{i - 1}"]
 open(sys.argv[1], "w").write("\n".join(lines) + "\n")
+lines = []
+for i in range(800, -1, -1):
+    lines += [f"c c{i} =", "\tcxy .3 .3"]
+for i in range(1, 801):
+    lines += [f"c c{i} =", f"\tcmix 1 c{i - 1} 1 c0"]
+open(sys.argv[2], "w").write("\n".join(lines) + "\n")
 PY
-expect 0 "dump of a tree of mixtures" "$mgflint" --no-config --dump-model "$tmp/tree.mgf"
-[ "$(wc -c <"$tmp/out")" -lt 100000 ] || {
-  echo "FAIL: the dump of a 12-level tree of mixtures is $(wc -c <"$tmp/out") bytes"
-  failures=$((failures + 1))
-}
-contains "$tmp/out" '"same_as": 11' "a mixture's operand printed before is a reference"
+for scene in tree chain; do
+  expect 0 "dump of a $scene of mixtures" "$mgflint" --no-config --dump-model "$tmp/$scene.mgf"
+  python3 - "$tmp/out" "$scene" <<'PY' || failures=$((failures + 1))
+import json, sys
+text = open(sys.argv[1]).read()
+d = json.loads(text)
+mixed = d["mixed_colors"]
+ids = [m["id"] for m in mixed]
+parts = [p["color"] for m in mixed for p in m.get("parts", [])]
+for c in d["colors"]:
+    for v in c["versions"]:
+        parts += [p["color"] for p in v["value"].get("parts", [])]
+if ids != list(range(len(mixed))) or not all(0 <= p < len(mixed) for p in parts):
+    sys.exit(f"FAIL: {sys.argv[2]}: mixed_colors ids or part references are wrong")
+if len(text) > 2_000_000:
+    sys.exit(f"FAIL: the dump of a {sys.argv[2]} of mixtures is {len(text)} bytes")
+PY
+done
 
 # Standard input is named as the reports name it (found by review: "path": "").
 expect 0 "dump of standard input" sh -c "printf 'v a =\n' | '$mgflint' --no-config --dump-model -"

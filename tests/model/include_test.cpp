@@ -192,7 +192,7 @@ TEST(Ies, MissingOrMalformedPhotometry) {
   EXPECT_EQ(Scene("ies gone.ies\n").findings(), (Findings{"MGF309@1:5"}));
   struct Case {
     std::string text;
-    const char* problem;
+    std::string problem;
   };
   const Case cases[] = {
       {"no photometry here\n", "no TILT= line"},
@@ -212,6 +212,9 @@ TEST(Ies, MissingOrMalformedPhotometry) {
       // A word from the file is quoted, control bytes escaped (found by review: raw escapes
       // reached the terminal).
       {"TILT=NONE\n1 1000 1 \x1b[2J 1 1 2 .3 .3 0\n", "`\\x1B[2J` where the number of vertical"},
+      // A long word is shortened with a mark, not cut silently (found by review).
+      {"TILT=NONE\n1 1000 1 " + std::string(60, 'x') + " 1 1 2 .3 .3 0\n",
+       "`" + std::string(40, 'x') + "...` where the number of vertical"},
       // One horizontal angle too few: a whole column of values is left over.
       {"TILT=NONE\n1 1000 1 3 1 1 2 .3 .3 0\n1 1 60\n0 45 90\n0\n100 50 0\n90 40 0\n",
        "3 more numbers after the 3 candela values that 3 vertical by 1 horizontal angles call "

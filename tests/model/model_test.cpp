@@ -471,6 +471,11 @@ TEST(Color, Mixtures) {
   EXPECT_EQ(findings(zero), (Findings{"MGF301@6:7", "MGF403@6:18"}));
   EXPECT_NE(Scene(zero).message("MGF301").find("add up to 1, but Radiance's parser adds them"),
             std::string::npos);
+  // Otherwise the message gives what the weights add up to, not what doubles made of it.
+  EXPECT_NE(Scene(defs + "c w =\n\tcmix 1e16 r 1 g -1e16 r -1 g\n")
+                .message("MGF301")
+                .find("add up to 0;"),
+            std::string::npos);
   // A spectrum whose negative samples leave no chromaticity says so, not "mixture".
   EXPECT_NE(Scene("c s =\n\tcspec 380 780 1 -1 1 -1 1 -1\n").message("MGF301").find("spectrum's"),
             std::string::npos);

@@ -768,6 +768,43 @@ TEST(Analysis, ClientLintSettingsApplyLikeTheCommandLine) {
 
 // A scene on disk: the nearest .mgflint.json applies (as for mgflint), and an include that is
 // open in the editor is read from its buffer, not from the disk.
+// A preload's include that cannot be read is a problem shown once, however its path and line
+// change as the preload is edited (found by review: a pop-up per letter typed).
+TEST(Analysis, APreloadsFailingIncludeIsShownOnce) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("mgfls_preload_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string lib = (dir / "lib.mgf").string();
+  std::ofstream(lib, std::ios::binary) << "m paint =\n\trd .5\ni missing.mgf\n";
+  const std::string scene_uri = analysis::path_to_uri((dir / "scene.mgf").string());
+  const std::string lib_uri = analysis::path_to_uri(lib);
+  TestClient c;
+  c.initialize(Json::object(), Json{{"preload", {lib}}});
+  c.open(scene_uri, "m paint\nm typo\n");
+  c.flush();
+  c.open(lib_uri, "m paint =\n\trd .5\ni missing.mgf\n");
+  int version = 1;
+  for (const char* typed : {"mi", "mis", "\n\ni miss"}) {
+    c.notify("textDocument/didChange",
+             {{"textDocument", {{"uri", lib_uri}, {"version", ++version}}},
+              {"contentChanges",
+               {{{"text", std::string("m paint =\n\trd .5\ni ") + typed + ".mgf\n"}}}}});
+    c.flush();
+    c.notify("textDocument/didChange",
+             {{"textDocument", {{"uri", scene_uri}, {"version", version}}},
+              {"contentChanges", {{{"text", "m paint\nm typo\n" + std::string(version, '\n')}}}}});
+    c.flush();
+  }
+  std::string logged;
+  for (const Json& m : c.notifications("window/logMessage"))
+    logged += m["message"].get<std::string>();
+  EXPECT_NE(logged.find("cannot read `mis.mgf`"), std::string::npos) << "analysed as edited";
+  const auto shown = c.notifications("window/showMessage");
+  ASSERT_EQ(shown.size(), 1u);
+  EXPECT_NE(shown[0]["message"].get<std::string>().find("in a preload file"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Analysis, ConfigFileAndOpenIncludesAreUsed) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("mgfls_analysis_" + std::to_string(::getpid()));
