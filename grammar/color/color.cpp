@@ -7,6 +7,7 @@
 #include "grammar/color/cie_tables.hpp"
 #include "grammar/color/spectrum.hpp"
 #include "grammar/geometry/predicates.hpp"
+#include "grammar/numerics/error_free.hpp"
 #include "grammar/numerics/work_counters.hpp"
 
 namespace mgf::color {
@@ -143,21 +144,7 @@ ColorResult eval(const MixDef& d) {
   // that mixture of one colour showed another).
   int ew = 0;
   std::frexp(wmax, &ew);
-  struct Compensated {
-    double sum = 0, error = 0;
-    void add(double p, double product_error = 0) {
-      const double s = sum + p;
-      const double z = s - sum;
-      error += (sum - (s - z)) + (p - z) + product_error;
-      sum = s;
-    }
-    void add_product(double a, double b) {
-      const double p = a * b;
-      add(p, std::fma(a, b, -p));
-    }
-    double value() const { return sum + error; }
-  };
-  Compensated sum, ax, ay, az;
+  numerics::CompensatedSum sum, ax, ay, az;
   double abs_sum = 0;
   for (const MixTerm& t : d.terms) {
     const double w = std::ldexp(t.weight, -ew);

@@ -5,10 +5,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "grammar/numerics/error_free.hpp"
 #include "grammar/numerics/work_counters.hpp"
 
 namespace mgf::geometry {
 namespace {
+
+using numerics::fast_two_sum;
+using numerics::two_product;
+using numerics::two_sum;
 
 constexpr double kU = 0x1p-53;  // unit roundoff
 constexpr double kOrient2dBound = (3.0 + 16.0 * kU) * kU;
@@ -33,26 +38,6 @@ constexpr int kExpansionRange = 300;
 // An expansion is a sum of doubles, nonoverlapping and sorted by increasing magnitude, that
 // represents a real number exactly (Priest; Shewchuk 1997). Arithmetic on it is error-free as long
 // as no operation overflows or underflows, which the caller's rescaling guarantees.
-
-// a + b = x + y exactly, |y| <= ulp(x)/2.
-inline void two_sum(double a, double b, double& x, double& y) {
-  x = a + b;
-  const double bv = x - a;
-  const double av = x - bv;
-  y = (a - av) + (b - bv);
-}
-
-// Precondition |a| >= |b| (or a == 0).
-inline void fast_two_sum(double a, double b, double& x, double& y) {
-  x = a + b;
-  y = b - (x - a);
-}
-
-// a * b = x + y exactly (fused multiply-add gives the rounding error directly).
-inline void two_product(double a, double b, double& x, double& y) {
-  x = a * b;
-  y = std::fma(a, b, -x);
-}
 
 // The rounding error of x = fl(a - b) (exact).
 inline double two_diff_tail(double a, double b, double x) {

@@ -34,6 +34,7 @@
 #include "grammar/model/name_table.hpp"
 #include "grammar/model/page_warmer.hpp"
 #include "grammar/model/queries.hpp"
+#include "grammar/numerics/error_free.hpp"
 #include "grammar/numerics/work_counters.hpp"
 #include "grammar/quoted.hpp"
 #include "grammar/swar.hpp"
@@ -1954,16 +1955,14 @@ class Interpreter final : private FindingSink {
     auto c = std::make_shared<ColorDef>();
     c->form = ColorDef::Form::Mixture;
     c->site = site(f, t[0]);
-    double total = 0;               // as Radiance's parser adds the weights: in order, rounded
-    double sum = 0, sum_error = 0;  // the same with the rounding errors kept (Neumaier)
+    double total = 0;              // as Radiance's parser adds the weights: in order, rounded
+    numerics::CompensatedSum sum;  // the same with the rounding errors kept
     bool failed = false;
     const std::uint32_t current_color = current(NameKind::Color);
     for (std::size_t i = 1; i + 1 < t.size(); i += 2) {
       const double w = number(f, t[i]);
       total += w;
-      const double next = sum + w;
-      sum_error += std::abs(sum) >= std::abs(w) ? (sum - next) + w : (w - next) + sum;
-      sum = next;
+      sum.add(w);
       if (w <= 0)  // each weight: a zero and a negative one on a line are two mistakes
         report(f, RuleId::MixWeight, t[i].range(), "mixture weight {} is {}", word(f, t[i]),
                w == 0 ? "zero: the colour contributes nothing" : "negative: it subtracts light");
@@ -1988,7 +1987,7 @@ class Interpreter final : private FindingSink {
       note_reference(f, name, NameKind::Color, Role::Operand, v);
     }
     if (!(total > 0)) {
-      const double exact = sum + sum_error;
+      const double exact = sum.value();
       if (exact > 0)
         report(f, RuleId::IllegalValue, {t[1].start(), t.back().end()},
                "mixture weights add up to {:g}, but Radiance's parser adds them in order in "
