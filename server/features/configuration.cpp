@@ -1,7 +1,8 @@
 // Configuration plumbing: initializationOptions (read in lifecycle.cpp), the
 // workspace/configuration pull of section "mgf", and workspace/didChangeConfiguration pushes. What
-// arrives is stored as is (Settings); the server itself reads only `diagnostics.debounce` and
-// `diagnostics.ruleDocumentationUrl`, and the linter's options will be read from the same object.
+// arrives is stored as is (Settings), and what is in effect is their merge (Settings::effective),
+// which DiagnosticsScheduler::configure() reads: the debounce bounds, the rule documentation
+// link, the includer contexts, and the linter's options (analysis::client_settings_from()).
 #include "server/features/diagnostics.hpp"
 #include "server/features/features.hpp"
 

@@ -33,3 +33,26 @@ e2e_run() {
     exit 1
   fi
 }
+
+# A project for the editors' shipped configurations (editors/): a Git checkout whose scene
+# defines a material and includes two parts from a subfolder, each of which uses the material
+# and has one misspelt keyword. Opened in a part, a client whose server sees the project finds
+# the scene and reports the keyword alone; one rooted in the part's folder also reports the
+# material as undefined (MGF203). Puts the server first on PATH as `mgfls`, which is what the
+# configs run.
+e2e_project() {
+  mkdir -p "$WORK/proj/parts"
+  git -C "$WORK/proj" init -q
+  printf '# the scene\nm wall =\n\tc\n\trd .5\ni parts/room.mgf\ni parts/desk.mgf\n' \
+    >"$WORK/proj/scene.mgf"
+  for part in room desk; do
+    printf '# a part\nm wall\nv a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\nf a b c\nSph a 1\n' \
+      >"$WORK/proj/parts/$part.mgf"
+  done
+  mkdir -p "$WORK/bin"
+  ln -s "$MGFLS" "$WORK/bin/mgfls"
+  PATH=$WORK/bin:$PATH
+  export PATH
+  EDITORS_DIR=$(cd "$E2E_DIR/../../editors" && pwd)
+  export EDITORS_DIR
+}

@@ -586,6 +586,42 @@ TEST(Configuration, TablesOfTheUsersEntriesAreTakenWhole) {
   EXPECT_TRUE(status["result"]["settings"]["effective"].is_object());
 }
 
+// A setting the user clears is sent as null (the VS Code extension sends every key): it replaces
+// what initialize said, so the default is in force again, for plain keys and whole tables alike
+// (found by review: the extension used to leave cleared keys out, and they kept their old value).
+TEST(Configuration, NullsClearWhatOlderSourcesSaid) {
+  TestClient c;
+  c.initialize(Json::parse(R"({"workspace":{"configuration":true}})"),
+               Json::parse(R"({"lint":{"select":["MGF1"],"rules":{"MGF101":"error"}},
+                               "includerContext":false,"contexts":{"a.mgf":"b.mgf"},
+                               "preload":["/lib.mgf"]})"));
+  Json ask;
+  for (const Json& m : c.received())
+    if (m.value("method", "") == "workspace/configuration") ask = m;
+  ASSERT_TRUE(ask.is_object());
+  c.send({{"jsonrpc", "2.0"},
+          {"id", ask["id"]},
+          {"result", Json::parse(R"([{"lint":{"select":null,"extendSelect":null,"ignore":null,
+                                              "rules":null},
+                                       "includerContext":true,"contexts":null,"preload":null,
+                                       "includePath":null}])")}});
+  const Json effective = c.request("mgf/serverStatus", nullptr)["result"]["settings"]["effective"];
+  EXPECT_FALSE(effective["lint"].contains("select")) << effective.dump();
+  EXPECT_TRUE(effective["lint"]["rules"].is_null()) << effective.dump();
+  EXPECT_EQ(effective["includerContext"], true);
+  EXPECT_TRUE(effective["contexts"].is_null()) << effective.dump();
+  EXPECT_FALSE(effective.contains("preload")) << effective.dump();
+  // And the analysis runs with the defaults: MGF101 is a warning again, not the error it was.
+  c.open(kUri, "Sph a 1\n");
+  c.flush();
+  bool warned = false;
+  for (const Json& m : c.received())
+    if (m.value("method", "") == "textDocument/publishDiagnostics")
+      for (const Json& d : m["params"]["diagnostics"])
+        if (d["code"] == "MGF101") warned = d["severity"] == 2;
+  EXPECT_TRUE(warned);
+}
+
 TEST(Configuration, NoPullWithoutClientSupport) {
   TestClient c;
   c.initialize(Json::object(), Json::parse(R"({"x":1})"));

@@ -11,7 +11,11 @@ add_test(NAME vscode.grammar
 add_test(NAME vscode.extension_unit
          COMMAND ${CMAKE_COMMAND} -E env MGF_TEST_OUT=${CMAKE_CURRENT_BINARY_DIR}/unit
                  ${MGF_VSCODE_RUN} ${MGF_SOURCE_ROOT}/editors/vscode/scripts/build.mjs test)
-set_tests_properties(vscode.grammar vscode.extension_unit PROPERTIES
+# Every snippet, expanded with its defaults, checked by mgflint.
+add_test(NAME vscode.snippets
+         COMMAND ${MGF_VSCODE_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/snippets_test.mjs ${MGF_SOURCE_ROOT}
+                 $<TARGET_FILE:mgflint>)
+set_tests_properties(vscode.grammar vscode.extension_unit vscode.snippets PROPERTIES
                      LABELS "unit;vscode" SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 # The packaged .vsix: manifest, contents, and the bundled server answering initialize.

@@ -111,12 +111,14 @@ assert.equal(props["mgf.preload"].scope, "machine-overridable");
 assert.equal(props["mgf.includePath"].scope, "machine-overridable");
 assert.equal(props["mgf.contexts"].scope, "machine-overridable");
 assert.equal(props["mgf.includerContext"].default, true);
+assert.equal(props["mgf.lint.extendSelect"].type, "array");
+assert.equal(props["mgf.diagnostics.debounce.maxMs"].maximum, 60000);
 assert.deepEqual(props["mgf.lint.rules"].additionalProperties.enum, ["error", "warning", "info", "hint", "off"]);
 assert.deepEqual(props["mgf.trace.server"].enum, ["off", "messages", "verbose"]);
 
 const trust = pkg.capabilities.untrustedWorkspaces;
 assert.equal(trust.supported, "limited");
-for (const key of ["mgf.server.path", "mgf.preload", "mgf.includePath"])
+for (const key of ["mgf.server.path", "mgf.preload", "mgf.includePath", "mgf.contexts"])
   assert.ok(trust.restrictedConfigurations.includes(key), `${key} is not restricted in untrusted workspaces`);
 for (const key of trust.restrictedConfigurations) assert.ok(key in props, `restricted ${key} is not a setting`);
 

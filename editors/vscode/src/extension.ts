@@ -110,7 +110,8 @@ async function startClient(context: vscode.ExtensionContext): Promise<void> {
       { scheme: "file", language: "mgf" },
       { scheme: "untitled", language: "mgf" },
     ],
-    initializationOptions: currentSettings(),
+    // A function, so that a restart after a crash sends the settings of then, not of the start.
+    initializationOptions: () => currentSettings(),
     outputChannel: output,
     revealOutputChannelOn: RevealOutputChannelOn.Never,
     middleware: {
@@ -142,6 +143,8 @@ async function startClient(context: vscode.ExtensionContext): Promise<void> {
         void vscode.window.showErrorMessage(message, "Show Output").then((c) => {
           if (c) output.show(true);
         });
+        // The client stays, stopped, for 'MGF: Restart Server' to dispose of; settings changes
+        // and Lint Workspace look at isRunning().
         return { action: CloseAction.DoNotRestart, message, handled: true };
       },
     },
@@ -173,7 +176,7 @@ async function restart(context: vscode.ExtensionContext): Promise<void> {
 // Opens every .mgf file of the workspace in the background: the client then sends each to the
 // server, which publishes its diagnostics to the Problems view.
 async function lintWorkspace(): Promise<void> {
-  if (!client) {
+  if (!client?.isRunning()) {
     void vscode.window.showWarningMessage("The MGF language server is not running.");
     return;
   }
@@ -202,7 +205,13 @@ async function lintWorkspace(): Promise<void> {
         ++done;
         progress.report({ message: `${done}/${files.length}`, increment: 100 / files.length });
       }
-      output.appendLine(`[lint workspace] opened ${done} of ${files.length} .mgf files`);
+      // VS Code lets go of documents no editor shows (after about three minutes, and beyond about
+      // fifty), and the server clears the diagnostics of a document closed.
+      output.appendLine(
+        `[lint workspace] opened ${done} of ${files.length} .mgf files; VS Code closes unshown ` +
+          "documents after a while (and beyond about 50), which clears their diagnostics: " +
+          "mgflint lists a whole workspace's findings",
+      );
     },
   );
 }
@@ -217,12 +226,16 @@ export async function activate(context: vscode.ExtensionContext): Promise<void> 
     vscode.workspace.onDidChangeConfiguration(async (e) => {
       if (!e.affectsConfiguration(SECTION)) return;
       if (RESTART_SETTINGS.some((s) => e.affectsConfiguration(s))) return restart(context);
-      // Pushed in the VS Code shape ({"mgf": {...}}); the server also pulls in answer.
-      await client?.sendNotification(DidChangeConfigurationNotification.type, {
-        settings: { [SECTION]: currentSettings() },
-      });
+      // Pushed in the VS Code shape ({"mgf": {...}}); the server also pulls in answer. A client
+      // still starting or stopping gets the settings at its next initialize instead.
+      if (!client?.isRunning()) return;
+      await client
+        .sendNotification(DidChangeConfigurationNotification.type, {
+          settings: { [SECTION]: currentSettings() },
+        })
+        .catch((err: Error) => output.appendLine(`[settings] not sent: ${err.message}`));
     }),
-    // Restricted settings (server path, preload, include path) take their workspace values only
+    // Restricted settings (server path, preload, include path, contexts) take their workspace values only
     // once the workspace is trusted.
     vscode.workspace.onDidGrantWorkspaceTrust(() => restart(context)),
   );

@@ -6,18 +6,28 @@ import * as path from "node:path";
 export const SEVERITIES = ["error", "warning", "info", "hint", "off"] as const;
 export type Severity = (typeof SEVERITIES)[number];
 
-// What the server reads today (server/features/diagnostics.cpp) and what the linter's options
-// will be read from: the same keys as the VS Code settings, nested.
+// What the server reads (server/features/diagnostics.cpp, server/analysis/analysis.cpp): the
+// same keys as the VS Code settings, nested. Every key is always sent, null where the setting is
+// unset (the server's default, or the project's .mgflint.json): the server layers what it is
+// sent at initialize, in notifications and in answers to its pulls, newer over older key by key,
+// so a key left out would keep the value of an older message, and a setting cleared by the user
+// would stay in force. (An empty list is sent as null too: an empty selection is "the defaults",
+// not "no rules".)
 export interface ServerSettings {
   diagnostics: {
     debounce: { minMs: number; maxMs: number };
-    ruleDocumentationUrl?: string;
+    ruleDocumentationUrl: string | null;
   };
-  lint: { select?: string[]; ignore?: string[]; rules?: Record<string, Severity> };
-  preload?: string[];
-  includePath?: string[];
-  includerContext?: boolean; // sent only when turned off (the server's default is on)
-  contexts?: Record<string, string>; // absolute document path -> absolute includer path
+  lint: {
+    select: string[] | null;
+    extendSelect: string[] | null;
+    ignore: string[] | null;
+    rules: Record<string, Severity> | null;
+  };
+  preload: string[] | null;
+  includePath: string[] | null;
+  includerContext: boolean;
+  contexts: Record<string, string> | null; // absolute document path -> absolute includer path
 }
 
 // The subset of vscode.WorkspaceConfiguration used here (dotted keys below `mgf`).
@@ -55,8 +65,9 @@ function stringList(read: SettingsReader, key: string, problems: string[]): stri
 function milliseconds(read: SettingsReader, key: string, fallback: number, problems: string[]) {
   const value = read.get(key);
   if (value === undefined || value === null) return fallback;
-  if (typeof value !== "number" || !Number.isFinite(value) || value < 0) {
-    problems.push(`mgf.${key} must be a number of milliseconds, at least 0; using ${fallback}`);
+  // (The server takes anything above a minute for its default, too.)
+  if (typeof value !== "number" || !Number.isFinite(value) || value < 0 || value > 60000) {
+    problems.push(`mgf.${key} must be a number of milliseconds from 0 to 60000; using ${fallback}`);
     return fallback;
   }
   return Math.round(value);
@@ -82,17 +93,24 @@ export function serverSettings(read: SettingsReader, ctx: PathContext): Settings
     );
     maxMs = minMs;
   }
-  const settings: ServerSettings = { diagnostics: { debounce: { minMs, maxMs } }, lint: {} };
+  const settings: ServerSettings = {
+    diagnostics: { debounce: { minMs, maxMs }, ruleDocumentationUrl: null },
+    lint: { select: null, extendSelect: null, ignore: null, rules: null },
+    preload: null,
+    includePath: null,
+    includerContext: true,
+    contexts: null,
+  };
+  const orNull = <T>(list: T[]) => (list.length ? list : null);
 
   const url = read.get("diagnostics.ruleDocumentationUrl");
   if (typeof url === "string" && url.trim() !== "")
     settings.diagnostics.ruleDocumentationUrl = url.trim();
 
   // An empty selection means "the defaults" (or the project's .mgflint.json), not "no rules".
-  const select = stringList(read, "lint.select", problems);
-  if (select.length) settings.lint.select = select;
-  const ignore = stringList(read, "lint.ignore", problems);
-  if (ignore.length) settings.lint.ignore = ignore;
+  settings.lint.select = orNull(stringList(read, "lint.select", problems));
+  settings.lint.extendSelect = orNull(stringList(read, "lint.extendSelect", problems));
+  settings.lint.ignore = orNull(stringList(read, "lint.ignore", problems));
 
   const rules = read.get("lint.rules");
   if (rules !== undefined && rules !== null) {
@@ -112,12 +130,12 @@ export function serverSettings(read: SettingsReader, ctx: PathContext): Settings
     }
   }
 
-  const preload = stringList(read, "preload", problems).map((p) => resolveSettingPath(p, ctx));
-  if (preload.length) settings.preload = preload;
-  const includePath = stringList(read, "includePath", problems).map((p) =>
-    resolveSettingPath(p, ctx),
+  settings.preload = orNull(
+    stringList(read, "preload", problems).map((p) => resolveSettingPath(p, ctx)),
   );
-  if (includePath.length) settings.includePath = includePath;
+  settings.includePath = orNull(
+    stringList(read, "includePath", problems).map((p) => resolveSettingPath(p, ctx)),
+  );
 
   const includerContext = read.get("includerContext");
   if (includerContext === false) settings.includerContext = false;

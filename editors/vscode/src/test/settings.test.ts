@@ -10,9 +10,20 @@ function reader(values: Record<string, unknown>): SettingsReader {
 }
 const ctx = { home: "/home/u", workspaceFolder: "/ws" };
 
-test("defaults: the server's own debounce bounds and nothing else", () => {
+// What an unset or cleared setting is sent as: every key, null where unset, so that it replaces
+// what an older message said (the server layers messages key by key).
+const UNSET = {
+  diagnostics: { debounce: { ...DEFAULT_DEBOUNCE }, ruleDocumentationUrl: null },
+  lint: { select: null, extendSelect: null, ignore: null, rules: null },
+  preload: null,
+  includePath: null,
+  includerContext: true,
+  contexts: null,
+};
+
+test("defaults: the server's own debounce bounds, every other key present and null", () => {
   const { settings, problems } = serverSettings(reader({}), ctx);
-  assert.deepEqual(settings, { diagnostics: { debounce: { ...DEFAULT_DEBOUNCE } }, lint: {} });
+  assert.deepEqual(settings, UNSET);
   assert.deepEqual(problems, []);
   // The defaults match server/features/diagnostics.cpp (30 and 300 ms).
   assert.deepEqual(DEFAULT_DEBOUNCE, { minMs: 30, maxMs: 300 });
@@ -25,6 +36,7 @@ test("every setting lands under the key the server reads", () => {
       "diagnostics.debounce.maxMs": 120.4,
       "diagnostics.ruleDocumentationUrl": " https://example.org/rules#{code} ",
       "lint.select": ["MGF1", "references"],
+      "lint.extendSelect": ["MGF6"],
       "lint.ignore": ["MGF205"],
       "lint.rules": { MGF407: "off", "unused-definition": "hint" },
       preload: ["lib/materials.mgf", "~/mgf/colours.mgf", "/abs/v.mgf"],
@@ -42,6 +54,7 @@ test("every setting lands under the key the server reads", () => {
     },
     lint: {
       select: ["MGF1", "references"],
+      extendSelect: ["MGF6"],
       ignore: ["MGF205"],
       rules: { MGF407: "off", "unused-definition": "hint" },
     },
@@ -52,15 +65,24 @@ test("every setting lands under the key the server reads", () => {
   });
 });
 
-test("empty lists mean the defaults, so they are not sent", () => {
+test("cleared settings are sent as null: empty lists and tables mean the defaults", () => {
   const { settings } = serverSettings(
-    reader({ "lint.select": [], "lint.ignore": [], preload: [], includePath: [], "lint.rules": {} }),
+    reader({
+      "lint.select": [],
+      "lint.extendSelect": [],
+      "lint.ignore": [],
+      preload: [],
+      includePath: [],
+      "lint.rules": {},
+      contexts: {},
+      includerContext: true,
+      "diagnostics.ruleDocumentationUrl": " ",
+    }),
     ctx,
   );
-  assert.equal(settings.lint.select, undefined);
-  assert.equal(settings.lint.rules, undefined);
-  assert.equal(settings.preload, undefined);
-  assert.equal(settings.includePath, undefined);
+  assert.deepEqual(settings, UNSET);
+  // JSON keeps the nulls (undefined members would be dropped on the wire).
+  assert.deepEqual(JSON.parse(JSON.stringify(settings)), UNSET);
 });
 
 test("bad values are dropped and reported, never sent", () => {
@@ -75,11 +97,20 @@ test("bad values are dropped and reported, never sent", () => {
     ctx,
   );
   assert.deepEqual(settings.diagnostics.debounce, DEFAULT_DEBOUNCE);
-  assert.equal(settings.lint.select, undefined);
+  assert.equal(settings.lint.select, null);
   assert.deepEqual(settings.lint.ignore, ["MGF2"]);
   assert.deepEqual(settings.lint.rules, { MGF102: "error" });
   assert.equal(problems.length, 6, problems.join("\n"));
   assert.ok(problems.some((p) => p.includes("mgf.lint.rules.MGF101")));
+});
+
+test("delays above a minute are refused, as the server refuses them", () => {
+  const { settings, problems } = serverSettings(
+    reader({ "diagnostics.debounce.minMs": 60000, "diagnostics.debounce.maxMs": 60001 }),
+    ctx,
+  );
+  assert.deepEqual(settings.diagnostics.debounce, { minMs: 60000, maxMs: 60000 });
+  assert.ok(problems.some((p) => p.includes("mgf.diagnostics.debounce.maxMs")), problems.join("\n"));
 });
 
 test("a minimum above the maximum is corrected, and said so", () => {
