@@ -502,9 +502,10 @@ std::optional<std::string> find_config(const std::string& directory) {
       fs::absolute(directory.empty() ? fs::path(".") : fs::path(directory), ec).lexically_normal();
   while (true) {
     const fs::path candidate = dir / kConfigFileName;
-    // Anything of that name is meant as the configuration: a folder or a device is an error
-    // (load_config says so), not a reason to look further up.
-    if (fs::exists(candidate, ec)) return candidate.string();
+    // Anything of that name is meant as the configuration: a folder, a device or a dangling
+    // symbolic link is an error (load_config says so), not a reason to look further up. (In a
+    // folder that cannot be searched, the walk that found the file says so.)
+    if (fs::exists(fs::symlink_status(candidate, ec))) return candidate.string();
     if (!dir.has_relative_path()) return std::nullopt;  // the root
     const fs::path parent = dir.parent_path();
     if (parent == dir) return std::nullopt;

@@ -65,6 +65,68 @@ std::uint32_t end_length(End e) {
   return e == End::CrLf ? 2 : e == End::None ? 0 : 1;
 }
 
+// Whether a line end in place of a lone CR keeps what Radiance's parser reads. In a file that
+// has LF line ends too, it reads a lone CR as a blank inside its line, which ends at an LF that
+// no backslash continues. Where it rejects that line anyway (the line, read as it reads it, has a
+// syntax error), a line end can only help. Where it accepts it, a line end keeps its reading
+// only for a CR with words on at most one side within the line and no backslash before it (that
+// would make it a continuation). In a file of lone CRs alone it reads one line, far too long: a
+// line end anywhere helps. Asked about the lone CRs of a text in order; each of Radiance's lines
+// is checked once.
+class LoneCrJudge {
+ public:
+  explicit LoneCrJudge(std::string_view text)
+      : text_(text), has_lf_(text.find('\n') != std::string_view::npos) {}
+
+  // `l` ends in a lone CR.
+  bool must_stay(const PhysicalLine& l) {
+    if (!has_lf_) return false;
+    if (l.end >= line_end_) read_line_around(l);
+    const bool words_both_sides = first_word_ < l.end && last_word_ > l.end + 1;
+    const bool backslash = l.end > l.begin && text_[l.end - 1] == '\\';
+    return accepted_ && (words_both_sides || backslash);
+  }
+
+ private:
+  // Radiance's blanks include CR.
+  static bool blank(char c) { return syntax::is_blank(static_cast<unsigned char>(c)) || c == '\r'; }
+
+  void read_line_around(const PhysicalLine& l) {
+    const std::string_view text = text_;
+    line_begin_ = l.begin;
+    while (line_begin_ > 0 &&
+           !(text[line_begin_ - 1] == '\n' && !(line_begin_ >= 2 && text[line_begin_ - 2] == '\\')))
+      --line_begin_;
+    line_end_ = l.end;
+    while (line_end_ < text.size() &&
+           !(text[line_end_] == '\n' && !(line_end_ > 0 && text[line_end_ - 1] == '\\')))
+      ++line_end_;
+    if (line_end_ < text.size()) ++line_end_;  // with its LF
+    first_word_ = line_begin_;
+    while (first_word_ < line_end_ && (blank(text[first_word_]) || text[first_word_] == '\n'))
+      ++first_word_;
+    last_word_ = line_end_;
+    while (last_word_ > first_word_ &&
+           (blank(text[last_word_ - 1]) || text[last_word_ - 1] == '\n'))
+      --last_word_;
+    // The line as Radiance's parser reads it: each lone CR a blank.
+    std::string as_read(text.substr(line_begin_, line_end_ - line_begin_));
+    for (std::size_t k = 0; k < as_read.size(); ++k)
+      if (as_read[k] == '\r' && (k + 1 == as_read.size() || as_read[k + 1] != '\n'))
+        as_read[k] = ' ';
+    std::vector<Diagnostic> found;
+    syntax::check_syntax(as_read, found);
+    accepted_ = std::none_of(found.begin(), found.end(),
+                             [](const Diagnostic& d) { return d.severity == Severity::Error; });
+  }
+
+  std::string_view text_;
+  bool has_lf_;
+  std::size_t line_begin_ = 0, line_end_ = 0;   // Radiance's line around the current CR
+  std::size_t first_word_ = 0, last_word_ = 0;  // bounds of its words
+  bool accepted_ = false;                       // Radiance's parser reads that line without error
+};
+
 }  // namespace
 
 void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& out,
@@ -79,6 +141,8 @@ void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& 
   bool joined = false, comment = false, word_comment = false;
   std::uint32_t logical_begin = 0;  // where that logical line begins
   std::uint32_t too_long = 0;       // wrong line ends left alone: CR LF would make lines too long
+  std::uint32_t radiance_reads_on = 0;  // lone CRs left alone: Radiance reads a blank there
+  LoneCrJudge judge(text);
   for_each_line(text, [&](const PhysicalLine& l) {
     if (!joined) {
       std::uint32_t k = l.begin;
@@ -131,6 +195,15 @@ void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& 
     if (continued && comment && l.kind == End::CrLf) return;
     if (l.kind == want) return;
     const Range r{at(l, l.end), at(l, l.end + end_length(l.kind))};
+    // A lone CR that Radiance's parser reads as a blank inside a line it accepts stays, as
+    // MGF501's fix leaves it: a line end there would split that line.
+    if (l.kind == End::Cr && judge.must_stay(l)) {
+      if (wrong[0] + wrong[1] + wrong[2] + wrong[3] == 0)
+        style_finding = make_diagnostic(RuleId::LineEndStyle, r, "");
+      ++wrong[static_cast<int>(l.kind)];
+      ++radiance_reads_on;
+      return;
+    }
     if (wrong[0] + wrong[1] + wrong[2] + wrong[3] == 0)
       style_finding = make_diagnostic(RuleId::LineEndStyle, r, "");
     ++wrong[static_cast<int>(l.kind)];
@@ -161,13 +234,18 @@ void check_text(std::string_view text, LineEnds style, std::vector<Diagnostic>& 
     kinds += fmt::format("{} {}", n, end_name(e));
   }
   style_finding.message = fmt::format(
-      "{} line end{} do{} not match the configured style {} ({}){}{}", total, total == 1 ? "" : "s",
-      total == 1 ? "es" : "", style == LineEnds::Lf ? "LF" : "CR LF", kinds,
+      "{} line end{} do{} not match the configured style {} ({}){}{}{}", total,
+      total == 1 ? "" : "s", total == 1 ? "es" : "", style == LineEnds::Lf ? "LF" : "CR LF", kinds,
       style == LineEnds::CrLf ? "; continuation lines keep LF" : "",
       too_long == 0 ? std::string()
                     : fmt::format("; the fix leaves {} of them, whose line{} CR LF would make "
                                   "longer than Radiance's parser reads",
-                                  too_long, too_long == 1 ? "" : "s"));
+                                  too_long, too_long == 1 ? "" : "s"),
+      radiance_reads_on == 0
+          ? std::string()
+          : fmt::format("; the fix leaves {} lone CR{}, where a line end would split what "
+                        "Radiance's parser reads as one line",
+                        radiance_reads_on, radiance_reads_on == 1 ? "" : "s"));
   out.push_back(std::move(style_finding));
 }
 
@@ -182,56 +260,13 @@ void add_text_fixes(std::string_view text, std::vector<Diagnostic>& diagnostics)
   for (Diagnostic& d : diagnostics)
     if (d.rule == RuleId::CrLineEnd && d.fix.empty()) cr = &d;
   if (!cr) return;
-  // In a file that has LF line ends too, Radiance's parser reads a lone CR as a blank inside its
-  // line, which ends at an LF that no backslash continues. Where it rejects that line anyway (the
-  // line, read as it reads it, has a syntax error), LF can only help. Where it accepts it, LF
-  // keeps its reading only for a CR with words on at most one side within the line and no
-  // backslash before it (LF would make that a continuation); the fix leaves the other CRs.
-  const bool has_lf = text.find('\n') != std::string_view::npos;
+  LoneCrJudge judge(text);
   std::uint32_t left = 0;
-  std::size_t line_begin = 0, line_end = 0;   // Radiance's line around the current CR
-  std::size_t first_word = 0, last_word = 0;  // bounds of its words
-  bool accepted = false;                      // Radiance's parser reads that line without error
-  // Radiance's blanks include CR.
-  const auto blank = [](char c) {
-    return syntax::is_blank(static_cast<unsigned char>(c)) || c == '\r';
-  };
   for_each_line(text, [&](const PhysicalLine& l) {
     if (l.kind != End::Cr) return;
-    if (has_lf) {
-      if (l.end >= line_end) {  // the first lone CR of another of Radiance's lines
-        line_begin = l.begin;
-        while (line_begin > 0 && !(text[line_begin - 1] == '\n' &&
-                                   !(line_begin >= 2 && text[line_begin - 2] == '\\')))
-          --line_begin;
-        line_end = l.end;
-        while (line_end < text.size() &&
-               !(text[line_end] == '\n' && !(line_end > 0 && text[line_end - 1] == '\\')))
-          ++line_end;
-        if (line_end < text.size()) ++line_end;  // with its LF
-        first_word = line_begin;
-        while (first_word < line_end && (blank(text[first_word]) || text[first_word] == '\n'))
-          ++first_word;
-        last_word = line_end;
-        while (last_word > first_word &&
-               (blank(text[last_word - 1]) || text[last_word - 1] == '\n'))
-          --last_word;
-        // The line as Radiance's parser reads it: each lone CR a blank.
-        std::string as_read(text.substr(line_begin, line_end - line_begin));
-        for (std::size_t k = 0; k < as_read.size(); ++k)
-          if (as_read[k] == '\r' && (k + 1 == as_read.size() || as_read[k + 1] != '\n'))
-            as_read[k] = ' ';
-        std::vector<Diagnostic> found;
-        syntax::check_syntax(as_read, found);
-        accepted = std::none_of(found.begin(), found.end(),
-                                [](const Diagnostic& d) { return d.severity == Severity::Error; });
-      }
-      const bool words_both_sides = first_word < l.end && last_word > l.end + 1;
-      const bool backslash = l.end > l.begin && text[l.end - 1] == '\\';
-      if (accepted && (words_both_sides || backslash)) {
-        ++left;
-        return;
-      }
+    if (judge.must_stay(l)) {
+      ++left;
+      return;
     }
     cr->fix.push_back({{at(l, l.end), at(l, l.end + 1)}, "\n"});
   });

@@ -222,7 +222,8 @@ int fix_or_diff(const Options& o, std::vector<InputFile>& inputs, const RunOptio
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const FixedInput& f = fixed[i];
     if (!f.read) {
-      error_message(f.error);
+      // With --fix, the report's run below says so (once).
+      if (o.diff) error_message(f.error);
       io_ok = false;
       continue;
     }
@@ -398,8 +399,9 @@ int main(int argc, char** argv) {
       case Action::Version:
         return write_stdout(fmt::format("mgflint {}\n", MGF_VERSION)) ? 0 : 2;
       case Action::ListRules:
-        return write_stdout(o.catalog_format == CatalogFormat::Markdown ? catalog_markdown()
-                                                                        : catalog_table())
+        // (-o writes it to a file: `mgflint --list-rules=markdown -o RULES.md`.)
+        return deliver(o, o.catalog_format == CatalogFormat::Markdown ? catalog_markdown()
+                                                                      : catalog_table())
                    ? 0
                    : 2;
       case Action::Explain: {
@@ -408,7 +410,7 @@ int main(int argc, char** argv) {
           error_message(fmt::format("unknown rule '{}' (see mgflint --list-rules)", o.explain));
           return 2;
         }
-        return write_stdout(explain_rule(rule_info(*id))) ? 0 : 2;
+        return deliver(o, explain_rule(rule_info(*id))) ? 0 : 2;
       }
       case Action::Lint:
         return run_lint(o);

@@ -282,6 +282,11 @@ ParsedOptions parse_options(std::span<const std::string_view> args) {
                   (o.inputs.front() == "markdown" || o.inputs.front() == "text")
               ? fmt::format(" (for the format, --list-rules={})", o.inputs.front())
               : "");
+    else if (format_given)
+      r.error = o.action == Action::ListRules
+                    ? "--format does not apply to --list-rules (use --list-rules=text or "
+                      "--list-rules=markdown)"
+                    : "--format does not apply to --explain, which prints text";
     return r;
   }
   if (o.action != Action::Lint) return r;
@@ -332,7 +337,8 @@ Output:
                           sarif   SARIF 2.1.0 (GitHub code scanning and others)
                           github  GitHub Actions annotations (::error ...::...)
   -o, --output-file F   write the report to F instead of standard output (- for
-                        standard output; never a file the run reads)
+                        standard output; never a file the run reads); also the
+                        text of --list-rules and --explain
   --color=WHEN          colour the text format: auto (default: when standard
                         output is a terminal and NO_COLOR is unset), always,
                         never

@@ -275,6 +275,20 @@ contains err "warning: include directory nothere is not a folder" "-I warns abou
 mkdir -p cfgdir/.mgflint.json && printf 'p 0 0 0\n' >cfgdir/a.mgf
 expect 2 "a configuration that is a folder" "$mgflint" cfgdir/a.mgf
 contains err ".mgflint.json: is a directory" "configuration folder"
+expect 0 "--list-rules -o" "$mgflint" --list-rules=markdown -o rules.md
+[ -s out ] && fail "--list-rules -o printed on standard output"
+contains rules.md "# mgflint rules" "--list-rules -o writes the file"
+expect 0 "--explain -o" "$mgflint" --explain MGF101 -o explain.txt
+contains explain.txt "MGF101" "--explain -o writes the file"
+expect 2 "--list-rules --format" "$mgflint" --list-rules --format=json
+contains err "--format does not apply to --list-rules" "--format with --list-rules refused"
+expect 2 "--fix of a file that is not there" "$mgflint" --fix nothere.mgf
+[ "$(grep -c "nothere.mgf: cannot open" err)" = 1 ] || { fail "--fix reports an unreadable input once"; cat err; }
+expect 2 "--diff of a file that is not there" "$mgflint" --diff nothere.mgf
+[ "$(grep -c "nothere.mgf: cannot open" err)" = 1 ] || { fail "--diff reports an unreadable input once"; cat err; }
+mkdir -p cfglink && ln -s ../missing/cfg.json cfglink/.mgflint.json && printf 'p 0 0 0\n' >cfglink/a.mgf
+expect 2 "a configuration that is a dangling link" "$mgflint" cfglink/a.mgf
+contains err "cfglink/.mgflint.json" "dangling configuration link named"
 mkdir -p dupkey && printf '{"select": ["MGF101"],\n "select": ["all"]}\n' >dupkey/.mgflint.json
 printf 'p 0 0 0\n' >dupkey/a.mgf
 expect 2 "a configuration with a key twice" "$mgflint" dupkey/a.mgf

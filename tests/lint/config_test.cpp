@@ -199,6 +199,11 @@ TEST(Config, FoundByWalkingUp) {
   std::ofstream(root / "a" / "b" / ".mgflint.json") << "{}";
   EXPECT_EQ(find_config((root / "a" / "b" / "c").string()),
             (root / "a" / "b" / ".mgflint.json").string());  // the nearest wins
+  // A dangling symbolic link of that name is the nearest configuration too (it is an error to
+  // load), not a reason to take the one further up (found by review).
+  fs::create_symlink("../nowhere.json", root / "a" / "b" / "c" / ".mgflint.json");
+  EXPECT_EQ(find_config((root / "a" / "b" / "c").string()),
+            (root / "a" / "b" / "c" / ".mgflint.json").string());
   fs::remove_all(root);
 }
 

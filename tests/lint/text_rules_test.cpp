@@ -86,7 +86,7 @@ TEST(LineEndStyle, OnlyWhenConfigured) {
 
 TEST(LineEndStyle, OneFindingAtTheFirstOtherLineEndWithEveryEditInItsFix) {
   std::vector<Diagnostic> d;
-  check_text("a\nb\r\nc\rd\r\ne", LineEnds::Lf, d);
+  check_text("a\nb\r\nc\r1\r\ne", LineEnds::Lf, d);
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0].rule, RuleId::LineEndStyle);
   EXPECT_EQ(d[0].range.start.line, 1u);
@@ -98,6 +98,27 @@ TEST(LineEndStyle, OneFindingAtTheFirstOtherLineEndWithEveryEditInItsFix) {
   EXPECT_EQ(d[0].fix[0].text, "\n");
   EXPECT_EQ(d[0].fix[1].range.start.offset, 6u);
   EXPECT_EQ(d[0].fix[1].range.end.offset, 7u);
+}
+
+// A lone CR among LF ends is a blank to Radiance's parser: where it accepts the line so read, a
+// line end would split it, and the style's fix leaves the CR, as MGF501's does (found by review:
+// `sph a` CR `1` became `sph a` and `1`, two errors, from a line Radiance reads as `sph a 1`).
+TEST(LineEndStyle, LeavesALoneCrThatRadianceReadsAsABlank) {
+  for (const LineEnds style : {LineEnds::Lf, LineEnds::CrLf}) {
+    const std::string text = style == LineEnds::Lf ? "v a =\n\tp 0 0 0\nsph a\r1\nc\r1\n"
+                                                   : "v a =\r\n\tp 0 0 0\r\nsph a\r1\r\nc\r1\r\n";
+    std::vector<Diagnostic> d;
+    check_text(text, style, d);
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(d[0].rule, RuleId::LineEndStyle);
+    // The CR of `c` CR `1` is fixed: Radiance reads `c 1`, an error, either way.
+    ASSERT_EQ(d[0].fix.size(), 1u);
+    EXPECT_EQ(text.substr(d[0].fix[0].range.start.offset - 1, 2), "c\r");
+    EXPECT_NE(d[0].message.find("; the fix leaves 1 lone CR, where a line end would split what "
+                                "Radiance's parser reads as one line"),
+              std::string::npos)
+        << d[0].message;
+  }
 }
 
 TEST(LineEndStyle, CrLfKeepsLfOnContinuations) {
