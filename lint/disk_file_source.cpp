@@ -8,7 +8,12 @@ namespace mgf::lint {
 std::string DiskFileSource::key_for(const std::string& path) {
   std::error_code ec;
   const auto canonical = std::filesystem::canonical(path, ec);
-  return ec ? path : canonical.string();
+  if (!ec) return canonical.string();
+  // A file that is not there (yet: an editor's unsaved buffer is known by this key too): the
+  // canonical form of what exists of its path and the rest normalised, so that `./new.mgf`,
+  // `a/../new.mgf` and `new.mgf` name one file.
+  const auto weak = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
+  return ec ? path : weak.string();
 }
 
 bool DiskFileSource::has_read(const std::string& path) {

@@ -23,7 +23,8 @@ class DiskFileSource : public model::FileSource {
   // there would replace an include or a preload.
   bool has_read(const std::string& path);
 
-  // The identity of `path`: its canonical form if it exists, else the path as given.
+  // The identity of `path`: its canonical form if it exists, else the absolute path with what
+  // exists of it canonical and the rest normalised; the path as given where even that fails.
   static std::string key_for(const std::string& path);
 
  private:

@@ -37,7 +37,7 @@ Json answer(Session& session, const Json& params, bool declaration) {
     case analysis::TargetKind::IesPath: {
       const model::IesRecord& ies = m.ies_files[t->index];
       if (!ies.readable) return nullptr;
-      return file_start_location(analysis::normalized_path_to_uri(ies.resolved));
+      return file_start_location(uri_of_ies(snap, ies.resolved));
     }
     case analysis::TargetKind::TransformClose:
       return location_json(session, snap, m.transforms[t->index].at);

@@ -37,7 +37,7 @@ void register_document_link(MethodTable& table, Session& session) {
             link(inc.at, uri_of(snap, inc.to), normal(m.files[inc.to].path));
         for (const model::IesRecord& ies : m.ies_files)
           if (ies.at.file == dm.file() && ies.readable)
-            link(ies.at, analysis::normalized_path_to_uri(ies.resolved), normal(ies.resolved));
+            link(ies.at, uri_of_ies(snap, ies.resolved), normal(ies.resolved));
         std::stable_sort(links.begin(), links.end(),
                          [](const auto& a, const auto& b) { return a.first < b.first; });
         Json out = Json::array();

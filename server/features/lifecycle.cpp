@@ -34,6 +34,8 @@ ClientFeatures read_client_features(const Json& caps) {
       has_markdown({"textDocument", "completion", "completionItem", "documentationFormat"});
   f.signature_markdown = has_markdown(
       {"textDocument", "signatureHelp", "signatureInformation", "documentationFormat"});
+  f.signature_label_offsets = flag(caps, {"textDocument", "signatureHelp", "signatureInformation",
+                                          "parameterInformation", "labelOffsetSupport"});
   f.code_action_literals =
       member_path(caps, {"textDocument", "codeAction", "codeActionLiteralSupport"}) != nullptr;
   f.prepare_rename = flag(caps, {"textDocument", "rename", "prepareSupport"});

@@ -4,6 +4,7 @@
 #include <set>
 #include <utility>
 
+#include "lint/disk_file_source.hpp"
 #include "server/dispatch/method_table.hpp"
 #include "server/features/diagnostics.hpp"
 #include "server/protocol/position_encoding.hpp"
@@ -36,6 +37,13 @@ std::string uri_of_path(const analysis::Snapshot& snapshot, const std::string& p
     for (model::FileId f = 0; f < snapshot.model->files.size(); ++f)
       if (snapshot.model->files[f].path == path) return uri_of(snapshot, f);
   return analysis::normalized_path_to_uri(path);
+}
+
+std::string uri_of_ies(const analysis::Snapshot& snapshot, const std::string& resolved) {
+  if (const auto it = snapshot.open_uris.find(lint::DiskFileSource::key_for(resolved));
+      it != snapshot.open_uris.end())
+    return it->second;
+  return analysis::normalized_path_to_uri(resolved);
 }
 
 ClientPosition client_position_in(std::string_view text, const Position& p,

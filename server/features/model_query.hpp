@@ -54,6 +54,10 @@ std::string uri_of(const analysis::Snapshot& snapshot, model::FileId file);
 // path the model does not know gets its `file:` URI.
 std::string uri_of_path(const analysis::Snapshot& snapshot, const std::string& path);
 
+// The URI of an `ies` file (read through the file source, but no model file) at its resolved
+// path: the open buffer's when it was read from one, else its `file:` URI.
+std::string uri_of_ies(const analysis::Snapshot& snapshot, const std::string& resolved);
+
 // Converts an engine position of `text` (a model file's text) to the client's units; the line
 // is found from the position's offset and byte column, so no line table is needed.
 ClientPosition client_position_in(std::string_view text, const Position& p,

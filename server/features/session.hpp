@@ -22,13 +22,15 @@ class DiagnosticsScheduler;
 
 // What the client advertised in `initialize` that changes what the server sends.
 struct ClientFeatures {
-  bool related_information = false;         // publishDiagnostics.relatedInformation
-  bool code_description = false;            // publishDiagnostics.codeDescriptionSupport
-  bool hover_markdown = true;               // hover.contentFormat includes markdown (or absent)
-  bool hierarchical_symbols = false;        // documentSymbol.hierarchicalDocumentSymbolSupport
-  bool completion_snippets = false;         // completion.completionItem.snippetSupport
-  bool completion_markdown = false;         // completionItem.documentationFormat has markdown
-  bool signature_markdown = false;          // signatureInformation.documentationFormat: markdown
+  bool related_information = false;   // publishDiagnostics.relatedInformation
+  bool code_description = false;      // publishDiagnostics.codeDescriptionSupport
+  bool hover_markdown = true;         // hover.contentFormat includes markdown (or absent)
+  bool hierarchical_symbols = false;  // documentSymbol.hierarchicalDocumentSymbolSupport
+  bool completion_snippets = false;   // completion.completionItem.snippetSupport
+  bool completion_markdown = false;   // completionItem.documentationFormat has markdown
+  bool signature_markdown = false;    // signatureInformation.documentationFormat: markdown
+  bool signature_label_offsets =
+      false;  // signatureInformation.parameterInformation.labelOffsetSupport
   bool code_action_literals = false;        // codeAction.codeActionLiteralSupport
   bool prepare_rename = false;              // rename.prepareSupport
   bool configuration_pull = false;          // workspace.configuration

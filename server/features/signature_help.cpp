@@ -176,7 +176,12 @@ void register_signature_help(MethodTable& table, Session& session) {
         };
         Json parameters = Json::array();
         for (std::size_t i = 0; i < s->parameters.size(); ++i) {
-          Json param = {{"label", {s->parameters[i].first, s->parameters[i].second}}};
+          // Offsets only for a client that says it reads them (LSP 3.14); else the text, which
+          // is the label's substring there.
+          const auto [from, to] = s->parameters[i];
+          Json param = {{"label", session.client.signature_label_offsets
+                                      ? Json::array({from, to})
+                                      : Json(s->label.substr(from, to - from))}};
           if (!s->parameter_docs[i].empty()) param["documentation"] = markup(s->parameter_docs[i]);
           parameters.push_back(std::move(param));
         }

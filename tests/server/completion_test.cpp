@@ -300,10 +300,30 @@ class SignatureHelp : public Completion {
     const std::size_t k = h["activeParameter"];
     if (k >= sig["parameters"].size()) return "";
     const Json& l = sig["parameters"][k]["label"];
+    if (l.is_string()) return l;
     return sig["label"].get<std::string>().substr(
         l[0], l[1].get<std::size_t>() - l[0].get<std::size_t>());
   }
 };
+
+// Parameter labels are offsets into the signature's label only for a client that reads them
+// (labelOffsetSupport, LSP 3.14); others get the text (found by review).
+TEST_F(SignatureHelp, LabelOffsetsOnlyForClientsThatReadThem) {
+  for (const bool offsets : {false, true}) {
+    TestClient c;
+    c.initialize(offsets ? Json::parse(R"({"textDocument":{"signatureHelp":{"signatureInformation":
+                               {"parameterInformation":{"labelOffsetSupport":true}}}}})")
+                         : Json::object());
+    c.open(uri_, "cone a 1 \n");
+    c.flush();
+    const Json params = help(c, 0, 9)["signatures"][0]["parameters"];
+    ASSERT_EQ(params.size(), 4u) << params.dump();
+    if (offsets)
+      EXPECT_EQ(params[2]["label"], Json::parse("[13, 15]"));  // in "cone v1 rad1 v2 rad2"
+    else
+      EXPECT_EQ(params[2]["label"], "v2");
+  }
+}
 
 TEST_F(SignatureHelp, TheLineAsTyped) {
   TestClient c;

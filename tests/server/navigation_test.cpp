@@ -295,6 +295,21 @@ TEST_F(Navigation, DocumentLinksForReadableIncludes) {
   // Definition on an ies path goes to the file too.
   EXPECT_EQ(c.request("textDocument/definition", at(17, 5))["result"],
             location(analysis::path_to_uri((dir_ / "lamp.ies").string()), range(0, 0, 0, 0)));
+  // With the ies file open under another spelling of its URI, both lead to that buffer, as an
+  // include's do (found by review).
+  std::string spelt = analysis::path_to_uri((dir_ / "lamp.ies").string());
+  spelt.replace(spelt.rfind("lamp.ies"), 8, "l%61mp.ies");
+  TestClient c2;
+  c2.initialize();
+  c2.open(spelt, "IESNA:LM-63-2002\n");
+  c2.open(main_uri_, text);
+  c2.flush();
+  const Json again =
+      c2.request("textDocument/documentLink", {{"textDocument", {{"uri", main_uri_}}}})["result"];
+  ASSERT_EQ(again.size(), 2u) << again.dump();
+  EXPECT_EQ(again[1]["target"], spelt);
+  EXPECT_EQ(c2.request("textDocument/definition", at(17, 5))["result"],
+            location(spelt, range(0, 0, 0, 0)));
 }
 
 // The markdown of a hover at (line, character) of the open main document.

@@ -841,6 +841,26 @@ TEST(Analysis, APreloadsFailingIncludeIsShownOnce) {
   std::filesystem::remove_all(dir);
 }
 
+// An unsaved buffer (no file on disk yet) is found whichever way an include spells its path:
+// `./new.mgf` and `sub/../new.mgf` as well as `new.mgf` (found by review: only the last was).
+TEST(Analysis, AnUnsavedBufferIsFoundUnderAnySpellingOfItsPath) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("mgfls_unsaved_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "sub");
+  const std::string new_uri = analysis::path_to_uri((dir / "new.mgf").string());
+  const std::string main_uri = analysis::path_to_uri((dir / "main.mgf").string());
+  TestClient c;
+  c.initialize();
+  c.open(new_uri, "v a =\n\tp 0 0 0\n");
+  for (const std::string include : {"new.mgf", "./new.mgf", ".//new.mgf", "sub/../new.mgf"}) {
+    c.open(main_uri, "i " + include + "\nsph a 1\n");
+    c.flush();
+    EXPECT_EQ(published(c.last_diagnostics(main_uri)), std::vector<std::string>{}) << include;
+    c.notify("textDocument/didClose", {{"textDocument", {{"uri", main_uri}}}});
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Analysis, ConfigFileAndOpenIncludesAreUsed) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("mgfls_analysis_" + std::to_string(::getpid()));
