@@ -72,7 +72,8 @@ class Items {
 
   // An item replacing the typed word (from `begin` to the cursor) by `text`.
   Json& add(std::string label, int kind, std::string text, bool snippet = false) {
-    Json item = {{"label", label}, {"kind", kind}};
+    Json item = {{"label", label},
+                 {"kind", client_completion_kind(session_.client.completion_kinds, kind)}};
     item["textEdit"] = {{"range", to_json(range())}, {"newText", std::move(text)}};
     if (snippet) item["insertTextFormat"] = 2;
     items_.push_back(std::move(item));

@@ -180,7 +180,7 @@ void register_document_symbol(MethodTable& table, Session& session) {
           for (std::size_t i = 0; i < items.size(); ++i) {
             Json s = {
                 {"name", items[i].name},
-                {"kind", items[i].kind},
+                {"kind", client_symbol_kind(session.client.document_symbol_kinds, items[i].kind)},
                 {"location",
                  {{"uri", dm.document->uri()}, {"range", range(items[i].start, items[i].end)}}}};
             if (parent[i] != SIZE_MAX) s["containerName"] = items[parent[i]].name;
@@ -195,7 +195,7 @@ void register_document_symbol(MethodTable& table, Session& session) {
           const Item& it = items[i];
           Json s = {{"name", it.name},
                     {"detail", it.detail},
-                    {"kind", it.kind},
+                    {"kind", client_symbol_kind(session.client.document_symbol_kinds, it.kind)},
                     {"range", range(it.start, it.end)},
                     {"selectionRange",
                      range({it.selection.line, it.selection.column, it.selection.offset},

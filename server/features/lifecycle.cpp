@@ -36,6 +36,19 @@ ClientFeatures read_client_features(const Json& caps) {
       {"textDocument", "signatureHelp", "signatureInformation", "documentationFormat"});
   f.signature_label_offsets = flag(caps, {"textDocument", "signatureHelp", "signatureInformation",
                                           "parameterInformation", "labelOffsetSupport"});
+  const auto kinds = [&](std::initializer_list<std::string_view> path) {
+    KindSet set;
+    if (const Json* listed = member_path(caps, path); listed && listed->is_array()) {
+      set.supported.reset();
+      for (const Json& k : *listed)
+        if (k.is_number_unsigned() && k.get<std::uint64_t>() < 32)
+          set.supported.set(k.get<std::size_t>());
+    }
+    return set;
+  };
+  f.document_symbol_kinds = kinds({"textDocument", "documentSymbol", "symbolKind", "valueSet"});
+  f.workspace_symbol_kinds = kinds({"workspace", "symbol", "symbolKind", "valueSet"});
+  f.completion_kinds = kinds({"textDocument", "completion", "completionItemKind", "valueSet"});
   f.code_action_literals =
       member_path(caps, {"textDocument", "codeAction", "codeActionLiteralSupport"}) != nullptr;
   f.prepare_rename = flag(caps, {"textDocument", "rename", "prepareSupport"});

@@ -4,6 +4,7 @@
 // dispatch thread (nothing here is locked).
 #pragma once
 
+#include <bitset>
 #include <cstddef>
 #include <deque>
 #include <map>
@@ -20,6 +21,45 @@ namespace mgf::lsp {
 
 class DiagnosticsScheduler;
 
+// The SymbolKind or CompletionItemKind values a client takes: the valueSet it lists, else the
+// kinds 1 to 18 of the protocol's first version, which is all such a client is promised.
+struct KindSet {
+  std::bitset<32> supported = (1u << 19) - 2;  // 1..18
+  // `kind` if the client takes it, else the first of `fallbacks` it takes (else `kind` anyway:
+  // a client that lists none of them gets what it would get from any server).
+  int pick(int kind, std::initializer_list<int> fallbacks) const {
+    if (kind >= 0 && kind < 32 && supported.test(static_cast<std::size_t>(kind))) return kind;
+    for (int k : fallbacks)
+      if (k >= 0 && k < 32 && supported.test(static_cast<std::size_t>(k))) return k;
+    return kind;
+  }
+};
+
+// SymbolKind for the client (document and workspace symbols): Object falls back to Namespace,
+// Struct to Class, Constant to Variable.
+inline int client_symbol_kind(const KindSet& kinds, int kind) {
+  switch (kind) {
+    case 19:  // Object
+      return kinds.pick(kind, {3, 2});
+    case 23:  // Struct
+      return kinds.pick(kind, {5, 13});
+    case 14:  // Constant
+      return kinds.pick(kind, {13});
+    default:
+      return kinds.pick(kind, {13});
+  }
+}
+
+// CompletionItemKind for the client: Folder falls back to File, Operator to Text.
+inline int client_completion_kind(const KindSet& kinds, int kind) {
+  switch (kind) {
+    case 19:  // Folder
+      return kinds.pick(kind, {17, 1});
+    default:
+      return kinds.pick(kind, {1});
+  }
+}
+
 // What the client advertised in `initialize` that changes what the server sends.
 struct ClientFeatures {
   bool related_information = false;   // publishDiagnostics.relatedInformation
@@ -29,8 +69,11 @@ struct ClientFeatures {
   bool completion_snippets = false;   // completion.completionItem.snippetSupport
   bool completion_markdown = false;   // completionItem.documentationFormat has markdown
   bool signature_markdown = false;    // signatureInformation.documentationFormat: markdown
-  bool signature_label_offsets =
-      false;  // signatureInformation.parameterInformation.labelOffsetSupport
+  // signatureInformation.parameterInformation.labelOffsetSupport
+  bool signature_label_offsets = false;
+  KindSet document_symbol_kinds;            // documentSymbol.symbolKind.valueSet
+  KindSet workspace_symbol_kinds;           // workspace.symbol.symbolKind.valueSet
+  KindSet completion_kinds;                 // completion.completionItemKind.valueSet
   bool code_action_literals = false;        // codeAction.codeActionLiteralSupport
   bool prepare_rename = false;              // rename.prepareSupport
   bool configuration_pull = false;          // workspace.configuration

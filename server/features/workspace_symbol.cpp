@@ -88,10 +88,11 @@ Json search(Session& session, const Json& params) {
     const std::uint32_t column = utf8 ? d->column8 : d->column16;
     const std::uint32_t length = utf8 ? d->length8 : d->length16;
     const ClientRange range{{d->line, column}, {d->line, column + length}};
-    out.push_back({{"name", d->name},
-                   {"kind", kind_of(d->keyword)},
-                   {"location", {{"uri", *uri}, {"range", to_json(range)}}},
-                   {"containerName", *shown}});
+    out.push_back(
+        {{"name", d->name},
+         {"kind", client_symbol_kind(session.client.workspace_symbol_kinds, kind_of(d->keyword))},
+         {"location", {{"uri", *uri}, {"range", to_json(range)}}},
+         {"containerName", *shown}});
   }
   return out;
 }

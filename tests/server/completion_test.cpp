@@ -220,6 +220,31 @@ TEST_F(Completion, PathsRelativeToTheDocument) {
   EXPECT_EQ(sub["items"][0]["kind"], 17);
 }
 
+// Kinds beyond LSP's first version (1 to 18) go only to clients that list them: a folder is a
+// Folder (19) and `=` an Operator (24) there, a File and Text to the others (found by review).
+TEST_F(Completion, KindsFromTheClientsValueSet) {
+  std::ofstream(dir_ / "scene.mgf") << "i \nc red \n";
+  for (const bool listed : {false, true}) {
+    TestClient c;
+    Json caps = Json::object();
+    if (listed) {
+      caps["textDocument"]["completion"]["completionItemKind"]["valueSet"] = Json::array();
+      for (int k = 1; k <= 25; ++k)
+        caps["textDocument"]["completion"]["completionItemKind"]["valueSet"].push_back(k);
+    }
+    c.initialize(caps);
+    c.open(uri_, "i \nc red \n");
+    c.flush();
+    const Json paths = complete(c, 0, 2);
+    const Json* folder = item(paths, "sub/");
+    ASSERT_NE(folder, nullptr);
+    EXPECT_EQ((*folder)["kind"], listed ? 19 : 17);
+    const Json equals = complete(c, 1, 6);
+    ASSERT_EQ(labels(equals), (std::vector<std::string>{"="}));
+    EXPECT_EQ(equals["items"][0]["kind"], listed ? 24 : 1);
+  }
+}
+
 TEST_F(Completion, SuppressionComments) {
   TestClient c;
   open(c,

@@ -212,11 +212,21 @@ Json outline(const Json& symbols) {
 
 TEST_F(Navigation, DocumentSymbolsAreATreeOfBlocks) {
   TestClient c;
-  start(c,
-        Json::parse(
-            R"({"textDocument":{"documentSymbol":{"hierarchicalDocumentSymbolSupport":true}}})"));
+  start(c, Json::parse(R"({"textDocument":{"documentSymbol":{"hierarchicalDocumentSymbolSupport":
+                            true, "symbolKind":{"valueSet":[1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,
+                            16,17,18,19,20,21,22,23,24,25,26]}}}})"));
   const Json s =
       c.request("textDocument/documentSymbol", {{"textDocument", {{"uri", main_uri_}}}})["result"];
+  // A client that lists no kinds takes those of LSP's first version, 1 to 18: a material is a
+  // class there, an object a namespace (found by review: 23 and 19 were sent to it).
+  TestClient plain;
+  start(plain,
+        Json::parse(
+            R"({"textDocument":{"documentSymbol":{"hierarchicalDocumentSymbolSupport":true}}})"));
+  const Json first_version = outline(plain.request(
+      "textDocument/documentSymbol", {{"textDocument", {{"uri", main_uri_}}}})["result"]);
+  EXPECT_EQ(first_version[1][1], 5) << first_version.dump();
+  EXPECT_EQ(first_version[3][1], 3) << first_version.dump();
   // A definition spans its field lines (a material's colour selection included).
   EXPECT_EQ(outline(s), Json::parse(R"([
     ["red", 14, 0, 1, 2],
@@ -977,8 +987,14 @@ TEST_F(Navigation, RenameCapabilityFollowsPrepareSupport) {
 
 // workspace/symbol over the same workspace: every file's definitions, open buffers over the disk.
 TEST_F(IncluderContext, WorkspaceSymbols) {
-  TestClient c;
-  c.initialize(Json::object(), nullptr, root_uri_);
+  TestClient c, plain;
+  c.initialize(Json::parse(R"({"workspace":{"symbol":{"symbolKind":{"valueSet":[1,2,3,4,5,6,7,8,
+                   9,10,11,12,13,14,15,16,17,18,19,20,21,22,23,24,25,26]}}}})"),
+               nullptr, root_uri_);
+  plain.initialize(Json::object(), nullptr, root_uri_);
+  const Json wall = plain.request("workspace/symbol", {{"query", "wall"}})["result"];
+  ASSERT_EQ(wall.size(), 1u) << wall.dump();
+  EXPECT_EQ(wall[0]["kind"], 5) << "a class, for a client of LSP's first version's kinds only";
   const auto search = [&](const std::string& query) {
     std::vector<std::string> out;
     const Json r = c.request("workspace/symbol", {{"query", query}})["result"];
