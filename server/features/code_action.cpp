@@ -153,7 +153,10 @@ std::optional<std::uint32_t> rule_list_end(std::string_view text, const LineTabl
 
 // Whether "for this line" can be offered for `d`: disable-next-line applies to the next logical
 // line that is neither blank nor a directive, so a finding on such a line cannot be reached.
+// Nor can the findings about the file's line ends (one each, at the first line end concerned):
+// the comment would end in such a line end itself, or bring in another kind.
 bool next_line_reaches(const Document& doc, const Diagnostic& d) {
+  if (d.rule == RuleId::CrLineEnd || d.rule == RuleId::LineEndStyle) return false;
   const std::optional<CursorLine> c = cursor_line(doc.text(), doc.lines(), d.range.start.offset);
   if (!c || c->words.empty()) return false;
   return !(c->words.size() >= 2 && c->words[0].text(doc.text()) == "#" &&
@@ -170,7 +173,13 @@ std::vector<TextEdit> suppress_next_line(const Document& doc, const Diagnostic& 
   const std::uint32_t begin = c ? c->begin : d.range.start.offset;
   const std::uint32_t line = lines.line_of(begin);
   const std::uint32_t start = lines.line_start(line);
-  if (line > 0)
+  // The line above is a directive only where it starts its own logical line: after a `\` it
+  // is more words of the line before (found by review).
+  const auto starts_logical_line = [&](std::uint32_t l) {
+    const std::optional<CursorLine> above = cursor_line(text, lines, lines.line_start(l));
+    return above && above->begin == lines.line_start(l);
+  };
+  if (line > 0 && starts_logical_line(line - 1))
     if (const auto after = rule_list_end(text, lines, line - 1, "disable-next-line"))
       return {{{position_at(doc, *after), position_at(doc, *after)}, fmt::format(",{}", rule)}};
   const std::string_view line_text = lines.line_text(text, line);

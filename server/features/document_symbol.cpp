@@ -31,10 +31,6 @@ struct Item {
   bool definition = false;  // a c/m/v definition: its range takes its body (definition_body.hpp)
 };
 
-Position line_start(const model::Site& s) {
-  return {s.line, 0, s.offset - s.column};
-}
-
 Position line_end(std::string_view text, const model::Site& s) {
   std::size_t end = text.find_first_of("\r\n", s.offset);
   if (end == std::string_view::npos) end = text.size();
@@ -61,6 +57,17 @@ std::vector<Item> collect(const DocumentModel& dm) {
   const auto now = [&](const model::Site& s) {
     const Position p = snap.to_current(file, Position{s.line, s.column, s.offset});
     return model::Site{s.file, p.offset, p.line, p.column, s.length};
+  };
+  // Where the logical line of a site starts: its physical line, or an earlier one where `\`
+  // line ends join them (`c \` above ` red =`).
+  const auto line_start = [&](const model::Site& s) {
+    std::uint32_t line = s.line;
+    while (line > 0) {
+      const std::uint32_t end = lines.content_end(text, line - 1);
+      if (end == 0 || end <= lines.line_start(line - 1) || text[end - 1] != '\\') break;
+      --line;
+    }
+    return Position{line, 0, lines.line_start(line)};
   };
   const auto block_end = [&](const model::Site& closed) {
     return closed.valid() && closed.file == file ? word_end(now(closed)) : end_of_text;

@@ -39,13 +39,16 @@ Signature from_words(std::string_view keyword, const std::vector<SigWord>& words
   return s;
 }
 
-// The signature of the transform option whose words hold word `index`, if any.
+// The signature of the transform option whose words hold word `index`, if any. `-m` is an
+// option only as the first word after an `ies` line's path (`multiplier`).
 std::optional<Signature> option_signature(std::string_view text, const CursorLine& c,
-                                          std::size_t first) {
+                                          std::size_t first, bool multiplier = false) {
   std::size_t i = first;
   while (i < c.words.size() || i <= c.index) {
-    const auto option =
+    auto option =
         i < c.words.size() ? syntax::find_transform_option(c.words[i].text(text)) : std::nullopt;
+    if (option == syntax::TransformOption::Multiplier && !(multiplier && i == first))
+      option = std::nullopt;
     if (!option) {
       if (i >= c.index) return std::nullopt;
       ++i;
@@ -106,14 +109,17 @@ std::optional<Signature> signature_at(std::string_view text, const CursorLine& c
     case ShapeKind::Ies: {
       const bool ies = spec.shape == ShapeKind::Ies;
       if (arg > 0)
-        if (auto s = option_signature(text, c, 2)) return s;
+        if (auto s = option_signature(text, c, 2, ies)) return s;
       words.push_back({"pathname", arg == 0});
       docs.emplace_back(spec.prefix[0].doc);
+      // On an ies line's `-m` itself, its parameter is the active one.
+      const bool on_multiplier =
+          ies && arg == 1 && c.index < c.words.size() && c.words[c.index].text(text) == "-m";
       if (ies) {
-        words.push_back({"[-m f]", false});
+        words.push_back({"[-m f]", on_multiplier});
         docs.emplace_back("a multiplier of the luminaire's output");
       }
-      words.push_back({"[xform]", arg > 0});
+      words.push_back({"[xform]", arg > 0 && !on_multiplier});
       docs.emplace_back(spec.prefix.back().doc);
       break;
     }

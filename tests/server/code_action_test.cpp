@@ -118,6 +118,31 @@ TEST_F(CodeActions, NoLineSuppressionWhereItCannotReach) {
   EXPECT_NE(titled(a, "Disable trailing-whitespace (MGF603) for this file"), nullptr);
 }
 
+// The findings about the file's line ends are suppressed for the file only: a comment line
+// above would end in the reported line end itself and carry the finding (found by review).
+// A directive-looking line that continues the line before it (`\` at that line's end) is more
+// words of it, not a comment: the suppression goes on a line of its own (found by review).
+TEST_F(CodeActions, AContinuationIsNoDirectiveToExtend) {
+  open(
+      "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nf a b \\\n# mgflint: disable-next-line non-ascii\n"
+      "f a b zz\n");
+  const Json a = actions(6, 6, 6);
+  const Json* line = titled(a, "Disable undefined-vertex (MGF201) for this line");
+  ASSERT_NE(line, nullptr) << a.dump();
+  const Json edit = (*line)["edit"];
+  EXPECT_NE(edit.dump().find("# mgflint: disable-next-line undefined-vertex"), std::string::npos)
+      << edit.dump();
+}
+
+TEST_F(CodeActions, LineEndFindingsAreSuppressedForTheFileOnly) {
+  open("v a =\r\tp 0 0 0\rsph a 1\r");
+  const Json a = actions(0, 5, 5);
+  EXPECT_EQ(titled(a, "Disable cr-line-end (MGF501) for this line"), nullptr) << a.dump();
+  const Json* file = titled(a, "Disable cr-line-end (MGF501) for this file");
+  ASSERT_NE(file, nullptr) << a.dump();
+  EXPECT_EQ(apply_and_reanalyse(*file), std::vector<std::string>{}) << text_;
+}
+
 TEST_F(CodeActions, InsertedLinesKeepTheFilesLineEnds) {
   open("v a =\r\n\tp 0 0 0\r\nf a b q\r\n");
   const Json a = actions(2, 6, 6);

@@ -350,6 +350,26 @@ TEST_F(SignatureHelp, LabelOffsetsOnlyForClientsThatReadThem) {
   }
 }
 
+// On an ies line's `-m`, the multiplier is the active parameter; `-m` elsewhere (on `i`, on
+// `xf`, later on an ies line) is no option, so it gets no option signature (found by review).
+TEST_F(SignatureHelp, TheMultiplierOnlyWhereItMayStand) {
+  TestClient c;
+  open(c, "ies lamp.ies -m 2 -t 1 0 0\ni x.mgf -m 2\nxf -m 2\nies lamp.ies -t 1 0 0 -m 2\n");
+  Json h = help(c, 0, 14);  // just after `-m`
+  EXPECT_EQ(h["signatures"][0]["label"], "ies pathname [-m f] [xform]");
+  EXPECT_EQ(active_label(h), "[-m f]");
+  EXPECT_EQ(active_label(help(c, 0, 13)), "[-m f]");  // on it
+  EXPECT_EQ(help(c, 0, 16)["signatures"][0]["label"], "-m factor");
+  EXPECT_EQ(help(c, 0, 21)["signatures"][0]["label"], "-t dx dy dz");
+  h = help(c, 1, 11);
+  EXPECT_EQ(h["signatures"][0]["label"], "i pathname [xform]") << h.dump();
+  h = help(c, 2, 6);
+  EXPECT_EQ(h["signatures"][0]["label"], "xf [xform]") << h.dump();
+  h = help(c, 3, 25);
+  EXPECT_EQ(h["signatures"][0]["label"], "ies pathname [-m f] [xform]") << h.dump();
+  EXPECT_EQ(active_label(h), "[xform]");
+}
+
 TEST_F(SignatureHelp, TheLineAsTyped) {
   TestClient c;
   open(c,

@@ -269,6 +269,24 @@ TEST_F(Navigation, OverlappingScopesStillMakeATreeOfSymbols) {
   EXPECT_EQ(object["children"][0]["range"], range(1, 0, 4, 1));
 }
 
+// A name on a continuation line: the symbol starts at its logical line's first line, where
+// the keyword is, and a definition's range still takes its field lines (found by review).
+TEST_F(Navigation, SymbolsStartWhereTheirLogicalLineDoes) {
+  TestClient c;
+  c.initialize(Json::parse(
+      R"({"textDocument":{"documentSymbol":{"hierarchicalDocumentSymbolSupport":true}}})"));
+  const std::string uri = analysis::path_to_uri((dir_ / "joined.mgf").string());
+  c.open(uri, "c \\\n red =\n\tcxy 0.3 0.3\no \\\n obj\nv a =\n\tp 0 0 0\no\n");
+  c.flush();
+  const Json symbols =
+      c.request("textDocument/documentSymbol", {{"textDocument", {{"uri", uri}}}})["result"];
+  ASSERT_EQ(symbols.size(), 2u) << symbols.dump();
+  EXPECT_EQ(symbols[0]["range"], range(0, 0, 2, 12));
+  EXPECT_EQ(symbols[0]["selectionRange"], range(1, 1, 1, 4));
+  EXPECT_EQ(symbols[1]["range"], range(3, 0, 7, 1));
+  EXPECT_EQ(symbols[1]["selectionRange"], range(4, 1, 4, 4));
+}
+
 TEST_F(Navigation, UndefinedNamesAreNotSymbols) {
   // Uses of names nothing defines are not definitions (they are the typos being hunted); a
   // definition whose template is undefined still is one, also across a continuation.
