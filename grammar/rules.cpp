@@ -499,7 +499,8 @@ constexpr std::array kCatalog = {
         "it. The fix replaces the lone CRs by LF, which keeps every line where these tools "
         "see it; in a file with LF line ends too, where Radiance's parser accepts a line as it "
         "reads it (each lone CR a blank), the fix leaves the CRs with words on both sides in "
-        "it, or a backslash before them, since LF would change that reading.",
+        "it, or a backslash before them, since LF would change that reading. It is one finding "
+        "per file: `disable-file` suppresses it.",
         "v a =\\rp 0 0 0\\r", "v a =\\np 0 0 0\\n",
         "the whole file is one line: MG_EARGC or MG_ELINE"},
     RuleInfo{RuleId::CrlfContinuation, "MGF502", "crlf-continuation", Portability, Warning, true,
@@ -680,9 +681,11 @@ constexpr std::array kCatalog = {
         "Line ends differ from the configured style",
         "Only reported when a line-end style is configured (`\"line-ends\": \"lf\"` or "
         "`\"crlf\"` in `.mgflint.json`, or `--line-ends`). Every line end of another kind is "
-        "counted and the first one is reported. The fix rewrites them all. With the `crlf` style a "
-        "backslash continuation keeps its LF, because Radiance's parser does not join lines "
-        "across CR LF (see crlf-continuation).",
+        "counted and the first one is reported, once for the file (so `disable-file` is the way "
+        "to suppress it). The fix rewrites them all, but for a lone CR inside a line that "
+        "Radiance's parser accepts (it reads the CR as a blank there, and a line end would split "
+        "the line; see cr-line-end). With the `crlf` style a backslash continuation keeps its LF, "
+        "because Radiance's parser does not join lines across CR LF (see crlf-continuation).",
         "(with \"line-ends\": \"lf\")\np 0 0 0\\r\\n", "p 0 0 0\\n", ""},
 };
 

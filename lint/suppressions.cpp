@@ -215,9 +215,17 @@ Diagnostic unused_suppression(const SuppressionEntry& e, bool enabled) {
       break;
   }
   const bool single = e.selector.rules.count() == 1;
+  // The findings about the file's line ends are one per file, at the first line end concerned:
+  // a line's suppression reaches them only there, and the way to hide them is disable-file.
+  const bool line_ends = single && e.kind != DirectiveKind::DisableFile &&
+                         (e.selector.rules.test(rule_index(RuleId::CrLineEnd)) ||
+                          e.selector.rules.test(rule_index(RuleId::LineEndStyle)));
   std::string message =
-      enabled ? fmt::format("this suppression of {} hides nothing: no {} finding {}",
-                            e.selector.text, single ? e.selector.text : "matching", where)
+      enabled ? fmt::format("this suppression of {} hides nothing: no {} finding {}{}",
+                            e.selector.text, single ? e.selector.text : "matching", where,
+                            line_ends ? " (the line-end findings are one per file, at its first "
+                                        "line end concerned: disable-file hides them)"
+                                      : "")
               : fmt::format(
                     "this suppression of {} hides nothing: {} turned off by the "
                     "configuration here",

@@ -100,6 +100,22 @@ TEST(Suppressions, UnusedMessagesSayWhy) {
   EXPECT_EQ(d[2].message, "this suppression of MGF101 hides nothing: no line follows it");
 }
 
+// The line-end findings are one per file: a line's suppression of one that hides nothing says
+// to use disable-file (found by review: it looked as if a line end could be exempted).
+TEST(Suppressions, ALineEndRuleIsSuppressedForTheFile) {
+  model::MemoryFileSource files;
+  const Config c = test::config_from(R"({"line-ends": "lf"})");
+  auto l = test::lint(files, "/project/m.mgf",
+                      "# a\r\n# b\n# mgflint: disable-next-line MGF604\n# c\r\n", c);
+  ASSERT_EQ(l.findings, (Findings{"MGF604@1:4", "MGF601@3:30"}));
+  EXPECT_NE(l.result.files[0].diagnostics[1].message.find("disable-file hides them"),
+            std::string::npos)
+      << l.result.files[0].diagnostics[1].message;
+  auto hidden =
+      test::lint(files, "/project/n.mgf", "# mgflint: disable-file MGF604\n# a\r\n# b\n# c\r\n", c);
+  EXPECT_EQ(hidden.findings, (Findings{}));
+}
+
 // As every rule, MGF601 lists 1,000 findings per file; the first left out counts the rest.
 TEST(Suppressions, UnusedOnesAreCapped) {
   std::string text;
