@@ -15,7 +15,8 @@ constexpr std::array kCatalog = {
         "Line starts with a word that is not an MGF entity",
         "Every MGF line begins with one of the 29 entity keywords, compared case-sensitively. A "
         "line with any other first word is an unknown entity: the reference parser warns about "
-        "the first one in a file and skips the rest silently, so a misspelt keyword quietly drops "
+        "the first one of its run (not of each file) and skips the rest silently, so a misspelt "
+        "keyword quietly drops "
         "geometry or material data. The diagnostic suggests the keyword you probably meant.",
         "Sph centre 0.5\nsphere centre 0.5", "sph centre 0.5",
         "MG_EUNK \"Unknown entity\" (a warning for the first occurrence only; fatal when the "
@@ -34,7 +35,8 @@ constexpr std::array kCatalog = {
         "Numeric arguments must be MGF numbers: an optional sign, digits with an optional "
         "decimal point, and an optional exponent (`1`, `-.5`, `2.5e-3`). Hexadecimal, `inf`, "
         "`nan`, decimal commas and Fortran exponents are not numbers. Where an integer is "
-        "required (`sides`, `-i`) a float such as `1.0` is wrong too. A vertex argument must "
+        "required (`sides`) a float such as `1.0` is wrong too (in the counts of `-i` and "
+        "`-a` it is malformed-transform). A vertex argument must "
         "be a name, never a number. The second argument of `c`, `m` and `v` must be exactly `=`. "
         "In `fh`, a word such as `-x` is reported too: Radiance's parser takes any word that "
         "starts with `-` for a hole separator, where MGF has only `-` itself, and another reader "
@@ -230,7 +232,7 @@ constexpr std::array kCatalog = {
         "negative parts leave them with no luminance or no chromaticity; `sides` other than 1 or "
         "2; "
         "reflectances and transmittances outside 0..1; negative emittance or roughness; an index "
-        "of refraction at or below 0; and geometry that cannot exist: zero radii, radii of "
+        "of refraction at or below 1e-6; and geometry that cannot exist: zero radii, radii of "
         "opposite sign, coincident cone ends, rings and tori around a vertex without a normal, "
         "zero-length prisms, prism bases exactly on one line.",
         "rd 1.2\nring c 0.5 0.2", "rd 0.9\nring c 0.2 0.5",
@@ -401,7 +403,7 @@ constexpr std::array kCatalog = {
         "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 1 1 0\nv d =\n\tp 0 1 0\n"
         "v e =\n\tp 2 2 0\nv f =\n\tp 3 2 0\nv g =\n\tp 2 3 0\nfh a b c d - e g f",
         "v a =\n\tp 0 0 0\nv b =\n\tp 4 0 0\nv c =\n\tp 4 4 0\nv d =\n\tp 0 4 0\n"
-        "v e =\n\tp 2 2 0\nv f =\n\tp 3 2 0\nv g =\n\tp 2 3 0\nfh a b c d - e g f",
+        "v e =\n\tp 1 1 0\nv f =\n\tp 2 1 0\nv g =\n\tp 1 2 0\nfh a b c d - e g f",
         "accepted; the spliced face crosses itself"},
     RuleInfo{
         RuleId::ReflectanceExceedsOne, "MGF401", "reflectance-exceeds-one", Physics, Error, false,
@@ -410,10 +412,10 @@ constexpr std::array kCatalog = {
         "ts, must add up to less than 1 (energy conservation). The sum is checked as the "
         "material stands after each field, and the finding is at the field that makes it exceed "
         "1, as the material's definition is where to fix it; a later field that brings it back "
-        "below 1 does not withdraw the finding, nor does an `ed` above 0.1 written after it (write "
-        "the fields in an order that keeps the sum below 1, emission first). mgf2rad rejects a "
-        "material whose sum exceeds 1 when a surface uses it, unless "
-        "the material emits light (ed above 0.1).",
+        "below 1 does not withdraw the finding (write the fields in an order that keeps the sum "
+        "below 1). mgf2rad rejects a material whose sum exceeds 1 when a surface uses it, unless "
+        "the material emits light (ed above 0.1): an emitter's finding is still an error here, "
+        "whatever the order of its fields, and its message says that mgf2rad lets it pass.",
         "m x =\n\trd .6\n\trs .5 0", "m x =\n\trd .5\n\trs .4 0",
         "mgf2rad: MG_EBADMAT \"Illegal material specification\""},
     RuleInfo{
@@ -463,10 +465,13 @@ constexpr std::array kCatalog = {
     RuleInfo{
         RuleId::TemperatureRange, "MGF408", "temperature-range", Physics, Warning, false,
         "Black-body temperature above 1e6 K",
-        "Above 1e6 K the chromaticity of a black body has converged to its limit (0.23988, "
-        "0.23403): every hotter temperature is the same colour, and such a value is usually a unit "
-        "mistake. (Below 1000 K, which Radiance's parser rejects, is an illegal-value error.)",
-        "cct 3e7", "cct 30000", "above 1e6 K its colour approximation degrades to grey"},
+        "Above 1e6 K the chromaticity of a black body has all but converged to its limit "
+        "(0.23988, 0.23403; within 4e-4 of it from 1e6 K on): every hotter temperature is nearly "
+        "the same colour, and such a value is usually a unit mistake. (Below 1000 K, which "
+        "Radiance's parser rejects, is an illegal-value error.)",
+        "cct 3e7", "cct 30000",
+        "accepted; stable to about 1e15 K, drifting around 1e16-1e18 K, and x = y = 1/3 from "
+        "about 1e20 K"},
     RuleInfo{
         RuleId::OutsideSpectralLocus, "MGF409", "outside-spectral-locus", Physics, Warning, false,
         "Colour lies outside the spectral locus: not a physical colour",
@@ -478,7 +483,8 @@ constexpr std::array kCatalog = {
         "a point within about 1e-17 of an edge could be judged either way); for `cxy` it needs no "
         "conversion at all, and mixtures are only "
         "converted when they have negative parts. A spectrum with negative samples is a basis "
-        "function for `cmix`, which MGF406 reports.",
+        "function for `cmix`, which MGF406 reports. A `cxy` on the degenerate boundary (x = 0, "
+        "y = 0 or x + y = 1) is degenerate-chromaticity's, and is not tested here.",
         "c green =\n\tcxy 0.08 0.9", "c green =\n\tcxy 0.30 0.60", "accepted"},
     RuleInfo{
         RuleId::LuminaireMultiplier, "MGF410", "luminaire-multiplier", Physics, Warning, false,
@@ -514,7 +520,7 @@ constexpr std::array kCatalog = {
              "readings differ in whether the next line is read at all, and only the author knows "
              "which was meant.",
              "cspec 380 780 1 2 \\\\\\r\\n  3 4\\r\\n", "cspec 380 780 1 2 \\\\\\n  3 4\\n",
-             "the lines are not joined: MG_ETYPE, MG_EARGC or MG_EUNK"},
+             "the lines are not joined: MG_ETYPE, MG_EARGC, MG_EUNK or MG_EUNDEF"},
     RuleInfo{RuleId::ReferenceLineLimit, "MGF503", "reference-line-limit", Portability, Warning,
              false, "Logical line of 4095 or 4096 bytes exceeds the reference parser's limit",
              "The specification allows logical lines of up to 4096 bytes, but the reference parser "

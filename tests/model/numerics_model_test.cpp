@@ -723,6 +723,9 @@ TEST(GeometryRules, CatalogExamplesOfTheNewRules) {
     };
     EXPECT_TRUE(has(r.bad)) << r.code << " not found in its example";
     EXPECT_FALSE(has(r.good)) << r.code << " found in its corrected text";
+    // The corrected text is clean of every rule, not just this one (found by review: MGF318's
+    // corrected face was one that Radiance's hole splicing gets wrong, MGF515).
+    EXPECT_EQ(findings(std::string(r.good) + "\n"), Findings{}) << r.code;
   }
 }
 
