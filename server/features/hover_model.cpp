@@ -274,9 +274,14 @@ std::optional<std::string> name_hover(const DocumentModel& dm, const model::Refe
       const geometry::Vec3 pv = p ? geometry::Vec3{(*p)[0], (*p)[1], (*p)[2]} : geometry::Vec3{};
       out += fmt::format("\n\np {}{}", triple(pv), p ? "" : " (no `p` line: the origin)");
       geometry::Vec3 nv;
+      // As written (Radiance's parser normalises it); a zero one is no normal to it (|n|² at
+      // most 1e-12, REFERENCE §7.1), and gets no world-space normal below.
+      const bool has_normal = n && geometry::dot(geometry::Vec3{(*n)[0], (*n)[1], (*n)[2]},
+                                                 geometry::Vec3{(*n)[0], (*n)[1], (*n)[2]}) > 1e-12;
       if (n) {
         nv = {(*n)[0], (*n)[1], (*n)[2]};
         out += fmt::format(" · n {}", triple(nv));
+        if (!has_normal) out += " (zero: no normal, the surface's own is used)";
       }
       const std::uint32_t in_force = !(r.role == model::Role::Geometry) ? model::kNone
                                      : stopped                          ? stopped->current_transform
@@ -303,7 +308,7 @@ std::optional<std::string> name_hover(const DocumentModel& dm, const model::Refe
           if (more > 0) under += fmt::format(" and {} more", more);
           out += fmt::format("\n\nin world space (under {}{}): p {}", under,
                              arrays ? ", first instance" : "", triple(w.point(pv)));
-          if (n) out += fmt::format(" · n {}", triple(w.normal(nv)));
+          if (has_normal) out += fmt::format(" · n {}", triple(w.normal(nv)));
         }
       }
       break;

@@ -351,6 +351,30 @@ std::string hover_text(TestClient& c, const Json& at) {
   return ::testing::AssertionFailure() << "`" << part << "` not in:\n" << text;
 }
 
+// A normal is shown as written; a zero one is no normal to Radiance's parser (REFERENCE §7.1),
+// and hover says so rather than giving it a world-space normal (found by review).
+TEST_F(Navigation, AZeroNormalIsNoNormal) {
+  TestClient c;
+  c.initialize();
+  const std::string uri = analysis::path_to_uri((dir_ / "normals.mgf").string());
+  c.open(uri,
+         "v a =\n\tp 0 0 0\n\tn 0 0 0\nv b =\n\tp 1 0 0\n\tn 0 0 2\nxf -t 1 0 0\n"
+         "f a b a\nxf\n");
+  c.flush();
+  const auto hover_on = [&](std::uint32_t line, std::uint32_t character) {
+    const Json r = c.request("textDocument/hover",
+                             {{"textDocument", {{"uri", uri}}},
+                              {"position", {{"line", line}, {"character", character}}}})["result"];
+    return r.is_null() ? std::string() : r["contents"]["value"].get<std::string>();
+  };
+  const std::string a = hover_on(7, 2);
+  EXPECT_TRUE(has(a, "p (0, 0, 0) · n (0, 0, 0) (zero: no normal, the surface's own is used)"));
+  EXPECT_TRUE(has(a, "in world space (under `-t 1 0 0`): p (1, 0, 0)"));
+  EXPECT_EQ(a.find("p (1, 0, 0) · n"), std::string::npos) << a;
+  EXPECT_TRUE(has(hover_on(7, 4), "p (2, 0, 0) · n (0, 0, 2)")) << "as written, transformed";
+}
+
+
 // Values "at that moment": `paint` gets rd 0.7 after its first use, and geometry under a
 // transform sees its vertices in world space.
 const std::string kMoments =
