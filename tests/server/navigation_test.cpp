@@ -374,7 +374,6 @@ TEST_F(Navigation, AZeroNormalIsNoNormal) {
   EXPECT_TRUE(has(hover_on(7, 4), "p (2, 0, 0) · n (0, 0, 2)")) << "as written, transformed";
 }
 
-
 // Values "at that moment": `paint` gets rd 0.7 after its first use, and geometry under a
 // transform sees its vertices in world space.
 const std::string kMoments =
