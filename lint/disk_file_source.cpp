@@ -16,6 +16,14 @@ std::string DiskFileSource::key_for(const std::string& path) {
   return ec ? path : weak.string();
 }
 
+std::vector<std::string> DiskFileSource::changed_while_read() {
+  std::lock_guard lock(mutex_);
+  std::vector<std::string> out;
+  for (const auto& [key, entry] : by_key_)
+    if (entry->source.changed()) out.push_back(key);
+  return out;
+}
+
 bool DiskFileSource::has_read(const std::string& path) {
   const std::string key = key_for(path);
   std::lock_guard lock(mutex_);

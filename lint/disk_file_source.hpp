@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "grammar/model/file_source.hpp"
 #include "lint/source_file.hpp"
@@ -26,6 +27,10 @@ class DiskFileSource : public model::FileSource {
   // The identity of `path`: its canonical form if it exists, else the absolute path with what
   // exists of it canonical and the rest normalised; the path as given where even that fails.
   static std::string key_for(const std::string& path);
+
+  // The files read here that another program truncated while they were read (SourceFile::
+  // changed()): what was made from them is not to be trusted. By key, in key order.
+  std::vector<std::string> changed_while_read();
 
  private:
   struct Entry {

@@ -160,6 +160,13 @@ class CostEstimator {
   std::map<std::string, std::uint64_t> memo_;
 };
 
+std::string changed_message(const std::string& shown) {
+  return fmt::format(
+      "{}: changed while it was read (another program truncated it): the findings made from it "
+      "are not reliable, and nothing was fixed in it; run again",
+      shown);
+}
+
 // Opens every input (cheap: files are mapped, not read) and returns the readable ones in the
 // order to start them: the costliest first.
 std::vector<std::size_t> open_inputs(const std::vector<InputFile>& inputs, DiskFileSource& disk,
@@ -208,6 +215,13 @@ std::vector<FixedInput> fix_inputs(const std::vector<InputFile>& inputs, DiskFil
     out[i].after = f.text;
     out[i].fixes = f.fixes;
   });
+  // Never write back what was made from a file that changed while it was read: its text has
+  // zeros where another program cut it.
+  for (std::size_t i : order)
+    if (sources[i]->changed()) {
+      out[i] = FixedInput{};
+      out[i].error = changed_message(inputs[i].shown);
+    }
   return out;
 }
 
@@ -269,6 +283,13 @@ RunResult lint_inputs(const std::vector<InputFile>& inputs, DiskFileSource& disk
       if (!out.diagnostics.empty()) run.files.push_back(std::move(out));
     }
   }
+  // A file truncated by another program while it was read was read with zeros for what it lost:
+  // a problem of the run (exit 2), whatever was found in it.
+  for (std::size_t i = 0; i < inputs.size(); ++i)
+    if (run.sources[i] && run.sources[i]->changed())
+      run.errors.push_back(changed_message(inputs[i].shown));
+  for (const std::string& key : disk.changed_while_read())
+    run.errors.push_back(changed_message(key));
   return run;
 }
 

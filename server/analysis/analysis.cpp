@@ -60,6 +60,9 @@ class OverlaySource : public model::FileSource {
     return it == overlays_.end() ? nullptr : &it->second->uri;
   }
 
+  // Files of the disk that another program truncated while this analysis read them.
+  std::vector<std::string> changed_while_read() { return disk_.changed_while_read(); }
+
   // Ends the use of the open-document lookup, which is valid only during analyze(): later reads
   // (features rebuilding part of the model) see the buffers this analysis read, then the disk.
   void seal() { open_ = nullptr; }
@@ -346,6 +349,10 @@ void note_document_settings(const lint::FileFindings& f, Snapshot& snapshot) {
 void keep_source(std::shared_ptr<OverlaySource> source, Snapshot& snapshot) {
   source->seal();
   for (auto& [key, uri] : source->uris()) snapshot.open_uris.emplace(key, std::move(uri));
+  // A file cut short while it was read was read with zeros for what it lost: a stamp that no
+  // file matches, so that no later edit reuses this analysis (the next one reads it again).
+  for (std::string& key : source->changed_while_read())
+    snapshot.disk_inputs.push_back({std::move(key), -2, 0});
   snapshot.files = std::move(source);
   if (!snapshot.config_path.empty())
     snapshot.disk_inputs.push_back(Snapshot::stamp(snapshot.config_path));

@@ -18,7 +18,9 @@ ClientPosition to_client(std::string_view text, const LineTable& lines, const Po
                          PositionEncoding encoding, bool end = false) {
   if (p.line >= lines.line_count()) {
     const std::uint32_t last = lines.line_count() - 1;
-    return {last, to_client_column(lines.line_text(text, last), UINT32_MAX, encoding)};
+    const std::string_view content = lines.line_text(text, last);
+    if (lines.ascii()) return {last, static_cast<std::uint32_t>(content.size())};
+    return {last, to_client_column(content, UINT32_MAX, encoding)};
   }
   const std::string_view content = lines.line_text(text, p.line);
   if (p.column > content.size() && p.line + 1 < lines.line_count()) {
@@ -26,6 +28,8 @@ ClientPosition to_client(std::string_view text, const LineTable& lines, const Po
     const std::uint32_t next = lines.line_start(p.line + 1);
     if (at >= next || end) return {p.line + 1, 0};
   }
+  if (lines.ascii())
+    return {p.line, std::min(p.column, static_cast<std::uint32_t>(content.size()))};
   return {p.line, to_client_column(content, p.column, encoding)};
 }
 
@@ -170,8 +174,11 @@ std::optional<analysis::TextChange> Document::changed_since_shared() const {
 
 std::uint32_t Document::offset_of(ClientPosition p, PositionEncoding encoding) const {
   if (p.line >= table().line_count()) return static_cast<std::uint32_t>(text_->size());
-  return table().line_start(p.line) +
-         to_byte_column(table().line_text(*text_, p.line), p.character, encoding);
+  const std::string_view line = table().line_text(*text_, p.line);
+  if (table().ascii())
+    return table().line_start(p.line) +
+           std::min(p.character, static_cast<std::uint32_t>(line.size()));
+  return table().line_start(p.line) + to_byte_column(line, p.character, encoding);
 }
 
 Position Document::engine_position(ClientPosition p, PositionEncoding encoding) const {

@@ -47,9 +47,20 @@ void scan_starts(std::string_view text, std::size_t from, std::size_t to,
   }
 }
 
+// Whether text[from, to) has no byte above 0x7F.
+bool all_ascii(std::string_view text, std::size_t from, std::size_t to) {
+  const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
+  std::uint64_t high = 0;
+  std::size_t i = from;
+  for (; i + 8 <= to; i += 8) high |= swar::load(bytes + i);
+  for (; i < to; ++i) high |= bytes[i];
+  return (high & swar::kHigh) == 0;
+}
+
 }  // namespace
 
 void LineTable::rebuild(std::string_view text) {
+  ascii_ = all_ascii(text, 0, text.size());
   starts_.clear();
   if (text.size() >= kReserveFromBytes && starts_.capacity() < text.size() / 16) {
     // One start per 16 bytes is more than real files have (mesh lines are about 30): a large
@@ -64,6 +75,7 @@ void LineTable::rebuild(std::string_view text) {
 
 void LineTable::apply_edit(std::string_view text, std::uint32_t begin, std::uint32_t old_end,
                            std::uint32_t inserted_length) {
+  ascii_ = ascii_ && all_ascii(text, begin, std::size_t{begin} + inserted_length);
   const std::int64_t delta = static_cast<std::int64_t>(inserted_length) - (old_end - begin);
   // First line whose start may change: the one containing `begin`, or the one before it when
   // `begin` starts a line after a CR (an inserted LF would merge with that CR).

@@ -34,11 +34,18 @@ class LineTable {
   // The line's content without its line end.
   std::string_view line_text(std::string_view text, std::uint32_t line) const;
 
+  // Whether the text has no byte above 0x7F, so that byte, UTF-8 and UTF-16 columns are all the
+  // same: position conversions are then O(1), not a walk along the line (a long line asked for
+  // thousands of positions, one finding each, cost that many walks of it). Kept on edits; may
+  // stay false after the last non-ASCII byte is deleted.
+  bool ascii() const { return ascii_; }
+
   const std::vector<std::uint32_t>& starts() const { return starts_; }
   std::size_t memory_bytes() const { return starts_.capacity() * sizeof(std::uint32_t); }
 
  private:
   std::vector<std::uint32_t> starts_;  // starts_[0] == 0; strictly increasing
+  bool ascii_ = true;
 };
 
 }  // namespace mgf::lsp

@@ -4,7 +4,7 @@ mgf_unit_test(catalog_doc_test catalog_doc_test.cpp LIBS mgf_lint)
 find_package(nlohmann_json 3.11 REQUIRED)
 mgf_unit_test(lint_library_test config_test.cpp fix_test.cpp glob_test.cpp
               machine_report_test.cpp rule_selector_test.cpp run_test.cpp suppressions_test.cpp
-              text_rules_test.cpp LIBS mgf_lint nlohmann_json::nlohmann_json)
+              source_file_test.cpp text_rules_test.cpp LIBS mgf_lint nlohmann_json::nlohmann_json)
 
 set(examples ${MGF_SOURCE_ROOT}/tests/examples)
 foreach(format gcc text json sarif github diff statistics)

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <new>
@@ -82,6 +83,54 @@ TEST(LineTable, RandomEditsMatchARebuild) {
     ASSERT_EQ(table.starts(), LineTable(text).starts()) << "edit " << i;
     if (text.size() > 300) text.resize(100), table.rebuild(text);
   }
+}
+
+// Whether the text is ASCII is known from the table (position conversions are then O(1)), and
+// kept across edits: an inserted non-ASCII byte clears it, and it is never set wrongly.
+TEST(LineTable, KnowsWhenTheTextIsAscii) {
+  std::mt19937 rng(7);
+  const std::string alphabet = "ab \r\n\x80\xc3\xa9";
+  std::string text = "v a =\n\tp 0 0 0\n";
+  LineTable table(text);
+  EXPECT_TRUE(table.ascii());
+  for (int i = 0; i < 5000; ++i) {
+    const auto begin = static_cast<std::uint32_t>(rng() % (text.size() + 1));
+    const auto end = static_cast<std::uint32_t>(
+        begin + rng() % (std::min<std::size_t>(4, text.size() - begin) + 1));
+    std::string insert;
+    for (std::uint32_t k = rng() % 3; k > 0; --k)
+      insert += alphabet[rng() % (i % 100 < 95 ? 5 : alphabet.size())];
+    text.replace(begin, end - begin, insert);
+    table.apply_edit(text, begin, end, static_cast<std::uint32_t>(insert.size()));
+    const bool ascii = std::all_of(text.begin(), text.end(),
+                                   [](char c) { return static_cast<unsigned char>(c) < 0x80; });
+    if (table.ascii()) ASSERT_TRUE(ascii) << "edit " << i;
+    if (text.size() > 300 || !table.ascii()) text = "p 1 2 3\n", table.rebuild(text);
+    ASSERT_EQ(table.ascii(), std::all_of(text.begin(), text.end(), [](char c) {
+                return static_cast<unsigned char>(c) < 0x80;
+              }));
+  }
+}
+
+// On an ASCII text the O(1) conversions answer as the walk along the line does, past the line's
+// end and past the last line included (found by stress: a finding past the end of a 100 MB line
+// walked it once per finding).
+TEST(Document, AsciiConversionsEqualTheWalk) {
+  const std::string text = "v a =\n\tp 0 0 0\r\nf a b c\rsph a 1";
+  const Document ascii("u", "mgf", 1, text);
+  const Document walked("u", "mgf", 1, text + "\xc3\xa9");  // the same lines, then a non-ASCII end
+  ASSERT_TRUE(ascii.lines().ascii());
+  ASSERT_FALSE(walked.lines().ascii());
+  for (const PositionEncoding e : {PositionEncoding::Utf8, PositionEncoding::Utf16})
+    for (std::uint32_t line = 0; line < 6; ++line)
+      for (std::uint32_t column = 0; column < 12; ++column) {
+        const ClientPosition c{line, column};
+        if (line < 3) EXPECT_EQ(ascii.offset_of(c, e), walked.offset_of(c, e)) << line << column;
+        const Position p{line, column, 0};
+        if (line < 3)
+          EXPECT_EQ(ascii.client_position(p, e), walked.client_position(p, e)) << line << column;
+      }
+  EXPECT_EQ(ascii.client_position({9, 0, 0}, PositionEncoding::Utf16), (ClientPosition{3, 7}));
 }
 
 TEST(Document, RangedAndFullChangesInUtf16) {
