@@ -689,7 +689,14 @@ class Interpreter final : private FindingSink {
   // finding each (the include's own transform, which ends here legitimately, excepted).
   void close_file_scopes(FileId f) {
     const Frame& frame = frames_.back();
-    // Innermost first, whichever stack it is on.
+    // Closed innermost first, whichever stack it is on; reported afterwards in the order of the
+    // text, so that the rule's cap lists the first ones and its summary follows them.
+    struct Unclosed {
+      Site at;
+      bool object;
+      std::uint32_t index;  // the ObjectNode of an object
+    };
+    std::vector<Unclosed> unclosed;
     for (;;) {
       const bool transform = scopes_.size() > frame.scope_base;
       const bool object = objects_.size() > frame.object_base;
@@ -697,21 +704,28 @@ class Interpreter final : private FindingSink {
       if (object && (!transform || objects_.back().opened > scopes_.back().opened)) {
         const ObjectScope o = objects_.back();
         objects_.pop_back();
-        report(f, RuleId::UnclosedContext, o.at.range(), "object {} is never closed in this file{}",
-               mgf::quoted(m_.objects[o.object].name),
-               inside_include() ? " (Radiance's parser carries it into the including file)" : "");
+        unclosed.push_back({o.at, true, o.object});
       } else {
         const Scope s = scopes_.back();
         scopes_.pop_back();
         close_reread(s, false);
+        unclosed.push_back({s.at, false, kNone});
+        recompute_instances();
+      }
+    }
+    for (auto it = unclosed.rbegin(); it != unclosed.rend(); ++it) {
+      if (it->object)
+        report(f, RuleId::UnclosedContext, it->at.range(),
+               "object {} is never closed in this file{}", mgf::quoted(m_.objects[it->index].name),
+               inside_include() ? " (Radiance's parser carries it into the including file)" : "");
+      else
         // The same finding whichever include reads the file, so it says what happens in both
         // cases rather than depending on the include at hand.
-        report(f, RuleId::UnclosedContext, s.at.range(), "transform is never closed in this file{}",
+        report(f, RuleId::UnclosedContext, it->at.range(),
+               "transform is never closed in this file{}",
                inside_include() ? " (at the end of an include, Radiance's parser loops forever, or "
                                   "closes it silently if the include has a transform)"
                                 : "");
-        recompute_instances();
-      }
     }
   }
 

@@ -148,6 +148,21 @@ TEST(Names, NamesOnARejectedLineAreNotReportedUnused) {
   EXPECT_EQ(findings("f x y\n"), (Findings{"MGF102@1:1"}));
 }
 
+// Contexts left open at the end of a file are closed innermost first, but reported in the
+// order of the text: the cap lists the first ones, and its summary follows them (found by stress
+// test: the last ones were listed, under a summary at a line above them).
+TEST(Contexts, UnclosedOnesPastTheCapAreTheLastOnes) {
+  std::string text;
+  for (int i = 0; i < 3; ++i) text += "o part\nxf -t 1 0 0\n";
+  Options o;
+  o.max_findings_per_rule = 4;
+  const Model m = Scene(text).analyze(o);
+  EXPECT_EQ(test::findings_of(m),
+            (Findings{"MGF303@1:3", "MGF303@2:1", "MGF303@3:3", "MGF303@4:1", "MGF303@5:3"}));
+  EXPECT_EQ(m.diagnostics[m.main_file][4].message,
+            "2 more MGF303 findings in this file are not listed, from here on (the first 4 are)");
+}
+
 TEST(Names, UnusedDefinitionsPastTheCapAreSummedUp) {
   // Per file, the first in reading order (of every kind together), then one summary finding at
   // the first left out.
