@@ -75,7 +75,15 @@ class Actions {
   // The snapshot the findings come from, which names the files of their related locations.
   void from(std::shared_ptr<const analysis::Snapshot> snapshot) { snapshot_ = std::move(snapshot); }
 
-  Json edit_json(const std::vector<TextEdit>& edits) const {
+  // A fix of more edits than this (a summary past a rule's cap stands for every line it
+  // counts: a million `#x` comments) is sent as one edit of the stretch they span, which is at
+  // most the document's size, rather than as a list many times that size.
+  static constexpr std::size_t kMaxEditsListed = 2000;
+
+  Json edit_json(const std::vector<TextEdit>& given) const {
+    std::vector<TextEdit> merged;
+    if (given.size() > kMaxEditsListed) merged.push_back(merge(given));
+    const std::vector<TextEdit>& edits = merged.empty() ? given : merged;
     Json list = Json::array();
     for (const TextEdit& edit : edits) {
       const TextEdit e = doc_.whole_line_ends(edit);
@@ -83,6 +91,27 @@ class Actions {
           {{"range", to_json(doc_.client_range(e.range, session_.encoding))}, {"newText", e.text}});
     }
     return {{"changes", {{doc_.uri(), std::move(list)}}}};
+  }
+  // The edits (disjoint, as a fix's are) as one edit from the first one's start to the last
+  // one's end.
+  TextEdit merge(const std::vector<TextEdit>& edits) const {
+    std::vector<const TextEdit*> order;
+    for (const TextEdit& e : edits) order.push_back(&e);
+    std::stable_sort(order.begin(), order.end(), [](const TextEdit* a, const TextEdit* b) {
+      return a->range.start.offset < b->range.start.offset;
+    });
+    const std::string_view text = doc_.text();
+    const std::uint32_t from = order.front()->range.start.offset;
+    std::uint32_t at = from;
+    std::string replacement;
+    for (const TextEdit* e : order) {
+      if (e->range.start.offset < at) continue;  // (overlapping: a fix has none)
+      replacement.append(text.substr(at, e->range.start.offset - at));
+      replacement += e->text;
+      at = e->range.end.offset;
+    }
+    return {{doc_.engine_position_of_offset(from), doc_.engine_position_of_offset(at)},
+            std::move(replacement)};
   }
   Json diagnostic_json(const Diagnostic& d) const {
     const auto convert = [&](const std::string&, const Range& r) {

@@ -193,6 +193,27 @@ TEST_F(CodeActions, PastACapOfASyntaxRuleOneFixCleansEveryLineItCounts) {
   EXPECT_EQ(text_.substr(text_.size() - 19), "#c\n# c\n# c\n# c\n# c\n");
 }
 
+// A summary standing for more lines than a list of edits should carry is fixed by one edit of
+// the stretch they span (found by stress test: a million edits took the server minutes and GBs).
+TEST_F(CodeActions, AFixOfManyLinesIsOneEdit) {
+  std::string text;
+  for (int i = 0; i < 4000; ++i) text += "#c\n";
+  open(text + "sph a 1\n");
+  const Json a = actions(1000, 0, 1);
+  const Json* fix = titled(a, "Insert a blank after `#` on these 3000 lines");
+  ASSERT_NE(fix, nullptr) << a.dump().substr(0, 2000);
+  const Json& edits = (*fix)["edit"]["changes"][kUri];
+  ASSERT_EQ(edits.size(), 1u);
+  EXPECT_EQ(edits[0]["range"]["start"], Json::parse(R"({"line":1000,"character":1})"));
+  EXPECT_EQ(edits[0]["range"]["end"], Json::parse(R"({"line":3999,"character":1})"));
+  const std::vector<std::string> after = apply_and_reanalyse(*fix);
+  EXPECT_EQ(std::count(after.begin(), after.end(), "MGF114"), 1000) << "the first 1,000 remain";
+  std::string expected;
+  for (int i = 0; i < 1000; ++i) expected += "#c\n";
+  for (int i = 0; i < 3000; ++i) expected += "# c\n";
+  EXPECT_EQ(text_, expected + "sph a 1\n");
+}
+
 TEST_F(CodeActions, SuppressingForALineKeepsItsIndentation) {
   open("v a =\n\tp 0 0 0\no box\n\tf a b q\no\n");
   const Json a = actions(3, 7, 7);
