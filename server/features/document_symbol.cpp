@@ -20,6 +20,8 @@ namespace {
 constexpr int kFile = 1, kNamespace = 3, kObject = kObjectSymbolKind;
 // An outline of a million vertices helps nobody and costs the client dearly.
 constexpr std::size_t kMaxSymbols = 20000;
+// Nesting levels of the outline (each takes two of the reply's JSON).
+constexpr std::size_t kMaxDepth = 100;
 
 struct Item {
   std::string name;
@@ -178,7 +180,11 @@ void register_document_symbol(MethodTable& table, Session& session) {
             if (items[i].end.offset > items[open.back()].end.offset)
               items[i].end = items[open.back()].end;
           }
-          if (items[i].kind == kObject || items[i].kind == kNamespace) open.push_back(i);
+          // Beyond kMaxDepth a block is a leaf, and what it holds joins the block at that depth:
+          // the reply's JSON stays within the nesting that clients' parsers take (Neovim's stops
+          // at 1,000 levels, found by stress test: 600 nested objects made 1,203).
+          if ((items[i].kind == kObject || items[i].kind == kNamespace) && open.size() < kMaxDepth)
+            open.push_back(i);
         }
         const auto range = [&](const Position& a, const Position& b) {
           return to_json(dm.document->client_range({a, b}, session.encoding));

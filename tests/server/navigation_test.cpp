@@ -269,6 +269,38 @@ TEST_F(Navigation, OverlappingScopesStillMakeATreeOfSymbols) {
   EXPECT_EQ(object["children"][0]["range"], range(1, 0, 4, 1));
 }
 
+// The outline nests at most 100 levels deep: what deeper blocks hold joins the block at the
+// hundredth, so that the reply stays within what clients' JSON parsers take (found by stress
+// test: 600 nested objects made a reply Neovim and Emacs could not decode).
+TEST_F(Navigation, TheOutlineNestsAtMostAHundredDeep) {
+  TestClient c;
+  c.initialize(Json::parse(
+      R"({"textDocument":{"documentSymbol":{"hierarchicalDocumentSymbolSupport":true}}})"));
+  std::string text = "v a =\n\tp 0 0 0\n";
+  for (int i = 0; i < 600; ++i) text += "o o" + std::to_string(i) + "\n";
+  text += "sph a 1\n";
+  for (int i = 0; i < 600; ++i) text += "o\n";
+  const std::string uri = analysis::path_to_uri((dir_ / "deep.mgf").string());
+  c.open(uri, text);
+  c.flush();
+  const Json symbols =
+      c.request("textDocument/documentSymbol", {{"textDocument", {{"uri", uri}}}})["result"];
+  std::size_t depth = 0, count = 0;
+  std::vector<const Json*> level{&symbols};
+  while (!level.empty()) {
+    std::vector<const Json*> next;
+    for (const Json* list : level)
+      for (const Json& s : *list) {
+        ++count;
+        if (s.contains("children")) next.push_back(&s["children"]);
+      }
+    if (!next.empty()) ++depth;
+    level = std::move(next);
+  }
+  EXPECT_EQ(depth, 100u);
+  EXPECT_EQ(count, 601u) << "every object and the vertex are still there";
+}
+
 // A name on a continuation line: the symbol starts at its logical line's first line, where
 // the keyword is, and a definition's range still takes its field lines (found by review).
 TEST_F(Navigation, SymbolsStartWhereTheirLogicalLineDoes) {
