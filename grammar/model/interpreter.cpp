@@ -3203,6 +3203,7 @@ class Interpreter final : private FindingSink {
     }
     if (options_.memoize_includes && reread_lines_ > options_.max_reread_lines) {
       // (Stored once per include line, however often it is reached, as every finding is.)
+      m_.includes[record_index].not_followed = "the includes read files again too often";
       failed_include(
           f, report(f, RuleId::IncludeTooDeep, path_token.range(),
                     "the includes read so far have read files again for more than {} lines; not "
@@ -3212,6 +3213,7 @@ class Interpreter final : private FindingSink {
       return;
     }
     if (frames_.size() > options_.max_include_depth) {
+      m_.includes[record_index].not_followed = "includes are nested too deep here";
       failed_include(f, report(f, RuleId::IncludeTooDeep, path_token.range(),
                                "includes are nested more than {} deep here; not following {}",
                                options_.max_include_depth, mgf::quoted(word(f, path_token))));
@@ -3247,6 +3249,7 @@ class Interpreter final : private FindingSink {
     for (const Frame& fr : frames_)
       if (m_.files[fr.file].key == loaded->key) {
         // The include chain (the cycle's path) is added as related locations by report().
+        m_.includes[record_index].not_followed = "the file includes itself";
         failed_include(f, report(f, RuleId::IncludeCycle, path_token.range(),
                                  "{} includes itself{}; not following it",
                                  mgf::quoted(m_.files[fr.file].path, 200),

@@ -222,9 +222,11 @@ struct SurfaceRecord {
 struct IncludeRecord {
   Site at;  // the path word
   FileId from;
-  FileId to = kNone;  // kNone: could not be read
+  FileId to = kNone;  // kNone: could not be read, or not followed
   std::string resolved;
   bool has_transform = false;
+  // Why a file that may exist was not followed ("it includes itself", ...); empty otherwise.
+  std::string_view not_followed;
 };
 
 // An `ies` photometry file named by a luminaire line (first read of each line only).

@@ -122,7 +122,9 @@ std::vector<Item> collect(const DocumentModel& dm) {
     if (inc.at.file == file) {
       const model::Site at = now(inc.at);
       items.push_back({std::string(model_text.substr(inc.at.offset, inc.at.length)),
-                       inc.to == model::kNone ? "include (not found)" : "include",
+                       inc.to != model::kNone      ? "include"
+                       : !inc.not_followed.empty() ? "include (not followed)"
+                                                   : "include (not found)",
                        kFile,
                        line_start(at),
                        line_end(text, at),

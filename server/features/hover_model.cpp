@@ -318,6 +318,8 @@ std::optional<std::string> name_hover(const DocumentModel& dm, const model::Refe
 }
 
 std::string include_hover(const model::Model& m, const model::IncludeRecord& inc) {
+  if (inc.to == model::kNone && !inc.not_followed.empty())
+    return fmt::format("**include** `{}` — not followed: {}", inc.resolved, inc.not_followed);
   if (inc.to == model::kNone)
     return fmt::format("**include** `{}` — could not be read", inc.resolved);
   std::string out = fmt::format("**include** → `{}`", m.files[inc.to].path);

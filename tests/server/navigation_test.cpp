@@ -269,6 +269,27 @@ TEST_F(Navigation, OverlappingScopesStillMakeATreeOfSymbols) {
   EXPECT_EQ(object["children"][0]["range"], range(1, 0, 4, 1));
 }
 
+// An include that is there but not followed (a cycle) says so, rather than "could not be read"
+// and "not found" (found by stress test).
+TEST_F(Navigation, AnIncludeNotFollowedSaysWhy) {
+  TestClient c;
+  c.initialize(Json::parse(
+      R"({"textDocument":{"documentSymbol":{"hierarchicalDocumentSymbolSupport":true}}})"));
+  const std::filesystem::path self = dir_ / "self.mgf";
+  std::ofstream(self) << "i self.mgf\n";
+  const std::string uri = analysis::path_to_uri(self.string());
+  c.open(uri, "i self.mgf\n");
+  c.flush();
+  const Json h = c.request("textDocument/hover", {{"textDocument", {{"uri", uri}}},
+                                                  {"position", {{"line", 0}, {"character", 3}}}});
+  const std::string text = h["result"]["contents"]["value"];
+  EXPECT_NE(text.find("— not followed: the file includes itself"), std::string::npos) << text;
+  const Json symbols =
+      c.request("textDocument/documentSymbol", {{"textDocument", {{"uri", uri}}}})["result"];
+  ASSERT_EQ(symbols.size(), 1u) << symbols.dump();
+  EXPECT_EQ(symbols[0]["detail"], "include (not followed)");
+}
+
 // The outline nests at most 100 levels deep: what deeper blocks hold joins the block at the
 // hundredth, so that the reply stays within what clients' JSON parsers take (found by stress
 // test: 600 nested objects made a reply Neovim and Emacs could not decode).
