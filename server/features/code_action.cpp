@@ -21,6 +21,7 @@
 #include "grammar/edit_distance.hpp"
 #include "grammar/rules.hpp"
 #include "grammar/syntax/line_check.hpp"
+#include "lint/fix.hpp"
 #include "server/features/diagnostics.hpp"
 #include "server/features/features.hpp"
 #include "server/features/model_query.hpp"
@@ -93,25 +94,20 @@ class Actions {
     return {{"changes", {{doc_.uri(), std::move(list)}}}};
   }
   // The edits (disjoint, as a fix's are) as one edit from the first one's start to the last
-  // one's end.
+  // one's end, applied as mgflint applies a fix.
   TextEdit merge(const std::vector<TextEdit>& edits) const {
-    std::vector<const TextEdit*> order;
-    for (const TextEdit& e : edits) order.push_back(&e);
-    std::stable_sort(order.begin(), order.end(), [](const TextEdit* a, const TextEdit* b) {
-      return a->range.start.offset < b->range.start.offset;
-    });
     const std::string_view text = doc_.text();
-    const std::uint32_t from = order.front()->range.start.offset;
-    std::uint32_t at = from;
-    std::string replacement;
-    for (const TextEdit* e : order) {
-      if (e->range.start.offset < at) continue;  // (overlapping: a fix has none)
-      replacement.append(text.substr(at, e->range.start.offset - at));
-      replacement += e->text;
-      at = e->range.end.offset;
+    std::uint32_t from = UINT32_MAX, to = 0;
+    for (const TextEdit& e : edits) {
+      from = std::min(from, e.range.start.offset);
+      to = std::max(to, e.range.end.offset);
     }
-    return {{doc_.engine_position_of_offset(from), doc_.engine_position_of_offset(at)},
-            std::move(replacement)};
+    Diagnostic fix;
+    fix.fix = edits;
+    std::string fixed;
+    lint::apply_fixes(text, {&fix, 1}, fixed);
+    return {{doc_.engine_position_of_offset(from), doc_.engine_position_of_offset(to)},
+            fixed.substr(from, fixed.size() - (text.size() - to) - from)};
   }
   Json diagnostic_json(const Diagnostic& d) const {
     const auto convert = [&](const std::string&, const Range& r) {

@@ -273,13 +273,11 @@ std::optional<std::string> name_hover(const DocumentModel& dm, const model::Refe
       const auto n = values->vertex_normal(vv);
       const geometry::Vec3 pv = p ? geometry::Vec3{(*p)[0], (*p)[1], (*p)[2]} : geometry::Vec3{};
       out += fmt::format("\n\np {}{}", triple(pv), p ? "" : " (no `p` line: the origin)");
-      geometry::Vec3 nv;
       // As written (Radiance's parser normalises it); a zero one is no normal to it (|n|² at
       // most 1e-12, REFERENCE §7.1), and gets no world-space normal below.
-      const bool has_normal = n && geometry::dot(geometry::Vec3{(*n)[0], (*n)[1], (*n)[2]},
-                                                 geometry::Vec3{(*n)[0], (*n)[1], (*n)[2]}) > 1e-12;
+      const geometry::Vec3 nv = n ? geometry::Vec3{(*n)[0], (*n)[1], (*n)[2]} : geometry::Vec3{};
+      const bool has_normal = n && geometry::dot(nv, nv) > 1e-12;
       if (n) {
-        nv = {(*n)[0], (*n)[1], (*n)[2]};
         out += fmt::format(" · n {}", triple(nv));
         if (!has_normal) out += " (zero: no normal, the surface's own is used)";
       }

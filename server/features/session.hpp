@@ -36,16 +36,14 @@ struct KindSet {
 };
 
 // SymbolKind for the client (document and workspace symbols): Object falls back to Namespace,
-// Struct to Class, Constant to Variable.
+// Struct to Class, anything else to Variable.
 inline int client_symbol_kind(const KindSet& kinds, int kind) {
   switch (kind) {
     case 19:  // Object
       return kinds.pick(kind, {3, 2});
     case 23:  // Struct
       return kinds.pick(kind, {5, 13});
-    case 14:  // Constant
-      return kinds.pick(kind, {13});
-    default:
+    default:  // (Constant, 14, is in the first version's kinds)
       return kinds.pick(kind, {13});
   }
 }

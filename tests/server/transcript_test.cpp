@@ -488,15 +488,21 @@ TEST(Diagnostics, StaleAnalysisIsDroppedWhenANewerChangeIsQueued) {
   EXPECT_EQ(published(d), (std::vector<std::string>{"MGF102@0:8"}));
 }
 
+// The last workspace/configuration request the server sent (null when none).
+Json last_pull(TestClient& c) {
+  Json ask;
+  for (const Json& m : c.received())
+    if (m.value("method", "") == "workspace/configuration") ask = m;
+  return ask;
+}
+
 TEST(Configuration, InitOptionsPullAndPush) {
   TestClient c;
   c.initialize(
       Json::parse(R"({"workspace":{"configuration":true}})"),
       Json::parse(R"({"diagnostics":{"debounce":{"minMs":5,"maxMs":50}},"lint":{"a":1}})"));
   // After `initialized` the server asks for section "mgf".
-  Json ask;
-  for (const Json& m : c.received())
-    if (m.value("method", "") == "workspace/configuration") ask = m;
+  const Json ask = last_pull(c);
   ASSERT_TRUE(ask.is_object());
   EXPECT_EQ(ask["params"], Json::parse(R"({"items":[{"section":"mgf"}]})"));
   c.send({{"jsonrpc", "2.0"}, {"id", ask["id"]}, {"result", Json::parse(R"([{"lint":{"b":2}}])")}});
@@ -569,9 +575,7 @@ TEST(Configuration, TablesOfTheUsersEntriesAreTakenWhole) {
   c.initialize(Json::parse(R"({"workspace":{"configuration":true}})"),
                Json::parse(R"({"contexts":{"lib.inc":"scene.mgf"},
                                "lint":{"rules":{"MGF205":"off"},"select":["all"]}})"));
-  Json ask;
-  for (const Json& m : c.received())
-    if (m.value("method", "") == "workspace/configuration") ask = m;
+  const Json ask = last_pull(c);
   ASSERT_TRUE(ask.is_object());
   c.send({{"jsonrpc", "2.0"},
           {"id", ask["id"]},
@@ -595,9 +599,7 @@ TEST(Configuration, NullsClearWhatOlderSourcesSaid) {
                Json::parse(R"({"lint":{"select":["MGF1"],"rules":{"MGF101":"error"}},
                                "includerContext":false,"contexts":{"a.mgf":"b.mgf"},
                                "preload":["/lib.mgf"]})"));
-  Json ask;
-  for (const Json& m : c.received())
-    if (m.value("method", "") == "workspace/configuration") ask = m;
+  const Json ask = last_pull(c);
   ASSERT_TRUE(ask.is_object());
   c.send({{"jsonrpc", "2.0"},
           {"id", ask["id"]},
