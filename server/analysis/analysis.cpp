@@ -167,6 +167,12 @@ Snapshot::DiskStamp Snapshot::stamp(const std::string& path) {
   return out;
 }
 
+bool Snapshot::disk_inputs_changed() const {
+  for (const DiskStamp& was : disk_inputs)
+    if (stamp(was.path) != was) return true;
+  return false;
+}
+
 std::uint32_t Snapshot::to_model_offset(std::uint32_t document_offset) const {
   std::uint32_t offset = document_offset;
   for (auto map = layouts.rbegin(); map != layouts.rend(); ++map)

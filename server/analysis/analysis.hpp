@@ -94,6 +94,10 @@ struct Snapshot {
   };
   std::vector<DiskStamp> disk_inputs;
   static DiskStamp stamp(const std::string& path);
+  // Whether a file of disk_inputs differs now from what the analysis read (one stat each). A
+  // snapshot that fails this must not answer requests: its model's views of a file rewritten in
+  // place may already show the new bytes at the old offsets.
+  bool disk_inputs_changed() const;
 
   // A snapshot made by the word-edit tier (word_edit.hpp): its findings are those of `text`, but
   // `model` is still `word_base`'s, the full analysis of an earlier text that differs from `text`

@@ -273,8 +273,7 @@ std::optional<AnalysisResult> reanalyze_layout(const std::shared_ptr<const Snaps
   const model::Model& m = *previous->model;
   if (previous->document_file >= m.files.size()) return std::nullopt;
   // Nothing the analysis read from disk may have changed (a client may not report it).
-  for (const Snapshot::DiskStamp& was : previous->disk_inputs)
-    if (Snapshot::stamp(was.path) != was) return std::nullopt;
+  if (previous->disk_inputs_changed()) return std::nullopt;
   const model::FileInfo& file = m.files[previous->document_file];
   const std::string_view before_text = *previous->text;
   std::optional<LayoutMap> map = LayoutMap::between(before_text, input.text, input.changed);

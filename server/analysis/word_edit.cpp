@@ -1352,8 +1352,7 @@ std::optional<AnalysisResult> reanalyze_words(const std::shared_ptr<const Snapsh
   if (base->reused() || base->model_behind || !base->config || !base->model || !base->text ||
       base->findings.empty() || input.text.size() >= (1u << 31))
     return std::nullopt;
-  for (const Snapshot::DiskStamp& was : base->disk_inputs)
-    if (Snapshot::stamp(was.path) != was) return std::nullopt;
+  if (base->disk_inputs_changed()) return std::nullopt;
   if (!base->word_index) base->word_index = index_of(*base);
   if (!base->word_index->usable) return std::nullopt;
   WordEdit edit(*base, *previous, input);

@@ -201,8 +201,12 @@ void DiagnosticsScheduler::ensure_current(const std::string& uri) {
   const auto doc = session_.documents.find(uri);
   if (doc == session_.documents.end()) return;
   DocState& st = state(uri);
+  // A file the analysis read may have changed on disk with no notification (clients without
+  // watched files, or before theirs arrives): answering from that model would point into bytes
+  // it did not read (a rename would edit the wrong words of an include).
+  if (st.snapshot && st.snapshot->disk_inputs_changed()) st.full_needed = true;
   if (st.snapshot && st.snapshot->version == doc->second.version() && !st.due &&
-      !st.snapshot->model_behind)
+      !st.snapshot->model_behind && !st.full_needed)
     return;
   st.due.reset();
   // The model itself is wanted: the word-edit tier, whose model stays behind, cannot answer.
@@ -214,7 +218,8 @@ void DiagnosticsScheduler::ensure_findings(const std::string& uri) {
   if (doc == session_.documents.end()) return;
   DocState& st = state(uri);
   // Findings of this version, unless something besides the text changed since (settings, a file
-  // the document reads).
+  // the document reads, reported or not).
+  if (st.snapshot && st.snapshot->disk_inputs_changed()) st.full_needed = true;
   if (st.snapshot && st.snapshot->version == doc->second.version() && !st.full_needed) return;
   st.due.reset();
   analyse(uri, st, /*for_request=*/true);

@@ -995,6 +995,29 @@ TEST_F(Navigation, RenameAcrossIncludes) {
   EXPECT_NE(reserved["error"]["message"].get<std::string>().find("reserves"), std::string::npos);
 }
 
+// An include rewritten in place (truncated and written again, as editors save) with no
+// watched-files notification: requests analyse again rather than answer from the model that read
+// the old bytes, which the mapped file may already show at the old offsets.
+TEST_F(Navigation, AnIncludeChangedOnDiskWithoutANotificationIsReadAgain) {
+  TestClient c;
+  start(c);
+  const std::size_t analyses = c.server().diagnostics().analyses();
+  {
+    std::ofstream lib(dir_ / "lïb" / "verts.mgf", std::ios::binary | std::ios::trunc);
+    lib << "# a comment line first\n" << kLib;
+  }
+  // The size differs, so the change is seen whatever the file clock's resolution.
+  Json params = at(8, 3);
+  params["newName"] = "corner";
+  const Json renamed = c.request("textDocument/rename", params)["result"];
+  std::vector<Json> lib_edits;
+  for (const Json& e : renamed["changes"][lib_uri_]) lib_edits.push_back(e["range"]);
+  EXPECT_EQ(lib_edits, std::vector<Json>{range(1, 2, 1, 3)}) << renamed.dump();
+  EXPECT_EQ(c.request("textDocument/definition", at(8, 3))["result"],
+            location(lib_uri_, range(1, 2, 1, 3)));
+  EXPECT_EQ(c.server().diagnostics().analyses(), analyses + 1);
+}
+
 TEST_F(Navigation, NamesOnRejectedSurfacesAreUsesToQueries) {
   // Half-typed surfaces (too many or too few words, a number for a vertex): the syntax error is
   // their finding, but their vertex words are still the user's uses of the names.
