@@ -229,8 +229,15 @@ lint::CommandLineSettings client_settings_from(const Json& settings,
                                                std::vector<std::string>& problems) {
   lint::CommandLineSettings out;
   if (!settings.is_object()) return out;
-  if (const Json* select = member_path(settings, {"lint", "select"}); select && !select->is_null())
-    out.rules.select = selectors(string_array(settings, {"lint", "select"}, problems), problems);
+  if (const Json* select = member_path(settings, {"lint", "select"});
+      select && !select->is_null()) {
+    // An empty list selects nothing, as written; one that is empty only because its entries were
+    // skipped (a typo, a string for an array) keeps the default rather than silencing every rule.
+    const std::size_t problems_before = problems.size();
+    std::vector<lint::RuleSelector> chosen =
+        selectors(string_array(settings, {"lint", "select"}, problems), problems);
+    if (!chosen.empty() || problems.size() == problems_before) out.rules.select = std::move(chosen);
+  }
   out.rules.extend_select =
       selectors(string_array(settings, {"lint", "extendSelect"}, problems), problems);
   out.rules.ignore = selectors(string_array(settings, {"lint", "ignore"}, problems), problems);

@@ -801,6 +801,30 @@ TEST(Analysis, ClientLintSettingsApplyLikeTheCommandLine) {
     const auto message = shown[0]["message"].get<std::string>();
     EXPECT_NE(message.find("junk0"), std::string::npos) << message.substr(0, 500);
     EXPECT_NE(message.find("and 1997 more"), std::string::npos) << message.substr(0, 500);
+    // Every selector was skipped: the default selection stays (found by review: no rule ran).
+    EXPECT_EQ(codes_and_severities(c.last_diagnostics(kUri)),
+              (std::vector<std::string>{"MGF101/2", "MGF114/2"}));
+  }
+  for (const char* bad : {R"({"lint": {"select": "all"}})", R"({"lint": {"select": ["MGF1O1"]}})",
+                          R"({"lint": {"select": [7]}})"}) {
+    // A string for the list, a typo, a number: the problem is shown and every rule still runs.
+    TestClient c;
+    c.initialize(Json::object(), Json::parse(bad));
+    c.open(kUri, text);
+    c.flush();
+    EXPECT_EQ(codes_and_severities(c.last_diagnostics(kUri)),
+              (std::vector<std::string>{"MGF101/2", "MGF114/2"}))
+        << bad;
+    EXPECT_EQ(c.notifications("window/showMessage").size(), 1u) << bad;
+  }
+  {
+    // An empty list, as written, selects nothing.
+    TestClient c;
+    c.initialize(Json::object(), Json::parse(R"({"lint": {"select": []}})"));
+    c.open(kUri, text);
+    c.flush();
+    EXPECT_EQ(c.last_diagnostics(kUri)["diagnostics"], Json::array());
+    EXPECT_TRUE(c.notifications("window/showMessage").empty());
   }
 }
 
