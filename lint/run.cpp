@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <unordered_set>
 
@@ -54,7 +55,12 @@ void parallel_for(const std::vector<std::size_t>& order, unsigned jobs,
   };
   std::vector<std::thread> threads;
   threads.reserve(n - 1);
-  for (unsigned t = 1; t < n; ++t) threads.emplace_back(worker);
+  // A thread the system refuses (a process or memory limit) only means fewer workers: the ones
+  // started and this one share the work.
+  try {
+    for (unsigned t = 1; t < n; ++t) threads.emplace_back(worker);
+  } catch (const std::system_error&) {
+  }
   worker();
   for (std::thread& t : threads) t.join();
   if (failure) std::rethrow_exception(failure);

@@ -78,8 +78,18 @@ void Dispatcher::handle(Incoming item) {
   if (!method) {
     // A response to one of our requests.
     if (id && (m.contains("result") || m.contains("error"))) {
-      if (!out_.route_response(m))
-        out_.log(LogLevel::Warning, "response to an unknown request " + id->dump());
+      // The callback is a feature's (the configuration pull applies settings): its failure is
+      // logged like a notification handler's, and the session goes on.
+      try {
+        if (!out_.route_response(m))
+          out_.log(LogLevel::Warning, "response to an unknown request " + id->dump());
+      } catch (const std::exception& e) {
+        ++handler_failures_;
+        out_.log(LogLevel::Error, std::string("internal error handling a response: ") + e.what());
+      } catch (...) {
+        ++handler_failures_;
+        out_.log(LogLevel::Error, "internal error handling a response: unknown exception");
+      }
       return;
     }
     // Nothing to answer to: a malformed response gets no reply (it would have no id to go to).

@@ -20,9 +20,16 @@ void Inbox::receive(Frame frame) {
     item.parse_error = std::move(frame.error);
   } else {
     // parse_message consumes the body, so a large didOpen is not held twice while queued.
-    item.message = parse_message(std::move(frame.body));
+    try {
+      item.message = parse_message(std::move(frame.body));
+    } catch (const std::bad_alloc&) {
+      // On the reader thread, where nothing else would catch it: the message is lost, the
+      // session is not (the dispatcher answers it as it answers invalid JSON).
+      item.message = Json(Json::value_t::discarded);
+      frame.error = "the message is too large to decode in the memory available";
+    }
     if (item.message.is_discarded()) {
-      item.parse_error = "the message is not valid JSON";
+      item.parse_error = frame.error.empty() ? "the message is not valid JSON" : frame.error;
       item.message = Json();
     }
   }

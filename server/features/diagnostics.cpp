@@ -401,7 +401,13 @@ void DiagnosticsScheduler::run_due(Clock::time_point now, bool all) {
     auto it = docs_.find(uri);
     if (it == docs_.end()) continue;
     it->second.due.reset();
-    analyse(uri, it->second);
+    // Outside any request: nothing above would catch a failure, and the other documents are
+    // still to be analysed.
+    try {
+      analyse(uri, it->second);
+    } catch (const std::exception& e) {
+      session_.out.log(LogLevel::Error, "analysis of " + uri + " failed: " + e.what());
+    }
   }
 }
 

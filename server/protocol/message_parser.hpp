@@ -19,7 +19,8 @@ namespace mgf::lsp {
 inline constexpr std::size_t kLongStringBytes = 4096;
 
 // Parses `body` (which it may consume). Returns a discarded value when `body` is not valid JSON,
-// like Json::parse(body, nullptr, false). Never throws.
+// like Json::parse(body, nullptr, false). Throws only std::bad_alloc, when the decoded message
+// does not fit in memory.
 Json parse_message(std::string body);
 
 // How many bodies have taken the fast path so far (all threads); tests check it engages.

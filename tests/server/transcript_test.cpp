@@ -274,6 +274,15 @@ TEST(Firewall, HandlerExceptionsBecomeErrorsAndAreLogged) {
   d.handle(*inbox.pop(std::nullopt));  // the cancellation itself: no reply
   send({{"jsonrpc", "2.0"}, {"id", 7}, {"method", "typed"}, {"params", {{"x", 3}}}});
   EXPECT_EQ(out.back()["result"], 3) << "still serving";
+  // A callback for the client's answer to one of our requests fails the same way.
+  outbox.request("workspace/configuration", Json::object(),
+                 [](bool, const Json&) { throw std::runtime_error("settings exploded"); });
+  const Json ours = out.back()["id"];
+  send({{"jsonrpc", "2.0"}, {"id", ours}, {"result", Json::array()}});
+  EXPECT_EQ(d.handler_failures(), 4u);
+  EXPECT_NE(logs.back().find("settings exploded"), std::string::npos) << logs.back();
+  send({{"jsonrpc", "2.0"}, {"id", 8}, {"method", "typed"}, {"params", {{"x", 4}}}});
+  EXPECT_EQ(out.back()["result"], 4) << "still serving";
 }
 
 TEST(Cancellation, QueuedRequestCancelledBeforeDispatch) {
