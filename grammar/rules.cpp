@@ -90,7 +90,9 @@ constexpr std::array kCatalog = {
              "Line contains a NUL byte",
              "MGF is text. The reference parser reads lines as C strings, so a NUL byte silently "
              "ends the line there (and ends the whole file when it starts a line). This usually "
-             "means a binary or UTF-16 file was given as MGF.",
+             "means a binary or UTF-16 file was given as MGF. This is the line's one finding "
+             "for what follows the keyword: the arguments are not checked, since those Radiance "
+             "reads end at the NUL.",
              "p 1 2\\0 3", "p 1 2 3", "silently truncates the line at the NUL"},
     RuleInfo{RuleId::NumberOverflow, "MGF110", "number-overflow", Syntax, Error, false,
              "Number is too large for a double and becomes infinite",

@@ -185,9 +185,15 @@ class Checker {
     if (!tokens_.empty()) {
       const std::string_view kw = word(tokens_[0]);
       result.entity = find_entity(kw);
-      if (result.entity)
+      // A NUL byte ends the line where Radiance's parser reads it (MGF109, below): the words from
+      // there on are not what it checks, so what they would say of the line is not said. The
+      // keyword's own check stays when the NUL is after it.
+      const bool nul_in_arguments = (line_.flags & kLineHasNul) && tokens_.size() > 1 &&
+                                    line_.first_nul.offset >= tokens_[1].offset;
+      const bool nul_in_keyword = (line_.flags & kLineHasNul) && !nul_in_arguments;
+      if (result.entity && !(line_.flags & kLineHasNul))
         check_entity(entity_spec(*result.entity));
-      else
+      else if (!result.entity && !nul_in_keyword)
         unknown_entity();
     }
     line_level(result.entity);

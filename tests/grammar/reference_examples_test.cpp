@@ -31,8 +31,14 @@ TEST(Lexical, BlankAndIndentedLines) {
   EXPECT_CLEAN("\n   \n\t\t\nm x =\n\t  rd .5\n");
 }
 
+// One finding for the NUL: what the words from it on would say of the line (a word that is no
+// number, a count of arguments) is not what Radiance's parser reads, which stops at the NUL.
 TEST(Lexical, NulByteIsAnError) {
-  EXPECT_FINDINGS(std::string("p 1 2\0 3\n", 9), "MGF103@1:5", "MGF109@1:6");
+  EXPECT_FINDINGS(std::string("p 1 2\0 3\n", 9), "MGF109@1:6");
+  EXPECT_FINDINGS(std::string("sph a \0 1\n", 10), "MGF109@1:7");
+  EXPECT_FINDINGS(std::string("s\0ph a 1\n", 9), "MGF109@1:2");
+  // An unknown keyword before the NUL is still one.
+  EXPECT_FINDINGS(std::string("foo a\0\n", 7), "MGF101@1:1", "MGF109@1:6");
 }
 
 // ---- §1.2 continuation
