@@ -155,8 +155,11 @@ bool SourceFile::open(const std::string& path, std::string& error) {
     return false;
   }
   auto too_large = [&](std::uint64_t size) {
-    if (size <= syntax::kMaxBufferBytes) return false;
-    error = fmt::format("file is too large ({} bytes; the limit is 4 GiB)", size);
+    // The server's bound too (one engine, one limit): below kMaxBufferBytes, so that every
+    // offset and the end of the text fit 32 bits with one to spare.
+    if (size < syntax::kMaxBufferBytes) return false;
+    error = fmt::format("file is too large ({} bytes; the limit is {} bytes, just under 4 GiB)",
+                        size, syntax::kMaxBufferBytes - 1);
     return true;
   };
   if (S_ISREG(st.st_mode) && st.st_size > 0) {

@@ -3198,7 +3198,7 @@ class Interpreter final : private FindingSink {
       record_index = *prior - 1;
     } else {
       record_index = static_cast<std::uint32_t>(m_.includes.size());
-      m_.includes.push_back({site(f, path_token), f, kNone, resolved, t.size() > 2});
+      m_.includes.push_back({site(f, path_token), f, kNone, resolved, t.size() > 2, {}});
       if (prior) *prior = record_index + 1;
     }
     if (options_.memoize_includes && reread_lines_ > options_.max_reread_lines) {

@@ -83,8 +83,8 @@ struct LineEndCounts {
 
 class Scanner {
  public:
-  // `text` must stay alive while the scanner and the lines it returns are used. Buffers of 4 GiB
-  // or more are outside the engine's bounds; callers reject them first (see kMaxBufferBytes).
+  // `text` must stay alive while the scanner and the lines it returns are used. Buffers of
+  // kMaxBufferBytes (4 GiB - 1) or more are outside the tools' bounds; callers reject them first.
   explicit Scanner(std::string_view text);
 
   // Reads the next logical line into `out`. Returns false, leaving `out` untouched, when the

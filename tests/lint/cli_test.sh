@@ -119,6 +119,12 @@ contains "$tmp/err" "warning: no files to check" "an empty folder is said"
 # must be a regular file (opening a named pipe waits for a writer; /dev/zero never ends).
 expect 2 "a device as an input" timeout 20 "$mgflint" /dev/zero
 contains "$tmp/err" "/dev/zero: is a device, not a file" "device input message"
+# The size limit is the language server's: a (sparse) file of 2^32 - 1 bytes is refused before
+# anything is read, one byte less would be read.
+truncate -s 4294967295 "$tmp/huge.mgf"
+expect 2 "a file of 2^32 - 1 bytes" timeout 20 "$mgflint" "$tmp/huge.mgf"
+contains "$tmp/err" "file is too large (4294967295 bytes; the limit is 4294967294 bytes" "size limit message"
+rm -f "$tmp/huge.mgf"
 mkfifo "$tmp/fifo"
 printf 'i fifo\n' >"$tmp/include_fifo.mgf"
 expect 1 "an include of a named pipe" timeout 20 "$mgflint" "$tmp/include_fifo.mgf"
