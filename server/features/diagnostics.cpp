@@ -229,7 +229,7 @@ void DiagnosticsScheduler::closed(const std::string& uri) {
   const auto it = docs_.find(uri);
   std::set<std::string> others;
   if (it != docs_.end()) {
-    others = std::move(it->second.other_files);
+    for (const auto& [file, found] : it->second.other_files) others.insert(file);
     docs_.erase(it);
     open_includes_.erase(uri);
   }
@@ -250,18 +250,9 @@ void DiagnosticsScheduler::closed(const std::string& uri) {
     if (ost.snapshot && !ost.full_needed &&
         context_for(uri_to_path(other)) != ost.snapshot->includer)
       again(ost);
-  // What this document's analysis published for the files it read goes, unless another open
-  // document's analysis publishes those files too: that one publishes them again.
-  for (const std::string& other : others) {
-    if (session_.documents.count(other)) continue;
-    bool shared = false;
-    for (auto& [d, ost] : docs_)
-      if (ost.other_files.count(other)) {
-        shared = true;
-        again(ost);
-      }
-    if (!shared) publish(other, std::nullopt, {});
-  }
+  // What this document's analysis found in the files it read goes; what other open documents
+  // find there stays.
+  for (const std::string& other : others) publish_included(other);
 }
 
 void DiagnosticsScheduler::workspace_files_changed() {
@@ -536,7 +527,7 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st, bool fo
       it = uri_by_path.emplace(file, uri_of_path(*st.snapshot, file)).first;
     return it->second;
   };
-  std::set<std::string> others;
+  std::map<std::string, std::vector<LspDiagnostic>> others;
   for (const auto& r : results) {
     if (r.uri != uri) {
       // An open document publishes its own analysis; an included file without findings needs a
@@ -545,23 +536,43 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st, bool fo
     }
     auto lsp =
         to_lsp_diagnostics(r.diagnostics, r.uri, convert, uri_of, session_.client, rule_url_);
-    if (r.uri == uri) {
+    if (r.uri == uri)
       publish(uri, doc.version(), std::move(lsp));
-    } else {
-      others.insert(r.uri);
-      const auto other_doc = session_.documents.find(r.uri);
-      publish(r.uri,
-              other_doc == session_.documents.end() ? std::nullopt
-                                                    : std::optional(other_doc->second.version()),
-              std::move(lsp));
-    }
+    else
+      others[r.uri] = std::move(lsp);
   }
-  // Files an earlier analysis published for that this one does not: cleared, unless they are
-  // open now (their own analysis publishes them).
-  for (const std::string& gone : st.other_files)
-    if (!others.count(gone) && !session_.documents.count(gone)) publish(gone, std::nullopt, {});
+  // The included files this analysis or the one before found something in, published again
+  // with every open document's findings there (an unchanged contribution is published again
+  // too: clients take the last publication, and one more is cheap).
+  std::set<std::string> touched;
+  for (const auto& [file, found] : st.other_files) touched.insert(file);
+  for (const auto& [file, found] : others) touched.insert(file);
   st.other_files = std::move(others);
+  for (const std::string& file : touched) publish_included(file);
   if (!reused && (!again || refresh)) prepare_word_edits(uri, *st.snapshot);
+}
+
+void DiagnosticsScheduler::publish_included(const std::string& uri) {
+  if (session_.documents.count(uri)) return;
+  std::vector<LspDiagnostic> all;
+  std::size_t contributors = 0;
+  for (const auto& [reader, rst] : docs_) {
+    const auto found = rst.other_files.find(uri);
+    if (found == rst.other_files.end()) continue;
+    const std::size_t before = all.size();
+    for (const LspDiagnostic& d : found->second) {
+      // The same finding through two scenes (the file's own mistake) is shown once.
+      const bool seen =
+          contributors > 0 &&
+          std::any_of(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(before),
+                      [&](const LspDiagnostic& e) {
+                        return e.range == d.range && e.code == d.code && e.message == d.message;
+                      });
+      if (!seen) all.push_back(d);
+    }
+    ++contributors;
+  }
+  publish(uri, std::nullopt, std::move(all));
 }
 
 analysis::OpenDocumentLookup DiagnosticsScheduler::open_documents_except(

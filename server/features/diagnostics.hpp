@@ -120,7 +120,9 @@ class DiagnosticsScheduler {
   struct DocState {
     std::optional<Clock::time_point> due;
     DebouncePolicy debounce;
-    std::set<std::string> other_files;    // files besides the document we published diagnostics to
+    // What the last analysis found in files besides the document that are not open, by URI: a
+    // file several open documents read shows what all of them find (publish_included()).
+    std::map<std::string, std::vector<LspDiagnostic>> other_files;
     std::set<std::string> included_keys;  // FileSource keys of every file the last analysis read
     double last_analysis_ms = 0;
     std::shared_ptr<const analysis::Snapshot> snapshot;
@@ -146,6 +148,12 @@ class DiagnosticsScheduler {
                bool need_model = false);
   // analysis::prepare_word_edits(), its failures logged.
   void prepare_word_edits(const std::string& uri, const analysis::Snapshot& snapshot);
+  // Publishes what the open documents' analyses find in `uri`, a file that is not open: the
+  // union over those documents, in the order of their URIs, each finding once. Independent of
+  // which document was analysed last, so a file two open scenes read does not flip between their
+  // findings, nor lose those one still reports when the other stops. Nothing when `uri` is open
+  // (its own analysis publishes it).
+  void publish_included(const std::string& uri);
   void publish(const std::string& uri, std::optional<std::int64_t> version,
                std::vector<LspDiagnostic> diagnostics);
   void show_problem(const std::string& message, bool log = true);

@@ -903,6 +903,43 @@ TEST_F(IncluderContext, OpeningAFileReanalysesTheOpenDocumentsThatReadIt) {
   EXPECT_EQ(codes(d, room_uri_), std::vector<std::string>{"MGF203"});
 }
 
+// A file that is not open, read by two open scenes: it shows what either finds in it, whichever
+// was analysed last (found by a differential test: an edit of one scene cleared the error the
+// other still reported, and the file flipped between the two scenes' findings as either was
+// edited).
+TEST_F(IncluderContext, AFileTwoOpenScenesReadShowsWhatEitherFinds) {
+  std::ofstream(dir_ / "shared.mgf") << "v v2 =\n\tp 1 0 0\nv v3 =\n\tp 0 1 0\nf v1 v2 v3\n";
+  const std::string a_uri = analysis::path_to_uri((dir_ / "a.mgf").string());
+  const std::string b_uri = analysis::path_to_uri((dir_ / "b.mgf").string());
+  const std::string shared_uri = analysis::path_to_uri((dir_ / "shared.mgf").string());
+  const std::string defines = "v v1 =\n\tp 0 0 0\ni shared.mgf\n";
+  const std::string lacks = "v vX =\n\tp 0 0 0\ni shared.mgf\n";
+  TestClient c;
+  c.initialize(Json::object(), nullptr, root_uri_);
+  c.open(a_uri, defines);
+  c.open(b_uri, "i shared.mgf\n");
+  c.flush();
+  EXPECT_EQ(codes(c, shared_uri), std::vector<std::string>{"MGF201"}) << "b lacks v1";
+  const auto edit_a = [&](int version, const std::string& text) {
+    c.notify("textDocument/didChange", {{"textDocument", {{"uri", a_uri}, {"version", version}}},
+                                        {"contentChanges", {{{"text", text}}}}});
+    c.flush();
+  };
+  edit_a(2, lacks);
+  EXPECT_EQ(codes(c, shared_uri), std::vector<std::string>{"MGF201"}) << "the same finding, once";
+  edit_a(3, defines);
+  EXPECT_EQ(codes(c, shared_uri), std::vector<std::string>{"MGF201"}) << "b still finds it";
+  // Closing b leaves a's findings (none); closing a as well clears the file.
+  c.notify("textDocument/didClose", {{"textDocument", {{"uri", b_uri}}}});
+  c.flush();
+  EXPECT_EQ(codes(c, shared_uri), std::vector<std::string>{});
+  edit_a(4, lacks);
+  EXPECT_EQ(codes(c, shared_uri), std::vector<std::string>{"MGF201"});
+  c.notify("textDocument/didClose", {{"textDocument", {{"uri", a_uri}}}});
+  c.flush();
+  EXPECT_EQ(codes(c, shared_uri), std::vector<std::string>{});
+}
+
 TEST_F(IncluderContext, IncludeChainsThroughFilesOfAnyNameAreFollowed) {
   // scene.mgf -> parts/room.mgf -> parts/mid.inc -> parts/leaf.inc: the walk reads only .mgf
   // files, the `i` lines lead through the others to the top.
