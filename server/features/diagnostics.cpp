@@ -156,24 +156,19 @@ void DiagnosticsScheduler::reconsider_contexts(const std::string& uri) {
   const auto doc = session_.documents.find(uri);
   const std::string path = uri_to_path(uri);
   if (doc == session_.documents.end() || path.empty()) return;
-  // What the buffer includes now (kept for context_for): only a document it names, and that is
-  // analysed alone or through an includer that is not open, can have gained a better context
-  // (of several includers an open one wins).
+  // What the buffer includes now (kept for context_for): only a document it names can have
+  // gained a better context, also one read through another open includer (of several open
+  // includers the first by path wins, whatever the order they were opened in). Those whose
+  // context changes with it are analysed again.
   auto& cached = open_includes_[uri];
   cached = {doc->second.version(), includers_.included_keys(path, doc->second.text())};
-  std::set<std::string> open_keys;
-  for (const auto& [open_uri, open_doc] : session_.documents)
-    if (const std::string p = uri_to_path(open_uri); !p.empty())
-      open_keys.insert(lint::DiskFileSource::key_for(p));
   for (auto& [other, ost] : docs_) {
     if (other == uri || !ost.snapshot) continue;
-    if (!ost.snapshot->includer.empty() &&
-        open_keys.count(lint::DiskFileSource::key_for(ost.snapshot->includer)))
-      continue;
     const std::string other_path = uri_to_path(other);
     if (other_path.empty()) continue;
     const std::string key = lint::DiskFileSource::key_for(other_path);
     if (std::find(cached.second.begin(), cached.second.end(), key) == cached.second.end()) continue;
+    if (context_for(other_path) == ost.snapshot->includer) continue;
     ost.full_needed = true;
     if (!ost.due) ost.due = Clock::now() + ost.debounce.delay();
   }

@@ -940,6 +940,34 @@ TEST_F(IncluderContext, AFileTwoOpenScenesReadShowsWhatEitherFinds) {
   EXPECT_EQ(codes(c, shared_uri), std::vector<std::string>{});
 }
 
+// Of several open includers the first by path is the context, whatever the order they were
+// opened in (found by a differential test: an open includer was never replaced by a better one
+// opened later, until an edit of the library analysed it again).
+TEST_F(IncluderContext, TheContextDoesNotDependOnTheOrderFilesWereOpened) {
+  const std::string lib = "m mat =\n\tc red\n\trd 0.5\n";
+  std::ofstream(dir_ / "main.mgf") << "i lib.mgf\n";
+  std::ofstream(dir_ / "lib.mgf") << lib;
+  const std::string lib_uri = analysis::path_to_uri((dir_ / "lib.mgf").string());
+  const std::string main_uri = analysis::path_to_uri((dir_ / "main.mgf").string());
+  // An unsaved scene, first by path, that defines what the library uses.
+  const std::string aaa_uri = analysis::path_to_uri((dir_ / "aaa.mgf").string());
+  const std::string aaa = "c red =\n\tcxy 0.5 0.3\ni lib.mgf\n";
+  const std::vector<std::vector<std::pair<std::string, std::string>>> orders = {
+      {{lib_uri, lib}, {main_uri, "i lib.mgf\n"}, {aaa_uri, aaa}},
+      {{lib_uri, lib}, {aaa_uri, aaa}, {main_uri, "i lib.mgf\n"}},
+      {{aaa_uri, aaa}, {main_uri, "i lib.mgf\n"}, {lib_uri, lib}}};
+  for (const auto& order : orders) {
+    TestClient c;
+    c.initialize(Json::object(), nullptr, root_uri_);
+    for (const auto& [uri, text] : order) {
+      c.open(uri, text);
+      c.flush();
+    }
+    EXPECT_EQ(context_of(c, lib_uri), (dir_ / "aaa.mgf").string()) << order[0].first;
+    EXPECT_EQ(codes(c, lib_uri), std::vector<std::string>{}) << order[0].first;
+  }
+}
+
 TEST_F(IncluderContext, IncludeChainsThroughFilesOfAnyNameAreFollowed) {
   // scene.mgf -> parts/room.mgf -> parts/mid.inc -> parts/leaf.inc: the walk reads only .mgf
   // files, the `i` lines lead through the others to the top.
