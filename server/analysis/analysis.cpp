@@ -226,7 +226,8 @@ std::string normalized_path_to_uri(const std::string& path) {
 }
 
 lint::CommandLineSettings client_settings_from(const Json& settings,
-                                               std::vector<std::string>& problems) {
+                                               std::vector<std::string>& problems,
+                                               const std::string& base) {
   lint::CommandLineSettings out;
   if (!settings.is_object()) return out;
   if (const Json* select = member_path(settings, {"lint", "select"});
@@ -312,7 +313,8 @@ lint::CommandLineSettings client_settings_from(const Json& settings,
   }
   std::error_code ec;
   const auto absolute = [&](std::vector<std::string> paths) {
-    for (std::string& p : paths) p = fs::absolute(p, ec).lexically_normal().string();
+    for (std::string& p : paths)
+      p = (base.empty() ? fs::absolute(p, ec) : fs::path(base) / p).lexically_normal().string();
     return paths;
   };
   if (const Json* v = member(settings, "preload"); v && !v->is_null())

@@ -190,9 +190,12 @@ std::string normalized_path_to_uri(const std::string& path);
 
 // Reads the client's lint settings: `lint.select`, `lint.ignore` (string arrays of rule
 // selectors, as mgflint's --select/--ignore), `lint.rules` (object: selector -> off, hint, info,
-// warning, error), `preload` and `includePath` (string arrays). Unknown selectors and values of
-// the wrong type are skipped, each with a message in `problems`.
+// warning, error), `preload` and `includePath` (string arrays; relative paths are taken from
+// `base`, the first workspace folder, as every path setting is, or the current directory when it
+// is empty). Unknown selectors and values of the wrong type are skipped, each with a message in
+// `problems`.
 lint::CommandLineSettings client_settings_from(const Json& settings,
-                                               std::vector<std::string>& problems);
+                                               std::vector<std::string>& problems,
+                                               const std::string& base = "");
 
 }  // namespace mgf::lsp::analysis

@@ -281,7 +281,12 @@ void DiagnosticsScheduler::configure(const Json& settings) {
   const Json* url = member_path(settings, {"diagnostics", "ruleDocumentationUrl"});
   rule_url_ = url && url->is_string() ? url->get<std::string>() : std::string();
   std::vector<std::string> problems;
-  client_settings_ = analysis::client_settings_from(settings, problems);
+  // Relative paths in settings are the workspace's, as the editor's user writes them (Neovim and
+  // Emacs start the server in whatever directory they were started in).
+  std::error_code cwd_error;  // (a deleted working directory: paths stay as written)
+  const std::filesystem::path base = roots_.empty() ? std::filesystem::current_path(cwd_error)
+                                                    : std::filesystem::path(roots_.front());
+  client_settings_ = analysis::client_settings_from(settings, problems, base.string());
   includers_.set_include_path(
       client_settings_.paths.include_path.value_or(std::vector<std::string>{}));
   const Json* on = member(settings, "includerContext");
@@ -291,8 +296,6 @@ void DiagnosticsScheduler::configure(const Json& settings) {
     if (!contexts->is_object()) {
       problems.push_back("setting mgf.contexts must be an object of document path: includer path");
     } else {
-      const std::filesystem::path base =
-          roots_.empty() ? std::filesystem::current_path() : std::filesystem::path(roots_.front());
       const auto absolute = [&](const std::string& p) {
         return (base / p).lexically_normal().string();  // `base / "/x"` is "/x"
       };

@@ -876,6 +876,28 @@ TEST(Analysis, APreloadsFailingIncludeIsShownOnce) {
   std::filesystem::remove_all(dir);
 }
 
+// Relative preload and include-path settings are the workspace folder's, like the includer
+// contexts, not the server's working directory (found by review: Neovim starts the server where
+// it was itself started).
+TEST(Analysis, RelativePathSettingsAreTheWorkspaces) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("mgfls_relative_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "inc");
+  std::ofstream(dir / "pre.mgf", std::ios::binary) << "m paint =\n\trd .5\n";
+  std::ofstream(dir / "inc" / "verts.mgf", std::ios::binary) << "v a =\n\tp 0 0 0\n";
+  ASSERT_NE(std::filesystem::current_path(), dir);
+  const std::string scene_uri = analysis::path_to_uri((dir / "scene.mgf").string());
+  TestClient c;
+  c.initialize(Json::object(), Json{{"preload", {"pre.mgf"}}, {"includePath", {"inc"}}},
+               analysis::path_to_uri(dir.string()));
+  c.open(scene_uri, "i verts.mgf\nm paint\nsph a 1\n");
+  c.flush();
+  EXPECT_EQ(c.last_diagnostics(scene_uri)["diagnostics"], Json::array())
+      << c.last_diagnostics(scene_uri).dump();
+  EXPECT_TRUE(c.notifications("window/showMessage").empty());
+  std::filesystem::remove_all(dir);
+}
+
 // An unsaved buffer (no file on disk yet) is found whichever way an include spells its path:
 // `./new.mgf` and `sub/../new.mgf` as well as `new.mgf` (found by review: only the last was).
 TEST(Analysis, AnUnsavedBufferIsFoundUnderAnySpellingOfItsPath) {
