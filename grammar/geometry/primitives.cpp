@@ -118,18 +118,33 @@ std::uint32_t check(const Torus& t) {
   return i;
 }
 
+}  // namespace
+
+bool prism_beyond_range(const Prism& p) {
+  if (!finite(p.length)) return true;
+  Vec3 lo, hi;
+  double at = 0;
+  for (std::size_t k = 0; k < p.base.size(); ++k) {
+    const Vec3& v = p.base[k];
+    if (!is_finite(v)) return true;
+    for (int c = 0; c < 3; ++c) {
+      lo[c] = k == 0 ? v[c] : std::fmin(lo[c], v[c]);
+      hi[c] = k == 0 ? v[c] : std::fmax(hi[c], v[c]);
+    }
+    at = std::fmax(at, max_abs(v));
+  }
+  return beyond_range(at, length(hi - lo) + std::fabs(p.length));
+}
+
+namespace {
+
 std::uint32_t check(const Prism& p) {
   std::uint32_t i = 0;
-  for (const Vec3& v : p.base)
-    if (!is_finite(v)) return kPrimNonFinite;
-  if (!finite(p.length)) return kPrimNonFinite;
+  if (prism_beyond_range(p)) return kPrimNonFinite;
   if (p.length == 0) i |= kPrimZeroLength;
   if (p.base.size() < 3) return i | kPrimDegenerateBase;
   const FaceAnalysis f = analyze_face(p.base);
-  double base_at = 0;
-  for (const Vec3& v : p.base) base_at = std::fmax(base_at, max_abs(v));
-  if (f.issues & kFaceNonFinite || beyond_range(base_at, f.diameter + std::fabs(p.length)))
-    return kPrimNonFinite;
+  if (f.issues & kFaceNonFinite) return kPrimNonFinite;
   if (f.issues & (kFaceDegenerate | kFaceNonFinite)) i |= kPrimDegenerateBase;
   if (f.issues & kFaceNonPlanar) i |= kPrimNonPlanarBase;
   if (p.length < 0) i |= kPrimInward;

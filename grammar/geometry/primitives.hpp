@@ -90,6 +90,11 @@ inline constexpr std::uint32_t kPrimitiveErrors =
 // Checks a primitive. O(1) (O(n) for a prism), no trigonometry, never fails.
 std::uint32_t check_primitive(const Primitive& p);
 
+// Whether check_primitive(p) has kPrimNonFinite (a coordinate or the length not finite, or the
+// prism's extent beyond the double range), without the analysis of its base that the other
+// issues need: for callers that analyse the base themselves. O(n), never fails.
+bool prism_beyond_range(const Prism& p);
+
 struct Box {
   Vec3 lo, hi;
 };

@@ -2859,8 +2859,9 @@ class Interpreter final : private FindingSink {
     const double world_length = w ? w->length(length) : length;
     geometry::Prism prism{{checks_.world().begin(), checks_.world().end()}, world_length};
     const double at = FaceChecker::magnitude_of(checks_.world());
-    if (geometry::check_primitive(prism) & geometry::kPrimNonFinite)
-      return checks_.beyond_range(f, t[0]);
+    // (Only whether it has a place at all: the base's analysis is polygon_checks()', below, and
+    // its cheap filter spares most bases that analysis.)
+    if (geometry::prism_beyond_range(prism)) return checks_.beyond_range(f, t[0]);
     if (checks_.collapses(f, t[0], "prism length", std::fabs(world_length), at)) return;
     // Radiance's parser takes the base's normal as the sum of its fan's cross products and
     // rejects the prism when that is zero (EILL): a base on one line, or one whose parts cancel

@@ -800,6 +800,17 @@ TEST(WorkCounters, FacesOnlyFile) {
   EXPECT_EQ(w.face_analyses, 0u);
 }
 
+// A prism's base takes the faces' path: the filter clears a plainly planar one, and the base is
+// not analysed once more for whether the prism has a place at all (found by review: every prism
+// ran the full face analysis, twice with eager evaluation).
+TEST(WorkCounters, APrismsBaseIsClearedLikeAFace) {
+  WorkScope scope;
+  EXPECT_EQ(findings(kSquare + "prism a b c d 1\nprism a b c d -2\n"), Findings{});
+  const WorkCounters w = scope.delta();
+  EXPECT_EQ(w.faces_cleared, 2u);
+  EXPECT_EQ(w.face_analyses, 0u);
+}
+
 TEST(WorkCounters, ColoursWithoutDumpOrQuery) {
   // Every kind of colour, used by materials: no evaluation unless a check needs one.
   const std::string text =
