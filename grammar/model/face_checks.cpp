@@ -241,7 +241,31 @@ void FaceChecker::check_face(FileId f, std::span<const Token> t, bool holes,
             shortest, geometry::length(local_[base + i] - local_[base + (i + 1) % sizes[c]]));
   }
   if (w) shortest = w->length(shortest);
-  if (collapses(f, t[0], "shortest edge", shortest, magnitude_of(world_))) return;
+  // Against the face's largest coordinate first (no edge is lost if the shortest survives
+  // there: the common case, decided at once); when that trips, each edge against its own
+  // endpoints, since positions are that finely spaced where it lies (a 1e-30 edge at the
+  // origin of a face reaching 1e30 keeps its shape).
+  const double at = magnitude_of(world_);
+  sink_.note_world(at, shortest);
+  if (shortest > 0 && geometry::collapses_at(shortest, at)) {
+    sink_.note_sensitive();  // (whether or not an edge is reported: the verdict is the world's)
+    for (std::size_t c = 0, base = 0; c < sizes.size(); base += sizes[c++])
+      for (std::size_t i = 0; i < sizes[c]; ++i) {
+        const std::size_t a = base + i, b = base + (i + 1) % sizes[c];
+        double edge = geometry::length(local_[a] - local_[b]);
+        if (w) edge = w->length(edge);
+        const double here = std::fmax(geometry::max_abs(world_[a]), geometry::max_abs(world_[b]));
+        if (!(edge > 0) || !geometry::collapses_at(edge, here)) continue;
+        report_once(f, RuleId::FeatureCollapses, t[0].range(),
+                    "the edge from {} to {} ({:.3g} in world space) spans fewer than 64 of the "
+                    "steps between doubles at its coordinates (about {:.3g}, where positions are "
+                    "{:.3g} apart): its shape is lost to rounding",
+                    mgf::quoted(word(f, t[token_of(sink_.file_text(f), t, holes, a)])),
+                    mgf::quoted(word(f, t[token_of(sink_.file_text(f), t, holes, b)])), edge, here,
+                    geometry::resolvable_length(here) / 64);
+        return;
+      }
+  }
   if (!polygon_checks(f, t[0], std::span<const geometry::Vec3>(local_.data(), outline),
                       holes ? "the outline" : "face"))
     return;

@@ -562,6 +562,17 @@ TEST(GeometryRules, FeaturesThatCollapseAtTheirCoordinates) {
                      "1e+15, where positions are 0.125 apart)"),
             std::string::npos)
       << msg;
+  // An edge is measured where it lies: 0.01 at the origin of a face reaching 1e15 keeps its
+  // shape (found by review: it was measured at the face's largest coordinate), the same edge out
+  // there does not, and the finding names it.
+  const std::string reaching = "v a =\n\tp 0 0 0\nv b =\n\tp 0 0.01 0\nv c =\n\tp 1e15 1e15 0\n";
+  EXPECT_EQ(findings(reaching + "v d =\n\tp 0 1e15 0\nf a c d b\n"), Findings{});
+  const std::string out_there =
+      "v a =\n\tp 0 0 0\nv b =\n\tp 1e15 0 0\nv c =\n\tp 1e15 0.01 0\nv d =\n\tp 0 1e15 0\n"
+      "f a b c d\n";
+  EXPECT_EQ(findings(out_there), (Findings{"MGF317@9:1"}));
+  const std::string edge = Scene(out_there).message("MGF317");
+  EXPECT_NE(edge.find("the edge from `b` to `c` (0.01 in world space)"), std::string::npos) << edge;
 }
 
 TEST(GeometryRules, FaceWithHoles) {
