@@ -73,9 +73,14 @@ std::string color_form(const model::ColorDef& c) {
       return "the default (equal-energy grey)";
     case Form::Chromaticity:
       return fmt::format("`cxy {} {}`", num(c.x), num(c.y));
-    case Form::Spectrum:
-      return fmt::format("`cspec` {}–{} nm, {} samples", num(c.lambda_min), num(c.lambda_max),
+    case Form::Spectrum: {
+      // Ends that 6 digits cannot tell apart are shown in full (`380–380 nm` would read as an
+      // empty range).
+      const bool close = c.lambda_min != c.lambda_max && num(c.lambda_min) == num(c.lambda_max);
+      const auto end = [&](double v) { return close ? fmt::format("{}", v) : num(v); };
+      return fmt::format("`cspec` {}–{} nm, {} samples", end(c.lambda_min), end(c.lambda_max),
                          c.samples.size());
+    }
     case Form::Temperature:
       return fmt::format("`cct {}` K", num(c.temperature));
     case Form::Mixture:

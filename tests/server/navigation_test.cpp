@@ -474,6 +474,18 @@ TEST_F(Navigation, HoverOnNamesShowsTheirValuesAtThatLine) {
   EXPECT_EQ(hover_text(c, at(14, 3)), "**`nothing`** — material, not defined at this line");
 }
 
+// A spectrum's ends: six digits unless they cannot tell them apart (found by review: `380–380`).
+TEST_F(Navigation, HoverOnASpectrumShowsItsRange) {
+  TestClient c;
+  c.initialize();
+  c.open(main_uri_, "c wide =\n\tcspec 380 780 1 1\nc narrow =\n\tcspec 380 380.0000000001 1 1\n");
+  c.flush();
+  EXPECT_TRUE(has(hover_text(c, at(0, 3)), "`cspec` 380–780 nm, 2 samples"))
+      << hover_text(c, at(0, 3));
+  EXPECT_TRUE(has(hover_text(c, at(2, 3)), "`cspec` 380–380.0000000001 nm, 2 samples"))
+      << hover_text(c, at(2, 3));
+}
+
 // A selection is a use of its own: field lines after it change the version it shows, also when
 // nothing else used the version before (a selection then showed the values as finally set).
 TEST_F(Navigation, HoverOnASelectionShowsTheValuesBeforeTheFieldLinesAfterIt) {
