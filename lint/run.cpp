@@ -238,6 +238,7 @@ RunResult lint_inputs(const std::vector<InputFile>& inputs, DiskFileSource& disk
     std::string error;
     bool read = false;
     LintResult result;
+    numerics::WorkCounters work;  // (counters are per thread: each task measures its own)
   };
   std::vector<Slot> slots(inputs.size());
   std::vector<std::string> errors;
@@ -248,11 +249,14 @@ RunResult lint_inputs(const std::vector<InputFile>& inputs, DiskFileSource& disk
   }
 
   parallel_for(order, options.jobs, [&](std::size_t i) {
+    const numerics::WorkScope scope;
     const std::string name = analysis_name(inputs[i]);
     slots[i].result =
         lint_text(name, run.sources[i]->text(), disk, options_for(inputs[i], options));
     rename_input(slots[i].result, name, inputs[i].shown);
+    slots[i].work = scope.delta();
   });
+  for (const Slot& s : slots) run.work += s.work;
 
   // Suppressions of files seen by several analyses: used if any analysis used them.
   std::map<std::string, std::vector<bool>> used;

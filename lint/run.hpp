@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "grammar/diagnostic.hpp"
+#include "grammar/numerics/work_counters.hpp"
 #include "lint/config.hpp"
 #include "lint/disk_file_source.hpp"
 #include "lint/source_file.hpp"
@@ -53,6 +54,8 @@ struct RunResult {
   std::vector<std::string> errors;   // "name: problem" for unreadable inputs and preloads
   // Owners of the inputs' texts (the included files' texts belong to the DiskFileSource).
   std::vector<std::unique_ptr<SourceFile>> sources;
+  // The numeric work of every analysis of the run, on every thread (mgflint --work-counters).
+  numerics::WorkCounters work;
 };
 
 struct RunOptions {

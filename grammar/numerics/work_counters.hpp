@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 
 namespace mgf::numerics {
 
@@ -36,6 +37,14 @@ struct WorkCounters {
 
   friend bool operator==(const WorkCounters&, const WorkCounters&) = default;
 };
+
+// A counter's name (as the member is spelled) and the member: for listings of every counter.
+struct WorkCounterField {
+  const char* name;
+  std::uint64_t WorkCounters::*member;
+};
+// Every counter, in declaration order. The span is static.
+std::span<const WorkCounterField> work_counter_fields();
 
 // This thread's counters. Never fails.
 WorkCounters& work_counters();

@@ -195,6 +195,15 @@ int dump_model_of(const Options& o, InputFile& in, DiskFileSource& disk) {
   return ok ? 0 : 2;
 }
 
+// --work-counters: one counter a line, by the names numerics::WorkCounters gives them, so that
+// a script can grep for one.
+std::string work_counters_text(const numerics::WorkCounters& w) {
+  std::string out = "work counters (every analysis of the run):\n";
+  for (const numerics::WorkCounterField& f : numerics::work_counter_fields())
+    out += fmt::format("  {:<24}{:>12}\n", f.name, w.*f.member);
+  return out;
+}
+
 // The exit status of a run whose inputs were all read (io_ok) or not, from what it found.
 int exit_status(const Options& o, const Tally& t, bool io_ok) {
   if (!io_ok) return 2;
@@ -377,6 +386,7 @@ int run_lint(const Options& o) {
     const bool terminal = o.output_file.empty() && isatty(STDOUT_FILENO);
     if (!deliver(o, render(o, run, problems, shown, use_color(o.color, terminal)))) return 2;
   }
+  if (o.work_counters) write_to(stderr, work_counters_text(run.work));
 
   return exit_status(o, tally(run.files), io_ok);
 }

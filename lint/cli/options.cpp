@@ -191,6 +191,9 @@ ParsedOptions parse_options(std::span<const std::string_view> args) {
     } else if (n == "--statistics") {
       if (!no_value()) return r;
       o.statistics = true;
+    } else if (n == "--work-counters") {
+      if (!no_value()) return r;
+      o.work_counters = true;
     } else if (n == "-q" || n == "--quiet") {
       if (!no_value()) return r;
       o.quiet = true;
@@ -343,6 +346,10 @@ Output:
                         output is a terminal and NO_COLOR is unset), always,
                         never
   --statistics          also print the number of findings per rule
+  --work-counters       also print, on standard error, the numeric work the
+                        analyses did (colour conversions, transforms built,
+                        faces analysed, predicates, tessellations): what the
+                        scene's checks called for, and no more
   -q, --quiet           print only errors (no warnings, notes or summary)
   --max-warnings N      exit 1 when there are more than N warnings (said on
                         standard error, with --quiet too)

@@ -29,6 +29,7 @@ struct Options {
   bool dump_model = false;                  // --dump-model
   std::string output_file;                  // --output-file ("" for standard output)
   bool statistics = false;                  // --statistics
+  bool work_counters = false;               // --work-counters
   bool quiet = false;                       // --quiet
   std::optional<std::size_t> max_warnings;  // --max-warnings
   unsigned jobs = 0;                        // --jobs (0: one per hardware thread)

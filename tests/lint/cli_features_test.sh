@@ -2,7 +2,7 @@
 # mgflint as a process, for the features of a linter used in CI and pre-commit: exit statuses
 # with --max-warnings and --quiet, --output-file, configuration discovery and its errors,
 # --config and --no-config, standard input with --stdin-filename, --fix (in place and on
-# standard input), --diff (applied with patch), --statistics, and --jobs.
+# standard input), --diff (applied with patch), --statistics, --jobs and --work-counters.
 #   usage: cli_features_test.sh MGFLINT EXAMPLES_DIR
 set -u
 mgflint=$1 examples=$2
@@ -357,6 +357,32 @@ expect 0 "JSON past the cap" "$mgflint" --no-config --format=json hashes.mgf
 cp hashes.mgf fixed.mgf
 expect 0 "--fix past the cap" "$mgflint" --no-config --fix fixed.mgf
 [ "$(grep -c '^# x$' fixed.mgf)" = 1500 ] || fail "--fix fixes every line past the cap"
+
+# ---- --work-counters -----------------------------------------------------------------------------
+# Only the work a scene calls for: faces alone convert no colour, build no transform, tessellate
+# nothing (numerics.md T-lazy-1); a colour is converted only when a check needs its value. The
+# counters are summed over the run's threads.
+counter() {  # FILE NAME: the value of one counter in a --work-counters listing
+  awk -v n="$2" '$1 == n { print $2 }' "$1"
+}
+awk 'BEGIN { print "v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 1 1 0\nv d =\n\tp 0 1 0";
+             for (i = 0; i < 20; i++) print "f a b c d" }' >faces.mgf
+expect 0 "work counters of faces" "$mgflint" --no-config --work-counters faces.mgf
+contains err "work counters (every analysis of the run):" "--work-counters heading"
+for c in color_evaluations spectral_samples transform_builds matrix_products tessellations; do
+  [ "$(counter err $c)" = 0 ] || fail "faces alone: $c is $(counter err $c), not 0"
+done
+[ "$(counter err faces_cleared)" = 20 ] || fail "faces alone: every face looked at once"
+[ -s out ] && fail "--work-counters keeps standard output for the report"
+cp faces.mgf faces2.mgf
+expect 0 "work counters of two files" "$mgflint" --no-config --work-counters --jobs 2 faces.mgf faces2.mgf
+[ "$(counter err faces_cleared)" = 40 ] || fail "two inputs on two threads: both counted"
+printf 'c warm =\n\tcct 2700\nm lamp =\n\tc warm\n\ted 10\n' >colour.mgf
+expect 0 "work counters of a colour" "$mgflint" --no-config --work-counters colour.mgf
+[ "$(counter err color_evaluations)" = 0 ] || fail "a temperature no check needs is not converted"
+printf 'c a =\n\tcxy .3 .3\nc b =\n\tcxy .4 .4\nc mix =\n\tcmix -1 a 2 b\nm x =\n\tc mix\n\trd .5\n' >negmix.mgf
+expect 0 "work counters of a negative mixture" "$mgflint" --no-config --work-counters negmix.mgf
+[ "$(counter err color_evaluations)" -gt 0 ] || fail "a negative weight's mixture is evaluated"
 
 [ $failures = 0 ] && echo "all mgflint feature checks passed"
 exit $((failures > 0))
