@@ -48,8 +48,11 @@ struct ParsedOptions {
   std::string error;  // non-empty: a usage error, to be reported with exit status 2
 };
 
+// Parses the arguments after the program name. Never throws and never exits: a usage error is
+// ParsedOptions::error (the options parsed up to it are not to be used).
 ParsedOptions parse_options(std::span<const std::string_view> args);
 
+// The text of --help, wrapped to 80 columns.
 std::string help_text();
 
 }  // namespace mgf::lint

@@ -26,6 +26,9 @@ class Dispatcher {
   // the dispatch thread only.
   Dispatcher(const MethodTable& table, Inbox& inbox, Outbox& outbox);
 
+  // Validates one message and runs its handler or routes its response, replying as needed.
+  // Nothing a handler throws escapes (it becomes an error reply or a log line); only a failure
+  // of the outbox's own write function can.
   void handle(Incoming item);
 
   Lifecycle lifecycle() const { return lifecycle_; }

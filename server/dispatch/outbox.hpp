@@ -30,8 +30,13 @@ class Outbox {
   // without the newline). Both must be callable from any thread.
   Outbox(WriteFunction write, std::function<void(std::string_view)> log_sink);
 
+  // The response to request `id`. Callable from any thread, like notify() and log(): each
+  // message is written whole, under a lock. What becomes of a failed write is the injected
+  // write function's affair.
   void reply(const Json& id, Json result);
+  // An error response; `code` is a JSON-RPC or LSP error code (protocol/types.hpp).
   void reply_error(const Json& id, int code, std::string_view message);
+  // A notification to the client.
   void notify(std::string_view method, Json params);
   // Sends a message already serialised as JSON (one the caller built without a Json value).
   void send_serialized(const std::string& message);
