@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <system_error>
+#include <vector>
 
 namespace mgf::lint {
 namespace {
@@ -38,74 +39,106 @@ bool bracket(std::string_view p, std::size_t i, char c, std::size_t& end, bool& 
   return true;
 }
 
-// Classic backtracking matcher over the whole of `s`; `**` may cross '/'.
-bool match(std::string_view p, std::string_view s) {
-  std::size_t pi = 0, si = 0;
-  // Backtrack points for the last `*` (single segment) and `**` (any depth).
-  std::size_t star_p = std::string_view::npos, star_s = 0;
-  while (si < s.size() || pi < p.size()) {
-    if (pi < p.size()) {
-      const char c = p[pi];
-      if (c == '*') {
-        const bool globstar = pi + 1 < p.size() && p[pi + 1] == '*';
-        if (globstar) {
-          // `**/` may match zero directories: try the rest first, then consume characters.
-          std::size_t rest = pi + 2;
-          const bool slash = rest < p.size() && p[rest] == '/';
-          for (std::size_t k = si; k <= s.size(); ++k) {
-            if (match(p.substr(rest), s.substr(k))) return true;
-            if (slash && (k == si || s[k - 1] == '/') && match(p.substr(rest + 1), s.substr(k)))
-              return true;
-          }
-          return false;
-        }
-        star_p = pi++;
-        star_s = si;
-        continue;
-      }
-      if (si < s.size()) {
-        if (c == '?' && s[si] != '/') {
-          ++pi;
-          ++si;
+// A backtracking matcher over the whole of `s`; `**` may cross '/'. Each `**` tries the rest of
+// the pattern at every position after it, and these tries nest: without memory, a pattern with
+// several `**` took time exponential in their number (found by review: `**/d/**/d/**/d/**/zz`
+// against a path 80 folders deep, 37 s). So each `**` remembers the first position from which
+// every continuation failed, and no continuation is tried twice (the same answers, in a number
+// of steps polynomial in the lengths).
+class Matcher {
+ public:
+  Matcher(std::string_view p, std::string_view s, std::size_t& steps)
+      : p_(p), s_(s), steps_(steps) {}
+
+  // Whether p_ from `pi` matches s_ from `si`, with no `*` before to backtrack to.
+  bool from(std::size_t pi, std::size_t si) {
+    const std::string_view p = p_, s = s_;
+    // Backtrack point for the last single `*` (which stays within a segment).
+    std::size_t star_p = std::string_view::npos, star_s = 0;
+    while (si < s.size() || pi < p.size()) {
+      ++steps_;
+      if (pi < p.size()) {
+        const char c = p[pi];
+        if (c == '*') {
+          if (pi + 1 < p.size() && p[pi + 1] == '*') return globstar(pi, si);
+          star_p = pi++;
+          star_s = si;
           continue;
         }
-        if (c == '[') {
-          std::size_t end = pi;
-          bool ok = false;
-          if (bracket(p, pi, s[si], end, ok)) {
-            if (ok) {
-              pi = end;
-              ++si;
-              continue;
-            }
-          } else if (s[si] == '[') {
+        if (si < s.size()) {
+          if (c == '?' && s[si] != '/') {
             ++pi;
             ++si;
             continue;
           }
-        } else if (c == '\\' && pi + 1 < p.size()) {
-          if (p[pi + 1] == s[si]) {
-            pi += 2;
+          if (c == '[') {
+            std::size_t end = pi;
+            bool ok = false;
+            if (bracket(p, pi, s[si], end, ok)) {
+              if (ok) {
+                pi = end;
+                ++si;
+                continue;
+              }
+            } else if (s[si] == '[') {
+              ++pi;
+              ++si;
+              continue;
+            }
+          } else if (c == '\\' && pi + 1 < p.size()) {
+            if (p[pi + 1] == s[si]) {
+              pi += 2;
+              ++si;
+              continue;
+            }
+          } else if (c != '?' && c == s[si]) {
+            ++pi;
             ++si;
             continue;
           }
-        } else if (c != '?' && c == s[si]) {
-          ++pi;
-          ++si;
-          continue;
         }
       }
+      // Mismatch: let the last single `*` swallow one more character, unless that is a '/'.
+      if (star_p != std::string_view::npos && star_s < s.size() && s[star_s] != '/') {
+        pi = star_p + 1;
+        si = ++star_s;
+        continue;
+      }
+      return false;
     }
-    // Mismatch: let the last single `*` swallow one more character, unless that is a '/'.
-    if (star_p != std::string_view::npos && star_s < s.size() && s[star_s] != '/') {
-      pi = star_p + 1;
-      si = ++star_s;
-      continue;
+    return true;
+  }
+
+ private:
+  // The `**` at p_[pi], reached at s_[si]: the rest of the pattern from each position k >= si,
+  // and after `**/` also the rest past the '/' (zero folders) where k starts a segment (or is
+  // si). Once that failed from some position f, the tries from k >= f are known to fail but one:
+  // past the '/' at k == si itself, which a start at f tried only if si == f or si starts a
+  // segment.
+  bool globstar(std::size_t pi, std::size_t si) {
+    const std::size_t rest = pi + 2;
+    const bool slash = rest < p_.size() && p_[rest] == '/';
+    if (failed_from_.empty()) failed_from_.assign(p_.size(), s_.size() + 1);
+    const std::size_t failed = failed_from_[pi];
+    if (si >= failed) {
+      ++steps_;
+      return slash && si != failed && s_[si - 1] != '/' && from(rest + 1, si);
     }
+    for (std::size_t k = si; k < failed && k <= s_.size(); ++k) {
+      ++steps_;
+      if (from(rest, k)) return true;
+      if (slash && (k == si || s_[k - 1] == '/') && from(rest + 1, k)) return true;
+    }
+    failed_from_[pi] = si;
     return false;
   }
-  return true;
-}
+
+  std::string_view p_, s_;
+  // Per position of a `**` in p_: the first position of s_ from which it failed (s_.size() + 1
+  // while none is known). Empty until a `**` is reached.
+  std::vector<std::size_t> failed_from_;
+  std::size_t& steps_;
+};
 
 // A pattern without its trailing '/' and its leading "./" or '/', and whether it is anchored:
 // whether it had a '/' before its end (so `./lib` and `/lib` are, as `lib/` is not).
@@ -123,13 +156,18 @@ Normalized normalized(std::string_view pattern) {
 
 }  // namespace
 
-bool glob_match(std::string_view pattern, std::string_view path) {
+bool glob_match(std::string_view pattern, std::string_view path, std::size_t& steps) {
   const Normalized p = normalized(pattern);
   if (!p.anchored) {
     const auto slash = path.rfind('/');
-    return match(p.body, slash == std::string_view::npos ? path : path.substr(slash + 1));
+    if (slash != std::string_view::npos) path.remove_prefix(slash + 1);
   }
-  return match(p.body, path);
+  return Matcher(p.body, path, steps).from(0, 0);
+}
+
+bool glob_match(std::string_view pattern, std::string_view path) {
+  std::size_t steps = 0;
+  return glob_match(pattern, path, steps);
 }
 
 bool glob_anchored(std::string_view pattern) {

@@ -3,6 +3,7 @@
 // ESLint and pre-commit users already write, implemented here because std has none.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -19,6 +20,10 @@ namespace mgf::lint {
 // `./lib` or `/lib`, whose leading "./" or '/' is dropped). A trailing '/' is ignored
 // (directories are matched like files). Matching is case-sensitive.
 bool glob_match(std::string_view pattern, std::string_view path);
+
+// The same, adding the matcher's steps to `steps` (for tests and benchmarks): they grow with the
+// lengths of the pattern and the path, not exponentially with the number of `**`.
+bool glob_match(std::string_view pattern, std::string_view path, std::size_t& steps);
 
 // Whether `pattern` is anchored at the base directory (has a '/' before a trailing one, as
 // `lib/*.mgf`, `./lib` and `/lib` do) rather than matching a name at any depth.

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 namespace mgf::lint {
 namespace {
 
@@ -57,6 +59,29 @@ TEST(Glob, StarsBacktrack) {
   EXPECT_TRUE(glob_match("*a*b*c", "xxaxxbxxc"));
   EXPECT_FALSE(glob_match("*a*b*c", "xxaxxcxxb"));
   EXPECT_TRUE(glob_match("*.tar.gz", "x.tar.tar.gz"));
+}
+
+// Several `**` on a deep path: every continuation of each `**` is tried once, so the steps grow
+// with the pattern's length times the path's (found by review: `**/d/**/d/**/d/**/zz` against a
+// file 80 folders deep took 37 s, retrying the rest of the pattern at every position after each
+// `**`). The bound, not a time, is what is checked.
+TEST(Glob, SeveralGlobstarsOnADeepPathTakeFewSteps) {
+  std::string deep;
+  for (int i = 0; i < 120; ++i) deep += "d/";
+  const std::string pattern = "**/d/**/d/**/d/**/zz";
+  std::size_t steps = 0;
+  EXPECT_FALSE(glob_match(pattern, deep + "x.mgf", steps));
+  EXPECT_LT(steps, 4 * pattern.size() * (deep.size() + 5));
+  steps = 0;
+  EXPECT_TRUE(glob_match(pattern, deep + "zz", steps));
+  EXPECT_LT(steps, 4 * pattern.size() * (deep.size() + 2));
+  // The same answers as before, at the edges of `**/` matching no folder.
+  EXPECT_TRUE(glob_match("**/d/**/d/**/d/**/zz", "d/d/d/zz"));
+  EXPECT_FALSE(glob_match("**/d/**/d/**/d/**/zz", "d/d/zz"));
+  EXPECT_TRUE(glob_match("a/**/**/b", "a/b"));
+  EXPECT_TRUE(glob_match("a**b/**c", "axx/yb/c"));
+  EXPECT_FALSE(glob_match("a**b/**c", "axx/yb/"));
+  EXPECT_TRUE(glob_match("**/x**", "d/d/xd/d"));
 }
 
 TEST(Glob, RelativeTo) {
