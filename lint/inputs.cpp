@@ -46,11 +46,16 @@ std::string absolute_directory(const std::string& d) {
 // (written for what was named there), but only by the configuration's names: an anchored
 // pattern in the file names a place inside its folder (found by review: `lib/*.mgf` excluded
 // another project's `lib`, depending on how the folder was named).
+// `walk_root` is the folder named on the command line that the walk started from ("" for a path
+// named there): neither it nor a folder above it is tested, since it was named to be checked
+// (`mgflint build` walks `build` when the configuration excludes it, as ruff does; found by
+// review: it said "no files to check"). Only --force-exclude tests it, as a named path.
 bool matches(const std::vector<std::string>& patterns, bool from_command_line,
              const std::string& config_directory, const std::string& path,
-             const std::string& walk_relative, bool with_folders) {
+             const std::string& walk_relative, bool with_folders, const std::string& walk_root) {
   if (patterns.empty()) return false;
-  std::string rel = relative_to(from_command_line ? "." : config_directory, path);
+  const std::string base = from_command_line ? "." : config_directory;
+  std::string rel = relative_to(base, path);
   const bool outside = rel.empty();
   if (outside) rel = walk_relative;
   if (rel.empty()) return false;
@@ -59,10 +64,14 @@ bool matches(const std::vector<std::string>& patterns, bool from_command_line,
       return (!outside || from_command_line || !glob_anchored(p)) && glob_match(p, r);
     });
   };
-  if (with_folders)
+  if (with_folders) {
+    // (walk_relative starts below the walk's root; a path inside `base` may start above it.)
+    const std::size_t named =
+        outside || walk_root.empty() ? 0 : relative_to(base, walk_root).size();
     for (std::size_t slash = rel.find('/'); slash != std::string::npos;
          slash = rel.find('/', slash + 1))
-      if (any(std::string_view(rel).substr(0, slash))) return true;
+      if (slash > named && any(std::string_view(rel).substr(0, slash))) return true;
+  }
   return any(rel);
 }
 
@@ -71,14 +80,14 @@ bool taken(const Config& c, const InputOptions& o, const std::string& path,
            const std::string& walk_relative) {
   static const std::vector<std::string> kDefault = {"*.mgf"};
   const std::vector<std::string>& patterns = o.files ? *o.files : c.files ? *c.files : kDefault;
-  return matches(patterns, o.files.has_value(), c.directory, path, walk_relative, false);
+  return matches(patterns, o.files.has_value(), c.directory, path, walk_relative, false, "");
 }
 
 // Excluded by the `exclude` patterns (the configuration's, or --exclude's).
 bool excluded(const Config& c, const InputOptions& o, const std::string& path,
-              const std::string& walk_relative) {
+              const std::string& walk_relative, const std::string& walk_root) {
   return matches(o.exclude ? *o.exclude : c.exclude, o.exclude.has_value(), c.directory, path,
-                 walk_relative, true);
+                 walk_relative, true, walk_root);
 }
 
 }  // namespace
@@ -155,7 +164,7 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
       const Config* c = config_for(dir);
       if (!c) break;
       if (options.force_exclude && !options.stdin_filename.empty() &&
-          excluded(*c, options, options.stdin_filename, ""))
+          excluded(*c, options, options.stdin_filename, "", ""))
         continue;
       out.files.push_back({"-", shown, c, std::nullopt, !options.stdin_filename.empty()});
       continue;
@@ -165,9 +174,20 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
       // A file (or something missing, which lint_inputs reports when it cannot open it).
       const Config* c = config_for(fs::path(in).parent_path().string());
       if (!c) break;
-      if (options.force_exclude && excluded(*c, options, in, in)) continue;
+      if (options.force_exclude && excluded(*c, options, in, in, "")) continue;
       out.files.push_back({in, tidy(in), c, std::nullopt});
       continue;
+    }
+    // A folder named with --force-exclude is skipped where its parent's patterns exclude it (but
+    // not the working directory or a folder above it, which hold everything).
+    if (options.force_exclude) {
+      const std::string folder = absolute_directory(in);
+      const std::string here = absolute_directory(".");
+      if (folder != here && relative_to(folder, here).empty()) {
+        const Config* c = config_for(fs::path(folder).parent_path().string());
+        if (!c) break;
+        if (excluded(*c, options, folder, in, "")) continue;
+      }
     }
     // Walk the directory. Each folder's own nearest configuration decides its patterns, so a
     // sub-project with its own .mgflint.json is walked by its rules.
@@ -199,7 +219,7 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
         const std::string path = it->path().string();
         std::error_code e2;
         if (it->is_directory(e2) && !it->is_symlink(e2)) {
-          if (!excluded(*c, options, path, rel)) pending.emplace_back(it->path(), rel);
+          if (!excluded(*c, options, path, rel, in)) pending.emplace_back(it->path(), rel);
           continue;
         }
         // A symbolic link to nothing that the patterns would take is reported, not skipped: a
@@ -209,7 +229,7 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
         const bool dangling =
             !it->is_regular_file(e2) && it->is_symlink(e2) && !fs::exists(it->path(), target_error);
         if (!dangling && !it->is_regular_file(e2)) continue;
-        if (excluded(*c, options, path, rel)) continue;
+        if (excluded(*c, options, path, rel, in)) continue;
         if (!taken(*c, options, path, rel)) continue;
         if (dangling) {
           std::error_code e3;

@@ -367,8 +367,9 @@ Files:
   --glob PATTERN        in directories, lint the files matching PATTERN instead
                         of *.mgf (repeatable)
   --exclude PATTERN     skip files and folders matching PATTERN (repeatable)
-  --force-exclude       apply the exclude patterns to files named on the command
-                        line too (for pre-commit, which names every file)
+  --force-exclude       apply the exclude patterns to the files and folders
+                        named on the command line too (for pre-commit, which
+                        names every file)
   --stdin-filename P    name standard input P in messages, find its
                         configuration from P, and resolve its includes relative
                         to P's directory

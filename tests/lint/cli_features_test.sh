@@ -314,6 +314,17 @@ expect 0 "globs and excludes" "$mgflint" --format=gcc --glob '*.mgf' --glob '*.i
   { fail "walk order and filtering"; cat out; }
 expect 0 "--force-exclude" "$mgflint" --exclude build --force-exclude tree/build/y.mgf
 [ -s out ] && fail "--force-exclude linted an excluded file"
+# A folder named on the command line is walked though the configuration excludes it (what it
+# holds is still subject to the patterns), unless --force-exclude is given (found by review:
+# `mgflint build` said "no files to check").
+mkdir -p named/build/gen && printf '{"exclude": ["build", "gen"]}\n' >named/.mgflint.json
+printf 'p 0 0\n' >named/build/x.mgf && printf 'p 0 0\n' >named/build/gen/y.mgf
+expect 1 "an excluded folder named on the command line" "$mgflint" --format=gcc named/build
+[ "$(cut -d: -f1 out | tr '\n' ' ')" = "named/build/x.mgf " ] || { fail "the named folder's walk"; cat out; }
+expect 1 "an excluded folder named as the working directory" sh -c 'cd named/build && "$0" .' "$mgflint"
+expect 0 "the folder above it" "$mgflint" named
+expect 0 "an excluded folder named with --force-exclude" "$mgflint" --force-exclude named/build
+expect 0 "... with a trailing slash" "$mgflint" --force-exclude named/build/
 # A configuration's anchored pattern names a place in its own folder: another project's `lib` is
 # linted, however the folder is named (found by review: `.` and an absolute path skipped it).
 mkdir -p anchor/conf anchor/proj/lib && printf '{"exclude": ["lib/*.mgf"]}\n' >anchor/conf/c.json
