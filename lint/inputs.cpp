@@ -90,6 +90,40 @@ bool excluded(const Config& c, const InputOptions& o, const std::string& path,
                  walk_relative, true, walk_root);
 }
 
+// For --force-exclude: whether `path`, named on the command line (a file, a folder, or the file
+// --stdin-filename names), is one that a walk would skip; `config` is the configuration of the
+// folder that holds it. The walk is the one that reaches `path` from the working directory,
+// where pre-commit and CI run (for a path outside it: from the folder of `config`). As that walk
+// descends, each folder's own configuration decides on what the folder holds (found by review: a
+// sub-project's .mgflint.json hid its parent's `exclude` from a file named inside it, which the
+// walk skipped). The working directory and the folders above it, which hold everything, are
+// never skipped.
+template <typename ConfigFor>
+bool excluded_when_named(const std::string& path, const Config& config, const InputOptions& o,
+                         ConfigFor&& config_for) {
+  const std::string target = absolute_directory(path);
+  const std::string here = absolute_directory(".");
+  if (target == here || !relative_to(target, here).empty()) return false;
+  std::string given = path;
+  while (given.size() > 1 && given.back() == '/') given.pop_back();
+  if (excluded(config, o, target, given, "")) return true;
+  std::string root = here;
+  std::string rel = relative_to(root, target);
+  if (rel.empty()) {
+    root = config.directory;
+    rel = relative_to(root, target);
+  }
+  // The folders on the way, each as the configuration of the folder above it decides.
+  for (std::size_t slash = rel.find('/'); slash != std::string::npos;
+       slash = rel.find('/', slash + 1)) {
+    const fs::path folder = fs::path(root) / rel.substr(0, slash);
+    const Config* c = config_for(folder.parent_path().string());
+    if (!c) return false;  // an invalid configuration, which ends the run
+    if (excluded(*c, o, folder.string(), rel.substr(0, slash), "")) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool is_vcs_directory(std::string_view name) {
@@ -164,8 +198,9 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
       const Config* c = config_for(dir);
       if (!c) break;
       if (options.force_exclude && !options.stdin_filename.empty() &&
-          excluded(*c, options, options.stdin_filename, "", ""))
+          excluded_when_named(options.stdin_filename, *c, options, config_for))
         continue;
+      if (out.config_error) break;
       out.files.push_back({"-", shown, c, std::nullopt, !options.stdin_filename.empty()});
       continue;
     }
@@ -174,20 +209,16 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
       // A file (or something missing, which lint_inputs reports when it cannot open it).
       const Config* c = config_for(fs::path(in).parent_path().string());
       if (!c) break;
-      if (options.force_exclude && excluded(*c, options, in, in, "")) continue;
+      if (options.force_exclude && excluded_when_named(in, *c, options, config_for)) continue;
+      if (out.config_error) break;
       out.files.push_back({in, tidy(in), c, std::nullopt});
       continue;
     }
-    // A folder named with --force-exclude is skipped where its parent's patterns exclude it (but
-    // not the working directory or a folder above it, which hold everything).
     if (options.force_exclude) {
-      const std::string folder = absolute_directory(in);
-      const std::string here = absolute_directory(".");
-      if (folder != here && relative_to(folder, here).empty()) {
-        const Config* c = config_for(fs::path(folder).parent_path().string());
-        if (!c) break;
-        if (excluded(*c, options, folder, in, "")) continue;
-      }
+      const Config* c = config_for(fs::path(absolute_directory(in)).parent_path().string());
+      if (!c) break;
+      if (excluded_when_named(in, *c, options, config_for)) continue;
+      if (out.config_error) break;
     }
     // Walk the directory. Each folder's own nearest configuration decides its patterns, so a
     // sub-project with its own .mgflint.json is walked by its rules.

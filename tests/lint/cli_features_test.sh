@@ -325,6 +325,23 @@ expect 1 "an excluded folder named as the working directory" sh -c 'cd named/bui
 expect 0 "the folder above it" "$mgflint" named
 expect 0 "an excluded folder named with --force-exclude" "$mgflint" --force-exclude named/build
 expect 0 "... with a trailing slash" "$mgflint" --force-exclude named/build/
+# --force-exclude skips a named file where the walk skips it: each folder on the way is decided
+# by its own configuration, so a sub-project's .mgflint.json does not hide the `exclude` of the
+# configuration above (found by review: `mgflint .` skipped third_party/lib/x.mgf, which
+# `mgflint --force-exclude third_party/lib/x.mgf` reported).
+mkdir -p nested/third_party/lib nested/other/lib && printf '{"exclude": ["third_party"]}\n' >nested/.mgflint.json
+for d in third_party/lib other/lib; do printf '{}\n' >nested/$d/.mgflint.json && printf 'p 0 0\n' >nested/$d/x.mgf; done
+expect 1 "the walk over a sub-project" sh -c 'cd nested && "$0" --format=gcc .' "$mgflint"
+[ "$(cut -d: -f1 out | tr '\n' ' ')" = "other/lib/x.mgf " ] || { fail "the walk over sub-projects"; cat out; }
+expect 0 "--force-exclude in an excluded sub-project" sh -c 'cd nested && "$0" --force-exclude third_party/lib/x.mgf' "$mgflint"
+expect 0 "--force-exclude in an excluded sub-project, from inside" \
+  sh -c 'cd nested/third_party && "$0" --force-exclude lib/x.mgf' "$mgflint"
+expect 0 "--force-exclude of standard input in an excluded sub-project" \
+  sh -c 'cd nested && "$0" --force-exclude --stdin-filename third_party/lib/x.mgf - <other/lib/x.mgf' "$mgflint"
+expect 0 "--force-exclude of a folder in an excluded sub-project" \
+  sh -c 'cd nested && "$0" --force-exclude third_party/lib' "$mgflint"
+expect 1 "--force-exclude in a sub-project that is not excluded" \
+  sh -c 'cd nested && "$0" --force-exclude other/lib/x.mgf' "$mgflint"
 # A configuration's anchored pattern names a place in its own folder: another project's `lib` is
 # linted, however the folder is named (found by review: `.` and an absolute path skipped it).
 mkdir -p anchor/conf anchor/proj/lib && printf '{"exclude": ["lib/*.mgf"]}\n' >anchor/conf/c.json
