@@ -90,14 +90,21 @@ bool excluded(const Config& c, const InputOptions& o, const std::string& path,
                  walk_relative, true, walk_root);
 }
 
+// Whether the walk skips an entry by its name alone: hidden entries and version-control folders.
+bool always_skipped(std::string_view name) {
+  return (name.size() > 1 && name[0] == '.') || is_vcs_directory(name);
+}
+
 // For --force-exclude: whether `path`, named on the command line (a file, a folder, or the file
 // --stdin-filename names), is one that a walk would skip; `config` is the configuration of the
 // folder that holds it. The walk is the one that reaches `path` from the working directory,
 // where pre-commit and CI run (for a path outside it: from the folder of `config`). As that walk
 // descends, each folder's own configuration decides on what the folder holds (found by review: a
 // sub-project's .mgflint.json hid its parent's `exclude` from a file named inside it, which the
-// walk skipped). The working directory and the folders above it, which hold everything, are
-// never skipped.
+// walk skipped). So are hidden entries and version-control folders on the way, but only below
+// where that walk starts, as the walk sees them (found by review: `.fixtures/broken.mgf` was
+// linted; a project in ~/.cache is not skipped for it). The working directory and the folders
+// above it, which hold everything, are never skipped.
 template <typename ConfigFor>
 bool excluded_when_named(const std::string& path, const Config& config, const InputOptions& o,
                          ConfigFor&& config_for) {
@@ -112,6 +119,11 @@ bool excluded_when_named(const std::string& path, const Config& config, const In
   if (rel.empty()) {
     root = config.directory;
     rel = relative_to(root, target);
+  }
+  for (std::size_t start = 0; start < rel.size();) {
+    const std::size_t end = std::min(rel.find('/', start), rel.size());
+    if (always_skipped(std::string_view(rel).substr(start, end - start))) return true;
+    start = end + 1;
   }
   // The folders on the way, each as the configuration of the folder above it decides.
   for (std::size_t slash = rel.find('/'); slash != std::string::npos;
@@ -245,7 +257,7 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
           break;
         }
         const std::string name = it->path().filename().string();
-        if ((name.size() > 1 && name[0] == '.') || is_vcs_directory(name)) continue;
+        if (always_skipped(name)) continue;
         const std::string rel = rel_dir.empty() ? name : rel_dir + "/" + name;
         const std::string path = it->path().string();
         std::error_code e2;

@@ -342,6 +342,22 @@ expect 0 "--force-exclude of a folder in an excluded sub-project" \
   sh -c 'cd nested && "$0" --force-exclude third_party/lib' "$mgflint"
 expect 1 "--force-exclude in a sub-project that is not excluded" \
   sh -c 'cd nested && "$0" --force-exclude other/lib/x.mgf' "$mgflint"
+# ... and hidden entries and version-control folders, which the walk always skips, but only below
+# where the walk would start: the working directory, or for a file outside it its
+# configuration's folder (found by review: --force-exclude .fixtures/broken.mgf linted it).
+mkdir -p hid/.fixtures hid/sub/.git hid/CVS ../.cache/proj
+for f in hid/.fixtures/broken.mgf hid/sub/.git/x.mgf hid/CVS/x.mgf hid/.hidden.mgf ../.cache/proj/x.mgf; do
+  printf 'p 0 0\n' >$f
+done
+expect 0 "the walk skips hidden entries and version control" "$mgflint" hid
+for f in .fixtures/broken.mgf sub/.git/x.mgf CVS/x.mgf .hidden.mgf; do
+  expect 0 "--force-exclude $f" sh -c 'cd hid && "$0" --force-exclude "$1"' "$mgflint" "$f"
+done
+expect 0 "--force-exclude of a hidden folder" sh -c 'cd hid && "$0" --force-exclude .fixtures' "$mgflint"
+expect 1 "--force-exclude below a hidden working directory" \
+  sh -c 'cd hid/.fixtures && "$0" --force-exclude broken.mgf' "$mgflint"
+printf '{}\n' >../.cache/proj/.mgflint.json
+expect 1 "--force-exclude in a project inside a hidden folder" "$mgflint" --force-exclude ../.cache/proj/x.mgf
 # A configuration's anchored pattern names a place in its own folder: another project's `lib` is
 # linted, however the folder is named (found by review: `.` and an absolute path skipped it).
 mkdir -p anchor/conf anchor/proj/lib && printf '{"exclude": ["lib/*.mgf"]}\n' >anchor/conf/c.json
