@@ -210,8 +210,10 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
       const Config* c = config_for(dir);
       if (!c) break;
       if (options.force_exclude && !options.stdin_filename.empty() &&
-          excluded_when_named(options.stdin_filename, *c, options, config_for))
+          excluded_when_named(options.stdin_filename, *c, options, config_for)) {
+        out.stdin_excluded = true;
         continue;
+      }
       if (out.config_error) break;
       out.files.push_back({"-", shown, c, std::nullopt, !options.stdin_filename.empty()});
       continue;

@@ -56,6 +56,9 @@ struct ExpandedInputs {
   std::vector<InputFile> files;
   std::vector<std::string> errors;  // "path: problem": unlistable folders, broken links found
   std::optional<ConfigError> config_error;  // the first invalid configuration met (fatal)
+  // Standard input was left out (--force-exclude skips the file --stdin-filename names): with
+  // --fix it is still printed, unchanged, since an editor replaces its buffer with the output.
+  bool stdin_excluded = false;
 };
 
 // Expands `paths` (files, directories, "-") in order.

@@ -27,6 +27,7 @@
 #include "lint/model_dump.hpp"
 #include "lint/report.hpp"
 #include "lint/run.hpp"
+#include "lint/source_file.hpp"
 
 namespace {
 
@@ -310,6 +311,11 @@ int run_lint(const Options& o) {
 
   if (o.dump_model) {
     DiskFileSource disk;
+    if (expanded.files.empty() && o.force_exclude) {
+      error_message(fmt::format("--dump-model: {} is excluded (--force-exclude)",
+                                o.inputs.front() == "-" ? o.stdin_filename : o.inputs.front()));
+      return 2;
+    }
     if (expanded.files.size() != 1) {
       error_message("--dump-model takes exactly one file");
       return 2;
@@ -327,9 +333,9 @@ int run_lint(const Options& o) {
     return exit_status(o, tally(run.files), io_ok);
   }
 
-  const bool stdin_fixed = o.fix && !expanded.files.empty() &&
-                           std::any_of(expanded.files.begin(), expanded.files.end(),
-                                       [](const InputFile& f) { return f.path == "-"; });
+  const bool stdin_fixed = o.fix && (expanded.stdin_excluded ||
+                                     std::any_of(expanded.files.begin(), expanded.files.end(),
+                                                 [](const InputFile& f) { return f.path == "-"; }));
   if (o.fix || o.diff) {
     const int status = fix_or_diff(o, expanded.files, ro, io_ok, problems);
     if (status >= 0) return status;
@@ -367,6 +373,17 @@ int run_lint(const Options& o) {
     for (std::size_t i = 0; i < expanded.files.size(); ++i)
       if (expanded.files[i].path == "-" && expanded.files[i].content)
         fixed_text += *expanded.files[i].content;
+    // Excluded, it is printed as read (as ruff does): printing nothing would empty the buffer of
+    // an editor that replaces it with the output (found by review).
+    if (expanded.stdin_excluded) {
+      SourceFile in;
+      std::string problem;
+      if (!in.open("-", problem)) {
+        error_message(fmt::format("{}: {}", o.stdin_filename, problem));
+        return 2;
+      }
+      fixed_text = in.text();
+    }
     if (!write_stdout(fixed_text)) return 2;
     // The findings go to --output-file when there is one, as without --fix.
     if (o.output_file.empty())

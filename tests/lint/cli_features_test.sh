@@ -172,6 +172,25 @@ expect 1 "a named standard input that includes itself" sh -c \
 contains out "MGF306" "the cycle is found"
 lacks out "MGF308" "the file is not read again as another"
 rm cfg/.mgflint.json cfg/self.mgf
+# Standard input standing for an excluded file (--force-exclude): --fix prints it unchanged, as
+# an editor replaces its buffer with the output (found by review: it printed nothing); the other
+# modes check nothing.
+mkdir -p exin && printf '{"exclude": ["vendor"]}\n' >exin/.mgflint.json && printf '#c  \nsph x 1\n' >exin/in.txt
+expect 0 "--fix of excluded standard input" \
+  sh -c 'cd exin && "$0" --fix --force-exclude - --stdin-filename vendor/x.mgf <in.txt' "$mgflint"
+cmp -s out exin/in.txt || { fail "--fix of excluded standard input does not print it unchanged"; od -c out | head -3; }
+expect 0 "--fix of excluded standard input, with a report file" \
+  sh -c 'cd exin && "$0" --fix --force-exclude -o ../exin.report - --stdin-filename vendor/x.mgf <in.txt' "$mgflint"
+cmp -s out exin/in.txt || fail "--fix -o of excluded standard input does not print it unchanged"
+expect 0 "--diff of excluded standard input" \
+  sh -c 'cd exin && "$0" --diff --force-exclude - --stdin-filename vendor/x.mgf <in.txt' "$mgflint"
+[ -s out ] && fail "--diff of excluded standard input printed a diff"
+expect 0 "excluded standard input" \
+  sh -c 'cd exin && "$0" --force-exclude - --stdin-filename vendor/x.mgf <in.txt' "$mgflint"
+[ -s out ] && fail "excluded standard input was reported"
+expect 2 "--dump-model of excluded standard input" \
+  sh -c 'cd exin && "$0" --dump-model --force-exclude - --stdin-filename vendor/x.mgf <in.txt' "$mgflint"
+contains err "--dump-model: vendor/x.mgf is excluded (--force-exclude)" "--dump-model of an excluded input"
 
 # ---- fixes ----------------------------------------------------------------------------------
 printf '#note  \nv a =\r\n\tp 0 0 \\\r\n 0\r\nSph a 1\n' >fixme.mgf
