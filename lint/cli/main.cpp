@@ -293,6 +293,13 @@ int run_lint(const Options& o) {
     std::vector<std::pair<std::string, const char*>> read;
     for (const InputFile& f : expanded.files)
       if (f.path != "-") read.emplace_back(f.path, "one of the inputs");
+    // ... and the file that standard input stands for, which the editor or hook that sent it
+    // saves (found by review: `mgflint - --stdin-filename scene.mgf -o scene.mgf` replaced it),
+    // and a named input --force-exclude skipped.
+    if (!o.stdin_filename.empty())
+      read.emplace_back(o.stdin_filename, "the file standard input stands for (--stdin-filename)");
+    for (const std::string& in : o.inputs)
+      if (in != "-") read.emplace_back(in, "one of the inputs");
     for (std::string& config : configs.files_read())
       read.emplace_back(std::move(config), "a configuration file this run reads");
     for (const auto& [path, what] : read) {

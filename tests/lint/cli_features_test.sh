@@ -236,6 +236,12 @@ expect 2 "--statistics=yes" "$mgflint" --statistics=yes onoff.mgf
 expect 2 "--output-file naming an input" "$mgflint" -o ./onoff.mgf onoff.mgf
 contains err "--output-file ./onoff.mgf is one of the inputs" "report over an input"
 cmp -s onoff.mgf onoff.before || fail "the report overwrote the input"
+# ... nor over the file standard input stands for, nor over an input --force-exclude skipped.
+expect 2 "--output-file naming --stdin-filename" sh -c '"$0" - --stdin-filename onoff.mgf -o ./onoff.mgf <onoff.mgf' "$mgflint"
+contains err "--output-file ./onoff.mgf is the file standard input stands for (--stdin-filename)" "report over --stdin-filename"
+cmp -s onoff.mgf onoff.before || fail "the report overwrote the file standard input stands for"
+expect 2 "--output-file naming an excluded input" "$mgflint" --exclude onoff.mgf --force-exclude -o onoff.mgf onoff.mgf
+cmp -s onoff.mgf onoff.before || fail "the report overwrote an excluded input"
 # ... nor over a file the run reads: an include, a preload (whatever the spelling).
 mkdir -p rd && printf 'c red =\n\tcxy .3 .3\n' >rd/shared.mgf && cp rd/shared.mgf rd/shared.before
 printf 'i shared.mgf\nv a =\n\tp 0 0 0\nsph a 1\n' >rd/scene.mgf
