@@ -63,6 +63,30 @@ mkdir vendor && printf 'p 0 0\n' >vendor/theirs.mgf
 git add . && git commit -qm vendor --no-verify
 pre-commit run --all-files >"$tmp/run.log" 2>&1 || { fail "an excluded file failed the hook"; cat "$tmp/run.log"; }
 
+# One mgflint process sees every file (require_serial): run in batches, --max-warnings counted
+# per batch, and a shared include's findings were printed once per batch (found by review).
+# TRAVIS makes pre-commit split the files for two processes, whatever the machine's processors.
+python3 -c '
+import sys, yaml
+hooks = yaml.safe_load(open(sys.argv[1]))
+sys.exit(0 if all(h.get("require_serial") is True for h in hooks) else 1)' \
+  "$source_dir/.pre-commit-hooks.yaml" || fail "a hook without require_serial: true"
+mkdir warn && for i in 1 2 3 4 5 6 7 8; do printf 'Sph a 1\n' >warn/w$i.mgf; done
+git add warn && git commit -qm warnings --no-verify
+cat >.pre-commit-config.yaml <<YAML
+repos:
+  - repo: $tmp/hooks
+    rev: $rev
+    hooks:
+      - id: mgflint
+        args: [--max-warnings=5]
+YAML
+TRAVIS=1 pre-commit run --all-files >"$tmp/run.log" 2>&1 &&
+  { fail "8 warnings passed --max-warnings=5 (counted per batch)"; cat "$tmp/run.log"; }
+grep -q "8 warnings found, more than --max-warnings 5" "$tmp/run.log" ||
+  { fail "the warnings are not counted in one run"; cat "$tmp/run.log"; }
+git rm -rq warn && git commit -qm "no warnings" --no-verify
+
 # The fixing hook: rewrites the file (and so fails, as pre-commit hooks that modify files do).
 cat >.pre-commit-config.yaml <<YAML
 repos:
