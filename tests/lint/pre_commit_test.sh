@@ -103,5 +103,23 @@ status=$?
 [ "$(head -1 style.mgf)" = "# comment" ] || { fail "the fixing hook did not fix"; cat style.mgf; }
 pre-commit run --all-files >"$tmp/run.log" 2>&1 || { fail "the fixing hook fails on fixed files"; cat "$tmp/run.log"; }
 
+# A file whose name starts with '-' is a file, not an option (pre-commit passes names without
+# "./"): the hooks' default args end the options with `--`, as a project's own args must.
+printf 'p 0 0\n' >-dash.mgf
+git add -- -dash.mgf && git commit -qm dash --no-verify
+for args in "" "args: [--max-warnings=0, --]"; do
+  cat >.pre-commit-config.yaml <<YAML
+repos:
+  - repo: $tmp/hooks
+    rev: $rev
+    hooks:
+      - id: mgflint
+        $args
+YAML
+  pre-commit run --all-files >"$tmp/run.log" 2>&1
+  grep -q -- "-dash.mgf:1:1: error: \`p\` takes 3 arguments" "$tmp/run.log" ||
+    { fail "a file named -dash.mgf, ${args:-default args}"; cat "$tmp/run.log"; }
+done
+
 [ $failures = 0 ] && echo "pre-commit hooks work end to end"
 exit $((failures > 0))
