@@ -303,6 +303,9 @@ ParsedOptions parse_options(std::span<const std::string_view> args) {
   } else if (format_given && (o.diff || o.dump_model)) {
     r.error = o.diff ? "--format does not apply to --diff, which prints a unified diff"
                      : "--format does not apply to --dump-model, which prints JSON";
+  } else if (std::count(o.inputs.begin(), o.inputs.end(), "") > 0) {
+    // (An unset variable, most often: said as such, not as "mgflint: : cannot open".)
+    r.error = "an input is an empty path ('')";
   } else if (std::count(o.inputs.begin(), o.inputs.end(), "-") > 1) {
     r.error = "standard input (-) can be read only once";
   } else if (!o.stdin_filename.empty() &&

@@ -97,6 +97,8 @@ TEST(Options, UsageErrors) {
       {{"--force-exclude=0", "x"},
        "option --force-exclude takes no value (found '--force-exclude=0')"},
       {{"--help=x"}, "option --help takes no value (found '--help=x')"},
+      {{"x.mgf", ""}, "an input is an empty path ('')"},
+      {{"--", ""}, "an input is an empty path ('')"},
       {{"--version=2"}, "option --version takes no value (found '--version=2')"},
       {{"--stdin-filename", "a.mgf", "x"},
        "--stdin-filename names standard input, but - is not among the inputs"},
