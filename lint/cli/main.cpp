@@ -93,10 +93,15 @@ bool deliver(const Options& o, std::string_view report) {
                               std::error_code(errno, std::generic_category()).message()));
     return false;
   }
+  // The reason is said, as for standard output (a full disk, a quota).
+  errno = 0;
   write_to(f, report);
-  const bool ok = std::fflush(f) == 0 && !std::ferror(f);
-  if (std::fclose(f) != 0 || !ok) {
-    error_message(fmt::format("{}: cannot write the report", o.output_file));
+  int error = 0;
+  if (std::fflush(f) != 0 || std::ferror(f)) error = errno != 0 ? errno : EIO;
+  if (std::fclose(f) != 0 && error == 0) error = errno != 0 ? errno : EIO;
+  if (error != 0) {
+    error_message(fmt::format("{}: cannot write the report: {}", o.output_file,
+                              std::error_code(error, std::generic_category()).message()));
     return false;
   }
   return true;

@@ -286,6 +286,8 @@ if [ -w /dev/full ]; then
   [ $? = 2 ] || fail "fixed text to a full standard output: status not 2"
   "$mgflint" --help >/dev/full 2>err
   [ $? = 2 ] || fail "--help to a full standard output: status not 2"
+  expect 2 "a report to a full --output-file" "$mgflint" -o /dev/full onoff.mgf
+  contains err "/dev/full: cannot write the report: No space left on device" "a full report file says why"
 fi
 expect 0 "-o - is standard output" "$mgflint" --format=gcc -o - onoff.mgf
 contains out "onoff.mgf:1:1: warning:" "-o - writes to standard output"
