@@ -46,11 +46,16 @@ std::string absolute_directory(const std::string& d) {
 // (written for what was named there), but only by the configuration's names: an anchored
 // pattern in the file names a place inside its folder (found by review: `lib/*.mgf` excluded
 // another project's `lib`, depending on how the folder was named).
+// `walk_root` is the folder named on the command line that the walk started from ("" for a path
+// named there): neither it nor a folder above it is tested, since it was named to be checked
+// (`mgflint build` walks `build` when the configuration excludes it, as ruff does; found by
+// review: it said "no files to check"). Only --force-exclude tests it, as a named path.
 bool matches(const std::vector<std::string>& patterns, bool from_command_line,
              const std::string& config_directory, const std::string& path,
-             const std::string& walk_relative, bool with_folders) {
+             const std::string& walk_relative, bool with_folders, const std::string& walk_root) {
   if (patterns.empty()) return false;
-  std::string rel = relative_to(from_command_line ? "." : config_directory, path);
+  const std::string base = from_command_line ? "." : config_directory;
+  std::string rel = relative_to(base, path);
   const bool outside = rel.empty();
   if (outside) rel = walk_relative;
   if (rel.empty()) return false;
@@ -59,10 +64,14 @@ bool matches(const std::vector<std::string>& patterns, bool from_command_line,
       return (!outside || from_command_line || !glob_anchored(p)) && glob_match(p, r);
     });
   };
-  if (with_folders)
+  if (with_folders) {
+    // (walk_relative starts below the walk's root; a path inside `base` may start above it.)
+    const std::size_t named =
+        outside || walk_root.empty() ? 0 : relative_to(base, walk_root).size();
     for (std::size_t slash = rel.find('/'); slash != std::string::npos;
          slash = rel.find('/', slash + 1))
-      if (any(std::string_view(rel).substr(0, slash))) return true;
+      if (slash > named && any(std::string_view(rel).substr(0, slash))) return true;
+  }
   return any(rel);
 }
 
@@ -71,14 +80,60 @@ bool taken(const Config& c, const InputOptions& o, const std::string& path,
            const std::string& walk_relative) {
   static const std::vector<std::string> kDefault = {"*.mgf"};
   const std::vector<std::string>& patterns = o.files ? *o.files : c.files ? *c.files : kDefault;
-  return matches(patterns, o.files.has_value(), c.directory, path, walk_relative, false);
+  return matches(patterns, o.files.has_value(), c.directory, path, walk_relative, false, "");
 }
 
 // Excluded by the `exclude` patterns (the configuration's, or --exclude's).
 bool excluded(const Config& c, const InputOptions& o, const std::string& path,
-              const std::string& walk_relative) {
+              const std::string& walk_relative, const std::string& walk_root) {
   return matches(o.exclude ? *o.exclude : c.exclude, o.exclude.has_value(), c.directory, path,
-                 walk_relative, true);
+                 walk_relative, true, walk_root);
+}
+
+// Whether the walk skips an entry by its name alone: hidden entries and version-control folders.
+bool always_skipped(std::string_view name) {
+  return (name.size() > 1 && name[0] == '.') || is_vcs_directory(name);
+}
+
+// For --force-exclude: whether `path`, named on the command line (a file, a folder, or the file
+// --stdin-filename names), is one that a walk would skip; `config` is the configuration of the
+// folder that holds it. The walk is the one that reaches `path` from the working directory,
+// where pre-commit and CI run (for a path outside it: from the folder of `config`). As that walk
+// descends, each folder's own configuration decides on what the folder holds (found by review: a
+// sub-project's .mgflint.json hid its parent's `exclude` from a file named inside it, which the
+// walk skipped). So are hidden entries and version-control folders on the way, but only below
+// where that walk starts, as the walk sees them (found by review: `.fixtures/broken.mgf` was
+// linted; a project in ~/.cache is not skipped for it). The working directory and the folders
+// above it, which hold everything, are never skipped.
+template <typename ConfigFor>
+bool excluded_when_named(const std::string& path, const Config& config, const InputOptions& o,
+                         ConfigFor&& config_for) {
+  const std::string target = absolute_directory(path);
+  const std::string here = absolute_directory(".");
+  if (target == here || !relative_to(target, here).empty()) return false;
+  std::string given = path;
+  while (given.size() > 1 && given.back() == '/') given.pop_back();
+  if (excluded(config, o, target, given, "")) return true;
+  std::string root = here;
+  std::string rel = relative_to(root, target);
+  if (rel.empty()) {
+    root = config.directory;
+    rel = relative_to(root, target);
+  }
+  for (std::size_t start = 0; start < rel.size();) {
+    const std::size_t end = std::min(rel.find('/', start), rel.size());
+    if (always_skipped(std::string_view(rel).substr(start, end - start))) return true;
+    start = end + 1;
+  }
+  // The folders on the way, each as the configuration of the folder above it decides.
+  for (std::size_t slash = rel.find('/'); slash != std::string::npos;
+       slash = rel.find('/', slash + 1)) {
+    const fs::path folder = fs::path(root) / rel.substr(0, slash);
+    const Config* c = config_for(folder.parent_path().string());
+    if (!c) return false;  // an invalid configuration, which ends the run
+    if (excluded(*c, o, folder.string(), rel.substr(0, slash), "")) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -155,8 +210,11 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
       const Config* c = config_for(dir);
       if (!c) break;
       if (options.force_exclude && !options.stdin_filename.empty() &&
-          excluded(*c, options, options.stdin_filename, ""))
+          excluded_when_named(options.stdin_filename, *c, options, config_for)) {
+        out.stdin_excluded = true;
         continue;
+      }
+      if (out.config_error) break;
       out.files.push_back({"-", shown, c, std::nullopt, !options.stdin_filename.empty()});
       continue;
     }
@@ -165,9 +223,16 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
       // A file (or something missing, which lint_inputs reports when it cannot open it).
       const Config* c = config_for(fs::path(in).parent_path().string());
       if (!c) break;
-      if (options.force_exclude && excluded(*c, options, in, in)) continue;
+      if (options.force_exclude && excluded_when_named(in, *c, options, config_for)) continue;
+      if (out.config_error) break;
       out.files.push_back({in, tidy(in), c, std::nullopt});
       continue;
+    }
+    if (options.force_exclude) {
+      const Config* c = config_for(fs::path(absolute_directory(in)).parent_path().string());
+      if (!c) break;
+      if (excluded_when_named(in, *c, options, config_for)) continue;
+      if (out.config_error) break;
     }
     // Walk the directory. Each folder's own nearest configuration decides its patterns, so a
     // sub-project with its own .mgflint.json is walked by its rules.
@@ -194,12 +259,12 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
           break;
         }
         const std::string name = it->path().filename().string();
-        if ((name.size() > 1 && name[0] == '.') || is_vcs_directory(name)) continue;
+        if (always_skipped(name)) continue;
         const std::string rel = rel_dir.empty() ? name : rel_dir + "/" + name;
         const std::string path = it->path().string();
         std::error_code e2;
         if (it->is_directory(e2) && !it->is_symlink(e2)) {
-          if (!excluded(*c, options, path, rel)) pending.emplace_back(it->path(), rel);
+          if (!excluded(*c, options, path, rel, in)) pending.emplace_back(it->path(), rel);
           continue;
         }
         // A symbolic link to nothing that the patterns would take is reported, not skipped: a
@@ -209,7 +274,7 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& paths, const InputO
         const bool dangling =
             !it->is_regular_file(e2) && it->is_symlink(e2) && !fs::exists(it->path(), target_error);
         if (!dangling && !it->is_regular_file(e2)) continue;
-        if (excluded(*c, options, path, rel)) continue;
+        if (excluded(*c, options, path, rel, in)) continue;
         if (!taken(*c, options, path, rel)) continue;
         if (dangling) {
           std::error_code e3;

@@ -27,6 +27,7 @@
 #include "lint/model_dump.hpp"
 #include "lint/report.hpp"
 #include "lint/run.hpp"
+#include "lint/source_file.hpp"
 
 namespace {
 
@@ -92,10 +93,15 @@ bool deliver(const Options& o, std::string_view report) {
                               std::error_code(errno, std::generic_category()).message()));
     return false;
   }
+  // The reason is said, as for standard output (a full disk, a quota).
+  errno = 0;
   write_to(f, report);
-  const bool ok = std::fflush(f) == 0 && !std::ferror(f);
-  if (std::fclose(f) != 0 || !ok) {
-    error_message(fmt::format("{}: cannot write the report", o.output_file));
+  int error = 0;
+  if (std::fflush(f) != 0 || std::ferror(f)) error = errno != 0 ? errno : EIO;
+  if (std::fclose(f) != 0 && error == 0) error = errno != 0 ? errno : EIO;
+  if (error != 0) {
+    error_message(fmt::format("{}: cannot write the report: {}", o.output_file,
+                              std::error_code(error, std::generic_category()).message()));
     return false;
   }
   return true;
@@ -301,6 +307,13 @@ int run_lint(const Options& o) {
     std::vector<std::pair<std::string, const char*>> read;
     for (const InputFile& f : expanded.files)
       if (f.path != "-") read.emplace_back(f.path, "one of the inputs");
+    // ... and the file that standard input stands for, which the editor or hook that sent it
+    // saves (found by review: `mgflint - --stdin-filename scene.mgf -o scene.mgf` replaced it),
+    // and a named input --force-exclude skipped.
+    if (!o.stdin_filename.empty())
+      read.emplace_back(o.stdin_filename, "the file standard input stands for (--stdin-filename)");
+    for (const std::string& in : o.inputs)
+      if (in != "-") read.emplace_back(in, "one of the inputs");
     for (std::string& config : configs.files_read())
       read.emplace_back(std::move(config), "a configuration file this run reads");
     for (const auto& [path, what] : read) {
@@ -319,6 +332,11 @@ int run_lint(const Options& o) {
 
   if (o.dump_model) {
     DiskFileSource disk;
+    if (expanded.files.empty() && o.force_exclude) {
+      error_message(fmt::format("--dump-model: {} is excluded (--force-exclude)",
+                                o.inputs.front() == "-" ? o.stdin_filename : o.inputs.front()));
+      return 2;
+    }
     if (expanded.files.size() != 1) {
       error_message("--dump-model takes exactly one file");
       return 2;
@@ -336,9 +354,9 @@ int run_lint(const Options& o) {
     return exit_status(o, tally(run.files), io_ok);
   }
 
-  const bool stdin_fixed = o.fix && !expanded.files.empty() &&
-                           std::any_of(expanded.files.begin(), expanded.files.end(),
-                                       [](const InputFile& f) { return f.path == "-"; });
+  const bool stdin_fixed = o.fix && (expanded.stdin_excluded ||
+                                     std::any_of(expanded.files.begin(), expanded.files.end(),
+                                                 [](const InputFile& f) { return f.path == "-"; }));
   if (o.fix || o.diff) {
     const int status = fix_or_diff(o, expanded.files, ro, io_ok, problems);
     if (status >= 0) return status;
@@ -376,6 +394,17 @@ int run_lint(const Options& o) {
     for (std::size_t i = 0; i < expanded.files.size(); ++i)
       if (expanded.files[i].path == "-" && expanded.files[i].content)
         fixed_text += *expanded.files[i].content;
+    // Excluded, it is printed as read (as ruff does): printing nothing would empty the buffer of
+    // an editor that replaces it with the output (found by review).
+    if (expanded.stdin_excluded) {
+      SourceFile in;
+      std::string problem;
+      if (!in.open("-", problem)) {
+        error_message(fmt::format("{}: {}", o.stdin_filename, problem));
+        return 2;
+      }
+      fixed_text = in.text();
+    }
     if (!write_stdout(fixed_text)) return 2;
     // The findings go to --output-file when there is one, as without --fix.
     if (o.output_file.empty())

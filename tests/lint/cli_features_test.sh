@@ -172,6 +172,25 @@ expect 1 "a named standard input that includes itself" sh -c \
 contains out "MGF306" "the cycle is found"
 lacks out "MGF308" "the file is not read again as another"
 rm cfg/.mgflint.json cfg/self.mgf
+# Standard input standing for an excluded file (--force-exclude): --fix prints it unchanged, as
+# an editor replaces its buffer with the output (found by review: it printed nothing); the other
+# modes check nothing.
+mkdir -p exin && printf '{"exclude": ["vendor"]}\n' >exin/.mgflint.json && printf '#c  \nsph x 1\n' >exin/in.txt
+expect 0 "--fix of excluded standard input" \
+  sh -c 'cd exin && "$0" --fix --force-exclude - --stdin-filename vendor/x.mgf <in.txt' "$mgflint"
+cmp -s out exin/in.txt || { fail "--fix of excluded standard input does not print it unchanged"; od -c out | head -3; }
+expect 0 "--fix of excluded standard input, with a report file" \
+  sh -c 'cd exin && "$0" --fix --force-exclude -o ../exin.report - --stdin-filename vendor/x.mgf <in.txt' "$mgflint"
+cmp -s out exin/in.txt || fail "--fix -o of excluded standard input does not print it unchanged"
+expect 0 "--diff of excluded standard input" \
+  sh -c 'cd exin && "$0" --diff --force-exclude - --stdin-filename vendor/x.mgf <in.txt' "$mgflint"
+[ -s out ] && fail "--diff of excluded standard input printed a diff"
+expect 0 "excluded standard input" \
+  sh -c 'cd exin && "$0" --force-exclude - --stdin-filename vendor/x.mgf <in.txt' "$mgflint"
+[ -s out ] && fail "excluded standard input was reported"
+expect 2 "--dump-model of excluded standard input" \
+  sh -c 'cd exin && "$0" --dump-model --force-exclude - --stdin-filename vendor/x.mgf <in.txt' "$mgflint"
+contains err "--dump-model: vendor/x.mgf is excluded (--force-exclude)" "--dump-model of an excluded input"
 
 # ---- fixes ----------------------------------------------------------------------------------
 printf '#note  \nv a =\r\n\tp 0 0 \\\r\n 0\r\nSph a 1\n' >fixme.mgf
@@ -217,6 +236,12 @@ expect 2 "--statistics=yes" "$mgflint" --statistics=yes onoff.mgf
 expect 2 "--output-file naming an input" "$mgflint" -o ./onoff.mgf onoff.mgf
 contains err "--output-file ./onoff.mgf is one of the inputs" "report over an input"
 cmp -s onoff.mgf onoff.before || fail "the report overwrote the input"
+# ... nor over the file standard input stands for, nor over an input --force-exclude skipped.
+expect 2 "--output-file naming --stdin-filename" sh -c '"$0" - --stdin-filename onoff.mgf -o ./onoff.mgf <onoff.mgf' "$mgflint"
+contains err "--output-file ./onoff.mgf is the file standard input stands for (--stdin-filename)" "report over --stdin-filename"
+cmp -s onoff.mgf onoff.before || fail "the report overwrote the file standard input stands for"
+expect 2 "--output-file naming an excluded input" "$mgflint" --exclude onoff.mgf --force-exclude -o onoff.mgf onoff.mgf
+cmp -s onoff.mgf onoff.before || fail "the report overwrote an excluded input"
 # ... nor over a file the run reads: an include, a preload (whatever the spelling).
 mkdir -p rd && printf 'c red =\n\tcxy .3 .3\n' >rd/shared.mgf && cp rd/shared.mgf rd/shared.before
 printf 'i shared.mgf\nv a =\n\tp 0 0 0\nsph a 1\n' >rd/scene.mgf
@@ -261,6 +286,8 @@ if [ -w /dev/full ]; then
   [ $? = 2 ] || fail "fixed text to a full standard output: status not 2"
   "$mgflint" --help >/dev/full 2>err
   [ $? = 2 ] || fail "--help to a full standard output: status not 2"
+  expect 2 "a report to a full --output-file" "$mgflint" -o /dev/full onoff.mgf
+  contains err "/dev/full: cannot write the report: No space left on device" "a full report file says why"
 fi
 expect 0 "-o - is standard output" "$mgflint" --format=gcc -o - onoff.mgf
 contains out "onoff.mgf:1:1: warning:" "-o - writes to standard output"
@@ -314,6 +341,50 @@ expect 0 "globs and excludes" "$mgflint" --format=gcc --glob '*.mgf' --glob '*.i
   { fail "walk order and filtering"; cat out; }
 expect 0 "--force-exclude" "$mgflint" --exclude build --force-exclude tree/build/y.mgf
 [ -s out ] && fail "--force-exclude linted an excluded file"
+# A folder named on the command line is walked though the configuration excludes it (what it
+# holds is still subject to the patterns), unless --force-exclude is given (found by review:
+# `mgflint build` said "no files to check").
+mkdir -p named/build/gen && printf '{"exclude": ["build", "gen"]}\n' >named/.mgflint.json
+printf 'p 0 0\n' >named/build/x.mgf && printf 'p 0 0\n' >named/build/gen/y.mgf
+expect 1 "an excluded folder named on the command line" "$mgflint" --format=gcc named/build
+[ "$(cut -d: -f1 out | tr '\n' ' ')" = "named/build/x.mgf " ] || { fail "the named folder's walk"; cat out; }
+expect 1 "an excluded folder named as the working directory" sh -c 'cd named/build && "$0" .' "$mgflint"
+expect 0 "the folder above it" "$mgflint" named
+expect 0 "an excluded folder named with --force-exclude" "$mgflint" --force-exclude named/build
+expect 0 "... with a trailing slash" "$mgflint" --force-exclude named/build/
+# --force-exclude skips a named file where the walk skips it: each folder on the way is decided
+# by its own configuration, so a sub-project's .mgflint.json does not hide the `exclude` of the
+# configuration above (found by review: `mgflint .` skipped third_party/lib/x.mgf, which
+# `mgflint --force-exclude third_party/lib/x.mgf` reported).
+mkdir -p nested/third_party/lib nested/other/lib && printf '{"exclude": ["third_party"]}\n' >nested/.mgflint.json
+for d in third_party/lib other/lib; do printf '{}\n' >nested/$d/.mgflint.json && printf 'p 0 0\n' >nested/$d/x.mgf; done
+expect 1 "the walk over a sub-project" sh -c 'cd nested && "$0" --format=gcc .' "$mgflint"
+[ "$(cut -d: -f1 out | tr '\n' ' ')" = "other/lib/x.mgf " ] || { fail "the walk over sub-projects"; cat out; }
+expect 0 "--force-exclude in an excluded sub-project" sh -c 'cd nested && "$0" --force-exclude third_party/lib/x.mgf' "$mgflint"
+expect 0 "--force-exclude in an excluded sub-project, from inside" \
+  sh -c 'cd nested/third_party && "$0" --force-exclude lib/x.mgf' "$mgflint"
+expect 0 "--force-exclude of standard input in an excluded sub-project" \
+  sh -c 'cd nested && "$0" --force-exclude --stdin-filename third_party/lib/x.mgf - <other/lib/x.mgf' "$mgflint"
+expect 0 "--force-exclude of a folder in an excluded sub-project" \
+  sh -c 'cd nested && "$0" --force-exclude third_party/lib' "$mgflint"
+expect 1 "--force-exclude in a sub-project that is not excluded" \
+  sh -c 'cd nested && "$0" --force-exclude other/lib/x.mgf' "$mgflint"
+# ... and hidden entries and version-control folders, which the walk always skips, but only below
+# where the walk would start: the working directory, or for a file outside it its
+# configuration's folder (found by review: --force-exclude .fixtures/broken.mgf linted it).
+mkdir -p hid/.fixtures hid/sub/.git hid/CVS ../.cache/proj
+for f in hid/.fixtures/broken.mgf hid/sub/.git/x.mgf hid/CVS/x.mgf hid/.hidden.mgf ../.cache/proj/x.mgf; do
+  printf 'p 0 0\n' >$f
+done
+expect 0 "the walk skips hidden entries and version control" "$mgflint" hid
+for f in .fixtures/broken.mgf sub/.git/x.mgf CVS/x.mgf .hidden.mgf; do
+  expect 0 "--force-exclude $f" sh -c 'cd hid && "$0" --force-exclude "$1"' "$mgflint" "$f"
+done
+expect 0 "--force-exclude of a hidden folder" sh -c 'cd hid && "$0" --force-exclude .fixtures' "$mgflint"
+expect 1 "--force-exclude below a hidden working directory" \
+  sh -c 'cd hid/.fixtures && "$0" --force-exclude broken.mgf' "$mgflint"
+printf '{}\n' >../.cache/proj/.mgflint.json
+expect 1 "--force-exclude in a project inside a hidden folder" "$mgflint" --force-exclude ../.cache/proj/x.mgf
 # A configuration's anchored pattern names a place in its own folder: another project's `lib` is
 # linted, however the folder is named (found by review: `.` and an absolute path skipped it).
 mkdir -p anchor/conf anchor/proj/lib && printf '{"exclude": ["lib/*.mgf"]}\n' >anchor/conf/c.json
