@@ -40,4 +40,22 @@ constexpr std::size_t sequence_length(std::string_view s, std::size_t i) {
   return n;
 }
 
+// UTF-16 code units of s[0, byte_column), the unit of LSP's default positions and of SARIF's
+// columns: 2 for a four-byte sequence, 1 for any other character, and 1 for each byte that
+// starts no well-formed sequence (as a decoder's replacement character). A column past the end
+// of `s` counts as the end; one inside a character counts up to that character's start. One
+// definition for the server and the reports, so that they cannot drift apart.
+constexpr std::size_t utf16_units_before(std::string_view s, std::size_t byte_column) {
+  const std::size_t limit = byte_column < s.size() ? byte_column : s.size();
+  std::size_t units = 0, i = 0;
+  while (i < limit) {
+    std::size_t n = sequence_length(s, i);
+    if (n == 0) n = 1;
+    if (i + n > limit) break;
+    units += n == 4 ? 2 : 1;
+    i += n;
+  }
+  return units;
+}
+
 }  // namespace mgf::utf8

@@ -24,27 +24,12 @@ void put_range(ordered_json& j, const Range& r) {
   j["end"] = position(r.end);
 }
 
-// SARIF's default column unit is the UTF-16 code unit. Converts a byte column on the line that
-// starts at `line_start` (invalid UTF-8 bytes count one unit each, as a decoder's replacement
-// character would).
+// SARIF's default column unit is the UTF-16 code unit, counted as the language server counts
+// it (utf8::utf16_units_before). Converts a byte column on the line that starts at
+// `line_start`; without the text, the byte column is the best remaining answer.
 std::uint32_t utf16_column(std::string_view text, std::uint32_t line_start, std::uint32_t bytes) {
   if (text.empty() || line_start > text.size()) return bytes + 1;
-  std::uint32_t units = 0;
-  std::size_t i = line_start;
-  const std::size_t stop = std::min<std::size_t>(text.size(), std::size_t{line_start} + bytes);
-  while (i < stop) {
-    const std::size_t n = utf8::sequence_length(text, i);
-    if (n == 0) {
-      ++units;
-      ++i;
-    } else {
-      units += n == 4 ? 2 : 1;
-      i += n;
-    }
-  }
-  if (i < std::size_t{line_start} + bytes)
-    units += static_cast<std::uint32_t>(line_start + bytes - i);
-  return units + 1;
+  return static_cast<std::uint32_t>(utf8::utf16_units_before(text.substr(line_start), bytes)) + 1;
 }
 
 std::string_view sarif_level(Severity s) {

@@ -46,15 +46,7 @@ std::uint32_t to_client_column(std::string_view line, std::uint32_t byte_column,
     }
     return static_cast<std::uint32_t>(i);
   }
-  std::uint32_t units = 0;
-  std::size_t i = 0;
-  while (i < limit) {
-    const std::size_t n = sequence_length(line, i);
-    if (i + n > limit) break;
-    units += utf16_units(n);
-    i += n;
-  }
-  return units;
+  return static_cast<std::uint32_t>(utf8::utf16_units_before(line, limit));
 }
 
 std::uint32_t to_byte_column(std::string_view line, std::uint32_t character,

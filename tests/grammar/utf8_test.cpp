@@ -52,5 +52,20 @@ TEST(Utf8, ReadsFromAnOffsetAndStopsAtTheEnd) {
   static_assert(utf8::sequence_length("\xe2\x82\xac", 0) == 3, "usable in constant expressions");
 }
 
+TEST(Utf8, Utf16UnitsBeforeAByteColumn) {
+  // "aé€😀" then a stray continuation byte: 1 + 2 + 3 + 4 + 1 bytes, 1 + 1 + 1 + 2 + 1 units.
+  const std::string s = "a\xc3\xa9\xe2\x82\xac\xf0\x9f\x98\x80\x80";
+  struct Column {
+    std::size_t bytes, units;
+  };
+  const Column columns[] = {
+      {0, 0}, {1, 1}, {2, 1},                                     // inside é: up to its start
+      {3, 2}, {5, 2}, {6, 3}, {8, 3}, {10, 5}, {11, 6}, {99, 6},  // past the end: the end
+  };
+  for (const Column& c : columns)
+    EXPECT_EQ(utf8::utf16_units_before(s, c.bytes), c.units) << c.bytes;
+  static_assert(utf8::utf16_units_before("\xf0\x9f\x98\x80", 4) == 2);
+}
+
 }  // namespace
 }  // namespace mgf
