@@ -1,6 +1,7 @@
 #include "server/analysis/analysis.hpp"
 
 #include <fmt/format.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <chrono>
@@ -155,15 +156,12 @@ Range Snapshot::to_current(model::FileId file, const Range& r) const {
 }
 
 Snapshot::DiskStamp Snapshot::stamp(const std::string& path) {
+  // One stat for both (requests check every file an analysis read: thousands for some scenes).
   DiskStamp out{path, -1, 0};
-  std::error_code ec;
-  const auto time = fs::last_write_time(path, ec);
-  if (ec) return out;
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) return out;
-  out.modified =
-      std::chrono::duration_cast<std::chrono::nanoseconds>(time.time_since_epoch()).count();
-  out.size = size;
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) return out;
+  out.modified = static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1'000'000'000 + st.st_mtim.tv_nsec;
+  out.size = static_cast<std::uintmax_t>(st.st_size);
   return out;
 }
 

@@ -86,8 +86,8 @@ struct Snapshot {
   // that do not report watched files.
   struct DiskStamp {
     std::string path;
-    // nanoseconds since the file clock's epoch; -1: unreadable; -2: it changed while it was
-    // read (matches no file)
+    // modification time in nanoseconds since the Unix epoch; -1: unreadable; -2: it changed
+    // while it was read (matches no file)
     std::int64_t modified = -1;
     std::uintmax_t size = 0;
     friend bool operator==(const DiskStamp&, const DiskStamp&) = default;

@@ -192,14 +192,23 @@ std::shared_ptr<const analysis::Snapshot> DiagnosticsScheduler::snapshot(
   return it == docs_.end() ? nullptr : it->second.snapshot;
 }
 
-void DiagnosticsScheduler::ensure_current(const std::string& uri) {
+bool DiagnosticsScheduler::disk_changed(DocState& st, DiskCheck check) {
+  if (!st.snapshot) return false;
+  const auto now = Clock::now();
+  if (check == DiskCheck::Throttled && now - st.disk_checked < kDiskCheckInterval) return false;
+  if (st.snapshot->disk_inputs_changed()) return true;
+  st.disk_checked = now;
+  return false;
+}
+
+void DiagnosticsScheduler::ensure_current(const std::string& uri, DiskCheck check) {
   const auto doc = session_.documents.find(uri);
   if (doc == session_.documents.end()) return;
   DocState& st = state(uri);
   // A file the analysis read may have changed on disk with no notification (clients without
   // watched files, or before theirs arrives): answering from that model would point into bytes
   // it did not read (a rename would edit the wrong words of an include).
-  if (st.snapshot && st.snapshot->disk_inputs_changed()) st.full_needed = true;
+  if (disk_changed(st, check)) st.full_needed = true;
   if (st.snapshot && st.snapshot->version == doc->second.version() && !st.due &&
       !st.snapshot->model_behind && !st.full_needed)
     return;
@@ -208,13 +217,13 @@ void DiagnosticsScheduler::ensure_current(const std::string& uri) {
   analyse(uri, st, /*for_request=*/true, /*need_model=*/true);
 }
 
-void DiagnosticsScheduler::ensure_findings(const std::string& uri) {
+void DiagnosticsScheduler::ensure_findings(const std::string& uri, DiskCheck check) {
   const auto doc = session_.documents.find(uri);
   if (doc == session_.documents.end()) return;
   DocState& st = state(uri);
   // Findings of this version, unless something besides the text changed since (settings, a file
   // the document reads, reported or not).
-  if (st.snapshot && st.snapshot->disk_inputs_changed()) st.full_needed = true;
+  if (disk_changed(st, check)) st.full_needed = true;
   if (st.snapshot && st.snapshot->version == doc->second.version() && !st.full_needed) return;
   st.due.reset();
   analyse(uri, st, /*for_request=*/true);
@@ -469,6 +478,8 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st, bool fo
   }
   for (const std::string& p : result.problems) show_problem(p);
   st.snapshot = result.snapshot;
+  // (A reused analysis checked the stamps before it was reused.)
+  st.disk_checked = Clock::now();
   if (!reused && again && !refresh) prepare_word_edits(uri, *st.snapshot);
   st.included_keys.clear();
   if (result.snapshot->model)

@@ -85,12 +85,19 @@ class DiagnosticsScheduler {
   // analysis is pending.
   std::shared_ptr<const analysis::Snapshot> snapshot(const std::string& uri) const;
 
+  // Whether a request checks the files its snapshot read from disk (a client may not report
+  // their changes): every time, for one that writes edits from the model (rename, fixes), or at
+  // most every kDiskCheckInterval, for the many a moving cursor sends (a scene of 2,000
+  // includes is 2,000 stats a check).
+  enum class DiskCheck { Throttled, Always };
+  static constexpr auto kDiskCheckInterval = std::chrono::milliseconds(250);
+
   // Analyses `uri` now if it has no snapshot for its current version (a request needs one), or
-  // only one whose model is behind (word_edit.hpp).
-  void ensure_current(const std::string& uri);
+  // only one whose model is behind (word_edit.hpp), or one of files since changed on disk.
+  void ensure_current(const std::string& uri, DiskCheck check = DiskCheck::Throttled);
   // The same for a request that reads only the findings: a snapshot of the current version is
   // enough, whatever its model.
-  void ensure_findings(const std::string& uri);
+  void ensure_findings(const std::string& uri, DiskCheck check = DiskCheck::Throttled);
 
   std::optional<Clock::time_point> next_deadline() const;
   // Runs the analyses due at `now`; with `all`, every pending one regardless of its deadline.
@@ -126,6 +133,9 @@ class DiagnosticsScheduler {
     std::set<std::string> included_keys;  // FileSource keys of every file the last analysis read
     double last_analysis_ms = 0;
     std::shared_ptr<const analysis::Snapshot> snapshot;
+    // When the files `snapshot` read from disk were last found unchanged (its analysis stamps
+    // them, so it starts at the analysis).
+    Clock::time_point disk_checked{};
     // Something besides the document's own text changed since its last full analysis (it was
     // opened, settings or watched files changed, a file it reads was edited): the next analysis
     // must be full. Otherwise a layout-only edit reuses the last one (layout_edit.hpp).
@@ -135,6 +145,8 @@ class DiagnosticsScheduler {
   // now includes are analysed again (fully): an `i` line gives them an includer as soon as it is
   // typed, and of several includers an open one wins.
   void reconsider_contexts(const std::string& uri);
+  // Whether a file `st.snapshot` read from disk has changed since (checked as `check` says).
+  bool disk_changed(DocState& st, DiskCheck check);
   // Schedules a full analysis of every other open document that read the file of `uri`.
   void reanalyse_readers(const std::string& uri);
   // The file to analyse the document at `path` through, or "" for the document alone.

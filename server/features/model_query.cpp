@@ -11,11 +11,12 @@
 
 namespace mgf::lsp {
 
-DocumentModel document_model(Session& session, const std::string& uri) {
+DocumentModel document_model(Session& session, const std::string& uri, bool for_edits) {
   const auto doc = session.documents.find(uri);
   if (doc == session.documents.end())
     throw ResponseError(error_code::kInvalidParams, "document not open: " + uri);
-  session.diagnostics->ensure_current(uri);
+  session.diagnostics->ensure_current(uri, for_edits ? DiagnosticsScheduler::DiskCheck::Always
+                                                     : DiagnosticsScheduler::DiskCheck::Throttled);
   return {&doc->second, session.diagnostics->snapshot(uri)};
 }
 

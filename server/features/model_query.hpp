@@ -27,8 +27,10 @@ struct DocumentModel {
 };
 
 // The document `uri` names (InvalidParams when it is not open) and its snapshot, analysed now
-// when the last analysis is older than the text; a current snapshot is used as it is.
-DocumentModel document_model(Session& session, const std::string& uri);
+// when the last analysis is older than the text or than a file it read; a current snapshot is
+// used as it is. `for_edits`: the caller builds edits from the model (rename), so the files read
+// from disk are checked now, not at most every DiagnosticsScheduler::kDiskCheckInterval.
+DocumentModel document_model(Session& session, const std::string& uri, bool for_edits = false);
 
 // The target under `position` of the document, or nullopt (also without a model).
 std::optional<analysis::Target> target_at(const Session& session, const DocumentModel& dm,

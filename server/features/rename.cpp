@@ -36,7 +36,7 @@ struct Renamable {
 // The defined name at the request's position, or a RequestFailed error saying why there is none.
 Renamable renamable_at(Session& session, const Json& params) {
   const TextDocumentPositionParams p = parse_text_document_position(params);
-  Renamable out{document_model(session, p.uri), {}, {}};
+  Renamable out{document_model(session, p.uri, /*for_edits=*/true), {}, {}};
   const std::optional<analysis::Target> t = target_at(session, out.dm, p.position);
   if (!t || t->kind != analysis::TargetKind::Name)
     throw ResponseError(error_code::kRequestFailed,
