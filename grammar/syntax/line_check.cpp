@@ -186,14 +186,17 @@ class Checker {
       const std::string_view kw = word(tokens_[0]);
       result.entity = find_entity(kw);
       // A NUL byte ends the line where Radiance's parser reads it (MGF109, below): the words from
-      // there on are not what it checks, so what they would say of the line is not said. The
-      // keyword's own check stays when the NUL is after it.
-      const bool nul_in_arguments = (line_.flags & kLineHasNul) && tokens_.size() > 1 &&
-                                    line_.first_nul.offset >= tokens_[1].offset;
-      const bool nul_in_keyword = (line_.flags & kLineHasNul) && !nul_in_arguments;
-      if (result.entity && !(line_.flags & kLineHasNul))
+      // there on are not what it checks, so what they would say of the line is not said. What it
+      // reads of the keyword is still checked: an unknown one is still unknown (`xyzzy\0`), the
+      // part of a known one that it reads is not (`sph\0 a 1`: Radiance's `sph` is MGF109's).
+      const bool nul = line_.flags & kLineHasNul;
+      const bool nul_in_keyword =
+          nul && (tokens_.size() == 1 || line_.first_nul.offset < tokens_[1].offset);
+      const std::string_view read_of_keyword =
+          nul_in_keyword ? kw.substr(0, line_.first_nul.offset - tokens_[0].offset) : kw;
+      if (result.entity && !nul)
         check_entity(entity_spec(*result.entity));
-      else if (!result.entity && !nul_in_keyword)
+      else if (!result.entity && !read_of_keyword.empty() && !find_entity(read_of_keyword))
         unknown_entity();
     }
     line_level(result.entity);

@@ -36,7 +36,12 @@ TEST(Lexical, BlankAndIndentedLines) {
 TEST(Lexical, NulByteIsAnError) {
   EXPECT_FINDINGS(std::string("p 1 2\0 3\n", 9), "MGF109@1:6");
   EXPECT_FINDINGS(std::string("sph a \0 1\n", 10), "MGF109@1:7");
-  EXPECT_FINDINGS(std::string("s\0ph a 1\n", 9), "MGF109@1:2");
+  // What Radiance reads of the keyword is checked: `sph` is known (MGF109 says it ends there),
+  // `s` and `xyzzy` are not (found by review: the NUL right after a keyword hid MGF101).
+  EXPECT_FINDINGS(std::string("sph\0 a 1\n", 9), "MGF109@1:4");
+  EXPECT_FINDINGS(std::string("s\0ph a 1\n", 9), "MGF101@1:1", "MGF109@1:2");
+  EXPECT_FINDINGS(std::string("xyzzy\0 1\n", 9), "MGF101@1:1", "MGF109@1:6");
+  EXPECT_FINDINGS(std::string("\0sph a 1\n", 9), "MGF109@1:1");
   // An unknown keyword before the NUL is still one.
   EXPECT_FINDINGS(std::string("foo a\0\n", 7), "MGF101@1:1", "MGF109@1:6");
 }
