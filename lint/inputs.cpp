@@ -103,8 +103,10 @@ bool always_skipped(std::string_view name) {
 // sub-project's .mgflint.json hid its parent's `exclude` from a file named inside it, which the
 // walk skipped). So are hidden entries and version-control folders on the way, but only below
 // where that walk starts, as the walk sees them (found by review: `.fixtures/broken.mgf` was
-// linted; a project in ~/.cache is not skipped for it). The working directory and the folders
-// above it, which hold everything, are never skipped.
+// linted; a project in ~/.cache is not skipped for it). Unlike that walk, the patterns of the
+// file's own configuration also judge the folders above the working directory, as ruff's
+// --force-exclude does: a file in an excluded folder stays excluded when the command runs from
+// inside that folder (an editor's), whereas `mgflint .` there walks what it was pointed at.
 template <typename ConfigFor>
 bool excluded_when_named(const std::string& path, const Config& config, const InputOptions& o,
                          ConfigFor&& config_for) {

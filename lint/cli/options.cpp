@@ -352,7 +352,8 @@ Output:
   --work-counters       also print, on standard error, the numeric work the
                         analyses did (colour conversions, transforms built,
                         faces analysed, predicates, tessellations): what the
-                        scene's checks called for, and no more
+                        scene's checks called for, and no more (not with
+                        --diff or --dump-model)
   -q, --quiet           print only errors (no warnings, notes or summary)
   --max-warnings N      exit 1 when there are more than N warnings (said on
                         standard error, with --quiet too)
