@@ -60,12 +60,15 @@ class Matcher {
       if (pi < p.size()) {
         const char c = p[pi];
         if (c == '*') {
-          if (pi + 1 < p.size() && p[pi + 1] == '*') return globstar(pi, si);
-          star_p = pi++;
-          star_s = si;
-          continue;
-        }
-        if (si < s.size()) {
+          if (pi + 1 >= p.size() || p[pi + 1] != '*') {
+            star_p = pi++;
+            star_s = si;
+            continue;
+          }
+          // A `**` that fails from here may match once an earlier single `*` takes more (`*a**/b`
+          // and `aab`; found by review): that is the mismatch below.
+          if (globstar(pi, si)) return true;
+        } else if (si < s.size()) {
           if (c == '?' && s[si] != '/') {
             ++pi;
             ++si;

@@ -59,6 +59,11 @@ TEST(Glob, StarsBacktrack) {
   EXPECT_TRUE(glob_match("*a*b*c", "xxaxxbxxc"));
   EXPECT_FALSE(glob_match("*a*b*c", "xxaxxcxxb"));
   EXPECT_TRUE(glob_match("*.tar.gz", "x.tar.tar.gz"));
+  // A single `*` before a `**` backtracks too (found by review: these did not match).
+  EXPECT_TRUE(glob_match("*a**/b", "aab"));
+  EXPECT_TRUE(glob_match("*?**/b", "*ab"));
+  EXPECT_TRUE(glob_match("x*y**/z", "xayyq/z"));
+  EXPECT_FALSE(glob_match("*a**/b", "a/ab/c"));
 }
 
 // Several `**` on a deep path: every continuation of each `**` is tried once, so the steps grow
