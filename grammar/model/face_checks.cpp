@@ -256,13 +256,11 @@ void FaceChecker::check_face(FileId f, std::span<const Token> t, bool holes,
         if (w) edge = w->length(edge);
         const double here = std::fmax(geometry::max_abs(world_[a]), geometry::max_abs(world_[b]));
         if (!(edge > 0) || !geometry::collapses_at(edge, here)) continue;
-        report_once(f, RuleId::FeatureCollapses, t[0].range(),
-                    "the edge from {} to {} ({:.3g} in world space) spans fewer than 64 of the "
-                    "steps between doubles at its coordinates (about {:.3g}, where positions are "
-                    "{:.3g} apart): its shape is lost to rounding",
-                    mgf::quoted(word(f, t[token_of(sink_.file_text(f), t, holes, a)])),
-                    mgf::quoted(word(f, t[token_of(sink_.file_text(f), t, holes, b)])), edge, here,
-                    geometry::resolvable_length(here) / 64);
+        (void)collapses(
+            f, t[0],
+            fmt::format("edge from {} to {}", mgf::quoted(word(f, t[token_of(text, t, holes, a)])),
+                        mgf::quoted(word(f, t[token_of(text, t, holes, b)]))),
+            edge, here);
         return;
       }
   }

@@ -196,7 +196,8 @@ class Checker {
           nul_in_keyword ? kw.substr(0, line_.first_nul.offset - tokens_[0].offset) : kw;
       if (result.entity && !nul)
         check_entity(entity_spec(*result.entity));
-      else if (!result.entity && !read_of_keyword.empty() && !find_entity(read_of_keyword))
+      else if (!result.entity && !read_of_keyword.empty() &&
+               (!nul_in_keyword || !find_entity(read_of_keyword)))
         unknown_entity();
     }
     line_level(result.entity);

@@ -196,6 +196,6 @@ std::string normalized_path_to_uri(const std::string& path);
 // `problems`.
 lint::CommandLineSettings client_settings_from(const Json& settings,
                                                std::vector<std::string>& problems,
-                                               const std::string& base = "");
+                                               const std::string& base);
 
 }  // namespace mgf::lsp::analysis

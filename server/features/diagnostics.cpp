@@ -564,22 +564,17 @@ void DiagnosticsScheduler::analyse(const std::string& uri, DocState& st, bool fo
 void DiagnosticsScheduler::publish_included(const std::string& uri) {
   if (session_.documents.count(uri)) return;
   std::vector<LspDiagnostic> all;
-  std::size_t contributors = 0;
   for (const auto& [reader, rst] : docs_) {
     const auto found = rst.other_files.find(uri);
     if (found == rst.other_files.end()) continue;
-    const std::size_t before = all.size();
-    for (const LspDiagnostic& d : found->second) {
-      // The same finding through two scenes (the file's own mistake) is shown once.
-      const bool seen =
-          contributors > 0 &&
-          std::any_of(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(before),
-                      [&](const LspDiagnostic& e) {
-                        return e.range == d.range && e.code == d.code && e.message == d.message;
-                      });
-      if (!seen) all.push_back(d);
-    }
-    ++contributors;
+    // The same finding through two scenes (the file's own mistake) is shown once: compared with
+    // the earlier scenes' findings only (one analysis reports a finding once).
+    const auto earlier = static_cast<std::ptrdiff_t>(all.size());
+    for (const LspDiagnostic& d : found->second)
+      if (std::none_of(all.begin(), all.begin() + earlier, [&](const LspDiagnostic& e) {
+            return e.range == d.range && e.code == d.code && e.message == d.message;
+          }))
+        all.push_back(d);
   }
   publish(uri, std::nullopt, std::move(all));
 }

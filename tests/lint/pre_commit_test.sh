@@ -30,13 +30,19 @@ rev=$(git rev-parse HEAD)
 
 mkdir "$tmp/project" && cd "$tmp/project" || exit 1
 git init -q .
-cat >.pre-commit-config.yaml <<YAML
+# Writes the project's pre-commit configuration: hook $1 of the hooks repository, and $2, a line
+# of its settings (args), if given.
+configure() {
+  cat >.pre-commit-config.yaml <<YAML
 repos:
   - repo: $tmp/hooks
     rev: $rev
     hooks:
-      - id: mgflint
+      - id: $1
+        ${2:-}
 YAML
+}
+configure mgflint
 printf 'v a =\n\tp 0 0 0\nv b =\n\tp 1 0 0\nv c =\n\tp 0 1 0\nf a b c\n' >good.mgf
 printf 'p 0 0\n' >bad.mgf
 printf 'p 0 0\n' >notes.txt  # not MGF: never passed to mgflint
@@ -73,14 +79,7 @@ sys.exit(0 if all(h.get("require_serial") is True for h in hooks) else 1)' \
   "$source_dir/.pre-commit-hooks.yaml" || fail "a hook without require_serial: true"
 mkdir warn && for i in 1 2 3 4 5 6 7 8; do printf 'Sph a 1\n' >warn/w$i.mgf; done
 git add warn && git commit -qm warnings --no-verify
-cat >.pre-commit-config.yaml <<YAML
-repos:
-  - repo: $tmp/hooks
-    rev: $rev
-    hooks:
-      - id: mgflint
-        args: [--max-warnings=5]
-YAML
+configure mgflint "args: [--max-warnings=5]"
 TRAVIS=1 pre-commit run --all-files >"$tmp/run.log" 2>&1 &&
   { fail "8 warnings passed --max-warnings=5 (counted per batch)"; cat "$tmp/run.log"; }
 grep -q "8 warnings found, more than --max-warnings 5" "$tmp/run.log" ||
@@ -88,13 +87,7 @@ grep -q "8 warnings found, more than --max-warnings 5" "$tmp/run.log" ||
 git rm -rq warn && git commit -qm "no warnings" --no-verify
 
 # The fixing hook: rewrites the file (and so fails, as pre-commit hooks that modify files do).
-cat >.pre-commit-config.yaml <<YAML
-repos:
-  - repo: $tmp/hooks
-    rev: $rev
-    hooks:
-      - id: mgflint-fix
-YAML
+configure mgflint-fix
 printf '#comment  \nv a =\n\tp 0 0 0\nsph a 1\n' >style.mgf
 git add . && git commit -qm style --no-verify
 pre-commit run --all-files >"$tmp/run.log" 2>&1
@@ -108,14 +101,7 @@ pre-commit run --all-files >"$tmp/run.log" 2>&1 || { fail "the fixing hook fails
 printf 'p 0 0\n' >-dash.mgf
 git add -- -dash.mgf && git commit -qm dash --no-verify
 for args in "" "args: [--max-warnings=0, --]"; do
-  cat >.pre-commit-config.yaml <<YAML
-repos:
-  - repo: $tmp/hooks
-    rev: $rev
-    hooks:
-      - id: mgflint
-        $args
-YAML
+  configure mgflint "$args"
   pre-commit run --all-files >"$tmp/run.log" 2>&1
   grep -q -- "-dash.mgf:1:1: error: \`p\` takes 3 arguments" "$tmp/run.log" ||
     { fail "a file named -dash.mgf, ${args:-default args}"; cat "$tmp/run.log"; }
